@@ -1,0 +1,86 @@
+/**
+ * @file canopy.h
+ * @brief The canopy description shared by every parametric model.
+ *
+ * Geometry follows Barrows (2002), Figs. 3-5: a wing of span b, chord c and
+ * section thickness t, bent on a circular arc of radius R and half-angle
+ * Theta whose centre is the confluence point of the suspension lines.
+ * See docs/conventions.md for the frame.
+ */
+#ifndef PARAFOIL_AM_CANOPY_H
+#define PARAFOIL_AM_CANOPY_H
+
+#include "defs.h"
+#include "status.h"
+
+PFAM_BEGIN_DECLS
+
+/**
+ * @brief How the arch height ratio h* = h/b of Eq. 43 is evaluated.
+ */
+typedef enum pfam_hstar {
+  /** h* = Theta/4, the right-hand side of Eq. 43; reproduces Table 2. */
+  PFAM_HSTAR_QUARTER_THETA = 0,
+  /** h* = (1 - cos Theta)/(2 sin Theta), the exact arc (left of Eq. 43). */
+  PFAM_HSTAR_ARC = 1
+} pfam_hstar;
+
+/**
+ * @brief Geometry and model constants of one canopy.
+ *
+ * Lengths are in any consistent unit.
+ *
+ * Domain (checked by every function that takes a canopy):
+ * - span, chord, thickness > 0 and thickness <= chord;
+ * - 0 <= arc_half_angle <= pi/2 (pi/2 is the semicircle, R/b = 1/2 in Fig. 6);
+ * - arc_radius > 0 when arc_half_angle > 0, arc_radius >= 0 for a flat wing;
+ * - k_A > 0 and k_B > 0;
+ * - hstar is one of the ::pfam_hstar values.
+ */
+typedef struct pfam_canopy {
+  double span;           /**< b, the projected span */
+  double chord;          /**< c */
+  double thickness;      /**< t, a length (the paper calls it a ratio but uses it as a length) */
+  double arc_radius;     /**< R, from the confluence point to the canopy arc */
+  double arc_half_angle; /**< Theta [rad]; 0 is a flat wing */
+  double k_A;            /**< 3-D correction of Eq. 34 (axial mass) */
+  double k_B;            /**< 3-D correction of Eq. 35 (side mass), defined by Eq. 40 */
+  pfam_hstar hstar;      /**< choice of h* in Eq. 43 */
+} pfam_canopy;
+
+/**
+ * @brief A canopy with the paper's model constants.
+ *
+ * Sets k_A = 0.85, k_B = 1.0 and h* = Theta/4, the choices behind Tables 1
+ * and 2 (text after Eq. 40). Performs no check; the functions that use the
+ * canopy do.
+ *
+ * @param[in] span            b
+ * @param[in] chord           c
+ * @param[in] thickness       t (a length)
+ * @param[in] arc_radius      R
+ * @param[in] arc_half_angle  Theta [rad]
+ * @return the canopy, by value.
+ */
+PFAM_API pfam_canopy pfam_canopy_make(double span, double chord, double thickness,
+                                      double arc_radius, double arc_half_angle);
+
+/**
+ * @brief Check a canopy against the domain of the models.
+ *
+ * @param[in]  c      the canopy.
+ * @param[out] field  optional (may be NULL). On failure, set to the name of
+ *                    the first offending member ("span", "chord",
+ *                    "thickness", "arc_radius", "arc_half_angle", "k_A",
+ *                    "k_B", "hstar"), or "canopy" when @p c is NULL. Left
+ *                    untouched on success.
+ * @retval PFAM_OK          the canopy is valid.
+ * @retval PFAM_EINVAL      @p c is NULL or hstar is unknown.
+ * @retval PFAM_ENONFINITE  a member is NaN or infinite.
+ * @retval PFAM_EDOM        a member is outside the domain listed at ::pfam_canopy.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field);
+
+PFAM_END_DECLS
+
+#endif /* PARAFOIL_AM_CANOPY_H */

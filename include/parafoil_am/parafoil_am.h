@@ -1,0 +1,24 @@
+/**
+ * @file parafoil_am.h
+ * @brief Umbrella header: includes the whole public API of libparafoil_am.
+ *
+ * libparafoil_am computes the apparent (added) mass of parafoil canopies
+ * after Barrows (2002): the flat-wing terms, the arch corrections, the roll
+ * and pitch centres, and the 6x6 apparent-mass matrix about any point.
+ *
+ * Every function is pure: no global state, no heap, reentrant and
+ * thread-safe. All inputs are checked before any output is written, so on
+ * error every output is left untouched.
+ */
+#ifndef PARAFOIL_AM_H
+#define PARAFOIL_AM_H
+
+#include "defs.h"
+#include "status.h"
+#include "version.h"
+#include "types.h"
+#include "canopy.h"
+#include "terms.h"
+#include "matrix.h"
+
+#endif /* PARAFOIL_AM_H */

@@ -1,0 +1,42 @@
+/**
+ * @file status.h
+ * @brief The single status type returned by every fallible function.
+ */
+#ifndef PARAFOIL_AM_STATUS_H
+#define PARAFOIL_AM_STATUS_H
+
+#include "defs.h"
+
+PFAM_BEGIN_DECLS
+
+/**
+ * @brief Result of a library call.
+ *
+ * Every function that can fail checks all of its inputs before it writes
+ * anything, so whenever the status is not ::PFAM_OK every output is left
+ * byte-for-byte as it was. When several inputs are bad, the first failing
+ * check decides the code, in this order: ::PFAM_EINVAL, ::PFAM_ENONFINITE,
+ * ::PFAM_EDOM, ::PFAM_ENOTSPD.
+ */
+typedef enum pfam_status {
+  PFAM_OK = 0,          /**< success */
+  PFAM_EINVAL = -1,     /**< a NULL pointer or an unknown enum value or flag */
+  PFAM_ENONFINITE = -2, /**< a NaN or infinite input */
+  PFAM_EDOM = -3,       /**< a finite input outside the model's domain */
+  PFAM_ENOTSPD = -4     /**< a matrix that must be symmetric positive definite is not */
+} pfam_status;
+
+/**
+ * @brief A short English description of a status code.
+ *
+ * @param[in] s any value, including codes this version does not know.
+ * @return a static, NUL-terminated string; never NULL. Unknown codes give
+ *         "unknown status".
+ *
+ * Thread-safe: the strings are constant.
+ */
+PFAM_API const char *pfam_strerror(pfam_status s);
+
+PFAM_END_DECLS
+
+#endif /* PARAFOIL_AM_STATUS_H */

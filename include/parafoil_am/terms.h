@@ -1,0 +1,87 @@
+/**
+ * @file terms.h
+ * @brief The eight fundamental parameters of apparent mass and the parametric
+ *        models that estimate them.
+ *
+ * References: T. M. Barrows, "Apparent Mass of Parafoils with Spanwise
+ * Camber", J. Aircraft 39(3), 2002. Equation numbers are the paper's.
+ */
+#ifndef PARAFOIL_AM_TERMS_H
+#define PARAFOIL_AM_TERMS_H
+
+#include "defs.h"
+#include "status.h"
+#include "canopy.h"
+
+PFAM_BEGIN_DECLS
+
+/**
+ * @brief The eight fundamental parameters of apparent inertia (paper's
+ *        Conclusions; Table 2).
+ *
+ * Per unit air density: masses in length^3, inertias in length^5. The
+ * centres are heights above the confluence point (positive for a canopy above
+ * it), so the pitch centre is the point (0, 0, -a_pc) in body axes and the
+ * roll centre (0, 0, -a_rc).
+ */
+typedef struct pfam_terms {
+  double m[3]; /**< m11, m22, m33: apparent masses along x, y, z */
+  double I[3]; /**< I11 about the roll centre, I22 about the pitch centre, I33 (yaw) */
+  double a_pc; /**< height of the pitch centre above the confluence point */
+  double a_rc; /**< height of the roll centre above the confluence point */
+} pfam_terms;
+
+/**
+ * @brief Flat-wing terms, Eqs. 34-39.
+ *
+ * m11 = k_A pi t^2 b/4 (34), m22 = k_B pi t^2 c/4 (35),
+ * m33 = AR/(1+AR) pi c^2 b/4 (36), I11 = 0.055 AR/(1+AR) b S^2 (37),
+ * I22 = 0.0308 AR/(1+AR) c^3 S (38), I33 = 0.055 b^3 t^2 (39),
+ * with AR = b/c and S = b c.
+ *
+ * A flat wing has one centre, its centroid, at height R above the confluence
+ * point: a_pc = a_rc = arc_radius. R = 0 makes the frame origin the centroid.
+ * arc_half_angle is validated but otherwise ignored.
+ *
+ * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
+ * @param[out] out  the eight parameters.
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM as for
+ *         pfam_canopy_check(); @p out NULL gives PFAM_EINVAL.
+ *
+ * Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3
+ * (Lissaman and Brown, via the text after Eq. 39).
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out);
+
+/**
+ * @brief Arched-wing terms, Eqs. 43-55.
+ *
+ * - h* from Eq. 43, as selected by c->hstar;
+ * - a_pc = R sin(Theta)/Theta, the arc centroid (44);
+ * - a_rc = a_pc m_f22 / (m_f22 + I_f11/R^2) (50);
+ * - m11 = k_A (1 + (8/3) h*^2) pi t^2 b/4 (51);
+ * - m22 = (R^2 m_f22 + I_f11)/a_pc^2 (52);
+ * - m33 = m_f33 (text after Eq. 52);
+ * - I11 = (a_pr/a_pc)^2 R^2 m_f22 + (a_rc/a_pc)^2 I_f11, a_pr = a_pc - a_rc (53);
+ * - I22 = I_f22 (54);
+ * - I33 = 0.055 (1 + 8 h*^2) b^3 t^2 (55);
+ *
+ * where the f terms are those of pfam_flat_terms() for the same canopy.
+ *
+ * For Theta = 0 the result is exactly that of pfam_flat_terms(). As R grows
+ * with the span fixed (Theta = asin(b/2R)) the terms converge to the flat
+ * ones, with an error of order (b/R)^2.
+ *
+ * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
+ * @param[out] out  the eight parameters.
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM as for
+ *         pfam_canopy_check(); @p out NULL gives PFAM_EINVAL.
+ *
+ * Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5,
+ * Theta = 35 deg against potential-flow panel results (Table 2).
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out);
+
+PFAM_END_DECLS
+
+#endif /* PARAFOIL_AM_TERMS_H */

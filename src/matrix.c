@@ -1,0 +1,92 @@
+/*
+ * matrix.c: the 6x6 apparent-mass matrix about any reference point.
+ *
+ * Reference: Barrows (2002), Eqs. 4, 16, 24-27, 29.
+ */
+#include "internal.h"
+
+static pfam_status check_terms(const pfam_terms *t)
+{
+  const double v[8] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc};
+  int k;
+
+  if (!pfami_all_finite(v, 8))
+    return PFAM_ENONFINITE;
+  for (k = 0; k < 3; ++k)
+    if (!(t->m[k] > 0.0) || t->I[k] < 0.0)
+      return PFAM_EDOM;
+  return PFAM_OK;
+}
+
+/*
+ * pfam_matrix: Eq. 27 with J_o of Eq. 25 (Q as in the Nomenclature).
+ *
+ * Written out, Eq. 27 is A_o = sum_k m_k g_k g_k^T + diag(0, 0, 0, I), where
+ * g_k = [e_k; -(a_k^x)^T e_k] and a_k runs from O to the pitch centre for
+ * k = 1 and to the roll centre for k = 2, 3: the momentum of Eq. 4,
+ * p_k = m_k (v_o + omega x a_k)_k. Rows r_k below are e_k^T a_k^x, so
+ * A_o[k][3 + j] = -m_k r_k[j] and J_o[i][j] = I_i delta_ij + sum_k m_k r_k[i] r_k[j].
+ * This equals Eqs. 25, 27 entry for entry (docs/equations.md) and costs
+ * about 60 flops; only the upper triangle is computed, then mirrored, so the
+ * result is exactly symmetric.
+ */
+pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam_mat6 *A_o)
+{
+  pfam_mat6 A;
+  double m[3], I[3], r[3][3], p3, a3;
+  pfam_status s;
+  int i, j, k;
+
+  if (t == NULL || o == NULL || A_o == NULL)
+    return PFAM_EINVAL;
+  s = check_terms(t);
+  if (s != PFAM_OK)
+    return s;
+  if (!isfinite(rho) || !pfami_all_finite(o, 3))
+    return PFAM_ENONFINITE;
+  if (!(rho > 0.0))
+    return PFAM_EDOM;
+
+  for (k = 0; k < 3; ++k) {
+    m[k] = rho * t->m[k];
+    I[k] = rho * t->I[k];
+  }
+  /* a_po = (-o1, -o2, -a_pc - o3), a_ro = (-o1, -o2, -a_rc - o3): centres at
+   * (0, 0, -a) with z down. Their x and y components coincide. */
+  p3 = -t->a_pc - o[2];
+  a3 = -t->a_rc - o[2];
+  /* r_k = e_k^T a_k^x: row 0 of a_po^x, rows 1 and 2 of a_ro^x. */
+  r[0][0] = 0.0;
+  r[0][1] = -p3;
+  r[0][2] = -o[1];
+  r[1][0] = a3;
+  r[1][1] = 0.0;
+  r[1][2] = o[0];
+  r[2][0] = o[1];
+  r[2][1] = -o[0];
+  r[2][2] = 0.0;
+
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      A.m[i][j] = 0.0;
+  for (k = 0; k < 3; ++k) {
+    A.m[k][k] = m[k];
+    for (j = 0; j < 3; ++j)
+      A.m[k][3 + j] = 0.0 - m[k] * r[k][j]; /* 0 - x: no negative zeros */
+  }
+  for (i = 0; i < 3; ++i)
+    for (j = i; j < 3; ++j) {
+      double sum = (i == j) ? I[i] : 0.0;
+      for (k = 0; k < 3; ++k)
+        sum += m[k] * r[k][i] * r[k][j];
+      A.m[3 + i][3 + j] = sum;
+    }
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < i; ++j)
+      A.m[i][j] = A.m[j][i];
+
+  if (!pfami_mat6_finite(&A))
+    return PFAM_EDOM; /* finite inputs whose product overflows */
+  *A_o = A;
+  return PFAM_OK;
+}

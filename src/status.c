@@ -1,0 +1,27 @@
+/*
+ * status.c: pfam_strerror.
+ */
+#include "internal.h"
+
+/*
+ * pfam_strerror: text for a status code. Never NULL; unknown codes are
+ * answered rather than trusted, since callers may pass values from a newer
+ * header.
+ */
+const char *pfam_strerror(pfam_status s)
+{
+  switch (s) {
+  case PFAM_OK:
+    return "success";
+  case PFAM_EINVAL:
+    return "NULL pointer or unknown enum value";
+  case PFAM_ENONFINITE:
+    return "NaN or infinite input";
+  case PFAM_EDOM:
+    return "finite input outside the model's domain";
+  case PFAM_ENOTSPD:
+    return "matrix is not symmetric positive definite";
+  default:
+    return "unknown status";
+  }
+}

@@ -1,0 +1,29 @@
+# Tests: cmocka unit tests, one executable per topic, plus the checks of the
+# example program, the no-allocation proof and a C++ consumer.
+
+find_path(CMOCKA_INCLUDE_DIR cmocka.h)
+find_library(CMOCKA_LIBRARY cmocka)
+if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
+  message(WARNING "cmocka not found: tests are not built. "
+                  "On Debian: apt-get install libcmocka-dev")
+  return()
+endif()
+
+add_library(pfam_testsupport STATIC pfam_test.c)
+target_include_directories(pfam_testsupport SYSTEM PUBLIC ${CMOCKA_INCLUDE_DIR})
+target_include_directories(pfam_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfam_testsupport PUBLIC parafoil_am::parafoil_am ${CMOCKA_LIBRARY}
+                      PRIVATE pfam_warnings)
+if(UNIX)
+  target_link_libraries(pfam_testsupport PUBLIC m)
+endif()
+set_target_properties(pfam_testsupport PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+
+set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres)
+foreach(topic IN LISTS PFAM_UNIT_TESTS)
+  add_executable(test_${topic} test_${topic}.c)
+  target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)
+  set_target_properties(test_${topic} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME ${topic} COMMAND test_${topic})
+endforeach()
+target_compile_definitions(test_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,241 @@
+/*
+ * pfam_test.c: implementation of the shared test support.
+ */
+#include "pfam_test.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "ref_barrows2002.h"
+
+void pfamt_close(double got, double want, double rtol, double floor_, const char *what,
+                 const char *file, int line)
+{
+  double scale = fabs(want) > floor_ ? fabs(want) : floor_;
+  double err = fabs(got - want);
+  if (!(err <= rtol * scale)) {
+    print_error("%s\n  want %.17g\n  got  %.17g\n  |err| %.3g > tol %.3g (rtol %.3g x %.3g)\n",
+                what, want, got, err, rtol * scale, rtol, scale);
+    _fail(file, line);
+  }
+}
+
+void pfamt_close_abs(double got, double want, double atol, const char *what, const char *file,
+                     int line)
+{
+  double err = fabs(got - want);
+  if (!(err <= atol)) {
+    print_error("%s\n  want %.17g\n  got  %.17g\n  |err| %.3g > tol %.3g (absolute)\n", what, want,
+                got, err, atol);
+    _fail(file, line);
+  }
+}
+
+void pfamt_mat6_close(const pfam_mat6 *got, const pfam_mat6 *want, double rtol, const char *what,
+                      const char *file, int line)
+{
+  double tol = rtol * pfamt_maxabs(want);
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      double err = fabs(got->m[i][j] - want->m[i][j]);
+      if (!(err <= tol)) {
+        print_error("%s [%d][%d]\n  want %.17g\n  got  %.17g\n  |err| %.3g > tol %.3g "
+                    "(rtol %.3g x max|want|)\n",
+                    what, i, j, want->m[i][j], got->m[i][j], err, tol, rtol);
+        _fail(file, line);
+      }
+    }
+}
+
+void pfamt_fill(void *p, size_t n)
+{
+  memset(p, PFAMT_SENTINEL, n);
+}
+
+int pfamt_is_sentinel(const void *p, size_t n)
+{
+  const unsigned char *b = (const unsigned char *)p;
+  size_t i;
+  for (i = 0; i < n; ++i)
+    if (b[i] != PFAMT_SENTINEL)
+      return 0;
+  return 1;
+}
+
+double pfamt_asym(const pfam_mat6 *A)
+{
+  double mx = 0.0;
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      if (fabs(A->m[i][j] - A->m[j][i]) > mx)
+        mx = fabs(A->m[i][j] - A->m[j][i]);
+  return mx;
+}
+
+double pfamt_maxabs(const pfam_mat6 *A)
+{
+  double mx = 0.0;
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      if (fabs(A->m[i][j]) > mx)
+        mx = fabs(A->m[i][j]);
+  return mx;
+}
+
+int pfamt_cholesky_ok(const pfam_mat6 *A)
+{
+  double L[6][6] = {{0.0}};
+  int i, j, k;
+  for (j = 0; j < 6; ++j) {
+    double d = A->m[j][j];
+    for (k = 0; k < j; ++k)
+      d -= L[j][k] * L[j][k];
+    if (!(d > 0.0))
+      return 0;
+    L[j][j] = sqrt(d);
+    for (i = j + 1; i < 6; ++i) {
+      double s = 0.5 * (A->m[i][j] + A->m[j][i]);
+      for (k = 0; k < j; ++k)
+        s -= L[i][k] * L[j][k];
+      L[i][j] = s / L[j][j];
+    }
+  }
+  return 1;
+}
+
+double pfamt_quad(const pfam_mat6 *A, const double v[3], const double w[3])
+{
+  double x[6], s = 0.0;
+  int i, j;
+  for (i = 0; i < 3; ++i) {
+    x[i] = v[i];
+    x[3 + i] = w[i];
+  }
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      s += x[i] * A->m[i][j] * x[j];
+  return s;
+}
+
+void pfamt_mat6_mul(const pfam_mat6 *A, const pfam_mat6 *B, pfam_mat6 *C)
+{
+  pfam_mat6 R;
+  int i, j, k;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      double s = 0.0;
+      for (k = 0; k < 6; ++k)
+        s += A->m[i][k] * B->m[k][j];
+      R.m[i][j] = s;
+    }
+  *C = R;
+}
+
+void pfamt_mat6_transpose(const pfam_mat6 *A, pfam_mat6 *T)
+{
+  pfam_mat6 R;
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      R.m[i][j] = A->m[j][i];
+  *T = R;
+}
+
+pfam_canopy pfamt_paper_flat(void)
+{
+  return pfam_canopy_make(REF_SPAN, REF_CHORD, REF_THICKNESS, 0.0, 0.0);
+}
+
+pfam_canopy pfamt_paper_arched(void)
+{
+  return pfam_canopy_make(REF_SPAN, REF_CHORD, REF_THICKNESS, REF_ARC_RADIUS, REF_ARC_HALF_ANGLE);
+}
+
+/* One bad canopy: which member, what value, and the status it must give. */
+typedef struct bad_case {
+  int member; /* 0..6 as in set_member, 7 = hstar */
+  double value;
+  pfam_status want;
+} bad_case;
+
+static void set_member(pfam_canopy *c, int member, double v)
+{
+  switch (member) {
+  case 0: c->span = v; break;
+  case 1: c->chord = v; break;
+  case 2: c->thickness = v; break;
+  case 3: c->arc_radius = v; break;
+  case 4: c->arc_half_angle = v; break;
+  case 5: c->k_A = v; break;
+  case 6: c->k_B = v; break;
+  default: c->hstar = (pfam_hstar)(int)v; break;
+  }
+}
+
+void pfamt_check_bad_canopies(pfamt_terms_fn fn)
+{
+  const double half_pi = 1.5707963267948966;
+  const bad_case cases[] = {
+      /* non-finite, every member */
+      {0, NAN, PFAM_ENONFINITE}, {0, INFINITY, PFAM_ENONFINITE}, {0, -INFINITY, PFAM_ENONFINITE},
+      {1, NAN, PFAM_ENONFINITE}, {1, INFINITY, PFAM_ENONFINITE}, {1, -INFINITY, PFAM_ENONFINITE},
+      {2, NAN, PFAM_ENONFINITE}, {2, INFINITY, PFAM_ENONFINITE}, {2, -INFINITY, PFAM_ENONFINITE},
+      {3, NAN, PFAM_ENONFINITE}, {3, INFINITY, PFAM_ENONFINITE}, {3, -INFINITY, PFAM_ENONFINITE},
+      {4, NAN, PFAM_ENONFINITE}, {4, INFINITY, PFAM_ENONFINITE}, {4, -INFINITY, PFAM_ENONFINITE},
+      {5, NAN, PFAM_ENONFINITE}, {5, INFINITY, PFAM_ENONFINITE}, {5, -INFINITY, PFAM_ENONFINITE},
+      {6, NAN, PFAM_ENONFINITE}, {6, INFINITY, PFAM_ENONFINITE}, {6, -INFINITY, PFAM_ENONFINITE},
+      /* each edge of the domain, from the outside */
+      {0, 0.0, PFAM_EDOM}, {0, -1.0, PFAM_EDOM}, {0, -0.0, PFAM_EDOM},
+      {1, 0.0, PFAM_EDOM}, {1, -1.0, PFAM_EDOM},
+      {2, 0.0, PFAM_EDOM}, {2, -0.15, PFAM_EDOM}, {2, 1.0000000000000002, PFAM_EDOM}, /* t > c */
+      {3, -1e-300, PFAM_EDOM}, {3, 0.0, PFAM_EDOM}, /* R = 0 with Theta > 0 */
+      {4, -1e-300, PFAM_EDOM}, {4, 1.5707963267948968, PFAM_EDOM}, {4, 3.2, PFAM_EDOM},
+      {5, 0.0, PFAM_EDOM}, {5, -0.85, PFAM_EDOM},
+      {6, 0.0, PFAM_EDOM}, {6, -1.0, PFAM_EDOM},
+      /* unknown enum values */
+      {7, 2.0, PFAM_EINVAL}, {7, -1.0, PFAM_EINVAL}, {7, 1000.0, PFAM_EINVAL},
+  };
+  size_t i;
+  pfam_terms out;
+
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    set_member(&c, cases[i].member, cases[i].value);
+    pfamt_fill(&out, sizeof out);
+    if (fn(&c, &out) != cases[i].want) {
+      print_error("bad canopy case %u (member %d, value %g): want status %d, got %d\n",
+                  (unsigned)i, cases[i].member, cases[i].value, (int)cases[i].want,
+                  (int)fn(&c, &out));
+      fail();
+    }
+    assert_untouched(&out);
+  }
+
+  /* NULL arguments */
+  {
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfamt_fill(&out, sizeof out);
+    assert_status(fn(NULL, &out), PFAM_EINVAL);
+    assert_untouched(&out);
+    assert_status(fn(&c, NULL), PFAM_EINVAL);
+  }
+
+  /* the edges themselves are inside the domain */
+  {
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 1.0, 2.5, half_pi); /* t = c, semicircle */
+    assert_status(fn(&c, &out), PFAM_OK);
+    c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0); /* flat, R = 0 */
+    assert_status(fn(&c, &out), PFAM_OK);
+  }
+
+  /* finite inputs whose result overflows: b^3 t^2 */
+  {
+    pfam_canopy c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, 0.5);
+    pfamt_fill(&out, sizeof out);
+    assert_status(fn(&c, &out), PFAM_EDOM);
+    assert_untouched(&out);
+  }
+}
