@@ -27,3 +27,13 @@ foreach(topic IN LISTS PFAM_UNIT_TESTS)
   add_test(NAME ${topic} COMMAND test_${topic})
 endforeach()
 target_compile_definitions(test_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")
+
+# pfam-print, run as a user would run it
+if(TARGET pfam-print)
+  add_executable(test_cli test_cli.c)
+  target_link_libraries(test_cli PRIVATE pfam_testsupport pfam_warnings)
+  # POSIX: system() and the wait macros
+  target_compile_definitions(test_cli PRIVATE _POSIX_C_SOURCE=200809L)
+  set_target_properties(test_cli PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME cli COMMAND test_cli $<TARGET_FILE:pfam-print> ${CMAKE_CURRENT_BINARY_DIR})
+endif()

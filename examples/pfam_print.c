@@ -1,0 +1,315 @@
+/*
+ * pfam-print: print the apparent-mass matrix A_o of a parafoil canopy.
+ *
+ * Default: the arched wing of Barrows (2002), b = 3, c = 1, t = 0.15,
+ * R = 2.5, Theta = 0.611 rad, about the confluence point with rho = 1.
+ *
+ * Exit status: 0 success, 1 a value the library rejects, 2 a usage error.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <parafoil_am/parafoil_am.h>
+
+#define PROG "pfam-print"
+
+enum format { FMT_TEXT, FMT_JSON, FMT_CSV };
+
+typedef struct options {
+  pfam_canopy canopy;
+  int flat;
+  double ref[3];
+  double density;
+  enum format format;
+} options;
+
+static void usage(FILE *f)
+{
+  fprintf(f,
+          "usage: " PROG " [options]\n"
+          "Print the 6x6 apparent-mass matrix A_o of a parafoil canopy (Barrows 2002).\n"
+          "\n"
+          "geometry (any consistent length unit):\n"
+          "  --span B            span b                       [3]\n"
+          "  --chord C           chord c                      [1]\n"
+          "  --thickness T       section thickness t          [0.15]\n"
+          "  --radius R          arc radius R                 [2.5]\n"
+          "arch:\n"
+          "  --half-angle RAD    arc half-angle Theta         [0.611]\n"
+          "  --half-angle-deg D  the same in degrees\n"
+          "  --flat              flat-wing model (Eqs. 34-39); Theta is set to 0\n"
+          "model options:\n"
+          "  --kA K              3-D correction k_A           [0.85]\n"
+          "  --kB K              3-D correction k_B           [1.0]\n"
+          "  --hstar quarter-theta|arc   h* of Eq. 43         [quarter-theta]\n"
+          "reference point and density:\n"
+          "  --ref X,Y,Z         O relative to the confluence point, body axes\n"
+          "                      (x forward, y right, z down) [0,0,0]\n"
+          "  --density RHO       air density                  [1]\n"
+          "output:\n"
+          "  --format text|json|csv                           [text]\n"
+          "  --help              this text\n"
+          "\n"
+          "Values may also be given as --flag=VALUE. Exit status: 0 success,\n"
+          "1 a value the library rejects, 2 a usage error.\n");
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+  fprintf(stderr, PROG ": ");
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "\n");
+  usage(stderr);
+  return 2;
+}
+
+/* A whole string as one double; "nan" and "inf" parse and are left to the
+ * library to reject, so that its status reaches the user. */
+static int parse_double(const char *s, double *out)
+{
+  char *end;
+  double v;
+  if (s == NULL || *s == '\0')
+    return 0;
+  errno = 0;
+  v = strtod(s, &end);
+  if (end == s || *end != '\0')
+    return 0;
+  *out = v;
+  return 1;
+}
+
+static int parse_vec3(const char *s, double out[3])
+{
+  char buf[256], *p, *q;
+  int i;
+  if (s == NULL || strlen(s) >= sizeof buf)
+    return 0;
+  strcpy(buf, s);
+  p = buf;
+  for (i = 0; i < 3; ++i) {
+    q = strchr(p, ',');
+    if ((i < 2) != (q != NULL))
+      return 0;
+    if (q != NULL)
+      *q = '\0';
+    if (!parse_double(p, &out[i]))
+      return 0;
+    p = q != NULL ? q + 1 : p;
+  }
+  return 1;
+}
+
+/* Returns 0 to go on, or the exit status. */
+static int parse_args(int argc, char **argv, options *o)
+{
+  int i;
+  for (i = 1; i < argc; ++i) {
+    char name[64];
+    const char *arg = argv[i], *val = NULL, *eq;
+    double *target = NULL;
+    size_t n;
+
+    if (strncmp(arg, "--", 2) != 0)
+      return usage_error("unexpected argument '%s'", arg);
+    eq = strchr(arg, '=');
+    n = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
+    if (n >= sizeof name)
+      return usage_error("unknown option '%s'", arg);
+    memcpy(name, arg, n);
+    name[n] = '\0';
+
+    if (strcmp(name, "--help") == 0) {
+      usage(stdout);
+      exit(0);
+    }
+    if (strcmp(name, "--flat") == 0) {
+      if (eq != NULL)
+        return usage_error("option '%s' takes no value", name);
+      o->flat = 1;
+      continue;
+    }
+    if (strcmp(name, "--span") == 0)
+      target = &o->canopy.span;
+    else if (strcmp(name, "--chord") == 0)
+      target = &o->canopy.chord;
+    else if (strcmp(name, "--thickness") == 0)
+      target = &o->canopy.thickness;
+    else if (strcmp(name, "--radius") == 0)
+      target = &o->canopy.arc_radius;
+    else if (strcmp(name, "--half-angle") == 0 || strcmp(name, "--half-angle-deg") == 0)
+      target = &o->canopy.arc_half_angle;
+    else if (strcmp(name, "--kA") == 0)
+      target = &o->canopy.k_A;
+    else if (strcmp(name, "--kB") == 0)
+      target = &o->canopy.k_B;
+    else if (strcmp(name, "--density") == 0)
+      target = &o->density;
+    else if (strcmp(name, "--ref") != 0 && strcmp(name, "--hstar") != 0 &&
+             strcmp(name, "--format") != 0)
+      return usage_error("unknown option '%s'", arg);
+
+    if (eq != NULL)
+      val = eq + 1;
+    else if (i + 1 < argc)
+      val = argv[++i];
+    else
+      return usage_error("option '%s' needs a value", name);
+
+    if (target != NULL) {
+      if (!parse_double(val, target))
+        return usage_error("malformed number '%s'", val);
+      if (strcmp(name, "--half-angle-deg") == 0)
+        *target *= 3.14159265358979323846 / 180.0;
+    } else if (strcmp(name, "--ref") == 0) {
+      if (!parse_vec3(val, o->ref))
+        return usage_error("--ref wants X,Y,Z, got '%s'", val);
+    } else if (strcmp(name, "--hstar") == 0) {
+      if (strcmp(val, "quarter-theta") == 0)
+        o->canopy.hstar = PFAM_HSTAR_QUARTER_THETA;
+      else if (strcmp(val, "arc") == 0)
+        o->canopy.hstar = PFAM_HSTAR_ARC;
+      else
+        return usage_error("--hstar wants quarter-theta or arc, got '%s'", val);
+    } else { /* --format */
+      if (strcmp(val, "text") == 0)
+        o->format = FMT_TEXT;
+      else if (strcmp(val, "json") == 0)
+        o->format = FMT_JSON;
+      else if (strcmp(val, "csv") == 0)
+        o->format = FMT_CSV;
+      else
+        return usage_error("--format wants text, json or csv, got '%s'", val);
+    }
+  }
+  return 0;
+}
+
+static const char *hstar_name(pfam_hstar h)
+{
+  return h == PFAM_HSTAR_ARC ? "arc" : "quarter-theta";
+}
+
+static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A)
+{
+  const pfam_canopy *c = &o->canopy;
+  int i, j;
+  printf("{\"model\":\"%s\",", o->flat ? "flat" : "arched");
+  printf("\"canopy\":{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
+         "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"},",
+         c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle, c->k_A, c->k_B,
+         hstar_name(c->hstar));
+  printf("\"terms\":{\"m11\":%.17g,\"m22\":%.17g,\"m33\":%.17g,\"I11\":%.17g,\"I22\":%.17g,"
+         "\"I33\":%.17g,\"a_pc\":%.17g,\"a_rc\":%.17g},",
+         t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
+  printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":[", o->density,
+         o->ref[0], o->ref[1], o->ref[2]);
+  for (i = 0; i < 6; ++i) {
+    printf("%s[", i ? "," : "");
+    for (j = 0; j < 6; ++j)
+      printf("%s%.17g", j ? "," : "", A->m[i][j]);
+    printf("]");
+  }
+  printf("]}\n");
+}
+
+static const char *const axis[6] = {"u", "v", "w", "p", "q", "r"};
+
+static void print_csv(const pfam_mat6 *A)
+{
+  int i, j;
+  printf("row,u,v,w,p,q,r\n");
+  for (i = 0; i < 6; ++i) {
+    printf("%s", axis[i]);
+    for (j = 0; j < 6; ++j)
+      printf(",%.17g", A->m[i][j]);
+    printf("\n");
+  }
+}
+
+static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A)
+{
+  const pfam_canopy *c = &o->canopy;
+  int i, j;
+  printf("parafoil_am %s: Barrows (2002) %s-wing model\n\n", pfam_version(),
+         o->flat ? "flat" : "arched");
+  printf("canopy\n");
+  printf("  span b             %.6g\n", c->span);
+  printf("  chord c            %.6g\n", c->chord);
+  printf("  thickness t        %.6g\n", c->thickness);
+  printf("  arc radius R       %.6g\n", c->arc_radius);
+  printf("  arc half-angle     %.6g rad (%.4g deg)\n", c->arc_half_angle,
+         c->arc_half_angle * 180.0 / 3.14159265358979323846);
+  printf("  k_A, k_B           %.6g, %.6g\n", c->k_A, c->k_B);
+  printf("  h* (Eq. 43)        %s\n\n", hstar_name(c->hstar));
+  printf("terms, per unit density\n");
+  printf("  m11  %-12.6g m22  %-12.6g m33  %.6g\n", t->m[0], t->m[1], t->m[2]);
+  printf("  I11  %-12.6g I22  %-12.6g I33  %.6g\n", t->I[0], t->I[1], t->I[2]);
+  printf("  a_pc %-12.6g a_rc %-12.6g (heights above the confluence point)\n\n", t->a_pc,
+         t->a_rc);
+  printf("A_o about O = (%g, %g, %g) from the confluence point (x fwd, y right, z down),\n",
+         o->ref[0], o->ref[1], o->ref[2]);
+  printf("density %g; state order [u v w p q r]\n\n", o->density);
+  printf("      ");
+  for (j = 0; j < 6; ++j)
+    printf(" %12s", axis[j]);
+  printf("\n");
+  for (i = 0; i < 6; ++i) {
+    printf("  %-3s ", axis[i]);
+    for (j = 0; j < 6; ++j)
+      printf(" %12.6g", A->m[i][j]);
+    printf("\n");
+  }
+}
+
+static int rejected(const char *what, pfam_status s)
+{
+  fprintf(stderr, PROG ": invalid %s: %s\n", what, pfam_strerror(s));
+  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  options o;
+  pfam_terms t;
+  pfam_mat6 A;
+  pfam_status s;
+  const char *field = "canopy";
+  int rc;
+
+  o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  o.flat = 0;
+  o.ref[0] = o.ref[1] = o.ref[2] = 0.0;
+  o.density = 1.0;
+  o.format = FMT_TEXT;
+  rc = parse_args(argc, argv, &o);
+  if (rc != 0)
+    return rc;
+  if (o.flat)
+    o.canopy.arc_half_angle = 0.0;
+
+  s = pfam_canopy_check(&o.canopy, &field);
+  if (s != PFAM_OK)
+    return rejected(field, s);
+  s = o.flat ? pfam_flat_terms(&o.canopy, &t) : pfam_arched_terms(&o.canopy, &t);
+  if (s != PFAM_OK)
+    return rejected("canopy (result out of range)", s);
+  if (!isfinite(o.density) || !(o.density > 0.0))
+    return rejected("density", isfinite(o.density) ? PFAM_EDOM : PFAM_ENONFINITE);
+  if (!isfinite(o.ref[0]) || !isfinite(o.ref[1]) || !isfinite(o.ref[2]))
+    return rejected("reference point", PFAM_ENONFINITE);
+  s = pfam_matrix(&t, o.density, o.ref, &A);
+  if (s != PFAM_OK)
+    return rejected("reference point or density", s);
+
+  if (o.format == FMT_JSON)
+    print_json(&o, &t, &A);
+  else if (o.format == FMT_CSV)
+    print_csv(&A);
+  else
+    print_text(&o, &t, &A);
+  return 0;
+}

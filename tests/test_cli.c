@@ -1,0 +1,319 @@
+/*
+ * test_cli.c: pfam-print, run as a user would run it.
+ *
+ * argv[1]: the pfam-print executable; argv[2]: a scratch directory.
+ * Every number printed in JSON and CSV (17 significant digits) must read back
+ * as exactly the double the library computes for the same inputs.
+ */
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include "pfam_test.h"
+
+static const char *prog, *dir;
+static char out_path[4096], err_path[4096];
+static char out[65536], err[65536];
+
+static void slurp(const char *path, char *buf, size_t n)
+{
+  FILE *f = fopen(path, "rb");
+  size_t got = 0;
+  if (f != NULL) {
+    got = fread(buf, 1, n - 1, f);
+    fclose(f);
+  }
+  buf[got] = '\0';
+}
+
+/* Runs pfam-print with args; returns its exit status. */
+static int run(const char *args)
+{
+  char cmd[16384];
+  int st, n;
+  n = snprintf(cmd, sizeof cmd, "\"%s\" %s >\"%s\" 2>\"%s\"", prog, args, out_path, err_path);
+  assert_true(n > 0 && (size_t)n < sizeof cmd);
+  st = system(cmd);
+  slurp(out_path, out, sizeof out);
+  slurp(err_path, err, sizeof err);
+  assert_true(st != -1 && WIFEXITED(st));
+  return WEXITSTATUS(st);
+}
+
+/* --- a minimal JSON validator (RFC 8259 values) ------------------------- */
+static const char *ws(const char *p)
+{
+  while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
+    ++p;
+  return p;
+}
+static const char *value(const char *p);
+static const char *string(const char *p)
+{
+  if (*p != '"')
+    return NULL;
+  for (++p; *p != '"'; ++p) {
+    if (*p == '\0' || (unsigned char)*p < 0x20)
+      return NULL;
+    if (*p == '\\' && *++p == '\0')
+      return NULL;
+  }
+  return p + 1;
+}
+static const char *number(const char *p)
+{
+  const char *s = p;
+  if (*p == '-')
+    ++p;
+  if (!isdigit((unsigned char)*p))
+    return NULL;
+  while (isdigit((unsigned char)*p) || *p == '.' || *p == 'e' || *p == 'E' || *p == '+' ||
+         *p == '-')
+    ++p;
+  return p > s ? p : NULL;
+}
+static const char *seq(const char *p, char close, int keyed)
+{
+  p = ws(p + 1);
+  if (*p == close)
+    return p + 1;
+  for (;;) {
+    if (keyed) {
+      if ((p = string(p)) == NULL)
+        return NULL;
+      p = ws(p);
+      if (*p++ != ':')
+        return NULL;
+    }
+    if ((p = value(ws(p))) == NULL)
+      return NULL;
+    p = ws(p);
+    if (*p == close)
+      return p + 1;
+    if (*p++ != ',')
+      return NULL;
+    p = ws(p);
+  }
+}
+static const char *value(const char *p)
+{
+  if (*p == '{')
+    return seq(p, '}', 1);
+  if (*p == '[')
+    return seq(p, ']', 0);
+  if (*p == '"')
+    return string(p);
+  if (strncmp(p, "true", 4) == 0 || strncmp(p, "null", 4) == 0)
+    return p + 4;
+  if (strncmp(p, "false", 5) == 0)
+    return p + 5;
+  return number(p);
+}
+/* exactly one JSON object, then only whitespace */
+static int one_json_object(const char *s)
+{
+  const char *p = ws(s);
+  if (*p != '{')
+    return 0;
+  p = value(p);
+  return p != NULL && *ws(p) == '\0';
+}
+
+/* the number after "key": */
+static double num_after(const char *s, const char *key)
+{
+  char pat[64];
+  const char *p;
+  snprintf(pat, sizeof pat, "\"%s\":", key);
+  p = strstr(s, pat);
+  assert_non_null(p);
+  return strtod(p + strlen(pat), NULL);
+}
+
+static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_terms *t,
+                   pfam_mat6 *A)
+{
+  assert_status(flat ? pfam_flat_terms(&c, t) : pfam_arched_terms(&c, t), PFAM_OK);
+  assert_status(pfam_matrix(t, rho, o, A), PFAM_OK);
+}
+
+static void test_default_table(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const double o[3] = {0, 0, 0};
+  pfam_terms t;
+  pfam_mat6 A;
+  char cell[64];
+  const char *row;
+  (void)state;
+  assert_int_equal(run(""), 0);
+  assert_string_equal(err, "");
+  expect(c, 0, 1.0, o, &t, &A);
+  assert_non_null(strstr(out, "arched-wing model"));
+  row = strstr(out, "\n  u ");
+  assert_non_null(row);
+  snprintf(cell, sizeof cell, " %12.6g", A.m[0][0]);
+  assert_non_null(strstr(row, cell));
+  snprintf(cell, sizeof cell, " %12.6g", A.m[0][4]);
+  assert_non_null(strstr(row, cell));
+  snprintf(cell, sizeof cell, "a_pc %-12.6g", t.a_pc);
+  assert_non_null(strstr(out, cell));
+}
+
+static void test_json(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(4.0, 1.2, 0.2, 3.0, 0.5);
+  const double o[3] = {0.1, -0.2, 0.3};
+  pfam_terms t;
+  pfam_mat6 A;
+  const char *p;
+  int i, j;
+  (void)state;
+  c.hstar = PFAM_HSTAR_ARC;
+  c.k_A = 0.848;
+  assert_int_equal(run("--span 4 --chord=1.2 --thickness 0.2 --radius 3 --half-angle 0.5 "
+                       "--hstar arc --kA 0.848 --density 1.225 --ref 0.1,-0.2,0.3 --format json"),
+                   0);
+  assert_true(one_json_object(out));
+  expect(c, 0, 1.225, o, &t, &A);
+  assert_non_null(strstr(out, "\"model\":\"arched\""));
+  assert_non_null(strstr(out, "\"hstar\":\"arc\""));
+  assert_true(num_after(out, "m11") == t.m[0]);
+  assert_true(num_after(out, "m22") == t.m[1]);
+  assert_true(num_after(out, "m33") == t.m[2]);
+  assert_true(num_after(out, "I11") == t.I[0]);
+  assert_true(num_after(out, "I22") == t.I[1]);
+  assert_true(num_after(out, "I33") == t.I[2]);
+  assert_true(num_after(out, "a_pc") == t.a_pc);
+  assert_true(num_after(out, "a_rc") == t.a_rc);
+  assert_true(num_after(out, "density") == 1.225);
+  assert_true(num_after(out, "k_A") == 0.848);
+  p = strstr(out, "\"A\":[");
+  assert_non_null(p);
+  p += 5;
+  for (i = 0; i < 6; ++i) {
+    assert_true(*p == '[');
+    ++p;
+    for (j = 0; j < 6; ++j) {
+      char *end;
+      double v = strtod(p, &end);
+      assert_true(v == A.m[i][j]);
+      p = end + 1; /* ',' or ']' */
+    }
+    if (*p == ',')
+      ++p;
+  }
+}
+
+static void test_flat_and_degrees(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.0);
+  const double o[3] = {0, 0, 0};
+  pfam_terms t;
+  pfam_mat6 A;
+  (void)state;
+  assert_int_equal(run("--flat --format json"), 0);
+  assert_true(one_json_object(out));
+  assert_non_null(strstr(out, "\"model\":\"flat\""));
+  expect(c, 1, 1.0, o, &t, &A);
+  assert_true(num_after(out, "m11") == t.m[0]);
+  assert_true(num_after(out, "arc_half_angle") == 0.0);
+
+  assert_int_equal(run("--half-angle-deg 90 --radius 1.5 --format json"), 0);
+  assert_rel(num_after(out, "arc_half_angle"), 1.5707963267948966, TOL_2EPS);
+}
+
+static void test_csv(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const double o[3] = {0, 0, -1.0};
+  pfam_terms t;
+  pfam_mat6 A;
+  const char *p;
+  int i, j;
+  (void)state;
+  assert_int_equal(run("--format csv --ref 0,0,-1"), 0);
+  expect(c, 0, 1.0, o, &t, &A);
+  assert_true(strncmp(out, "row,u,v,w,p,q,r\n", 16) == 0);
+  p = out + 16;
+  for (i = 0; i < 6; ++i) {
+    p = strchr(p, ',');
+    assert_non_null(p);
+    for (j = 0; j < 6; ++j) {
+      char *end;
+      assert_true(strtod(p + 1, &end) == A.m[i][j]);
+      p = end;
+    }
+    assert_true(*p == '\n');
+  }
+}
+
+/* Usage errors: exit 2, usage on stderr, nothing on stdout. */
+static void test_usage_errors(void **state)
+{
+  const char *bad[] = {"--bogus",          "--span",          "--span 3x",
+                       "--span ''",        "--ref 1,2",       "--ref 1,2,3,4",
+                       "--format xml",     "--hstar half",    "extra",
+                       "--flat=1",         "--density 1e"};
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+    if (run(bad[i]) != 2) {
+      print_error("'%s' did not give exit status 2\n", bad[i]);
+      fail();
+    }
+    assert_string_equal(out, "");
+    assert_non_null(strstr(err, "usage:"));
+  }
+  assert_int_equal(run("--help"), 0);
+  assert_non_null(strstr(out, "usage:"));
+}
+
+/* Values the library rejects: exit 1, strerror text and the input named. */
+static void test_rejected_values(void **state)
+{
+  static const struct {
+    const char *args, *name;
+    pfam_status s;
+  } bad[] = {
+      {"--span -1", "span", PFAM_EDOM},
+      {"--thickness nan", "thickness", PFAM_ENONFINITE},
+      {"--thickness 2", "thickness", PFAM_EDOM},
+      {"--half-angle 2", "arc_half_angle", PFAM_EDOM},
+      {"--kB 0", "k_B", PFAM_EDOM},
+      {"--density 0", "density", PFAM_EDOM},
+      {"--density inf", "density", PFAM_ENONFINITE},
+      {"--ref 0,nan,0", "reference point", PFAM_ENONFINITE},
+      {"--radius 0", "arc_radius", PFAM_EDOM},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+    if (run(bad[i].args) != 1) {
+      print_error("'%s' did not give exit status 1\n", bad[i].args);
+      fail();
+    }
+    assert_string_equal(out, "");
+    assert_non_null(strstr(err, bad[i].name));
+    assert_non_null(strstr(err, pfam_strerror(bad[i].s)));
+  }
+}
+
+int main(int argc, char **argv)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_default_table), cmocka_unit_test(test_json),
+      cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_csv),
+      cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
+  };
+  if (argc != 3) {
+    fprintf(stderr, "usage: test_cli PFAM_PRINT SCRATCH_DIR\n");
+    return 2;
+  }
+  prog = argv[1];
+  dir = argv[2];
+  snprintf(out_path, sizeof out_path, "%s/pfam-print.out", dir);
+  snprintf(err_path, sizeof err_path, "%s/pfam-print.err", dir);
+  return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
+}
