@@ -39,8 +39,9 @@ static pfam_status fail(pfam_status s, const char *name, const char **field)
  */
 pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field)
 {
-  static const char *const names[7] = {"span",           "chord", "thickness", "arc_radius",
-                                       "arc_half_angle", "k_A",   "k_B"};
+  /* chars, not pointers: the table stays in read-only data */
+  static const char names[7][16] = {"span",           "chord", "thickness", "arc_radius",
+                                    "arc_half_angle", "k_A",   "k_B"};
   double v[7];
   int i;
 

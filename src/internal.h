@@ -5,7 +5,9 @@
 #ifndef PFAM_INTERNAL_H
 #define PFAM_INTERNAL_H
 
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "parafoil_am/parafoil_am.h"
@@ -19,14 +21,26 @@
 /* pi to double precision; M_PI is not ISO C. */
 #define PFAMI_PI 3.14159265358979323846
 
-/* All n values finite. */
+/* The finiteness test below reads the IEEE 754 binary64 layout. */
+typedef char pfami_assert_ieee_double[(sizeof(double) == 8 && DBL_MANT_DIG == 53 &&
+                                       DBL_MAX_EXP == 1024)
+                                          ? 1
+                                          : -1];
+
+/* All n values finite. Branch-free on the IEEE 754 exponent field (all ones
+ * for Inf and NaN), so that the 36 checks of a 6x6 matrix vectorise instead of
+ * costing a compare-and-branch each; the checks on every call are a large part
+ * of the cost of pfam_translate otherwise. */
 static inline int pfami_all_finite(const double *x, int n)
 {
+  uint64_t bad = 0;
   int i;
-  for (i = 0; i < n; ++i)
-    if (!isfinite(x[i]))
-      return 0;
-  return 1;
+  for (i = 0; i < n; ++i) {
+    uint64_t u;
+    memcpy(&u, &x[i], sizeof u);
+    bad |= (((u >> 52) & 0x7ffu) + 1u) >> 11; /* 1 iff exponent is 0x7ff */
+  }
+  return bad == 0;
 }
 
 static inline int pfami_mat6_finite(const pfam_mat6 *A)

@@ -8,14 +8,6 @@
  */
 #include "internal.h"
 
-/* out = x cross d */
-static inline void cross(const double x[3], const double d[3], double out[3])
-{
-  out[0] = x[1] * d[2] - x[2] * d[1];
-  out[1] = x[2] * d[0] - x[0] * d[2];
-  out[2] = x[0] * d[1] - x[1] * d[0];
-}
-
 /*
  * pfam_translate: A_q = T^T A_o T with T = [I, d^x; 0, I].
  *
@@ -23,50 +15,56 @@ static inline void cross(const double x[3], const double d[3], double out[3])
  *   A_q12 = A12 + A11 d^x
  *   A_q21 = A21 - d^x A11
  *   A_q22 = A22 + A21 d^x - d^x A_q12
- * using (X d^x) row i = (X row i) x d and (d^x Y) column j = d x (Y column j).
+ * using (X d^x) row i = (X row i) x d and -(d^x Y) column j = (Y column j) x d.
  * No symmetry is assumed, so any 6x6 matrix is moved exactly; about 150 flops.
  */
 pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A_q)
 {
   pfam_mat6 A;
-  double dd[3], x[3], y[3];
+  double d0, d1, d2;
   int i, j;
 
   if (A_o == NULL || d == NULL || A_q == NULL)
     return PFAM_EINVAL;
-  if (!pfami_mat6_finite(A_o) || !pfami_all_finite(d, 3))
-    return PFAM_ENONFINITE;
-  dd[0] = d[0]; /* d may point into A_q */
-  dd[1] = d[1];
-  dd[2] = d[2];
+  d0 = d[0]; /* d may point into A_q */
+  d1 = d[1];
+  d2 = d[2];
 
   for (i = 0; i < 3; ++i) {
-    for (j = 0; j < 3; ++j) {
-      A.m[i][j] = A_o->m[i][j];
-      A.m[3 + i][3 + j] = A_o->m[3 + i][3 + j];
-    }
-    /* row i of A11 d^x and of A21 d^x */
-    cross(&A_o->m[i][0], dd, x);
-    cross(&A_o->m[3 + i][0], dd, y);
-    for (j = 0; j < 3; ++j) {
-      A.m[i][3 + j] = A_o->m[i][3 + j] + x[j];
-      A.m[3 + i][3 + j] += y[j];
-    }
+    const double *a11 = A_o->m[i], *a12 = A_o->m[i] + 3;
+    /* A_q11 = A11; row i of A_q12 = A12 + A11 d^x */
+    A.m[i][0] = a11[0];
+    A.m[i][1] = a11[1];
+    A.m[i][2] = a11[2];
+    A.m[i][3] = a12[0] + (a11[1] * d2 - a11[2] * d1);
+    A.m[i][4] = a12[1] + (a11[2] * d0 - a11[0] * d2);
+    A.m[i][5] = a12[2] + (a11[0] * d1 - a11[1] * d0);
   }
   for (j = 0; j < 3; ++j) {
-    /* column j of d^x A11 and of d^x A_q12 */
-    const double c11[3] = {A_o->m[0][j], A_o->m[1][j], A_o->m[2][j]};
-    const double c12[3] = {A.m[0][3 + j], A.m[1][3 + j], A.m[2][3 + j]};
-    cross(c11, dd, x); /* = -(d x c11) */
-    cross(c12, dd, y); /* = -(d x c12) */
+    /* column j of A_q21 = A21 - d^x A11, and of A_q22 = A22 + A21 d^x - d^x A_q12 */
+    const double c0 = A_o->m[0][j], c1 = A_o->m[1][j], c2 = A_o->m[2][j];
+    const double q0 = A.m[0][3 + j], q1 = A.m[1][3 + j], q2 = A.m[2][3 + j];
+    const int jp = (j + 1) % 3, jm = (j + 2) % 3;
+    /* (A21 d^x)[i][j] = A21[i][jp] d[jm] - A21[i][jm] d[jp] */
+    const double djm = j == 0 ? d2 : j == 1 ? d0 : d1;
+    const double djp = j == 0 ? d1 : j == 1 ? d2 : d0;
+    A.m[3][j] = A_o->m[3][j] + (c1 * d2 - c2 * d1);
+    A.m[4][j] = A_o->m[4][j] + (c2 * d0 - c0 * d2);
+    A.m[5][j] = A_o->m[5][j] + (c0 * d1 - c1 * d0);
     for (i = 0; i < 3; ++i) {
-      A.m[3 + i][j] = A_o->m[3 + i][j] + x[i];
-      A.m[3 + i][3 + j] += y[i];
+      const double *a21 = A_o->m[3 + i];
+      const double q_x_d = i == 0 ? q1 * d2 - q2 * d1 : i == 1 ? q2 * d0 - q0 * d2 : q0 * d1 - q1 * d0;
+      A.m[3 + i][3 + j] = A_o->m[3 + i][3 + j] + (a21[jp] * djm - a21[jm] * djp) + q_x_d;
     }
   }
 
+  /* One scan of the result checks the inputs too: every A_q[i][j] is
+   * A_o[i][j] plus finite terms, and each d[k] multiplies some entry in
+   * A_q12, so a NaN or Inf anywhere in the input (Inf * 0 = NaN included)
+   * reaches the result. Only on failure are the inputs scanned, to tell a
+   * bad input from an overflow. */
   if (!pfami_mat6_finite(&A))
-    return PFAM_EDOM; /* finite inputs whose product overflows */
+    return (pfami_mat6_finite(A_o) && pfami_all_finite(d, 3)) ? PFAM_EDOM : PFAM_ENONFINITE;
   *A_q = A;
   return PFAM_OK;
 }

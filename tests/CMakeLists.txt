@@ -37,3 +37,37 @@ if(TARGET pfam-print)
   set_target_properties(test_cli PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME cli COMMAND test_cli $<TARGET_FILE:pfam-print> ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# No heap: the library's own sources, linked with allocation wrappers.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
+  list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _pfam_abs_sources)
+  add_executable(test_noalloc test_noalloc.c pfam_test.c ${_pfam_abs_sources})
+  target_include_directories(test_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
+                             ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(test_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
+  target_link_libraries(test_noalloc PRIVATE ${CMOCKA_LIBRARY} m pfam_warnings)
+  target_link_options(test_noalloc PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
+  set_target_properties(test_noalloc PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME noalloc COMMAND test_noalloc)
+endif()
+
+# No allocation calls and no writable data, read from the object code.
+if(CMAKE_NM AND UNIX AND NOT APPLE)
+  add_test(NAME symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+endif()
+
+# The headers compile as C++ (extern "C"), and a C++ program links.
+include(CheckLanguage)
+check_language(CXX)
+if(CMAKE_CXX_COMPILER)
+  enable_language(CXX)
+  add_executable(test_cxx test_cxx.cpp)
+  target_link_libraries(test_cxx PRIVATE parafoil_am::parafoil_am)
+  target_compile_options(test_cxx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic
+                         -Wshadow -Wconversion -Wdouble-promotion>)
+  set_target_properties(test_cxx PROPERTIES CXX_STANDARD 98 CXX_STANDARD_REQUIRED ON
+                        CXX_EXTENSIONS OFF)
+  add_test(NAME cxx COMMAND test_cxx)
+endif()

@@ -1,0 +1,105 @@
+/*
+ * test_noalloc.c: the library makes no heap allocation.
+ *
+ * This executable is linked from the library's own sources with
+ * -Wl,--wrap=malloc,... so every allocation call in them lands in the
+ * counters below. It drives every public function through its success and
+ * error paths and asserts that the counters stay at zero. A positive control
+ * shows that the counters do see a call from wrapped code.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "pfam_test.h"
+
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t m);
+void *__real_realloc(void *p, size_t n);
+void __real_free(void *p);
+void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t n, size_t m);
+void *__wrap_realloc(void *p, size_t n);
+void __wrap_free(void *p);
+
+static int n_alloc, n_free;
+
+void *__wrap_malloc(size_t n)
+{
+  ++n_alloc;
+  return __real_malloc(n);
+}
+void *__wrap_calloc(size_t n, size_t m)
+{
+  ++n_alloc;
+  return __real_calloc(n, m);
+}
+void *__wrap_realloc(void *p, size_t n)
+{
+  ++n_alloc;
+  return __real_realloc(p, n);
+}
+void __wrap_free(void *p)
+{
+  ++n_free;
+  __real_free(p);
+}
+
+static void exercise(void)
+{
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611), bad = c;
+  pfam_terms t;
+  pfam_mat6 A, B;
+  const double o[3] = {0.1, -0.2, 0.3}, d[3] = {1.0, 2.0, -3.0};
+  const char *field;
+  double pc, rc;
+  int h;
+
+  bad.span = NAN;
+  for (h = 0; h < 2; ++h) {
+    c.hstar = (pfam_hstar)h;
+    assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
+    assert_status(pfam_canopy_check(&bad, &field), PFAM_ENONFINITE);
+    assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+    assert_status(pfam_flat_terms(&bad, &t), PFAM_ENONFINITE);
+    assert_status(pfam_arched_terms(&bad, &t), PFAM_ENONFINITE);
+    assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
+    assert_status(pfam_matrix(&t, 1.2, o, &A), PFAM_OK);
+    assert_status(pfam_matrix(&t, -1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_translate(&A, d, &B), PFAM_OK);
+    assert_status(pfam_translate(NULL, d, &B), PFAM_EINVAL);
+    assert_status(pfam_centres(&A, &pc, &rc), PFAM_OK);
+    assert_status(pfam_centres(NULL, &pc, &rc), PFAM_EINVAL);
+  }
+  assert_non_null(pfam_strerror(PFAM_EDOM));
+  assert_non_null(pfam_version());
+}
+
+static void test_no_allocation(void **state)
+{
+  (void)state;
+  n_alloc = n_free = 0;
+  exercise();
+  assert_int_equal(n_alloc, 0);
+  assert_int_equal(n_free, 0);
+}
+
+/* The counters work: a call from wrapped code is seen. */
+static void test_positive_control(void **state)
+{
+  void *p;
+  (void)state;
+  n_alloc = n_free = 0;
+  p = malloc(16);
+  free(p);
+  assert_int_equal(n_alloc, 1);
+  assert_int_equal(n_free, 1);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_no_allocation),
+      cmocka_unit_test(test_positive_control),
+  };
+  return cmocka_run_group_tests_name("noalloc", tests, NULL, NULL);
+}
