@@ -8,6 +8,7 @@
 #define PFAM_TEST_H
 
 #include <float.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -23,6 +24,10 @@
 #define TOL_256EPS (256.0 * DBL_EPSILON)  /* long chains, mild cancellation */
 #define TOL_SQRT_EPS 1.4901161193847656e-08 /* sqrt(DBL_EPSILON) */
 #define TOL_1E6 1e-6                      /* series and limits */
+
+/* NAN and INFINITY are float expressions; these are the doubles. */
+#define PFAMT_NAN ((double)NAN)
+#define PFAMT_INF ((double)INFINITY)
 
 /* |got - want| <= tol * max(|want|, floor): relative, with an absolute floor
  * for values that should be zero. Prints want, got and tol with %.17g. */

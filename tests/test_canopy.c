@@ -26,9 +26,9 @@ static void test_field_names(void **state)
     const char *name;
     pfam_status status;
   } cases[] = {
-      {0, -1.0, "span", PFAM_EDOM},          {1, NAN, "chord", PFAM_ENONFINITE},
+      {0, -1.0, "span", PFAM_EDOM},          {1, PFAMT_NAN, "chord", PFAM_ENONFINITE},
       {2, 2.0, "thickness", PFAM_EDOM},      {3, -1.0, "arc_radius", PFAM_EDOM},
-      {4, 2.0, "arc_half_angle", PFAM_EDOM}, {5, INFINITY, "k_A", PFAM_ENONFINITE},
+      {4, 2.0, "arc_half_angle", PFAM_EDOM}, {5, PFAMT_INF, "k_A", PFAM_ENONFINITE},
       {6, 0.0, "k_B", PFAM_EDOM},            {7, 5.0, "hstar", PFAM_EINVAL},
   };
   size_t i;
@@ -64,7 +64,7 @@ static void test_field_names(void **state)
 /* Precedence: EINVAL before ENONFINITE before EDOM. */
 static void test_precedence(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(-1.0, NAN, 0.15, 2.5, 0.611);
+  pfam_canopy c = pfam_canopy_make(-1.0, PFAMT_NAN, 0.15, 2.5, 0.611);
   const char *field = NULL;
   (void)state;
   assert_status(pfam_canopy_check(&c, &field), PFAM_ENONFINITE);

@@ -78,7 +78,7 @@ static void test_bad_input(void **state)
   assert_status(pfam_centres(&A, &pc, NULL), PFAM_EINVAL);
   for (i = 0; i < 36; ++i) {
     pfam_mat6 B = A;
-    B.m[i / 6][i % 6] = i % 2 ? NAN : -INFINITY;
+    B.m[i / 6][i % 6] = i % 2 ? PFAMT_NAN : -PFAMT_INF;
     assert_status(pfam_centres(&B, &pc, &rc), PFAM_ENONFINITE);
   }
   {

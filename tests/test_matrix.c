@@ -282,7 +282,7 @@ static void test_bad_input(void **state)
 {
   const pfam_terms good = odd_terms();
   const double o[3] = {0.0, 0.0, 0.0};
-  const double nonfinite[3] = {NAN, INFINITY, -INFINITY};
+  const double nonfinite[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
   pfam_mat6 A;
   int f, k;
   (void)state;

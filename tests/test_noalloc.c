@@ -54,7 +54,7 @@ static void exercise(void)
   double pc, rc;
   int h;
 
-  bad.span = NAN;
+  bad.span = PFAMT_NAN;
   for (h = 0; h < 2; ++h) {
     c.hstar = (pfam_hstar)h;
     assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
@@ -86,11 +86,14 @@ static void test_no_allocation(void **state)
 /* The counters work: a call from wrapped code is seen. */
 static void test_positive_control(void **state)
 {
+  /* through volatile pointers, which the optimiser cannot pair and drop */
+  void *(*volatile alloc)(size_t) = malloc;
+  void (*volatile release)(void *) = free;
   void *p;
   (void)state;
   n_alloc = n_free = 0;
-  p = malloc(16);
-  free(p);
+  p = alloc(16);
+  release(p);
   assert_int_equal(n_alloc, 1);
   assert_int_equal(n_free, 1);
 }

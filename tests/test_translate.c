@@ -164,7 +164,7 @@ static void test_aliasing(void **state)
 static void test_bad_input(void **state)
 {
   const double d[3] = {0.1, 0.2, 0.3};
-  const double nonfinite[3] = {NAN, INFINITY, -INFINITY};
+  const double nonfinite[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
   pfam_mat6 A, Q;
   int i, k;
   (void)state;
