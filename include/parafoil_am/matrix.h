@@ -35,7 +35,8 @@ PFAM_BEGIN_DECLS
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  a term, rho or a component of o is NaN or infinite.
- * @retval PFAM_EDOM        m[k] <= 0, I[k] < 0 or rho <= 0.
+ * @retval PFAM_EDOM        m[k] <= 0, I[k] < 0 or rho <= 0, or the result
+ *                          would overflow.
  *
  * Aliasing: @p o may point into @p A_o.
  */
@@ -58,6 +59,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_matrix(const pfam_terms *t, double rho,
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an entry of A_o or of d is NaN or infinite.
+ * @retval PFAM_EDOM        the result would overflow.
  *
  * Aliasing: @p A_q may be @p A_o; @p d may point into either.
  */
@@ -78,7 +80,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const d
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an entry of A_c is NaN or infinite.
- * @retval PFAM_EDOM        A_c11 <= 0 or A_c22 <= 0.
+ * @retval PFAM_EDOM        A_c11 <= 0 or A_c22 <= 0, or a ratio overflows.
  *
  * Aliasing: the outputs may point into @p A_c or at each other (a_rc is then
  * the value kept).

@@ -45,8 +45,14 @@ typedef struct pfam_terms {
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
  * @param[out] out  the eight parameters.
- * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM as for
- *         pfam_canopy_check(); @p out NULL gives PFAM_EINVAL.
+ * @retval PFAM_OK          success.
+ * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
+ * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
+ * @retval PFAM_EDOM        a member of @p c is outside the domain of
+ *                          ::pfam_canopy, or the result would overflow
+ *                          (e.g. b^3 t^2 beyond DBL_MAX).
+ *
+ * Use pfam_canopy_check() to learn which member is at fault.
  *
  * Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3
  * (Lissaman and Brown, via the text after Eq. 39).
@@ -74,8 +80,14 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
  * @param[out] out  the eight parameters.
- * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM as for
- *         pfam_canopy_check(); @p out NULL gives PFAM_EINVAL.
+ * @retval PFAM_OK          success.
+ * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
+ * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
+ * @retval PFAM_EDOM        a member of @p c is outside the domain of
+ *                          ::pfam_canopy, or the result would overflow
+ *                          (e.g. b^3 t^2 beyond DBL_MAX).
+ *
+ * Use pfam_canopy_check() to learn which member is at fault.
  *
  * Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5,
  * Theta = 35 deg against potential-flow panel results (Table 2).
