@@ -55,7 +55,11 @@ set(PFAM_SOURCES
   src/arched.c
   src/matrix.c
   src/translate.c
-  src/centres.c)
+  src/centres.c
+  src/cholesky.c
+  src/rigid.c
+  src/dynamics.c
+  src/lissaman_brown.c)
 
 add_library(parafoil_am ${PFAM_SOURCES})
 add_library(parafoil_am::parafoil_am ALIAS parafoil_am)

@@ -57,6 +57,45 @@ static inline int pfami_terms_finite(const pfam_terms *t)
          isfinite(t->a_rc);
 }
 
+/* Symmetric to rtol relative to the largest entry: |A_ij - A_ji| <= rtol max|A|.
+ * a is an n x n row-major matrix. */
+static inline int pfami_symmetric(const double *a, int n, double rtol)
+{
+  double mx = 0.0, asym = 0.0;
+  int i, j;
+  for (i = 0; i < n * n; ++i)
+    mx = fabs(a[i]) > mx ? fabs(a[i]) : mx;
+  for (i = 0; i < n; ++i)
+    for (j = i + 1; j < n; ++j) {
+      const double e = fabs(a[i * n + j] - a[j * n + i]);
+      asym = e > asym ? e : asym;
+    }
+  return asym <= rtol * mx;
+}
+
+/* out = a x b; out may alias a or b */
+static inline void pfami_cross(const double a[3], const double b[3], double out[3])
+{
+  const double x = a[1] * b[2] - a[2] * b[1];
+  const double y = a[2] * b[0] - a[0] * b[2];
+  const double z = a[0] * b[1] - a[1] * b[0];
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+}
+
+/* Cholesky factor S = L L^T of a symmetric 6x6 (lower triangle read).
+ * Returns 0 unless every pivot exceeds 16 eps times its original diagonal,
+ * i.e. S is positive definite to working precision. inv_d holds 1/L_jj. */
+PFAMI_HIDDEN int pfami_chol6(const double S[6][6], double L[6][6], double inv_d[6]);
+/* Solves L L^T x = b; x may alias b. */
+PFAMI_HIDDEN void pfami_chol6_solve(const double L[6][6], const double inv_d[6], const double b[6],
+                                    double x[6]);
+
+/* Kirchhoff's nonlinear terms for checked inputs (see pfam_nonlinear). */
+PFAMI_HIDDEN void pfami_nonlinear(const pfam_mat6 *A, const double v[3], const double w[3],
+                                  unsigned flags, double f[3], double g[3]);
+
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);
 

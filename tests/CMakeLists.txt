@@ -19,7 +19,8 @@ if(UNIX)
 endif()
 set_target_properties(pfam_testsupport PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
-set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres)
+set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_brown rigid
+    dynamics)
 foreach(topic IN LISTS PFAM_UNIT_TESTS)
   add_executable(test_${topic} test_${topic}.c)
   target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)

@@ -4,7 +4,8 @@
  *
  * libparafoil_am computes the apparent (added) mass of parafoil canopies
  * after Barrows (2002): the flat-wing terms, the arch corrections, the roll
- * and pitch centres, and the 6x6 apparent-mass matrix about any point.
+ * and pitch centres, the 6x6 apparent-mass matrix about any point, and the
+ * equations of motion with real and apparent mass.
  *
  * Every function is pure: no global state, no heap, reentrant and
  * thread-safe. All inputs are checked before any output is written, so on
@@ -20,5 +21,6 @@
 #include "canopy.h"
 #include "terms.h"
 #include "matrix.h"
+#include "dynamics.h"
 
 #endif /* PARAFOIL_AM_H */

@@ -94,6 +94,37 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out);
 
+/**
+ * @brief The Lissaman-Brown (1993) ellipsoid-based terms, for comparison.
+ *
+ * Per unit density, with a* = h* (Eq. 43, following c->hstar), t* = t/c and
+ * AR = b/c:
+ * - m11 = 0.666 (1 + 8/3 a*^2) t^2 b
+ * - m22 = 0.267 [1 + 2 (a* / t*)^2 AR^2 (1 - t*^2)] t^2 c
+ * - m33 = 0.785 sqrt(1 + 2 a*^2 (1 - t*^2)) AR/(1+AR) b c^2
+ * - I11 = 0.055 AR/(1+AR) b^3 c^2
+ * - I22 = 0.0308 AR/(1+AR) [1 + (pi/6)(1+AR) AR a*^2 t*^2] c^4 b
+ * - I33 = 0.0555 (1 + 8 a*^2) t^2 b^3
+ *
+ * The model has a single centre. This library puts it at the arc centroid,
+ * a_pc = a_rc = R sin(Theta)/Theta (Eq. 44), or at height R when Theta = 0.
+ * k_A and k_B are validated but not used: the model's constants 0.666 and
+ * 0.267 correspond to k_A = 0.848 and k_B = 0.339.
+ *
+ * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
+ * @param[out] out  the eight parameters.
+ * @retval PFAM_OK          success.
+ * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
+ * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
+ * @retval PFAM_EDOM        a member of @p c is outside the domain, or the
+ *                          result would overflow.
+ *
+ * Reference: P. B. S. Lissaman and G. J. Brown, "Apparent Mass Effects on
+ * Parafoil Dynamics", AIAA 93-1236, 1993.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c,
+                                                              pfam_terms *out);
+
 PFAM_END_DECLS
 
 #endif /* PARAFOIL_AM_TERMS_H */

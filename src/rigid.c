@@ -1,0 +1,77 @@
+/*
+ * rigid.c: the generalized inertia of the real mass.
+ *
+ * Reference: Barrows (2002), Eq. 59; J_oR by the parallel-axis theorem
+ * (Hughes, Spacecraft Attitude Dynamics, sec. 3.3).
+ */
+#include "internal.h"
+
+/* 3x3 symmetric positive definite, to working precision (Cholesky pivots). */
+static int spd3(const double J[3][3])
+{
+  const double d0 = J[0][0];
+  double l10, l20, d1, l21, d2;
+  if (!(d0 > 0.0))
+    return 0;
+  l10 = J[1][0] / sqrt(d0);
+  l20 = J[2][0] / sqrt(d0);
+  d1 = J[1][1] - l10 * l10;
+  if (!(d1 > 16.0 * DBL_EPSILON * J[1][1]))
+    return 0;
+  l21 = (J[2][1] - l20 * l10) / sqrt(d1);
+  d2 = J[2][2] - l20 * l20 - l21 * l21;
+  return d2 > 16.0 * DBL_EPSILON * J[2][2];
+}
+
+/*
+ * pfam_rigid_matrix: Eq. 59, A_oR = [m I, -m r^x; m r^x, J_oR] with
+ * J_oR = J_cg - m r^x r^x = J_cg + m (|r|^2 I - r r^T).
+ * The symmetric part of J_cg is used; the result is exactly symmetric.
+ */
+pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3 *J_cg,
+                              pfam_mat6 *A_o)
+{
+  pfam_mat6 A;
+  double J[3][3], r[3], rr;
+  int i, j;
+
+  if (r_cg == NULL || J_cg == NULL || A_o == NULL)
+    return PFAM_EINVAL;
+  if (!isfinite(mass) || !pfami_all_finite(r_cg, 3) || !pfami_all_finite(&J_cg->m[0][0], 9))
+    return PFAM_ENONFINITE;
+  if (!(mass > 0.0))
+    return PFAM_EDOM;
+  if (!pfami_symmetric(&J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL))
+    return PFAM_ENOTSPD;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      J[i][j] = 0.5 * (J_cg->m[i][j] + J_cg->m[j][i]);
+  if (!spd3((const double(*)[3])J))
+    return PFAM_ENOTSPD;
+  r[0] = r_cg[0];
+  r[1] = r_cg[1];
+  r[2] = r_cg[2];
+  rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+
+  memset(&A, 0, sizeof A);
+  for (i = 0; i < 3; ++i)
+    A.m[i][i] = mass;
+  /* upper-right block -m r^x, lower-left its transpose m r^x */
+  A.m[0][4] = mass * r[2];
+  A.m[0][5] = -mass * r[1];
+  A.m[1][3] = -mass * r[2];
+  A.m[1][5] = mass * r[0];
+  A.m[2][3] = mass * r[1];
+  A.m[2][4] = -mass * r[0];
+  for (i = 0; i < 3; ++i)
+    for (j = i; j < 3; ++j)
+      A.m[3 + i][3 + j] = J[i][j] + mass * ((i == j ? rr : 0.0) - r[i] * r[j]);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < i; ++j)
+      A.m[i][j] = A.m[j][i];
+
+  if (!pfami_mat6_finite(&A))
+    return PFAM_EDOM;
+  *A_o = A;
+  return PFAM_OK;
+}

@@ -1,0 +1,136 @@
+/*
+ * test_rigid.c: pfam_rigid_matrix, Eq. 59.
+ */
+#include <math.h>
+
+#include "pfam_test.h"
+
+static const pfam_mat3 J0 = {{{1.2, 0.05, -0.1}, {0.05, 0.9, 0.02}, {-0.1, 0.02, 0.6}}};
+static const double r0[3] = {0.3, -0.1, 2.4};
+
+/* Eq. 59 written out with the cross-product matrix. */
+static void test_eq59_literal(void **state)
+{
+  const double m = 3.5, *r = r0;
+  const double X[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+  pfam_mat6 A, W;
+  int i, j, k;
+  (void)state;
+  memset(&W, 0, sizeof W);
+  for (i = 0; i < 3; ++i) {
+    W.m[i][i] = m;
+    for (j = 0; j < 3; ++j) {
+      double xx = 0.0;
+      for (k = 0; k < 3; ++k)
+        xx += X[i][k] * X[k][j];
+      W.m[i][3 + j] = -m * X[i][j];
+      W.m[3 + i][j] = m * X[i][j];
+      W.m[3 + i][3 + j] = J0.m[i][j] - m * xx;
+    }
+  }
+  assert_status(pfam_rigid_matrix(m, r0, &J0, &A), PFAM_OK);
+  assert_mat6(&A, &W, TOL_16EPS);
+  assert_true(pfamt_asym(&A) == 0.0);
+  assert_true(pfamt_cholesky_ok(&A));
+}
+
+/* Kinetic energy: 1/2 x^T A x = 1/2 m |v + w x r|^2 + 1/2 w^T J_cg w. */
+static void test_kinetic_energy(void **state)
+{
+  const double m = 3.5, v[3] = {12.0, -1.0, 4.0}, w[3] = {0.2, -0.4, 0.7};
+  const double vc[3] = {v[0] + w[1] * r0[2] - w[2] * r0[1], v[1] + w[2] * r0[0] - w[0] * r0[2],
+                        v[2] + w[0] * r0[1] - w[1] * r0[0]};
+  double Jw = 0.0;
+  pfam_mat6 A;
+  int i, j;
+  (void)state;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      Jw += w[i] * J0.m[i][j] * w[j];
+  assert_status(pfam_rigid_matrix(m, r0, &J0, &A), PFAM_OK);
+  assert_rel(pfamt_quad(&A, v, w), m * (vc[0] * vc[0] + vc[1] * vc[1] + vc[2] * vc[2]) + Jw,
+             TOL_256EPS);
+}
+
+/* Moving the matrix to the centre of mass gives diag(m, m, m, J_cg). */
+static void test_translate_to_cg(void **state)
+{
+  pfam_mat6 A, B, W;
+  int i, j;
+  (void)state;
+  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &A), PFAM_OK);
+  assert_status(pfam_translate(&A, r0, &B), PFAM_OK);
+  memset(&W, 0, sizeof W);
+  for (i = 0; i < 3; ++i) {
+    W.m[i][i] = 3.5;
+    for (j = 0; j < 3; ++j)
+      W.m[3 + i][3 + j] = J0.m[i][j];
+  }
+  assert_mat6(&B, &W, TOL_16EPS);
+}
+
+/* Rounding-level asymmetry is accepted (and the symmetric part used). */
+static void test_near_symmetric(void **state)
+{
+  pfam_mat3 J = J0;
+  pfam_mat6 A, B;
+  (void)state;
+  J.m[0][1] += 1e-15;
+  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &B), PFAM_OK);
+  assert_mat6(&A, &B, 1e-14);
+  assert_true(pfamt_asym(&A) == 0.0);
+}
+
+static void test_bad_input(void **state)
+{
+  const double nonfinite[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
+  pfam_mat6 A;
+  int i, k;
+  (void)state;
+  pfamt_fill(&A, sizeof A);
+  assert_status(pfam_rigid_matrix(1.0, NULL, &J0, &A), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1.0, r0, NULL, &A), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J0, NULL), PFAM_EINVAL);
+  for (k = 0; k < 3; ++k) {
+    assert_status(pfam_rigid_matrix(nonfinite[k], r0, &J0, &A), PFAM_ENONFINITE);
+    for (i = 0; i < 3; ++i) {
+      double r[3] = {0.1, 0.2, 0.3};
+      r[i] = nonfinite[k];
+      assert_status(pfam_rigid_matrix(1.0, r, &J0, &A), PFAM_ENONFINITE);
+    }
+    for (i = 0; i < 9; ++i) {
+      pfam_mat3 J = J0;
+      J.m[i / 3][i % 3] = nonfinite[k];
+      assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENONFINITE);
+    }
+  }
+  assert_status(pfam_rigid_matrix(0.0, r0, &J0, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &J0, &A), PFAM_EDOM);
+  {
+    pfam_mat3 J = J0;
+    J.m[0][1] += 1e-6; /* not symmetric */
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    J = J0;
+    J.m[2][2] = -0.6; /* indefinite */
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    memset(&J, 0, sizeof J);
+    J.m[0][0] = J.m[1][1] = 1.0; /* singular */
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  }
+  {
+    const double far[3] = {1e200, 0.0, 0.0};
+    assert_status(pfam_rigid_matrix(1e200, far, &J0, &A), PFAM_EDOM);
+  }
+  assert_untouched(&A);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
+      cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
+      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests_name("rigid", tests, NULL, NULL);
+}
