@@ -56,7 +56,6 @@ set(PFAM_SOURCES
   src/matrix.c
   src/translate.c
   src/centres.c
-  src/cholesky.c
   src/rigid.c
   src/dynamics.c
   src/lissaman_brown.c)

@@ -6,6 +6,7 @@
  * generalized to any symmetric 6x6 inertia and to a steady uniform wind
  * (docs/dynamics.md). Kirchhoff's equations: Lamb, Hydrodynamics, sec. 124.
  */
+#include "cholesky.h"
 #include "internal.h"
 
 /* y = A x for the 6-vector x = [v; w] */
@@ -19,13 +20,13 @@ static void mul6(const pfam_mat6 *A, const double v[3], const double w[3], doubl
 }
 
 /*
- * pfami_nonlinear: f = -w x p, g = -v x p - w x h with [p; h] = A [v; w]
+ * nonlinear: f = -w x p, g = -v x p - w x h with [p; h] = A [v; w]
  * (Kirchhoff; Eqs. 60-61 and 63-64 with the sign of 60-61 corrected). The
  * Munk moment is the part -v x (A11 v) of -v x p; PFAM_OMIT_MUNK removes it
  * by computing -v x (p - A11 v) instead of adding it back, which is exact.
  */
-void pfami_nonlinear(const pfam_mat6 *A, const double v[3], const double w[3], unsigned flags,
-                     double f[3], double g[3])
+static inline void nonlinear(const pfam_mat6 *A, const double v[3], const double w[3],
+                             unsigned flags, double f[3], double g[3])
 {
   double ph[6], p[3], h[3], vp[3], wh[3], wp[3];
   int i;
@@ -70,7 +71,7 @@ pfam_status pfam_momentum(const pfam_mat6 *A_o, const double v[3], const double 
   return PFAM_OK;
 }
 
-/* pfam_nonlinear: checked form of pfami_nonlinear. */
+/* pfam_nonlinear: checked form of nonlinear(). */
 pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const double v[3], const double w[3],
                            unsigned flags, double f[3], double g[3])
 {
@@ -81,12 +82,24 @@ pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const double v[3], const double
     return PFAM_EINVAL;
   if (!pfami_mat6_finite(A_o) || !pfami_all_finite(v, 3) || !pfami_all_finite(w, 3))
     return PFAM_ENONFINITE;
-  pfami_nonlinear(A_o, v, w, flags, ff, gg);
+  nonlinear(A_o, v, w, flags, ff, gg);
   if (!pfami_all_finite(ff, 3) || !pfami_all_finite(gg, 3))
     return PFAM_EDOM;
   memcpy(f, ff, sizeof ff);
   memcpy(g, gg, sizeof gg);
   return PFAM_OK;
+}
+
+/* On a failure path: a non-finite input, if there is one, is the cause. */
+static pfam_status failed(pfam_status s, const pfam_mat6 *A_real, const pfam_mat6 *A_app,
+                          const double v[3], const double w[3], const double wind[3],
+                          const double f_ext[3], const double g_ext[3])
+{
+  if (!pfami_mat6_finite(A_real) || !pfami_mat6_finite(A_app) || !pfami_all_finite(v, 3) ||
+      !pfami_all_finite(w, 3) || !pfami_all_finite(wind, 3) || !pfami_all_finite(f_ext, 3) ||
+      !pfami_all_finite(g_ext, 3))
+    return PFAM_ENONFINITE;
+  return s;
 }
 
 /*
@@ -95,12 +108,20 @@ pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const double v[3], const double
  * u = v - wind. The real momenta use the inertial v, the apparent momenta the
  * air-relative u; the last term is A_a times the body-frame rate of -wind,
  * d(wind)/dt = -w x wind, which enters because u' = v' + w x wind.
+ *
+ * Non-finite inputs are not scanned for up front (87 values; a tenth of the
+ * cost): each one is certain to end on a failure path, where failed() names
+ * it. Every matrix entry enters the lower triangle of S, which the
+ * factorization reads whole, so a NaN or Inf there fails a pivot test (or the
+ * symmetry or diagonal test). Every vector input reaches the right-hand side,
+ * by addition or through products in the Kirchhoff terms (0 * Inf is NaN),
+ * and so the final finiteness test.
  */
 pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, const double v[3],
                                const double w[3], const double wind[3], const double f_ext[3],
                                const double g_ext[3], unsigned flags, double dv[3], double dw[3])
 {
-  double S[6][6], L[6][6], inv_d[6], rhs[6], u[3], c[3], fr[3], gr[3], fa[3], ga[3];
+  double S[6][6], rhs[6], u[3], c[3];
   int i, j;
 
   if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
@@ -108,39 +129,71 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
     return PFAM_EINVAL;
   if (flags & ~PFAM_OMIT_MUNK)
     return PFAM_EINVAL;
-  if (!pfami_mat6_finite(A_real) || !pfami_mat6_finite(A_app) || !pfami_all_finite(v, 3) ||
-      !pfami_all_finite(w, 3) || !pfami_all_finite(wind, 3) || !pfami_all_finite(f_ext, 3) ||
-      !pfami_all_finite(g_ext, 3))
-    return PFAM_ENONFINITE;
-  if (!pfami_symmetric(&A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL) ||
-      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
-    return PFAM_ENOTSPD;
-
-  /* lower triangle of the symmetric part of the sum */
-  for (i = 0; i < 6; ++i)
-    for (j = 0; j <= i; ++j)
-      S[i][j] = 0.5 * ((A_real->m[i][j] + A_real->m[j][i]) + (A_app->m[i][j] + A_app->m[j][i]));
-  if (!pfami_all_finite(&S[0][0], 36))
-    return PFAM_EDOM; /* the sum overflows */
-  if (!pfami_chol6((const double(*)[6])S, L, inv_d))
-    return PFAM_ENOTSPD;
-
-  for (i = 0; i < 3; ++i)
-    u[i] = v[i] - wind[i];
-  pfami_nonlinear(A_real, v, w, 0u, fr, gr);
-  pfami_nonlinear(A_app, u, w, flags, fa, ga);
-  pfami_cross(w, wind, c);
-  for (i = 0; i < 3; ++i) {
-    rhs[i] = f_ext[i] + fr[i] + fa[i];
-    rhs[3 + i] = g_ext[i] + gr[i] + ga[i];
+  /* One pass over the lower triangle builds the symmetric part of the sum
+   * and tests both matrices for symmetry (as pfami_symmetric does, against
+   * PFAM_SYMMETRY_RTOL times the largest diagonal entry). */
+  {
+    double mR = 0.0, ma = 0.0, tR, ta;
+    int bad = 0;
+    for (i = 0; i < 6; ++i) {
+      mR = fabs(A_real->m[i][i]) > mR ? fabs(A_real->m[i][i]) : mR;
+      ma = fabs(A_app->m[i][i]) > ma ? fabs(A_app->m[i][i]) : ma;
+      S[i][i] = A_real->m[i][i] + A_app->m[i][i];
+    }
+    tR = PFAM_SYMMETRY_RTOL * mR;
+    ta = PFAM_SYMMETRY_RTOL * ma;
+    for (i = 1; i < 6; ++i)
+      for (j = 0; j < i; ++j) {
+        const double r1 = A_real->m[i][j], r2 = A_real->m[j][i];
+        const double a1 = A_app->m[i][j], a2 = A_app->m[j][i];
+        bad |= (fabs(r1 - r2) > tR) | (fabs(a1 - a2) > ta);
+        S[i][j] = 0.5 * ((r1 + r2) + (a1 + a2));
+      }
+    if (bad)
+      return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
+  }
+  /* The right-hand side first: it does not depend on the factorization, so
+   * the processor can overlap it with the factorization's serial pivot chain.
+   * nl(A_R; v, w) + nl(A_a; u, w), with the two momenta summed before the
+   * cross products they share (the terms are linear in the momenta). */
+  {
+    double pR[6], pa[6], p[3], h[3], wp[3], wh[3], vp[3], up[3];
+    for (i = 0; i < 3; ++i)
+      u[i] = v[i] - wind[i];
+    mul6(A_real, v, w, pR);
+    mul6(A_app, u, w, pa);
+    if (flags & PFAM_OMIT_MUNK) /* p_a - A11a u = A12a w in the u x p_a term */
+      for (i = 0; i < 3; ++i)
+        c[i] = A_app->m[i][3] * w[0] + A_app->m[i][4] * w[1] + A_app->m[i][5] * w[2];
+    else
+      for (i = 0; i < 3; ++i)
+        c[i] = pa[i];
+    for (i = 0; i < 3; ++i) {
+      p[i] = pR[i] + pa[i];
+      h[i] = pR[3 + i] + pa[3 + i];
+    }
+    pfami_cross(w, p, wp);
+    pfami_cross(w, h, wh);
+    pfami_cross(v, pR, vp);
+    pfami_cross(u, c, up);
+    pfami_cross(w, wind, c);
+    for (i = 0; i < 3; ++i) {
+      rhs[i] = f_ext[i] - wp[i];
+      rhs[3 + i] = g_ext[i] - vp[i] - up[i] - wh[i];
+    }
   }
   for (i = 0; i < 6; ++i)
     rhs[i] -= A_app->m[i][0] * c[0] + A_app->m[i][1] * c[1] + A_app->m[i][2] * c[2];
-  if (!pfami_all_finite(rhs, 6))
-    return PFAM_EDOM;
-  pfami_chol6_solve((const double(*)[6])L, inv_d, rhs, rhs);
-  if (!pfami_all_finite(rhs, 6))
-    return PFAM_EDOM;
+  /* The sum of finite inputs can overflow only near DBL_MAX. On the diagonal
+   * that is EDOM; off the diagonal it makes |S_ij| > sqrt(S_ii S_jj), which
+   * the factorization reports as not positive definite, truly. */
+  for (i = 0; i < 6; ++i)
+    if (!isfinite(S[i][i]))
+      return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
+  if (!pfami_chol6_solve((const double(*)[6])S, rhs, rhs))
+    return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
+  if (!pfami_all_finite(rhs, 6)) /* a non-finite vector input, or overflow */
+    return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
   for (i = 0; i < 3; ++i) {
     dv[i] = rhs[i];
     dw[i] = rhs[3 + i];

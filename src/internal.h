@@ -57,20 +57,25 @@ static inline int pfami_terms_finite(const pfam_terms *t)
          isfinite(t->a_rc);
 }
 
-/* Symmetric to rtol relative to the largest entry: |A_ij - A_ji| <= rtol max|A|.
- * a is an n x n row-major matrix. */
+/* Symmetric to rtol: |A_ij - A_ji| <= rtol max_k |A_kk|. a is n x n,
+ * row-major. The scale is the largest diagonal entry, which bounds every
+ * entry of a positive semi-definite matrix (|A_ij| <= sqrt(A_ii A_jj)), as
+ * every generalized inertia is; it costs n reads instead of n^2. Branch-free
+ * so that it vectorises. */
 static inline int pfami_symmetric(const double *a, int n, double rtol)
 {
-  double mx = 0.0, asym = 0.0;
-  int i, j;
-  for (i = 0; i < n * n; ++i)
-    mx = fabs(a[i]) > mx ? fabs(a[i]) : mx;
+  double mx = 0.0, tol;
+  int bad = 0, i, j;
+  for (i = 0; i < n; ++i) {
+    const double x = fabs(a[i * n + i]);
+    mx = x > mx ? x : mx;
+  }
+  tol = rtol * mx;
+  /* independent comparisons ORed together: no serial max chain */
   for (i = 0; i < n; ++i)
-    for (j = i + 1; j < n; ++j) {
-      const double e = fabs(a[i * n + j] - a[j * n + i]);
-      asym = e > asym ? e : asym;
-    }
-  return asym <= rtol * mx;
+    for (j = i + 1; j < n; ++j)
+      bad |= fabs(a[i * n + j] - a[j * n + i]) > tol;
+  return !bad;
 }
 
 /* out = a x b; out may alias a or b */
@@ -83,18 +88,6 @@ static inline void pfami_cross(const double a[3], const double b[3], double out[
   out[1] = y;
   out[2] = z;
 }
-
-/* Cholesky factor S = L L^T of a symmetric 6x6 (lower triangle read).
- * Returns 0 unless every pivot exceeds 16 eps times its original diagonal,
- * i.e. S is positive definite to working precision. inv_d holds 1/L_jj. */
-PFAMI_HIDDEN int pfami_chol6(const double S[6][6], double L[6][6], double inv_d[6]);
-/* Solves L L^T x = b; x may alias b. */
-PFAMI_HIDDEN void pfami_chol6_solve(const double L[6][6], const double inv_d[6], const double b[6],
-                                    double x[6]);
-
-/* Kirchhoff's nonlinear terms for checked inputs (see pfam_nonlinear). */
-PFAMI_HIDDEN void pfami_nonlinear(const pfam_mat6 *A, const double v[3], const double w[3],
-                                  unsigned flags, double f[3], double g[3]);
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);

@@ -19,9 +19,10 @@ PFAM_BEGIN_DECLS
 
 /**
  * Matrices that must be symmetric are accepted when
- * |A_ij - A_ji| <= PFAM_SYMMETRY_RTOL * max|A_kl|; the symmetric part
- * (A + A^T)/2 is then what is used. Matrices moved by pfam_translate() are
- * symmetric to a few ulps and pass.
+ * |A_ij - A_ji| <= PFAM_SYMMETRY_RTOL * max_k |A_kk|; the symmetric part
+ * (A + A^T)/2 is then what is used. (For a positive semi-definite matrix the
+ * largest diagonal entry bounds every entry.) Matrices moved by
+ * pfam_translate() are symmetric to a few ulps and pass.
  */
 #define PFAM_SYMMETRY_RTOL 1e-12
 
@@ -112,7 +113,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const d
  * Solves
  *   (A_real + A_app) [dv; dw] = [f_ext; g_ext] + nl(A_real; v, w)
  *                               + nl(A_app; v - wind, w) - A_app [w x wind; 0]
- * by a 6x6 Cholesky factorization, where nl is pfam_nonlinear() (with
+ * by a 6x6 Cholesky factorization (square-root-free, L D L^T), where nl is
+ * pfam_nonlinear() (with
  * @p flags applied to the apparent-mass term only). The apparent momenta use
  * the air-relative velocity v - wind; the last term is the rate of the
  * earth-fixed wind seen from the body, d(wind)/dt = -w x wind. For a rigid

@@ -105,6 +105,59 @@ static double bench_translate(long n, int reps)
   return median(t, reps);
 }
 
+static double bench_nonlinear(long n, int reps)
+{
+  static double t[MAXREPS];
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_terms terms;
+  pfam_mat6 A;
+  const double o[3] = {0.0, 0.0, 0.0};
+  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, f[3], g[3];
+  int r;
+  if (pfam_arched_terms(&c, &terms) != PFAM_OK || pfam_matrix(&terms, 1.225, o, &A) != PFAM_OK)
+    return -1.0;
+  for (r = 0; r < reps; ++r) {
+    double t0 = now_ns(), acc = 0.0;
+    long i;
+    for (i = 0; i < n; ++i) {
+      v[0] = 10.0 + 1e-9 * (double)(i & 1023);
+      if (pfam_nonlinear(&A, v, w, 0u, f, g) == PFAM_OK)
+        acc += g[0];
+    }
+    t[r] = (now_ns() - t0) / (double)n;
+    sink = acc;
+  }
+  return median(t, reps);
+}
+
+static double bench_accelerations(long n, int reps)
+{
+  static double t[MAXREPS];
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_terms terms;
+  pfam_mat6 Aa, AR;
+  const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
+  const double o[3] = {0.0, 0.0, 0.0}, rcg[3] = {0.05, 0.0, 0.4};
+  const double wind[3] = {1.0, -2.0, 0.0}, f[3] = {1.0, 2.0, 110.0}, g[3] = {0.5, -1.0, 0.2};
+  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, dv[3], dw[3];
+  int r;
+  if (pfam_arched_terms(&c, &terms) != PFAM_OK || pfam_matrix(&terms, 1.225, o, &Aa) != PFAM_OK ||
+      pfam_rigid_matrix(12.0, rcg, &J, &AR) != PFAM_OK)
+    return -1.0;
+  for (r = 0; r < reps; ++r) {
+    double t0 = now_ns(), acc = 0.0;
+    long i;
+    for (i = 0; i < n; ++i) {
+      v[0] = 10.0 + 1e-9 * (double)(i & 1023);
+      if (pfam_accelerations(&AR, &Aa, v, w, wind, f, g, 0u, dv, dw) == PFAM_OK)
+        acc += dw[0];
+    }
+    t[r] = (now_ns() - t0) / (double)n;
+    sink = acc;
+  }
+  return median(t, reps);
+}
+
 int main(int argc, char **argv)
 {
   long n = argc > 1 ? atol(argv[1]) : 200000;
@@ -117,5 +170,7 @@ int main(int argc, char **argv)
   printf("  %-20s %8.1f ns\n", "pfam_arched_terms", bench_arched(n, reps));
   printf("  %-20s %8.1f ns\n", "pfam_matrix", bench_matrix(n, reps));
   printf("  %-20s %8.1f ns\n", "pfam_translate", bench_translate(n, reps));
+  printf("  %-20s %8.1f ns\n", "pfam_nonlinear", bench_nonlinear(n, reps));
+  printf("  %-20s %8.1f ns\n", "pfam_accelerations", bench_accelerations(n, reps));
   return 0;
 }
