@@ -1,7 +1,15 @@
 # Example programs, one per use.
 
+# helpers shared by the programs: flag parsing and SVG plots
+add_library(pfam_example_support STATIC cli.c svgplot.c)
+target_link_libraries(pfam_example_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
+set_target_properties(pfam_example_support PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+if(UNIX)
+  target_link_libraries(pfam_example_support PUBLIC m)
+endif()
+
 add_executable(pfam-print pfam_print.c)
-target_link_libraries(pfam-print PRIVATE parafoil_am::parafoil_am pfam_warnings)
+target_link_libraries(pfam-print PRIVATE pfam_example_support pfam_warnings)
 set_target_properties(pfam-print PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 if(UNIX)
   target_link_libraries(pfam-print PRIVATE m)
@@ -9,3 +17,14 @@ endif()
 if(PFAM_INSTALL)
   install(TARGETS pfam-print RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+add_executable(pfam-sim pfam_sim.c)
+target_link_libraries(pfam-sim PRIVATE pfam_example_support pfam_warnings)
+set_target_properties(pfam-sim PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+if(PFAM_INSTALL)
+  install(TARGETS pfam-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+add_executable(pfam-fig6 pfam_fig6.c)
+target_link_libraries(pfam-fig6 PRIVATE pfam_example_support pfam_warnings)
+set_target_properties(pfam-fig6 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

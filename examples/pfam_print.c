@@ -1,12 +1,12 @@
 /*
  * pfam-print: print the apparent-mass matrix A_o of a parafoil canopy.
  *
+ * Models: Barrows' arched (default) and flat wings, and Lissaman-Brown (1993).
  * Default: the arched wing of Barrows (2002), b = 3, c = 1, t = 0.15,
  * R = 2.5, Theta = 0.611 rad, about the confluence point with rho = 1.
  *
  * Exit status: 0 success, 1 a value the library rejects, 2 a usage error.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,13 +14,17 @@
 
 #include <parafoil_am/parafoil_am.h>
 
+#include "cli.h"
+
 #define PROG "pfam-print"
 
 enum format { FMT_TEXT, FMT_JSON, FMT_CSV };
 
+enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB };
+
 typedef struct options {
   pfam_canopy canopy;
-  int flat;
+  enum model model;
   double ref[3];
   double density;
   enum format format;
@@ -32,19 +36,13 @@ static void usage(FILE *f)
           "usage: " PROG " [options]\n"
           "Print the 6x6 apparent-mass matrix A_o of a parafoil canopy (Barrows 2002).\n"
           "\n"
-          "geometry (any consistent length unit):\n"
-          "  --span B            span b                       [3]\n"
-          "  --chord C           chord c                      [1]\n"
-          "  --thickness T       section thickness t          [0.15]\n"
-          "  --radius R          arc radius R                 [2.5]\n"
-          "arch:\n"
-          "  --half-angle RAD    arc half-angle Theta         [0.611]\n"
-          "  --half-angle-deg D  the same in degrees\n"
-          "  --flat              flat-wing model (Eqs. 34-39); Theta is set to 0\n"
-          "model options:\n"
-          "  --kA K              3-D correction k_A           [0.85]\n"
-          "  --kB K              3-D correction k_B           [1.0]\n"
-          "  --hstar quarter-theta|arc   h* of Eq. 43         [quarter-theta]\n"
+          "%s"
+          "model:\n"
+          "  --model barrows|flat|lissaman-brown             [barrows]\n"
+          "                      barrows: Barrows' arched wing (Eqs. 43-55);\n"
+          "                      flat: Barrows' flat wing (Eqs. 34-39), Theta set to 0;\n"
+          "                      lissaman-brown: the 1993 ellipsoid-based model\n"
+          "  --flat              the same as --model flat\n"
           "reference point and density:\n"
           "  --ref X,Y,Z         O relative to the confluence point, body axes\n"
           "                      (x forward, y right, z down) [0,0,0]\n"
@@ -54,7 +52,8 @@ static void usage(FILE *f)
           "  --help              this text\n"
           "\n"
           "Values may also be given as --flag=VALUE. Exit status: 0 success,\n"
-          "1 a value the library rejects, 2 a usage error.\n");
+          "1 a value the library rejects, 2 a usage error.\n",
+          pfam_cli_canopy_help);
 }
 
 static int usage_error(const char *fmt, const char *arg)
@@ -66,114 +65,72 @@ static int usage_error(const char *fmt, const char *arg)
   return 2;
 }
 
-/* A whole string as one double; "nan" and "inf" parse and are left to the
- * library to reject, so that its status reaches the user. */
-static int parse_double(const char *s, double *out)
+/* the options that take a value */
+static int known(const char *name)
 {
-  char *end;
-  double v;
-  if (s == NULL || *s == '\0')
-    return 0;
-  errno = 0;
-  v = strtod(s, &end);
-  if (end == s || *end != '\0')
-    return 0;
-  *out = v;
-  return 1;
-}
-
-static int parse_vec3(const char *s, double out[3])
-{
-  char buf[256], *p, *q;
-  int i;
-  if (s == NULL || strlen(s) >= sizeof buf)
-    return 0;
-  strcpy(buf, s);
-  p = buf;
-  for (i = 0; i < 3; ++i) {
-    q = strchr(p, ',');
-    if ((i < 2) != (q != NULL))
-      return 0;
-    if (q != NULL)
-      *q = '\0';
-    if (!parse_double(p, &out[i]))
-      return 0;
-    p = q != NULL ? q + 1 : p;
-  }
-  return 1;
+  static const char names[][20] = {"--span",  "--chord",   "--thickness", "--radius",
+                                   "--half-angle", "--half-angle-deg", "--kA", "--kB",
+                                   "--hstar", "--ref",     "--density",   "--format",
+                                   "--model"};
+  size_t i;
+  for (i = 0; i < sizeof names / sizeof names[0]; ++i)
+    if (strcmp(name, names[i]) == 0)
+      return 1;
+  return 0;
 }
 
 /* Returns 0 to go on, or the exit status. */
 static int parse_args(int argc, char **argv, options *o)
 {
-  int i;
-  for (i = 1; i < argc; ++i) {
-    char name[64];
-    const char *arg = argv[i], *val = NULL, *eq;
-    double *target = NULL;
-    size_t n;
-
-    if (strncmp(arg, "--", 2) != 0)
-      return usage_error("unexpected argument '%s'", arg);
-    eq = strchr(arg, '=');
-    n = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
-    if (n >= sizeof name)
-      return usage_error("unknown option '%s'", arg);
-    memcpy(name, arg, n);
-    name[n] = '\0';
-
-    if (strcmp(name, "--help") == 0) {
+  pfam_cli it;
+  int r;
+  it.argc = argc;
+  it.argv = argv;
+  it.i = 0;
+  while ((r = pfam_cli_next(&it)) != 0) {
+    const char *val;
+    int k;
+    if (r < 0)
+      return usage_error("unexpected argument '%s'", argv[it.i]);
+    if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       exit(0);
     }
-    if (strcmp(name, "--flat") == 0) {
-      if (eq != NULL)
-        return usage_error("option '%s' takes no value", name);
-      o->flat = 1;
+    if (strcmp(it.name, "--flat") == 0) {
+      if (it.eq != NULL)
+        return usage_error("option '%s' takes no value", it.name);
+      o->model = MODEL_FLAT;
       continue;
     }
-    if (strcmp(name, "--span") == 0)
-      target = &o->canopy.span;
-    else if (strcmp(name, "--chord") == 0)
-      target = &o->canopy.chord;
-    else if (strcmp(name, "--thickness") == 0)
-      target = &o->canopy.thickness;
-    else if (strcmp(name, "--radius") == 0)
-      target = &o->canopy.arc_radius;
-    else if (strcmp(name, "--half-angle") == 0 || strcmp(name, "--half-angle-deg") == 0)
-      target = &o->canopy.arc_half_angle;
-    else if (strcmp(name, "--kA") == 0)
-      target = &o->canopy.k_A;
-    else if (strcmp(name, "--kB") == 0)
-      target = &o->canopy.k_B;
-    else if (strcmp(name, "--density") == 0)
-      target = &o->density;
-    else if (strcmp(name, "--ref") != 0 && strcmp(name, "--hstar") != 0 &&
-             strcmp(name, "--format") != 0)
-      return usage_error("unknown option '%s'", arg);
+    if (!known(it.name))
+      return usage_error("unknown option '%s'", argv[it.i]);
+    val = pfam_cli_value(&it);
+    if (val == NULL)
+      return usage_error("option '%s' needs a value", it.name);
 
-    if (eq != NULL)
-      val = eq + 1;
-    else if (i + 1 < argc)
-      val = argv[++i];
-    else
-      return usage_error("option '%s' needs a value", name);
-
-    if (target != NULL) {
-      if (!parse_double(val, target))
+    k = pfam_cli_canopy_flag(it.name, val, &o->canopy);
+    if (k < 0)
+      return usage_error(strcmp(it.name, "--hstar") == 0
+                             ? "--hstar wants quarter-theta or arc, got '%s'"
+                             : "malformed number '%s'",
+                         val);
+    if (k > 0)
+      continue;
+    if (strcmp(it.name, "--density") == 0) {
+      if (!pfam_cli_double(val, &o->density))
         return usage_error("malformed number '%s'", val);
-      if (strcmp(name, "--half-angle-deg") == 0)
-        *target *= 3.14159265358979323846 / 180.0;
-    } else if (strcmp(name, "--ref") == 0) {
-      if (!parse_vec3(val, o->ref))
+    } else if (strcmp(it.name, "--ref") == 0) {
+      if (!pfam_cli_vec3(val, o->ref))
         return usage_error("--ref wants X,Y,Z, got '%s'", val);
-    } else if (strcmp(name, "--hstar") == 0) {
-      if (strcmp(val, "quarter-theta") == 0)
-        o->canopy.hstar = PFAM_HSTAR_QUARTER_THETA;
-      else if (strcmp(val, "arc") == 0)
-        o->canopy.hstar = PFAM_HSTAR_ARC;
+    } else if (strcmp(it.name, "--model") == 0) {
+      if (strcmp(val, "barrows") == 0 || strcmp(val, "arched") == 0)
+        o->model = MODEL_ARCHED;
+      else if (strcmp(val, "flat") == 0)
+        o->model = MODEL_FLAT;
+      else if (strcmp(val, "lissaman-brown") == 0)
+        o->model = MODEL_LB;
       else
-        return usage_error("--hstar wants quarter-theta or arc, got '%s'", val);
+        return usage_error("--model wants barrows, flat or lissaman-brown, got '%s'", val);
     } else { /* --format */
       if (strcmp(val, "text") == 0)
         o->format = FMT_TEXT;
@@ -193,11 +150,23 @@ static const char *hstar_name(pfam_hstar h)
   return h == PFAM_HSTAR_ARC ? "arc" : "quarter-theta";
 }
 
+static const char *model_key(enum model m)
+{
+  return m == MODEL_FLAT ? "flat" : m == MODEL_LB ? "lissaman-brown" : "arched";
+}
+
+static const char *model_title(enum model m)
+{
+  return m == MODEL_FLAT   ? "Barrows (2002) flat-wing model"
+         : m == MODEL_LB   ? "Lissaman and Brown (1993) model"
+                           : "Barrows (2002) arched-wing model";
+}
+
 static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A)
 {
   const pfam_canopy *c = &o->canopy;
   int i, j;
-  printf("{\"model\":\"%s\",", o->flat ? "flat" : "arched");
+  printf("{\"model\":\"%s\",", model_key(o->model));
   printf("\"canopy\":{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
          "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"},",
          c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle, c->k_A, c->k_B,
@@ -234,8 +203,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
 {
   const pfam_canopy *c = &o->canopy;
   int i, j;
-  printf("parafoil_am %s: Barrows (2002) %s-wing model\n\n", pfam_version(),
-         o->flat ? "flat" : "arched");
+  printf("parafoil_am %s: %s\n\n", pfam_version(), model_title(o->model));
   printf("canopy\n");
   printf("  span b             %.6g\n", c->span);
   printf("  chord c            %.6g\n", c->chord);
@@ -281,20 +249,22 @@ int main(int argc, char **argv)
   int rc;
 
   o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  o.flat = 0;
+  o.model = MODEL_ARCHED;
   o.ref[0] = o.ref[1] = o.ref[2] = 0.0;
   o.density = 1.0;
   o.format = FMT_TEXT;
   rc = parse_args(argc, argv, &o);
   if (rc != 0)
     return rc;
-  if (o.flat)
+  if (o.model == MODEL_FLAT)
     o.canopy.arc_half_angle = 0.0;
 
   s = pfam_canopy_check(&o.canopy, &field);
   if (s != PFAM_OK)
     return rejected(field, s);
-  s = o.flat ? pfam_flat_terms(&o.canopy, &t) : pfam_arched_terms(&o.canopy, &t);
+  s = o.model == MODEL_FLAT ? pfam_flat_terms(&o.canopy, &t)
+      : o.model == MODEL_LB ? pfam_lissaman_brown_terms(&o.canopy, &t)
+                            : pfam_arched_terms(&o.canopy, &t);
   if (s != PFAM_OK)
     return rejected("canopy (result out of range)", s);
   if (!isfinite(o.density) || !(o.density > 0.0))

@@ -224,6 +224,27 @@ static void test_flat_and_degrees(void **state)
   assert_rel(num_after(out, "arc_half_angle"), 1.5707963267948966, TOL_2EPS);
 }
 
+/* --model: barrows (= arched), flat, lissaman-brown */
+static void test_models(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_terms t;
+  (void)state;
+  assert_int_equal(run("--model lissaman-brown --format json"), 0);
+  assert_true(one_json_object(out));
+  assert_non_null(strstr(out, "\"model\":\"lissaman-brown\""));
+  assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+  assert_true(num_after(out, "m22") == t.m[1]);
+  assert_true(num_after(out, "a_rc") == t.a_rc);
+  assert_int_equal(run("--model lissaman-brown"), 0);
+  assert_non_null(strstr(out, "Lissaman and Brown (1993)"));
+  assert_int_equal(run("--model barrows --format json"), 0);
+  assert_non_null(strstr(out, "\"model\":\"arched\""));
+  assert_int_equal(run("--model flat --format json"), 0);
+  assert_non_null(strstr(out, "\"model\":\"flat\""));
+  assert_int_equal(run("--model ellipsoid"), 2);
+}
+
 static void test_csv(void **state)
 {
   pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
@@ -304,7 +325,8 @@ int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_default_table), cmocka_unit_test(test_json),
-      cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_csv),
+      cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_models),
+      cmocka_unit_test(test_csv),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
   };
   if (argc != 3) {

@@ -1,0 +1,120 @@
+/*
+ * cli.c: command-line parsing shared by the example programs (cli.h).
+ */
+#include "cli.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+const char pfam_cli_canopy_help[] =
+    "geometry (any consistent length unit):\n"
+    "  --span B            span b                       [3]\n"
+    "  --chord C           chord c                      [1]\n"
+    "  --thickness T       section thickness t          [0.15]\n"
+    "  --radius R          arc radius R                 [2.5]\n"
+    "arch:\n"
+    "  --half-angle RAD    arc half-angle Theta         [0.611]\n"
+    "  --half-angle-deg D  the same in degrees\n"
+    "model options:\n"
+    "  --kA K              3-D correction k_A           [0.85]\n"
+    "  --kB K              3-D correction k_B           [1.0]\n"
+    "  --hstar quarter-theta|arc   h* of Eq. 43         [quarter-theta]\n";
+
+int pfam_cli_next(pfam_cli *it)
+{
+  const char *arg, *eq;
+  size_t n;
+  if (++it->i >= it->argc)
+    return 0;
+  arg = it->argv[it->i];
+  if (strncmp(arg, "--", 2) != 0)
+    return -1;
+  eq = strchr(arg, '=');
+  n = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
+  if (n >= sizeof it->name)
+    return -1;
+  memcpy(it->name, arg, n);
+  it->name[n] = '\0';
+  it->eq = eq != NULL ? eq + 1 : NULL;
+  return 1;
+}
+
+const char *pfam_cli_value(pfam_cli *it)
+{
+  if (it->eq != NULL)
+    return it->eq;
+  if (it->i + 1 < it->argc)
+    return it->argv[++it->i];
+  return NULL;
+}
+
+int pfam_cli_double(const char *s, double *out)
+{
+  char *end;
+  double v;
+  if (s == NULL || *s == '\0')
+    return 0;
+  v = strtod(s, &end);
+  if (end == s || *end != '\0')
+    return 0;
+  *out = v;
+  return 1;
+}
+
+int pfam_cli_vec3(const char *s, double out[3])
+{
+  char buf[256], *p, *q;
+  double v[3];
+  int i;
+  if (s == NULL || strlen(s) >= sizeof buf)
+    return 0;
+  strcpy(buf, s);
+  p = buf;
+  for (i = 0; i < 3; ++i) {
+    q = strchr(p, ',');
+    if ((i < 2) != (q != NULL))
+      return 0;
+    if (q != NULL)
+      *q = '\0';
+    if (!pfam_cli_double(p, &v[i]))
+      return 0;
+    p = q != NULL ? q + 1 : p;
+  }
+  memcpy(out, v, sizeof v);
+  return 1;
+}
+
+int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c)
+{
+  double *target = NULL;
+  if (strcmp(name, "--hstar") == 0) {
+    if (val != NULL && strcmp(val, "quarter-theta") == 0)
+      c->hstar = PFAM_HSTAR_QUARTER_THETA;
+    else if (val != NULL && strcmp(val, "arc") == 0)
+      c->hstar = PFAM_HSTAR_ARC;
+    else
+      return -1;
+    return 1;
+  }
+  if (strcmp(name, "--span") == 0)
+    target = &c->span;
+  else if (strcmp(name, "--chord") == 0)
+    target = &c->chord;
+  else if (strcmp(name, "--thickness") == 0)
+    target = &c->thickness;
+  else if (strcmp(name, "--radius") == 0)
+    target = &c->arc_radius;
+  else if (strcmp(name, "--half-angle") == 0 || strcmp(name, "--half-angle-deg") == 0)
+    target = &c->arc_half_angle;
+  else if (strcmp(name, "--kA") == 0)
+    target = &c->k_A;
+  else if (strcmp(name, "--kB") == 0)
+    target = &c->k_B;
+  else
+    return 0;
+  if (!pfam_cli_double(val, target))
+    return -1;
+  if (strcmp(name, "--half-angle-deg") == 0)
+    *target *= 3.14159265358979323846 / 180.0;
+  return 1;
+}

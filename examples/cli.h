@@ -1,0 +1,40 @@
+/*
+ * cli.h: command-line parsing shared by the example programs: the
+ * "--flag VALUE" / "--flag=VALUE" iterator, strict number parsing, and the
+ * canopy geometry flags common to pfam-print and pfam-sim.
+ */
+#ifndef PFAM_CLI_H
+#define PFAM_CLI_H
+
+#include <parafoil_am/parafoil_am.h>
+
+typedef struct pfam_cli {
+  int argc;
+  char **argv;
+  int i;            /* index of the current argument */
+  char name[64];    /* "--flag" */
+  const char *eq;   /* value after '=', or NULL */
+} pfam_cli;
+
+/* Advances to the next option. Returns 1 with it->name set, 0 at the end,
+ * -1 for an argument that is not an option or is too long. */
+int pfam_cli_next(pfam_cli *it);
+/* The value of the current option (after '=' or the next argument), or
+ * NULL if there is none. */
+const char *pfam_cli_value(pfam_cli *it);
+
+/* A whole string as one double ("nan" and "inf" parse: the library rejects
+ * them with its own status). Returns 1 on success. */
+int pfam_cli_double(const char *s, double *out);
+/* "X,Y,Z" as three doubles. Returns 1 on success. */
+int pfam_cli_vec3(const char *s, double out[3]);
+
+/* If name is a canopy flag (--span --chord --thickness --radius
+ * --half-angle --half-angle-deg --kA --kB --hstar), parses val into c and
+ * returns 1, or -1 if val is malformed; returns 0 for any other name. */
+int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c);
+
+/* Help text for the canopy flags. */
+extern const char pfam_cli_canopy_help[];
+
+#endif /* PFAM_CLI_H */

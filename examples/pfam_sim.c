@@ -1,0 +1,646 @@
+/*
+ * pfam-sim: a 6-DOF glide and turn of a rigid parafoil and payload, run with
+ * three apparent-mass models side by side (none, Lissaman-Brown, Barrows
+ * arched), written as CSV and plotted as SVG.
+ *
+ * The model:
+ * - One rigid body: canopy (solid mass plus the enclosed air) and payload.
+ *   The equations of motion are about the centre of the real mass, O.
+ * - Apparent mass from the library: pfam_matrix() about O, added to the
+ *   real mass in pfam_accelerations() (Eq. 69, with wind). The steady Munk
+ *   moment is omitted (PFAM_OMIT_MUNK), because the aerodynamic moment
+ *   coefficients contain it (text after Eq. 66).
+ * - Gravity on the solid mass; the enclosed air's weight and buoyancy
+ *   cancel.
+ * - Linear aerodynamics at the canopy (the arc centroid, well above O: the
+ *   lever arm that makes the system a pendulum), with the coefficient set of
+ *   the Snowflake
+ *   airdrop system (Mortaloni, Yakimenko, Dobrokhodov and Howard, "On the
+ *   Development of a Six-Degree-of-Freedom Model of a Low-Aspect-Ratio
+ *   Parafoil Delivery System", AIAA 2003-2105; also tabulated in
+ *   O. A. Yakimenko (ed.), Precision Aerial Delivery Systems, AIAA 2015):
+ *   CL0 0.091, CLa 0.90, CD0 0.25, CDa2 0.12, CYb -0.23, Clb -0.036,
+ *   Clp -0.84, Clr -0.082, Clda -0.0035, Cm0 0.35, Cma -0.72, Cmq -1.49,
+ *   Cnb -0.0015, Cnp -0.082, Cnr -0.27, Cnda 0.0115 (rates made
+ *   dimensionless with b/2V and c/2V; da the asymmetric brake, -1..1). They
+ *   are applied here to the geometry given on the command line: this is a
+ *   demonstration of the apparent-mass models, not a model of that vehicle.
+ * - Fixed-step RK4 on position, attitude quaternion, v and omega.
+ *
+ * Scenario: a glide from an approximate trim, then at --brake-time a step of
+ * asymmetric brake. Output: CSV of the three runs, an SVG of roll rate, bank
+ * and turn rate against time, and a summary with the peak roll acceleration
+ * of each model.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <parafoil_am/parafoil_am.h>
+
+#include "cli.h"
+#include "svgplot.h"
+
+#define PROG "pfam-sim"
+#define PI 3.14159265358979323846
+#define G0 9.80665
+#define NMODELS 3
+
+typedef struct aero {
+  double CL0, CLa, CD0, CDa2, CYb, Clb, Clp, Clr, Clda, Cm0, Cma, Cmq, Cnb, Cnp, Cnr, Cnda;
+} aero;
+
+/* Snowflake ADS coefficients (see the header comment for the source). */
+static const aero SNOWFLAKE = {0.091,  0.90,   0.25,  0.12,  -0.23, -0.036, -0.84,  -0.082,
+                               -0.0035, 0.35, -0.72, -1.49, -0.0015, -0.082, -0.27, 0.0115};
+
+enum model { NONE, LISSAMAN_BROWN, BARROWS };
+static const char *const model_name[NMODELS] = {"none", "lissaman-brown", "barrows"};
+static const char *const model_label[NMODELS] = {"no apparent mass", "Lissaman-Brown (1993)",
+                                                 "Barrows (2002) arched"};
+static const char *const model_color[NMODELS] = {"#7f7f7f", "#1f77b4", "#d62728"};
+
+typedef struct options {
+  pfam_canopy canopy;
+  double duration, step, brake, brake_time, density, canopy_mass, payload_mass;
+  double wind[3]; /* earth axes: north, east, down */
+  const char *csv, *svg;
+} options;
+
+typedef struct vehicle {
+  pfam_mat6 A_real, A_app;
+  double S, b, c, rho, m_solid;
+  double r_solid[3]; /* centre of the solid mass relative to O */
+  double r_aero[3];  /* where the aerodynamic force acts (the canopy), from O */
+  const aero *k;
+  double brake, brake_time, wind_n[3];
+} vehicle;
+
+/* ---- small vector helpers ------------------------------------------- */
+static void cross(const double a[3], const double b[3], double o[3])
+{
+  const double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2],
+               z = a[0] * b[1] - a[1] * b[0];
+  o[0] = x;
+  o[1] = y;
+  o[2] = z;
+}
+
+/* body-to-earth rotation matrix of the unit quaternion q = (w, x, y, z) */
+static void quat_dcm(const double q[4], double R[3][3])
+{
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  R[0][0] = 1 - 2 * (y * y + z * z);
+  R[0][1] = 2 * (x * y - w * z);
+  R[0][2] = 2 * (x * z + w * y);
+  R[1][0] = 2 * (x * y + w * z);
+  R[1][1] = 1 - 2 * (x * x + z * z);
+  R[1][2] = 2 * (y * z - w * x);
+  R[2][0] = 2 * (x * z - w * y);
+  R[2][1] = 2 * (y * z + w * x);
+  R[2][2] = 1 - 2 * (x * x + y * y);
+}
+
+static void euler(const double q[4], double *phi, double *theta, double *psi)
+{
+  double R[3][3];
+  quat_dcm(q, R);
+  *phi = atan2(R[2][1], R[2][2]);
+  *theta = -asin(fmax(-1.0, fmin(1.0, R[2][0])));
+  *psi = atan2(R[1][0], R[0][0]);
+}
+
+/* ---- the vehicle ----------------------------------------------------- */
+
+/* Builds the real and apparent inertia about the centre of real mass. */
+static pfam_status build(const options *o, enum model m, vehicle *veh)
+{
+  const pfam_canopy *c = &o->canopy;
+  const double th = c->arc_half_angle, R = c->arc_radius, rho = o->density;
+  const double arc_len = th > 0.0 ? 2.0 * R * th : c->span;
+  const double m_air = rho * 0.25 * PI * c->thickness * c->chord * arc_len;
+  const double m_can = o->canopy_mass + m_air, m_p = o->payload_mass;
+  const double z_can = th > 0.0 ? -R * sin(th) / th : -R; /* arc centroid, z down */
+  const double z_pay = 0.25 * c->chord;                   /* payload just below c */
+  const double z_cg = (m_can * z_can + m_p * z_pay) / (m_can + m_p);
+  double y2, z2, Jc[3], J[3][3] = {{0}};
+  pfam_mat3 Jcg;
+  pfam_terms t;
+  pfam_status s;
+  double o_app[3];
+  int i, j;
+
+  /* the canopy as a uniform arc (span) times its chord: second moments
+   * about its centroid */
+  if (th > 0.0) {
+    const double zbar = R * sin(th) / th;
+    y2 = R * R * (0.5 - sin(2.0 * th) / (4.0 * th));
+    z2 = R * R * (0.5 + sin(2.0 * th) / (4.0 * th)) - zbar * zbar;
+  } else {
+    y2 = c->span * c->span / 12.0;
+    z2 = 0.0;
+  }
+  Jc[0] = m_can * (y2 + z2);
+  Jc[1] = m_can * (c->chord * c->chord / 12.0 + z2);
+  Jc[2] = m_can * (c->chord * c->chord / 12.0 + y2);
+  for (i = 0; i < 3; ++i) /* the payload: a 0.3 m cube */
+    J[i][i] = Jc[i] + m_p * 0.09 / 6.0;
+  /* parallel axes to the centre of mass (offsets along z only) */
+  J[0][0] += m_can * (z_can - z_cg) * (z_can - z_cg) + m_p * (z_pay - z_cg) * (z_pay - z_cg);
+  J[1][1] += m_can * (z_can - z_cg) * (z_can - z_cg) + m_p * (z_pay - z_cg) * (z_pay - z_cg);
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      Jcg.m[i][j] = J[i][j];
+  {
+    const double zero[3] = {0.0, 0.0, 0.0};
+    s = pfam_rigid_matrix(m_can + m_p, zero, &Jcg, &veh->A_real);
+    if (s != PFAM_OK)
+      return s;
+  }
+
+  /* apparent mass about O: the library's matrix at O = (0, 0, z_cg) from c */
+  o_app[0] = 0.0;
+  o_app[1] = 0.0;
+  o_app[2] = z_cg;
+  if (m == NONE) {
+    memset(&veh->A_app, 0, sizeof veh->A_app);
+  } else {
+    s = m == BARROWS ? pfam_arched_terms(c, &t) : pfam_lissaman_brown_terms(c, &t);
+    if (s != PFAM_OK)
+      return s;
+    s = pfam_matrix(&t, rho, o_app, &veh->A_app);
+    if (s != PFAM_OK)
+      return s;
+  }
+
+  veh->S = c->span * c->chord;
+  veh->b = c->span;
+  veh->c = c->chord;
+  veh->rho = rho;
+  veh->m_solid = o->canopy_mass + m_p;
+  veh->r_solid[0] = veh->r_solid[1] = 0.0;
+  veh->r_solid[2] = (o->canopy_mass * z_can + m_p * z_pay) / veh->m_solid - z_cg;
+  veh->r_aero[0] = veh->r_aero[1] = 0.0;
+  veh->r_aero[2] = z_can - z_cg;
+  veh->k = &SNOWFLAKE;
+  veh->brake = o->brake;
+  veh->brake_time = o->brake_time;
+  memcpy(veh->wind_n, o->wind, sizeof veh->wind_n);
+  return PFAM_OK;
+}
+
+/* state x: position NED (3), quaternion body->NED (4), v body (3), w body (3) */
+#define NX 13
+
+/* External force and moment about O, and the body-axis wind. The
+ * aerodynamic force and the coefficient moments act at the canopy, r_aero,
+ * with the airspeed there; r_aero x F carries them to O. */
+static void loads(const vehicle *veh, double t, const double x[NX], double f[3], double g[3],
+                  double wind_b[3], double *alpha, double *beta, double *V)
+{
+  const aero *k = veh->k;
+  const double *v = x + 7, *w = x + 10;
+  const double da = t >= veh->brake_time ? veh->brake : 0.0;
+  double R[3][3], va[3], wr[3], qbar, a, bta, CL, CD, CY, gb[3], fg[3], mg[3], fa[3], ma[3];
+  int i;
+  quat_dcm(x + 3, R);
+  cross(w, veh->r_aero, wr);
+  for (i = 0; i < 3; ++i) { /* earth-to-body: R^T */
+    wind_b[i] = R[0][i] * veh->wind_n[0] + R[1][i] * veh->wind_n[1] + R[2][i] * veh->wind_n[2];
+    gb[i] = R[2][i] * G0;
+    va[i] = v[i] + wr[i] - wind_b[i];
+  }
+  *V = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]);
+  a = atan2(va[2], va[0]);
+  bta = asin(va[1] / *V);
+  *alpha = a;
+  *beta = bta;
+  qbar = 0.5 * veh->rho * *V * *V;
+  CL = k->CL0 + k->CLa * a;
+  CD = k->CD0 + k->CDa2 * a * a;
+  CY = k->CYb * bta;
+  for (i = 0; i < 3; ++i)
+    f[i] = -qbar * veh->S * CD * va[i] / *V;
+  f[0] += qbar * veh->S * CL * sin(a);
+  f[2] -= qbar * veh->S * CL * cos(a);
+  f[1] += qbar * veh->S * CY;
+  {
+    const double ph = w[0] * veh->b / (2.0 * *V), qh = w[1] * veh->c / (2.0 * *V),
+                 rh = w[2] * veh->b / (2.0 * *V);
+    g[0] = qbar * veh->S * veh->b * (k->Clb * bta + k->Clp * ph + k->Clr * rh + k->Clda * da);
+    g[1] = qbar * veh->S * veh->c * (k->Cm0 + k->Cma * a + k->Cmq * qh);
+    g[2] = qbar * veh->S * veh->b * (k->Cnb * bta + k->Cnp * ph + k->Cnr * rh + k->Cnda * da);
+  }
+  /* the aerodynamic force, moved from the canopy to O */
+  cross(veh->r_aero, f, ma);
+  /* gravity on the solid mass, at its own centre */
+  for (i = 0; i < 3; ++i) {
+    fa[i] = f[i];
+    fg[i] = veh->m_solid * gb[i];
+  }
+  cross(veh->r_solid, fg, mg);
+  for (i = 0; i < 3; ++i) {
+    f[i] = fa[i] + fg[i];
+    g[i] += ma[i] + mg[i];
+  }
+}
+
+static pfam_status deriv(const vehicle *veh, double t, const double x[NX], double dx[NX])
+{
+  const double *q = x + 3, *v = x + 7, *w = x + 10;
+  double f[3], g[3], wind_b[3], a, b, V, R[3][3];
+  int i;
+  loads(veh, t, x, f, g, wind_b, &a, &b, &V);
+  quat_dcm(q, R);
+  for (i = 0; i < 3; ++i)
+    dx[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2];
+  dx[3] = -0.5 * (q[1] * w[0] + q[2] * w[1] + q[3] * w[2]);
+  dx[4] = 0.5 * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]);
+  dx[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
+  dx[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
+  return pfam_accelerations(&veh->A_real, &veh->A_app, v, w, wind_b, f, g, PFAM_OMIT_MUNK,
+                            dx + 7, dx + 10);
+}
+
+static pfam_status rk4(const vehicle *veh, double t, double h, double x[NX])
+{
+  double k1[NX], k2[NX], k3[NX], k4[NX], y[NX], n;
+  pfam_status s;
+  int i;
+  if ((s = deriv(veh, t, x, k1)) != PFAM_OK)
+    return s;
+  for (i = 0; i < NX; ++i)
+    y[i] = x[i] + 0.5 * h * k1[i];
+  if ((s = deriv(veh, t + 0.5 * h, y, k2)) != PFAM_OK)
+    return s;
+  for (i = 0; i < NX; ++i)
+    y[i] = x[i] + 0.5 * h * k2[i];
+  if ((s = deriv(veh, t + 0.5 * h, y, k3)) != PFAM_OK)
+    return s;
+  for (i = 0; i < NX; ++i)
+    y[i] = x[i] + h * k3[i];
+  if ((s = deriv(veh, t + h, y, k4)) != PFAM_OK)
+    return s;
+  for (i = 0; i < NX; ++i)
+    x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  n = sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]);
+  for (i = 3; i < 7; ++i)
+    x[i] /= n;
+  return PFAM_OK;
+}
+
+/* ---- one run ----------------------------------------------------------- */
+typedef struct trace {
+  int n;
+  double *t, *phi, *p, *pdot, *turn, *theta, *psi, *q, *r, *V, *alpha, *beta, *alt;
+} trace;
+
+static int trace_alloc(trace *tr, int n)
+{
+  double **cols[13];
+  int i;
+  cols[0] = &tr->t;
+  cols[1] = &tr->phi;
+  cols[2] = &tr->p;
+  cols[3] = &tr->pdot;
+  cols[4] = &tr->turn;
+  cols[5] = &tr->theta;
+  cols[6] = &tr->psi;
+  cols[7] = &tr->q;
+  cols[8] = &tr->r;
+  cols[9] = &tr->V;
+  cols[10] = &tr->alpha;
+  cols[11] = &tr->beta;
+  cols[12] = &tr->alt;
+  tr->n = 0;
+  for (i = 0; i < 13; ++i)
+    if ((*cols[i] = calloc((size_t)n, sizeof(double))) == NULL)
+      return -1;
+  return 0;
+}
+
+static void trace_free(trace *tr)
+{
+  free(tr->t), free(tr->phi), free(tr->p), free(tr->pdot), free(tr->turn), free(tr->theta);
+  free(tr->psi), free(tr->q), free(tr->r), free(tr->V), free(tr->alpha), free(tr->beta);
+  free(tr->alt);
+}
+
+static double wall(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Runs one model; records every `every` steps. Returns the library status. */
+static pfam_status run(const options *o, enum model m, int every, trace *tr, double t_start)
+{
+  vehicle veh;
+  pfam_status s = build(o, m, &veh);
+  const long steps = (long)ceil(o->duration / o->step - 1e-9);
+  const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
+  double x[NX] = {0};
+  long n;
+  if (s != PFAM_OK)
+    return s;
+  x[2] = -1000.0;
+  x[3] = cos(0.5 * th0);
+  x[5] = sin(0.5 * th0);
+  x[7] = V0 * cos(a0);
+  x[9] = V0 * sin(a0);
+  for (n = 0; n <= steps; ++n) {
+    const double t = (double)n * o->step;
+    if (n % every == 0) {
+      double dx[NX], f[3], g[3], wb[3], a, b, V, phi, th, psi;
+      const int i = tr->n++;
+      s = deriv(&veh, t, x, dx);
+      if (s != PFAM_OK)
+        return s;
+      loads(&veh, t, x, f, g, wb, &a, &b, &V);
+      euler(x + 3, &phi, &th, &psi);
+      tr->t[i] = t;
+      tr->phi[i] = phi * 180.0 / PI;
+      tr->theta[i] = th * 180.0 / PI;
+      tr->psi[i] = psi * 180.0 / PI;
+      tr->p[i] = x[10] * 180.0 / PI;
+      tr->q[i] = x[11] * 180.0 / PI;
+      tr->r[i] = x[12] * 180.0 / PI;
+      tr->pdot[i] = dx[10] * 180.0 / PI;
+      /* turn rate: d(psi)/dt = (q sin phi + r cos phi) / cos theta */
+      tr->turn[i] = (x[11] * sin(phi) + x[12] * cos(phi)) / cos(th) * 180.0 / PI;
+      tr->V[i] = V;
+      tr->alpha[i] = a * 180.0 / PI;
+      tr->beta[i] = b * 180.0 / PI;
+      tr->alt[i] = -x[2];
+      if (i > 0 && i % 500 == 0 && wall() - t_start > 1.0)
+        fprintf(stderr, PROG ": %s: t = %.0f of %.0f s\n", model_name[m], t, o->duration);
+    }
+    if (n < steps && (s = rk4(&veh, t, o->step, x)) != PFAM_OK)
+      return s;
+  }
+  return PFAM_OK;
+}
+
+/* ---- command line ------------------------------------------------------ */
+static void usage(FILE *f)
+{
+  fprintf(f,
+          "usage: " PROG " [options]\n"
+          "A 6-DOF glide and turn of a parafoil and payload with three apparent-mass\n"
+          "models side by side: none, Lissaman-Brown (1993), Barrows (2002) arched.\n"
+          "Lengths in metres, masses in kg.\n"
+          "\n"
+          "%s"
+          "vehicle and air:\n"
+          "  --canopy-mass KG    solid canopy mass            [0.8]\n"
+          "  --payload-mass KG   payload mass                 [8]\n"
+          "  --density RHO       air density, kg/m^3          [1.225]\n"
+          "  --wind N,E,D        steady wind, earth axes, m/s [0,0,0]\n"
+          "scenario:\n"
+          "  --duration S        simulated time               [40]\n"
+          "  --step S            RK4 step                     [0.005]\n"
+          "  --brake DA          asymmetric brake, -1..1      [0.5]\n"
+          "  --brake-time S      when the brake steps in      [15]\n"
+          "output:\n"
+          "  --csv PATH          time histories               [pfam-sim.csv]\n"
+          "  --svg PATH          plot                         [pfam-sim.svg]\n"
+          "  --help              this text\n"
+          "\n"
+          "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
+          "2 a usage error.\n",
+          pfam_cli_canopy_help);
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+  fprintf(stderr, PROG ": ");
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "\n");
+  usage(stderr);
+  return 2;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+  static const struct {
+    const char *name;
+    size_t off;
+  } nums[] = {
+      {"--duration", offsetof(options, duration)},
+      {"--step", offsetof(options, step)},
+      {"--brake", offsetof(options, brake)},
+      {"--brake-time", offsetof(options, brake_time)},
+      {"--density", offsetof(options, density)},
+      {"--canopy-mass", offsetof(options, canopy_mass)},
+      {"--payload-mass", offsetof(options, payload_mass)},
+  };
+  pfam_cli it;
+  int r;
+  it.argc = argc;
+  it.argv = argv;
+  it.i = 0;
+  while ((r = pfam_cli_next(&it)) != 0) {
+    const char *val;
+    size_t i;
+    int k, done = 0;
+    if (r < 0)
+      return usage_error("unexpected argument '%s'", argv[it.i]);
+    if (strcmp(it.name, "--help") == 0) {
+      usage(stdout);
+      exit(0);
+    }
+    val = pfam_cli_value(&it);
+    if (val == NULL)
+      return usage_error("option '%s' needs a value (or is unknown)", it.name);
+    k = pfam_cli_canopy_flag(it.name, val, &o->canopy);
+    if (k < 0)
+      return usage_error("malformed value '%s'", val);
+    if (k > 0)
+      continue;
+    for (i = 0; i < sizeof nums / sizeof nums[0] && !done; ++i)
+      if (strcmp(it.name, nums[i].name) == 0) {
+        if (!pfam_cli_double(val, (double *)(void *)((char *)o + nums[i].off)))
+          return usage_error("malformed number '%s'", val);
+        done = 1;
+      }
+    if (done)
+      continue;
+    if (strcmp(it.name, "--wind") == 0) {
+      if (!pfam_cli_vec3(val, o->wind))
+        return usage_error("--wind wants N,E,D, got '%s'", val);
+    } else if (strcmp(it.name, "--csv") == 0) {
+      o->csv = val;
+    } else if (strcmp(it.name, "--svg") == 0) {
+      o->svg = val;
+    } else {
+      return usage_error("unknown option '%s'", it.name);
+    }
+  }
+  return 0;
+}
+
+/* Scenario values the library does not check. */
+static const char *scenario_error(const options *o)
+{
+  if (!(o->duration > 0.0 && o->duration <= 1e5))
+    return "--duration must be in (0, 1e5]";
+  if (!(o->step > 0.0 && o->step <= 0.1))
+    return "--step must be in (0, 0.1]";
+  if (!(o->duration / o->step <= 2e7))
+    return "--duration / --step must be at most 2e7";
+  if (!(fabs(o->brake) <= 1.0))
+    return "--brake must be in [-1, 1]";
+  if (!isfinite(o->brake_time))
+    return "--brake-time must be finite";
+  if (!(o->canopy_mass > 0.0 && isfinite(o->canopy_mass)))
+    return "--canopy-mass must be positive";
+  if (!(o->payload_mass > 0.0 && isfinite(o->payload_mass)))
+    return "--payload-mass must be positive";
+  if (!(o->density > 0.0 && isfinite(o->density)))
+    return "--density must be positive";
+  if (!isfinite(o->wind[0]) || !isfinite(o->wind[1]) || !isfinite(o->wind[2]))
+    return "--wind must be finite";
+  return NULL;
+}
+
+static int write_csv(const char *path, const trace tr[NMODELS])
+{
+  FILE *f = fopen(path, "w");
+  int m, i;
+  if (f == NULL)
+    return -1;
+  fprintf(f, "model,t_s,phi_deg,theta_deg,psi_deg,p_dps,q_dps,r_dps,pdot_dps2,turn_rate_dps,"
+             "airspeed_mps,alpha_deg,beta_deg,altitude_m\n");
+  for (m = 0; m < NMODELS; ++m)
+    for (i = 0; i < tr[m].n; ++i)
+      fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+              model_name[m], tr[m].t[i], tr[m].phi[i], tr[m].theta[i], tr[m].psi[i], tr[m].p[i],
+              tr[m].q[i], tr[m].r[i], tr[m].pdot[i], tr[m].turn[i], tr[m].V[i], tr[m].alpha[i],
+              tr[m].beta[i], tr[m].alt[i]);
+  return fclose(f) == 0 ? 0 : -1;
+}
+
+static int write_svg(const char *path, const trace tr[NMODELS], const options *o)
+{
+  svg_series s[3][NMODELS];
+  svg_panel panels[3];
+  char title[160];
+  int m;
+  for (m = 0; m < NMODELS; ++m) {
+    const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
+    s[0][m] = s[1][m] = s[2][m] = base;
+    s[0][m].y = tr[m].p;
+    s[1][m].y = tr[m].phi;
+    s[2][m].y = tr[m].turn;
+  }
+  panels[0].ylabel = "roll rate p [deg/s]";
+  panels[1].ylabel = "bank angle [deg]";
+  panels[2].ylabel = "turn rate [deg/s]";
+  for (m = 0; m < 3; ++m) {
+    panels[m].series = s[m];
+    panels[m].nseries = NMODELS;
+  }
+  snprintf(title, sizeof title, "pfam-sim: asymmetric brake %.2g at t = %.3g s, three "
+                                "apparent-mass models",
+           o->brake, o->brake_time);
+  return svg_write(path, title, "time [s]", panels, 3);
+}
+
+int main(int argc, char **argv)
+{
+  options o;
+  trace tr[NMODELS];
+  double t0, elapsed;
+  const char *err, *field = "canopy";
+  pfam_status s;
+  int rc, m, every, n_rec;
+
+  memset(&o, 0, sizeof o);
+  o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  o.duration = 40.0;
+  o.step = 0.005;
+  o.brake = 0.5;
+  o.brake_time = 15.0;
+  o.density = 1.225;
+  o.canopy_mass = 0.8;
+  o.payload_mass = 8.0;
+  o.csv = "pfam-sim.csv";
+  o.svg = "pfam-sim.svg";
+  if ((rc = parse_args(argc, argv, &o)) != 0)
+    return rc;
+  if ((err = scenario_error(&o)) != NULL) {
+    fprintf(stderr, PROG ": %s\n", err);
+    return 1;
+  }
+  if ((s = pfam_canopy_check(&o.canopy, &field)) != PFAM_OK) {
+    fprintf(stderr, PROG ": invalid %s: %s\n", field, pfam_strerror(s));
+    return 1;
+  }
+
+  every = (int)fmax(1.0, floor(0.02 / o.step + 0.5)); /* record at about 50 Hz */
+  n_rec = (int)(ceil(o.duration / o.step) / every) + 2;
+  for (m = 0; m < NMODELS; ++m)
+    if (trace_alloc(&tr[m], n_rec) != 0) {
+      fprintf(stderr, PROG ": out of memory\n");
+      return 1;
+    }
+
+  t0 = wall();
+  for (m = 0; m < NMODELS; ++m) {
+    s = run(&o, (enum model)m, every, &tr[m], t0);
+    if (s != PFAM_OK) {
+      fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
+              model_name[m], pfam_strerror(s));
+      return 1;
+    }
+  }
+  elapsed = wall() - t0;
+
+  printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
+         o.duration, o.step);
+  printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
+         o.canopy.span, o.canopy.chord, o.canopy.thickness, o.canopy.arc_radius,
+         o.canopy.arc_half_angle, o.payload_mass);
+  printf("  brake %g at t = %g s\n\n", o.brake, o.brake_time);
+  printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
+         "bank", "turn rate");
+  printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
+         "@end [deg]", "@end [d/s]");
+  for (m = 0; m < NMODELS; ++m) {
+    double pk = 0.0, pp = 0.0, p0 = 0.0;
+    int i, last = tr[m].n - 1, seen = 0;
+    for (i = 0; i < tr[m].n; ++i)
+      if (tr[m].t[i] >= o.brake_time) {
+        if (!seen)
+          p0 = tr[m].pdot[i]; /* the response to the brake alone, from trim */
+        seen = 1;
+        pk = fmax(pk, fabs(tr[m].pdot[i]));
+        pp = fmax(pp, fabs(tr[m].p[i]));
+      }
+    printf("  %-24s %12.4g %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
+           tr[m].phi[last], tr[m].turn[last]);
+  }
+  printf("\n  speed: %.0f simulated seconds per wall-clock second (%d models, %.3f s)\n",
+         NMODELS * o.duration / elapsed, NMODELS, elapsed);
+
+  rc = 0;
+  if (o.csv[0] != '\0' && write_csv(o.csv, tr) != 0) {
+    fprintf(stderr, PROG ": cannot write %s\n", o.csv);
+    rc = 1;
+  }
+  if (o.svg[0] != '\0' && write_svg(o.svg, tr, &o) != 0) {
+    fprintf(stderr, PROG ": cannot write %s\n", o.svg);
+    rc = 1;
+  }
+  if (rc == 0)
+    printf("  wrote %s and %s\n", o.csv, o.svg);
+  for (m = 0; m < NMODELS; ++m)
+    trace_free(&tr[m]);
+  return rc;
+}

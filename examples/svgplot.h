@@ -1,0 +1,27 @@
+/*
+ * svgplot.h: minimal SVG line plots for the example programs (no
+ * dependency). Panels are stacked vertically and share the x axis.
+ */
+#ifndef PFAM_SVGPLOT_H
+#define PFAM_SVGPLOT_H
+
+typedef struct svg_series {
+  const char *label;
+  const char *color; /* any SVG colour, e.g. "#1f77b4" */
+  const double *x, *y;
+  int n;
+  int dashed;
+} svg_series;
+
+typedef struct svg_panel {
+  const char *ylabel;
+  const svg_series *series;
+  int nseries;
+} svg_panel;
+
+/* Writes the plot to path; returns 0 on success, -1 if the file cannot be
+ * written. Non-finite points are skipped. */
+int svg_write(const char *path, const char *title, const char *xlabel, const svg_panel *panels,
+              int npanels);
+
+#endif /* PFAM_SVGPLOT_H */
