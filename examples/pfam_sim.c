@@ -352,8 +352,16 @@ static pfam_status run(const options *o, enum model m, int every, trace *tr, dou
   x[2] = -1000.0;
   x[3] = cos(0.5 * th0);
   x[5] = sin(0.5 * th0);
-  x[7] = V0 * cos(a0);
-  x[9] = V0 * sin(a0);
+  /* trim is relative to the air: the inertial velocity adds the wind */
+  {
+    double R[3][3];
+    int i;
+    quat_dcm(x + 3, R);
+    x[7] = V0 * cos(a0);
+    x[9] = V0 * sin(a0);
+    for (i = 0; i < 3; ++i)
+      x[7 + i] += R[0][i] * o->wind[0] + R[1][i] * o->wind[1] + R[2][i] * o->wind[2];
+  }
   for (n = 0; n <= steps; ++n) {
     const double t = (double)n * o->step;
     if (n % every == 0) {

@@ -23,8 +23,8 @@ static double tick_step(double span)
 static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi)
 {
   int i, k;
-  *lo = INFINITY;
-  *hi = -INFINITY;
+  *lo = (double)INFINITY;
+  *hi = -(double)INFINITY;
   for (k = 0; k < ns; ++k)
     for (i = 0; i < s[k].n; ++i) {
       const double v = use_x ? s[k].x[i] : s[k].y[i];
@@ -49,8 +49,8 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
   if (f == NULL)
     return -1;
   /* the shared x range */
-  x0 = INFINITY;
-  x1 = -INFINITY;
+  x0 = (double)INFINITY;
+  x1 = -(double)INFINITY;
   for (p = 0; p < npanels; ++p) {
     double lo, hi;
     range(panels[p].series, panels[p].nseries, 1, &lo, &hi);

@@ -18,6 +18,8 @@ if(UNIX)
   target_link_libraries(pfam_testsupport PUBLIC m)
 endif()
 set_target_properties(pfam_testsupport PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+# POSIX: system() and the wait macros, for running the example programs
+target_compile_definitions(pfam_testsupport PRIVATE _POSIX_C_SOURCE=200809L)
 
 set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_brown rigid
     dynamics)
@@ -39,6 +41,15 @@ if(TARGET pfam-print)
   add_test(NAME cli COMMAND test_cli $<TARGET_FILE:pfam-print> ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
+# pfam-sim and pfam-fig6, run as a user would run them
+if(TARGET pfam-sim AND TARGET pfam-fig6)
+  add_executable(test_sim test_sim.c)
+  target_link_libraries(test_sim PRIVATE pfam_testsupport pfam_warnings)
+  set_target_properties(test_sim PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME sim COMMAND test_sim $<TARGET_FILE:pfam-sim> $<TARGET_FILE:pfam-fig6>
+           ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
   list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _pfam_abs_sources)
@@ -47,6 +58,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
                              ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(test_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(test_noalloc PRIVATE ${CMOCKA_LIBRARY} m pfam_warnings)
+  target_compile_definitions(test_noalloc PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_options(test_noalloc PRIVATE
     "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
   set_target_properties(test_noalloc PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

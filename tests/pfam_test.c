@@ -5,6 +5,8 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <sys/wait.h>
 
 #include "ref_barrows2002.h"
 
@@ -238,4 +240,33 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
     assert_status(fn(&c, &out), PFAM_EDOM);
     assert_untouched(&out);
   }
+}
+
+static void slurp(const char *path, char *buf, size_t n)
+{
+  FILE *f = fopen(path, "rb");
+  size_t got = 0;
+  if (f != NULL) {
+    got = fread(buf, 1, n - 1, f);
+    fclose(f);
+  }
+  buf[got] = '\0';
+}
+
+int pfamt_run(const char *prog, const char *args, const char *dir, const char *tag, char *out,
+              size_t nout, char *err, size_t nerr)
+{
+  char cmd[16384], op[4096], ep[4096];
+  int st, n;
+  snprintf(op, sizeof op, "%s/%s.out", dir, tag);
+  snprintf(ep, sizeof ep, "%s/%s.err", dir, tag);
+  n = snprintf(cmd, sizeof cmd, "\"%s\" %s >\"%s\" 2>\"%s\"", prog, args, op, ep);
+  if (n <= 0 || (size_t)n >= sizeof cmd)
+    return -1;
+  st = system(cmd);
+  slurp(op, out, nout);
+  slurp(ep, err, nerr);
+  if (st == -1 || !WIFEXITED(st))
+    return -1;
+  return WEXITSTATUS(st);
 }

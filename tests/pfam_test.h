@@ -75,4 +75,11 @@ pfam_canopy pfamt_paper_arched(void);
  * status and that the output is untouched. Used by each terms function. */
 typedef pfam_status (*pfamt_terms_fn)(const pfam_canopy *c, pfam_terms *out);
 void pfamt_check_bad_canopies(pfamt_terms_fn fn);
+/* Runs "prog args" through the shell with stdout and stderr captured in
+ * files under dir (named after tag), read back into out and err (NUL
+ * terminated, truncated to their sizes). Returns the exit status, or -1 if
+ * the program did not exit normally. POSIX: needs system() and wait macros. */
+int pfamt_run(const char *prog, const char *args, const char *dir, const char *tag, char *out,
+              size_t nout, char *err, size_t nerr);
+
 #endif /* PFAM_TEST_H */

@@ -8,37 +8,16 @@
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <sys/wait.h>
 
 #include "pfam_test.h"
 
 static const char *prog, *dir;
-static char out_path[4096], err_path[4096];
 static char out[65536], err[65536];
-
-static void slurp(const char *path, char *buf, size_t n)
-{
-  FILE *f = fopen(path, "rb");
-  size_t got = 0;
-  if (f != NULL) {
-    got = fread(buf, 1, n - 1, f);
-    fclose(f);
-  }
-  buf[got] = '\0';
-}
 
 /* Runs pfam-print with args; returns its exit status. */
 static int run(const char *args)
 {
-  char cmd[16384];
-  int st, n;
-  n = snprintf(cmd, sizeof cmd, "\"%s\" %s >\"%s\" 2>\"%s\"", prog, args, out_path, err_path);
-  assert_true(n > 0 && (size_t)n < sizeof cmd);
-  st = system(cmd);
-  slurp(out_path, out, sizeof out);
-  slurp(err_path, err, sizeof err);
-  assert_true(st != -1 && WIFEXITED(st));
-  return WEXITSTATUS(st);
+  return pfamt_run(prog, args, dir, "pfam-print", out, sizeof out, err, sizeof err);
 }
 
 /* --- a minimal JSON validator (RFC 8259 values) ------------------------- */
@@ -335,7 +314,5 @@ int main(int argc, char **argv)
   }
   prog = argv[1];
   dir = argv[2];
-  snprintf(out_path, sizeof out_path, "%s/pfam-print.out", dir);
-  snprintf(err_path, sizeof err_path, "%s/pfam-print.err", dir);
   return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
 }

@@ -70,6 +70,24 @@ static void exercise(void)
     assert_status(pfam_centres(&A, &pc, &rc), PFAM_OK);
     assert_status(pfam_centres(NULL, &pc, &rc), PFAM_EINVAL);
   }
+  {
+    const pfam_mat3 J = {{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+    const double v[3] = {9.0, 0.5, 3.0}, w[3] = {0.1, 0.2, -0.1}, z[3] = {0, 0, 0};
+    pfam_mat6 R;
+    double a[3], b[3];
+    assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+    assert_status(pfam_lissaman_brown_terms(&bad, &t), PFAM_ENONFINITE);
+    assert_status(pfam_rigid_matrix(5.0, o, &J, &R), PFAM_OK);
+    assert_status(pfam_rigid_matrix(-5.0, o, &J, &R), PFAM_EDOM);
+    assert_status(pfam_momentum(&A, v, w, a, b), PFAM_OK);
+    assert_status(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, a, b), PFAM_OK);
+    assert_status(pfam_nonlinear(&A, v, w, 8u, a, b), PFAM_EINVAL);
+    assert_status(pfam_accelerations(&R, &A, v, w, z, z, z, 0u, a, b), PFAM_OK);
+    assert_status(pfam_accelerations(&A, &A, v, w, z, z, z, 0u, a, b), PFAM_OK);
+    B = R;
+    B.m[0][0] = -1.0;
+    assert_status(pfam_accelerations(&B, &B, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+  }
   assert_non_null(pfam_strerror(PFAM_EDOM));
   assert_non_null(pfam_version());
 }
