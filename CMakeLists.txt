@@ -58,7 +58,8 @@ set(PFAM_SOURCES
   src/centres.c
   src/rigid.c
   src/dynamics.c
-  src/lissaman_brown.c)
+  src/lissaman_brown.c
+  src/ellipsoid.c)
 
 add_library(parafoil_am ${PFAM_SOURCES})
 add_library(parafoil_am::parafoil_am ALIAS parafoil_am)

@@ -22,7 +22,7 @@ set_target_properties(pfam_testsupport PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
 target_compile_definitions(pfam_testsupport PRIVATE _POSIX_C_SOURCE=200809L)
 
 set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_brown rigid
-    dynamics)
+    dynamics ellipsoid)
 foreach(topic IN LISTS PFAM_UNIT_TESTS)
   add_executable(test_${topic} test_${topic}.c)
   target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)

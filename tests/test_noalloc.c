@@ -88,6 +88,12 @@ static void exercise(void)
     B.m[0][0] = -1.0;
     assert_status(pfam_accelerations(&B, &B, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
   }
+  {
+    const double ax[3] = {1.5, 0.5, 0.075};
+    double r;
+    assert_status(pfam_ellipsoid_matrix(ax, 1.0, &A), PFAM_OK);
+    assert_status(pfam_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
+  }
   assert_non_null(pfam_strerror(PFAM_EDOM));
   assert_non_null(pfam_version());
 }

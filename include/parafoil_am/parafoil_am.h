@@ -22,5 +22,6 @@
 #include "terms.h"
 #include "matrix.h"
 #include "dynamics.h"
+#include "ellipsoid.h"
 
 #endif /* PARAFOIL_AM_H */

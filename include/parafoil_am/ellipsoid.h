@@ -1,0 +1,65 @@
+/**
+ * @file ellipsoid.h
+ * @brief The exact apparent mass of an ellipsoid in an unbounded ideal fluid:
+ *        the yardstick for panel methods and parametric models.
+ */
+#ifndef PARAFOIL_AM_ELLIPSOID_H
+#define PARAFOIL_AM_ELLIPSOID_H
+
+#include "defs.h"
+#include "status.h"
+#include "types.h"
+
+PFAM_BEGIN_DECLS
+
+/**
+ * @brief Apparent-mass matrix of an ellipsoid about its centre.
+ *
+ * Lamb, Hydrodynamics, sec. 373. With semi-axes a, b, c along x, y, z, the
+ * volume V = (4/3) pi a b c and
+ * alpha0 = (2/3) a b c R_D(b^2, c^2, a^2) (and cyclically beta0, gamma0;
+ * Carlson's symmetric integral, by the duplication algorithm):
+ * - m11 = alpha0 / (2 - alpha0) V, and cyclically;
+ * - I_x = (V/5) (b^2-c^2)^2 (gamma0-beta0) / [2(b^2-c^2) + (b^2+c^2)(beta0-gamma0)],
+ *   and cyclically.
+ * The matrix is diagonal in the body axes. The forms are rearranged with
+ * alpha0 + beta0 + gamma0 = 2 so that no difference of nearly equal numbers
+ * remains: results keep full precision down to axis ratios of 1e-6 and
+ * beyond.
+ *
+ * @param[in]  semi_axes  a, b, c > 0 [length].
+ * @param[in]  rho        fluid density > 0.
+ * @param[out] A          rho times diag(m11, m22, m33, I_x, I_y, I_z).
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer is NULL.
+ * @retval PFAM_ENONFINITE  an input is NaN or infinite.
+ * @retval PFAM_EDOM        a semi-axis or rho is <= 0, or the result would
+ *                          overflow or underflow to zero.
+ *
+ * Aliasing: @p semi_axes may point into @p A.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho,
+                                                          pfam_mat6 *A);
+
+/**
+ * @brief Carlson's symmetric elliptic integral of the second kind,
+ *        R_D(x, y, z) = (3/2) int_0^inf dt / ((t+z) sqrt((t+x)(t+y)(t+z))).
+ *
+ * Duplication algorithm (B. C. Carlson, "Numerical computation of real or
+ * complex elliptic integrals", Numer. Algorithms 10, 1995), to a relative
+ * error of a few ulps.
+ *
+ * @param[in]  x, y  >= 0, at most one of them zero.
+ * @param[in]  z     > 0.
+ * @param[out] out   R_D(x, y, z).
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      @p out is NULL.
+ * @retval PFAM_ENONFINITE  an argument is NaN or infinite.
+ * @retval PFAM_EDOM        an argument is outside the domain, or the value
+ *                          would overflow.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_carlson_rd(double x, double y, double z, double *out);
+
+PFAM_END_DECLS
+
+#endif /* PARAFOIL_AM_ELLIPSOID_H */

@@ -1,0 +1,238 @@
+/*
+ * test_ellipsoid.c: pfam_ellipsoid_matrix (Lamb, Hydrodynamics, sec. 373)
+ * and pfam_carlson_rd.
+ */
+#include <math.h>
+
+#include "pfam_test.h"
+
+static const double PI = 3.14159265358979323846;
+
+static pfam_mat6 ell(double a, double b, double c, double rho)
+{
+  const double s[3] = {a, b, c};
+  pfam_mat6 A;
+  assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+  return A;
+}
+
+/* Carlson's R_D: special values and published ones (Carlson 1995, sec. 3). */
+static void test_carlson_rd(void **state)
+{
+  double r;
+  (void)state;
+  assert_status(pfam_carlson_rd(2.0, 2.0, 2.0, &r), PFAM_OK);
+  assert_rel(r, pow(2.0, -1.5), TOL_16EPS); /* R_D(x,x,x) = x^-3/2 */
+  assert_status(pfam_carlson_rd(0.0, 3.0, 3.0, &r), PFAM_OK);
+  assert_rel(r, 3.0 * PI / (4.0 * pow(3.0, 1.5)), TOL_16EPS); /* R_D(0,y,y) = 3 pi/(4 y^3/2) */
+  assert_status(pfam_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
+  assert_rel(r, 1.7972103521034, 1e-13);
+  assert_status(pfam_carlson_rd(2.0, 3.0, 4.0, &r), PFAM_OK);
+  assert_rel(r, 0.16510527294261, 1e-13);
+  /* homogeneity of degree -3/2 */
+  {
+    double r1, r2;
+    assert_status(pfam_carlson_rd(0.3, 7.0, 2.0, &r1), PFAM_OK);
+    assert_status(pfam_carlson_rd(0.3e6, 7.0e6, 2.0e6, &r2), PFAM_OK);
+    assert_rel(r2, r1 * 1e-9, TOL_16EPS);
+  }
+  /* the coefficients of any ellipsoid sum to 2 */
+  {
+    const double a = 1.7, b = 0.4, c = 0.031;
+    double ra, rb, rc;
+    assert_status(pfam_carlson_rd(b * b, c * c, a * a, &ra), PFAM_OK);
+    assert_status(pfam_carlson_rd(c * c, a * a, b * b, &rb), PFAM_OK);
+    assert_status(pfam_carlson_rd(a * a, b * b, c * c, &rc), PFAM_OK);
+    assert_rel(2.0 / 3.0 * a * b * c * (ra + rb + rc), 2.0, TOL_16EPS);
+  }
+  r = 7.0;
+  assert_status(pfam_carlson_rd(0.0, 0.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(-1.0, 1.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(1.0, 1.0, 0.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
+  assert_status(pfam_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);
+  assert_status(pfam_carlson_rd(1.0, 1.0, 1.0, NULL), PFAM_EINVAL);
+  assert_true(r == 7.0);
+}
+
+/* The sphere: m = (2/3) pi r^3 rho, no rotational term (Lamb sec. 92). */
+static void test_sphere(void **state)
+{
+  const pfam_mat6 A = ell(1.3, 1.3, 1.3, 1.2);
+  int i, j;
+  (void)state;
+  for (i = 0; i < 3; ++i)
+    assert_rel(A.m[i][i], 2.0 / 3.0 * PI * 1.3 * 1.3 * 1.3 * 1.2, TOL_16EPS);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      if (i != j || i >= 3)
+        assert_true(A.m[i][j] == 0.0);
+}
+
+/* Prolate spheroids against Lamb's table (sec. 373): k1 = m_axial/V,
+ * k2 = m_transverse/V, k' = I/(V (a^2 + b^2)/5); half a unit in the last
+ * printed digit. */
+static void test_prolate_spheroids(void **state)
+{
+  static const struct {
+    double ratio, k1, k2, kp, h1, h2, hp;
+  } lamb[] = {
+      {2.0, 0.2100, 0.7042, 0.2394, 5e-5, 5e-5, 5e-5},
+      {4.0, 0.08156, 0.8598, 0.6079, 5e-6, 5e-5, 5e-5},
+      {10.0, 0.02071, 0.9602, 0.8835, 5e-6, 5e-5, 5e-5},
+  };
+  size_t k;
+  (void)state;
+  for (k = 0; k < sizeof lamb / sizeof lamb[0]; ++k) {
+    const double a = lamb[k].ratio, b = 1.0, V = 4.0 / 3.0 * PI * a * b * b;
+    const pfam_mat6 A = ell(a, b, b, 1.0);
+    assert_abs(A.m[0][0] / V, lamb[k].k1, lamb[k].h1);
+    assert_abs(A.m[1][1] / V, lamb[k].k2, lamb[k].h2);
+    assert_abs(A.m[2][2] / V, lamb[k].k2, lamb[k].h2);
+    assert_abs(A.m[4][4] / (V * (a * a + b * b) / 5.0), lamb[k].kp, lamb[k].hp);
+    assert_true(A.m[3][3] == 0.0); /* about its own axis */
+    assert_rel(A.m[4][4], A.m[5][5], TOL_16EPS);
+  }
+}
+
+/* complete elliptic integrals K(e), E(e) by the arithmetic-geometric mean
+ * (independent of Carlson's integrals): K = pi/(2 M), E = K (1 - sum 2^(n-1) c_n^2) */
+static void agm_KE(double e, double *K, double *E)
+{
+  double a = 1.0, g = sqrt(1.0 - e * e), c = e, sum = 0.5 * c * c, p = 0.5;
+  int n;
+  for (n = 0; n < 60 && fabs(a - g) > 1e-17 * a; ++n) {
+    const double an = 0.5 * (a + g);
+    c = 0.5 * (a - g);
+    g = sqrt(a * g);
+    a = an;
+    p *= 2.0;
+    sum += p * c * c;
+  }
+  *K = PI / (2.0 * a);
+  *E = *K * (1.0 - sum);
+}
+
+/* The thin elliptic disk (c -> 0) against its closed forms (the issue's
+ * formulas with K, E of modulus e), and the circle: 8 r^3/3, 16 r^5/45. */
+static void test_thin_disk(void **state)
+{
+  const double a = 2.0, b = 1.0, e2 = 1.0 - b * b / (a * a), e = sqrt(e2), t = 1e-9;
+  double K, E;
+  pfam_mat6 A;
+  (void)state;
+  agm_KE(e, &K, &E);
+  A = ell(a, b, t, 1.0);
+  assert_rel(A.m[2][2], 4.0 / 3.0 * PI * a * b * b / E, 1e-8);
+  assert_rel(A.m[3][3], 4.0 / 15.0 * PI * a * pow(b, 4) * e2 / ((1 + e2) * E - (1 - e2) * K), 1e-8);
+  assert_rel(A.m[4][4], 4.0 / 15.0 * PI * pow(a, 3) * b * b * e2 / ((2 * e2 - 1) * E + (1 - e2) * K),
+             1e-8);
+  A = ell(1.0, 1.0, t, 1.0);
+  assert_rel(A.m[2][2], 8.0 / 3.0, 1e-8);
+  assert_rel(A.m[3][3], 16.0 / 45.0, 1e-8);
+  assert_rel(A.m[4][4], 16.0 / 45.0, 1e-8);
+}
+
+/* No cancellation for thin bodies: the departure from the disk must fall in
+ * proportion to the thickness, from t/a = 1e-4 (where the O(t^2) terms have
+ * died out) down to 1e-10, far below the 1e-6 required. A formula that
+ * cancels shows a floor of rounding noise instead. */
+static void test_thin_precision(void **state)
+{
+  const double a = 2.0, b = 1.0, e2 = 0.75;
+  double K, E, disk[3], prev[3] = {0, 0, 0};
+  int n, k;
+  (void)state;
+  agm_KE(sqrt(e2), &K, &E);
+  disk[0] = 4.0 / 3.0 * PI * a * b * b / E;
+  disk[1] = 4.0 / 15.0 * PI * a * pow(b, 4) * e2 / ((1 + e2) * E - (1 - e2) * K);
+  disk[2] = 4.0 / 15.0 * PI * pow(a, 3) * b * b * e2 / ((2 * e2 - 1) * E + (1 - e2) * K);
+  for (n = 4; n <= 10; ++n) {
+    const double t = a * pow(10.0, -n);
+    const pfam_mat6 A = ell(a, b, t, 1.0);
+    const double got[3] = {A.m[2][2], A.m[3][3], A.m[4][4]};
+    for (k = 0; k < 3; ++k) {
+      const double dev = (got[k] - disk[k]) / disk[k];
+      if (n > 4)
+        assert_rel(dev / prev[k], 0.1, 0.01);
+      prev[k] = dev;
+    }
+  }
+}
+
+/* The paper's ellipsoid 3 : 1 : 0.15 (span along y): k_B = 4 m22/(pi t^2 c)
+ * = 0.331; VSAERO gave 0.33 (text after Eq. 40). */
+static void test_paper_kB(void **state)
+{
+  const pfam_mat6 A = ell(0.5, 1.5, 0.075, 1.0);
+  const double kB = 4.0 * A.m[1][1] / (PI * 0.15 * 0.15 * 1.0);
+  (void)state;
+  assert_abs(kB, 0.331, 5e-4);
+  assert_abs(kB, 0.33, 5e-3);
+}
+
+/* Lengths times s: masses s^3, inertias s^5; permuting the axes permutes the
+ * diagonal; linear in rho. */
+static void test_properties(void **state)
+{
+  const pfam_mat6 A = ell(3.0, 2.0, 1.0, 1.0), B = ell(6.0, 4.0, 2.0, 1.0);
+  const pfam_mat6 P = ell(1.0, 3.0, 2.0, 1.0), R = ell(3.0, 2.0, 1.0, 1.225);
+  int i;
+  (void)state;
+  for (i = 0; i < 3; ++i) {
+    assert_rel(B.m[i][i], 8.0 * A.m[i][i], TOL_16EPS);
+    assert_rel(B.m[3 + i][3 + i], 32.0 * A.m[3 + i][3 + i], TOL_16EPS);
+  }
+  for (i = 0; i < 6; ++i)
+    assert_rel(R.m[i][i], 1.225 * A.m[i][i], TOL_2EPS);
+  /* (a, b, c) = (3, 2, 1) -> (1, 3, 2): x takes c's role, y a's, z b's */
+  assert_rel(P.m[0][0], A.m[2][2], TOL_16EPS);
+  assert_rel(P.m[1][1], A.m[0][0], TOL_16EPS);
+  assert_rel(P.m[2][2], A.m[1][1], TOL_16EPS);
+  assert_rel(P.m[3][3], A.m[5][5], TOL_16EPS);
+  assert_rel(P.m[4][4], A.m[3][3], TOL_16EPS);
+  assert_rel(P.m[5][5], A.m[4][4], TOL_16EPS);
+  /* a longer body along x moves less fluid along x */
+  assert_true(A.m[0][0] < A.m[1][1] && A.m[1][1] < A.m[2][2]);
+}
+
+static void test_bad_input(void **state)
+{
+  const double ok[3] = {1.0, 2.0, 3.0};
+  const double nf[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
+  pfam_mat6 A;
+  int i, k;
+  (void)state;
+  pfamt_fill(&A, sizeof A);
+  assert_status(pfam_ellipsoid_matrix(NULL, 1.0, &A), PFAM_EINVAL);
+  assert_status(pfam_ellipsoid_matrix(ok, 1.0, NULL), PFAM_EINVAL);
+  for (k = 0; k < 3; ++k) {
+    assert_status(pfam_ellipsoid_matrix(ok, nf[k], &A), PFAM_ENONFINITE);
+    for (i = 0; i < 3; ++i) {
+      double s[3] = {1.0, 2.0, 3.0};
+      s[i] = nf[k];
+      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A), PFAM_ENONFINITE);
+      s[i] = k == 0 ? 0.0 : k == 1 ? -1.0 : -0.0;
+      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A), PFAM_EDOM);
+    }
+  }
+  assert_status(pfam_ellipsoid_matrix(ok, 0.0, &A), PFAM_EDOM);
+  assert_status(pfam_ellipsoid_matrix(ok, -1.0, &A), PFAM_EDOM);
+  {
+    const double huge[3] = {1e110, 1e110, 1e110}, tiny[3] = {1e-110, 1e-110, 1e-110};
+    assert_status(pfam_ellipsoid_matrix(huge, 1.0, &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(tiny, 1.0, &A), PFAM_EDOM);
+  }
+  assert_untouched(&A);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_carlson_rd),      cmocka_unit_test(test_sphere),
+      cmocka_unit_test(test_prolate_spheroids), cmocka_unit_test(test_thin_disk),
+      cmocka_unit_test(test_thin_precision),  cmocka_unit_test(test_paper_kB),
+      cmocka_unit_test(test_properties),      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests_name("ellipsoid", tests, NULL, NULL);
+}
