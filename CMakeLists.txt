@@ -84,6 +84,34 @@ if(UNIX)
   target_link_libraries(parafoil_am PRIVATE m)
 endif()
 
+# The optional panel module: potential flow about any closed surface. It
+# allocates (O(N^2) memory), so it is a library of its own.
+option(PFAM_BUILD_PANEL "Build the panel module libparafoil_am_panel" ON)
+if(PFAM_BUILD_PANEL)
+  add_library(parafoil_am_panel
+    src/panel_mesh.c
+    src/panel_influence.c
+    src/panel_solve.c
+    src/panel_obj.c)
+  add_library(parafoil_am::panel ALIAS parafoil_am_panel)
+  target_include_directories(parafoil_am_panel PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_definitions(parafoil_am_panel PRIVATE PFAM_BUILDING)
+  set_target_properties(parafoil_am_panel PROPERTIES
+    C_STANDARD 99
+    C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF
+    C_VISIBILITY_PRESET hidden
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}
+    EXPORT_NAME panel)
+  target_link_libraries(parafoil_am_panel PUBLIC parafoil_am PRIVATE $<BUILD_INTERFACE:pfam_warnings>)
+  if(UNIX)
+    target_link_libraries(parafoil_am_panel PRIVATE m)
+  endif()
+endif()
+
 if(PFAM_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -101,7 +129,11 @@ if(PFAM_INSTALL)
   include(CMakePackageConfigHelpers)
   set(PFAM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/parafoil_am")
 
-  install(TARGETS parafoil_am EXPORT parafoil_amTargets
+  set(_pfam_install_targets parafoil_am)
+  if(PFAM_BUILD_PANEL)
+    list(APPEND _pfam_install_targets parafoil_am_panel)
+  endif()
+  install(TARGETS ${_pfam_install_targets} EXPORT parafoil_amTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -150,4 +182,23 @@ Libs.private: -lm
   configure_file("${PROJECT_BINARY_DIR}/parafoil_am.pc.in" "${PROJECT_BINARY_DIR}/parafoil_am.pc" @ONLY)
   install(FILES "${PROJECT_BINARY_DIR}/parafoil_am.pc"
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  if(PFAM_BUILD_PANEL)
+    file(WRITE "${PROJECT_BINARY_DIR}/parafoil_am_panel.pc.in" [=[
+prefix=@CMAKE_INSTALL_PREFIX@
+libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
+includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
+
+Name: parafoil_am_panel
+Description: Panel-method apparent mass of closed surfaces (parafoil_am)
+Version: @PROJECT_VERSION@
+Requires: parafoil_am
+Cflags: -I${includedir}
+Libs: -L${libdir} -lparafoil_am_panel
+Libs.private: -lm
+]=])
+    configure_file("${PROJECT_BINARY_DIR}/parafoil_am_panel.pc.in"
+      "${PROJECT_BINARY_DIR}/parafoil_am_panel.pc" @ONLY)
+    install(FILES "${PROJECT_BINARY_DIR}/parafoil_am_panel.pc"
+      DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  endif()
 endif()

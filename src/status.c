@@ -21,6 +21,14 @@ const char *pfam_strerror(pfam_status s)
     return "finite input outside the model's domain";
   case PFAM_ENOTSPD:
     return "matrix is not symmetric positive definite";
+  case PFAM_ENOMEM:
+    return "out of memory";
+  case PFAM_EMESH:
+    return "malformed, open, misoriented or degenerate mesh";
+  case PFAM_EIO:
+    return "file cannot be read or written";
+  case PFAM_ECONVERGE:
+    return "iterative solver did not converge";
   default:
     return "unknown status";
   }

@@ -11,10 +11,11 @@
 
 static void test_strerror(void **state)
 {
-  const pfam_status codes[5] = {PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM, PFAM_ENOTSPD};
+  const pfam_status codes[9] = {PFAM_OK,     PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM,     PFAM_ENOTSPD,
+                                PFAM_ENOMEM, PFAM_EMESH,  PFAM_EIO,        PFAM_ECONVERGE};
   int i, j;
   (void)state;
-  for (i = 0; i < 5; ++i) {
+  for (i = 0; i < 9; ++i) {
     assert_non_null(pfam_strerror(codes[i]));
     assert_true(strlen(pfam_strerror(codes[i])) > 0);
     assert_string_not_equal(pfam_strerror(codes[i]), "unknown status");
@@ -22,13 +23,17 @@ static void test_strerror(void **state)
       assert_string_not_equal(pfam_strerror(codes[i]), pfam_strerror(codes[j]));
   }
   assert_string_equal(pfam_strerror((pfam_status)1), "unknown status");
-  assert_string_equal(pfam_strerror((pfam_status)-5), "unknown status");
+  assert_string_equal(pfam_strerror((pfam_status)-9), "unknown status");
   assert_string_equal(pfam_strerror((pfam_status)-1000000), "unknown status");
   assert_int_equal(PFAM_OK, 0);
   assert_int_equal(PFAM_EINVAL, -1);
   assert_int_equal(PFAM_ENONFINITE, -2);
   assert_int_equal(PFAM_EDOM, -3);
   assert_int_equal(PFAM_ENOTSPD, -4);
+  assert_int_equal(PFAM_ENOMEM, -5);
+  assert_int_equal(PFAM_EMESH, -6);
+  assert_int_equal(PFAM_EIO, -7);
+  assert_int_equal(PFAM_ECONVERGE, -8);
 }
 
 static void test_version(void **state)

@@ -16,14 +16,19 @@ PFAM_BEGIN_DECLS
  * anything, so whenever the status is not ::PFAM_OK every output is left
  * byte-for-byte as it was. When several inputs are bad, the first failing
  * check decides the code, in this order: ::PFAM_EINVAL, ::PFAM_ENONFINITE,
- * ::PFAM_EDOM, ::PFAM_ENOTSPD.
+ * ::PFAM_EDOM, ::PFAM_ENOTSPD. The codes from ::PFAM_ENOMEM on are returned by
+ * the optional panel module (parafoil_am/panel.h) only.
  */
 typedef enum pfam_status {
   PFAM_OK = 0,          /**< success */
   PFAM_EINVAL = -1,     /**< a NULL pointer or an unknown enum value or flag */
   PFAM_ENONFINITE = -2, /**< a NaN or infinite input */
   PFAM_EDOM = -3,       /**< a finite input outside the model's domain */
-  PFAM_ENOTSPD = -4     /**< a matrix that must be symmetric positive definite is not */
+  PFAM_ENOTSPD = -4,    /**< a matrix that must be symmetric positive definite is not */
+  PFAM_ENOMEM = -5,     /**< memory allocation failed (panel module only; the core never allocates) */
+  PFAM_EMESH = -6,      /**< a mesh that is malformed, open, inconsistently oriented or degenerate */
+  PFAM_EIO = -7,        /**< a file could not be read or written */
+  PFAM_ECONVERGE = -8   /**< an iterative solver did not converge */
 } pfam_status;
 
 /**

@@ -1,0 +1,242 @@
+/**
+ * @file panel.h
+ * @brief The optional panel module, libparafoil_am_panel: the potential-flow
+ *        apparent-mass matrix of any closed surface, as the paper's VSAERO
+ *        column, with meshes of canopies and ellipsoids and a Wavefront OBJ
+ *        reader and writer.
+ *
+ * Link with parafoil_am::panel (CMake) or -lparafoil_am_panel -lparafoil_am.
+ * Unlike the core library this module allocates: its memory is O(N^2) for N
+ * panels (8 N^2 bytes for the influence matrix; a quarter of that per half
+ * problem with the symmetry plane). Every allocation failure is reported as
+ * ::PFAM_ENOMEM, with nothing leaked. It keeps no global state and is
+ * reentrant; separate calls may run in separate threads.
+ *
+ * Method (docs/panel.md): constant-strength flat panels, the direct (Green's
+ * identity, Morino-type) formulation of the six unit-motion Neumann problems,
+ * collocation at panel centroids, exact flat-panel source and doublet
+ * integrals out to a chosen number of panel diameters, and
+ * A_kl = -rho sum_i phi_k,i b_l,i area_i.
+ */
+#ifndef PARAFOIL_AM_PANEL_H
+#define PARAFOIL_AM_PANEL_H
+
+#include <stddef.h>
+
+#include "defs.h"
+#include "status.h"
+#include "types.h"
+#include "canopy.h"
+
+PFAM_BEGIN_DECLS
+
+/**
+ * @brief A surface mesh of triangles and quadrilaterals.
+ *
+ * Vertex indices are 0-based. A face is a triangle when f[i][3] < 0. Faces
+ * are wound counter-clockwise seen from outside, so that the right-hand
+ * normal points out of the body, into the fluid. Meshes made by this module
+ * are released with pfam_mesh_free(); a caller may also fill the struct with
+ * arrays of its own and pass it to the functions that only read it.
+ */
+typedef struct pfam_mesh {
+  size_t nv;       /**< number of vertices */
+  size_t nf;       /**< number of faces */
+  double (*v)[3];  /**< vertices [length] */
+  long (*f)[4];    /**< faces: 3 or 4 vertex indices, f[i][3] < 0 for a triangle */
+} pfam_mesh;
+
+/** @brief Room for a human-readable reason, e.g. "edge 12-13 is used by 3 faces". */
+#define PFAM_WHY_LEN 256
+
+/**
+ * @brief Allocate a mesh with room for nv vertices and nf faces (contents
+ *        zero).
+ * @retval PFAM_OK, PFAM_EINVAL (NULL), PFAM_EDOM (nv or nf is 0 or too
+ *         large), PFAM_ENOMEM.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_alloc(size_t nv, size_t nf, pfam_mesh *m);
+
+/** @brief Release a mesh made by this module and zero the struct. NULL is a no-op. */
+PFAM_API void pfam_mesh_free(pfam_mesh *m);
+
+/**
+ * @brief Check that a mesh can be solved: indices in range, finite
+ *        coordinates, no degenerate face, every edge shared by exactly two
+ *        faces traversing it in opposite directions (closed and consistently
+ *        oriented), and a positive enclosed volume (normals outward).
+ *
+ * @param[in]  m    the mesh.
+ * @param[out] why  optional: on failure, the reason naming the face or edge
+ *                  (PFAM_WHY_LEN bytes). Untouched on success.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      @p m or its arrays are NULL.
+ * @retval PFAM_ENONFINITE  a vertex coordinate is NaN or infinite.
+ * @retval PFAM_EMESH       anything else listed above.
+ * @retval PFAM_ENOMEM
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_check(const pfam_mesh *m, char *why);
+
+/**
+ * @brief Mesh of the canopy of Barrows (2002), Figs. 3-5.
+ *
+ * - Elliptic sections of chord c and thickness t, at uniform angle around
+ *   the ellipse (clustered at the leading and trailing edges).
+ * - Ellipsoidal tip caps, semicircular in x = const planes: half-ellipsoids
+ *   of semi-axes (c/2, t/2, t/2) continuing the section at each tip.
+ * - Flat (Theta = 0): the constant section spans b - t, so that with the caps
+ *   the span is b. Arched (Theta > 0): the constant section lies on the arc
+ *   of radius R about the confluence point and half-angle Theta; the caps
+ *   continue it along the arc's tangent (b is then not used: the paper's
+ *   wing has 2 R sin(Theta) + t cos(Theta) = 2.99).
+ * - Spanwise stations in cosine spacing (clustered at the tips).
+ *
+ * Coordinates are body axes relative to the confluence point (canopy at
+ * negative z). Panels: n_around n_span quadrilaterals on the constant part
+ * and n_around n_tip on each cap (triangles at the cap apex).
+ *
+ * @param[in]  c         the canopy (see ::pfam_canopy; k_A, k_B, hstar unused).
+ * @param[in]  n_around  faces around a section, even, 8..4096.
+ * @param[in]  n_span    faces along the constant part, even, 2..4096.
+ * @param[in]  n_tip     rings on each cap, 1..256.
+ * @param[out] out       the mesh; release with pfam_mesh_free().
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM, PFAM_ENOMEM.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around,
+                                                     int n_span, int n_tip, pfam_mesh *out);
+
+/**
+ * @brief Mesh of an ellipsoid with semi-axes along x, y, z, centred at 0.
+ *
+ * Parametrised about a polar axis p (0 = x, 1 = y, 2 = z): the coordinate
+ * along p is s_p sin(psi), and the next two axes in cyclic order are
+ * s cos(psi) cos(phi) and s cos(psi) sin(phi), with uniform psi (n_along
+ * bands, triangles at the poles) and uniform phi (n_around). This clusters
+ * panels at the poles and, for a thin ellipsoid, at its edges. With
+ * n_along even there is a ring in the plane through the centre normal to p;
+ * with n_around divisible by 4 there are rings in the other two planes of
+ * symmetry, so that no face crosses the plane y = 0 (for the symmetry option
+ * of pfam_panel_solve()).
+ *
+ * @param[in]  semi_axes   a, b, c > 0.
+ * @param[in]  polar_axis  0, 1 or 2.
+ * @param[in]  n_around    even, 8..4096.
+ * @param[in]  n_along     2..4096.
+ * @param[out] out         the mesh; release with pfam_mesh_free().
+ * @retval PFAM_OK, PFAM_EINVAL (NULL, polar_axis), PFAM_ENONFINITE,
+ *         PFAM_EDOM, PFAM_ENOMEM.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis,
+                                                        int n_around, int n_along,
+                                                        pfam_mesh *out);
+
+/**
+ * @brief Read a Wavefront OBJ file: "v x y z" and "f a b c [d]" lines.
+ *
+ * Face entries may be "i", "i/t", "i//n" or "i/t/n"; negative indices count
+ * back from the last vertex. Faces of more than four vertices are split into
+ * a fan of triangles. Every other statement (vn, vt, g, o, s, usemtl,
+ * mtllib, comments) is ignored. The mesh is not checked: call
+ * pfam_mesh_check().
+ *
+ * @param[in]  path  the file.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason with its line number.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer is NULL.
+ * @retval PFAM_EIO         the file cannot be read.
+ * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite.
+ * @retval PFAM_EMESH       a malformed line, an index out of range, no faces.
+ * @retval PFAM_ENOMEM
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out,
+                                                       char *why);
+
+/** @brief As pfam_mesh_read_obj(), from the @p len bytes at @p text (no NUL needed). */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t len,
+                                                        pfam_mesh *out, char *why);
+
+/**
+ * @brief Write a mesh as Wavefront OBJ (17 significant digits).
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_EIO.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path);
+
+/** @brief Linear solver for the dense panel system. */
+typedef enum pfam_panel_solver {
+  PFAM_PANEL_GMRES = 0, /**< restarted GMRES, O(iterations N^2); the default */
+  PFAM_PANEL_LU = 1     /**< blocked LU with partial pivoting, O(N^3) */
+} pfam_panel_solver;
+
+/** @brief Progress callback: stage name and fraction done in [0, 1]. */
+typedef void (*pfam_panel_progress)(void *ctx, const char *stage, double fraction);
+
+/** @brief Options of pfam_panel_solve(); pfam_panel_defaults() fills them. */
+typedef struct pfam_panel_options {
+  pfam_panel_solver solver;    /**< default PFAM_PANEL_GMRES */
+  int symmetry;                /**< nonzero: use the plane y = 0 (mesh must be mirror-symmetric) */
+  double exact_diameters;      /**< exact integrals out to this many panel diameters, >= 7 (default 10; inf: all) */
+  double tolerance;            /**< GMRES relative residual, in (0, 1e-3] (default 1e-10) */
+  pfam_panel_progress progress; /**< optional, may be NULL */
+  void *progress_ctx;          /**< passed to progress */
+} pfam_panel_options;
+
+/** @brief The defaults: GMRES, no symmetry plane, 10 diameters, 1e-10. */
+PFAM_API pfam_panel_options pfam_panel_defaults(void);
+
+/** @brief Result and diagnostics of pfam_panel_solve(). */
+typedef struct pfam_panel_result {
+  pfam_mat6 A;              /**< the apparent-mass matrix about the reference point, symmetrised */
+  double asymmetry;         /**< max |A_ij - A_ji| / max |A_ij| before symmetrising: an error indicator */
+  size_t panels;            /**< panels in the mesh */
+  size_t unknowns;          /**< size of the largest linear system solved */
+  int iterations;           /**< GMRES iterations, summed over right-hand sides (0 for LU) */
+  size_t bytes;             /**< peak memory allocated */
+  double seconds_assembly;  /**< wall time to build the system */
+  double seconds_solve;     /**< wall time of the linear solves */
+  double seconds;           /**< total wall time */
+} pfam_panel_result;
+
+/**
+ * @brief The 6x6 apparent-mass matrix of a closed body about a point.
+ *
+ * @param[in]  m     the mesh; checked with pfam_mesh_check().
+ * @param[in]  ref   the reference point [length].
+ * @param[in]  rho   fluid density > 0.
+ * @param[in]  opt   options, or NULL for pfam_panel_defaults().
+ * @param[out] out   the matrix and diagnostics.
+ * @param[out] why   optional: on PFAM_EMESH, the reason.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer is NULL or an option is unknown.
+ * @retval PFAM_ENONFINITE  ref, rho or a vertex is NaN or infinite.
+ * @retval PFAM_EDOM        rho <= 0 or an option out of range.
+ * @retval PFAM_EMESH       see pfam_mesh_check(); with the symmetry plane,
+ *                          also a mesh that is not mirror-symmetric or has a
+ *                          panel across y = 0.
+ * @retval PFAM_ENOMEM
+ * @retval PFAM_ECONVERGE   GMRES did not reach the tolerance (try LU).
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3],
+                                                     double rho, const pfam_panel_options *opt,
+                                                     pfam_panel_result *out, char *why);
+
+/**
+ * @brief Richardson extrapolation of two panel results to N -> infinity.
+ *
+ * With an error that falls as N^-p (p = 1 for this method: the error goes
+ * as the panel area), A_inf = (N2^p A2 - N1^p A1) / (N2^p - N1^p). Pure; no
+ * allocation.
+ *
+ * @param[in]  A1, n1  the coarse result and its panel count.
+ * @param[in]  A2, n2  the fine result and its panel count, n2 != n1.
+ * @param[in]  p       the order, > 0 (1 for this method).
+ * @param[out] out     the extrapolated matrix. May alias A1 or A2.
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_panel_richardson(const pfam_mat6 *A1, double n1,
+                                                          const pfam_mat6 *A2, double n2,
+                                                          double p, pfam_mat6 *out);
+
+PFAM_END_DECLS
+
+#endif /* PARAFOIL_AM_PANEL_H */
