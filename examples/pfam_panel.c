@@ -1,0 +1,363 @@
+/*
+ * pfam-panel: the potential-flow apparent-mass matrix of a closed body by
+ * the panel method of libparafoil_am_panel (the paper's VSAERO column).
+ *
+ *   pfam-panel --mesh FILE.obj [--ref X,Y,Z] [--density RHO] [--format text|json]
+ *   pfam-panel --canopy [geometry flags of pfam-print] --panels N [--write-mesh OUT.obj]
+ *
+ * Exit status: 0 success, 1 a bad mesh or a value the library rejects,
+ * 2 a usage error.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <parafoil_am/panel.h>
+#include <parafoil_am/parafoil_am.h>
+
+#include "cli.h"
+
+#define PROG "pfam-panel"
+
+typedef struct options {
+  const char *mesh, *coarse, *write_mesh;
+  int canopy, panels, richardson, have_ref, json;
+  pfam_canopy c;
+  double ref[3], density;
+  pfam_panel_options po;
+} options;
+
+static void usage(FILE *f)
+{
+  fprintf(f,
+          "usage: " PROG " --mesh FILE.obj [options]\n"
+          "       " PROG " --canopy [geometry] --panels N [--write-mesh OUT.obj] [options]\n"
+          "The potential-flow apparent-mass matrix of a closed body (panel method).\n"
+          "\n"
+          "input (one of):\n"
+          "  --mesh FILE.obj     a closed, outward-wound surface (v and f lines)\n"
+          "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n"
+          "%s"
+          "  --panels N          about N panels (the paper used 1920)   [1920]\n"
+          "  --write-mesh FILE   also write the generated mesh as OBJ\n"
+          "reference point and density:\n"
+          "  --ref X,Y,Z         reference point, mesh coordinates (for --canopy the\n"
+          "                      confluence point is the origin)        [0,0,0]\n"
+          "  --density RHO       fluid density                          [1]\n"
+          "method:\n"
+          "  --symmetry          use the plane y = 0 (mirror-symmetric meshes)\n"
+          "  --solver gmres|lu   linear solver                          [gmres]\n"
+          "  --exact-diameters D exact panel integrals out to D diameters, >= 7 [10]\n"
+          "  --tolerance TOL     GMRES relative residual                [1e-10]\n"
+          "  --richardson        also solve a mesh of half the resolution and\n"
+          "                      extrapolate (--canopy; with --mesh give --coarse)\n"
+          "  --coarse FILE.obj   the coarser mesh for --richardson with --mesh\n"
+          "output:\n"
+          "  --format text|json                                         [text]\n"
+          "  --help\n"
+          "\n"
+          "Progress goes to stderr for runs longer than a second. Exit status: 0\n"
+          "success, 1 a bad mesh or a value the library rejects, 2 a usage error.\n",
+          pfam_cli_canopy_help);
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+  fprintf(stderr, PROG ": ");
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "\n");
+  usage(stderr);
+  return 2;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+  pfam_cli it;
+  int r;
+  it.argc = argc;
+  it.argv = argv;
+  it.i = 0;
+  while ((r = pfam_cli_next(&it)) != 0) {
+    const char *val;
+    int k;
+    double x;
+    if (r < 0)
+      return usage_error("unexpected argument '%s'", argv[it.i]);
+    if (strcmp(it.name, "--help") == 0) {
+      usage(stdout);
+      exit(0);
+    }
+    if (strcmp(it.name, "--canopy") == 0 || strcmp(it.name, "--symmetry") == 0 ||
+        strcmp(it.name, "--richardson") == 0) {
+      if (it.eq != NULL)
+        return usage_error("option '%s' takes no value", it.name);
+      if (it.name[2] == 'c')
+        o->canopy = 1;
+      else if (it.name[2] == 's')
+        o->po.symmetry = 1;
+      else
+        o->richardson = 1;
+      continue;
+    }
+    val = pfam_cli_value(&it);
+    if (val == NULL)
+      return usage_error("option '%s' needs a value (or is unknown)", it.name);
+    k = pfam_cli_canopy_flag(it.name, val, &o->c);
+    if (k < 0)
+      return usage_error("malformed value '%s'", val);
+    if (k > 0)
+      continue;
+    if (strcmp(it.name, "--mesh") == 0)
+      o->mesh = val;
+    else if (strcmp(it.name, "--coarse") == 0)
+      o->coarse = val;
+    else if (strcmp(it.name, "--write-mesh") == 0)
+      o->write_mesh = val;
+    else if (strcmp(it.name, "--ref") == 0) {
+      if (!pfam_cli_vec3(val, o->ref))
+        return usage_error("--ref wants X,Y,Z, got '%s'", val);
+      o->have_ref = 1;
+    } else if (strcmp(it.name, "--density") == 0) {
+      if (!pfam_cli_double(val, &o->density))
+        return usage_error("malformed number '%s'", val);
+    } else if (strcmp(it.name, "--panels") == 0) {
+      if (!pfam_cli_double(val, &x) || !(x >= 16 && x <= 2e6) || x != floor(x))
+        return usage_error("--panels wants a whole number from 16 to 2e6, got '%s'", val);
+      o->panels = (int)x;
+    } else if (strcmp(it.name, "--solver") == 0) {
+      if (strcmp(val, "gmres") == 0)
+        o->po.solver = PFAM_PANEL_GMRES;
+      else if (strcmp(val, "lu") == 0)
+        o->po.solver = PFAM_PANEL_LU;
+      else
+        return usage_error("--solver wants gmres or lu, got '%s'", val);
+    } else if (strcmp(it.name, "--exact-diameters") == 0) {
+      if (!pfam_cli_double(val, &o->po.exact_diameters))
+        return usage_error("malformed number '%s'", val);
+    } else if (strcmp(it.name, "--tolerance") == 0) {
+      if (!pfam_cli_double(val, &o->po.tolerance))
+        return usage_error("malformed number '%s'", val);
+    } else if (strcmp(it.name, "--format") == 0) {
+      if (strcmp(val, "text") == 0)
+        o->json = 0;
+      else if (strcmp(val, "json") == 0)
+        o->json = 1;
+      else
+        return usage_error("--format wants text or json, got '%s'", val);
+    } else
+      return usage_error("unknown option '%s'", it.name);
+  }
+  if ((o->mesh != NULL) == (o->canopy != 0))
+    return usage_error("%s", "give exactly one of --mesh FILE and --canopy");
+  if (o->coarse != NULL && (o->mesh == NULL || !o->richardson))
+    return usage_error("%s", "--coarse goes with --mesh and --richardson");
+  if (o->mesh != NULL && o->richardson && o->coarse == NULL)
+    return usage_error("%s", "--richardson with --mesh needs --coarse FILE");
+  if (o->write_mesh != NULL && !o->canopy)
+    return usage_error("%s", "--write-mesh goes with --canopy");
+  return 0;
+}
+
+/* progress on stderr, once the run has taken more than a second */
+typedef struct progress {
+  double t0, last;
+} progress;
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void on_progress(void *ctx, const char *stage, double f)
+{
+  progress *p = (progress *)ctx;
+  const double t = now();
+  if (t - p->t0 > 1.0 && t - p->last > 0.5) {
+    fprintf(stderr, PROG ": %s %3.0f%% (%.1f s)\n", stage, 100.0 * f, t - p->t0);
+    p->last = t;
+  }
+}
+
+/* panel counts for about n panels: n_around = n_span = 10 n_tip, so that
+ * n = 1.2 n_around^2 (the paper: 1600 + 2 x 160 = 1920) */
+static void counts(int n, int *na, int *ns, int *nt)
+{
+  int a = 2 * (int)floor(0.5 * sqrt(n / 1.2) + 0.5);
+  if (a < 8)
+    a = 8;
+  *na = a;
+  *ns = a;
+  *nt = a / 10 > 0 ? a / 10 : 1;
+}
+
+static int fail(const char *what, pfam_status s, const char *why)
+{
+  fprintf(stderr, PROG ": %s: %s%s%s\n", what, pfam_strerror(s), why[0] ? ": " : "", why);
+  return 1;
+}
+
+static void print_matrix_text(const char *title, const pfam_mat6 *A)
+{
+  static const char *const ax[6] = {"u", "v", "w", "p", "q", "r"};
+  int i, j;
+  printf("%s\n      ", title);
+  for (j = 0; j < 6; ++j)
+    printf(" %12s", ax[j]);
+  printf("\n");
+  for (i = 0; i < 6; ++i) {
+    printf("  %-3s ", ax[i]);
+    for (j = 0; j < 6; ++j)
+      printf(" %12.6g", A->m[i][j]);
+    printf("\n");
+  }
+}
+
+static void print_matrix_json(const pfam_mat6 *A)
+{
+  int i, j;
+  printf("[");
+  for (i = 0; i < 6; ++i) {
+    printf("%s[", i ? "," : "");
+    for (j = 0; j < 6; ++j)
+      printf("%s%.17g", j ? "," : "", A->m[i][j]);
+    printf("]");
+  }
+  printf("]");
+}
+
+int main(int argc, char **argv)
+{
+  options o;
+  pfam_mesh m = {0, 0, NULL, NULL}, mc = {0, 0, NULL, NULL};
+  pfam_panel_result res, coarse;
+  pfam_mat6 Rx;
+  progress prog;
+  char why[PFAM_WHY_LEN] = "";
+  pfam_status s;
+  int rc, have_centres = 0, have_param = 0;
+  double a_pc = 0.0, a_rc = 0.0;
+  pfam_terms param;
+  pfam_mat6 Ap;
+
+  memset(&o, 0, sizeof o);
+  o.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  o.density = 1.0;
+  o.panels = 1920;
+  o.po = pfam_panel_defaults();
+  if ((rc = parse_args(argc, argv, &o)) != 0)
+    return rc;
+  prog.t0 = now();
+  prog.last = 0.0;
+  o.po.progress = on_progress;
+  o.po.progress_ctx = &prog;
+
+  if (o.canopy) {
+    int na, ns, nt;
+    counts(o.panels, &na, &ns, &nt);
+    s = pfam_mesh_canopy(&o.c, na, ns, nt, &m);
+    if (s != PFAM_OK) {
+      const char *field = "canopy";
+      if (pfam_canopy_check(&o.c, &field) != PFAM_OK)
+        return fail(field, s, "");
+      return fail("canopy mesh", s, "");
+    }
+    if (o.richardson) {
+      s = pfam_mesh_canopy(&o.c, na / 2 + (na / 2) % 2, ns / 2 + (ns / 2) % 2,
+                           nt / 2 > 0 ? nt / 2 : 1, &mc);
+      if (s != PFAM_OK)
+        return fail("coarse canopy mesh", s, "");
+    }
+    if (o.write_mesh != NULL && (s = pfam_mesh_write_obj(&m, o.write_mesh)) != PFAM_OK)
+      return fail(o.write_mesh, s, "");
+  } else {
+    if ((s = pfam_mesh_read_obj(o.mesh, &m, why)) != PFAM_OK)
+      return fail(o.mesh, s, why);
+    if (o.coarse != NULL && (s = pfam_mesh_read_obj(o.coarse, &mc, why)) != PFAM_OK)
+      return fail(o.coarse, s, why);
+  }
+
+  s = pfam_panel_solve(&m, o.ref, o.density, &o.po, &res, why);
+  if (s != PFAM_OK) {
+    rc = fail(o.mesh != NULL ? o.mesh : "canopy", s, why);
+    goto out;
+  }
+  if (o.richardson) {
+    s = pfam_panel_solve(&mc, o.ref, o.density, &o.po, &coarse, why);
+    if (s != PFAM_OK) {
+      rc = fail(o.coarse != NULL ? o.coarse : "coarse canopy", s, why);
+      goto out;
+    }
+    s = pfam_panel_richardson(&coarse.A, (double)coarse.panels, &res.A, (double)res.panels, 1.0,
+                              &Rx);
+    if (s != PFAM_OK) {
+      rc = fail("Richardson extrapolation", s, "");
+      goto out;
+    }
+  }
+  {
+    const pfam_mat6 *A = o.richardson ? &Rx : &res.A;
+    if (o.ref[0] == 0.0 && o.ref[1] == 0.0 && o.ref[2] == 0.0)
+      have_centres = pfam_centres(A, &a_pc, &a_rc) == PFAM_OK;
+  }
+  if (o.canopy && pfam_arched_terms(&o.c, &param) == PFAM_OK &&
+      pfam_matrix(&param, o.density, o.ref, &Ap) == PFAM_OK)
+    have_param = 1;
+
+  if (o.json) {
+    printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
+    printf("\"A\":");
+    print_matrix_json(o.richardson ? &Rx : &res.A);
+    if (o.richardson) {
+      printf(",\"A_fine\":");
+      print_matrix_json(&res.A);
+      printf(",\"A_coarse\":");
+      print_matrix_json(&coarse.A);
+      printf(",\"panels_coarse\":%zu", coarse.panels);
+    }
+    printf(",\"panels\":%zu,\"unknowns\":%zu,\"asymmetry\":%.17g,\"iterations\":%d,"
+           "\"bytes\":%zu,\"seconds\":%.17g,\"seconds_assembly\":%.17g,\"seconds_solve\":%.17g,",
+           res.panels, res.unknowns, res.asymmetry, res.iterations, res.bytes, res.seconds,
+           res.seconds_assembly, res.seconds_solve);
+    printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g]", o.density, o.ref[0],
+           o.ref[1], o.ref[2]);
+    if (have_centres)
+      printf(",\"a_pc\":%.17g,\"a_rc\":%.17g", a_pc, a_rc);
+    if (have_param) {
+      printf(",\"parametric\":");
+      print_matrix_json(&Ap);
+    }
+    printf("}\n");
+  } else {
+    printf("parafoil_am %s: panel method, %s\n\n", pfam_version(),
+           o.canopy ? "canopy of Barrows (2002), Figs. 3-5" : o.mesh);
+    print_matrix_text(o.richardson ? "A, Richardson-extrapolated (rows and columns u v w p q r):"
+                                   : "A (rows and columns u v w p q r):",
+                      o.richardson ? &Rx : &res.A);
+    printf("\nabout (%g, %g, %g), density %g\n", o.ref[0], o.ref[1], o.ref[2], o.density);
+    if (have_centres)
+      printf("centres (Eqs. 56-57): a_pc = %.6g, a_rc = %.6g (heights above the origin)\n", a_pc,
+             a_rc);
+    if (have_param) {
+      printf("\n");
+      print_matrix_text("for comparison, the parametric model (Barrows arched, pfam_matrix):", &Ap);
+    }
+    printf("\ndiagnostics: %zu panels (%zu unknowns per system), asymmetry %.2e, "
+           "%d GMRES iterations,\n  %.3f s (assembly %.3f s, solve %.3f s), %.1f MB\n",
+           res.panels, res.unknowns, res.asymmetry, res.iterations, res.seconds,
+           res.seconds_assembly, res.seconds_solve, (double)res.bytes / 1e6);
+    if (o.richardson)
+      printf("  Richardson from %zu and %zu panels (error taken as O(1/N))\n", coarse.panels,
+             res.panels);
+  }
+  rc = 0;
+out:
+  pfam_mesh_free(&m);
+  pfam_mesh_free(&mc);
+  return rc;
+}
