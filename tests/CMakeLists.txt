@@ -50,6 +50,14 @@ if(TARGET pfam-sim AND TARGET pfam-fig6)
            ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
+# The panel module, on small meshes
+if(TARGET parafoil_am_panel)
+  add_executable(test_panel test_panel.c)
+  target_link_libraries(test_panel PRIVATE parafoil_am::panel pfam_testsupport pfam_warnings)
+  set_target_properties(test_panel PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME panel COMMAND test_panel ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
   list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _pfam_abs_sources)

@@ -88,7 +88,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_check(const pfam_mesh *m, char *wh
  *   the span is b. Arched (Theta > 0): the constant section lies on the arc
  *   of radius R about the confluence point and half-angle Theta; the caps
  *   continue it along the arc's tangent (b is then not used: the paper's
- *   wing has 2 R sin(Theta) + t cos(Theta) = 2.99).
+ *   wing spans 2 R sin(Theta) + t = 3.02 across its caps, "almost exactly 3").
  * - Spanwise stations in cosine spacing (clustered at the tips).
  *
  * Coordinates are body axes relative to the confluence point (canopy at
