@@ -56,6 +56,13 @@ if(TARGET parafoil_am_panel)
   target_link_libraries(test_panel PRIVATE parafoil_am::panel pfam_testsupport pfam_warnings)
   set_target_properties(test_panel PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME panel COMMAND test_panel ${CMAKE_CURRENT_BINARY_DIR})
+  if(TARGET pfam-panel)
+    add_executable(test_panel_cli test_panel_cli.c)
+    target_link_libraries(test_panel_cli PRIVATE pfam_testsupport pfam_warnings)
+    set_target_properties(test_panel_cli PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+    add_test(NAME panel_cli COMMAND test_panel_cli $<TARGET_FILE:pfam-panel>
+             ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endif()
 
 # No heap: the library's own sources, linked with allocation wrappers.

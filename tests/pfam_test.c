@@ -3,6 +3,7 @@
  */
 #include "pfam_test.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -270,3 +271,94 @@ int pfamt_run(const char *prog, const char *args, const char *dir, const char *t
     return -1;
   return WEXITSTATUS(st);
 }
+
+/* --- a minimal JSON validator (RFC 8259 values) ------------------------- */
+static const char *ws(const char *p)
+{
+  while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
+    ++p;
+  return p;
+}
+static const char *value(const char *p);
+static const char *string(const char *p)
+{
+  if (*p != '"')
+    return NULL;
+  for (++p; *p != '"'; ++p) {
+    if (*p == '\0' || (unsigned char)*p < 0x20)
+      return NULL;
+    if (*p == '\\' && *++p == '\0')
+      return NULL;
+  }
+  return p + 1;
+}
+static const char *number(const char *p)
+{
+  const char *s = p;
+  if (*p == '-')
+    ++p;
+  if (!isdigit((unsigned char)*p))
+    return NULL;
+  while (isdigit((unsigned char)*p) || *p == '.' || *p == 'e' || *p == 'E' || *p == '+' ||
+         *p == '-')
+    ++p;
+  return p > s ? p : NULL;
+}
+static const char *seq(const char *p, char close, int keyed)
+{
+  p = ws(p + 1);
+  if (*p == close)
+    return p + 1;
+  for (;;) {
+    if (keyed) {
+      if ((p = string(p)) == NULL)
+        return NULL;
+      p = ws(p);
+      if (*p++ != ':')
+        return NULL;
+    }
+    if ((p = value(ws(p))) == NULL)
+      return NULL;
+    p = ws(p);
+    if (*p == close)
+      return p + 1;
+    if (*p++ != ',')
+      return NULL;
+    p = ws(p);
+  }
+}
+static const char *value(const char *p)
+{
+  if (*p == '{')
+    return seq(p, '}', 1);
+  if (*p == '[')
+    return seq(p, ']', 0);
+  if (*p == '"')
+    return string(p);
+  if (strncmp(p, "true", 4) == 0 || strncmp(p, "null", 4) == 0)
+    return p + 4;
+  if (strncmp(p, "false", 5) == 0)
+    return p + 5;
+  return number(p);
+}
+/* exactly one JSON object, then only whitespace */
+int pfamt_json_object(const char *s)
+{
+  const char *p = ws(s);
+  if (*p != '{')
+    return 0;
+  p = value(p);
+  return p != NULL && *ws(p) == '\0';
+}
+
+/* the number after "key": */
+double pfamt_json_number(const char *s, const char *key)
+{
+  char pat[64];
+  const char *p;
+  snprintf(pat, sizeof pat, "\"%s\":", key);
+  p = strstr(s, pat);
+  assert_non_null(p);
+  return strtod(p + strlen(pat), NULL);
+}
+

@@ -82,4 +82,9 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn);
 int pfamt_run(const char *prog, const char *args, const char *dir, const char *tag, char *out,
               size_t nout, char *err, size_t nerr);
 
+/* 1 if s is exactly one JSON object (RFC 8259 values), then whitespace */
+int pfamt_json_object(const char *s);
+/* the number after the first "key": in s (asserts that the key is there) */
+double pfamt_json_number(const char *s, const char *key);
+
 #endif /* PFAM_TEST_H */

@@ -5,7 +5,6 @@
  * Every number printed in JSON and CSV (17 significant digits) must read back
  * as exactly the double the library computes for the same inputs.
  */
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -18,96 +17,6 @@ static char out[65536], err[65536];
 static int run(const char *args)
 {
   return pfamt_run(prog, args, dir, "pfam-print", out, sizeof out, err, sizeof err);
-}
-
-/* --- a minimal JSON validator (RFC 8259 values) ------------------------- */
-static const char *ws(const char *p)
-{
-  while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
-    ++p;
-  return p;
-}
-static const char *value(const char *p);
-static const char *string(const char *p)
-{
-  if (*p != '"')
-    return NULL;
-  for (++p; *p != '"'; ++p) {
-    if (*p == '\0' || (unsigned char)*p < 0x20)
-      return NULL;
-    if (*p == '\\' && *++p == '\0')
-      return NULL;
-  }
-  return p + 1;
-}
-static const char *number(const char *p)
-{
-  const char *s = p;
-  if (*p == '-')
-    ++p;
-  if (!isdigit((unsigned char)*p))
-    return NULL;
-  while (isdigit((unsigned char)*p) || *p == '.' || *p == 'e' || *p == 'E' || *p == '+' ||
-         *p == '-')
-    ++p;
-  return p > s ? p : NULL;
-}
-static const char *seq(const char *p, char close, int keyed)
-{
-  p = ws(p + 1);
-  if (*p == close)
-    return p + 1;
-  for (;;) {
-    if (keyed) {
-      if ((p = string(p)) == NULL)
-        return NULL;
-      p = ws(p);
-      if (*p++ != ':')
-        return NULL;
-    }
-    if ((p = value(ws(p))) == NULL)
-      return NULL;
-    p = ws(p);
-    if (*p == close)
-      return p + 1;
-    if (*p++ != ',')
-      return NULL;
-    p = ws(p);
-  }
-}
-static const char *value(const char *p)
-{
-  if (*p == '{')
-    return seq(p, '}', 1);
-  if (*p == '[')
-    return seq(p, ']', 0);
-  if (*p == '"')
-    return string(p);
-  if (strncmp(p, "true", 4) == 0 || strncmp(p, "null", 4) == 0)
-    return p + 4;
-  if (strncmp(p, "false", 5) == 0)
-    return p + 5;
-  return number(p);
-}
-/* exactly one JSON object, then only whitespace */
-static int one_json_object(const char *s)
-{
-  const char *p = ws(s);
-  if (*p != '{')
-    return 0;
-  p = value(p);
-  return p != NULL && *ws(p) == '\0';
-}
-
-/* the number after "key": */
-static double num_after(const char *s, const char *key)
-{
-  char pat[64];
-  const char *p;
-  snprintf(pat, sizeof pat, "\"%s\":", key);
-  p = strstr(s, pat);
-  assert_non_null(p);
-  return strtod(p + strlen(pat), NULL);
 }
 
 static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_terms *t,
@@ -154,20 +63,20 @@ static void test_json(void **state)
   assert_int_equal(run("--span 4 --chord=1.2 --thickness 0.2 --radius 3 --half-angle 0.5 "
                        "--hstar arc --kA 0.848 --density 1.225 --ref 0.1,-0.2,0.3 --format json"),
                    0);
-  assert_true(one_json_object(out));
+  assert_true(pfamt_json_object(out));
   expect(c, 0, 1.225, o, &t, &A);
   assert_non_null(strstr(out, "\"model\":\"arched\""));
   assert_non_null(strstr(out, "\"hstar\":\"arc\""));
-  assert_true(num_after(out, "m11") == t.m[0]);
-  assert_true(num_after(out, "m22") == t.m[1]);
-  assert_true(num_after(out, "m33") == t.m[2]);
-  assert_true(num_after(out, "I11") == t.I[0]);
-  assert_true(num_after(out, "I22") == t.I[1]);
-  assert_true(num_after(out, "I33") == t.I[2]);
-  assert_true(num_after(out, "a_pc") == t.a_pc);
-  assert_true(num_after(out, "a_rc") == t.a_rc);
-  assert_true(num_after(out, "density") == 1.225);
-  assert_true(num_after(out, "k_A") == 0.848);
+  assert_true(pfamt_json_number(out, "m11") == t.m[0]);
+  assert_true(pfamt_json_number(out, "m22") == t.m[1]);
+  assert_true(pfamt_json_number(out, "m33") == t.m[2]);
+  assert_true(pfamt_json_number(out, "I11") == t.I[0]);
+  assert_true(pfamt_json_number(out, "I22") == t.I[1]);
+  assert_true(pfamt_json_number(out, "I33") == t.I[2]);
+  assert_true(pfamt_json_number(out, "a_pc") == t.a_pc);
+  assert_true(pfamt_json_number(out, "a_rc") == t.a_rc);
+  assert_true(pfamt_json_number(out, "density") == 1.225);
+  assert_true(pfamt_json_number(out, "k_A") == 0.848);
   p = strstr(out, "\"A\":[");
   assert_non_null(p);
   p += 5;
@@ -193,14 +102,14 @@ static void test_flat_and_degrees(void **state)
   pfam_mat6 A;
   (void)state;
   assert_int_equal(run("--flat --format json"), 0);
-  assert_true(one_json_object(out));
+  assert_true(pfamt_json_object(out));
   assert_non_null(strstr(out, "\"model\":\"flat\""));
   expect(c, 1, 1.0, o, &t, &A);
-  assert_true(num_after(out, "m11") == t.m[0]);
-  assert_true(num_after(out, "arc_half_angle") == 0.0);
+  assert_true(pfamt_json_number(out, "m11") == t.m[0]);
+  assert_true(pfamt_json_number(out, "arc_half_angle") == 0.0);
 
   assert_int_equal(run("--half-angle-deg 90 --radius 1.5 --format json"), 0);
-  assert_rel(num_after(out, "arc_half_angle"), 1.5707963267948966, TOL_2EPS);
+  assert_rel(pfamt_json_number(out, "arc_half_angle"), 1.5707963267948966, TOL_2EPS);
 }
 
 /* --model: barrows (= arched), flat, lissaman-brown */
@@ -210,11 +119,11 @@ static void test_models(void **state)
   pfam_terms t;
   (void)state;
   assert_int_equal(run("--model lissaman-brown --format json"), 0);
-  assert_true(one_json_object(out));
+  assert_true(pfamt_json_object(out));
   assert_non_null(strstr(out, "\"model\":\"lissaman-brown\""));
   assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
-  assert_true(num_after(out, "m22") == t.m[1]);
-  assert_true(num_after(out, "a_rc") == t.a_rc);
+  assert_true(pfamt_json_number(out, "m22") == t.m[1]);
+  assert_true(pfamt_json_number(out, "a_rc") == t.a_rc);
   assert_int_equal(run("--model lissaman-brown"), 0);
   assert_non_null(strstr(out, "Lissaman and Brown (1993)"));
   assert_int_equal(run("--model barrows --format json"), 0);
