@@ -118,6 +118,9 @@ endif()
 
 if(PFAM_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
+  if(TARGET parafoil_am_panel AND TARGET pfam_example_support)
+    add_subdirectory(tests/validation)
+  endif()
 endif()
 
 if(PFAM_BUILD_TESTS)

@@ -1,0 +1,351 @@
+/*
+ * pfam-panel-validate: the accuracy and cost of the panel module at the
+ * resolutions the issue names (about 2000 and 8000 panels), which are too
+ * slow for CI. Prints Markdown tables (docs/validation.md) and exits 1 if any
+ * target is missed.
+ *
+ * usage: pfam-panel-validate [--quick] [--fig6 CSV SVG]
+ *   --quick  skip the 8000-panel runs (for a first look; the 8000-panel and
+ *            Richardson targets are then not checked)
+ *
+ * References: the exact ellipsoid (pfam_ellipsoid_matrix, Lamb sec. 373);
+ * the VSAERO columns of Tables 1 and 2 of Barrows (2002); Eq. 45 and
+ * Eq. 53 of the same paper.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <parafoil_am/panel.h>
+#include <parafoil_am/parafoil_am.h>
+
+#include "svgplot.h"
+
+static int failures;
+
+static void target(int ok, const char *what)
+{
+  if (!ok) {
+    printf("\n**TARGET MISSED: %s**\n", what);
+    ++failures;
+  }
+}
+
+static pfam_panel_result solve(const pfam_mesh *m, const double ref[3], int symmetry)
+{
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_result r;
+  char why[PFAM_WHY_LEN] = "";
+  pfam_status s;
+  o.symmetry = symmetry;
+  s = pfam_panel_solve(m, ref, 1.0, &o, &r, why);
+  if (s != PFAM_OK) {
+    fprintf(stderr, "pfam_panel_solve: %s: %s\n", pfam_strerror(s), why);
+    exit(2);
+  }
+  return r;
+}
+
+static pfam_mesh ell_mesh(const double ax[3], int na, int nl)
+{
+  pfam_mesh m;
+  int polar = 0, k;
+  for (k = 1; k < 3; ++k) /* the polar axis along the longest semi-axis */
+    if (ax[k] > ax[polar])
+      polar = k;
+  if (pfam_mesh_ellipsoid(ax, polar, na, nl, &m) != PFAM_OK)
+    exit(2);
+  return m;
+}
+
+static pfam_mesh canopy_mesh(const pfam_canopy *c, int na, int ns, int nt)
+{
+  pfam_mesh m;
+  if (pfam_mesh_canopy(c, na, ns, nt, &m) != PFAM_OK)
+    exit(2);
+  return m;
+}
+
+static double pct(double got, double want)
+{
+  return 100.0 * (got / want - 1.0);
+}
+
+static void sphere_table(void)
+{
+  static const int res[][2] = {{16, 12}, {32, 24}, {48, 36}, {64, 48}, {80, 64}};
+  const double ax[3] = {1, 1, 1}, zero[3] = {0, 0, 0};
+  const double exact = 2.0 / 3.0 * 3.14159265358979323846;
+  double last = 0.0;
+  size_t k;
+  printf("\n### Sphere, radius 1 (exact m = 2 pi / 3)\n\n");
+  printf("| panels | m11 (polar axis) | m22 | m33 | worst | time [s] | memory [MB] |\n");
+  printf("|---|---|---|---|---|---|---|\n");
+  for (k = 0; k < sizeof res / sizeof res[0]; ++k) {
+    pfam_mesh m = ell_mesh(ax, res[k][0], res[k][1]);
+    pfam_panel_result r = solve(&m, zero, 0);
+    double worst = 0.0;
+    int i;
+    for (i = 0; i < 3; ++i)
+      worst = fmax(worst, fabs(pct(r.A.m[i][i], exact)));
+    printf("| %zu | %+.3f%% | %+.3f%% | %+.3f%% | %.3f%% | %.2f | %.0f |\n", r.panels,
+           pct(r.A.m[0][0], exact), pct(r.A.m[1][1], exact), pct(r.A.m[2][2], exact), worst,
+           r.seconds, (double)r.bytes / 1e6);
+    last = worst;
+    pfam_mesh_free(&m);
+  }
+  target(last < 0.2, "sphere within 0.2% at about 5000 panels");
+}
+
+static void ellipsoid_table(const double ax[3], int quick)
+{
+  const double zero[3] = {0, 0, 0};
+  static const char *const names[6] = {"m11", "m22", "m33", "I11", "I22", "I33"};
+  pfam_mat6 E, R;
+  pfam_mesh m1 = ell_mesh(ax, 48, 40), m2;
+  pfam_panel_result r1 = solve(&m1, zero, 0), r2;
+  double w1 = 0.0, w2 = 0.0, wr = 0.0, off = 0.0;
+  int i, j;
+  if (pfam_ellipsoid_matrix(ax, 1.0, &E) != PFAM_OK)
+    exit(2);
+  if (!quick) {
+    m2 = ell_mesh(ax, 96, 80);
+    r2 = solve(&m2, zero, 0);
+    if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R) !=
+        PFAM_OK)
+      exit(2);
+  }
+  printf("\n### Ellipsoid (%g, %g, %g)\n\n", ax[0], ax[1], ax[2]);
+  printf("| term | exact | %zu panels | %s | %s |\n", r1.panels,
+         quick ? "-" : "7680 panels", quick ? "-" : "Richardson");
+  printf("|---|---|---|---|---|\n");
+  for (i = 0; i < 6; ++i) {
+    const double e1 = pct(r1.A.m[i][i], E.m[i][i]);
+    w1 = fmax(w1, fabs(e1));
+    if (!quick) {
+      const double e2 = pct(r2.A.m[i][i], E.m[i][i]), er = pct(R.m[i][i], E.m[i][i]);
+      w2 = fmax(w2, fabs(e2));
+      wr = fmax(wr, fabs(er));
+      printf("| %s | %.6g | %+.3f%% | %+.3f%% | %+.4f%% |\n", names[i], E.m[i][i], e1, e2, er);
+    } else {
+      printf("| %s | %.6g | %+.3f%% | - | - |\n", names[i], E.m[i][i], e1);
+    }
+    for (j = 0; j < 6; ++j)
+      if (i != j)
+        off = fmax(off, fabs(r1.A.m[i][j]) / E.m[i < 3 ? 2 : 5][i < 3 ? 2 : 5]);
+  }
+  printf("\nlargest off-diagonal term relative to the diagonal: %.1e; asymmetry %.1e; "
+         "%.2f s and %.0f MB at %zu panels",
+         off, r1.asymmetry, r1.seconds, (double)r1.bytes / 1e6, r1.panels);
+  if (!quick)
+    printf(", %.2f s and %.0f MB at %zu", r2.seconds, (double)r2.bytes / 1e6, r2.panels);
+  printf("\n");
+  target(w1 < 1.0, "ellipsoid within 1% at about 2000 panels");
+  target(off < 1e-9, "ellipsoid off-diagonal terms near 0");
+  if (!quick) {
+    target(w2 < 0.3, "ellipsoid within 0.3% at about 8000 panels");
+    target(wr < 0.05, "ellipsoid within 0.05% after Richardson");
+    pfam_mesh_free(&m2);
+  }
+  pfam_mesh_free(&m1);
+}
+
+/* the VSAERO columns of Tables 1 and 2 */
+static const double vs_flat[6] = {0.0466, 0.0176, 1.94, 1.041, 0.0646, 0.0257};
+static const double vs_arch[8] = {0.0503, 0.206, 1.90, 0.104, 0.0624, 0.0379, 2.38, 0.172};
+
+/* the eight parameters of a matrix about c (Eqs. 28, 29, 56, 57) */
+static void eight(const pfam_mat6 *A, double t[8])
+{
+  if (pfam_centres(A, &t[6], &t[7]) != PFAM_OK)
+    exit(2);
+  t[0] = A->m[0][0];
+  t[1] = A->m[1][1];
+  t[2] = A->m[2][2];
+  t[3] = A->m[3][3] - A->m[1][1] * t[7] * t[7]; /* I11 about the roll centre */
+  t[4] = A->m[4][4] - A->m[0][0] * t[6] * t[6]; /* I22 about the pitch centre */
+  t[5] = A->m[5][5];
+}
+
+static void wings(double *R2mf22)
+{
+  static const char *const names[8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
+  const double zero[3] = {0, 0, 0};
+  pfam_canopy flat = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_mesh mf = canopy_mesh(&flat, 40, 40, 4), mfc = canopy_mesh(&flat, 20, 20, 2);
+  pfam_mesh ma = canopy_mesh(&arch, 40, 40, 4), mac = canopy_mesh(&arch, 20, 20, 2);
+  pfam_panel_result rf = solve(&mf, zero, 1), rfc = solve(&mfc, zero, 1);
+  pfam_panel_result ra = solve(&ma, zero, 1), rac = solve(&mac, zero, 1);
+  pfam_mat6 Rf, Ra;
+  pfam_terms pf, pa;
+  double ta[8], tr[8], worst = 0.0;
+  int i;
+  if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf) ||
+      pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra) ||
+      pfam_flat_terms(&flat, &pf) || pfam_arched_terms(&arch, &pa))
+    exit(2);
+
+  printf("\n### The flat wing (Table 1), about its centroid: %zu panels, symmetry plane\n\n",
+         rf.panels);
+  printf("| term | VSAERO | panel, %zu | Richardson (%zu, %zu) | panel vs VSAERO | "
+         "approximation (Eqs. 34-39) |\n",
+         rf.panels, rfc.panels, rf.panels);
+  printf("|---|---|---|---|---|---|\n");
+  for (i = 0; i < 6; ++i) {
+    const double got = rf.A.m[i][i];
+    const double app = i < 3 ? pf.m[i] : pf.I[i - 3];
+    worst = fmax(worst, fabs(pct(got, vs_flat[i])));
+    printf("| %s | %.4g | %.5g | %.5g | %+.1f%% | %.4g |\n", names[i], vs_flat[i], got,
+           Rf.m[i][i], pct(got, vs_flat[i]), app);
+  }
+  target(worst < 3.0, "flat wing within a few percent of VSAERO");
+
+  eight(&ra.A, ta);
+  eight(&Ra, tr);
+  worst = 0.0;
+  printf("\n### The arched wing (Table 2), about the confluence point: %zu panels, "
+         "symmetry plane\n\n",
+         ra.panels);
+  printf("| term | VSAERO | panel, %zu | Richardson (%zu, %zu) | panel vs VSAERO | "
+         "approximation (Eqs. 43-55) |\n",
+         ra.panels, rac.panels, ra.panels);
+  printf("|---|---|---|---|---|---|\n");
+  for (i = 0; i < 8; ++i) {
+    const double app = i < 3 ? pa.m[i] : i < 6 ? pa.I[i - 3] : i == 6 ? pa.a_pc : pa.a_rc;
+    worst = fmax(worst, fabs(pct(ta[i], vs_arch[i])));
+    printf("| %s | %.4g | %.5g | %.5g | %+.1f%% | %.4g |\n", names[i], vs_arch[i], ta[i], tr[i],
+           pct(ta[i], vs_arch[i]), app);
+  }
+  target(worst < 3.0, "arched wing within a few percent of VSAERO");
+
+  /* Eq. 45: the arched wing rolling about c against the flat wing sliding */
+  *R2mf22 = 2.5 * 2.5 * rf.A.m[1][1];
+  printf("\nEq. 45: J_c11 of the arched wing = %.5f; R^2 m_f22 of the flat wing = %.5f "
+         "(difference %.5f; Richardson: %.5f and %.5f)\n",
+         ra.A.m[3][3], *R2mf22, ra.A.m[3][3] - *R2mf22, Ra.m[3][3], 2.5 * 2.5 * Rf.m[1][1]);
+  target(fabs(ra.A.m[3][3] - *R2mf22) < 5e-4, "Eq. 45 to three decimal places");
+  pfam_mesh_free(&mf);
+  pfam_mesh_free(&mfc);
+  pfam_mesh_free(&ma);
+  pfam_mesh_free(&mac);
+}
+
+static void cost_table(int quick)
+{
+  static const int na[] = {20, 40, 60, 80};
+  const double zero[3] = {0, 0, 0};
+  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  size_t k;
+  printf("\n### Cost against N (the arched canopy, GMRES, one core)\n\n");
+  printf("| panels | symmetry plane | assembly [s] | solve [s] | total [s] | GMRES iterations | "
+         "memory [MB] | m22 | I11 about c |\n");
+  printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (k = 0; k < sizeof na / sizeof na[0]; ++k) {
+    int sym;
+    if (quick && na[k] > 40)
+      break;
+    for (sym = 0; sym < 2; ++sym) {
+      pfam_mesh m = canopy_mesh(&arch, na[k], na[k], na[k] / 10);
+      pfam_panel_result r = solve(&m, zero, sym);
+      printf("| %zu | %s | %.2f | %.2f | %.2f | %d | %.0f | %.5f | %.5f |\n", r.panels,
+             sym ? "yes" : "no", r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations,
+             (double)r.bytes / 1e6, r.A.m[1][1], r.A.m[3][3]);
+      if (na[k] == 40 && !sym)
+        target(r.seconds < 1.5, "about 2000 panels in under 1.5 s");
+      if (na[k] == 80 && !sym)
+        target(r.seconds < 60.0, "about 8000 panels in under 60 s");
+      pfam_mesh_free(&m);
+    }
+  }
+}
+
+/* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15,
+ * Theta = asin(b/2R) for both (the central arc spans b; caps beyond) */
+static void fig6(const char *csv, const char *svg)
+{
+  enum { NPT = 11 };
+  static const double ratios[NPT] = {0.5, 0.6, 0.7, 0.8333, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0};
+  double x[NPT], eq53[NPT], panel[NPT], flat[NPT];
+  const double zero[3] = {0, 0, 0};
+  pfam_terms ft;
+  pfam_canopy fc = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  FILE *f;
+  int i;
+  if (pfam_flat_terms(&fc, &ft) != PFAM_OK)
+    exit(2);
+  {
+    pfam_mesh m = canopy_mesh(&fc, 40, 40, 4);
+    pfam_panel_result r = solve(&m, zero, 1);
+    for (i = 0; i < NPT; ++i)
+      flat[i] = r.A.m[3][3];
+    pfam_mesh_free(&m);
+  }
+  printf("\n### Fig. 6 extended: I11 about the roll centre, panel code (1920 panels) and "
+         "Eq. 53\n\n| R/b | Theta [rad] | panel | Eq. 53 | Eq. 53 vs panel |\n|---|---|---|---|---|\n");
+  for (i = 0; i < NPT; ++i) {
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 3.0 * ratios[i], 0.0);
+    pfam_terms t;
+    pfam_mesh m;
+    pfam_panel_result r;
+    double e[8];
+    c.arc_half_angle = asin(fmin(1.0, 0.5 / ratios[i]));
+    if (pfam_arched_terms(&c, &t) != PFAM_OK)
+      exit(2);
+    m = canopy_mesh(&c, 40, 40, 4);
+    r = solve(&m, zero, 1);
+    eight(&r.A, e);
+    x[i] = ratios[i];
+    eq53[i] = t.I[0];
+    panel[i] = e[3];
+    printf("| %.4g | %.4f | %.5f | %.5f | %+.0f%% |\n", ratios[i], c.arc_half_angle, e[3],
+           t.I[0], pct(t.I[0], e[3]));
+    pfam_mesh_free(&m);
+  }
+  if (csv != NULL && (f = fopen(csv, "w")) != NULL) {
+    fprintf(f, "R_over_b,I11_panel,I11_eq53,I_f11_flat_panel\n");
+    for (i = 0; i < NPT; ++i)
+      fprintf(f, "%.6g,%.9g,%.9g,%.9g\n", x[i], panel[i], eq53[i], flat[i]);
+    fclose(f);
+  }
+  if (svg != NULL) {
+    const svg_series s[3] = {{"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0},
+                             {"Eq. 53", "#d62728", x, eq53, NPT, 0},
+                             {"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1}};
+    const svg_panel p = {"I11 about the roll centre / rho", s, 3};
+    if (svg_write(svg, "Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b", &p,
+                  1) != 0)
+      fprintf(stderr, "cannot write %s\n", svg);
+  }
+}
+
+int main(int argc, char **argv)
+{
+  const double e1[3] = {3, 2, 1}, e2[3] = {1.5, 0.5, 0.075};
+  const char *csv = NULL, *svg = NULL;
+  double R2mf22;
+  int quick = 0, i;
+  for (i = 1; i < argc; ++i) {
+    if (strcmp(argv[i], "--quick") == 0)
+      quick = 1;
+    else if (strcmp(argv[i], "--fig6") == 0 && i + 2 < argc) {
+      csv = argv[++i];
+      svg = argv[++i];
+    } else {
+      fprintf(stderr, "usage: pfam-panel-validate [--quick] [--fig6 CSV SVG]\n");
+      return 2;
+    }
+  }
+  printf("## Panel method validation (parafoil_am %s)\n", pfam_version());
+  sphere_table();
+  ellipsoid_table(e1, quick);
+  ellipsoid_table(e2, quick);
+  wings(&R2mf22);
+  cost_table(quick);
+  if (csv != NULL)
+    fig6(csv, svg);
+  printf("\n%s: %d target%s missed\n", failures ? "FAILED" : "passed", failures,
+         failures == 1 ? "" : "s");
+  return failures ? 1 : 0;
+}
