@@ -13,3 +13,7 @@ endif()
 
 add_executable(consumer consumer.c)
 target_link_libraries(consumer PRIVATE parafoil_am::parafoil_am m)
+
+# the panel module, through the same package
+add_executable(consumer_panel consumer_panel.c)
+target_link_libraries(consumer_panel PRIVATE parafoil_am::panel m)
