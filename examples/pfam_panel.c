@@ -257,29 +257,43 @@ int main(int argc, char **argv)
   o.po.progress = on_progress;
   o.po.progress_ctx = &prog;
 
+  rc = 1; /* every early exit below goes through out: */
   if (o.canopy) {
     int na, ns, nt;
     counts(o.panels, &na, &ns, &nt);
     s = pfam_mesh_canopy(&o.c, na, ns, nt, &m);
     if (s != PFAM_OK) {
       const char *field = "canopy";
-      if (pfam_canopy_check(&o.c, &field) != PFAM_OK)
-        return fail(field, s, "");
-      return fail("canopy mesh", s, "");
+      fail(pfam_canopy_check(&o.c, &field) != PFAM_OK ? field : "canopy mesh", s, "");
+      goto out;
     }
     if (o.richardson) {
-      s = pfam_mesh_canopy(&o.c, na / 2 + (na / 2) % 2, ns / 2 + (ns / 2) % 2,
-                           nt / 2 > 0 ? nt / 2 : 1, &mc);
-      if (s != PFAM_OK)
-        return fail("coarse canopy mesh", s, "");
+      /* half the resolution each way, within the generator's limits */
+      const int ca = na / 2 + (na / 2) % 2, cs = ns / 2 + (ns / 2) % 2;
+      if (ca < 8 || cs < 2) {
+        fprintf(stderr, PROG ": --richardson needs --panels of at least 300 (a coarser mesh of "
+                        "half the resolution)\n");
+        goto out;
+      }
+      s = pfam_mesh_canopy(&o.c, ca, cs, nt / 2 > 0 ? nt / 2 : 1, &mc);
+      if (s != PFAM_OK) {
+        fail("coarse canopy mesh", s, "");
+        goto out;
+      }
     }
-    if (o.write_mesh != NULL && (s = pfam_mesh_write_obj(&m, o.write_mesh)) != PFAM_OK)
-      return fail(o.write_mesh, s, "");
+    if (o.write_mesh != NULL && (s = pfam_mesh_write_obj(&m, o.write_mesh)) != PFAM_OK) {
+      fail(o.write_mesh, s, "");
+      goto out;
+    }
   } else {
-    if ((s = pfam_mesh_read_obj(o.mesh, &m, why)) != PFAM_OK)
-      return fail(o.mesh, s, why);
-    if (o.coarse != NULL && (s = pfam_mesh_read_obj(o.coarse, &mc, why)) != PFAM_OK)
-      return fail(o.coarse, s, why);
+    if ((s = pfam_mesh_read_obj(o.mesh, &m, why)) != PFAM_OK) {
+      fail(o.mesh, s, why);
+      goto out;
+    }
+    if (o.coarse != NULL && (s = pfam_mesh_read_obj(o.coarse, &mc, why)) != PFAM_OK) {
+      fail(o.coarse, s, why);
+      goto out;
+    }
   }
 
   s = pfam_panel_solve(&m, o.ref, o.density, &o.po, &res, why);

@@ -140,7 +140,8 @@ static void test_usage_and_values(void **state)
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
-                          "--canopy --panels 100 --tolerance 0"};
+                          "--canopy --panels 100 --tolerance 0",
+                          "--canopy --panels 200 --richardson"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
