@@ -1,6 +1,9 @@
 # Tests: cmocka unit tests, one executable per topic, plus the checks of the
 # example program, the no-allocation proof and a C++ consumer.
 
+list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE
+     _pfam_abs_sources_for_python)
+
 find_path(CMOCKA_INCLUDE_DIR cmocka.h)
 find_library(CMOCKA_LIBRARY cmocka)
 if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
@@ -63,6 +66,32 @@ if(TARGET parafoil_am_panel)
     add_test(NAME panel_cli COMMAND test_panel_cli $<TARGET_FILE:pfam-panel>
              ${CMAKE_CURRENT_BINARY_DIR})
   endif()
+endif()
+
+# The Python wrapper (examples/python), when python3 exists: its numbers
+# against the C library's, and its exceptions. It needs a shared library; a
+# static build makes one from the same sources for the test.
+find_program(PFAM_PYTHON3 NAMES python3)
+if(PFAM_PYTHON3)
+  if(BUILD_SHARED_LIBS)
+    set(_pfam_pylib parafoil_am)
+  else()
+    add_library(pfam_python_lib SHARED ${_pfam_abs_sources_for_python})
+    target_include_directories(pfam_python_lib PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    target_compile_definitions(pfam_python_lib PRIVATE PFAM_BUILDING PUBLIC PFAM_SHARED)
+    set_target_properties(pfam_python_lib PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+                          C_VISIBILITY_PRESET hidden OUTPUT_NAME parafoil_am
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+    target_link_libraries(pfam_python_lib PRIVATE m)
+    set(_pfam_pylib pfam_python_lib)
+  endif()
+  add_executable(pfam_reference python/pfam_reference.c)
+  target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
+  set_target_properties(pfam_reference PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  add_test(NAME python COMMAND ${PFAM_PYTHON3} -m unittest -v test_parafoil_am
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PFAM_LIBRARY=$<TARGET_FILE:${_pfam_pylib}>;PFAM_REFERENCE=$<TARGET_FILE:pfam_reference>;PYTHONPATH=${PROJECT_SOURCE_DIR}/examples/python")
 endif()
 
 # No heap: the library's own sources, linked with allocation wrappers.
