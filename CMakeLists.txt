@@ -25,6 +25,7 @@ option(PFAM_BUILD_EXAMPLES "Build the example programs" ${PFAM_TOP_LEVEL})
 option(PFAM_BUILD_BENCHMARKS "Build the benchmark programs" ${PFAM_TOP_LEVEL})
 option(PFAM_WARNINGS_AS_ERRORS "Turn compiler warnings into errors" OFF)
 option(PFAM_INSTALL "Generate the install target" ${PFAM_TOP_LEVEL})
+option(PFAM_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -121,6 +122,13 @@ if(PFAM_BUILD_BENCHMARKS)
   if(TARGET parafoil_am_panel AND TARGET pfam_example_support)
     add_subdirectory(tests/validation)
   endif()
+endif()
+
+if(PFAM_BUILD_FUZZERS)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PFAM_BUILD_FUZZERS needs clang (libFuzzer)")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(PFAM_BUILD_TESTS)

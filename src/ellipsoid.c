@@ -59,8 +59,8 @@ pfam_status pfam_carlson_rd(double x, double y, double z, double *out)
   if (x < 0.0 || y < 0.0 || !(z > 0.0) || (x == 0.0 && y == 0.0))
     return PFAM_EDOM;
   r = rd(x, y, z);
-  if (!isfinite(r))
-    return PFAM_EDOM;
+  if (!isfinite(r) || !(r > 0.0))
+    return PFAM_EDOM; /* overflow, or underflow of a positive value to 0 (fuzzing found it) */
   *out = r;
   return PFAM_OK;
 }

@@ -25,14 +25,15 @@ static int spd3(const double J[3][3])
 
 /*
  * pfam_rigid_matrix: Eq. 59, A_oR = [m I, -m r^x; m r^x, J_oR] with
- * J_oR = J_cg - m r^x r^x = J_cg + m (|r|^2 I - r r^T).
+ * J_oR = J_cg - m r^x r^x = J_cg + m (|r|^2 I - r r^T), with the diagonal
+ * m (|r|^2 - r_i^2) evaluated as m times the other two squares.
  * The symmetric part of J_cg is used; the result is exactly symmetric.
  */
 pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3 *J_cg,
                               pfam_mat6 *A_o)
 {
   pfam_mat6 A;
-  double J[3][3], r[3], rr;
+  double J[3][3], r[3], mr[3];
   int i, j;
 
   if (r_cg == NULL || J_cg == NULL || A_o == NULL)
@@ -51,21 +52,29 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
   r[0] = r_cg[0];
   r[1] = r_cg[1];
   r[2] = r_cg[2];
-  rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
 
+  /* m r first: the coupling block uses it, and the inertia block built from
+   * the same products stays consistent with it at any magnitude (r_j^2 alone
+   * can underflow where m r_j r_j does not: found by fuzzing) */
+  for (i = 0; i < 3; ++i)
+    mr[i] = mass * r[i];
   memset(&A, 0, sizeof A);
   for (i = 0; i < 3; ++i)
     A.m[i][i] = mass;
   /* upper-right block -m r^x, lower-left its transpose m r^x */
-  A.m[0][4] = mass * r[2];
-  A.m[0][5] = -mass * r[1];
-  A.m[1][3] = -mass * r[2];
-  A.m[1][5] = mass * r[0];
-  A.m[2][3] = mass * r[1];
-  A.m[2][4] = -mass * r[0];
+  A.m[0][4] = mr[2];
+  A.m[0][5] = -mr[1];
+  A.m[1][3] = -mr[2];
+  A.m[1][5] = mr[0];
+  A.m[2][3] = mr[1];
+  A.m[2][4] = -mr[0];
+  /* the diagonal as m times the sum of the other two squares: |r|^2 - r_i^2
+   * cancels when r lies nearly along axis i (also found by fuzzing) */
   for (i = 0; i < 3; ++i)
     for (j = i; j < 3; ++j)
-      A.m[3 + i][3 + j] = J[i][j] + mass * ((i == j ? rr : 0.0) - r[i] * r[j]);
+      A.m[3 + i][3 + j] = J[i][j] + (i == j ? mr[(i + 1) % 3] * r[(i + 1) % 3] +
+                                                  mr[(i + 2) % 3] * r[(i + 2) % 3]
+                                            : -mr[i] * r[j]);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < i; ++j)
       A.m[i][j] = A.m[j][i];

@@ -52,6 +52,10 @@ static void test_carlson_rd(void **state)
   assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
   assert_status(pfam_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);
   assert_status(pfam_carlson_rd(1.0, 1.0, 1.0, NULL), PFAM_EINVAL);
+  /* a value that underflows to 0 (found by fuzz_core) */
+  assert_status(pfam_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303,
+                                2.075787209226805e+301, &r),
+                PFAM_EDOM);
   assert_true(r == 7.0);
 }
 

@@ -82,6 +82,26 @@ static void test_near_symmetric(void **state)
   assert_true(pfamt_asym(&A) == 0.0);
 }
 
+/* A centre of mass almost on an axis: the parallel-axis diagonal is
+ * m (r_j^2 + r_k^2), not |r|^2 - r_i^2, which cancels (found by fuzz_core). */
+static void test_offset_along_an_axis(void **state)
+{
+  const double r[3] = {0.05, 0.0, 4.86e-63};
+  const pfam_mat3 J = {{{1e-300, 0, 0}, {0, 1e-300, 0}, {0, 0, 1e-300}}};
+  pfam_mat6 A;
+  (void)state;
+  assert_status(pfam_rigid_matrix(12.0, r, &J, &A), PFAM_OK);
+  assert_rel(A.m[3][3], 1e-300 + 12.0 * r[2] * r[2], TOL_16EPS);
+  assert_true(fabs(A.m[3][5]) <= sqrt(A.m[3][3]) * sqrt(A.m[5][5]) * (1.0 + 1e-12));
+  /* a huge mass with a tiny offset: m r^2 must not underflow in r^2 first */
+  {
+    const double r2[3] = {0.0, -2.35e-185, 0.0};
+    assert_status(pfam_rigid_matrix(5.5e303, r2, &J, &A), PFAM_OK);
+    assert_rel(A.m[3][3], 1e-300 + 5.5e303 * -2.35e-185 * -2.35e-185, 1e-14);
+    assert_true(fabs(A.m[2][3]) <= sqrt(A.m[2][2]) * sqrt(A.m[3][3]) * (1.0 + 1e-12));
+  }
+}
+
 static void test_bad_input(void **state)
 {
   const double nonfinite[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
@@ -130,7 +150,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
       cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
-      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_offset_along_an_axis), cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("rigid", tests, NULL, NULL);
 }

@@ -56,7 +56,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_ellipsoid_matrix(const double semi_axes
  * @retval PFAM_EINVAL      @p out is NULL.
  * @retval PFAM_ENONFINITE  an argument is NaN or infinite.
  * @retval PFAM_EDOM        an argument is outside the domain, or the value
- *                          would overflow.
+ *                          would overflow or underflow to zero.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_carlson_rd(double x, double y, double z, double *out);
 
