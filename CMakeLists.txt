@@ -117,6 +117,18 @@ if(PFAM_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
+# The API reference: `cmake --build build --target docs` (needs Doxygen).
+find_program(PFAM_DOXYGEN doxygen)
+if(PFAM_DOXYGEN AND PFAM_TOP_LEVEL)
+  set(PFAM_DOCS_OUT "${PROJECT_BINARY_DIR}/docs")
+  configure_file(docs/Doxyfile.in "${PROJECT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(docs
+    COMMAND ${PFAM_DOXYGEN} "${PROJECT_BINARY_DIR}/Doxyfile"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    COMMENT "Doxygen: the API reference in ${PFAM_DOCS_OUT}/html"
+    VERBATIM)
+endif()
+
 if(PFAM_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
   if(TARGET parafoil_am_panel AND TARGET pfam_example_support)

@@ -52,12 +52,20 @@ typedef struct pfam_mesh {
 /**
  * @brief Allocate a mesh with room for nv vertices and nf faces (contents
  *        zero).
- * @retval PFAM_OK, PFAM_EINVAL (NULL), PFAM_EDOM (nv or nf is 0 or too
- *         large), PFAM_ENOMEM.
+ * @param[in]  nv  number of vertices, 1 to 2^28.
+ * @param[in]  nf  number of faces, 1 to 2^28.
+ * @param[out] m   the mesh; release with pfam_mesh_free().
+ * @retval PFAM_OK          success.
+ * @retval PFAM_EINVAL      @p m is NULL.
+ * @retval PFAM_EDOM        nv or nf is 0 or too large.
+ * @retval PFAM_ENOMEM      allocation failed (nothing is leaked).
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_alloc(size_t nv, size_t nf, pfam_mesh *m);
 
-/** @brief Release a mesh made by this module and zero the struct. NULL is a no-op. */
+/**
+ * @brief Release a mesh made by this module and zero the struct.
+ * @param[in,out] m  the mesh; NULL is a no-op.
+ */
 PFAM_API void pfam_mesh_free(pfam_mesh *m);
 
 /**
@@ -152,13 +160,24 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_ellipsoid(const double semi_axes[3
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out,
                                                        char *why);
 
-/** @brief As pfam_mesh_read_obj(), from the @p len bytes at @p text (no NUL needed). */
+/**
+ * @brief As pfam_mesh_read_obj(), from a buffer in memory.
+ * @param[in]  text  the OBJ text (no terminating NUL needed).
+ * @param[in]  len   its length in bytes.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason with its line number.
+ * @return the statuses of pfam_mesh_read_obj() except PFAM_EIO.
+ */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t len,
                                                         pfam_mesh *out, char *why);
 
 /**
  * @brief Write a mesh as Wavefront OBJ (17 significant digits).
- * @retval PFAM_OK, PFAM_EINVAL, PFAM_EIO.
+ * @param[in] m     the mesh.
+ * @param[in] path  the file to write.
+ * @retval PFAM_OK      success.
+ * @retval PFAM_EINVAL  a pointer is NULL.
+ * @retval PFAM_EIO     the file cannot be written.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path);
 
@@ -181,7 +200,11 @@ typedef struct pfam_panel_options {
   void *progress_ctx;          /**< passed to progress */
 } pfam_panel_options;
 
-/** @brief The defaults: GMRES, no symmetry plane, 10 diameters, 1e-10. */
+/**
+ * @brief The default options.
+ * @return GMRES, no symmetry plane, exact integrals to 10 diameters,
+ *         tolerance 1e-10, no progress callback.
+ */
 PFAM_API pfam_panel_options pfam_panel_defaults(void);
 
 /** @brief Result and diagnostics of pfam_panel_solve(). */
