@@ -21,6 +21,9 @@ static double rd(double x, double y, double z)
 {
   double sum = 0.0, fac = 1.0, A, X, Y, Z, E2, E3, E4, E5;
   int k;
+  /* The spread shrinks by a factor of 4 or more per step, so fewer than 30
+   * steps reach 0.0015 from any finite, checked arguments; the bound of 200
+   * only guards the loop and is never reached (coverage: docs/validation.md). */
   for (k = 0; k < 200; ++k) {
     const double sx = sqrt(x), sy = sqrt(y), sz = sqrt(z);
     const double l = sx * (sy + sz) + sy * sz;
@@ -136,8 +139,10 @@ pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_ma
   memset(&M, 0, sizeof M);
   for (i = 0; i < 6; ++i) {
     const double v = rho * d[i];
+    /* overflow, or underflow of a mass to zero; v < 0 cannot occur (every
+     * term is a ratio of same-signed quantities) and is checked for safety */
     if (!isfinite(v) || v < 0.0 || (i < 3 && !(v > 0.0)))
-      return PFAM_EDOM; /* overflow, or underflow of a mass to zero */
+      return PFAM_EDOM;
     M.m[i][i] = v;
   }
   *A = M;

@@ -110,9 +110,9 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
 endif()
 
 # No allocation calls and no writable data, read from the object code.
-# Sanitizer instrumentation adds data of its own, so instrumented builds skip
-# this check (the plain builds run it).
-if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize")
+# Sanitizer and coverage instrumentation add data of their own, so
+# instrumented builds skip this check (the plain builds run it).
+if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
   add_test(NAME symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
            -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
 endif()

@@ -147,6 +147,17 @@ static void test_theta_zero_is_flat(void **state)
     }
 }
 
+/* Theta = 0 follows the flat terms' overflow rule too. */
+static void test_theta_zero_overflow(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, 0.0);
+  pfam_terms t;
+  (void)state;
+  pfamt_fill(&t, sizeof t);
+  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_untouched(&t);
+}
+
 /* R -> infinity with the span fixed, Theta = asin(b/2R): the arched terms
  * converge to the flat ones (centres at height R), with an error of order
  * (b/R)^2. Each tenfold R must cut the error about a hundredfold. */
@@ -239,6 +250,7 @@ int main(void)
       cmocka_unit_test(test_eq45_in_vsaero_data),
       cmocka_unit_test(test_eq48_to_53),
       cmocka_unit_test(test_theta_zero_is_flat),
+      cmocka_unit_test(test_theta_zero_overflow),
       cmocka_unit_test(test_large_radius_limit),
       cmocka_unit_test(test_hstar_arc),
       cmocka_unit_test(test_semicircle),

@@ -94,6 +94,10 @@ static void test_bad_input(void **state)
     B.m[0][0] = 1e-310; /* finite, but -A15/A11 overflows */
     B.m[0][4] = 1e10;
     assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    B = A;
+    B.m[1][1] = 1e-310; /* and A24/A22 */
+    B.m[1][3] = 1e10;
+    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
   }
   assert_untouched(&pc);
   assert_untouched(&rc);

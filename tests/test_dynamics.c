@@ -538,6 +538,7 @@ static void test_bad_input(void **state)
     const double huge[3] = {1e200, 1e200, 1e200}, max[3] = {1e308, 1e308, 1e308};
     assert_status(pfam_momentum(&s.A_a, max, max, a, b), PFAM_EDOM);
     assert_status(pfam_nonlinear(&s.A_a, huge, huge, 0u, a, b), PFAM_EDOM);
+    assert_status(pfam_nonlinear(&s.A_a, huge, z, 0u, a, b), PFAM_EDOM); /* g alone */
     assert_status(pfam_accelerations(&s.A_R, &s.A_a, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
   }
   assert_untouched(&a);

@@ -48,6 +48,10 @@ static void test_carlson_rd(void **state)
   r = 7.0;
   assert_status(pfam_carlson_rd(0.0, 0.0, 1.0, &r), PFAM_EDOM);
   assert_status(pfam_carlson_rd(-1.0, 1.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(1.0, -1.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(1.0, 1.0, -1.0, &r), PFAM_EDOM);
+  assert_status(pfam_carlson_rd(1.0, 1.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
+  assert_status(pfam_carlson_rd(1e-300, 1e-300, 1e-300, &r), PFAM_EDOM); /* 1e450 overflows */
   assert_status(pfam_carlson_rd(1.0, 1.0, 0.0, &r), PFAM_EDOM);
   assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
   assert_status(pfam_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);

@@ -151,8 +151,14 @@ static void test_k_factors(void **state)
 
 static void test_bad_input(void **state)
 {
+  pfam_canopy c = pfam_canopy_make(1e103, 1.0, 1e-100, 0.0, 0.0);
+  pfam_terms t;
   (void)state;
   pfamt_check_bad_canopies(pfam_flat_terms);
+  /* the inertias overflow (b S^2 = 1e309) while the masses do not */
+  pfamt_fill(&t, sizeof t);
+  assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
+  assert_untouched(&t);
 }
 
 int main(void)

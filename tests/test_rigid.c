@@ -73,8 +73,10 @@ static void test_translate_to_cg(void **state)
 static void test_near_symmetric(void **state)
 {
   pfam_mat3 J = J0;
+  const pfam_mat3 Jup = {{{0.5, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 2.0}}};
   pfam_mat6 A, B;
   (void)state;
+  assert_status(pfam_rigid_matrix(3.5, r0, &Jup, &A), PFAM_OK); /* rising diagonal */
   J.m[0][1] += 1e-15;
   assert_status(pfam_rigid_matrix(3.5, r0, &J, &A), PFAM_OK);
   assert_status(pfam_rigid_matrix(3.5, r0, &J0, &B), PFAM_OK);
@@ -136,6 +138,12 @@ static void test_bad_input(void **state)
     assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
     memset(&J, 0, sizeof J);
     J.m[0][0] = J.m[1][1] = 1.0; /* singular */
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    J = J0;
+    J.m[0][0] = 0.0; /* the first pivot */
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    J = J0;
+    J.m[1][1] = J.m[0][1] * J.m[0][1] / J.m[0][0]; /* the second pivot, exactly 0 */
     assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
   }
   {
