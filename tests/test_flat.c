@@ -151,11 +151,11 @@ static void test_k_factors(void **state)
 
 static void test_bad_input(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(1e103, 1.0, 1e-100, 0.0, 0.0);
+  pfam_canopy c = pfam_canopy_make(2e103, 1.0, 1e-100, 0.0, 0.0);
   pfam_terms t;
   (void)state;
   pfamt_check_bad_canopies(pfam_flat_terms);
-  /* the inertias overflow (b S^2 = 1e309) while the masses do not */
+  /* I11 = 0.055 b S^2 = 4.4e308 overflows while the masses do not */
   pfamt_fill(&t, sizeof t);
   assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
   assert_untouched(&t);
