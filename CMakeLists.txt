@@ -98,7 +98,8 @@ if(PFAM_BUILD_PANEL)
   target_include_directories(parafoil_am_panel PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_definitions(parafoil_am_panel PRIVATE PFAM_BUILDING)
+  # POSIX: clock_gettime, for the timings the result reports
+  target_compile_definitions(parafoil_am_panel PRIVATE PFAM_BUILDING _POSIX_C_SOURCE=200809L)
   set_target_properties(parafoil_am_panel PROPERTIES
     C_STANDARD 99
     C_STANDARD_REQUIRED ON

@@ -20,6 +20,13 @@ const char pfam_cli_canopy_help[] =
     "  --kB K              3-D correction k_B           [1.0]\n"
     "  --hstar quarter-theta|arc   h* of Eq. 43         [quarter-theta]\n";
 
+void pfam_cli_init(pfam_cli *it, int argc, char **argv)
+{
+  memset(it, 0, sizeof *it);
+  it->argc = argc;
+  it->argv = argv;
+}
+
 int pfam_cli_next(pfam_cli *it)
 {
   const char *arg, *eq;
@@ -65,10 +72,11 @@ int pfam_cli_vec3(const char *s, double out[3])
 {
   char buf[256], *p, *q;
   double v[3];
+  size_t len;
   int i;
-  if (s == NULL || strlen(s) >= sizeof buf)
+  if (s == NULL || (len = strlen(s)) >= sizeof buf)
     return 0;
-  strcpy(buf, s);
+  memcpy(buf, s, len + 1);
   p = buf;
   for (i = 0; i < 3; ++i) {
     q = strchr(p, ',');

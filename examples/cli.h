@@ -16,6 +16,8 @@ typedef struct pfam_cli {
   const char *eq;   /* value after '=', or NULL */
 } pfam_cli;
 
+/* Starts an iteration over argv[1..argc-1]. */
+void pfam_cli_init(pfam_cli *it, int argc, char **argv);
 /* Advances to the next option. Returns 1 with it->name set, 0 at the end,
  * -1 for an argument that is not an option or is too long. */
 int pfam_cli_next(pfam_cli *it);

@@ -41,9 +41,7 @@ int main(int argc, char **argv)
   FILE *f;
   int r, i, n;
 
-  it.argc = argc;
-  it.argv = argv;
-  it.i = 0;
+  pfam_cli_init(&it, argc, argv);
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     if (r < 0)

@@ -8,8 +8,6 @@
  * Exit status: 0 success, 1 a bad mesh or a value the library rejects,
  * 2 a usage error.
  */
-#define _POSIX_C_SOURCE 200809L
-
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -78,9 +76,7 @@ static int parse_args(int argc, char **argv, options *o)
 {
   pfam_cli it;
   int r;
-  it.argc = argc;
-  it.argv = argv;
-  it.i = 0;
+  pfam_cli_init(&it, argc, argv);
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     int k;

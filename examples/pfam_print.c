@@ -84,9 +84,7 @@ static int parse_args(int argc, char **argv, options *o)
 {
   pfam_cli it;
   int r;
-  it.argc = argc;
-  it.argv = argv;
-  it.i = 0;
+  pfam_cli_init(&it, argc, argv);
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     int k;

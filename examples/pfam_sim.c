@@ -32,8 +32,6 @@
  * and turn rate against time, and a summary with the peak roll acceleration
  * of each model.
  */
-#define _POSIX_C_SOURCE 200809L
-
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -450,9 +448,7 @@ static int parse_args(int argc, char **argv, options *o)
   };
   pfam_cli it;
   int r;
-  it.argc = argc;
-  it.argv = argv;
-  it.i = 0;
+  pfam_cli_init(&it, argc, argv);
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     size_t i;

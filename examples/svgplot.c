@@ -43,7 +43,7 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
               int npanels)
 {
   FILE *f = fopen(path, "w");
-  double x0, x1, dx, xt;
+  double x0, x1, dx;
   int p, k, i;
   const double H = MT + npanels * (PH + GAP) + 30.0;
   if (f == NULL)
@@ -67,7 +67,7 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
   for (p = 0; p < npanels; ++p) {
     const svg_panel *pp = &panels[p];
     const double top = MT + p * (PH + GAP), left = ML, right = W - MR, bottom = top + PH;
-    double y0, y1, dy, yt;
+    double y0, y1, dy;
     range(pp->series, pp->nseries, 0, &y0, &y1);
     dy = tick_step(y1 - y0);
     y0 = floor(y0 / dy) * dy;
@@ -77,14 +77,16 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
     fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
                "stroke=\"#444\"/>\n",
             left, top, right - left, PH);
-    for (yt = y0; yt <= y1 + 0.5 * dy; yt += dy) {
+    for (k = 0; k <= (int)floor((y1 - y0) / dy + 0.5); ++k) {
+      const double yt = y0 + k * dy;
       const double yy = PY(yt), v = fabs(yt) < 1e-9 * dy ? 0.0 : yt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
               left, yy, right, yy);
       fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", left - 6.0,
               yy + 4.0, v);
     }
-    for (xt = ceil(x0 / dx) * dx; xt <= x1 + 1e-9 * dx; xt += dx) {
+    for (i = (int)ceil(x0 / dx); i * dx <= x1 + 1e-9 * dx; ++i) {
+      const double xt = i * dx;
       const double xx = PX(xt), v = fabs(xt) < 1e-9 * dx ? 0.0 : xt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
               xx, top, xx, bottom);

@@ -121,8 +121,8 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
                                const double w[3], const double wind[3], const double f_ext[3],
                                const double g_ext[3], unsigned flags, double dv[3], double dw[3])
 {
-  double S[6][6], rhs[6], u[3], c[3];
-  int i, j;
+  double S[6][6], rhs[6], c[3];
+  int i;
 
   if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
       f_ext == NULL || g_ext == NULL || dv == NULL || dw == NULL)
@@ -134,7 +134,7 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
    * PFAM_SYMMETRY_RTOL times the largest diagonal entry). */
   {
     double mR = 0.0, ma = 0.0, tR, ta;
-    int bad = 0;
+    int bad = 0, j;
     for (i = 0; i < 6; ++i) {
       mR = fabs(A_real->m[i][i]) > mR ? fabs(A_real->m[i][i]) : mR;
       ma = fabs(A_app->m[i][i]) > ma ? fabs(A_app->m[i][i]) : ma;
@@ -157,7 +157,7 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
    * nl(A_R; v, w) + nl(A_a; u, w), with the two momenta summed before the
    * cross products they share (the terms are linear in the momenta). */
   {
-    double pR[6], pa[6], p[3], h[3], wp[3], wh[3], vp[3], up[3];
+    double pR[6], pa[6], p[3], h[3], wp[3], wh[3], vp[3], up[3], u[3];
     for (i = 0; i < 3; ++i)
       u[i] = v[i] - wind[i];
     mul6(A_real, v, w, pR);

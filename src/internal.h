@@ -38,7 +38,7 @@ static inline int pfami_all_finite(const double *x, int n)
   for (i = 0; i < n; ++i) {
     uint64_t u;
     memcpy(&u, &x[i], sizeof u);
-    bad |= (((u >> 52) & 0x7ffu) + 1u) >> 11; /* 1 iff exponent is 0x7ff */
+    bad |= (((u >> 52) & 0x7FFU) + 1U) >> 11U; /* 1 iff exponent is 0x7ff */
   }
   return bad == 0;
 }

@@ -13,10 +13,11 @@
 void pfami_why(char *why, const char *fmt, ...)
 {
   va_list ap;
-  if (why == NULL)
-    return;
   va_start(ap, fmt);
-  vsnprintf(why, PFAM_WHY_LEN, fmt, ap);
+  if (why != NULL)
+    /* clang-analyzer 14 misreads va_list (an array type on x86-64) as
+     * uninitialised after va_start: a known false positive */
+    (void)vsnprintf(why, PFAM_WHY_LEN, fmt, ap); /* NOLINT(clang-analyzer-valist.Uninitialized) */
   va_end(ap);
 }
 

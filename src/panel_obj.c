@@ -136,7 +136,7 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
       }
     } else if (kl == 1 && kw[0] == 'f') {
       long idx[64];
-      int k = 0, a;
+      int k = 0;
       for (;;) {
         size_t tl;
         const char *t = token(&q, eol, &tl);
@@ -167,6 +167,7 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
         if (!push(&F, f))
           st = PFAM_ENOMEM;
       } else { /* a fan of triangles */
+        int a;
         for (a = 1; a + 1 < k && st == PFAM_OK; ++a) {
           long f[4] = {idx[0], idx[a], idx[a + 1], -1};
           if (!push(&F, f))

@@ -11,8 +11,6 @@
  * and A_kl = -rho sum_i phi_k,i b_l,i area_i (Lamb, Hydrodynamics,
  * sec. 121: T = -(rho/2) int phi dphi/dn dS).
  */
-#define _POSIX_C_SOURCE 200809L
-
 #include <stdlib.h>
 #include <time.h>
 
@@ -253,7 +251,7 @@ static pfam_status gmres(arena *ar, const double *M, size_t n, int nr, const dou
           k_used[q] = -(int)j - 1; /* converged within this cycle: stop growing */
       }
       if (o->progress != NULL)
-        report(o, "solve", fmin(1.0, (double)total / (double)(MAX_ITER / 10)));
+        report(o, "solve", fmin(1.0, (double)total / (0.1 * MAX_ITER)));
       if (!growing)
         break;
     }
