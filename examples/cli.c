@@ -3,6 +3,7 @@
  */
 #include "cli.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -90,6 +91,16 @@ int pfam_cli_vec3(const char *s, double out[3])
   }
   memcpy(out, v, sizeof v);
   return 1;
+}
+
+int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
+                         const char *arg)
+{
+  fprintf(stderr, "%s: ", prog);
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "\n");
+  usage(stderr);
+  return 2;
 }
 
 int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c)

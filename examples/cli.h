@@ -6,6 +6,8 @@
 #ifndef PFAM_CLI_H
 #define PFAM_CLI_H
 
+#include <stdio.h>
+
 #include <parafoil_am/parafoil_am.h>
 
 typedef struct pfam_cli {
@@ -35,6 +37,11 @@ int pfam_cli_vec3(const char *s, double out[3]);
  * --half-angle --half-angle-deg --kA --kB --hstar), parses val into c and
  * returns 1, or -1 if val is malformed; returns 0 for any other name. */
 int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c);
+
+/* Prints "prog: " and the formatted message (one %s for arg) to stderr,
+ * then the usage text through usage(stderr); returns 2, the usage exit status. */
+int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
+                         const char *arg);
 
 /* Help text for the canopy flags. */
 extern const char pfam_cli_canopy_help[];

@@ -65,11 +65,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  fprintf(stderr, PROG ": ");
-  fprintf(stderr, fmt, arg);
-  fprintf(stderr, "\n");
-  usage(stderr);
-  return 2;
+  return pfam_cli_usage_error(PROG, usage, fmt, arg);
 }
 
 static int parse_args(int argc, char **argv, options *o)

@@ -58,11 +58,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  fprintf(stderr, PROG ": ");
-  fprintf(stderr, fmt, arg);
-  fprintf(stderr, "\n");
-  usage(stderr);
-  return 2;
+  return pfam_cli_usage_error(PROG, usage, fmt, arg);
 }
 
 /* the options that take a value */

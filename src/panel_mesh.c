@@ -391,6 +391,30 @@ static void orient_outward(pfam_mesh *m)
     }
 }
 
+/* The frame of the canopy's section at arc angle th (arched) or spanwise
+ * fraction q in [-1, 1] (flat): its centre C, thickness direction nr (up,
+ * radially out of the arc) and spanwise direction sd. */
+static void section_frame(const pfam_canopy *c, double th, double q, double C[3], double nr[3],
+                          double sd[3])
+{
+  C[0] = nr[0] = sd[0] = 0.0;
+  if (c->arc_half_angle > 0.0) {
+    C[1] = c->arc_radius * sin(th);
+    C[2] = -c->arc_radius * cos(th);
+    nr[1] = sin(th);
+    nr[2] = -cos(th);
+    sd[1] = cos(th);
+    sd[2] = sin(th);
+  } else {
+    C[1] = q * 0.5 * (c->span - c->thickness);
+    C[2] = -c->arc_radius;
+    nr[1] = 0.0;
+    nr[2] = -1.0;
+    sd[1] = 1.0;
+    sd[2] = 0.0;
+  }
+}
+
 static int even_in(int n, int lo, int hi)
 {
   return n >= lo && n <= hi && n % 2 == 0;
@@ -435,22 +459,8 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
   /* stations along the constant part, cosine spaced */
   for (k = 0; k <= n_span; ++k) {
     const double q = -cos(PFAMI_PI * k / n_span);
-    double C[3], nr[3];
-    if (c->arc_half_angle > 0.0) {
-      const double th = q * c->arc_half_angle;
-      C[0] = 0.0;
-      C[1] = c->arc_radius * sin(th);
-      C[2] = -c->arc_radius * cos(th);
-      nr[0] = 0.0;
-      nr[1] = sin(th);
-      nr[2] = -cos(th);
-    } else {
-      C[0] = 0.0;
-      C[1] = q * 0.5 * (c->span - c->thickness);
-      C[2] = -c->arc_radius;
-      nr[0] = nr[1] = 0.0;
-      nr[2] = -1.0;
-    }
+    double C[3], nr[3], sd[3];
+    section_frame(c, q * c->arc_half_angle, q, C, nr, sd);
     for (j = 0; j < n_around; ++j, ++v) {
       const double ph = 2.0 * PFAMI_PI * j / n_around;
       const double x = 0.5 * c->chord * cos(ph), h = 0.5 * c->thickness * sin(ph);
@@ -464,29 +474,9 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
   /* the caps: rings 1..n_tip-1 and the apex, for each side */
   left0 = v;
   for (side = 0; side < 2; ++side) {
-    const double th = (side == 0 ? -1.0 : 1.0) * c->arc_half_angle;
     const double sgn = side == 0 ? -1.0 : 1.0;
     double C[3], nr[3], sd[3];
-    if (c->arc_half_angle > 0.0) {
-      C[0] = 0.0;
-      C[1] = c->arc_radius * sin(th);
-      C[2] = -c->arc_radius * cos(th);
-      nr[0] = 0.0;
-      nr[1] = sin(th);
-      nr[2] = -cos(th);
-      sd[0] = 0.0;
-      sd[1] = cos(th);
-      sd[2] = sin(th);
-    } else {
-      C[0] = 0.0;
-      C[1] = sgn * 0.5 * (c->span - c->thickness);
-      C[2] = -c->arc_radius;
-      nr[0] = nr[1] = 0.0;
-      nr[2] = -1.0;
-      sd[0] = 0.0;
-      sd[1] = 1.0;
-      sd[2] = 0.0;
-    }
+    section_frame(c, sgn * c->arc_half_angle, sgn, C, nr, sd);
     for (r = 1; r <= n_tip; ++r) {
       const double ps = 0.5 * PFAMI_PI * r / n_tip;
       const int n = r < n_tip ? n_around : 1;
