@@ -1,12 +1,13 @@
 #!/bin/sh
 # tests/run.sh: build the project and run every test.
-# Installs what is missing on Debian (cmake, a C compiler, libcmocka-dev)
+# Installs what is missing on Debian (cmake, make, a C compiler, libcmocka-dev)
 # when run as root, or through sudo when that is available.
 set -eu
 cd "$(dirname "$0")/.."
 
 missing=""
 command -v cmake >/dev/null 2>&1 || missing="$missing cmake"
+command -v make >/dev/null 2>&1 || missing="$missing make"
 command -v cc >/dev/null 2>&1 || missing="$missing gcc"
 [ -f /usr/include/cmocka.h ] || missing="$missing libcmocka-dev"
 if [ -n "$missing" ]; then
