@@ -12,15 +12,12 @@
  * substituting Eq. 50 (and a_pr = a_pc - a_rc = a_pc I_f11/(R^2 m_f22 +
  * I_f11)) into (a_pr/a_pc)^2 R^2 m_f22 + (a_rc/a_pc)^2 I_f11 gives exactly
  * this product-over-sum form, with no subtraction (docs/equations.md).
- * For PFAM_HSTAR_ARC, h* = (1 - cos T)/(2 sin T) is computed as
- * tan(T/2)/2 from sin(T/2) and cos(T/2), which has no cancellation at small T,
- * and sin T = 2 sin(T/2) cos(T/2) reuses them.
  */
 pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
 {
   pfam_terms f, r;
   pfam_status s;
-  double th, R, hs, sin_th, apc, r2m, den;
+  double th, R, hs, apc, r2m, den;
 
   if (out == NULL)
     return PFAM_EINVAL;
@@ -37,17 +34,7 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
     return PFAM_OK;
   }
   R = c->arc_radius;
-
-  if (c->hstar == PFAM_HSTAR_ARC) { /* Eq. 43, left */
-    const double sh = sin(0.5 * th), ch = cos(0.5 * th);
-    hs = 0.5 * sh / ch;
-    sin_th = 2.0 * sh * ch;
-  } else { /* Eq. 43, right */
-    hs = 0.25 * th;
-    sin_th = sin(th);
-  }
-
-  apc = R * sin_th / th; /* Eq. 44: centroid of the arc = pitch centre */
+  pfami_arch(c, &hs, &apc); /* Eqs. 43, 44: the arc's centroid is the pitch centre */
   r2m = R * R * f.m[1];  /* J_c11 = R^2 m_f22, Eq. 45 */
   den = r2m + f.I[0];
 

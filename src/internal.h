@@ -89,6 +89,27 @@ static inline void pfami_cross(const double a[3], const double b[3], double out[
   out[2] = z;
 }
 
+/* The arch of a checked canopy with Theta > 0, shared by the models that use
+ * it: h* of Eq. 43 as c->hstar selects, and the height of the arc's
+ * centroid above the confluence point, R sin(Theta)/Theta (Eq. 44). For
+ * PFAM_HSTAR_ARC, (1 - cos T)/(2 sin T) is computed as tan(T/2)/2 from
+ * sin(T/2) and cos(T/2), which has no cancellation at small T, and
+ * sin T = 2 sin(T/2) cos(T/2) reuses them. */
+static inline void pfami_arch(const pfam_canopy *c, double *hstar, double *centroid)
+{
+  const double th = c->arc_half_angle;
+  double sin_th;
+  if (c->hstar == PFAM_HSTAR_ARC) { /* Eq. 43, left */
+    const double sh = sin(0.5 * th), ch = cos(0.5 * th);
+    *hstar = 0.5 * sh / ch;
+    sin_th = 2.0 * sh * ch;
+  } else { /* Eq. 43, right */
+    *hstar = 0.25 * th;
+    sin_th = sin(th);
+  }
+  *centroid = c->arc_radius * sin_th / th; /* Eq. 44 */
+}
+
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);
 

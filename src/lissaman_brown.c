@@ -38,13 +38,8 @@ pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out)
   if (th == 0.0) {
     as = 0.0;
     centre = c->arc_radius;
-  } else if (c->hstar == PFAM_HSTAR_ARC) {
-    const double sh = sin(0.5 * th), co = cos(0.5 * th);
-    as = 0.5 * sh / co;
-    centre = c->arc_radius * (2.0 * sh * co) / th;
   } else {
-    as = 0.25 * th;
-    centre = c->arc_radius * sin(th) / th;
+    pfami_arch(c, &as, &centre); /* Eqs. 43, 44 */
   }
   ts = t / ch;
   AR = b / ch;
