@@ -153,35 +153,19 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
       return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
   }
   /* The right-hand side first: it does not depend on the factorization, so
-   * the processor can overlap it with the factorization's serial pivot chain.
-   * nl(A_R; v, w) + nl(A_a; u, w), with the two momenta summed before the
-   * cross products they share (the terms are linear in the momenta). */
+   * the processor can overlap it with the factorization's serial pivot chain. */
   {
-    double pR[6], pa[6], p[3], h[3], wp[3], wh[3], vp[3], up[3], u[3];
+    double u[3], fr[3], gr[3], fa[3], ga[3];
     for (i = 0; i < 3; ++i)
       u[i] = v[i] - wind[i];
-    mul6(A_real, v, w, pR);
-    mul6(A_app, u, w, pa);
-    if (flags & PFAM_OMIT_MUNK) /* p_a - A11a u = A12a w in the u x p_a term */
-      for (i = 0; i < 3; ++i)
-        c[i] = A_app->m[i][3] * w[0] + A_app->m[i][4] * w[1] + A_app->m[i][5] * w[2];
-    else
-      for (i = 0; i < 3; ++i)
-        c[i] = pa[i];
+    nonlinear(A_real, v, w, 0U, fr, gr);
+    nonlinear(A_app, u, w, flags, fa, ga);
     for (i = 0; i < 3; ++i) {
-      p[i] = pR[i] + pa[i];
-      h[i] = pR[3 + i] + pa[3 + i];
-    }
-    pfami_cross(w, p, wp);
-    pfami_cross(w, h, wh);
-    pfami_cross(v, pR, vp);
-    pfami_cross(u, c, up);
-    pfami_cross(w, wind, c);
-    for (i = 0; i < 3; ++i) {
-      rhs[i] = f_ext[i] - wp[i];
-      rhs[3 + i] = g_ext[i] - vp[i] - up[i] - wh[i];
+      rhs[i] = f_ext[i] + fr[i] + fa[i];
+      rhs[3 + i] = g_ext[i] + gr[i] + ga[i];
     }
   }
+  pfami_cross(w, wind, c); /* the body-frame rate of the earth-fixed wind is -c */
   for (i = 0; i < 6; ++i)
     rhs[i] -= A_app->m[i][0] * c[0] + A_app->m[i][1] * c[1] + A_app->m[i][2] * c[2];
   /* The sum of finite inputs can overflow only near DBL_MAX. On the diagonal
