@@ -122,35 +122,21 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
                                const double g_ext[3], unsigned flags, double dv[3], double dw[3])
 {
   double S[6][6], rhs[6], c[3];
-  int i;
+  int i, j;
 
   if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
       f_ext == NULL || g_ext == NULL || dv == NULL || dw == NULL)
     return PFAM_EINVAL;
   if (flags & ~PFAM_OMIT_MUNK)
     return PFAM_EINVAL;
-  /* One pass over the lower triangle builds the symmetric part of the sum
-   * and tests both matrices for symmetry (as pfami_symmetric does, against
-   * PFAM_SYMMETRY_RTOL times the largest diagonal entry). */
-  {
-    double mR = 0.0, ma = 0.0, tR, ta;
-    int bad = 0, j;
-    for (i = 0; i < 6; ++i) {
-      mR = fabs(A_real->m[i][i]) > mR ? fabs(A_real->m[i][i]) : mR;
-      ma = fabs(A_app->m[i][i]) > ma ? fabs(A_app->m[i][i]) : ma;
-      S[i][i] = A_real->m[i][i] + A_app->m[i][i];
-    }
-    tR = PFAM_SYMMETRY_RTOL * mR;
-    ta = PFAM_SYMMETRY_RTOL * ma;
-    for (i = 1; i < 6; ++i)
-      for (j = 0; j < i; ++j) {
-        const double r1 = A_real->m[i][j], r2 = A_real->m[j][i];
-        const double a1 = A_app->m[i][j], a2 = A_app->m[j][i];
-        bad |= (fabs(r1 - r2) > tR) | (fabs(a1 - a2) > ta);
-        S[i][j] = 0.5 * ((r1 + r2) + (a1 + a2));
-      }
-    if (bad)
-      return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
+  if (!pfami_symmetric(&A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL) ||
+      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
+    return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
+  /* the lower triangle of the symmetric part of the sum */
+  for (i = 0; i < 6; ++i) {
+    S[i][i] = A_real->m[i][i] + A_app->m[i][i];
+    for (j = 0; j < i; ++j)
+      S[i][j] = 0.5 * ((A_real->m[i][j] + A_real->m[j][i]) + (A_app->m[i][j] + A_app->m[j][i]));
   }
   /* The right-hand side first: it does not depend on the factorization, so
    * the processor can overlap it with the factorization's serial pivot chain. */
