@@ -73,6 +73,26 @@ static void newell(const double (*v)[3], const long *idx, int k, double out[3])
   }
 }
 
+/* The unit direction t of each edge v[k] -> v[k+1] and its in-plane normal
+ * u = t x n, out of the panel. Returns 0 if an edge has zero length. */
+static int edge_frames(pfami_panel *p)
+{
+  int a, j;
+  for (a = 0; a < p->nv; ++a) {
+    const int nx = (a + 1) % p->nv;
+    double d2 = 0.0, el;
+    for (j = 0; j < 3; ++j)
+      d2 += (p->v[nx][j] - p->v[a][j]) * (p->v[nx][j] - p->v[a][j]);
+    el = sqrt(d2);
+    if (!(el > 0.0))
+      return 0;
+    for (j = 0; j < 3; ++j)
+      p->t[a][j] = (p->v[nx][j] - p->v[a][j]) / el;
+    pfami_cross(p->t[a], p->n, p->u[a]);
+  }
+  return 1;
+}
+
 int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
 {
   const long *f = m->f[i];
@@ -116,20 +136,10 @@ int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
   p->area = a2;
   for (j = 0; j < 3; ++j)
     p->c[j] = cx[j] / a2;
+  if (!edge_frames(p))
+    return 0;
   p->diam = 0.0;
-  for (a = 0; a < k; ++a) {
-    const int nx = (a + 1) % k;
-    double d2 = 0.0, el;
-    for (j = 0; j < 3; ++j) {
-      const double e = p->v[nx][j] - p->v[a][j];
-      d2 += e * e;
-    }
-    el = sqrt(d2);
-    if (!(el > 0.0))
-      return 0;
-    for (j = 0; j < 3; ++j)
-      p->t[a][j] = (p->v[nx][j] - p->v[a][j]) / el;
-    pfami_cross(p->t[a], p->n, p->u[a]);
+  for (a = 0; a < k; ++a)
     for (b = a + 1; b < k; ++b) {
       double dd = 0.0;
       for (j = 0; j < 3; ++j)
@@ -137,14 +147,13 @@ int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
       if (dd > p->diam * p->diam)
         p->diam = sqrt(dd);
     }
-  }
   return 1;
 }
 
 void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out)
 {
   const int k = p->nv;
-  int a, j;
+  int a;
   out->nv = k;
   /* reflect, and reverse the order: v'[a] = mirror(v[k-1-a]) */
   for (a = 0; a < k; ++a) {
@@ -160,16 +169,26 @@ void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out)
   out->c[2] = p->c[2];
   out->area = p->area;
   out->diam = p->diam;
-  for (a = 0; a < k; ++a) {
-    const int nx = (a + 1) % k;
-    double d2 = 0.0, el;
-    for (j = 0; j < 3; ++j)
-      d2 += (out->v[nx][j] - out->v[a][j]) * (out->v[nx][j] - out->v[a][j]);
-    el = sqrt(d2);
-    for (j = 0; j < 3; ++j)
-      out->t[a][j] = (out->v[nx][j] - out->v[a][j]) / el;
-    pfami_cross(out->t[a], out->n, out->u[a]);
+  (void)edge_frames(out); /* the mirror of a valid panel has no zero-length edge */
+}
+
+/* The enclosed volume (positive for outward normals), by a fan of
+ * tetrahedra from the origin over each face. */
+static double signed_volume(const pfam_mesh *m)
+{
+  double vol = 0.0;
+  size_t i;
+  for (i = 0; i < m->nf; ++i) {
+    const long *f = m->f[i];
+    const int k = face_size(f);
+    int a;
+    for (a = 1; a + 1 < k; ++a) {
+      const double *p0 = m->v[f[0]], *p1 = m->v[f[a]], *p2 = m->v[f[a + 1]];
+      vol += p0[0] * (p1[1] * p2[2] - p1[2] * p2[1]) - p0[1] * (p1[0] * p2[2] - p1[2] * p2[0]) +
+             p0[2] * (p1[0] * p2[1] - p1[1] * p2[0]);
+    }
   }
+  return vol / 6.0;
 }
 
 typedef struct edge {
@@ -264,13 +283,6 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
       e[ne].face = i;
       ++ne;
     }
-    /* the signed volume, by a fan from the face's first vertex */
-    for (a = 1; a + 1 < k; ++a) {
-      const double *p0 = m->v[f[0]], *p1 = m->v[f[a]], *p2 = m->v[f[a + 1]];
-      vol += (p0[0] * (p1[1] * p2[2] - p1[2] * p2[1]) - p0[1] * (p1[0] * p2[2] - p1[2] * p2[0]) +
-              p0[2] * (p1[0] * p2[1] - p1[1] * p2[0])) /
-             6.0;
-    }
   }
   qsort(e, ne, sizeof *e, edge_cmp);
   for (g = 0; g < ne;) {
@@ -299,6 +311,7 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
     g = h;
   }
   free(e);
+  vol = signed_volume(m);
   if (!(vol > 0.0)) {
     pfami_why(why, "the normals point inward (enclosed volume %g): reverse the face winding", vol);
     return PFAM_EMESH;
@@ -363,19 +376,8 @@ static void fan(builder *b, long base, int n, long pole, int pole_above)
 /* Reverses every face if the enclosed volume is negative. */
 static void orient_outward(pfam_mesh *m)
 {
-  double vol = 0.0;
   size_t i;
-  for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
-    const int k = face_size(f);
-    int a;
-    for (a = 1; a + 1 < k; ++a) {
-      const double *p0 = m->v[f[0]], *p1 = m->v[f[a]], *p2 = m->v[f[a + 1]];
-      vol += p0[0] * (p1[1] * p2[2] - p1[2] * p2[1]) - p0[1] * (p1[0] * p2[2] - p1[2] * p2[0]) +
-             p0[2] * (p1[0] * p2[1] - p1[1] * p2[0]);
-    }
-  }
-  if (vol < 0.0)
+  if (signed_volume(m) < 0.0)
     for (i = 0; i < m->nf; ++i) {
       long *f = m->f[i];
       long tmp;
