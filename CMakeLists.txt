@@ -48,19 +48,26 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
+# The core library's sources, with absolute paths so that the tests and the
+# fuzzers, which compile them again with their own flags, can use the list as is.
 set(PFAM_SOURCES
-  src/status.c
-  src/version.c
-  src/canopy.c
-  src/flat.c
-  src/arched.c
-  src/matrix.c
-  src/translate.c
-  src/centres.c
-  src/rigid.c
-  src/dynamics.c
-  src/lissaman_brown.c
-  src/ellipsoid.c)
+  ${PROJECT_SOURCE_DIR}/src/status.c
+  ${PROJECT_SOURCE_DIR}/src/version.c
+  ${PROJECT_SOURCE_DIR}/src/canopy.c
+  ${PROJECT_SOURCE_DIR}/src/flat.c
+  ${PROJECT_SOURCE_DIR}/src/arched.c
+  ${PROJECT_SOURCE_DIR}/src/matrix.c
+  ${PROJECT_SOURCE_DIR}/src/translate.c
+  ${PROJECT_SOURCE_DIR}/src/centres.c
+  ${PROJECT_SOURCE_DIR}/src/rigid.c
+  ${PROJECT_SOURCE_DIR}/src/dynamics.c
+  ${PROJECT_SOURCE_DIR}/src/lissaman_brown.c
+  ${PROJECT_SOURCE_DIR}/src/ellipsoid.c)
+set(PFAM_PANEL_SOURCES
+  ${PROJECT_SOURCE_DIR}/src/panel_mesh.c
+  ${PROJECT_SOURCE_DIR}/src/panel_influence.c
+  ${PROJECT_SOURCE_DIR}/src/panel_solve.c
+  ${PROJECT_SOURCE_DIR}/src/panel_obj.c)
 
 add_library(parafoil_am ${PFAM_SOURCES})
 add_library(parafoil_am::parafoil_am ALIAS parafoil_am)
@@ -89,11 +96,7 @@ endif()
 # allocates (O(N^2) memory), so it is a library of its own.
 option(PFAM_BUILD_PANEL "Build the panel module libparafoil_am_panel" ON)
 if(PFAM_BUILD_PANEL)
-  add_library(parafoil_am_panel
-    src/panel_mesh.c
-    src/panel_influence.c
-    src/panel_solve.c
-    src/panel_obj.c)
+  add_library(parafoil_am_panel ${PFAM_PANEL_SOURCES})
   add_library(parafoil_am::panel ALIAS parafoil_am_panel)
   target_include_directories(parafoil_am_panel PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,9 +1,6 @@
 # Tests: cmocka unit tests, one executable per topic, plus the checks of the
 # example program, the no-allocation proof and a C++ consumer.
 
-list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE
-     _pfam_abs_sources_for_python)
-
 find_path(CMOCKA_INCLUDE_DIR cmocka.h)
 find_library(CMOCKA_LIBRARY cmocka)
 if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
@@ -76,7 +73,7 @@ if(PFAM_PYTHON3)
   if(BUILD_SHARED_LIBS)
     set(_pfam_pylib parafoil_am)
   else()
-    add_library(pfam_python_lib SHARED ${_pfam_abs_sources_for_python})
+    add_library(pfam_python_lib SHARED ${PFAM_SOURCES})
     target_include_directories(pfam_python_lib PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_compile_definitions(pfam_python_lib PRIVATE PFAM_BUILDING PUBLIC PFAM_SHARED)
     set_target_properties(pfam_python_lib PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
@@ -96,8 +93,7 @@ endif()
 
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-  list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _pfam_abs_sources)
-  add_executable(test_noalloc test_noalloc.c pfam_test.c ${_pfam_abs_sources})
+  add_executable(test_noalloc test_noalloc.c pfam_test.c ${PFAM_SOURCES})
   target_include_directories(test_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
                              ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(test_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})

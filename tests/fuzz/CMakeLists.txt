@@ -1,14 +1,11 @@
 # libFuzzer harnesses (clang only): cmake -DPFAM_BUILD_FUZZERS=ON with CC=clang.
 # Each is built from the library's sources with the fuzzer and sanitizers.
 set(_pfam_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
-list(TRANSFORM PFAM_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/" OUTPUT_VARIABLE _pfam_fuzz_core_src)
 
-add_executable(fuzz_core fuzz_core.c ${_pfam_fuzz_core_src})
+add_executable(fuzz_core fuzz_core.c ${PFAM_SOURCES})
 set(_pfam_fuzzers fuzz_core)
 if(PFAM_BUILD_PANEL)
-  add_executable(fuzz_obj fuzz_obj.c ${_pfam_fuzz_core_src} ${PROJECT_SOURCE_DIR}/src/panel_mesh.c
-                 ${PROJECT_SOURCE_DIR}/src/panel_influence.c ${PROJECT_SOURCE_DIR}/src/panel_solve.c
-                 ${PROJECT_SOURCE_DIR}/src/panel_obj.c)
+  add_executable(fuzz_obj fuzz_obj.c ${PFAM_SOURCES} ${PFAM_PANEL_SOURCES})
   list(APPEND _pfam_fuzzers fuzz_obj)
 endif()
 foreach(t IN LISTS _pfam_fuzzers)
