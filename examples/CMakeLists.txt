@@ -1,7 +1,7 @@
 # Example programs, one per use.
 
-# helpers shared by the programs: flag parsing and SVG plots
-add_library(pfam_example_support STATIC cli.c svgplot.c)
+# helpers shared by the programs: flag parsing, matrix output and SVG plots
+add_library(pfam_example_support STATIC cli.c report.c svgplot.c)
 target_link_libraries(pfam_example_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
 target_include_directories(pfam_example_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(pfam_example_support PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -18,6 +18,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "report.h"
 
 #define PROG "pfam-panel"
 
@@ -196,31 +197,8 @@ static int fail(const char *what, pfam_status s, const char *why)
 
 static void print_matrix_text(const char *title, const pfam_mat6 *A)
 {
-  static const char *const ax[6] = {"u", "v", "w", "p", "q", "r"};
-  int i, j;
-  printf("%s\n      ", title);
-  for (j = 0; j < 6; ++j)
-    printf(" %12s", ax[j]);
-  printf("\n");
-  for (i = 0; i < 6; ++i) {
-    printf("  %-3s ", ax[i]);
-    for (j = 0; j < 6; ++j)
-      printf(" %12.6g", A->m[i][j]);
-    printf("\n");
-  }
-}
-
-static void print_matrix_json(const pfam_mat6 *A)
-{
-  int i, j;
-  printf("[");
-  for (i = 0; i < 6; ++i) {
-    printf("%s[", i ? "," : "");
-    for (j = 0; j < 6; ++j)
-      printf("%s%.17g", j ? "," : "", A->m[i][j]);
-    printf("]");
-  }
-  printf("]");
+  printf("%s\n", title);
+  pfam_report_matrix_text(A);
 }
 
 int main(int argc, char **argv)
@@ -318,12 +296,12 @@ int main(int argc, char **argv)
   if (o.json) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
     printf("\"A\":");
-    print_matrix_json(o.richardson ? &Rx : &res.A);
+    pfam_report_matrix_json(o.richardson ? &Rx : &res.A);
     if (o.richardson) {
       printf(",\"A_fine\":");
-      print_matrix_json(&res.A);
+      pfam_report_matrix_json(&res.A);
       printf(",\"A_coarse\":");
-      print_matrix_json(&coarse.A);
+      pfam_report_matrix_json(&coarse.A);
       printf(",\"panels_coarse\":%zu", coarse.panels);
     }
     printf(",\"panels\":%zu,\"unknowns\":%zu,\"asymmetry\":%.17g,\"iterations\":%d,"
@@ -336,7 +314,7 @@ int main(int argc, char **argv)
       printf(",\"a_pc\":%.17g,\"a_rc\":%.17g", a_pc, a_rc);
     if (have_param) {
       printf(",\"parametric\":");
-      print_matrix_json(&Ap);
+      pfam_report_matrix_json(&Ap);
     }
     printf("}\n");
   } else {

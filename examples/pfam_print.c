@@ -15,6 +15,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "report.h"
 
 #define PROG "pfam-print"
 
@@ -159,7 +160,6 @@ static const char *model_title(enum model m)
 static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A)
 {
   const pfam_canopy *c = &o->canopy;
-  int i, j;
   printf("{\"model\":\"%s\",", model_key(o->model));
   printf("\"canopy\":{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
          "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"},",
@@ -168,15 +168,10 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("\"terms\":{\"m11\":%.17g,\"m22\":%.17g,\"m33\":%.17g,\"I11\":%.17g,\"I22\":%.17g,"
          "\"I33\":%.17g,\"a_pc\":%.17g,\"a_rc\":%.17g},",
          t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
-  printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":[", o->density,
+  printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":", o->density,
          o->ref[0], o->ref[1], o->ref[2]);
-  for (i = 0; i < 6; ++i) {
-    printf("%s[", i ? "," : "");
-    for (j = 0; j < 6; ++j)
-      printf("%s%.17g", j ? "," : "", A->m[i][j]);
-    printf("]");
-  }
-  printf("]}\n");
+  pfam_report_matrix_json(A);
+  printf("}\n");
 }
 
 static const char *const axis[6] = {"u", "v", "w", "p", "q", "r"};
@@ -196,7 +191,6 @@ static void print_csv(const pfam_mat6 *A)
 static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A)
 {
   const pfam_canopy *c = &o->canopy;
-  int i, j;
   printf("parafoil_am %s: %s\n\n", pfam_version(), model_title(o->model));
   printf("canopy\n");
   printf("  span b             %.6g\n", c->span);
@@ -215,16 +209,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("A_o about O = (%g, %g, %g) from the confluence point (x fwd, y right, z down),\n",
          o->ref[0], o->ref[1], o->ref[2]);
   printf("density %g; state order [u v w p q r]\n\n", o->density);
-  printf("      ");
-  for (j = 0; j < 6; ++j)
-    printf(" %12s", axis[j]);
-  printf("\n");
-  for (i = 0; i < 6; ++i) {
-    printf("  %-3s ", axis[i]);
-    for (j = 0; j < 6; ++j)
-      printf(" %12.6g", A->m[i][j]);
-    printf("\n");
-  }
+  pfam_report_matrix_text(A);
 }
 
 static int rejected(const char *what, pfam_status s)
