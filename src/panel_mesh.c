@@ -377,20 +377,15 @@ static void fan(builder *b, long base, int n, long pole, int pole_above)
 static void orient_outward(pfam_mesh *m)
 {
   size_t i;
-  if (signed_volume(m) < 0.0)
-    for (i = 0; i < m->nf; ++i) {
-      long *f = m->f[i];
-      long tmp;
-      if (f[3] < 0) {
-        tmp = f[1];
-        f[1] = f[2];
-        f[2] = tmp;
-      } else {
-        tmp = f[1];
-        f[1] = f[3];
-        f[3] = tmp;
-      }
-    }
+  if (!(signed_volume(m) < 0.0))
+    return;
+  for (i = 0; i < m->nf; ++i) {
+    long *f = m->f[i];
+    const int last = f[3] < 0 ? 2 : 3; /* swap f[1] with the last vertex */
+    const long tmp = f[1];
+    f[1] = f[last];
+    f[last] = tmp;
+  }
 }
 
 /* The frame of the canopy's section at arc angle th (arched) or spanwise
