@@ -3,7 +3,9 @@
  *
  * Each function is timed over REPS batches of N calls; the figure reported
  * is the median batch, divided by N. Inputs change on every call so that the
- * compiler cannot hoist the work, and results feed a volatile sink.
+ * compiler cannot hoist the work, and results feed a volatile sink. Each
+ * benchmark is a batch function that makes its N calls directly, so the
+ * shared timing code adds nothing per call.
  *
  * usage: pfam-bench [calls-per-batch [batches]]
  */
@@ -28,149 +30,126 @@ static int cmp(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-static double median(double *v, int n)
-{
-  qsort(v, (size_t)n, sizeof *v, cmp);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 #define MAXREPS 1001
 
-static double bench_arched(long n, int reps)
+/* the state a benchmark sets up once */
+typedef struct bench {
+  pfam_canopy c;
+  pfam_terms terms;
+  pfam_mat6 A, A_real;
+} bench;
+
+/* N calls of one function; returns a sum of outputs for the sink */
+typedef double (*batch_fn)(bench *b, long n);
+
+/* the median over reps batches of n calls, in ns per call */
+static double time_batches(batch_fn batch, bench *b, long n, int reps)
 {
   static double t[MAXREPS];
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  int r;
+  for (r = 0; r < reps; ++r) {
+    const double t0 = now_ns();
+    sink = batch(b, n);
+    t[r] = (now_ns() - t0) / (double)n;
+  }
+  qsort(t, (size_t)reps, sizeof *t, cmp);
+  return reps % 2 ? t[reps / 2] : 0.5 * (t[reps / 2 - 1] + t[reps / 2]);
+}
+
+static double batch_arched(bench *b, long n)
+{
   pfam_terms out;
-  int r;
-  for (r = 0; r < reps; ++r) {
-    double t0 = now_ns(), acc = 0.0;
-    long i;
-    for (i = 0; i < n; ++i) {
-      c.arc_half_angle = 0.5 + 1e-9 * (double)(i & 1023);
-      if (pfam_arched_terms(&c, &out) == PFAM_OK)
-        acc += out.I[0];
-    }
-    t[r] = (now_ns() - t0) / (double)n;
-    sink = acc;
+  double acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) {
+    b->c.arc_half_angle = 0.5 + 1e-9 * (double)(i & 1023);
+    if (pfam_arched_terms(&b->c, &out) == PFAM_OK)
+      acc += out.I[0];
   }
-  return median(t, reps);
+  return acc;
 }
 
-static double bench_matrix(long n, int reps)
+static double batch_matrix(bench *b, long n)
 {
-  static double t[MAXREPS];
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_terms terms;
   pfam_mat6 A;
-  double o[3] = {0.1, 0.0, -0.5};
-  int r;
-  if (pfam_arched_terms(&c, &terms) != PFAM_OK)
-    return -1.0;
-  for (r = 0; r < reps; ++r) {
-    double t0 = now_ns(), acc = 0.0;
-    long i;
-    for (i = 0; i < n; ++i) {
-      o[2] = -0.5 + 1e-9 * (double)(i & 1023);
-      if (pfam_matrix(&terms, 1.225, o, &A) == PFAM_OK)
-        acc += A.m[4][4];
-    }
-    t[r] = (now_ns() - t0) / (double)n;
-    sink = acc;
+  double o[3] = {0.1, 0.0, -0.5}, acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) {
+    o[2] = -0.5 + 1e-9 * (double)(i & 1023);
+    if (pfam_matrix(&b->terms, 1.225, o, &A) == PFAM_OK)
+      acc += A.m[4][4];
   }
-  return median(t, reps);
+  return acc;
 }
 
-static double bench_translate(long n, int reps)
+static double batch_translate(bench *b, long n)
 {
-  static double t[MAXREPS];
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_terms terms;
-  pfam_mat6 A, B;
-  const double o[3] = {0.0, 0.0, 0.0};
-  double d[3] = {0.3, -0.2, 1.5};
-  int r;
-  if (pfam_arched_terms(&c, &terms) != PFAM_OK || pfam_matrix(&terms, 1.0, o, &A) != PFAM_OK)
-    return -1.0;
-  for (r = 0; r < reps; ++r) {
-    double t0 = now_ns(), acc = 0.0;
-    long i;
-    for (i = 0; i < n; ++i) {
-      d[2] = 1.5 + 1e-9 * (double)(i & 1023);
-      if (pfam_translate(&A, d, &B) == PFAM_OK)
-        acc += B.m[3][3];
-    }
-    t[r] = (now_ns() - t0) / (double)n;
-    sink = acc;
+  pfam_mat6 B;
+  double d[3] = {0.3, -0.2, 1.5}, acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) {
+    d[2] = 1.5 + 1e-9 * (double)(i & 1023);
+    if (pfam_translate(&b->A, d, &B) == PFAM_OK)
+      acc += B.m[3][3];
   }
-  return median(t, reps);
+  return acc;
 }
 
-static double bench_nonlinear(long n, int reps)
+static double batch_nonlinear(bench *b, long n)
 {
-  static double t[MAXREPS];
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_terms terms;
-  pfam_mat6 A;
-  const double o[3] = {0.0, 0.0, 0.0};
-  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, f[3], g[3];
-  int r;
-  if (pfam_arched_terms(&c, &terms) != PFAM_OK || pfam_matrix(&terms, 1.225, o, &A) != PFAM_OK)
-    return -1.0;
-  for (r = 0; r < reps; ++r) {
-    double t0 = now_ns(), acc = 0.0;
-    long i;
-    for (i = 0; i < n; ++i) {
-      v[0] = 10.0 + 1e-9 * (double)(i & 1023);
-      if (pfam_nonlinear(&A, v, w, 0u, f, g) == PFAM_OK)
-        acc += g[0];
-    }
-    t[r] = (now_ns() - t0) / (double)n;
-    sink = acc;
+  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, f[3], g[3], acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) {
+    v[0] = 10.0 + 1e-9 * (double)(i & 1023);
+    if (pfam_nonlinear(&b->A, v, w, 0u, f, g) == PFAM_OK)
+      acc += g[0];
   }
-  return median(t, reps);
+  return acc;
 }
 
-static double bench_accelerations(long n, int reps)
+static double batch_accelerations(bench *b, long n)
 {
-  static double t[MAXREPS];
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_terms terms;
-  pfam_mat6 Aa, AR;
-  const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
-  const double o[3] = {0.0, 0.0, 0.0}, rcg[3] = {0.05, 0.0, 0.4};
   const double wind[3] = {1.0, -2.0, 0.0}, f[3] = {1.0, 2.0, 110.0}, g[3] = {0.5, -1.0, 0.2};
-  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, dv[3], dw[3];
-  int r;
-  if (pfam_arched_terms(&c, &terms) != PFAM_OK || pfam_matrix(&terms, 1.225, o, &Aa) != PFAM_OK ||
-      pfam_rigid_matrix(12.0, rcg, &J, &AR) != PFAM_OK)
-    return -1.0;
-  for (r = 0; r < reps; ++r) {
-    double t0 = now_ns(), acc = 0.0;
-    long i;
-    for (i = 0; i < n; ++i) {
-      v[0] = 10.0 + 1e-9 * (double)(i & 1023);
-      if (pfam_accelerations(&AR, &Aa, v, w, wind, f, g, 0u, dv, dw) == PFAM_OK)
-        acc += dw[0];
-    }
-    t[r] = (now_ns() - t0) / (double)n;
-    sink = acc;
+  double v[3] = {10.0, 0.5, 3.0}, w[3] = {0.1, -0.2, 0.3}, dv[3], dw[3], acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) {
+    v[0] = 10.0 + 1e-9 * (double)(i & 1023);
+    if (pfam_accelerations(&b->A_real, &b->A, v, w, wind, f, g, 0u, dv, dw) == PFAM_OK)
+      acc += dw[0];
   }
-  return median(t, reps);
+  return acc;
 }
 
 int main(int argc, char **argv)
 {
-  long n = argc > 1 ? atol(argv[1]) : 200000;
-  int reps = argc > 2 ? atoi(argv[2]) : 31;
+  static const struct {
+    const char *name;
+    batch_fn batch;
+  } benches[] = {
+      {"pfam_arched_terms", batch_arched},   {"pfam_matrix", batch_matrix},
+      {"pfam_translate", batch_translate},   {"pfam_nonlinear", batch_nonlinear},
+      {"pfam_accelerations", batch_accelerations},
+  };
+  const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
+  const double o[3] = {0.0, 0.0, 0.0}, rcg[3] = {0.05, 0.0, 0.4};
+  const long n = argc > 1 ? atol(argv[1]) : 200000;
+  const int reps = argc > 2 ? atoi(argv[2]) : 31;
+  bench b;
+  size_t k;
   if (n < 1 || reps < 1 || reps > MAXREPS) {
     fprintf(stderr, "usage: pfam-bench [calls-per-batch [batches (1..%d)]]\n", MAXREPS);
     return 2;
   }
+  /* the paper's arched wing about the confluence point, a 12 kg real mass */
+  b.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  if (pfam_arched_terms(&b.c, &b.terms) != PFAM_OK ||
+      pfam_matrix(&b.terms, 1.225, o, &b.A) != PFAM_OK ||
+      pfam_rigid_matrix(12.0, rcg, &J, &b.A_real) != PFAM_OK) {
+    fprintf(stderr, "pfam-bench: set-up failed\n");
+    return 1;
+  }
   printf("parafoil_am %s: median ns per call, %d batches of %ld calls\n", pfam_version(), reps, n);
-  printf("  %-20s %8.1f ns\n", "pfam_arched_terms", bench_arched(n, reps));
-  printf("  %-20s %8.1f ns\n", "pfam_matrix", bench_matrix(n, reps));
-  printf("  %-20s %8.1f ns\n", "pfam_translate", bench_translate(n, reps));
-  printf("  %-20s %8.1f ns\n", "pfam_nonlinear", bench_nonlinear(n, reps));
-  printf("  %-20s %8.1f ns\n", "pfam_accelerations", bench_accelerations(n, reps));
+  for (k = 0; k < sizeof benches / sizeof benches[0]; ++k)
+    printf("  %-20s %8.1f ns\n", benches[k].name, time_batches(benches[k].batch, &b, n, reps));
   return 0;
 }
