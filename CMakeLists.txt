@@ -48,46 +48,68 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
-# The core library's sources, with absolute paths so that the tests and the
-# fuzzers, which compile them again with their own flags, can use the list as is.
-set(PFAM_SOURCES
-  ${PROJECT_SOURCE_DIR}/src/status.c
-  ${PROJECT_SOURCE_DIR}/src/version.c
-  ${PROJECT_SOURCE_DIR}/src/canopy.c
-  ${PROJECT_SOURCE_DIR}/src/flat.c
-  ${PROJECT_SOURCE_DIR}/src/arched.c
-  ${PROJECT_SOURCE_DIR}/src/matrix.c
-  ${PROJECT_SOURCE_DIR}/src/translate.c
-  ${PROJECT_SOURCE_DIR}/src/centres.c
-  ${PROJECT_SOURCE_DIR}/src/rigid.c
-  ${PROJECT_SOURCE_DIR}/src/dynamics.c
-  ${PROJECT_SOURCE_DIR}/src/lissaman_brown.c
-  ${PROJECT_SOURCE_DIR}/src/ellipsoid.c)
-set(PFAM_PANEL_SOURCES
-  ${PROJECT_SOURCE_DIR}/src/panel_mesh.c
-  ${PROJECT_SOURCE_DIR}/src/panel_influence.c
-  ${PROJECT_SOURCE_DIR}/src/panel_solve.c
-  ${PROJECT_SOURCE_DIR}/src/panel_obj.c)
+# One C standard for every target of the project (directory scope: a parent
+# project that adds this one as a subdirectory keeps its own).
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
 
-add_library(parafoil_am ${PFAM_SOURCES})
+# The sources of the core library and of the panel module.
+set(PFAM_SOURCES
+  src/status.c
+  src/version.c
+  src/canopy.c
+  src/flat.c
+  src/arched.c
+  src/matrix.c
+  src/translate.c
+  src/centres.c
+  src/rigid.c
+  src/dynamics.c
+  src/lissaman_brown.c
+  src/ellipsoid.c)
+set(PFAM_PANEL_SOURCES
+  src/panel/why.c
+  src/panel/memory.c
+  src/panel/mesh.c
+  src/panel/check.c
+  src/panel/generate.c
+  src/panel/obj.c
+  src/panel/geometry.c
+  src/panel/influence.c
+  src/panel/symmetry.c
+  src/panel/assembly.c
+  src/panel/linsolve.c
+  src/panel/solve.c
+  src/panel/richardson.c)
+
+# Each source is compiled once, into an object library; the libraries, and
+# the tests that link the objects with wrapped allocators, use the objects.
+# Position-independent, so that the same objects make a shared library too.
+add_library(pfam_core_objects OBJECT ${PFAM_SOURCES})
+target_include_directories(pfam_core_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(pfam_core_objects PRIVATE PFAM_BUILDING)
+if(BUILD_SHARED_LIBS)
+  target_compile_definitions(pfam_core_objects PUBLIC PFAM_SHARED)
+endif()
+set_target_properties(pfam_core_objects PROPERTIES
+  C_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(pfam_core_objects PRIVATE pfam_warnings)
+
+add_library(parafoil_am $<TARGET_OBJECTS:pfam_core_objects>)
 add_library(parafoil_am::parafoil_am ALIAS parafoil_am)
 target_include_directories(parafoil_am PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_definitions(parafoil_am PRIVATE PFAM_BUILDING)
 if(BUILD_SHARED_LIBS)
   target_compile_definitions(parafoil_am PUBLIC PFAM_SHARED)
 endif()
 set_target_properties(parafoil_am PROPERTIES
-  C_STANDARD 99
-  C_STANDARD_REQUIRED ON
-  C_EXTENSIONS OFF
-  C_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME parafoil_am)
-target_link_libraries(parafoil_am PRIVATE $<BUILD_INTERFACE:pfam_warnings>)
 if(UNIX)
   target_link_libraries(parafoil_am PRIVATE m)
 endif()
@@ -96,22 +118,28 @@ endif()
 # allocates (O(N^2) memory), so it is a library of its own.
 option(PFAM_BUILD_PANEL "Build the panel module libparafoil_am_panel" ON)
 if(PFAM_BUILD_PANEL)
-  add_library(parafoil_am_panel ${PFAM_PANEL_SOURCES})
+  add_library(pfam_panel_objects OBJECT ${PFAM_PANEL_SOURCES})
+  target_include_directories(pfam_panel_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  # POSIX: clock_gettime for the timings the result reports
+  target_compile_definitions(pfam_panel_objects PRIVATE PFAM_BUILDING _POSIX_C_SOURCE=200809L)
+  if(BUILD_SHARED_LIBS)
+    target_compile_definitions(pfam_panel_objects PUBLIC PFAM_SHARED)
+  endif()
+  set_target_properties(pfam_panel_objects PROPERTIES
+    C_VISIBILITY_PRESET hidden
+    POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(pfam_panel_objects PRIVATE pfam_warnings)
+
+  add_library(parafoil_am_panel $<TARGET_OBJECTS:pfam_panel_objects>)
   add_library(parafoil_am::panel ALIAS parafoil_am_panel)
   target_include_directories(parafoil_am_panel PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  # POSIX: clock_gettime, for the timings the result reports
-  target_compile_definitions(parafoil_am_panel PRIVATE PFAM_BUILDING _POSIX_C_SOURCE=200809L)
   set_target_properties(parafoil_am_panel PROPERTIES
-    C_STANDARD 99
-    C_STANDARD_REQUIRED ON
-    C_EXTENSIONS OFF
-    C_VISIBILITY_PRESET hidden
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}
     EXPORT_NAME panel)
-  target_link_libraries(parafoil_am_panel PUBLIC parafoil_am PRIVATE $<BUILD_INTERFACE:pfam_warnings>)
+  target_link_libraries(parafoil_am_panel PUBLIC parafoil_am)
   if(UNIX)
     target_link_libraries(parafoil_am_panel PRIVATE m)
   endif()
@@ -171,7 +199,8 @@ if(PFAM_INSTALL)
     NAMESPACE parafoil_am::
     DESTINATION ${PFAM_CMAKE_DIR})
 
-  # Templates are written here to keep the top level to the design card's list.
+  # The templates are written from here, so that the top level holds only
+  # the project's own folders.
   file(WRITE "${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake.in" [=[
 @PACKAGE_INIT@
 include("${CMAKE_CURRENT_LIST_DIR}/parafoil_amTargets.cmake")

@@ -4,14 +4,12 @@
 add_library(pfam_example_support STATIC cli.c report.c svgplot.c)
 target_link_libraries(pfam_example_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
 target_include_directories(pfam_example_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-set_target_properties(pfam_example_support PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 if(UNIX)
   target_link_libraries(pfam_example_support PUBLIC m)
 endif()
 
 add_executable(pfam-print pfam_print.c)
 target_link_libraries(pfam-print PRIVATE pfam_example_support pfam_warnings)
-set_target_properties(pfam-print PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 if(UNIX)
   target_link_libraries(pfam-print PRIVATE m)
 endif()
@@ -21,7 +19,6 @@ endif()
 
 add_executable(pfam-sim pfam_sim.c)
 target_link_libraries(pfam-sim PRIVATE pfam_example_support pfam_warnings)
-set_target_properties(pfam-sim PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_definitions(pfam-sim PRIVATE _POSIX_C_SOURCE=200809L) # clock_gettime
 if(PFAM_INSTALL)
   install(TARGETS pfam-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -29,12 +26,10 @@ endif()
 
 add_executable(pfam-fig6 pfam_fig6.c)
 target_link_libraries(pfam-fig6 PRIVATE pfam_example_support pfam_warnings)
-set_target_properties(pfam-fig6 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 
 if(TARGET parafoil_am_panel)
   add_executable(pfam-panel pfam_panel.c)
   target_link_libraries(pfam-panel PRIVATE parafoil_am::panel pfam_example_support pfam_warnings)
-  set_target_properties(pfam-panel PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   target_compile_definitions(pfam-panel PRIVATE _POSIX_C_SOURCE=200809L) # clock_gettime
   if(PFAM_INSTALL)
     install(TARGETS pfam-panel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,7 +17,6 @@ target_link_libraries(pfam_testsupport PUBLIC parafoil_am::parafoil_am ${CMOCKA_
 if(UNIX)
   target_link_libraries(pfam_testsupport PUBLIC m)
 endif()
-set_target_properties(pfam_testsupport PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 # POSIX: system() and the wait macros, for running the example programs
 target_compile_definitions(pfam_testsupport PRIVATE _POSIX_C_SOURCE=200809L)
 
@@ -26,7 +25,6 @@ set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_
 foreach(topic IN LISTS PFAM_UNIT_TESTS)
   add_executable(test_${topic} test_${topic}.c)
   target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)
-  set_target_properties(test_${topic} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME ${topic} COMMAND test_${topic})
 endforeach()
 target_compile_definitions(test_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")
@@ -37,7 +35,6 @@ if(TARGET pfam-print)
   target_link_libraries(test_cli PRIVATE pfam_testsupport pfam_warnings)
   # POSIX: system() and the wait macros
   target_compile_definitions(test_cli PRIVATE _POSIX_C_SOURCE=200809L)
-  set_target_properties(test_cli PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME cli COMMAND test_cli $<TARGET_FILE:pfam-print> ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
@@ -45,7 +42,6 @@ endif()
 if(TARGET pfam-sim AND TARGET pfam-fig6)
   add_executable(test_sim test_sim.c)
   target_link_libraries(test_sim PRIVATE pfam_testsupport pfam_warnings)
-  set_target_properties(test_sim PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME sim COMMAND test_sim $<TARGET_FILE:pfam-sim> $<TARGET_FILE:pfam-fig6>
            ${CMAKE_CURRENT_BINARY_DIR})
 endif()
@@ -54,12 +50,10 @@ endif()
 if(TARGET parafoil_am_panel)
   add_executable(test_panel test_panel.c)
   target_link_libraries(test_panel PRIVATE parafoil_am::panel pfam_testsupport pfam_warnings)
-  set_target_properties(test_panel PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME panel COMMAND test_panel ${CMAKE_CURRENT_BINARY_DIR})
   if(TARGET pfam-panel)
     add_executable(test_panel_cli test_panel_cli.c)
     target_link_libraries(test_panel_cli PRIVATE pfam_testsupport pfam_warnings)
-    set_target_properties(test_panel_cli PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
     add_test(NAME panel_cli COMMAND test_panel_cli $<TARGET_FILE:pfam-panel>
              ${CMAKE_CURRENT_BINARY_DIR})
   endif()
@@ -73,18 +67,14 @@ if(PFAM_PYTHON3)
   if(BUILD_SHARED_LIBS)
     set(_pfam_pylib parafoil_am)
   else()
-    add_library(pfam_python_lib SHARED ${PFAM_SOURCES})
-    target_include_directories(pfam_python_lib PRIVATE ${PROJECT_SOURCE_DIR}/include)
-    target_compile_definitions(pfam_python_lib PRIVATE PFAM_BUILDING PUBLIC PFAM_SHARED)
-    set_target_properties(pfam_python_lib PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
-                          C_VISIBILITY_PRESET hidden OUTPUT_NAME parafoil_am
+    add_library(pfam_python_lib SHARED $<TARGET_OBJECTS:pfam_core_objects>)
+    set_target_properties(pfam_python_lib PROPERTIES OUTPUT_NAME parafoil_am
                           LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
     target_link_libraries(pfam_python_lib PRIVATE m)
     set(_pfam_pylib pfam_python_lib)
   endif()
   add_executable(pfam_reference python/pfam_reference.c)
   target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
-  set_target_properties(pfam_reference PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME python COMMAND ${PFAM_PYTHON3} -m unittest -v test_parafoil_am
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES ENVIRONMENT
@@ -93,7 +83,7 @@ endif()
 
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-  add_executable(test_noalloc test_noalloc.c pfam_test.c ${PFAM_SOURCES})
+  add_executable(test_noalloc test_noalloc.c pfam_test.c $<TARGET_OBJECTS:pfam_core_objects>)
   target_include_directories(test_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
                              ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(test_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
@@ -101,7 +91,6 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
   target_compile_definitions(test_noalloc PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_options(test_noalloc PRIVATE
     "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
-  set_target_properties(test_noalloc PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   add_test(NAME noalloc COMMAND test_noalloc)
 endif()
 

@@ -22,6 +22,7 @@
 #define PARAFOIL_AM_PANEL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "defs.h"
 #include "status.h"
@@ -161,6 +162,20 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj(const char *path, pfam_me
                                                        char *why);
 
 /**
+ * @brief As pfam_mesh_read_obj(), from an open stream, read to its end.
+ *
+ * Works on any stream: a file, a pipe, a FIFO or stdin.
+ *
+ * @param[in]  f     the stream.
+ * @param[in]  name  what to call it in messages, or NULL.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read_obj().
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj_stream(FILE *f, const char *name,
+                                                              pfam_mesh *out, char *why);
+
+/**
  * @brief As pfam_mesh_read_obj(), from a buffer in memory.
  * @param[in]  text  the OBJ text (no terminating NUL needed).
  * @param[in]  len   its length in bytes.
@@ -180,6 +195,17 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  * @retval PFAM_EIO     the file cannot be written.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path);
+
+/**
+ * @brief Write a mesh as Wavefront OBJ to an open stream, and flush it.
+ * @param[in] m  the mesh.
+ * @param[in] f  the stream.
+ * @retval PFAM_OK      success.
+ * @retval PFAM_EINVAL  a pointer is NULL.
+ * @retval PFAM_ENOMEM  no memory for the C locale.
+ * @retval PFAM_EIO     a write failed.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f);
 
 /** @brief Linear solver for the dense panel system. */
 typedef enum pfam_panel_solver {

@@ -4,4 +4,3 @@ add_executable(pfam-bench bench_core.c)
 target_link_libraries(pfam-bench PRIVATE parafoil_am::parafoil_am pfam_warnings)
 # clock_gettime is POSIX
 target_compile_definitions(pfam-bench PRIVATE _POSIX_C_SOURCE=200809L)
-set_target_properties(pfam-bench PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -3,4 +3,3 @@
 add_executable(pfam-panel-validate panel_validate.c)
 target_link_libraries(pfam-panel-validate PRIVATE parafoil_am::panel pfam_example_support
                       pfam_warnings)
-set_target_properties(pfam-panel-validate PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

@@ -1,0 +1,267 @@
+/*
+ * generate.c: the canopy and ellipsoid meshes.
+ *
+ * References: Barrows (2002), Figs. 3-5 and the text before Eq. 30 (the
+ * wing: elliptic sections, ellipsoidal tip caps semicircular in x = const
+ * planes); Eqs. 41-43 (the arch).
+ */
+#include "panel_internal.h"
+
+/* ---- generators ------------------------------------------------------- */
+
+/* Rings of n vertices, stored ring after ring, plus optional poles; faces
+ * join ring r (lower) to ring r + 1 (higher). A pole is ring -1 (before the
+ * first) or ring nr (after the last). */
+typedef struct builder {
+  pfam_mesh m;
+  size_t nf;
+} builder;
+
+static void quad(builder *b, long a0, long a1, long b1, long b0)
+{
+  long *f = b->m.f[b->nf++];
+  f[0] = a0;
+  f[1] = a1;
+  f[2] = b1;
+  f[3] = b0;
+}
+
+static void tri(builder *b, long p, long q, long r)
+{
+  long *f = b->m.f[b->nf++];
+  f[0] = p;
+  f[1] = q;
+  f[2] = r;
+  f[3] = -1;
+}
+
+/* joins consecutive rings [first, first + nr) of n vertices each; the
+ * vertex of ring r, index j, is base + r n + j */
+static void band(builder *b, long base, int nr, int n)
+{
+  int r, j;
+  for (r = 0; r + 1 < nr; ++r)
+    for (j = 0; j < n; ++j) {
+      const long a0 = base + (long)r * n + j, a1 = base + (long)r * n + (j + 1) % n;
+      quad(b, a0, a1, a1 + n, a0 + n);
+    }
+}
+
+/* a fan from ring (base, n) up to the pole vertex (pole above the ring) or
+ * from the pole down to it (pole below) */
+static void fan(builder *b, long base, int n, long pole, int pole_above)
+{
+  int j;
+  for (j = 0; j < n; ++j) {
+    const long a0 = base + j, a1 = base + (j + 1) % n;
+    if (pole_above)
+      tri(b, a0, a1, pole);
+    else
+      tri(b, pole, a1, a0);
+  }
+}
+
+/* Reverses every face if the enclosed volume is negative. */
+static void orient_outward(pfam_mesh *m)
+{
+  size_t i;
+  const double o[3] = {0, 0, 0};
+  if (!(pfami_volume6(m, NULL, m->nf, o) < 0.0))
+    return;
+  for (i = 0; i < m->nf; ++i) {
+    long *f = m->f[i];
+    const int last = f[3] < 0 ? 2 : 3; /* swap f[1] with the last vertex */
+    const long tmp = f[1];
+    f[1] = f[last];
+    f[last] = tmp;
+  }
+}
+
+/* The frame of the canopy's section at arc angle th (arched) or spanwise
+ * fraction q in [-1, 1] (flat): its centre C, thickness direction nr (up,
+ * radially out of the arc) and spanwise direction sd. */
+static void section_frame(const pfam_canopy *c, double th, double q, double C[3], double nr[3],
+                          double sd[3])
+{
+  C[0] = nr[0] = sd[0] = 0.0;
+  if (c->arc_half_angle > 0.0) {
+    C[1] = c->arc_radius * sin(th);
+    C[2] = -c->arc_radius * cos(th);
+    nr[1] = sin(th);
+    nr[2] = -cos(th);
+    sd[1] = cos(th);
+    sd[2] = sin(th);
+  } else {
+    C[1] = q * 0.5 * (c->span - c->thickness);
+    C[2] = -c->arc_radius;
+    nr[1] = 0.0;
+    nr[2] = -1.0;
+    sd[1] = 1.0;
+    sd[2] = 0.0;
+  }
+}
+
+static int even_in(int n, int lo, int hi)
+{
+  return n >= lo && n <= hi && n % 2 == 0;
+}
+
+/*
+ * pfam_mesh_canopy: see panel.h. The section at a station has centre C,
+ * thickness direction nr (up, radially out of the arc) and spanwise
+ * direction s; its points are C + (c/2) cos(phi) e_x + (t/2) sin(phi) nr.
+ * A cap at a tip is the half-ellipsoid
+ *   C + (c/2) cos(phi) cos(psi) e_x + (t/2) sin(phi) cos(psi) nr
+ *     + (t/2) sin(psi) (+-s),   0 <= psi <= pi/2,
+ * whose x = const sections are semicircles of the local half-thickness.
+ */
+pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int n_tip,
+                             pfam_mesh *out)
+{
+  builder b;
+  pfam_status s;
+  const char *field;
+  size_t nv, nf;
+  long v = 0, left0, right0, pole_l, pole_r;
+  int k, j, r, side;
+
+  if (out == NULL)
+    return PFAM_EINVAL;
+  s = pfam_canopy_check(c, &field);
+  if (s != PFAM_OK)
+    return s;
+  if (!even_in(n_around, 8, 4096) || !even_in(n_span, 2, 4096) || n_tip < 1 || n_tip > 256)
+    return PFAM_EDOM;
+  if (c->arc_half_angle == 0.0 && !(c->span > c->thickness))
+    return PFAM_EDOM; /* no room for the constant part */
+
+  nv = (size_t)(n_span + 1) * (size_t)n_around + 2 * ((size_t)(n_tip - 1) * (size_t)n_around + 1);
+  nf = (size_t)n_span * (size_t)n_around + 2 * (size_t)n_tip * (size_t)n_around;
+  s = pfam_mesh_alloc(nv, nf, &b.m);
+  if (s != PFAM_OK)
+    return s;
+  b.nf = 0;
+
+  /* stations along the constant part, cosine spaced */
+  for (k = 0; k <= n_span; ++k) {
+    const double q = -cos(PFAMI_PI * k / n_span);
+    double C[3], nr[3], sd[3];
+    section_frame(c, q * c->arc_half_angle, q, C, nr, sd);
+    for (j = 0; j < n_around; ++j, ++v) {
+      const double ph = 2.0 * PFAMI_PI * j / n_around;
+      const double x = 0.5 * c->chord * cos(ph), h = 0.5 * c->thickness * sin(ph);
+      b.m.v[v][0] = C[0] + x;
+      b.m.v[v][1] = C[1] + h * nr[1];
+      b.m.v[v][2] = C[2] + h * nr[2];
+    }
+  }
+  band(&b, 0, n_span + 1, n_around);
+
+  /* the caps: rings 1..n_tip-1 and the apex, for each side */
+  left0 = v;
+  for (side = 0; side < 2; ++side) {
+    const double sgn = side == 0 ? -1.0 : 1.0;
+    double C[3], nr[3], sd[3];
+    section_frame(c, sgn * c->arc_half_angle, sgn, C, nr, sd);
+    for (r = 1; r <= n_tip; ++r) {
+      const double ps = 0.5 * PFAMI_PI * r / n_tip;
+      const int n = r < n_tip ? n_around : 1;
+      for (j = 0; j < n; ++j, ++v) {
+        const double ph = 2.0 * PFAMI_PI * j / n_around;
+        const double x = 0.5 * c->chord * cos(ph) * cos(ps);
+        const double h = 0.5 * c->thickness * sin(ph) * cos(ps);
+        const double o = sgn * 0.5 * c->thickness * sin(ps);
+        b.m.v[v][0] = C[0] + x;
+        b.m.v[v][1] = C[1] + h * nr[1] + o * sd[1];
+        b.m.v[v][2] = C[2] + h * nr[2] + o * sd[2];
+      }
+    }
+  }
+  right0 = left0 + (long)(n_tip - 1) * n_around + 1;
+  pole_l = right0 - 1;
+  pole_r = (long)nv - 1;
+
+  /* left cap: outward is lower s, so its rings run from the apex (lowest)
+   * up to station 0 */
+  if (n_tip == 1) {
+    fan(&b, 0, n_around, pole_l, 0);
+  } else {
+    /* rings from the outermost (index n_tip-1) to station 0, lower s first */
+    for (r = n_tip - 1; r >= 1; --r) {
+      const long lower = left0 + (long)(r - 1) * n_around;
+      const long upper = r > 1 ? left0 + (long)(r - 2) * n_around : 0;
+      for (j = 0; j < n_around; ++j) {
+        const long a0 = lower + j, a1 = lower + (j + 1) % n_around;
+        const long b0 = upper + j, b1 = upper + (j + 1) % n_around;
+        quad(&b, a0, a1, b1, b0);
+      }
+    }
+    fan(&b, left0 + (long)(n_tip - 2) * n_around, n_around, pole_l, 0);
+  }
+  /* right cap: station n_span, then rings outward */
+  {
+    const long last = (long)n_span * n_around;
+    if (n_tip == 1) {
+      fan(&b, last, n_around, pole_r, 1);
+    } else {
+      for (j = 0; j < n_around; ++j) {
+        const long a0 = last + j, a1 = last + (j + 1) % n_around;
+        quad(&b, a0, a1, right0 + (j + 1) % n_around, right0 + j);
+      }
+      band(&b, right0, n_tip - 1, n_around);
+      fan(&b, right0 + (long)(n_tip - 2) * n_around, n_around, pole_r, 1);
+    }
+  }
+  orient_outward(&b.m);
+  *out = b.m;
+  return PFAM_OK;
+}
+
+/* pfam_mesh_ellipsoid: see panel.h. Rings k = 1..n_along-1 at
+ * psi = -pi/2 + pi k/n_along, poles at -+ the polar semi-axis; the other two
+ * axes, in cyclic order after the polar one, carry cos(phi) and sin(phi). */
+pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, int n_around,
+                                int n_along, pfam_mesh *out)
+{
+  builder b;
+  pfam_status s;
+  size_t nv, nf;
+  long v = 0;
+  int k, j, p, a1, a2;
+
+  if (semi_axes == NULL || out == NULL)
+    return PFAM_EINVAL;
+  if (polar_axis < 0 || polar_axis > 2)
+    return PFAM_EINVAL;
+  if (!pfami_all_finite(semi_axes, 3))
+    return PFAM_ENONFINITE;
+  if (!(semi_axes[0] > 0.0 && semi_axes[1] > 0.0 && semi_axes[2] > 0.0) ||
+      !even_in(n_around, 8, 4096) || n_along < 2 || n_along > 4096)
+    return PFAM_EDOM;
+  p = polar_axis;
+  a1 = (p + 1) % 3;
+  a2 = (p + 2) % 3;
+  nv = (size_t)(n_along - 1) * (size_t)n_around + 2;
+  nf = (size_t)n_along * (size_t)n_around;
+  s = pfam_mesh_alloc(nv, nf, &b.m);
+  if (s != PFAM_OK)
+    return s;
+  b.nf = 0;
+  for (k = 1; k < n_along; ++k) {
+    const double ps = -0.5 * PFAMI_PI + PFAMI_PI * k / n_along;
+    for (j = 0; j < n_around; ++j, ++v) {
+      const double ph = 2.0 * PFAMI_PI * j / n_around;
+      b.m.v[v][a1] = semi_axes[a1] * cos(ps) * cos(ph);
+      b.m.v[v][p] = semi_axes[p] * sin(ps);
+      b.m.v[v][a2] = semi_axes[a2] * cos(ps) * sin(ph);
+    }
+  }
+  b.m.v[v][p] = -semi_axes[p]; /* the poles */
+  b.m.v[v + 1][p] = semi_axes[p];
+  fan(&b, 0, n_around, v, 0);
+  band(&b, 0, n_along - 1, n_around);
+  fan(&b, (long)(n_along - 2) * n_around, n_around, v + 1, 1);
+  orient_outward(&b.m);
+  *out = b.m;
+  return PFAM_OK;
+}

@@ -1,0 +1,500 @@
+/*
+ * obj.c: Wavefront OBJ meshes ("v" and "f" statements).
+ *
+ * Reference: the OBJ format as published with Wavefront's Advanced
+ * Visualizer (Appendix B1, "Object Files"): "v x y z [w]" vertices,
+ * "f v1[/vt1[/vn1]] ..." faces with 1-based (or negative, relative)
+ * indices. Everything else is ignored here.
+ *
+ * Numbers are read and written in the C locale whatever the caller's
+ * locale is (a host program may have set one with a decimal comma): on
+ * POSIX through a thread-local uselocale(), which leaves other threads
+ * alone. Written numbers have 17 significant digits, which round-trip
+ * exactly through a correctly rounded strtod.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#if defined(_POSIX_VERSION) && _POSIX_VERSION >= 200809L
+#  include <locale.h>
+#  define PFAMI_HAVE_USELOCALE 1
+#endif
+
+#include "panel_internal.h"
+
+/* ---- the C locale for the calling thread ---------------------------------- */
+
+typedef struct c_locale {
+#if PFAMI_HAVE_USELOCALE
+  locale_t c, old;
+#else
+  int unused;
+#endif
+} c_locale;
+
+/* Switches the calling thread to the C locale for numbers; 0 if it cannot
+ * (out of memory). */
+static int c_locale_enter(c_locale *l)
+{
+#if PFAMI_HAVE_USELOCALE
+  l->c = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+  if (l->c == (locale_t)0)
+    return 0;
+  l->old = uselocale(l->c);
+#else
+  l->unused = 0;
+#endif
+  return 1;
+}
+
+static void c_locale_leave(c_locale *l)
+{
+#if PFAMI_HAVE_USELOCALE
+  uselocale(l->old);
+  freelocale(l->c);
+#else
+  (void)l;
+#endif
+}
+
+/* ---- reading ---------------------------------------------------------------- */
+
+/* growable arrays */
+typedef struct grow {
+  void *p;
+  size_t n, cap, size;
+} grow;
+
+static int reserve(grow *g, size_t n)
+{
+  if (n > g->cap) {
+    size_t cap = g->cap ? g->cap : 64;
+    void *q;
+    while (cap < n)
+      cap *= 2;
+    if (cap > PFAMI_MAX_ITEMS)
+      return 0;
+    q = realloc(g->p, cap * g->size);
+    if (q == NULL)
+      return 0;
+    g->p = q;
+    g->cap = cap;
+  }
+  return 1;
+}
+
+static int push(grow *g, const void *item)
+{
+  if (!reserve(g, g->n + 1))
+    return 0;
+  memcpy((char *)g->p + g->n * g->size, item, g->size);
+  ++g->n;
+  return 1;
+}
+
+static int blank(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+/* the next token of [p, end): skips blanks, stops at blanks or end */
+static const char *token(const char **p, const char *end, size_t *len)
+{
+  const char *s = *p, *t;
+  while (s < end && blank(*s))
+    ++s;
+  t = s;
+  while (t < end && !blank(*t))
+    ++t;
+  *p = t;
+  *len = (size_t)(t - s);
+  return s;
+}
+
+static int digit(char c)
+{
+  return c >= '0' && c <= '9';
+}
+
+static int same_word(const char *s, size_t len, const char *w)
+{
+  size_t i;
+  for (i = 0; i < len; ++i)
+    if (w[i] == '\0' || (s[i] | 0x20) != w[i])
+      return 0;
+  return w[len] == '\0';
+}
+
+/* A decimal number, [+-](d+[.d*]|.d+)([eE][+-]d+), or inf, infinity or nan
+ * in any case; every byte of the token is checked (a NUL is not a number). */
+static int number_syntax(const char *s, size_t len)
+{
+  size_t i = 0, d = 0;
+  if (i < len && (s[i] == '+' || s[i] == '-'))
+    ++i;
+  if (same_word(s + i, len - i, "inf") || same_word(s + i, len - i, "infinity") ||
+      same_word(s + i, len - i, "nan"))
+    return 1;
+  while (i < len && digit(s[i]))
+    ++i, ++d;
+  if (i < len && s[i] == '.') {
+    ++i;
+    while (i < len && digit(s[i]))
+      ++i, ++d;
+  }
+  if (d == 0)
+    return 0;
+  if (i < len && (s[i] == 'e' || s[i] == 'E')) {
+    size_t e = 0;
+    ++i;
+    if (i < len && (s[i] == '+' || s[i] == '-'))
+      ++i;
+    while (i < len && digit(s[i]))
+      ++i, ++e;
+    if (e == 0)
+      return 0;
+  }
+  return i == len;
+}
+
+/* The number of a token; scratch holds its NUL-terminated copy (the buffer
+ * need not be terminated, and a token has no length limit). Returns 1 on
+ * success, 0 for a token that is not a number, -1 out of memory. */
+static int number(const char *s, size_t len, grow *scratch, double *out)
+{
+  char *buf, *e;
+  if (len == 0 || !number_syntax(s, len))
+    return 0;
+  if (!reserve(scratch, len + 1))
+    return -1;
+  buf = scratch->p;
+  memcpy(buf, s, len);
+  buf[len] = '\0';
+  *out = strtod(buf, &e); /* overflow gives +-HUGE_VAL, reported as not finite */
+  return e == buf + len;
+}
+
+/* The vertex index of a face entry "i", "i/t", "i//n", "i/t/n", 1-based or
+ * negative (relative to the nv vertices read so far): 1 with the 0-based
+ * index, 0 for a malformed entry, -1 for one out of range. */
+static int vindex(const char *s, size_t len, size_t nv, long *out)
+{
+  size_t i = 0, part, digits;
+  unsigned long v = 0;
+  int neg = 0, big = 0;
+  for (part = 0; part < 3; ++part) {
+    const int first = part == 0;
+    int pneg = 0;
+    if (i < len && (s[i] == '+' || s[i] == '-'))
+      pneg = s[i++] == '-';
+    for (digits = 0; i < len && digit(s[i]); ++i, ++digits)
+      if (first) {
+        if (v > (PFAMI_MAX_ITEMS * 8) / 10)
+          big = 1;
+        else
+          v = 10 * v + (unsigned long)(s[i] - '0');
+      }
+    if (first) {
+      if (digits == 0)
+        return 0;
+      neg = pneg;
+    } else if (digits == 0 && (pneg || (part == 2 && i < len)))
+      return 0;
+    if (i == len)
+      break;
+    if (s[i] != '/' || part == 2)
+      return 0;
+    ++i;
+  }
+  if (i != len || (!big && v == 0))
+    return 0;
+  if (big || v > nv)
+    return -1;
+  *out = neg ? (long)(nv - v) : (long)v - 1;
+  return 1;
+}
+
+/* The statements of one line: a vertex into V, a face (or its fan of
+ * triangles) into F; idx and scratch are working space. */
+static pfam_status parse_line(const char *q, const char *eol, long line, grow *V, grow *F,
+                              grow *idx, grow *scratch, char *why)
+{
+  size_t kl;
+  const char *kw = token(&q, eol, &kl);
+  if (kl == 1 && kw[0] == 'v') {
+    double xyz[3];
+    int k;
+    for (k = 0; k < 3; ++k) {
+      size_t tl;
+      const char *t = token(&q, eol, &tl);
+      const int r = number(t, tl, scratch, &xyz[k]);
+      if (r < 0)
+        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+      if (r == 0)
+        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex needs three numbers, got '%.*s'",
+                          line, (int)(tl < 40 ? tl : 40), t);
+      if (!isfinite(xyz[k]))
+        return pfami_fail(why, PFAM_ENONFINITE,
+                          "line %ld: a vertex coordinate is NaN or infinite ('%.*s')", line,
+                          (int)(tl < 40 ? tl : 40), t);
+    }
+    if (!push(V, xyz))
+      return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu vertices)",
+                        line, PFAMI_MAX_ITEMS);
+  } else if (kl == 1 && kw[0] == 'f') {
+    const long *ix;
+    size_t k, a;
+    idx->n = 0;
+    for (;;) {
+      size_t tl;
+      const char *t = token(&q, eol, &tl);
+      long v = 0;
+      int r;
+      if (tl == 0)
+        break;
+      r = vindex(t, tl, V->n, &v);
+      if (r <= 0)
+        return pfami_fail(why, PFAM_EMESH,
+                          r < 0 ? "line %ld: face entry '%.*s' is not a vertex read so far (%zu)"
+                                : "line %ld: face entry '%.*s' is not a vertex index (%zu read)",
+                          line, (int)(tl < 40 ? tl : 40), t, V->n);
+      if (!push(idx, &v))
+        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+    }
+    k = idx->n;
+    ix = idx->p;
+    if (k < 3)
+      return pfami_fail(why, PFAM_EMESH, "line %ld: a face needs at least three vertices", line);
+    if (k <= 4) {
+      const long f[4] = {ix[0], ix[1], ix[2], k == 4 ? ix[3] : -1};
+      if (!push(F, f))
+        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
+                          line, PFAMI_MAX_ITEMS);
+    } else {
+      for (a = 1; a + 1 < k; ++a) { /* a fan of triangles */
+        const long f[4] = {ix[0], ix[a], ix[a + 1], -1};
+        if (!push(F, f))
+          return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
+                            line, PFAMI_MAX_ITEMS);
+      }
+    }
+  }
+  /* anything else (comments, vn, vt, g, o, s, l, usemtl, mtllib, ...) is ignored */
+  return PFAM_OK;
+}
+
+pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, char *why)
+{
+  grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(long[4])};
+  grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1};
+  const char *p, *end;
+  pfam_status st = PFAM_OK;
+  long line = 0;
+  c_locale loc;
+  pfam_mesh m;
+
+  if (out == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
+  if (text == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no input");
+  if (!c_locale_enter(&loc))
+    return pfami_fail(why, PFAM_ENOMEM, "out of memory for the C locale");
+  p = text;
+  end = text + len;
+  while (p < end && st == PFAM_OK) {
+    const char *eol = memchr(p, '\n', (size_t)(end - p));
+    if (eol == NULL)
+      eol = end;
+    ++line;
+    st = parse_line(p, eol, line, &V, &F, &idx, &scratch, why);
+    p = eol < end ? eol + 1 : end;
+  }
+  c_locale_leave(&loc);
+  free(idx.p);
+  free(scratch.p);
+  if (st == PFAM_OK && (V.n == 0 || F.n == 0))
+    st = pfami_fail(why, PFAM_EMESH, "no %s in the input", V.n == 0 ? "vertices" : "faces");
+  if (st != PFAM_OK) {
+    free(V.p);
+    free(F.p);
+    return st;
+  }
+  m.nv = V.n;
+  m.nf = F.n;
+  m.v = V.p;
+  m.f = F.p;
+  *out = m;
+  return PFAM_OK;
+}
+
+/* The whole of a stream, whatever it is (a file, a pipe, a FIFO, a
+ * terminal), into a buffer of *len bytes. */
+static pfam_status slurp(FILE *f, const char *name, char **buf, size_t *len, char *why)
+{
+  grow b = {NULL, 0, 0, 1};
+  for (;;) {
+    size_t got;
+    if (!reserve(&b, b.n + 65536)) {
+      free(b.p);
+      return pfami_fail(why, PFAM_ENOMEM, "out of memory reading %s (%zu bytes so far)", name,
+                        b.n);
+    }
+    got = fread((char *)b.p + b.n, 1, b.cap - b.n, f);
+    b.n += got;
+    if (got == 0)
+      break;
+  }
+  if (ferror(f)) {
+    const int e = errno;
+    free(b.p);
+    return pfami_fail(why, PFAM_EIO, "cannot read %s: %s", name,
+                      e == EISDIR ? "it is a directory" : e != 0 ? strerror(e) : "read error");
+  }
+  *buf = b.p;
+  *len = b.n;
+  return PFAM_OK;
+}
+
+pfam_status pfam_mesh_read_obj_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
+{
+  char *buf = NULL;
+  size_t len = 0;
+  pfam_status st;
+  if (f == NULL || out == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no %s", f == NULL ? "stream" : "mesh to read into");
+  if (name == NULL)
+    name = "the input";
+  errno = 0;
+  if ((st = slurp(f, name, &buf, &len, why)) != PFAM_OK)
+    return st;
+  st = pfam_mesh_parse_obj(buf, len, out, why);
+  free(buf);
+  return st;
+}
+
+pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out, char *why)
+{
+  struct stat sb;
+  FILE *f;
+  pfam_status st;
+  if (path == NULL || out == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no %s", path == NULL ? "file name" : "mesh to read into");
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+    return pfami_fail(why, PFAM_EIO, "cannot read %s: it is a directory", path);
+  errno = 0;
+  f = fopen(path, "rb");
+  if (f == NULL)
+    return pfami_fail(why, PFAM_EIO, "cannot open %s: %s", path,
+                      errno != 0 ? strerror(errno) : "unknown error");
+  st = pfam_mesh_read_obj_stream(f, path, out, why);
+  fclose(f);
+  return st;
+}
+
+/* ---- writing ---------------------------------------------------------------- */
+
+pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f)
+{
+  c_locale loc;
+  size_t i;
+  int ok;
+  if (m == NULL || m->v == NULL || m->f == NULL || f == NULL)
+    return PFAM_EINVAL;
+  if (!c_locale_enter(&loc))
+    return PFAM_ENOMEM;
+  ok = fprintf(f, "# parafoil_am %s: %zu vertices, %zu faces\n", pfam_version(), m->nv, m->nf) > 0;
+  for (i = 0; i < m->nv && ok; ++i)
+    ok = fprintf(f, "v %.17g %.17g %.17g\n", m->v[i][0], m->v[i][1], m->v[i][2]) > 0;
+  for (i = 0; i < m->nf && ok; ++i) {
+    const long *q = m->f[i];
+    if (q[3] < 0)
+      ok = fprintf(f, "f %ld %ld %ld\n", q[0] + 1, q[1] + 1, q[2] + 1) > 0;
+    else
+      ok = fprintf(f, "f %ld %ld %ld %ld\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1) > 0;
+  }
+  c_locale_leave(&loc);
+  if (fflush(f) != 0 || ferror(f))
+    ok = 0;
+  return ok ? PFAM_OK : PFAM_EIO;
+}
+
+/* A new file beside path, "path.tmp-XXXXXX", created exclusively with the
+ * mode a plain fopen() would give (0666 less the umask). */
+static FILE *temp_beside(const char *path, char *name, size_t cap)
+{
+  unsigned long x = (unsigned long)getpid() ^ (unsigned long)time(NULL) ^
+                    (unsigned long)(uintptr_t)name;
+  int tries;
+  for (tries = 0; tries < 100; ++tries) {
+    int fd, n;
+    FILE *f;
+    x = x * 6364136223846793005UL + 1442695040888963407UL;
+    n = snprintf(name, cap, "%s.tmp-%06lx", path, (x >> 20) & 0xFFFFFFUL);
+    if (n < 0 || (size_t)n >= cap)
+      return NULL;
+    fd = open(name, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0) {
+      if (errno == EEXIST)
+        continue;
+      return NULL;
+    }
+    f = fdopen(fd, "w");
+    if (f == NULL) {
+      close(fd);
+      remove(name);
+    }
+    return f;
+  }
+  return NULL;
+}
+
+/*
+ * pfam_mesh_write_obj: to a temporary file beside path, then renamed over
+ * it, so that a failure (a full disk, say) leaves no partial file and an
+ * older file at path intact. A path that exists and is not a regular file
+ * (a FIFO, /dev/stdout) is written directly.
+ */
+pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
+{
+  struct stat sb;
+  char *tmp;
+  size_t cap;
+  FILE *f;
+  pfam_status st;
+  if (m == NULL || m->v == NULL || m->f == NULL || path == NULL)
+    return PFAM_EINVAL;
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
+    if (S_ISDIR(sb.st_mode))
+      return PFAM_EIO;
+    f = fopen(path, "w");
+    if (f == NULL)
+      return PFAM_EIO;
+    st = pfam_mesh_write_obj_stream(m, f);
+    if (fclose(f) != 0 && st == PFAM_OK)
+      st = PFAM_EIO;
+    return st;
+  }
+  cap = strlen(path) + 16;
+  tmp = malloc(cap);
+  if (tmp == NULL)
+    return PFAM_ENOMEM;
+  f = temp_beside(path, tmp, cap);
+  if (f == NULL) {
+    free(tmp);
+    return PFAM_EIO;
+  }
+  st = pfam_mesh_write_obj_stream(m, f);
+  if (fclose(f) != 0 && st == PFAM_OK)
+    st = PFAM_EIO;
+  if (st == PFAM_OK && rename(tmp, path) != 0)
+    st = PFAM_EIO;
+  if (st != PFAM_OK)
+    remove(tmp);
+  free(tmp);
+  return st;
+}

@@ -1,0 +1,160 @@
+/*
+ * panel_internal.h: what the panel module's sources share. Not installed.
+ *
+ * The module, by file:
+ *   why.c        the one way a failure fills the caller's `why`
+ *   memory.c     allocation with a byte count (the result's peak memory)
+ *   mesh.c       mesh storage
+ *   check.c      the closed-surface checks of pfam_mesh_check
+ *   generate.c   the canopy and ellipsoid meshes
+ *   obj.c        Wavefront OBJ reading and writing
+ *   geometry.c   flat panels made from faces; face normals and volumes
+ *   influence.c  the exact source and doublet integrals of a flat panel
+ *   symmetry.c   the mirror check of the plane y = 0
+ *   assembly.c   the dense systems and the apparent mass from their solution
+ *   linsolve.c   GMRES and LU
+ *   solve.c      pfam_panel_solve: options, order of the steps, timing
+ *   richardson.c pfam_panel_richardson
+ */
+#ifndef PFAM_PANEL_INTERNAL_H
+#define PFAM_PANEL_INTERNAL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "../internal.h"
+#include "parafoil_am/panel.h"
+
+/* An upper bound on vertices and faces that keeps every size computation
+ * far from overflow. */
+#define PFAMI_MAX_ITEMS ((size_t)1 << 28)
+
+#define PFAMI_FOUR_PI (4.0 * PFAMI_PI)
+
+/* ---- why.c ---------------------------------------------------------------- */
+
+/* Writes the formatted reason into why (PFAM_WHY_LEN bytes) unless it is
+ * NULL, and returns s: every failure that has a reason goes through here. */
+PFAMI_HIDDEN pfam_status pfami_fail(char *why, pfam_status s, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* ---- memory.c ------------------------------------------------------------- */
+
+/* Allocation with a running total, for the peak-memory diagnostic. */
+typedef struct pfami_arena {
+  size_t bytes, peak;
+} pfami_arena;
+
+/* count * size zeroed bytes, or NULL (also for count 0 or an overflowing
+ * size); give() takes back what take() gave, with the same count and size. */
+PFAMI_HIDDEN void *pfami_take(pfami_arena *a, size_t count, size_t size);
+PFAMI_HIDDEN void pfami_give(pfami_arena *a, void *p, size_t count, size_t size);
+
+/* ---- geometry.c ----------------------------------------------------------- */
+
+/* A flat panel: the face projected onto its mean plane. */
+typedef struct pfami_panel {
+  int nv;          /* 3 or 4 */
+  double v[4][3];  /* vertices, counter-clockwise about n */
+  double t[4][3];  /* unit edge directions v[k] -> v[k+1] */
+  double u[4][3];  /* t x n: in-plane normals pointing out of the panel */
+  double n[3];     /* unit normal, out of the body */
+  double c[3];     /* centroid: the collocation point */
+  double area;
+  double diam;     /* largest vertex-to-vertex distance */
+} pfami_panel;
+
+/* 3 for a triangle (f[3] < 0), else 4 */
+static inline int pfami_face_size(const long f[4])
+{
+  return f[3] < 0 ? 3 : 4;
+}
+
+/* Newell's normal (twice the vector area) of face f, formed from its
+ * vertices relative to the first one, so that it is as accurate far from
+ * the origin as near it. */
+PFAMI_HIDDEN void pfami_newell(const pfam_mesh *m, const long f[4], double out[3]);
+
+/* Builds the flat panel of face i; returns 0 for a degenerate face. */
+PFAMI_HIDDEN int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p);
+
+/* The mirror image of p in the plane y = 0, wound so that its normal still
+ * points out of the (mirrored) body. */
+PFAMI_HIDDEN void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out);
+
+/* Six times the volume enclosed by the faces [0, nf) listed in idx (all
+ * faces when idx is NULL), positive for outward normals: a fan of
+ * tetrahedra from the point o over each face. */
+PFAMI_HIDDEN double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf,
+                                  const double o[3]);
+
+/* ---- influence.c ---------------------------------------------------------- */
+
+/* Exact source and doublet integrals of panel p at x (docs/panel.md):
+ * *S = int dS/|x - x'|, *D = int n.(x - x')/|x - x'|^3 dS (the solid angle). */
+PFAMI_HIDDEN void pfami_panel_influence(const pfami_panel *p, const double x[3], double *S,
+                                        double *D);
+
+/* ---- symmetry.c ----------------------------------------------------------- */
+
+/* Checks that the panels mirror themselves in the plane y = 0 and copies
+ * the half at y > 0 into H (room for n), setting *nh. */
+PFAMI_HIDDEN pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n,
+                                       pfami_panel *H, size_t *nh, char *why);
+
+/* ---- assembly.c ----------------------------------------------------------- */
+
+/*
+ * The dense linear systems of the six unit motions. Whole body: one system
+ * of n unknowns with six right-hand sides. With the plane y = 0: two
+ * systems of n (half the panels) unknowns, the symmetric motions u, w, q
+ * and the antisymmetric v, p, r, three right-hand sides each.
+ */
+typedef struct pfami_problem {
+  size_t n;     /* unknowns per system */
+  int half;     /* 0: the whole body, 1: half of it with the plane y = 0 */
+  int nsys;     /* systems: 1 or 2 */
+  int nrhs;     /* right-hand sides per system: 6 or 3 */
+  double *M[2]; /* the matrices, n x n, row-major */
+  double *B;    /* right-hand sides, 6 columns of n */
+  double *X;    /* solutions, 6 columns of n */
+  double *bd;   /* the boundary data of the six motions, 6 per panel */
+  pfami_panel *mirror; /* for the half: each panel's mirror image in y = 0 */
+} pfami_problem;
+
+PFAMI_HIDDEN pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half,
+                                             pfami_problem *pb);
+PFAMI_HIDDEN void pfami_problem_free(pfami_arena *a, pfami_problem *pb);
+
+/* Fills the matrices and right-hand sides for the panels P about ref
+ * (which must lie in the plane y = 0 for a half problem). */
+PFAMI_HIDDEN void pfami_assemble(const pfami_panel *P, const double ref[3],
+                                 const pfam_panel_options *o, pfami_problem *pb);
+
+/* A_kl = -rho sum_i phi_k,i b_l,i area_i from the solutions (not yet
+ * symmetrised). */
+PFAMI_HIDDEN void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P, double rho,
+                                   pfam_mat6 *A);
+
+/* ---- linsolve.c ----------------------------------------------------------- */
+
+/* Solves M X = B for nr right-hand sides (columns of n) with the solver of
+ * o; LU overwrites M and B. Adds GMRES iterations to *iters. */
+PFAMI_HIDDEN pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *B,
+                                        double *X, const pfam_panel_options *o, int *iters,
+                                        char *why);
+
+/* ---- solve.c -------------------------------------------------------------- */
+
+/* The progress callback, if there is one. */
+static inline void pfami_progress(const pfam_panel_options *o, const char *stage, double f)
+{
+  if (o->progress != NULL)
+    o->progress(o->progress_ctx, stage, f);
+}
+
+#endif /* PFAM_PANEL_INTERNAL_H */
