@@ -73,6 +73,7 @@ set(PFAM_PANEL_SOURCES
   src/panel/memory.c
   src/panel/mesh.c
   src/panel/check.c
+  src/panel/intersect.c
   src/panel/generate.c
   src/panel/obj.c
   src/panel/geometry.c

@@ -151,6 +151,6 @@ void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P, double rho,
         size_t i;
         for (i = 0; i < n; ++i)
           s += x[i] * pb->bd[6 * i + (size_t)ml] * P[i].area;
-        A->m[mo[ck]][ml] = w * s;
+        A->m[mo[ck]][ml] = w * s + 0.0; /* + 0.0: no negative zeros */
       }
 }

@@ -1,9 +1,29 @@
 /*
- * check.c: pfam_mesh_check, the closed-surface checks.
+ * check.c: pfam_mesh_check, the checks that a mesh bounds bodies the panel
+ * method can solve.
+ *
+ * In order: vertex indices; finite coordinates; faces of nonzero area;
+ * every edge shared by exactly two faces that run along it in opposite
+ * directions (closed, manifold, consistently wound); then each connected
+ * component on its own: it must enclose a positive volume (wound outward);
+ * then no two faces may cross (intersect.c), and no component may lie
+ * inside another.
+ *
+ * Every geometric test works on the unit-size copy of the mesh
+ * (pfami_unit_copy), with tolerances relative to that size, so that a mesh
+ * gets the same verdict wherever it lies and whatever its units. Messages
+ * number faces, vertices and components from 1, as an OBJ file does.
  */
 #include <stdlib.h>
 
 #include "panel_internal.h"
+
+/* A face of this much area, relative to the square of the mesh's size, is
+ * degenerate. */
+#define DEGENERATE_AREA 1e-12
+/* A component whose volume is this small against its area^(3/2) encloses
+ * nothing (a sheet, or two faces back to back). */
+#define FLAT_VOLUME 1e-9
 
 typedef struct edge {
   long lo, hi; /* vertex indices, lo < hi */
@@ -21,63 +41,77 @@ static int edge_cmp(const void *pa, const void *pb)
   return (a->face > b->face) - (a->face < b->face);
 }
 
-/*
- * pfam_mesh_check: messages number faces and vertices from 1, as in an OBJ
- * file.
- */
-pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
+/* union-find over faces, with path halving */
+static size_t find(size_t *parent, size_t i)
 {
-  pfam_status st = PFAM_OK;
-  edge *e;
-  size_t i, ne = 0, g;
-  double vol = 0.0, lo[3], hi[3], scale2;
-  int j;
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
 
-  if (m == NULL || m->v == NULL || m->f == NULL) {
-    return pfami_fail(why, PFAM_EINVAL, "no mesh");
+static void unite(size_t *parent, size_t a, size_t b)
+{
+  a = find(parent, a);
+  b = find(parent, b);
+  if (a != b) {
+    if (a < b)
+      parent[b] = a;
+    else
+      parent[a] = b;
   }
-  if (m->nv < 4 || m->nf < 4 || m->nv > PFAMI_MAX_ITEMS || m->nf > PFAMI_MAX_ITEMS) {
-    return pfami_fail(why, PFAM_EMESH, "%zu vertices and %zu faces cannot close a surface", m->nv, m->nf);
-  }
+}
+
+/* Indices in range, no vertex twice in a face, finite coordinates. */
+static pfam_status check_faces(const pfam_mesh *m, char *why)
+{
+  size_t i;
   for (i = 0; i < m->nv; ++i)
-    if (!pfami_all_finite(m->v[i], 3)) {
-      return pfami_fail(why, PFAM_ENONFINITE, "vertex %zu has a NaN or infinite coordinate", i + 1);
-    }
-  for (j = 0; j < 3; ++j)
-    lo[j] = hi[j] = m->v[0][j];
-  for (i = 1; i < m->nv; ++i)
-    for (j = 0; j < 3; ++j) {
-      lo[j] = fmin(lo[j], m->v[i][j]);
-      hi[j] = fmax(hi[j], m->v[i][j]);
-    }
-  scale2 = (hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-           (hi[2] - lo[2]) * (hi[2] - lo[2]);
-
+    if (!pfami_all_finite(m->v[i], 3))
+      return pfami_fail(why, PFAM_ENONFINITE, "vertex %zu has a NaN or infinite coordinate",
+                        i + 1);
   for (i = 0; i < m->nf; ++i) {
     const long *f = m->f[i];
     const int k = pfami_face_size(f);
-    double nn[3];
     int a, b;
     for (a = 0; a < k; ++a)
-      if (f[a] < 0 || (size_t)f[a] >= m->nv) {
-        return pfami_fail(why, PFAM_EMESH, "face %zu refers to vertex %ld, but there are %zu", i + 1, f[a] + 1, m->nv);
-      }
+      if (f[a] < 0 || (size_t)f[a] >= m->nv)
+        return pfami_fail(why, PFAM_EMESH, "face %zu refers to vertex %ld, but there are %zu",
+                          i + 1, f[a] + 1, m->nv);
     for (a = 0; a < k; ++a)
       for (b = a + 1; b < k; ++b)
-        if (f[a] == f[b]) {
+        if (f[a] == f[b])
           return pfami_fail(why, PFAM_EMESH, "face %zu uses vertex %ld twice", i + 1, f[a] + 1);
-        }
-    pfami_newell(m, f, nn);
-    if (!(0.25 * (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]) > 1e-24 * scale2 * scale2)) {
-      return pfami_fail(why, PFAM_EMESH, "face %zu is degenerate (zero area)", i + 1);
-    }
-    ne += (size_t)k;
   }
+  return PFAM_OK;
+}
 
-  e = malloc(ne * sizeof *e);
-  if (e == NULL) {
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu edges", ne);
+/* Every face of nonzero area, on the unit-size copy. */
+static pfam_status check_areas(const pfam_mesh *mn, char *why)
+{
+  size_t i;
+  for (i = 0; i < mn->nf; ++i) {
+    double nn[3];
+    pfami_newell(mn, mn->f[i], nn);
+    if (!(0.5 * sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]) > DEGENERATE_AREA))
+      return pfami_fail(why, PFAM_EMESH, "face %zu is degenerate (zero area)", i + 1);
   }
+  return PFAM_OK;
+}
+
+/* Every edge used by two faces in opposite directions; the faces across
+ * each edge are joined in parent, so that each set is one component. */
+static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
+{
+  pfam_status st = PFAM_OK;
+  size_t i, ne = 0, g;
+  edge *e;
+  for (i = 0; i < m->nf; ++i)
+    ne += (size_t)pfami_face_size(m->f[i]);
+  e = malloc(ne * sizeof *e);
+  if (e == NULL)
+    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu edges", ne);
   ne = 0;
   for (i = 0; i < m->nf; ++i) {
     const long *f = m->f[i];
@@ -110,18 +144,139 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
           why, PFAM_EMESH,
           "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
           e[g].face + 1, e[g + 1].face + 1, e[g].lo + 1, e[g].hi + 1);
+    else
+      unite(parent, e[g].face, e[g + 1].face);
     g = h;
   }
   free(e);
-  if (st != PFAM_OK)
-    return st;
-  {
-    const double o[3] = {0, 0, 0};
-    vol = pfami_volume6(m, NULL, m->nf, o) / 6.0;
-  }
-  if (!(vol > 0.0)) {
-    return pfami_fail(why, PFAM_EMESH, "the normals point inward (enclosed volume %g): reverse the face winding", vol);
-  }
-  return PFAM_OK;
+  return st;
 }
 
+/*
+ * The components: comp[i] is the 0-based component of face i, numbered in
+ * the order of their first faces; first[c] is the first face of component
+ * c. Each must enclose a positive volume, taken about its own centroid.
+ */
+static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_components *cs,
+                                    char *why)
+{
+  size_t i, nc = 0, *count = NULL;
+  double *vol = NULL, *area = NULL, (*cen)[3] = NULL;
+  pfam_status st = PFAM_OK;
+
+  for (i = 0; i < mn->nf; ++i) /* roots first, then labels in order of first face */
+    parent[i] = find(parent, i);
+  cs->comp = malloc(mn->nf * sizeof *cs->comp);
+  if (cs->comp == NULL)
+    return pfami_fail(why, PFAM_ENOMEM, "out of memory for the components");
+  for (i = 0; i < mn->nf; ++i)
+    if (parent[i] == i)
+      cs->comp[i] = nc++;
+  for (i = 0; i < mn->nf; ++i)
+    cs->comp[i] = cs->comp[parent[i]];
+  cs->n = nc;
+  cs->first = malloc(nc * sizeof *cs->first);
+  count = calloc(nc, sizeof *count);
+  vol = calloc(nc, sizeof *vol);
+  area = calloc(nc, sizeof *area);
+  cen = calloc(nc, sizeof *cen);
+  if (cs->first == NULL || count == NULL || vol == NULL || area == NULL || cen == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu components", nc);
+    goto out;
+  }
+  for (i = mn->nf; i-- > 0;)
+    cs->first[cs->comp[i]] = i;
+  /* each component's vertex-average centre (of its faces' first vertices),
+   * then its volume about it */
+  for (i = 0; i < mn->nf; ++i) {
+    const double *p = mn->v[mn->f[i][0]];
+    const size_t c = cs->comp[i];
+    int j;
+    for (j = 0; j < 3; ++j)
+      cen[c][j] += p[j];
+    ++count[c];
+  }
+  for (i = 0; i < nc; ++i) {
+    int j;
+    for (j = 0; j < 3; ++j)
+      cen[i][j] /= (double)count[i];
+  }
+  for (i = 0; i < mn->nf; ++i) {
+    const size_t c = cs->comp[i];
+    double nn[3];
+    vol[c] += pfami_volume6(mn, &i, 1, cen[c]) / 6.0;
+    pfami_newell(mn, mn->f[i], nn);
+    area[c] += 0.5 * sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+  }
+  for (i = 0; i < nc && st == PFAM_OK; ++i) {
+    const double flat = FLAT_VOLUME * area[i] * sqrt(area[i]);
+    if (fabs(vol[i]) <= flat)
+      st = pfami_fail(why, PFAM_EMESH,
+                      "component %zu (%zu faces from face %zu) encloses no volume: a sheet, or "
+                      "faces back to back",
+                      i + 1, count[i], cs->first[i] + 1);
+    else if (vol[i] < 0.0)
+      st = pfami_fail(why, PFAM_EMESH,
+                      "component %zu (%zu faces from face %zu) is wound inward: its normals point "
+                      "into the body; reverse its faces",
+                      i + 1, count[i], cs->first[i] + 1);
+  }
+out:
+  free(count);
+  free(vol);
+  free(area);
+  free(cen);
+  return st;
+}
+
+void pfami_components_free(pfami_components *cs)
+{
+  free(cs->comp);
+  free(cs->first);
+  cs->comp = cs->first = NULL;
+  cs->n = 0;
+}
+
+pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
+{
+  pfami_components cs = {0, NULL, NULL};
+  pfam_mesh mn;
+  size_t *parent = NULL, i;
+  pfam_status st;
+  double c[3];
+  int e;
+
+  if (m == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no mesh");
+  if (m->v == NULL || m->f == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "the mesh has no %s array",
+                      m->v == NULL ? "vertex" : "face");
+  if (m->nv < 4 || m->nf < 4 || m->nv > PFAMI_MAX_ITEMS || m->nf > PFAMI_MAX_ITEMS)
+    return pfami_fail(why, PFAM_EMESH, "%zu vertices and %zu faces cannot close a surface",
+                      m->nv, m->nf);
+  if ((st = check_faces(m, why)) != PFAM_OK)
+    return st;
+
+  mn.nv = m->nv;
+  mn.nf = m->nf;
+  mn.f = m->f;
+  mn.v = malloc(m->nv * sizeof *mn.v);
+  parent = malloc(m->nf * sizeof *parent);
+  if (mn.v == NULL || parent == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for a mesh of %zu vertices", m->nv);
+    goto out;
+  }
+  pfami_unit_frame(m, 0, c, &e);
+  pfami_unit_copy(m, c, e, mn.v);
+  for (i = 0; i < m->nf; ++i)
+    parent[i] = i;
+  if ((st = check_areas(&mn, why)) != PFAM_OK || (st = check_edges(&mn, parent, why)) != PFAM_OK ||
+      (st = check_components(&mn, parent, &cs, why)) != PFAM_OK)
+    goto out;
+  st = pfami_check_crossings(&mn, &cs, why);
+out:
+  pfami_components_free(&cs);
+  free(parent);
+  free(mn.v);
+  return st;
+}

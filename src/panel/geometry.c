@@ -147,3 +147,38 @@ double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf, const dou
   }
   return vol;
 }
+
+/* The centre of the bounding box of the vertices that faces use (its y set
+ * to 0 when the plane y = 0 must stay where it is), and the power of two
+ * 2^e between two and four times the box's largest half-side. */
+void pfami_unit_frame(const pfam_mesh *m, int keep_y, double c[3], int *e)
+{
+  double lo[3], hi[3], side = 0.0;
+  size_t i;
+  int j, a;
+  for (j = 0; j < 3; ++j)
+    lo[j] = hi[j] = m->v[m->f[0][0]][j];
+  for (i = 0; i < m->nf; ++i)
+    for (a = 0; a < pfami_face_size(m->f[i]); ++a)
+      for (j = 0; j < 3; ++j) {
+        lo[j] = fmin(lo[j], m->v[m->f[i][a]][j]);
+        hi[j] = fmax(hi[j], m->v[m->f[i][a]][j]);
+      }
+  for (j = 0; j < 3; ++j) {
+    c[j] = 0.5 * lo[j] + 0.5 * hi[j]; /* halves first: no overflow near DBL_MAX */
+    side = fmax(side, 0.5 * hi[j] - 0.5 * lo[j]);
+  }
+  if (keep_y)
+    c[1] = 0.0;
+  (void)frexp(side, e); /* side = f 2^e, f in [0.5, 1) */
+  *e += 1;
+}
+
+void pfami_unit_copy(const pfam_mesh *m, const double c[3], int e, double (*v)[3])
+{
+  size_t i;
+  int j;
+  for (i = 0; i < m->nv; ++i)
+    for (j = 0; j < 3; ++j)
+      v[i][j] = ldexp(m->v[i][j] - c[j], -e);
+}

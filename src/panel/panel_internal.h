@@ -6,6 +6,7 @@
  *   memory.c     allocation with a byte count (the result's peak memory)
  *   mesh.c       mesh storage
  *   check.c      the closed-surface checks of pfam_mesh_check
+ *   intersect.c  crossing faces and nested components
  *   generate.c   the canopy and ellipsoid meshes
  *   obj.c        Wavefront OBJ reading and writing
  *   geometry.c   flat panels made from faces; face normals and volumes
@@ -92,12 +93,38 @@ PFAMI_HIDDEN void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out);
 PFAMI_HIDDEN double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf,
                                   const double o[3]);
 
+/* The frame in which a mesh has unit size: the centre c of the bounding
+ * box of the vertices its faces use (with c[1] = 0 if keep_y), and e with
+ * the box's largest side between 2^(e-2) and 2^(e-1). Every geometric test
+ * and the solver work on the copy (v - c) 2^-e (pfami_unit_copy), which is
+ * exact but for the one rounding of the subtraction, so that they do not
+ * depend on where the body lies or on its units. */
+PFAMI_HIDDEN void pfami_unit_frame(const pfam_mesh *m, int keep_y, double c[3], int *e);
+PFAMI_HIDDEN void pfami_unit_copy(const pfam_mesh *m, const double c[3], int e, double (*v)[3]);
+
 /* ---- influence.c ---------------------------------------------------------- */
 
 /* Exact source and doublet integrals of panel p at x (docs/panel.md):
  * *S = int dS/|x - x'|, *D = int n.(x - x')/|x - x'|^3 dS (the solid angle). */
 PFAMI_HIDDEN void pfami_panel_influence(const pfami_panel *p, const double x[3], double *S,
                                         double *D);
+
+/* ---- check.c, intersect.c ------------------------------------------------ */
+
+/* The connected components of a mesh's faces (joined across edges). */
+typedef struct pfami_components {
+  size_t n;      /* how many */
+  size_t *comp;  /* the 0-based component of each face */
+  size_t *first; /* the first face of each component */
+} pfami_components;
+
+PFAMI_HIDDEN void pfami_components_free(pfami_components *cs);
+
+/* On the unit-size copy mn of a closed, outward mesh: no two faces cross
+ * or overlap (a bounding-volume hierarchy keeps it O(N log N)), and no
+ * component lies inside another (a winding number). */
+PFAMI_HIDDEN pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs,
+                                               char *why);
 
 /* ---- symmetry.c ----------------------------------------------------------- */
 

@@ -61,32 +61,6 @@ static pfam_status check_domain(double rho, const pfam_panel_options *o, char *w
   return PFAM_OK;
 }
 
-/* The centre of the bounding box of the vertices that faces use (its y set
- * to 0 for the symmetry plane), and the power of two 2^e nearest above the
- * box's largest side. */
-static void frame_of(const pfam_mesh *m, int symmetry, double c[3], int *e)
-{
-  double lo[3], hi[3], side = 0.0;
-  size_t i;
-  int j, a;
-  for (j = 0; j < 3; ++j)
-    lo[j] = hi[j] = m->v[m->f[0][0]][j];
-  for (i = 0; i < m->nf; ++i)
-    for (a = 0; a < pfami_face_size(m->f[i]); ++a)
-      for (j = 0; j < 3; ++j) {
-        lo[j] = fmin(lo[j], m->v[m->f[i][a]][j]);
-        hi[j] = fmax(hi[j], m->v[m->f[i][a]][j]);
-      }
-  for (j = 0; j < 3; ++j) {
-    c[j] = 0.5 * lo[j] + 0.5 * hi[j]; /* no overflow near DBL_MAX */
-    side = fmax(side, 0.5 * hi[j] - 0.5 * lo[j]);
-  }
-  if (symmetry)
-    c[1] = 0.0;
-  (void)frexp(side, e); /* side = f 2^e with f in [0.5, 1): 2^e is within 2x above it */
-  *e += 1;
-}
-
 /* The eigenvalues of a symmetric 6x6 matrix by cyclic Jacobi rotations
  * (Golub and Van Loan, Matrix Computations, Alg. 8.5.3). */
 static void eigenvalues6(const pfam_mat6 *A, double lam[6])
@@ -133,8 +107,9 @@ static void eigenvalues6(const pfam_mat6 *A, double lam[6])
  * carry an error of the order of the discretisation error, about 8/N
  * relative for N panels on a sphere (docs/validation.md), in either sign:
  * a sphere's rotational terms are exactly zero and come out as small
- * numbers of both signs. An eigenvalue below -max(8/N, 1e3 tol) times the
- * largest is more than the method's error, and the result is refused.
+ * numbers of both signs; and GMRES stops at a relative residual tol. An
+ * eigenvalue below -max(8/N, 30 tol) times the largest is more than the
+ * method's error, and the result is refused.
  */
 static pfam_status check_psd(const pfam_mat6 *A, size_t panels, double tol, char *why)
 {
@@ -145,7 +120,7 @@ static pfam_status check_psd(const pfam_mat6 *A, size_t panels, double tol, char
     lmax = fmax(lmax, lam[k]);
     lmin = fmin(lmin, lam[k]);
   }
-  bound = fmax(8.0 / (double)panels, 1e3 * tol);
+  bound = fmax(8.0 / (double)panels, 30.0 * tol);
   if (!(lmax > 0.0) || lmin < -bound * lmax)
     return pfami_fail(why, PFAM_ENOTSPD,
                       "the computed matrix is not positive semi-definite (eigenvalue %.3g "
@@ -276,17 +251,15 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
     return st;
 
   /* the unit-size copy */
-  frame_of(m, o.symmetry, c, &e);
-  s = ldexp(1.0, -e);
+  pfami_unit_frame(m, o.symmetry, c, &e);
   mn.nv = m->nv;
   mn.nf = m->nf;
   mn.f = m->f;
   mn.v = pfami_take(&ar, m->nv, sizeof *mn.v);
   if (mn.v == NULL)
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu vertices", m->nv);
-  for (i = 0; i < m->nv; ++i)
-    for (j = 0; j < 3; ++j)
-      mn.v[i][j] = (m->v[i][j] - c[j]) * s;
+  pfami_unit_copy(m, c, e, mn.v);
+  s = ldexp(1.0, -e);
   for (j = 0; j < 3; ++j)
     refn[j] = (ref[j] - c[j]) * s;
 

@@ -38,7 +38,16 @@ static size_t bucket(const grid *g, const int64_t c[3])
   return (size_t)(k & (uint64_t)(g->nb - 1));
 }
 
-static int grid_build(grid *g, const pfam_mesh *m, const double lo[3], double h)
+static void grid_free(grid *g)
+{
+  free(g->head);
+  free(g->next);
+  g->head = g->next = NULL;
+}
+
+/* the grid over the vertices marked in used */
+static int grid_build(grid *g, const pfam_mesh *m, const unsigned char *used, const double lo[3],
+                      double h)
 {
   size_t i;
   int64_t c[3];
@@ -51,14 +60,15 @@ static int grid_build(grid *g, const pfam_mesh *m, const double lo[3], double h)
   g->head = malloc(g->nb * sizeof *g->head);
   g->next = malloc(m->nv * sizeof *g->next);
   if (g->head == NULL || g->next == NULL) {
-    free(g->head);
-    free(g->next);
+    grid_free(g);
     return 0;
   }
   for (i = 0; i < g->nb; ++i)
     g->head[i] = NONE;
   for (i = 0; i < m->nv; ++i) {
     size_t b;
+    if (!used[i])
+      continue;
     cell_of(g, m->v[i], c);
     b = bucket(g, c);
     g->next[i] = g->head[b];
@@ -67,11 +77,6 @@ static int grid_build(grid *g, const pfam_mesh *m, const double lo[3], double h)
   return 1;
 }
 
-static void grid_free(grid *g)
-{
-  free(g->head);
-  free(g->next);
-}
 
 /* The vertex nearest to q within tol in every coordinate, or NONE. */
 static size_t grid_nearest(const grid *g, const double q[3], double tol)
@@ -160,50 +165,53 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
 {
   double lo[3], hi[3], tol;
   size_t i, np = 0, *mir = NULL;
+  unsigned char *used = NULL;
   key *keys = NULL;
-  grid g;
-  pfam_status st;
-  int j;
+  grid g = {NULL, {0, 0, 0}, 0.0, 0, NULL, NULL};
+  pfam_status st = PFAM_OK;
+  int j, a;
 
+  /* the size of the mesh: the box of the vertices its faces use */
+  used = calloc(m->nv, 1);
+  mir = malloc(m->nv * sizeof *mir);
+  keys = malloc(m->nf * sizeof *keys);
+  if (used == NULL || mir == NULL || keys == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
+    goto out;
+  }
   for (j = 0; j < 3; ++j)
     lo[j] = hi[j] = m->v[m->f[0][0]][j];
-  for (i = 0; i < m->nv; ++i)
-    for (j = 0; j < 3; ++j) {
-      lo[j] = fmin(lo[j], m->v[i][j]);
-      hi[j] = fmax(hi[j], m->v[i][j]);
+  for (i = 0; i < m->nf; ++i)
+    for (a = 0; a < pfami_face_size(m->f[i]); ++a) {
+      const size_t v = (size_t)m->f[i][a];
+      used[v] = 1;
+      for (j = 0; j < 3; ++j) {
+        lo[j] = fmin(lo[j], m->v[v][j]);
+        hi[j] = fmax(hi[j], m->v[v][j]);
+      }
     }
   tol = PFAMI_MIRROR_RTOL * sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
                                  (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
   if ((st = faces_off_plane(m, tol, why)) != PFAM_OK)
-    return st;
+    goto out;
 
   /* the mirror partner of every vertex that a face uses */
-  if (!grid_build(&g, m, lo, 2.0 * tol))
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
-  mir = malloc(m->nv * sizeof *mir);
-  keys = malloc(m->nf * sizeof *keys);
-  if (mir == NULL || keys == NULL) {
+  if (!grid_build(&g, m, used, lo, 2.0 * tol)) {
     st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
     goto out;
   }
-  for (i = 0; i < m->nv; ++i)
+  for (i = 0; i < m->nv && st == PFAM_OK; ++i) {
+    const double q[3] = {m->v[i][0], -m->v[i][1], m->v[i][2]};
     mir[i] = NONE;
-  for (i = 0; i < m->nf && st == PFAM_OK; ++i) {
-    const long *f = m->f[i];
-    int a;
-    for (a = 0; a < pfami_face_size(f) && st == PFAM_OK; ++a) {
-      const size_t v = (size_t)f[a];
-      if (mir[v] == NONE) {
-        const double q[3] = {m->v[v][0], -m->v[v][1], m->v[v][2]};
-        mir[v] = grid_nearest(&g, q, tol);
-        if (mir[v] == NONE)
-          st = pfami_fail(why, PFAM_EMESH,
-                          "the mesh is not mirror-symmetric about y = 0: vertex %zu (%g, %g, %g) "
-                          "has no vertex at its mirror image (within %g)",
-                          v + 1, m->v[v][0], m->v[v][1], m->v[v][2], tol);
-      }
-    }
+    if (!used[i])
+      continue;
+    mir[i] = grid_nearest(&g, q, tol);
+    if (mir[i] == NONE)
+      st = pfami_fail(why, PFAM_EMESH,
+                      "the mesh is not mirror-symmetric about y = 0: vertex %zu (%g, %g, %g) has "
+                      "no vertex at its mirror image (within %g of the mesh's size)",
+                      i + 1, m->v[i][0], m->v[i][1], m->v[i][2], PFAMI_MIRROR_RTOL);
   }
   if (st != PFAM_OK)
     goto out;
@@ -217,7 +225,6 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
     const int k = pfami_face_size(f);
     long r[4];
     key want;
-    int a;
     for (a = 0; a < k; ++a)
       r[a] = (long)mir[f[(k - a) % k]];
     want = canonical(r, k);
@@ -236,6 +243,7 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
   *nh = np;
 out:
   grid_free(&g);
+  free(used);
   free(mir);
   free(keys);
   return st;

@@ -1,0 +1,474 @@
+/*
+ * intersect.c: the last checks of pfam_mesh_check, on the unit-size copy
+ * of a mesh that is already closed and wound outward, component by
+ * component:
+ * - no two faces cross or overlap. The faces are split into triangles
+ *   (a quadrilateral along its diagonal v0-v2), held in a bounding-volume
+ *   hierarchy, so that each triangle is tested only against those whose
+ *   boxes meet its own: O(N log N) for a mesh of N faces.
+ * - no component lies inside another: the winding number of a point of
+ *   each component about every other component whose box holds the point
+ *   (the solid angles of its triangles, over 4 pi) is 0 outside it and 1
+ *   inside.
+ *
+ * Triangles that share an edge (neighbours, or the two halves of one
+ * quadrilateral) are not tested; triangles that share one vertex are tested
+ * for an edge of one crossing the other, or for overlap in a common plane.
+ * Distances under EPS (the mesh has unit size) count as contact.
+ */
+#include <stdlib.h>
+
+#include "panel_internal.h"
+
+#define EPS 1e-10
+#define LEAF 4
+
+typedef struct tri {
+  long v[3];
+  size_t face;
+} tri;
+
+typedef struct node {
+  double lo[3], hi[3];
+  size_t a, b; /* leaf: triangles order[a..b); inner: children a and b */
+  int leaf;
+} node;
+
+typedef struct bvh {
+  const pfam_mesh *m;
+  const tri *t;
+  size_t *order, nn;
+  node *nodes;
+  double (*cen)[3];
+} bvh;
+
+static const double *vtx(const bvh *h, size_t t, int k)
+{
+  return h->m->v[h->t[t].v[k]];
+}
+
+static void box_of(const bvh *h, size_t a, size_t b, double lo[3], double hi[3])
+{
+  size_t i;
+  int j, k;
+  for (j = 0; j < 3; ++j) {
+    lo[j] = HUGE_VAL;
+    hi[j] = -HUGE_VAL;
+  }
+  for (i = a; i < b; ++i)
+    for (k = 0; k < 3; ++k)
+      for (j = 0; j < 3; ++j) {
+        const double x = vtx(h, h->order[i], k)[j];
+        lo[j] = fmin(lo[j], x);
+        hi[j] = fmax(hi[j], x);
+      }
+}
+
+/* order[a..b) partitioned about its median k along axis ax (Hoare's
+ * selection) */
+static void select_median(bvh *h, size_t a, size_t b, size_t k, int ax)
+{
+  size_t *o = h->order;
+  while (b - a > 1) {
+    /* the lower middle as pivot: then j < b - 1, and the range shrinks */
+    const double pv = h->cen[o[a + (b - 1 - a) / 2]][ax];
+    size_t i = a, j = b - 1;
+    for (;;) {
+      while (h->cen[o[i]][ax] < pv)
+        ++i;
+      while (h->cen[o[j]][ax] > pv)
+        --j;
+      if (i >= j)
+        break;
+      {
+        const size_t s = o[i];
+        o[i] = o[j];
+        o[j] = s;
+      }
+      ++i;
+      --j;
+    }
+    /* [a, j] <= pv <= [j+1, b) */
+    if (k <= j)
+      b = j + 1;
+    else
+      a = j + 1;
+  }
+}
+
+/* Builds the subtree over order[a..b) into node index at; returns the next
+ * free node index. */
+static size_t build(bvh *h, size_t at, size_t a, size_t b)
+{
+  node *n = &h->nodes[at];
+  box_of(h, a, b, n->lo, n->hi);
+  if (b - a <= LEAF) {
+    n->leaf = 1;
+    n->a = a;
+    n->b = b;
+    return at + 1;
+  }
+  {
+    const size_t mid = a + (b - a) / 2;
+    double ext = -1.0;
+    size_t next;
+    int ax = 0, j;
+    for (j = 0; j < 3; ++j)
+      if (n->hi[j] - n->lo[j] > ext) {
+        ext = n->hi[j] - n->lo[j];
+        ax = j;
+      }
+    select_median(h, a, b, mid, ax);
+    n->leaf = 0;
+    n->a = at + 1;
+    next = build(h, at + 1, a, mid);
+    h->nodes[at].b = next;
+    return build(h, next, mid, b);
+  }
+}
+
+/* ---- geometric predicates, with the tolerance EPS ------------------------ */
+
+static void sub(const double a[3], const double b[3], double out[3])
+{
+  out[0] = a[0] - b[0];
+  out[1] = a[1] - b[1];
+  out[2] = a[2] - b[2];
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* the unit normal of triangle (a, b, c) */
+static void unit_normal(const double *a, const double *b, const double *c, double n[3])
+{
+  double e1[3], e2[3], len;
+  sub(b, a, e1);
+  sub(c, a, e2);
+  pfami_cross(e1, e2, n);
+  len = sqrt(dot3(n, n));
+  n[0] /= len;
+  n[1] /= len;
+  n[2] /= len;
+}
+
+/* x inside triangle (a, b, c) of unit normal n, x in its plane: on the
+ * inner side of every edge, within tol (a negative tol asks for strictly
+ * inside) */
+static int inside(const double *a, const double *b, const double *c, const double n[3],
+                  const double x[3], double tol)
+{
+  const double *p[3] = {a, b, c};
+  int k;
+  for (k = 0; k < 3; ++k) {
+    double e[3], d[3], cr[3];
+    sub(p[(k + 1) % 3], p[k], e);
+    sub(x, p[k], d);
+    pfami_cross(e, d, cr);
+    if (dot3(cr, n) < -tol * sqrt(dot3(e, e)))
+      return 0;
+  }
+  return 1;
+}
+
+/* Segment pq meets triangle (a, b, c) at a point off its plane's
+ * tolerance band on at least one side: the segment is not in the plane. */
+static int segment_crosses(const double *p, const double *q, const double *a, const double *b,
+                           const double *c, const double n[3])
+{
+  double dp, dq, ap[3], aq[3], x[3], s;
+  int j;
+  sub(p, a, ap);
+  sub(q, a, aq);
+  dp = dot3(ap, n);
+  dq = dot3(aq, n);
+  if ((dp > EPS && dq > EPS) || (dp < -EPS && dq < -EPS))
+    return 0; /* both on one side */
+  if (fabs(dp) <= EPS && fabs(dq) <= EPS)
+    return 0; /* in the plane: the coplanar test's case */
+  s = fabs(dp - dq) > 0.0 ? dp / (dp - dq) : 0.0;
+  s = fmin(1.0, fmax(0.0, s));
+  for (j = 0; j < 3; ++j)
+    x[j] = p[j] + s * (q[j] - p[j]);
+  return inside(a, b, c, n, x, EPS);
+}
+
+/* every vertex of (p0, p1, p2) within EPS of the plane of (a, b, c) */
+static int coplanar(const double *p0, const double *p1, const double *p2, const double *a,
+                    const double n[3])
+{
+  const double *p[3] = {p0, p1, p2};
+  int k;
+  for (k = 0; k < 3; ++k) {
+    double d[3];
+    sub(p[k], a, d);
+    if (fabs(dot3(d, n)) > EPS)
+      return 0;
+  }
+  return 1;
+}
+
+/* Two triangles in one plane overlap over an area: a vertex or the centroid
+ * of one strictly inside the other, or two edges crossing strictly. Shared
+ * vertices (same index) do not count as inside. */
+static int coplanar_overlap(const bvh *h, size_t s, size_t t, const double n[3])
+{
+  const size_t tt[2] = {s, t};
+  int w, k, l;
+  for (w = 0; w < 2; ++w) {
+    const size_t me = tt[w], other = tt[1 - w];
+    const double *a = vtx(h, other, 0), *b = vtx(h, other, 1), *c = vtx(h, other, 2);
+    double g[3] = {0, 0, 0};
+    for (k = 0; k < 3; ++k) {
+      const double *p = vtx(h, me, k);
+      int shared = 0;
+      for (l = 0; l < 3; ++l)
+        shared |= h->t[me].v[k] == h->t[other].v[l];
+      if (!shared && inside(a, b, c, n, p, -EPS))
+        return 1;
+      for (l = 0; l < 3; ++l)
+        g[l] += p[l] / 3.0;
+    }
+    if (inside(a, b, c, n, g, -EPS))
+      return 1;
+  }
+  for (k = 0; k < 3; ++k) /* strict edge crossings, in the plane */
+    for (l = 0; l < 3; ++l) {
+      const double *p = vtx(h, s, k), *q = vtx(h, s, (k + 1) % 3);
+      const double *r = vtx(h, t, l), *u = vtx(h, t, (l + 1) % 3);
+      double e[3], f[3], d1[3], d2[3], c1[3], c2[3], c3[3], c4[3];
+      sub(q, p, e);
+      sub(u, r, f);
+      sub(r, p, d1);
+      sub(u, p, d2);
+      pfami_cross(e, d1, c1);
+      pfami_cross(e, d2, c2);
+      sub(p, r, d1);
+      sub(q, r, d2);
+      pfami_cross(f, d1, c3);
+      pfami_cross(f, d2, c4);
+      if (dot3(c1, n) * dot3(c2, n) < -EPS * EPS && dot3(c3, n) * dot3(c4, n) < -EPS * EPS)
+        return 1;
+    }
+  return 0;
+}
+
+/* Triangles s and t cross or overlap (they share at most one vertex). */
+static int tri_pair(const bvh *h, size_t s, size_t t, long shared)
+{
+  const double *a = vtx(h, s, 0), *b = vtx(h, s, 1), *c = vtx(h, s, 2);
+  const double *p = vtx(h, t, 0), *q = vtx(h, t, 1), *r = vtx(h, t, 2);
+  double ns[3], nt[3];
+  int k;
+  unit_normal(a, b, c, ns);
+  unit_normal(p, q, r, nt);
+  if (coplanar(p, q, r, a, ns) && coplanar(a, b, c, p, nt))
+    return coplanar_overlap(h, s, t, ns);
+  for (k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3;
+    /* with a shared vertex, only the edges away from it can cross */
+    const int s_edge_free = !(h->t[s].v[k] == shared || h->t[s].v[k1] == shared);
+    const int t_edge_free = !(h->t[t].v[k] == shared || h->t[t].v[k1] == shared);
+    if ((shared < 0 || s_edge_free) && segment_crosses(vtx(h, s, k), vtx(h, s, k1), p, q, r, nt))
+      return 1;
+    if ((shared < 0 || t_edge_free) && segment_crosses(vtx(h, t, k), vtx(h, t, k1), a, b, c, ns))
+      return 1;
+  }
+  return 0;
+}
+
+static int boxes_meet(const double *alo, const double *ahi, const double *blo, const double *bhi)
+{
+  int j;
+  for (j = 0; j < 3; ++j)
+    if (alo[j] > bhi[j] + EPS || blo[j] > ahi[j] + EPS)
+      return 0;
+  return 1;
+}
+
+/* the first triangle u > s of the tree whose box meets s's and that
+ * crosses s; or (size_t)-1 */
+static size_t crossing_of(const bvh *h, size_t s, size_t *stack)
+{
+  double lo[3], hi[3];
+  size_t top = 0;
+  int j, k;
+  for (j = 0; j < 3; ++j) {
+    lo[j] = HUGE_VAL;
+    hi[j] = -HUGE_VAL;
+    for (k = 0; k < 3; ++k) {
+      lo[j] = fmin(lo[j], vtx(h, s, k)[j]);
+      hi[j] = fmax(hi[j], vtx(h, s, k)[j]);
+    }
+  }
+  stack[top++] = 0;
+  while (top > 0) {
+    const node *n = &h->nodes[stack[--top]];
+    size_t i;
+    if (!boxes_meet(lo, hi, n->lo, n->hi))
+      continue;
+    if (!n->leaf) {
+      stack[top++] = n->a;
+      stack[top++] = n->b;
+      continue;
+    }
+    for (i = n->a; i < n->b; ++i) {
+      const size_t u = h->order[i];
+      long sv = -1;
+      int shared = 0, a2, b2;
+      if (u <= s || h->t[u].face == h->t[s].face)
+        continue;
+      for (a2 = 0; a2 < 3; ++a2)
+        for (b2 = 0; b2 < 3; ++b2)
+          if (h->t[s].v[a2] == h->t[u].v[b2]) {
+            ++shared;
+            sv = h->t[s].v[a2];
+          }
+      if (shared >= 2)
+        continue; /* neighbours across an edge */
+      if (tri_pair(h, s, u, shared == 1 ? sv : -1))
+        return u;
+    }
+  }
+  return (size_t)-1;
+}
+
+/* The solid angle of triangle (a, b, c) seen from x (Van Oosterom and
+ * Strackee, IEEE Trans. Biomed. Eng. 30, 1983). */
+static double solid_angle(const double *a, const double *b, const double *c, const double x[3])
+{
+  double r1[3], r2[3], r3[3], cr[3], l1, l2, l3, num, den;
+  sub(a, x, r1);
+  sub(b, x, r2);
+  sub(c, x, r3);
+  l1 = sqrt(dot3(r1, r1));
+  l2 = sqrt(dot3(r2, r2));
+  l3 = sqrt(dot3(r3, r3));
+  pfami_cross(r2, r3, cr);
+  num = dot3(r1, cr);
+  den = l1 * l2 * l3 + dot3(r1, r2) * l3 + dot3(r1, r3) * l2 + dot3(r2, r3) * l1;
+  return 2.0 * atan2(num, den);
+}
+
+/* No component inside another. */
+static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components *cs, char *why)
+{
+  double (*lo)[3] = malloc(cs->n * sizeof *lo), (*hi)[3] = malloc(cs->n * sizeof *hi);
+  double *w = calloc(cs->n, sizeof *w);
+  pfam_status st = PFAM_OK;
+  size_t a, i;
+  int j;
+  if (lo == NULL || hi == NULL || w == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu components", cs->n);
+    goto out;
+  }
+  for (a = 0; a < cs->n; ++a)
+    for (j = 0; j < 3; ++j) {
+      lo[a][j] = HUGE_VAL;
+      hi[a][j] = -HUGE_VAL;
+    }
+  for (i = 0; i < nt; ++i) {
+    const size_t c = cs->comp[h->t[i].face];
+    int k;
+    for (k = 0; k < 3; ++k)
+      for (j = 0; j < 3; ++j) {
+        lo[c][j] = fmin(lo[c][j], vtx(h, i, k)[j]);
+        hi[c][j] = fmax(hi[c][j], vtx(h, i, k)[j]);
+      }
+  }
+  for (a = 0; a < cs->n && st == PFAM_OK; ++a) {
+    /* a point of component a: the centroid of its first face's first
+     * triangle */
+    const long *f = h->m->f[cs->first[a]];
+    double x[3];
+    size_t b;
+    for (j = 0; j < 3; ++j)
+      x[j] = (h->m->v[f[0]][j] + h->m->v[f[1]][j] + h->m->v[f[2]][j]) / 3.0;
+    memset(w, 0, cs->n * sizeof *w);
+    for (i = 0; i < nt; ++i) {
+      const size_t c = cs->comp[h->t[i].face];
+      if (c == a || !boxes_meet(x, x, lo[c], hi[c]))
+        continue;
+      w[c] += solid_angle(vtx(h, i, 0), vtx(h, i, 1), vtx(h, i, 2), x);
+    }
+    for (b = 0; b < cs->n; ++b)
+      if (w[b] > 2.0 * PFAMI_PI) /* a winding number above 1/2 */
+        st = pfami_fail(why, PFAM_EMESH,
+                        "component %zu (from face %zu) lies inside component %zu (from face "
+                        "%zu): nested surfaces do not bound a body",
+                        a + 1, cs->first[a] + 1, b + 1, cs->first[b] + 1);
+  }
+out:
+  free(lo);
+  free(hi);
+  free(w);
+  return st;
+}
+
+pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs, char *why)
+{
+  bvh h;
+  tri *t = NULL;
+  size_t nt = 0, i, *stack = NULL;
+  pfam_status st = PFAM_OK;
+
+  memset(&h, 0, sizeof h);
+  for (i = 0; i < mn->nf; ++i)
+    nt += pfami_face_size(mn->f[i]) == 3 ? 1 : 2;
+  t = malloc(nt * sizeof *t);
+  h.order = malloc(nt * sizeof *h.order);
+  h.cen = malloc(nt * sizeof *h.cen);
+  h.nodes = malloc(2 * nt * sizeof *h.nodes);
+  stack = malloc((2 * nt + 64) * sizeof *stack);
+  if (t == NULL || h.order == NULL || h.cen == NULL || h.nodes == NULL || stack == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the crossing test of %zu triangles", nt);
+    goto out;
+  }
+  nt = 0;
+  for (i = 0; i < mn->nf; ++i) {
+    const long *f = mn->f[i];
+    int k;
+    for (k = 1; k + 1 < pfami_face_size(f); ++k) {
+      t[nt].v[0] = f[0];
+      t[nt].v[1] = f[k];
+      t[nt].v[2] = f[k + 1];
+      t[nt].face = i;
+      ++nt;
+    }
+  }
+  h.m = mn;
+  h.t = t;
+  for (i = 0; i < nt; ++i) {
+    int j;
+    h.order[i] = i;
+    for (j = 0; j < 3; ++j)
+      h.cen[i][j] = (mn->v[t[i].v[0]][j] + mn->v[t[i].v[1]][j] + mn->v[t[i].v[2]][j]) / 3.0;
+  }
+  h.nn = build(&h, 0, 0, nt);
+  for (i = 0; i < nt; ++i) {
+    const size_t u = crossing_of(&h, i, stack);
+    if (u != (size_t)-1) {
+      const size_t fa = t[i].face, fb = t[u].face;
+      if (cs->comp[fa] == cs->comp[fb])
+        st = pfami_fail(why, PFAM_EMESH, "faces %zu and %zu cross: the surface intersects itself",
+                        fa + 1, fb + 1);
+      else
+        st = pfami_fail(why, PFAM_EMESH,
+                        "faces %zu and %zu cross: components %zu and %zu overlap (several "
+                        "bodies must be apart)",
+                        fa + 1, fb + 1, cs->comp[fa] + 1, cs->comp[fb] + 1);
+      goto out;
+    }
+  }
+  if (cs->n > 1)
+    st = check_nesting(&h, nt, cs, why);
+out:
+  free(t);
+  free(h.order);
+  free(h.cen);
+  free(h.nodes);
+  free(stack);
+  return st;
+}
