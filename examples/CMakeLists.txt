@@ -1,8 +1,10 @@
 # Example programs, one per use.
 
-# helpers shared by the programs: flag parsing, matrix output and SVG plots
-add_library(pfam_example_support STATIC cli.c report.c svgplot.c)
+# helpers shared by the programs: flag parsing, matrix output, SVG plots and
+# checked output (output.c: POSIX open, rename, fsync)
+add_library(pfam_example_support STATIC cli.c report.c svgplot.c output.c)
 target_link_libraries(pfam_example_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
+target_compile_definitions(pfam_example_support PRIVATE _POSIX_C_SOURCE=200809L)
 target_include_directories(pfam_example_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(UNIX)
   target_link_libraries(pfam_example_support PUBLIC m)

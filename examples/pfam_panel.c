@@ -5,8 +5,8 @@
  *   pfam-panel --mesh FILE.obj [--ref X,Y,Z] [--density RHO] [--format text|json]
  *   pfam-panel --canopy [geometry flags of pfam-print] --panels N [--write-mesh OUT.obj]
  *
- * Exit status: 0 success, 1 a bad mesh or a value the library rejects,
- * 2 a usage error.
+ * Exit status: 0 success, 1 a bad mesh, a value the library rejects or an
+ * output error, 2 a usage error.
  */
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +18,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "output.h"
 #include "report.h"
 
 #define PROG "pfam-panel"
@@ -60,7 +61,8 @@ static void usage(FILE *f)
           "  --help\n"
           "\n"
           "Progress goes to stderr for runs longer than a second. Exit status: 0\n"
-          "success, 1 a bad mesh or a value the library rejects, 2 a usage error.\n",
+          "success, 1 a bad mesh, a value the library rejects or an output error\n"
+          "(the --write-mesh file is replaced only when written whole), 2 a usage error.\n",
           pfam_cli_canopy_help);
 }
 
@@ -82,7 +84,7 @@ static int parse_args(int argc, char **argv, options *o)
       return usage_error("unexpected argument '%s'", argv[it.i]);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(0);
+      exit(pfam_output_stdout(PROG));
     }
     if (strcmp(it.name, "--canopy") == 0 || strcmp(it.name, "--symmetry") == 0 ||
         strcmp(it.name, "--richardson") == 0) {
@@ -215,6 +217,7 @@ int main(int argc, char **argv)
   pfam_terms param;
   pfam_mat6 Ap;
 
+  pfam_output_init();
   memset(&o, 0, sizeof o);
   o.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
   o.density = 1.0;
@@ -251,8 +254,10 @@ int main(int argc, char **argv)
         goto out;
       }
     }
+    /* the library writes a temporary and renames it: a failure leaves no
+     * partial file, and an older one intact */
     if (o.write_mesh != NULL && (s = pfam_mesh_write_obj(&m, o.write_mesh)) != PFAM_OK) {
-      fail(o.write_mesh, s, "");
+      fprintf(stderr, PROG ": cannot write %s: %s\n", o.write_mesh, pfam_strerror(s));
       goto out;
     }
   } else {
@@ -289,9 +294,13 @@ int main(int argc, char **argv)
     if (o.ref[0] == 0.0 && o.ref[1] == 0.0 && o.ref[2] == 0.0)
       have_centres = pfam_centres(A, &a_pc, &a_rc) == PFAM_OK;
   }
-  if (o.canopy && pfam_arched_terms(&o.c, &param) == PFAM_OK &&
-      pfam_matrix(&param, o.density, o.ref, &Ap) == PFAM_OK)
-    have_param = 1;
+  if (o.canopy) {
+    if ((s = pfam_arched_terms(&o.c, &param)) == PFAM_OK)
+      s = pfam_matrix(&param, o.density, o.ref, &Ap);
+    have_param = s == PFAM_OK;
+    if (!have_param) /* say why the comparison is missing */
+      fprintf(stderr, PROG ": no parametric comparison: %s\n", pfam_strerror(s));
+  }
 
   if (o.json) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
@@ -343,5 +352,5 @@ int main(int argc, char **argv)
 out:
   pfam_mesh_free(&m);
   pfam_mesh_free(&mc);
-  return rc;
+  return pfam_output_exit(PROG, rc);
 }

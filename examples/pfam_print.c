@@ -5,7 +5,8 @@
  * Default: the arched wing of Barrows (2002), b = 3, c = 1, t = 0.15,
  * R = 2.5, Theta = 0.611 rad, about the confluence point with rho = 1.
  *
- * Exit status: 0 success, 1 a value the library rejects, 2 a usage error.
+ * Exit status: 0 success, 1 a value the library rejects or an output error,
+ * 2 a usage error.
  */
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "output.h"
 #include "report.h"
 
 #define PROG "pfam-print"
@@ -53,7 +55,7 @@ static void usage(FILE *f)
           "  --help              this text\n"
           "\n"
           "Values may also be given as --flag=VALUE. Exit status: 0 success,\n"
-          "1 a value the library rejects, 2 a usage error.\n",
+          "1 a value the library rejects or an output error, 2 a usage error.\n",
           pfam_cli_canopy_help);
 }
 
@@ -89,7 +91,7 @@ static int parse_args(int argc, char **argv, options *o)
       return usage_error("unexpected argument '%s'", argv[it.i]);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(0);
+      exit(pfam_output_stdout(PROG));
     }
     if (strcmp(it.name, "--flat") == 0) {
       if (it.eq != NULL)
@@ -227,6 +229,7 @@ int main(int argc, char **argv)
   const char *field = "canopy";
   int rc;
 
+  pfam_output_init();
   o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
   o.model = MODEL_ARCHED;
   o.ref[0] = o.ref[1] = o.ref[2] = 0.0;
@@ -252,7 +255,7 @@ int main(int argc, char **argv)
     return rejected("reference point", PFAM_ENONFINITE);
   s = pfam_matrix(&t, o.density, o.ref, &A);
   if (s != PFAM_OK)
-    return rejected("reference point or density", s);
+    return rejected("canopy, reference point and density (the matrix is out of range)", s);
 
   if (o.format == FMT_JSON)
     print_json(&o, &t, &A);
@@ -260,5 +263,5 @@ int main(int argc, char **argv)
     print_csv(&A);
   else
     print_text(&o, &t, &A);
-  return 0;
+  return pfam_output_exit(PROG, 0);
 }

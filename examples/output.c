@@ -1,0 +1,264 @@
+/*
+ * output.c: standard output checked, files written all or none (output.h).
+ */
+#include "output.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+void pfam_output_init(void)
+{
+  int fd;
+  /* in order, so that open() returns the lowest free number: fd itself */
+  for (fd = 0; fd <= 2; ++fd)
+    if (fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      const int got = open("/dev/null", O_RDONLY);
+      if (got >= 0 && got != fd)
+        close(got);
+    }
+}
+
+int pfam_output_stdout(const char *prog)
+{
+  int e = 0;
+  if (fflush(stdout) != 0)
+    e = errno;
+  if (e == 0 && !ferror(stdout))
+    return 0;
+  /* an earlier write's errno may be long gone; only fflush's is reliable */
+  if (e != 0)
+    fprintf(stderr, "%s: error writing standard output: %s\n", prog, strerror(e));
+  else
+    fprintf(stderr, "%s: error writing standard output\n", prog);
+  return 1;
+}
+
+int pfam_output_exit(const char *prog, int rc)
+{
+  const int bad = pfam_output_stdout(prog);
+  return rc == 0 ? bad : rc;
+}
+
+/* the state of one file of the set */
+typedef struct slot {
+  char *tmp;    /* the temporary; NULL once renamed, or for a direct target */
+  int direct;   /* exists and is not a regular file: written in place */
+  int out;      /* the file standard output goes to: written through stdout */
+  int existed;  /* a regular file was there: a rename replaces it */
+  int placed;   /* renamed into place */
+  int known;    /* it exists: dev and ino say which file it is */
+  dev_t dev;
+  ino_t ino;
+} slot;
+
+/* A new file "path.tmp-XXXXXX", created exclusively with the mode fopen()
+ * would give (0666 less the umask). Returns the stream, or NULL with *err. */
+static FILE *temp_beside(const char *path, char **name, int *err)
+{
+  static const char digits[] = "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ";
+  static unsigned counter;
+  const size_t len = strlen(path), cap = len + sizeof ".tmp-XXXXXX";
+  char *s = malloc(cap);
+  struct timespec ts = {0, 0};
+  uint64_t x;
+  int tries;
+  if (s == NULL) {
+    *err = ENOMEM;
+    return NULL;
+  }
+  clock_gettime(CLOCK_REALTIME, &ts);
+  x = (uint64_t)getpid() << 32 ^ (uint64_t)ts.tv_sec ^ (uint64_t)ts.tv_nsec << 20 ^
+      (uint64_t)(uintptr_t)s ^ ++counter;
+  memcpy(s, path, len);
+  memcpy(s + len, ".tmp-", 5);
+  for (tries = 0; tries < 100; ++tries) {
+    FILE *f;
+    int fd, k;
+    x = x * 6364136223846793005u + 1442695040888963407u; /* Knuth's MMIX LCG */
+    for (k = 0; k < 6; ++k)
+      s[len + 5 + (size_t)k] = digits[(x >> (16 + 7 * k)) % 62u];
+    s[cap - 1] = '\0';
+    fd = open(s, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0) {
+      if (errno == EEXIST)
+        continue;
+      break;
+    }
+    f = fdopen(fd, "w");
+    if (f == NULL) {
+      *err = errno;
+      close(fd);
+      remove(s);
+      free(s);
+      return NULL;
+    }
+    *name = s;
+    return f;
+  }
+  *err = errno;
+  free(s);
+  return NULL;
+}
+
+/* Prints the content, then flushes, syncs (a temporary) and closes.
+ * Returns 0 or the errno of the first failure. */
+static int fill(FILE *f, const pfam_output_file *file, int sync)
+{
+  int e = 0;
+  errno = 0;
+  file->write(f, file->ctx);
+  if (ferror(f))
+    e = errno != 0 ? errno : EIO;
+  if (fflush(f) != 0 && e == 0)
+    e = errno;
+  if (sync && e == 0 && fsync(fileno(f)) != 0)
+    e = errno;
+  if (fclose(f) != 0 && e == 0)
+    e = errno;
+  return e;
+}
+
+/* Checks the targets before anything is written. Returns 0, or the errno
+ * (EEXIST: the same file twice) with *bad the index of the file at fault. */
+static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *bad)
+{
+  struct stat so;
+  const int have_out = fstat(STDOUT_FILENO, &so) == 0;
+  size_t i, j;
+  for (i = 0; i < n; ++i) {
+    const char *p = files[i].path;
+    struct stat sb;
+    int link;
+    *bad = i;
+    if (p == NULL || p[0] == '\0')
+      return ENOENT;
+    for (j = 0; j < i; ++j)
+      if (strcmp(files[j].path, p) == 0)
+        return EEXIST;
+    if (lstat(p, &sb) != 0) {
+      if (errno != ENOENT)
+        return errno;
+      continue; /* new: a temporary, renamed to p */
+    }
+    /* a link is written through, never replaced by the rename (think of
+     * /dev/stdout); a dangling one has its target created by fopen() */
+    link = S_ISLNK(sb.st_mode);
+    s[i].direct = 1;
+    if (link && stat(p, &sb) != 0)
+      continue;
+    if (S_ISDIR(sb.st_mode))
+      return EISDIR;
+    s[i].direct = link || !S_ISREG(sb.st_mode);
+    s[i].existed = !s[i].direct;
+    s[i].known = 1;
+    s[i].dev = sb.st_dev;
+    s[i].ino = sb.st_ino;
+    /* /dev/stdout, or `--csv x > x`: a second stream on it would write over
+     * the first, and a rename would cut it off from stdout */
+    if (have_out && so.st_dev == sb.st_dev && so.st_ino == sb.st_ino) {
+      s[i].direct = 1;
+      s[i].existed = 0;
+      s[i].out = 1;
+    }
+    /* the same file under two names: the second would replace the first */
+    for (j = 0; j < i; ++j)
+      if (s[j].known && s[j].dev == sb.st_dev && s[j].ino == sb.st_ino)
+        return EEXIST;
+  }
+  return 0;
+}
+
+int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
+{
+  const char *none = n > 1 ? " (no file written)" : "";
+  slot *s;
+  size_t i, bad = 0;
+  int e, pass, rc = 1;
+  if (n == 0)
+    return 0;
+  s = calloc(n, sizeof *s);
+  if (s == NULL) {
+    fprintf(stderr, "%s: out of memory\n", prog);
+    return 1;
+  }
+  if ((e = classify(files, n, s, &bad)) != 0) {
+    if (e == EEXIST)
+      fprintf(stderr, "%s: cannot write %s: given twice%s\n", prog, files[bad].path, none);
+    else
+      fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[bad].path, strerror(e), none);
+    goto out;
+  }
+  /* the temporaries first, then the targets written in place: any failure
+   * up to here leaves every target as it was */
+  for (pass = 0; pass < 2; ++pass)
+    for (i = 0; i < n; ++i) {
+      FILE *f;
+      if (s[i].direct != pass)
+        continue;
+      e = 0;
+      if (s[i].out) {
+        errno = 0;
+        files[i].write(stdout, files[i].ctx);
+        if (fflush(stdout) != 0 || ferror(stdout))
+          e = errno != 0 ? errno : EIO;
+      } else {
+        f = pass == 0 ? temp_beside(files[i].path, &s[i].tmp, &e) : fopen(files[i].path, "w");
+        if (f == NULL && e == 0)
+          e = errno;
+        if (f != NULL)
+          e = fill(f, &files[i], pass == 0);
+      }
+      if (e != 0) {
+        fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[i].path, strerror(e), none);
+        goto out;
+      }
+    }
+  /* new targets first: if a later rename fails they can be removed again */
+  for (pass = 0; pass < 2; ++pass)
+    for (i = 0; i < n; ++i) {
+      size_t j;
+      int replaced = 0;
+      if (s[i].direct || s[i].existed != pass)
+        continue;
+      if (rename(s[i].tmp, files[i].path) == 0) {
+        free(s[i].tmp);
+        s[i].tmp = NULL;
+        s[i].placed = 1;
+        continue;
+      }
+      e = errno;
+      for (j = 0; j < n; ++j)
+        if (s[j].placed && !s[j].existed)
+          remove(files[j].path);
+        else if (s[j].placed)
+          replaced = 1;
+      fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[i].path, strerror(e),
+              replaced ? "" : none);
+      for (j = 0; j < n; ++j)
+        if (s[j].placed && s[j].existed)
+          fprintf(stderr, "%s: %s was written, the set is incomplete\n", prog, files[j].path);
+      goto out;
+    }
+  rc = 0;
+out:
+  for (i = 0; i < n; ++i)
+    if (s[i].tmp != NULL) {
+      remove(s[i].tmp);
+      free(s[i].tmp);
+    }
+  free(s);
+  return rc;
+}
+
+void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n)
+{
+  size_t i;
+  for (i = 0; i < n; ++i)
+    printf("%s%s", i == 0 ? lead : i + 1 == n ? " and " : ", ", files[i].path);
+}

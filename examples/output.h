@@ -1,0 +1,60 @@
+/*
+ * output.h: output the example programs never lose silently. Standard
+ * output is checked before a successful exit; files are written to a
+ * temporary beside the target and renamed into place, all of a set or none.
+ * POSIX (open, rename, fsync): compile with _POSIX_C_SOURCE=200809L.
+ */
+#ifndef PFAM_OUTPUT_H
+#define PFAM_OUTPUT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* Call first in main: a closed descriptor 0, 1 or 2 is opened read-only on
+ * /dev/null, so that no file opened later takes its number (stdout's
+ * buffer would land in it) and writes to a closed stdout fail visibly. */
+void pfam_output_init(void);
+
+/* Flushes standard output and checks its error flag. Returns 0 if every
+ * write reached it; otherwise prints "prog: error writing standard output"
+ * with the reason to stderr and returns 1, the output-error exit status. */
+int pfam_output_stdout(const char *prog);
+
+/* The exit status of a run that got to its end with status rc: rc, or 1
+ * if rc is 0 and standard output failed. */
+int pfam_output_exit(const char *prog, int rc);
+
+/* One output file: its path and the function that prints its content (the
+ * stream's error flag is checked afterwards, so it need not check). */
+typedef struct pfam_output_file {
+  const char *path;
+  void (*write)(FILE *f, const void *ctx);
+  const void *ctx;
+} pfam_output_file;
+
+/*
+ * Writes n files as a set: all of them or none. Each target that is a
+ * regular file or does not exist gets a temporary "PATH.tmp-XXXXXX" beside
+ * it (mode 0666 less the umask), written, flushed, synced and closed; only
+ * when every file has been written are the temporaries renamed into place,
+ * new targets first. Any failure before the renames leaves the targets as
+ * they were and no temporary behind. A target that exists and is not a
+ * regular file (a FIFO, a device, a symbolic link such as /dev/stdout) is
+ * written directly, after the temporaries, and cannot be taken back; the
+ * file standard output goes to is written through stdout itself; a
+ * directory is an error.
+ * The residual window: a rename that fails after an earlier one succeeded
+ * (only a concurrent change to the folder makes a rename beside a written
+ * temporary fail). A new target already placed is then removed again; an
+ * existing one that was already replaced stays replaced, and the message
+ * says so.
+ * Returns 0, or 1 (the exit status) with "prog: cannot write PATH: reason"
+ * on stderr.
+ */
+int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n);
+
+/* Prints lead and the paths to stdout ("a", "a and b", "a, b and c");
+ * nothing at all when n is 0. */
+void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n);
+
+#endif /* PFAM_OUTPUT_H */
