@@ -5,9 +5,10 @@
  * The span is held at b = 3 (c = 1, t = 0.15) and the arc closes on it:
  * Theta = asin(b / 2R), from the semicircle (R/b = 1/2) upward. The flat
  * wing's I_f11 (Eq. 37), the limit as R/b grows, is drawn for reference.
- * Writes CSV and SVG.
+ * Writes CSV and SVG, both or neither.
  *
  * usage: pfam-fig6 [--csv PATH] [--svg PATH] [--max-ratio X] [--points N]
+ * Exit status: 0 success, 1 an output error, 2 a usage error.
  */
 #include <math.h>
 #include <stdio.h>
@@ -17,17 +18,46 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "output.h"
 #include "svgplot.h"
 
 #define PROG "pfam-fig6"
 #define MAXPTS 2001
 
-static int usage(FILE *f, int rc)
+static void usage(FILE *f)
 {
   fprintf(f, "usage: " PROG " [--csv PATH] [--svg PATH] [--max-ratio X] [--points N]\n"
              "Fig. 6 of Barrows (2002): roll inertia about the roll centre vs R/b, AR = 3.\n"
-             "Defaults: fig6.csv, fig6.svg, R/b from 0.5 to 5, 400 points.\n");
-  return rc;
+             "Defaults: fig6.csv, fig6.svg, R/b from 0.5 to 5 (at most 1000), 400 points\n"
+             "(2 to %d). Both files are written or neither; an empty PATH skips one.\n"
+             "Exit status: 0 success, 1 an output error, 2 a usage error.\n",
+          MAXPTS);
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+}
+
+/* the curves, for the CSV writer */
+typedef struct fig {
+  const double *ratio, *I11, *If11, *Jc11;
+  int n;
+} fig;
+
+static void put_csv(FILE *f, const void *ctx)
+{
+  const fig *g = (const fig *)ctx;
+  int i;
+  fprintf(f, "R_over_b,arc_half_angle_rad,I11_roll_centre,I_f11_flat,J_c11_confluence\n");
+  for (i = 0; i < g->n; ++i)
+    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", g->ratio[i], asin(fmin(1.0, 0.5 / g->ratio[i])),
+            g->I11[i], g->If11[i], g->Jc11[i]);
+}
+
+static void put_svg(FILE *f, const void *ctx)
+{
+  svg_print(f, (const svg_plot *)ctx);
 }
 
 int main(int argc, char **argv)
@@ -38,36 +68,42 @@ int main(int argc, char **argv)
   pfam_cli it;
   pfam_terms flat;
   pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  FILE *f;
   int r, i, n;
 
+  pfam_output_init();
   pfam_cli_init(&it, argc, argv);
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     if (r < 0)
-      return usage(stderr, 2);
-    if (strcmp(it.name, "--help") == 0)
-      return usage(stdout, 0);
+      return usage_error("unexpected argument '%s'", argv[it.i]);
+    if (strcmp(it.name, "--help") == 0) {
+      usage(stdout);
+      return pfam_output_stdout(PROG);
+    }
+    if (strcmp(it.name, "--csv") != 0 && strcmp(it.name, "--svg") != 0 &&
+        strcmp(it.name, "--max-ratio") != 0 && strcmp(it.name, "--points") != 0)
+      return usage_error("unknown option '%s'", it.name);
     val = pfam_cli_value(&it);
     if (val == NULL)
-      return usage(stderr, 2);
+      return usage_error("option '%s' needs a value", it.name);
     if (strcmp(it.name, "--csv") == 0)
       csv = val;
     else if (strcmp(it.name, "--svg") == 0)
       svg = val;
     else if (strcmp(it.name, "--max-ratio") == 0) {
       if (!pfam_cli_double(val, &max_ratio) || !(max_ratio > 0.5 && max_ratio <= 1e3))
-        return usage(stderr, 2);
-    } else if (strcmp(it.name, "--points") == 0) {
-      if (!pfam_cli_double(val, &points) || !(points >= 2.0 && points <= MAXPTS))
-        return usage(stderr, 2);
-    } else
-      return usage(stderr, 2);
+        return usage_error("--max-ratio wants a number in (0.5, 1000], got '%s'", val);
+    } else if (!pfam_cli_double(val, &points) || !(points >= 2.0 && points <= MAXPTS) ||
+               points != floor(points)) {
+      return usage_error("--points wants a whole number from 2 to 2001, got '%s'", val);
+    }
   }
   n = (int)points;
 
-  if (pfam_flat_terms(&c, &flat) != PFAM_OK)
+  if (pfam_flat_terms(&c, &flat) != PFAM_OK) {
+    fprintf(stderr, PROG ": the flat wing of Eq. 37 failed\n");
     return 1;
+  }
   for (i = 0; i < n; ++i) {
     pfam_terms t;
     pfam_status s;
@@ -84,18 +120,6 @@ int main(int argc, char **argv)
     Jc11[i] = c.arc_radius * c.arc_radius * flat.m[1]; /* Eq. 45 */
   }
 
-  if ((f = fopen(csv, "w")) == NULL) {
-    fprintf(stderr, PROG ": cannot write %s\n", csv);
-    return 1;
-  }
-  fprintf(f, "R_over_b,arc_half_angle_rad,I11_roll_centre,I_f11_flat,J_c11_confluence\n");
-  for (i = 0; i < n; ++i)
-    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", ratio[i], asin(fmin(1.0, 0.5 / ratio[i])), I11[i],
-            If11[i], Jc11[i]);
-  if (fclose(f) != 0) {
-    fprintf(stderr, PROG ": cannot write %s\n", csv);
-    return 1;
-  }
   {
     const svg_series s[3] = {
         {"I11 about the roll centre (Eq. 53)", "#d62728", ratio, I11, n, 0},
@@ -103,15 +127,23 @@ int main(int argc, char **argv)
         {"J_c11 = R^2 m_f22 (Eq. 45)", "#7f7f7f", ratio, Jc11, n, 1},
     };
     const svg_panel p = {"roll inertia / rho [chord^5]", s, 3};
-    if (svg_write(svg, "Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
-                       "t = 0.15)",
-                  "R / b", &p, 1) != 0) {
-      fprintf(stderr, PROG ": cannot write %s\n", svg);
+    const svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
+                           "t = 0.15)",
+                           "R / b", &p, 1};
+    const fig g = {ratio, I11, If11, Jc11, n};
+    pfam_output_file files[2];
+    size_t nf = 0;
+    if (csv[0] != '\0') /* an empty path: that file is not wanted */
+      files[nf++] = (pfam_output_file){csv, put_csv, &g};
+    if (svg[0] != '\0')
+      files[nf++] = (pfam_output_file){svg, put_svg, &plot};
+    if (pfam_output_files(PROG, files, nf) != 0)
       return 1;
-    }
+    printf("pfam-fig6: %d points, R/b from 0.5 to %g; I11 = %.4g at R/b = 0.5, %.4g at %g "
+           "(flat limit %.4g)",
+           n, max_ratio, I11[0], I11[n - 1], max_ratio, flat.I[0]);
+    pfam_output_print_names("; wrote ", files, nf);
+    printf("\n");
   }
-  printf("pfam-fig6: %d points, R/b from 0.5 to %g; I11 = %.4g at R/b = 0.5, %.4g at %g "
-         "(flat limit %.4g); wrote %s and %s\n",
-         n, max_ratio, I11[0], I11[n - 1], max_ratio, flat.I[0], csv, svg);
-  return 0;
+  return pfam_output_exit(PROG, 0);
 }

@@ -13,11 +13,20 @@
 #define MT 50.0
 #define GAP 40.0
 
+#define MAXTICKS 100 /* a bound on the tick loops, whatever the data */
+
+/* drawn: finite and small enough that differences of two cannot overflow */
+static int plottable(double v)
+{
+  return isfinite(v) && fabs(v) <= 1e300;
+}
+
 /* a "nice" tick step for the range */
 static double tick_step(double span)
 {
   const double raw = span / 5.0, p = pow(10.0, floor(log10(raw))), f = raw / p;
-  return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
+  const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
+  return isfinite(step) && step > 0.0 ? step : span; /* a guard: range() keeps spans >= 1e-290 */
 }
 
 static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi)
@@ -28,26 +37,25 @@ static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi
   for (k = 0; k < ns; ++k)
     for (i = 0; i < s[k].n; ++i) {
       const double v = use_x ? s[k].x[i] : s[k].y[i];
-      if (isfinite(v)) {
+      if (plottable(v)) {
         *lo = v < *lo ? v : *lo;
         *hi = v > *hi ? v : *hi;
       }
     }
-  if (!(*hi > *lo)) { /* empty or flat */
-    *lo = isfinite(*lo) ? *lo - 1.0 : 0.0;
-    *hi = *lo + 2.0;
+  if (!(*hi - *lo >= 1e-290)) { /* empty or flat: a band around it */
+    const double mid = isfinite(*lo) ? *lo : 0.0, half = fmax(1.0, 1e-6 * fabs(mid));
+    *lo = mid - half;
+    *hi = mid + half;
   }
 }
 
-int svg_write(const char *path, const char *title, const char *xlabel, const svg_panel *panels,
-              int npanels)
+void svg_print(FILE *f, const svg_plot *plot)
 {
-  FILE *f = fopen(path, "w");
+  const svg_panel *panels = plot->panels;
+  const int npanels = plot->npanels;
   double x0, x1, dx;
   int p, k, i;
   const double H = MT + npanels * (PH + GAP) + 30.0;
-  if (f == NULL)
-    return -1;
   /* the shared x range */
   x0 = (double)INFINITY;
   x1 = -(double)INFINITY;
@@ -63,11 +71,11 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
           "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"13\">\n"
           "<rect width=\"100%%\" height=\"100%%\" fill=\"#fff\"/>\n"
           "<text x=\"%.0f\" y=\"28\" font-size=\"16\" font-weight=\"bold\">%s</text>\n",
-          W, H, W, H, ML, title);
+          W, H, W, H, ML, plot->title);
   for (p = 0; p < npanels; ++p) {
     const svg_panel *pp = &panels[p];
     const double top = MT + p * (PH + GAP), left = ML, right = W - MR, bottom = top + PH;
-    double y0, y1, dy;
+    double y0, y1, dy, nt, i0;
     range(pp->series, pp->nseries, 0, &y0, &y1);
     dy = tick_step(y1 - y0);
     y0 = floor(y0 / dy) * dy;
@@ -77,7 +85,8 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
     fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
                "stroke=\"#444\"/>\n",
             left, top, right - left, PH);
-    for (k = 0; k <= (int)floor((y1 - y0) / dy + 0.5); ++k) {
+    nt = floor((y1 - y0) / dy + 0.5);
+    for (k = 0; k <= MAXTICKS && k <= nt; ++k) {
       const double yt = y0 + k * dy;
       const double yy = PY(yt), v = fabs(yt) < 1e-9 * dy ? 0.0 : yt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
@@ -85,8 +94,9 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
       fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", left - 6.0,
               yy + 4.0, v);
     }
-    for (i = (int)ceil(x0 / dx); i * dx <= x1 + 1e-9 * dx; ++i) {
-      const double xt = i * dx;
+    i0 = ceil(x0 / dx);
+    for (k = 0; k <= MAXTICKS && (i0 + k) * dx <= x1 + 1e-9 * dx; ++k) {
+      const double xt = (i0 + k) * dx;
       const double xx = PX(xt), v = fabs(xt) < 1e-9 * dx ? 0.0 : xt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
               xx, top, xx, bottom);
@@ -102,7 +112,7 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
       fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.8\"%s d=\"", s->color,
               s->dashed ? " stroke-dasharray=\"6 4\"" : "");
       for (i = 0; i < s->n; ++i) {
-        if (!isfinite(s->x[i]) || !isfinite(s->y[i])) {
+        if (!plottable(s->x[i]) || !plottable(s->y[i])) {
           pen = 0;
           continue;
         }
@@ -121,7 +131,19 @@ int svg_write(const char *path, const char *title, const char *xlabel, const svg
 #undef PY
   }
   fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%s</text>\n",
-          ML + (W - MR - ML) / 2.0, H - 8.0, xlabel);
+          ML + (W - MR - ML) / 2.0, H - 8.0, plot->xlabel);
   fprintf(f, "</svg>\n");
-  return fclose(f) == 0 ? 0 : -1;
+}
+
+int svg_write(const char *path, const char *title, const char *xlabel, const svg_panel *panels,
+              int npanels)
+{
+  const svg_plot plot = {title, xlabel, panels, npanels};
+  FILE *f = fopen(path, "w");
+  int bad;
+  if (f == NULL)
+    return -1;
+  svg_print(f, &plot);
+  bad = fflush(f) != 0 || ferror(f);
+  return fclose(f) == 0 && !bad ? 0 : -1;
 }
