@@ -29,8 +29,8 @@
  *
  * Scenario: a glide from an approximate trim, then at --brake-time a step of
  * asymmetric brake. Output: CSV of the three runs, an SVG of roll rate, bank
- * and turn rate against time, and a summary with the peak roll acceleration
- * of each model.
+ * and turn rate against time (both files or neither), and a summary with
+ * the peak roll acceleration of each model.
  */
 #include <math.h>
 #include <stddef.h>
@@ -42,6 +42,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "output.h"
 #include "svgplot.h"
 
 #define PROG "pfam-sim"
@@ -322,6 +323,19 @@ static int trace_alloc(trace *tr, int n)
   return 0;
 }
 
+/* every value of record i is finite: the CSV never carries a NaN */
+static int trace_finite(const trace *tr, int i)
+{
+  const double v[13] = {tr->t[i], tr->phi[i], tr->p[i],  tr->pdot[i],  tr->turn[i],
+                        tr->theta[i], tr->psi[i], tr->q[i], tr->r[i], tr->V[i],
+                        tr->alpha[i], tr->beta[i], tr->alt[i]};
+  int k;
+  for (k = 0; k < 13; ++k)
+    if (!isfinite(v[k]))
+      return 0;
+  return 1;
+}
+
 static void trace_free(trace *tr)
 {
   free(tr->t), free(tr->phi), free(tr->p), free(tr->pdot), free(tr->turn), free(tr->theta);
@@ -336,12 +350,26 @@ static double wall(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Runs one model; records every `every` steps. Returns the library status. */
-static pfam_status run(const options *o, enum model m, int every, trace *tr, double t_start)
+/* The number of RK4 steps: at least one, at most 2e7 + 1 (scenario_error). */
+static long step_count(const options *o)
+{
+  const long steps = (long)ceil(o->duration / o->step - 1e-9);
+  return steps > 0 ? steps : 1;
+}
+
+/* the time after n of the steps: the last one ends on the duration */
+static double time_at(const options *o, long n, long steps)
+{
+  return n >= steps ? o->duration : (double)n * o->step;
+}
+
+/* Runs one model; records every `every` steps and the last. Returns the
+ * library status (PFAM_ENONFINITE for a record that is not finite). */
+static pfam_status run(const options *o, enum model m, long every, trace *tr, double t_start)
 {
   vehicle veh;
   pfam_status s = build(o, m, &veh);
-  const long steps = (long)ceil(o->duration / o->step - 1e-9);
+  const long steps = step_count(o);
   const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
   double x[NX] = {0};
   long n;
@@ -361,8 +389,8 @@ static pfam_status run(const options *o, enum model m, int every, trace *tr, dou
       x[7 + i] += R[0][i] * o->wind[0] + R[1][i] * o->wind[1] + R[2][i] * o->wind[2];
   }
   for (n = 0; n <= steps; ++n) {
-    const double t = (double)n * o->step;
-    if (n % every == 0) {
+    const double t = time_at(o, n, steps);
+    if (n % every == 0 || n == steps) {
       double dx[NX], f[3], g[3], wb[3], a, b, V, phi, th, psi;
       const int i = tr->n++;
       s = deriv(&veh, t, x, dx);
@@ -384,10 +412,12 @@ static pfam_status run(const options *o, enum model m, int every, trace *tr, dou
       tr->alpha[i] = a * 180.0 / PI;
       tr->beta[i] = b * 180.0 / PI;
       tr->alt[i] = -x[2];
+      if (!trace_finite(tr, i))
+        return PFAM_ENONFINITE;
       if (i > 0 && i % 500 == 0 && wall() - t_start > 1.0)
         fprintf(stderr, PROG ": %s: t = %.0f of %.0f s\n", model_name[m], t, o->duration);
     }
-    if (n < steps && (s = rk4(&veh, t, o->step, x)) != PFAM_OK)
+    if (n < steps && (s = rk4(&veh, t, time_at(o, n + 1, steps) - t, x)) != PFAM_OK)
       return s;
   }
   return PFAM_OK;
@@ -416,6 +446,7 @@ static void usage(FILE *f)
           "output:\n"
           "  --csv PATH          time histories               [pfam-sim.csv]\n"
           "  --svg PATH          plot                         [pfam-sim.svg]\n"
+          "                      both are written or neither; '' skips one\n"
           "  --help              this text\n"
           "\n"
           "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
@@ -453,7 +484,7 @@ static int parse_args(int argc, char **argv, options *o)
       return usage_error("unexpected argument '%s'", argv[it.i]);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(0);
+      exit(pfam_output_stdout(PROG));
     }
     val = pfam_cli_value(&it);
     if (val == NULL)
@@ -509,47 +540,58 @@ static const char *scenario_error(const options *o)
   return NULL;
 }
 
-static int write_csv(const char *path, const trace tr[NMODELS])
+static void put_csv(FILE *f, const void *ctx)
 {
-  FILE *f = fopen(path, "w");
+  const trace *tr = (const trace *)ctx;
   int m, i;
-  if (f == NULL)
-    return -1;
   fprintf(f, "model,t_s,phi_deg,theta_deg,psi_deg,p_dps,q_dps,r_dps,pdot_dps2,turn_rate_dps,"
              "airspeed_mps,alpha_deg,beta_deg,altitude_m\n");
+  /* t to 12 digits: up to 2e7 steps apart, whatever --step */
   for (m = 0; m < NMODELS; ++m)
     for (i = 0; i < tr[m].n; ++i)
-      fprintf(f, "%s,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+      fprintf(f, "%s,%.12g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
               model_name[m], tr[m].t[i], tr[m].phi[i], tr[m].theta[i], tr[m].psi[i], tr[m].p[i],
               tr[m].q[i], tr[m].r[i], tr[m].pdot[i], tr[m].turn[i], tr[m].V[i], tr[m].alpha[i],
               tr[m].beta[i], tr[m].alt[i]);
-  return fclose(f) == 0 ? 0 : -1;
 }
 
-static int write_svg(const char *path, const trace tr[NMODELS], const options *o)
-{
+/* the plot: roll rate, bank and turn rate of the three runs */
+typedef struct plot {
   svg_series s[3][NMODELS];
   svg_panel panels[3];
   char title[160];
+  svg_plot svg;
+} plot;
+
+static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
+{
   int m;
   for (m = 0; m < NMODELS; ++m) {
     const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
-    s[0][m] = s[1][m] = s[2][m] = base;
-    s[0][m].y = tr[m].p;
-    s[1][m].y = tr[m].phi;
-    s[2][m].y = tr[m].turn;
+    pl->s[0][m] = pl->s[1][m] = pl->s[2][m] = base;
+    pl->s[0][m].y = tr[m].p;
+    pl->s[1][m].y = tr[m].phi;
+    pl->s[2][m].y = tr[m].turn;
   }
-  panels[0].ylabel = "roll rate p [deg/s]";
-  panels[1].ylabel = "bank angle [deg]";
-  panels[2].ylabel = "turn rate [deg/s]";
+  pl->panels[0].ylabel = "roll rate p [deg/s]";
+  pl->panels[1].ylabel = "bank angle [deg]";
+  pl->panels[2].ylabel = "turn rate [deg/s]";
   for (m = 0; m < 3; ++m) {
-    panels[m].series = s[m];
-    panels[m].nseries = NMODELS;
+    pl->panels[m].series = pl->s[m];
+    pl->panels[m].nseries = NMODELS;
   }
-  snprintf(title, sizeof title, "pfam-sim: asymmetric brake %.2g at t = %.3g s, three "
-                                "apparent-mass models",
-           o->brake, o->brake_time);
-  return svg_write(path, title, "time [s]", panels, 3);
+  snprintf(pl->title, sizeof pl->title,
+           "pfam-sim: asymmetric brake %.2g at t = %.3g s, three apparent-mass models", o->brake,
+           o->brake_time);
+  pl->svg.title = pl->title;
+  pl->svg.xlabel = "time [s]";
+  pl->svg.panels = pl->panels;
+  pl->svg.npanels = 3;
+}
+
+static void put_svg(FILE *f, const void *ctx)
+{
+  svg_print(f, &((const plot *)ctx)->svg);
 }
 
 int main(int argc, char **argv)
@@ -559,9 +601,13 @@ int main(int argc, char **argv)
   double t0, elapsed;
   const char *err, *field = "canopy";
   pfam_status s;
-  int rc, m, every, n_rec;
+  long steps, every;
+  double per;
+  int rc, m, n_rec;
 
+  pfam_output_init();
   memset(&o, 0, sizeof o);
+  memset(tr, 0, sizeof tr); /* trace_free() is safe on every path */
   o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
   o.duration = 40.0;
   o.step = 0.005;
@@ -583,12 +629,17 @@ int main(int argc, char **argv)
     return 1;
   }
 
-  every = (int)fmax(1.0, floor(0.02 / o.step + 0.5)); /* record at about 50 Hz */
-  n_rec = (int)(ceil(o.duration / o.step) / every) + 2;
+  /* record at about 50 Hz; per is +inf for a subnormal step, and at most
+   * steps records (<= 2e7 + 1, scenario_error) fit in an int */
+  steps = step_count(&o);
+  per = floor(0.02 / o.step + 0.5);
+  every = per < 1.0 ? 1 : per >= (double)steps ? steps : (long)per;
+  n_rec = (int)(steps / every) + 2;
+  rc = 1;
   for (m = 0; m < NMODELS; ++m)
     if (trace_alloc(&tr[m], n_rec) != 0) {
       fprintf(stderr, PROG ": out of memory\n");
-      return 1;
+      goto out;
     }
 
   t0 = wall();
@@ -597,7 +648,7 @@ int main(int argc, char **argv)
     if (s != PFAM_OK) {
       fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
               model_name[m], pfam_strerror(s));
-      return 1;
+      goto out;
     }
   }
   elapsed = wall() - t0;
@@ -607,7 +658,8 @@ int main(int argc, char **argv)
   printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
          o.canopy.span, o.canopy.chord, o.canopy.thickness, o.canopy.arc_radius,
          o.canopy.arc_half_angle, o.payload_mass);
-  printf("  brake %g at t = %g s\n\n", o.brake, o.brake_time);
+  printf("  brake %g at t = %g s%s\n\n", o.brake, o.brake_time,
+         o.brake_time > o.duration ? " (after the end of the run)" : "");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
          "bank", "turn rate");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
@@ -626,20 +678,33 @@ int main(int argc, char **argv)
     printf("  %-24s %12.4g %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
            tr[m].phi[last], tr[m].turn[last]);
   }
-  printf("\n  speed: %.0f simulated seconds per wall-clock second (%d models, %.3f s)\n",
-         NMODELS * o.duration / elapsed, NMODELS, elapsed);
+  if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */
+    const double speed = NMODELS * o.duration / elapsed;
+    if (speed >= 100.0)
+      printf("\n  speed: %.0f", speed);
+    else /* a short run: %.0f would say 0 */
+      printf("\n  speed: %.3g", speed);
+    printf(" simulated seconds per wall-clock second (%d models, %.3f s)\n", NMODELS, elapsed);
+  }
 
-  rc = 0;
-  if (o.csv[0] != '\0' && write_csv(o.csv, tr) != 0) {
-    fprintf(stderr, PROG ": cannot write %s\n", o.csv);
-    rc = 1;
+  {
+    plot pl;
+    pfam_output_file files[2];
+    size_t nf = 0;
+    make_plot(&pl, tr, &o);
+    if (o.csv[0] != '\0')
+      files[nf++] = (pfam_output_file){o.csv, put_csv, tr};
+    if (o.svg[0] != '\0')
+      files[nf++] = (pfam_output_file){o.svg, put_svg, &pl};
+    if (pfam_output_files(PROG, files, nf) != 0)
+      goto out;
+    if (nf > 0) {
+      pfam_output_print_names("  wrote ", files, nf);
+      printf("\n");
+    }
   }
-  if (o.svg[0] != '\0' && write_svg(o.svg, tr, &o) != 0) {
-    fprintf(stderr, PROG ": cannot write %s\n", o.svg);
-    rc = 1;
-  }
-  if (rc == 0)
-    printf("  wrote %s and %s\n", o.csv, o.svg);
+  rc = pfam_output_exit(PROG, 0);
+out:
   for (m = 0; m < NMODELS; ++m)
     trace_free(&tr[m]);
   return rc;
