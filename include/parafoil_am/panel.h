@@ -222,6 +222,7 @@ typedef struct pfam_panel_options {
   int symmetry;                /**< nonzero: use the plane y = 0 (mesh must be mirror-symmetric) */
   double exact_diameters;      /**< exact integrals out to this many panel diameters, >= 7 (default 10; inf: all) */
   double tolerance;            /**< GMRES relative residual, in (0, 1e-3] (default 1e-10) */
+  int max_iterations;          /**< GMRES iterations before ::PFAM_ECONVERGE, 1 to 10^6 (default 600) */
   pfam_panel_progress progress; /**< optional, may be NULL */
   void *progress_ctx;          /**< passed to progress */
 } pfam_panel_options;
@@ -229,7 +230,7 @@ typedef struct pfam_panel_options {
 /**
  * @brief The default options.
  * @return GMRES, no symmetry plane, exact integrals to 10 diameters,
- *         tolerance 1e-10, no progress callback.
+ *         tolerance 1e-10, at most 600 iterations, no progress callback.
  */
 PFAM_API pfam_panel_options pfam_panel_defaults(void);
 

@@ -5,7 +5,6 @@
 #include "panel_internal.h"
 
 #define RESTART 40
-#define MAX_ITER 600
 
 /* ---- GMRES ---------------------------------------------------------------- */
 
@@ -108,12 +107,12 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
     }
     if (!any)
       break;
-    if (total >= MAX_ITER) {
+    if (total >= o->max_iterations) {
       st = PFAM_ECONVERGE;
       goto done;
     }
 
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < m && total < o->max_iterations; ++j) {
       int growing = 0;
       na = 0;
       for (r = 0; r < nr; ++r)
@@ -158,7 +157,7 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
         else
           k_used[q] = -(int)j - 1; /* converged within this cycle: stop growing */
       }
-      pfami_progress(o, "solve", fmin(1.0, (double)total / (0.1 * MAX_ITER)));
+      pfami_progress(o, "solve", fmin(1.0, (double)total / (0.1 * (double)o->max_iterations)));
       if (!growing)
         break;
     }
@@ -303,6 +302,6 @@ pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *
   if (st == PFAM_ECONVERGE)
     return pfami_fail(why, st,
                       "GMRES did not reach the tolerance %g in %d iterations (try the LU solver)",
-                      o->tolerance, MAX_ITER);
+                      o->tolerance, o->max_iterations);
   return st;
 }

@@ -177,6 +177,12 @@ PFAMI_HIDDEN pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int
 
 /* ---- solve.c -------------------------------------------------------------- */
 
+/* PFAM_OK if the symmetric matrix A of a solve over `panels` panels at GMRES
+ * tolerance tol is positive semi-definite within the method's own error;
+ * else PFAM_ENOTSPD with the eigenvalues in why. */
+PFAMI_HIDDEN pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol,
+                                         char *why);
+
 /* The progress callback, if there is one. */
 static inline void pfami_progress(const pfam_panel_options *o, const char *stage, double f)
 {

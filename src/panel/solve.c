@@ -21,6 +21,7 @@ pfam_panel_options pfam_panel_defaults(void)
   o.symmetry = 0;
   o.exact_diameters = 10.0;
   o.tolerance = 1e-10;
+  o.max_iterations = 600;
   o.progress = NULL;
   o.progress_ctx = NULL;
   return o;
@@ -58,6 +59,8 @@ static pfam_status check_domain(double rho, const pfam_panel_options *o, char *w
     return pfami_fail(why, PFAM_EDOM, "exact_diameters %g is below 7", o->exact_diameters);
   if (!(o->tolerance > 0.0 && o->tolerance <= 1e-3))
     return pfami_fail(why, PFAM_EDOM, "the tolerance %g is not in (0, 1e-3]", o->tolerance);
+  if (o->max_iterations < 1 || o->max_iterations > 1000000)
+    return pfami_fail(why, PFAM_EDOM, "max_iterations %d is not in [1, 10^6]", o->max_iterations);
   return PFAM_OK;
 }
 
@@ -111,7 +114,7 @@ static void eigenvalues6(const pfam_mat6 *A, double lam[6])
  * eigenvalue below -max(8/N, 30 tol) times the largest is more than the
  * method's error, and the result is refused.
  */
-static pfam_status check_psd(const pfam_mat6 *A, size_t panels, double tol, char *why)
+pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, char *why)
 {
   double lam[6], lmax = 0.0, lmin = HUGE_VAL, bound;
   int k;
@@ -282,7 +285,7 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
       An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);
   if (!pfami_mat6_finite(&An))
     return pfami_fail(why, PFAM_EMESH, "the panel system gave a non-finite matrix");
-  if ((st = check_psd(&An, res.panels, o.tolerance, why)) != PFAM_OK)
+  if ((st = pfami_check_psd(&An, res.panels, o.tolerance, why)) != PFAM_OK)
     return st;
   if ((st = scale_back(&An, rho, e, &res.A, why)) != PFAM_OK)
     return st;
