@@ -48,9 +48,26 @@ endif()
 
 # The panel module, on small meshes
 if(TARGET parafoil_am_panel)
-  add_executable(test_panel test_panel.c)
-  target_link_libraries(test_panel PRIVATE parafoil_am::panel pfam_testsupport pfam_warnings)
-  add_test(NAME panel COMMAND test_panel ${CMAKE_CURRENT_BINARY_DIR})
+  add_library(pfam_testmesh STATIC mesh_support.c)
+  target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport PRIVATE pfam_warnings)
+  foreach(topic panel mesh_check obj)
+    add_executable(test_${topic} test_${topic}.c)
+    target_link_libraries(test_${topic} PRIVATE pfam_testmesh pfam_warnings)
+    add_test(NAME ${topic} COMMAND test_${topic} ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+  # POSIX: fork, pipes, FIFOs and resource limits, for the reader and writer
+  target_compile_definitions(test_obj PRIVATE _POSIX_C_SOURCE=200809L)
+  # Every allocation of the module made to fail in turn: its objects linked
+  # with wrapped allocators, as for test_noalloc below.
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
+    add_executable(test_panel_alloc test_panel_alloc.c mesh_support.c
+                   $<TARGET_OBJECTS:pfam_panel_objects>)
+    target_include_directories(test_panel_alloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(test_panel_alloc PRIVATE pfam_testsupport pfam_warnings)
+    target_link_options(test_panel_alloc PRIVATE
+      "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
+    add_test(NAME panel_alloc COMMAND test_panel_alloc ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
   if(TARGET pfam-panel)
     add_executable(test_panel_cli test_panel_cli.c)
     target_link_libraries(test_panel_cli PRIVATE pfam_testsupport pfam_warnings)

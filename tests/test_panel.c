@@ -13,9 +13,9 @@
 
 #include <parafoil_am/panel.h>
 
+#include "mesh_support.h"
 #include "pfam_test.h"
 
-static const char *scratch = ".";
 
 static pfam_mesh ellipsoid(double a, double b, double c, int polar, int na, int nl)
 {
@@ -241,144 +241,281 @@ static void test_canopy_mesh(void **state)
   assert_status(pfam_mesh_canopy(NULL, 16, 12, 2, &m), PFAM_EINVAL);
 }
 
-/* pfam_mesh_check names what is wrong. */
-static void test_mesh_check(void **state)
+/* The same body anywhere: a cube 10^6 and 10^12 from the origin gives, about
+ * its centre, the matrix of the cube at the origin bit for bit (the
+ * offsets and the cube's vertices, multiples of 1/8, are exact in binary,
+ * and the solver works about the mesh's own centre); a sphere, whose
+ * vertices round to the spacing of doubles at the offset when moved, to
+ * within twice that spacing (relative to its radius of 1). */
+static void test_position(void **state)
 {
-  pfam_mesh m = ellipsoid(1, 1, 1, 0, 8, 4);
-  char why[PFAM_WHY_LEN];
-  long save[4];
-  double vsave[3];
+  const double far[3][3] = {{0, 0, 0}, {1e6, 1e6, 1e6}, {1e12, -3e12, 2e12}};
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_result r0;
+  int k;
   (void)state;
-  assert_status(pfam_mesh_check(&m, why), PFAM_OK);
+  o.tolerance = 1e-13;
+  for (k = 0; k < 3; ++k) {
+    pfam_mesh m = pfamt_cube(4, 1.0), s = pfamt_ellipsoid(1, 1, 1, 0, 16, 12);
+    pfam_panel_result r, rs;
+    pfamt_affine(&m, 1.0, far[k]);
+    r = solve(&m, far[k], &o);
+    if (k == 0)
+      r0 = r;
+    assert_memory_equal(&r.A, &r0.A, sizeof r.A);
+    pfamt_affine(&s, 1.0, far[k]);
+    rs = solve(&s, far[k], &o);
+    if (k == 0)
+      memcpy(&r0.asymmetry, &rs.A.m[0][0], sizeof(double)); /* the sphere's m11 */
+    assert_rel(rs.A.m[0][0], r0.asymmetry,
+               fmax(1e-12, 2.0 * DBL_EPSILON *
+                               fmax(fabs(far[k][0]), fmax(fabs(far[k][1]), fabs(far[k][2])))));
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&s);
+  }
+  assert_true(r0.A.m[0][0] > 0.6 && r0.A.m[3][3] > 1e-3); /* a cube: not vacuous */
+}
 
-  m.nf -= 1; /* drop the last face: open */
-  assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "not closed"));
-  assert_non_null(strstr(why, "edge"));
-  m.nf += 1;
-
-  memcpy(save, m.f[10], sizeof save); /* reverse one quad (0..7 are the pole's triangles) */
-  m.f[10][1] = save[3];
-  m.f[10][3] = save[1];
-  assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "inconsistent orientation"));
-  memcpy(m.f[10], save, sizeof save);
-
-  m.f[7][2] = (long)m.nv; /* out of range */
-  assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "face 8 refers to vertex"));
-  m.f[7][2] = m.f[7][0]; /* repeated vertex */
-  assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "twice"));
-  pfam_mesh_free(&m);
-
-  m = ellipsoid(1, 1, 1, 0, 8, 4);
-  memcpy(vsave, m.v[3], sizeof vsave);
-  m.v[3][1] = PFAMT_NAN;
-  assert_status(pfam_mesh_check(&m, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "vertex 4"));
-  memcpy(m.v[3], vsave, sizeof vsave);
+/* The same body in any unit: lengths times 2^40 or 2^-40 give masses times
+ * 2^120 and inertias times 2^200, exactly; times 1e100 and 1e-100 the
+ * inertias overflow (1e500) and underflow (1e-500) double precision,
+ * which is refused with EDOM and said; so is a density that overflows. */
+static void test_scale(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_result r1, r;
+  pfam_mesh m = pfamt_cube(3, 1.0);
+  char why[PFAM_WHY_LEN];
+  int e, i, j;
+  (void)state;
+  r1 = solve(&m, zero, &o);
+  for (e = -40; e <= 40; e += 80) {
+    pfam_mesh s = pfamt_cube(3, ldexp(1.0, e));
+    r = solve(&s, zero, &o);
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j)
+        assert_true(r.A.m[i][j] == ldexp(r1.A.m[i][j], e * (3 + (i >= 3) + (j >= 3))));
+    pfam_mesh_free(&s);
+  }
   {
-    size_t i; /* every face reversed: inward */
-    for (i = 0; i < m.nf; ++i) {
-      long t;
-      if (m.f[i][3] < 0) {
-        t = m.f[i][1];
-        m.f[i][1] = m.f[i][2];
-        m.f[i][2] = t;
-      } else {
-        t = m.f[i][1];
-        m.f[i][1] = m.f[i][3];
-        m.f[i][3] = t;
+    pfam_mesh s = pfamt_cube(3, 1e50); /* not a power of two: a few roundings */
+    r = solve(&s, zero, &o);
+    assert_rel(r.A.m[0][0], r1.A.m[0][0] * 1e150, TOL_256EPS);
+    assert_rel(r.A.m[3][3], r1.A.m[3][3] * 1e250, TOL_256EPS);
+    pfam_mesh_free(&s);
+  }
+  {
+    pfam_mesh s = pfamt_cube(3, 1e100);
+    pfamt_fill(&r, sizeof r);
+    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, why), PFAM_EDOM);
+    assert_non_null(strstr(why, "overflows"));
+    assert_untouched(&r);
+    pfam_mesh_free(&s);
+    s = pfamt_cube(3, 1e-100);
+    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, why), PFAM_EDOM);
+    assert_non_null(strstr(why, "underflows"));
+    assert_untouched(&r);
+    pfam_mesh_free(&s);
+    s = pfamt_cube(3, 10.0); /* m11 about 950: times 1e308 */
+    assert_status(pfam_panel_solve(&s, zero, 1e308, &o, &r, why), PFAM_EDOM);
+    assert_non_null(strstr(why, "overflows"));
+    assert_untouched(&r);
+    pfam_mesh_free(&s);
+  }
+  pfam_mesh_free(&m);
+}
+
+/* Two bodies in one mesh: two spheres 10 radii apart have about twice the
+ * mass of one (the interaction is of the order of (r/d)^3 = 1e-3), and
+ * about their midpoint a yaw inertia of 2 m (d/2)^2, with no coupling of
+ * yaw to sideslip (the spheres move in opposite directions). */
+static void test_two_bodies(void **state)
+{
+  const double zero[3] = {0, 0, 0}, here[3] = {-5, 0, 0}, there[3] = {5, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 0, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 0, 16, 12), m;
+  pfam_panel_result one, two;
+  (void)state;
+  one = solve(&a, zero, &o);
+  pfamt_affine(&a, 1.0, here);
+  pfamt_affine(&b, 1.0, there);
+  m = pfamt_merge(&a, &b);
+  two = solve(&m, zero, &o);
+  assert_rel(two.A.m[0][0], 2.0 * one.A.m[0][0], 5e-3);
+  assert_rel(two.A.m[1][1], 2.0 * one.A.m[1][1], 5e-3);
+  assert_rel(two.A.m[5][5], 2.0 * one.A.m[1][1] * 25.0, 5e-3);
+  assert_abs(two.A.m[1][5], 0.0, 1e-12 * two.A.m[5][5]);
+  assert_int_equal(two.panels, 2 * one.panels);
+  pfam_mesh_free(&a);
+  pfam_mesh_free(&b);
+  pfam_mesh_free(&m);
+}
+
+/* The face-area sums and first moments of the faces at y > 0 and at y < 0
+ * (each face by a fan of triangles): what an older, weaker test compared. */
+static void half_moments(const pfam_mesh *m, double out[2][4], size_t count[2])
+{
+  size_t i;
+  memset(out, 0, 2 * sizeof out[0]);
+  count[0] = count[1] = 0;
+  for (i = 0; i < m->nf; ++i) {
+    const long *f = m->f[i];
+    const int k = f[3] < 0 ? 3 : 4;
+    double area = 0.0, c[3] = {0, 0, 0};
+    int a, j;
+    for (a = 1; a + 1 < k; ++a) {
+      double e1[3], e2[3], cr[3], t;
+      for (j = 0; j < 3; ++j) {
+        e1[j] = m->v[f[a]][j] - m->v[f[0]][j];
+        e2[j] = m->v[f[a + 1]][j] - m->v[f[0]][j];
+      }
+      cr[0] = e1[1] * e2[2] - e1[2] * e2[1];
+      cr[1] = e1[2] * e2[0] - e1[0] * e2[2];
+      cr[2] = e1[0] * e2[1] - e1[1] * e2[0];
+      t = 0.5 * sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+      area += t;
+      for (j = 0; j < 3; ++j)
+        c[j] += t * (m->v[f[0]][j] + m->v[f[a]][j] + m->v[f[a + 1]][j]) / 3.0;
+    }
+    {
+      const int side = c[1] > 0.0 ? 0 : 1;
+      ++count[side];
+      out[side][0] += area;
+      out[side][1] += c[0];
+      out[side][2] += fabs(c[1]);
+      out[side][3] += c[2];
+    }
+  }
+}
+
+/* The symmetry plane refuses what is not mirror-symmetric:
+ * - an ellipsoid sheared by x += 0.2 y z: its halves have the same face
+ *   counts, areas and first moments (checked here), but not the same shape;
+ * - a cube whose faces straddle y = 0, and one with a face in the plane;
+ * - a cube whose halves are triangulated differently.
+ * It accepts meshes offset in x and z, and agrees with the full solve. */
+static void test_symmetry_checks(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults(), os;
+  pfam_panel_result r;
+  char why[PFAM_WHY_LEN];
+  (void)state;
+  os = o;
+  os.symmetry = 1;
+  {
+    pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
+    double h[2][4];
+    size_t n[2], i;
+    int j;
+    for (i = 0; i < m.nv; ++i)
+      m.v[i][0] += 0.2 * m.v[i][1] * m.v[i][2];
+    half_moments(&m, h, n);
+    assert_int_equal(n[0], n[1]);
+    for (j = 0; j < 4; ++j)
+      assert_abs(h[0][j], h[1][j], 1e-12 * h[0][0]);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "not mirror-symmetric about y = 0: vertex"));
+    assert_status(pfam_mesh_check(&m, why), PFAM_OK); /* a body, solved without the plane */
+    r = solve(&m, zero, &o);
+    pfam_mesh_free(&m);
+  }
+  {
+    pfam_mesh m = pfamt_cube(3, 1.0); /* an odd grid: the middle faces straddle y = 0 */
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "crosses the symmetry plane y = 0"));
+    pfam_mesh_free(&m);
+  }
+  {
+    const double down[3] = {0, -0.5, 0};
+    pfam_mesh m = pfamt_cube(2, 1.0); /* the body at y <= 0: its face at y = 0 */
+    pfamt_affine(&m, 1.0, down);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "lies in the symmetry plane"));
+    pfam_mesh_free(&m);
+  }
+  {
+    /* the same cube, its y > 0 quads split into triangles along one
+     * diagonal and its y < 0 quads along the other */
+    pfam_mesh c = pfamt_cube(2, 1.0), m;
+    size_t i, t = 0;
+    assert_status(pfam_mesh_alloc(c.nv, 2 * c.nf, &m), PFAM_OK);
+    memcpy(m.v, c.v, c.nv * sizeof *m.v);
+    for (i = 0; i < c.nf; ++i) {
+      const long *f = c.f[i];
+      const double y = c.v[f[0]][1] + c.v[f[1]][1] + c.v[f[2]][1] + c.v[f[3]][1];
+      const int d = y > 0.0 ? 0 : 1; /* the diagonal from vertex d */
+      const long tri[2][3] = {{f[d], f[d + 1], f[(d + 2) % 4]}, {f[d], f[(d + 2) % 4], f[(d + 3) % 4]}};
+      int q;
+      for (q = 0; q < 2; ++q, ++t) {
+        memcpy(m.f[t], tri[q], sizeof tri[q]);
+        m.f[t][3] = -1;
       }
     }
-    assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "inward"));
-  }
-  pfam_mesh_free(&m);
-
-  m = ellipsoid(1, 1, 1, 0, 8, 4); /* a face of zero area */
-  memcpy(m.v[m.f[9][1]], m.v[m.f[9][0]], sizeof m.v[0]);
-  assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
-  pfam_mesh_free(&m);
-  assert_status(pfam_mesh_check(NULL, why), PFAM_EINVAL);
-}
-
-static void write_file(const char *path, const char *text)
-{
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-}
-
-/* OBJ: a round trip is exact; the reader's syntax and its errors. */
-static void test_obj(void **state)
-{
-  char path[4096], why[PFAM_WHY_LEN];
-  pfam_mesh m = ellipsoid(3, 2, 1, 0, 8, 6), r;
-  size_t i;
-  (void)state;
-  snprintf(path, sizeof path, "%s/roundtrip.obj", scratch);
-  assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
-  assert_int_equal(r.nv, m.nv);
-  assert_int_equal(r.nf, m.nf);
-  assert_memory_equal(r.v, m.v, m.nv * sizeof m.v[0]);
-  for (i = 0; i < m.nf; ++i)
-    assert_memory_equal(r.f[i], m.f[i], sizeof m.f[i]);
-  pfam_mesh_free(&r);
-  pfam_mesh_free(&m);
-
-  { /* a tetrahedron with every face syntax, a quad split, comments, normals */
-    static const char txt[] = "# tetra\nmtllib x.mtl\no t\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
-                              "v 0 0 1 1.0\nvn 0 0 1\nvt 0 0\n"
-                              "f 1 3 2\nf 1/1 2/1 4/1\nf -3//1 -2//1 -1//1\nf 1/1/1 4/1/1 3/1/1\n";
-    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
-    assert_int_equal(r.nv, 4);
-    assert_int_equal(r.nf, 4);
-    assert_true(r.f[2][0] == 1 && r.f[2][1] == 2 && r.f[2][2] == 3 && r.f[2][3] < 0);
-    assert_status(pfam_mesh_check(&r, why), PFAM_OK);
-    pfam_mesh_free(&r);
-  }
-  { /* a pentagon becomes a fan of three triangles */
-    static const char txt[] = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nf 1 2 3 4 5\n";
-    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
-    assert_int_equal(r.nf, 3);
-    pfam_mesh_free(&r);
+    assert_status(pfam_mesh_check(&m, why), PFAM_OK);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "has no mirror image among the faces"));
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&c);
   }
   {
-    static const struct {
-      const char *text, *needle;
-      pfam_status s;
-    } bad[] = {
-        {"v 1 2\n", "line 1", PFAM_EMESH},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "line 4", PFAM_EMESH},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999999\n", "line 4", PFAM_EMESH},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "line 4", PFAM_EMESH},
-        {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "at least three", PFAM_EMESH},
-        {"v 0 0 0\nv nan 0 0\n", "line 2", PFAM_ENONFINITE},
-        {"v 0 0 inf\n", "line 1", PFAM_ENONFINITE},
-        {"v 0 0 0\nf 1 1x 1\n", "line 2", PFAM_EMESH},
-        {"# nothing\n", "no vertices", PFAM_EMESH},
-        {"v 0 0 0\n", "no faces", PFAM_EMESH},
-    };
-    size_t k;
-    for (k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
-      r.nv = 12345;
-      assert_status(pfam_mesh_parse_obj(bad[k].text, strlen(bad[k].text), &r, why), bad[k].s);
-      assert_non_null(strstr(why, bad[k].needle));
-      assert_int_equal(r.nv, 12345); /* untouched */
-    }
+    /* offset along x and z, reference point off the plane */
+    const double off[3] = {5.0, 0.0, -7.0}, ref[3] = {4.0, 0.3, -6.5};
+    pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
+    pfam_panel_result full, half;
+    pfamt_affine(&m, 1.0, off);
+    o.tolerance = os.tolerance = 1e-13;
+    full = solve(&m, ref, &o);
+    half = solve(&m, ref, &os);
+    assert_mat6(&half.A, &full.A, 1e-10);
+    assert_int_equal(half.unknowns, full.unknowns / 2);
+    pfam_mesh_free(&m);
   }
-  snprintf(path, sizeof path, "%s/does-not-exist/none.obj", scratch);
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_EIO);
-  assert_status(pfam_mesh_write_obj(&r, NULL), PFAM_EINVAL);
-  snprintf(path, sizeof path, "%s/open.obj", scratch);
-  write_file(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n");
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
-  assert_status(pfam_mesh_check(&r, why), PFAM_EMESH);
-  pfam_mesh_free(&r);
+}
+
+/* A sphere's rotational terms are zero, and the method gives small numbers
+ * in their place: they must not be mistaken for an indefinite matrix. */
+static void test_sphere_is_psd(void **state)
+{
+  static const int res[][2] = {{8, 2}, {8, 4}, {12, 6}, {16, 12}, {24, 16}};
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults();
+  size_t k;
+  int p;
+  (void)state;
+  for (k = 0; k < sizeof res / sizeof res[0]; ++k)
+    for (p = 0; p < 3; ++p) {
+      pfam_mesh m = pfamt_ellipsoid(1, 1, 1, p, res[k][0], res[k][1]);
+      const pfam_panel_result r = solve(&m, zero, &o);
+      assert_true(r.A.m[3 + p][3 + p] < 1e-12); /* about the polar axis: zero */
+      pfam_mesh_free(&m);
+    }
+}
+
+/* GMRES that runs out of iterations says so, and leaves the result alone. */
+static void test_not_converged(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
+  pfam_panel_result r;
+  char why[PFAM_WHY_LEN] = "";
+  (void)state;
+  o.max_iterations = 3;
+  o.tolerance = 1e-14;
+  pfamt_fill(&r, sizeof r);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ECONVERGE);
+  assert_non_null(strstr(why, "GMRES did not reach the tolerance 1e-14 in 3 iterations"));
+  assert_untouched(&r);
+  o.max_iterations = 0;
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_EDOM);
+  assert_non_null(strstr(why, "max_iterations"));
+  o.max_iterations = 40;
+  o.tolerance = 1e-10;
+  r = solve(&m, zero, &o); /* enough */
+  assert_true(r.iterations <= 6 * 40);
+  pfam_mesh_free(&m);
 }
 
 static void test_richardson(void **state)
@@ -463,12 +600,16 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_rotation),
       cmocka_unit_test(test_symmetry_and_lu),
       cmocka_unit_test(test_canopy_mesh),
-      cmocka_unit_test(test_mesh_check),
-      cmocka_unit_test(test_obj),
+      cmocka_unit_test(test_position),
+      cmocka_unit_test(test_scale),
+      cmocka_unit_test(test_two_bodies),
+      cmocka_unit_test(test_symmetry_checks),
+      cmocka_unit_test(test_sphere_is_psd),
+      cmocka_unit_test(test_not_converged),
       cmocka_unit_test(test_richardson),
       cmocka_unit_test(test_solve_bad_input),
   };
-  if (argc > 1)
-    scratch = argv[1];
+  (void)argc;
+  (void)argv;
   return cmocka_run_group_tests_name("panel", tests, NULL, NULL);
 }

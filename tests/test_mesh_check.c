@@ -1,0 +1,279 @@
+/*
+ * test_mesh_check.c: pfam_mesh_check against the meshes users make: open,
+ * misoriented, degenerate, far from the origin, in any units, in several
+ * parts, nested, overlapping, self-intersecting. Each bad mesh must be
+ * refused with PFAM_EMESH and a reason that names the face, edge, vertex or
+ * component; each good one accepted, including thin and large ones.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "mesh_support.h"
+#include "pfam_test.h"
+
+/* The first checks: closed, consistently wound, indices, NaN, zero area. */
+static void test_topology(void **state)
+{
+  pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
+  long save[4];
+  double vsave[3];
+  (void)state;
+  assert_check(&m, PFAM_OK, NULL, NULL);
+
+  m.nf -= 1; /* drop the last face: open */
+  assert_check(&m, PFAM_EMESH, "edge", "not closed");
+  m.nf += 1;
+
+  memcpy(save, m.f[10], sizeof save); /* reverse one quad (0..7 are the pole's triangles) */
+  m.f[10][1] = save[3];
+  m.f[10][3] = save[1];
+  assert_check(&m, PFAM_EMESH, "and 11 run along edge", "inconsistent orientation");
+  memcpy(m.f[10], save, sizeof save);
+
+  m.f[7][2] = (long)m.nv; /* out of range */
+  assert_check(&m, PFAM_EMESH, "face 8 refers to vertex", NULL);
+  m.f[7][2] = -5;
+  assert_check(&m, PFAM_EMESH, "face 8 refers to vertex -4", NULL);
+  m.f[7][2] = m.f[7][0]; /* repeated vertex */
+  assert_check(&m, PFAM_EMESH, "face 8 uses vertex", "twice");
+  pfam_mesh_free(&m);
+
+  m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
+  memcpy(vsave, m.v[3], sizeof vsave);
+  m.v[3][1] = PFAMT_NAN;
+  assert_check(&m, PFAM_ENONFINITE, "vertex 4", NULL);
+  m.v[3][1] = -PFAMT_INF;
+  assert_check(&m, PFAM_ENONFINITE, "vertex 4", NULL);
+  memcpy(m.v[3], vsave, sizeof vsave);
+  pfamt_reverse(&m, 0, m.nf); /* every face reversed: inward */
+  assert_check(&m, PFAM_EMESH, "component 1", "inward");
+  pfam_mesh_free(&m);
+
+  m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4); /* a face of zero area */
+  memcpy(m.v[m.f[9][1]], m.v[m.f[9][0]], sizeof m.v[0]);
+  assert_check(&m, PFAM_EMESH, "degenerate", NULL);
+  pfam_mesh_free(&m);
+
+  m = pfamt_cube(2, 1.0); /* an edge of three faces */
+  m.f[0][0] = m.f[1][0];
+  assert_check(&m, PFAM_EMESH, NULL, NULL);
+  pfam_mesh_free(&m);
+
+  assert_status(pfam_mesh_check(NULL, NULL), PFAM_EINVAL);
+  memset(&m, 0, sizeof m);
+  m.nv = m.nf = 8;
+  assert_check(&m, PFAM_EINVAL, "no vertex array", NULL);
+  assert_status(pfam_mesh_alloc(3, 4, &m), PFAM_OK);
+  assert_check(&m, PFAM_EMESH, "cannot close a surface", NULL);
+  pfam_mesh_free(&m);
+}
+
+/* The verdict does not depend on where the mesh is or on its units: the
+ * same valid, inward and degenerate cubes at 10^6 and 10^12 from the origin
+ * and scaled by 10^+-100. (The old test summed the volume from the origin:
+ * it cancelled for the inward cube at 10^6 and refused the valid one at
+ * 10^12.) */
+static void test_position_and_scale(void **state)
+{
+  const double far[3][3] = {{0, 0, 0}, {1e6, 1e6, 1e6}, {1e12, -3e12, 2e12}};
+  const double scales[5] = {1.0, 1e100, 1e-100, 1e300, 1e-300};
+  int k;
+  (void)state;
+  for (k = 0; k < 3; ++k) {
+    pfam_mesh m = pfamt_cube(3, 1.0);
+    pfamt_affine(&m, 1.0, far[k]);
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfamt_reverse(&m, 0, m.nf);
+    assert_check(&m, PFAM_EMESH, "component 1", "inward");
+    pfamt_reverse(&m, 0, m.nf);
+    memcpy(m.v[m.f[5][2]], m.v[m.f[5][1]], sizeof m.v[0]);
+    assert_check(&m, PFAM_EMESH, "face", NULL);
+    pfam_mesh_free(&m);
+  }
+  {
+    /* at 7e15 the coordinates are spaced by 1: the unit cube cannot be
+     * told apart from a point, a true reason to refuse it */
+    const double beyond[3] = {-7e15, 0, 0};
+    pfam_mesh m = pfamt_cube(3, 1.0);
+    pfamt_affine(&m, 1.0, beyond);
+    assert_check(&m, PFAM_EMESH, "degenerate", NULL);
+    pfam_mesh_free(&m);
+  }
+  for (k = 0; k < 5; ++k) {
+    const double zero[3] = {0, 0, 0};
+    pfam_mesh m = pfamt_cube(3, 1.0);
+    pfamt_affine(&m, scales[k], zero);
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfamt_reverse(&m, 3, 7); /* part of one side: inconsistent */
+    assert_check(&m, PFAM_EMESH, "inconsistent orientation", NULL);
+    pfamt_reverse(&m, 3, 7);
+    pfamt_reverse(&m, 0, m.nf);
+    assert_check(&m, PFAM_EMESH, "inward", NULL);
+    pfam_mesh_free(&m);
+  }
+}
+
+/* Several bodies: each component closed and wound outward on its own. */
+static void test_components(void **state)
+{
+  const double apart[3] = {3.0, 0.0, 0.0};
+  pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 2, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 2, 16, 12);
+  pfam_mesh m;
+  (void)state;
+  pfamt_affine(&b, 1.0, apart);
+  m = pfamt_merge(&a, &b);
+  assert_check(&m, PFAM_OK, NULL, NULL);
+  pfamt_reverse(&m, a.nf, m.nf); /* the second body inward: m11 < 0 before */
+  assert_check(&m, PFAM_EMESH, "component 2 (192 faces from face 193)", "inward");
+  pfamt_reverse(&m, a.nf, m.nf);
+  pfamt_reverse(&m, 0, a.nf);
+  assert_check(&m, PFAM_EMESH, "component 1 (192 faces from face 1)", "inward");
+  pfam_mesh_free(&m);
+  {
+    /* three bodies, the middle one a cube */
+    pfam_mesh c = pfamt_cube(2, 1.0), t, u;
+    const double there[3] = {-3.0, 0.0, 0.0};
+    pfamt_affine(&c, 1.0, there);
+    t = pfamt_merge(&a, &c);
+    u = pfamt_merge(&t, &b);
+    assert_check(&u, PFAM_OK, NULL, NULL);
+    pfamt_reverse(&u, a.nf, a.nf + c.nf);
+    assert_check(&u, PFAM_EMESH, "component 2 (24 faces from face 193)", "inward");
+    pfam_mesh_free(&c);
+    pfam_mesh_free(&t);
+    pfam_mesh_free(&u);
+  }
+  pfam_mesh_free(&a);
+  pfam_mesh_free(&b);
+}
+
+/* One closed surface inside another is not a body, in either order. */
+static void test_nested(void **state)
+{
+  pfam_mesh big = pfamt_ellipsoid(2, 2, 2, 0, 16, 12), small = pfamt_ellipsoid(1, 0.5, 0.5, 1,
+                                                                                  12, 8);
+  pfam_mesh m;
+  (void)state;
+  m = pfamt_merge(&big, &small);
+  assert_check(&m, PFAM_EMESH, "component 2 (from face 193) lies inside component 1", NULL);
+  pfam_mesh_free(&m);
+  m = pfamt_merge(&small, &big);
+  assert_check(&m, PFAM_EMESH, "component 1 (from face 1) lies inside component 2", NULL);
+  pfam_mesh_free(&m);
+  /* inside a cube, off-centre, and the inner one wound inward (a cavity) */
+  {
+    pfam_mesh c = pfamt_cube(4, 10.0);
+    const double off[3] = {2.0, -3.0, 1.0};
+    pfamt_affine(&small, 1.0, off);
+    m = pfamt_merge(&c, &small);
+    assert_check(&m, PFAM_EMESH, "lies inside component 1", NULL);
+    pfamt_reverse(&m, c.nf, m.nf);
+    assert_check(&m, PFAM_EMESH, "component 2", "inward");
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&c);
+  }
+  pfam_mesh_free(&big);
+  pfam_mesh_free(&small);
+}
+
+/* Faces that cross: two overlapping bodies, bodies touching face to face, a
+ * surface pushed through itself. */
+static void test_crossing(void **state)
+{
+  pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 0, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 0, 16, 12);
+  pfam_mesh m;
+  const double overlap[3] = {1.2, 0.1, 0.0};
+  (void)state;
+  pfamt_affine(&b, 1.0, overlap);
+  m = pfamt_merge(&a, &b);
+  assert_check(&m, PFAM_EMESH, "cross", "components 1 and 2 overlap");
+  pfam_mesh_free(&m);
+  {
+    /* two cubes sharing a face, as separate parts */
+    pfam_mesh c = pfamt_cube(2, 1.0), d = pfamt_cube(2, 1.0);
+    const double next[3] = {1.0, 0.0, 0.0};
+    pfamt_affine(&d, 1.0, next);
+    m = pfamt_merge(&c, &d);
+    assert_check(&m, PFAM_EMESH, "cross", "overlap");
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&c);
+    pfam_mesh_free(&d);
+  }
+  {
+    /* the north pole pulled down into the body is still a body (a dimple);
+     * pulled through the south pole, its fan crosses the southern faces */
+    pfam_mesh e = pfamt_ellipsoid(1, 1, 1, 2, 12, 8);
+    e.v[e.nv - 1][2] = -0.5;
+    assert_check(&e, PFAM_OK, NULL, NULL);
+    e.v[e.nv - 1][2] = -1.5;
+    assert_check(&e, PFAM_EMESH, "cross", "intersects itself");
+    pfam_mesh_free(&e);
+  }
+  {
+    /* a cube with one vertex of its top pushed through the bottom */
+    pfam_mesh c = pfamt_cube(3, 1.0);
+    size_t i, top = 0;
+    for (i = 0; i < c.nv; ++i)
+      if (c.v[i][2] > 0.4 && fabs(c.v[i][0]) < 0.3 && fabs(c.v[i][1]) < 0.3)
+        top = i;
+    c.v[top][2] = -0.9;
+    assert_check(&c, PFAM_EMESH, "intersects itself", NULL);
+    pfam_mesh_free(&c);
+  }
+  pfam_mesh_free(&a);
+  pfam_mesh_free(&b);
+}
+
+/* A closed surface that encloses nothing: a flat "tetrahedron". */
+static void test_flat_body(void **state)
+{
+  static const char txt[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0.25 0.25 0\n"
+                            "f 1 2 4\nf 2 3 4\nf 3 1 4\nf 1 3 2\n";
+  pfam_mesh m;
+  (void)state;
+  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &m, NULL), PFAM_OK);
+  assert_check(&m, PFAM_EMESH, "component 1", "encloses no volume");
+  pfam_mesh_free(&m);
+}
+
+/* No false refusals: thin, fine, large and far meshes, and the canopies. */
+static void test_valid_meshes(void **state)
+{
+  static const double thin[][3] = {{1.5, 0.5, 0.075}, {1, 1, 1e-3}, {1, 1e-4, 1}, {10, 1, 1}};
+  const pfam_canopy canopies[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
+                                   pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0),
+                                   pfam_canopy_make(6.0, 1.0, 0.02, 3.0, 1.5)};
+  size_t k;
+  (void)state;
+  for (k = 0; k < sizeof thin / sizeof thin[0]; ++k) {
+    pfam_mesh m = pfamt_ellipsoid(thin[k][0], thin[k][1], thin[k][2], (int)k % 3, 48, 32);
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfam_mesh_free(&m);
+  }
+  for (k = 0; k < 3; ++k) {
+    pfam_mesh m;
+    assert_status(pfam_mesh_canopy(&canopies[k], 64, 64, 6, &m), PFAM_OK);
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfam_mesh_free(&m);
+  }
+  {
+    pfam_mesh m = pfamt_cube(1, 1.0); /* six quads: coplanar halves, neighbours at 90 degrees */
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfam_mesh_free(&m);
+    m = pfamt_cube(40, 2.0); /* 9600 faces */
+    assert_check(&m, PFAM_OK, NULL, NULL);
+    pfam_mesh_free(&m);
+  }
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_topology),   cmocka_unit_test(test_position_and_scale),
+      cmocka_unit_test(test_components), cmocka_unit_test(test_nested),
+      cmocka_unit_test(test_crossing),   cmocka_unit_test(test_flat_body),
+      cmocka_unit_test(test_valid_meshes),
+  };
+  return cmocka_run_group_tests_name("mesh_check", tests, NULL, NULL);
+}

@@ -1,0 +1,425 @@
+/*
+ * test_obj.c: the Wavefront OBJ reader and writer, against what users feed
+ * them: every face syntax, long numbers and large faces, files that are not
+ * meshes (a directory, NUL bytes, garbage), pipes and FIFOs, a host
+ * program's comma-decimal locale, and a disk that fills up during a write.
+ *
+ * argv[1]: a scratch directory.
+ */
+#include <errno.h>
+#include <float.h>
+#include <locale.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <dirent.h>
+#include <unistd.h>
+
+#include "mesh_support.h"
+#include "pfam_test.h"
+
+static const char *scratch = ".";
+
+static void write_file(const char *path, const char *text, size_t len)
+{
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(text, 1, len, f), len);
+  assert_int_equal(fclose(f), 0);
+}
+
+static void assert_same_mesh(const pfam_mesh *a, const pfam_mesh *b)
+{
+  size_t i;
+  assert_int_equal(a->nv, b->nv);
+  assert_int_equal(a->nf, b->nf);
+  assert_memory_equal(a->v, b->v, a->nv * sizeof a->v[0]); /* bit for bit */
+  for (i = 0; i < a->nf; ++i)
+    assert_memory_equal(a->f[i], b->f[i], sizeof a->f[i]);
+}
+
+/* Written and read back, every double comes back bit for bit: 17
+ * significant digits round-trip through a correctly rounded strtod. The
+ * values include subnormals, the extremes, negative zero and numbers whose
+ * shortest form needs all 17 digits. */
+static void test_round_trip(void **state)
+{
+  char path[4096], why[PFAM_WHY_LEN];
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 8, 6), r;
+  const double special[] = {DBL_MIN, -DBL_MAX, DBL_MAX, 4.9406564584124654e-324, -0.0,
+                            0.1, 1.0 / 3.0, 2.0 / 3.0, 9007199254740993.0, 1e-310,
+                            123456789.123456789, -2.2250738585072009e-308};
+  size_t i;
+  uint64_t x = 88172645463325252ULL;
+  (void)state;
+  for (i = 0; i < m.nv; ++i) { /* pseudo-random finite bit patterns */
+    int j;
+    for (j = 0; j < 3; ++j) {
+      double d;
+      do {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        memcpy(&d, &x, sizeof d);
+      } while (!isfinite(d));
+      m.v[i][j] = d;
+    }
+  }
+  for (i = 0; i < sizeof special / sizeof special[0]; ++i)
+    m.v[i / 3][i % 3] = special[i];
+  snprintf(path, sizeof path, "%s/roundtrip.obj", scratch);
+  assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
+  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
+  assert_same_mesh(&r, &m);
+  assert_true(signbit(r.v[1][1])); /* -0 stays negative */
+  pfam_mesh_free(&r);
+  pfam_mesh_free(&m);
+}
+
+/* The reader's syntax: every face form, relative indices, ignored
+ * statements, fans of large faces, numbers of any length. */
+static void test_syntax(void **state)
+{
+  char why[PFAM_WHY_LEN];
+  pfam_mesh r;
+  (void)state;
+  { /* a tetrahedron with every face syntax, a quad split, comments, normals */
+    static const char txt[] = "# tetra\nmtllib x.mtl\no t\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                              "v 0 0 1 1.0\nvn 0 0 1\nvt 0 0\ng a\ns off\nl 1 2\n"
+                              "f 1 3 2\r\nf 1/1 2/1 4/1\nf -3//1 -2//1 -1//1\nf 1/1/1 4/1/1 3/1/1";
+    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+    assert_int_equal(r.nv, 4);
+    assert_int_equal(r.nf, 4);
+    assert_true(r.f[2][0] == 1 && r.f[2][1] == 2 && r.f[2][2] == 3 && r.f[2][3] < 0);
+    assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+    pfam_mesh_free(&r);
+  }
+  { /* a pentagon becomes a fan of three triangles */
+    static const char txt[] = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nf 1 2 3 4 5\n";
+    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+    assert_int_equal(r.nf, 3);
+    assert_true(r.f[2][0] == 0 && r.f[2][1] == 3 && r.f[2][2] == 4);
+    pfam_mesh_free(&r);
+  }
+  { /* no limit on the vertices of a face: a 1000-gon is 998 triangles */
+    char *txt = malloc(64 * 1000 + 8000), *p;
+    int k;
+    assert_non_null(txt);
+    p = txt;
+    for (k = 0; k < 1000; ++k)
+      p += sprintf(p, "v %.17g %.17g 0\n", cos(2 * 3.141592653589793 * k / 1000.0),
+                   sin(2 * 3.141592653589793 * k / 1000.0));
+    p += sprintf(p, "f");
+    for (k = 0; k < 1000; ++k)
+      p += sprintf(p, " %d", k + 1);
+    p += sprintf(p, "\n");
+    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_OK);
+    assert_int_equal(r.nf, 998);
+    assert_int_equal(r.f[997][2], 999);
+    pfam_mesh_free(&r);
+    free(txt);
+  }
+  { /* no limit on the length of a number: 400 digits, read as strtod reads them */
+    char txt[1024], *p = txt;
+    int k;
+    p += sprintf(p, "v 0.");
+    for (k = 0; k < 400; ++k)
+      *p++ = (char)('0' + (k * 7) % 10);
+    p += sprintf(p, "e-3 -1e+2 +.5\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_OK);
+    assert_true(r.v[0][0] == strtod(txt + 2, NULL));
+    assert_true(r.v[0][1] == -100.0 && r.v[0][2] == 0.5);
+    pfam_mesh_free(&r);
+  }
+}
+
+/* What is not a mesh is refused with its line, and the output untouched. */
+static void test_not_meshes(void **state)
+{
+  static const struct {
+    const char *text;
+    size_t len; /* 0: strlen */
+    const char *needle;
+    pfam_status s;
+  } bad[] = {
+      {"v 1 2\n", 0, "line 1: a vertex needs three numbers", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", 0, "line 4: face entry '9' is not a vertex read",
+       PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999999\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/1/2/3\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/x\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", 0, "at least three", PFAM_EMESH},
+      {"v 0 0 0\nv nan 0 0\n", 0, "line 2", PFAM_ENONFINITE},
+      {"v 0 0 inf\n", 0, "line 1", PFAM_ENONFINITE},
+      {"v 0 0 1e999\n", 0, "line 1", PFAM_ENONFINITE},
+      {"v 0 0 0\nf 1 1x 1\n", 0, "line 2", PFAM_EMESH},
+      {"v 0 0 0,5\n", 0, "line 1", PFAM_EMESH}, /* a decimal comma */
+      {"v 0 0 0x1p3\n", 0, "line 1", PFAM_EMESH},
+      {"v 0 0 1e\n", 0, "line 1", PFAM_EMESH},
+      {"v 0 0 .\n", 0, "line 1", PFAM_EMESH},
+      {"v 0 0 0.5\0 1\n", 13, "line 1", PFAM_EMESH}, /* a NUL byte inside a number */
+      {"v 0 0 0.5\0\n", 11, "line 1", PFAM_EMESH},
+      {"v 0 0 \0\n", 8, "line 1", PFAM_EMESH},
+      {"# nothing\n", 0, "no vertices", PFAM_EMESH},
+      {"v 0 0 0\n", 0, "no faces", PFAM_EMESH},
+      {"", 0, "no vertices", PFAM_EMESH},
+      {"\x89PNG\r\n\x1a\n", 0, "no vertices", PFAM_EMESH},
+  };
+  char why[PFAM_WHY_LEN];
+  pfam_mesh r;
+  size_t k;
+  (void)state;
+  for (k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+    const size_t len = bad[k].len ? bad[k].len : strlen(bad[k].text);
+    pfamt_fill(&r, sizeof r);
+    strcpy(why, "");
+    if (pfam_mesh_parse_obj(bad[k].text, len, &r, why) != bad[k].s ||
+        strstr(why, bad[k].needle) == NULL) {
+      print_error("case %zu: want %d '%s', got '%s'\n", k, (int)bad[k].s, bad[k].needle, why);
+      fail();
+    }
+    assert_untouched(&r);
+  }
+  /* NULL is refused before any pointer arithmetic on it */
+  assert_status(pfam_mesh_parse_obj(NULL, 100, &r, why), PFAM_EINVAL);
+  assert_status(pfam_mesh_parse_obj(NULL, 0, &r, why), PFAM_EINVAL);
+  assert_status(pfam_mesh_parse_obj("v", 1, NULL, why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_obj(NULL, &r, why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_obj_stream(NULL, "x", &r, why), PFAM_EINVAL);
+  assert_untouched(&r);
+}
+
+/* Files: a directory is an I/O error, as is a missing file; a pipe and a
+ * FIFO are read to their end. */
+static void test_files_and_streams(void **state)
+{
+  static const char tetra[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                              "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+  char path[4096], why[PFAM_WHY_LEN];
+  pfam_mesh r;
+  int fd[2];
+  pid_t pid;
+  int st;
+  (void)state;
+  pfamt_fill(&r, sizeof r);
+  assert_status(pfam_mesh_read_obj(scratch, &r, why), PFAM_EIO);
+  assert_non_null(strstr(why, "it is a directory"));
+  snprintf(path, sizeof path, "%s/does-not-exist/none.obj", scratch);
+  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_EIO);
+  assert_non_null(strstr(why, "cannot open"));
+  assert_untouched(&r);
+
+  /* a pipe, written by a child in pieces */
+  assert_int_equal(pipe(fd), 0);
+  pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    size_t k;
+    close(fd[0]);
+    for (k = 0; k < sizeof tetra - 1; k += 7)
+      if (write(fd[1], tetra + k, sizeof tetra - 1 - k < 7 ? sizeof tetra - 1 - k : 7) < 0)
+        _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  {
+    FILE *f = fdopen(fd[0], "rb");
+    assert_non_null(f);
+    assert_status(pfam_mesh_read_obj_stream(f, "the pipe", &r, why), PFAM_OK);
+    fclose(f);
+  }
+  assert_int_equal(waitpid(pid, &st, 0), pid);
+  assert_int_equal(r.nf, 4);
+  assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+  pfam_mesh_free(&r);
+
+  /* a FIFO, by its path */
+  snprintf(path, sizeof path, "%s/mesh.fifo", scratch);
+  (void)remove(path);
+  assert_int_equal(mkfifo(path, 0600), 0);
+  pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    FILE *f = fopen(path, "wb");
+    if (f == NULL || fputs(tetra, f) < 0 || fclose(f) != 0)
+      _exit(1);
+    _exit(0);
+  }
+  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
+  assert_int_equal(waitpid(pid, &st, 0), pid);
+  assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  assert_int_equal(r.nv, 4);
+  pfam_mesh_free(&r);
+  (void)remove(path);
+}
+
+/* A host program that set a comma-decimal locale still reads "0.5" and
+ * writes "0.5". Skipped, with a message, where no such locale is installed;
+ * with PFAM_REQUIRE_LOCALE set (as in CI) its absence is a failure. */
+static void test_locale(void **state)
+{
+  static const char *const names[] = {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8",
+                                      "de_DE", "fr_FR", "ru_RU.UTF-8", "nl_NL.UTF-8"};
+  static const char txt[] = "v 0.5 -1.25 3e-1\nv 1.5 0 0\nv 0 2.5 0\nv 0 0 1\n"
+                            "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+  char *old = setlocale(LC_ALL, NULL), saved[256], path[4096], why[PFAM_WHY_LEN], buf[4096];
+  const char *got = NULL;
+  pfam_mesh r, back;
+  size_t k, n;
+  FILE *f;
+  (void)state;
+  snprintf(saved, sizeof saved, "%s", old != NULL ? old : "C");
+  for (k = 0; k < sizeof names / sizeof names[0] && got == NULL; ++k) {
+    got = setlocale(LC_ALL, names[k]);
+    if (got != NULL) {
+      char probe[16];
+      snprintf(probe, sizeof probe, "%.1f", 0.5);
+      if (strcmp(probe, "0,5") != 0) /* not a comma locale after all */
+        got = NULL;
+    }
+  }
+  if (got == NULL) {
+    setlocale(LC_ALL, saved);
+    if (getenv("PFAM_REQUIRE_LOCALE") != NULL)
+      fail_msg("no comma-decimal locale is installed (e.g. localedef -i de_DE -f UTF-8 "
+               "de_DE.UTF-8)");
+    print_message("test_locale: no comma-decimal locale installed, skipped\n");
+    skip();
+  }
+  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+  assert_true(r.v[0][0] == 0.5 && r.v[0][1] == -1.25 && r.v[0][2] == 0.3);
+  snprintf(path, sizeof path, "%s/locale.obj", scratch);
+  assert_status(pfam_mesh_write_obj(&r, path), PFAM_OK);
+  f = fopen(path, "rb");
+  assert_non_null(f);
+  n = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[n] = '\0';
+  assert_non_null(strstr(buf, "v 0.5 -1.25 0.29999999999999999\n"));
+  {
+    const char *line; /* no decimal comma on any vertex line */
+    for (line = strstr(buf, "\nv "); line != NULL; line = strstr(line + 1, "\nv ")) {
+      const char *eol = strchr(line + 1, '\n');
+      assert_true(eol == NULL || memchr(line, ',', (size_t)(eol - line)) == NULL);
+    }
+  }
+  assert_status(pfam_mesh_read_obj(path, &back, why), PFAM_OK);
+  assert_same_mesh(&back, &r);
+  {
+    char probe[16]; /* and the caller's locale is as it was */
+    snprintf(probe, sizeof probe, "%.1f", 0.5);
+    assert_string_equal(probe, "0,5");
+  }
+  pfam_mesh_free(&r);
+  pfam_mesh_free(&back);
+  setlocale(LC_ALL, saved);
+}
+
+/* After test_locale, pass or fail: the C locale again. */
+static int back_to_c(void **state)
+{
+  (void)state;
+  setlocale(LC_ALL, "C");
+  return 0;
+}
+
+/* The number of files in dir whose name starts with prefix. */
+static int files_named(const char *dir, const char *prefix)
+{
+  DIR *d = opendir(dir);
+  struct dirent *e;
+  int n = 0;
+  assert_non_null(d);
+  while ((e = readdir(d)) != NULL)
+    n += strncmp(e->d_name, prefix, strlen(prefix)) == 0;
+  closedir(d);
+  return n;
+}
+
+/* The writer never leaves a partial file: with the file size limited (a
+ * full disk, as the writer sees it), the write fails with EIO, the older
+ * file is intact and no temporary file is left; to a missing folder, to a
+ * directory and to /dev/full it fails too. To a FIFO-like path that is not
+ * a regular file it writes directly. */
+static void test_writer_failures(void **state)
+{
+  char dir[2048], path[4096], buf[64];
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 32, 24);
+  FILE *f;
+  pid_t pid;
+  int st;
+  size_t n;
+  (void)state;
+  snprintf(dir, sizeof dir, "%s/writer", scratch);
+  (void)mkdir(dir, 0700);
+  snprintf(path, sizeof path, "%s/mesh.obj", dir);
+  write_file(path, "old contents\n", 13);
+  pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    struct rlimit rl;
+    rl.rlim_cur = rl.rlim_max = 4096; /* the mesh needs about 50 kB */
+    signal(SIGXFSZ, SIG_IGN);
+    if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
+      _exit(3);
+    _exit(pfam_mesh_write_obj(&m, path) == PFAM_EIO ? 0 : 1);
+  }
+  assert_int_equal(waitpid(pid, &st, 0), pid);
+  assert_true(WIFEXITED(st));
+  assert_int_equal(WEXITSTATUS(st), 0);
+  f = fopen(path, "rb");
+  assert_non_null(f);
+  n = fread(buf, 1, sizeof buf, f);
+  fclose(f);
+  assert_int_equal(n, 13);
+  assert_memory_equal(buf, "old contents\n", 13);
+  assert_int_equal(files_named(dir, "mesh.obj.tmp"), 0);
+
+  /* and the same write with room succeeds, replacing the file */
+  assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
+  assert_int_equal(files_named(dir, "mesh.obj"), 1);
+  {
+    pfam_mesh r;
+    assert_status(pfam_mesh_read_obj(path, &r, NULL), PFAM_OK);
+    assert_same_mesh(&r, &m);
+    pfam_mesh_free(&r);
+  }
+
+  snprintf(path, sizeof path, "%s/no-such-folder/mesh.obj", dir);
+  assert_status(pfam_mesh_write_obj(&m, path), PFAM_EIO);
+  assert_status(pfam_mesh_write_obj(&m, dir), PFAM_EIO); /* a directory */
+  assert_status(pfam_mesh_write_obj(&m, "/dev/full"), PFAM_EIO);
+  assert_status(pfam_mesh_write_obj(&m, "/dev/null"), PFAM_OK); /* not replaced */
+  {
+    struct stat sb;
+    assert_int_equal(stat("/dev/null", &sb), 0);
+    assert_true(S_ISCHR(sb.st_mode));
+  }
+  f = fopen("/dev/full", "w");
+  assert_non_null(f);
+  assert_status(pfam_mesh_write_obj_stream(&m, f), PFAM_EIO);
+  fclose(f);
+  assert_status(pfam_mesh_write_obj_stream(&m, NULL), PFAM_EINVAL);
+  assert_status(pfam_mesh_write_obj(NULL, path), PFAM_EINVAL);
+  assert_status(pfam_mesh_write_obj(&m, NULL), PFAM_EINVAL);
+  pfam_mesh_free(&m);
+}
+
+int main(int argc, char **argv)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_round_trip),       cmocka_unit_test(test_syntax),
+      cmocka_unit_test(test_not_meshes),       cmocka_unit_test(test_files_and_streams),
+      cmocka_unit_test_teardown(test_locale, back_to_c),           cmocka_unit_test(test_writer_failures),
+  };
+  if (argc > 1)
+    scratch = argv[1];
+  return cmocka_run_group_tests_name("obj", tests, NULL, NULL);
+}

@@ -1,0 +1,277 @@
+/*
+ * test_panel_alloc.c: every allocation of the panel module can fail, and
+ * each failure gives PFAM_ENOMEM with a reason, leaks nothing and leaves
+ * the outputs untouched.
+ *
+ * This executable links the module's objects with -Wl,--wrap=malloc,...
+ * (as test_noalloc does for the core), so that the k-th allocation call the
+ * module makes can be made to fail. Each operation is run once to count its
+ * calls, then once for each k with the k-th call failing. (Allocations made
+ * inside the C library, by fopen or qsort, are not the module's and are not
+ * wrapped.) The internal positive-semi-definiteness test of the result is
+ * checked here too, since no valid mesh reaches its refusal.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "mesh_support.h"
+#include "pfam_test.h"
+#include "panel/panel_internal.h"
+
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t m);
+void *__real_realloc(void *p, size_t n);
+void __real_free(void *p);
+void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t n, size_t m);
+void *__wrap_realloc(void *p, size_t n);
+void __wrap_free(void *p);
+
+static long calls, fail_at = -1, live;
+
+void *__wrap_malloc(size_t n)
+{
+  void *p;
+  if (++calls == fail_at)
+    return NULL;
+  p = __real_malloc(n);
+  live += p != NULL;
+  return p;
+}
+void *__wrap_calloc(size_t n, size_t m)
+{
+  void *p;
+  if (++calls == fail_at)
+    return NULL;
+  p = __real_calloc(n, m);
+  live += p != NULL;
+  return p;
+}
+void *__wrap_realloc(void *p, size_t n)
+{
+  void *q;
+  if (++calls == fail_at)
+    return NULL;
+  q = __real_realloc(p, n);
+  live += p == NULL && q != NULL;
+  return q;
+}
+void __wrap_free(void *p)
+{
+  live -= p != NULL;
+  __real_free(p);
+}
+
+static const char *scratch = ".";
+
+/* An operation under test: fills *out (a mesh or a result) on success. */
+typedef struct op {
+  const char *name;
+  pfam_status (*run)(const struct op *o, void *out, char *why);
+  size_t out_size;
+  int makes_mesh; /* on success *out is a mesh to free */
+  const pfam_mesh *mesh;
+  pfam_panel_options opt;
+} op;
+
+static pfam_status run_solve(const op *o, void *out, char *why)
+{
+  const double ref[3] = {0.1, 0.2, -0.3};
+  return pfam_panel_solve(o->mesh, ref, 1.0, &o->opt, (pfam_panel_result *)out, why);
+}
+
+static pfam_status run_check(const op *o, void *out, char *why)
+{
+  (void)out;
+  return pfam_mesh_check(o->mesh, why);
+}
+
+static const char obj_text[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                               "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4 \nf 1 2 3 4 1 2\n";
+
+static pfam_status run_parse(const op *o, void *out, char *why)
+{
+  (void)o;
+  return pfam_mesh_parse_obj(obj_text, sizeof obj_text - 1, (pfam_mesh *)out, why);
+}
+
+static pfam_status run_read(const op *o, void *out, char *why)
+{
+  char path[4096];
+  (void)o;
+  snprintf(path, sizeof path, "%s/alloc.obj", scratch);
+  return pfam_mesh_read_obj(path, (pfam_mesh *)out, why);
+}
+
+static pfam_status run_write(const op *o, void *out, char *why)
+{
+  char path[4096];
+  (void)out;
+  (void)why;
+  snprintf(path, sizeof path, "%s/alloc-written.obj", scratch);
+  return pfam_mesh_write_obj(o->mesh, path);
+}
+
+static pfam_status run_canopy(const op *o, void *out, char *why)
+{
+  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  (void)o;
+  (void)why;
+  return pfam_mesh_canopy(&c, 16, 12, 2, (pfam_mesh *)out);
+}
+
+static pfam_status run_ellipsoid(const op *o, void *out, char *why)
+{
+  const double ax[3] = {3, 2, 1};
+  (void)o;
+  (void)why;
+  return pfam_mesh_ellipsoid(ax, 0, 16, 8, (pfam_mesh *)out);
+}
+
+/* Runs o once (counting its calls), then with each call failing in turn. */
+static void fail_each(const op *o)
+{
+  union {
+    pfam_mesh m;
+    pfam_panel_result r;
+  } out;
+  char why[PFAM_WHY_LEN];
+  long n, k;
+  pfam_status s;
+  assert_true(o->out_size <= sizeof out);
+  calls = 0;
+  fail_at = -1;
+  s = o->run(o, &out, why);
+  n = calls;
+  if (s != PFAM_OK)
+    fail_msg("%s: %s", o->name, why);
+  if (o->makes_mesh)
+    pfam_mesh_free(&out.m);
+  assert_true(n > 0);
+  for (k = 1; k <= n; ++k) {
+    const long live0 = live;
+    pfamt_fill(&out, sizeof out);
+    strcpy(why, "");
+    calls = 0;
+    fail_at = k;
+    s = o->run(o, &out, why);
+    fail_at = -1;
+    if (s != PFAM_ENOMEM || live != live0 || !pfamt_is_sentinel(&out, o->out_size))
+      fail_msg("%s, allocation %ld of %ld failing: status %d (want %d), %ld blocks leaked, "
+               "output %s; why: '%s'",
+               o->name, k, n, (int)s, (int)PFAM_ENOMEM, live - live0,
+               pfamt_is_sentinel(&out, o->out_size) ? "untouched" : "written", why);
+    if (o->run != run_write && o->run != run_canopy && o->run != run_ellipsoid &&
+        strstr(why, "memory") == NULL)
+      fail_msg("%s, allocation %ld: no reason given ('%s')", o->name, k, why);
+  }
+  print_message("%s: %ld allocation calls, each made to fail\n", o->name, n);
+}
+
+static void test_every_allocation_fails(void **state)
+{
+  pfam_mesh sphere = pfamt_ellipsoid(1, 1, 1, 1, 8, 4), cube = pfamt_cube(2, 1.0);
+  pfam_mesh two, moved = pfamt_ellipsoid(1, 1, 1, 1, 8, 4);
+  const double apart[3] = {3, 0, 0};
+  char path[4096];
+  FILE *f;
+  op o;
+  (void)state;
+  pfamt_affine(&moved, 1.0, apart);
+  two = pfamt_merge(&sphere, &moved);
+  snprintf(path, sizeof path, "%s/alloc.obj", scratch);
+  f = fopen(path, "wb");
+  assert_non_null(f);
+  fputs(obj_text, f);
+  fclose(f);
+
+  memset(&o, 0, sizeof o);
+  o.opt = pfam_panel_defaults();
+  o.out_size = sizeof(pfam_panel_result);
+  o.run = run_solve;
+  o.name = "pfam_panel_solve (GMRES)";
+  o.mesh = &sphere;
+  fail_each(&o);
+  o.name = "pfam_panel_solve (GMRES, symmetry plane)";
+  o.opt.symmetry = 1;
+  fail_each(&o);
+  o.name = "pfam_panel_solve (LU, symmetry plane)";
+  o.opt.solver = PFAM_PANEL_LU;
+  fail_each(&o);
+  o.name = "pfam_panel_solve (LU, two bodies)";
+  o.opt.symmetry = 0;
+  o.mesh = &two;
+  fail_each(&o);
+
+  o.out_size = 0;
+  o.run = run_check;
+  o.name = "pfam_mesh_check (two bodies)";
+  fail_each(&o);
+  o.name = "pfam_mesh_check (quadrilaterals)";
+  o.mesh = &cube;
+  fail_each(&o);
+  o.run = run_write;
+  o.name = "pfam_mesh_write_obj";
+  fail_each(&o);
+
+  o.out_size = sizeof(pfam_mesh);
+  o.makes_mesh = 1;
+  o.run = run_parse;
+  o.name = "pfam_mesh_parse_obj";
+  fail_each(&o);
+  o.run = run_read;
+  o.name = "pfam_mesh_read_obj";
+  fail_each(&o);
+  o.run = run_canopy;
+  o.name = "pfam_mesh_canopy";
+  fail_each(&o);
+  o.run = run_ellipsoid;
+  o.name = "pfam_mesh_ellipsoid";
+  fail_each(&o);
+
+  pfam_mesh_free(&sphere);
+  pfam_mesh_free(&moved);
+  pfam_mesh_free(&two);
+  pfam_mesh_free(&cube);
+}
+
+/* The result test: an eigenvalue below -max(8/N, 30 tol) of the largest is
+ * refused, one within it (a sphere's zero rotational terms) is not. */
+static void test_psd_bound(void **state)
+{
+  pfam_mat6 A;
+  char why[PFAM_WHY_LEN] = "";
+  int i;
+  (void)state;
+  memset(&A, 0, sizeof A);
+  for (i = 0; i < 6; ++i)
+    A.m[i][i] = i < 3 ? 2.0 : 1e-3;
+  assert_status(pfami_check_psd(&A, 192, 1e-10, why), PFAM_OK);
+  A.m[5][5] = -0.025 * 2.0; /* within 8/192 = 4.2% and 30e-3 = 3% of the largest */
+  assert_status(pfami_check_psd(&A, 192, 1e-10, why), PFAM_OK);
+  assert_status(pfami_check_psd(&A, 1920, 1e-10, why), PFAM_ENOTSPD);
+  assert_non_null(strstr(why, "not positive semi-definite"));
+  assert_status(pfami_check_psd(&A, 1920, 1e-3, why), PFAM_OK); /* 30 tol = 3% */
+  /* indefinite through a coupling, every diagonal entry positive */
+  memset(&A, 0, sizeof A);
+  for (i = 0; i < 6; ++i)
+    A.m[i][i] = 1.0;
+  A.m[0][4] = A.m[4][0] = 1.5;
+  assert_status(pfami_check_psd(&A, 100000, 1e-10, why), PFAM_ENOTSPD);
+  A.m[0][4] = A.m[4][0] = 0.99;
+  assert_status(pfami_check_psd(&A, 100000, 1e-10, why), PFAM_OK);
+  memset(&A, 0, sizeof A); /* nothing at all */
+  assert_status(pfami_check_psd(&A, 100, 1e-10, why), PFAM_ENOTSPD);
+}
+
+int main(int argc, char **argv)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_every_allocation_fails),
+      cmocka_unit_test(test_psd_bound),
+  };
+  if (argc > 1)
+    scratch = argv[1];
+  return cmocka_run_group_tests_name("panel_alloc", tests, NULL, NULL);
+}
