@@ -642,6 +642,16 @@ int main(int argc, char **argv)
       goto out;
     }
 
+  /* every vehicle first: an input out of a model's range is told as such,
+   * before any run */
+  for (m = 0; m < NMODELS; ++m) {
+    vehicle veh;
+    if ((s = build(&o, (enum model)m, &veh)) != PFAM_OK) {
+      fprintf(stderr, PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
+              model_name[m], pfam_strerror(s));
+      goto out;
+    }
+  }
   t0 = wall();
   for (m = 0; m < NMODELS; ++m) {
     s = run(&o, (enum model)m, every, &tr[m], t0);

@@ -3,15 +3,129 @@
  * runs them; their CSV output is read back and checked.
  *
  * argv[1]: pfam-sim, argv[2]: pfam-fig6, argv[3]: a scratch directory.
+ * Also: output that cannot be written (stdout, a full disk, a missing
+ * folder, a directory) gives exit status 1 and leaves no partial file, and
+ * edge values of every numeric flag give a clear status, never a NaN.
  */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat */
+#endif
+#include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include "pfam_test.h"
 
 static const char *sim, *fig6, *dir;
 static char out[65536], err[65536];
+
+/* ---- support for the output tests ------------------------------------ */
+
+/* An empty folder dir/name (emptied if it is there), in path. */
+static void fresh(char *path, size_t n, const char *name)
+{
+  DIR *d;
+  struct dirent *e;
+  snprintf(path, n, "%s/%s", dir, name);
+  if (mkdir(path, 0777) != 0)
+    assert_int_equal(errno, EEXIST);
+  d = opendir(path);
+  assert_non_null(d);
+  while ((e = readdir(d)) != NULL) {
+    char p[8192];
+    if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+      continue;
+    snprintf(p, sizeof p, "%s/%s", path, e->d_name);
+    assert_int_equal(remove(p), 0); /* the folders the tests make are empty */
+  }
+  closedir(d);
+}
+
+/* the number of entries of folder whose name contains part ("" for all) */
+static int entries(const char *folder, const char *part)
+{
+  DIR *d = opendir(folder);
+  struct dirent *e;
+  int n = 0;
+  assert_non_null(d);
+  while ((e = readdir(d)) != NULL)
+    if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 && strstr(e->d_name, part))
+      ++n;
+  closedir(d);
+  return n;
+}
+
+static int exists(const char *path)
+{
+  struct stat sb;
+  return lstat(path, &sb) == 0;
+}
+
+/* the whole of a small file, NUL terminated */
+static const char *slurp(const char *path)
+{
+  static char buf[1 << 20];
+  FILE *f = fopen(path, "rb");
+  size_t k;
+  assert_non_null(f);
+  k = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[k] = '\0';
+  return buf;
+}
+
+/* folder/name, in one of two rotating buffers */
+static const char *slurp_path(const char *folder, const char *name)
+{
+  static char buf[2][8192];
+  static int k;
+  k = !k;
+  snprintf(buf[k], sizeof buf[k], "%s/%s", folder, name);
+  return buf[k];
+}
+
+static void put_file(const char *path, const char *text)
+{
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  assert_true(fputs(text, f) >= 0);
+  assert_int_equal(fclose(f), 0);
+}
+
+/* Runs a shell script (no single quotes in it) with stdout and stderr
+ * captured; returns the exit status. */
+static int sh(const char *script)
+{
+  char args[16400]; /* room for any script of the callers' 16384 bytes */
+  snprintf(args, sizeof args, "-c '%s'", script);
+  return pfamt_run("/bin/sh", args, dir, "sh", out, sizeof out, err, sizeof err);
+}
+
+/* 1 if s holds "nan" or "inf", in any case: a non-finite number printed */
+static int has_nonfinite(const char *s)
+{
+  for (; s[0] != '\0' && s[1] != '\0' && s[2] != '\0'; ++s) {
+    const int a = tolower((unsigned char)s[0]), b = tolower((unsigned char)s[1]),
+              c = tolower((unsigned char)s[2]);
+    if ((a == 'n' && b == 'a' && c == 'n') || (a == 'i' && b == 'n' && c == 'f'))
+      return 1;
+  }
+  return 0;
+}
+
+/* the message of a clean failure: the program's, not a sanitizer's */
+static void assert_clean_message(const char *prog, const char *what)
+{
+  if (strncmp(err, prog, strlen(prog)) != 0 || strstr(err, "runtime error") != NULL ||
+      strstr(err, "Sanitizer") != NULL || (what != NULL && strstr(err, what) == NULL)) {
+    print_error("stderr does not carry the message '%s':\n%s\n", what ? what : prog, err);
+    fail();
+  }
+}
 
 #define MAXROWS 4000
 typedef struct row {
@@ -203,6 +317,373 @@ static void test_fig6(void **state)
   assert_rel(I11, If11, 0.05); /* at R/b = 20, within 5% of the flat wing */
 }
 
+/* Tiny steps at the edge of what pfam-sim accepts: no int overflow in the
+ * recording interval (UBSan), and the records of a correct run, the last
+ * on --duration. */
+static void test_tiny_steps(void **state)
+{
+  static const struct {
+    const char *step, *duration;
+    double t_end;
+  } cases[] = {
+      {"1e-12", "1e-10", 1e-10},           /* 0.02 / step = 2e10, beyond an int */
+      {"4.9e-324", "4.9e-324", 4.9e-324},  /* the smallest step: 0.02 / step = inf */
+      {"0.1", "1e-300", 1e-300},           /* less than one step: one short step */
+  };
+  char d[4096], args[16384], csv[4200];
+  size_t k;
+  (void)state;
+  fresh(d, sizeof d, "tiny");
+  snprintf(csv, sizeof csv, "%s/t.csv", d);
+  for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    int n, m;
+    snprintf(args, sizeof args, "--step %s --duration %s --csv \"%s\" --svg \"%s/t.svg\"",
+             cases[k].step, cases[k].duration, csv, d);
+    assert_int_equal(pfamt_run(sim, args, dir, "tiny", out, sizeof out, err, sizeof err), 0);
+    assert_string_equal(err, "");
+    assert_false(has_nonfinite(out));
+    n = read_sim_csv(csv);
+    assert_int_equal(n, 6); /* t = 0 and the end, for each model */
+    for (m = 0; m < 3; ++m) {
+      assert_true(rows[2 * m].t == 0.0);
+      assert_rel(rows[2 * m + 1].t, cases[k].t_end, 1e-11); /* printed to 12 digits */
+      assert_abs(rows[2 * m + 1].V, 9.0, 1e-6);              /* still at trim speed */
+    }
+  }
+  /* just beyond the edge: 2e-5 / 1e-12 rounds above 2e7 */
+  assert_int_equal(pfamt_run(sim, "--step 1e-12 --duration 2e-5", dir, "tiny", out, sizeof out,
+                             err, sizeof err),
+                   1);
+  assert_clean_message("pfam-sim: ", "--duration / --step must be at most 2e7");
+  assert_string_equal(out, "");
+}
+
+/* A step that does not divide the duration: the last step is shortened so
+ * that the run ends on --duration, and the end is recorded. */
+static void test_last_record(void **state)
+{
+  char d[4096], args[16384], csv[4200];
+  int n, m, per = 0;
+  (void)state;
+  fresh(d, sizeof d, "last");
+  snprintf(csv, sizeof csv, "%s/l.csv", d);
+  snprintf(args, sizeof args, "--duration 1 --step 0.003 --csv \"%s\" --svg \"\"", csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "last", out, sizeof out, err, sizeof err), 0);
+  n = read_sim_csv(csv);
+  /* 334 steps recorded every 7 (0.021 s): 48 records, then the end */
+  for (m = 0; m < n; ++m)
+    per += strcmp(rows[m].model, "barrows") == 0;
+  assert_int_equal(per, 49);
+  assert_int_equal(n, 3 * 49);
+  for (m = 0; m < 3; ++m) {
+    assert_rel(rows[49 * m + 47].t, 47 * 0.021, 1e-12);
+    assert_true(rows[49 * m + 48].t == 1.0);
+  }
+  assert_non_null(strstr(out, "wrote "));
+  assert_null(strstr(out, " and ")); /* one file, named alone */
+}
+
+/* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit
+ * status 0 with finite output, or 1 with the program's own message (the
+ * usage errors, 2, are in test_sim_errors). */
+static void test_sim_edge_values(void **state)
+{
+  static const struct {
+    const char *args;
+    int status;
+  } cases[] = {
+      {"--duration 1e300", 1},      {"--duration 1e-300", 0},   {"--duration -1", 1},
+      {"--duration nan", 1},        {"--duration inf", 1},      {"--step 1e300", 1},
+      {"--step 4.9e-324", 1},       {"--step -1", 1},           {"--step nan", 1},
+      {"--step inf", 1},            {"--brake 1e300", 1},       {"--brake 1e-300", 0},
+      {"--brake -1", 0},            {"--brake nan", 1},         {"--brake -inf", 1},
+      {"--brake-time 1e300", 0},    {"--brake-time -1e300", 0}, {"--brake-time 4.9e-324", 0},
+      {"--brake-time nan", 1},      {"--brake-time inf", 1},    {"--density 1e300", 0},
+      {"--density 4.9e-324", 0},    {"--density -1", 1},        {"--density nan", 1},
+      {"--density inf", 1},         {"--canopy-mass 1e300", 0}, {"--canopy-mass 4.9e-324", 0},
+      {"--canopy-mass -1", 1},      {"--canopy-mass nan", 1},   {"--canopy-mass inf", 1},
+      {"--payload-mass 1e300", 0},  {"--payload-mass 1e-300", 0}, {"--payload-mass -1", 1},
+      {"--payload-mass nan", 1},    {"--payload-mass inf", 1},  {"--wind 1e300,0,0", 1},
+      {"--wind 0,0,-1e300", 1},     {"--wind 4.9e-324,0,0", 0}, {"--wind nan,0,0", 1},
+      {"--wind 0,inf,0", 1},        {"--span 1e300", 1},        {"--span 1e-300", 1},
+      {"--span -1", 1},             {"--span nan", 1},          {"--chord 1e300", 1},
+      {"--chord 1e-300", 1},        {"--chord inf", 1},         {"--thickness 1e300", 1},
+      {"--thickness 1e-300", 1},    {"--thickness -inf", 1},    {"--radius 1e300", 1},
+      {"--radius 1e-300", 1},       {"--radius nan", 1},        {"--half-angle 1e300", 1},
+      {"--half-angle 1e-300", 0},   {"--half-angle -1", 1},     {"--half-angle-deg 1e300", 1},
+      {"--half-angle-deg 4.9e-324", 0}, {"--half-angle-deg inf", 1}, {"--kA 1e300", 1},
+      {"--kA 1e-300", 0},           {"--kA -1", 1},             {"--kB 1e300", 1},
+      {"--kB 4.9e-324", 0},         {"--kB nan", 1},
+  };
+  char d[4096], args[16384], csv[4200], svg[4200];
+  size_t k;
+  (void)state;
+  fresh(d, sizeof d, "edge");
+  snprintf(csv, sizeof csv, "%s/e.csv", d);
+  snprintf(svg, sizeof svg, "%s/e.svg", d);
+  for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    int st;
+    remove(csv);
+    remove(svg);
+    snprintf(args, sizeof args, "--duration 0.1 %s --csv \"%s\" --svg \"%s\"", cases[k].args, csv,
+             svg);
+    st = pfamt_run(sim, args, dir, "edge", out, sizeof out, err, sizeof err);
+    if (st != cases[k].status) {
+      print_error("'%s': exit status %d, want %d; stderr:\n%s\n", cases[k].args, st,
+                  cases[k].status, err);
+      fail();
+    }
+    if (st == 0) {
+      const char *text = slurp(csv);
+      if (has_nonfinite(out) || has_nonfinite(text)) {
+        print_error("'%s': a non-finite number in the output\n", cases[k].args);
+        fail();
+      }
+      assert_true(read_sim_csv(csv) >= 6);
+      assert_non_null(strstr(slurp(svg), "</svg>\n"));
+    } else {
+      assert_clean_message("pfam-sim: ", NULL);
+      assert_string_equal(out, "");
+      assert_false(exists(csv) || exists(svg));
+    }
+  }
+}
+
+/* Standard output that cannot be written: exit 1 and the reason, files
+ * still whole; a closed stdout is not mistaken for a file's descriptor. */
+static void test_sim_stdout(void **state)
+{
+  char d[4096], script[16384], msg[256];
+  (void)state;
+  fresh(d, sizeof d, "stdout");
+  snprintf(script, sizeof script,
+           "exec \"%s\" --duration 0.5 --csv \"%s/a.csv\" --svg \"%s/a.svg\" >/dev/full", sim, d,
+           d);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-sim: error writing standard output: %s\n", strerror(ENOSPC));
+  assert_string_equal(err, msg);
+  assert_int_equal(read_sim_csv(slurp_path(d, "a.csv")), 3 * 26);
+  assert_non_null(strstr(slurp(slurp_path(d, "a.svg")), "</svg>\n"));
+
+  snprintf(script, sizeof script, "exec \"%s\" --duration 0.5 --csv \"%s/b.csv\" --svg \"\" >&-",
+           sim, d);
+  assert_int_equal(sh(script), 1);
+  assert_non_null(strstr(err, "pfam-sim: error writing standard output"));
+  /* the summary went nowhere, not into the CSV that took descriptor 1 */
+  assert_int_equal(read_sim_csv(slurp_path(d, "b.csv")), 3 * 26);
+  assert_null(strstr(slurp(slurp_path(d, "b.csv")), "pfam-sim"));
+
+  /* the help text too */
+  snprintf(script, sizeof script, "exec \"%s\" --help >/dev/full", sim);
+  assert_int_equal(sh(script), 1);
+  assert_string_equal(err, msg);
+}
+
+/* Files that cannot be written: exit 1 with a message naming the file;
+ * neither file of the pair placed, an older file intact, no temporary. */
+static void test_sim_files(void **state)
+{
+  char d[4096], script[16384], args[16384], msg[16384];
+  struct stat sb;
+  (void)state;
+  fresh(d, sizeof d, "files");
+
+  /* a full disk (a file size limit): the CSV fails, the older one stays */
+  put_file(slurp_path(d, "keep.csv"), "older\n");
+  snprintf(script, sizeof script,
+           "trap \"\" XFSZ; ulimit -f 8; exec \"%s\" --duration 2 --csv \"%s/keep.csv\" "
+           "--svg \"%s/keep.svg\"",
+           sim, d, d);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-sim: cannot write %s/keep.csv: %s (no file written)\n", d,
+           strerror(EFBIG));
+  assert_string_equal(err, msg);
+  assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  assert_false(exists(slurp_path(d, "keep.svg")));
+  assert_int_equal(entries(d, ".tmp-"), 0);
+
+  /* the pair: the short CSV fits, the SVG does not; neither is placed */
+  snprintf(script, sizeof script,
+           "trap \"\" XFSZ; ulimit -f 8; exec \"%s\" --duration 0.1 --csv \"%s/keep.csv\" "
+           "--svg \"%s/keep.svg\"",
+           sim, d, d);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-sim: cannot write %s/keep.svg: %s (no file written)\n", d,
+           strerror(EFBIG));
+  assert_string_equal(err, msg);
+  assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  assert_false(exists(slurp_path(d, "keep.svg")));
+  assert_int_equal(entries(d, ""), 1);
+
+  /* a folder that does not exist, for either file */
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/none/a.csv\" --svg \"%s/a.svg\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg, "pfam-sim: cannot write %s/none/a.csv: %s (no file written)\n", d,
+           strerror(ENOENT));
+  assert_string_equal(err, msg);
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/none/a.svg\"", d,
+           d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  assert_non_null(strstr(err, "/none/a.svg: "));
+  assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  assert_int_equal(entries(d, ""), 1);
+
+  /* a directory as the target */
+  assert_int_equal(mkdir(slurp_path(d, "sub"), 0777), 0);
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/sub\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg, "pfam-sim: cannot write %s/sub: %s (no file written)\n", d,
+           strerror(EISDIR));
+  assert_string_equal(err, msg);
+  assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  assert_int_equal(entries(d, ""), 2);
+  assert_int_equal(entries(slurp_path(d, "sub"), ""), 0);
+  assert_int_equal(remove(slurp_path(d, "sub")), 0);
+
+  /* the same file for both: the SVG would replace the CSV */
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/keep.csv\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  assert_non_null(strstr(err, "given twice"));
+  assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+
+  /* success replaces the older file, with the mode a new file gets */
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/keep.svg\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 0);
+  assert_int_equal(read_sim_csv(slurp_path(d, "keep.csv")), 3 * 6);
+  snprintf(msg, sizeof msg, "  wrote %s/keep.csv and %s/keep.svg\n", d, d);
+  assert_non_null(strstr(out, msg));
+  assert_int_equal(entries(d, ""), 2);
+  assert_int_equal(stat(slurp_path(d, "keep.svg"), &sb), 0);
+  assert_true(S_ISREG(sb.st_mode));
+}
+
+/* Targets that are not regular files are written in place: /dev/stdout
+ * (still the link afterwards), and a FIFO. */
+static void test_sim_special_targets(void **state)
+{
+  char d[4096], script[16384], args[16384];
+  struct stat sb;
+  (void)state;
+  fresh(d, sizeof d, "special");
+  snprintf(args, sizeof args, "--duration 0.1 --csv /dev/stdout --svg \"\"");
+  assert_int_equal(pfamt_run(sim, args, dir, "special", out, sizeof out, err, sizeof err), 0);
+  /* the summary, then the CSV and the last line, in order on one stream */
+  assert_non_null(strstr(out, "speed: "));
+  assert_non_null(strstr(out, "\nmodel,t_s,phi_deg,"));
+  assert_non_null(strstr(out, "\nbarrows,0.1,"));
+  assert_true(strstr(out, "  wrote /dev/stdout\n") > strstr(out, "\nbarrows,0.1,"));
+  assert_int_equal(lstat("/dev/stdout", &sb), 0);
+  assert_true(S_ISLNK(sb.st_mode));
+
+  assert_int_equal(mkfifo(slurp_path(d, "fifo"), 0666), 0);
+  snprintf(script, sizeof script,
+           "cat \"%s/fifo\" >\"%s/got.csv\" & \"%s\" --duration 0.1 --csv \"%s/fifo\" --svg \"\"; "
+           "rc=$?; wait; exit $rc",
+           d, d, sim, d);
+  assert_int_equal(sh(script), 0);
+  assert_int_equal(read_sim_csv(slurp_path(d, "got.csv")), 3 * 6);
+  assert_int_equal(lstat(slurp_path(d, "fifo"), &sb), 0);
+  assert_true(S_ISFIFO(sb.st_mode));
+  assert_int_equal(entries(d, ".tmp-"), 0);
+}
+
+/* pfam-fig6: the same guarantees for its pair of files and stdout. */
+static void test_fig6_output(void **state)
+{
+  char d[4096], script[16384], args[16384], msg[16384];
+  (void)state;
+  fresh(d, sizeof d, "fig6out");
+  put_file(slurp_path(d, "f.csv"), "older\n");
+  /* the CSV of 2 points fits in 1 KiB, the SVG does not */
+  snprintf(script, sizeof script,
+           "trap \"\" XFSZ; ulimit -f 2; exec \"%s\" --points 2 --csv \"%s/f.csv\" "
+           "--svg \"%s/f.svg\"",
+           fig6, d, d);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-fig6: cannot write %s/f.svg: %s (no file written)\n", d,
+           strerror(EFBIG));
+  assert_string_equal(err, msg);
+  assert_string_equal(out, "");
+  assert_string_equal(slurp(slurp_path(d, "f.csv")), "older\n");
+  assert_int_equal(entries(d, ""), 1);
+
+  snprintf(args, sizeof args, "--points 5 --csv \"%s/no/f.csv\" --svg \"%s/f.svg\"", d, d);
+  assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg, "pfam-fig6: cannot write %s/no/f.csv: %s (no file written)\n", d,
+           strerror(ENOENT));
+  assert_string_equal(err, msg);
+  snprintf(args, sizeof args, "--points 5 --csv \"%s/f.csv\" --svg \"%s\"", d, d);
+  assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
+  assert_non_null(strstr(err, strerror(EISDIR)));
+  assert_string_equal(slurp(slurp_path(d, "f.csv")), "older\n");
+  assert_int_equal(entries(d, ""), 1);
+
+  snprintf(script, sizeof script,
+           "exec \"%s\" --points 5 --csv \"%s/f.csv\" --svg \"%s/f.svg\" >/dev/full", fig6, d, d);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-fig6: error writing standard output: %s\n", strerror(ENOSPC));
+  assert_string_equal(err, msg);
+  assert_non_null(strstr(slurp(slurp_path(d, "f.svg")), "</svg>\n"));
+  snprintf(script, sizeof script, "exec \"%s\" --help >/dev/full", fig6);
+  assert_int_equal(sh(script), 1);
+  assert_string_equal(err, msg);
+
+  /* an empty path skips that file */
+  snprintf(args, sizeof args, "--points 5 --csv \"\" --svg \"%s/g.svg\"", d);
+  assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 0);
+  snprintf(msg, sizeof msg, "; wrote %s/g.svg\n", d);
+  assert_non_null(strstr(out, msg));
+}
+
+/* pfam-fig6's flags at their edges: a usage error with a reason, or a run. */
+static void test_fig6_edge_values(void **state)
+{
+  static const struct {
+    const char *args;
+    int status;
+    const char *why;
+  } cases[] = {
+      {"--points 2.5", 2, "--points wants a whole number"},
+      {"--points 1e300", 2, "--points wants"},
+      {"--points -2", 2, "--points wants"},
+      {"--points nan", 2, "--points wants"},
+      {"--points inf", 2, "--points wants"},
+      {"--points 2002", 2, "--points wants"},
+      {"--max-ratio 1e300", 2, "--max-ratio wants"},
+      {"--max-ratio 0.5", 2, "--max-ratio wants"},
+      {"--max-ratio -1", 2, "--max-ratio wants"},
+      {"--max-ratio nan", 2, "--max-ratio wants"},
+      {"--max-ratio inf", 2, "--max-ratio wants"},
+      {"--max-ratio 1000.0000000000002", 2, "--max-ratio wants"},
+      {"--bogus 1", 2, "unknown option '--bogus'"},
+      {"--points", 2, "needs a value"},
+      {"--points 2", 0, NULL},
+      {"--points 2001 --max-ratio 1000", 0, NULL},
+      {"--max-ratio 0.5000000000000001", 0, NULL},
+  };
+  char d[4096], args[16384];
+  size_t k;
+  (void)state;
+  fresh(d, sizeof d, "fig6edge");
+  for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    int st;
+    snprintf(args, sizeof args, "--csv \"%s/e.csv\" --svg \"%s/e.svg\" %s", d, d, cases[k].args);
+    st = pfamt_run(fig6, args, dir, "fig6edge", out, sizeof out, err, sizeof err);
+    if (st != cases[k].status) {
+      print_error("'%s': exit status %d, want %d\n%s\n", cases[k].args, st, cases[k].status, err);
+      fail();
+    }
+    if (st == 0) {
+      assert_false(has_nonfinite(slurp(slurp_path(d, "e.csv"))));
+      assert_false(has_nonfinite(out));
+    } else {
+      assert_clean_message("pfam-fig6: ", cases[k].why);
+      assert_non_null(strstr(err, "usage:"));
+      assert_string_equal(out, "");
+    }
+  }
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
@@ -210,6 +691,14 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),
+      cmocka_unit_test(test_tiny_steps),
+      cmocka_unit_test(test_last_record),
+      cmocka_unit_test(test_sim_edge_values),
+      cmocka_unit_test(test_sim_stdout),
+      cmocka_unit_test(test_sim_files),
+      cmocka_unit_test(test_sim_special_targets),
+      cmocka_unit_test(test_fig6_output),
+      cmocka_unit_test(test_fig6_edge_values),
   };
   if (argc != 4) {
     fprintf(stderr, "usage: test_sim PFAM_SIM PFAM_FIG6 SCRATCH_DIR\n");
