@@ -3,8 +3,11 @@
  *
  * argv[1]: the pfam-print executable; argv[2]: a scratch directory.
  * Every number printed in JSON and CSV (17 significant digits) must read back
- * as exactly the double the library computes for the same inputs.
+ * as exactly the double the library computes for the same inputs. Output
+ * that cannot be written gives exit status 1; edge values of every numeric
+ * flag give a clear status, never a NaN.
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -209,6 +212,120 @@ static void test_rejected_values(void **state)
   }
 }
 
+/* Runs a shell script (no single quotes in it); returns the exit status. */
+static int sh(const char *script)
+{
+  char args[8200];
+  snprintf(args, sizeof args, "-c '%s'", script);
+  return pfamt_run("/bin/sh", args, dir, "pfam-print-sh", out, sizeof out, err, sizeof err);
+}
+
+/* Standard output that cannot be written, in every format and for --help:
+ * exit status 1 and the reason on stderr. */
+static void test_stdout_errors(void **state)
+{
+  const char *args[] = {"", "--format json", "--format csv", "--model lissaman-brown", "--help"};
+  char script[8192], msg[256];
+  size_t i;
+  (void)state;
+  snprintf(msg, sizeof msg, "pfam-print: error writing standard output: %s\n", strerror(ENOSPC));
+  for (i = 0; i < sizeof args / sizeof args[0]; ++i) {
+    snprintf(script, sizeof script, "exec \"%s\" %s >/dev/full", prog, args[i]);
+    if (sh(script) != 1) {
+      print_error("'%s' >/dev/full did not give exit status 1\n", args[i]);
+      fail();
+    }
+    assert_string_equal(err, msg);
+  }
+  /* a closed stdout */
+  snprintf(script, sizeof script, "exec \"%s\" --format json >&-", prog);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-print: error writing standard output: %s\n", strerror(EBADF));
+  assert_string_equal(err, msg);
+  /* a usage error stays 2 */
+  snprintf(script, sizeof script, "exec \"%s\" --bogus >/dev/full", prog);
+  assert_int_equal(sh(script), 2);
+}
+
+/* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit
+ * status 0 with a JSON document of finite numbers (pfamt_json_object takes
+ * no nan or inf), or 1 with the input named. */
+static void test_edge_values(void **state)
+{
+  static const struct {
+    const char *args;
+    int status;
+    const char *why;
+  } cases[] = {
+      {"--span 1e300", 1, "invalid canopy (result out of range)"},
+      {"--span 1e-300", 1, "the matrix is out of range"},
+      {"--span -1", 1, "invalid span"},
+      {"--span -inf", 1, "invalid span"},
+      {"--chord 1e300", 1, "invalid canopy (result out of range)"},
+      {"--chord 4.9e-324", 1, "invalid thickness"},
+      {"--chord nan", 1, "invalid chord"},
+      {"--thickness 1e300", 1, "invalid thickness"},
+      {"--thickness 1e-300", 1, "the matrix is out of range"},
+      {"--thickness inf", 1, "invalid thickness"},
+      {"--radius 1e300", 1, "invalid canopy (result out of range)"},
+      {"--radius 4.9e-324", 1, "invalid canopy (result out of range)"},
+      {"--radius -1", 1, "invalid arc_radius"},
+      {"--half-angle 1e300", 1, "invalid arc_half_angle"},
+      {"--half-angle 4.9e-324", 0, NULL},
+      {"--half-angle -inf", 1, "invalid arc_half_angle"},
+      {"--half-angle-deg 1e300", 1, "invalid arc_half_angle"},
+      {"--half-angle-deg 1e-300", 0, NULL},
+      {"--half-angle-deg nan", 1, "invalid arc_half_angle"},
+      {"--kA 1e300", 0, NULL},
+      {"--kA 4.9e-324", 1, "the matrix is out of range"},
+      {"--kA -1", 1, "invalid k_A"},
+      {"--kB 1e300", 0, NULL},
+      {"--kB 4.9e-324", 0, NULL},
+      {"--kB inf", 1, "invalid k_B"},
+      {"--density 1e300", 0, NULL},
+      {"--density 4.9e-324", 0, NULL},
+      {"--density -1", 1, "invalid density"},
+      {"--density -inf", 1, "invalid density"},
+      {"--ref 1e300,0,0", 1, "the matrix is out of range"},
+      {"--ref 0,0,-1e300", 1, "the matrix is out of range"},
+      {"--ref 4.9e-324,4.9e-324,4.9e-324", 0, NULL},
+      {"--ref 0,inf,0", 1, "invalid reference point"},
+      {"--model flat --span 1e300", 1, "invalid canopy (result out of range)"},
+      {"--model lissaman-brown --span 1e-300", 1, "invalid"},
+      {"--model lissaman-brown --density 1e300", 0, NULL},
+  };
+  char args[1024];
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    int st;
+    snprintf(args, sizeof args, "%s --format json", cases[i].args);
+    st = run(args);
+    if (st != cases[i].status) {
+      print_error("'%s': exit status %d, want %d\n%s\n", cases[i].args, st, cases[i].status, err);
+      fail();
+    }
+    if (st == 0) {
+      if (!pfamt_json_object(out)) {
+        print_error("'%s': not a JSON object of finite numbers:\n%s\n", cases[i].args, out);
+        fail();
+      }
+      assert_string_equal(err, "");
+      /* the text and CSV formats of the same values print no NaN either */
+      assert_int_equal(run(cases[i].args), 0);
+      assert_null(strstr(out, "nan"));
+      assert_null(strstr(out, "inf"));
+    } else {
+      assert_string_equal(out, "");
+      if (strncmp(err, "pfam-print: ", 12) != 0 || strstr(err, cases[i].why) == NULL ||
+          strstr(err, "runtime error") != NULL) {
+        print_error("'%s': want the message '%s', got:\n%s\n", cases[i].args, cases[i].why, err);
+        fail();
+      }
+    }
+  }
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
@@ -216,6 +333,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_models),
       cmocka_unit_test(test_csv),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
+      cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_cli PFAM_PRINT SCRATCH_DIR\n");
