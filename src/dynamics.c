@@ -102,6 +102,20 @@ static pfam_status failed(pfam_status s, const pfam_mat6 *A_real, const pfam_mat
   return s;
 }
 
+/* On a path that would report PFAM_ENOTSPD: an overflow of the summed
+ * diagonal or of the right-hand side comes first in the order of status.h
+ * (PFAM_EDOM), and a non-finite input before both. Only failure paths pay
+ * for these scans. */
+static pfam_status not_spd(const double S[6][6], const double rhs[6], const pfam_mat6 *A_real,
+                           const pfam_mat6 *A_app, const double v[3], const double w[3],
+                           const double wind[3], const double f_ext[3], const double g_ext[3])
+{
+  const double diag[6] = {S[0][0], S[1][1], S[2][2], S[3][3], S[4][4], S[5][5]};
+  const pfam_status s =
+      pfami_all_finite(diag, 6) && pfami_all_finite(rhs, 6) ? PFAM_ENOTSPD : PFAM_EDOM;
+  return failed(s, A_real, A_app, v, w, wind, f_ext, g_ext);
+}
+
 /*
  * pfam_accelerations: Eq. 69, generalized (docs/dynamics.md):
  *   (A_R + A_a) x' = F + nl(A_R; v, w) + nl(A_a; u, w) - A_a [w x wind; 0],
@@ -116,12 +130,17 @@ static pfam_status failed(pfam_status s, const pfam_mat6 *A_real, const pfam_mat
  * symmetry or diagonal test). Every vector input reaches the right-hand side,
  * by addition or through products in the Kirchhoff terms (0 * Inf is NaN),
  * and so the final finiteness test.
+ *
+ * Precedence (status.h): the right-hand side is formed before any test of
+ * symmetry or definiteness, and every path to PFAM_ENOTSPD goes through
+ * not_spd(), which reports an overflow of the right-hand side or of the
+ * summed diagonal as PFAM_EDOM instead.
  */
 pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, const double v[3],
                                const double w[3], const double wind[3], const double f_ext[3],
                                const double g_ext[3], unsigned flags, double dv[3], double dw[3])
 {
-  double S[6][6], rhs[6], c[3];
+  double S[6][6], rhs[6], x[6], c[3];
   int i, j;
 
   if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
@@ -129,9 +148,6 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
     return PFAM_EINVAL;
   if (flags & ~PFAM_OMIT_MUNK)
     return PFAM_EINVAL;
-  if (!pfami_symmetric(&A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL) ||
-      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
-    return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
   /* the lower triangle of the symmetric part of the sum */
   for (i = 0; i < 6; ++i) {
     S[i][i] = A_real->m[i][i] + A_app->m[i][i];
@@ -154,19 +170,22 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
   pfami_cross(w, wind, c); /* the body-frame rate of the earth-fixed wind is -c */
   for (i = 0; i < 6; ++i)
     rhs[i] -= A_app->m[i][0] * c[0] + A_app->m[i][1] * c[1] + A_app->m[i][2] * c[2];
+  if (!pfami_symmetric(&A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL) ||
+      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
+    return not_spd((const double(*)[6])S, rhs, A_real, A_app, v, w, wind, f_ext, g_ext);
   /* The sum of finite inputs can overflow only near DBL_MAX. On the diagonal
    * that is EDOM; off the diagonal it makes |S_ij| > sqrt(S_ii S_jj), which
    * the factorization reports as not positive definite, truly. */
   for (i = 0; i < 6; ++i)
     if (!isfinite(S[i][i]))
       return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
-  if (!pfami_chol6_solve((const double(*)[6])S, rhs, rhs))
-    return failed(PFAM_ENOTSPD, A_real, A_app, v, w, wind, f_ext, g_ext);
-  if (!pfami_all_finite(rhs, 6)) /* a non-finite vector input, or overflow */
+  if (!pfami_chol6_solve((const double(*)[6])S, rhs, x))
+    return not_spd((const double(*)[6])S, rhs, A_real, A_app, v, w, wind, f_ext, g_ext);
+  if (!pfami_all_finite(x, 6)) /* a non-finite vector input, or overflow */
     return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
   for (i = 0; i < 3; ++i) {
-    dv[i] = rhs[i];
-    dw[i] = rhs[3 + i];
+    dv[i] = x[i];
+    dw[i] = x[3 + i];
   }
   return PFAM_OK;
 }

@@ -5,16 +5,22 @@
  */
 #include "internal.h"
 
-static pfam_status check_terms(const pfam_terms *t)
+/* The inputs' checks in the order of status.h: every finiteness test (the
+ * eight terms, rho, o) before any domain test, so that a NaN density beats a
+ * negative mass. */
+static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3])
 {
-  const double v[8] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc};
+  const double v[12] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2],
+                        t->a_pc, t->a_rc, rho,     o[0],    o[1],    o[2]};
   int k;
 
-  if (!pfami_all_finite(v, 8))
+  if (!pfami_all_finite(v, 12))
     return PFAM_ENONFINITE;
   for (k = 0; k < 3; ++k)
     if (!(t->m[k] > 0.0) || t->I[k] < 0.0)
       return PFAM_EDOM;
+  if (!(rho > 0.0))
+    return PFAM_EDOM;
   return PFAM_OK;
 }
 
@@ -39,13 +45,9 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
 
   if (t == NULL || o == NULL || A_o == NULL)
     return PFAM_EINVAL;
-  s = check_terms(t);
+  s = check_inputs(t, rho, o);
   if (s != PFAM_OK)
     return s;
-  if (!isfinite(rho) || !pfami_all_finite(o, 3))
-    return PFAM_ENONFINITE;
-  if (!(rho > 0.0))
-    return PFAM_EDOM;
 
   for (k = 0; k < 3; ++k) {
     m[k] = rho * t->m[k];

@@ -28,6 +28,13 @@ static int spd3(const double J[3][3])
  * J_oR = J_cg - m r^x r^x = J_cg + m (|r|^2 I - r r^T), with the diagonal
  * m (|r|^2 - r_i^2) evaluated as m times the other two squares.
  * The symmetric part of J_cg is used; the result is exactly symmetric.
+ *
+ * Order of the checks (status.h): the result is built and tested for
+ * overflow (PFAM_EDOM) before J_cg is tested for symmetry and definiteness
+ * (PFAM_ENOTSPD), so that an input bad in both ways gets PFAM_EDOM. The
+ * symmetric part is formed as 0.5 J_ij + 0.5 J_ji, which cannot overflow
+ * (the mean of two finite numbers is finite), and as J_ij itself when the two
+ * are equal, which keeps a symmetric J_cg bit for bit, subnormals included.
  */
 pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3 *J_cg,
                               pfam_mat6 *A_o)
@@ -42,13 +49,11 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
     return PFAM_ENONFINITE;
   if (!(mass > 0.0))
     return PFAM_EDOM;
-  if (!pfami_symmetric(&J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL))
-    return PFAM_ENOTSPD;
   for (i = 0; i < 3; ++i)
-    for (j = 0; j < 3; ++j)
-      J[i][j] = 0.5 * (J_cg->m[i][j] + J_cg->m[j][i]);
-  if (!spd3((const double(*)[3])J))
-    return PFAM_ENOTSPD;
+    for (j = 0; j < 3; ++j) {
+      const double a = J_cg->m[i][j], b = J_cg->m[j][i];
+      J[i][j] = a == b ? a : 0.5 * a + 0.5 * b;
+    }
   r[0] = r_cg[0];
   r[1] = r_cg[1];
   r[2] = r_cg[2];
@@ -81,6 +86,9 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
 
   if (!pfami_mat6_finite(&A))
     return PFAM_EDOM;
+  if (!pfami_symmetric(&J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL) ||
+      !spd3((const double(*)[3])J))
+    return PFAM_ENOTSPD;
   *A_o = A;
   return PFAM_OK;
 }

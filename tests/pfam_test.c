@@ -217,6 +217,23 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
     assert_untouched(&out);
   }
 
+  /* two bad members at once: the first code of EINVAL, ENONFINITE, EDOM
+   * (status.h) wins, whichever member comes first in the struct */
+  {
+    pfam_canopy c = pfam_canopy_make(-3.0, 1.0, 0.15, 2.5, PFAMT_NAN); /* EDOM, then NaN */
+    pfamt_fill(&out, sizeof out);
+    assert_status(fn(&c, &out), PFAM_ENONFINITE);
+    c = pfam_canopy_make(3.0, 1.0, 2.0, 2.5, 0.611); /* t > c, and k_B infinite */
+    c.k_B = PFAMT_INF;
+    assert_status(fn(&c, &out), PFAM_ENONFINITE);
+    c.hstar = (pfam_hstar)7; /* and an unknown enum */
+    assert_status(fn(&c, &out), PFAM_EINVAL);
+    c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, -0.5); /* overflow and Theta < 0 */
+    assert_status(fn(&c, &out), PFAM_EDOM);
+    assert_status(fn(NULL, NULL), PFAM_EINVAL);
+    assert_untouched(&out);
+  }
+
   /* NULL arguments */
   {
     pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);

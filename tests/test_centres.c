@@ -99,6 +99,14 @@ static void test_bad_input(void **state)
     B.m[1][3] = 1e10;
     assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
   }
+  /* precedence (status.h): NaN beats a bad diagonal; NULL beats both */
+  {
+    pfam_mat6 B = A;
+    B.m[0][0] = -1.0;
+    B.m[5][5] = PFAMT_NAN;
+    assert_status(pfam_centres(&B, &pc, &rc), PFAM_ENONFINITE);
+    assert_status(pfam_centres(&B, &pc, NULL), PFAM_EINVAL);
+  }
   assert_untouched(&pc);
   assert_untouched(&rc);
 }

@@ -545,6 +545,56 @@ static void test_bad_input(void **state)
   assert_untouched(&b);
 }
 
+/* Precedence (status.h): an overflowing right-hand side is PFAM_EDOM even
+ * when the matrices are also not symmetric or their sum not positive
+ * definite; a non-finite input beats both; a bad flag beats everything. */
+static void test_precedence(void **state)
+{
+  sys s;
+  const double huge[3] = {1e200, 1e200, 1e200}, z[3] = {0, 0, 0};
+  const double nan3[3] = {0.0, PFAMT_NAN, 0.0};
+  pfam_mat6 asym, neg;
+  double a[3], b[3];
+  int i, j;
+  (void)state;
+  make_sys(&s);
+  asym = s.A_R;
+  asym.m[0][4] += 1e-3;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      neg.m[i][j] = -s.A_R.m[i][j];
+  pfamt_fill(a, sizeof a);
+  pfamt_fill(b, sizeof b);
+  /* overflow and asymmetry; overflow and an indefinite sum */
+  assert_status(pfam_accelerations(&asym, &s.A_a, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
+  assert_status(pfam_accelerations(&s.A_R, &asym, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
+  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
+  /* the diagonal of the sum overflows, and the pair is not symmetric */
+  {
+    pfam_mat6 R1 = s.A_R, R2 = s.A_R;
+    R1.m[5][5] = 1.7e308;
+    R2.m[5][5] = 1.7e308;
+    R2.m[0][4] += 1e300; /* asymmetric beyond 1e-12 of the largest diagonal entry */
+    assert_status(pfam_accelerations(&R1, &R2, z, z, z, z, z, 0u, a, b), PFAM_EDOM);
+  }
+  /* non-finite beats overflow and asymmetry */
+  assert_status(pfam_accelerations(&asym, &s.A_a, huge, nan3, z, z, z, 0u, a, b),
+                PFAM_ENONFINITE);
+  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, nan3, z, 0u, a, b),
+                PFAM_ENONFINITE);
+  /* a bad flag beats a non-finite input */
+  assert_status(pfam_accelerations(&asym, &s.A_a, nan3, nan3, z, z, z, 2u, a, b), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 4u, a, b), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 0u, a, b), PFAM_ENONFINITE);
+  assert_status(pfam_momentum(&s.A_a, huge, nan3, a, b), PFAM_ENONFINITE);
+  assert_untouched(&a);
+  assert_untouched(&b);
+  /* each alone, for contrast */
+  assert_status(pfam_accelerations(&asym, &s.A_a, z, z, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&s.A_R, &neg, z, z, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+  assert_untouched(&a);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -557,6 +607,7 @@ int main(void)
       cmocka_unit_test(test_munk_flag),
       cmocka_unit_test(test_momentum),
       cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_precedence),
   };
   return cmocka_run_group_tests_name("dynamics", tests, NULL, NULL);
 }

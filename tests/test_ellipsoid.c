@@ -231,6 +231,20 @@ static void test_bad_input(void **state)
     assert_status(pfam_ellipsoid_matrix(huge, 1.0, &A), PFAM_EDOM);
     assert_status(pfam_ellipsoid_matrix(tiny, 1.0, &A), PFAM_EDOM);
   }
+  /* precedence (status.h): a non-finite input beats a bad one; NULL both */
+  {
+    const double neg[3] = {-1.0, 2.0, 3.0}, nan3[3] = {1.0, PFAMT_NAN, -3.0};
+    double r = 7.0;
+    assert_status(pfam_ellipsoid_matrix(neg, PFAMT_NAN, &A), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, &A), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(nan3, -1.0, &A), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(neg, -1.0, &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, NULL), PFAM_EINVAL);
+    assert_status(pfam_carlson_rd(-1.0, 1.0, PFAMT_INF, &r), PFAM_ENONFINITE);
+    assert_status(pfam_carlson_rd(0.0, 0.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
+    assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, NULL), PFAM_EINVAL);
+    assert_true(r == 7.0);
+  }
   assert_untouched(&A);
 }
 

@@ -341,6 +341,26 @@ static void test_bad_input(void **state)
   }
 }
 
+/* Precedence (status.h): every finiteness test comes before every domain
+ * test, so a NaN density or origin beats a bad term, and NULL beats both. */
+static void test_precedence(void **state)
+{
+  const double o[3] = {0.0, 0.0, 0.0}, nan_o[3] = {0.0, PFAMT_NAN, 0.0};
+  pfam_terms bad = odd_terms(), nan_t = odd_terms();
+  pfam_mat6 A;
+  (void)state;
+  bad.m[1] = -1.0;
+  nan_t.a_rc = PFAMT_INF;
+  pfamt_fill(&A, sizeof A);
+  assert_status(pfam_matrix(&bad, PFAMT_NAN, o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, 1.0, nan_o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, -PFAMT_INF, o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&nan_t, -1.0, o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, 0.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_matrix(&nan_t, PFAMT_NAN, NULL, &A), PFAM_EINVAL);
+  assert_untouched(&A);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -354,6 +374,7 @@ int main(void)
       cmocka_unit_test(test_flat_diagonal_at_centroid),
       cmocka_unit_test(test_aliasing),
       cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_precedence),
   };
   return cmocka_run_group_tests_name("matrix", tests, NULL, NULL);
 }

@@ -153,12 +153,40 @@ static void test_bad_input(void **state)
   assert_untouched(&A);
 }
 
+/* Precedence (status.h): inputs bad in two ways at once get the first code
+ * of EINVAL, ENONFINITE, EDOM, ENOTSPD. An overflowing result is PFAM_EDOM
+ * even when J_cg is also not symmetric or not positive definite. */
+static void test_precedence(void **state)
+{
+  const double far[3] = {1e200, 0.0, 0.0}, nan_r[3] = {PFAMT_NAN, 0.0, 0.0};
+  pfam_mat3 asym = J0, indef = J0;
+  pfam_mat6 A;
+  (void)state;
+  asym.m[0][1] += 1e-3;
+  indef.m[2][2] = -0.6;
+  pfamt_fill(&A, sizeof A);
+  assert_status(pfam_rigid_matrix(1e200, far, &asym, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(1e200, far, &indef, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &asym, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &indef, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(1.0, nan_r, &asym, &A), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(-1.0, nan_r, &J0, &A), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(PFAMT_INF, far, &indef, &A), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(PFAMT_NAN, r0, &J0, NULL), PFAM_EINVAL);
+  assert_untouched(&A);
+  /* each alone, for contrast */
+  assert_status(pfam_rigid_matrix(1.0, r0, &asym, &A), PFAM_ENOTSPD);
+  assert_status(pfam_rigid_matrix(1e200, far, &J0, &A), PFAM_EDOM);
+  assert_untouched(&A);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
       cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
       cmocka_unit_test(test_offset_along_an_axis), cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_precedence),
   };
   return cmocka_run_group_tests_name("rigid", tests, NULL, NULL);
 }

@@ -192,6 +192,15 @@ static void test_bad_input(void **state)
     assert_status(pfam_translate(&A, far, &Q), PFAM_EDOM);
     assert_untouched(&Q);
   }
+  /* precedence (status.h): a non-finite entry beats an overflow; NULL both */
+  {
+    const double far[3] = {1e160, -1e160, 1e160};
+    pfam_mat6 B = A;
+    B.m[5][0] = PFAMT_NAN;
+    assert_status(pfam_translate(&B, far, &Q), PFAM_ENONFINITE);
+    assert_status(pfam_translate(&B, far, NULL), PFAM_EINVAL);
+    assert_untouched(&Q);
+  }
 }
 
 int main(void)
