@@ -1,9 +1,18 @@
 /*
  * test_panel_cli.c: pfam-panel, run as a user would run it.
  * argv[1]: pfam-panel, argv[2]: a scratch directory.
+ * Also: output that cannot be written (stdout, --write-mesh on a full disk,
+ * in a missing folder, onto a directory) gives exit status 1 and leaves no
+ * partial file, and edge values of every numeric flag give a clear status.
  */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
+#endif
+#include <dirent.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include "pfam_test.h"
 
@@ -160,12 +169,233 @@ static void test_usage_and_values(void **state)
   assert_non_null(strstr(out, "usage:"));
 }
 
+/* ---- output that cannot be written ------------------------------------ */
+
+/* An empty folder dir/name (emptied if it is there), in path. */
+static void fresh(char *path, size_t n, const char *name)
+{
+  DIR *d;
+  struct dirent *e;
+  snprintf(path, n, "%s/%s", dir, name);
+  if (mkdir(path, 0777) != 0)
+    assert_int_equal(errno, EEXIST);
+  d = opendir(path);
+  assert_non_null(d);
+  while ((e = readdir(d)) != NULL) {
+    char p[8192];
+    if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+      continue;
+    snprintf(p, sizeof p, "%s/%s", path, e->d_name);
+    assert_int_equal(remove(p), 0); /* the folders the tests make are empty */
+  }
+  closedir(d);
+}
+
+/* the number of entries of folder whose name contains part ("" for all) */
+static int entries(const char *folder, const char *part)
+{
+  DIR *d = opendir(folder);
+  struct dirent *e;
+  int n = 0;
+  assert_non_null(d);
+  while ((e = readdir(d)) != NULL)
+    if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 && strstr(e->d_name, part))
+      ++n;
+  closedir(d);
+  return n;
+}
+
+/* the first bytes of a file, NUL terminated */
+static const char *head(const char *path)
+{
+  static char buf[256];
+  FILE *f = fopen(path, "rb");
+  size_t k;
+  assert_non_null(f);
+  k = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[k] = '\0';
+  return buf;
+}
+
+/* Runs a shell script (no single quotes in it); returns the exit status. */
+static int sh(const char *script)
+{
+  char args[8200];
+  snprintf(args, sizeof args, "-c '%s'", script);
+  return pfamt_run("/bin/sh", args, dir, "pfam-panel-sh", out, sizeof out, err, sizeof err);
+}
+
+static void test_stdout_errors(void **state)
+{
+  const char *args[] = {"--canopy --panels 100", "--canopy --panels 100 --format json",
+                        "--help"};
+  char script[8192], msg[256];
+  size_t i;
+  (void)state;
+  snprintf(msg, sizeof msg, "pfam-panel: error writing standard output: %s\n", strerror(ENOSPC));
+  for (i = 0; i < sizeof args / sizeof args[0]; ++i) {
+    snprintf(script, sizeof script, "exec \"%s\" %s >/dev/full", prog, args[i]);
+    if (sh(script) != 1) {
+      print_error("'%s' >/dev/full did not give exit status 1\n", args[i]);
+      fail();
+    }
+    assert_string_equal(err, msg);
+  }
+  snprintf(script, sizeof script, "exec \"%s\" --canopy --panels 100 >&-", prog);
+  assert_int_equal(sh(script), 1);
+  assert_non_null(strstr(err, "pfam-panel: error writing standard output: "));
+}
+
+/* --write-mesh: the library writes a temporary and renames it; the program
+ * reports a failure with the file's name, and exit status 1. */
+static void test_write_mesh_errors(void **state)
+{
+  char d[4096], script[8192], args[8192], msg[8192], mesh[4200];
+  FILE *f;
+  (void)state;
+  fresh(d, sizeof d, "wmesh");
+  snprintf(mesh, sizeof mesh, "%s/m.obj", d);
+
+  /* a folder that does not exist */
+  snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s/no/m.obj\"", d);
+  assert_int_equal(run(args), 1);
+  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s/no/m.obj: %s\n", d,
+           pfam_strerror(PFAM_EIO));
+  assert_string_equal(err, msg);
+  assert_string_equal(out, "");
+  assert_int_equal(entries(d, ""), 0);
+
+  /* a directory */
+  snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s\"", d);
+  assert_int_equal(run(args), 1);
+  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", d, pfam_strerror(PFAM_EIO));
+  assert_string_equal(err, msg);
+  assert_int_equal(entries(d, ""), 0);
+
+  /* a full disk (a file size limit of 2 KiB): the older file stays whole */
+  f = fopen(mesh, "w");
+  assert_non_null(f);
+  fputs("# older\n", f);
+  assert_int_equal(fclose(f), 0);
+  snprintf(script, sizeof script,
+           "trap \"\" XFSZ; ulimit -f 4; exec \"%s\" --canopy --panels 400 --write-mesh \"%s\"",
+           prog, mesh);
+  assert_int_equal(sh(script), 1);
+  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", mesh, pfam_strerror(PFAM_EIO));
+  assert_string_equal(err, msg);
+  assert_string_equal(out, "");
+  assert_string_equal(head(mesh), "# older\n");
+  assert_int_equal(entries(d, ""), 1); /* no temporary left */
+
+  /* written, then stdout fails: exit 1, the mesh whole and readable */
+  snprintf(script, sizeof script,
+           "exec \"%s\" --canopy --panels 100 --write-mesh \"%s\" >/dev/full", prog, mesh);
+  assert_int_equal(sh(script), 1);
+  assert_non_null(strstr(err, "error writing standard output"));
+  assert_true(strncmp(head(mesh), "# parafoil_am ", 14) == 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", mesh);
+  assert_int_equal(run(args), 0);
+  assert_true(pfamt_json_object(out));
+  assert_int_equal(entries(d, ""), 1);
+}
+
+/* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit
+ * status 0 with a JSON document of finite numbers, 1 with a message, or 2
+ * (a usage error). */
+static void test_edge_values(void **state)
+{
+  static const struct {
+    const char *args;
+    int status;
+    const char *why;
+  } cases[] = {
+      {"--panels 1e300", 2, "--panels wants a whole number"},
+      {"--panels 4.9e-324", 2, "--panels wants a whole number"},
+      {"--panels -16", 2, "--panels wants a whole number"},
+      {"--panels nan", 2, "--panels wants a whole number"},
+      {"--panels inf", 2, "--panels wants a whole number"},
+      {"--panels 100.5", 2, "--panels wants a whole number"},
+      {"--density 1e300", 0, NULL},
+      {"--density 1e-300", 0, NULL},
+      {"--density 4.9e-324", 1, "the matrix underflows"},
+      {"--density -1", 1, "the density -1 is not positive"},
+      {"--density nan", 1, "the density is NaN or infinite"},
+      {"--density -inf", 1, "the density is NaN or infinite"},
+      {"--tolerance 1e300", 1, "is not in (0, 1e-3]"},
+      {"--tolerance -1", 1, "is not in (0, 1e-3]"},
+      {"--tolerance nan", 1, "the tolerance is NaN or infinite"},
+      {"--tolerance inf", 1, "the tolerance is NaN or infinite"},
+      {"--exact-diameters 1e300", 0, NULL},
+      {"--exact-diameters inf", 0, NULL},
+      {"--exact-diameters 4.9e-324", 1, "is below 7"},
+      {"--exact-diameters -inf", 1, "is below 7"},
+      {"--exact-diameters nan", 1, "exact_diameters is NaN"},
+      {"--ref 1e300,0,0", 1, "not positive semi-definite"},
+      {"--ref 0,1e-300,0", 0, NULL},
+      {"--ref 0,inf,0", 1, "the reference point is NaN or infinite"},
+      {"--chord 1e300", 1, "degenerate"},
+      {"--chord 1e-300", 1, "thickness"},
+      {"--chord inf", 1, "chord"},
+      {"--thickness 1e300", 1, "thickness"},
+      {"--thickness 1e-300", 1, "degenerate"},
+      {"--thickness -1", 1, "thickness"},
+      {"--radius 1e300", 1, "degenerate"},
+      {"--radius 1e-300", 1, "intersects itself"},
+      {"--radius nan", 1, "arc_radius"},
+      {"--half-angle 1e300", 1, "arc_half_angle"},
+      {"--half-angle 1e-300", 1, "degenerate"},
+      {"--half-angle -1", 1, "arc_half_angle"},
+      {"--half-angle-deg inf", 1, "arc_half_angle"},
+      {"--kA 1e300", 0, NULL},
+      {"--kA -inf", 1, "k_A"},
+      {"--kB 4.9e-324", 0, NULL},
+      {"--kB 0", 1, "k_B"},
+      {"--span -1", 1, "span"},
+      {"--span nan", 1, "span"},
+  };
+  char args[1024];
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    int st;
+    snprintf(args, sizeof args, "--canopy --panels 100 %s --format json", cases[i].args);
+    st = run(args);
+    if (st != cases[i].status) {
+      print_error("'%s': exit status %d, want %d\n%s\n", cases[i].args, st, cases[i].status, err);
+      fail();
+    }
+    if (st == 0) {
+      if (!pfamt_json_object(out)) {
+        print_error("'%s': not a JSON object of finite numbers:\n%s\n", cases[i].args, out);
+        fail();
+      }
+      assert_non_null(strstr(out, "\"parametric\":[["));
+    } else {
+      assert_string_equal(out, "");
+      if (strncmp(err, "pfam-panel: ", 12) != 0 || strstr(err, cases[i].why) == NULL ||
+          strstr(err, "runtime error") != NULL) {
+        print_error("'%s': want the message '%s', got:\n%s\n", cases[i].args, cases[i].why, err);
+        fail();
+      }
+    }
+  }
+  /* a canopy the panel method takes but the parametric model does not: the
+   * comparison is left out, and stderr says why */
+  assert_int_equal(run("--canopy --panels 100 --span 1e300 --format json"), 0);
+  assert_true(pfamt_json_object(out));
+  assert_null(strstr(out, "parametric"));
+  assert_non_null(strstr(err, "pfam-panel: no parametric comparison: "));
+  assert_non_null(strstr(err, pfam_strerror(PFAM_EDOM)));
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_canopy_json), cmocka_unit_test(test_write_and_read_mesh),
       cmocka_unit_test(test_richardson), cmocka_unit_test(test_bad_meshes),
-      cmocka_unit_test(test_usage_and_values),
+      cmocka_unit_test(test_usage_and_values), cmocka_unit_test(test_stdout_errors),
+      cmocka_unit_test(test_write_mesh_errors), cmocka_unit_test(test_edge_values),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");
