@@ -52,6 +52,7 @@ typedef struct slot {
   int out;      /* the file standard output goes to: written through stdout */
   int existed;  /* a regular file was there: a rename replaces it */
   int placed;   /* renamed into place */
+  int done;     /* written for good: in place, or an older file replaced */
   int known;    /* it exists: dev and ino say which file it is */
   dev_t dev;
   ino_t ino;
@@ -174,11 +175,25 @@ static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *ba
   return 0;
 }
 
+/* The message for a failure at file i, then the files of the set written
+ * all the same: in place, or replaced before a later rename failed. */
+static void report(const char *prog, const pfam_output_file *files, const slot *s, size_t n,
+                   size_t i, const char *why)
+{
+  size_t j, kept = 0;
+  for (j = 0; j < n; ++j)
+    kept += s[j].done != 0;
+  fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[i].path, why,
+          n > 1 && kept == 0 ? " (no file written)" : "");
+  for (j = 0; j < n; ++j)
+    if (s[j].done)
+      fprintf(stderr, "%s: %s was written: the set is incomplete\n", prog, files[j].path);
+}
+
 int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
 {
-  const char *none = n > 1 ? " (no file written)" : "";
   slot *s;
-  size_t i, bad = 0;
+  size_t i, j, bad = 0;
   int e, pass, rc = 1;
   if (n == 0)
     return 0;
@@ -188,14 +203,11 @@ int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
     return 1;
   }
   if ((e = classify(files, n, s, &bad)) != 0) {
-    if (e == EEXIST)
-      fprintf(stderr, "%s: cannot write %s: given twice%s\n", prog, files[bad].path, none);
-    else
-      fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[bad].path, strerror(e), none);
+    report(prog, files, s, n, bad, e == EEXIST ? "given twice" : strerror(e));
     goto out;
   }
-  /* the temporaries first, then the targets written in place: any failure
-   * up to here leaves every target as it was */
+  /* the temporaries first, then the targets written in place: a failure
+   * among the temporaries leaves every target as it was */
   for (pass = 0; pass < 2; ++pass)
     for (i = 0; i < n; ++i) {
       FILE *f;
@@ -215,34 +227,28 @@ int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
           e = fill(f, &files[i], pass == 0);
       }
       if (e != 0) {
-        fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[i].path, strerror(e), none);
+        report(prog, files, s, n, i, strerror(e));
         goto out;
       }
+      s[i].done = pass == 1;
     }
   /* new targets first: if a later rename fails they can be removed again */
   for (pass = 0; pass < 2; ++pass)
     for (i = 0; i < n; ++i) {
-      size_t j;
-      int replaced = 0;
       if (s[i].direct || s[i].existed != pass)
         continue;
       if (rename(s[i].tmp, files[i].path) == 0) {
         free(s[i].tmp);
         s[i].tmp = NULL;
         s[i].placed = 1;
+        s[i].done = s[i].existed; /* an older file is gone for good */
         continue;
       }
       e = errno;
       for (j = 0; j < n; ++j)
-        if (s[j].placed && !s[j].existed)
-          remove(files[j].path);
-        else if (s[j].placed)
-          replaced = 1;
-      fprintf(stderr, "%s: cannot write %s: %s%s\n", prog, files[i].path, strerror(e),
-              replaced ? "" : none);
-      for (j = 0; j < n; ++j)
-        if (s[j].placed && s[j].existed)
-          fprintf(stderr, "%s: %s was written, the set is incomplete\n", prog, files[j].path);
+        if (s[j].placed && !s[j].existed && remove(files[j].path) != 0)
+          s[j].done = 1;
+      report(prog, files, s, n, i, strerror(e));
       goto out;
     }
   rc = 0;

@@ -561,7 +561,7 @@ static void test_sim_files(void **state)
  * (still the link afterwards), and a FIFO. */
 static void test_sim_special_targets(void **state)
 {
-  char d[4096], script[16384], args[16384];
+  char d[2048], script[16384], args[16384]; /* d: five times in one script */
   struct stat sb;
   (void)state;
   fresh(d, sizeof d, "special");
@@ -585,6 +585,24 @@ static void test_sim_special_targets(void **state)
   assert_int_equal(lstat(slurp_path(d, "fifo"), &sb), 0);
   assert_true(S_ISFIFO(sb.st_mode));
   assert_int_equal(entries(d, ".tmp-"), 0);
+
+  /* A rename that fails: the SVG's temporary is written before the FIFO is
+   * opened, and the program waits there for a reader; a directory made at
+   * the SVG's path meanwhile makes the rename fail. Exit 1, no temporary. */
+  snprintf(script, sizeof script,
+           "\"%s\" --duration 0.1 --csv \"%s/fifo\" --svg \"%s/late.svg\" & pid=$!; "
+           "n=0; until ls \"%s\" | grep -q late.svg.tmp- || [ $n -gt 600 ]; do "
+           "sleep 0.05; n=$((n+1)); done; mkdir \"%s/late.svg\"; cat \"%s/fifo\" >/dev/null; "
+           "wait $pid",
+           sim, d, d, d, d, d);
+  assert_int_equal(sh(script), 1);
+  snprintf(args, sizeof args,
+           "pfam-sim: cannot write %s/late.svg: %s\npfam-sim: %s/fifo was written: the set is "
+           "incomplete\n",
+           d, strerror(EISDIR), d);
+  assert_string_equal(err, args);
+  assert_int_equal(entries(d, ".tmp-"), 0);
+  assert_int_equal(entries(slurp_path(d, "late.svg"), ""), 0);
 }
 
 /* pfam-fig6: the same guarantees for its pair of files and stdout. */
