@@ -89,25 +89,178 @@ static inline void pfami_cross(const double a[3], const double b[3], double out[
   out[2] = z;
 }
 
-/* The arch of a checked canopy with Theta > 0, shared by the models that use
- * it: h* of Eq. 43 as c->hstar selects, and the height of the arc's
- * centroid above the confluence point, R sin(Theta)/Theta (Eq. 44). For
- * PFAM_HSTAR_ARC, (1 - cos T)/(2 sin T) is computed as tan(T/2)/2 from
- * sin(T/2) and cos(T/2), which has no cancellation at small T, and
- * sin T = 2 sin(T/2) cos(T/2) reuses them. */
-static inline void pfami_arch(const pfam_canopy *c, double *hstar, double *centroid)
+/* h* of Eq. 43 as c->hstar selects, and sin(Theta), for a checked canopy
+ * with Theta > 0. For PFAM_HSTAR_ARC, (1 - cos T)/(2 sin T) is computed as
+ * tan(T/2)/2 from sin(T/2) and cos(T/2), which has no cancellation at small
+ * T, and sin T = 2 sin(T/2) cos(T/2) reuses them. */
+static inline void pfami_arch_angle(const pfam_canopy *c, double *hstar, double *sin_th)
 {
   const double th = c->arc_half_angle;
-  double sin_th;
   if (c->hstar == PFAM_HSTAR_ARC) { /* Eq. 43, left */
     const double sh = sin(0.5 * th), ch = cos(0.5 * th);
     *hstar = 0.5 * sh / ch;
-    sin_th = 2.0 * sh * ch;
+    *sin_th = 2.0 * sh * ch;
   } else { /* Eq. 43, right */
     *hstar = 0.25 * th;
-    sin_th = sin(th);
+    *sin_th = sin(th);
   }
-  *centroid = c->arc_radius * sin_th / th; /* Eq. 44 */
+}
+
+/* The arch of a checked canopy with Theta > 0, shared by the models that use
+ * it: h* (Eq. 43) and the height of the arc's centroid above the confluence
+ * point, R sin(Theta)/Theta (Eq. 44). */
+static inline void pfami_arch(const pfam_canopy *c, double *hstar, double *centroid)
+{
+  double sin_th;
+  pfami_arch_angle(c, hstar, &sin_th);
+  *centroid = c->arc_radius * sin_th / c->arc_half_angle; /* Eq. 44 */
+}
+
+/*
+ * Range. The fast paths of the canopy models multiply up to six inputs; when
+ * every input lies in [2^-64, 2^64] no intermediate can overflow or leave the
+ * normal range (the worst, R^2 m_f22 against I_f11 in Eq. 50, stays within
+ * 2^-701 and 2^580). Outside that box the models take a slow path in
+ * extended-exponent arithmetic, so that a canopy inside the domain is never
+ * refused, nor its result spoilt, because an intermediate value overflows or
+ * underflows.
+ */
+static inline int pfami_moderate(double x)
+{
+  return (x >= 0x1p-64) & (x <= 0x1p64);
+}
+
+/* 2^k as a double, for -1022 <= k <= 1023 (built from its bits). */
+static inline double pfami_pow2(int k)
+{
+  const uint64_t u = (uint64_t)(k + 1023) << 52;
+  double d;
+  memcpy(&d, &u, sizeof d);
+  return d;
+}
+
+/* x 2^k rounded once, as C99 scalbn, but without errno: scalbn and ldexp
+ * set errno on overflow and underflow, and the library leaves errno alone.
+ * A large negative k is applied in two steps of which only the last can
+ * round (the first keeps x normal), so a subnormal result is rounded once. */
+static inline double pfami_scale2(double x, int k)
+{
+  if (k > 1023) {
+    x *= pfami_pow2(1023);
+    k -= 1023;
+    if (k > 1023) {
+      x *= pfami_pow2(1023);
+      k -= 1023;
+      if (k > 1023)
+        k = 1023;
+    }
+  } else if (k < -1022) {
+    x *= pfami_pow2(-969); /* 2^-1022 2^53: x stays normal */
+    k += 969;
+    if (k < -1022) {
+      x *= pfami_pow2(-969);
+      k += 969;
+      if (k < -1022)
+        k = -1022;
+    }
+  }
+  return x * pfami_pow2(k);
+}
+
+/*
+ * Extended-exponent numbers m 2^e (m = 0, or 0.5 <= |m| < 1), for the slow
+ * paths: products, quotients and sums of them never overflow or underflow
+ * (the exponent is an int). For operands and results in the normal range of
+ * double each operation rounds exactly as the same double operation, since
+ * scaling by a power of two is exact; so a slow path that repeats a fast
+ * path's operations in the same order returns the same bits wherever the
+ * fast path stays in range (tests/test_arched.c checks this bit for bit).
+ */
+typedef struct pfami_xd {
+  double m;
+  int e;
+} pfami_xd;
+
+static inline pfami_xd pfami_x(double v)
+{
+  pfami_xd r;
+  r.m = frexp(v, &r.e);
+  return r;
+}
+
+/* v 2^k, exactly */
+static inline pfami_xd pfami_x2(double v, int k)
+{
+  pfami_xd r = pfami_x(v);
+  r.e += k;
+  return r;
+}
+
+static inline pfami_xd pfami_xmul(pfami_xd a, pfami_xd b)
+{
+  return pfami_x2(a.m * b.m, a.e + b.e);
+}
+
+static inline pfami_xd pfami_xdiv(pfami_xd a, pfami_xd b)
+{
+  return pfami_x2(a.m / b.m, a.e - b.e);
+}
+
+/* a + b: the smaller is aligned to the larger's exponent; bits it loses
+ * below 2^-1074 of the larger's mantissa cannot change the rounded sum. */
+static inline pfami_xd pfami_xadd(pfami_xd a, pfami_xd b)
+{
+  if (a.m == 0.0)
+    return b;
+  if (b.m == 0.0)
+    return a;
+  if (a.e < b.e) {
+    const pfami_xd t = a;
+    a = b;
+    b = t;
+  }
+  return pfami_x2(a.m + pfami_scale2(b.m, b.e - a.e), a.e);
+}
+
+/* the double nearest m 2^e: Inf on overflow, 0 or a subnormal on underflow */
+static inline double pfami_xval(pfami_xd a)
+{
+  return pfami_scale2(a.m, a.e);
+}
+
+/* The arch in extended-exponent form, for the slow paths (Eqs. 43, 44):
+ * h* and R sin(Theta)/Theta, Theta > 0. From 2^-64 up the same operations as
+ * pfami_arch; below, sin(Theta)/Theta and tan(Theta/2)/(2 Theta) round to 1
+ * and 1/4 (their relative departures are Theta^2/6 and Theta^2/12 < 2^-129),
+ * so h* = Theta/4 and the centroid is R, exactly, also for a subnormal Theta
+ * whose halving would round. */
+static inline void pfami_arch_x(const pfam_canopy *c, pfami_xd *hstar, pfami_xd *centroid)
+{
+  const double th = c->arc_half_angle;
+  if (th >= 0x1p-64) {
+    double hs, sin_th;
+    pfami_arch_angle(c, &hs, &sin_th);
+    *hstar = pfami_x(hs);
+    *centroid = pfami_xdiv(pfami_xmul(pfami_x(c->arc_radius), pfami_x(sin_th)), pfami_x(th));
+  } else {
+    *hstar = pfami_x2(th, -2);
+    *centroid = pfami_x(c->arc_radius);
+  }
+}
+
+/* The flat-wing terms of a checked canopy in extended-exponent form (the
+ * slow path of Eqs. 34-39). */
+typedef struct pfami_xterms {
+  pfami_xd m[3], I[3];
+} pfami_xterms;
+PFAMI_HIDDEN void pfami_flat_terms_x(const pfam_canopy *c, pfami_xterms *out);
+
+/* 1 when the flat-wing fast path is exact of range trouble for c: b, c, t,
+ * k_A and k_B in [2^-64, 2^64] (R is only copied, Theta is not used). */
+static inline int pfami_flat_moderate(const pfam_canopy *c)
+{
+  return pfami_moderate(c->span) & pfami_moderate(c->chord) & pfami_moderate(c->thickness) &
+         pfami_moderate(c->k_A) & pfami_moderate(c->k_B);
 }
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */

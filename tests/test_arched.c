@@ -186,7 +186,7 @@ static void test_large_radius_limit(void **state)
 }
 
 /* The exact arc h* (Eq. 43, left) changes only m11 and I33, by about 0.4%
- * and 1% on the paper's wing (NOTES: "about 1 %"). */
+ * and 1% on the paper's wing (docs/validation.md, "h*, exact arc"). */
 static void test_hstar_arc(void **state)
 {
   pfam_canopy q = pfamt_paper_arched(), a = pfamt_paper_arched();
@@ -235,6 +235,147 @@ static void test_scaling(void **state)
   assert_rel(tb.a_rc, ta.a_rc * s, TOL_16EPS);
 }
 
+/* Every length times 2^k: masses 2^3k, inertias 2^5k, centres 2^k, bit for
+ * bit. Beyond 2^64 the inputs leave the fast path, so this pins the
+ * extended-exponent path (src/arched.c, arched_x) to the double one: both
+ * run the same operations, and scaling by a power of two is exact. Down to
+ * 2^-300 and up to 2^200 every result is a normal number. */
+static void test_power_of_two_scaling(void **state)
+{
+  const pfam_canopy base[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
+                               pfam_canopy_make(4.0, 1.3, 0.2, 3.1, 0.7),
+                               pfam_canopy_make(7.0, 0.9, 0.3, 3.6, 1.5)};
+  int n, h, k, i;
+  (void)state;
+  for (n = 0; n < 3; ++n)
+    for (h = 0; h < 2; ++h)
+      for (k = -300; k <= 200; k += 25) {
+        pfam_canopy a = base[n], b;
+        pfam_terms ta, tb;
+        a.hstar = (pfam_hstar)h;
+        a.k_A = 0.9 - 0.1 * n;
+        a.k_B = 0.339 + 0.3 * n;
+        b = a;
+        b.span = ldexp(a.span, k);
+        b.chord = ldexp(a.chord, k);
+        b.thickness = ldexp(a.thickness, k);
+        b.arc_radius = ldexp(a.arc_radius, k);
+        ta = arched(&a);
+        tb = arched(&b);
+        for (i = 0; i < 3; ++i) {
+          assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
+          assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
+        }
+        assert_true(tb.a_pc == ldexp(ta.a_pc, k));
+        assert_true(tb.a_rc == ldexp(ta.a_rc, k));
+        /* k_A alone: m11 is linear in it, and nothing else depends on it */
+        b = a;
+        b.k_A = ldexp(a.k_A, k);
+        tb = arched(&b);
+        assert_true(tb.m[0] == ldexp(ta.m[0], k));
+        assert_true(tb.m[1] == ta.m[1] && tb.I[0] == ta.I[0] && tb.a_rc == ta.a_rc);
+      }
+}
+
+/*
+ * No false refusal. b = 3, t = 0.15, c = 1 with R = 1e200 and Theta =
+ * 1.425e-200 is a consistent wing (b = 2R sin(Theta) + t) whose terms are
+ * finite, but R^2 m_f22 (Eq. 45) is 1.8e398. In Eqs. 50, 52, 53 the ratio
+ * I_f11/(R^2 m_f22) is then 6e-399, so exactly (to double precision):
+ * m22 = m_f22, I11 = I_f11, a_pc = R and a_rc = a_pc. The same for Theta =
+ * 1e-300 with the consistent R = 1.425/sin(1e-300). Tolerance 16 eps: a
+ * short chain of roundings.
+ */
+static void test_huge_radius(void **state)
+{
+  const double th[2] = {1.425e-200, 1e-300};
+  int n, h;
+  (void)state;
+  for (n = 0; n < 2; ++n)
+    for (h = 0; h < 2; ++h) {
+      const double R = 1.425 / sin(th[n]);
+      pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, R, th[n]);
+      pfam_terms t, f;
+      c.hstar = (pfam_hstar)h;
+      t = arched(&c);
+      f = flat(&c);
+      assert_rel(2.0 * R * sin(th[n]) + 0.15, 3.0, TOL_2EPS); /* consistent */
+      assert_rel(t.m[0], f.m[0], TOL_16EPS); /* h* = Theta/4 is negligible */
+      assert_rel(t.m[1], f.m[1], TOL_16EPS);
+      assert_rel(t.m[2], f.m[2], TOL_16EPS);
+      assert_rel(t.I[0], f.I[0], TOL_16EPS);
+      assert_rel(t.I[1], f.I[1], TOL_16EPS);
+      assert_rel(t.I[2], f.I[2], TOL_16EPS);
+      assert_rel(t.a_pc, R, TOL_16EPS);
+      assert_rel(t.a_rc, R, TOL_16EPS);
+    }
+}
+
+/*
+ * Theta below the fast path's 2^-64, down to the smallest subnormal, where
+ * halving Theta (h* of the exact arc) would round: sin(Theta)/Theta = 1 and
+ * h* = Theta/4 exactly, so the terms are those at Theta = 1e-15 (fast path:
+ * sin(Theta)/Theta and 1 + 8 h*^2 are 1 there too) to a rounding or two of
+ * R sin(Theta)/Theta.
+ */
+static void test_tiny_angle(void **state)
+{
+  const double th[3] = {1e-30, 1e-300, 4.9406564584124654e-324};
+  int n, h, k;
+  (void)state;
+  for (h = 0; h < 2; ++h) {
+    pfam_canopy ref = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 1e-15);
+    pfam_terms tr;
+    ref.hstar = (pfam_hstar)h;
+    tr = arched(&ref);
+    for (n = 0; n < 3; ++n) {
+      pfam_canopy c = ref;
+      pfam_terms t;
+      c.arc_half_angle = th[n];
+      t = arched(&c);
+      for (k = 0; k < 3; ++k) {
+        assert_rel(t.m[k], tr.m[k], TOL_2EPS);
+        assert_rel(t.I[k], tr.I[k], TOL_2EPS);
+      }
+      assert_true(t.a_pc == 2.5);
+      assert_rel(t.a_pc, tr.a_pc, TOL_2EPS);
+      assert_rel(t.a_rc, tr.a_rc, TOL_2EPS);
+    }
+  }
+}
+
+/*
+ * A wing whose magnitudes are far apart: b = R = 1e200, c = 1, t = 1e-150,
+ * Theta = 0.5. I_f11 = 0.055 b^3 c^2 = 5.5e598 overflows, yet every arched
+ * term is finite, because I_f11/(R^2 m_f22) = 7e498 makes Eqs. 50, 52, 53
+ * tend to I11 = R^2 m_f22, m22 = I_f11/a_pc^2 and a_rc = a_pc R^2
+ * m_f22/I_f11 (relative corrections of 1e-499). The references are those
+ * limits, written in an order that stays in range. Tolerance 16 eps.
+ */
+static void test_far_apart_magnitudes(void **state)
+{
+  const double b = 1e200, ch = 1.0, t = 1e-150, R = 1e200, th = 0.5;
+  pfam_canopy c = pfam_canopy_make(b, ch, t, R, th);
+  const double f = b / (b + ch), apc = R * sin(th) / th;
+  pfam_terms r;
+  (void)state;
+  r = arched(&c);
+  assert_rel(r.a_pc, apc, TOL_2EPS);
+  assert_rel(r.I[0], PI / 4.0 * (R * t) * (R * t) * ch, TOL_16EPS);
+  assert_rel(r.m[1], 0.055 * f * b * (b / apc) * (b / apc) * ch * ch, TOL_16EPS);
+  assert_rel(r.a_rc, PI / (4.0 * 0.055 * f) * (t * apc / b) * (t / ch) * (R / b) * (R / b),
+             TOL_16EPS);
+  assert_rel(r.m[0], 0.85 * (1.0 + 8.0 / 3.0 * 0.125 * 0.125) * PI / 4.0 * (t * b) * t, TOL_16EPS);
+  assert_rel(r.I[2], 0.055 * (1.0 + 8.0 * 0.125 * 0.125) * (b * t) * (b * t) * b, TOL_16EPS);
+  /* the flat terms of the same canopy overflow (I_f11): they are refused */
+  {
+    pfam_terms ft;
+    pfamt_fill(&ft, sizeof ft);
+    assert_status(pfam_flat_terms(&c, &ft), PFAM_EDOM);
+    assert_untouched(&ft);
+  }
+}
+
 static void test_bad_input(void **state)
 {
   (void)state;
@@ -255,6 +396,10 @@ int main(void)
       cmocka_unit_test(test_hstar_arc),
       cmocka_unit_test(test_semicircle),
       cmocka_unit_test(test_scaling),
+      cmocka_unit_test(test_power_of_two_scaling),
+      cmocka_unit_test(test_huge_radius),
+      cmocka_unit_test(test_tiny_angle),
+      cmocka_unit_test(test_far_apart_magnitudes),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("arched", tests, NULL, NULL);

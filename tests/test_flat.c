@@ -149,6 +149,68 @@ static void test_k_factors(void **state)
               tb.I[2] == ta.I[2]);
 }
 
+/* Every length times 2^k, and k_A, k_B times 2^k: bit for bit the fast
+ * path's terms, scaled. Outside [2^-64, 2^64] the inputs take the
+ * extended-exponent path (src/flat.c), which runs the same operations. */
+static void test_power_of_two_scaling(void **state)
+{
+  int k, i;
+  (void)state;
+  for (k = -300; k <= 200; k += 20) {
+    pfam_canopy a = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.5), b;
+    pfam_terms ta, tb;
+    a.k_A = 0.9;
+    a.k_B = 0.339;
+    b = a;
+    b.span = ldexp(a.span, k);
+    b.chord = ldexp(a.chord, k);
+    b.thickness = ldexp(a.thickness, k);
+    b.arc_radius = ldexp(a.arc_radius, k);
+    assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
+    assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+    for (i = 0; i < 3; ++i) {
+      assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
+      assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
+    }
+    assert_true(tb.a_pc == ldexp(ta.a_pc, k) && tb.a_rc == tb.a_pc);
+    b = a;
+    b.k_A = ldexp(a.k_A, k);
+    b.k_B = ldexp(a.k_B, -k);
+    assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+    assert_true(tb.m[0] == ldexp(ta.m[0], k) && tb.m[1] == ldexp(ta.m[1], -k));
+    assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[2] == ta.I[2]);
+  }
+}
+
+/*
+ * No false refusal, no spurious underflow. b = 1e120, c = t = 1e-100 has
+ * finite terms (I33 = 0.055 b^3 t^2 = 5.5e158), though b^3 = 1e360 would
+ * overflow in the printed order; t = c = 1e-160 with b = 1e100 has
+ * m11 = 7e-221, a normal number, though t^2 = 1e-320 is subnormal (two
+ * digits). References: the same equations in an order that stays in range.
+ * Tolerance 16 eps.
+ */
+static void test_extreme_magnitudes(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(1e120, 1e-100, 1e-100, 0.0, 0.0);
+  pfam_terms t;
+  double b = 1e120, ch = 1e-100, th = 1e-100;
+  (void)state;
+  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_rel(t.I[2], 0.055 * (b * th) * (b * th) * b, TOL_16EPS);
+  assert_rel(t.I[0], 0.055 * (b * ch) * (b * ch) * b, TOL_16EPS); /* f = 1 */
+  assert_rel(t.I[1], 0.0308 * (ch * b) * ch * ch * ch, TOL_16EPS);
+  assert_rel(t.m[2], PI / 4.0 * (ch * b) * ch, TOL_16EPS);
+  b = 1e100;
+  ch = th = 1e-160;
+  c = pfam_canopy_make(b, ch, th, 0.0, 0.0);
+  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_rel(t.m[0], 0.85 * PI / 4.0 * (th * b) * th, TOL_16EPS);
+  assert_rel(t.m[2], PI / 4.0 * (ch * b) * ch, TOL_16EPS);
+  assert_rel(t.I[2], 0.055 * (b * th) * (b * th) * b, TOL_16EPS);
+  assert_true(t.m[1] == 0.0); /* pi/4 t^2 c = 8e-481: a true underflow */
+}
+
 static void test_bad_input(void **state)
 {
   pfam_canopy c = pfam_canopy_make(2e103, 1.0, 1e-100, 0.0, 0.0);
@@ -172,6 +234,8 @@ int main(void)
       cmocka_unit_test(test_scaling),
       cmocka_unit_test(test_high_aspect_ratio_limit),
       cmocka_unit_test(test_k_factors),
+      cmocka_unit_test(test_power_of_two_scaling),
+      cmocka_unit_test(test_extreme_magnitudes),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("flat", tests, NULL, NULL);
