@@ -30,8 +30,6 @@ pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half, pfami_proble
   p.half = half != 0;
   p.nsys = p.half ? 2 : 1;
   p.nrhs = p.half ? 3 : 6;
-  if (n > ((size_t)-1) / 8 / n)
-    return PFAM_ENOMEM; /* n^2 doubles cannot be addressed */
   p.M[0] = pfami_take(a, n * n, sizeof(double));
   p.M[1] = p.half ? pfami_take(a, n * n, sizeof(double)) : NULL;
   p.B = pfami_take(a, 6 * n, sizeof(double));

@@ -18,8 +18,8 @@
 
 #include "panel_internal.h"
 
-/* A face of this much area, relative to the square of the mesh's size, is
- * degenerate. */
+/* A face of this much area, relative to the square of the mesh's size, or
+ * an edge of this length relative to the size, is degenerate. */
 #define DEGENERATE_AREA 1e-12
 /* A component whose volume is this small against its area^(3/2) encloses
  * nothing (a sheet, or two faces back to back). */
@@ -87,15 +87,27 @@ static pfam_status check_faces(const pfam_mesh *m, char *why)
   return PFAM_OK;
 }
 
-/* Every face of nonzero area, on the unit-size copy. */
+/* Every face of nonzero area and every edge of nonzero length, on the
+ * unit-size copy. */
 static pfam_status check_areas(const pfam_mesh *mn, char *why)
 {
   size_t i;
   for (i = 0; i < mn->nf; ++i) {
+    const long *f = mn->f[i];
+    const int k = pfami_face_size(f);
     double nn[3];
-    pfami_newell(mn, mn->f[i], nn);
+    int a;
+    pfami_newell(mn, f, nn);
     if (!(0.5 * sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]) > DEGENERATE_AREA))
       return pfami_fail(why, PFAM_EMESH, "face %zu is degenerate (zero area)", i + 1);
+    for (a = 0; a < k; ++a) {
+      const double *p = mn->v[f[a]], *q = mn->v[f[(a + 1) % k]];
+      const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+      if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > DEGENERATE_AREA * DEGENERATE_AREA))
+        return pfami_fail(why, PFAM_EMESH,
+                          "face %zu is degenerate: its vertices %ld and %ld coincide", i + 1,
+                          f[a] + 1, f[(a + 1) % k] + 1);
+    }
   }
   return PFAM_OK;
 }

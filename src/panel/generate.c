@@ -61,22 +61,6 @@ static void fan(builder *b, long base, int n, long pole, int pole_above)
   }
 }
 
-/* Reverses every face if the enclosed volume is negative. */
-static void orient_outward(pfam_mesh *m)
-{
-  size_t i;
-  const double o[3] = {0, 0, 0};
-  if (!(pfami_volume6(m, NULL, m->nf, o) < 0.0))
-    return;
-  for (i = 0; i < m->nf; ++i) {
-    long *f = m->f[i];
-    const int last = f[3] < 0 ? 2 : 3; /* swap f[1] with the last vertex */
-    const long tmp = f[1];
-    f[1] = f[last];
-    f[last] = tmp;
-  }
-}
-
 /* The frame of the canopy's section at arc angle th (arched) or spanwise
  * fraction q in [-1, 1] (flat): its centre C, thickness direction nr (up,
  * radially out of the arc) and spanwise direction sd. */
@@ -212,7 +196,6 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
       fan(&b, right0 + (long)(n_tip - 2) * n_around, n_around, pole_r, 1);
     }
   }
-  orient_outward(&b.m);
   *out = b.m;
   return PFAM_OK;
 }
@@ -261,7 +244,6 @@ pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, int n
   fan(&b, 0, n_around, v, 0);
   band(&b, 0, n_along - 1, n_around);
   fan(&b, (long)(n_along - 2) * n_around, n_around, v + 1, 1);
-  orient_outward(&b.m);
   *out = b.m;
   return PFAM_OK;
 }

@@ -28,8 +28,8 @@ void pfami_newell(const pfam_mesh *m, const long f[4], double out[3])
 }
 
 /* The unit direction t of each edge v[k] -> v[k+1] and its in-plane normal
- * u = t x n, out of the panel. Returns 0 if an edge has zero length. */
-static int edge_frames(pfami_panel *p)
+ * u = t x n, out of the panel (every edge has a length: pfam_mesh_check). */
+static void edge_frames(pfami_panel *p)
 {
   int a, j;
   for (a = 0; a < p->nv; ++a) {
@@ -38,16 +38,13 @@ static int edge_frames(pfami_panel *p)
     for (j = 0; j < 3; ++j)
       d2 += (p->v[nx][j] - p->v[a][j]) * (p->v[nx][j] - p->v[a][j]);
     el = sqrt(d2);
-    if (!(el > 0.0))
-      return 0;
     for (j = 0; j < 3; ++j)
       p->t[a][j] = (p->v[nx][j] - p->v[a][j]) / el;
     pfami_cross(p->t[a], p->n, p->u[a]);
   }
-  return 1;
 }
 
-int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
+void pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
 {
   const long *f = m->f[i];
   const int k = pfami_face_size(f);
@@ -56,8 +53,6 @@ int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
 
   pfami_newell(m, f, nn);
   len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-  if (!(len > 0.0))
-    return 0;
   p->nv = k;
   for (j = 0; j < 3; ++j)
     p->n[j] = nn[j] / len;
@@ -85,13 +80,10 @@ int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
     for (j = 0; j < 3; ++j)
       cx[j] += ta * (p->v[0][j] + p->v[a][j] + p->v[a + 1][j]) / 3.0;
   }
-  if (!(a2 > 0.0))
-    return 0;
   p->area = a2;
   for (j = 0; j < 3; ++j)
     p->c[j] = cx[j] / a2;
-  if (!edge_frames(p))
-    return 0;
+  edge_frames(p);
   p->diam = 0.0;
   for (a = 0; a < k; ++a)
     for (b = a + 1; b < k; ++b) {
@@ -101,7 +93,6 @@ int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
       if (dd > p->diam * p->diam)
         p->diam = sqrt(dd);
     }
-  return 1;
 }
 
 void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out)
@@ -123,7 +114,7 @@ void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out)
   out->c[2] = p->c[2];
   out->area = p->area;
   out->diam = p->diam;
-  (void)edge_frames(out); /* the mirror of a valid panel has no zero-length edge */
+  edge_frames(out);
 }
 
 double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf, const double o[3])

@@ -213,31 +213,30 @@ static int coplanar(const double *p0, const double *p1, const double *p2, const 
 /* Two triangles in one plane overlap over an area: a vertex or the centroid
  * of one strictly inside the other, or two edges crossing strictly. Shared
  * vertices (same index) do not count as inside. */
-static int coplanar_overlap(const bvh *h, size_t s, size_t t, const double n[3])
+static int coplanar_overlap(const double *const s[3], const long is[3], const double *const t[3],
+                            const long it[3], const double n[3])
 {
-  const size_t tt[2] = {s, t};
+  const double *const *tt[2] = {s, t};
+  const long *ii[2] = {is, it};
   int w, k, l;
   for (w = 0; w < 2; ++w) {
-    const size_t me = tt[w], other = tt[1 - w];
-    const double *a = vtx(h, other, 0), *b = vtx(h, other, 1), *c = vtx(h, other, 2);
+    const double *const *me = tt[w], *const *other = tt[1 - w];
     double g[3] = {0, 0, 0};
     for (k = 0; k < 3; ++k) {
-      const double *p = vtx(h, me, k);
       int shared = 0;
       for (l = 0; l < 3; ++l)
-        shared |= h->t[me].v[k] == h->t[other].v[l];
-      if (!shared && inside(a, b, c, n, p, -EPS))
+        shared |= ii[w][k] == ii[1 - w][l];
+      if (!shared && inside(other[0], other[1], other[2], n, me[k], -EPS))
         return 1;
       for (l = 0; l < 3; ++l)
-        g[l] += p[l] / 3.0;
+        g[l] += me[k][l] / 3.0;
     }
-    if (inside(a, b, c, n, g, -EPS))
+    if (inside(other[0], other[1], other[2], n, g, -EPS))
       return 1;
   }
   for (k = 0; k < 3; ++k) /* strict edge crossings, in the plane */
     for (l = 0; l < 3; ++l) {
-      const double *p = vtx(h, s, k), *q = vtx(h, s, (k + 1) % 3);
-      const double *r = vtx(h, t, l), *u = vtx(h, t, (l + 1) % 3);
+      const double *p = s[k], *q = s[(k + 1) % 3], *r = t[l], *u = t[(l + 1) % 3];
       double e[3], f[3], d1[3], d2[3], c1[3], c2[3], c3[3], c4[3];
       sub(q, p, e);
       sub(u, r, f);
@@ -255,25 +254,32 @@ static int coplanar_overlap(const bvh *h, size_t s, size_t t, const double n[3])
   return 0;
 }
 
-/* Triangles s and t cross or overlap (they share at most one vertex). */
-static int tri_pair(const bvh *h, size_t s, size_t t, long shared)
+int pfami_triangles_meet(const double *const s[3], const long is[3], const double *const t[3],
+                         const long it[3])
 {
-  const double *a = vtx(h, s, 0), *b = vtx(h, s, 1), *c = vtx(h, s, 2);
-  const double *p = vtx(h, t, 0), *q = vtx(h, t, 1), *r = vtx(h, t, 2);
   double ns[3], nt[3];
-  int k;
-  unit_normal(a, b, c, ns);
-  unit_normal(p, q, r, nt);
-  if (coplanar(p, q, r, a, ns) && coplanar(a, b, c, p, nt))
-    return coplanar_overlap(h, s, t, ns);
+  long shared = -1;
+  int k, l, nshared = 0;
+  for (k = 0; k < 3; ++k)
+    for (l = 0; l < 3; ++l)
+      if (is[k] == it[l]) {
+        ++nshared;
+        shared = is[k];
+      }
+  if (nshared >= 2)
+    return 0; /* neighbours across an edge */
+  unit_normal(s[0], s[1], s[2], ns);
+  unit_normal(t[0], t[1], t[2], nt);
+  if (coplanar(t[0], t[1], t[2], s[0], ns) && coplanar(s[0], s[1], s[2], t[0], nt))
+    return coplanar_overlap(s, is, t, it, ns);
   for (k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3;
     /* with a shared vertex, only the edges away from it can cross */
-    const int s_edge_free = !(h->t[s].v[k] == shared || h->t[s].v[k1] == shared);
-    const int t_edge_free = !(h->t[t].v[k] == shared || h->t[t].v[k1] == shared);
-    if ((shared < 0 || s_edge_free) && segment_crosses(vtx(h, s, k), vtx(h, s, k1), p, q, r, nt))
+    if ((nshared == 0 || (is[k] != shared && is[k1] != shared)) &&
+        segment_crosses(s[k], s[k1], t[0], t[1], t[2], nt))
       return 1;
-    if ((shared < 0 || t_edge_free) && segment_crosses(vtx(h, t, k), vtx(h, t, k1), a, b, c, ns))
+    if ((nshared == 0 || (it[k] != shared && it[k1] != shared)) &&
+        segment_crosses(t[k], t[k1], s[0], s[1], s[2], ns))
       return 1;
   }
   return 0;
@@ -316,19 +322,14 @@ static size_t crossing_of(const bvh *h, size_t s, size_t *stack)
     }
     for (i = n->a; i < n->b; ++i) {
       const size_t u = h->order[i];
-      long sv = -1;
-      int shared = 0, a2, b2;
+      const double *ps[3], *pu[3];
       if (u <= s || h->t[u].face == h->t[s].face)
         continue;
-      for (a2 = 0; a2 < 3; ++a2)
-        for (b2 = 0; b2 < 3; ++b2)
-          if (h->t[s].v[a2] == h->t[u].v[b2]) {
-            ++shared;
-            sv = h->t[s].v[a2];
-          }
-      if (shared >= 2)
-        continue; /* neighbours across an edge */
-      if (tri_pair(h, s, u, shared == 1 ? sv : -1))
+      for (k = 0; k < 3; ++k) {
+        ps[k] = vtx(h, s, k);
+        pu[k] = vtx(h, u, k);
+      }
+      if (pfami_triangles_meet(ps, h->t[s].v, pu, h->t[u].v))
         return u;
     }
   }

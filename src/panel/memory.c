@@ -8,10 +8,7 @@
 
 void *pfami_take(pfami_arena *a, size_t count, size_t size)
 {
-  void *p;
-  if (count == 0 || size == 0 || count > ((size_t)-1) / 2 / size)
-    return NULL;
-  p = calloc(count, size);
+  void *p = calloc(count, size); /* calloc refuses an overflowing count * size */
   if (p != NULL) {
     a->bytes += count * size;
     if (a->bytes > a->peak)

@@ -50,8 +50,8 @@ typedef struct pfami_arena {
   size_t bytes, peak;
 } pfami_arena;
 
-/* count * size zeroed bytes, or NULL (also for count 0 or an overflowing
- * size); give() takes back what take() gave, with the same count and size. */
+/* count * size zeroed bytes (count > 0), or NULL; give() takes back what
+ * take() gave, with the same count and size. */
 PFAMI_HIDDEN void *pfami_take(pfami_arena *a, size_t count, size_t size);
 PFAMI_HIDDEN void pfami_give(pfami_arena *a, void *p, size_t count, size_t size);
 
@@ -80,8 +80,9 @@ static inline int pfami_face_size(const long f[4])
  * the origin as near it. */
 PFAMI_HIDDEN void pfami_newell(const pfam_mesh *m, const long f[4], double out[3]);
 
-/* Builds the flat panel of face i; returns 0 for a degenerate face. */
-PFAMI_HIDDEN int pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p);
+/* Builds the flat panel of face i of a mesh that passed pfam_mesh_check
+ * (every face has an area, every edge a length). */
+PFAMI_HIDDEN void pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p);
 
 /* The mirror image of p in the plane y = 0, wound so that its normal still
  * points out of the (mirrored) body. */
@@ -125,6 +126,13 @@ PFAMI_HIDDEN void pfami_components_free(pfami_components *cs);
  * component lies inside another (a winding number). */
 PFAMI_HIDDEN pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs,
                                                char *why);
+
+/* Triangles s and t (vertex coordinates, and vertex indices to tell shared
+ * vertices) cross or overlap: 0 for neighbours across an edge, and for
+ * triangles that meet only at a shared vertex. Distances under 1e-10 count
+ * as contact (the mesh has unit size). */
+PFAMI_HIDDEN int pfami_triangles_meet(const double *const s[3], const long is[3],
+                                      const double *const t[3], const long it[3]);
 
 /* ---- symmetry.c ----------------------------------------------------------- */
 

@@ -162,15 +162,18 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
   return PFAM_OK;
 }
 
-/* The matrix of the unit-size body: panels, then one problem, solved. */
-static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const double refn[3],
-                              const pfam_panel_options *o, pfam_panel_result *res, char *why)
+/* The matrix of the unit-size body about its centre (the origin, which
+ * lies in the plane y = 0 for the symmetry option): panels, one problem,
+ * solved. */
+static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const pfam_panel_options *o,
+                              pfam_panel_result *res, char *why)
 {
+  const double centre[3] = {0.0, 0.0, 0.0};
   const size_t n = mn->nf;
   pfami_panel *P = pfami_take(ar, n, sizeof *P), *H = NULL;
   const pfami_panel *use = P;
   pfami_problem pb;
-  double t0, in_plane[3];
+  double t0;
   size_t i, nu = n;
   pfam_status st = PFAM_OK;
   int s;
@@ -179,11 +182,7 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const double
   if (P == NULL)
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
   for (i = 0; i < n; ++i)
-    if (!pfami_panel_make(mn, i, &P[i])) {
-      st = pfami_fail(why, PFAM_EMESH, "face %zu is degenerate (zero area)", i + 1);
-      goto out;
-    }
-  memcpy(in_plane, refn, sizeof in_plane);
+    pfami_panel_make(mn, i, &P[i]);
   if (o->symmetry) {
     H = pfami_take(ar, n, sizeof *H);
     if (H == NULL) {
@@ -193,7 +192,6 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const double
     if ((st = pfami_half_of(mn, P, n, H, &nu, why)) != PFAM_OK)
       goto out;
     use = H;
-    in_plane[1] = 0.0; /* the half problem is about a point in the plane */
   }
   if ((st = pfami_problem_alloc(ar, nu, o->symmetry, &pb)) != PFAM_OK) {
     st = pfami_fail(why, st, "out of memory for the panel system of %zu unknowns (%.3g GB)", nu,
@@ -201,21 +199,16 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const double
     goto out;
   }
   t0 = now();
-  pfami_assemble(use, in_plane, o, &pb);
+  pfami_assemble(use, centre, o, &pb);
   res->seconds_assembly = now() - t0;
   t0 = now();
   for (s = 0; s < pb.nsys && st == PFAM_OK; ++s)
     st = pfami_linsolve(ar, pb.M[s], nu, pb.nrhs, pb.B + (size_t)(s * pb.nrhs) * nu,
                         pb.X + (size_t)(s * pb.nrhs) * nu, o, &res->iterations, why);
   res->seconds_solve = now() - t0;
-  if (st != PFAM_OK)
-    goto out;
-  pfami_added_mass(&pb, use, 1.0, &res->A);
-  res->unknowns = nu;
-  if (o->symmetry && refn[1] != 0.0) {
-    const double d[3] = {0.0, refn[1], 0.0};
-    if (pfam_translate(&res->A, d, &res->A) != PFAM_OK)
-      st = pfami_fail(why, PFAM_EDOM, "the matrix overflows at the reference point");
+  if (st == PFAM_OK) {
+    pfami_added_mass(&pb, use, 1.0, &res->A);
+    res->unknowns = nu;
   }
 out:
   pfami_problem_free(ar, &pb);
@@ -268,7 +261,7 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
 
   memset(&res, 0, sizeof res);
   res.panels = m->nf;
-  st = solve_unit(&ar, &mn, refn, &o, &res, why);
+  st = solve_unit(&ar, &mn, &o, &res, why);
   pfami_give(&ar, mn.v, m->nv, sizeof *mn.v);
   if (st != PFAM_OK)
     return st;
@@ -287,6 +280,17 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
     return pfami_fail(why, PFAM_EMESH, "the panel system gave a non-finite matrix");
   if ((st = pfami_check_psd(&An, res.panels, o.tolerance, why)) != PFAM_OK)
     return st;
+  /* to the reference point: the discrete problem moves exactly with it */
+  if (refn[0] != 0.0 || refn[1] != 0.0 || refn[2] != 0.0) {
+    if (pfam_translate(&An, refn, &An) != PFAM_OK)
+      return pfami_fail(why, PFAM_EDOM,
+                        "the matrix overflows at the reference point, %g mesh sizes from the "
+                        "body's centre",
+                        fmax(fabs(refn[0]), fmax(fabs(refn[1]), fabs(refn[2]))));
+    for (k = 0; k < 6; ++k) /* the move rounds each half of the matrix on its own */
+      for (l = 0; l < k; ++l)
+        An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);
+  }
   if ((st = scale_back(&An, rho, e, &res.A, why)) != PFAM_OK)
     return st;
   res.bytes = ar.peak;
