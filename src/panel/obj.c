@@ -13,11 +13,8 @@
  * exactly through a correctly rounded strtod.
  */
 #include <errno.h>
-#include <fcntl.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #if defined(_POSIX_VERSION) && _POSIX_VERSION >= 200809L
@@ -77,9 +74,7 @@ static int reserve(grow *g, size_t n)
     void *q;
     while (cap < n)
       cap *= 2;
-    if (cap > PFAMI_MAX_ITEMS)
-      return 0;
-    q = realloc(g->p, cap * g->size);
+    q = cap <= PFAMI_MAX_ITEMS ? realloc(g->p, cap * g->size) : NULL;
     if (q == NULL)
       return 0;
     g->p = q;
@@ -179,39 +174,49 @@ static int number(const char *s, size_t len, grow *scratch, double *out)
   return e == buf + len;
 }
 
-/* The vertex index of a face entry "i", "i/t", "i//n", "i/t/n", 1-based or
- * negative (relative to the nv vertices read so far): 1 with the 0-based
- * index, 0 for a malformed entry, -1 for one out of range. */
+/* An index at s[*i]: an optional sign and at least one digit. */
+static int index_digits(const char *s, size_t len, size_t *i)
+{
+  size_t d = 0;
+  if (*i < len && (s[*i] == '+' || s[*i] == '-'))
+    ++*i;
+  while (*i < len && digit(s[*i]))
+    ++*i, ++d;
+  return d > 0;
+}
+
+/* The vertex index of a face entry "v", "v/t", "v/t/n" or "v//n", 1-based
+ * or negative (relative to the nv vertices read so far): 1 with the
+ * 0-based index, 0 for a malformed entry, -1 for one out of range. */
 static int vindex(const char *s, size_t len, size_t nv, long *out)
 {
-  size_t i = 0, part, digits;
+  size_t i = 0;
   unsigned long v = 0;
-  int neg = 0, big = 0;
-  for (part = 0; part < 3; ++part) {
-    const int first = part == 0;
-    int pneg = 0;
-    if (i < len && (s[i] == '+' || s[i] == '-'))
-      pneg = s[i++] == '-';
-    for (digits = 0; i < len && digit(s[i]); ++i, ++digits)
-      if (first) {
-        if (v > (PFAMI_MAX_ITEMS * 8) / 10)
-          big = 1;
-        else
-          v = 10 * v + (unsigned long)(s[i] - '0');
-      }
-    if (first) {
-      if (digits == 0)
+  int big = 0;
+  const int neg = len > 0 && s[0] == '-';
+  if (!index_digits(s, len, &i))
+    return 0;
+  if (i < len) { /* the texture and normal indices: checked, not used */
+    if (s[i++] != '/')
+      return 0;
+    if (i < len && s[i] == '/')
+      ++i; /* "v//n" */
+    else if (!index_digits(s, len, &i))
+      return 0;
+    else if (i < len && s[i++] != '/')
+      return 0;
+    if (i < len || s[len - 1] == '/') {
+      if (!index_digits(s, len, &i) || i != len)
         return 0;
-      neg = pneg;
-    } else if (digits == 0 && (pneg || (part == 2 && i < len)))
-      return 0;
-    if (i == len)
-      break;
-    if (s[i] != '/' || part == 2)
-      return 0;
-    ++i;
+    }
   }
-  if (i != len || (!big && v == 0))
+  for (i = neg || s[0] == '+' ? 1 : 0; i < len && digit(s[i]); ++i) {
+    if (v > PFAMI_MAX_ITEMS)
+      big = 1;
+    else
+      v = 10 * v + (unsigned long)(s[i] - '0');
+  }
+  if (!big && v == 0)
     return 0;
   if (big || v > nv)
     return -1;
@@ -423,34 +428,21 @@ pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f)
   return ok ? PFAM_OK : PFAM_EIO;
 }
 
-/* A new file beside path, "path.tmp-XXXXXX", created exclusively with the
- * mode a plain fopen() would give (0666 less the umask). */
+/* A new file beside path, "path.tmp-PID-K" for the first K free, created
+ * exclusively ("wx": a file left by another writer is never reused) with
+ * the mode a plain fopen() gives (0666 less the umask). NULL when no such
+ * file can be made (a missing folder, say). */
 static FILE *temp_beside(const char *path, char *name, size_t cap)
 {
-  unsigned long x = (unsigned long)getpid() ^ (unsigned long)time(NULL) ^
-                    (unsigned long)(uintptr_t)name;
-  int tries;
-  for (tries = 0; tries < 100; ++tries) {
-    int fd, n;
+  unsigned k;
+  for (k = 0;; ++k) {
     FILE *f;
-    x = x * 6364136223846793005UL + 1442695040888963407UL;
-    n = snprintf(name, cap, "%s.tmp-%06lx", path, (x >> 20) & 0xFFFFFFUL);
-    if (n < 0 || (size_t)n >= cap)
-      return NULL;
-    fd = open(name, O_WRONLY | O_CREAT | O_EXCL, 0666);
-    if (fd < 0) {
-      if (errno == EEXIST)
-        continue;
-      return NULL;
-    }
-    f = fdopen(fd, "w");
-    if (f == NULL) {
-      close(fd);
-      remove(name);
-    }
-    return f;
+    (void)snprintf(name, cap, "%s.tmp-%ld-%u", path, (long)getpid(), k);
+    errno = 0;
+    f = fopen(name, "wx");
+    if (f != NULL || errno != EEXIST || k == 999)
+      return f;
   }
-  return NULL;
 }
 
 /*
@@ -462,39 +454,35 @@ static FILE *temp_beside(const char *path, char *name, size_t cap)
 pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
 {
   struct stat sb;
-  char *tmp;
-  size_t cap;
+  char *tmp = NULL;
+  int direct;
   FILE *f;
   pfam_status st;
   if (m == NULL || m->v == NULL || m->f == NULL || path == NULL)
     return PFAM_EINVAL;
-  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
-    if (S_ISDIR(sb.st_mode))
-      return PFAM_EIO;
+  direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
+  if (!direct) {
+    const size_t cap = strlen(path) + 48;
+    tmp = malloc(cap);
+    if (tmp == NULL)
+      return PFAM_ENOMEM;
+    f = temp_beside(path, tmp, cap);
+  } else {
     f = fopen(path, "w");
-    if (f == NULL)
-      return PFAM_EIO;
-    st = pfam_mesh_write_obj_stream(m, f);
-    if (fclose(f) != 0 && st == PFAM_OK)
-      st = PFAM_EIO;
-    return st;
   }
-  cap = strlen(path) + 16;
-  tmp = malloc(cap);
-  if (tmp == NULL)
-    return PFAM_ENOMEM;
-  f = temp_beside(path, tmp, cap);
   if (f == NULL) {
     free(tmp);
     return PFAM_EIO;
   }
   st = pfam_mesh_write_obj_stream(m, f);
-  if (fclose(f) != 0 && st == PFAM_OK)
-    st = PFAM_EIO;
-  if (st == PFAM_OK && rename(tmp, path) != 0)
-    st = PFAM_EIO;
-  if (st != PFAM_OK)
-    remove(tmp);
-  free(tmp);
+  if (fclose(f) != 0)
+    st = st == PFAM_OK ? PFAM_EIO : st;
+  if (tmp != NULL) {
+    if (st == PFAM_OK && rename(tmp, path) != 0)
+      st = PFAM_EIO;
+    if (st != PFAM_OK)
+      (void)remove(tmp);
+    free(tmp);
+  }
   return st;
 }
