@@ -60,13 +60,14 @@ if(TARGET parafoil_am_panel)
   # Every allocation of the module made to fail in turn: its objects linked
   # with wrapped allocators, as for test_noalloc below.
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-    add_executable(test_panel_alloc test_panel_alloc.c mesh_support.c
+    add_executable(test_panel_internal test_panel_internal.c mesh_support.c
                    $<TARGET_OBJECTS:pfam_panel_objects>)
-    target_include_directories(test_panel_alloc PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(test_panel_alloc PRIVATE pfam_testsupport pfam_warnings)
-    target_link_options(test_panel_alloc PRIVATE
-      "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
-    add_test(NAME panel_alloc COMMAND test_panel_alloc ${CMAKE_CURRENT_BINARY_DIR})
+    target_include_directories(test_panel_internal PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(test_panel_internal PRIVATE pfam_testsupport pfam_warnings)
+    target_link_options(test_panel_internal PRIVATE
+      "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=newlocale")
+    target_compile_definitions(test_panel_internal PRIVATE _POSIX_C_SOURCE=200809L) # newlocale
+    add_test(NAME panel_internal COMMAND test_panel_internal ${CMAKE_CURRENT_BINARY_DIR})
   endif()
   if(TARGET pfam-panel)
     add_executable(test_panel_cli test_panel_cli.c)

@@ -55,10 +55,33 @@ static void test_topology(void **state)
   assert_check(&m, PFAM_EMESH, "degenerate", NULL);
   pfam_mesh_free(&m);
 
-  m = pfamt_cube(2, 1.0); /* an edge of three faces */
-  m.f[0][0] = m.f[1][0];
-  assert_check(&m, PFAM_EMESH, NULL, NULL);
-  pfam_mesh_free(&m);
+  { /* two cubes joined along one edge: four faces on it */
+    pfam_mesh a = pfamt_cube(1, 1.0), b = pfamt_cube(1, 1.0);
+    const double diag[3] = {1.0, 1.0, 0.0};
+    size_t i, j;
+    pfamt_affine(&b, 1.0, diag);
+    m = pfamt_merge(&a, &b);
+    for (i = a.nv; i < m.nv; ++i) /* weld b's vertices onto a's where they coincide */
+      for (j = 0; j < a.nv; ++j)
+        if (memcmp(m.v[i], m.v[j], sizeof m.v[i]) == 0) {
+          size_t f;
+          int k;
+          for (f = a.nf; f < m.nf; ++f)
+            for (k = 0; k < 4; ++k)
+              if (m.f[f][k] == (long)i)
+                m.f[f][k] = (long)j;
+        }
+    assert_check(&m, PFAM_EMESH, "is used by 4 faces", "not a manifold");
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&a);
+    pfam_mesh_free(&b);
+  }
+  { /* a quadrilateral with two coincident vertices: an edge of no length */
+    m = pfamt_cube(2, 1.0);
+    memcpy(m.v[m.f[3][2]], m.v[m.f[3][1]], sizeof m.v[0]);
+    assert_check(&m, PFAM_EMESH, "degenerate: its vertices", "coincide");
+    pfam_mesh_free(&m);
+  }
 
   assert_status(pfam_mesh_check(NULL, NULL), PFAM_EINVAL);
   memset(&m, 0, sizeof m);

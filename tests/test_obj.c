@@ -155,6 +155,10 @@ static void test_not_meshes(void **state)
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", 0, "line 4", PFAM_EMESH},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/1/2/3\n", 0, "line 4", PFAM_EMESH},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/x\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/-\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3//x\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3/1/\n", 0, "line 4", PFAM_EMESH},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 /3\n", 0, "line 4", PFAM_EMESH},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", 0, "at least three", PFAM_EMESH},
       {"v 0 0 0\nv nan 0 0\n", 0, "line 2", PFAM_ENONFINITE},
       {"v 0 0 inf\n", 0, "line 1", PFAM_ENONFINITE},
@@ -214,6 +218,14 @@ static void test_files_and_streams(void **state)
   snprintf(path, sizeof path, "%s/does-not-exist/none.obj", scratch);
   assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_EIO);
   assert_non_null(strstr(why, "cannot open"));
+  {
+    FILE *d = fopen(scratch, "rb"); /* a directory, opened as a stream */
+    if (d != NULL) {
+      assert_status(pfam_mesh_read_obj_stream(d, NULL, &r, why), PFAM_EIO);
+      assert_non_null(strstr(why, "cannot read the input"));
+      fclose(d);
+    }
+  }
   assert_untouched(&r);
 
   /* a pipe, written by a child in pieces */
@@ -392,6 +404,21 @@ static void test_writer_failures(void **state)
     pfam_mesh_free(&r);
   }
 
+  /* a temporary file left by another writer is not reused */
+  {
+    char stale[4200];
+    snprintf(path, sizeof path, "%s/mesh.obj", dir);
+    snprintf(stale, sizeof stale, "%s.tmp-%ld-0", path, (long)getpid());
+    write_file(stale, "another writer's\n", 17);
+    assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
+    f = fopen(stale, "rb");
+    assert_non_null(f);
+    n = fread(buf, 1, sizeof buf, f);
+    fclose(f);
+    assert_int_equal(n, 17);
+    assert_int_equal(remove(stale), 0);
+    assert_int_equal(files_named(dir, "mesh.obj.tmp"), 0);
+  }
   snprintf(path, sizeof path, "%s/no-such-folder/mesh.obj", dir);
   assert_status(pfam_mesh_write_obj(&m, path), PFAM_EIO);
   assert_status(pfam_mesh_write_obj(&m, dir), PFAM_EIO); /* a directory */

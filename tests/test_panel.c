@@ -493,6 +493,76 @@ static void test_sphere_is_psd(void **state)
     }
 }
 
+/* When an argument is bad in two ways, the status is the first of EINVAL,
+ * ENONFINITE, EDOM, then EMESH (status.h), whatever the order of the
+ * arguments; a NaN in the mesh counts as ENONFINITE before the domain of
+ * the other arguments. */
+static void test_precedence(void **state)
+{
+  const double zero[3] = {0, 0, 0}, nan3[3] = {PFAMT_NAN, 0, 0};
+  pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4), open = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
+  pfam_mesh nanm = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
+  pfam_panel_options bad_solver = pfam_panel_defaults(), bad_tol = pfam_panel_defaults();
+  pfam_panel_result r;
+  char why[PFAM_WHY_LEN];
+  (void)state;
+  bad_solver.solver = (pfam_panel_solver)-1;
+  bad_tol.tolerance = 2.0;
+  open.nf -= 1;
+  nanm.v[5][2] = PFAMT_NAN;
+  pfamt_fill(&r, sizeof r);
+  assert_status(pfam_panel_solve(&m, nan3, PFAMT_NAN, &bad_solver, &r, why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_solver, &r, why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&m, nan3, -1.0, &bad_tol, &r, why), PFAM_ENONFINITE);
+  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_tol, &r, why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why, "vertex 6"));
+  assert_status(pfam_panel_solve(&m, zero, PFAMT_INF, &bad_tol, &r, why), PFAM_ENONFINITE);
+  assert_status(pfam_panel_solve(&open, zero, -1.0, NULL, &r, why), PFAM_EDOM);
+  assert_non_null(strstr(why, "density"));
+  assert_status(pfam_panel_solve(&open, zero, 1.0, &bad_tol, &r, why), PFAM_EDOM);
+  assert_status(pfam_panel_solve(&open, zero, 1.0, NULL, &r, why), PFAM_EMESH);
+  assert_untouched(&r);
+  pfam_mesh_free(&m);
+  pfam_mesh_free(&open);
+  pfam_mesh_free(&nanm);
+}
+
+/* A mesh with vertices no face uses (an OBJ file often has some), solved
+ * with and without the symmetry plane; and the six-quad cube, whose
+ * rotations move no fluid at the panel centroids (zero right-hand sides). */
+static void test_stray_vertices_and_zero_rhs(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_mesh e = pfamt_ellipsoid(3, 2, 1, 0, 16, 10), m, c = pfamt_cube(1, 1.0);
+  pfam_panel_options o = pfam_panel_defaults(), os;
+  pfam_panel_result a, b, r;
+  int i, j;
+  (void)state;
+  o.tolerance = 1e-13;
+  os = o;
+  os.symmetry = 1;
+  a = solve(&e, zero, &o);
+  assert_status(pfam_mesh_alloc(e.nv + 3, e.nf, &m), PFAM_OK);
+  memcpy(m.v + 3, e.v, e.nv * sizeof *m.v);
+  for (i = 0; i < 3; ++i) /* far off, and asymmetric */
+    for (j = 0; j < 3; ++j)
+      m.v[i][j] = 1e3 * (i + 1) + j;
+  for (i = 0; i < (int)e.nf; ++i)
+    for (j = 0; j < 4; ++j)
+      m.f[i][j] = e.f[i][j] < 0 ? -1 : e.f[i][j] + 3;
+  b = solve(&m, zero, &os);
+  assert_mat6(&b.A, &a.A, 1e-10);
+  b = solve(&m, zero, &o);
+  assert_mat6(&b.A, &a.A, 1e-12);
+  r = solve(&c, zero, &o);
+  for (i = 3; i < 6; ++i)
+    assert_true(r.A.m[i][i] == 0.0);
+  assert_true(r.A.m[0][0] > 0.9); /* 0.948: one panel a side is coarse */
+  pfam_mesh_free(&e);
+  pfam_mesh_free(&m);
+  pfam_mesh_free(&c);
+}
+
 /* GMRES that runs out of iterations says so, and leaves the result alone. */
 static void test_not_converged(void **state)
 {
@@ -576,15 +646,45 @@ static void test_solve_bad_input(void **state)
   assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_EMESH);
   m.nf += 2;
   assert_untouched(&r);
+  o = pfam_panel_defaults();
+  o.exact_diameters = PFAMT_NAN;
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why, "exact_diameters"));
+  o = pfam_panel_defaults();
+  o.tolerance = PFAMT_INF;
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why, "tolerance"));
+  {
+    pfam_mesh none = m;
+    none.v = NULL;
+    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, why), PFAM_EINVAL);
+    assert_non_null(strstr(why, "no vertex array"));
+    none = m;
+    none.f = NULL;
+    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, why), PFAM_EINVAL);
+    assert_non_null(strstr(why, "no face array"));
+  }
+  assert_untouched(&r);
   /* the generators' own arguments */
   {
-    const double ax[3] = {1, 1, 1}, bad[3] = {1, -1, 1};
+    const double ax[3] = {1, 1, 1}, bad[3] = {1, -1, 1}, nan_ax[3] = {1, PFAMT_NAN, 1};
+    const pfam_canopy ok = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_canopy thick = pfam_canopy_make(0.1, 1.0, 0.15, 0.0, 0.0); /* span below t */
     pfam_mesh e;
+    pfamt_fill(&e, sizeof e);
     assert_status(pfam_mesh_ellipsoid(ax, 3, 8, 4, &e), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(NULL, 0, 8, 4, &e), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 4, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(nan_ax, 0, 8, 4, &e), PFAM_ENONFINITE);
     assert_status(pfam_mesh_ellipsoid(bad, 0, 8, 4, &e), PFAM_EDOM);
     assert_status(pfam_mesh_ellipsoid(ax, 0, 7, 4, &e), PFAM_EDOM);
     assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 1, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_canopy(&ok, 16, 12, 2, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_canopy(&thick, 16, 12, 2, &e), PFAM_EDOM);
     assert_status(pfam_mesh_alloc(0, 4, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, (size_t)1 << 29, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, 4, NULL), PFAM_EINVAL);
+    assert_untouched(&e);
   }
   pfam_mesh_free(&m);
   pfam_mesh_free(&shifted);
@@ -606,6 +706,8 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_symmetry_checks),
       cmocka_unit_test(test_sphere_is_psd),
       cmocka_unit_test(test_not_converged),
+      cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_stray_vertices_and_zero_rhs),
       cmocka_unit_test(test_richardson),
       cmocka_unit_test(test_solve_bad_input),
   };

@@ -1,16 +1,21 @@
 /*
- * test_panel_alloc.c: every allocation of the panel module can fail, and
- * each failure gives PFAM_ENOMEM with a reason, leaks nothing and leaves
- * the outputs untouched.
+ * test_panel_internal.c: the panel module from the inside.
  *
- * This executable links the module's objects with -Wl,--wrap=malloc,...
- * (as test_noalloc does for the core), so that the k-th allocation call the
- * module makes can be made to fail. Each operation is run once to count its
- * calls, then once for each k with the k-th call failing. (Allocations made
- * inside the C library, by fopen or qsort, are not the module's and are not
- * wrapped.) The internal positive-semi-definiteness test of the result is
- * checked here too, since no valid mesh reaches its refusal.
+ * - Every allocation of the module can fail, and each failure gives
+ *   PFAM_ENOMEM with a reason, leaks nothing and leaves the outputs
+ *   untouched. This executable links the module's objects with
+ *   -Wl,--wrap=malloc,... (as test_noalloc does for the core), so that the
+ *   k-th allocation call the module makes can be made to fail. Each
+ *   operation is run once to count its calls, then once for each k with the
+ *   k-th call failing. (Allocations made inside the C library, by fopen or
+ *   qsort, are not the module's and are not wrapped; newlocale, which the
+ *   OBJ reader and writer call, is.)
+ * - The internal pieces that no valid mesh drives to every branch: the
+ *   positive-semi-definiteness test of the result, the triangle-pair test
+ *   of the crossing check, the influence integrals on an edge's line, and
+ *   the LU solver's pivoting and singular systems.
  */
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,7 +33,17 @@ void *__wrap_calloc(size_t n, size_t m);
 void *__wrap_realloc(void *p, size_t n);
 void __wrap_free(void *p);
 
+locale_t __real_newlocale(int mask, const char *name, locale_t base);
+locale_t __wrap_newlocale(int mask, const char *name, locale_t base);
+
 static long calls, fail_at = -1, live;
+
+locale_t __wrap_newlocale(int mask, const char *name, locale_t base)
+{
+  if (++calls == fail_at)
+    return (locale_t)0;
+  return __real_newlocale(mask, name, base);
+}
 
 void *__wrap_malloc(size_t n)
 {
@@ -87,13 +102,26 @@ static pfam_status run_check(const op *o, void *out, char *why)
   return pfam_mesh_check(o->mesh, why);
 }
 
-static const char obj_text[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
-                               "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4 \nf 1 2 3 4 1 2\n";
+/* A tetrahedron, 60 more faces, and a fan of 6 triangles across the
+ * growth of the face array at 64 */
+static char obj_text[4096];
+static size_t obj_len;
+
+static void make_obj_text(void)
+{
+  char *p = obj_text;
+  int k;
+  p += sprintf(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
+  for (k = 0; k < 58; ++k)
+    p += sprintf(p, "f 1 3 2\n");
+  p += sprintf(p, "f 1 2 3 4 1 2 3 4\n");
+  obj_len = (size_t)(p - obj_text);
+}
 
 static pfam_status run_parse(const op *o, void *out, char *why)
 {
   (void)o;
-  return pfam_mesh_parse_obj(obj_text, sizeof obj_text - 1, (pfam_mesh *)out, why);
+  return pfam_mesh_parse_obj(obj_text, obj_len, (pfam_mesh *)out, why);
 }
 
 static pfam_status run_read(const op *o, void *out, char *why)
@@ -180,6 +208,7 @@ static void test_every_allocation_fails(void **state)
   (void)state;
   pfamt_affine(&moved, 1.0, apart);
   two = pfamt_merge(&sphere, &moved);
+  make_obj_text();
   snprintf(path, sizeof path, "%s/alloc.obj", scratch);
   f = fopen(path, "wb");
   assert_non_null(f);
@@ -265,11 +294,135 @@ static void test_psd_bound(void **state)
   assert_status(pfami_check_psd(&A, 100, 1e-10, why), PFAM_ENOTSPD);
 }
 
+static int meet(const double s[3][3], const long is[3], const double t[3][3], const long it[3])
+{
+  const double *ps[3] = {s[0], s[1], s[2]}, *pt[3] = {t[0], t[1], t[2]};
+  const int a = pfami_triangles_meet(ps, is, pt, it), b = pfami_triangles_meet(pt, it, ps, is);
+  assert_int_equal(a, b); /* symmetric in its arguments */
+  return a;
+}
+
+/* The triangle-pair test of the crossing check, case by case. */
+static void test_triangles_meet(void **state)
+{
+  static const double base[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  static const long i0[3] = {0, 1, 2}, i1[3] = {3, 4, 5};
+  (void)state;
+  /* a triangle piercing the base, and one just above it */
+  {
+    const double pierce[3][3] = {{0.2, 0.2, -1}, {0.3, 0.2, 1}, {0.2, 0.3, 1}};
+    const double above[3][3] = {{0.2, 0.2, 1e-6}, {0.3, 0.2, 1}, {0.2, 0.3, 1}};
+    const double far[3][3] = {{5, 5, -1}, {6, 5, 1}, {5, 6, 1}};
+    assert_int_equal(meet(base, i0, pierce, i1), 1);
+    assert_int_equal(meet(base, i0, above, i1), 0);
+    assert_int_equal(meet(base, i0, far, i1), 0);
+  }
+  /* touching: a vertex on the base's face counts as contact */
+  {
+    const double touch[3][3] = {{0.2, 0.2, 0}, {0.3, 0.2, 1}, {0.2, 0.3, 1}};
+    assert_int_equal(meet(base, i0, touch, i1), 1);
+  }
+  /* in one plane: identical (centroid inside), one vertex strictly inside,
+   * and a cross of two slivers whose vertices and centroids lie outside
+   * each other (only the edges cross); apart in the plane */
+  {
+    const double inner[3][3] = {{0.1, 0.1, 0}, {2, 0, 0}, {0, 2, 0}};
+    const double s1[3][3] = {{-1, 0, 0}, {1, 0.1, 0}, {1, -0.1, 0}};
+    const double s2[3][3] = {{0.5, -1, 0}, {0.6, 1, 0}, {0.4, 1, 0}};
+    const double apart[3][3] = {{2, 2, 0}, {3, 2, 0}, {2, 3, 0}};
+    assert_int_equal(meet(base, i0, base, i1), 1);
+    assert_int_equal(meet(base, i0, inner, i1), 1);
+    assert_int_equal(meet(s1, i0, s2, i1), 1);
+    assert_int_equal(meet(base, i0, apart, i1), 0);
+  }
+  /* sharing a vertex: coplanar fan neighbours do not meet, a fold does; a
+   * triangle through the other away from the shared vertex does */
+  {
+    const long share[3] = {0, 6, 7};
+    const double fan[3][3] = {{0, 0, 0}, {0, 1, 0}, {-1, 1, 0}};
+    const double fold[3][3] = {{0, 0, 0}, {0.6, 0.3, 0}, {0.3, 0.6, 0}};
+    const double through[3][3] = {{0, 0, 0}, {0.4, 0.4, -1}, {0.4, 0.4, 1}};
+    const double out[3][3] = {{0, 0, 0}, {-0.4, -0.4, -1}, {-0.4, -0.4, 1}};
+    assert_int_equal(meet(base, i0, fan, share), 0);
+    assert_int_equal(meet(base, i0, fold, share), 1);
+    assert_int_equal(meet(base, i0, through, share), 1);
+    assert_int_equal(meet(base, i0, out, share), 0);
+  }
+  /* sharing an edge: never tested, whatever the geometry */
+  {
+    const long edge[3] = {0, 1, 9};
+    const double flap[3][3] = {{0, 0, 0}, {1, 0, 0}, {0.2, 0.5, 0}}; /* folded onto it */
+    assert_int_equal(meet(base, i0, flap, edge), 0);
+  }
+}
+
+/* The influence integrals of a panel at points on the line of one of its
+ * edges (an edge's own terms vanish there) are the limits from off it. */
+static void test_influence_on_edge_line(void **state)
+{
+  pfam_mesh m = pfamt_cube(1, 2.0);
+  pfami_panel p;
+  double S0, D0, S1, D1;
+  int k;
+  (void)state;
+  pfami_panel_make(&m, 0, &p);
+  for (k = 0; k < p.nv; ++k) {
+    /* beyond the end of edge k, on its line, at height 0 and 0.3 */
+    const int n = (k + 1) % p.nv;
+    int h;
+    for (h = 0; h < 2; ++h) {
+      double x[3], y[3];
+      int j;
+      for (j = 0; j < 3; ++j) {
+        x[j] = p.v[n][j] + 0.7 * (p.v[n][j] - p.v[k][j]) + 0.3 * h * p.n[j];
+        y[j] = x[j] + 1e-9 * p.u[k][j];
+      }
+      pfami_panel_influence(&p, x, &S0, &D0);
+      pfami_panel_influence(&p, y, &S1, &D1);
+      assert_rel(S0, S1, 1e-8);
+      assert_abs(D0, D1, 1e-8);
+      assert_true(S0 > 0.0 && isfinite(D0));
+    }
+  }
+  pfam_mesh_free(&m);
+}
+
+/* LU against known solutions: a system that needs row exchanges, and a
+ * singular one, which is a mesh that bounds no body. */
+static void test_lu(void **state)
+{
+  pfam_panel_options o = pfam_panel_defaults();
+  pfami_arena ar = {0, 0};
+  /* rows chosen so that partial pivoting swaps them; x = (1, 2, 3) */
+  double M[9] = {1e-3, 1, 2, 4, 1, 0, 2, 5, 1}, B[3], X[3];
+  const double x[3] = {1, 2, 3};
+  char why[PFAM_WHY_LEN] = "";
+  int iters = 0, i;
+  (void)state;
+  o.solver = PFAM_PANEL_LU;
+  for (i = 0; i < 3; ++i)
+    B[i] = M[3 * i] * x[0] + M[3 * i + 1] * x[1] + M[3 * i + 2] * x[2];
+  assert_status(pfami_linsolve(&ar, M, 3, 1, B, X, &o, &iters, why), PFAM_OK);
+  for (i = 0; i < 3; ++i)
+    assert_rel(X[i], x[i], TOL_256EPS);
+  assert_int_equal(ar.bytes, 0); /* everything given back */
+  {
+    double S[9] = {1, 2, 3, 2, 4, 6, 1, 1, 1}, b[3] = {1, 2, 3}, y[3];
+    assert_status(pfami_linsolve(&ar, S, 3, 1, b, y, &o, &iters, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "singular"));
+    assert_int_equal(ar.bytes, 0);
+  }
+  assert_int_equal(iters, 0);
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_every_allocation_fails),
       cmocka_unit_test(test_psd_bound),
+      cmocka_unit_test(test_triangles_meet),
+      cmocka_unit_test(test_influence_on_edge_line),
+      cmocka_unit_test(test_lu),
   };
   if (argc > 1)
     scratch = argv[1];
