@@ -74,16 +74,16 @@ static FILE *temp_beside(const char *path, char **name, int *err)
     return NULL;
   }
   clock_gettime(CLOCK_REALTIME, &ts);
-  x = (uint64_t)getpid() << 32 ^ (uint64_t)ts.tv_sec ^ (uint64_t)ts.tv_nsec << 20 ^
+  x = ((uint64_t)getpid() << 32) ^ (uint64_t)ts.tv_sec ^ ((uint64_t)ts.tv_nsec << 20) ^
       (uint64_t)(uintptr_t)s ^ ++counter;
   memcpy(s, path, len);
   memcpy(s + len, ".tmp-", 5);
   for (tries = 0; tries < 100; ++tries) {
     FILE *f;
     int fd, k;
-    x = x * 6364136223846793005u + 1442695040888963407u; /* Knuth's MMIX LCG */
+    x = x * 6364136223846793005U + 1442695040888963407U; /* Knuth's MMIX LCG */
     for (k = 0; k < 6; ++k)
-      s[len + 5 + (size_t)k] = digits[(x >> (16 + 7 * k)) % 62u];
+      s[len + 5 + (size_t)k] = digits[(x >> (16 + 7 * k)) % 62U];
     s[cap - 1] = '\0';
     fd = open(s, O_WRONLY | O_CREAT | O_EXCL, 0666);
     if (fd < 0) {

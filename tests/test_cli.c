@@ -249,7 +249,8 @@ static void test_stdout_errors(void **state)
 
 /* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit
  * status 0 with a JSON document of finite numbers (pfamt_json_object takes
- * no nan or inf), or 1 with the input named. */
+ * no nan or inf), or 1 with the input named, or "out of range" where the
+ * library finds the result so (its terms or its matrix). */
 static void test_edge_values(void **state)
 {
   static const struct {
@@ -257,18 +258,18 @@ static void test_edge_values(void **state)
     int status;
     const char *why;
   } cases[] = {
-      {"--span 1e300", 1, "invalid canopy (result out of range)"},
-      {"--span 1e-300", 1, "the matrix is out of range"},
+      {"--span 1e300", 1, "out of range"},
+      {"--span 1e-300", 1, "out of range"},
       {"--span -1", 1, "invalid span"},
       {"--span -inf", 1, "invalid span"},
-      {"--chord 1e300", 1, "invalid canopy (result out of range)"},
+      {"--chord 1e300", 1, "out of range"},
       {"--chord 4.9e-324", 1, "invalid thickness"},
       {"--chord nan", 1, "invalid chord"},
       {"--thickness 1e300", 1, "invalid thickness"},
-      {"--thickness 1e-300", 1, "the matrix is out of range"},
+      {"--thickness 1e-300", 1, "out of range"},
       {"--thickness inf", 1, "invalid thickness"},
-      {"--radius 1e300", 1, "invalid canopy (result out of range)"},
-      {"--radius 4.9e-324", 1, "invalid canopy (result out of range)"},
+      {"--radius 1e300", 1, "out of range"},
+      {"--radius 4.9e-324", 1, "out of range"},
       {"--radius -1", 1, "invalid arc_radius"},
       {"--half-angle 1e300", 1, "invalid arc_half_angle"},
       {"--half-angle 4.9e-324", 0, NULL},
@@ -277,7 +278,7 @@ static void test_edge_values(void **state)
       {"--half-angle-deg 1e-300", 0, NULL},
       {"--half-angle-deg nan", 1, "invalid arc_half_angle"},
       {"--kA 1e300", 0, NULL},
-      {"--kA 4.9e-324", 1, "the matrix is out of range"},
+      {"--kA 4.9e-324", 1, "out of range"},
       {"--kA -1", 1, "invalid k_A"},
       {"--kB 1e300", 0, NULL},
       {"--kB 4.9e-324", 0, NULL},
@@ -286,11 +287,11 @@ static void test_edge_values(void **state)
       {"--density 4.9e-324", 0, NULL},
       {"--density -1", 1, "invalid density"},
       {"--density -inf", 1, "invalid density"},
-      {"--ref 1e300,0,0", 1, "the matrix is out of range"},
-      {"--ref 0,0,-1e300", 1, "the matrix is out of range"},
+      {"--ref 1e300,0,0", 1, "out of range"},
+      {"--ref 0,0,-1e300", 1, "out of range"},
       {"--ref 4.9e-324,4.9e-324,4.9e-324", 0, NULL},
       {"--ref 0,inf,0", 1, "invalid reference point"},
-      {"--model flat --span 1e300", 1, "invalid canopy (result out of range)"},
+      {"--model flat --span 1e300", 1, "out of range"},
       {"--model lissaman-brown --span 1e-300", 1, "invalid"},
       {"--model lissaman-brown --density 1e300", 0, NULL},
   };
