@@ -1,11 +1,11 @@
 /*
- * panel_influence.c: exact source and doublet integrals over a flat polygon.
+ * influence.c: exact source and doublet integrals over a flat polygon.
  *
  * References: J. L. Hess and A. M. O. Smith, "Calculation of potential flow
  * about arbitrary bodies", Prog. Aerospace Sci. 8, 1967; J. N. Newman,
  * "Distributions of sources and normal dipoles over a quadrilateral panel",
- * J. Eng. Math. 20, 1986. The edge-by-edge form is that of
- * ../shared/reference/potential-flow.md, sec. 2.
+ * J. Eng. Math. 20, 1986. The edge-by-edge form below is written out in
+ * docs/panel.md ("Integrals").
  */
 #include "panel_internal.h"
 

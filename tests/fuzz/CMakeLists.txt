@@ -14,6 +14,7 @@ if(PFAM_BUILD_PANEL)
   add_executable(fuzz_obj fuzz_obj.c $<TARGET_OBJECTS:pfam_core_objects>
                  $<TARGET_OBJECTS:pfam_panel_objects>)
   list(APPEND _pfam_fuzzers fuzz_obj)
+  target_compile_definitions(fuzz_obj PRIVATE _POSIX_C_SOURCE=200809L) # open_memstream
 endif()
 foreach(t IN LISTS _pfam_fuzzers)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/include)

@@ -1,8 +1,7 @@
 /*
- * pfam-panel-validate: the accuracy and cost of the panel module at the
- * resolutions the issue names (about 2000 and 8000 panels), which are too
- * slow for CI. Prints Markdown tables (docs/validation.md) and exits 1 if any
- * target is missed.
+ * pfam-panel-validate: the accuracy and cost of the panel module at about
+ * 2000 and 8000 panels, which is too slow for CI. Prints the Markdown tables
+ * of docs/validation.md and exits 1 if any target is missed.
  *
  * usage: pfam-panel-validate [--quick] [--fig6 CSV SVG]
  *   --quick  skip the 8000-panel runs (for a first look; the 8000-panel and
