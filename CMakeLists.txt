@@ -26,6 +26,7 @@ option(PFAM_BUILD_BENCHMARKS "Build the benchmark programs" ${PFAM_TOP_LEVEL})
 option(PFAM_WARNINGS_AS_ERRORS "Turn compiler warnings into errors" OFF)
 option(PFAM_INSTALL "Generate the install target" ${PFAM_TOP_LEVEL})
 option(PFAM_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
+option(PFAM_SANITIZE "Build everything with AddressSanitizer and UBSan (gcc or clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -34,6 +35,11 @@ if(PFAM_TOP_LEVEL)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
   endif()
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+endif()
+
+if(PFAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The strict warning set of the project; applied to our own targets only and

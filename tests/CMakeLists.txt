@@ -50,10 +50,12 @@ endif()
 if(TARGET parafoil_am_panel)
   add_library(pfam_testmesh STATIC mesh_support.c)
   target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport PRIVATE pfam_warnings)
+  # ctest names start with "panel" so that `ctest -R panel` runs them all
   foreach(topic panel mesh_check obj)
     add_executable(test_${topic} test_${topic}.c)
     target_link_libraries(test_${topic} PRIVATE pfam_testmesh pfam_warnings)
-    add_test(NAME ${topic} COMMAND test_${topic} ${CMAKE_CURRENT_BINARY_DIR})
+    string(REGEX REPLACE "^panel_panel$" "panel" _name "panel_${topic}")
+    add_test(NAME ${_name} COMMAND test_${topic} ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
   # POSIX: fork, pipes, FIFOs and resource limits, for the reader and writer
   target_compile_definitions(test_obj PRIVATE _POSIX_C_SOURCE=200809L)
@@ -115,7 +117,8 @@ endif()
 # No allocation calls and no writable data, read from the object code.
 # Sanitizer and coverage instrumentation add data of their own, so
 # instrumented builds skip this check (the plain builds run it).
-if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
+if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
+   AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
   add_test(NAME symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
            -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
 endif()
