@@ -121,8 +121,9 @@ static void agm_KE(double e, double *K, double *E)
   *E = *K * (1.0 - sum);
 }
 
-/* The thin elliptic disk (c -> 0) against its closed forms (the issue's
- * formulas with K, E of modulus e), and the circle: 8 r^3/3, 16 r^5/45. */
+/* The thin elliptic disk (c -> 0) against its closed forms with K, E of
+ * modulus e (docs/validation.md, "The exact ellipsoid"), and the circle:
+ * 8 r^3/3, 16 r^5/45. */
 static void test_thin_disk(void **state)
 {
   const double a = 2.0, b = 1.0, e2 = 1.0 - b * b / (a * a), e = sqrt(e2), t = 1e-9;
@@ -165,6 +166,136 @@ static void test_thin_precision(void **state)
         assert_rel(dev / prev[k], 0.1, 0.01);
       prev[k] = dev;
     }
+  }
+}
+
+/*
+ * Between the sphere and the thin disk: oblate spheroids and triaxial
+ * ellipsoids. Reference: Lamb's coefficients alpha0, beta0, gamma0 as
+ * integrals, by 40-digit quadrature (mpmath), put into Lamb's formulas for
+ * the six terms without any of the library's rearrangements; 17 digits
+ * quoted. The library agrees to 3 eps; tolerance 16 eps.
+ */
+static void test_oblate_and_triaxial(void **state)
+{
+  static const struct {
+    double a, b, c, want[6];
+  } ref[] = {
+      {1.0, 1.0, 0.5, {0.6483952523583104, 0.6483952523583104, 2.3353772201132486,
+                       0.17727898981607228, 0.17727898981607228, 0.0}},
+      {1.0, 1.0, 0.2, {0.11941504131050921, 0.11941504131050921, 2.5197731270494916,
+                       0.312444118881301, 0.312444118881301, 0.0}},
+      {1.0, 1.0, 0.05, {8.0265129171142583e-3, 8.0265129171142583e-3, 2.6277812015384046,
+                        0.34964252563051477, 0.34964252563051477, 0.0}},
+      {3.0, 2.0, 1.0, {4.6560012697568818, 9.1619709065627375, 34.218917658492723,
+                       9.6325576313697077, 35.599830507687977, 3.9141914749957226}},
+      {1.5, 0.5, 0.075, {5.8554150882034403e-3, 0.032445620407307453, 1.3861556518968882,
+                         0.036332507706806708, 0.53112907846846503, 0.010377563393564882}},
+      {1.0, 0.6, 0.3, {0.12169062320458094, 0.28461168087923038, 1.0716242207454605,
+                       0.026635117493891191, 0.13268682815338154, 0.018282828209694667}},
+  };
+  size_t n;
+  int k;
+  (void)state;
+  for (n = 0; n < sizeof ref / sizeof ref[0]; ++n) {
+    const pfam_mat6 A = ell(ref[n].a, ref[n].b, ref[n].c, 1.0);
+    for (k = 0; k < 6; ++k) {
+      if (ref[n].want[k] == 0.0)
+        assert_true(A.m[k][k] == 0.0);
+      else
+        assert_rel(A.m[k][k], ref[n].want[k], TOL_16EPS);
+    }
+  }
+}
+
+/*
+ * Thin disks down to axis ratios of 1e-300, where the squares of the
+ * semi-axes span 1e-600 and a square of the thickness underflows from 1e-154
+ * on (it once gave m33 5.6e-6 off at 1e-160). References: the thin-disk
+ * closed forms with K, E of modulus e (as in test_thin_disk), whose relative
+ * corrections, O(t/a), are below 1e-20; for the edgewise masses and I_z, the
+ * leading terms alpha0 = 2 b t (K - E)/(a^2 e^2), alpha0 + beta0 = 2 t E/b
+ * (from m33), m = c_i V/2 and I_z = (V/10)(a^2 - b^2)(beta0 - alpha0). A
+ * density of 2^1020 keeps the masses, which fall as t^2, from underflowing
+ * below t = 1e-140 (they are compared with the references for the density
+ * folded into t^2). Tolerance 16 eps; 256 eps for I_z, whose reference is a
+ * difference of two closed forms.
+ */
+static void test_thin_disk_extreme(void **state)
+{
+  const double axes[2][2] = {{1.0, 1.0}, {1.0, 0.5}};
+  int q, n, k;
+  (void)state;
+  for (q = 0; q < 2; ++q) {
+    const double a = axes[q][0], b = axes[q][1], e2 = 1.0 - b * b / (a * a);
+    double K, E, kme;
+    agm_KE(sqrt(e2), &K, &E);
+    kme = e2 > 0.0 ? (K - E) / e2 : PI / 4.0; /* (K - E)/e^2 -> pi/4 for the circle */
+    for (n = 20; n <= 300; n += 20) {
+      const double t = a * pow(10.0, -n), rho = n > 140 ? ldexp(1.0, 1020) : 1.0;
+      const double ts = t * (n > 140 ? ldexp(1.0, 510) : 1.0); /* rho t^2 = ts^2 */
+      const double al = 2.0 * b * ts * kme / (a * a), be = 2.0 * ts * E / b - al;
+      const double V = 4.0 / 3.0 * PI * a * b * ts;
+      double want[6], got[6];
+      const double s[3] = {a, b, t};
+      pfam_mat6 A;
+      assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+      want[0] = al * V / 2.0;
+      want[1] = be * V / 2.0;
+      want[2] = 4.0 / 3.0 * PI * a * b * b / E;
+      want[3] = e2 > 0.0 ? 4.0 / 15.0 * PI * a * pow(b, 4) * e2 / ((1 + e2) * E - (1 - e2) * K)
+                         : 16.0 / 45.0;
+      want[4] = e2 > 0.0
+                    ? 4.0 / 15.0 * PI * pow(a, 3) * b * b * e2 / ((2 * e2 - 1) * E + (1 - e2) * K)
+                    : 16.0 / 45.0;
+      want[5] = V / 10.0 * (a * a - b * b) * (be - al);
+      for (k = 0; k < 6; ++k)
+        got[k] = k == 2 || k == 3 || k == 4 ? A.m[k][k] / rho : A.m[k][k];
+      for (k = 0; k < 5; ++k)
+        assert_rel(got[k], want[k], TOL_16EPS);
+      if (q == 0)
+        assert_true(got[5] == 0.0); /* the circle: no fluid moves in-plane */
+      else
+        assert_rel(got[5], want[5], TOL_256EPS);
+    }
+  }
+}
+
+/*
+ * A needle (prolate spheroid b = c = 1e-30, 1e-60 of a): the squares span
+ * 1e-120 there. Reference: Lamb's closed form for the prolate spheroid,
+ * alpha0 = 2 (1 - e^2)/e^3 (artanh e - e), beta0 = gamma0 = 1 - alpha0/2,
+ * evaluated with 400 digits (mpmath); 17 digits quoted. Tolerance 16 eps.
+ * Needles thinner than 2^-760 are refused: no density gives them a nonzero
+ * m11 and a finite I22 together (src/ellipsoid.c).
+ */
+static void test_needle(void **state)
+{
+  static const struct {
+    double r, m11, m22, I22;
+  } ref[] = {
+      {1e-30, 2.8806603441223700e-118, 4.1887902047863910e-60, 8.3775804095727820e-61},
+      {1e-60, 5.7741741090885560e-238, 4.1887902047863910e-120, 8.3775804095727820e-121},
+  };
+  size_t n;
+  (void)state;
+  for (n = 0; n < 2; ++n) {
+    const pfam_mat6 A = ell(1.0, ref[n].r, ref[n].r, 1.0);
+    assert_rel(A.m[0][0], ref[n].m11, TOL_16EPS);
+    assert_rel(A.m[1][1], ref[n].m22, TOL_16EPS);
+    assert_rel(A.m[2][2], ref[n].m22, TOL_16EPS);
+    assert_true(A.m[3][3] == 0.0);
+    assert_rel(A.m[4][4], ref[n].I22, TOL_16EPS);
+    assert_rel(A.m[5][5], ref[n].I22, TOL_16EPS);
+  }
+  {
+    const double thin[3] = {1.0, ldexp(1.0, -770), ldexp(1.0, -771)};
+    const double flat_thin[3] = {1.0, 1.0, 1e-320}; /* m11 ~ 3e-640 rho */
+    pfam_mat6 A;
+    pfamt_fill(&A, sizeof A);
+    assert_status(pfam_ellipsoid_matrix(thin, ldexp(1.0, 1020), &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(flat_thin, ldexp(1.0, 1020), &A), PFAM_EDOM);
+    assert_untouched(&A);
   }
 }
 
@@ -255,6 +386,8 @@ int main(void)
       cmocka_unit_test(test_prolate_spheroids), cmocka_unit_test(test_thin_disk),
       cmocka_unit_test(test_thin_precision),  cmocka_unit_test(test_paper_kB),
       cmocka_unit_test(test_properties),      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_oblate_and_triaxial), cmocka_unit_test(test_thin_disk_extreme),
+      cmocka_unit_test(test_needle),
   };
   return cmocka_run_group_tests_name("ellipsoid", tests, NULL, NULL);
 }
