@@ -61,6 +61,31 @@ static void test_field_names(void **state)
   }
 }
 
+/* The field of a non-finite member, for every member (the long names too). */
+static void test_nonfinite_field_names(void **state)
+{
+  static const char *const names[7] = {"span", "chord", "thickness", "arc_radius",
+                                       "arc_half_angle", "k_A", "k_B"};
+  int i;
+  (void)state;
+  for (i = 0; i < 7; ++i) {
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    double *m[7];
+    const char *field = NULL;
+    m[0] = &c.span;
+    m[1] = &c.chord;
+    m[2] = &c.thickness;
+    m[3] = &c.arc_radius;
+    m[4] = &c.arc_half_angle;
+    m[5] = &c.k_A;
+    m[6] = &c.k_B;
+    *m[i] = i % 2 ? -PFAMT_INF : PFAMT_NAN;
+    assert_status(pfam_canopy_check(&c, &field), PFAM_ENONFINITE);
+    assert_non_null(field);
+    assert_string_equal(field, names[i]);
+  }
+}
+
 /* Precedence: EINVAL before ENONFINITE before EDOM. */
 static void test_precedence(void **state)
 {
@@ -80,6 +105,7 @@ int main(void)
       cmocka_unit_test(test_make),
       cmocka_unit_test(test_field_names),
       cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_nonfinite_field_names),
   };
   return cmocka_run_group_tests_name("canopy", tests, NULL, NULL);
 }

@@ -62,6 +62,28 @@ static void test_aliasing(void **state)
   assert_true(want_pc == 1.5 && want_rc == 0.25);
 }
 
+/* The matrix followed by NaNs: only A_c11, A_c15, A_c22, A_c24 and the
+ * finiteness scan read it, all within bounds. */
+static void test_bounds(void **state)
+{
+  struct {
+    pfam_mat6 A;
+    double after[8];
+  } in;
+  double pc, rc;
+  int i;
+  (void)state;
+  memset(&in.A, 0, sizeof in.A);
+  in.A.m[0][0] = 2.0;
+  in.A.m[0][4] = -3.0;
+  in.A.m[1][1] = 4.0;
+  in.A.m[1][3] = 1.0;
+  for (i = 0; i < 8; ++i)
+    in.after[i] = PFAMT_NAN;
+  assert_status(pfam_centres(&in.A, &pc, &rc), PFAM_OK);
+  assert_true(pc == 1.5 && rc == 0.25);
+}
+
 static void test_bad_input(void **state)
 {
   const double zero[3] = {0, 0, 0};
@@ -117,6 +139,7 @@ int main(void)
       cmocka_unit_test(test_recover),
       cmocka_unit_test(test_flat),
       cmocka_unit_test(test_aliasing),
+      cmocka_unit_test(test_bounds),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("centres", tests, NULL, NULL);

@@ -545,6 +545,206 @@ static void test_bad_input(void **state)
   assert_untouched(&b);
 }
 
+/* 6x6 Gaussian elimination with partial pivoting: an independent solve. */
+static void gauss6(double M[6][7], double x[6])
+{
+  int i, j, k;
+  for (k = 0; k < 6; ++k) {
+    int p = k;
+    for (i = k + 1; i < 6; ++i)
+      if (fabs(M[i][k]) > fabs(M[p][k]))
+        p = i;
+    for (j = 0; j < 7; ++j) {
+      const double t = M[k][j];
+      M[k][j] = M[p][j];
+      M[p][j] = t;
+    }
+    for (i = k + 1; i < 6; ++i) {
+      const double f = M[i][k] / M[k][k];
+      for (j = k; j < 7; ++j)
+        M[i][j] -= f * M[k][j];
+    }
+  }
+  for (i = 5; i >= 0; --i) {
+    double t = M[i][6];
+    for (j = i + 1; j < 6; ++j)
+      t -= M[i][j] * x[j];
+    x[i] = t / M[i][i];
+  }
+}
+
+/*
+ * Matrices asymmetric within PFAM_SYMMETRY_RTOL (0.9e-12 of the largest
+ * diagonal entry, in several entries of each): the inertia on the left of
+ * Eq. 69 is the symmetric part of the sum, (A + A^T)/2, and the momenta on
+ * the right are A [v; w] with A as given (dynamics.h). Reference: that
+ * system built here from pfam_nonlinear and solved by Gaussian elimination.
+ * Tolerance 1e-14 relative to the largest component; a solver that used one
+ * triangle only would be off by about 1e-13.
+ */
+static void test_near_symmetric_pair(void **state)
+{
+  sys s;
+  const double v[3] = {9.0, 1.2, 2.5}, w[3] = {0.3, -0.2, 0.5}, wind[3] = {-2.0, 3.0, 0.5};
+  const double f[3] = {5.0, -3.0, 110.0}, g[3] = {1.5, -8.0, 0.7};
+  pfam_mat6 R, A;
+  double M[6][7], x[6], dv[3], dw[3], u[3], fr[3], gr[3], fa[3], ga[3], c[3], big = 0.0;
+  double tr = 0.0, ta = 0.0;
+  int i, j, fl;
+  (void)state;
+  make_sys(&s);
+  R = s.A_R;
+  A = s.A_a;
+  for (i = 0; i < 6; ++i) {
+    tr = fmax(tr, R.m[i][i]);
+    ta = fmax(ta, A.m[i][i]);
+  }
+  R.m[0][4] += 0.9e-12 * tr;
+  R.m[5][1] -= 0.9e-12 * tr;
+  R.m[2][3] += 0.7e-12 * tr;
+  A.m[1][3] += 0.9e-12 * ta;
+  A.m[4][0] -= 0.9e-12 * ta;
+  A.m[0][1] += 0.8e-12 * ta;
+  A.m[2][0] -= 0.8e-12 * ta;
+  for (fl = 0; fl < 2; ++fl) {
+    const unsigned flags = fl ? PFAM_OMIT_MUNK : 0u;
+    for (i = 0; i < 3; ++i)
+      u[i] = v[i] - wind[i];
+    assert_status(pfam_nonlinear(&R, v, w, 0u, fr, gr), PFAM_OK);
+    assert_status(pfam_nonlinear(&A, u, w, flags, fa, ga), PFAM_OK);
+    cross3(w, wind, c);
+    for (i = 0; i < 6; ++i) {
+      for (j = 0; j < 6; ++j)
+        M[i][j] = 0.5 * (R.m[i][j] + R.m[j][i]) + 0.5 * (A.m[i][j] + A.m[j][i]);
+      M[i][6] = (i < 3 ? f[i] + fr[i] + fa[i] : g[i - 3] + gr[i - 3] + ga[i - 3]) -
+                (A.m[i][0] * c[0] + A.m[i][1] * c[1] + A.m[i][2] * c[2]);
+    }
+    gauss6(M, x);
+    assert_status(pfam_accelerations(&R, &A, v, w, wind, f, g, flags, dv, dw), PFAM_OK);
+    for (i = 0; i < 6; ++i)
+      big = fmax(big, fabs(x[i]));
+    for (i = 0; i < 3; ++i) {
+      assert_abs(dv[i], x[i], 1e-14 * big);
+      assert_abs(dw[i], x[3 + i], 1e-14 * big);
+    }
+  }
+}
+
+/* Pivots of the factorization: one must exceed 16 eps S_jj (src/cholesky.h).
+ * With S = identity but for the block [[1, l], [l, l^2 + k ulp]], l = 1 +
+ * 105/256 (an exact square), the second pivot is exactly k ulp: k = 32 is
+ * 16.09 eps S_11 (accepted), k = 30 is 15.09 eps (refused). */
+static void test_pivot_threshold(void **state)
+{
+  const double l = 1.0 + 105.0 / 256.0, z[3] = {0, 0, 0}, f[3] = {1.0, 2.0, 3.0};
+  pfam_mat6 S, Z;
+  double dv[3], dw[3];
+  int i;
+  (void)state;
+  memset(&S, 0, sizeof S);
+  memset(&Z, 0, sizeof Z);
+  for (i = 0; i < 6; ++i)
+    S.m[i][i] = 1.0;
+  S.m[0][1] = S.m[1][0] = l;
+  S.m[1][1] = l * l + 32.0 * DBL_EPSILON;
+  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw), PFAM_OK);
+  /* and the solution is right: dv0 + l dv1 = 1, l dv0 + S11 dv1 = 2 */
+  assert_rel(dv[1], (2.0 - l) / (32.0 * DBL_EPSILON), 1e-3);
+  S.m[1][1] = l * l + 30.0 * DBL_EPSILON;
+  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&Z, &S, z, z, z, f, z, 0u, dv, dw), PFAM_ENOTSPD);
+}
+
+/* The Munk flag on a general (non-symmetric) matrix still changes g by
+ * exactly v x (A11 v): the omitted part is A11 v, not A21^T v or A12^T. */
+static void test_munk_flag_general(void **state)
+{
+  pfam_mat6 A;
+  const double v[3] = {9.0, 1.2, 2.5}, w[3] = {0.3, -0.2, 0.5};
+  double f0[3], g0[3], f1[3], g1[3], Av[3], vAv[3];
+  unsigned seed = 777u;
+  int i, j;
+  (void)state;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      seed = seed * 1103515245u + 12345u;
+      A.m[i][j] = (double)(seed >> 8) / 16777216.0 - 0.5;
+    }
+  assert_status(pfam_nonlinear(&A, v, w, 0u, f0, g0), PFAM_OK);
+  assert_status(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, f1, g1), PFAM_OK);
+  for (i = 0; i < 3; ++i)
+    Av[i] = A.m[i][0] * v[0] + A.m[i][1] * v[1] + A.m[i][2] * v[2];
+  cross3(v, Av, vAv);
+  for (i = 0; i < 3; ++i) {
+    assert_true(f1[i] == f0[i]);
+    assert_rel_floor(g1[i] - g0[i], vAv[i], TOL_256EPS, 10.0);
+  }
+}
+
+/* An overflow in the last component of g alone is refused too. */
+static void test_overflow_each_component(void **state)
+{
+  pfam_mat6 A;
+  const double z[3] = {0, 0, 0}, w[3] = {10.0, 0.0, 0.0};
+  double f[3], g[3];
+  int i;
+  (void)state;
+  memset(&A, 0, sizeof A);
+  for (i = 0; i < 6; ++i)
+    A.m[i][i] = 1.0;
+  A.m[4][3] = 1e307; /* h_y = 1e308, finite; g_z = -(w x h)_z = -w_x h_y = -1e309 */
+  pfamt_fill(f, sizeof f);
+  pfamt_fill(g, sizeof g);
+  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g), PFAM_EDOM);
+  assert_untouched(&f);
+  assert_untouched(&g);
+  A.m[4][3] = 1e306; /* g_z = -1e308: in range */
+  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g), PFAM_OK);
+  assert_rel(g[2], -1e308, TOL_2EPS);
+}
+
+/* Reads and writes stay within the arrays: every input vector followed by
+ * a NaN and every matrix by a row of NaNs, every output inside a guard of
+ * sentinel bytes. */
+static void test_bounds(void **state)
+{
+  sys s;
+  struct {
+    pfam_mat6 A;
+    double after[8];
+  } R, P;
+  struct {
+    double x[3], after;
+  } v = {{9.0, 1.2, 2.5}, 0.0}, w = {{0.3, -0.2, 0.5}, 0.0}, z = {{0, 0, 0}, 0.0};
+  struct {
+    unsigned char before[32];
+    double x[3];
+    unsigned char between[32];
+    double y[3];
+    unsigned char after[32];
+  } out;
+  int i;
+  (void)state;
+  make_sys(&s);
+  R.A = s.A_R;
+  P.A = s.A_a;
+  for (i = 0; i < 8; ++i)
+    R.after[i] = P.after[i] = PFAMT_NAN;
+  v.after = w.after = z.after = PFAMT_NAN;
+#define GUARDS_OK()                                                                                  assert_true(pfamt_is_sentinel(out.before, sizeof out.before) &&                                              pfamt_is_sentinel(out.between, sizeof out.between) &&                                            pfamt_is_sentinel(out.after, sizeof out.after))
+  pfamt_fill(&out, sizeof out);
+  assert_status(pfam_momentum(&P.A, v.x, w.x, out.x, out.y), PFAM_OK);
+  GUARDS_OK();
+  assert_status(pfam_nonlinear(&P.A, v.x, w.x, 0u, out.x, out.y), PFAM_OK);
+  GUARDS_OK();
+  assert_status(pfam_nonlinear(&P.A, v.x, w.x, PFAM_OMIT_MUNK, out.x, out.y), PFAM_OK);
+  GUARDS_OK();
+  assert_status(pfam_accelerations(&R.A, &P.A, v.x, w.x, z.x, z.x, z.x, 0u, out.x, out.y),
+                PFAM_OK);
+  GUARDS_OK();
+#undef GUARDS_OK
+}
+
 /* Precedence (status.h): an overflowing right-hand side is PFAM_EDOM even
  * when the matrices are also not symmetric or their sum not positive
  * definite; a non-finite input beats both; a bad flag beats everything. */
@@ -608,6 +808,11 @@ int main(void)
       cmocka_unit_test(test_momentum),
       cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_near_symmetric_pair),
+      cmocka_unit_test(test_pivot_threshold),
+      cmocka_unit_test(test_munk_flag_general),
+      cmocka_unit_test(test_overflow_each_component),
+      cmocka_unit_test(test_bounds),
   };
   return cmocka_run_group_tests_name("dynamics", tests, NULL, NULL);
 }

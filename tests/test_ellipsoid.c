@@ -56,6 +56,24 @@ static void test_carlson_rd(void **state)
   assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
   assert_status(pfam_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);
   assert_status(pfam_carlson_rd(1.0, 1.0, 1.0, NULL), PFAM_EINVAL);
+  /* Near the centre of the Taylor series (relative spread below 0.0015 at
+   * once, or after one or two duplication steps) and far from it, against
+   * R_D to 50 digits (mpmath's elliprd). The series' third- and fourth-order
+   * terms are 1e-12 to 1e-13 of the value there. Tolerance 16 eps. */
+  {
+    static const double ref[][4] = {
+        {1.0, 1.001, 1.002, 0.99790401030883837}, {1.0028, 1.0, 0.9995, 0.99961100921707282},
+        {0.9987, 1.0013, 1.0, 1.0000003621431492},  {2.0, 2.0, 2.0059, 0.35261717216811985},
+        {1.0, 1.0, 1.1, 0.91736795298779917},       {0.3, 7.0, 2.0, 0.34794174012215956},
+        {0.0, 1.0, 1.0003, 2.3553995229807111},
+    };
+    size_t n;
+    for (n = 0; n < sizeof ref / sizeof ref[0]; ++n) {
+      assert_status(pfam_carlson_rd(ref[n][0], ref[n][1], ref[n][2], &r), PFAM_OK);
+      assert_rel(r, ref[n][3], TOL_16EPS);
+    }
+    r = 7.0;
+  }
   /* a value that underflows to 0 (found by fuzz_core) */
   assert_status(pfam_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303,
                                 2.075787209226805e+301, &r),
@@ -335,6 +353,35 @@ static void test_properties(void **state)
   assert_true(A.m[0][0] < A.m[1][1] && A.m[1][1] < A.m[2][2]);
 }
 
+/* Reads and writes stay within the arrays: the semi-axes followed by a NaN,
+ * the output inside a guard of sentinel bytes. */
+static void test_bounds(void **state)
+{
+  struct {
+    double s[3], after;
+  } in = {{3.0, 2.0, 1.0}, 0.0};
+  struct {
+    unsigned char before[64];
+    pfam_mat6 A;
+    unsigned char after[64];
+  } out;
+  struct {
+    unsigned char before[16];
+    double r;
+    unsigned char after[16];
+  } rd;
+  (void)state;
+  in.after = PFAMT_NAN;
+  pfamt_fill(&out, sizeof out);
+  assert_status(pfam_ellipsoid_matrix(in.s, 1.0, &out.A), PFAM_OK);
+  assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
+  assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
+  pfamt_fill(&rd, sizeof rd);
+  assert_status(pfam_carlson_rd(1.0, 2.0, 3.0, &rd.r), PFAM_OK);
+  assert_true(pfamt_is_sentinel(rd.before, sizeof rd.before));
+  assert_true(pfamt_is_sentinel(rd.after, sizeof rd.after));
+}
+
 static void test_bad_input(void **state)
 {
   const double ok[3] = {1.0, 2.0, 3.0};
@@ -387,7 +434,7 @@ int main(void)
       cmocka_unit_test(test_thin_precision),  cmocka_unit_test(test_paper_kB),
       cmocka_unit_test(test_properties),      cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_oblate_and_triaxial), cmocka_unit_test(test_thin_disk_extreme),
-      cmocka_unit_test(test_needle),
+      cmocka_unit_test(test_needle),            cmocka_unit_test(test_bounds),
   };
   return cmocka_run_group_tests_name("ellipsoid", tests, NULL, NULL);
 }

@@ -341,6 +341,35 @@ static void test_bad_input(void **state)
   }
 }
 
+/* Reads and writes stay within the arrays: o and the terms followed by a
+ * NaN, the output inside a guard of sentinel bytes. */
+static void test_bounds(void **state)
+{
+  struct {
+    pfam_terms t;
+    double after;
+  } t;
+  struct {
+    double o[3], after;
+  } o = {{0.25, -0.6, 0.9}, 0.0};
+  struct {
+    unsigned char before[64];
+    pfam_mat6 A;
+    unsigned char after[64];
+  } out;
+  pfam_mat6 W;
+  (void)state;
+  t.t = odd_terms();
+  t.after = PFAMT_NAN;
+  o.after = PFAMT_NAN;
+  pfamt_fill(&out, sizeof out);
+  assert_status(pfam_matrix(&t.t, 1.225, o.o, &out.A), PFAM_OK);
+  assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
+  assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
+  eq27(&t.t, 1.225, o.o, &W);
+  assert_mat6(&out.A, &W, TOL_16EPS);
+}
+
 /* Precedence (status.h): every finiteness test comes before every domain
  * test, so a NaN density or origin beats a bad term, and NULL beats both. */
 static void test_precedence(void **state)
@@ -375,6 +404,7 @@ int main(void)
       cmocka_unit_test(test_aliasing),
       cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_bounds),
   };
   return cmocka_run_group_tests_name("matrix", tests, NULL, NULL);
 }

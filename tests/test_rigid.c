@@ -153,6 +153,102 @@ static void test_bad_input(void **state)
   assert_untouched(&A);
 }
 
+/*
+ * Positive definiteness of J_cg by its Cholesky pivots: a pivot must exceed
+ * 16 eps J_jj (src/rigid.c, as src/cholesky.h), below that J_cg is singular
+ * to working precision. Cases where the off-diagonal entries decide:
+ * - l10 = 1 + 105/256 has an exact square, so with J11 = l10^2 + 32 ulp the
+ *   second pivot is exactly 32 ulp = 16.09 eps J11, just accepted; with
+ *   30 ulp = 15.09 eps J11, refused;
+ * - a second pivot at rounding level with J21 = J20 = 0, so that the third
+ *   pivot alone would pass: refused all the same;
+ * - every diagonal entry and the leading 2x2 minor positive, but J21 makes
+ *   the whole indefinite: refused, and J21 a little smaller: accepted.
+ */
+static void test_definiteness_pivots(void **state)
+{
+  const double l10 = 1.0 + 105.0 / 256.0, ulp = DBL_EPSILON; /* ulp of J11 in [1, 2) */
+  pfam_mat3 J = {{{1.0, l10, 0.0}, {l10, l10 * l10 + 32.0 * ulp, 0.0}, {0.0, 0.0, 1.0}}};
+  pfam_mat6 A;
+  (void)state;
+  assert_true(J.m[1][1] - l10 * l10 == 32.0 * ulp); /* exact */
+  assert_true(32.0 * ulp > 16.0 * DBL_EPSILON * J.m[1][1]);
+  assert_true(32.0 * ulp < 16.16 * DBL_EPSILON * J.m[1][1]); /* the margin is 0.6% */
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_OK);
+  J.m[1][1] = l10 * l10 + 30.0 * ulp;
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  /* rounding-level second pivot, harmless third */
+  J.m[1][1] = l10 * l10 + 8.0 * ulp;
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  /* J21 decides: with J = [[1, 0.9, 0], [0.9, 1, x], [0, x, 1]], d1 = 0.19
+   * and d2 = 1 - x^2/0.19 */
+  {
+    pfam_mat3 K = {{{1.0, 0.9, 0.0}, {0.9, 1.0, 0.44}, {0.0, 0.44, 1.0}}};
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD); /* 0.44^2 > 0.19 */
+    K.m[1][2] = K.m[2][1] = 0.43; /* 0.43^2 < 0.19 */
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    /* J21 = 0: J20 decides, through l20 and l21 = -l20 l10/sqrt(d1) */
+    K.m[1][2] = K.m[2][1] = 0.0;
+    K.m[0][2] = K.m[2][0] = 0.45; /* d2 = 1 - 0.2025 - 0.863 < 0 */
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    K.m[0][2] = K.m[2][0] = 0.3; /* d2 = 1 - 0.09 - 0.384 > 0 */
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+  }
+}
+
+/* The symmetric part of J_cg is what is used: a J_cg asymmetric within the
+ * tolerance gives bit for bit the matrix of its symmetric part (formed here
+ * as the library documents it, (J + J^T)/2), whichever triangle is off. */
+static void test_symmetric_part(void **state)
+{
+  pfam_mat3 J = J0, S;
+  pfam_mat6 A, B;
+  int i, j;
+  (void)state;
+  J.m[0][1] += 3e-14;
+  J.m[2][1] -= 5e-14;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      S.m[i][j] = 0.5 * (J.m[i][j] + J.m[j][i]);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &S, &B), PFAM_OK);
+  assert_memory_equal(&A, &B, sizeof A);
+}
+
+/* Symmetry is judged against the largest diagonal entry, whatever its size:
+ * with J_cg of size 1e-6 an asymmetry of 1e-17 (1e-11 of the diagonal) is
+ * refused, one of 1e-19 (1e-13) accepted. */
+static void test_symmetry_scale(void **state)
+{
+  pfam_mat3 J = {{{1e-6, 0.0, 0.0}, {0.0, 2e-6, 0.0}, {0.0, 0.0, 3e-6}}};
+  pfam_mat6 A;
+  (void)state;
+  J.m[1][2] = 1e-17;
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  J.m[1][2] = 1e-19;
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_OK);
+}
+
+/* Reads and writes stay within the arrays: r_cg followed by a NaN, and the
+ * output inside a guard of sentinel bytes. */
+static void test_bounds(void **state)
+{
+  struct {
+    double r[3], after;
+  } in = {{0.3, -0.1, 2.4}, 0.0};
+  struct {
+    unsigned char before[64];
+    pfam_mat6 A;
+    unsigned char after[64];
+  } out;
+  (void)state;
+  in.after = PFAMT_NAN;
+  pfamt_fill(&out, sizeof out);
+  assert_status(pfam_rigid_matrix(3.5, in.r, &J0, &out.A), PFAM_OK);
+  assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
+  assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
+}
+
 /* Precedence (status.h): inputs bad in two ways at once get the first code
  * of EINVAL, ENONFINITE, EDOM, ENOTSPD. An overflowing result is PFAM_EDOM
  * even when J_cg is also not symmetric or not positive definite. */
@@ -186,7 +282,9 @@ int main(void)
       cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
       cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
       cmocka_unit_test(test_offset_along_an_axis), cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_precedence),     cmocka_unit_test(test_definiteness_pivots),
+      cmocka_unit_test(test_symmetric_part), cmocka_unit_test(test_symmetry_scale),
+      cmocka_unit_test(test_bounds),
   };
   return cmocka_run_group_tests_name("rigid", tests, NULL, NULL);
 }

@@ -161,6 +161,39 @@ static void test_aliasing(void **state)
   assert_memory_equal(&B, &W, sizeof B);
 }
 
+/* Reads and writes stay within the arrays: d and the matrix followed by
+ * NaNs, the output inside a guard of sentinel bytes; also on the failure
+ * path, which scans the inputs again. */
+static void test_bounds(void **state)
+{
+  struct {
+    pfam_mat6 A;
+    double after[8];
+  } in;
+  struct {
+    double d[3], after;
+  } d = {{0.7, -1.1, 2.3}, 0.0}, far = {{1e160, -1e160, 1e160}, 0.0};
+  struct {
+    unsigned char before[64];
+    pfam_mat6 Q;
+    unsigned char after[64];
+  } out;
+  pfam_mat6 W;
+  int i;
+  (void)state;
+  general(&in.A);
+  for (i = 0; i < 8; ++i)
+    in.after[i] = PFAMT_NAN;
+  d.after = far.after = PFAMT_NAN;
+  pfamt_fill(&out, sizeof out);
+  assert_status(pfam_translate(&in.A, d.d, &out.Q), PFAM_OK);
+  assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
+  assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
+  assert_status(pfam_translate(&in.A, d.d, &W), PFAM_OK);
+  assert_memory_equal(&W, &out.Q, sizeof W);
+  assert_status(pfam_translate(&in.A, far.d, &W), PFAM_EDOM); /* not ENONFINITE */
+}
+
 static void test_bad_input(void **state)
 {
   const double d[3] = {0.1, 0.2, 0.3};
@@ -213,6 +246,7 @@ int main(void)
       cmocka_unit_test(test_parallel_axis_eq59),
       cmocka_unit_test(test_symmetry_and_identity),
       cmocka_unit_test(test_aliasing),
+      cmocka_unit_test(test_bounds),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("translate", tests, NULL, NULL);
