@@ -9,8 +9,16 @@
  * Unlike the core library this module allocates: its memory is O(N^2) for N
  * panels (8 N^2 bytes for the influence matrix; a quarter of that per half
  * problem with the symmetry plane). Every allocation failure is reported as
- * ::PFAM_ENOMEM, with nothing leaked. It keeps no global state and is
- * reentrant; separate calls may run in separate threads.
+ * ::PFAM_ENOMEM, with nothing leaked and the outputs untouched. It keeps no
+ * global state and is reentrant; separate calls may run in separate threads
+ * (the OBJ functions switch only the calling thread to the C locale).
+ *
+ * Statuses: when several inputs are bad, the first of ::PFAM_EINVAL,
+ * ::PFAM_ENONFINITE, ::PFAM_EDOM, then ::PFAM_EMESH decides (status.h); the
+ * other codes arise while the work is done. Every function with a `why`
+ * argument fills it, when not NULL, on every failure with a reason that
+ * names the face, edge, vertex, component or line at fault (faces,
+ * vertices and components numbered from 1, as in an OBJ file).
  *
  * Method (docs/panel.md): constant-strength flat panels, the direct (Green's
  * identity, Morino-type) formulation of the six unit-motion Neumann problems,
@@ -70,19 +78,41 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_alloc(size_t nv, size_t nf, pfam_m
 PFAM_API void pfam_mesh_free(pfam_mesh *m);
 
 /**
- * @brief Check that a mesh can be solved: indices in range, finite
- *        coordinates, no degenerate face, every edge shared by exactly two
- *        faces traversing it in opposite directions (closed and consistently
- *        oriented), and a positive enclosed volume (normals outward).
+ * @brief Check that a mesh bounds bodies that pfam_panel_solve() can
+ *        solve.
+ *
+ * In this order:
+ * - at least 4 vertices and 4 faces, at most 2^28 of each;
+ * - finite coordinates (every vertex, used or not);
+ * - vertex indices in range, no vertex twice in a face;
+ * - no face of zero area and no edge of zero length (below 1e-12 of the
+ *   mesh's size, squared for the area);
+ * - every edge shared by exactly two faces that run along it in opposite
+ *   directions (closed, manifold, consistently wound);
+ * - each connected component (faces joined across edges) encloses a
+ *   positive volume about its own centroid: wound outward, and not a sheet
+ *   (volume above 1e-9 of its area^3/2);
+ * - no two faces cross, overlap or touch (within 1e-10 of the mesh's size)
+ *   other than along their shared edges and vertices: no self-intersection
+ *   and no two bodies in contact. A bounding-volume hierarchy keeps this
+ *   O(N log N);
+ * - no component lies inside another (the winding number of a point of
+ *   each about the others).
+ * Every test works on a copy of the mesh moved to its own centre and
+ * scaled to unit size by a power of two, so the verdict does not depend on
+ * where the mesh lies or on its units; a mesh whose coordinates cannot
+ * resolve its own faces (a unit cube at 7e15, where doubles are 1 apart)
+ * is refused as degenerate. Vertices that no face uses are allowed.
  *
  * @param[in]  m    the mesh.
- * @param[out] why  optional: on failure, the reason naming the face or edge
- *                  (PFAM_WHY_LEN bytes). Untouched on success.
+ * @param[out] why  optional: on failure, the reason (PFAM_WHY_LEN bytes),
+ *                  e.g. "component 2 (192 faces from face 193) is wound
+ *                  inward". Untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      @p m or its arrays are NULL.
  * @retval PFAM_ENONFINITE  a vertex coordinate is NaN or infinite.
  * @retval PFAM_EMESH       anything else listed above.
- * @retval PFAM_ENOMEM
+ * @retval PFAM_ENOMEM      the working memory (O(N)) could not be had.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_check(const pfam_mesh *m, char *why);
 
@@ -140,22 +170,30 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_ellipsoid(const double semi_axes[3
                                                         pfam_mesh *out);
 
 /**
- * @brief Read a Wavefront OBJ file: "v x y z" and "f a b c [d]" lines.
+ * @brief Read a Wavefront OBJ file: "v x y z" and "f a b c [d ...]" lines.
  *
- * Face entries may be "i", "i/t", "i//n" or "i/t/n"; negative indices count
- * back from the last vertex. Faces of more than four vertices are split into
- * a fan of triangles. Every other statement (vn, vt, g, o, s, usemtl,
- * mtllib, comments) is ignored. The mesh is not checked: call
- * pfam_mesh_check().
+ * - Face entries are "v", "v/t", "v//n" or "v/t/n"; negative indices count
+ *   back from the last vertex read. A face of any number of vertices above
+ *   four is split into a fan of triangles.
+ * - Numbers are decimal ([+-]digits[.digits][e[+-]digits], of any length;
+ *   "inf" and "nan" are read and refused as ::PFAM_ENONFINITE), read in the
+ *   C locale whatever the caller's locale is. Every byte of a number is
+ *   checked: "0,5", "0x1p3" and a NUL byte are malformed.
+ * - Every other statement (vn, vt, g, o, s, l, usemtl, mtllib, comments)
+ *   and any extra number on a "v" line is ignored.
+ * - The limits are 2^28 vertices and 2^28 faces (after the fans).
+ * The mesh is not checked: call pfam_mesh_check().
  *
- * @param[in]  path  the file.
+ * @param[in]  path  the file; any readable file, including a FIFO.
  * @param[out] out   the mesh; release with pfam_mesh_free().
  * @param[out] why   optional: on failure, the reason with its line number.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
- * @retval PFAM_EIO         the file cannot be read.
- * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite.
- * @retval PFAM_EMESH       a malformed line, an index out of range, no faces.
+ * @retval PFAM_EIO         the file cannot be opened or read (a directory,
+ *                          say).
+ * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite (or overflows).
+ * @retval PFAM_EMESH       a malformed line, an index out of range, no
+ *                          vertices or no faces, a limit passed.
  * @retval PFAM_ENOMEM
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out,
@@ -177,7 +215,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj_stream(FILE *f, const cha
 
 /**
  * @brief As pfam_mesh_read_obj(), from a buffer in memory.
- * @param[in]  text  the OBJ text (no terminating NUL needed).
+ * @param[in]  text  the OBJ text (no terminating NUL needed); not NULL,
+ *                   even when @p len is 0.
  * @param[in]  len   its length in bytes.
  * @param[out] out   the mesh; release with pfam_mesh_free().
  * @param[out] why   optional: on failure, the reason with its line number.
@@ -187,12 +226,23 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
                                                         pfam_mesh *out, char *why);
 
 /**
- * @brief Write a mesh as Wavefront OBJ (17 significant digits).
+ * @brief Write a mesh as Wavefront OBJ.
+ *
+ * Numbers have 17 significant digits in the C locale, so that reading the
+ * file back gives the same doubles bit for bit. The file is written to a
+ * temporary beside @p path ("PATH.tmp-PID-K", created exclusively), then
+ * renamed over it: a failure (a full disk, say) leaves no partial file, and
+ * an older file at @p path as it was. A path that exists and is not a
+ * regular file (a FIFO, a device, a symbolic link such as /dev/stdout) is
+ * written directly.
+ *
  * @param[in] m     the mesh.
  * @param[in] path  the file to write.
  * @retval PFAM_OK      success.
  * @retval PFAM_EINVAL  a pointer is NULL.
- * @retval PFAM_EIO     the file cannot be written.
+ * @retval PFAM_ENOMEM  no memory for the temporary file's name or the C
+ *                      locale.
+ * @retval PFAM_EIO     the file cannot be written (nothing is left behind).
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path);
 
@@ -248,23 +298,42 @@ typedef struct pfam_panel_result {
 } pfam_panel_result;
 
 /**
- * @brief The 6x6 apparent-mass matrix of a closed body about a point.
+ * @brief The 6x6 apparent-mass matrix of one or more closed bodies about a
+ *        point.
  *
- * @param[in]  m     the mesh; checked with pfam_mesh_check().
- * @param[in]  ref   the reference point [length].
+ * The mesh is checked with pfam_mesh_check(), then solved on a copy moved
+ * to its own centre and scaled to unit size by a power of two (so that the
+ * result does not depend on where the body lies or on its units, and the
+ * scaling back is exact); the matrix is solved about the centre and moved
+ * to @p ref with pfam_translate(), which the discrete problem obeys
+ * exactly. A matrix that is not positive semi-definite within the method's
+ * own error (an eigenvalue below -max(8/N, 30 tolerance) times the largest,
+ * for N panels) is refused, never returned.
+ *
+ * @param[in]  m     the mesh.
+ * @param[in]  ref   the reference point [length], in the mesh's frame.
  * @param[in]  rho   fluid density > 0.
  * @param[in]  opt   options, or NULL for pfam_panel_defaults().
- * @param[out] out   the matrix and diagnostics.
- * @param[out] why   optional: on PFAM_EMESH, the reason.
+ * @param[out] out   the matrix and diagnostics; untouched on failure.
+ * @param[out] why   optional: on failure, the reason.
  * @retval PFAM_OK
- * @retval PFAM_EINVAL      a pointer is NULL or an option is unknown.
- * @retval PFAM_ENONFINITE  ref, rho or a vertex is NaN or infinite.
- * @retval PFAM_EDOM        rho <= 0 or an option out of range.
+ * @retval PFAM_EINVAL      a pointer or the mesh's arrays are NULL, or the
+ *                          solver is unknown.
+ * @retval PFAM_ENONFINITE  ref, rho, an option or a vertex is NaN or
+ *                          infinite (exact_diameters may be +infinity).
+ * @retval PFAM_EDOM        rho <= 0, an option out of range, or a matrix
+ *                          that overflows or underflows double precision
+ *                          (lengths of 1e100 give inertias of 1e500).
  * @retval PFAM_EMESH       see pfam_mesh_check(); with the symmetry plane,
- *                          also a mesh that is not mirror-symmetric or has a
- *                          panel across y = 0.
+ *                          also a mesh that is not its own mirror image in
+ *                          y = 0 vertex by vertex and face by face (within
+ *                          1e-6 of its size), or has a face across or in
+ *                          the plane; a singular system (LU).
+ * @retval PFAM_ENOTSPD     the computed matrix is not positive
+ *                          semi-definite within the method's error.
  * @retval PFAM_ENOMEM
- * @retval PFAM_ECONVERGE   GMRES did not reach the tolerance (try LU).
+ * @retval PFAM_ECONVERGE   GMRES did not reach the tolerance within
+ *                          max_iterations (try LU, or more iterations).
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3],
                                                      double rho, const pfam_panel_options *opt,

@@ -204,8 +204,8 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
     const double *p = mn->v[mn->f[i][0]];
     const size_t c = cs->comp[i];
     int j;
-    for (j = 0; j < 3; ++j)
-      cen[c][j] += p[j];
+    for (j = 0; j < 3; ++j) /* nc >= 1: every face has a component */
+      cen[c][j] += p[j]; /* NOLINT(clang-analyzer-unix.Malloc) */
     ++count[c];
   }
   for (i = 0; i < nc; ++i) {

@@ -51,8 +51,8 @@ static void box_of(const bvh *h, size_t a, size_t b, double lo[3], double hi[3])
 {
   size_t i;
   int j, k;
-  for (j = 0; j < 3; ++j) {
-    lo[j] = HUGE_VAL;
+  for (j = 0; j < 3; ++j) { /* nodes has room: nt >= 4 for a checked mesh */
+    lo[j] = HUGE_VAL;   /* NOLINT(clang-analyzer-unix.Malloc) */
     hi[j] = -HUGE_VAL;
   }
   for (i = a; i < b; ++i)
@@ -96,35 +96,47 @@ static void select_median(bvh *h, size_t a, size_t b, size_t k, int ax)
   }
 }
 
-/* Builds the subtree over order[a..b) into node index at; returns the next
- * free node index. */
-static size_t build(bvh *h, size_t at, size_t a, size_t b)
+/* Builds the tree over order[0..nt) into nodes, the root at 0; each inner
+ * node splits its triangles at the median of its box's longest side, so
+ * that the depth is about log2(nt / LEAF). */
+static void build(bvh *h, size_t nt)
 {
-  node *n = &h->nodes[at];
-  box_of(h, a, b, n->lo, n->hi);
-  if (b - a <= LEAF) {
-    n->leaf = 1;
-    n->a = a;
-    n->b = b;
-    return at + 1;
+  struct {
+    size_t at, a, b;
+  } stack[2 * 64];
+  size_t top = 0, next = 1;
+  stack[top].at = 0;
+  stack[top].a = 0;
+  stack[top++].b = nt;
+  while (top > 0) {
+    const size_t at = stack[--top].at, a = stack[top].a, b = stack[top].b;
+    node *n = &h->nodes[at];
+    box_of(h, a, b, n->lo, n->hi);
+    n->leaf = b - a <= LEAF;
+    if (n->leaf) {
+      n->a = a;
+      n->b = b;
+    } else {
+      const size_t mid = a + (b - a) / 2;
+      double ext = -1.0;
+      int ax = 0, j;
+      for (j = 0; j < 3; ++j)
+        if (n->hi[j] - n->lo[j] > ext) {
+          ext = n->hi[j] - n->lo[j];
+          ax = j;
+        }
+      select_median(h, a, b, mid, ax);
+      n->a = next++;
+      n->b = next++;
+      stack[top].at = n->b;
+      stack[top].a = mid;
+      stack[top++].b = b;
+      stack[top].at = n->a;
+      stack[top].a = a;
+      stack[top++].b = mid;
+    }
   }
-  {
-    const size_t mid = a + (b - a) / 2;
-    double ext = -1.0;
-    size_t next;
-    int ax = 0, j;
-    for (j = 0; j < 3; ++j)
-      if (n->hi[j] - n->lo[j] > ext) {
-        ext = n->hi[j] - n->lo[j];
-        ax = j;
-      }
-    select_median(h, a, b, mid, ax);
-    n->leaf = 0;
-    n->a = at + 1;
-    next = build(h, at + 1, a, mid);
-    h->nodes[at].b = next;
-    return build(h, next, mid, b);
-  }
+  h->nn = next;
 }
 
 /* ---- geometric predicates, with the tolerance EPS ------------------------ */
@@ -447,7 +459,7 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
     for (j = 0; j < 3; ++j)
       h.cen[i][j] = (mn->v[t[i].v[0]][j] + mn->v[t[i].v[1]][j] + mn->v[t[i].v[2]][j]) / 3.0;
   }
-  h.nn = build(&h, 0, 0, nt);
+  build(&h, nt);
   for (i = 0; i < nt; ++i) {
     const size_t u = crossing_of(&h, i, stack);
     if (u != (size_t)-1) {

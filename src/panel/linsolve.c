@@ -70,6 +70,7 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
       goto done;
     }
     bnorm[r] = sqrt(dot(B + (size_t)r * n, B + (size_t)r * n, n));
+    k_used[r] = 0;
     memset(X + (size_t)r * n, 0, n * sizeof(double));
     active[r] = bnorm[r] > 0.0;
   }

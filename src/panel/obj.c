@@ -201,9 +201,7 @@ static int vindex(const char *s, size_t len, size_t nv, long *out)
       return 0;
     if (i < len && s[i] == '/')
       ++i; /* "v//n" */
-    else if (!index_digits(s, len, &i))
-      return 0;
-    else if (i < len && s[i++] != '/')
+    else if (!index_digits(s, len, &i) || (i < len && s[i++] != '/'))
       return 0;
     if (i < len || s[len - 1] == '/') {
       if (!index_digits(s, len, &i) || i != len)
@@ -253,7 +251,7 @@ static pfam_status parse_line(const char *q, const char *eol, long line, grow *V
                         line, PFAMI_MAX_ITEMS);
   } else if (kl == 1 && kw[0] == 'f') {
     const long *ix;
-    size_t k, a;
+    size_t k;
     idx->n = 0;
     for (;;) {
       size_t tl;
@@ -281,6 +279,7 @@ static pfam_status parse_line(const char *q, const char *eol, long line, grow *V
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
     } else {
+      size_t a;
       for (a = 1; a + 1 < k; ++a) { /* a fan of triangles */
         const long f[4] = {ix[0], ix[a], ix[a + 1], -1};
         if (!push(F, f))
@@ -449,7 +448,8 @@ static FILE *temp_beside(const char *path, char *name, size_t cap)
  * pfam_mesh_write_obj: to a temporary file beside path, then renamed over
  * it, so that a failure (a full disk, say) leaves no partial file and an
  * older file at path intact. A path that exists and is not a regular file
- * (a FIFO, /dev/stdout) is written directly.
+ * (a FIFO, a device, a symbolic link such as /dev/stdout) is written
+ * directly, so that it stays what it is.
  */
 pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
 {
@@ -460,7 +460,7 @@ pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
   pfam_status st;
   if (m == NULL || m->v == NULL || m->f == NULL || path == NULL)
     return PFAM_EINVAL;
-  direct = stat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
+  direct = lstat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
   if (!direct) {
     const size_t cap = strlen(path) + 48;
     tmp = malloc(cap);

@@ -114,15 +114,13 @@ typedef struct key {
 
 static key canonical(const long *f, int k)
 {
-  key r;
+  key r = {{-1, -1, -1, -1}};
   int a, s = 0;
   for (a = 1; a < k; ++a)
     if (f[a] < f[s])
       s = a;
   for (a = 0; a < k; ++a)
     r.v[a] = f[(s + a) % k];
-  if (k == 3)
-    r.v[3] = -1;
   return r;
 }
 
