@@ -39,7 +39,8 @@ static void usage(FILE *f)
           "The potential-flow apparent-mass matrix of a closed body (panel method).\n"
           "\n"
           "input (one of):\n"
-          "  --mesh FILE.obj     a closed, outward-wound surface (v and f lines)\n"
+          "  --mesh FILE.obj     a closed, outward-wound surface (v and f lines);\n"
+          "                      - reads standard input\n"
           "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n"
           "%s"
           "  --panels N          about N panels (the paper used 1920)   [1920]\n"
@@ -53,6 +54,7 @@ static void usage(FILE *f)
           "  --solver gmres|lu   linear solver                          [gmres]\n"
           "  --exact-diameters D exact panel integrals out to D diameters, >= 7 [10]\n"
           "  --tolerance TOL     GMRES relative residual                [1e-10]\n"
+          "  --max-iterations N  GMRES iterations before giving up      [600]\n"
           "  --richardson        also solve a mesh of half the resolution and\n"
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"
           "  --coarse FILE.obj   the coarser mesh for --richardson with --mesh\n"
@@ -133,6 +135,10 @@ static int parse_args(int argc, char **argv, options *o)
     } else if (strcmp(it.name, "--exact-diameters") == 0) {
       if (!pfam_cli_double(val, &o->po.exact_diameters))
         return usage_error("malformed number '%s'", val);
+    } else if (strcmp(it.name, "--max-iterations") == 0) {
+      if (!pfam_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
+        return usage_error("--max-iterations wants a whole number from 1 to 1e6, got '%s'", val);
+      o->po.max_iterations = (int)x;
     } else if (strcmp(it.name, "--tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.tolerance))
         return usage_error("malformed number '%s'", val);
@@ -152,6 +158,9 @@ static int parse_args(int argc, char **argv, options *o)
     return usage_error("%s", "--coarse goes with --mesh and --richardson");
   if (o->mesh != NULL && o->richardson && o->coarse == NULL)
     return usage_error("%s", "--richardson with --mesh needs --coarse FILE");
+  if (o->mesh != NULL && o->coarse != NULL && strcmp(o->mesh, "-") == 0 &&
+      strcmp(o->coarse, "-") == 0)
+    return usage_error("%s", "--mesh and --coarse cannot both read standard input");
   if (o->write_mesh != NULL && !o->canopy)
     return usage_error("%s", "--write-mesh goes with --canopy");
   return 0;
@@ -189,6 +198,14 @@ static void counts(int n, int *na, int *ns, int *nt)
   *na = a;
   *ns = a;
   *nt = a / 10 > 0 ? a / 10 : 1;
+}
+
+/* A mesh from a file, or from standard input for "-". */
+static pfam_status read_mesh(const char *path, pfam_mesh *m, char *why)
+{
+  if (strcmp(path, "-") == 0)
+    return pfam_mesh_read_obj_stream(stdin, "standard input", m, why);
+  return pfam_mesh_read_obj(path, m, why);
 }
 
 static int fail(const char *what, pfam_status s, const char *why)
@@ -261,11 +278,11 @@ int main(int argc, char **argv)
       goto out;
     }
   } else {
-    if ((s = pfam_mesh_read_obj(o.mesh, &m, why)) != PFAM_OK) {
+    if ((s = read_mesh(o.mesh, &m, why)) != PFAM_OK) {
       fail(o.mesh, s, why);
       goto out;
     }
-    if (o.coarse != NULL && (s = pfam_mesh_read_obj(o.coarse, &mc, why)) != PFAM_OK) {
+    if (o.coarse != NULL && (s = read_mesh(o.coarse, &mc, why)) != PFAM_OK) {
       fail(o.coarse, s, why);
       goto out;
     }

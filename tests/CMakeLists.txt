@@ -74,6 +74,7 @@ if(TARGET parafoil_am_panel)
   if(TARGET pfam-panel)
     add_executable(test_panel_cli test_panel_cli.c)
     target_link_libraries(test_panel_cli PRIVATE pfam_testsupport pfam_warnings)
+    target_compile_definitions(test_panel_cli PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
     add_test(NAME panel_cli COMMAND test_panel_cli $<TARGET_FILE:pfam-panel>
              ${CMAKE_CURRENT_BINARY_DIR})
   endif()

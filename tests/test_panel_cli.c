@@ -13,6 +13,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "pfam_test.h"
 
@@ -86,6 +89,74 @@ static void test_write_and_read_mesh(void **state)
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "centres (Eqs. 56-57)"));
   assert_non_null(strstr(out, "diagnostics:"));
+}
+
+/* The mesh from standard input (a pipe), from a FIFO, and the refusals of
+ * what is not a mesh: a directory, a NUL byte in a number, two bodies one
+ * inside the other (exit 1, with the reason). */
+static void test_mesh_sources(void **state)
+{
+  char args[8192];
+  pfam_mat6 A, B;
+  (void)state;
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s/s.obj\" --format json", dir);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &A);
+  snprintf(args, sizeof args, "--mesh - --format json < \"%s/s.obj\"", dir);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &B);
+  assert_memory_equal(&A, &B, sizeof A);
+  snprintf(args, sizeof args, "--mesh - --format json --symmetry < \"%s/s.obj\"", dir);
+  assert_int_equal(run(args), 0);
+  {
+    /* a FIFO, fed by a child of this test once pfam-panel opens it */
+    char fifo[4096], obj[4096];
+    pid_t pid;
+    int st;
+    snprintf(fifo, sizeof fifo, "%s/s.fifo", dir);
+    snprintf(obj, sizeof obj, "%s/s.obj", dir);
+    (void)remove(fifo);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+      FILE *in = fopen(obj, "rb"), *to = fopen(fifo, "wb");
+      int ch;
+      if (in == NULL || to == NULL)
+        _exit(1);
+      while ((ch = getc(in)) != EOF)
+        putc(ch, to);
+      _exit(fclose(to) == 0 ? 0 : 1);
+    }
+    snprintf(args, sizeof args, "--mesh \"%s\" --format json", fifo);
+    assert_int_equal(run(args), 0);
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    matrix_after(out, "A", &B);
+    assert_memory_equal(&A, &B, sizeof A);
+    (void)remove(fifo);
+  }
+
+  snprintf(args, sizeof args, "--mesh \"%s\"", dir);
+  assert_int_equal(run(args), 1);
+  assert_non_null(strstr(err, "it is a directory"));
+  assert_int_equal(run("--mesh - < /dev/null"), 1);
+  assert_non_null(strstr(err, "no vertices"));
+  assert_int_equal(run("--mesh - --coarse - --richardson"), 2);
+  {
+    char path[4096];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/nul.obj", dir);
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite("v 0.5\0 1 2\n", 1, 12, f), 12);
+    fclose(f);
+    snprintf(args, sizeof args, "--mesh - < \"%s\"", path);
+    assert_int_equal(run(args), 1);
+    assert_non_null(strstr(err, "line 1: a vertex needs three numbers, got '0.5\\x00'"));
+  }
+  assert_int_equal(run("--canopy --panels 240 --max-iterations 2 --tolerance 1e-12"), 1);
+  assert_non_null(strstr(err, "GMRES did not reach the tolerance"));
+  assert_int_equal(run("--canopy --max-iterations 0"), 2);
 }
 
 static void test_richardson(void **state)
@@ -397,6 +468,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_richardson), cmocka_unit_test(test_bad_meshes),
       cmocka_unit_test(test_usage_and_values), cmocka_unit_test(test_stdout_errors),
       cmocka_unit_test(test_write_mesh_errors), cmocka_unit_test(test_edge_values),
+      cmocka_unit_test(test_mesh_sources),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");

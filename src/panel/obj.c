@@ -222,29 +222,48 @@ static int vindex(const char *s, size_t len, size_t nv, long *out)
   return 1;
 }
 
+/* Up to 24 bytes of a token for a message, with anything unprintable
+ * (a NUL, say) shown as \xNN. */
+static const char *quoted(const char *t, size_t tl, char out[100])
+{
+  size_t i, o = 0;
+  for (i = 0; i < tl && i < 24; ++i) {
+    const unsigned char ch = (unsigned char)t[i];
+    if (ch >= 0x20 && ch < 0x7f)
+      out[o++] = (char)ch;
+    else
+      o += (size_t)sprintf(out + o, "\\x%02x", ch);
+  }
+  if (tl > 24)
+    o += (size_t)sprintf(out + o, "...");
+  out[o] = '\0';
+  return out;
+}
+
 /* The statements of one line: a vertex into V, a face (or its fan of
  * triangles) into F; idx and scratch are working space. */
-static pfam_status parse_line(const char *q, const char *eol, long line, grow *V, grow *F,
+static pfam_status parse_line(const char *p, const char *eol, long line, grow *V, grow *F,
                               grow *idx, grow *scratch, char *why)
 {
   size_t kl;
-  const char *kw = token(&q, eol, &kl);
+  char q[100];
+  const char *kw = token(&p, eol, &kl);
   if (kl == 1 && kw[0] == 'v') {
     double xyz[3];
     int k;
     for (k = 0; k < 3; ++k) {
       size_t tl;
-      const char *t = token(&q, eol, &tl);
+      const char *t = token(&p, eol, &tl);
       const int r = number(t, tl, scratch, &xyz[k]);
       if (r < 0)
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
       if (r == 0)
-        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex needs three numbers, got '%.*s'",
-                          line, (int)(tl < 40 ? tl : 40), t);
+        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex needs three numbers, got '%s'",
+                          line, quoted(t, tl, q));
       if (!isfinite(xyz[k]))
         return pfami_fail(why, PFAM_ENONFINITE,
-                          "line %ld: a vertex coordinate is NaN or infinite ('%.*s')", line,
-                          (int)(tl < 40 ? tl : 40), t);
+                          "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
+                          quoted(t, tl, q));
     }
     if (!push(V, xyz))
       return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu vertices)",
@@ -255,7 +274,7 @@ static pfam_status parse_line(const char *q, const char *eol, long line, grow *V
     idx->n = 0;
     for (;;) {
       size_t tl;
-      const char *t = token(&q, eol, &tl);
+      const char *t = token(&p, eol, &tl);
       long v = 0;
       int r;
       if (tl == 0)
@@ -263,9 +282,9 @@ static pfam_status parse_line(const char *q, const char *eol, long line, grow *V
       r = vindex(t, tl, V->n, &v);
       if (r <= 0)
         return pfami_fail(why, PFAM_EMESH,
-                          r < 0 ? "line %ld: face entry '%.*s' is not a vertex read so far (%zu)"
-                                : "line %ld: face entry '%.*s' is not a vertex index (%zu read)",
-                          line, (int)(tl < 40 ? tl : 40), t, V->n);
+                          r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
+                                : "line %ld: face entry '%s' is not a vertex index (%zu read)",
+                          line, quoted(t, tl, q), V->n);
       if (!push(idx, &v))
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
     }
