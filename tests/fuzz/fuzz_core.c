@@ -10,12 +10,26 @@
  *   symmetric (pfam_matrix, pfam_rigid_matrix, pfam_ellipsoid_matrix) are
  *   exactly symmetric, with non-negative diagonals and |A_ij| <= sqrt(A_ii
  *   A_jj) up to rounding (necessary for positive semi-definiteness);
- * - on any error every output is byte-identical to what it was.
+ * - on any error every output is byte-identical to what it was;
+ * - precedence (status.h): from the raw input the harness works out which
+ *   kinds of badness are present, and the status must be the first that
+ *   applies, in the order EINVAL, ENONFINITE, EDOM, ENOTSPD. In particular a
+ *   NaN or Inf anywhere in the input, with no EINVAL, gives ENONFINITE, and
+ *   OK only comes from inputs free of every kind of badness. Where the
+ *   result's overflow is certain (worked out in long double, wider than
+ *   double on x86-64), the status must be EDOM, also when a matrix is not
+ *   symmetric or not positive definite as well;
+ * - no false refusal: a canopy inside the domain whose terms, estimated in
+ *   log2 from the inputs, are all well below DBL_MAX, gets PFAM_OK.
  */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+
+#if LDBL_MAX_EXP > DBL_MAX_EXP
+#define HAVE_WIDE_LDOUBLE 1
+#endif
 
 #include <parafoil_am/parafoil_am.h>
 
@@ -99,6 +113,205 @@ static pfam_canopy canopy_from(const double *d, int e)
   return c;
 }
 
+static int nonfinite(const double *x, size_t n)
+{
+  return !finite_all(x, n);
+}
+
+/* The status a canopy deserves, and the name of the first offending member,
+ * written from canopy.h's domain, independently of canopy.c. */
+static pfam_status canopy_expect(const pfam_canopy *c, const char **field)
+{
+  static const char *const names[7] = {"span", "chord", "thickness", "arc_radius",
+                                       "arc_half_angle", "k_A", "k_B"};
+  const double v[7] = {c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle,
+                       c->k_A, c->k_B};
+  int i;
+  *field = NULL;
+  if ((int)c->hstar != 0 && (int)c->hstar != 1) {
+    *field = "hstar";
+    return PFAM_EINVAL;
+  }
+  for (i = 0; i < 7; ++i)
+    if (!isfinite(v[i])) {
+      *field = names[i];
+      return PFAM_ENONFINITE;
+    }
+  if (!(c->span > 0.0))
+    *field = "span";
+  else if (!(c->chord > 0.0))
+    *field = "chord";
+  else if (!(c->thickness > 0.0 && c->thickness <= c->chord))
+    *field = "thickness";
+  else if (c->arc_radius < 0.0)
+    *field = "arc_radius";
+  else if (!(c->arc_half_angle >= 0.0 && c->arc_half_angle <= 1.5707963267948966))
+    *field = "arc_half_angle";
+  else if (c->arc_half_angle > 0.0 && !(c->arc_radius > 0.0))
+    *field = "arc_radius";
+  else if (!(c->k_A > 0.0))
+    *field = "k_A";
+  else if (!(c->k_B > 0.0))
+    *field = "k_B";
+  return *field != NULL ? PFAM_EDOM : PFAM_OK;
+}
+
+/* log2(2^x + 2^y) */
+static double lse2(double x, double y)
+{
+  const double hi = x > y ? x : y, lo = x > y ? y : x;
+  return hi + log2(1.0 + exp2(lo - hi));
+}
+
+/* An upper bound, in log2 and to within a few units, of the largest term of
+ * a valid canopy under each model (terms.h): when it is below 1000 no term
+ * can overflow, and a refusal would be false. */
+static double canopy_log2_max(const pfam_canopy *c, int model)
+{
+  const double lb = log2(c->span), lc = log2(c->chord), lt = log2(c->thickness);
+  const double lf = lb - lse2(lb, lc); /* AR/(1+AR) */
+  const double lka = log2(c->k_A), lkb = log2(c->k_B);
+  double t[8], mx;
+  int i, n = 6;
+  t[0] = lka + 2.0 * lt + lb;      /* m11, times at most 1.1 */
+  t[1] = lkb + 2.0 * lt + lc;      /* m22 (flat) */
+  t[2] = lf + 2.0 * lc + lb;       /* m33 */
+  t[3] = lf + 3.0 * lb + 2.0 * lc; /* I11 (flat) */
+  t[4] = lf + 4.0 * lc + lb;       /* I22 */
+  t[5] = 3.0 * lb + 2.0 * lt;      /* I33, times at most 1.7 */
+  if (model == 2 && c->arc_half_angle > 0.0) {
+    /* Eqs. 50-53 with A = R^2 m_f22, B = I_f11, a_pc >= 2R/pi */
+    const double lA = 2.0 * log2(c->arc_radius) + t[1], lB = t[3] - 4.0;
+    t[1] = lse2(lA, lB) - 2.0 * log2(c->arc_radius) + 2.0; /* m22 */
+    t[3] = lA < lB ? lA : lB;                                /* I11 <= min(A, B) */
+    t[6] = log2(c->arc_radius);                              /* a_pc */
+    n = 7;
+  } else if (model == 3) {
+    /* Lissaman-Brown: a* <= pi/8 (a* = Theta/4 or tan(Theta/2)/2, at most
+     * Theta/2); the arch factors of m22 and I22 */
+    const double la = c->arc_half_angle > 0.0 ? log2(c->arc_half_angle) - 1.0 : -2000.0;
+    t[1] = lse2(0.0, 1.0 + 2.0 * (la + lb - lt)) + 2.0 * lt + lc;
+    t[4] = lse2(0.0, lse2(0.0, lb - lc) + lb - lc + 2.0 * la + 2.0 * (lt - lc)) + lf + 4.0 * lc + lb;
+    t[6] = c->arc_half_angle > 0.0 || c->arc_radius > 0.0 ? log2(c->arc_radius) : -2000.0;
+    n = 7;
+  }
+  mx = -2000.0;
+  for (i = 0; i < n; ++i)
+    mx = t[i] > mx ? t[i] : mx;
+  return mx;
+}
+
+#ifdef HAVE_WIDE_LDOUBLE
+/* |x| certainly beyond DBL_MAX: by a factor 4, so that the library's own
+ * rounding cannot bring it back */
+static int certainly_overflows(long double x)
+{
+  return fabsl(x) > 4.0L * (long double)DBL_MAX;
+}
+
+/* max |A_ij - A_ji| / max |A_kk| > 2 rtol: the library must find the matrix
+ * not symmetric (it allows rtol) */
+static int clearly_asymmetric(const double *a, int n)
+{
+  long double mx = 0.0L, d = 0.0L;
+  int i, j;
+  for (i = 0; i < n; ++i)
+    mx = fabsl((long double)a[i * n + i]) > mx ? fabsl((long double)a[i * n + i]) : mx;
+  for (i = 0; i < n; ++i)
+    for (j = 0; j < n; ++j) {
+      const long double e = fabsl((long double)a[i * n + j] - (long double)a[j * n + i]);
+      d = e > d ? e : d;
+    }
+  return d > 2.0L * (long double)PFAM_SYMMETRY_RTOL * mx * (1.0L + 1e-6L);
+}
+
+/* Kirchhoff terms in long double: f = -w x p, g = -v x q - w x h with
+ * [p; h] = A [v; w] and q = p, or A12 w when the Munk moment is omitted. */
+static void nonlinear_ld(const pfam_mat6 *A, const long double v[3], const long double w[3],
+                         int omit, long double f[3], long double g[3])
+{
+  long double p[3], h[3], q[3];
+  int i, k;
+  for (i = 0; i < 3; ++i) {
+    p[i] = h[i] = q[i] = 0.0L;
+    for (k = 0; k < 3; ++k) {
+      p[i] += (long double)A->m[i][k] * v[k] + (long double)A->m[i][3 + k] * w[k];
+      h[i] += (long double)A->m[3 + i][k] * v[k] + (long double)A->m[3 + i][3 + k] * w[k];
+      q[i] += (long double)A->m[i][3 + k] * w[k];
+    }
+  }
+  if (!omit)
+    for (i = 0; i < 3; ++i)
+      q[i] = p[i];
+  for (i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    f[i] = -(w[j] * p[k] - w[k] * p[j]);
+    g[i] = -(v[j] * q[k] - v[k] * q[j]) - (w[j] * h[k] - w[k] * h[j]);
+  }
+}
+
+/* The right-hand side of Eq. 69 (dynamics.h) in long double: does it
+ * certainly overflow in double? */
+static int rhs_overflows(const pfam_mat6 *R, const pfam_mat6 *A, const double *v, const double *w,
+                         const double *wind, const double *f_ext, const double *g_ext, int omit)
+{
+  long double vl[3], wl[3], ul[3], fr[3], gr[3], fa[3], ga[3], c[3];
+  int i;
+  for (i = 0; i < 3; ++i) {
+    vl[i] = v[i];
+    wl[i] = w[i];
+    ul[i] = (long double)v[i] - (long double)wind[i];
+  }
+  nonlinear_ld(R, vl, wl, 0, fr, gr);
+  nonlinear_ld(A, ul, wl, omit, fa, ga);
+  for (i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    c[i] = wl[j] * wind[k] - wl[k] * wind[j];
+  }
+  for (i = 0; i < 6; ++i) {
+    const long double nl = i < 3 ? f_ext[i] + fr[i] + fa[i] : g_ext[i - 3] + gr[i - 3] + ga[i - 3];
+    const long double x = nl - ((long double)A->m[i][0] * c[0] + (long double)A->m[i][1] * c[1] +
+                                (long double)A->m[i][2] * c[2]);
+    if (certainly_overflows(x) || (certainly_overflows((long double)R->m[i][i] +
+                                                                (long double)A->m[i][i])))
+      return 1;
+  }
+  return 0;
+}
+
+/* Eq. 59 in long double: does some entry certainly overflow in double? */
+static int rigid_overflows(double m, const double r[3], const pfam_mat3 *J)
+{
+  int i, k;
+  for (i = 0; i < 3; ++i) {
+    if (certainly_overflows((long double)m * r[i]))
+      return 1;
+    for (k = 0; k < 3; ++k) {
+      long double x = 0.5L * ((long double)J->m[i][k] + J->m[k][i]);
+      if (i == k)
+        x += (long double)m * ((long double)r[(i + 1) % 3] * r[(i + 1) % 3] +
+                               (long double)r[(i + 2) % 3] * r[(i + 2) % 3]);
+      else
+        x -= (long double)m * r[i] * r[k];
+      if (certainly_overflows(x))
+        return 1;
+    }
+  }
+  return 0;
+}
+#endif
+
+/* The status s against the first applicable code: exactly that code when
+ * the input is bad, else one of the outcomes that only the computation can
+ * tell (OK, or EDOM for an overflow, or also ENOTSPD where allowed). */
+static void check_first(pfam_status s, pfam_status first, int notspd_allowed)
+{
+  if (first != PFAM_OK)
+    CHECK(s == first);
+  else
+    CHECK(s == PFAM_OK || s == PFAM_EDOM || (notspd_allowed && s == PFAM_ENOTSPD));
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -124,9 +337,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   case 0: { /* canopy check */
     const pfam_canopy c = canopy_from(d, e);
     const char *field = (const char *)&FILL;
+    const char *want_field;
+    const pfam_status want = canopy_expect(&c, &want_field);
     s = pfam_canopy_check(&c, &field);
     check_status(s);
-    CHECK(s == PFAM_OK ? field == (const char *)&FILL : field != NULL && field[0] != '\0');
+    CHECK(s == want);
+    CHECK(s == PFAM_OK ? field == (const char *)&FILL : strcmp(field, want_field) == 0);
     break;
   }
   case 1:
@@ -138,8 +354,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     s = sel == 1 ? pfam_flat_terms(&c, &t)
         : sel == 2 ? pfam_arched_terms(&c, &t)
                    : pfam_lissaman_brown_terms(&c, &t);
+    const char *want_field;
+    const pfam_status want = canopy_expect(&c, &want_field);
     check_out(s, &t, sizeof t);
-    CHECK(s != PFAM_OK || pfam_canopy_check(&c, NULL) == PFAM_OK);
+    check_first(s, want, 0);
+    if (want == PFAM_OK && canopy_log2_max(&c, (int)sel) < 1000.0)
+      CHECK(s == PFAM_OK); /* no false refusal */
     break;
   }
   case 4: { /* pfam_matrix */
@@ -149,6 +369,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(&A, sizeof A);
     s = pfam_matrix(&t, d[8], d + 9, &A);
     check_out(s, &A, sizeof A);
+    if (nonfinite(d, 12))
+      check_first(s, PFAM_ENONFINITE, 0);
+    else if (!(t.m[0] > 0.0 && t.m[1] > 0.0 && t.m[2] > 0.0 && t.I[0] >= 0.0 && t.I[1] >= 0.0 &&
+               t.I[2] >= 0.0 && d[8] > 0.0))
+      check_first(s, PFAM_EDOM, 0);
+    else
+      check_first(s, PFAM_OK, 0);
     if (s == PFAM_OK)
       check_psd_shape(&A);
     break;
@@ -159,6 +386,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(&Q, sizeof Q);
     s = pfam_translate(&A, d + 36, &Q);
     check_out(s, &Q, sizeof Q);
+    check_first(s, nonfinite(d, 39) ? PFAM_ENONFINITE : PFAM_OK, 0);
     B = A;
     CHECK(pfam_translate(&B, d + 36, &B) == s);
     CHECK(s != PFAM_OK || memcmp(&B, &Q, sizeof B) == 0);
@@ -172,6 +400,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(pr, sizeof pr);
     s = pfam_centres(&A, &pr[0], &pr[1]);
     check_out(s, pr, sizeof pr);
+    check_first(s, nonfinite(d, 36)                            ? PFAM_ENONFINITE
+                   : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
+                                                            : PFAM_OK,
+                0);
     break;
   }
   case 7: { /* pfam_rigid_matrix */
@@ -183,6 +415,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     check_out(s, &A, sizeof A);
     if (s == PFAM_OK)
       check_psd_shape(&A);
+    if (nonfinite(d, 13)) {
+      check_first(s, PFAM_ENONFINITE, 1);
+    } else if (!(d[0] > 0.0)) {
+      check_first(s, PFAM_EDOM, 1);
+    } else {
+      check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+      if (rigid_overflows(d[0], d + 1, &J))
+        CHECK(s == PFAM_EDOM); /* before ENOTSPD */
+      if (clearly_asymmetric(&J.m[0][0], 3))
+        CHECK(s != PFAM_OK);
+#endif
+    }
     break;
   }
   case 8: { /* pfam_momentum */
@@ -192,6 +437,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(ph, sizeof ph);
     s = pfam_momentum(&A, d + 36, d + 39, ph, ph + 3);
     check_out(s, ph, sizeof ph);
+    check_first(s, nonfinite(d, 42) ? PFAM_ENONFINITE : PFAM_OK, 0);
     break;
   }
   case 9: { /* pfam_nonlinear, any flags */
@@ -201,7 +447,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(fg, sizeof fg);
     s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3);
     check_out(s, fg, sizeof fg);
-    CHECK(((unsigned)e & ~PFAM_OMIT_MUNK) == 0u || s == PFAM_EINVAL);
+    check_first(s, ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
+                   : nonfinite(d, 42)                    ? PFAM_ENONFINITE
+                                                         : PFAM_OK,
+                0);
     break;
   }
   case 10: { /* pfam_accelerations on arbitrary matrices */
@@ -214,6 +463,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     s = pfam_accelerations(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (unsigned)e, rates,
                            rates + 3);
     check_out(s, rates, sizeof rates);
+    if (((unsigned)e & ~PFAM_OMIT_MUNK) != 0u) {
+      check_first(s, PFAM_EINVAL, 1);
+    } else if (nonfinite(d, 87)) { /* R, A and the five vectors: d[0..86] */
+      check_first(s, PFAM_ENONFINITE, 1);
+    } else {
+      check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+      if (rhs_overflows(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (int)((unsigned)e & 1u)))
+        CHECK(s == PFAM_EDOM); /* before ENOTSPD */
+      if (clearly_asymmetric(&R.m[0][0], 6) || clearly_asymmetric(&A.m[0][0], 6))
+        CHECK(s != PFAM_OK);
+#endif
+    }
     break;
   }
   case 11: { /* pfam_accelerations on symmetric matrices: reaches the solve */
@@ -231,6 +493,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u,
                            rates, rates + 3);
     check_out(s, rates, sizeof rates);
+    if (nonfinite(&R.m[0][0], 36) || nonfinite(&A.m[0][0], 36) || nonfinite(d + 42, 15)) {
+      check_first(s, PFAM_ENONFINITE, 1);
+    } else {
+      check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+      if (rhs_overflows(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (int)((unsigned)e & 1u)))
+        CHECK(s == PFAM_EDOM);
+#endif
+    }
     break;
   }
   case 12: { /* pfam_ellipsoid_matrix */
@@ -239,6 +510,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(&A, sizeof A);
     s = pfam_ellipsoid_matrix(d, d[3], &A);
     check_out(s, &A, sizeof A);
+    check_first(s, nonfinite(d, 4)                                         ? PFAM_ENONFINITE
+                   : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
+                                                                             : PFAM_OK,
+                0);
     if (s == PFAM_OK) {
       check_psd_shape(&A);
       for (i = 0; i < 6; ++i)
@@ -252,6 +527,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fill(&r, sizeof r);
     s = pfam_carlson_rd(d[0], d[1], d[2], &r);
     check_out(s, &r, sizeof r);
+    check_first(s, nonfinite(d, 3) ? PFAM_ENONFINITE
+                   : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
+                       ? PFAM_EDOM
+                       : PFAM_OK,
+                0);
     CHECK(s != PFAM_OK || r > 0.0);
     break;
   }
