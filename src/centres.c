@@ -8,7 +8,8 @@
 /*
  * pfam_centres: a_pc = -A_c15/A_c11 (56), a_rc = A_c24/A_c22 (57).
  * Heights are positive above the confluence point (z is down), which is the
- * sign under which Eqs. 56 and 57 hold as printed (NOTES: frame).
+ * sign under which Eqs. 56 and 57 hold as printed (docs/conventions.md,
+ * "Frame"; docs/equations.md, correction 6).
  */
 pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc)
 {

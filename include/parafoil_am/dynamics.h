@@ -20,7 +20,9 @@ PFAM_BEGIN_DECLS
 /**
  * Matrices that must be symmetric are accepted when
  * |A_ij - A_ji| <= PFAM_SYMMETRY_RTOL * max_k |A_kk|; the symmetric part
- * (A + A^T)/2 is then what is used. (For a positive semi-definite matrix the
+ * (A + A^T)/2 is then what is used as the inertia (J_cg in
+ * pfam_rigid_matrix(), the left side of pfam_accelerations()), while momenta
+ * [p; h] = A [v; w] use A as given. (For a positive semi-definite matrix the
  * largest diagonal entry bounds every entry.) Matrices moved by
  * pfam_translate() are symmetric to a few ulps and pass.
  */
@@ -46,8 +48,12 @@ PFAM_BEGIN_DECLS
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
- * @retval PFAM_EDOM        mass <= 0, or the result would overflow.
- * @retval PFAM_ENOTSPD     J_cg is not symmetric or not positive definite.
+ * @retval PFAM_EDOM        mass <= 0, or the result would overflow (also
+ *                          when J_cg is not symmetric or not positive
+ *                          definite as well: EDOM comes first, status.h).
+ * @retval PFAM_ENOTSPD     J_cg is not symmetric, or not positive definite:
+ *                          a Cholesky pivot at or below 16 eps times its
+ *                          diagonal entry counts as singular.
  *
  * Aliasing: r_cg may point into J_cg; outputs never overlap inputs of
  * another type in valid C, and the result is written last.
@@ -137,10 +143,16 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const d
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL, or flags has an unknown bit.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
- * @retval PFAM_EDOM        the right-hand side or the result would overflow.
+ * @retval PFAM_EDOM        the right-hand side, the diagonal of
+ *                          A_real + A_app or the result would overflow (also
+ *                          when the matrices are not symmetric or their sum
+ *                          not positive definite as well: EDOM comes first,
+ *                          status.h).
  * @retval PFAM_ENOTSPD     A_real or A_app is not symmetric (to
  *                          ::PFAM_SYMMETRY_RTOL), or their sum is not
- *                          positive definite.
+ *                          positive definite: a pivot of its L D L^T
+ *                          factorization at or below 16 eps times its
+ *                          diagonal entry counts as singular.
  *
  * Aliasing: dv and dw may alias any vector input; they must not overlap
  * each other.

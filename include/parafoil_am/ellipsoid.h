@@ -24,8 +24,12 @@ PFAM_BEGIN_DECLS
  *   and cyclically.
  * The matrix is diagonal in the body axes. The forms are rearranged with
  * alpha0 + beta0 + gamma0 = 2 so that no difference of nearly equal numbers
- * remains: results keep full precision down to axis ratios of 1e-6 and
- * beyond.
+ * remains, the semi-axes are scaled by a power of two before R_D, and the
+ * terms are formed with an extended exponent: thin disks keep full precision
+ * (16 eps against their closed forms) down to axis ratios of 1e-300.
+ * A needle whose middle semi-axis is below 2^-760 of the largest is refused
+ * with PFAM_EDOM, since no density gives it a nonzero m11 and a finite I22
+ * (docs/equations.md, "Range of the arithmetic").
  *
  * @param[in]  semi_axes  a, b, c > 0 [length].
  * @param[in]  rho        fluid density > 0.
@@ -33,8 +37,10 @@ PFAM_BEGIN_DECLS
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
- * @retval PFAM_EDOM        a semi-axis or rho is <= 0, or the result would
- *                          overflow or underflow to zero.
+ * @retval PFAM_EDOM        a semi-axis or rho is <= 0, or a term would
+ *                          overflow or a mass underflow to zero (rho is
+ *                          applied before the one rounding to double), or
+ *                          the needle above.
  *
  * Aliasing: @p semi_axes may point into @p A.
  */

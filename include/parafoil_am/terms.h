@@ -50,7 +50,11 @@ typedef struct pfam_terms {
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
  * @retval PFAM_EDOM        a member of @p c is outside the domain of
  *                          ::pfam_canopy, or the result would overflow
- *                          (e.g. b^3 t^2 beyond DBL_MAX).
+ *                          (e.g. b^3 t^2 beyond DBL_MAX). An intermediate
+ *                          value never causes a refusal: inputs outside
+ *                          [2^-64, 2^64] are evaluated with an extended
+ *                          exponent (docs/equations.md, "Range of the
+ *                          arithmetic").
  *
  * Use pfam_canopy_check() to learn which member is at fault.
  *
@@ -85,7 +89,11 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
  * @retval PFAM_EDOM        a member of @p c is outside the domain of
  *                          ::pfam_canopy, or the result would overflow
- *                          (e.g. b^3 t^2 beyond DBL_MAX).
+ *                          (e.g. b^3 t^2 beyond DBL_MAX). An intermediate
+ *                          value never causes a refusal: inputs outside
+ *                          [2^-64, 2^64] are evaluated with an extended
+ *                          exponent (docs/equations.md, "Range of the
+ *                          arithmetic").
  *
  * Use pfam_canopy_check() to learn which member is at fault.
  *
@@ -117,7 +125,9 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
  * @retval PFAM_EDOM        a member of @p c is outside the domain, or the
- *                          result would overflow.
+ *                          result would overflow (an intermediate value never
+ *                          causes a refusal: the model is evaluated with an
+ *                          extended exponent).
  *
  * Reference: P. B. S. Lissaman and G. J. Brown, "Apparent Mass Effects on
  * Parafoil Dynamics", AIAA 93-1236, 1993.
