@@ -260,15 +260,31 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
   }
 }
 
+/* A program's captured output, less the lines that gcc's coverage runtime
+ * adds when it cannot write its data at exit (under a file-size limit the
+ * tests set to simulate a full disk): they are the build's, not the
+ * program's. */
 static void slurp(const char *path, char *buf, size_t n)
 {
+  static const char gcov[] = "libgcov profiling error:";
   FILE *f = fopen(path, "rb");
   size_t got = 0;
+  char *line;
   if (f != NULL) {
     got = fread(buf, 1, n - 1, f);
     fclose(f);
   }
   buf[got] = '\0';
+  line = buf;
+  while ((line = strstr(line, gcov)) != NULL) {
+    char *eol = strchr(line, '\n');
+    if (line != buf && line[-1] != '\n') {
+      ++line;
+      continue;
+    }
+    memmove(line, eol != NULL ? eol + 1 : line + strlen(line),
+            strlen(eol != NULL ? eol + 1 : line + strlen(line)) + 1);
+  }
 }
 
 int pfamt_run(const char *prog, const char *args, const char *dir, const char *tag, char *out,
