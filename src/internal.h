@@ -139,30 +139,24 @@ static inline double pfami_pow2(int k)
   return d;
 }
 
-/* x 2^k rounded once, as C99 scalbn, but without errno: scalbn and ldexp
- * set errno on overflow and underflow, and the library leaves errno alone.
- * A large negative k is applied in two steps of which only the last can
- * round (the first keeps x normal), so a subnormal result is rounded once. */
+/* x 2^k rounded once, as C99 scalbn, but without errno (scalbn and ldexp
+ * set errno on overflow and underflow, and the library leaves errno alone),
+ * for x = 0 or a mantissa, 0.5 <= |x| < 1. From k > 1023 on, x 2^k
+ * overflows, and from k < -1991 on it rounds to zero, so one pre-scaling
+ * step suffices; the step down keeps x normal, so that a subnormal result is
+ * rounded only once. */
 static inline double pfami_scale2(double x, int k)
 {
   if (k > 1023) {
     x *= pfami_pow2(1023);
     k -= 1023;
-    if (k > 1023) {
-      x *= pfami_pow2(1023);
-      k -= 1023;
-      if (k > 1023)
-        k = 1023;
-    }
+    if (k > 1023)
+      k = 1023;
   } else if (k < -1022) {
-    x *= pfami_pow2(-969); /* 2^-1022 2^53: x stays normal */
+    x *= pfami_pow2(-969); /* 2^-1022 2^53 */
     k += 969;
-    if (k < -1022) {
-      x *= pfami_pow2(-969);
-      k += 969;
-      if (k < -1022)
-        k = -1022;
-    }
+    if (k < -1022)
+      k = -1022;
   }
   return x * pfami_pow2(k);
 }
@@ -210,10 +204,8 @@ static inline pfami_xd pfami_xdiv(pfami_xd a, pfami_xd b)
  * below 2^-1074 of the larger's mantissa cannot change the rounded sum. */
 static inline pfami_xd pfami_xadd(pfami_xd a, pfami_xd b)
 {
-  if (a.m == 0.0)
-    return b;
-  if (b.m == 0.0)
-    return a;
+  if (a.m == 0.0 || b.m == 0.0) /* a zero's exponent means nothing */
+    return a.m == 0.0 ? b : a;
   if (a.e < b.e) {
     const pfami_xd t = a;
     a = b;

@@ -307,7 +307,7 @@ static void test_needle(void **state)
     assert_rel(A.m[5][5], ref[n].I22, TOL_16EPS);
   }
   {
-    const double thin[3] = {1.0, ldexp(1.0, -770), ldexp(1.0, -771)};
+    const double thin[3] = {1.0, ldexp(1.0, -770), ldexp(1.0, -900)};
     const double flat_thin[3] = {1.0, 1.0, 1e-320}; /* m11 ~ 3e-640 rho */
     pfam_mat6 A;
     pfamt_fill(&A, sizeof A);

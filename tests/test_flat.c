@@ -217,6 +217,13 @@ static void test_bad_input(void **state)
   pfam_terms t;
   (void)state;
   pfamt_check_bad_canopies(pfam_flat_terms);
+  /* far beyond DBL_MAX (I33 = 5.5e1498): refused, through the slow path */
+  {
+    pfam_canopy h = pfam_canopy_make(1e300, 1e300, 1e300, 0.0, 0.0);
+    pfamt_fill(&t, sizeof t);
+    assert_status(pfam_flat_terms(&h, &t), PFAM_EDOM);
+    assert_untouched(&t);
+  }
   /* I11 = 0.055 b S^2 = 4.4e308 overflows while the masses do not */
   pfamt_fill(&t, sizeof t);
   assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
