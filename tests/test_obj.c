@@ -165,6 +165,8 @@ static void test_not_meshes(void **state)
       {"v 0 0 1e999\n", 0, "line 1", PFAM_ENONFINITE},
       {"v 0 0 0\nf 1 1x 1\n", 0, "line 2", PFAM_EMESH},
       {"v 0 0 0,5\n", 0, "line 1", PFAM_EMESH}, /* a decimal comma */
+      {"v 0 0 0.123456789012345678901234567x\n", 0, "got '0.1234567890123456789012...'",
+       PFAM_EMESH},
       {"v 0 0 0x1p3\n", 0, "line 1", PFAM_EMESH},
       {"v 0 0 1e\n", 0, "line 1", PFAM_EMESH},
       {"v 0 0 .\n", 0, "line 1", PFAM_EMESH},

@@ -608,6 +608,12 @@ static void test_richardson(void **state)
   assert_status(pfam_panel_richardson(NULL, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EINVAL);
   A1.m[2][3] = PFAMT_INF;
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_ENONFINITE);
+  /* finite inputs whose extrapolation overflows */
+  A1.m[2][3] = -1e308;
+  A2.m[2][3] = 1e308;
+  pfamt_fill(&R, sizeof R);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
+  assert_untouched(&R);
 }
 
 static void test_solve_bad_input(void **state)

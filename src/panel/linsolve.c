@@ -122,8 +122,7 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
           ws[na] = V[r] + (j + 1) * n;
           idx[na++] = r;
         }
-      if (na == 0)
-        break;
+      /* na > 0: a system still growing has k_used == j */
       matvec(M, n, na, xs, ws);
       ++total;
       for (r = 0; r < na; ++r) {
