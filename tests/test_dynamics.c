@@ -777,6 +777,20 @@ static void test_precedence(void **state)
     R2.m[0][4] += 1e300; /* asymmetric beyond 1e-12 of the largest diagonal entry */
     assert_status(pfam_accelerations(&R1, &R2, z, z, z, z, z, 0u, a, b), PFAM_EDOM);
   }
+  /* only the last component of the right-hand side overflows, the pair is
+   * not symmetric: g_z = -(w x h)_z = -w_x h_y with h_y = 1e308, w_x = 10 */
+  {
+    pfam_mat6 I6, B;
+    const double w10[3] = {10.0, 0.0, 0.0};
+    memset(&I6, 0, sizeof I6);
+    for (i = 0; i < 6; ++i)
+      I6.m[i][i] = 1.0;
+    B = I6;
+    B.m[4][3] = 1e307;
+    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b), PFAM_EDOM);
+    B.m[4][3] = 1e306; /* g_z = -1e308, in range: only the asymmetry is left */
+    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+  }
   /* non-finite beats overflow and asymmetry */
   assert_status(pfam_accelerations(&asym, &s.A_a, huge, nan3, z, z, z, 0u, a, b),
                 PFAM_ENONFINITE);

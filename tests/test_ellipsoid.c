@@ -353,6 +353,40 @@ static void test_properties(void **state)
   assert_true(A.m[0][0] < A.m[1][1] && A.m[1][1] < A.m[2][2]);
 }
 
+/* Permuting the semi-axes permutes the diagonal, also at extreme shapes,
+ * where which axis is the largest, the middle or the smallest decides the
+ * scaling before R_D: a ribbon (1, 2^-300, 2^-600), thin disks
+ * (1, 0.5, 1e-250) and (1, 0.5, 1e-300) and a needle (1, 2^-345, 2^-345),
+ * whose R_D would be subnormal if the largest axis were mistaken for the
+ * middle one, each in all six orders, at a
+ * density of 2^1000 that keeps every term in range. Tolerance 16 eps (the
+ * products of the semi-axes round in another order). */
+static void test_permutations_extreme(void **state)
+{
+  static const double sets[4][3] = {
+      {1.0, 0x1p-300, 0x1p-600}, {1.0, 0.5, 1e-250}, {1.0, 0.5, 1e-300}, {1.0, 0x1p-345, 0x1p-345}};
+  static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const double rho = 0x1p1000;
+  int q, p, i;
+  (void)state;
+  for (q = 0; q < 4; ++q) {
+    pfam_mat6 B;
+    assert_status(pfam_ellipsoid_matrix(sets[q], rho, &B), PFAM_OK);
+    for (p = 0; p < 6; ++p) {
+      double s[3];
+      pfam_mat6 A;
+      for (i = 0; i < 3; ++i)
+        s[i] = sets[q][perm[p][i]];
+      assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+      for (i = 0; i < 3; ++i) {
+        const int k = perm[p][i];
+        assert_rel(A.m[i][i], B.m[k][k], TOL_16EPS);
+        assert_rel(A.m[3 + i][3 + i], B.m[3 + k][3 + k], TOL_16EPS);
+      }
+    }
+  }
+}
+
 /* Reads and writes stay within the arrays: the semi-axes followed by a NaN,
  * the output inside a guard of sentinel bytes. */
 static void test_bounds(void **state)
@@ -435,6 +469,7 @@ int main(void)
       cmocka_unit_test(test_properties),      cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_oblate_and_triaxial), cmocka_unit_test(test_thin_disk_extreme),
       cmocka_unit_test(test_needle),            cmocka_unit_test(test_bounds),
+      cmocka_unit_test(test_permutations_extreme),
   };
   return cmocka_run_group_tests_name("ellipsoid", tests, NULL, NULL);
 }
