@@ -5,8 +5,11 @@
  * -Wl,--wrap=malloc,... so every allocation call in them lands in the
  * counters below. It drives every public function through its success and
  * error paths and asserts that the counters stay at zero. A positive control
- * shows that the counters do see a call from wrapped code.
+ * shows that the counters do see a call from wrapped code. The same calls
+ * must leave errno as it was (status.h): no sqrt of a negative number, no
+ * ldexp or scalbn on overflow, on any path.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -87,12 +90,38 @@ static void exercise(void)
     B = R;
     B.m[0][0] = -1.0;
     assert_status(pfam_accelerations(&B, &B, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+    {
+      pfam_mat3 K = J;
+      K.m[0][0] = -1.0; /* a negative first pivot */
+      assert_status(pfam_rigid_matrix(5.0, o, &K, &R), PFAM_ENOTSPD);
+      K = J;
+      K.m[1][1] = 0.0; /* a zero second pivot */
+      assert_status(pfam_rigid_matrix(5.0, o, &K, &R), PFAM_ENOTSPD);
+      K = J;
+      K.m[2][2] = -1.0;
+      assert_status(pfam_rigid_matrix(5.0, o, &K, &R), PFAM_ENOTSPD);
+    }
+  }
+  {
+    /* the extended-exponent paths, with an overflow and an underflow */
+    pfam_canopy x = pfam_canopy_make(1e300, 1e300, 1e300, 1e300, 0.5);
+    assert_status(pfam_arched_terms(&x, &t), PFAM_EDOM);
+    assert_status(pfam_flat_terms(&x, &t), PFAM_EDOM);
+    assert_status(pfam_lissaman_brown_terms(&x, &t), PFAM_EDOM);
+    x = pfam_canopy_make(3.0, 1.0, 1e-200, 1e200, 1e-300);
+    assert_status(pfam_arched_terms(&x, &t), PFAM_OK);
+    assert_status(pfam_lissaman_brown_terms(&x, &t), PFAM_OK);
   }
   {
     const double ax[3] = {1.5, 0.5, 0.075};
     double r;
+    const double thin[3] = {1.0, 0.5, 1e-300}, huge[3] = {1e300, 1e300, 1e300};
     assert_status(pfam_ellipsoid_matrix(ax, 1.0, &A), PFAM_OK);
+    assert_status(pfam_ellipsoid_matrix(thin, 0x1p1000, &A), PFAM_OK);
+    assert_status(pfam_ellipsoid_matrix(thin, 1.0, &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(huge, 1.0, &A), PFAM_EDOM);
     assert_status(pfam_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
+    assert_status(pfam_carlson_rd(-1.0, 2.0, 1.0, &r), PFAM_EDOM);
   }
   assert_non_null(pfam_strerror(PFAM_EDOM));
   assert_non_null(pfam_version());
@@ -105,6 +134,19 @@ static void test_no_allocation(void **state)
   exercise();
   assert_int_equal(n_alloc, 0);
   assert_int_equal(n_free, 0);
+}
+
+/* errno is left alone, whether it was 0 or held a caller's value. */
+static void test_errno_untouched(void **state)
+{
+  (void)state;
+  errno = 0;
+  exercise();
+  assert_int_equal(errno, 0);
+  errno = ERANGE;
+  exercise();
+  assert_int_equal(errno, ERANGE);
+  errno = 0;
 }
 
 /* The counters work: a call from wrapped code is seen. */
@@ -126,6 +168,7 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_no_allocation),
+      cmocka_unit_test(test_errno_untouched),
       cmocka_unit_test(test_positive_control),
   };
   return cmocka_run_group_tests_name("noalloc", tests, NULL, NULL);

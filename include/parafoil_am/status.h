@@ -17,7 +17,8 @@ PFAM_BEGIN_DECLS
  * byte-for-byte as it was. When several inputs are bad, the first failing
  * check decides the code, in this order: ::PFAM_EINVAL, ::PFAM_ENONFINITE,
  * ::PFAM_EDOM, ::PFAM_ENOTSPD. The codes from ::PFAM_ENOMEM on are returned by
- * the optional panel module (parafoil_am/panel.h) only.
+ * the optional panel module (parafoil_am/panel.h) only. The core's functions
+ * report through this status alone: they leave errno as it was.
  */
 typedef enum pfam_status {
   PFAM_OK = 0,          /**< success */
