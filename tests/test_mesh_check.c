@@ -71,7 +71,7 @@ static void test_topology(void **state)
               if (m.f[f][k] == (long)i)
                 m.f[f][k] = (long)j;
         }
-    assert_check(&m, PFAM_EMESH, "is used by 4 faces", "not a manifold");
+    assert_check(&m, PFAM_EMESH, "edge 7-8 is used by 4 faces (2, 4, ...)", "not a manifold");
     pfam_mesh_free(&m);
     pfam_mesh_free(&a);
     pfam_mesh_free(&b);
@@ -232,6 +232,18 @@ static void test_crossing(void **state)
     e.v[e.nv - 1][2] = -1.5;
     assert_check(&e, PFAM_EMESH, "cross", "intersects itself");
     pfam_mesh_free(&e);
+  }
+  {
+    /* a small cube through the first face of a larger one, near a corner of
+     * its first triangle: the crossing involves face 1 and nothing else */
+    pfam_mesh c = pfamt_cube(1, 1.0), d = pfamt_cube(1, 0.1), u;
+    const double poke[3] = {-0.5, -0.3, -0.3};
+    pfamt_affine(&d, 1.0, poke);
+    u = pfamt_merge(&c, &d);
+    assert_check(&u, PFAM_EMESH, "faces 1 and", "components 1 and 2 overlap");
+    pfam_mesh_free(&u);
+    pfam_mesh_free(&c);
+    pfam_mesh_free(&d);
   }
   {
     /* a cube with one vertex of its top pushed through the bottom */

@@ -563,6 +563,25 @@ static void test_stray_vertices_and_zero_rhs(void **state)
   pfam_mesh_free(&c);
 }
 
+/* A thin ellipsoid (1 : 1 : 0.02) at a tight tolerance takes GMRES through
+ * restarts (60 steps against cycles of 40), and still agrees with LU. */
+static void test_gmres_restarts(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults(), ol;
+  pfam_mesh m = pfamt_ellipsoid(1, 1, 0.02, 2, 16, 10);
+  pfam_panel_result g, l;
+  (void)state;
+  o.tolerance = 1e-12;
+  ol = o;
+  ol.solver = PFAM_PANEL_LU;
+  g = solve(&m, zero, &o);
+  l = solve(&m, zero, &ol);
+  assert_true(g.iterations > 40);
+  assert_mat6(&g.A, &l.A, 1e-9);
+  pfam_mesh_free(&m);
+}
+
 /* GMRES that runs out of iterations says so, and leaves the result alone. */
 static void test_not_converged(void **state)
 {
@@ -683,12 +702,18 @@ static void test_solve_bad_input(void **state)
     assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 4, NULL), PFAM_EINVAL);
     assert_status(pfam_mesh_ellipsoid(nan_ax, 0, 8, 4, &e), PFAM_ENONFINITE);
     assert_status(pfam_mesh_ellipsoid(bad, 0, 8, 4, &e), PFAM_EDOM);
+    {
+      const double flat_x[3] = {0, 1, 1};
+      assert_status(pfam_mesh_ellipsoid(flat_x, 0, 8, 4, &e), PFAM_EDOM);
+    }
     assert_status(pfam_mesh_ellipsoid(ax, 0, 7, 4, &e), PFAM_EDOM);
     assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 1, &e), PFAM_EDOM);
     assert_status(pfam_mesh_canopy(&ok, 16, 12, 2, NULL), PFAM_EINVAL);
     assert_status(pfam_mesh_canopy(&thick, 16, 12, 2, &e), PFAM_EDOM);
     assert_status(pfam_mesh_alloc(0, 4, &e), PFAM_EDOM);
     assert_status(pfam_mesh_alloc(4, (size_t)1 << 29, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc((size_t)1 << 29, 4, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, 0, &e), PFAM_EDOM);
     assert_status(pfam_mesh_alloc(4, 4, NULL), PFAM_EINVAL);
     assert_untouched(&e);
   }
@@ -712,6 +737,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_symmetry_checks),
       cmocka_unit_test(test_sphere_is_psd),
       cmocka_unit_test(test_not_converged),
+      cmocka_unit_test(test_gmres_restarts),
       cmocka_unit_test(test_precedence),
       cmocka_unit_test(test_stray_vertices_and_zero_rhs),
       cmocka_unit_test(test_richardson),

@@ -387,6 +387,47 @@ static void test_influence_on_edge_line(void **state)
   pfam_mesh_free(&m);
 }
 
+/* The byte count behind the result's peak memory: every give() takes back
+ * what its take() added, through the problem's and the solvers' own
+ * allocations. */
+static void test_byte_count(void **state)
+{
+  pfam_mesh s = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
+  pfam_panel_options o = pfam_panel_defaults();
+  pfami_arena ar = {0, 0};
+  pfami_problem pb;
+  pfami_panel *P;
+  char why[PFAM_WHY_LEN] = "";
+  int half, iters = 0;
+  size_t i;
+  void *p;
+  (void)state;
+  p = pfami_take(&ar, 10, sizeof(double));
+  assert_non_null(p);
+  assert_int_equal(ar.bytes, 80);
+  assert_int_equal(ar.peak, 80);
+  pfami_give(&ar, p, 10, sizeof(double));
+  assert_int_equal(ar.bytes, 0);
+  assert_int_equal(ar.peak, 80);
+  P = calloc(s.nf, sizeof *P);
+  assert_non_null(P);
+  for (i = 0; i < s.nf; ++i)
+    pfami_panel_make(&s, i, &P[i]);
+  for (half = 0; half < 2; ++half) {
+    const double centre[3] = {0, 0, 0};
+    const size_t n = half ? s.nf / 2 : s.nf;
+    assert_status(pfami_problem_alloc(&ar, n, half, &pb), PFAM_OK);
+    assert_true(ar.bytes >= (half ? 2 : 1) * n * n * sizeof(double));
+    pfami_assemble(P, centre, &o, &pb); /* (the half's panels are not the half: the bytes count) */
+    assert_status(pfami_linsolve(&ar, pb.M[0], n, pb.nrhs, pb.B, pb.X, &o, &iters, why), PFAM_OK);
+    pfami_problem_free(&ar, &pb);
+    assert_int_equal(ar.bytes, 0);
+  }
+  assert_true(iters > 0);
+  free(P);
+  pfam_mesh_free(&s);
+}
+
 /* LU against known solutions: a system that needs row exchanges, and a
  * singular one, which is a mesh that bounds no body. */
 static void test_lu(void **state)
@@ -423,6 +464,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_triangles_meet),
       cmocka_unit_test(test_influence_on_edge_line),
       cmocka_unit_test(test_lu),
+      cmocka_unit_test(test_byte_count),
   };
   if (argc > 1)
     scratch = argv[1];
