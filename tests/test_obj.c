@@ -371,7 +371,9 @@ static void test_writer_failures(void **state)
   int st;
   size_t n;
   (void)state;
-  snprintf(dir, sizeof dir, "%s/writer", scratch);
+  /* a folder of this run's own: an earlier run that was killed mid-write
+   * may have left a temporary file in a shared one */
+  snprintf(dir, sizeof dir, "%s/writer-%ld", scratch, (long)getpid());
   (void)mkdir(dir, 0700);
   snprintf(path, sizeof path, "%s/mesh.obj", dir);
   write_file(path, "old contents\n", 13);
@@ -439,6 +441,9 @@ static void test_writer_failures(void **state)
   assert_status(pfam_mesh_write_obj(NULL, path), PFAM_EINVAL);
   assert_status(pfam_mesh_write_obj(&m, NULL), PFAM_EINVAL);
   pfam_mesh_free(&m);
+  snprintf(path, sizeof path, "%s/mesh.obj", dir);
+  assert_int_equal(remove(path), 0);
+  assert_int_equal(rmdir(dir), 0); /* nothing else was left in it */
 }
 
 int main(int argc, char **argv)
