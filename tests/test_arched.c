@@ -238,8 +238,10 @@ static void test_scaling(void **state)
 /* Every length times 2^k: masses 2^3k, inertias 2^5k, centres 2^k, bit for
  * bit. Beyond 2^64 the inputs leave the fast path, so this pins the
  * extended-exponent path (src/arched.c, arched_x) to the double one: both
- * run the same operations, and scaling by a power of two is exact. Down to
- * 2^-300 and up to 2^200 every result is a normal number. */
+ * run the same operations, and scaling by a power of two is exact. From
+ * 2^-300 to 2^200 every result is a normal number; at 2^-325 and 2^-350 the
+ * masses are subnormal or zero, and must be rounded once, as ldexp rounds
+ * them. */
 static void test_power_of_two_scaling(void **state)
 {
   const pfam_canopy base[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
@@ -249,7 +251,7 @@ static void test_power_of_two_scaling(void **state)
   (void)state;
   for (n = 0; n < 3; ++n)
     for (h = 0; h < 2; ++h)
-      for (k = -300; k <= 200; k += 25) {
+      for (k = -350; k <= 200; k += 25) {
         pfam_canopy a = base[n], b;
         pfam_terms ta, tb;
         a.hstar = (pfam_hstar)h;
@@ -376,6 +378,57 @@ static void test_far_apart_magnitudes(void **state)
   }
 }
 
+/*
+ * Each term is checked for overflow on its own, at the edge of the range:
+ * - b = R = 1.7e308, c = 1, t = 1e-320 (subnormal), Theta = 0.001: every
+ *   term is finite, m33 = pi/4 b = 1.34e308 lies in [2^1023, DBL_MAX], and
+ *   m22 = I_f11/a_pc^2 = 0.055 b (Theta/sin Theta)^2 c^2 although I_f11 =
+ *   5e923; with c = 1.5 only m33 (3e308) overflows: refused;
+ * - b = 1.3e103, c = t = 1, R = 10: with Theta = 0.1 every term is finite,
+ *   I33 = 1.2e308; with Theta = 1.5 only I33 (2.6e308) overflows: refused.
+ * References: Eq. 36, and Eq. 52's limit when I_f11 >> R^2 m_f22. 16 eps.
+ */
+static void test_each_term_at_the_edge(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(1.7e308, 1.0, 1e-320, 1.7e308, 0.001);
+  const double r = 0.001 / sin(0.001);
+  pfam_terms t;
+  (void)state;
+  t = arched(&c);
+  assert_rel(t.m[2], PI / 4.0 * 1.7e308, TOL_16EPS);
+  assert_true(t.m[2] > 0x1p1023);
+  assert_rel(t.m[1], 0.055 * 1.7e308 * r * r, TOL_16EPS);
+  assert_rel(t.I[1], 0.0308 * 1.7e308, TOL_16EPS);
+  c.chord = 1.5;
+  pfamt_fill(&t, sizeof t);
+  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_untouched(&t);
+  c = pfam_canopy_make(1.3e103, 1.0, 1.0, 10.0, 0.1);
+  t = arched(&c);
+  assert_rel(t.I[2], 0.055 * (1.0 + 8.0 * 0.025 * 0.025) * (1.3e103 * 1.3e103) * 1.3e103,
+             TOL_16EPS);
+  c.arc_half_angle = 1.5;
+  pfamt_fill(&t, sizeof t);
+  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_untouched(&t);
+}
+
+/* Every input below 2^-64 (b = c = t = 2^-100, R = 2^-600, Theta = k_A =
+ * k_B = 2^-70): a_pc^2 = 2^-1200 underflows in double, yet m22 =
+ * (R^2 m_f22 + I_f11)/a_pc^2 = I_f11/R^2 = 0.0275 2^700 to double precision
+ * (R^2 m_f22 is 2^-1570 of it). Tolerance 16 eps. */
+static void test_all_inputs_tiny(void **state)
+{
+  pfam_canopy c = pfam_canopy_make(0x1p-100, 0x1p-100, 0x1p-100, 0x1p-600, 0x1p-70);
+  pfam_terms t;
+  (void)state;
+  c.k_A = c.k_B = 0x1p-70;
+  t = arched(&c);
+  assert_rel(t.m[1], 0.055 * 0.5 * 0x1p700, TOL_16EPS);
+  assert_rel(t.a_pc, 0x1p-600, TOL_2EPS);
+  assert_rel(t.m[2], 0.5 * PI / 4.0 * 0x1p-300, TOL_16EPS);
+}
+
 static void test_bad_input(void **state)
 {
   (void)state;
@@ -400,6 +453,8 @@ int main(void)
       cmocka_unit_test(test_huge_radius),
       cmocka_unit_test(test_tiny_angle),
       cmocka_unit_test(test_far_apart_magnitudes),
+      cmocka_unit_test(test_each_term_at_the_edge),
+      cmocka_unit_test(test_all_inputs_tiny),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("arched", tests, NULL, NULL);
