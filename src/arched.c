@@ -55,7 +55,7 @@ static void arched_x(const pfam_canopy *c, pfam_terms *out)
  * I_f11)) into (a_pr/a_pc)^2 R^2 m_f22 + (a_rc/a_pc)^2 I_f11 gives exactly
  * this product-over-sum form, with no subtraction (docs/equations.md).
  *
- * The fast path below runs in double when every input lies in [2^-64, 2^64]
+ * The fast path below runs in double when every input lies in [2^-64, 2^64)
  * (then no intermediate leaves the normal range); any other canopy of the
  * domain goes to arched_x() (or to the flat terms' own slow path when Theta
  * = 0), so only a result that does overflow is refused.
@@ -65,6 +65,7 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
   pfam_terms f, r;
   pfam_status s;
   double th, R, hs, apc, r2m, den;
+  int moderate;
 
   if (out == NULL)
     return PFAM_EINVAL;
@@ -76,7 +77,11 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
   if (th == 0.0) /* a flat wing, exactly */
     return pfam_flat_terms(c, out);
   R = c->arc_radius;
-  if (!(pfami_flat_moderate(c) & pfami_moderate(R) & pfami_moderate(th))) {
+  {
+    const double v[7] = {c->span, c->chord, c->thickness, c->k_A, c->k_B, R, th};
+    moderate = pfami_all_moderate(v, 7);
+  }
+  if (!moderate) {
     arched_x(c, &r);
   } else {
     pfami_flat_terms(c, &f);

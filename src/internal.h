@@ -118,16 +118,27 @@ static inline void pfami_arch(const pfam_canopy *c, double *hstar, double *centr
 
 /*
  * Range. The fast paths of the canopy models multiply up to six inputs; when
- * every input lies in [2^-64, 2^64] no intermediate can overflow or leave the
+ * every input lies in [2^-64, 2^64) no intermediate can overflow or leave the
  * normal range (the worst, R^2 m_f22 against I_f11 in Eq. 50, stays within
  * 2^-701 and 2^580). Outside that box the models take a slow path in
  * extended-exponent arithmetic, so that a canopy inside the domain is never
  * refused, nor its result spoilt, because an intermediate value overflows or
  * underflows.
+ *
+ * pfami_all_moderate: 1 when every one of n positive values lies in
+ * [2^-64, 2^64) (biased exponents 959 to 1086), read from the exponent
+ * fields. Branch-free, since it is the fast paths' gate, run on every call.
  */
-static inline int pfami_moderate(double x)
+static inline int pfami_all_moderate(const double *x, int n)
 {
-  return (x >= 0x1p-64) & (x <= 0x1p64);
+  uint64_t any = 0;
+  int i;
+  for (i = 0; i < n; ++i) {
+    uint64_t u;
+    memcpy(&u, &x[i], sizeof u);
+    any |= (u >> 52) - 959U; /* the sign bit makes a negative x fail too */
+  }
+  return (any & ~(uint64_t)127U) == 0;
 }
 
 /* 2^k as a double, for -1022 <= k <= 1023 (built from its bits). */
@@ -248,11 +259,11 @@ typedef struct pfami_xterms {
 PFAMI_HIDDEN void pfami_flat_terms_x(const pfam_canopy *c, pfami_xterms *out);
 
 /* 1 when the flat-wing fast path is exact of range trouble for c: b, c, t,
- * k_A and k_B in [2^-64, 2^64] (R is only copied, Theta is not used). */
+ * k_A and k_B in [2^-64, 2^64) (R is only copied, Theta is not used). */
 static inline int pfami_flat_moderate(const pfam_canopy *c)
 {
-  return pfami_moderate(c->span) & pfami_moderate(c->chord) & pfami_moderate(c->thickness) &
-         pfami_moderate(c->k_A) & pfami_moderate(c->k_B);
+  const double v[5] = {c->span, c->chord, c->thickness, c->k_A, c->k_B};
+  return pfami_all_moderate(v, 5);
 }
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */

@@ -150,7 +150,7 @@ static void test_k_factors(void **state)
 }
 
 /* Every length times 2^k, and k_A, k_B times 2^k: bit for bit the fast
- * path's terms, scaled. Outside [2^-64, 2^64] the inputs take the
+ * path's terms, scaled. Outside [2^-64, 2^64) the inputs take the
  * extended-exponent path (src/flat.c), which runs the same operations. */
 static void test_power_of_two_scaling(void **state)
 {

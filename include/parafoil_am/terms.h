@@ -52,7 +52,7 @@ typedef struct pfam_terms {
  *                          ::pfam_canopy, or the result would overflow
  *                          (e.g. b^3 t^2 beyond DBL_MAX). An intermediate
  *                          value never causes a refusal: inputs outside
- *                          [2^-64, 2^64] are evaluated with an extended
+ *                          [2^-64, 2^64) are evaluated with an extended
  *                          exponent (docs/equations.md, "Range of the
  *                          arithmetic").
  *
@@ -91,7 +91,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  *                          ::pfam_canopy, or the result would overflow
  *                          (e.g. b^3 t^2 beyond DBL_MAX). An intermediate
  *                          value never causes a refusal: inputs outside
- *                          [2^-64, 2^64] are evaluated with an extended
+ *                          [2^-64, 2^64) are evaluated with an extended
  *                          exponent (docs/equations.md, "Range of the
  *                          arithmetic").
  *
