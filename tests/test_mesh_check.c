@@ -246,18 +246,92 @@ static void test_crossing(void **state)
     pfam_mesh_free(&d);
   }
   {
-    /* a cube with one vertex of its top pushed through the bottom */
+    /* a cube with one vertex of its top pushed through the bottom: its four
+     * quadrilaterals are no longer flat panels, and that is said first */
     pfam_mesh c = pfamt_cube(3, 1.0);
     size_t i, top = 0;
     for (i = 0; i < c.nv; ++i)
       if (c.v[i][2] > 0.4 && fabs(c.v[i][0]) < 0.3 && fabs(c.v[i][1]) < 0.3)
         top = i;
     c.v[top][2] = -0.9;
-    assert_check(&c, PFAM_EMESH, "intersects itself", NULL);
+    assert_check(&c, PFAM_EMESH, "is not planar", "split it into triangles");
     pfam_mesh_free(&c);
   }
   pfam_mesh_free(&a);
   pfam_mesh_free(&b);
+}
+
+/* Faces that are not the flat panels the solver makes of them: a strongly
+ * warped quadrilateral (a tetrahedron written as one quadrilateral and two
+ * triangles: the check would see the tetrahedron and the solver a flat
+ * square), a non-convex one; and two bodies that share only a vertex; and
+ * an unwelded mesh, whose open edges come from duplicate vertices. */
+static void test_panel_shapes(void **state)
+{
+  static const char tet[] = "v 0 0 0\nv 1 0 1\nv 1 1 0\nv 0 1 1\nf 3 2 1 4\nf 2 3 4\nf 1 2 4\n"
+                            "v 100 0 0\nv 101 0 1\nv 101 1 0\nv 100 1 1\nf 7 6 5 8\nf 6 7 8\n"
+                            "f 5 6 8\n";
+  pfam_mesh m, c = pfamt_cube(2, 1.0);
+  (void)state;
+  assert_status(pfam_mesh_parse_obj(tet, sizeof tet - 1, &m, NULL), PFAM_OK);
+  assert_check(&m, PFAM_EMESH, "face 1 (vertices 3 2 1 4) is not planar", "split it into triangles");
+  pfam_mesh_free(&m);
+  { /* a dart: the centre vertex of a face of the 2 x 2 cube pulled across a diagonal */
+    m = pfamt_cube(2, 1.0);
+    {
+      const long a = m.f[0][0], b = m.f[0][2];
+      double mid[3];
+      int j;
+      for (j = 0; j < 3; ++j) /* vertex 1 moved past the diagonal 0-2, in the plane */
+        mid[j] = m.v[m.f[0][1]][j] + 1.6 * (0.5 * (m.v[a][j] + m.v[b][j]) - m.v[m.f[0][1]][j]);
+      memcpy(m.v[m.f[0][1]], mid, sizeof mid);
+    }
+    assert_check(&m, PFAM_EMESH, "non-convex quadrilateral", NULL);
+    pfam_mesh_free(&m);
+  }
+  { /* two cubes at a corner, sharing that one vertex */
+    pfam_mesh b = pfamt_cube(1, 1.0), u;
+    const double corner[3] = {1.0, 1.0, 1.0};
+    size_t i, j;
+    pfamt_affine(&b, 1.0, corner);
+    u = pfamt_merge(&c, &b);
+    for (i = c.nv; i < u.nv; ++i)
+      for (j = 0; j < c.nv; ++j)
+        if (memcmp(u.v[i], u.v[j], sizeof u.v[i]) == 0) {
+          size_t f;
+          int k;
+          for (f = c.nf; f < u.nf; ++f)
+            for (k = 0; k < 4; ++k)
+              if (u.f[f][k] == (long)i)
+                u.f[f][k] = (long)j;
+        }
+    assert_check(&u, PFAM_EMESH, "is shared by components 1 and 2", "not apart");
+    pfam_mesh_free(&u);
+    pfam_mesh_free(&b);
+  }
+  { /* every face with vertices of its own: open everywhere, and said why */
+    pfam_mesh w;
+    size_t i;
+    int k;
+    assert_status(pfam_mesh_alloc(4 * c.nf, c.nf, &w), PFAM_OK);
+    for (i = 0; i < c.nf; ++i)
+      for (k = 0; k < 4; ++k) {
+        memcpy(w.v[4 * i + (size_t)k], c.v[c.f[i][k]], sizeof w.v[0]);
+        w.f[i][k] = (long)(4 * i + (size_t)k);
+      }
+    assert_check(&w, PFAM_EMESH, "not closed (vertices", "weld duplicate vertices");
+    pfam_mesh_free(&w);
+  }
+  { /* a small body beside a large one: small is not degenerate */
+    pfam_mesh s = pfamt_ellipsoid(1e-6, 1e-6, 1e-6, 0, 16, 8), u;
+    const double beside[3] = {3.0, 0.0, 0.0};
+    pfamt_affine(&s, 1.0, beside);
+    u = pfamt_merge(&c, &s);
+    assert_check(&u, PFAM_OK, NULL, NULL);
+    pfam_mesh_free(&u);
+    pfam_mesh_free(&s);
+  }
+  pfam_mesh_free(&c);
 }
 
 /* A closed surface that encloses nothing: a flat "tetrahedron". */
@@ -308,6 +382,7 @@ int main(void)
       cmocka_unit_test(test_topology),   cmocka_unit_test(test_position_and_scale),
       cmocka_unit_test(test_components), cmocka_unit_test(test_nested),
       cmocka_unit_test(test_crossing),   cmocka_unit_test(test_flat_body),
+      cmocka_unit_test(test_panel_shapes),
       cmocka_unit_test(test_valid_meshes),
   };
   return cmocka_run_group_tests_name("mesh_check", tests, NULL, NULL);

@@ -50,13 +50,22 @@ static void assert_same_mesh(const pfam_mesh *a, const pfam_mesh *b)
 static void test_round_trip(void **state)
 {
   char path[4096], why[PFAM_WHY_LEN];
-  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 8, 6), r;
+  pfam_mesh m, r;
   const double special[] = {DBL_MIN, -DBL_MAX, DBL_MAX, 4.9406564584124654e-324, -0.0,
                             0.1, 1.0 / 3.0, 2.0 / 3.0, 9007199254740993.0, 1e-310,
                             123456789.123456789, -2.2250738585072009e-308};
   size_t i;
   uint64_t x = 88172645463325252ULL;
   (void)state;
+  /* triangles, which the reader keeps as they are (it may split a
+   * quadrilateral of random vertices) */
+  assert_status(pfam_mesh_alloc(100, 98, &m), PFAM_OK);
+  for (i = 0; i < m.nf; ++i) {
+    m.f[i][0] = (long)i;
+    m.f[i][1] = (long)i + 1;
+    m.f[i][2] = (long)i + 2;
+    m.f[i][3] = -1;
+  }
   for (i = 0; i < m.nv; ++i) { /* pseudo-random finite bit patterns */
     int j;
     for (j = 0; j < 3; ++j) {
@@ -99,12 +108,50 @@ static void test_syntax(void **state)
     assert_status(pfam_mesh_check(&r, why), PFAM_OK);
     pfam_mesh_free(&r);
   }
-  { /* a pentagon becomes a fan of three triangles */
-    static const char txt[] = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nf 1 2 3 4 5\n";
-    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
-    assert_int_equal(r.nf, 3);
-    assert_true(r.f[2][0] == 0 && r.f[2][1] == 3 && r.f[2][2] == 4);
-    pfam_mesh_free(&r);
+  { /* polygons become triangles that cover them, wound as they are, none of
+     * zero area: a convex pentagon, a non-convex (L-shaped) hexagon written
+     * from each of its vertices, a pentagon with a straight corner, a dart
+     * quadrilateral; a convex quadrilateral stays one face */
+    static const char *const txt[] = {
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0.5 1.5 0\nv 0 1 0\nf 1 2 3 4 5\n",
+        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n",
+        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 4 5 6 1 2 3\n",
+        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 5 6 1 2 3 4\n",
+        "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 2 3 4 5 1\n",
+        "v 0 0 0\nv 2 1 0\nv 0 2 0\nv 0.5 1 0\nf 1 2 3 4\n",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"};
+    static const double area[] = {1.25, 3.0, 3.0, 3.0, 2.0, 1.5, 1.0};
+    static const size_t faces[] = {3, 4, 4, 4, 3, 2, 1};
+    size_t c, i;
+    for (c = 0; c < sizeof txt / sizeof txt[0]; ++c) {
+      double sum = 0.0;
+      assert_status(pfam_mesh_parse_obj(txt[c], strlen(txt[c]), &r, why), PFAM_OK);
+      assert_int_equal(r.nf, faces[c]);
+      for (i = 0; i < r.nf; ++i) {
+        const long *f = r.f[i];
+        const int k = f[3] < 0 ? 3 : 4;
+        double a = 0.0;
+        int j;
+        for (j = 0; j < k; ++j) /* the shoelace formula, z = 0 */
+          a += 0.5 * (r.v[f[j]][0] * r.v[f[(j + 1) % k]][1] - r.v[f[(j + 1) % k]][0] * r.v[f[j]][1]);
+        assert_true(a > 1e-3); /* counter-clockwise, as written; not a sliver */
+        sum += a;
+      }
+      assert_rel(sum, area[c], TOL_16EPS);
+      pfam_mesh_free(&r);
+    }
+  }
+  { /* polygons that are not simple, or have no area, are refused */
+    static const char *const txt[] = {
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 2 0\nf 1 2 3 4 5\n",
+        "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 4 0 0\nf 1 2 3 4 5\n"};
+    size_t c;
+    for (c = 0; c < 2; ++c) {
+      pfamt_fill(&r, sizeof r);
+      assert_status(pfam_mesh_parse_obj(txt[c], strlen(txt[c]), &r, why), PFAM_EMESH);
+      assert_non_null(strstr(why, "line 6: a face of 5 vertices cannot be made into panels"));
+      assert_untouched(&r);
+    }
   }
   { /* no limit on the vertices of a face: a 1000-gon is 998 triangles */
     char *txt = malloc(64 * 1000 + 8000), *p;
@@ -120,7 +167,17 @@ static void test_syntax(void **state)
     p += sprintf(p, "\n");
     assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_OK);
     assert_int_equal(r.nf, 998);
-    assert_int_equal(r.f[997][2], 999);
+    {
+      double sum = 0.0; /* they cover the 1000-gon, of area 500 sin(2 pi / 1000) */
+      size_t i;
+      for (i = 0; i < r.nf; ++i) {
+        const double *a = r.v[r.f[i][0]], *b = r.v[r.f[i][1]], *c = r.v[r.f[i][2]];
+        const double t2 = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        assert_true(t2 > 0.0);
+        sum += 0.5 * t2;
+      }
+      assert_rel(sum, 500.0 * sin(2.0 * 3.141592653589793 / 1000.0), 1e-13);
+    }
     pfam_mesh_free(&r);
     free(txt);
   }
@@ -165,6 +222,9 @@ static void test_not_meshes(void **state)
       {"v 0 0 1e999\n", 0, "line 1", PFAM_ENONFINITE},
       {"v 0 0 0\nf 1 1x 1\n", 0, "line 2", PFAM_EMESH},
       {"v 0 0 0,5\n", 0, "line 1", PFAM_EMESH}, /* a decimal comma */
+      {"v 0 0 0 abc\n", 0, "line 1: a vertex line holds 'abc', not a number", PFAM_EMESH},
+      {"v 0 0 0\n\nv 1 \\\n 2\n", 0, "line 3: a vertex needs three numbers", PFAM_EMESH},
+      {"v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 9\r", 0, "line 4", PFAM_EMESH},
       {"v 0 0 0.123456789012345678901234567x\n", 0, "got '0.1234567890123456789012...'",
        PFAM_EMESH},
       {"v 0 0 0x1p3\n", 0, "line 1", PFAM_EMESH},

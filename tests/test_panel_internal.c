@@ -102,8 +102,8 @@ static pfam_status run_check(const op *o, void *out, char *why)
   return pfam_mesh_check(o->mesh, why);
 }
 
-/* A tetrahedron, 60 more faces, and a fan of 6 triangles across the
- * growth of the face array at 64 */
+/* A tetrahedron, 58 more faces, and a non-convex hexagon whose 4
+ * triangles come across the growth of the face array at 64 */
 static char obj_text[4096];
 static size_t obj_len;
 
@@ -112,9 +112,10 @@ static void make_obj_text(void)
   char *p = obj_text;
   int k;
   p += sprintf(p, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
+  p += sprintf(p, "v 0 0 5\nv 2 0 5\nv 2 1 5\nv 1 1 5\nv 1 2 5\nv 0 2 5\n"); /* an L */
   for (k = 0; k < 58; ++k)
     p += sprintf(p, "f 1 3 2\n");
-  p += sprintf(p, "f 1 2 3 4 1 2 3 4\n");
+  p += sprintf(p, "f 5 6 7 8 9 10\n");
   obj_len = (size_t)(p - obj_text);
 }
 

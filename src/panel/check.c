@@ -18,9 +18,15 @@
 
 #include "panel_internal.h"
 
-/* A face of this much area, relative to the square of the mesh's size, or
- * an edge of this length relative to the size, is degenerate. */
-#define DEGENERATE_AREA 1e-12
+/* A face smaller than this, against the mesh's size, cannot be told from
+ * a point; an edge shorter than this against its face's longest edge, or a
+ * face of less area than this times the square of its longest edge, is a
+ * degenerate face. */
+#define TINY_FACE 1e-10
+#define DEGENERATE 1e-12
+/* A quadrilateral whose vertices lie further than this, against its size,
+ * from their mean plane is not the flat panel the solver makes of it. */
+#define MAX_WARP 0.02
 /* A component whose volume is this small against its area^(3/2) encloses
  * nothing (a sheet, or two faces back to back). */
 #define FLAT_VOLUME 1e-9
@@ -87,29 +93,119 @@ static pfam_status check_faces(const pfam_mesh *m, char *why)
   return PFAM_OK;
 }
 
-/* Every face of nonzero area and every edge of nonzero length, on the
- * unit-size copy. */
-static pfam_status check_areas(const pfam_mesh *mn, char *why)
+/* Every face the flat panel the solver makes of it, on the unit-size
+ * copy: not too small to resolve, no edge of zero length, some area, and
+ * for a quadrilateral, nearly planar and convex. */
+static pfam_status check_shapes(const pfam_mesh *mn, char *why)
 {
+  char name[PFAMI_FACE_NAME];
   size_t i;
   for (i = 0; i < mn->nf; ++i) {
     const long *f = mn->f[i];
     const int k = pfami_face_size(f);
-    double nn[3];
-    int a;
-    pfami_newell(mn, f, nn);
-    if (!(0.5 * sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]) > DEGENERATE_AREA))
-      return pfami_fail(why, PFAM_EMESH, "face %zu is degenerate (zero area)", i + 1);
+    double nn[3], len, longest = 0.0, mean[3] = {0, 0, 0}, warp = 0.0;
+    int a, j;
+    for (a = 0; a < k; ++a)
+      for (j = a + 1; j < k; ++j) {
+        const double *p = mn->v[f[a]], *q = mn->v[f[j]];
+        longest = fmax(longest, sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+                                     (q[2] - p[2]) * (q[2] - p[2])));
+      }
+    if (!(longest > TINY_FACE))
+      return pfami_fail(why, PFAM_EMESH,
+                        "%s is degenerate: %g of the mesh's size, below what its coordinates "
+                        "resolve",
+                        pfami_face_name(mn, i, name), longest);
     for (a = 0; a < k; ++a) {
       const double *p = mn->v[f[a]], *q = mn->v[f[(a + 1) % k]];
       const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-      if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > DEGENERATE_AREA * DEGENERATE_AREA))
-        return pfami_fail(why, PFAM_EMESH,
-                          "face %zu is degenerate: its vertices %ld and %ld coincide", i + 1,
-                          f[a] + 1, f[(a + 1) % k] + 1);
+      if (!(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > DEGENERATE * longest))
+        return pfami_fail(why, PFAM_EMESH, "%s is degenerate: its vertices %ld and %ld coincide",
+                          pfami_face_name(mn, i, name), f[a] + 1, f[(a + 1) % k] + 1);
     }
+    pfami_newell(mn, f, nn);
+    len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+    if (!(0.5 * len > DEGENERATE * longest * longest))
+      return pfami_fail(why, PFAM_EMESH, "%s is degenerate: its area is zero",
+                        pfami_face_name(mn, i, name));
+    if (k == 3)
+      continue;
+    for (j = 0; j < 3; ++j) {
+      nn[j] /= len;
+      for (a = 0; a < 4; ++a)
+        mean[j] += 0.25 * mn->v[f[a]][j];
+    }
+    for (a = 0; a < 4; ++a) {
+      const double *p = mn->v[f[a]], *prev = mn->v[f[(a + 3) % 4]], *next = mn->v[f[(a + 1) % 4]];
+      const double e1[3] = {p[0] - prev[0], p[1] - prev[1], p[2] - prev[2]};
+      const double e2[3] = {next[0] - p[0], next[1] - p[1], next[2] - p[2]};
+      double cr[3];
+      warp = fmax(warp, fabs((p[0] - mean[0]) * nn[0] + (p[1] - mean[1]) * nn[1] +
+                             (p[2] - mean[2]) * nn[2]));
+      pfami_cross(e1, e2, cr);
+      if (cr[0] * nn[0] + cr[1] * nn[1] + cr[2] * nn[2] < -DEGENERATE * longest * longest)
+        return pfami_fail(why, PFAM_EMESH,
+                          "%s is a non-convex quadrilateral (reflex at vertex %ld): split it "
+                          "into triangles",
+                          pfami_face_name(mn, i, name), f[a] + 1);
+    }
+    if (warp > MAX_WARP * longest)
+      return pfami_fail(why, PFAM_EMESH,
+                        "%s is not planar: a vertex lies %.2g of its size off its mean plane "
+                        "(at most %g); split it into triangles",
+                        pfami_face_name(mn, i, name), warp / longest, MAX_WARP);
   }
   return PFAM_OK;
+}
+
+/* Two vertices that faces use at the same point, if any: the usual reason
+ * for an open edge (an unwelded mesh, as STL files are). */
+typedef struct point {
+  double x[3];
+  long i;
+} point;
+
+static int point_cmp(const void *pa, const void *pb)
+{
+  const point *a = (const point *)pa, *b = (const point *)pb;
+  int j;
+  for (j = 0; j < 3; ++j)
+    if (a->x[j] != b->x[j])
+      return a->x[j] < b->x[j] ? -1 : 1;
+  return (a->i > b->i) - (a->i < b->i);
+}
+
+static int coincident_pair(const pfam_mesh *m, long *a, long *b)
+{
+  point *p = malloc(m->nv * sizeof *p);
+  size_t i, n = 0;
+  int found = 0;
+  unsigned char *used = calloc(m->nv, 1);
+  if (p == NULL || used == NULL) {
+    free(p);
+    free(used);
+    return 0; /* only a hint: without memory, none */
+  }
+  for (i = 0; i < m->nf; ++i) {
+    int k;
+    for (k = 0; k < pfami_face_size(m->f[i]); ++k)
+      used[m->f[i][k]] = 1;
+  }
+  for (i = 0; i < m->nv; ++i)
+    if (used[i]) {
+      memcpy(p[n].x, m->v[i], sizeof p[n].x);
+      p[n++].i = (long)i;
+    }
+  qsort(p, n, sizeof *p, point_cmp);
+  for (i = 0; i + 1 < n && !found; ++i)
+    if (memcmp(p[i].x, p[i + 1].x, sizeof p[i].x) == 0) {
+      *a = p[i].i;
+      *b = p[i + 1].i;
+      found = 1;
+    }
+  free(p);
+  free(used);
+  return found;
 }
 
 /* Every edge used by two faces in opposite directions; the faces across
@@ -143,10 +239,18 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
     size_t h = g + 1;
     while (h < ne && e[h].lo == e[g].lo && e[h].hi == e[g].hi)
       ++h;
-    if (h - g == 1)
-      st = pfami_fail(why, PFAM_EMESH,
-                      "edge %ld-%ld is used by face %zu only: the mesh is not closed",
-                      e[g].lo + 1, e[g].hi + 1, e[g].face + 1);
+    if (h - g == 1) {
+      long va, vb;
+      if (coincident_pair(m, &va, &vb))
+        st = pfami_fail(why, PFAM_EMESH,
+                        "edge %ld-%ld is used by face %zu only: the mesh is not closed "
+                        "(vertices %ld and %ld are at the same point: weld duplicate vertices)",
+                        e[g].lo + 1, e[g].hi + 1, e[g].face + 1, va + 1, vb + 1);
+      else
+        st = pfami_fail(why, PFAM_EMESH,
+                        "edge %ld-%ld is used by face %zu only: the mesh is not closed",
+                        e[g].lo + 1, e[g].hi + 1, e[g].face + 1);
+    }
     else if (h - g > 2)
       st = pfami_fail(why, PFAM_EMESH,
                       "edge %ld-%ld is used by %zu faces (%zu, %zu, ...): not a manifold",
@@ -233,6 +337,30 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
                       "into the body; reverse its faces",
                       i + 1, count[i], cs->first[i] + 1);
   }
+  /* bodies that touch at a vertex they share are not apart */
+  if (st == PFAM_OK && nc > 1) {
+    size_t *vc = malloc(mn->nv * sizeof *vc);
+    if (vc == NULL) {
+      st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu vertices", mn->nv);
+      goto out;
+    }
+    for (i = 0; i < mn->nv; ++i)
+      vc[i] = nc;
+    for (i = 0; i < mn->nf && st == PFAM_OK; ++i) {
+      int k;
+      for (k = 0; k < pfami_face_size(mn->f[i]) && st == PFAM_OK; ++k) {
+        size_t *c = &vc[mn->f[i][k]];
+        if (*c == nc)
+          *c = cs->comp[i];
+        else if (*c != cs->comp[i])
+          st = pfami_fail(why, PFAM_EMESH,
+                          "vertex %ld is shared by components %zu and %zu: bodies that touch "
+                          "are not apart",
+                          mn->f[i][k] + 1, *c + 1, cs->comp[i] + 1);
+      }
+    }
+    free(vc);
+  }
 out:
   free(count);
   free(vol);
@@ -282,7 +410,7 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
   pfami_unit_copy(m, c, e, mn.v);
   for (i = 0; i < m->nf; ++i)
     parent[i] = i;
-  if ((st = check_areas(&mn, why)) != PFAM_OK || (st = check_edges(&mn, parent, why)) != PFAM_OK ||
+  if ((st = check_shapes(&mn, why)) != PFAM_OK || (st = check_edges(&mn, parent, why)) != PFAM_OK ||
       (st = check_components(&mn, parent, &cs, why)) != PFAM_OK)
     goto out;
   st = pfami_check_crossings(&mn, &cs, why);

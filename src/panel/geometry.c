@@ -117,18 +117,45 @@ void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out)
   edge_frames(out);
 }
 
+static double dist2(const double *a, const double *b)
+{
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+int pfami_face_triangles(const pfam_mesh *m, const long f[4], long tri[2][3])
+{
+  double d02, d13;
+  int s;
+  if (f[3] < 0) {
+    tri[0][0] = f[0];
+    tri[0][1] = f[1];
+    tri[0][2] = f[2];
+    return 1;
+  }
+  d02 = dist2(m->v[f[0]], m->v[f[2]]);
+  d13 = dist2(m->v[f[1]], m->v[f[3]]);
+  s = d13 < d02 || (d13 == d02 && (f[1] < f[3] ? f[1] : f[3]) < (f[0] < f[2] ? f[0] : f[2]));
+  tri[0][0] = f[s];
+  tri[0][1] = f[s + 1];
+  tri[0][2] = f[s + 2];
+  tri[1][0] = f[s];
+  tri[1][1] = f[s + 2];
+  tri[1][2] = f[(s + 3) % 4];
+  return 2;
+}
+
 double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf, const double o[3])
 {
   double vol = 0.0;
   size_t i;
   for (i = 0; i < nf; ++i) {
-    const long *f = m->f[idx != NULL ? idx[i] : i];
-    const int k = pfami_face_size(f);
-    const double *v0 = m->v[f[0]];
-    const double p0[3] = {v0[0] - o[0], v0[1] - o[1], v0[2] - o[2]};
-    int a;
-    for (a = 1; a + 1 < k; ++a) {
-      const double *v1 = m->v[f[a]], *v2 = m->v[f[a + 1]];
+    long tri[2][3];
+    const int nt = pfami_face_triangles(m, m->f[idx != NULL ? idx[i] : i], tri);
+    int t;
+    for (t = 0; t < nt; ++t) {
+      const double *v0 = m->v[tri[t][0]], *v1 = m->v[tri[t][1]], *v2 = m->v[tri[t][2]];
+      const double p0[3] = {v0[0] - o[0], v0[1] - o[1], v0[2] - o[2]};
       const double p1[3] = {v1[0] - o[0], v1[1] - o[1], v1[2] - o[2]};
       const double p2[3] = {v2[0] - o[0], v2[1] - o[1], v2[2] - o[2]};
       double cr[3];

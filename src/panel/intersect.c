@@ -3,7 +3,7 @@
  * of a mesh that is already closed and wound outward, component by
  * component:
  * - no two faces cross or overlap. The faces are split into triangles
- *   (a quadrilateral along its diagonal v0-v2), held in a bounding-volume
+ *   (pfami_face_triangles), held in a bounding-volume
  *   hierarchy, so that each triangle is tested only against those whose
  *   boxes meet its own: O(N log N) for a mesh of N faces.
  * - no component lies inside another: the winding number of a point of
@@ -14,7 +14,8 @@
  * Triangles that share an edge (neighbours, or the two halves of one
  * quadrilateral) are not tested; triangles that share one vertex are tested
  * for an edge of one crossing the other, or for overlap in a common plane.
- * Distances under EPS (the mesh has unit size) count as contact.
+ * Distances under EPS times the pair's longest edge count as contact, so
+ * that a small part of a mesh is judged as a large one is.
  */
 #include <stdlib.h>
 
@@ -139,7 +140,7 @@ static void build(bvh *h, size_t nt)
   h->nn = next;
 }
 
-/* ---- geometric predicates, with the tolerance EPS ------------------------ */
+/* ---- geometric predicates, with a contact tolerance eps ------------------ */
 
 static void sub(const double a[3], const double b[3], double out[3])
 {
@@ -188,7 +189,7 @@ static int inside(const double *a, const double *b, const double *c, const doubl
 /* Segment pq meets triangle (a, b, c) at a point off its plane's
  * tolerance band on at least one side: the segment is not in the plane. */
 static int segment_crosses(const double *p, const double *q, const double *a, const double *b,
-                           const double *c, const double n[3])
+                           const double *c, const double n[3], double eps)
 {
   double dp, dq, ap[3], aq[3], x[3], s;
   int j;
@@ -196,27 +197,27 @@ static int segment_crosses(const double *p, const double *q, const double *a, co
   sub(q, a, aq);
   dp = dot3(ap, n);
   dq = dot3(aq, n);
-  if ((dp > EPS && dq > EPS) || (dp < -EPS && dq < -EPS))
+  if ((dp > eps && dq > eps) || (dp < -eps && dq < -eps))
     return 0; /* both on one side */
-  if (fabs(dp) <= EPS && fabs(dq) <= EPS)
+  if (fabs(dp) <= eps && fabs(dq) <= eps)
     return 0; /* in the plane: the coplanar test's case */
   s = fabs(dp - dq) > 0.0 ? dp / (dp - dq) : 0.0;
   s = fmin(1.0, fmax(0.0, s));
   for (j = 0; j < 3; ++j)
     x[j] = p[j] + s * (q[j] - p[j]);
-  return inside(a, b, c, n, x, EPS);
+  return inside(a, b, c, n, x, eps);
 }
 
-/* every vertex of (p0, p1, p2) within EPS of the plane of (a, b, c) */
+/* every vertex of (p0, p1, p2) within eps of the plane of (a, b, c) */
 static int coplanar(const double *p0, const double *p1, const double *p2, const double *a,
-                    const double n[3])
+                    const double n[3], double eps)
 {
   const double *p[3] = {p0, p1, p2};
   int k;
   for (k = 0; k < 3; ++k) {
     double d[3];
     sub(p[k], a, d);
-    if (fabs(dot3(d, n)) > EPS)
+    if (fabs(dot3(d, n)) > eps)
       return 0;
   }
   return 1;
@@ -226,10 +227,12 @@ static int coplanar(const double *p0, const double *p1, const double *p2, const 
  * of one strictly inside the other, or two edges crossing strictly. Shared
  * vertices (same index) do not count as inside. */
 static int coplanar_overlap(const double *const s[3], const long is[3], const double *const t[3],
-                            const long it[3], const double n[3])
+                            const long it[3], const double n[3], double eps)
 {
   const double *const *tt[2] = {s, t};
   const long *ii[2] = {is, it};
+  /* the products below are of (distance x length)^2: eps^2 times a length^4 */
+  double eps2 = 0.0;
   int w, k, l;
   for (w = 0; w < 2; ++w) {
     const double *const *me = tt[w], *const *other = tt[1 - w];
@@ -238,14 +241,23 @@ static int coplanar_overlap(const double *const s[3], const long is[3], const do
       int shared = 0;
       for (l = 0; l < 3; ++l)
         shared |= ii[w][k] == ii[1 - w][l];
-      if (!shared && inside(other[0], other[1], other[2], n, me[k], -EPS))
+      if (!shared && inside(other[0], other[1], other[2], n, me[k], -eps))
         return 1;
       for (l = 0; l < 3; ++l)
         g[l] += me[k][l] / 3.0;
     }
-    if (inside(other[0], other[1], other[2], n, g, -EPS))
+    if (inside(other[0], other[1], other[2], n, g, -eps))
       return 1;
   }
+  for (k = 0; k < 3; ++k)
+    for (l = 0; l < 3; ++l) {
+      double e[3];
+      sub(s[(k + 1) % 3], s[k], e);
+      eps2 = fmax(eps2, dot3(e, e));
+      sub(t[(l + 1) % 3], t[l], e);
+      eps2 = fmax(eps2, dot3(e, e));
+    }
+  eps2 *= eps * eps;
   for (k = 0; k < 3; ++k) /* strict edge crossings, in the plane */
     for (l = 0; l < 3; ++l) {
       const double *p = s[k], *q = s[(k + 1) % 3], *r = t[l], *u = t[(l + 1) % 3];
@@ -260,7 +272,7 @@ static int coplanar_overlap(const double *const s[3], const long is[3], const do
       sub(q, r, d2);
       pfami_cross(f, d1, c3);
       pfami_cross(f, d2, c4);
-      if (dot3(c1, n) * dot3(c2, n) < -EPS * EPS && dot3(c3, n) * dot3(c4, n) < -EPS * EPS)
+      if (dot3(c1, n) * dot3(c2, n) < -eps2 && dot3(c3, n) * dot3(c4, n) < -eps2)
         return 1;
     }
   return 0;
@@ -269,7 +281,7 @@ static int coplanar_overlap(const double *const s[3], const long is[3], const do
 int pfami_triangles_meet(const double *const s[3], const long is[3], const double *const t[3],
                          const long it[3])
 {
-  double ns[3], nt[3];
+  double ns[3], nt[3], eps = 0.0;
   long shared = -1;
   int k, l, nshared = 0;
   for (k = 0; k < 3; ++k)
@@ -280,18 +292,27 @@ int pfami_triangles_meet(const double *const s[3], const long is[3], const doubl
       }
   if (nshared >= 2)
     return 0; /* neighbours across an edge */
+  /* contact: within EPS of the larger triangle's longest edge */
+  for (k = 0; k < 3; ++k) {
+    double e[3];
+    sub(s[(k + 1) % 3], s[k], e);
+    eps = fmax(eps, sqrt(dot3(e, e)));
+    sub(t[(k + 1) % 3], t[k], e);
+    eps = fmax(eps, sqrt(dot3(e, e)));
+  }
+  eps *= EPS;
   unit_normal(s[0], s[1], s[2], ns);
   unit_normal(t[0], t[1], t[2], nt);
-  if (coplanar(t[0], t[1], t[2], s[0], ns) && coplanar(s[0], s[1], s[2], t[0], nt))
-    return coplanar_overlap(s, is, t, it, ns);
+  if (coplanar(t[0], t[1], t[2], s[0], ns, eps) && coplanar(s[0], s[1], s[2], t[0], nt, eps))
+    return coplanar_overlap(s, is, t, it, ns, eps);
   for (k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3;
     /* with a shared vertex, only the edges away from it can cross */
     if ((nshared == 0 || (is[k] != shared && is[k1] != shared)) &&
-        segment_crosses(s[k], s[k1], t[0], t[1], t[2], nt))
+        segment_crosses(s[k], s[k1], t[0], t[1], t[2], nt, eps))
       return 1;
     if ((nshared == 0 || (it[k] != shared && it[k1] != shared)) &&
-        segment_crosses(t[k], t[k1], s[0], s[1], s[2], ns))
+        segment_crosses(t[k], t[k1], s[0], s[1], s[2], ns, eps))
       return 1;
   }
   return 0;
@@ -441,14 +462,12 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   }
   nt = 0;
   for (i = 0; i < mn->nf; ++i) {
-    const long *f = mn->f[i];
+    long parts[2][3];
+    const int n = pfami_face_triangles(mn, mn->f[i], parts);
     int k;
-    for (k = 1; k + 1 < pfami_face_size(f); ++k) {
-      t[nt].v[0] = f[0];
-      t[nt].v[1] = f[k];
-      t[nt].v[2] = f[k + 1];
+    for (k = 0; k < n; ++k, ++nt) {
+      memcpy(t[nt].v, parts[k], sizeof t[nt].v);
       t[nt].face = i;
-      ++nt;
     }
   }
   h.m = mn;

@@ -247,7 +247,10 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
 {
   size_t kl;
   char q[100];
-  const char *kw = token(&p, eol, &kl);
+  const char *kw, *hash = memchr(p, '#', (size_t)(eol - p));
+  if (hash != NULL)
+    eol = hash; /* a comment to the end of the line */
+  kw = token(&p, eol, &kl);
   if (kl == 1 && kw[0] == 'v') {
     double xyz[3];
     int k;
@@ -264,6 +267,15 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
         return pfami_fail(why, PFAM_ENONFINITE,
                           "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
                           quoted(t, tl, q));
+    }
+    for (;;) { /* a w, or a colour: numbers too, and ignored */
+      size_t tl;
+      const char *t = token(&p, eol, &tl);
+      if (tl == 0)
+        break;
+      if (!number_syntax(t, tl))
+        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex line holds '%s', not a number",
+                          line, quoted(t, tl, q));
     }
     if (!push(V, xyz))
       return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu vertices)",
@@ -292,29 +304,77 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
     ix = idx->p;
     if (k < 3)
       return pfami_fail(why, PFAM_EMESH, "line %ld: a face needs at least three vertices", line);
-    if (k <= 4) {
-      const long f[4] = {ix[0], ix[1], ix[2], k == 4 ? ix[3] : -1};
+    if (k == 3) {
+      const long f[4] = {ix[0], ix[1], ix[2], -1};
       if (!push(F, f))
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
     } else {
-      size_t a;
-      for (a = 1; a + 1 < k; ++a) { /* a fan of triangles */
-        const long f[4] = {ix[0], ix[a], ix[a + 1], -1};
-        if (!push(F, f))
-          return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
-                            line, PFAMI_MAX_ITEMS);
+      const char *reason = "";
+      size_t made = 0;
+      pfam_status st;
+      if (!reserve(F, F->n + k - 2))
+        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
+                          line, PFAMI_MAX_ITEMS);
+      st = pfami_polygon_split((const double(*)[3])V->p, ix, k, (long(*)[4])F->p + F->n, &made,
+                               &reason);
+      if (st == PFAM_ENOMEM)
+        return pfami_fail(why, st, "line %ld: out of memory", line);
+      if (st != PFAM_OK && k == 4) {
+        /* a quadrilateral that cannot be split stays as written, for the
+         * mesh check to name what is wrong with it */
+        memcpy((long(*)[4])F->p + F->n, ix, 4 * sizeof *ix);
+        made = 1;
+      } else if (st != PFAM_OK) {
+        return pfami_fail(why, st, "line %ld: a face of %zu vertices cannot be made into panels: %s",
+                          line, k, reason);
       }
+      F->n += made;
     }
   }
   /* anything else (comments, vn, vt, g, o, s, l, usemtl, mtllib, ...) is ignored */
   return PFAM_OK;
 }
 
+/* Lines end at LF, CR LF or a lone CR. */
+static const char *line_end(const char *p, const char *end)
+{
+  while (p < end && *p != '\n' && *p != '\r')
+    ++p;
+  return p;
+}
+
+static const char *next_line(const char *eol, const char *end)
+{
+  if (eol < end && *eol == '\r')
+    ++eol;
+  if (eol < end && *eol == '\n')
+    ++eol;
+  return eol;
+}
+
+/* A line whose last character other than a blank is a backslash goes on
+ * in the next one. */
+static int continued(const char *p, const char *eol)
+{
+  while (eol > p && blank(eol[-1]))
+    --eol;
+  return eol > p && eol[-1] == '\\';
+}
+
+static int append(grow *g, const void *s, size_t n)
+{
+  if (!reserve(g, g->n + n + 1))
+    return 0;
+  memcpy((char *)g->p + g->n, s, n);
+  g->n += n;
+  return 1;
+}
+
 pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, char *why)
 {
   grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(long[4])};
-  grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1};
+  grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1}, joined = {NULL, 0, 0, 1};
   const char *p, *end;
   pfam_status st = PFAM_OK;
   long line = 0;
@@ -329,17 +389,37 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for the C locale");
   p = text;
   end = text + len;
+  if (len >= 3 && memcmp(p, "\xEF\xBB\xBF", 3) == 0)
+    p += 3; /* a UTF-8 byte-order mark */
   while (p < end && st == PFAM_OK) {
-    const char *eol = memchr(p, '\n', (size_t)(end - p));
-    if (eol == NULL)
-      eol = end;
-    ++line;
-    st = parse_line(p, eol, line, &V, &F, &idx, &scratch, why);
-    p = eol < end ? eol + 1 : end;
+    const char *eol = line_end(p, end);
+    const long first = ++line;
+    if (!continued(p, eol)) {
+      st = parse_line(p, eol, first, &V, &F, &idx, &scratch, why);
+    } else { /* lines ending in a backslash, joined */
+      joined.n = 0;
+      while (st == PFAM_OK && continued(p, eol)) {
+        const char *bs = eol;
+        while (bs[-1] != '\\')
+          --bs;
+        if (!append(&joined, p, (size_t)(bs - 1 - p)) || !append(&joined, " ", 1))
+          st = pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+        p = next_line(eol, end);
+        eol = line_end(p, end);
+        ++line;
+      }
+      if (st == PFAM_OK && !append(&joined, p, (size_t)(eol - p)))
+        st = pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+      if (st == PFAM_OK)
+        st = parse_line(joined.p, (const char *)joined.p + joined.n, first, &V, &F, &idx, &scratch,
+                        why);
+    }
+    p = next_line(eol, end);
   }
   c_locale_leave(&loc);
   free(idx.p);
   free(scratch.p);
+  free(joined.p);
   if (st == PFAM_OK && (V.n == 0 || F.n == 0))
     st = pfami_fail(why, PFAM_EMESH, "no %s in the input", V.n == 0 ? "vertices" : "faces");
   if (st != PFAM_OK) {

@@ -9,6 +9,7 @@
  *   intersect.c  crossing faces and nested components
  *   generate.c   the canopy and ellipsoid meshes
  *   obj.c        Wavefront OBJ reading and writing
+ *   polygon.c    faces of more than three vertices made into panels
  *   geometry.c   flat panels made from faces; face normals and volumes
  *   influence.c  the exact source and doublet integrals of a flat panel
  *   symmetry.c   the mirror check of the plane y = 0
@@ -42,6 +43,11 @@ PFAMI_HIDDEN pfam_status pfami_fail(char *why, pfam_status s, const char *fmt, .
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* "face 12 (vertices 3 4 9 8)": a face named so that it can be found in
+ * the user's file whatever the numbering (a reader may split polygons). */
+#define PFAMI_FACE_NAME 112
+PFAMI_HIDDEN const char *pfami_face_name(const pfam_mesh *m, size_t i, char buf[PFAMI_FACE_NAME]);
 
 /* ---- memory.c ------------------------------------------------------------- */
 
@@ -88,9 +94,15 @@ PFAMI_HIDDEN void pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
  * points out of the (mirrored) body. */
 PFAMI_HIDDEN void pfami_panel_mirror(const pfami_panel *p, pfami_panel *out);
 
+/* The triangles of face f, as vertex indices: one for a triangle, two for
+ * a quadrilateral, split along its shorter diagonal (the same split
+ * whichever vertex the face starts from; ties go to the diagonal with the
+ * smaller vertex index). Returns the count. */
+PFAMI_HIDDEN int pfami_face_triangles(const pfam_mesh *m, const long f[4], long tri[2][3]);
+
 /* Six times the volume enclosed by the faces [0, nf) listed in idx (all
- * faces when idx is NULL), positive for outward normals: a fan of
- * tetrahedra from the point o over each face. */
+ * faces when idx is NULL), positive for outward normals: a tetrahedron
+ * from the point o over each triangle of pfami_face_triangles(). */
 PFAMI_HIDDEN double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf,
                                   const double o[3]);
 
@@ -102,6 +114,19 @@ PFAMI_HIDDEN double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t 
  * depend on where the body lies or on its units. */
 PFAMI_HIDDEN void pfami_unit_frame(const pfam_mesh *m, int keep_y, double c[3], int *e);
 PFAMI_HIDDEN void pfami_unit_copy(const pfam_mesh *m, const double c[3], int e, double (*v)[3]);
+
+/* ---- polygon.c ------------------------------------------------------------ */
+
+/* The most vertices of a non-convex face that can be split (ear clipping
+ * costs O(k^2) for one; a convex one costs O(k) and has no limit). */
+#define PFAMI_MAX_NONCONVEX 10000
+
+/* The faces of polygon ix[0..k), k >= 4, of vertices v: itself for a
+ * convex quadrilateral, else k - 2 triangles by ear clipping in its plane;
+ * out has room for k - 2 faces, *nout is set. PFAM_EMESH, with *reason,
+ * for a polygon that has no area or is not simple; PFAM_ENOMEM. */
+PFAMI_HIDDEN pfam_status pfami_polygon_split(const double (*v)[3], const long *ix, size_t k,
+                                             long (*out)[4], size_t *nout, const char **reason);
 
 /* ---- influence.c ---------------------------------------------------------- */
 
@@ -136,8 +161,9 @@ PFAMI_HIDDEN int pfami_triangles_meet(const double *const s[3], const long is[3]
 
 /* ---- symmetry.c ----------------------------------------------------------- */
 
-/* Checks that the panels mirror themselves in the plane y = 0 and copies
- * the half at y > 0 into H (room for n), setting *nh. */
+/* Checks that mesh m is its own mirror image in the plane y = 0 and copies
+ * the panels P (of m, or of its unit-size copy) at y > 0 into H (room for
+ * n), setting *nh. */
 PFAMI_HIDDEN pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n,
                                        pfami_panel *H, size_t *nh, char *why);
 

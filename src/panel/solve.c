@@ -164,9 +164,9 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
 
 /* The matrix of the unit-size body about its centre (the origin, which
  * lies in the plane y = 0 for the symmetry option): panels, one problem,
- * solved. */
-static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const pfam_panel_options *o,
-                              pfam_panel_result *res, char *why)
+ * solved (the mesh as given, m, for the messages of the mirror check). */
+static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_mesh *mn,
+                              const pfam_panel_options *o, pfam_panel_result *res, char *why)
 {
   const double centre[3] = {0.0, 0.0, 0.0};
   const size_t n = mn->nf;
@@ -189,7 +189,9 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *mn, const pfam_p
       st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
       goto out;
     }
-    if ((st = pfami_half_of(mn, P, n, H, &nu, why)) != PFAM_OK)
+    /* the mirror check on the mesh as given, so that its messages are in
+     * the user's coordinates */
+    if ((st = pfami_half_of(m, P, n, H, &nu, why)) != PFAM_OK)
       goto out;
     use = H;
   }
@@ -261,7 +263,7 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
 
   memset(&res, 0, sizeof res);
   res.panels = m->nf;
-  st = solve_unit(&ar, &mn, &o, &res, why);
+  st = solve_unit(&ar, m, &mn, &o, &res, why);
   pfami_give(&ar, mn.v, m->nv, sizeof *mn.v);
   if (st != PFAM_OK)
     return st;
