@@ -8,6 +8,7 @@
  * Exit status: 0 success, 1 a bad mesh, a value the library rejects or an
  * output error, 2 a usage error.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -261,8 +262,8 @@ int main(int argc, char **argv)
       /* half the resolution each way, within the generator's limits */
       const int ca = na / 2 + (na / 2) % 2, cs = ns / 2 + (ns / 2) % 2;
       if (ca < 8 || cs < 2) {
-        fprintf(stderr, PROG ": --richardson needs --panels of at least 300 (a coarser mesh of "
-                        "half the resolution)\n");
+        rc = usage_error("%s", "--richardson needs --panels of at least 300 (a coarser mesh of "
+                               "half the resolution)");
         goto out;
       }
       s = pfam_mesh_canopy(&o.c, ca, cs, nt / 2 > 0 ? nt / 2 : 1, &mc);
@@ -273,8 +274,11 @@ int main(int argc, char **argv)
     }
     /* the library writes a temporary and renames it: a failure leaves no
      * partial file, and an older one intact */
+    errno = 0;
     if (o.write_mesh != NULL && (s = pfam_mesh_write_obj(&m, o.write_mesh)) != PFAM_OK) {
-      fprintf(stderr, PROG ": cannot write %s: %s\n", o.write_mesh, pfam_strerror(s));
+      /* on PFAM_EIO errno is that of the call that failed */
+      fprintf(stderr, PROG ": cannot write %s: %s\n", o.write_mesh,
+              s == PFAM_EIO && errno != 0 ? strerror(errno) : pfam_strerror(s));
       goto out;
     }
   } else {
@@ -302,7 +306,21 @@ int main(int argc, char **argv)
     s = pfam_panel_richardson(&coarse.A, (double)coarse.panels, &res.A, (double)res.panels, 1.0,
                               &Rx);
     if (s != PFAM_OK) {
-      rc = fail("Richardson extrapolation", s, "");
+      char reason[PFAM_WHY_LEN];
+      if (!((double)coarse.panels <= 2.0 / 3.0 * (double)res.panels))
+        snprintf(reason, sizeof reason,
+                 "the coarse mesh has %zu panels and the fine one %zu: the coarse one must "
+                 "have at most 2/3 of the fine one's",
+                 coarse.panels, res.panels);
+      else if (s == PFAM_EDOM)
+        snprintf(reason, sizeof reason,
+                 "the two results differ by more than a quarter of the largest mass: not two "
+                 "meshes of one body, or too coarse to extrapolate from");
+      else
+        snprintf(reason, sizeof reason,
+                 "the extrapolated matrix is not positive semi-definite: the meshes are too "
+                 "coarse, or the error does not fall as 1/N");
+      rc = fail("Richardson extrapolation", s, reason);
       goto out;
     }
   }
@@ -310,6 +328,8 @@ int main(int argc, char **argv)
     const pfam_mat6 *A = o.richardson ? &Rx : &res.A;
     if (o.ref[0] == 0.0 && o.ref[1] == 0.0 && o.ref[2] == 0.0)
       have_centres = pfam_centres(A, &a_pc, &a_rc) == PFAM_OK;
+    a_pc += 0.0; /* no "-0" printed */
+    a_rc += 0.0;
   }
   if (o.canopy) {
     if ((s = pfam_arched_terms(&o.c, &param)) == PFAM_OK)

@@ -12,6 +12,7 @@
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -159,6 +160,37 @@ static void test_mesh_sources(void **state)
   assert_int_equal(run("--canopy --max-iterations 0"), 2);
 }
 
+/* --richardson with meshes that are not a refinement of one body: refused
+ * with the reason, exit status 1, nothing printed on standard output. */
+static void test_richardson_refusals(void **state)
+{
+  char args[8192];
+  (void)state;
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s/r1.obj\"", dir);
+  assert_int_equal(run(args), 0);
+  snprintf(args, sizeof args, "--canopy --panels 1000 --write-mesh \"%s/r2.obj\"", dir);
+  assert_int_equal(run(args), 0);
+  snprintf(args, sizeof args, "--canopy --panels 240 --thickness 0.5 --write-mesh \"%s/r3.obj\"", dir);
+  assert_int_equal(run(args), 0);
+  /* the same mesh twice */
+  snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
+  assert_int_equal(run(args), 1);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "at most 2/3 of the fine one's"));
+  /* coarse and fine swapped */
+  snprintf(args, sizeof args, "--mesh \"%s/r1.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
+  assert_int_equal(run(args), 1);
+  assert_non_null(strstr(err, "at most 2/3"));
+  /* two bodies: a thick canopy as the "coarse" mesh of a thin one */
+  snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r3.obj\"", dir, dir);
+  assert_int_equal(run(args), 1);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "not two meshes of one body"));
+  /* and a real refinement works */
+  snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r1.obj\"", dir, dir);
+  assert_int_equal(run(args), 0);
+}
+
 static void test_richardson(void **state)
 {
   pfam_mat6 A, F, C;
@@ -216,12 +248,13 @@ static void test_usage_and_values(void **state)
                          "--canopy --format xml",
                          "--canopy --panels",
                          "--mesh x.obj --richardson",
-                         "--canopy --coarse y.obj"};
+                         "--canopy --coarse y.obj",
+                         "--canopy --panels 200 --richardson"};
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
                           "--canopy --panels 100 --tolerance 0",
-                          "--canopy --panels 200 --richardson"};
+                          "--canopy --panels 200 --tolerance 1"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
@@ -332,7 +365,7 @@ static void test_write_mesh_errors(void **state)
   snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s/no/m.obj\"", d);
   assert_int_equal(run(args), 1);
   snprintf(msg, sizeof msg, "pfam-panel: cannot write %s/no/m.obj: %s\n", d,
-           pfam_strerror(PFAM_EIO));
+           strerror(ENOENT));
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
   assert_int_equal(entries(d, ""), 0);
@@ -340,7 +373,7 @@ static void test_write_mesh_errors(void **state)
   /* a directory */
   snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s\"", d);
   assert_int_equal(run(args), 1);
-  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", d, pfam_strerror(PFAM_EIO));
+  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", d, strerror(EISDIR));
   assert_string_equal(err, msg);
   assert_int_equal(entries(d, ""), 0);
 
@@ -353,7 +386,7 @@ static void test_write_mesh_errors(void **state)
            "trap \"\" XFSZ; ulimit -f 4; exec \"%s\" --canopy --panels 400 --write-mesh \"%s\"",
            prog, mesh);
   assert_int_equal(sh(script), 1);
-  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", mesh, pfam_strerror(PFAM_EIO));
+  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", mesh, strerror(EFBIG));
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
   assert_string_equal(head(mesh), "# older\n");
@@ -469,6 +502,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_usage_and_values), cmocka_unit_test(test_stdout_errors),
       cmocka_unit_test(test_write_mesh_errors), cmocka_unit_test(test_edge_values),
       cmocka_unit_test(test_mesh_sources),
+      cmocka_unit_test(test_richardson_refusals),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");

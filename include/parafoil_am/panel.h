@@ -242,7 +242,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  * @retval PFAM_EINVAL  a pointer is NULL.
  * @retval PFAM_ENOMEM  no memory for the temporary file's name or the C
  *                      locale.
- * @retval PFAM_EIO     the file cannot be written (nothing is left behind).
+ * @retval PFAM_EIO     the file cannot be written (nothing is left behind);
+ *                      errno is then that of the C call that failed.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path);
 
@@ -343,14 +344,26 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_panel_solve(const pfam_mesh *m, const d
  * @brief Richardson extrapolation of two panel results to N -> infinity.
  *
  * With an error that falls as N^-p (p = 1 for this method: the error goes
- * as the panel area), A_inf = (N2^p A2 - N1^p A1) / (N2^p - N1^p). Pure; no
- * allocation.
+ * as the panel area), A_inf = (N2^p A2 - N1^p A1) / (N2^p - N1^p). The two
+ * results must be of one body about one point, the first from a mesh of at
+ * most 2/3 of the second's panels (the difference is then amplified at
+ * most twofold for p = 1), and no translational mass may differ between
+ * them by more than 25% of the largest (a larger difference means two
+ * bodies, or a mesh far too coarse). The result must be positive
+ * semi-definite within the finer solve's error (an eigenvalue no lower
+ * than -8/N2 of the largest). Pure; no allocation.
  *
  * @param[in]  A1, n1  the coarse result and its panel count.
- * @param[in]  A2, n2  the fine result and its panel count, n2 != n1.
+ * @param[in]  A2, n2  the fine result and its panel count, n1 <= 2 n2 / 3.
  * @param[in]  p       the order, > 0 (1 for this method).
  * @param[out] out     the extrapolated matrix. May alias A1 or A2.
- * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer is NULL.
+ * @retval PFAM_ENONFINITE  an input is NaN or infinite.
+ * @retval PFAM_EDOM        n1, p out of range, the results too far apart,
+ *                          or an extrapolation that overflows.
+ * @retval PFAM_ENOTSPD     the extrapolated matrix is not positive
+ *                          semi-definite.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_panel_richardson(const pfam_mat6 *A1, double n1,
                                                           const pfam_mat6 *A2, double n2,

@@ -579,8 +579,11 @@ pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
   if (tmp != NULL) {
     if (st == PFAM_OK && rename(tmp, path) != 0)
       st = PFAM_EIO;
-    if (st != PFAM_OK)
+    if (st != PFAM_OK) {
+      const int e = errno; /* the failure's, not the clean-up's */
       (void)remove(tmp);
+      errno = e;
+    }
     free(tmp);
   }
   return st;

@@ -124,7 +124,11 @@ pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, char 
     lmin = fmin(lmin, lam[k]);
   }
   bound = fmax(8.0 / (double)panels, 30.0 * tol);
-  if (!(lmax > 0.0) || lmin < -bound * lmax)
+  if (!(lmax > 0.0))
+    return pfami_fail(why, PFAM_ENOTSPD,
+                      "the computed matrix is zero: the panels enclose no fluid that moves "
+                      "(faces that coincide?)");
+  if (lmin < -bound * lmax)
     return pfami_fail(why, PFAM_ENOTSPD,
                       "the computed matrix is not positive semi-definite (eigenvalue %.3g "
                       "against a largest of %.3g): the mesh is not the surface of a body in "
