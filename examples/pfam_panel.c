@@ -324,6 +324,11 @@ int main(int argc, char **argv)
       goto out;
     }
   }
+  if (res.size_ratio > 8.0) /* the matrix is right for the mesh, but the mesh is coarse somewhere */
+    fprintf(stderr,
+            PROG ": warning: the largest panel is %.3g times the median one; the error is that "
+                 "of the largest panels, not about 8/N: refine the mesh where they are\n",
+            res.size_ratio);
   {
     const pfam_mat6 *A = o.richardson ? &Rx : &res.A;
     if (o.ref[0] == 0.0 && o.ref[1] == 0.0 && o.ref[2] == 0.0)
@@ -351,9 +356,10 @@ int main(int argc, char **argv)
       printf(",\"panels_coarse\":%zu", coarse.panels);
     }
     printf(",\"panels\":%zu,\"unknowns\":%zu,\"asymmetry\":%.17g,\"iterations\":%d,"
-           "\"bytes\":%zu,\"seconds\":%.17g,\"seconds_assembly\":%.17g,\"seconds_solve\":%.17g,",
+           "\"bytes\":%zu,\"seconds\":%.17g,\"seconds_assembly\":%.17g,\"seconds_solve\":%.17g,"
+           "\"size_ratio\":%.17g,",
            res.panels, res.unknowns, res.asymmetry, res.iterations, res.bytes, res.seconds,
-           res.seconds_assembly, res.seconds_solve);
+           res.seconds_assembly, res.seconds_solve, res.size_ratio);
     printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g]", o.density, o.ref[0],
            o.ref[1], o.ref[2]);
     if (have_centres)
@@ -378,9 +384,10 @@ int main(int argc, char **argv)
       print_matrix_text("for comparison, the parametric model (Barrows arched, pfam_matrix):", &Ap);
     }
     printf("\ndiagnostics: %zu panels (%zu unknowns per system), asymmetry %.2e, "
-           "%d GMRES iterations,\n  %.3f s (assembly %.3f s, solve %.3f s), %.1f MB\n",
+           "%d GMRES iterations,\n  %.3f s (assembly %.3f s, solve %.3f s), %.1f MB, "
+           "largest panel %.3g times the median\n",
            res.panels, res.unknowns, res.asymmetry, res.iterations, res.seconds,
-           res.seconds_assembly, res.seconds_solve, (double)res.bytes / 1e6);
+           res.seconds_assembly, res.seconds_solve, (double)res.bytes / 1e6, res.size_ratio);
     if (o.richardson)
       printf("  Richardson from %zu and %zu panels (error taken as O(1/N))\n", coarse.panels,
              res.panels);

@@ -10,6 +10,7 @@
 #endif
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -189,6 +190,45 @@ static void test_richardson_refusals(void **state)
   /* and a real refinement works */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r1.obj\"", dir, dir);
   assert_int_equal(run(args), 0);
+}
+
+/* A cylinder whose ends are each one 64-sided face (as CAD exports write
+ * them): the ends become long slivers much larger than the wall's panels,
+ * and pfam-panel says so (the answer is that of those panels, 10% off). */
+static void test_coarse_somewhere(void **state)
+{
+  char path[4096], args[8192];
+  FILE *f;
+  int k, j;
+  (void)state;
+  snprintf(path, sizeof path, "%s/cylinder.obj", dir);
+  f = fopen(path, "w");
+  assert_non_null(f);
+  for (j = 0; j <= 16; ++j)
+    for (k = 0; k < 64; ++k)
+      fprintf(f, "v %.17g %.17g %.17g\n", 0.5 * cos(6.283185307179586 * k / 64),
+              0.5 * sin(6.283185307179586 * k / 64), j / 16.0 - 0.5);
+  for (j = 0; j < 16; ++j)
+    for (k = 0; k < 64; ++k)
+      fprintf(f, "f %d %d %d %d\n", j * 64 + k + 1, j * 64 + (k + 1) % 64 + 1,
+              (j + 1) * 64 + (k + 1) % 64 + 1, (j + 1) * 64 + k + 1);
+  fprintf(f, "f");
+  for (k = 63; k >= 0; --k)
+    fprintf(f, " %d", k + 1);
+  fprintf(f, "\nf");
+  for (k = 0; k < 64; ++k)
+    fprintf(f, " %d", 16 * 64 + k + 1);
+  fprintf(f, "\n");
+  assert_int_equal(fclose(f), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", path);
+  assert_int_equal(run(args), 0);
+  assert_true(pfamt_json_number(out, "size_ratio") > 8.0);
+  assert_non_null(strstr(err, "warning: the largest panel is"));
+  assert_non_null(strstr(err, "refine the mesh where they are"));
+  /* a mesh refined everywhere says nothing */
+  assert_int_equal(run("--canopy --panels 480 --format json"), 0);
+  assert_true(pfamt_json_number(out, "size_ratio") < 3.0);
+  assert_null(strstr(err, "warning"));
 }
 
 static void test_richardson(void **state)
@@ -503,6 +543,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_write_mesh_errors), cmocka_unit_test(test_edge_values),
       cmocka_unit_test(test_mesh_sources),
       cmocka_unit_test(test_richardson_refusals),
+      cmocka_unit_test(test_coarse_somewhere),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");

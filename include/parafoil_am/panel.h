@@ -296,6 +296,9 @@ typedef struct pfam_panel_result {
   double seconds_assembly;  /**< wall time to build the system */
   double seconds_solve;     /**< wall time of the linear solves */
   double seconds;           /**< total wall time */
+  double size_ratio;        /**< largest panel diameter over the median one: the error
+                                 estimates (about 8/N) assume a mesh refined everywhere,
+                                 and a ratio above about 8 says it is not */
 } pfam_panel_result;
 
 /**

@@ -166,6 +166,30 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
   return PFAM_OK;
 }
 
+static int cmp_double(const void *pa, const void *pb)
+{
+  const double a = *(const double *)pa, b = *(const double *)pb;
+  return (a > b) - (a < b);
+}
+
+/* The largest panel diameter over the median one. */
+static pfam_status size_ratio(pfami_arena *ar, const pfami_panel *P, size_t n, double *ratio,
+                              char *why)
+{
+  double *d = pfami_take(ar, n, sizeof *d), big = 0.0;
+  size_t i;
+  if (d == NULL)
+    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
+  for (i = 0; i < n; ++i) {
+    d[i] = P[i].diam;
+    big = fmax(big, d[i]);
+  }
+  qsort(d, n, sizeof *d, cmp_double);
+  *ratio = big / d[n / 2];
+  pfami_give(ar, d, n, sizeof *d);
+  return PFAM_OK;
+}
+
 /* The matrix of the unit-size body about its centre (the origin, which
  * lies in the plane y = 0 for the symmetry option): panels, one problem,
  * solved (the mesh as given, m, for the messages of the mirror check). */
@@ -187,6 +211,8 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_me
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
   for (i = 0; i < n; ++i)
     pfami_panel_make(mn, i, &P[i]);
+  if ((st = size_ratio(ar, P, n, &res->size_ratio, why)) != PFAM_OK)
+    goto out;
   if (o->symmetry) {
     H = pfami_take(ar, n, sizeof *H);
     if (H == NULL) {
