@@ -60,8 +60,8 @@ int pfam_cli_double(const char *s, double *out)
 {
   char *end;
   double v;
-  if (s == NULL || *s == '\0')
-    return 0;
+  if (s == NULL || *s == '\0' || strpbrk(s, "xX") != NULL)
+    return 0; /* decimal only: strtod would take 0x10 as 16 */
   v = strtod(s, &end);
   if (end == s || *end != '\0')
     return 0;

@@ -289,7 +289,8 @@ static void test_usage_and_values(void **state)
                          "--canopy --panels",
                          "--mesh x.obj --richardson",
                          "--canopy --coarse y.obj",
-                         "--canopy --panels 200 --richardson"};
+                         "--canopy --panels 200 --richardson",
+                         "--canopy --ref 0x10,0,0"};
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
