@@ -607,30 +607,62 @@ static void test_not_converged(void **state)
   pfam_mesh_free(&m);
 }
 
+/* Richardson extrapolation: exact for an error c/N; refused for meshes
+ * that are not a real refinement of one body, and for a result that is
+ * not a generalized inertia. */
 static void test_richardson(void **state)
 {
-  pfam_mat6 A1, A2, Ainf, R;
+  const double ax[3] = {3, 2, 1}, d[3] = {0.3, 0.0, -0.5};
+  pfam_mat6 A1, A2, Ainf, R, E;
   int i, j;
   (void)state;
-  /* exact for an error c/N */
+  assert_status(pfam_ellipsoid_matrix(ax, 1.0, &E), PFAM_OK);
+  assert_status(pfam_translate(&E, d, &Ainf), PFAM_OK); /* with couplings */
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j) {
-      Ainf.m[i][j] = 1.0 + i + 0.1 * j;
-      A1.m[i][j] = Ainf.m[i][j] + 3.0 * (i - j) / 500.0;
-      A2.m[i][j] = Ainf.m[i][j] + 3.0 * (i - j) / 2000.0;
+      /* an error c/N, symmetric, 2% at N = 500 */
+      const double err = 0.02 * Ainf.m[i][j] * (1.0 + 0.1 * (i + j));
+      A1.m[i][j] = Ainf.m[i][j] + err;
+      A2.m[i][j] = Ainf.m[i][j] + err * 500.0 / 2000.0;
     }
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
   assert_mat6(&R, &Ainf, TOL_256EPS);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &A1), PFAM_OK); /* aliasing */
+  assert_mat6(&A1, &Ainf, TOL_256EPS);
+  memcpy(&A1, &A2, sizeof A1);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      A1.m[i][j] = Ainf.m[i][j] + 0.02 * Ainf.m[i][j] * (1.0 + 0.1 * (i + j));
+  pfamt_fill(&R, sizeof R);
+  /* not a refinement: the same count, more in the coarse one, or too close */
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 500.0, 1.0, &R), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 2000.0, &A2, 500.0, 1.0, &R), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 1500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 1333.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+  pfamt_fill(&R, sizeof R);
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 0.0, &R), PFAM_EDOM);
   assert_status(pfam_panel_richardson(&A1, PFAMT_NAN, &A2, 2000.0, 1.0, &R), PFAM_ENONFINITE);
   assert_status(pfam_panel_richardson(NULL, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EINVAL);
+  /* two bodies: a translational mass 30% apart */
+  {
+    pfam_mat6 B = A1;
+    B.m[1][1] = A2.m[1][1] - 0.3 * A2.m[2][2];
+    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
+    B.m[1][1] = A2.m[1][1] - 0.2 * A2.m[2][2]; /* 20%: taken */
+    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+  }
+  pfamt_fill(&R, sizeof R);
+  /* an extrapolation past zero: the coarse yaw inertia twice the fine one */
+  {
+    pfam_mat6 B = A2;
+    B.m[5][5] = 3.0 * A2.m[5][5];
+    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R), PFAM_ENOTSPD);
+  }
   A1.m[2][3] = PFAMT_INF;
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_ENONFINITE);
   /* finite inputs whose extrapolation overflows */
-  A1.m[2][3] = -1e308;
-  A2.m[2][3] = 1e308;
-  pfamt_fill(&R, sizeof R);
+  A1.m[2][3] = A1.m[3][2] = -1e308;
+  A2.m[2][3] = A2.m[3][2] = 1e308;
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
   assert_untouched(&R);
 }
