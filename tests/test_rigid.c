@@ -159,7 +159,7 @@ static void test_bad_input(void **state)
  * to working precision. Cases where the off-diagonal entries decide:
  * - l10 = 1 + 105/256 has an exact square, so with J11 = l10^2 + 32 ulp the
  *   second pivot is exactly 32 ulp = 16.09 eps J11, just accepted; with
- *   30 ulp = 15.09 eps J11, refused;
+ *   30 ulp = 15.09 eps J11, refused; the same for the third pivot;
  * - a second pivot at rounding level with J21 = J20 = 0, so that the third
  *   pivot alone would pass: refused all the same;
  * - every diagonal entry and the leading 2x2 minor positive, but J21 makes
@@ -177,6 +177,13 @@ static void test_definiteness_pivots(void **state)
   assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_OK);
   J.m[1][1] = l10 * l10 + 30.0 * ulp;
   assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  /* the third pivot likewise: J20 = l10, J21 = 0 make it exactly J22 - l10^2 */
+  {
+    pfam_mat3 K = {{{1.0, 0.0, l10}, {0.0, 1.0, 0.0}, {l10, 0.0, l10 * l10 + 32.0 * ulp}}};
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    K.m[2][2] = l10 * l10 + 30.0 * ulp;
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+  }
   /* rounding-level second pivot, harmless third */
   J.m[1][1] = l10 * l10 + 8.0 * ulp;
   assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
