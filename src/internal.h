@@ -152,24 +152,19 @@ static inline double pfami_pow2(int k)
 
 /* x 2^k rounded once, as C99 scalbn, but without errno (scalbn and ldexp
  * set errno on overflow and underflow, and the library leaves errno alone),
- * for x = 0 or a mantissa, 0.5 <= |x| < 1. From k > 1023 on, x 2^k
- * overflows, and from k < -1991 on it rounds to zero, so one pre-scaling
- * step suffices; the step down keeps x normal, so that a subnormal result is
- * rounded only once. */
+ * for x = 0 or a mantissa, 0.5 <= |x| < 1. As two exact powers of two,
+ * 2^h 2^(k-h) with h = k/2: the first product is exact (normal) for
+ * k >= -2042, so only the second rounds. Beyond +-2046, x 2^k is Inf or 0
+ * anyway, and k is clamped there. */
 static inline double pfami_scale2(double x, int k)
 {
-  if (k > 1023) {
-    x *= pfami_pow2(1023);
-    k -= 1023;
-    if (k > 1023)
-      k = 1023;
-  } else if (k < -1022) {
-    x *= pfami_pow2(-969); /* 2^-1022 2^53 */
-    k += 969;
-    if (k < -1022)
-      k = -1022;
-  }
-  return x * pfami_pow2(k);
+  int h;
+  if (k > 2046)
+    k = 2046;
+  else if (k < -2044)
+    k = -2044;
+  h = k / 2;
+  return x * pfami_pow2(h) * pfami_pow2(k - h);
 }
 
 /*
@@ -186,10 +181,17 @@ typedef struct pfami_xd {
   int e;
 } pfami_xd;
 
+/* A zero carries the exponent PFAMI_XD_ZERO_E, far below any other, so that
+ * sums need no special case: aligned to any other number it contributes
+ * nothing. */
+#define PFAMI_XD_ZERO_E (-(1 << 20))
+
 static inline pfami_xd pfami_x(double v)
 {
   pfami_xd r;
   r.m = frexp(v, &r.e);
+  if (v == 0.0)
+    r.e = PFAMI_XD_ZERO_E;
   return r;
 }
 
@@ -215,8 +217,6 @@ static inline pfami_xd pfami_xdiv(pfami_xd a, pfami_xd b)
  * below 2^-1074 of the larger's mantissa cannot change the rounded sum. */
 static inline pfami_xd pfami_xadd(pfami_xd a, pfami_xd b)
 {
-  if (a.m == 0.0 || b.m == 0.0) /* a zero's exponent means nothing */
-    return a.m == 0.0 ? b : a;
   if (a.e < b.e) {
     const pfami_xd t = a;
     a = b;
