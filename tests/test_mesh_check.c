@@ -80,6 +80,19 @@ static void test_topology(void **state)
     m = pfamt_cube(2, 1.0);
     memcpy(m.v[m.f[3][2]], m.v[m.f[3][1]], sizeof m.v[0]);
     assert_check(&m, PFAM_EMESH, "degenerate: its vertices", "coincide");
+    {
+      char why[PFAM_WHY_LEN], want[128];
+      long a = -1, b = -1;
+      int k;
+      assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
+      for (k = 0; k < 4; ++k) /* the two coincident vertices of the face named */
+        if (memcmp(m.v[m.f[3][k]], m.v[m.f[3][(k + 1) % 4]], sizeof m.v[0]) == 0) {
+          a = m.f[3][k] + 1;
+          b = m.f[3][(k + 1) % 4] + 1;
+        }
+      snprintf(want, sizeof want, "its vertices %ld and %ld coincide", a, b);
+      assert_non_null(strstr(why, want));
+    }
     pfam_mesh_free(&m);
   }
 

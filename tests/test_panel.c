@@ -232,6 +232,27 @@ static void test_canopy_mesh(void **state)
   }
   pfam_mesh_free(&m);
 
+  /* the flat wing about its centroid: symmetric fore and aft, left and
+   * right, up and down, so every coupling is zero */
+  {
+    pfam_canopy f0 = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+    pfam_panel_result r;
+    int i2, j2;
+    assert_status(pfam_mesh_canopy(&f0, 16, 12, 2, &m), PFAM_OK);
+    r = solve(&m, zero, &o);
+    for (i2 = 0; i2 < 6; ++i2)
+      for (j2 = 0; j2 < 6; ++j2)
+        if (i2 != j2)
+          assert_abs(r.A.m[i2][j2], 0.0, 1e-10 * r.A.m[2][2]);
+    pfam_mesh_free(&m);
+  }
+  /* the generator's largest and smallest counts */
+  assert_status(pfam_mesh_canopy(&arched, 8, 4096, 1, &m), PFAM_OK);
+  assert_int_equal(m.nf, 8 * 4096 + 2 * 8);
+  pfam_mesh_free(&m);
+  assert_status(pfam_mesh_canopy(&arched, 8, 4098, 1, &m), PFAM_EDOM);
+  assert_status(pfam_mesh_canopy(&arched, 4098, 2, 1, &m), PFAM_EDOM);
+  assert_status(pfam_mesh_canopy(&arched, 8, 2, 257, &m), PFAM_EDOM);
   /* bad arguments */
   assert_status(pfam_mesh_canopy(&arched, 15, 12, 2, &m), PFAM_EDOM);
   assert_status(pfam_mesh_canopy(&arched, 16, 0, 2, &m), PFAM_EDOM);
@@ -582,6 +603,30 @@ static void test_gmres_restarts(void **state)
   pfam_mesh_free(&m);
 }
 
+/* The far field: beyond exact_diameters panel diameters the one-point forms
+ * stand in for the exact integrals, which changes the result by a little
+ * (less than 0.1% at 10 diameters, on the canopy) but not by nothing. */
+static void test_far_field(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_panel_options o = pfam_panel_defaults(), ox;
+  pfam_panel_result near, exact;
+  pfam_mesh m;
+  int k;
+  double most = 0.0;
+  (void)state;
+  assert_status(pfam_mesh_canopy(&c, 24, 24, 2, &m), PFAM_OK);
+  ox = o;
+  ox.exact_diameters = PFAMT_INF;
+  near = solve(&m, zero, &o);
+  exact = solve(&m, zero, &ox);
+  for (k = 0; k < 6; ++k)
+    most = fmax(most, fabs(near.A.m[k][k] / exact.A.m[k][k] - 1.0));
+  assert_true(most > 1e-7 && most < 1e-3);
+  pfam_mesh_free(&m);
+}
+
 /* GMRES that runs out of iterations says so, and leaves the result alone. */
 static void test_not_converged(void **state)
 {
@@ -770,6 +815,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_sphere_is_psd),
       cmocka_unit_test(test_not_converged),
       cmocka_unit_test(test_gmres_restarts),
+      cmocka_unit_test(test_far_field),
       cmocka_unit_test(test_precedence),
       cmocka_unit_test(test_stray_vertices_and_zero_rhs),
       cmocka_unit_test(test_richardson),

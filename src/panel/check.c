@@ -373,8 +373,6 @@ void pfami_components_free(pfami_components *cs)
 {
   free(cs->comp);
   free(cs->first);
-  cs->comp = cs->first = NULL;
-  cs->n = 0;
 }
 
 pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
