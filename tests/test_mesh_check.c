@@ -224,6 +224,13 @@ static void test_crossing(void **state)
   pfamt_affine(&b, 1.0, overlap);
   m = pfamt_merge(&a, &b);
   assert_check(&m, PFAM_EMESH, "cross", "components 1 and 2 overlap");
+  {
+    char why[PFAM_WHY_LEN];
+    unsigned long fa = 0, fb = 0;
+    assert_status(pfam_mesh_check(&m, why), PFAM_EMESH); /* the faces named are the crossing pair */
+    assert_int_equal(sscanf(why, "faces %lu and %lu cross", &fa, &fb), 2);
+    assert_true(fa >= 1 && fa <= a.nf && fb > a.nf && fb <= m.nf);
+  }
   pfam_mesh_free(&m);
   {
     /* two cubes sharing a face, as separate parts */

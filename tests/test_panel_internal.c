@@ -449,6 +449,18 @@ static void test_lu(void **state)
     assert_rel(X[i], x[i], TOL_256EPS);
   assert_int_equal(ar.bytes, 0); /* everything given back */
   {
+    /* partial pivoting must take the largest entry of the column (1), not
+     * merely one larger than the first (1e-18): with 1e-18 as the pivot the
+     * elimination multiplies by 1e18 and the solution is lost */
+    double P[9] = {1e-20, 1, 0, 1, 1, 0, 1e-18, 0, 1}, c[3], z[3];
+    const double want[3] = {1, 2, 3};
+    for (i = 0; i < 3; ++i)
+      c[i] = P[3 * i] * want[0] + P[3 * i + 1] * want[1] + P[3 * i + 2] * want[2];
+    assert_status(pfami_linsolve(&ar, P, 3, 1, c, z, &o, &iters, why), PFAM_OK);
+    for (i = 0; i < 3; ++i)
+      assert_rel(z[i], want[i], 1e-12);
+  }
+  {
     double S[9] = {1, 2, 3, 2, 4, 6, 1, 1, 1}, b[3] = {1, 2, 3}, y[3];
     assert_status(pfami_linsolve(&ar, S, 3, 1, b, y, &o, &iters, why), PFAM_EMESH);
     assert_non_null(strstr(why, "singular"));
