@@ -141,6 +141,18 @@ static void test_syntax(void **state)
       pfam_mesh_free(&r);
     }
   }
+  { /* a quadrilateral whose edges cross is kept as written, for the mesh
+     * check to refuse with its own reason */
+    static const char bow[] = "v 0 0 0\nv 1 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n";
+    assert_status(pfam_mesh_parse_obj(bow, sizeof bow - 1, &r, why), PFAM_OK);
+    assert_int_equal(r.nf, 1);
+    assert_true(r.f[0][0] == 0 && r.f[0][1] == 1 && r.f[0][2] == 2 && r.f[0][3] == 3);
+    pfam_mesh_free(&r);
+    assert_null(r.v); /* pfam_mesh_free zeroes the struct */
+    assert_null(r.f);
+    assert_int_equal(r.nv, 0);
+    assert_int_equal(r.nf, 0);
+  }
   { /* polygons that are not simple, or have no area, are refused */
     static const char *const txt[] = {
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 2 0\nf 1 2 3 4 5\n",
