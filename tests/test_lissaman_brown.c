@@ -166,6 +166,27 @@ static void test_extreme_magnitudes(void **state)
   assert_rel(r.m[0], 0.666 * (1.0 + 8.0 / 3.0 * as * as) * (t * b) * t, TOL_16EPS);
 }
 
+/* Theta below 2^-64 with b/t large enough that a* b/t matters: a* = Theta/4
+ * exactly for both h* options (tan(Theta/2)/2 and Theta/4 agree to 1e-200
+ * there), so m22 = 0.267 (1 + 2 (Theta b/4t)^2 (1 - t*^2)) t^2 c, here with
+ * Theta b/4t = 1/4: a factor 1.125 from the arch alone. Tolerance 16 eps. */
+static void test_tiny_angle(void **state)
+{
+  const double th = 1e-100, b = 1e50, t = 1e-50, ch = 2e-50, ts = t / ch;
+  int h;
+  (void)state;
+  for (h = 0; h < 2; ++h) {
+    pfam_canopy c = pfam_canopy_make(b, ch, t, 1.0, th);
+    pfam_terms r;
+    const double q = th * b / (4.0 * t);
+    c.hstar = (pfam_hstar)h;
+    assert_status(pfam_lissaman_brown_terms(&c, &r), PFAM_OK);
+    assert_rel(q, 0.25, TOL_2EPS);
+    assert_rel(r.m[1], 0.267 * (1.0 + 2.0 * q * q * (1.0 - ts * ts)) * (t * t) * ch, TOL_16EPS);
+    assert_rel(r.a_pc, 1.0, TOL_2EPS);
+  }
+}
+
 static void test_bad_input(void **state)
 {
   (void)state;
@@ -181,6 +202,7 @@ int main(void)
       cmocka_unit_test(test_other_chords),
       cmocka_unit_test(test_power_of_two_scaling),
       cmocka_unit_test(test_extreme_magnitudes),
+      cmocka_unit_test(test_tiny_angle),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("lissaman_brown", tests, NULL, NULL);

@@ -184,6 +184,23 @@ static void test_definiteness_pivots(void **state)
     K.m[2][2] = l10 * l10 + 30.0 * ulp;
     assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
   }
+  /* a first pivot other than 1: l10 = J10/sqrt(J00), l20 = J20/sqrt(J00).
+   * J = [[4, 0, 0.9], [0, 1, 0], [0.9, 0, 0.25]] has d2 = 0.25 - 0.2025 > 0,
+   * and J22 = 0.2 makes it indefinite; the same through J10. */
+  {
+    pfam_mat3 K = {{{4.0, 0.0, 0.9}, {0.0, 1.0, 0.0}, {0.9, 0.0, 0.25}}};
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    K.m[2][2] = 0.2;
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    memset(&K, 0, sizeof K);
+    K.m[0][0] = 4.0;
+    K.m[0][1] = K.m[1][0] = 0.9;
+    K.m[1][1] = 0.25;
+    K.m[2][2] = 1.0;
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    K.m[1][1] = 0.2;
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+  }
   /* rounding-level second pivot, harmless third */
   J.m[1][1] = l10 * l10 + 8.0 * ulp;
   assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
