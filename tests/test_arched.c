@@ -427,6 +427,13 @@ static void test_all_inputs_tiny(void **state)
   assert_rel(t.m[1], 0.055 * 0.5 * 0x1p700, TOL_16EPS);
   assert_rel(t.a_pc, 0x1p-600, TOL_2EPS);
   assert_rel(t.m[2], 0.5 * PI / 4.0 * 0x1p-300, TOL_16EPS);
+  /* all near 2^-500: every term underflows, a_pc^2 = 2^-1080 too, and the
+   * canopy is not refused (0/0 must not arise from a_pc^2 in double) */
+  c = pfam_canopy_make(0x1p-500, 0x1p-500, 0x1p-500, 0x1p-540, 0x1p-500);
+  c.k_A = c.k_B = 0x1p-500;
+  t = arched(&c);
+  assert_true(t.m[0] == 0.0 && t.m[1] == 0.0 && t.I[0] == 0.0);
+  assert_rel(t.a_pc, 0x1p-540, TOL_2EPS);
 }
 
 static void test_bad_input(void **state)
