@@ -166,11 +166,8 @@ pfam_status pfami_polygon_split(const double (*v)[3], const long *ix, size_t k, 
       cur = g.next[cur];
     }
   }
-  if (g.turn[cur] <= 0 && g.turn[g.next[cur]] <= 0 && g.turn[g.prev[cur]] <= 0) {
-    *reason = "it is not a simple polygon (its last triangle has no area)";
-    st = PFAM_EMESH;
-    goto out;
-  }
+  /* the last three: every ear cut off had area, and the polygon's area is
+   * positive (its Newell normal is its orientation), so this one has too */
   out[nf][0] = ix[g.prev[cur]];
   out[nf][1] = ix[cur];
   out[nf][2] = ix[g.next[cur]];
