@@ -166,8 +166,14 @@ pfam_status pfami_polygon_split(const double (*v)[3], const long *ix, size_t k, 
       cur = g.next[cur];
     }
   }
-  /* the last three: every ear cut off had area, and the polygon's area is
-   * positive (its Newell normal is its orientation), so this one has too */
+  /* the last three: each corner of a triangle turns as the triangle does,
+   * so one corner tells whether it has area and the polygon's orientation
+   * (a polygon whose edges cross can leave one wound backwards) */
+  if (g.turn[cur] <= 0) {
+    *reason = "it is not a simple polygon (its edges cross)";
+    st = PFAM_EMESH;
+    goto out;
+  }
   out[nf][0] = ix[g.prev[cur]];
   out[nf][1] = ix[cur];
   out[nf][2] = ix[g.next[cur]];
