@@ -50,6 +50,19 @@ static void test_topology(void **state)
   assert_check(&m, PFAM_EMESH, "component 1", "inward");
   pfam_mesh_free(&m);
 
+  m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4); /* a triangle of zero area, named with its vertices */
+  {
+    char want[160];
+    const long *f = m.f[2];
+    m.v[f[2]][0] = 0.5 * (m.v[f[0]][0] + m.v[f[1]][0]); /* its third vertex onto its first edge */
+    m.v[f[2]][1] = 0.5 * (m.v[f[0]][1] + m.v[f[1]][1]);
+    m.v[f[2]][2] = 0.5 * (m.v[f[0]][2] + m.v[f[1]][2]);
+    snprintf(want, sizeof want, "face 3 (vertices %ld %ld %ld) is degenerate: its area is zero",
+             f[0] + 1, f[1] + 1, f[2] + 1);
+    assert_check(&m, PFAM_EMESH, want, NULL);
+  }
+  pfam_mesh_free(&m);
+
   m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4); /* a face of zero area */
   memcpy(m.v[m.f[9][1]], m.v[m.f[9][0]], sizeof m.v[0]);
   assert_check(&m, PFAM_EMESH, "degenerate", NULL);

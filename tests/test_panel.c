@@ -108,6 +108,18 @@ static void test_reference_point(void **state)
   assert_mat6(&rq.A, &T, 1e-10);
   assert_true(fabs(rq.A.m[0][4]) > 0.1); /* coupling appears: not vacuous */
   pfam_mesh_free(&m);
+  {
+    /* a unit cube is solved at half size (2^-1): the point (2, 0, 0) is
+     * then exactly (1, 0, 0) in the solver's frame */
+    const double two[3] = {2.0, 0.0, 0.0};
+    pfam_mesh c = pfamt_cube(2, 1.0);
+    r0 = solve(&c, zero, &o);
+    rq = solve(&c, two, &o);
+    assert_status(pfam_translate(&r0.A, two, &T), PFAM_OK);
+    assert_mat6(&rq.A, &T, 1e-12);
+    assert_true(fabs(rq.A.m[1][5]) > 0.5);
+    pfam_mesh_free(&c);
+  }
 }
 
 /* A rotated mesh gives the rotated matrix, diag(R, R) A diag(R, R)^T. */
@@ -444,8 +456,22 @@ static void test_symmetry_checks(void **state)
   }
   {
     pfam_mesh m = pfamt_cube(3, 1.0); /* an odd grid: the middle faces straddle y = 0 */
+    char want[64];
+    size_t i;
     assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
     assert_non_null(strstr(why, "crosses the symmetry plane y = 0"));
+    for (i = 0; i < m.nf; ++i) { /* the first face with vertices on both sides is named */
+      double lo = 1, hi = -1;
+      int k;
+      for (k = 0; k < 4; ++k) {
+        lo = fmin(lo, m.v[m.f[i][k]][1]);
+        hi = fmax(hi, m.v[m.f[i][k]][1]);
+      }
+      if (lo < 0.0 && hi > 0.0)
+        break;
+    }
+    snprintf(want, sizeof want, "face %zu crosses", i + 1);
+    assert_non_null(strstr(why, want));
     pfam_mesh_free(&m);
   }
   {

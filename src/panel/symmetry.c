@@ -161,7 +161,7 @@ static pfam_status faces_off_plane(const pfam_mesh *m, double tol, char *why)
 pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pfami_panel *H,
                           size_t *nh, char *why)
 {
-  double lo[3], hi[3], tol;
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, tol;
   size_t i, np = 0, *mir = NULL;
   unsigned char *used = NULL;
   key *keys = NULL;
@@ -177,8 +177,6 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
     st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
     goto out;
   }
-  for (j = 0; j < 3; ++j)
-    lo[j] = hi[j] = m->v[m->f[0][0]][j];
   for (i = 0; i < m->nf; ++i)
     for (a = 0; a < pfami_face_size(m->f[i]); ++a) {
       const size_t v = (size_t)m->f[i][a];
