@@ -184,6 +184,15 @@ static void test_definiteness_pivots(void **state)
     K.m[2][2] = l10 * l10 + 30.0 * ulp;
     assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
   }
+  /* l21 = (J21 - l20 l10)/sqrt(d1): with J21 = l20 l10 = 0.27 it is 0 and
+   * J = [[1, 0.9, 0.3], [0.9, 1, 0.27], [0.3, 0.27, 1]] is definite
+   * (d2 = 0.91); J21 = -0.27 makes l21^2 = 0.54^2/0.19 and d2 < 0 */
+  {
+    pfam_mat3 K = {{{1.0, 0.9, 0.3}, {0.9, 1.0, 0.27}, {0.3, 0.27, 1.0}}};
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    K.m[1][2] = K.m[2][1] = -0.27;
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+  }
   /* a first pivot other than 1: l10 = J10/sqrt(J00), l20 = J20/sqrt(J00).
    * J = [[4, 0, 0.9], [0, 1, 0], [0.9, 0, 0.25]] has d2 = 0.25 - 0.2025 > 0,
    * and J22 = 0.2 makes it indefinite; the same through J10. */
