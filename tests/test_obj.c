@@ -108,6 +108,21 @@ static void test_syntax(void **state)
     assert_status(pfam_mesh_check(&r, why), PFAM_OK);
     pfam_mesh_free(&r);
   }
+  { /* what editors and exporters write: a byte-order mark, CR LF and lone
+     * CR line ends, comments after statements, lines continued with a
+     * backslash (one with blanks after it), a w and a colour after the
+     * coordinates, every number form */
+    static const char txt[] = "\xEF\xBB\xBF" "v 0 0 0 # the origin\r\nv 1.e0 0 0 1.0\rv 0 +.1e1 0 "
+                              "0.5 0.5 0.5\nv 0 0 \\  \n  1.\nf 1 3 2 # bottom\nf 1 2 \\\n 4\n"
+                              "f 2 3 4\r\nf 3 1 4";
+    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+    assert_int_equal(r.nv, 4);
+    assert_int_equal(r.nf, 4);
+    assert_true(r.v[0][0] == 0.0 && r.v[1][0] == 1.0 && r.v[2][1] == 1.0 && r.v[3][2] == 1.0);
+    assert_true(r.f[1][0] == 0 && r.f[1][1] == 1 && r.f[1][2] == 3);
+    assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+    pfam_mesh_free(&r);
+  }
   { /* polygons become triangles that cover them, wound as they are, none of
      * zero area: a convex pentagon, a non-convex (L-shaped) hexagon written
      * from each of its vertices, a pentagon with a straight corner, a dart
@@ -141,6 +156,24 @@ static void test_syntax(void **state)
       pfam_mesh_free(&r);
     }
   }
+  { /* a non-convex face of 10 001 vertices is beyond what is split */
+    char *txt = malloc(64 * 10001 + 80000), *p;
+    int k;
+    assert_non_null(txt);
+    p = txt;
+    for (k = 0; k < 10001; ++k) {
+      const double rad = k % 2 == 0 ? 1.0 : 0.5;
+      p += sprintf(p, "v %.17g %.17g 0\n", rad * cos(2 * 3.141592653589793 * k / 10001.0),
+                   rad * sin(2 * 3.141592653589793 * k / 10001.0));
+    }
+    p += sprintf(p, "f");
+    for (k = 0; k < 10001; ++k)
+      p += sprintf(p, " %d", k + 1);
+    p += sprintf(p, "\n");
+    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "more vertices than can be split (10000)"));
+    free(txt);
+  }
   { /* a quadrilateral whose edges cross is kept as written, for the mesh
      * check to refuse with its own reason */
     static const char bow[] = "v 0 0 0\nv 1 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n";
@@ -156,9 +189,12 @@ static void test_syntax(void **state)
   { /* polygons that are not simple, or have no area, are refused */
     static const char *const txt[] = {
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 2 0\nf 1 2 3 4 5\n",
-        "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 4 0 0\nf 1 2 3 4 5\n"};
+        "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 4 0 0\nf 1 2 3 4 5\n",
+        /* a pentagram: every corner convex, and it winds twice */
+        "v 1 0 0\nv -0.809 0.588 0\nv 0.309 -0.951 0\nv 0.309 0.951 0\nv -0.809 -0.588 0\n"
+        "f 1 2 3 4 5\n"};
     size_t c;
-    for (c = 0; c < 2; ++c) {
+    for (c = 0; c < 3; ++c) {
       pfamt_fill(&r, sizeof r);
       assert_status(pfam_mesh_parse_obj(txt[c], strlen(txt[c]), &r, why), PFAM_EMESH);
       assert_non_null(strstr(why, "line 6: a face of 5 vertices cannot be made into panels"));

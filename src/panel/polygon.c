@@ -128,8 +128,22 @@ pfam_status pfami_polygon_split(const double (*v)[3], const long *ix, size_t k, 
     g.turn[i] = 0;
   }
   g.reflex = 0;
-  for (i = 0; i < k; ++i)
-    set_turn(&g, i);
+  {
+    /* a simple polygon turns once around: a star (a pentagram) turns more,
+     * with every corner convex */
+    double total = 0.0;
+    for (i = 0; i < k; ++i) {
+      const double *a = g.p[g.prev[i]], *b = g.p[i], *c = g.p[g.next[i]];
+      total += atan2(cross2(a, b, c),
+                     (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]));
+      set_turn(&g, i);
+    }
+    if (!(fabs(total - 2.0 * PFAMI_PI) < 1e-6)) {
+      *reason = "it is not a simple polygon (it winds around more than once, or its edges cross)";
+      st = PFAM_EMESH;
+      goto out;
+    }
+  }
 
   if (k == 4 && g.reflex == 0) { /* a convex quadrilateral: one panel */
     memcpy(out[0], ix, 4 * sizeof *ix);
