@@ -18,6 +18,10 @@
  */
 #include "panel_internal.h"
 
+/* 1/(4 pi), multiplied: a division in the inner loops costs more than the
+ * influence integrals' own arithmetic spares */
+#define INV_4PI (1.0 / PFAMI_FOUR_PI)
+
 /* the motion of each right-hand-side column: in order for the whole body;
  * the symmetric motions, then the antisymmetric ones, for the half */
 static const int motion_of[2][6] = {{0, 1, 2, 3, 4, 5}, {0, 2, 4, 1, 3, 5}};
@@ -35,9 +39,8 @@ pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half, pfami_proble
   p.B = pfami_take(a, 6 * n, sizeof(double));
   p.X = pfami_take(a, 6 * n, sizeof(double));
   p.bd = pfami_take(a, 6 * n, sizeof(double));
-  p.mirror = p.half ? pfami_take(a, n, sizeof *p.mirror) : NULL;
-  if (p.M[0] == NULL || (p.half && (p.M[1] == NULL || p.mirror == NULL)) || p.B == NULL ||
-      p.X == NULL || p.bd == NULL) {
+  if (p.M[0] == NULL || (p.half && p.M[1] == NULL) || p.B == NULL || p.X == NULL ||
+      p.bd == NULL) {
     pfami_problem_free(a, &p);
     return PFAM_ENOMEM;
   }
@@ -53,7 +56,6 @@ void pfami_problem_free(pfami_arena *a, pfami_problem *pb)
   pfami_give(a, pb->B, 6 * n, sizeof(double));
   pfami_give(a, pb->X, 6 * n, sizeof(double));
   pfami_give(a, pb->bd, 6 * n, sizeof(double));
-  pfami_give(a, pb->mirror, n, sizeof *pb->mirror);
   memset(pb, 0, sizeof *pb);
 }
 
@@ -84,52 +86,79 @@ static void motions(const pfami_panel *p, const double ref[3], double b[6])
   b[5] = r[0] * p->n[1] - r[1] * p->n[0];
 }
 
-/* Row i of the system(s): the influence of every panel j (and, for the
- * half, of its mirror image) at the collocation point of panel i. */
-void pfami_assemble(const pfami_panel *P, const double ref[3], const pfam_panel_options *o,
-                    pfami_problem *pb)
+/* The whole body: row by row, the influence of every panel j at the
+ * collocation point of panel i. */
+static void assemble_full(const pfami_panel *P, double far2, const pfam_panel_options *o,
+                          pfami_problem *pb)
 {
   const size_t n = pb->n;
-  const double far2 = o->exact_diameters * o->exact_diameters;
-  const int *mo = motion_of[pb->half];
   size_t i, j;
   int k;
-
-  for (j = 0; j < n; ++j) {
-    motions(&P[j], ref, pb->bd + 6 * j);
-    if (pb->half)
-      pfami_panel_mirror(&P[j], &pb->mirror[j]);
-  }
   for (i = 0; i < n; ++i) {
-    double *row0 = pb->M[0] + i * n, *row1 = pb->half ? pb->M[1] + i * n : NULL;
+    double *row = pb->M[0] + i * n;
     double b[6] = {0, 0, 0, 0, 0, 0};
     for (j = 0; j < n; ++j) {
       const double *bj = pb->bd + 6 * j;
-      const double self = i == j ? 0.5 : 0.0;
       double S, D;
       influence(&P[j], P[i].c, far2, &S, &D);
       if (j == i)
         D = 0.0; /* a flat panel does not see itself */
-      if (!pb->half) {
-        row0[j] = self - D / PFAMI_FOUR_PI;
-        for (k = 0; k < 6; ++k)
-          b[k] -= S * bj[k];
-      } else {
-        double Sm, Dm;
-        influence(&pb->mirror[j], P[i].c, far2, &Sm, &Dm);
-        row0[j] = self - (D + Dm) / PFAMI_FOUR_PI;
-        row1[j] = self - (D - Dm) / PFAMI_FOUR_PI;
-        for (k = 0; k < 3; ++k) {
-          b[k] -= (S + Sm) * bj[mo[k]];
-          b[3 + k] -= (S - Sm) * bj[mo[3 + k]];
-        }
-      }
+      row[j] = (i == j ? 0.5 : 0.0) - D * INV_4PI;
+      for (k = 0; k < 6; ++k)
+        b[k] -= S * bj[k];
     }
     for (k = 0; k < 6; ++k)
-      pb->B[(size_t)k * n + i] = b[k] / PFAMI_FOUR_PI;
+      pb->B[(size_t)k * n + i] = b[k] * INV_4PI;
     if ((i & 63) == 0)
       pfami_progress(o, "assembly", (double)i / (double)n);
   }
+}
+
+/* The half: column by column, so that each panel and its mirror image are
+ * made once and stay in cache while every collocation point sees them
+ * (row by row, the panels and their images would stream through the cache
+ * once per row: 5% slower at 7680 panels). */
+static void assemble_half(const pfami_panel *P, double far2, const pfam_panel_options *o,
+                          pfami_problem *pb)
+{
+  const size_t n = pb->n;
+  const int *mo = motion_of[1];
+  size_t i, j;
+  int k;
+  for (j = 0; j < n; ++j) {
+    const double *bj = pb->bd + 6 * j;
+    pfami_panel mirror;
+    pfami_panel_mirror(&P[j], &mirror);
+    for (i = 0; i < n; ++i) {
+      const double self = i == j ? 0.5 : 0.0;
+      double S, D, Sm, Dm;
+      influence(&P[j], P[i].c, far2, &S, &D);
+      influence(&mirror, P[i].c, far2, &Sm, &Dm);
+      if (j == i)
+        D = 0.0;
+      pb->M[0][i * n + j] = self - (D + Dm) * INV_4PI;
+      pb->M[1][i * n + j] = self - (D - Dm) * INV_4PI;
+      for (k = 0; k < 3; ++k) {
+        pb->B[(size_t)k * n + i] -= (S + Sm) * INV_4PI * bj[mo[k]];
+        pb->B[(size_t)(3 + k) * n + i] -= (S - Sm) * INV_4PI * bj[mo[3 + k]];
+      }
+    }
+    if ((j & 63) == 0)
+      pfami_progress(o, "assembly", (double)j / (double)n);
+  }
+}
+
+void pfami_assemble(const pfami_panel *P, const double ref[3], const pfam_panel_options *o,
+                    pfami_problem *pb)
+{
+  const double far2 = o->exact_diameters * o->exact_diameters;
+  size_t j;
+  for (j = 0; j < pb->n; ++j)
+    motions(&P[j], ref, pb->bd + 6 * j);
+  if (pb->half)
+    assemble_half(P, far2, o, pb);
+  else
+    assemble_full(P, far2, o, pb);
 }
 
 void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P, double rho, pfam_mat6 *A)

@@ -41,7 +41,19 @@ typedef struct bvh {
   size_t *order, nn;
   node *nodes;
   double (*cen)[3];
+  double (*box)[2][3]; /* each triangle's box: lo, hi */
 } bvh;
+
+/* max and min of two finite numbers, without fmax's NaN rules (a call) */
+static double maxd(double a, double b)
+{
+  return a > b ? a : b;
+}
+
+static double mind(double a, double b)
+{
+  return a < b ? a : b;
+}
 
 static const double *vtx(const bvh *h, size_t t, int k)
 {
@@ -51,18 +63,18 @@ static const double *vtx(const bvh *h, size_t t, int k)
 static void box_of(const bvh *h, size_t a, size_t b, double lo[3], double hi[3])
 {
   size_t i;
-  int j, k;
+  int j;
   for (j = 0; j < 3; ++j) { /* nodes has room: nt >= 4 for a checked mesh */
     lo[j] = HUGE_VAL;   /* NOLINT(clang-analyzer-unix.Malloc) */
     hi[j] = -HUGE_VAL;
   }
-  for (i = a; i < b; ++i)
-    for (k = 0; k < 3; ++k)
-      for (j = 0; j < 3; ++j) {
-        const double x = vtx(h, h->order[i], k)[j];
-        lo[j] = fmin(lo[j], x);
-        hi[j] = fmax(hi[j], x);
-      }
+  for (i = a; i < b; ++i) {
+    const double *blo = h->box[h->order[i]][0], *bhi = h->box[h->order[i]][1];
+    for (j = 0; j < 3; ++j) {
+      lo[j] = mind(lo[j], blo[j]);
+      hi[j] = maxd(hi[j], bhi[j]);
+    }
+  }
 }
 
 /* order[a..b) partitioned about its median k along axis ax (Hoare's
@@ -202,7 +214,7 @@ static int segment_crosses(const double *p, const double *q, const double *a, co
   if (fabs(dp) <= eps && fabs(dq) <= eps)
     return 0; /* in the plane: the coplanar test's case */
   s = fabs(dp - dq) > 0.0 ? dp / (dp - dq) : 0.0;
-  s = fmin(1.0, fmax(0.0, s));
+  s = mind(1.0, maxd(0.0, s));
   for (j = 0; j < 3; ++j)
     x[j] = p[j] + s * (q[j] - p[j]);
   return inside(a, b, c, n, x, eps);
@@ -253,9 +265,9 @@ static int coplanar_overlap(const double *const s[3], const long is[3], const do
     for (l = 0; l < 3; ++l) {
       double e[3];
       sub(s[(k + 1) % 3], s[k], e);
-      eps2 = fmax(eps2, dot3(e, e));
+      eps2 = maxd(eps2, dot3(e, e));
       sub(t[(l + 1) % 3], t[l], e);
-      eps2 = fmax(eps2, dot3(e, e));
+      eps2 = maxd(eps2, dot3(e, e));
     }
   eps2 *= eps * eps;
   for (k = 0; k < 3; ++k) /* strict edge crossings, in the plane */
@@ -296,11 +308,11 @@ int pfami_triangles_meet(const double *const s[3], const long is[3], const doubl
   for (k = 0; k < 3; ++k) {
     double e[3];
     sub(s[(k + 1) % 3], s[k], e);
-    eps = fmax(eps, sqrt(dot3(e, e)));
+    eps = maxd(eps, dot3(e, e));
     sub(t[(k + 1) % 3], t[k], e);
-    eps = fmax(eps, sqrt(dot3(e, e)));
+    eps = maxd(eps, dot3(e, e));
   }
-  eps *= EPS;
+  eps = EPS * sqrt(eps);
   unit_normal(s[0], s[1], s[2], ns);
   unit_normal(t[0], t[1], t[2], nt);
   if (coplanar(t[0], t[1], t[2], s[0], ns, eps) && coplanar(s[0], s[1], s[2], t[0], nt, eps))
@@ -327,46 +339,93 @@ static int boxes_meet(const double *alo, const double *ahi, const double *blo, c
   return 1;
 }
 
-/* the first triangle u > s of the tree whose box meets s's and that
- * crosses s; or (size_t)-1 */
-static size_t crossing_of(const bvh *h, size_t s, size_t *stack)
+/* The pair of triangles of leaves a and b (a <= b) to test: each pair of
+ * distinct triangles from different faces once. Records in *best the
+ * crossing pair of smallest faces, so that the message does not depend on
+ * the order of the search. */
+typedef struct crossing {
+  size_t fa, fb; /* faces, fa < fb; fa = (size_t)-1: none */
+} crossing;
+
+static void leaf_pairs(const bvh *h, const node *A, const node *B, int same, crossing *best)
 {
-  double lo[3], hi[3];
-  size_t top = 0;
-  int j, k;
-  for (j = 0; j < 3; ++j) {
-    lo[j] = HUGE_VAL;
-    hi[j] = -HUGE_VAL;
-    for (k = 0; k < 3; ++k) {
-      lo[j] = fmin(lo[j], vtx(h, s, k)[j]);
-      hi[j] = fmax(hi[j], vtx(h, s, k)[j]);
-    }
-  }
-  stack[top++] = 0;
-  while (top > 0) {
-    const node *n = &h->nodes[stack[--top]];
-    size_t i;
-    if (!boxes_meet(lo, hi, n->lo, n->hi))
-      continue;
-    if (!n->leaf) {
-      stack[top++] = n->a;
-      stack[top++] = n->b;
-      continue;
-    }
-    for (i = n->a; i < n->b; ++i) {
-      const size_t u = h->order[i];
+  size_t i, j;
+  int k;
+  for (i = A->a; i < A->b; ++i)
+    for (j = same ? i + 1 : B->a; j < B->b; ++j) {
+      const size_t s = h->order[i], u = h->order[j];
+      const size_t fs = h->t[s].face, fu = h->t[u].face;
+      const size_t lo = fs < fu ? fs : fu, hi = fs < fu ? fu : fs;
       const double *ps[3], *pu[3];
-      if (u <= s || h->t[u].face == h->t[s].face)
+      if (fs == fu || !boxes_meet(h->box[s][0], h->box[s][1], h->box[u][0], h->box[u][1]))
         continue;
+      if (best->fa != (size_t)-1 && (lo > best->fa || (lo == best->fa && hi >= best->fb)))
+        continue; /* cannot improve on the crossing found */
       for (k = 0; k < 3; ++k) {
         ps[k] = vtx(h, s, k);
         pu[k] = vtx(h, u, k);
       }
-      if (pfami_triangles_meet(ps, h->t[s].v, pu, h->t[u].v))
-        return u;
+      if (pfami_triangles_meet(ps, h->t[s].v, pu, h->t[u].v)) {
+        best->fa = lo;
+        best->fb = hi;
+      }
+    }
+}
+
+/* Every pair of leaves whose boxes meet, by a traversal of the tree
+ * against itself: each pair of nodes is visited once (O(N) pairs for a
+ * mesh whose faces are apart, against O(N log N) for one query per
+ * triangle). The stack grows as needed; 0 out of memory. */
+static int find_crossing(const bvh *h, crossing *best)
+{
+  size_t (*st)[2], cap = 16, top = 0;
+  st = malloc(cap * sizeof *st);
+  if (st == NULL)
+    return 0;
+  best->fa = best->fb = (size_t)-1;
+  st[top][0] = st[top][1] = 0;
+  ++top;
+  while (top > 0) {
+    const size_t a = st[top - 1][0], b = st[top - 1][1];
+    const node *A = &h->nodes[a], *B = &h->nodes[b];
+    --top;
+    if (!boxes_meet(A->lo, A->hi, B->lo, B->hi))
+      continue;
+    if (A->leaf && B->leaf) {
+      leaf_pairs(h, A, B, a == b, best);
+      continue;
+    }
+    if (top + 3 > cap) {
+      size_t (*q)[2] = realloc(st, 2 * cap * sizeof *st);
+      if (q == NULL) {
+        free(st);
+        return 0;
+      }
+      st = q;
+      cap *= 2;
+    }
+    if (a == b) { /* a node against itself: its children, and them against each other */
+      st[top][0] = st[top][1] = A->a;
+      st[top + 1][0] = st[top + 1][1] = A->b;
+      st[top + 2][0] = A->a;
+      st[top + 2][1] = A->b;
+      top += 3;
+    } else if (!A->leaf && (B->leaf || A->b - A->a >= B->b - B->a)) {
+      st[top][0] = A->a;
+      st[top][1] = b;
+      st[top + 1][0] = A->b;
+      st[top + 1][1] = b;
+      top += 2;
+    } else {
+      st[top][0] = a;
+      st[top][1] = B->a;
+      st[top + 1][0] = a;
+      st[top + 1][1] = B->b;
+      top += 2;
     }
   }
-  return (size_t)-1;
+  free(st);
+  return 1;
 }
 
 /* The solid angle of triangle (a, b, c) seen from x (Van Oosterom and
@@ -408,8 +467,8 @@ static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components
     int k;
     for (k = 0; k < 3; ++k)
       for (j = 0; j < 3; ++j) {
-        lo[c][j] = fmin(lo[c][j], vtx(h, i, k)[j]);
-        hi[c][j] = fmax(hi[c][j], vtx(h, i, k)[j]);
+        lo[c][j] = mind(lo[c][j], vtx(h, i, k)[j]);
+        hi[c][j] = maxd(hi[c][j], vtx(h, i, k)[j]);
       }
   }
   for (a = 0; a < cs->n && st == PFAM_OK; ++a) {
@@ -445,7 +504,7 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
 {
   bvh h;
   tri *t = NULL;
-  size_t nt = 0, i, *stack = NULL;
+  size_t nt = 0, i;
   pfam_status st = PFAM_OK;
 
   memset(&h, 0, sizeof h);
@@ -454,9 +513,9 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   t = malloc(nt * sizeof *t);
   h.order = malloc(nt * sizeof *h.order);
   h.cen = malloc(nt * sizeof *h.cen);
+  h.box = malloc(nt * sizeof *h.box);
   h.nodes = malloc(2 * nt * sizeof *h.nodes);
-  stack = malloc((2 * nt + 64) * sizeof *stack);
-  if (t == NULL || h.order == NULL || h.cen == NULL || h.nodes == NULL || stack == NULL) {
+  if (t == NULL || h.order == NULL || h.cen == NULL || h.box == NULL || h.nodes == NULL) {
     st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the crossing test of %zu triangles", nt);
     goto out;
   }
@@ -475,14 +534,22 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   for (i = 0; i < nt; ++i) {
     int j;
     h.order[i] = i;
-    for (j = 0; j < 3; ++j)
-      h.cen[i][j] = (mn->v[t[i].v[0]][j] + mn->v[t[i].v[1]][j] + mn->v[t[i].v[2]][j]) / 3.0;
+    for (j = 0; j < 3; ++j) {
+      const double a = mn->v[t[i].v[0]][j], b = mn->v[t[i].v[1]][j], c = mn->v[t[i].v[2]][j];
+      h.cen[i][j] = (a + b + c) / 3.0;
+      h.box[i][0][j] = mind(a, mind(b, c));
+      h.box[i][1][j] = maxd(a, maxd(b, c));
+    }
   }
   build(&h, nt);
-  for (i = 0; i < nt; ++i) {
-    const size_t u = crossing_of(&h, i, stack);
-    if (u != (size_t)-1) {
-      const size_t fa = t[i].face, fb = t[u].face;
+  {
+    crossing c;
+    if (!find_crossing(&h, &c)) {
+      st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the crossing test");
+      goto out;
+    }
+    if (c.fa != (size_t)-1) {
+      const size_t fa = c.fa, fb = c.fb;
       if (cs->comp[fa] == cs->comp[fb])
         st = pfami_fail(why, PFAM_EMESH, "faces %zu and %zu cross: the surface intersects itself",
                         fa + 1, fb + 1);
@@ -500,7 +567,7 @@ out:
   free(t);
   free(h.order);
   free(h.cen);
+  free(h.box);
   free(h.nodes);
-  free(stack);
   return st;
 }

@@ -184,7 +184,6 @@ typedef struct pfami_problem {
   double *B;    /* right-hand sides, 6 columns of n */
   double *X;    /* solutions, 6 columns of n */
   double *bd;   /* the boundary data of the six motions, 6 per panel */
-  pfami_panel *mirror; /* for the half: each panel's mirror image in y = 0 */
 } pfami_problem;
 
 PFAMI_HIDDEN pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half,
