@@ -35,6 +35,10 @@ static void test_topology(void **state)
   assert_check(&m, PFAM_EMESH, "face 8 refers to vertex", NULL);
   m.f[7][2] = -5;
   assert_check(&m, PFAM_EMESH, "face 8 refers to vertex -4", NULL);
+  m.f[7][2] = m.f[7][1];
+  m.f[7][0] = (long)m.nv + 3; /* the first vertex of a face too */
+  assert_check(&m, PFAM_EMESH, "face 8 refers to vertex", NULL);
+  m.f[7][0] = m.f[8][0];
   m.f[7][2] = m.f[7][0]; /* repeated vertex */
   assert_check(&m, PFAM_EMESH, "face 8 uses vertex", "twice");
   pfam_mesh_free(&m);
@@ -352,7 +356,8 @@ static void test_panel_shapes(void **state)
         memcpy(w.v[4 * i + (size_t)k], c.v[c.f[i][k]], sizeof w.v[0]);
         w.f[i][k] = (long)(4 * i + (size_t)k);
       }
-    assert_check(&w, PFAM_EMESH, "not closed (vertices", "weld duplicate vertices");
+    assert_check(&w, PFAM_EMESH, "edge 1-2 is used by face 1 only: the mesh is not closed (vertices",
+                 "weld duplicate vertices");
     pfam_mesh_free(&w);
   }
   { /* a small body beside a large one: small is not degenerate */

@@ -653,6 +653,59 @@ static void test_far_field(void **state)
   pfam_mesh_free(&m);
 }
 
+/* The progress callback: the stages in order, fractions in [0, 1] that do
+ * not go back within a stage, "done" at 1 last, and no more calls than one
+ * per 64 rows of the assembly. */
+typedef struct calls {
+  int n, assembly, solve, done, order_ok;
+  double last;
+  char stage[16];
+} calls;
+
+static void on_progress(void *ctx, const char *stage, double f)
+{
+  calls *c = (calls *)ctx;
+  if (strcmp(stage, c->stage) != 0) {
+    if ((strcmp(c->stage, "") == 0 && strcmp(stage, "assembly") != 0) ||
+        (strcmp(c->stage, "assembly") == 0 && strcmp(stage, "solve") != 0) ||
+        (strcmp(c->stage, "solve") == 0 && strcmp(stage, "done") != 0))
+      c->order_ok = 0;
+    snprintf(c->stage, sizeof c->stage, "%s", stage);
+    c->last = 0.0;
+  }
+  if (!(f >= c->last && f <= 1.0))
+    c->order_ok = 0;
+  c->last = f;
+  ++c->n;
+  c->assembly += strcmp(stage, "assembly") == 0;
+  c->solve += strcmp(stage, "solve") == 0;
+  c->done += strcmp(stage, "done") == 0 && f == 1.0;
+}
+
+static void test_progress(void **state)
+{
+  const double zero[3] = {0, 0, 0};
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 12); /* 192 panels */
+  calls c;
+  int s;
+  (void)state;
+  for (s = 0; s < 2; ++s) {
+    memset(&c, 0, sizeof c);
+    c.order_ok = 1;
+    o.progress = on_progress;
+    o.progress_ctx = &c;
+    o.solver = s == 0 ? PFAM_PANEL_GMRES : PFAM_PANEL_LU;
+    (void)solve(&m, zero, &o);
+    assert_true(c.order_ok);
+    assert_int_equal(c.assembly, 3); /* rows 0, 64 and 128 of 192 */
+    assert_true(c.solve >= 1);
+    assert_int_equal(c.done, 1);
+    assert_string_equal(c.stage, "done");
+  }
+  pfam_mesh_free(&m);
+}
+
 /* GMRES that runs out of iterations says so, and leaves the result alone. */
 static void test_not_converged(void **state)
 {
@@ -842,6 +895,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_not_converged),
       cmocka_unit_test(test_gmres_restarts),
       cmocka_unit_test(test_far_field),
+      cmocka_unit_test(test_progress),
       cmocka_unit_test(test_precedence),
       cmocka_unit_test(test_stray_vertices_and_zero_rhs),
       cmocka_unit_test(test_richardson),

@@ -56,7 +56,6 @@ void pfami_problem_free(pfami_arena *a, pfami_problem *pb)
   pfami_give(a, pb->B, 6 * n, sizeof(double));
   pfami_give(a, pb->X, 6 * n, sizeof(double));
   pfami_give(a, pb->bd, 6 * n, sizeof(double));
-  memset(pb, 0, sizeof *pb);
 }
 
 /* S and D of panel p at x: exact within the chosen number of diameters,
