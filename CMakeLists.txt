@@ -37,6 +37,21 @@ if(PFAM_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 endif()
 
+# Installed programs and the panel library find the installed libraries
+# relative to themselves ($ORIGIN), so that a shared install works from any
+# prefix, given at configure or at install time, and after it is moved. The
+# build tree keeps its own RPATH (CMake's default). A static build needs
+# none. Set before any target.
+if(PFAM_INSTALL AND BUILD_SHARED_LIBS AND NOT DEFINED CMAKE_INSTALL_RPATH)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_LIBDIR}")
+  else()
+    # bin/ to lib/, and lib/ to itself, as relative paths
+    file(RELATIVE_PATH _pfam_bin_to_lib "/_/${CMAKE_INSTALL_BINDIR}" "/_/${CMAKE_INSTALL_LIBDIR}")
+    set(CMAKE_INSTALL_RPATH "$ORIGIN/${_pfam_bin_to_lib}")
+  endif()
+endif()
+
 if(PFAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -159,14 +174,24 @@ endif()
 
 # The API reference: `cmake --build build --target docs` (needs Doxygen).
 find_program(PFAM_DOXYGEN doxygen)
-if(PFAM_DOXYGEN AND PFAM_TOP_LEVEL)
-  set(PFAM_DOCS_OUT "${PROJECT_BINARY_DIR}/docs")
-  configure_file(docs/Doxyfile.in "${PROJECT_BINARY_DIR}/Doxyfile" @ONLY)
-  add_custom_target(docs
-    COMMAND ${PFAM_DOXYGEN} "${PROJECT_BINARY_DIR}/Doxyfile"
-    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-    COMMENT "Doxygen: the API reference in ${PFAM_DOCS_OUT}/html"
-    VERBATIM)
+if(PFAM_TOP_LEVEL)
+  if(PFAM_DOXYGEN)
+    set(PFAM_DOCS_OUT "${PROJECT_BINARY_DIR}/docs")
+    configure_file(docs/Doxyfile.in "${PROJECT_BINARY_DIR}/Doxyfile" @ONLY)
+    add_custom_target(docs
+      COMMAND ${PFAM_DOXYGEN} "${PROJECT_BINARY_DIR}/Doxyfile"
+      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+      COMMENT "Doxygen: the API reference in ${PFAM_DOCS_OUT}/html"
+      VERBATIM)
+  else()
+    # The target exists anyway, and says what is missing instead of
+    # "no rule to make target".
+    add_custom_target(docs
+      COMMAND ${CMAKE_COMMAND} -E echo
+        "docs: doxygen was not found. Install it (Debian: apt-get install doxygen), then configure again: cmake -S ${PROJECT_SOURCE_DIR} -B ${PROJECT_BINARY_DIR}"
+      COMMAND ${CMAKE_COMMAND} -E false
+      VERBATIM)
+  endif()
 endif()
 
 if(PFAM_BUILD_BENCHMARKS)
@@ -214,19 +239,6 @@ if(PFAM_INSTALL)
 include("${CMAKE_CURRENT_LIST_DIR}/parafoil_amTargets.cmake")
 check_required_components(parafoil_am)
 ]=])
-  file(WRITE "${PROJECT_BINARY_DIR}/parafoil_am.pc.in" [=[
-prefix=@CMAKE_INSTALL_PREFIX@
-exec_prefix=${prefix}
-libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
-includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
-
-Name: parafoil_am
-Description: @PROJECT_DESCRIPTION@
-Version: @PROJECT_VERSION@
-Cflags: -I${includedir} @PFAM_PC_CFLAGS@
-Libs: -L${libdir} -lparafoil_am
-Libs.private: -lm
-]=])
   configure_package_config_file("${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake.in"
     "${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake"
     INSTALL_DESTINATION ${PFAM_CMAKE_DIR})
@@ -238,25 +250,61 @@ Libs.private: -lm
     "${PROJECT_BINARY_DIR}/parafoil_amConfigVersion.cmake"
     DESTINATION ${PFAM_CMAKE_DIR})
 
+  # pkg-config files that find the prefix from where they are (pkg-config's
+  # ${pcfiledir}, i.e. <prefix>/<libdir>/pkgconfig), so that they hold for a
+  # prefix given at install time (cmake --install --prefix) and after a move.
+  # `pkg-config --cflags --libs` is enough as it stands, without --static: a
+  # static libparafoil_am needs libm, so -lm is in Libs then.
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(PFAM_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+    set(PFAM_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+  else()
+    file(RELATIVE_PATH _pfam_pc_up "/_/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/_")
+    string(REGEX REPLACE "/$" "" _pfam_pc_up "${_pfam_pc_up}") # ../.. for lib
+    set(PFAM_PC_PREFIX "\${pcfiledir}/${_pfam_pc_up}")
+    set(PFAM_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  endif()
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+    set(PFAM_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+  else()
+    set(PFAM_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+  endif()
   if(BUILD_SHARED_LIBS)
-    set(PFAM_PC_CFLAGS "-DPFAM_SHARED")
+    set(PFAM_PC_CFLAGS " -DPFAM_SHARED")
+    set(PFAM_PC_LIBS "")
   else()
     set(PFAM_PC_CFLAGS "")
+    set(PFAM_PC_LIBS " -lm")
   endif()
+  file(WRITE "${PROJECT_BINARY_DIR}/parafoil_am.pc.in" [=[
+prefix=@PFAM_PC_PREFIX@
+exec_prefix=${prefix}
+libdir=@PFAM_PC_LIBDIR@
+includedir=@PFAM_PC_INCLUDEDIR@
+
+Name: parafoil_am
+Description: @PROJECT_DESCRIPTION@
+Version: @PROJECT_VERSION@
+Cflags: -I${includedir}@PFAM_PC_CFLAGS@
+Libs: -L${libdir} -lparafoil_am@PFAM_PC_LIBS@
+Libs.private: -lm
+]=])
   configure_file("${PROJECT_BINARY_DIR}/parafoil_am.pc.in" "${PROJECT_BINARY_DIR}/parafoil_am.pc" @ONLY)
   install(FILES "${PROJECT_BINARY_DIR}/parafoil_am.pc"
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   if(PFAM_BUILD_PANEL)
+    # the core's Libs (Requires) follow the panel's, with -lm if static
     file(WRITE "${PROJECT_BINARY_DIR}/parafoil_am_panel.pc.in" [=[
-prefix=@CMAKE_INSTALL_PREFIX@
-libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
-includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
+prefix=@PFAM_PC_PREFIX@
+exec_prefix=${prefix}
+libdir=@PFAM_PC_LIBDIR@
+includedir=@PFAM_PC_INCLUDEDIR@
 
 Name: parafoil_am_panel
 Description: Panel-method apparent mass of closed surfaces (parafoil_am)
 Version: @PROJECT_VERSION@
-Requires: parafoil_am
-Cflags: -I${includedir}
+Requires: parafoil_am = @PROJECT_VERSION@
+Cflags: -I${includedir}@PFAM_PC_CFLAGS@
 Libs: -L${libdir} -lparafoil_am_panel
 Libs.private: -lm
 ]=])
