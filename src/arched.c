@@ -64,12 +64,12 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
 {
   pfam_terms f, r;
   pfam_status s;
-  double th, R, hs, apc, r2m, den;
+  double th, R, hs, apc, r2m, den, sin_th;
   int moderate;
 
   if (out == NULL)
     return PFAM_EINVAL;
-  s = pfam_canopy_check(c, NULL);
+  s = pfami_canopy_check(c, NULL, &sin_th);
   if (s != PFAM_OK)
     return s;
 
@@ -85,7 +85,7 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
     arched_x(c, &r);
   } else {
     pfami_flat_terms(c, &f);
-    pfami_arch(c, &hs, &apc); /* Eqs. 43, 44: the arc's centroid is the pitch centre */
+    pfami_arch(c, sin_th, &hs, &apc); /* Eqs. 43, 44: the arc's centroid is the pitch centre */
     r2m = R * R * f.m[1];     /* J_c11 = R^2 m_f22, Eq. 45 */
     den = r2m + f.I[0];
 

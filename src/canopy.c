@@ -33,11 +33,12 @@ static pfam_status fail(pfam_status s, const char *name, const char **field)
 }
 
 /*
- * pfam_canopy_check: domain of the parametric models (see canopy.h).
+ * pfami_canopy_check: domain of the parametric models (see canopy.h).
  * Checks run in the documented precedence: EINVAL, ENONFINITE, EDOM.
- * Theta <= pi/2 is the semicircle, the end of Fig. 6.
+ * Theta <= pi/2 is the semicircle, the end of Fig. 6. *sin_th is set to
+ * sin(Theta) for Theta > 0 (0 otherwise), for the models to reuse.
  */
-pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field)
+pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double *sin_th)
 {
   /* chars, not pointers: the table stays in read-only data */
   static const char names[7][16] = {"span",           "chord", "thickness", "arc_radius",
@@ -77,5 +78,71 @@ pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field)
     return fail(PFAM_EDOM, "k_A", field);
   if (!(c->k_B > 0.0))
     return fail(PFAM_EDOM, "k_B", field);
+  /* the span of an arched wing is that of its arc and tip caps,
+   * b = 2 R sin(Theta) + t, within 5% of b (the product R sin(Theta) is at
+   * most R, so only the doubling can overflow, to a span that fails) */
+  *sin_th = 0.0;
+  if (c->arc_half_angle > 0.0) {
+    *sin_th = sin(c->arc_half_angle);
+    if (!(fabs(c->span - (2.0 * (c->arc_radius * *sin_th) + c->thickness)) <=
+          PFAM_SPAN_RTOL * c->span))
+      return fail(PFAM_EDOM, "span", field);
+  }
+  return PFAM_OK;
+}
+
+/* pfam_canopy_check: pfami_canopy_check, for callers. */
+pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field)
+{
+  double sin_th;
+  return pfami_canopy_check(c, field, &sin_th);
+}
+
+/* pfam_canopy_from_span_angle: b = 2 R sin(Theta) + t solved for R. */
+pfam_status pfam_canopy_from_span_angle(double span, double chord, double thickness,
+                                        double arc_half_angle, pfam_canopy *out)
+{
+  pfam_canopy c;
+  pfam_status s;
+  double sin_th;
+  if (out == NULL)
+    return PFAM_EINVAL;
+  if (!isfinite(span) || !isfinite(chord) || !isfinite(thickness) || !isfinite(arc_half_angle))
+    return PFAM_ENONFINITE;
+  if (!(arc_half_angle > 0.0 && arc_half_angle <= 0.5 * PFAMI_PI) || !(span > thickness))
+    return PFAM_EDOM;
+  /* (b - t)/2 first: b - t may be all of DBL_MAX */
+  c = pfam_canopy_make(span, chord, thickness, (0.5 * span - 0.5 * thickness) / sin(arc_half_angle),
+                       arc_half_angle);
+  if (!isfinite(c.arc_radius))
+    return PFAM_EDOM; /* an angle so small that the radius overflows */
+  if ((s = pfami_canopy_check(&c, NULL, &sin_th)) != PFAM_OK)
+    return s;
+  *out = c;
+  return PFAM_OK;
+}
+
+/* pfam_canopy_from_span_radius: b = 2 R sin(Theta) + t solved for Theta. */
+pfam_status pfam_canopy_from_span_radius(double span, double chord, double thickness,
+                                         double arc_radius, pfam_canopy *out)
+{
+  pfam_canopy c;
+  pfam_status s;
+  double q, sin_th;
+  if (out == NULL)
+    return PFAM_EINVAL;
+  if (!isfinite(span) || !isfinite(chord) || !isfinite(thickness) || !isfinite(arc_radius))
+    return PFAM_ENONFINITE;
+  if (!(arc_radius > 0.0) || !(span > thickness))
+    return PFAM_EDOM;
+  q = (0.5 * span - 0.5 * thickness) / arc_radius;
+  if (!(q <= 1.0))
+    return PFAM_EDOM; /* more than the semicircle */
+  c = pfam_canopy_make(span, chord, thickness, arc_radius, asin(q));
+  if (!(c.arc_half_angle > 0.0))
+    return PFAM_EDOM; /* a half-angle that underflows: R beyond the span's reach */
+  if ((s = pfami_canopy_check(&c, NULL, &sin_th)) != PFAM_OK)
+    return s;
+  *out = c;
   return PFAM_OK;
 }

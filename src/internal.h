@@ -108,11 +108,15 @@ static inline void pfami_arch_angle(const pfam_canopy *c, double *hstar, double 
 
 /* The arch of a checked canopy with Theta > 0, shared by the models that use
  * it: h* (Eq. 43) and the height of the arc's centroid above the confluence
- * point, R sin(Theta)/Theta (Eq. 44). */
-static inline void pfami_arch(const pfam_canopy *c, double *hstar, double *centroid)
+ * point, R sin(Theta)/Theta (Eq. 44); sin_th is sin(Theta), as
+ * pfami_canopy_check gave it. */
+static inline void pfami_arch(const pfam_canopy *c, double sin_th, double *hstar,
+                              double *centroid)
 {
-  double sin_th;
-  pfami_arch_angle(c, hstar, &sin_th);
+  if (c->hstar == PFAM_HSTAR_ARC)
+    pfami_arch_angle(c, hstar, &sin_th);
+  else
+    *hstar = 0.25 * c->arc_half_angle; /* Eq. 43, right; sin(Theta) from the check */
   *centroid = c->arc_radius * sin_th / c->arc_half_angle; /* Eq. 44 */
 }
 
@@ -265,6 +269,11 @@ static inline int pfami_flat_moderate(const pfam_canopy *c)
   const double v[5] = {c->span, c->chord, c->thickness, c->k_A, c->k_B};
   return pfami_all_moderate(v, 5);
 }
+
+/* pfam_canopy_check, also giving sin(Theta) (0 for a flat wing), which the
+ * check needs for the span (b = 2 R sin(Theta) + t) and the models reuse. */
+PFAMI_HIDDEN pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field,
+                                            double *sin_th);
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);

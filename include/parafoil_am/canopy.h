@@ -16,6 +16,12 @@
 PFAM_BEGIN_DECLS
 
 /**
+ * @brief How far the span of an arched canopy may be from that of its arc
+ *        and tip caps, 2 R sin(Theta) + t, relative to the span: 5%.
+ */
+#define PFAM_SPAN_RTOL 0.05
+
+/**
  * @brief How the arch height ratio h* = h/b of Eq. 43 is evaluated.
  */
 typedef enum pfam_hstar {
@@ -30,10 +36,20 @@ typedef enum pfam_hstar {
  *
  * Lengths are in any consistent unit.
  *
+ * Geometry: the span b is the projected span, tip caps included. The arc of
+ * radius R and half-angle Theta is the canopy's centreline; the two tip
+ * caps add t/2 each beyond it, so an arched wing has b = 2 R sin(Theta) + t
+ * (the paper's wing: 2 x 2.5 sin(0.611) + 0.15 = 3.018, its "almost exactly
+ * 3"). b, R and Theta are therefore not independent: give two and derive the
+ * third (pfam_canopy_from_span_angle(), pfam_canopy_from_span_radius()). A
+ * flat wing (Theta = 0) has no arc; R then only places its centres.
+ *
  * Domain (checked by every function that takes a canopy):
  * - span, chord, thickness > 0 and thickness <= chord;
  * - 0 <= arc_half_angle <= pi/2 (pi/2 is the semicircle, R/b = 1/2 in Fig. 6);
  * - arc_radius > 0 when arc_half_angle > 0, arc_radius >= 0 for a flat wing;
+ * - for an arched wing, |b - (2 R sin(Theta) + t)| <= ::PFAM_SPAN_RTOL b
+ *   (the field named is "span");
  * - k_A > 0 and k_B > 0;
  * - hstar is one of the ::pfam_hstar values.
  */
@@ -66,14 +82,56 @@ PFAM_API pfam_canopy pfam_canopy_make(double span, double chord, double thicknes
                                       double arc_radius, double arc_half_angle);
 
 /**
+ * @brief An arched canopy from its span and half-angle: R = (b - t) / (2 sin
+ *        Theta), with the paper's model constants (as pfam_canopy_make()).
+ *
+ * @param[in]  span            b, > thickness
+ * @param[in]  chord           c
+ * @param[in]  thickness       t (a length)
+ * @param[in]  arc_half_angle  Theta [rad], in (0, pi/2]
+ * @param[out] out             the canopy; untouched on error.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      @p out is NULL.
+ * @retval PFAM_ENONFINITE  an input is NaN or infinite.
+ * @retval PFAM_EDOM        Theta out of (0, pi/2], b <= t, a radius that
+ *                          overflows, or a canopy pfam_canopy_check() refuses.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_angle(double span, double chord,
+                                                                double thickness,
+                                                                double arc_half_angle,
+                                                                pfam_canopy *out);
+
+/**
+ * @brief An arched canopy from its span and arc radius: Theta = asin((b - t)
+ *        / (2 R)), with the paper's model constants (as pfam_canopy_make()).
+ *
+ * @param[in]  span        b, > thickness and b - t <= 2 R (at most the
+ *                         semicircle)
+ * @param[in]  chord       c
+ * @param[in]  thickness   t (a length)
+ * @param[in]  arc_radius  R > 0
+ * @param[out] out         the canopy; untouched on error.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      @p out is NULL.
+ * @retval PFAM_ENONFINITE  an input is NaN or infinite.
+ * @retval PFAM_EDOM        R <= 0, b <= t, b - t > 2 R, or a canopy
+ *                          pfam_canopy_check() refuses.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_radius(double span, double chord,
+                                                                 double thickness,
+                                                                 double arc_radius,
+                                                                 pfam_canopy *out);
+
+/**
  * @brief Check a canopy against the domain of the models.
  *
  * @param[in]  c      the canopy.
  * @param[out] field  optional (may be NULL). On failure, set to the name of
  *                    the first offending member ("span", "chord",
  *                    "thickness", "arc_radius", "arc_half_angle", "k_A",
- *                    "k_B", "hstar"), or "canopy" when @p c is NULL. Left
- *                    untouched on success.
+ *                    "k_B", "hstar"), or "canopy" when @p c is NULL; "span"
+ *                    also when an arched wing's span does not fit its arc.
+ *                    Left untouched on success.
  * @retval PFAM_OK          the canopy is valid.
  * @retval PFAM_EINVAL      @p c is NULL or hstar is unknown.
  * @retval PFAM_ENONFINITE  a member is NaN or infinite.

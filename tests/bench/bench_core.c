@@ -62,7 +62,7 @@ static double batch_arched(bench *b, long n)
   double acc = 0.0;
   long i;
   for (i = 0; i < n; ++i) {
-    b->c.arc_half_angle = 0.5 + 1e-9 * (double)(i & 1023);
+    b->c.arc_radius = 2.5 + 1e-9 * (double)(i & 1023); /* a consistent span throughout */
     if (pfam_arched_terms(&b->c, &out) == PFAM_OK)
       acc += out.I[0];
   }
