@@ -3,19 +3,25 @@
  */
 #include "cli.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 const char pfam_cli_canopy_help[] =
     "geometry (any consistent length unit):\n"
-    "  --span B            span b                       [3]\n"
+    "  --span B            span b, tip caps included    [3]\n"
     "  --chord C           chord c                      [1]\n"
     "  --thickness T       section thickness t          [0.15]\n"
-    "  --radius R          arc radius R                 [2.5]\n"
+    "  --radius R          arc radius R                 [derived: 2.484]\n"
     "arch:\n"
     "  --half-angle RAD    arc half-angle Theta         [0.611]\n"
     "  --half-angle-deg D  the same in degrees\n"
+    "  An arched wing spans its arc and tip caps, b = 2 R sin(Theta) + t: give\n"
+    "  two of --span, --radius and --half-angle and the third is derived (all\n"
+    "  three must agree to 5% of b); with fewer, the paper's span, then its\n"
+    "  half-angle, fill in. A flat wing (--half-angle 0) keeps R [2.5], which\n"
+    "  only places its centres.\n"
     "model options:\n"
     "  --kA K              3-D correction k_A           [0.85]\n"
     "  --kB K              3-D correction k_B           [1.0]\n"
@@ -103,8 +109,15 @@ int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fm
   return 2;
 }
 
-int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c)
+void pfam_cli_canopy_init(pfam_cli_canopy *cc)
 {
+  cc->c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  cc->span = cc->radius = cc->angle = 0;
+}
+
+int pfam_cli_canopy_flag(const char *name, const char *val, pfam_cli_canopy *cc)
+{
+  pfam_canopy *c = &cc->c;
   double *target = NULL;
   if (strcmp(name, "--hstar") == 0) {
     if (val != NULL && strcmp(val, "quarter-theta") == 0)
@@ -115,25 +128,86 @@ int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c)
       return -1;
     return 1;
   }
-  if (strcmp(name, "--span") == 0)
+  if (strcmp(name, "--span") == 0) {
     target = &c->span;
-  else if (strcmp(name, "--chord") == 0)
+    cc->span = 1;
+  } else if (strcmp(name, "--chord") == 0) {
     target = &c->chord;
-  else if (strcmp(name, "--thickness") == 0)
+  } else if (strcmp(name, "--thickness") == 0) {
     target = &c->thickness;
-  else if (strcmp(name, "--radius") == 0)
+  } else if (strcmp(name, "--radius") == 0) {
     target = &c->arc_radius;
-  else if (strcmp(name, "--half-angle") == 0 || strcmp(name, "--half-angle-deg") == 0)
+    cc->radius = 1;
+  } else if (strcmp(name, "--half-angle") == 0 || strcmp(name, "--half-angle-deg") == 0) {
     target = &c->arc_half_angle;
-  else if (strcmp(name, "--kA") == 0)
+    cc->angle = 1;
+  } else if (strcmp(name, "--kA") == 0) {
     target = &c->k_A;
-  else if (strcmp(name, "--kB") == 0)
+  } else if (strcmp(name, "--kB") == 0) {
     target = &c->k_B;
-  else
+  } else {
     return 0;
+  }
   if (!pfam_cli_double(val, target))
     return -1;
   if (strcmp(name, "--half-angle-deg") == 0)
     *target *= 3.14159265358979323846 / 180.0;
   return 1;
+}
+
+int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc)
+{
+  pfam_canopy *c = &cc->c, d;
+  const double b = c->span, t = c->thickness, R = c->arc_radius, th = c->arc_half_angle;
+  pfam_status s = PFAM_OK;
+  if (cc->angle && th == 0.0)
+    return 0; /* a flat wing: no arc to fit */
+  if (cc->span && cc->radius && cc->angle) {
+    const double arc = 2.0 * R * sin(th) + t;
+    /* NaN and out-of-range values are for the library to name */
+    if (isfinite(arc) && isfinite(b) && b > 0.0 && !(fabs(b - arc) <= PFAM_SPAN_RTOL * b)) {
+      fprintf(stderr,
+              "%s: the span does not fit the arc: b = 2 R sin(Theta) + t wants %.6g for R = %g "
+              "and Theta = %g, but --span is %g (more than 5%% apart); give two of --span, "
+              "--radius and --half-angle and the third is derived\n",
+              prog, arc, R, th, b);
+      return 1;
+    }
+    return 0;
+  }
+  if (!cc->span && !(cc->radius && cc->angle))
+    cc->span = 1; /* the paper's span, 3, as initialised */
+  if (cc->span + cc->radius + cc->angle < 2)
+    cc->angle = 1; /* and its half-angle, 0.611 */
+  if (!cc->radius) {
+    s = pfam_canopy_from_span_angle(b, c->chord, t, c->arc_half_angle, &d);
+    if (s == PFAM_OK) {
+      c->arc_radius = d.arc_radius;
+    } else if (isfinite(b) && isfinite(t) && b > t && c->arc_half_angle > 0.0 &&
+               c->arc_half_angle <= 0.5 * 3.14159265358979323846 &&
+               !isfinite((0.5 * b - 0.5 * t) / sin(c->arc_half_angle))) {
+      fprintf(stderr,
+              "%s: the half-angle %g is too small for the span: R = (b - t)/(2 sin Theta) "
+              "is beyond double precision\n",
+              prog, c->arc_half_angle);
+      return 1;
+    }
+  } else if (!cc->angle) {
+    s = pfam_canopy_from_span_radius(b, c->chord, t, R, &d);
+    if (s == PFAM_OK)
+      c->arc_half_angle = d.arc_half_angle;
+    else if (isfinite(b) && isfinite(t) && isfinite(R) && R > 0.0 && b - t > 2.0 * R) {
+      fprintf(stderr,
+              "%s: the span does not fit the arc: b - t = %g is more than the diameter 2 R = %g "
+              "(the semicircle)\n",
+              prog, b - t, 2.0 * R);
+      return 1;
+    }
+  } else {
+    c->span = 2.0 * R * sin(th) + t;
+  }
+  /* a derivation that failed leaves the given values for the library to
+   * refuse, naming the field at fault */
+  (void)s;
+  return 0;
 }

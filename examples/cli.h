@@ -33,10 +33,30 @@ int pfam_cli_double(const char *s, double *out);
 /* "X,Y,Z" as three doubles. Returns 1 on success. */
 int pfam_cli_vec3(const char *s, double out[3]);
 
+/* A canopy from the command line: the flags given, and which of the three
+ * quantities that are tied together (b = 2 R sin(Theta) + t) were given. */
+typedef struct pfam_cli_canopy {
+  pfam_canopy c;
+  int span, radius, angle; /* given on the command line */
+} pfam_cli_canopy;
+
+/* The paper's wing, nothing given yet. */
+void pfam_cli_canopy_init(pfam_cli_canopy *cc);
+
 /* If name is a canopy flag (--span --chord --thickness --radius
- * --half-angle --half-angle-deg --kA --kB --hstar), parses val into c and
+ * --half-angle --half-angle-deg --kA --kB --hstar), parses val into cc and
  * returns 1, or -1 if val is malformed; returns 0 for any other name. */
-int pfam_cli_canopy_flag(const char *name, const char *val, pfam_canopy *c);
+int pfam_cli_canopy_flag(const char *name, const char *val, pfam_cli_canopy *cc);
+
+/* The rule for span, radius and half-angle, once every flag is parsed:
+ * - a flat wing (half-angle 0) takes the span and radius as they are;
+ * - two given: the third is derived from b = 2 R sin(Theta) + t;
+ * - all three given: they must agree to PFAM_SPAN_RTOL of b;
+ * - fewer than two: the paper's span (3), then its half-angle (0.611),
+ *   fill in, and the third is derived.
+ * Returns 0, or 1 (the exit status) after saying on stderr, as "prog: ...",
+ * which relation fails and with what values. */
+int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc);
 
 /* Prints "prog: " and the formatted message (one %s for arg) to stderr,
  * then the usage text through usage(stderr); returns 2, the usage exit status. */

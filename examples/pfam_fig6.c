@@ -41,7 +41,7 @@ static int usage_error(const char *fmt, const char *arg)
 
 /* the curves, for the CSV writer */
 typedef struct fig {
-  const double *ratio, *I11, *If11, *Jc11;
+  const double *ratio, *theta, *I11, *If11, *Jc11;
   int n;
 } fig;
 
@@ -51,8 +51,8 @@ static void put_csv(FILE *f, const void *ctx)
   int i;
   fprintf(f, "R_over_b,arc_half_angle_rad,I11_roll_centre,I_f11_flat,J_c11_confluence\n");
   for (i = 0; i < g->n; ++i)
-    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", g->ratio[i], asin(fmin(1.0, 0.5 / g->ratio[i])),
-            g->I11[i], g->If11[i], g->Jc11[i]);
+    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", g->ratio[i], g->theta[i], g->I11[i], g->If11[i],
+            g->Jc11[i]);
 }
 
 static void put_svg(FILE *f, const void *ctx)
@@ -62,7 +62,7 @@ static void put_svg(FILE *f, const void *ctx)
 
 int main(int argc, char **argv)
 {
-  static double ratio[MAXPTS], I11[MAXPTS], If11[MAXPTS], Jc11[MAXPTS];
+  static double ratio[MAXPTS], theta[MAXPTS], I11[MAXPTS], If11[MAXPTS], Jc11[MAXPTS];
   const char *csv = "fig6.csv", *svg = "fig6.svg";
   double max_ratio = 5.0, points = 400.0;
   pfam_cli it;
@@ -107,17 +107,20 @@ int main(int argc, char **argv)
   for (i = 0; i < n; ++i) {
     pfam_terms t;
     pfam_status s;
+    pfam_canopy a;
     ratio[i] = 0.5 + (max_ratio - 0.5) * (double)i / (double)(n - 1);
-    c.arc_radius = ratio[i] * c.span;
-    c.arc_half_angle = asin(fmin(1.0, c.span / (2.0 * c.arc_radius)));
-    s = pfam_arched_terms(&c, &t);
+    /* the arc that spans b with its tip caps: sin(Theta) = (b - t)/(2 R) */
+    s = pfam_canopy_from_span_radius(c.span, c.chord, c.thickness, ratio[i] * c.span, &a);
+    if (s == PFAM_OK)
+      s = pfam_arched_terms(&a, &t);
     if (s != PFAM_OK) {
       fprintf(stderr, PROG ": R/b = %g: %s\n", ratio[i], pfam_strerror(s));
       return 1;
     }
+    theta[i] = a.arc_half_angle;
     I11[i] = t.I[0];
     If11[i] = flat.I[0];
-    Jc11[i] = c.arc_radius * c.arc_radius * flat.m[1]; /* Eq. 45 */
+    Jc11[i] = a.arc_radius * a.arc_radius * flat.m[1]; /* Eq. 45 */
   }
 
   {
@@ -130,7 +133,7 @@ int main(int argc, char **argv)
     const svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
                            "t = 0.15)",
                            "R / b", &p, 1};
-    const fig g = {ratio, I11, If11, Jc11, n};
+    const fig g = {ratio, theta, I11, If11, Jc11, n};
     pfam_output_file files[2];
     size_t nf = 0;
     if (csv[0] != '\0') /* an empty path: that file is not wanted */

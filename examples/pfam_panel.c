@@ -27,6 +27,7 @@
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
   int canopy, panels, richardson, have_ref, json;
+  pfam_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
   double ref[3], density;
   pfam_panel_options po;
@@ -104,7 +105,7 @@ static int parse_args(int argc, char **argv, options *o)
     val = pfam_cli_value(&it);
     if (val == NULL)
       return usage_error("option '%s' needs a value (or is unknown)", it.name);
-    k = pfam_cli_canopy_flag(it.name, val, &o->c);
+    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
       return usage_error("malformed value '%s'", val);
     if (k > 0)
@@ -201,6 +202,15 @@ static void counts(int n, int *na, int *ns, int *nt)
   *nt = a / 10 > 0 ? a / 10 : 1;
 }
 
+/* The radius of the arc pfam_mesh_canopy() meshes: the one that makes the
+ * mesh b wide (R itself when the span fits the arc exactly); R for a flat
+ * wing, whose centroid it places. */
+static double mesh_arc_radius(const pfam_canopy *c)
+{
+  return c->arc_half_angle > 0.0 ? (0.5 * c->span - 0.5 * c->thickness) / sin(c->arc_half_angle)
+                                 : c->arc_radius;
+}
+
 /* A mesh from a file, or from standard input for "-". */
 static pfam_status read_mesh(const char *path, pfam_mesh *m, char *why)
 {
@@ -237,12 +247,15 @@ int main(int argc, char **argv)
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
-  o.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_cli_canopy_init(&o.cc);
   o.density = 1.0;
   o.panels = 1920;
   o.po = pfam_panel_defaults();
   if ((rc = parse_args(argc, argv, &o)) != 0)
     return rc;
+  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+    return rc;
+  o.c = o.cc.c;
   prog.t0 = now();
   prog.last = 0.0;
   o.po.progress = on_progress;
@@ -346,6 +359,11 @@ int main(int argc, char **argv)
 
   if (o.json) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
+    if (o.canopy) { /* the canopy meshed, and the radius of the arc meshed */
+      printf("\"canopy\":");
+      pfam_report_canopy_json(&o.c);
+      printf(",\"mesh_arc_radius\":%.17g,", mesh_arc_radius(&o.c));
+    }
     printf("\"A\":");
     pfam_report_matrix_json(o.richardson ? &Rx : &res.A);
     if (o.richardson) {
@@ -372,6 +390,11 @@ int main(int argc, char **argv)
   } else {
     printf("parafoil_am %s: panel method, %s\n\n", pfam_version(),
            o.canopy ? "canopy of Barrows (2002), Figs. 3-5" : o.mesh);
+    if (o.canopy) {
+      pfam_report_canopy_text(&o.c);
+      printf("  meshed: %.6g wide, on an arc of radius %.6g\n\n", o.c.span,
+             mesh_arc_radius(&o.c));
+    }
     print_matrix_text(o.richardson ? "A, Richardson-extrapolated (rows and columns u v w p q r):"
                                    : "A (rows and columns u v w p q r):",
                       o.richardson ? &Rx : &res.A);

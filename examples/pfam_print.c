@@ -26,6 +26,7 @@ enum format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB };
 
 typedef struct options {
+  pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
   pfam_canopy canopy;
   enum model model;
   double ref[3];
@@ -105,7 +106,7 @@ static int parse_args(int argc, char **argv, options *o)
     if (val == NULL)
       return usage_error("option '%s' needs a value", it.name);
 
-    k = pfam_cli_canopy_flag(it.name, val, &o->canopy);
+    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
       return usage_error(strcmp(it.name, "--hstar") == 0
                              ? "--hstar wants quarter-theta or arc, got '%s'"
@@ -142,11 +143,6 @@ static int parse_args(int argc, char **argv, options *o)
   return 0;
 }
 
-static const char *hstar_name(pfam_hstar h)
-{
-  return h == PFAM_HSTAR_ARC ? "arc" : "quarter-theta";
-}
-
 static const char *model_key(enum model m)
 {
   return m == MODEL_FLAT ? "flat" : m == MODEL_LB ? "lissaman-brown" : "arched";
@@ -163,10 +159,9 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
 {
   const pfam_canopy *c = &o->canopy;
   printf("{\"model\":\"%s\",", model_key(o->model));
-  printf("\"canopy\":{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
-         "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"},",
-         c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle, c->k_A, c->k_B,
-         hstar_name(c->hstar));
+  printf("\"canopy\":");
+  pfam_report_canopy_json(c);
+  printf(",");
   printf("\"terms\":{\"m11\":%.17g,\"m22\":%.17g,\"m33\":%.17g,\"I11\":%.17g,\"I22\":%.17g,"
          "\"I33\":%.17g,\"a_pc\":%.17g,\"a_rc\":%.17g},",
          t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
@@ -194,15 +189,8 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
 {
   const pfam_canopy *c = &o->canopy;
   printf("parafoil_am %s: %s\n\n", pfam_version(), model_title(o->model));
-  printf("canopy\n");
-  printf("  span b             %.6g\n", c->span);
-  printf("  chord c            %.6g\n", c->chord);
-  printf("  thickness t        %.6g\n", c->thickness);
-  printf("  arc radius R       %.6g\n", c->arc_radius);
-  printf("  arc half-angle     %.6g rad (%.4g deg)\n", c->arc_half_angle,
-         c->arc_half_angle * 180.0 / 3.14159265358979323846);
-  printf("  k_A, k_B           %.6g, %.6g\n", c->k_A, c->k_B);
-  printf("  h* (Eq. 43)        %s\n\n", hstar_name(c->hstar));
+  pfam_report_canopy_text(c);
+  printf("\n");
   printf("terms, per unit density\n");
   printf("  m11  %-12.6g m22  %-12.6g m33  %.6g\n", t->m[0], t->m[1], t->m[2]);
   printf("  I11  %-12.6g I22  %-12.6g I33  %.6g\n", t->I[0], t->I[1], t->I[2]);
@@ -230,7 +218,7 @@ int main(int argc, char **argv)
   int rc;
 
   pfam_output_init();
-  o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_cli_canopy_init(&o.cc);
   o.model = MODEL_ARCHED;
   o.ref[0] = o.ref[1] = o.ref[2] = 0.0;
   o.density = 1.0;
@@ -238,8 +226,13 @@ int main(int argc, char **argv)
   rc = parse_args(argc, argv, &o);
   if (rc != 0)
     return rc;
-  if (o.model == MODEL_FLAT)
-    o.canopy.arc_half_angle = 0.0;
+  if (o.model == MODEL_FLAT) { /* no arc */
+    o.cc.c.arc_half_angle = 0.0;
+    o.cc.angle = 1;
+  }
+  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+    return rc;
+  o.canopy = o.cc.c;
 
   s = pfam_canopy_check(&o.canopy, &field);
   if (s != PFAM_OK)

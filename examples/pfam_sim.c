@@ -65,6 +65,7 @@ static const char *const model_label[NMODELS] = {"no apparent mass", "Lissaman-B
 static const char *const model_color[NMODELS] = {"#7f7f7f", "#1f77b4", "#d62728"};
 
 typedef struct options {
+  pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
   pfam_canopy canopy;
   double duration, step, brake, brake_time, density, canopy_mass, payload_mass;
   double wind[3]; /* earth axes: north, east, down */
@@ -489,7 +490,7 @@ static int parse_args(int argc, char **argv, options *o)
     val = pfam_cli_value(&it);
     if (val == NULL)
       return usage_error("option '%s' needs a value (or is unknown)", it.name);
-    k = pfam_cli_canopy_flag(it.name, val, &o->canopy);
+    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
       return usage_error("malformed value '%s'", val);
     if (k > 0)
@@ -608,7 +609,7 @@ int main(int argc, char **argv)
   pfam_output_init();
   memset(&o, 0, sizeof o);
   memset(tr, 0, sizeof tr); /* trace_free() is safe on every path */
-  o.canopy = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_cli_canopy_init(&o.cc);
   o.duration = 40.0;
   o.step = 0.005;
   o.brake = 0.5;
@@ -620,6 +621,9 @@ int main(int argc, char **argv)
   o.svg = "pfam-sim.svg";
   if ((rc = parse_args(argc, argv, &o)) != 0)
     return rc;
+  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+    return rc;
+  o.canopy = o.cc.c;
   if ((err = scenario_error(&o)) != NULL) {
     fprintf(stderr, PROG ": %s\n", err);
     return 1;

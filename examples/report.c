@@ -34,3 +34,29 @@ void pfam_report_matrix_json(const pfam_mat6 *A)
   }
   printf("]");
 }
+
+static const char *hstar_name(pfam_hstar h)
+{
+  return h == PFAM_HSTAR_ARC ? "arc" : "quarter-theta";
+}
+
+void pfam_report_canopy_text(const pfam_canopy *c)
+{
+  printf("canopy\n");
+  printf("  span b             %.6g\n", c->span);
+  printf("  chord c            %.6g\n", c->chord);
+  printf("  thickness t        %.6g\n", c->thickness);
+  printf("  arc radius R       %.6g\n", c->arc_radius);
+  printf("  arc half-angle     %.6g rad (%.4g deg)\n", c->arc_half_angle,
+         c->arc_half_angle * 180.0 / 3.14159265358979323846);
+  printf("  k_A, k_B           %.6g, %.6g\n", c->k_A, c->k_B);
+  printf("  h* (Eq. 43)        %s\n", hstar_name(c->hstar));
+}
+
+void pfam_report_canopy_json(const pfam_canopy *c)
+{
+  printf("{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
+         "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"}",
+         c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle, c->k_A, c->k_B,
+         hstar_name(c->hstar));
+}

@@ -12,4 +12,9 @@ void pfam_report_matrix_text(const pfam_mat6 *A);
 /* A JSON array of 6 rows of 6 numbers at 17 significant digits, no newline. */
 void pfam_report_matrix_json(const pfam_mat6 *A);
 
+/* The canopy, every field: a labelled block of lines, and a JSON object
+ * (17 digits, no newline). */
+void pfam_report_canopy_text(const pfam_canopy *c);
+void pfam_report_canopy_json(const pfam_canopy *c);
+
 #endif /* PFAM_REPORT_H */

@@ -22,6 +22,15 @@ static int run(const char *args)
   return pfamt_run(prog, args, dir, "pfam-print", out, sizeof out, err, sizeof err);
 }
 
+/* The canopy pfam-print uses with no geometry flag: the paper's span and
+ * half-angle, the radius derived from b = 2 R sin(Theta) + t. */
+static pfam_canopy default_canopy(void)
+{
+  pfam_canopy c;
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
+  return c;
+}
+
 static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_terms *t,
                    pfam_mat6 *A)
 {
@@ -31,7 +40,7 @@ static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_
 
 static void test_default_table(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = default_canopy();
   const double o[3] = {0, 0, 0};
   pfam_terms t;
   pfam_mat6 A;
@@ -54,16 +63,17 @@ static void test_default_table(void **state)
 
 static void test_json(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(4.0, 1.2, 0.2, 3.0, 0.5);
+  pfam_canopy c;
   const double o[3] = {0.1, -0.2, 0.3};
   pfam_terms t;
   pfam_mat6 A;
   const char *p;
   int i, j;
   (void)state;
+  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c), PFAM_OK);
   c.hstar = PFAM_HSTAR_ARC;
   c.k_A = 0.848;
-  assert_int_equal(run("--span 4 --chord=1.2 --thickness 0.2 --radius 3 --half-angle 0.5 "
+  assert_int_equal(run("--span 4 --chord=1.2 --thickness 0.2 --half-angle 0.5 "
                        "--hstar arc --kA 0.848 --density 1.225 --ref 0.1,-0.2,0.3 --format json"),
                    0);
   assert_true(pfamt_json_object(out));
@@ -118,7 +128,7 @@ static void test_flat_and_degrees(void **state)
 /* --model: barrows (= arched), flat, lissaman-brown */
 static void test_models(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = default_canopy();
   pfam_terms t;
   (void)state;
   assert_int_equal(run("--model lissaman-brown --format json"), 0);
@@ -138,7 +148,7 @@ static void test_models(void **state)
 
 static void test_csv(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = default_canopy();
   const double o[3] = {0, 0, -1.0};
   pfam_terms t;
   pfam_mat6 A;
@@ -158,6 +168,64 @@ static void test_csv(void **state)
       p = end;
     }
     assert_true(*p == '\n');
+  }
+}
+
+/* Span, radius and half-angle: any two give the third (b = 2 R sin(Theta)
+ * + t); all three must agree to 5% of b, or the program says which
+ * relation fails, with both values; with fewer than two the paper's span,
+ * then its half-angle, fill in. A flat wing keeps its radius. */
+static void test_geometry_rule(void **state)
+{
+  static const struct {
+    const char *args;
+    double b, R, th; /* what the canopy must be */
+  } cases[] = {
+      {"", 3.0, 2.85 / (2.0 * 0.5736868215480125), 0.611},
+      {"--span 4", 4.0, 3.85 / (2.0 * 0.5736868215480125), 0.611},
+      {"--half-angle 0.5", 3.0, 2.85 / (2.0 * 0.479425538604203), 0.5},
+      {"--radius 2.5", 3.0, 2.5, 0.60650585521308698},
+      {"--radius 2.5 --half-angle 0.611", 2.0 * 2.5 * 0.5736868215480125 + 0.15, 2.5, 0.611},
+      {"--span 3 --radius 2.5 --half-angle 0.611", 3.0, 2.5, 0.611}, /* 3.018: within 5% */
+      {"--span 3 --radius 2.5", 3.0, 2.5, 0.60650585521308698},
+      {"--half-angle-deg 90 --radius 1.5", 3.15, 1.5, 1.5707963267948966},
+      {"--half-angle 0 --radius 0", 3.0, 0.0, 0.0},
+      {"--flat --radius 7", 3.0, 7.0, 0.0},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    char args[256];
+    snprintf(args, sizeof args, "%s --format json", cases[i].args);
+    if (run(args) != 0) {
+      print_error("'%s': %s\n", cases[i].args, err);
+      fail();
+    }
+    assert_rel(pfamt_json_number(out, "span"), cases[i].b, TOL_16EPS);
+    assert_rel_floor(pfamt_json_number(out, "arc_radius"), cases[i].R, TOL_16EPS, 1e-300);
+    assert_rel_floor(pfamt_json_number(out, "arc_half_angle"), cases[i].th, TOL_16EPS, 1e-300);
+  }
+  /* three that disagree: the relation and both values said, nothing printed */
+  assert_int_equal(run("--span 3 --radius 2.5 --half-angle 0.4"), 1);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "pfam-print: the span does not fit the arc: b = 2 R sin(Theta) + t "
+                              "wants 2.09709 for R = 2.5 and Theta = 0.4, but --span is 3"));
+  /* the example of a wing described inconsistently: a tiny arc on R = 2.5 */
+  assert_int_equal(run("--span 3 --radius 2.5 --half-angle 1e-12"), 1);
+  assert_non_null(strstr(err, "does not fit the arc"));
+  /* a span wider than the semicircle of the radius */
+  assert_int_equal(run("--span 10 --radius 2"), 1);
+  assert_non_null(strstr(err, "b - t = 9.85 is more than the diameter 2 R = 4"));
+  /* a half-angle so small that the radius is beyond double precision */
+  assert_int_equal(run("--half-angle 4.9e-324"), 1);
+  assert_non_null(strstr(err, "too small for the span"));
+  /* and a consistent tiny arc is a nearly flat wing: m22 within 1e-6 of the
+   * flat wing's */
+  assert_int_equal(run("--half-angle 1e-9 --format json"), 0);
+  {
+    const double m22 = pfamt_json_number(out, "m22");
+    assert_int_equal(run("--flat --format json"), 0);
+    assert_rel(m22, pfamt_json_number(out, "m22"), 1e-6);
   }
 }
 
@@ -259,7 +327,7 @@ static void test_edge_values(void **state)
     const char *why;
   } cases[] = {
       {"--span 1e300", 1, "out of range"},
-      {"--span 1e-300", 1, "out of range"},
+      {"--span 1e-300", 1, "invalid span"}, /* below the thickness */
       {"--span -1", 1, "invalid span"},
       {"--span -inf", 1, "invalid span"},
       {"--chord 1e300", 1, "out of range"},
@@ -269,13 +337,13 @@ static void test_edge_values(void **state)
       {"--thickness 1e-300", 1, "out of range"},
       {"--thickness inf", 1, "invalid thickness"},
       {"--radius 1e300", 1, "out of range"},
-      {"--radius 4.9e-324", 1, "out of range"},
+      {"--radius 4.9e-324", 1, "more than the diameter"},
       {"--radius -1", 1, "invalid arc_radius"},
       {"--half-angle 1e300", 1, "invalid arc_half_angle"},
-      {"--half-angle 4.9e-324", 0, NULL},
+      {"--half-angle 4.9e-324", 1, "too small for the span"},
       {"--half-angle -inf", 1, "invalid arc_half_angle"},
       {"--half-angle-deg 1e300", 1, "invalid arc_half_angle"},
-      {"--half-angle-deg 1e-300", 0, NULL},
+      {"--half-angle-deg 1e-300", 1, "out of range"}, /* R = 1e302: the matrix overflows */
       {"--half-angle-deg nan", 1, "invalid arc_half_angle"},
       {"--kA 1e300", 0, NULL},
       {"--kA 4.9e-324", 1, "out of range"},
@@ -332,7 +400,7 @@ int main(int argc, char **argv)
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_default_table), cmocka_unit_test(test_json),
       cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_models),
-      cmocka_unit_test(test_csv),
+      cmocka_unit_test(test_csv),           cmocka_unit_test(test_geometry_rule),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
       cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
   };

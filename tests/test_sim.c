@@ -410,7 +410,7 @@ static void test_sim_edge_values(void **state)
       {"--chord 1e-300", 1},        {"--chord inf", 1},         {"--thickness 1e300", 1},
       {"--thickness 1e-300", 1},    {"--thickness -inf", 1},    {"--radius 1e300", 1},
       {"--radius 1e-300", 1},       {"--radius nan", 1},        {"--half-angle 1e300", 1},
-      {"--half-angle 1e-300", 0},   {"--half-angle -1", 1},     {"--half-angle-deg 1e300", 1},
+      {"--half-angle 1e-300", 1},   {"--half-angle -1", 1},     {"--half-angle-deg 1e300", 1},
       {"--half-angle-deg 4.9e-324", 0}, {"--half-angle-deg inf", 1}, {"--kA 1e300", 1},
       {"--kA 1e-300", 0},           {"--kA -1", 1},             {"--kB 1e300", 1},
       {"--kB 4.9e-324", 0},         {"--kB nan", 1},
