@@ -227,11 +227,28 @@ static void test_canopy_mesh(void **state)
     zlo = fmin(zlo, m.v[i][2]);
   }
   /* The widest points are on the caps, where the normal is horizontal: the
-   * smooth surface spans 2 R sin(Theta) + t = 3.019, "almost exactly 3" (text
-   * before Eq. 43); the polygonal mesh spans a little less. */
-  assert_true(hi - lo <= 5.0 * sin(0.611) + 0.15 + 1e-12);
-  assert_true(hi - lo > 5.0 * sin(0.611) + 0.15 - 0.005);
-  assert_rel(-zlo, 2.5 + 0.075, 1e-12); /* the top of the arc, R + t/2 */
+   * mesh honours the span, b = 3 across its caps, on an arc of the canopy's
+   * half-angle and the radius that gives that span, (b - t)/(2 sin Theta) =
+   * 2.4839 (the canopy's R = 2.5 spans 3.018, within the 5% allowed); the
+   * polygonal mesh spans a little less than the smooth surface. */
+  {
+    const double rad = 2.85 / (2.0 * sin(0.611));
+    assert_true(hi - lo <= 3.0 + 1e-12);
+    assert_true(hi - lo > 3.0 - 0.005);
+    assert_rel(-zlo, rad + 0.075, 1e-12); /* the top of the arc */
+  }
+  /* a canopy whose span fits its arc exactly is meshed on its own R */
+  {
+    pfam_canopy exact = arched;
+    pfam_mesh e;
+    double top = 0.0;
+    exact.span = 2.0 * 2.5 * sin(0.611) + 0.15;
+    assert_status(pfam_mesh_canopy(&exact, 16, 12, 2, &e), PFAM_OK);
+    for (i = 0; i < e.nv; ++i)
+      top = fmin(top, e.v[i][2]);
+    assert_rel(-top, 2.5 + 0.075, 1e-12);
+    pfam_mesh_free(&e);
+  }
   os = o;
   os.symmetry = 1;
   o.tolerance = os.tolerance = 1e-12;

@@ -171,7 +171,7 @@ static void test_richardson_refusals(void **state)
   assert_int_equal(run(args), 0);
   snprintf(args, sizeof args, "--canopy --panels 1000 --write-mesh \"%s/r2.obj\"", dir);
   assert_int_equal(run(args), 0);
-  snprintf(args, sizeof args, "--canopy --panels 240 --thickness 0.5 --write-mesh \"%s/r3.obj\"", dir);
+  snprintf(args, sizeof args, "--canopy --panels 240 --thickness 0.8 --write-mesh \"%s/r3.obj\"", dir);
   assert_int_equal(run(args), 0);
   /* the same mesh twice */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
@@ -487,7 +487,7 @@ static void test_edge_values(void **state)
       {"--thickness 1e-300", 1, "canopy: "},
       {"--thickness -1", 1, "thickness"},
       {"--radius 1e300", 1, "canopy: "},
-      {"--radius 1e-300", 1, "canopy: "},
+      {"--radius 1e-300", 1, "more than the diameter"},
       {"--radius nan", 1, "arc_radius"},
       {"--half-angle 1e300", 1, "arc_half_angle"},
       {"--half-angle 1e-300", 1, "canopy: "},
@@ -526,9 +526,10 @@ static void test_edge_values(void **state)
       }
     }
   }
-  /* a canopy the panel method takes but the parametric model does not: the
+  /* a canopy the panel method takes but the parametric model does not (a
+   * k_A that makes m11 vanish; the panel method does not use k_A): the
    * comparison is left out, and stderr says why */
-  assert_int_equal(run("--canopy --panels 100 --span 1e300 --format json"), 0);
+  assert_int_equal(run("--canopy --panels 100 --kA 4.9e-324 --format json"), 0);
   assert_true(pfamt_json_object(out));
   assert_null(strstr(out, "parametric"));
   assert_non_null(strstr(err, "pfam-panel: no parametric comparison: "));

@@ -124,10 +124,13 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_check(const pfam_mesh *m, char *wh
  * - Ellipsoidal tip caps, semicircular in x = const planes: half-ellipsoids
  *   of semi-axes (c/2, t/2, t/2) continuing the section at each tip.
  * - Flat (Theta = 0): the constant section spans b - t, so that with the caps
- *   the span is b. Arched (Theta > 0): the constant section lies on the arc
- *   of radius R about the confluence point and half-angle Theta; the caps
- *   continue it along the arc's tangent (b is then not used: the paper's
- *   wing spans 2 R sin(Theta) + t = 3.02 across its caps, "almost exactly 3").
+ *   the span is b. Arched (Theta > 0): the constant section lies on an arc
+ *   of half-angle Theta about the confluence point, and the caps continue
+ *   it along the arc's tangent; the arc's radius is the one that makes the
+ *   mesh b wide across its caps, (b - t)/(2 sin Theta), which is R for a
+ *   canopy whose span fits its arc exactly (pfam_canopy_check() allows 5%).
+ *   The paper's wing as VSAERO meshed it has R = 2.5 and Theta = 0.611, so
+ *   b = 2 R sin(Theta) + t = 3.018, its "almost exactly 3".
  * - Spanwise stations in cosine spacing (clustered at the tips).
  *
  * Coordinates are body axes relative to the confluence point (canopy at

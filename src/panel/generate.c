@@ -61,16 +61,25 @@ static void fan(builder *b, long base, int n, long pole, int pole_above)
   }
 }
 
-/* The frame of the canopy's section at arc angle th (arched) or spanwise
- * fraction q in [-1, 1] (flat): its centre C, thickness direction nr (up,
- * radially out of the arc) and spanwise direction sd. */
-static void section_frame(const pfam_canopy *c, double th, double q, double C[3], double nr[3],
-                          double sd[3])
+/* The radius of the meshed arc: the one that makes the mesh b wide with
+ * the canopy's half-angle, (b - t)/(2 sin Theta), which is R for a canopy
+ * whose span fits its arc exactly (pfam_canopy_check allows 5%). */
+static double mesh_radius(const pfam_canopy *c)
+{
+  return (0.5 * c->span - 0.5 * c->thickness) / sin(c->arc_half_angle);
+}
+
+/* The frame of the canopy's section at arc angle th (arched, on the arc of
+ * radius rad) or spanwise fraction q in [-1, 1] (flat): its centre C,
+ * thickness direction nr (up, radially out of the arc) and spanwise
+ * direction sd. */
+static void section_frame(const pfam_canopy *c, double rad, double th, double q, double C[3],
+                          double nr[3], double sd[3])
 {
   C[0] = nr[0] = sd[0] = 0.0;
   if (c->arc_half_angle > 0.0) {
-    C[1] = c->arc_radius * sin(th);
-    C[2] = -c->arc_radius * cos(th);
+    C[1] = rad * sin(th);
+    C[2] = -rad * cos(th);
     nr[1] = sin(th);
     nr[2] = -cos(th);
     sd[1] = cos(th);
@@ -108,6 +117,7 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
   size_t nv, nf;
   long v = 0, left0, right0, pole_l, pole_r;
   int k, j, r, side;
+  double rad = 0.0;
 
   if (out == NULL)
     return PFAM_EINVAL;
@@ -116,8 +126,10 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
     return s;
   if (!even_in(n_around, 8, 4096) || !even_in(n_span, 2, 4096) || n_tip < 1 || n_tip > 256)
     return PFAM_EDOM;
-  if (c->arc_half_angle == 0.0 && !(c->span > c->thickness))
-    return PFAM_EDOM; /* no room for the constant part */
+  if (!(c->span > c->thickness))
+    return PFAM_EDOM; /* no room for the constant part between the caps */
+  if (c->arc_half_angle > 0.0 && !isfinite(rad = mesh_radius(c)))
+    return PFAM_EDOM;
 
   nv = (size_t)(n_span + 1) * (size_t)n_around + 2 * ((size_t)(n_tip - 1) * (size_t)n_around + 1);
   nf = (size_t)n_span * (size_t)n_around + 2 * (size_t)n_tip * (size_t)n_around;
@@ -130,7 +142,7 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
   for (k = 0; k <= n_span; ++k) {
     const double q = -cos(PFAMI_PI * k / n_span);
     double C[3], nr[3], sd[3];
-    section_frame(c, q * c->arc_half_angle, q, C, nr, sd);
+    section_frame(c, rad, q * c->arc_half_angle, q, C, nr, sd);
     for (j = 0; j < n_around; ++j, ++v) {
       const double ph = 2.0 * PFAMI_PI * j / n_around;
       const double x = 0.5 * c->chord * cos(ph), h = 0.5 * c->thickness * sin(ph);
@@ -146,7 +158,7 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
   for (side = 0; side < 2; ++side) {
     const double sgn = side == 0 ? -1.0 : 1.0;
     double C[3], nr[3], sd[3];
-    section_frame(c, sgn * c->arc_half_angle, sgn, C, nr, sd);
+    section_frame(c, rad, sgn * c->arc_half_angle, sgn, C, nr, sd);
     for (r = 1; r <= n_tip; ++r) {
       const double ps = 0.5 * PFAMI_PI * r / n_tip;
       const int n = r < n_tip ? n_around : 1;

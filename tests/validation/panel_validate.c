@@ -167,14 +167,23 @@ static void eight(const pfam_mat6 *A, double t[8])
   t[5] = A->m[5][5];
 }
 
+/* The paper's arched wing as its panel code saw it: R = 2.5 and Theta =
+ * 0.611, so that it spans b = 2 R sin(Theta) + t = 3.018 across its caps
+ * ("almost exactly 3"); the parametric model takes the printed b = 3, which
+ * is within the 5% the span check allows. */
+static pfam_canopy vsaero_arched(void)
+{
+  return pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
+}
+
 static void wings(double *R2mf22)
 {
   static const char *const names[8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
   const double zero[3] = {0, 0, 0};
   pfam_canopy flat = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611), meshed = vsaero_arched();
   pfam_mesh mf = canopy_mesh(&flat, 40, 40, 4), mfc = canopy_mesh(&flat, 20, 20, 2);
-  pfam_mesh ma = canopy_mesh(&arch, 40, 40, 4), mac = canopy_mesh(&arch, 20, 20, 2);
+  pfam_mesh ma = canopy_mesh(&meshed, 40, 40, 4), mac = canopy_mesh(&meshed, 20, 20, 2);
   pfam_panel_result rf = solve(&mf, zero, 1), rfc = solve(&mfc, zero, 1);
   pfam_panel_result ra = solve(&ma, zero, 1), rac = solve(&mac, zero, 1);
   pfam_mat6 Rf, Ra;
@@ -235,7 +244,7 @@ static void cost_table(int quick)
 {
   static const int na[] = {20, 40, 60, 80};
   const double zero[3] = {0, 0, 0};
-  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy arch = vsaero_arched();
   size_t k;
   printf("\n### Cost against N (the arched canopy, GMRES, one core)\n\n");
   printf("| panels | symmetry plane | assembly [s] | solve [s] | total [s] | GMRES iterations | "
@@ -260,8 +269,8 @@ static void cost_table(int quick)
   }
 }
 
-/* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15,
- * Theta = asin(b/2R) for both (the central arc spans b; caps beyond) */
+/* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15, and
+ * the arc that spans b with its caps, sin(Theta) = (b - t)/(2R), for both */
 static void fig6(const char *csv, const char *svg)
 {
   enum { NPT = 11 };
@@ -284,13 +293,13 @@ static void fig6(const char *csv, const char *svg)
   printf("\n### Fig. 6 extended: I11 about the roll centre, panel code (1920 panels) and "
          "Eq. 53\n\n| R/b | Theta [rad] | panel | Eq. 53 | Eq. 53 vs panel |\n|---|---|---|---|---|\n");
   for (i = 0; i < NPT; ++i) {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 3.0 * ratios[i], 0.0);
+    pfam_canopy c;
     pfam_terms t;
     pfam_mesh m;
     pfam_panel_result r;
     double e[8];
-    c.arc_half_angle = asin(fmin(1.0, 0.5 / ratios[i]));
-    if (pfam_arched_terms(&c, &t) != PFAM_OK)
+    if (pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 3.0 * ratios[i], &c) != PFAM_OK ||
+        pfam_arched_terms(&c, &t) != PFAM_OK)
       exit(2);
     m = canopy_mesh(&c, 40, 40, 4);
     r = solve(&m, zero, 1);
