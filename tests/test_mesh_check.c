@@ -28,7 +28,7 @@ static void test_topology(void **state)
   memcpy(save, m.f[10], sizeof save); /* reverse one quad (0..7 are the pole's triangles) */
   m.f[10][1] = save[3];
   m.f[10][3] = save[1];
-  assert_check(&m, PFAM_EMESH, "and 11 run along edge", "inconsistent orientation");
+  assert_check(&m, PFAM_EMESH, "faces 3 and 11 run along edge", "inconsistent orientation");
   memcpy(m.f[10], save, sizeof save);
 
   m.f[7][2] = (long)m.nv; /* out of range */

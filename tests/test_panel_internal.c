@@ -357,6 +357,118 @@ static void test_triangles_meet(void **state)
   }
 }
 
+/* Gauss-Legendre nodes and weights on [0, 1], by Newton's method on P_n. */
+static void gauss_legendre(int n, double *x, double *w)
+{
+  int i, it, k;
+  for (i = 0; i < n; ++i) {
+    double z = cos(3.141592653589793 * (i + 0.75) / (n + 0.5)), pp = 1.0;
+    for (it = 0; it < 100; ++it) {
+      double p1 = 1.0, p2 = 0.0, dz;
+      for (k = 1; k <= n; ++k) {
+        const double p3 = p2;
+        p2 = p1;
+        p1 = ((2.0 * k - 1.0) * z * p2 - (k - 1.0) * p3) / k;
+      }
+      pp = n * (z * p1 - p2) / (z * z - 1.0);
+      dz = p1 / pp;
+      z -= dz;
+      if (fabs(dz) < 1e-16)
+        break;
+    }
+    x[i] = 0.5 * (1.0 - z);
+    w[i] = 1.0 / ((1.0 - z * z) * pp * pp);
+  }
+}
+
+/* S = int dS/R and the solid angle int n.(x - x')/R^3 dS over triangle
+ * (a, b, c), by a 48 x 48 Gauss rule through the collapsed square (Duffy):
+ * exact to rounding for a point well off the triangle. */
+static void quadrature(const double *a, const double *b, const double *c, const double n[3],
+                       const double x[3], double *S, double *D)
+{
+  enum { NQ = 48 };
+  double gx[NQ], gw[NQ], e1[3], e2[3], cr[3], area2;
+  int i, j, k;
+  gauss_legendre(NQ, gx, gw);
+  for (k = 0; k < 3; ++k) {
+    e1[k] = b[k] - a[k];
+    e2[k] = c[k] - a[k];
+  }
+  pfami_cross(e1, e2, cr);
+  area2 = sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+  *S = *D = 0.0;
+  for (i = 0; i < NQ; ++i)
+    for (j = 0; j < NQ; ++j) {
+      const double u = gx[i], v = gx[j] * (1.0 - gx[i]), jac = (1.0 - gx[i]) * gw[i] * gw[j];
+      double y[3], r2 = 0.0, dn = 0.0;
+      for (k = 0; k < 3; ++k) {
+        y[k] = x[k] - (a[k] + u * e1[k] + v * e2[k]);
+        r2 += y[k] * y[k];
+        dn += n[k] * y[k];
+      }
+      *S += jac * area2 / sqrt(r2);
+      *D += jac * area2 * dn / (r2 * sqrt(r2));
+    }
+}
+
+/* The exact integrals against quadrature, at points around a triangle: above
+ * and beside it, in its plane, and on the extensions of its edges' lines
+ * 1e-6 off them, where the logarithm needs its cancellation-free forms. */
+static void test_influence_quadrature(void **state)
+{
+  static const char txt[] = "v 0 0 0\nv 1 0 0\nv 0.3 0.8 0\nv 0 0 -1\nf 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n";
+  static const double pts[][3] = {{0.4, 0.3, 0.5},   {2.0, -1.0, 0.3}, {-1.5, 0.2, 0.0},
+                                  {3.0, 1e-6, 0.0},  {-2.0, -1e-6, 0.0}, {3.0, 1e-6, 1e-7},
+                                  {-0.6, -1.6, 1e-6}, {0.3, 3.0, -0.2}};
+  pfam_mesh m;
+  pfami_panel p;
+  size_t k;
+  (void)state;
+  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &m, NULL), PFAM_OK);
+  pfami_panel_make(&m, 0, &p);
+  for (k = 0; k < sizeof pts / sizeof pts[0]; ++k) {
+    double S, D, Sq, Dq;
+    pfami_panel_influence(&p, pts[k], &S, &D);
+    quadrature(p.v[0], p.v[1], p.v[2], p.n, pts[k], &Sq, &Dq);
+    assert_rel(S, Sq, 1e-13);
+    assert_rel_floor(D, Dq, 1e-11, 1e-4);
+  }
+  pfam_mesh_free(&m);
+}
+
+/* A warped quadrilateral (within the 2% the check allows) becomes a flat
+ * panel in its mean plane: every vertex of the panel lies in it, and each
+ * moved along the normal only. */
+static void test_panel_projection(void **state)
+{
+  pfam_mesh m = pfamt_cube(1, 1.0);
+  pfami_panel p;
+  double mean[3] = {0, 0, 0};
+  int a, j;
+  (void)state;
+  m.v[m.f[0][0]][0] += 0.01; /* face 1 is on x = -0.5: its first vertex moved out of the plane */
+  pfami_panel_make(&m, 0, &p);
+  for (a = 0; a < 4; ++a)
+    for (j = 0; j < 3; ++j)
+      mean[j] += 0.25 * m.v[m.f[0][a]][j];
+  for (a = 0; a < 4; ++a) {
+    const double *q = m.v[m.f[0][a]];
+    double h = 0.0, off[3];
+    for (j = 0; j < 3; ++j)
+      h += (p.v[a][j] - mean[j]) * p.n[j];
+    assert_abs(h, 0.0, 1e-15); /* in the mean plane */
+    for (j = 0; j < 3; ++j)
+      off[j] = p.v[a][j] - q[j];
+    pfami_cross(off, p.n, off); /* and moved along the normal */
+    assert_abs(off[0], 0.0, 1e-15);
+    assert_abs(off[1], 0.0, 1e-15);
+    assert_abs(off[2], 0.0, 1e-15);
+  }
+  assert_true(fabs(p.v[0][0] - m.v[m.f[0][0]][0]) > 1e-3); /* not vacuous: it did move */
+  pfam_mesh_free(&m);
+}
+
 /* The influence integrals of a panel at points on the line of one of its
  * edges (an edge's own terms vanish there) are the limits from off it. */
 static void test_influence_on_edge_line(void **state)
@@ -476,6 +588,8 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_psd_bound),
       cmocka_unit_test(test_triangles_meet),
       cmocka_unit_test(test_influence_on_edge_line),
+      cmocka_unit_test(test_influence_quadrature),
+      cmocka_unit_test(test_panel_projection),
       cmocka_unit_test(test_lu),
       cmocka_unit_test(test_byte_count),
   };
