@@ -79,13 +79,22 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double 
   if (!(c->k_B > 0.0))
     return fail(PFAM_EDOM, "k_B", field);
   /* the span of an arched wing is that of its arc and tip caps,
-   * b = 2 R sin(Theta) + t, within 5% of b (the product R sin(Theta) is at
-   * most R, so only the doubling can overflow, to a span that fails) */
+   * b = 2 R sin(Theta) + t, within 5% of b. h = R sin(Theta) is at most R,
+   * but 2h + t may overflow for a span within 5% of it (b = 0.99 DBL_MAX,
+   * R = 0.51 DBL_MAX, Theta = pi/2): beyond 2^1000 all three are halved,
+   * which is exact there (a subnormal t or h, which halving rounds, is far
+   * below 5% of such a b). */
   *sin_th = 0.0;
   if (c->arc_half_angle > 0.0) {
+    double b = c->span, t = c->thickness, h;
     *sin_th = sin(c->arc_half_angle);
-    if (!(fabs(c->span - (2.0 * (c->arc_radius * *sin_th) + c->thickness)) <=
-          PFAM_SPAN_RTOL * c->span))
+    h = c->arc_radius * *sin_th;
+    if (b > 0x1p1000) {
+      b *= 0.5;
+      t *= 0.5;
+      h *= 0.5;
+    }
+    if (!(fabs(b - (2.0 * h + t)) <= PFAM_SPAN_RTOL * b))
       return fail(PFAM_EDOM, "span", field);
   }
   return PFAM_OK;
@@ -111,8 +120,12 @@ pfam_status pfam_canopy_from_span_angle(double span, double chord, double thickn
     return PFAM_ENONFINITE;
   if (!(arc_half_angle > 0.0 && arc_half_angle <= 0.5 * PFAMI_PI) || !(span > thickness))
     return PFAM_EDOM;
-  /* (b - t)/2 first: b - t may be all of DBL_MAX */
-  c = pfam_canopy_make(span, chord, thickness, (0.5 * span - 0.5 * thickness) / sin(arc_half_angle),
+  /* one rounding after b - t: halving b and t first would round twice for
+   * subnormal lengths (b, c, t = 3, 1, 1 units of 2^-1074 at Theta = pi/6
+   * gave R = 4 units, not 2, and a canopy the check refuses); 2 sin(Theta)
+   * is exact, and b - t overflows only for t < 0 (an infinite R, refused
+   * below as EDOM, the status the check gives such a t) */
+  c = pfam_canopy_make(span, chord, thickness, (span - thickness) / (2.0 * sin(arc_half_angle)),
                        arc_half_angle);
   if (!isfinite(c.arc_radius))
     return PFAM_EDOM; /* an angle so small that the radius overflows */
@@ -135,7 +148,11 @@ pfam_status pfam_canopy_from_span_radius(double span, double chord, double thick
     return PFAM_ENONFINITE;
   if (!(arc_radius > 0.0) || !(span > thickness))
     return PFAM_EDOM;
-  q = (0.5 * span - 0.5 * thickness) / arc_radius;
+  /* (b - t)/(2R), rounded once, as in pfam_canopy_from_span_angle: 2R
+   * cannot overflow up to R = 2^1000, and beyond it (b - t)/2 is exact
+   * unless b - t < 2^-1021, when q underflows to 0 anyway */
+  q = arc_radius <= 0x1p1000 ? (span - thickness) / (2.0 * arc_radius)
+                             : 0.5 * (span - thickness) / arc_radius;
   if (!(q <= 1.0))
     return PFAM_EDOM; /* more than the semicircle */
   c = pfam_canopy_make(span, chord, thickness, arc_radius, asin(q));
