@@ -200,6 +200,12 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
       {6, 0.0, PFAM_EDOM}, {6, -1.0, PFAM_EDOM},
       /* unknown enum values */
       {7, 2.0, PFAM_EINVAL}, {7, -1.0, PFAM_EINVAL}, {7, 1000.0, PFAM_EINVAL},
+      /* an arched wing whose span does not fit its arc and tip caps: the
+       * wing spans L = 2 R sin(Theta) + t = 3.0184 by its arc, and b must lie
+       * in [L/1.05, L/0.95] = [2.8747, 3.1773] (canopy.h, PFAM_SPAN_RTOL) */
+      {0, 2.874, PFAM_EDOM}, {0, 3.178, PFAM_EDOM}, {0, 1e300, PFAM_EDOM}, {0, 1e-300, PFAM_EDOM},
+      {3, 2.3, PFAM_EDOM}, {3, 2.8, PFAM_EDOM}, {3, 1e300, PFAM_EDOM}, {3, 1e-300, PFAM_EDOM},
+      {4, 0.5, PFAM_EDOM}, {4, 0.75, PFAM_EDOM}, {4, half_pi, PFAM_EDOM}, {4, 1e-300, PFAM_EDOM},
   };
   size_t i;
   pfam_terms out;
@@ -231,6 +237,14 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
     c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, -0.5); /* overflow and Theta < 0 */
     assert_status(fn(&c, &out), PFAM_EDOM);
     assert_status(fn(NULL, NULL), PFAM_EINVAL);
+    /* a span that does not fit the arc (b = 4 against 3.018), with a
+     * non-finite member, then an unknown enum: those come first */
+    c = pfam_canopy_make(4.0, 1.0, 0.15, 2.5, 0.611);
+    assert_status(fn(&c, &out), PFAM_EDOM);
+    c.k_B = PFAMT_NAN;
+    assert_status(fn(&c, &out), PFAM_ENONFINITE);
+    c.hstar = (pfam_hstar)2;
+    assert_status(fn(&c, &out), PFAM_EINVAL);
     assert_untouched(&out);
   }
 
@@ -245,9 +259,23 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
 
   /* the edges themselves are inside the domain */
   {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 1.0, 2.5, half_pi); /* t = c, semicircle */
+    /* t = c, and the semicircle of that wing: b = 2R + t */
+    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 1.0, 1.0, half_pi);
     assert_status(fn(&c, &out), PFAM_OK);
     c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0); /* flat, R = 0 */
+    assert_status(fn(&c, &out), PFAM_OK);
+    c = pfam_canopy_make(3.0, 1.0, 0.15, 1e300, 0.0); /* flat: any R, the span is free */
+    assert_status(fn(&c, &out), PFAM_OK);
+    /* the span rule's edges from the inside (the table above has them from
+     * the outside): b in [L/1.05, L/0.95], L = 3.0184, and for b = 3, R in
+     * [(0.95 b - t), (1.05 b - t)]/(2 sin Theta) = [2.3532, 2.6147] */
+    c = pfam_canopy_make(2.8748, 1.0, 0.15, 2.5, 0.611);
+    assert_status(fn(&c, &out), PFAM_OK);
+    c.span = 3.1772;
+    assert_status(fn(&c, &out), PFAM_OK);
+    c = pfam_canopy_make(3.0, 1.0, 0.15, 2.3533, 0.611);
+    assert_status(fn(&c, &out), PFAM_OK);
+    c.arc_radius = 2.6146;
     assert_status(fn(&c, &out), PFAM_OK);
   }
 

@@ -71,7 +71,7 @@ static void test_table1_accuracy_claim(void **state)
 /* Each equation term by term, independently written, on a non-paper case. */
 static void test_equations(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.5);
+  pfam_canopy c = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.0);
   pfam_terms t;
   const double b = 8.0, ch = 2.5, th = 0.4, AR = b / ch, S = b * ch;
   (void)state;
@@ -151,35 +151,42 @@ static void test_k_factors(void **state)
 
 /* Every length times 2^k, and k_A, k_B times 2^k: bit for bit the fast
  * path's terms, scaled. Outside [2^-64, 2^64) the inputs take the
- * extended-exponent path (src/flat.c), which runs the same operations. */
+ * extended-exponent path (src/flat.c), which runs the same operations. Two
+ * wings: a flat one (R = 6 places its centres), and the same lengths arched
+ * to Theta = 0.5 with the radius that fits their span, R = (b - t)/(2 sin
+ * Theta) = 7.93 (the flat terms ignore Theta, but the wing must be valid;
+ * scaling keeps it so, exactly). */
 static void test_power_of_two_scaling(void **state)
 {
-  int k, i;
+  int k, i, n;
   (void)state;
-  for (k = -300; k <= 200; k += 20) {
-    pfam_canopy a = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.5), b;
-    pfam_terms ta, tb;
-    a.k_A = 0.9;
-    a.k_B = 0.339;
-    b = a;
-    b.span = ldexp(a.span, k);
-    b.chord = ldexp(a.chord, k);
-    b.thickness = ldexp(a.thickness, k);
-    b.arc_radius = ldexp(a.arc_radius, k);
-    assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
-    assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
-    for (i = 0; i < 3; ++i) {
-      assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
-      assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
+  for (n = 0; n < 2; ++n)
+    for (k = -300; k <= 200; k += 20) {
+      pfam_canopy a = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.0), b;
+      pfam_terms ta, tb;
+      if (n == 1)
+        assert_status(pfam_canopy_from_span_angle(8.0, 2.5, 0.4, 0.5, &a), PFAM_OK);
+      a.k_A = 0.9;
+      a.k_B = 0.339;
+      b = a;
+      b.span = ldexp(a.span, k);
+      b.chord = ldexp(a.chord, k);
+      b.thickness = ldexp(a.thickness, k);
+      b.arc_radius = ldexp(a.arc_radius, k);
+      assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
+      assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+      for (i = 0; i < 3; ++i) {
+        assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
+        assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
+      }
+      assert_true(tb.a_pc == ldexp(ta.a_pc, k) && tb.a_rc == tb.a_pc);
+      b = a;
+      b.k_A = ldexp(a.k_A, k);
+      b.k_B = ldexp(a.k_B, -k);
+      assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+      assert_true(tb.m[0] == ldexp(ta.m[0], k) && tb.m[1] == ldexp(ta.m[1], -k));
+      assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[2] == ta.I[2]);
     }
-    assert_true(tb.a_pc == ldexp(ta.a_pc, k) && tb.a_rc == tb.a_pc);
-    b = a;
-    b.k_A = ldexp(a.k_A, k);
-    b.k_B = ldexp(a.k_B, -k);
-    assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
-    assert_true(tb.m[0] == ldexp(ta.m[0], k) && tb.m[1] == ldexp(ta.m[1], -k));
-    assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[2] == ta.I[2]);
-  }
 }
 
 /*

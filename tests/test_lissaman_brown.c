@@ -93,6 +93,7 @@ static void literal(const pfam_canopy *c, double as, pfam_terms *w)
 
 /* Chords other than 1, both h* options, against the literal formulas:
  * t* = t/c and AR = b/c each enter, so a chord of 1 would hide t c for t/c.
+ * The radius is the one that fits the span, R = (b - t)/(2 sin Theta).
  * Tolerance 256 eps: the literal order rounds differently. */
 static void test_other_chords(void **state)
 {
@@ -102,9 +103,10 @@ static void test_other_chords(void **state)
   for (n = 0; n < 3; ++n)
     for (h = 0; h < 2; ++h) {
       const double ch = chords[n], th = 0.45 + 0.3 * n;
-      pfam_canopy c = pfam_canopy_make(3.3 * ch, ch, 0.17 * ch, 2.2 * ch, th);
       const double as = h ? (1.0 - cos(th)) / (2.0 * sin(th)) : th / 4.0;
+      pfam_canopy c;
       pfam_terms t, w;
+      assert_status(pfam_canopy_from_span_angle(3.3 * ch, ch, 0.17 * ch, th, &c), PFAM_OK);
       c.hstar = (pfam_hstar)h;
       assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
       literal(&c, as, &w);
@@ -112,7 +114,8 @@ static void test_other_chords(void **state)
         assert_rel(t.m[k], w.m[k], TOL_256EPS);
         assert_rel(t.I[k], w.I[k], TOL_256EPS);
       }
-      assert_rel(t.a_pc, 2.2 * ch * sin(th) / th, TOL_16EPS);
+      assert_rel(t.a_pc, c.arc_radius * sin(th) / th, TOL_16EPS);
+      assert_rel(c.arc_radius, 3.13 * ch / (2.0 * sin(th)), TOL_16EPS);
       assert_true(t.a_rc == t.a_pc);
     }
 }
@@ -120,15 +123,17 @@ static void test_other_chords(void **state)
 /* Every length times 2^k: masses 2^3k, inertias 2^5k, centres 2^k, bit for
  * bit, far beyond the range where the formulas' products would overflow or
  * underflow in double (the model is evaluated in extended-exponent
- * arithmetic, src/lissaman_brown.c). */
+ * arithmetic, src/lissaman_brown.c). The wing: b = 4, c = 1.3, t = 0.2,
+ * Theta = 0.6 and the radius that fits, R = 3.19; scaling keeps the fit. */
 static void test_power_of_two_scaling(void **state)
 {
   int k, i, h;
   (void)state;
   for (h = 0; h < 2; ++h)
     for (k = -300; k <= 200; k += 25) {
-      pfam_canopy a = pfam_canopy_make(4.0, 1.3, 0.2, 3.0, 0.6), b;
+      pfam_canopy a, b;
       pfam_terms ta, tb;
+      assert_status(pfam_canopy_from_span_angle(4.0, 1.3, 0.2, 0.6, &a), PFAM_OK);
       a.hstar = (pfam_hstar)h;
       b = a;
       b.span = ldexp(a.span, k);
@@ -169,21 +174,25 @@ static void test_extreme_magnitudes(void **state)
 /* Theta below 2^-64 with b/t large enough that a* b/t matters: a* = Theta/4
  * exactly for both h* options (tan(Theta/2)/2 and Theta/4 agree to 1e-200
  * there), so m22 = 0.267 (1 + 2 (Theta b/4t)^2 (1 - t*^2)) t^2 c, here with
- * Theta b/4t = 1/4: a factor 1.125 from the arch alone. Tolerance 16 eps. */
+ * Theta b/4t = 1/4: a factor 1.125 from the arch alone. The radius that
+ * fits, R = (b - t)/(2 sin Theta) = 5e149, is the centre's height:
+ * sin(Theta)/Theta = 1. Tolerance 16 eps. */
 static void test_tiny_angle(void **state)
 {
   const double th = 1e-100, b = 1e50, t = 1e-50, ch = 2e-50, ts = t / ch;
   int h;
   (void)state;
   for (h = 0; h < 2; ++h) {
-    pfam_canopy c = pfam_canopy_make(b, ch, t, 1.0, th);
+    pfam_canopy c;
     pfam_terms r;
     const double q = th * b / (4.0 * t);
+    assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c), PFAM_OK);
     c.hstar = (pfam_hstar)h;
     assert_status(pfam_lissaman_brown_terms(&c, &r), PFAM_OK);
     assert_rel(q, 0.25, TOL_2EPS);
     assert_rel(r.m[1], 0.267 * (1.0 + 2.0 * q * q * (1.0 - ts * ts)) * (t * t) * ch, TOL_16EPS);
-    assert_rel(r.a_pc, 1.0, TOL_2EPS);
+    assert_rel(c.arc_radius, 5e149, TOL_2EPS);
+    assert_true(r.a_pc == c.arc_radius);
   }
 }
 

@@ -103,14 +103,48 @@ static void exercise(void)
     }
   }
   {
-    /* the extended-exponent paths, with an overflow and an underflow */
-    pfam_canopy x = pfam_canopy_make(1e300, 1e300, 1e300, 1e300, 0.5);
+    /* the extended-exponent paths, with an overflow and an underflow, on
+     * wings whose radius fits their span (R = (b - t)/(2 sin Theta)) */
+    pfam_canopy x;
+    assert_status(pfam_canopy_from_span_angle(1e300, 1e300, 0.5e300, 0.5, &x), PFAM_OK);
     assert_status(pfam_arched_terms(&x, &t), PFAM_EDOM);
     assert_status(pfam_flat_terms(&x, &t), PFAM_EDOM);
     assert_status(pfam_lissaman_brown_terms(&x, &t), PFAM_EDOM);
-    x = pfam_canopy_make(3.0, 1.0, 1e-200, 1e200, 1e-300);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 1e-200, 1e-300, &x), PFAM_OK);
     assert_status(pfam_arched_terms(&x, &t), PFAM_OK);
     assert_status(pfam_lissaman_brown_terms(&x, &t), PFAM_OK);
+    /* a span near DBL_MAX, where the span rule halves its lengths */
+    x = pfam_canopy_make(0.99 * DBL_MAX, 1.0, 1e-310, 0.51 * DBL_MAX, 1.5707963267948966);
+    assert_status(pfam_arched_terms(&x, &t), PFAM_OK);
+    /* the span rule refuses, in the check and in each model */
+    x = pfam_canopy_make(4.0, 1.0, 0.15, 2.5, 0.611);
+    assert_status(pfam_canopy_check(&x, &field), PFAM_EDOM);
+    assert_status(pfam_flat_terms(&x, &t), PFAM_EDOM);
+    assert_status(pfam_arched_terms(&x, &t), PFAM_EDOM);
+    assert_status(pfam_lissaman_brown_terms(&x, &t), PFAM_EDOM);
+  }
+  {
+    /* the constructors: success, each refusal, and the radius that
+     * overflows and the angle that underflows at the subnormal end */
+    pfam_canopy x;
+    const double unit = 4.9406564584124654e-324;
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &x), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, NULL), PFAM_EINVAL);
+    assert_status(pfam_canopy_from_span_angle(3.0, PFAMT_NAN, 0.15, 0.611, &x), PFAM_ENONFINITE);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 2.0, &x), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, unit, &x), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(3.0, 0.1, 0.15, 0.611, &x), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(3.0 * unit, unit, unit, 0.5235987755982988, &x),
+                  PFAM_OK);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, &x), PFAM_OK);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, DBL_MAX, &x), PFAM_OK);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, NULL), PFAM_EINVAL);
+    assert_status(pfam_canopy_from_span_radius(PFAMT_INF, 1.0, 0.15, 2.5, &x), PFAM_ENONFINITE);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.0, &x), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, unit, &x), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_radius(1.0, 1.0, 0.9999999999999999, DBL_MAX, &x),
+                  PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_radius(3.0, 0.1, 0.15, 2.5, &x), PFAM_EDOM);
   }
   {
     const double ax[3] = {1.5, 0.5, 0.075};
