@@ -23,6 +23,15 @@ static pfam_terms flat(const pfam_canopy *c)
   return t;
 }
 
+/* The arched wing of span b, chord ch, thickness t and half-angle th, with
+ * the radius that fits: R = (b - t)/(2 sin th) (canopy.h). */
+static pfam_canopy fitted(double b, double ch, double t, double th)
+{
+  pfam_canopy c;
+  assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c), PFAM_OK);
+  return c;
+}
+
 /* Table 2, "Approximation" column: the entries that the printed inputs
  * reproduce to half a unit in the last printed digit. */
 static void test_table2(void **state)
@@ -106,9 +115,9 @@ static void test_eq45_in_vsaero_data(void **state)
  * Eq. 48 is minimal at z = a_rc/a_pc (Eq. 49) and equals I11 there. */
 static void test_eq48_to_53(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(4.0, 1.3, 0.2, 3.1, 0.7);
+  pfam_canopy c = fitted(4.0, 1.3, 0.2, 0.7); /* R = 2.949 */
   pfam_terms t = arched(&c), f = flat(&c);
-  const double R = 3.1, apc = R * sin(0.7) / 0.7;
+  const double R = c.arc_radius, apc = R * sin(0.7) / 0.7;
   const double arc = apc * f.m[1] / (f.m[1] + f.I[0] / (R * R)); /* Eq. 50 */
   const double apr = apc - arc;
   const double eq53 = apr * apr / (apc * apc) * R * R * f.m[1] + arc * arc / (apc * apc) * f.I[0];
@@ -158,9 +167,63 @@ static void test_theta_zero_overflow(void **state)
   assert_untouched(&t);
 }
 
-/* R -> infinity with the span fixed, Theta = asin(b/2R): the arched terms
- * converge to the flat ones (centres at height R), with an error of order
- * (b/R)^2. Each tenfold R must cut the error about a hundredfold. */
+/*
+ * The flat limit. With the span fixed and the radius that fits it, R =
+ * (b - t)/(2 sin Theta), the arch vanishes as Theta -> 0 (R -> infinity),
+ * and the arched terms tend to the flat wing's with errors of order
+ * Theta^2. Expanding Eqs. 44 and 50-55, with K = 4 I_f11/((b - t)^2 m_f22)
+ * (31.04 on the paper's wing, whose b, c, t are used):
+ *   m11/m_f11 = 1 + Theta^2/6,     m22/m_f22 = 1 + (K + 1/3) Theta^2,
+ *   I11/I_f11 = 1 - K Theta^2,     I33/I_f33 = 1 + Theta^2/2,
+ *   m33 = m_f33, I22 = I_f22 exactly, and the centres grow like R:
+ *   a_pc/R = 1 - Theta^2/6,        a_rc/R = 1 - (K + 1/6) Theta^2,
+ * each + O(Theta^4), for both h* (tan(Theta/2)/2 = Theta/4 + O(Theta^3)).
+ * Asserted for Theta = 0.01/2^n, n = 0 ... 8 (down to 3.9e-5, R = 3.6e4):
+ * each error over Theta^2 within 1% of its coefficient (the Theta^4 terms
+ * make up 0.3% at Theta = 0.01), and each error falling by a factor
+ * 4 +- 0.05 per halving of Theta (measured 3.99 to 4.00: order 2). The
+ * errors stay far above rounding (the smallest, Theta^2/6 = 2.5e-10).
+ */
+static void test_flat_limit(void **state)
+{
+  const double b = 3.0, ch = 1.0, t = 0.15;
+  int n, k, h;
+  (void)state;
+  for (h = 0; h < 2; ++h) {
+    double prev[6] = {0};
+    for (n = 0; n <= 8; ++n) {
+      const double th = ldexp(0.01, -n);
+      pfam_canopy c = fitted(b, ch, t, th);
+      pfam_terms a, f;
+      double K;
+      c.hstar = (pfam_hstar)h;
+      a = arched(&c);
+      f = flat(&c);
+      K = 4.0 * f.I[0] / ((b - t) * (b - t) * f.m[1]);
+      assert_true(a.m[2] == f.m[2] && a.I[1] == f.I[1]);
+      {
+        const double err[6] = {a.m[0] / f.m[0] - 1.0, a.m[1] / f.m[1] - 1.0,
+                               a.I[0] / f.I[0] - 1.0, a.I[2] / f.I[2] - 1.0,
+                               a.a_pc / c.arc_radius - 1.0, a.a_rc / c.arc_radius - 1.0};
+        const double coef[6] = {1.0 / 6.0, K + 1.0 / 3.0, -K, 0.5, -1.0 / 6.0, -(K + 1.0 / 6.0)};
+        for (k = 0; k < 6; ++k) {
+          assert_rel(err[k] / (th * th), coef[k], 0.01);
+          if (n > 0)
+            assert_rel(prev[k] / err[k], 4.0, 0.0125);
+          prev[k] = err[k];
+        }
+      }
+    }
+  }
+}
+
+/* R -> infinity with the span fixed, the other way round: the angle that
+ * fits, Theta = asin((b - t)/2R) (pfam_canopy_from_span_radius), for R = 10
+ * ... 10^4. Each error is within 8 (b/R)^2 (the largest, m22's, is (K +
+ * 1/3) (b - t)^2/(4R^2) = 7.08 (b/R)^2; 7.13 measured at R = 10) and falls
+ * at least 50-fold per decade of R (measured: 61.7 for I11 and a_rc from R =
+ * 10 to 100, where K sin^2(Theta) = 0.63 is not yet small; 99.4 to 101
+ * otherwise). */
 static void test_large_radius_limit(void **state)
 {
   const double b = 3.0;
@@ -169,18 +232,21 @@ static void test_large_radius_limit(void **state)
   (void)state;
   for (n = 0; n < 4; ++n) {
     const double R = 10.0 * pow(10.0, n);
-    pfam_canopy c = pfam_canopy_make(b, 1.0, 0.15, R, asin(b / (2.0 * R)));
-    pfam_terms t = arched(&c), f = flat(&c);
-    const double got[8] = {t.m[0], t.m[1], t.m[2], t.I[0], t.I[1], t.I[2], t.a_pc / R, t.a_rc / R};
-    const double want[8] = {f.m[0], f.m[1], f.m[2], f.I[0], f.I[1], f.I[2], 1.0, 1.0};
-    for (k = 0; k < 8; ++k) {
-      const double err = fabs(got[k] / want[k] - 1.0);
-      /* bounded by a constant times (b/R)^2 ... */
-      assert_true(err <= 40.0 * (b / R) * (b / R));
-      /* ... and actually falling like it (ignoring terms that are exact) */
-      if (n > 0 && prev[k] > 1e-13)
-        assert_true(err < prev[k] / 50.0);
-      prev[k] = err;
+    pfam_canopy c;
+    pfam_terms t, f;
+    assert_status(pfam_canopy_from_span_radius(b, 1.0, 0.15, R, &c), PFAM_OK);
+    t = arched(&c);
+    f = flat(&c);
+    {
+      const double got[8] = {t.m[0], t.m[1], t.m[2], t.I[0], t.I[1], t.I[2], t.a_pc / R, t.a_rc / R};
+      const double want[8] = {f.m[0], f.m[1], f.m[2], f.I[0], f.I[1], f.I[2], 1.0, 1.0};
+      for (k = 0; k < 8; ++k) {
+        const double err = fabs(got[k] / want[k] - 1.0);
+        assert_true(err <= 8.0 * (b / R) * (b / R));
+        if (n > 0 && prev[k] > 0.0)
+          assert_true(err < prev[k] / 50.0);
+        prev[k] = err;
+      }
     }
   }
 }
@@ -206,13 +272,14 @@ static void test_hstar_arc(void **state)
   assert_rel(ta.a_rc, tq.a_rc, TOL_2EPS);
 }
 
-/* The semicircle, the end of Fig. 6 (R/b = 1/2, Theta = pi/2). */
+/* The semicircle, the end of Fig. 6 (Theta = pi/2; R/b = 1/2 less the tip
+ * caps: R = (b - t)/2 = 1.425). */
 static void test_semicircle(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 1.5, PI / 2.0);
+  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 1.425, PI / 2.0);
   pfam_terms t = arched(&c);
   (void)state;
-  assert_rel(t.a_pc, 1.5 * 2.0 / PI, TOL_2EPS);
+  assert_rel(t.a_pc, 1.425 * 2.0 / PI, TOL_2EPS);
   assert_true(t.a_rc > 0.0 && t.a_rc < t.a_pc && t.I[0] > 0.0);
 }
 
@@ -244,9 +311,10 @@ static void test_scaling(void **state)
  * them. */
 static void test_power_of_two_scaling(void **state)
 {
+  /* the paper's wing, and two with the radius that fits (R = 2.949, 3.358);
+   * scaling by 2^k keeps the span rule exactly */
   const pfam_canopy base[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
-                               pfam_canopy_make(4.0, 1.3, 0.2, 3.1, 0.7),
-                               pfam_canopy_make(7.0, 0.9, 0.3, 3.6, 1.5)};
+                               fitted(4.0, 1.3, 0.2, 0.7), fitted(7.0, 0.9, 0.3, 1.5)};
   int n, h, k, i;
   (void)state;
   for (n = 0; n < 3; ++n)
@@ -315,40 +383,50 @@ static void test_huge_radius(void **state)
 
 /*
  * Theta below the fast path's 2^-64, down to the smallest subnormal, where
- * halving Theta (h* of the exact arc) would round: sin(Theta)/Theta = 1 and
- * h* = Theta/4 exactly, so the terms are those at Theta = 1e-15 (fast path:
- * sin(Theta)/Theta and 1 + 8 h*^2 are 1 there too) to a rounding or two of
- * R sin(Theta)/Theta.
+ * halving Theta (h* of the exact arc) would round, each with the radius
+ * that fits the span, R = (b - t)/(2 sin Theta). The wing is the paper's
+ * scaled by 2^-60 (b = 2.6e-18), so that R = 2.5e305 is finite at the
+ * smallest Theta. There sin(Theta)/Theta = 1 and h* = Theta/4 exactly, and
+ * the arch's effects, of order Theta^2 (test_flat_limit), are below
+ * rounding from Theta = 1e-15 down: the terms equal those at Theta = 1e-15,
+ * on the fast path (every input in [2^-64, 2^64)), and the centres sit at
+ * the same fraction of R, a_pc = R exactly. Tolerance 4 eps: each side
+ * rounds R^2, its product with m_f22, a_pc^2 and the quotient (Eq. 52).
  */
 static void test_tiny_angle(void **state)
 {
   const double th[3] = {1e-30, 1e-300, 4.9406564584124654e-324};
+  const double s = 0x1p-60;
   int n, h, k;
   (void)state;
   for (h = 0; h < 2; ++h) {
-    pfam_canopy ref = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 1e-15);
+    pfam_canopy ref = fitted(3.0 * s, s, 0.15 * s, 1e-15);
     pfam_terms tr;
     ref.hstar = (pfam_hstar)h;
     tr = arched(&ref);
+    assert_rel(tr.a_pc, ref.arc_radius, TOL_2EPS);
     for (n = 0; n < 3; ++n) {
-      pfam_canopy c = ref;
+      pfam_canopy c = fitted(3.0 * s, s, 0.15 * s, th[n]);
       pfam_terms t;
-      c.arc_half_angle = th[n];
+      c.hstar = (pfam_hstar)h;
       t = arched(&c);
       for (k = 0; k < 3; ++k) {
-        assert_rel(t.m[k], tr.m[k], TOL_2EPS);
-        assert_rel(t.I[k], tr.I[k], TOL_2EPS);
+        assert_rel(t.m[k], tr.m[k], 4.0 * DBL_EPSILON);
+        assert_rel(t.I[k], tr.I[k], 4.0 * DBL_EPSILON);
       }
-      assert_true(t.a_pc == 2.5);
-      assert_rel(t.a_pc, tr.a_pc, TOL_2EPS);
-      assert_rel(t.a_rc, tr.a_rc, TOL_2EPS);
+      assert_true(t.a_pc == c.arc_radius);
+      assert_rel(t.a_rc / t.a_pc, tr.a_rc / tr.a_pc, TOL_2EPS);
+      /* nor do the other models refuse it */
+      assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+      assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
     }
   }
 }
 
 /*
- * A wing whose magnitudes are far apart: b = R = 1e200, c = 1, t = 1e-150,
- * Theta = 0.5. I_f11 = 0.055 b^3 c^2 = 5.5e598 overflows, yet every arched
+ * A wing whose magnitudes are far apart: b = 1e200, c = 1, t = 1e-150,
+ * Theta = 0.5 and the radius that fits, R = b/(2 sin 0.5) = 1.04e200 (t is
+ * below b's rounding). I_f11 = 0.055 b^3 c^2 = 5.5e598 overflows, yet every arched
  * term is finite, because I_f11/(R^2 m_f22) = 7e498 makes Eqs. 50, 52, 53
  * tend to I11 = R^2 m_f22, m22 = I_f11/a_pc^2 and a_rc = a_pc R^2
  * m_f22/I_f11 (relative corrections of 1e-499). The references are those
@@ -356,9 +434,9 @@ static void test_tiny_angle(void **state)
  */
 static void test_far_apart_magnitudes(void **state)
 {
-  const double b = 1e200, ch = 1.0, t = 1e-150, R = 1e200, th = 0.5;
-  pfam_canopy c = pfam_canopy_make(b, ch, t, R, th);
-  const double f = b / (b + ch), apc = R * sin(th) / th;
+  const double b = 1e200, ch = 1.0, t = 1e-150, th = 0.5;
+  const pfam_canopy c = fitted(b, ch, t, th);
+  const double R = c.arc_radius, f = b / (b + ch), apc = R * sin(th) / th;
   pfam_terms r;
   (void)state;
   r = arched(&c);
@@ -379,37 +457,68 @@ static void test_far_apart_magnitudes(void **state)
 }
 
 /*
- * Each term is checked for overflow on its own, at the edge of the range:
- * - b = R = 1.7e308, c = 1, t = 1e-320 (subnormal), Theta = 0.001: every
- *   term is finite, m33 = pi/4 b = 1.34e308 lies in [2^1023, DBL_MAX], and
- *   m22 = I_f11/a_pc^2 = 0.055 b (Theta/sin Theta)^2 c^2 although I_f11 =
- *   5e923; with c = 1.5 only m33 (3e308) overflows: refused;
- * - b = 1.3e103, c = t = 1, R = 10: with Theta = 0.1 every term is finite,
- *   I33 = 1.2e308; with Theta = 1.5 only I33 (2.6e308) overflows: refused.
- * References: Eq. 36, and Eq. 52's limit when I_f11 >> R^2 m_f22. 16 eps.
+ * Each term is checked for overflow on its own, at the edge of the range,
+ * on wings with the radius that fits their span:
+ * - b = 1.7e308, c = 1, t = 1e-320 (subnormal) at the semicircle, R = (b -
+ *   t)/2 = 8.5e307 (a smaller Theta needs an R beyond DBL_MAX): every term
+ *   is finite, m33 = pi/4 b = 1.34e308 lies in [2^1023, DBL_MAX], and m22 =
+ *   I_f11/a_pc^2 = 0.055 (2 Theta)^2 b c^2 = 9.2e307 although I_f11 =
+ *   2.7e923; with c = 1.3 only m33 (2.26e308) overflows, not m22 (1.56e308):
+ *   refused;
+ * - b = 1.3e103, c = t = 1, R = (b - t)/(2 sin Theta): with Theta = 0.1
+ *   every term is finite, I33 = 1.2e308; with Theta = 1.5 only I33
+ *   (2.6e308) overflows: refused.
+ * References: Eq. 36, Eq. 52's limit when I_f11 >> R^2 m_f22 (R^2 m_f22 is
+ * 1e-1000 of it), Eq. 54 and Eq. 55. 16 eps.
  */
 static void test_each_term_at_the_edge(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(1.7e308, 1.0, 1e-320, 1.7e308, 0.001);
-  const double r = 0.001 / sin(0.001);
+  const double half_pi = 1.5707963267948966;
+  pfam_canopy c = fitted(1.7e308, 1.0, 1e-320, half_pi);
   pfam_terms t;
   (void)state;
   t = arched(&c);
+  assert_rel(c.arc_radius, 0.85e308, TOL_2EPS);
   assert_rel(t.m[2], PI / 4.0 * 1.7e308, TOL_16EPS);
   assert_true(t.m[2] > 0x1p1023);
-  assert_rel(t.m[1], 0.055 * 1.7e308 * r * r, TOL_16EPS);
+  assert_rel(t.m[1], 0.055 * 1.7e308 * (1.7e308 / t.a_pc) * (1.7e308 / t.a_pc), TOL_16EPS);
+  assert_rel(t.m[1], 0.055 * 4.0 * half_pi * half_pi * 1.7e308, TOL_16EPS);
   assert_rel(t.I[1], 0.0308 * 1.7e308, TOL_16EPS);
-  c.chord = 1.5;
+  c = fitted(1.7e308, 1.3, 1e-320, half_pi);
   pfamt_fill(&t, sizeof t);
   assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
   assert_untouched(&t);
-  c = pfam_canopy_make(1.3e103, 1.0, 1.0, 10.0, 0.1);
+  c = fitted(1.3e103, 1.0, 1.0, 0.1);
   t = arched(&c);
   assert_rel(t.I[2], 0.055 * (1.0 + 8.0 * 0.025 * 0.025) * (1.3e103 * 1.3e103) * 1.3e103,
              TOL_16EPS);
-  c.arc_half_angle = 1.5;
+  c = fitted(1.3e103, 1.0, 1.0, 1.5);
   pfamt_fill(&t, sizeof t);
   assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_untouched(&t);
+}
+
+/*
+ * A span near DBL_MAX whose arc-and-caps span overflows in double: b = 0.99
+ * DBL_MAX, c = 1, t = 1e-310, R = 0.51 DBL_MAX at the semicircle, so that
+ * 2R + t = 1.02 DBL_MAX, 3% from b. The wing is valid (the check halves such
+ * a span), and its arched terms are finite: m33 = pi/4 b, a_pc = R/Theta,
+ * m22 = I_f11/a_pc^2 = 0.055 b (b/a_pc)^2 = 0.51 DBL_MAX. Its flat terms
+ * are not (I_f11 = 0.055 b^3): refused. 16 eps.
+ */
+static void test_span_near_dbl_max(void **state)
+{
+  const double b = 0.99 * DBL_MAX, R = 0.51 * DBL_MAX, half_pi = 1.5707963267948966;
+  pfam_canopy c = pfam_canopy_make(b, 1.0, 1e-310, R, half_pi);
+  pfam_terms t;
+  (void)state;
+  t = arched(&c);
+  assert_rel(t.a_pc, R / half_pi, TOL_2EPS);
+  assert_rel(t.m[2], PI / 4.0 * b, TOL_16EPS);
+  assert_rel(t.m[1], 0.055 * b * (b / t.a_pc) * (b / t.a_pc), TOL_16EPS);
+  assert_rel(t.I[1], 0.0308 * b, TOL_16EPS);
+  pfamt_fill(&t, sizeof t);
+  assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
   assert_untouched(&t);
 }
 
@@ -436,6 +545,43 @@ static void test_all_inputs_tiny(void **state)
   assert_rel(t.a_pc, 0x1p-540, TOL_2EPS);
 }
 
+/*
+ * The two wings above fit the span rule only because b = t (all tip cap,
+ * 2R sin(Theta) is 2^-670 and 2^-1039 of it). A wing with an arc whose
+ * every length is near 2^-540: b = c = 2^-540, t = 2^-543, k_A = k_B =
+ * 2^-500, and the radius that fits, at Theta = pi/2 and 0.5 (an angle is
+ * not a length: a tiny Theta would need R ~ b/Theta). a_pc = (b - t)/(2
+ * Theta) is near 2^-541, so a_pc^2 underflows to 0 in double, and R^2 m_f22
+ * + I_f11 too: 0/0 must not arise in Eq. 52. Every mass and inertia
+ * underflows to 0; a_pc is R sin(Theta)/Theta, and a_rc = a_pc R^2 m_f22/
+ * (R^2 m_f22 + I_f11) is near 2^-1040, a subnormal of 33 bits, against the
+ * same expression on the wing scaled by 2^540 (with k_B = 2^-500 kept),
+ * rescaled: tolerance 2^-30.
+ */
+static void test_tiny_arched_wing(void **state)
+{
+  const double th[2] = {1.5707963267948966, 0.5};
+  int n, k;
+  (void)state;
+  for (n = 0; n < 2; ++n) {
+    pfam_canopy c = fitted(0x1p-540, 0x1p-540, 0x1p-543, th[n]), u = fitted(1.0, 1.0, 0.125, th[n]);
+    pfam_terms t, fu;
+    double r2m, ratio;
+    c.k_A = c.k_B = 0x1p-500;
+    t = arched(&c);
+    for (k = 0; k < 3; ++k)
+      assert_true(t.m[k] == 0.0 && t.I[k] == 0.0);
+    assert_rel(t.a_pc, c.arc_radius * sin(th[n]) / th[n], TOL_2EPS);
+    assert_true(t.a_pc * t.a_pc == 0.0);
+    /* the unit wing's flat terms, k_B = 1: r2m/I_f11 there, times 2^-500 */
+    fu = flat(&u);
+    r2m = u.arc_radius * u.arc_radius * fu.m[1];
+    ratio = ldexp(r2m, -500) / (ldexp(r2m, -500) + fu.I[0]);
+    assert_rel(t.a_rc, ldexp(u.arc_radius * sin(th[n]) / th[n] * ratio, -540), 0x1p-30);
+    assert_true(t.a_rc < 0x1p-1022 && t.a_rc > 0.0);
+  }
+}
+
 static void test_bad_input(void **state)
 {
   (void)state;
@@ -452,6 +598,7 @@ int main(void)
       cmocka_unit_test(test_eq48_to_53),
       cmocka_unit_test(test_theta_zero_is_flat),
       cmocka_unit_test(test_theta_zero_overflow),
+      cmocka_unit_test(test_flat_limit),
       cmocka_unit_test(test_large_radius_limit),
       cmocka_unit_test(test_hstar_arc),
       cmocka_unit_test(test_semicircle),
@@ -461,7 +608,9 @@ int main(void)
       cmocka_unit_test(test_tiny_angle),
       cmocka_unit_test(test_far_apart_magnitudes),
       cmocka_unit_test(test_each_term_at_the_edge),
+      cmocka_unit_test(test_span_near_dbl_max),
       cmocka_unit_test(test_all_inputs_tiny),
+      cmocka_unit_test(test_tiny_arched_wing),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("arched", tests, NULL, NULL);
