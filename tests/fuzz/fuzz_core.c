@@ -19,8 +19,21 @@
  *   result's overflow is certain (worked out in long double, wider than
  *   double on x86-64), the status must be EDOM, also when a matrix is not
  *   symmetric or not positive definite as well;
+ * - the canopy's domain includes the span rule (canopy.h): an arched wing
+ *   is valid only if |b - (2 R sin(Theta) + t)| <= 5% of b, worked out here
+ *   in long double; it is checked last, after every other member, and
+ *   names "span". Within the rounding of the library's double evaluation of
+ *   the rule, either answer is right;
  * - no false refusal: a canopy inside the domain whose terms, estimated in
- *   log2 from the inputs, are all well below DBL_MAX, gets PFAM_OK.
+ *   log2 from the inputs, are all well below DBL_MAX, gets PFAM_OK. Random
+ *   bytes seldom make a span that fits its arc, so one selector fits R to
+ *   b, t and Theta (within +-20%, across the 5% edge) before the check and
+ *   the three models;
+ * - the constructors (pfam_canopy_from_span_angle, _radius): the status
+ *   order, the output untouched on error, and on success a canopy with the
+ *   given members that the check accepts and whose arc fits b - t to 1e-12;
+ *   a refusal only where the radius would overflow, the angle underflow,
+ *   or at the subnormal end of the range.
  */
 #include <float.h>
 #include <math.h>
@@ -118,9 +131,28 @@ static int nonfinite(const double *x, size_t n)
   return !finite_all(x, n);
 }
 
+/* The span rule of canopy.h, |b - (2 R sin(Theta) + t)| <= 0.05 b, in long
+ * double with every length halved (so that nothing overflows, even where
+ * long double is double): 1 if it holds, 0 if not, and -1 when the margin
+ * lies within the rounding of the library's evaluation in double (a few
+ * units in the last place of b and of 2 R sin(Theta) + t, and of the
+ * smallest subnormal), where either answer is right. */
+static int span_fits(const pfam_canopy *c)
+{
+  const long double b = 0.5L * (long double)c->span, t = 0.5L * (long double)c->thickness;
+  const long double L = (long double)c->arc_radius * sinl((long double)c->arc_half_angle) + t;
+  const long double margin = fabsl(b - L) - 0.05L * b;
+  const long double slack = 16.0L * (long double)DBL_EPSILON * (b + L) + 0x1p-1070L;
+  if (margin > slack)
+    return 0;
+  return margin < -slack ? 1 : -1;
+}
+
 /* The status a canopy deserves, and the name of the first offending member,
- * written from canopy.h's domain, independently of canopy.c. */
-static pfam_status canopy_expect(const pfam_canopy *c, const char **field)
+ * written from canopy.h's domain, independently of canopy.c. *either is set
+ * when the span rule is too close to call: then OK, or EDOM naming "span",
+ * are both right (and the status returned is OK). */
+static pfam_status canopy_expect(const pfam_canopy *c, const char **field, int *either)
 {
   static const char *const names[7] = {"span", "chord", "thickness", "arc_radius",
                                        "arc_half_angle", "k_A", "k_B"};
@@ -128,6 +160,7 @@ static pfam_status canopy_expect(const pfam_canopy *c, const char **field)
                        c->k_A, c->k_B};
   int i;
   *field = NULL;
+  *either = 0;
   if ((int)c->hstar != 0 && (int)c->hstar != 1) {
     *field = "hstar";
     return PFAM_EINVAL;
@@ -153,6 +186,12 @@ static pfam_status canopy_expect(const pfam_canopy *c, const char **field)
     *field = "k_A";
   else if (!(c->k_B > 0.0))
     *field = "k_B";
+  else if (c->arc_half_angle > 0.0) {
+    const int fits = span_fits(c);
+    if (fits == 0)
+      *field = "span";
+    *either = fits < 0;
+  }
   return *field != NULL ? PFAM_EDOM : PFAM_OK;
 }
 
@@ -312,6 +351,97 @@ static void check_first(pfam_status s, pfam_status first, int notspd_allowed)
     CHECK(s == PFAM_OK || s == PFAM_EDOM || (notspd_allowed && s == PFAM_ENOTSPD));
 }
 
+/* The canopy check (which = 0) or one term model (1 flat, 2 arched, 3
+ * Lissaman-Brown) on c, against canopy_expect. */
+static void run_canopy(const pfam_canopy *c, int which)
+{
+  const char *want_field;
+  int either;
+  const pfam_status want = canopy_expect(c, &want_field, &either);
+  pfam_status s;
+  if (which == 0) {
+    const char *field = (const char *)&FILL;
+    s = pfam_canopy_check(c, &field);
+    check_status(s);
+    if (either) {
+      CHECK(s == PFAM_OK ? field == (const char *)&FILL
+                         : s == PFAM_EDOM && strcmp(field, "span") == 0);
+    } else {
+      CHECK(s == want);
+      CHECK(s == PFAM_OK ? field == (const char *)&FILL : strcmp(field, want_field) == 0);
+    }
+  } else {
+    pfam_terms t;
+    fill(&t, sizeof t);
+    s = which == 1 ? pfam_flat_terms(c, &t)
+        : which == 2 ? pfam_arched_terms(c, &t)
+                     : pfam_lissaman_brown_terms(c, &t);
+    check_out(s, &t, sizeof t);
+    check_first(s, want, 0);
+    if (want == PFAM_OK && !either && canopy_log2_max(c, which) < 1000.0)
+      CHECK(s == PFAM_OK); /* no false refusal */
+  }
+}
+
+/* A constructor's outcome against its inputs: from_angle selects
+ * pfam_canopy_from_span_angle(b, ch, t, x = Theta), else
+ * pfam_canopy_from_span_radius(b, ch, t, x = R). */
+static void run_constructor(const double *d, int from_angle)
+{
+  const double b = d[0], ch = d[1], t = d[2], x = d[3];
+  pfam_canopy c;
+  pfam_status s, first = PFAM_OK;
+  int required = 0; /* OK required, not just allowed */
+  int exact = 0;    /* and the arc fits b - t to rounding */
+  fill(&c, sizeof c);
+  s = from_angle ? pfam_canopy_from_span_angle(b, ch, t, x, &c)
+                 : pfam_canopy_from_span_radius(b, ch, t, x, &c);
+  check_status(s);
+  if (nonfinite(d, 4)) {
+    first = PFAM_ENONFINITE;
+  } else if (!(b > t) || !(ch > 0.0) || !(t > 0.0 && t <= ch) ||
+             (from_angle ? !(x > 0.0 && x <= 1.5707963267948966) : !(x > 0.0))) {
+    first = PFAM_EDOM;
+  } else if (from_angle) {
+    /* R = (b - t)/(2 sin Theta) overflows, or not, by a clear margin */
+    const long double R = ((long double)b - t) / (2.0L * sinl((long double)x));
+    if (R > 1.000001L * (long double)DBL_MAX)
+      first = PFAM_EDOM;
+    else /* (an R below the smallest subnormal rounds to 0, refused) */
+      exact = required = R < 0.999999L * (long double)DBL_MAX && R >= 0x1p-1072L && b >= 0x1p-1050;
+  } else {
+    /* q = (b - t)/2R: more than the semicircle, or an angle that underflows */
+    const long double q = ((long double)b - t) / (2.0L * (long double)x);
+    if (q > 1.0L + 1e-15L || q < 0x1p-1076L)
+      first = PFAM_EDOM;
+    else /* (a subnormal Theta of 24 bits or more still fits to 5%) */
+      required = q < 1.0L - 1e-15L && q >= 0x1p-1050L && b >= 0x1p-1050;
+    exact = required && q >= (long double)DBL_MIN;
+  }
+  if (first != PFAM_OK) {
+    CHECK(s == first);
+  } else {
+    CHECK(s == PFAM_OK || s == PFAM_EDOM);
+    if (required)
+      CHECK(s == PFAM_OK); /* no false refusal */
+  }
+  if (s != PFAM_OK) {
+    CHECK(filled(&c, sizeof c));
+    return;
+  }
+  CHECK(c.span == b && c.chord == ch && c.thickness == t);
+  CHECK(c.k_A == 0.85 && c.k_B == 1.0 && c.hstar == PFAM_HSTAR_QUARTER_THETA);
+  CHECK(from_angle ? c.arc_half_angle == x : c.arc_radius == x);
+  CHECK(c.arc_radius > 0.0 && isfinite(c.arc_radius));
+  CHECK(c.arc_half_angle > 0.0 && c.arc_half_angle <= 1.5707963267948966);
+  CHECK(pfam_canopy_check(&c, NULL) == PFAM_OK);
+  if (exact) { /* the arc fits b - t to rounding, not just to 5% */
+    const long double arc = 2.0L * (long double)c.arc_radius * sinl((long double)c.arc_half_angle);
+    const long double bt = (long double)b - t;
+    CHECK(fabsl(arc - bt) <= 1e-12L * bt + 0x1p-1070L);
+  }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -322,7 +452,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   pfam_status s;
   if (size < 1)
     return 0;
-  sel = data[0] % 15u;
+  sel = data[0] % 18u;
   memset(d, 0, sizeof d);
   if (size > 1) {
     const size_t n = size - 1 < sizeof d ? size - 1 : sizeof d;
@@ -334,32 +464,26 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   }
 
   switch (sel) {
-  case 0: { /* canopy check */
-    const pfam_canopy c = canopy_from(d, e);
-    const char *field = (const char *)&FILL;
-    const char *want_field;
-    const pfam_status want = canopy_expect(&c, &want_field);
-    s = pfam_canopy_check(&c, &field);
-    check_status(s);
-    CHECK(s == want);
-    CHECK(s == PFAM_OK ? field == (const char *)&FILL : strcmp(field, want_field) == 0);
-    break;
-  }
+  case 0:
   case 1:
   case 2:
-  case 3: { /* the three term models */
+  case 3: { /* the canopy check and the three term models */
     const pfam_canopy c = canopy_from(d, e);
-    pfam_terms t;
-    fill(&t, sizeof t);
-    s = sel == 1 ? pfam_flat_terms(&c, &t)
-        : sel == 2 ? pfam_arched_terms(&c, &t)
-                   : pfam_lissaman_brown_terms(&c, &t);
-    const char *want_field;
-    const pfam_status want = canopy_expect(&c, &want_field);
-    check_out(s, &t, sizeof t);
-    check_first(s, want, 0);
-    if (want == PFAM_OK && canopy_log2_max(&c, (int)sel) < 1000.0)
-      CHECK(s == PFAM_OK); /* no false refusal */
+    run_canopy(&c, (int)sel);
+    break;
+  }
+  case 15:
+  case 16: /* the constructors */
+    run_constructor(d, sel == 15);
+    break;
+  case 17: { /* a canopy whose radius is fitted to its span, within +-20% */
+    pfam_canopy c = canopy_from(d, e);
+    const double f = fabs(d[7]) < 0.2 ? d[7] : 0.0;
+    int k;
+    if (c.arc_half_angle > 0.0 && c.arc_half_angle <= 1.5707963267948966)
+      c.arc_radius = (c.span - c.thickness) / (2.0 * sin(c.arc_half_angle)) * (1.0 + f);
+    for (k = 0; k < 4; ++k)
+      run_canopy(&c, k);
     break;
   }
   case 4: { /* pfam_matrix */
