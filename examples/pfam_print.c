@@ -3,7 +3,7 @@
  *
  * Models: Barrows' arched (default) and flat wings, and Lissaman-Brown (1993).
  * Default: the arched wing of Barrows (2002), b = 3, c = 1, t = 0.15,
- * R = 2.5, Theta = 0.611 rad, about the confluence point with rho = 1.
+ * Theta = 0.611 rad, R = (b - t)/(2 sin Theta) = 2.484; about the confluence point, rho = 1.
  *
  * Exit status: 0 success, 1 a value the library rejects or an output error,
  * 2 a usage error.
