@@ -3,8 +3,9 @@
  * centre against the radius-to-span ratio R/b at AR = 3, from Eq. 53.
  *
  * The span is held at b = 3 (c = 1, t = 0.15) and the arc closes on it:
- * Theta = asin(b / 2R), from the semicircle (R/b = 1/2) upward. The flat
- * wing's I_f11 (Eq. 37), the limit as R/b grows, is drawn for reference.
+ * Theta = asin((b - t) / 2R), the span rule of canopy.h, from R/b = 1/2
+ * upward. The flat wing's I_f11 (Eq. 37), the limit as R/b grows, is
+ * drawn for reference.
  * Writes CSV and SVG, both or neither.
  *
  * usage: pfam-fig6 [--csv PATH] [--svg PATH] [--max-ratio X] [--points N]
