@@ -28,9 +28,13 @@
  * - Fixed-step RK4 on position, attitude quaternion, v and omega.
  *
  * Scenario: a glide from an approximate trim, then at --brake-time a step of
- * asymmetric brake. Output: CSV of the three runs, an SVG of roll rate, bank
- * and turn rate against time (both files or neither), and a summary with
- * the peak roll acceleration of each model.
+ * asymmetric brake. Output: CSV of the three runs, with each record's roll
+ * acceleration minus that of the run without apparent mass at the same
+ * time; an SVG of five panels: the roll acceleration and that difference
+ * over the 3.5 s about the step, the roll rate over the 8 s about it, and
+ * the bank and turn rate over the whole run (both files or neither); and a
+ * summary with the roll acceleration at the step and its peak for each
+ * model.
  */
 #include <math.h>
 #include <stddef.h>
@@ -298,11 +302,12 @@ static pfam_status rk4(const vehicle *veh, double t, double h, double x[NX])
 typedef struct trace {
   int n;
   double *t, *phi, *p, *pdot, *turn, *theta, *psi, *q, *r, *V, *alpha, *beta, *alt;
+  double *dpdot; /* pdot minus the no-apparent-mass run's at the same time */
 } trace;
 
 static int trace_alloc(trace *tr, int n)
 {
-  double **cols[13];
+  double **cols[14];
   int i;
   cols[0] = &tr->t;
   cols[1] = &tr->phi;
@@ -317,8 +322,9 @@ static int trace_alloc(trace *tr, int n)
   cols[10] = &tr->alpha;
   cols[11] = &tr->beta;
   cols[12] = &tr->alt;
+  cols[13] = &tr->dpdot;
   tr->n = 0;
-  for (i = 0; i < 13; ++i)
+  for (i = 0; i < 14; ++i)
     if ((*cols[i] = calloc((size_t)n, sizeof(double))) == NULL)
       return -1;
   return 0;
@@ -341,7 +347,7 @@ static void trace_free(trace *tr)
 {
   free(tr->t), free(tr->phi), free(tr->p), free(tr->pdot), free(tr->turn), free(tr->theta);
   free(tr->psi), free(tr->q), free(tr->r), free(tr->V), free(tr->alpha), free(tr->beta);
-  free(tr->alt);
+  free(tr->alt), free(tr->dpdot);
 }
 
 static double wall(void)
@@ -546,40 +552,88 @@ static void put_csv(FILE *f, const void *ctx)
   const trace *tr = (const trace *)ctx;
   int m, i;
   fprintf(f, "model,t_s,phi_deg,theta_deg,psi_deg,p_dps,q_dps,r_dps,pdot_dps2,turn_rate_dps,"
-             "airspeed_mps,alpha_deg,beta_deg,altitude_m\n");
+             "airspeed_mps,alpha_deg,beta_deg,altitude_m,pdot_minus_none_dps2\n");
   /* t to 12 digits: up to 2e7 steps apart, whatever --step */
   for (m = 0; m < NMODELS; ++m)
     for (i = 0; i < tr[m].n; ++i)
-      fprintf(f, "%s,%.12g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+      fprintf(f, "%s,%.12g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
               model_name[m], tr[m].t[i], tr[m].phi[i], tr[m].theta[i], tr[m].psi[i], tr[m].p[i],
               tr[m].q[i], tr[m].r[i], tr[m].pdot[i], tr[m].turn[i], tr[m].V[i], tr[m].alpha[i],
-              tr[m].beta[i], tr[m].alt[i]);
+              tr[m].beta[i], tr[m].alt[i], tr[m].dpdot[i]);
 }
 
-/* the plot: roll rate, bank and turn rate of the three runs */
+/* The plot, five panels. The step's effect lasts a few seconds of a run of
+ * forty, so the first three are zoomed on it: the roll acceleration, where
+ * the models differ most (the legend gives each one's value at the step),
+ * its difference from the run without apparent mass, and the roll rate.
+ * The bank and the turn rate are over the whole run. */
+#define NPANELS 5
 typedef struct plot {
-  svg_series s[3][NMODELS];
-  svg_panel panels[3];
-  char title[160];
+  svg_series s[NPANELS][NMODELS];
+  svg_panel panels[NPANELS];
+  svg_view views[NPANELS];
+  svg_extras extras;
+  char title[160], step_label[NMODELS][80], caption[NPANELS][120];
   svg_plot svg;
 } plot;
 
+/* [brake + lo, brake + hi] within the run, or the whole run (0, 0) */
+static void zoom(svg_view *v, const options *o, double lo, double hi)
+{
+  const double a = fmax(0.0, o->brake_time + lo), b = fmin(o->duration, o->brake_time + hi);
+  v->x_lo = 0.0;
+  v->x_hi = 0.0;
+  if (o->brake_time >= 0.0 && o->brake_time < o->duration && a < b) {
+    v->x_lo = a;
+    v->x_hi = b;
+  }
+}
+
+/* the roll acceleration at the step: the first record at or after it */
+static double pdot_at_step(const trace *tr, const options *o)
+{
+  int i;
+  for (i = 0; i < tr->n; ++i)
+    if (tr->t[i] >= o->brake_time)
+      return tr->pdot[i];
+  return 0.0;
+}
+
 static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
 {
-  int m;
+  static const char *const ylabel[NPANELS] = {"dp/dt [deg/s^2]", "difference [deg/s^2]",
+                                              "p [deg/s]", "bank [deg]", "turn rate [deg/s]"};
+  int m, k;
   for (m = 0; m < NMODELS; ++m) {
     const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
-    pl->s[0][m] = pl->s[1][m] = pl->s[2][m] = base;
-    pl->s[0][m].y = tr[m].p;
-    pl->s[1][m].y = tr[m].phi;
-    pl->s[2][m].y = tr[m].turn;
+    for (k = 0; k < NPANELS; ++k)
+      pl->s[k][m] = base;
+    snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s: %.3g", model_label[m],
+             pdot_at_step(&tr[m], o));
+    pl->s[0][m].label = pl->step_label[m];
+    pl->s[0][m].y = tr[m].pdot;
+    pl->s[1][m].y = tr[m].dpdot;
+    pl->s[2][m].y = tr[m].p;
+    pl->s[3][m].y = tr[m].phi;
+    pl->s[4][m].y = tr[m].turn;
   }
-  pl->panels[0].ylabel = "roll rate p [deg/s]";
-  pl->panels[1].ylabel = "bank angle [deg]";
-  pl->panels[2].ylabel = "turn rate [deg/s]";
-  for (m = 0; m < 3; ++m) {
-    pl->panels[m].series = pl->s[m];
-    pl->panels[m].nseries = NMODELS;
+  snprintf(pl->caption[0], sizeof pl->caption[0],
+           "Roll acceleration dp/dt; the legend gives its value at the step [deg/s^2]");
+  snprintf(pl->caption[1], sizeof pl->caption[1],
+           "Roll acceleration minus that of the run without apparent mass");
+  snprintf(pl->caption[2], sizeof pl->caption[2], "Roll rate p");
+  snprintf(pl->caption[3], sizeof pl->caption[3], "Bank angle, the whole run");
+  snprintf(pl->caption[4], sizeof pl->caption[4], "Turn rate, the whole run");
+  zoom(&pl->views[0], o, -0.5, 3.0);
+  zoom(&pl->views[1], o, -0.5, 3.0);
+  zoom(&pl->views[2], o, -1.0, 7.0);
+  zoom(&pl->views[3], o, 0.0, 0.0);
+  zoom(&pl->views[4], o, 0.0, 0.0);
+  for (k = 0; k < NPANELS; ++k) {
+    pl->panels[k].ylabel = ylabel[k];
+    pl->panels[k].series = pl->s[k];
+    pl->panels[k].nseries = NMODELS;
+    pl->views[k].caption = pl->caption[k];
   }
   snprintf(pl->title, sizeof pl->title,
            "pfam-sim: asymmetric brake %.2g at t = %.3g s, three apparent-mass models", o->brake,
@@ -587,12 +641,17 @@ static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
   pl->svg.title = pl->title;
   pl->svg.xlabel = "time [s]";
   pl->svg.panels = pl->panels;
-  pl->svg.npanels = 3;
+  pl->svg.npanels = NPANELS;
+  pl->extras.views = pl->views;
+  pl->extras.panel_height = 190.0;
+  pl->extras.mark_label = "brake";
+  pl->extras.mark_x = o->brake_time;
 }
 
 static void put_svg(FILE *f, const void *ctx)
 {
-  svg_print(f, &((const plot *)ctx)->svg);
+  const plot *pl = (const plot *)ctx;
+  svg_print_ex(f, &pl->svg, &pl->extras);
 }
 
 int main(int argc, char **argv)
@@ -666,6 +725,25 @@ int main(int argc, char **argv)
     }
   }
   elapsed = wall() - t0;
+  /* the difference from the run without apparent mass, record by record
+   * (the runs share their steps, so their records are at the same times) */
+  for (m = 0; m < NMODELS; ++m) {
+    int i;
+    if (tr[m].n != tr[NONE].n) {
+      fprintf(stderr, PROG ": model %s: %d records, not %d\n", model_name[m], tr[m].n,
+              tr[NONE].n);
+      goto out;
+    }
+    for (i = 0; i < tr[m].n; ++i) {
+      tr[m].dpdot[i] = tr[m].pdot[i] - tr[NONE].pdot[i];
+      if (!isfinite(tr[m].dpdot[i])) {
+        fprintf(stderr, PROG ": model %s: the roll acceleration's difference from the run "
+                        "without apparent mass overflows\n",
+                model_name[m]);
+        goto out;
+      }
+    }
+  }
 
   printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
          o.duration, o.step);

@@ -29,7 +29,18 @@ static double tick_step(double span)
   return isfinite(step) && step > 0.0 ? step : span; /* a guard: range() keeps spans >= 1e-290 */
 }
 
-static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi)
+/* a panel's x window: the points it draws and scales to */
+typedef struct window {
+  double lo, hi;
+} window;
+
+static int inside(const window *w, double x)
+{
+  return x >= w->lo && x <= w->hi;
+}
+
+/* The range of x (use_x) or y over the plottable points whose x is in w. */
+static void range(const svg_series *s, int ns, int use_x, const window *w, double *lo, double *hi)
 {
   int i, k;
   *lo = (double)INFINITY;
@@ -37,7 +48,7 @@ static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi
   for (k = 0; k < ns; ++k)
     for (i = 0; i < s[k].n; ++i) {
       const double v = use_x ? s[k].x[i] : s[k].y[i];
-      if (plottable(v)) {
+      if (plottable(v) && plottable(s[k].x[i]) && inside(w, s[k].x[i])) {
         *lo = v < *lo ? v : *lo;
         *hi = v > *hi ? v : *hi;
       }
@@ -49,23 +60,41 @@ static void range(const svg_series *s, int ns, int use_x, double *lo, double *hi
   }
 }
 
+/* point i of s is drawn in w, and so are its neighbours, for the line
+ * that leaves the frame (clipped) */
+static int point_in(const svg_series *s, int i, const window *w)
+{
+  return i >= 0 && i < s->n && plottable(s->x[i]) && plottable(s->y[i]) && inside(w, s->x[i]);
+}
+
 void svg_print(FILE *f, const svg_plot *plot)
 {
+  svg_print_ex(f, plot, NULL);
+}
+
+void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
+{
+  static const window all = {-(double)INFINITY, (double)INFINITY};
   const svg_panel *panels = plot->panels;
   const int npanels = plot->npanels;
-  double x0, x1, dx;
+  const double ph = ex != NULL && ex->panel_height > 0.0 ? ex->panel_height : PH;
+  double sx0, sx1, cap = 0.0;
   int p, k, i;
-  const double H = MT + npanels * (PH + GAP) + 30.0;
+  double H;
+  if (ex != NULL && ex->views != NULL)
+    for (p = 0; p < npanels; ++p)
+      if (ex->views[p].caption != NULL)
+        cap = 22.0; /* room above every panel for a caption */
+  H = MT + npanels * (ph + GAP + cap) + 30.0;
   /* the shared x range */
-  x0 = (double)INFINITY;
-  x1 = -(double)INFINITY;
+  sx0 = (double)INFINITY;
+  sx1 = -(double)INFINITY;
   for (p = 0; p < npanels; ++p) {
     double lo, hi;
-    range(panels[p].series, panels[p].nseries, 1, &lo, &hi);
-    x0 = lo < x0 ? lo : x0;
-    x1 = hi > x1 ? hi : x1;
+    range(panels[p].series, panels[p].nseries, 1, &all, &lo, &hi);
+    sx0 = lo < sx0 ? lo : sx0;
+    sx1 = hi > sx1 ? hi : sx1;
   }
-  dx = tick_step(x1 - x0);
   fprintf(f,
           "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
           "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"13\">\n"
@@ -74,17 +103,32 @@ void svg_print(FILE *f, const svg_plot *plot)
           W, H, W, H, ML, plot->title);
   for (p = 0; p < npanels; ++p) {
     const svg_panel *pp = &panels[p];
-    const double top = MT + p * (PH + GAP), left = ML, right = W - MR, bottom = top + PH;
+    const svg_view *view = ex != NULL && ex->views != NULL ? &ex->views[p] : NULL;
+    const int zoom = view != NULL && plottable(view->x_lo) && plottable(view->x_hi) &&
+                     view->x_lo < view->x_hi;
+    const window win = {zoom ? view->x_lo : -(double)INFINITY,
+                        zoom ? view->x_hi : (double)INFINITY};
+    const double x0 = zoom ? view->x_lo : sx0, x1 = zoom ? view->x_hi : sx1;
+    const double dx = tick_step(x1 - x0);
+    const double top = MT + cap + p * (ph + GAP + cap), left = ML, right = W - MR,
+                 bottom = top + ph;
     double y0, y1, dy, nt, i0;
-    range(pp->series, pp->nseries, 0, &y0, &y1);
+    range(pp->series, pp->nseries, 0, &win, &y0, &y1);
     dy = tick_step(y1 - y0);
     y0 = floor(y0 / dy) * dy;
     y1 = ceil(y1 / dy) * dy;
 #define PX(v) (left + ((v) - x0) / (x1 - x0) * (right - left))
 #define PY(v) (bottom - ((v) - y0) / (y1 - y0) * (bottom - top))
+    if (view != NULL && view->caption != NULL)
+      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">%s</text>\n",
+              left, top - 8.0, view->caption);
+    if (zoom)
+      fprintf(f, "<clipPath id=\"frame%d\"><rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" "
+                 "height=\"%.1f\"/></clipPath>\n",
+              p, left, top, right - left, ph);
     fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
                "stroke=\"#444\"/>\n",
-            left, top, right - left, PH);
+            left, top, right - left, ph);
     nt = floor((y1 - y0) / dy + 0.5);
     for (k = 0; k <= MAXTICKS && k <= nt; ++k) {
       const double yt = y0 + k * dy;
@@ -105,14 +149,27 @@ void svg_print(FILE *f, const svg_plot *plot)
     }
     fprintf(f, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" text-anchor=\"middle\">%s"
                "</text>\n",
-            left - 58.0, top + PH / 2.0, pp->ylabel);
+            left - 58.0, top + ph / 2.0, pp->ylabel);
+    if (ex != NULL && ex->mark_label != NULL && plottable(ex->mark_x) && ex->mark_x >= x0 &&
+        ex->mark_x <= x1) {
+      const double xm = PX(ex->mark_x);
+      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#888\" "
+                 "stroke-dasharray=\"2 3\"/>\n",
+              xm, top, xm, bottom);
+      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">%s</text>\n",
+              xm + 4.0, top + 13.0, ex->mark_label);
+    }
     for (k = 0; k < pp->nseries; ++k) {
       const svg_series *s = &pp->series[k];
       int pen = 0;
-      fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.8\"%s d=\"", s->color,
+      fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.8\"%s", s->color,
               s->dashed ? " stroke-dasharray=\"6 4\"" : "");
+      if (zoom)
+        fprintf(f, " clip-path=\"url(#frame%d)\"", p);
+      fprintf(f, " d=\"");
       for (i = 0; i < s->n; ++i) {
-        if (!plottable(s->x[i]) || !plottable(s->y[i])) {
+        if (!plottable(s->x[i]) || !plottable(s->y[i]) ||
+            !(point_in(s, i, &win) || point_in(s, i - 1, &win) || point_in(s, i + 1, &win))) {
           pen = 0;
           continue;
         }

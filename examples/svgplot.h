@@ -27,9 +27,29 @@ typedef struct svg_plot {
   int npanels;
 } svg_plot;
 
+/* What a panel shows beyond its series: a caption above it, and its own x
+ * range (a zoom). */
+typedef struct svg_view {
+  const char *caption; /* NULL: none */
+  double x_lo, x_hi;   /* the x range when x_lo < x_hi (both finite); else the shared range */
+} svg_view;
+
+/* Layout beyond svg_plot's; zeros give svg_print()'s plot. */
+typedef struct svg_extras {
+  const svg_view *views;  /* one per panel, or NULL */
+  double panel_height;    /* in pixels; 0 for the default, 230 */
+  const char *mark_label; /* a dotted vertical line at x = mark_x, labelled, in every */
+  double mark_x;          /* panel whose range holds it; NULL for none */
+} svg_extras;
+
 /* Prints the plot to f; the caller checks the stream (pfam_output_files).
  * Points that are not finite or beyond 1e300 in magnitude are skipped. */
 void svg_print(FILE *f, const svg_plot *plot);
+
+/* As svg_print(), with the extras (NULL for none). A panel with its own x
+ * range draws the points inside it and their neighbours, clipped to the
+ * frame; its y range is that of the points inside. */
+void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex);
 
 /* Writes the plot to path directly (no temporary); returns 0 on success, -1
  * if the file cannot be written whole. */

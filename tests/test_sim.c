@@ -131,6 +131,7 @@ static void assert_clean_message(const char *prog, const char *what)
 typedef struct row {
   char model[32];
   double t, phi, p, pdot, turn, V, alpha;
+  double dpdot; /* pdot minus the no-apparent-mass run's at the same time */
 } row;
 static row rows[MAXROWS];
 
@@ -143,6 +144,7 @@ static int read_sim_csv(const char *path)
   assert_non_null(f);
   assert_non_null(fgets(line, sizeof line, f));
   assert_true(strncmp(line, "model,t_s,phi_deg,", 18) == 0);
+  assert_non_null(strstr(line, ",altitude_m,pdot_minus_none_dps2\n"));
   while (n < MAXROWS && fgets(line, sizeof line, f) != NULL) {
     double th, ps, q, r, beta, alt;
     row *w = &rows[n];
@@ -150,10 +152,10 @@ static int read_sim_csv(const char *path)
     assert_non_null(c);
     *c = '\0';
     snprintf(w->model, sizeof w->model, "%.31s", line);
-    assert_int_equal(sscanf(c + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &w->t,
-                            &w->phi, &th, &ps, &w->p, &q, &r, &w->pdot, &w->turn, &w->V,
-                            &w->alpha, &beta, &alt),
-                     13);
+    assert_int_equal(sscanf(c + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
+                            &w->t, &w->phi, &th, &ps, &w->p, &q, &r, &w->pdot, &w->turn, &w->V,
+                            &w->alpha, &beta, &alt, &w->dpdot),
+                     14);
     ++n;
   }
   fclose(f);
@@ -239,6 +241,91 @@ static void test_turn(void **state)
   }
 }
 
+/* The plot's second panel and its CSV column: each record's roll
+ * acceleration minus that of the run without apparent mass at the same
+ * time. Checked against the CSV's own pdot column (the difference to the
+ * printing's 6 digits), zero before the brake (a symmetric glide has no
+ * roll) and for the run without apparent mass, and linear in the brake at
+ * the step: from the trimmed, symmetric state the change of the rates is
+ * M^-1 times the control moment, which is linear in the brake (Eq. 69 with
+ * the loads of the Snowflake set). Then the figures the README and
+ * docs/dynamics.md quote: an adverse roll in every model, the arched model
+ * within 2% of no apparent mass and Lissaman-Brown's 15% or more slower. */
+static void test_roll_difference(void **state)
+{
+  static row half[MAXROWS];
+  const char *models[3] = {"none", "lissaman-brown", "barrows"};
+  char args[16384], csv[4096], svg[4096];
+  const char *text;
+  int n, n2, per, m, i;
+  (void)state;
+  snprintf(csv, sizeof csv, "%s/diff-half.csv", dir);
+  snprintf(args, sizeof args, "--duration 10 --brake-time 4 --brake 0.25 --csv \"%s\" --svg ''",
+           csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "diff", out, sizeof out, err, sizeof err), 0);
+  n2 = read_sim_csv(csv);
+  memcpy(half, rows, sizeof half);
+  snprintf(csv, sizeof csv, "%s/diff.csv", dir);
+  snprintf(svg, sizeof svg, "%s/diff.svg", dir);
+  snprintf(args, sizeof args, "--duration 10 --brake-time 4 --brake 0.5 --csv \"%s\" --svg \"%s\"",
+           csv, svg);
+  assert_int_equal(pfamt_run(sim, args, dir, "diff", out, sizeof out, err, sizeof err), 0);
+  n = read_sim_csv(csv);
+  assert_int_equal(n, n2);
+  assert_int_equal(n % 3, 0);
+  per = n / 3;
+  assert_true(per > 400);
+  for (m = 0; m < 3; ++m)
+    for (i = 0; i < per; ++i) {
+      const row *r = &rows[m * per + i], *z = &rows[i];
+      /* each %.6g value is within 5e-6 of itself */
+      const double tol = 5e-6 * (fabs(r->pdot) + fabs(z->pdot) + fabs(r->dpdot)) + 1e-300;
+      assert_string_equal(r->model, models[m]);
+      assert_true(r->t == z->t); /* the runs' records are at the same times */
+      assert_abs(r->dpdot, r->pdot - z->pdot, tol);
+      if (m == 0)
+        assert_true(r->dpdot == 0.0);
+      if (r->t < 4.0 - 1e-9) {
+        assert_abs(r->pdot, 0.0, 1e-12);
+        assert_abs(r->dpdot, 0.0, 1e-12);
+      }
+    }
+  {
+    const row *z = at(n, "none", 4.0), *l = at(n, "lissaman-brown", 4.0);
+    const row *b = at(n, "barrows", 4.0), *zs[3] = {z, l, b};
+    const char *label_of[3] = {"no apparent mass", "Lissaman-Brown (1993)",
+                               "Barrows (2002) arched"};
+    char label[128];
+    print_message("at the step: pdot none %.6g, minus none: Lissaman-Brown %.6g, Barrows %.6g "
+                  "deg/s^2\n",
+                  z->pdot, l->dpdot, b->dpdot);
+    for (m = 0; m < 3; ++m) {
+      const row *h = &half[zs[m] - rows]; /* the same record of the run at half the brake */
+      assert_true(h->t == zs[m]->t);
+      assert_rel(zs[m]->pdot, 2.0 * h->pdot, 2e-5);
+      if (m > 0)
+        assert_rel(zs[m]->dpdot, 2.0 * h->dpdot, 1e-4); /* a difference: 5e-6 of each term */
+      assert_true(zs[m]->pdot < 0.0); /* the adverse roll */
+      /* the legend of the first panel gives the value at the step */
+      snprintf(label, sizeof label, "%s: %.3g</text>", label_of[m], zs[m]->pdot);
+      text = slurp(svg);
+      if (strstr(text, label) == NULL) {
+        print_error("the SVG has no legend '%s'\n", label);
+        fail();
+      }
+    }
+    assert_true(fabs(b->dpdot) <= 0.02 * fabs(z->pdot));
+    assert_true(l->dpdot >= 0.15 * fabs(z->pdot)); /* a smaller adverse roll */
+  }
+  /* the five panels' captions */
+  text = slurp(svg);
+  assert_non_null(strstr(text, ">Roll acceleration minus that of the run without apparent mass<"));
+  assert_non_null(strstr(text, ">Roll acceleration dp/dt; "));
+  assert_non_null(strstr(text, ">Roll rate p<"));
+  assert_non_null(strstr(text, ">Bank angle, the whole run<"));
+  assert_non_null(strstr(text, ">Turn rate, the whole run<"));
+}
+
 /* Galilean invariance through the whole program: a steady wind changes the
  * ground track, not the air-relative motion. */
 static void test_wind(void **state)
@@ -262,6 +349,7 @@ static void test_wind(void **state)
     assert_abs(rows[i].p, still[i].p, 1e-3);
     assert_abs(rows[i].phi, still[i].phi, 1e-3);
     assert_abs(rows[i].V, still[i].V, 1e-4);
+    assert_abs(rows[i].dpdot, still[i].dpdot, 1e-3);
   }
 }
 
@@ -706,6 +794,7 @@ int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_turn),
+      cmocka_unit_test(test_roll_difference),
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),
