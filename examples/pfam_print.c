@@ -5,6 +5,9 @@
  * Default: the arched wing of Barrows (2002), b = 3, c = 1, t = 0.15,
  * Theta = 0.611 rad, R = (b - t)/(2 sin Theta) = 2.484; about the confluence point, rho = 1.
  *
+ * Formats: text, json, csv (a header line and one data line) and sdf
+ * (SDFormat's <fluid_added_mass>, in Gazebo's link frame; docs/simulators.md).
+ *
  * Exit status: 0 success, 1 a value the library rejects or an output error,
  * 2 a usage error.
  */
@@ -21,7 +24,7 @@
 
 #define PROG "pfam-print"
 
-enum format { FMT_TEXT, FMT_JSON, FMT_CSV };
+enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
 
 enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB };
 
@@ -43,7 +46,8 @@ static void usage(FILE *f)
           "%s"
           "model:\n"
           "  --model barrows|flat|lissaman-brown             [barrows]\n"
-          "                      barrows: Barrows' arched wing (Eqs. 43-55);\n"
+          "                      barrows: Barrows' arched wing (Eqs. 43-55; arched\n"
+          "                      is another name for it);\n"
           "                      flat: Barrows' flat wing (Eqs. 34-39), Theta set to 0;\n"
           "                      lissaman-brown: the 1993 ellipsoid-based model\n"
           "  --flat              the same as --model flat\n"
@@ -52,8 +56,24 @@ static void usage(FILE *f)
           "                      (x forward, y right, z down) [0,0,0]\n"
           "  --density RHO       air density                  [1]\n"
           "output:\n"
-          "  --format text|json|csv                           [text]\n"
+          "  --format text|json|csv|sdf                       [text]\n"
+          "                      text: a report; json: one object, every input\n"
+          "                      and result, the model as --model names it;\n"
+          "                      csv: a header line and one data line, the\n"
+          "                      columns model, span, chord, thickness,\n"
+          "                      arc_radius, arc_half_angle, k_A, k_B, hstar,\n"
+          "                      density, ref_x, ref_y, ref_z, m11, m22, m33,\n"
+          "                      I11, I22, I33 (per unit density), a_pc, a_rc,\n"
+          "                      then A11, A12, ..., A66 (row by row, 1-based);\n"
+          "                      sdf: SDFormat's <fluid_added_mass> (1.10 and\n"
+          "                      later) for a Gazebo link whose origin is O,\n"
+          "                      in the link frame x forward, y left, z up\n"
+          "                      (entries with one index among v w q r change\n"
+          "                      sign); give --density in kg/m^3, lengths in m\n"
           "  --help              this text\n"
+          "\n"
+          "Numbers in json, csv and sdf have 17 significant digits: they read back\n"
+          "as the same doubles. docs/simulators.md shows how to use them.\n"
           "\n"
           "Values may also be given as --flag=VALUE. Exit status: 0 success,\n"
           "1 a value the library rejects or an output error, 2 a usage error.\n",
@@ -136,16 +156,19 @@ static int parse_args(int argc, char **argv, options *o)
         o->format = FMT_JSON;
       else if (strcmp(val, "csv") == 0)
         o->format = FMT_CSV;
+      else if (strcmp(val, "sdf") == 0)
+        o->format = FMT_SDF;
       else
-        return usage_error("--format wants text, json or csv, got '%s'", val);
+        return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     }
   }
   return 0;
 }
 
+/* the name --model takes: what json, csv and text print reads back */
 static const char *model_key(enum model m)
 {
-  return m == MODEL_FLAT ? "flat" : m == MODEL_LB ? "lissaman-brown" : "arched";
+  return m == MODEL_FLAT ? "flat" : m == MODEL_LB ? "lissaman-brown" : "barrows";
 }
 
 static const char *model_title(enum model m)
@@ -171,24 +194,52 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("}\n");
 }
 
-static const char *const axis[6] = {"u", "v", "w", "p", "q", "r"};
-
-static void print_csv(const pfam_mat6 *A)
+/* One header line and one data line (the columns are listed in --help). */
+static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A)
 {
-  int i, j;
-  printf("row,u,v,w,p,q,r\n");
-  for (i = 0; i < 6; ++i) {
-    printf("%s", axis[i]);
-    for (j = 0; j < 6; ++j)
-      printf(",%.17g", A->m[i][j]);
-    printf("\n");
+  const pfam_canopy *c = &o->canopy;
+  const double v[] = {c->span,  c->chord, c->thickness, c->arc_radius, c->arc_half_angle,
+                      c->k_A,   c->k_B};
+  const double w[] = {o->density, o->ref[0], o->ref[1], o->ref[2], t->m[0], t->m[1],
+                      t->m[2],    t->I[0],   t->I[1],   t->I[2],   t->a_pc, t->a_rc};
+  size_t i;
+  printf("model,span,chord,thickness,arc_radius,arc_half_angle,k_A,k_B,hstar,density,ref_x,"
+         "ref_y,ref_z,m11,m22,m33,I11,I22,I33,a_pc,a_rc");
+  pfam_report_matrix_csv_header();
+  printf("\n%s", model_key(o->model));
+  for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
+    printf(",");
+    pfam_report_number(v[i]);
   }
+  printf(",%s", c->hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
+  for (i = 0; i < sizeof w / sizeof w[0]; ++i) {
+    printf(",");
+    pfam_report_number(w[i]);
+  }
+  pfam_report_matrix_csv(A);
+  printf("\n");
+}
+
+/* SDFormat's <fluid_added_mass>, after a comment that says what it is (no
+ * "--" inside it, which XML forbids in a comment). */
+static void print_sdf(const options *o, const pfam_mat6 *A)
+{
+  pfam_mat6 L;
+  pfam_report_link_frame(A, &L);
+  printf("<!-- parafoil_am %s, pfam-print: %s, density %.9g.\n", pfam_version(),
+         model_title(o->model), o->density);
+  printf("     About O = (%.9g, %.9g, %.9g) from the confluence point in body\n",
+         o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0);
+  printf("     axes (x forward, y right, z down): the link origin must be there.\n");
+  printf("     Entries in the link frame: x forward, y left, z up. -->\n");
+  pfam_report_sdf_element(&L);
 }
 
 static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A)
 {
   const pfam_canopy *c = &o->canopy;
-  printf("parafoil_am %s: %s\n\n", pfam_version(), model_title(o->model));
+  printf("parafoil_am %s: %s (--model %s)\n\n", pfam_version(), model_title(o->model),
+         model_key(o->model));
   pfam_report_canopy_text(c);
   printf("\n");
   printf("terms, per unit density\n");
@@ -253,7 +304,9 @@ int main(int argc, char **argv)
   if (o.format == FMT_JSON)
     print_json(&o, &t, &A);
   else if (o.format == FMT_CSV)
-    print_csv(&A);
+    print_csv(&o, &t, &A);
+  else if (o.format == FMT_SDF)
+    print_sdf(&o, &A);
   else
     print_text(&o, &t, &A);
   return pfam_output_exit(PROG, 0);

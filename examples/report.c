@@ -60,3 +60,52 @@ void pfam_report_canopy_json(const pfam_canopy *c)
          c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle, c->k_A, c->k_B,
          hstar_name(c->hstar));
 }
+
+void pfam_report_number(double x)
+{
+  printf("%.17g", x + 0.0); /* -0 + 0 is +0 */
+}
+
+void pfam_report_matrix_csv_header(void)
+{
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      printf(",A%d%d", i + 1, j + 1);
+}
+
+void pfam_report_matrix_csv(const pfam_mat6 *A)
+{
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      printf(",");
+      pfam_report_number(A->m[i][j]);
+    }
+}
+
+void pfam_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out)
+{
+  /* v = (u, v, w) and w = (p, q, r) both turn as vectors under the proper
+   * rotation diag(1, -1, -1): v' = T3 v, w' = T3 w, and the kinetic energy
+   * x^T A x / 2 = x'^T A' x' / 2 gives A' = T A T^T, T^{-1} = T^T = T */
+  static const double t[6] = {1.0, -1.0, -1.0, 1.0, -1.0, -1.0};
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      out->m[i][j] = t[i] * t[j] * A->m[i][j] + 0.0;
+}
+
+void pfam_report_sdf_element(const pfam_mat6 *A_link)
+{
+  static const char name[] = "xyzpqr";
+  int i, j;
+  printf("<fluid_added_mass>\n");
+  for (i = 0; i < 6; ++i)
+    for (j = i; j < 6; ++j) {
+      printf("  <%c%c>", name[i], name[j]);
+      pfam_report_number(A_link->m[i][j]);
+      printf("</%c%c>\n", name[i], name[j]);
+    }
+  printf("</fluid_added_mass>\n");
+}

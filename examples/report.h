@@ -17,4 +17,28 @@ void pfam_report_matrix_json(const pfam_mat6 *A);
 void pfam_report_canopy_text(const pfam_canopy *c);
 void pfam_report_canopy_json(const pfam_canopy *c);
 
+/* One number as CSV and SDF print it: 17 significant digits (round trip),
+ * "0" for a negative zero, "nan"/"inf" never (callers print finite values).
+ * The programs never call setlocale, so the decimal point is '.'. */
+void pfam_report_number(double x);
+
+/* The 36 entries as CSV fields, each preceded by a comma: the header
+ * ",A11,A12,...,A66" (the paper's 1-based indices, row by row) and the
+ * values, A.m[0][0] first. */
+void pfam_report_matrix_csv_header(void);
+void pfam_report_matrix_csv(const pfam_mat6 *A);
+
+/* A matrix in the library's body axes (x forward, y right, z down) turned
+ * into Gazebo's link frame (x forward, y left, z up), the same axes turned
+ * 180 degrees about x: out = T A T^T, T = diag(1, -1, -1, 1, -1, -1), so
+ * A_ij changes sign where exactly one of i, j is v, w, q or r (1, 2, 4, 5).
+ * out may be A. */
+void pfam_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out);
+
+/* SDFormat's <fluid_added_mass> element (SDFormat 1.10 and later), for
+ * <inertial>: the 21 upper-triangle entries of A, already in the link
+ * frame, as <xx> <xy> <xz> <xp> <xq> <xr> <yy> ... <rr>, one a line,
+ * the element at column 0 and its entries indented by two spaces. */
+void pfam_report_sdf_element(const pfam_mat6 *A_link);
+
 #endif /* PFAM_REPORT_H */

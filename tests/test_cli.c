@@ -2,14 +2,19 @@
  * test_cli.c: pfam-print, run as a user would run it.
  *
  * argv[1]: the pfam-print executable; argv[2]: a scratch directory.
- * Every number printed in JSON and CSV (17 significant digits) must read back
- * as exactly the double the library computes for the same inputs. Output
+ * Every number printed in JSON, CSV and SDF (17 significant digits) must read
+ * back as exactly the double the library computes for the same inputs. The
+ * SDF element is checked against SDFormat's layout (the 21 names of its
+ * <fluid_added_mass>, in the order of the SDFormat 1.10 specification,
+ * inertial.sdf) and against T A T^T computed here from the JSON. Output
  * that cannot be written gives exit status 1; edge values of every numeric
  * flag give a clear status, never a NaN.
  */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "pfam_test.h"
 
@@ -29,6 +34,122 @@ static pfam_canopy default_canopy(void)
   pfam_canopy c;
   assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
   return c;
+}
+
+/* the 36 numbers of "key":[[...],...] in s */
+static void json_matrix(const char *s, const char *key, pfam_mat6 *A)
+{
+  char pat[64];
+  const char *p;
+  int i, j;
+  snprintf(pat, sizeof pat, "\"%s\":[", key);
+  p = strstr(s, pat);
+  assert_non_null(p);
+  p += strlen(pat);
+  for (i = 0; i < 6; ++i) {
+    assert_true(*p == '[');
+    ++p;
+    for (j = 0; j < 6; ++j) {
+      char *end;
+      A->m[i][j] = strtod(p, &end);
+      assert_true(end != p);
+      assert_true(*end == (j < 5 ? ',' : ']'));
+      p = end + 1;
+    }
+    if (*p == ',')
+      ++p;
+  }
+  assert_true(*p == ']');
+}
+
+/* The entry names of SDFormat's <fluid_added_mass>, as its specification
+ * (sdf/1.10/inertial.sdf) lists them: the upper triangle, row by row, of
+ * the matrix in the order x y z p q r. */
+static const char *const sdf_names[21] = {"xx", "xy", "xz", "xp", "xq", "xr", "yy",
+                                          "yz", "yp", "yq", "yr", "zz", "zp", "zq",
+                                          "zr", "pp", "pq", "pr", "qq", "qr", "rr"};
+
+/* Reads an SDF document of comments and one <fluid_added_mass> element
+ * holding leaf elements of numbers: every tag balanced, each comment free
+ * of "--", nothing but white space outside the element. The leaves' names
+ * go to names (in order) and their numbers to v; returns how many, or -1
+ * for a document that is not of that form. */
+static int sdf_read(const char *s, char names[][16], double v[], int cap)
+{
+  const char *p = s;
+  int n = 0, roots = 0;
+  for (;;) {
+    while (*p == ' ' || *p == '\n')
+      ++p;
+    if (*p == '\0')
+      return roots == 1 ? n : -1;
+    if (strncmp(p, "<!--", 4) == 0) {
+      const char *e = strstr(p + 4, "--");
+      if (e == NULL || e[2] != '>')
+        return -1; /* "--" inside a comment, or no end */
+      p = e + 3;
+      continue;
+    }
+    if (strncmp(p, "<fluid_added_mass>", 18) != 0 || roots++ > 0)
+      return -1;
+    p += 18;
+    for (;;) {
+      char name[16], close[24], *end;
+      size_t k = 0;
+      while (*p == ' ' || *p == '\n')
+        ++p;
+      if (strncmp(p, "</fluid_added_mass>", 19) == 0) {
+        p += 19;
+        break;
+      }
+      if (*p++ != '<')
+        return -1;
+      while (*p >= 'a' && *p <= 'z' && k + 1 < sizeof name)
+        name[k++] = *p++;
+      name[k] = '\0';
+      if (k == 0 || *p++ != '>' || n >= cap)
+        return -1;
+      v[n] = strtod(p, &end);
+      if (end == p)
+        return -1;
+      snprintf(close, sizeof close, "</%s>", name);
+      if (strncmp(end, close, strlen(close)) != 0)
+        return -1; /* unbalanced, or more than a number inside */
+      p = end + strlen(close);
+      memcpy(names[n++], name, k + 1);
+    }
+  }
+}
+
+/* The matrix of an SDF element whose entries are exactly sdf_names[], in
+ * order; fails the test otherwise. */
+static void sdf_matrix(const char *s, pfam_mat6 *L)
+{
+  char names[32][16];
+  double v[32];
+  int i, j, k = 0;
+  assert_int_equal(sdf_read(s, names, v, 32), 21);
+  for (i = 0; i < 6; ++i)
+    for (j = i; j < 6; ++j, ++k) {
+      assert_string_equal(names[k], sdf_names[k]);
+      L->m[i][j] = L->m[j][i] = v[k];
+    }
+}
+
+/* T A T^T with T = diag(1, -1, -1, 1, -1, -1), entry by entry: the
+ * components v, w, q, r (1, 2, 4, 5) point the other way in the link frame
+ * (x forward, y left, z up), which is the body frame turned 180 degrees
+ * about x. Written as the matrix product, not as the sign rule. */
+static void link_frame(const pfam_mat6 *A, pfam_mat6 *L)
+{
+  pfam_mat6 T, TA, Tt;
+  int i;
+  memset(&T, 0, sizeof T);
+  for (i = 0; i < 6; ++i)
+    T.m[i][i] = (i == 1 || i == 2 || i == 4 || i == 5) ? -1.0 : 1.0;
+  pfamt_mat6_mul(&T, A, &TA);
+  pfamt_mat6_transpose(&T, &Tt);
+  pfamt_mat6_mul(&TA, &Tt, L);
 }
 
 static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_terms *t,
@@ -78,7 +199,7 @@ static void test_json(void **state)
                    0);
   assert_true(pfamt_json_object(out));
   expect(c, 0, 1.225, o, &t, &A);
-  assert_non_null(strstr(out, "\"model\":\"arched\""));
+  assert_non_null(strstr(out, "\"model\":\"barrows\""));
   assert_non_null(strstr(out, "\"hstar\":\"arc\""));
   assert_true(pfamt_json_number(out, "m11") == t.m[0]);
   assert_true(pfamt_json_number(out, "m22") == t.m[1]);
@@ -139,36 +260,224 @@ static void test_models(void **state)
   assert_true(pfamt_json_number(out, "a_rc") == t.a_rc);
   assert_int_equal(run("--model lissaman-brown"), 0);
   assert_non_null(strstr(out, "Lissaman and Brown (1993)"));
-  assert_int_equal(run("--model barrows --format json"), 0);
-  assert_non_null(strstr(out, "\"model\":\"arched\""));
-  assert_int_equal(run("--model flat --format json"), 0);
-  assert_non_null(strstr(out, "\"model\":\"flat\""));
   assert_int_equal(run("--model ellipsoid"), 2);
 }
 
+/* Every model name round-trips: --model X prints X in json, csv and text,
+ * and what is printed is accepted back by --model with the same result
+ * (arched is another name for barrows, which is what is printed). */
+static void test_model_names(void **state)
+{
+  static const struct {
+    const char *arg, *printed;
+  } names[] = {
+      {"--model barrows", "barrows"},
+      {"--model flat", "flat"},
+      {"--model lissaman-brown", "lissaman-brown"},
+      {"--model arched", "barrows"},
+      {"--flat", "flat"},
+      {"", "barrows"},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+    char args[256], want[128], first[sizeof out];
+    snprintf(args, sizeof args, "%s --format json", names[i].arg);
+    assert_int_equal(run(args), 0);
+    snprintf(want, sizeof want, "{\"model\":\"%s\",", names[i].printed);
+    if (strncmp(out, want, strlen(want)) != 0) {
+      print_error("'%s': want %s, got %.60s\n", names[i].arg, want, out);
+      fail();
+    }
+    memcpy(first, out, sizeof out);
+    /* fed back, the printed name gives the same document */
+    snprintf(args, sizeof args, "--model %s --format json", names[i].printed);
+    assert_int_equal(run(args), 0);
+    assert_string_equal(out, first);
+
+    snprintf(args, sizeof args, "%s --format csv", names[i].arg);
+    assert_int_equal(run(args), 0);
+    snprintf(want, sizeof want, "\n%s,", names[i].printed);
+    assert_non_null(strstr(out, want));
+
+    assert_int_equal(run(names[i].arg), 0);
+    snprintf(want, sizeof want, " model (--model %s)\n", names[i].printed);
+    assert_non_null(strstr(out, want));
+  }
+}
+
+/* CSV: one header line of named columns and one data line; every number
+ * reads back as the library's double for the same inputs. */
 static void test_csv(void **state)
 {
-  pfam_canopy c = default_canopy();
-  const double o[3] = {0, 0, -1.0};
+  pfam_canopy c;
+  const double o[3] = {0.25, -0.5, -1.0};
   pfam_terms t;
   pfam_mat6 A;
-  const char *p;
-  int i, j;
+  char header[2048], *p, *nl;
+  const char *names[21 + 36];
+  double want[21 + 36];
+  int i, j, k = 0;
   (void)state;
-  assert_int_equal(run("--format csv --ref 0,0,-1"), 0);
-  expect(c, 0, 1.0, o, &t, &A);
-  assert_true(strncmp(out, "row,u,v,w,p,q,r\n", 16) == 0);
-  p = out + 16;
-  for (i = 0; i < 6; ++i) {
-    p = strchr(p, ',');
-    assert_non_null(p);
-    for (j = 0; j < 6; ++j) {
+  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c), PFAM_OK);
+  c.hstar = PFAM_HSTAR_ARC;
+  assert_int_equal(run("--format csv --span 4 --chord 1.2 --thickness 0.2 --half-angle 0.5 "
+                       "--hstar arc --density 1.225 --ref 0.25,-0.5,-1"),
+                   0);
+  assert_string_equal(err, "");
+  expect(c, 0, 1.225, o, &t, &A);
+  /* the header: the columns --help lists, then A11 ... A66 row by row */
+  snprintf(header, sizeof header, "%s",
+           "model,span,chord,thickness,arc_radius,arc_half_angle,k_A,k_B,hstar,density,ref_x,"
+           "ref_y,ref_z,m11,m22,m33,I11,I22,I33,a_pc,a_rc");
+  for (i = 1; i <= 6; ++i)
+    for (j = 1; j <= 6; ++j)
+      snprintf(header + strlen(header), sizeof header - strlen(header), ",A%d%d", i, j);
+  strcat(header, "\n");
+  assert_true(strncmp(out, header, strlen(header)) == 0);
+  p = out + strlen(header);
+  nl = strchr(p, '\n');
+  assert_non_null(nl);
+  assert_true(nl[1] == '\0'); /* two lines, no more */
+  assert_true(strncmp(p, "barrows,", 8) == 0);
+  p += 8;
+  {
+    const double geo[7] = {c.span, c.chord, c.thickness, c.arc_radius, c.arc_half_angle, c.k_A,
+                           c.k_B};
+    for (i = 0; i < 7; ++i) {
       char *end;
-      assert_true(strtod(p + 1, &end) == A.m[i][j]);
-      p = end;
+      assert_true(strtod(p, &end) == geo[i]);
+      assert_true(*end == ',');
+      p = end + 1;
     }
-    assert_true(*p == '\n');
+    assert_true(strncmp(p, "arc,", 4) == 0);
+    p += 4;
   }
+  names[k] = "density", want[k++] = 1.225;
+  names[k] = "ref_x", want[k++] = o[0];
+  names[k] = "ref_y", want[k++] = o[1];
+  names[k] = "ref_z", want[k++] = o[2];
+  for (i = 0; i < 3; ++i)
+    names[k] = "m", want[k++] = t.m[i];
+  for (i = 0; i < 3; ++i)
+    names[k] = "I", want[k++] = t.I[i];
+  names[k] = "a_pc", want[k++] = t.a_pc;
+  names[k] = "a_rc", want[k++] = t.a_rc;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      names[k] = "A", want[k++] = A.m[i][j];
+  for (i = 0; i < k; ++i) {
+    char *end;
+    const double v = strtod(p, &end);
+    if (end == p || v != want[i] || *end != (i + 1 < k ? ',' : '\n')) {
+      print_error("column %d (%s): want %.17g, got '%.30s'\n", i, names[i], want[i], p);
+      fail();
+    }
+    p = end + 1;
+  }
+  assert_null(strstr(out, "-0,")); /* zeros print as 0 */
+}
+
+/* SDF: the 21 entries of SDFormat's <fluid_added_mass>, in its order, each
+ * equal to the entry of T A T^T computed here from the JSON of the same
+ * run (the link frame is the body frame turned 180 degrees about x); the
+ * entries with one index among v w q r are those that change sign, which
+ * the paper's wing shows on A15 and A24. */
+static void test_sdf(void **state)
+{
+  const char *const cases[] = {"", "--ref 0.1,-0.2,0.3 --density 1.225",
+                               "--model lissaman-brown --ref 0,0,-2.3",
+                               "--flat --ref -0.4,0.7,0.2 --density 0.9"};
+  size_t n;
+  (void)state;
+  for (n = 0; n < sizeof cases / sizeof cases[0]; ++n) {
+    char args[256];
+    pfam_mat6 A, L, W;
+    int i, j, flips = 0;
+    snprintf(args, sizeof args, "%s --format json", cases[n]);
+    assert_int_equal(run(args), 0);
+    json_matrix(out, "A", &A);
+    snprintf(args, sizeof args, "%s --format sdf", cases[n]);
+    assert_int_equal(run(args), 0);
+    assert_string_equal(err, "");
+    sdf_matrix(out, &L);
+    link_frame(&A, &W);
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j) {
+        if (L.m[i][j] != W.m[i][j]) {
+          print_error("'%s': %s: want %.17g, got %.17g\n", cases[n],
+                      sdf_names[i <= j ? i * 6 - i * (i - 1) / 2 + (j - i)
+                                       : j * 6 - j * (j - 1) / 2 + (i - j)],
+                      W.m[i][j], L.m[i][j]);
+          fail();
+        }
+        if (A.m[i][j] != 0.0 && L.m[i][j] == -A.m[i][j])
+          ++flips;
+      }
+    assert_true(flips > 0);
+    assert_null(strstr(out, "-0<")); /* a zero that changed sign prints as 0 */
+  }
+  /* the paper's wing about c: A15 = -m11 a_pc, A24 = m22 a_rc (Eq. 29)
+   * become xq = +m11 a_pc and yp = -m22 a_rc */
+  {
+    pfam_canopy c = default_canopy();
+    const double o[3] = {0, 0, 0};
+    pfam_terms t;
+    pfam_mat6 A, L;
+    expect(c, 0, 1.0, o, &t, &A);
+    assert_int_equal(run("--format sdf"), 0);
+    sdf_matrix(out, &L);
+    assert_rel(L.m[0][4], t.m[0] * t.a_pc, TOL_2EPS);
+    assert_rel(L.m[1][3], -t.m[1] * t.a_rc, TOL_2EPS);
+    assert_true(L.m[0][4] > 0.0 && A.m[0][4] < 0.0);
+    assert_non_null(strstr(out, "<!-- parafoil_am "));
+    assert_non_null(strstr(out, "About O = (0, 0, 0)"));
+  }
+}
+
+/* --ref moves the SDF element as a rigid body would: the element about
+ * O = d (body axes) equals the one about c moved by pfam_translate in the
+ * link frame to T3 d = (d_x, -d_y, -d_z), which is where O lies in the link
+ * frame's axes. */
+static void test_sdf_ref(void **state)
+{
+  const double d[3] = {0.3, -0.45, -1.6};
+  const double d_link[3] = {0.3, 0.45, 1.6};
+  pfam_mat6 L0, Ld, M;
+  (void)state;
+  assert_int_equal(run("--format sdf --density 1.225"), 0);
+  sdf_matrix(out, &L0);
+  assert_int_equal(run("--format sdf --density 1.225 --ref 0.3,-0.45,-1.6"), 0);
+  sdf_matrix(out, &Ld);
+  assert_non_null(strstr(out, "About O = (0.3, -0.45, -1.6) from the confluence point"));
+  assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
+  assert_mat6(&Ld, &M, TOL_256EPS);
+  /* and moved the wrong way (by d itself, ignoring the turn) it differs */
+  assert_status(pfam_translate(&L0, d, &M), PFAM_OK);
+  assert_true(fabs(M.m[0][4] - Ld.m[0][4]) > 0.1 * fabs(Ld.m[0][4]));
+}
+
+/* The SDF reader of these tests refuses what is not of the form it checks */
+static void test_sdf_reader(void **state)
+{
+  char names[32][16];
+  double v[32];
+  (void)state;
+  assert_int_equal(sdf_read("<fluid_added_mass>\n  <xx>1</xx>\n</fluid_added_mass>\n", names,
+                            v, 32),
+                   1);
+  assert_int_equal(sdf_read("<fluid_added_mass><xx>1</xy></fluid_added_mass>", names, v, 32),
+                   -1);
+  assert_int_equal(sdf_read("<fluid_added_mass><xx>1</xx>", names, v, 32), -1);
+  assert_int_equal(sdf_read("<!-- a -- b --><fluid_added_mass></fluid_added_mass>", names, v,
+                            32),
+                   -1);
+  assert_int_equal(sdf_read("<fluid_added_mass><xx>1 2</xx></fluid_added_mass>", names, v, 32),
+                   -1);
+  assert_int_equal(sdf_read("<fluid_added_mass></fluid_added_mass><fluid_added_mass>"
+                            "</fluid_added_mass>",
+                            names, v, 32),
+                   -1);
 }
 
 /* Span, radius and half-angle: any two give the third (b = 2 R sin(Theta)
@@ -235,7 +544,8 @@ static void test_usage_errors(void **state)
   const char *bad[] = {"--bogus",          "--span",          "--span 3x",
                        "--span ''",        "--ref 1,2",       "--ref 1,2,3,4",
                        "--format xml",     "--hstar half",    "extra",
-                       "--flat=1",         "--density 1e"};
+                       "--flat=1",         "--density 1e",    "--format SDF",
+                       "--format",         "--model arched-wing"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -292,7 +602,8 @@ static int sh(const char *script)
  * exit status 1 and the reason on stderr. */
 static void test_stdout_errors(void **state)
 {
-  const char *args[] = {"", "--format json", "--format csv", "--model lissaman-brown", "--help"};
+  const char *args[] = {"",       "--format json", "--format csv", "--format sdf",
+                        "--model lissaman-brown", "--help"};
   char script[8192], msg[256];
   size_t i;
   (void)state;
@@ -380,10 +691,17 @@ static void test_edge_values(void **state)
         fail();
       }
       assert_string_equal(err, "");
-      /* the text and CSV formats of the same values print no NaN either */
-      assert_int_equal(run(cases[i].args), 0);
-      assert_null(strstr(out, "nan"));
-      assert_null(strstr(out, "inf"));
+      /* the text, CSV and SDF formats of the same values print no NaN either */
+      {
+        static const char *const fmt[] = {"", " --format csv", " --format sdf"};
+        size_t f;
+        for (f = 0; f < 3; ++f) {
+          snprintf(args, sizeof args, "%s%s", cases[i].args, fmt[f]);
+          assert_int_equal(run(args), 0);
+          assert_null(strstr(out, "nan"));
+          assert_null(strstr(out, "inf"));
+        }
+      }
     } else {
       assert_string_equal(out, "");
       if (strncmp(err, "pfam-print: ", 12) != 0 || strstr(err, cases[i].why) == NULL ||
@@ -401,6 +719,8 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_default_table), cmocka_unit_test(test_json),
       cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_models),
       cmocka_unit_test(test_csv),           cmocka_unit_test(test_geometry_rule),
+      cmocka_unit_test(test_model_names),   cmocka_unit_test(test_sdf),
+      cmocka_unit_test(test_sdf_ref),       cmocka_unit_test(test_sdf_reader),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
       cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
   };
