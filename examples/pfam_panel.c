@@ -2,7 +2,7 @@
  * pfam-panel: the potential-flow apparent-mass matrix of a closed body by
  * the panel method of libparafoil_am_panel (the paper's VSAERO column).
  *
- *   pfam-panel --mesh FILE.obj [--ref X,Y,Z] [--density RHO] [--format text|json]
+ *   pfam-panel --mesh FILE.obj [--ref X,Y,Z] [--density RHO] [--format text|json|csv|sdf]
  *   pfam-panel --canopy [geometry flags of pfam-print] --panels N [--write-mesh OUT.obj]
  *
  * Exit status: 0 success, 1 a bad mesh, a value the library rejects or an
@@ -24,9 +24,13 @@
 
 #define PROG "pfam-panel"
 
+enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
+
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
-  int canopy, panels, richardson, have_ref, json;
+  int canopy, panels, richardson, have_ref;
+  enum format format;
+  int mesh_axes;      /* 0: not given; 1: frd; 2: flu */
   pfam_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
   double ref[3], density;
@@ -61,10 +65,28 @@ static void usage(FILE *f)
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"
           "  --coarse FILE.obj   the coarser mesh for --richardson with --mesh\n"
           "output:\n"
-          "  --format text|json                                         [text]\n"
+          "  --format text|json|csv|sdf                                 [text]\n"
+          "                      text: a report; json: one object;\n"
+          "                      csv: a header line and one data line, the\n"
+          "                      columns source (canopy or mesh), panels,\n"
+          "                      richardson (1 if A is extrapolated), density,\n"
+          "                      ref_x, ref_y, ref_z, a_pc, a_rc (empty unless\n"
+          "                      --ref is the origin and the matrix has the\n"
+          "                      canopy's symmetry), then A11, A12, ..., A66\n"
+          "                      (row by row, 1-based);\n"
+          "                      sdf: SDFormat's <fluid_added_mass> (1.10 and\n"
+          "                      later) for a Gazebo link whose origin is --ref,\n"
+          "                      in the link frame x forward, y left, z up\n"
+          "  --mesh-axes frd|flu the axes of --mesh's coordinates, for sdf:\n"
+          "                      frd (x forward, y right, z down, the library's\n"
+          "                      body axes: turned 180 degrees about x into the\n"
+          "                      link frame) or flu (already the link frame's:\n"
+          "                      printed as it is)                      [frd]\n"
           "  --help\n"
           "\n"
-          "Progress goes to stderr for runs longer than a second. Exit status: 0\n"
+          "Numbers in json, csv and sdf have 17 significant digits; docs/simulators.md\n"
+          "shows how to use them. Progress goes to stderr for runs longer than a\n"
+          "second. Exit status: 0\n"
           "success, 1 a bad mesh, a value the library rejects or an output error\n"
           "(the --write-mesh file is replaced only when written whole), 2 a usage error.\n",
           pfam_cli_canopy_help);
@@ -146,11 +168,22 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("malformed number '%s'", val);
     } else if (strcmp(it.name, "--format") == 0) {
       if (strcmp(val, "text") == 0)
-        o->json = 0;
+        o->format = FMT_TEXT;
       else if (strcmp(val, "json") == 0)
-        o->json = 1;
+        o->format = FMT_JSON;
+      else if (strcmp(val, "csv") == 0)
+        o->format = FMT_CSV;
+      else if (strcmp(val, "sdf") == 0)
+        o->format = FMT_SDF;
       else
-        return usage_error("--format wants text or json, got '%s'", val);
+        return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
+    } else if (strcmp(it.name, "--mesh-axes") == 0) {
+      if (strcmp(val, "frd") == 0)
+        o->mesh_axes = 1;
+      else if (strcmp(val, "flu") == 0)
+        o->mesh_axes = 2;
+      else
+        return usage_error("--mesh-axes wants frd or flu, got '%s'", val);
     } else
       return usage_error("unknown option '%s'", it.name);
   }
@@ -165,6 +198,9 @@ static int parse_args(int argc, char **argv, options *o)
     return usage_error("%s", "--mesh and --coarse cannot both read standard input");
   if (o->write_mesh != NULL && !o->canopy)
     return usage_error("%s", "--write-mesh goes with --canopy");
+  if (o->mesh_axes != 0 && (o->mesh == NULL || o->format != FMT_SDF))
+    return usage_error("%s", "--mesh-axes goes with --mesh and --format sdf (a --canopy mesh is "
+                             "in the library's body axes, x forward, y right, z down)");
   return 0;
 }
 
@@ -229,6 +265,54 @@ static void print_matrix_text(const char *title, const pfam_mat6 *A)
 {
   printf("%s\n", title);
   pfam_report_matrix_text(A);
+}
+
+/* One header line and one data line (the columns are listed in --help). */
+static void print_csv(const options *o, const pfam_panel_result *res, const pfam_mat6 *A,
+                      int have_centres, double a_pc, double a_rc)
+{
+  const double v[] = {o->density, o->ref[0], o->ref[1], o->ref[2]};
+  size_t i;
+  printf("source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
+  pfam_report_matrix_csv_header();
+  printf("\n%s,%zu,%d", o->canopy ? "canopy" : "mesh", res->panels, o->richardson ? 1 : 0);
+  for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
+    printf(",");
+    pfam_report_number(v[i]);
+  }
+  printf(",");
+  if (have_centres) {
+    pfam_report_number(a_pc);
+    printf(",");
+    pfam_report_number(a_rc);
+  } else {
+    printf(",");
+  }
+  pfam_report_matrix_csv(A);
+  printf("\n");
+}
+
+/* SDFormat's <fluid_added_mass>, after a comment that says what it is (no
+ * "--" inside it, which XML forbids in a comment); the mesh's path is left
+ * out of the comment for that reason. */
+static void print_sdf(const options *o, const pfam_panel_result *res, const pfam_mat6 *A)
+{
+  pfam_mat6 L;
+  const int flu = o->mesh_axes == 2;
+  if (flu)
+    L = *A;
+  else
+    pfam_report_link_frame(A, &L);
+  printf("<!-- parafoil_am %s, pfam-panel: panel method, %s, %zu panels%s,\n", pfam_version(),
+         o->canopy ? "the canopy of Barrows (2002)" : "a mesh", res->panels,
+         o->richardson ? " (Richardson-extrapolated)" : "");
+  printf("     density %.9g. About (%.9g, %.9g, %.9g) in %s\n", o->density,
+         o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0,
+         o->canopy ? "body axes from the confluence point" : "the mesh's coordinates");
+  printf("     (%s): the link origin must be there.\n",
+         flu ? "x forward, y left, z up" : "x forward, y right, z down");
+  printf("     Entries in the link frame: x forward, y left, z up. -->\n");
+  pfam_report_sdf_element(&L);
 }
 
 int main(int argc, char **argv)
@@ -357,7 +441,11 @@ int main(int argc, char **argv)
       fprintf(stderr, PROG ": no parametric comparison: %s\n", pfam_strerror(s));
   }
 
-  if (o.json) {
+  if (o.format == FMT_CSV) {
+    print_csv(&o, &res, o.richardson ? &Rx : &res.A, have_centres, a_pc, a_rc);
+  } else if (o.format == FMT_SDF) {
+    print_sdf(&o, &res, o.richardson ? &Rx : &res.A);
+  } else if (o.format == FMT_JSON) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
     if (o.canopy) { /* the canopy meshed, and the radius of the arc meshed */
       printf("\"canopy\":");

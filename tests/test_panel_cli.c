@@ -4,6 +4,10 @@
  * Also: output that cannot be written (stdout, --write-mesh on a full disk,
  * in a missing folder, onto a directory) gives exit status 1 and leaves no
  * partial file, and edge values of every numeric flag give a clear status.
+ * The csv and sdf formats hold the numbers of the json one, bit for bit (sdf
+ * turned into Gazebo's link frame: T A T^T, T = diag(1, -1, -1, 1, -1, -1),
+ * computed here), and a mesh turned 180 degrees about x and solved again
+ * gives that same element with --mesh-axes flu.
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
@@ -51,6 +55,231 @@ static void matrix_after(const char *s, const char *key, pfam_mat6 *A)
     if (*p == ',')
       ++p;
   }
+}
+
+/* ---- csv and sdf ------------------------------------------------------- */
+
+/* The entry names of SDFormat's <fluid_added_mass> (sdf/1.10/inertial.sdf):
+ * the upper triangle, row by row, in the order x y z p q r. */
+static const char *const sdf_names[21] = {"xx", "xy", "xz", "xp", "xq", "xr", "yy",
+                                          "yz", "yp", "yq", "yr", "zz", "zp", "zq",
+                                          "zr", "pp", "pq", "pr", "qq", "qr", "rr"};
+
+/* The matrix of a document of comments (no "--" inside) and one
+ * <fluid_added_mass> element whose leaves are exactly sdf_names[], in
+ * order, each tag closed by its own name around one number; fails the test
+ * otherwise. */
+static void sdf_matrix(const char *s, pfam_mat6 *L)
+{
+  const char *p = s;
+  int i, j;
+  for (;;) {
+    while (*p == ' ' || *p == '\n')
+      ++p;
+    if (strncmp(p, "<!--", 4) != 0)
+      break;
+    p = strstr(p + 4, "--");
+    assert_non_null(p);
+    assert_true(p[2] == '>');
+    p += 3;
+  }
+  assert_true(strncmp(p, "<fluid_added_mass>\n", 19) == 0);
+  p += 19;
+  for (i = 0; i < 6; ++i)
+    for (j = i; j < 6; ++j) {
+      const char *name = sdf_names[i * 6 - i * (i - 1) / 2 + (j - i)];
+      char open[8], close[8], *end;
+      snprintf(open, sizeof open, "  <%s>", name);
+      snprintf(close, sizeof close, "</%s>\n", name);
+      assert_true(strncmp(p, open, 6) == 0);
+      L->m[i][j] = L->m[j][i] = strtod(p + 6, &end);
+      assert_true(end != p + 6);
+      assert_true(strncmp(end, close, 6) == 0);
+      p = end + 6;
+    }
+  assert_string_equal(p, "</fluid_added_mass>\n");
+}
+
+/* T A T^T, the matrix product, T = diag(1, -1, -1, 1, -1, -1): v, w, q and
+ * r point the other way in the link frame (x forward, y left, z up). */
+static void link_frame(const pfam_mat6 *A, pfam_mat6 *L)
+{
+  pfam_mat6 T, TA, Tt;
+  int i;
+  memset(&T, 0, sizeof T);
+  for (i = 0; i < 6; ++i)
+    T.m[i][i] = (i == 1 || i == 2 || i == 4 || i == 5) ? -1.0 : 1.0;
+  pfamt_mat6_mul(&T, A, &TA);
+  pfamt_mat6_transpose(&T, &Tt);
+  pfamt_mat6_mul(&TA, &Tt, L);
+}
+
+/* The header pfam-panel's csv must have */
+static const char *csv_header(void)
+{
+  static char h[1024];
+  int i, j;
+  snprintf(h, sizeof h, "%s", "source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
+  for (i = 1; i <= 6; ++i)
+    for (j = 1; j <= 6; ++j)
+      snprintf(h + strlen(h), sizeof h - strlen(h), ",A%d%d", i, j);
+  strcat(h, "\n");
+  return h;
+}
+
+/* Checks the data line after the header against the json document js of
+ * the same run: panels, density, ref, the centres (or empty fields) and
+ * the matrix of key. */
+static void csv_check(const char *csv, const char *js, const char *source, int richardson,
+                      const char *key)
+{
+  const char *h = csv_header(), *p;
+  pfam_mat6 A;
+  char lead[64], *end;
+  int i, j;
+  assert_true(strncmp(csv, h, strlen(h)) == 0);
+  p = csv + strlen(h);
+  snprintf(lead, sizeof lead, "%s,%.0f,%d,", source, pfamt_json_number(js, "panels"),
+           richardson);
+  assert_true(strncmp(p, lead, strlen(lead)) == 0);
+  p += strlen(lead);
+  assert_true(strtod(p, &end) == pfamt_json_number(js, "density"));
+  p = end + 1;
+  {
+    const char *r = strstr(js, "\"reference_point\":[");
+    assert_non_null(r);
+    r += strlen("\"reference_point\":[");
+    for (i = 0; i < 3; ++i) {
+      char *e2;
+      const double want = strtod(r, &e2);
+      r = e2 + 1;
+      assert_true(strtod(p, &end) == want);
+      assert_true(*end == ',');
+      p = end + 1;
+    }
+  }
+  if (strstr(js, "\"a_pc\"") != NULL) {
+    assert_true(strtod(p, &end) == pfamt_json_number(js, "a_pc"));
+    p = end + 1;
+    assert_true(strtod(p, &end) == pfamt_json_number(js, "a_rc"));
+    p = end;
+  } else {
+    assert_true(p[0] == ','); /* two empty fields */
+    p += 1;
+  }
+  matrix_after(js, key, &A);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      assert_true(*p == ',');
+      assert_true(strtod(p + 1, &end) == A.m[i][j]);
+      p = end;
+    }
+  assert_string_equal(p, "\n");
+}
+
+/* csv and sdf of the canopy: the json's numbers, the sdf's turned */
+static void test_csv_and_sdf(void **state)
+{
+  const char *const refs[] = {"", "--ref 0.2,-0.3,-1.1 --density 1.225"};
+  size_t n;
+  (void)state;
+  for (n = 0; n < 2; ++n) {
+    char args[256], js[sizeof out];
+    pfam_mat6 A, L, W;
+    int i, j;
+    snprintf(args, sizeof args, "--canopy --panels 240 --symmetry %s --format json", refs[n]);
+    assert_int_equal(run(args), 0);
+    memcpy(js, out, sizeof out);
+    matrix_after(js, "A", &A);
+    snprintf(args, sizeof args, "--canopy --panels 240 --symmetry %s --format csv", refs[n]);
+    assert_int_equal(run(args), 0);
+    csv_check(out, js, "canopy", 0, "A");
+    if (n == 1)
+      assert_null(strstr(js, "\"a_pc\"")); /* so the csv's were empty */
+    snprintf(args, sizeof args, "--canopy --panels 240 --symmetry %s --format sdf", refs[n]);
+    assert_int_equal(run(args), 0);
+    sdf_matrix(out, &L);
+    link_frame(&A, &W);
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j)
+        assert_true(L.m[i][j] == W.m[i][j]);
+    /* the paper's coupling terms change sign: A15 < 0 (the canopy is above
+     * c, Eq. 29) is xq > 0 */
+    if (n == 0)
+      assert_true(A.m[0][4] < 0.0 && L.m[0][4] == -A.m[0][4]);
+  }
+}
+
+/* --ref moves the element rigidly: about d (body axes) it is the element
+ * about c moved in the link frame to (d_x, -d_y, -d_z) */
+static void test_sdf_ref(void **state)
+{
+  const double d_link[3] = {0.2, 0.3, 1.1};
+  pfam_mat6 L0, Ld, M;
+  (void)state;
+  assert_int_equal(run("--canopy --panels 240 --symmetry --format sdf"), 0);
+  sdf_matrix(out, &L0);
+  assert_int_equal(run("--canopy --panels 240 --symmetry --ref 0.2,-0.3,-1.1 --format sdf"), 0);
+  sdf_matrix(out, &Ld);
+  assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
+  assert_mat6(&Ld, &M, 1e-12);
+}
+
+/* The canopy's mesh turned 180 degrees about x (y -> -y, z -> -z, a proper
+ * rotation: the winding stays outward) is the canopy in Gazebo's link
+ * frame. Solved with --mesh-axes flu about the turned reference point, it
+ * gives the element of the original mesh with the default frd, to the
+ * solver's tolerance: the turn the program applies is the geometry's. */
+static void test_mesh_axes(void **state)
+{
+  char args[8192], path[4096], turned[4096], line[512];
+  pfam_mat6 Lf, Lt, A;
+  FILE *in, *to;
+  int i, j;
+  (void)state;
+  snprintf(path, sizeof path, "%s/axes.obj", dir);
+  snprintf(turned, sizeof turned, "%s/axes_flu.obj", dir);
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s\" --format sdf", path);
+  assert_int_equal(run(args), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf", path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "the mesh's coordinates"));
+  sdf_matrix(out, &Lf);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes frd",
+           path);
+  assert_int_equal(run(args), 0);
+  sdf_matrix(out, &Lt);
+  assert_memory_equal(&Lf, &Lt, sizeof Lf);
+  /* --mesh-axes flu on the same mesh: the matrix as it is */
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format json", path);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &A);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu",
+           path);
+  assert_int_equal(run(args), 0);
+  sdf_matrix(out, &Lt);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      assert_true(Lt.m[i][j] == A.m[i][j] + 0.0);
+
+  in = fopen(path, "r");
+  to = fopen(turned, "w");
+  assert_non_null(in);
+  assert_non_null(to);
+  while (fgets(line, sizeof line, in) != NULL) {
+    double x, y, z;
+    if (sscanf(line, "v %lf %lf %lf", &x, &y, &z) == 3)
+      fprintf(to, "v %.17g %.17g %.17g\n", x, -y, -z);
+    else
+      fputs(line, to);
+  }
+  fclose(in);
+  assert_int_equal(fclose(to), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0.2,0.5 --format sdf --mesh-axes flu",
+           turned);
+  assert_int_equal(run(args), 0);
+  sdf_matrix(out, &Lt);
+  assert_mat6(&Lt, &Lf, 1e-8);
 }
 
 static void test_canopy_json(void **state)
@@ -243,6 +472,13 @@ static void test_richardson(void **state)
   assert_true(pfamt_json_number(out, "panels_coarse") < pfamt_json_number(out, "panels"));
   /* the extrapolation goes beyond the fine result, away from the coarse */
   assert_true((A.m[0][0] - F.m[0][0]) * (F.m[0][0] - C.m[0][0]) > 0.0);
+  /* the csv's matrix is the extrapolated one, and says so */
+  {
+    char js[sizeof out];
+    memcpy(js, out, sizeof out);
+    assert_int_equal(run("--canopy --panels 480 --symmetry --richardson --format csv"), 0);
+    csv_check(out, js, "canopy", 1, "A");
+  }
 }
 
 static void test_bad_meshes(void **state)
@@ -290,7 +526,12 @@ static void test_usage_and_values(void **state)
                          "--mesh x.obj --richardson",
                          "--canopy --coarse y.obj",
                          "--canopy --panels 200 --richardson",
-                         "--canopy --ref 0x10,0,0"};
+                         "--canopy --ref 0x10,0,0",
+                         "--canopy --format SDF",
+                         "--canopy --format sdf --mesh-axes flu",
+                         "--mesh x.obj --format sdf --mesh-axes up",
+                         "--mesh x.obj --format csv --mesh-axes frd",
+                         "--mesh x.obj --mesh-axes flu"};
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
@@ -374,7 +615,8 @@ static int sh(const char *script)
 static void test_stdout_errors(void **state)
 {
   const char *args[] = {"--canopy --panels 100", "--canopy --panels 100 --format json",
-                        "--help"};
+                        "--canopy --panels 100 --format csv",
+                        "--canopy --panels 100 --format sdf", "--help"};
   char script[8192], msg[256];
   size_t i;
   (void)state;
@@ -546,6 +788,9 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_mesh_sources),
       cmocka_unit_test(test_richardson_refusals),
       cmocka_unit_test(test_coarse_somewhere),
+      cmocka_unit_test(test_csv_and_sdf),
+      cmocka_unit_test(test_sdf_ref),
+      cmocka_unit_test(test_mesh_axes),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");
