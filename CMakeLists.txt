@@ -88,7 +88,8 @@ set(PFAM_SOURCES
   src/rigid.c
   src/dynamics.c
   src/lissaman_brown.c
-  src/ellipsoid.c)
+  src/ellipsoid.c
+  src/air.c)
 set(PFAM_PANEL_SOURCES
   src/panel/why.c
   src/panel/memory.c

@@ -21,7 +21,7 @@ endif()
 target_compile_definitions(pfam_testsupport PRIVATE _POSIX_C_SOURCE=200809L)
 
 set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_brown rigid
-    dynamics ellipsoid)
+    dynamics ellipsoid air)
 foreach(topic IN LISTS PFAM_UNIT_TESTS)
   add_executable(test_${topic} test_${topic}.c)
   target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)

@@ -157,6 +157,27 @@ static void exercise(void)
     assert_status(pfam_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
     assert_status(pfam_carlson_rd(-1.0, 2.0, 1.0, &r), PFAM_EDOM);
   }
+  {
+    /* the enclosed air: arched, flat, nearly flat, each refusal, and an
+     * overflow (the sin, tan and frexp of its paths) */
+    pfam_canopy x;
+    const double far[3] = {1e160, 0.0, 0.0};
+    assert_status(pfam_enclosed_air_matrix(&c, 1.225, o, &A), PFAM_OK);
+    assert_status(pfam_enclosed_air_matrix(&bad, 1.225, o, &A), PFAM_ENONFINITE);
+    assert_status(pfam_enclosed_air_matrix(&c, -1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_enclosed_air_matrix(NULL, 1.0, o, &A), PFAM_EINVAL);
+    assert_status(pfam_enclosed_air_matrix(&c, 1.0, far, &A), PFAM_EDOM);
+    x = pfam_canopy_make(3.0, 1.0, 0.15, 0.5, 0.0);
+    assert_status(pfam_enclosed_air_matrix(&x, 1.0, o, &A), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 1e-3, &x), PFAM_OK);
+    assert_status(pfam_enclosed_air_matrix(&x, 1.0, o, &A), PFAM_OK);
+    x = pfam_canopy_make(1.0, 1.0, 0.96, 1.0, 1e-310); /* R_m overflows */
+    assert_status(pfam_enclosed_air_matrix(&x, 1.0, o, &A), PFAM_EDOM);
+    x = pfam_canopy_make(0.29, 1.0, 0.15, 0.07, 1.5707963267948966); /* R_m < t/2 */
+    assert_status(pfam_enclosed_air_matrix(&x, 1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(3e103, 1e103, 0.15e103, 0.611, &x), PFAM_OK);
+    assert_status(pfam_enclosed_air_matrix(&x, 1.0, o, &A), PFAM_EDOM);
+  }
   assert_non_null(pfam_strerror(PFAM_EDOM));
   assert_non_null(pfam_version());
 }

@@ -23,5 +23,6 @@
 #include "matrix.h"
 #include "dynamics.h"
 #include "ellipsoid.h"
+#include "air.h"
 
 #endif /* PARAFOIL_AM_H */
