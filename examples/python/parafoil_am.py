@@ -9,9 +9,14 @@ The library is looked for in this order:
   2. the build tree: ../../build*/ (libparafoil_am.so, and python/ below it);
   3. the system loader (ctypes.util.find_library("parafoil_am")).
 
-Every function raises PfamError, with .status (the integer code) and the text
-of pfam_strerror, when the library returns a status other than PFAM_OK. It
-never returns the untouched output of a failed call.
+Every function raises PfamError when the library returns a status other than
+PFAM_OK, with .status (the integer code), .name ("PFAM_EDOM"), .message (the
+text of pfam_strerror) and .field: for a canopy the library refuses, the
+member at fault as pfam_canopy_check names it ("span", "chord", ...; "span"
+also for a span that does not fit its arc), else None. The message says
+which, e.g. "pfam_arched_terms: PFAM_EDOM: span: b = 9 does not fit
+2 R sin(Theta) + t = 3.018 within 5% (finite input outside the model's
+domain)". It never returns the untouched output of a failed call.
 
 Conventions (docs/conventions.md): body axes x forward, y right, z down;
 state order [v; omega]; terms per unit air density; heights a_pc, a_rc above
@@ -21,6 +26,7 @@ the confluence point.
 import ctypes
 import ctypes.util
 import glob
+import math
 import os
 from dataclasses import dataclass
 from typing import NamedTuple, Sequence, Tuple
@@ -38,6 +44,10 @@ __all__ = [
 ]
 
 PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM, PFAM_ENOTSPD = 0, -1, -2, -3, -4
+_STATUS_NAMES = {0: "PFAM_OK", -1: "PFAM_EINVAL", -2: "PFAM_ENONFINITE", -3: "PFAM_EDOM",
+                 -4: "PFAM_ENOTSPD", -5: "PFAM_ENOMEM", -6: "PFAM_EMESH", -7: "PFAM_EIO",
+                 -8: "PFAM_ECONVERGE"}
+_SPAN_RTOL = 0.05  # PFAM_SPAN_RTOL, canopy.h
 _OMIT_MUNK = 0x1
 _HSTAR = {"quarter-theta": 0, "arc": 1}
 
@@ -117,6 +127,7 @@ _lib.pfam_strerror.argtypes = [ctypes.c_int]
 _lib.pfam_strerror.restype = ctypes.c_char_p
 _lib.pfam_version.argtypes = []
 _lib.pfam_version.restype = ctypes.c_char_p
+_canopy_check = _proto("pfam_canopy_check", _P(_Canopy), _P(ctypes.c_char_p))
 _flat = _proto("pfam_flat_terms", _P(_Canopy), _P(_Terms))
 _arched = _proto("pfam_arched_terms", _P(_Canopy), _P(_Terms))
 _lb = _proto("pfam_lissaman_brown_terms", _P(_Canopy), _P(_Terms))
@@ -134,17 +145,72 @@ _ellipsoid = _proto("pfam_ellipsoid_matrix", _V3, _D, _P(_Mat6))
 # ---- errors and conversions ------------------------------------------------------
 
 class PfamError(Exception):
-    """A library call returned a status other than PFAM_OK."""
+    """A library call returned a status other than PFAM_OK.
 
-    def __init__(self, status: int, function: str):
+    .status: the pfam_status code; .name: its name ("PFAM_EDOM"); .message:
+    pfam_strerror's text; .function: the C function; .field: the canopy
+    member at fault ("span", "chord", "thickness", "arc_radius",
+    "arc_half_angle", "k_A", "k_B", "hstar"), or None when the failure is not
+    a refused canopy; .detail: what is wrong with it, or None.
+    """
+
+    def __init__(self, status: int, function: str, field=None, detail=None):
         self.status = status
+        self.name = _STATUS_NAMES.get(status, f"status {status}")
         self.message = _lib.pfam_strerror(status).decode()
-        super().__init__(f"{function}: {self.message} (status {status})")
+        self.function = function
+        self.field = field
+        self.detail = detail
+        if field is None:
+            text = f"{function}: {self.name}: {self.message}"
+        else:
+            text = f"{function}: {self.name}: {field}: {detail or field} ({self.message})"
+        super().__init__(text)
 
 
 def _check(status, name):
     if status != PFAM_OK:
         raise PfamError(status, name)
+
+
+def _num(v):
+    """A number as it round-trips, without a trailing .0: 9, 0.15, nan."""
+    text = repr(float(v))
+    return text[:-2] if text.endswith(".0") else text
+
+
+def _what_is_wrong(field, c):
+    """The reason a canopy member is refused, in the terms of canopy.h."""
+    value = getattr(c, field)
+    if field == "hstar":
+        return f"hstar = {value} is not one of {', '.join(repr(k) for k in _HSTAR)}"
+    if not math.isfinite(value):
+        return f"{field} = {_num(value)}"
+    if field == "span" and value > 0.0:  # the span rule, b = 2 R sin(Theta) + t
+        arc = 2.0 * c.arc_radius * math.sin(c.arc_half_angle) + c.thickness
+        fit = f" = {arc:.4g}" if math.isfinite(arc) else ""
+        return f"b = {_num(value)} does not fit 2 R sin(Theta) + t{fit} within {_SPAN_RTOL:.0%}"
+    if field == "thickness" and value > c.chord > 0.0:
+        return f"thickness = {_num(value)} is more than the chord, {_num(c.chord)}"
+    if field == "arc_half_angle":
+        return f"arc_half_angle = {_num(value)} is not in [0, pi/2]"
+    if field == "arc_radius":
+        return f"arc_radius = {_num(value)} is not " + (">= 0 for a flat wing"
+                                                       if c.arc_half_angle == 0.0 else "> 0")
+    return f"{field} = {_num(value)} is not > 0"
+
+
+def _check_canopy_call(status, name, c):
+    """Raises for a failed call on the canopy c (a _Canopy), naming the member
+    at fault when pfam_canopy_check refuses it with the same status."""
+    if status == PFAM_OK:
+        return
+    field = ctypes.c_char_p()
+    if _canopy_check(ctypes.byref(c), ctypes.byref(field)) == status and field.value:
+        name_of = field.value.decode()
+        if name_of in dict(_Canopy._fields_):
+            raise PfamError(status, name, name_of, _what_is_wrong(name_of, c))
+    raise PfamError(status, name)
 
 
 def _is_np(x):
@@ -198,7 +264,9 @@ class Canopy:
 
     def _c(self):
         if self.hstar not in _HSTAR:
-            raise PfamError(PFAM_EINVAL, "Canopy.hstar")
+            raise PfamError(PFAM_EINVAL, "Canopy", "hstar",
+                            f"hstar = {self.hstar!r} is not one of "
+                            f"{', '.join(repr(k) for k in _HSTAR)}")
         return _Canopy(float(self.span), float(self.chord), float(self.thickness),
                        float(self.arc_radius), float(self.arc_half_angle), float(self.k_A),
                        float(self.k_B), _HSTAR[self.hstar])
@@ -216,8 +284,8 @@ class Terms(NamedTuple):
 
 
 def _terms(fn, name, canopy):
-    out = _Terms()
-    _check(fn(ctypes.byref(canopy._c()), ctypes.byref(out)), name)
+    c, out = canopy._c(), _Terms()
+    _check_canopy_call(fn(ctypes.byref(c), ctypes.byref(out)), name, c)
     return Terms(tuple(out.m), tuple(out.I), out.a_pc, out.a_rc)
 
 

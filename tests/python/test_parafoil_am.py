@@ -3,7 +3,8 @@
 The reference numbers come from the C library itself: the program named by
 PFAM_REFERENCE prints, for the same fixed inputs, the outputs of every
 function, and the wrapper must give exactly the same doubles. Bad input must
-raise PfamError with the library's status and text.
+raise PfamError with the library's status and text and, for a canopy, the
+member at fault as include/parafoil_am/canopy.h names it.
 """
 
 import json
@@ -78,21 +79,93 @@ class SameNumbersAsC(unittest.TestCase):
 
 
 class Errors(unittest.TestCase):
-    def assertStatus(self, status, fn, *args, **kw):
+    def assertStatus(self, status, fn, *args, field=None, **kw):
+        """fn(*args) raises PfamError with this status, the library's text, and
+        this field (None: not a canopy member); returns the exception."""
         with self.assertRaises(pfam.PfamError) as cm:
             fn(*args, **kw)
-        self.assertEqual(cm.exception.status, status)
-        self.assertIn(cm.exception.message, str(cm.exception))
+        e = cm.exception
+        self.assertEqual(e.status, status)
+        self.assertIn(e.message, str(e))
+        self.assertEqual(e.field, field)
+        name = {pfam.PFAM_EINVAL: "PFAM_EINVAL", pfam.PFAM_ENONFINITE: "PFAM_ENONFINITE",
+                pfam.PFAM_EDOM: "PFAM_EDOM", pfam.PFAM_ENOTSPD: "PFAM_ENOTSPD"}[status]
+        self.assertEqual(e.name, name)
+        if field is None:
+            self.assertIn(f": {name}: {e.message}", str(e))
+        else:  # the CLI's order: the status, then the field, then why
+            self.assertIn(f": {name}: {field}: ", str(e))
+        return e
 
     def test_bad_canopy(self):
-        self.assertStatus(pfam.PFAM_EDOM, pfam.arched_terms, pfam.Canopy(-3, 1, 0.15, 2.5, 0.6))
-        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.flat_terms,
-                          pfam.Canopy(3, math.nan, 0.15, 2.5, 0.6))
-        self.assertStatus(pfam.PFAM_EINVAL, pfam.arched_terms,
-                          pfam.Canopy(3, 1, 0.15, 2.5, 0.6, hstar="exact"))
+        e = self.assertStatus(pfam.PFAM_EDOM, pfam.arched_terms,
+                              pfam.Canopy(-3, 1, 0.15, 2.5, 0.6), field="span")
+        self.assertIn("span: span = -3 is not > 0", str(e))
+        e = self.assertStatus(pfam.PFAM_ENONFINITE, pfam.flat_terms,
+                              pfam.Canopy(3, math.nan, 0.15, 2.5, 0.6), field="chord")
+        self.assertIn("chord: chord = nan", str(e))
+        e = self.assertStatus(pfam.PFAM_EINVAL, pfam.arched_terms,
+                              pfam.Canopy(3, 1, 0.15, 2.5, 0.6, hstar="exact"), field="hstar")
+        self.assertIn("'exact'", str(e))
+
+    def test_span_that_does_not_fit_its_arc(self):
+        # canopy.h: an arched wing needs |b - (2 R sin(Theta) + t)| <= 5% of b;
+        # the paper's R = 2.5, Theta = 0.611 and t = 0.15 give 3.018
+        arc = 2.0 * 2.5 * math.sin(0.611) + 0.15
+        self.assertEqual(f"{arc:.4g}", "3.018")
+        for fn in (pfam.arched_terms, pfam.flat_terms, pfam.lissaman_brown_terms):
+            e = self.assertStatus(pfam.PFAM_EDOM, fn, pfam.Canopy(9, 1, 0.15, 2.5, 0.611),
+                                  field="span")
+            self.assertIn(f"PFAM_EDOM: span: b = 9 does not fit 2 R sin(Theta) + t = 3.018 "
+                          f"within 5% ({e.message})", str(e))
+        # the edges of the 5%, from both sides
+        pfam.arched_terms(pfam.Canopy(arc / 1.05 * (1 + 1e-9), 1, 0.15, 2.5, 0.611))
+        pfam.arched_terms(pfam.Canopy(arc / 0.95 * (1 - 1e-9), 1, 0.15, 2.5, 0.611))
+        self.assertStatus(pfam.PFAM_EDOM, pfam.arched_terms,
+                          pfam.Canopy(arc / 1.05 * (1 - 1e-9), 1, 0.15, 2.5, 0.611), field="span")
+        self.assertStatus(pfam.PFAM_EDOM, pfam.arched_terms,
+                          pfam.Canopy(arc / 0.95 * (1 + 1e-9), 1, 0.15, 2.5, 0.611), field="span")
+        # a flat wing has no arc to fit: any R
+        pfam.flat_terms(pfam.Canopy(9, 1, 0.15, 2.5, 0.0))
+
+    def test_every_canopy_field(self):
+        # canopy.h's domain, member by member; the first bad one is named, after
+        # the status precedence (EINVAL, then ENONFINITE, then EDOM)
+        good = dict(span=3.0, chord=1.0, thickness=0.15, arc_radius=2.5, arc_half_angle=0.611)
+        cases = [
+            (dict(span=0.0), pfam.PFAM_EDOM, "span", "span = 0 is not > 0"),
+            (dict(span=math.inf), pfam.PFAM_ENONFINITE, "span", "span = inf"),
+            (dict(chord=-1.0), pfam.PFAM_EDOM, "chord", "chord = -1 is not > 0"),
+            (dict(thickness=0.0), pfam.PFAM_EDOM, "thickness", "thickness = 0 is not > 0"),
+            (dict(thickness=1.5), pfam.PFAM_EDOM, "thickness",
+             "thickness = 1.5 is more than the chord, 1"),
+            (dict(arc_radius=0.0), pfam.PFAM_EDOM, "arc_radius", "arc_radius = 0 is not > 0"),
+            (dict(arc_radius=-1.0, arc_half_angle=0.0), pfam.PFAM_EDOM, "arc_radius",
+             "arc_radius = -1 is not >= 0 for a flat wing"),
+            (dict(arc_radius=math.nan), pfam.PFAM_ENONFINITE, "arc_radius", "arc_radius = nan"),
+            (dict(arc_half_angle=-0.1), pfam.PFAM_EDOM, "arc_half_angle",
+             "arc_half_angle = -0.1 is not in [0, pi/2]"),
+            (dict(arc_half_angle=1.6), pfam.PFAM_EDOM, "arc_half_angle",
+             "arc_half_angle = 1.6 is not in [0, pi/2]"),
+            (dict(k_A=0.0), pfam.PFAM_EDOM, "k_A", "k_A = 0 is not > 0"),
+            (dict(k_B=-2.0), pfam.PFAM_EDOM, "k_B", "k_B = -2 is not > 0"),
+            (dict(k_B=-math.inf), pfam.PFAM_ENONFINITE, "k_B", "k_B = -inf"),
+            # a NaN comes before a value out of range, whatever the members' order
+            (dict(span=-3.0, k_A=math.nan), pfam.PFAM_ENONFINITE, "k_A", "k_A = nan"),
+        ]
+        for change, status, field, why in cases:
+            with self.subTest(change=change):
+                e = self.assertStatus(status, pfam.arched_terms,
+                                      pfam.Canopy(**{**good, **change}), field=field)
+                self.assertEqual(e.detail, why)
+                self.assertIn(f"{field}: {why} ({e.message})", str(e))
+                self.assertEqual(e.function, "pfam_arched_terms")
 
     def test_bad_values(self):
+        # not a canopy: no field, and the message is the library's
         t = pfam.arched_terms(CANOPY)
+        e = self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, -1.0, ZERO)
+        self.assertEqual(str(e), f"pfam_matrix: PFAM_EDOM: {e.message}")
         self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, 0.0, ZERO)
         self.assertStatus(pfam.PFAM_ENONFINITE, pfam.matrix, t, 1.0, (0, math.inf, 0))
         A = pfam.matrix(t, 1.0, ZERO)
