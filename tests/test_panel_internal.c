@@ -414,13 +414,17 @@ static void quadrature(const double *a, const double *b, const double *c, const 
 
 /* The exact integrals against quadrature, at points around a triangle: above
  * and beside it, in its plane, and on the extensions of its edges' lines
- * 1e-6 off them, where the logarithm needs its cancellation-free forms. */
+ * 1e-6 and 1e-9 off them, beyond either end, where the logarithm needs its
+ * cancellation-free forms. */
 static void test_influence_quadrature(void **state)
 {
   static const char txt[] = "v 0 0 0\nv 1 0 0\nv 0.3 0.8 0\nv 0 0 -1\nf 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n";
   static const double pts[][3] = {{0.4, 0.3, 0.5},   {2.0, -1.0, 0.3}, {-1.5, 0.2, 0.0},
                                   {3.0, 1e-6, 0.0},  {-2.0, -1e-6, 0.0}, {3.0, 1e-6, 1e-7},
-                                  {-0.6, -1.6, 1e-6}, {0.3, 3.0, -0.2}};
+                                  {-0.6, -1.6, 1e-6}, {0.3, 3.0, -0.2},
+                                  /* before an edge's start, 1e-9 off its line: R- - l-
+                                   * would be 0 there, so R- + l- is used */
+                                  {-0.9, 1e-9, 0.0}, {-0.5, -1e-9, 1e-10}};
   pfam_mesh m;
   pfami_panel p;
   size_t k;
