@@ -28,6 +28,16 @@ enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
 
 enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB };
 
+/* The air enclosed by the canopy (pfam_enclosed_air_matrix): real mass,
+ * shown beside the apparent mass at the same density. */
+typedef struct air {
+  double volume, mass; /* length^3, mass */
+  double G[3];         /* the centroid from the confluence point, body axes */
+  pfam_mat3 J;         /* the inertia about G, body axes */
+  pfam_mat6 A;         /* the 6x6 about O */
+  pfam_status status;  /* PFAM_OK, or why there is none (the rest unset) */
+} air;
+
 typedef struct options {
   pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
   pfam_canopy canopy;
@@ -57,14 +67,23 @@ static void usage(FILE *f)
           "  --density RHO       air density                  [1]\n"
           "output:\n"
           "  --format text|json|csv|sdf                       [text]\n"
-          "                      text: a report; json: one object, every input\n"
-          "                      and result, the model as --model names it;\n"
+          "                      text: a report, and the air the canopy encloses\n"
+          "                      (real mass, at --density: its volume, mass,\n"
+          "                      centroid, inertia and 6x6 about O; left out,\n"
+          "                      with a note on stderr, for an arc too tight for\n"
+          "                      the body to have a volume of its own);\n"
+          "                      json: one object, every input and result, the\n"
+          "                      model as --model names it;\n"
           "                      csv: a header line and one data line, the\n"
           "                      columns model, span, chord, thickness,\n"
           "                      arc_radius, arc_half_angle, k_A, k_B, hstar,\n"
           "                      density, ref_x, ref_y, ref_z, m11, m22, m33,\n"
           "                      I11, I22, I33 (per unit density), a_pc, a_rc,\n"
-          "                      then A11, A12, ..., A66 (row by row, 1-based);\n"
+          "                      A11, A12, ..., A66 (row by row, 1-based), then\n"
+          "                      the enclosed air's air_volume, air_mass, air_x,\n"
+          "                      air_y, air_z (its centroid) and air_Jxx, air_Jyy,\n"
+          "                      air_Jzz, air_Jxy, air_Jxz, air_Jyz (its inertia\n"
+          "                      tensor about the centroid);\n"
           "                      sdf: SDFormat's <fluid_added_mass> (1.10 and\n"
           "                      later) for a Gazebo link whose origin is O,\n"
           "                      in the link frame x forward, y left, z up\n"
@@ -178,8 +197,9 @@ static const char *model_title(enum model m)
                            : "Barrows (2002) arched-wing model";
 }
 
-static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A)
+static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A, const air *e)
 {
+  int i, j;
   const pfam_canopy *c = &o->canopy;
   printf("{\"model\":\"%s\",", model_key(o->model));
   printf("\"canopy\":");
@@ -191,21 +211,41 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":", o->density,
          o->ref[0], o->ref[1], o->ref[2]);
   pfam_report_matrix_json(A);
-  printf("}\n");
+  if (e->status != PFAM_OK) { /* left out; stderr says why */
+    printf("}\n");
+    return;
+  }
+  printf(",\"enclosed_air\":{\"volume\":%.17g,\"mass\":%.17g,\"centroid\":[%.17g,%.17g,%.17g],"
+         "\"J_centroid\":[",
+         e->volume, e->mass, e->G[0], e->G[1], e->G[2]);
+  for (i = 0; i < 3; ++i) {
+    printf("%s[", i ? "," : "");
+    for (j = 0; j < 3; ++j)
+      printf("%s%.17g", j ? "," : "", e->J.m[i][j]);
+    printf("]");
+  }
+  printf("],\"A\":");
+  pfam_report_matrix_json(&e->A);
+  printf("}}\n");
 }
 
 /* One header line and one data line (the columns are listed in --help). */
-static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A)
+static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A, const air *e)
 {
   const pfam_canopy *c = &o->canopy;
   const double v[] = {c->span,  c->chord, c->thickness, c->arc_radius, c->arc_half_angle,
                       c->k_A,   c->k_B};
   const double w[] = {o->density, o->ref[0], o->ref[1], o->ref[2], t->m[0], t->m[1],
                       t->m[2],    t->I[0],   t->I[1],   t->I[2],   t->a_pc, t->a_rc};
+  const double x[] = {e->volume,    e->mass,      e->G[0],      e->G[1],
+                      e->G[2],      e->J.m[0][0], e->J.m[1][1], e->J.m[2][2],
+                      e->J.m[0][1], e->J.m[0][2], e->J.m[1][2]};
   size_t i;
   printf("model,span,chord,thickness,arc_radius,arc_half_angle,k_A,k_B,hstar,density,ref_x,"
          "ref_y,ref_z,m11,m22,m33,I11,I22,I33,a_pc,a_rc");
   pfam_report_matrix_csv_header();
+  printf(",air_volume,air_mass,air_x,air_y,air_z,air_Jxx,air_Jyy,air_Jzz,air_Jxy,air_Jxz,"
+         "air_Jyz");
   printf("\n%s", model_key(o->model));
   for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
     printf(",");
@@ -217,12 +257,17 @@ static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A)
     pfam_report_number(w[i]);
   }
   pfam_report_matrix_csv(A);
+  for (i = 0; i < sizeof x / sizeof x[0]; ++i) {
+    printf(",");
+    if (e->status == PFAM_OK) /* empty fields when there is none */
+      pfam_report_number(x[i]);
+  }
   printf("\n");
 }
 
 /* SDFormat's <fluid_added_mass>, after a comment that says what it is (no
  * "--" inside it, which XML forbids in a comment). */
-static void print_sdf(const options *o, const pfam_mat6 *A)
+static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
 {
   pfam_mat6 L;
   pfam_report_link_frame(A, &L);
@@ -231,11 +276,24 @@ static void print_sdf(const options *o, const pfam_mat6 *A)
   printf("     About O = (%.9g, %.9g, %.9g) from the confluence point in body\n",
          o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0);
   printf("     axes (x forward, y right, z down): the link origin must be there.\n");
-  printf("     Entries in the link frame: x forward, y left, z up. -->\n");
+  printf("     Entries in the link frame: x forward, y left, z up.\n");
+  /* the air's centroid from the link origin, turned into the link frame */
+  if (e->status != PFAM_OK) {
+    printf("     No enclosed air for this canopy: %s. -->\n", pfam_strerror(e->status));
+    pfam_report_sdf_element(&L);
+    return;
+  }
+  printf("     The enclosed air is real mass, for <mass> and <inertia>, not here:\n");
+  printf("     mass %.9g, volume %.9g, centroid (%.9g, %.9g, %.9g)\n", e->mass, e->volume,
+         e->G[0] - o->ref[0] + 0.0, -(e->G[1] - o->ref[1]) + 0.0, -(e->G[2] - o->ref[2]) + 0.0);
+  printf("     from the link origin in the link frame; inertia about the centroid\n");
+  printf("     ixx %.9g, iyy %.9g, izz %.9g,\n", e->J.m[0][0], e->J.m[1][1], e->J.m[2][2]);
+  printf("     ixy %.9g, ixz %.9g, iyz %.9g. -->\n", -e->J.m[0][1] + 0.0, -e->J.m[0][2] + 0.0,
+         e->J.m[1][2] + 0.0);
   pfam_report_sdf_element(&L);
 }
 
-static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A)
+static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A, const air *e)
 {
   const pfam_canopy *c = &o->canopy;
   printf("parafoil_am %s: %s (--model %s)\n\n", pfam_version(), model_title(o->model),
@@ -251,6 +309,50 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
          o->ref[0], o->ref[1], o->ref[2]);
   printf("density %g; state order [u v w p q r]\n\n", o->density);
   pfam_report_matrix_text(A);
+  if (e->status != PFAM_OK) {
+    printf("\nenclosed air: none for this canopy (%s)\n", pfam_strerror(e->status));
+    return;
+  }
+  printf("\nenclosed air (real mass: add it to the solid mass's matrix, not to A_o)\n");
+  printf("  volume %-12.6g mass %-12.6g at density %g\n", e->volume, e->mass, o->density);
+  printf("  centroid (%g, %g, %g) from the confluence point\n", e->G[0], e->G[1], e->G[2]);
+  printf("  inertia about the centroid: Jxx %-12.6g Jyy %-12.6g Jzz %.6g\n", e->J.m[0][0],
+         e->J.m[1][1], e->J.m[2][2]);
+  printf("                              Jxy %-12.6g Jxz %-12.6g Jyz %.6g\n", e->J.m[0][1],
+         e->J.m[0][2], e->J.m[1][2]);
+  printf("\nA_air about O (pfam_enclosed_air_matrix)\n\n");
+  pfam_report_matrix_text(&e->A);
+}
+
+/* The enclosed air at the density of the apparent mass. The geometry comes
+ * from the air of unit density, so that no density underflows it: the
+ * matrix about c gives the volume and the centroid (A_c = [V I, -V G^x;
+ * V G^x, J_c], air.h), the one about the centroid the inertia per unit
+ * density; the mass and inertia are those times the density, and the 6x6
+ * about O is taken at the density itself. Returns the status of the first
+ * call that fails. */
+static pfam_status enclosed_air(const options *o, air *e)
+{
+  static const double c[3] = {0.0, 0.0, 0.0};
+  pfam_mat6 Ac, AG;
+  pfam_status s = pfam_enclosed_air_matrix(&o->canopy, 1.0, c, &Ac);
+  int i, j;
+  if (s != PFAM_OK)
+    return s;
+  e->volume = Ac.m[0][0];
+  e->mass = o->density * e->volume;
+  e->G[0] = Ac.m[1][5] / e->volume + 0.0;
+  e->G[1] = -Ac.m[0][5] / e->volume + 0.0;
+  e->G[2] = Ac.m[0][4] / e->volume + 0.0;
+  if (!isfinite(e->mass))
+    return PFAM_EDOM;
+  if ((s = pfam_enclosed_air_matrix(&o->canopy, 1.0, e->G, &AG)) != PFAM_OK ||
+      (s = pfam_enclosed_air_matrix(&o->canopy, o->density, o->ref, &e->A)) != PFAM_OK)
+    return s;
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      e->J.m[i][j] = o->density * AG.m[3 + i][3 + j] + 0.0;
+  return PFAM_OK;
 }
 
 static int rejected(const char *what, pfam_status s)
@@ -264,6 +366,7 @@ int main(int argc, char **argv)
   options o;
   pfam_terms t;
   pfam_mat6 A;
+  air e;
   pfam_status s;
   const char *field = "canopy";
   int rc;
@@ -300,14 +403,32 @@ int main(int argc, char **argv)
   s = pfam_matrix(&t, o.density, o.ref, &A);
   if (s != PFAM_OK)
     return rejected("canopy, reference point and density (the matrix is out of range)", s);
+  /* a canopy the apparent-mass model takes but whose body has no volume of
+   * its own: the matrix is printed without the air, and stderr says why */
+  e.status = enclosed_air(&o, &e);
+  if (e.status != PFAM_OK) {
+    const pfam_canopy *c = &o.canopy;
+    const double Rm = c->arc_half_angle > 0.0
+                          ? (0.5 * c->span - 0.5 * c->thickness) / sin(c->arc_half_angle)
+                          : c->arc_radius;
+    if (c->arc_half_angle > 0.0 && Rm < 0.5 * c->thickness)
+      fprintf(stderr,
+              PROG ": no enclosed air: the arc's radius (b - t)/(2 sin Theta) = %g is below "
+                   "t/2 = %g, so the sections cross the axis through the confluence point "
+                   "and the body has no volume of its own\n",
+              Rm, 0.5 * c->thickness);
+    else
+      fprintf(stderr, PROG ": no enclosed air: %s (the result is out of range)\n",
+              pfam_strerror(e.status));
+  }
 
   if (o.format == FMT_JSON)
-    print_json(&o, &t, &A);
+    print_json(&o, &t, &A, &e);
   else if (o.format == FMT_CSV)
-    print_csv(&o, &t, &A);
+    print_csv(&o, &t, &A, &e);
   else if (o.format == FMT_SDF)
-    print_sdf(&o, &A);
+    print_sdf(&o, &A, &e);
   else
-    print_text(&o, &t, &A);
+    print_text(&o, &t, &A, &e);
   return pfam_output_exit(PROG, 0);
 }

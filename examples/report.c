@@ -17,7 +17,7 @@ void pfam_report_matrix_text(const pfam_mat6 *A)
   for (i = 0; i < 6; ++i) {
     printf("  %-3s ", axis[i]);
     for (j = 0; j < 6; ++j)
-      printf(" %12.6g", A->m[i][j]);
+      printf(" %12.6g", A->m[i][j] + 0.0); /* no "-0" */
     printf("\n");
   }
 }
@@ -29,7 +29,7 @@ void pfam_report_matrix_json(const pfam_mat6 *A)
   for (i = 0; i < 6; ++i) {
     printf("%s[", i ? "," : "");
     for (j = 0; j < 6; ++j)
-      printf("%s%.17g", j ? "," : "", A->m[i][j]);
+      printf("%s%.17g", j ? "," : "", A->m[i][j] + 0.0);
     printf("]");
   }
   printf("]");

@@ -7,7 +7,8 @@
 
 #include <parafoil_am/parafoil_am.h>
 
-/* An aligned table, rows and columns labelled u v w p q r (%12.6g). */
+/* An aligned table, rows and columns labelled u v w p q r (%12.6g); a
+ * negative zero shows as 0, here and in the JSON. */
 void pfam_report_matrix_text(const pfam_mat6 *A);
 /* A JSON array of 6 rows of 6 numbers at 17 significant digits, no newline. */
 void pfam_report_matrix_json(const pfam_mat6 *A);

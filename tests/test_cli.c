@@ -315,8 +315,10 @@ static void test_csv(void **state)
   pfam_terms t;
   pfam_mat6 A;
   char header[2048], *p, *nl;
-  const char *names[21 + 36];
-  double want[21 + 36];
+  const char *names[21 + 36 + 11];
+  double want[21 + 36 + 11];
+  pfam_mat6 Ac, AG;
+  double G[3];
   int i, j, k = 0;
   (void)state;
   assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c), PFAM_OK);
@@ -333,7 +335,8 @@ static void test_csv(void **state)
   for (i = 1; i <= 6; ++i)
     for (j = 1; j <= 6; ++j)
       snprintf(header + strlen(header), sizeof header - strlen(header), ",A%d%d", i, j);
-  strcat(header, "\n");
+  strcat(header, ",air_volume,air_mass,air_x,air_y,air_z,air_Jxx,air_Jyy,air_Jzz,air_Jxy,"
+                 "air_Jxz,air_Jyz\n");
   assert_true(strncmp(out, header, strlen(header)) == 0);
   p = out + strlen(header);
   nl = strchr(p, '\n');
@@ -366,6 +369,23 @@ static void test_csv(void **state)
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
       names[k] = "A", want[k++] = A.m[i][j];
+  /* the enclosed air, as --help defines its columns: the air of unit
+   * density about c gives the volume and the centroid, about the centroid
+   * the inertia per unit density; mass and inertia are those times rho */
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, (const double[3]){0, 0, 0}, &Ac), PFAM_OK);
+  G[0] = Ac.m[1][5] / Ac.m[0][0] + 0.0;
+  G[1] = -Ac.m[0][5] / Ac.m[0][0] + 0.0;
+  G[2] = Ac.m[0][4] / Ac.m[0][0];
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, G, &AG), PFAM_OK);
+  names[k] = "air_volume", want[k++] = Ac.m[0][0];
+  names[k] = "air_mass", want[k++] = 1.225 * Ac.m[0][0];
+  for (i = 0; i < 3; ++i)
+    names[k] = "air_G", want[k++] = G[i];
+  for (i = 0; i < 3; ++i)
+    names[k] = "air_J", want[k++] = 1.225 * AG.m[3 + i][3 + i];
+  names[k] = "air_Jxy", want[k++] = 1.225 * AG.m[3][4] + 0.0;
+  names[k] = "air_Jxz", want[k++] = 1.225 * AG.m[3][5] + 0.0;
+  names[k] = "air_Jyz", want[k++] = 1.225 * AG.m[4][5] + 0.0;
   for (i = 0; i < k; ++i) {
     char *end;
     const double v = strtod(p, &end);
@@ -458,6 +478,153 @@ static void test_sdf_ref(void **state)
 }
 
 /* The SDF reader of these tests refuses what is not of the form it checks */
+/* The air the canopy encloses, at the density of the apparent mass: its
+ * volume against Pappus's theorem for the torus segment and its two
+ * half-ellipsoid caps, V = pi a h 2 R Theta + (4/3) pi a h^2 with a = c/2,
+ * h = t/2 (b - t in place of 2 R Theta for the flat wing), to 1e-13; the
+ * flat wing's centroid at height R above c (docs/conventions.md), the
+ * arched one's on the z axis between the arc's chord and its crown; the
+ * 6x6 about O the rigid body of that mass, centroid and inertia
+ * (pfam_rigid_matrix, 1e-13); json, csv, text and the sdf comment showing
+ * the same numbers. */
+static void test_enclosed_air(void **state)
+{
+  static const struct {
+    const char *args;
+    double b, c, t, R, th; /* the canopy the program uses */
+  } cases[] = {
+      {"", 3.0, 1.0, 0.15, 2.85 / (2.0 * 0.5736868215480125), 0.611},
+      {"--flat --radius 2.5", 3.0, 1.0, 0.15, 2.5, 0.0},
+      {"--span 4 --chord 1.2 --thickness 0.2 --half-angle 0.9", 4.0, 1.2, 0.2,
+       3.8 / (2.0 * 0.78332690962748341), 0.9},
+  };
+  const double rho = 1.225, o[3] = {0.1, -0.2, 0.3};
+  size_t n;
+  (void)state;
+  for (n = 0; n < sizeof cases / sizeof cases[0]; ++n) {
+    const double pi = 3.14159265358979323846, a = 0.5 * cases[n].c, h = 0.5 * cases[n].t;
+    const double len = cases[n].th > 0.0 ? 2.0 * cases[n].R * cases[n].th : cases[n].b - cases[n].t;
+    const double V = pi * a * h * len + 4.0 / 3.0 * pi * a * h * h;
+    char args[512], js[sizeof out], cell[512];
+    const char *e, *p;
+    double vol, mass, G[3], r[3];
+    pfam_mat3 J;
+    pfam_mat6 A, R6;
+    int i, j;
+    snprintf(args, sizeof args, "%s --density 1.225 --ref 0.1,-0.2,0.3 --format json",
+             cases[n].args);
+    assert_int_equal(run(args), 0);
+    assert_true(pfamt_json_object(out));
+    memcpy(js, out, sizeof out);
+    e = strstr(js, "\"enclosed_air\":{");
+    assert_non_null(e);
+    vol = pfamt_json_number(e, "volume");
+    mass = pfamt_json_number(e, "mass");
+    assert_rel(vol, V, 1e-13);
+    assert_rel(mass, rho * vol, TOL_2EPS);
+    p = strstr(e, "\"centroid\":[");
+    assert_non_null(p);
+    p += strlen("\"centroid\":[");
+    for (i = 0; i < 3; ++i) {
+      char *end;
+      G[i] = strtod(p, &end);
+      p = end + 1;
+    }
+    assert_true(G[0] == 0.0 && G[1] == 0.0);
+    if (cases[n].th == 0.0)
+      assert_rel(G[2], -cases[n].R, TOL_16EPS);
+    else
+      assert_true(-G[2] > cases[n].R * cos(cases[n].th) && -G[2] < cases[n].R + h);
+    p = strstr(e, "\"J_centroid\":[");
+    assert_non_null(p);
+    p += strlen("\"J_centroid\":[");
+    for (i = 0; i < 3; ++i) {
+      ++p; /* [ */
+      for (j = 0; j < 3; ++j) {
+        char *end;
+        J.m[i][j] = strtod(p, &end);
+        p = end + 1;
+      }
+      ++p; /* , or ] */
+    }
+    for (i = 0; i < 3; ++i)
+      for (j = 0; j < 3; ++j)
+        assert_true(i == j ? J.m[i][j] > 0.0 : J.m[i][j] == 0.0); /* the canopy's symmetry */
+    json_matrix(e, "A", &A);
+    for (i = 0; i < 3; ++i)
+      r[i] = G[i] - o[i];
+    assert_status(pfam_rigid_matrix(mass, r, &J, &R6), PFAM_OK);
+    assert_mat6(&A, &R6, 1e-13);
+
+    /* csv: the same numbers, in its last eleven columns */
+    snprintf(args, sizeof args, "%s --density 1.225 --ref 0.1,-0.2,0.3 --format csv",
+             cases[n].args);
+    assert_int_equal(run(args), 0);
+    {
+      const double want[11] = {vol,      mass,     G[0],     G[1],     G[2],    J.m[0][0],
+                               J.m[1][1], J.m[2][2], J.m[0][1], J.m[0][2], J.m[1][2]};
+      int commas = 0;
+      p = strchr(out, '\n') + 1;
+      for (; commas < 21 + 36; ++p)
+        commas += *p == ',';
+      for (i = 0; i < 11; ++i) {
+        char *end;
+        assert_true(strtod(p, &end) == want[i]);
+        assert_true(*end == (i < 10 ? ',' : '\n'));
+        p = end + 1;
+      }
+    }
+    /* text */
+    snprintf(args, sizeof args, "%s --density 1.225 --ref 0.1,-0.2,0.3", cases[n].args);
+    assert_int_equal(run(args), 0);
+    assert_non_null(strstr(out, "enclosed air (real mass"));
+    snprintf(cell, sizeof cell, "volume %-12.6g mass %-12.6g at density 1.225", vol, mass);
+    assert_non_null(strstr(out, cell));
+    assert_null(strstr(out, "-0 "));
+    /* the sdf comment: the centroid from the link origin, in the link frame */
+    snprintf(args, sizeof args, "%s --density 1.225 --ref 0.1,-0.2,0.3 --format sdf",
+             cases[n].args);
+    assert_int_equal(run(args), 0);
+    snprintf(cell, sizeof cell, "mass %.9g, volume %.9g, centroid (%.9g, %.9g, %.9g)\n"
+             "     from the link origin in the link frame", mass, vol, r[0] + 0.0, -r[1] + 0.0,
+             -r[2] + 0.0);
+    assert_non_null(strstr(out, cell));
+    assert_true(-r[2] > 0.0); /* above the origin: z up */
+  }
+  /* an arc of radius 0.07 below t/2 = 0.075: the parametric matrix exists,
+   * the body does not (its sections cross the axis through c). The matrix
+   * is printed without the air, in every format, and stderr says why. */
+  {
+    static const char *const fmt[] = {"json", "csv", "sdf", "text"};
+    const char *tail;
+    size_t f;
+    for (f = 0; f < 4; ++f) {
+      char args[256];
+      snprintf(args, sizeof args, "--half-angle 1.5 --radius 0.07 --format %s", fmt[f]);
+      assert_int_equal(run(args), 0);
+      assert_non_null(strstr(err, "pfam-print: no enclosed air: the arc's radius (b - t)/(2 sin "
+                                  "Theta) = 0.07 is below t/2 = 0.075"));
+      assert_null(strstr(out, "nan"));
+    }
+    assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format json"), 0);
+    assert_true(pfamt_json_object(out));
+    assert_non_null(strstr(out, "\"A\":[["));
+    assert_null(strstr(out, "enclosed_air"));
+    assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format csv"), 0);
+    tail = out + strlen(out) - 12;
+    assert_string_equal(tail, ",,,,,,,,,,,\n"); /* the eleven air columns, empty */
+    assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format sdf"), 0);
+    assert_non_null(strstr(out, "No enclosed air for this canopy"));
+    {
+      pfam_mat6 L;
+      sdf_matrix(out, &L);
+      assert_true(L.m[2][2] > 0.0);
+    }
+    assert_int_equal(run("--half-angle 1.5 --radius 0.07"), 0);
+    assert_non_null(strstr(out, "enclosed air: none for this canopy"));
+  }
+}
+
 static void test_sdf_reader(void **state)
 {
   char names[32][16];
@@ -721,6 +888,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_csv),           cmocka_unit_test(test_geometry_rule),
       cmocka_unit_test(test_model_names),   cmocka_unit_test(test_sdf),
       cmocka_unit_test(test_sdf_ref),       cmocka_unit_test(test_sdf_reader),
+      cmocka_unit_test(test_enclosed_air),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
       cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
   };
