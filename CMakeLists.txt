@@ -105,7 +105,8 @@ set(PFAM_PANEL_SOURCES
   src/panel/assembly.c
   src/panel/linsolve.c
   src/panel/solve.c
-  src/panel/richardson.c)
+  src/panel/richardson.c
+  src/panel/mass.c)
 
 # Each source is compiled once, into an object library; the libraries, and
 # the tests that link the objects with wrapped allocators, use the objects.

@@ -375,6 +375,58 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_panel_richardson(const pfam_mat6 *A1, d
                                                           const pfam_mat6 *A2, double n2,
                                                           double p, pfam_mat6 *out);
 
+/**
+ * @brief The volume and the 6x6 rigid-body inertia, about a point O, of a
+ *        uniform material (the air a canopy encloses) filling a closed mesh.
+ *
+ * The enclosed air is real mass (Barrows 2002, Nomenclature; docs/dynamics.md,
+ * section 2): add this matrix to the solid mass's, about the same point, and
+ * never to the apparent mass of pfam_panel_solve(). The result has Eq. 59's
+ * form, as pfam_rigid_matrix() builds it,
+ * A_o = [m I, -m r^x; m r^x, J_G - m r^x r^x], r = G - O, with the mass
+ * m = rho V, the centroid G and the inertia J_G about G of the polyhedron
+ * whose faces are the mesh's (a quadrilateral as the two triangles of its
+ * shorter diagonal, the split pfam_mesh_check() uses). So the volume is
+ * A_o.m[0][0] with rho = 1, and G = O + (A_o.m[1][5], -A_o.m[0][5],
+ * A_o.m[0][4]) / m. For a mesh of several bodies it is their sum.
+ *
+ * Method: the divergence theorem over the triangles, in closed form (each
+ * the tetrahedron from a point over it), on the copy of the mesh moved to
+ * its own centre and scaled to unit size by a power of two (as the solver
+ * does); the second moments are taken about the centroid itself and the
+ * parallel-axis rule applied last. So the result does not depend on where
+ * the mesh lies but for the one rounding of each vertex's move (a body
+ * 10^6 away agrees with one at the origin to about 1e-10 of its size),
+ * scaling a mesh by a power of two scales the result exactly, and the
+ * matrix is exactly symmetric. An inscribed mesh of a smooth body
+ * underestimates its moments by O(h^2) for panels of size h
+ * (pfam_mesh_canopy()'s mesh tends to pfam_enclosed_air_matrix() so).
+ *
+ * @param[in]  m    the mesh, closed and wound outward: pfam_mesh_check()
+ *                  must accept it (as pfam_panel_solve() does).
+ * @param[in]  rho  the density, > 0 [mass/length^3].
+ * @param[in]  o    the point O [length], in the mesh's frame; any point.
+ * @param[out] A_o  the matrix about O; untouched on failure.
+ * @param[out] why  optional: on failure, the reason (PFAM_WHY_LEN bytes);
+ *                  for a mesh that pfam_mesh_check() refuses, its reason.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer or the mesh's arrays are NULL.
+ * @retval PFAM_ENONFINITE  o, rho or a vertex is NaN or infinite.
+ * @retval PFAM_EDOM        rho <= 0, or a result that overflows, or whose
+ *                          mass, or a central moment above 1e-6 of the
+ *                          largest, underflows out of the normal range
+ *                          (as pfam_panel_solve()).
+ * @retval PFAM_EMESH       see pfam_mesh_check().
+ * @retval PFAM_ENOMEM      the check's working memory (O(N)).
+ *
+ * When several inputs are bad the first of PFAM_EINVAL, PFAM_ENONFINITE,
+ * PFAM_EDOM, PFAM_EMESH decides. Aliasing: @p o may point into @p A_o.
+ * Allocates only in pfam_mesh_check().
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho,
+                                                         const double o[3], pfam_mat6 *A_o,
+                                                         char *why);
+
 PFAM_END_DECLS
 
 #endif /* PARAFOIL_AM_PANEL_H */
