@@ -26,6 +26,14 @@
 
 enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
 
+/* The air the mesh encloses (pfam_mesh_air_matrix): real mass, shown
+ * beside the apparent mass at the same density. */
+typedef struct air {
+  pfam_status status;  /* PFAM_OK, or why there is none (the rest unset) */
+  double volume, mass; /* length^3, mass */
+  double G[3];         /* the centroid, mesh coordinates */
+} air;
+
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
   int canopy, panels, richardson, have_ref;
@@ -72,8 +80,11 @@ static void usage(FILE *f)
           "                      richardson (1 if A is extrapolated), density,\n"
           "                      ref_x, ref_y, ref_z, a_pc, a_rc (empty unless\n"
           "                      --ref is the origin and the matrix has the\n"
-          "                      canopy's symmetry), then A11, A12, ..., A66\n"
-          "                      (row by row, 1-based);\n"
+          "                      canopy's symmetry), A11, A12, ..., A66 (row by\n"
+          "                      row, 1-based), then the enclosed air's\n"
+          "                      air_volume, air_mass, air_x, air_y, air_z (its\n"
+          "                      centroid); text and json show the air too\n"
+          "                      (real mass, at --density);\n"
           "                      sdf: SDFormat's <fluid_added_mass> (1.10 and\n"
           "                      later) for a Gazebo link whose origin is --ref,\n"
           "                      in the link frame x forward, y left, z up\n"
@@ -269,12 +280,14 @@ static void print_matrix_text(const char *title, const pfam_mat6 *A)
 
 /* One header line and one data line (the columns are listed in --help). */
 static void print_csv(const options *o, const pfam_panel_result *res, const pfam_mat6 *A,
-                      int have_centres, double a_pc, double a_rc)
+                      int have_centres, double a_pc, double a_rc, const air *e)
 {
   const double v[] = {o->density, o->ref[0], o->ref[1], o->ref[2]};
+  const double x[] = {e->volume, e->mass, e->G[0], e->G[1], e->G[2]};
   size_t i;
   printf("source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
   pfam_report_matrix_csv_header();
+  printf(",air_volume,air_mass,air_x,air_y,air_z");
   printf("\n%s,%zu,%d", o->canopy ? "canopy" : "mesh", res->panels, o->richardson ? 1 : 0);
   for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
     printf(",");
@@ -289,13 +302,19 @@ static void print_csv(const options *o, const pfam_panel_result *res, const pfam
     printf(",");
   }
   pfam_report_matrix_csv(A);
+  for (i = 0; i < sizeof x / sizeof x[0]; ++i) {
+    printf(",");
+    if (e->status == PFAM_OK) /* empty fields when there is none */
+      pfam_report_number(x[i]);
+  }
   printf("\n");
 }
 
 /* SDFormat's <fluid_added_mass>, after a comment that says what it is (no
  * "--" inside it, which XML forbids in a comment); the mesh's path is left
  * out of the comment for that reason. */
-static void print_sdf(const options *o, const pfam_panel_result *res, const pfam_mat6 *A)
+static void print_sdf(const options *o, const pfam_panel_result *res, const pfam_mat6 *A,
+                      const air *e)
 {
   pfam_mat6 L;
   const int flu = o->mesh_axes == 2;
@@ -311,8 +330,35 @@ static void print_sdf(const options *o, const pfam_panel_result *res, const pfam
          o->canopy ? "body axes from the confluence point" : "the mesh's coordinates");
   printf("     (%s): the link origin must be there.\n",
          flu ? "x forward, y left, z up" : "x forward, y right, z down");
-  printf("     Entries in the link frame: x forward, y left, z up. -->\n");
+  printf("     Entries in the link frame: x forward, y left, z up.\n");
+  if (e->status == PFAM_OK) {
+    /* the centroid from the link origin, in the link frame */
+    const double r[3] = {e->G[0] - o->ref[0], e->G[1] - o->ref[1], e->G[2] - o->ref[2]};
+    printf("     The enclosed air is real mass, for <mass> and <inertia>, not here:\n");
+    printf("     mass %.9g, volume %.9g, centroid (%.9g, %.9g, %.9g)\n", e->mass, e->volume,
+           r[0] + 0.0, (flu ? r[1] : -r[1]) + 0.0, (flu ? r[2] : -r[2]) + 0.0);
+    printf("     from the link origin in the link frame.\n");
+  }
+  printf("     -->\n");
   pfam_report_sdf_element(&L);
+}
+
+/* The mesh's enclosed air at the density of the apparent mass; the volume
+ * and centroid from the air of unit density, so that no density
+ * underflows them. Returns the status of the call, with why filled. */
+static pfam_status mesh_air(const pfam_mesh *m, double rho, air *e, char *why)
+{
+  static const double c[3] = {0.0, 0.0, 0.0};
+  pfam_mat6 A;
+  const pfam_status s = pfam_mesh_air_matrix(m, 1.0, c, &A, why);
+  if (s != PFAM_OK)
+    return s;
+  e->volume = A.m[0][0];
+  e->mass = rho * e->volume;
+  e->G[0] = A.m[1][5] / e->volume + 0.0; /* A = [V I, -V G^x; V G^x, J] (panel.h) */
+  e->G[1] = -A.m[0][5] / e->volume + 0.0;
+  e->G[2] = A.m[0][4] / e->volume + 0.0;
+  return isfinite(e->mass) ? PFAM_OK : PFAM_EDOM;
 }
 
 int main(int argc, char **argv)
@@ -328,6 +374,7 @@ int main(int argc, char **argv)
   double a_pc = 0.0, a_rc = 0.0;
   pfam_terms param;
   pfam_mat6 Ap;
+  air e;
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
@@ -440,11 +487,16 @@ int main(int argc, char **argv)
     if (!have_param) /* say why the comparison is missing */
       fprintf(stderr, PROG ": no parametric comparison: %s\n", pfam_strerror(s));
   }
+  why[0] = '\0';
+  e.status = mesh_air(&m, o.density, &e, why);
+  if (e.status != PFAM_OK) /* the matrix stands; say why the air is missing */
+    fprintf(stderr, PROG ": no enclosed air: %s%s%s\n", pfam_strerror(e.status),
+            why[0] ? ": " : "", why);
 
   if (o.format == FMT_CSV) {
-    print_csv(&o, &res, o.richardson ? &Rx : &res.A, have_centres, a_pc, a_rc);
+    print_csv(&o, &res, o.richardson ? &Rx : &res.A, have_centres, a_pc, a_rc, &e);
   } else if (o.format == FMT_SDF) {
-    print_sdf(&o, &res, o.richardson ? &Rx : &res.A);
+    print_sdf(&o, &res, o.richardson ? &Rx : &res.A, &e);
   } else if (o.format == FMT_JSON) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
     if (o.canopy) { /* the canopy meshed, and the radius of the arc meshed */
@@ -474,6 +526,10 @@ int main(int argc, char **argv)
       printf(",\"parametric\":");
       pfam_report_matrix_json(&Ap);
     }
+    if (e.status == PFAM_OK)
+      printf(",\"enclosed_air\":{\"volume\":%.17g,\"mass\":%.17g,\"centroid\":[%.17g,%.17g,"
+             "%.17g]}",
+             e.volume, e.mass, e.G[0], e.G[1], e.G[2]);
     printf("}\n");
   } else {
     printf("parafoil_am %s: panel method, %s\n\n", pfam_version(),
@@ -490,6 +546,9 @@ int main(int argc, char **argv)
     if (have_centres)
       printf("centres (Eqs. 56-57): a_pc = %.6g, a_rc = %.6g (heights above the origin)\n", a_pc,
              a_rc);
+    if (e.status == PFAM_OK)
+      printf("enclosed air (real mass, not in A): volume %.6g, mass %.6g, centroid (%g, %g, %g)\n",
+             e.volume, e.mass, e.G[0], e.G[1], e.G[2]);
     if (have_param) {
       printf("\n");
       print_matrix_text("for comparison, the parametric model (Barrows arched, pfam_matrix):", &Ap);

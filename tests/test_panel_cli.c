@@ -123,7 +123,7 @@ static const char *csv_header(void)
   for (i = 1; i <= 6; ++i)
     for (j = 1; j <= 6; ++j)
       snprintf(h + strlen(h), sizeof h - strlen(h), ",A%d%d", i, j);
-  strcat(h, "\n");
+  strcat(h, ",air_volume,air_mass,air_x,air_y,air_z\n");
   return h;
 }
 
@@ -174,6 +174,26 @@ static void csv_check(const char *csv, const char *js, const char *source, int r
       assert_true(strtod(p + 1, &end) == A.m[i][j]);
       p = end;
     }
+  { /* the enclosed air: volume, mass, centroid, as in the json */
+    const char *e = strstr(js, "\"enclosed_air\":{"), *c;
+    double want[5];
+    assert_non_null(e);
+    want[0] = pfamt_json_number(e, "volume");
+    want[1] = pfamt_json_number(e, "mass");
+    c = strstr(e, "\"centroid\":[");
+    assert_non_null(c);
+    c += strlen("\"centroid\":[");
+    for (i = 0; i < 3; ++i) {
+      char *e2;
+      want[2 + i] = strtod(c, &e2);
+      c = e2 + 1;
+    }
+    for (i = 0; i < 5; ++i) {
+      assert_true(*p == ',');
+      assert_true(strtod(p + 1, &end) == want[i]);
+      p = end;
+    }
+  }
   assert_string_equal(p, "\n");
 }
 
@@ -280,6 +300,58 @@ static void test_mesh_axes(void **state)
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &Lt);
   assert_mat6(&Lt, &Lf, 1e-8);
+}
+
+/* The air a mesh encloses: a unit cube's volume is 1 and its centroid its
+ * centre, exactly but for rounding (1e-14), its mass rho times that; the
+ * canopy mesh's volume tends to the body's exact volume (Pappus's theorem,
+ * pi a h 2 R Theta + (4/3) pi a h^2, a = c/2, h = t/2, the paper's wing:
+ * 0.369377) from below, its error falling about fourfold for four times
+ * the panels (an inscribed mesh is O(h^2) low); text, csv and sdf show it. */
+static void test_enclosed_air(void **state)
+{
+  char path[4096], args[8192];
+  const double pi = 3.14159265358979323846, R = 2.85 / (2.0 * 0.5736868215480125);
+  const double V = pi * 0.5 * 0.075 * 2.0 * R * 0.611 + 4.0 / 3.0 * pi * 0.5 * 0.075 * 0.075;
+  double rel_err[2];
+  const char *e;
+  FILE *f;
+  int k;
+  (void)state;
+  snprintf(path, sizeof path, "%s/cube.obj", dir);
+  f = fopen(path, "w");
+  assert_non_null(f);
+  fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+        "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 5 6 7 8\n",
+        f);
+  assert_int_equal(fclose(f), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225 --format json", path);
+  assert_int_equal(run(args), 0);
+  e = strstr(out, "\"enclosed_air\":{");
+  assert_non_null(e);
+  assert_rel(pfamt_json_number(e, "volume"), 1.0, 1e-14);
+  assert_rel(pfamt_json_number(e, "mass"), 1.225, 1e-14);
+  assert_non_null(strstr(e, "\"centroid\":[0.5"));
+  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225 --ref 0.5,0.5,0 --format sdf", path);
+  assert_int_equal(run(args), 0);
+  /* the centroid 0.5 below the reference point in the mesh's (frd) axes, z
+   * down: 0.5 below it in the link frame too, z up */
+  assert_non_null(strstr(out, "mass 1.225, volume 1, centroid (0, 0, -0.5)\n"));
+  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225", path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "enclosed air (real mass, not in A): volume 1, mass 1.225, "
+                              "centroid (0.5, 0.5, 0.5)"));
+
+  for (k = 0; k < 2; ++k) {
+    snprintf(args, sizeof args, "--canopy --panels %d --symmetry --format json", k ? 960 : 240);
+    assert_int_equal(run(args), 0);
+    e = strstr(out, "\"enclosed_air\":{");
+    assert_non_null(e);
+    rel_err[k] = (V - pfamt_json_number(e, "volume")) / V;
+    assert_true(rel_err[k] > 0.0 && rel_err[k] < 0.1);
+    assert_true(pfamt_json_number(e, "mass") == pfamt_json_number(e, "volume"));
+  }
+  assert_true(rel_err[0] / rel_err[1] > 3.0 && rel_err[0] / rel_err[1] < 5.0);
 }
 
 static void test_canopy_json(void **state)
@@ -791,6 +863,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_csv_and_sdf),
       cmocka_unit_test(test_sdf_ref),
       cmocka_unit_test(test_mesh_axes),
+      cmocka_unit_test(test_enclosed_air),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");
