@@ -4,7 +4,8 @@
  * arched), written as CSV and plotted as SVG.
  *
  * The model:
- * - One rigid body: canopy (solid mass plus the enclosed air) and payload.
+ * - One rigid body: the canopy's fabric, the air it encloses
+ *   (pfam_enclosed_air_matrix(), real mass, not apparent) and the payload.
  *   The equations of motion are about the centre of the real mass, O.
  * - Apparent mass from the library: pfam_matrix() about O, added to the
  *   real mass in pfam_accelerations() (Eq. 69, with wind). The steady Munk
@@ -121,26 +122,34 @@ static void euler(const double q[4], double *phi, double *theta, double *psi)
 
 /* ---- the vehicle ----------------------------------------------------- */
 
-/* Builds the real and apparent inertia about the centre of real mass. */
+/* Builds the real and apparent inertia about the centre of real mass. The
+ * real mass is two bodies, each as a matrix about the confluence point c
+ * (Eq. 59's form), summed and moved to their centre of mass O:
+ * - the solid: the fabric, its mass spread evenly over the arc (a curved
+ *   sheet of one chord), and the payload, a 0.3 m cube a quarter chord
+ *   below c (one body, so that a fabric of almost no mass still has a
+ *   positive definite inertia);
+ * - the enclosed air, pfam_enclosed_air_matrix() (the model's body:
+ *   elliptic sections along the arc, tip caps). */
 static pfam_status build(const options *o, enum model m, vehicle *veh)
 {
   const pfam_canopy *c = &o->canopy;
   const double th = c->arc_half_angle, R = c->arc_radius, rho = o->density;
-  const double arc_len = th > 0.0 ? 2.0 * R * th : c->span;
-  const double m_air = rho * 0.25 * PI * c->thickness * c->chord * arc_len;
-  const double m_can = o->canopy_mass + m_air, m_p = o->payload_mass;
+  const double m_f = o->canopy_mass, m_p = o->payload_mass, m_s = m_f + m_p;
   const double z_can = th > 0.0 ? -R * sin(th) / th : -R; /* arc centroid, z down */
   const double z_pay = 0.25 * c->chord;                   /* payload just below c */
-  const double z_cg = (m_can * z_can + m_p * z_pay) / (m_can + m_p);
-  double y2, z2, Jc[3], J[3][3] = {{0}};
-  pfam_mat3 Jcg;
+  const double z_s = (m_f * z_can + m_p * z_pay) / m_s;   /* the solid's centroid */
+  const double zero[3] = {0.0, 0.0, 0.0};
+  const double df = z_can - z_s, dp = z_pay - z_s;
+  double y2, z2, z_cg, r[3] = {0.0, 0.0, 0.0};
+  pfam_mat3 J = {{{0}}};
+  pfam_mat6 A_c, A_air;
   pfam_terms t;
   pfam_status s;
   double o_app[3];
   int i, j;
 
-  /* the canopy as a uniform arc (span) times its chord: second moments
-   * about its centroid */
+  /* the fabric: second moments of the arc about its centroid */
   if (th > 0.0) {
     const double zbar = R * sin(th) / th;
     y2 = R * R * (0.5 - sin(2.0 * th) / (4.0 * th));
@@ -149,23 +158,24 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
     y2 = c->span * c->span / 12.0;
     z2 = 0.0;
   }
-  Jc[0] = m_can * (y2 + z2);
-  Jc[1] = m_can * (c->chord * c->chord / 12.0 + z2);
-  Jc[2] = m_can * (c->chord * c->chord / 12.0 + y2);
-  for (i = 0; i < 3; ++i) /* the payload: a 0.3 m cube */
-    J[i][i] = Jc[i] + m_p * 0.09 / 6.0;
-  /* parallel axes to the centre of mass (offsets along z only) */
-  J[0][0] += m_can * (z_can - z_cg) * (z_can - z_cg) + m_p * (z_pay - z_cg) * (z_pay - z_cg);
-  J[1][1] += m_can * (z_can - z_cg) * (z_can - z_cg) + m_p * (z_pay - z_cg) * (z_pay - z_cg);
-  for (i = 0; i < 3; ++i)
-    for (j = 0; j < 3; ++j)
-      Jcg.m[i][j] = J[i][j];
-  {
-    const double zero[3] = {0.0, 0.0, 0.0};
-    s = pfam_rigid_matrix(m_can + m_p, zero, &Jcg, &veh->A_real);
-    if (s != PFAM_OK)
-      return s;
-  }
+  /* the solid about its centroid: fabric and payload, parallel axes along z */
+  J.m[0][0] = m_f * (y2 + z2 + df * df) + m_p * (0.09 / 6.0 + dp * dp);
+  J.m[1][1] = m_f * (c->chord * c->chord / 12.0 + z2 + df * df) + m_p * (0.09 / 6.0 + dp * dp);
+  J.m[2][2] = m_f * (c->chord * c->chord / 12.0 + y2) + m_p * 0.09 / 6.0;
+  r[2] = z_s;
+  if ((s = pfam_rigid_matrix(m_s, r, &J, &A_c)) != PFAM_OK)
+    return s;
+  /* the enclosed air */
+  if ((s = pfam_enclosed_air_matrix(c, rho, zero, &A_air)) != PFAM_OK)
+    return s;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      A_c.m[i][j] += A_air.m[i][j];
+  /* O, the centre of the real mass: on the z axis, where A_15 / A_11 puts it */
+  z_cg = A_c.m[0][4] / A_c.m[0][0];
+  r[2] = z_cg;
+  if ((s = pfam_translate(&A_c, r, &veh->A_real)) != PFAM_OK)
+    return s;
 
   /* apparent mass about O: the library's matrix at O = (0, 0, z_cg) from c */
   o_app[0] = 0.0;
@@ -186,9 +196,9 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   veh->b = c->span;
   veh->c = c->chord;
   veh->rho = rho;
-  veh->m_solid = o->canopy_mass + m_p;
+  veh->m_solid = m_s;
   veh->r_solid[0] = veh->r_solid[1] = 0.0;
-  veh->r_solid[2] = (o->canopy_mass * z_can + m_p * z_pay) / veh->m_solid - z_cg;
+  veh->r_solid[2] = z_s - z_cg;
   veh->r_aero[0] = veh->r_aero[1] = 0.0;
   veh->r_aero[2] = z_can - z_cg;
   veh->k = &SNOWFLAKE;
