@@ -378,6 +378,7 @@ int main(int argc, char **argv)
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
+  memset(&e, 0, sizeof e);
   pfam_cli_canopy_init(&o.cc);
   o.density = 1.0;
   o.panels = 1920;
@@ -399,7 +400,15 @@ int main(int argc, char **argv)
     s = pfam_mesh_canopy(&o.c, na, ns, nt, &m);
     if (s != PFAM_OK) {
       const char *field = "canopy";
-      fail(pfam_canopy_check(&o.c, &field) != PFAM_OK ? field : "canopy mesh", s, "");
+      const double th = o.c.arc_half_angle;
+      if (pfam_canopy_check(&o.c, &field) == PFAM_OK && s == PFAM_EDOM && th > 0.0 &&
+          !((o.c.span - o.c.thickness) / (2.0 * sin(th)) > 0.5 * o.c.thickness))
+        (void)snprintf(why, sizeof why,
+                       "the arc's radius (b - t)/(2 sin Theta) = %g is not above t/2 = %g, so "
+                       "the sections meet on the axis through the confluence point and the "
+                       "surface bounds no body",
+                       (o.c.span - o.c.thickness) / (2.0 * sin(th)), 0.5 * o.c.thickness);
+      fail(pfam_canopy_check(&o.c, &field) != PFAM_OK ? field : "canopy mesh", s, why);
       goto out;
     }
     if (o.richardson) {

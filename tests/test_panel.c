@@ -286,6 +286,26 @@ static void test_canopy_mesh(void **state)
   assert_status(pfam_mesh_canopy(&arched, 15, 12, 2, &m), PFAM_EDOM);
   assert_status(pfam_mesh_canopy(&arched, 16, 0, 2, &m), PFAM_EDOM);
   assert_status(pfam_mesh_canopy(&arched, 16, 12, 0, &m), PFAM_EDOM);
+  /* an arc so tight that its radius (b - t)/(2 sin Theta) is t/2 or less:
+   * the sections would meet on the x axis, and the surface bound no body.
+   * Just above t/2 the mesh is a body the check accepts. */
+  {
+    pfam_canopy tight;
+    const double t = 0.15, th = 1.5;
+    assert_status(pfam_canopy_from_span_angle(t + t * sin(th), 1.0, t, th, &tight), PFAM_OK);
+    assert_true(tight.arc_radius <= 0.5 * t);
+    m.nv = 77;
+    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_EDOM);
+    assert_int_equal(m.nv, 77); /* untouched */
+    tight.arc_radius = 0.07; /* and below it, within the span rule's 5% */
+    assert_status(pfam_canopy_check(&tight, NULL), PFAM_OK);
+    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(t + 1.02 * t * sin(th), 1.0, t, th, &tight),
+                  PFAM_OK);
+    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_OK);
+    assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
+    pfam_mesh_free(&m);
+  }
   arched.span = -1.0;
   assert_status(pfam_mesh_canopy(&arched, 16, 12, 2, &m), PFAM_EDOM);
   assert_status(pfam_mesh_canopy(NULL, 16, 12, 2, &m), PFAM_EINVAL);

@@ -444,6 +444,12 @@ static void test_mesh_sources(void **state)
   assert_non_null(strstr(err, "it is a directory"));
   assert_int_equal(run("--mesh - < /dev/null"), 1);
   assert_non_null(strstr(err, "no vertices"));
+  /* an arc tighter than t/2: the canopy is refused for what it is, not for
+   * the malformed faces its mesh would have */
+  assert_int_equal(run("--canopy --span 0.29 --thickness 0.15 --half-angle 1.5707963 --panels 480"),
+                   1);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "(b - t)/(2 sin Theta) = 0.07 is not above t/2 = 0.075"));
   assert_int_equal(run("--mesh - --coarse - --richardson"), 2);
   {
     char path[4096];

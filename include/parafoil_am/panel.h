@@ -142,7 +142,13 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_check(const pfam_mesh *m, char *wh
  * @param[in]  n_span    faces along the constant part, even, 2..4096.
  * @param[in]  n_tip     rings on each cap, 1..256.
  * @param[out] out       the mesh; release with pfam_mesh_free().
- * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM, PFAM_ENOMEM.
+ * @retval PFAM_OK, PFAM_EINVAL, PFAM_ENONFINITE, PFAM_ENOMEM.
+ * @retval PFAM_EDOM  the canopy is outside pfam_canopy_check()'s domain, a
+ *                    count is out of range, b <= t (no room between the
+ *                    caps), or the arc's radius (b - t)/(2 sin Theta) is not
+ *                    above t/2: the sections would meet or cross on the x
+ *                    axis through the confluence point, and the surface
+ *                    would bound no body.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around,
                                                      int n_span, int n_tip, pfam_mesh *out);

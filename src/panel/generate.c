@@ -130,6 +130,12 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
     return PFAM_EDOM; /* no room for the constant part between the caps */
   if (c->arc_half_angle > 0.0 && !isfinite(rad = mesh_radius(c)))
     return PFAM_EDOM;
+  /* the inner surface is rad - t/2 from the x axis through the confluence
+   * point: at or below it the sections meet or cross there, and the surface
+   * is no body (b - t <= t sin(Theta), as pfam_enclosed_air_matrix refuses
+   * below it) */
+  if (c->arc_half_angle > 0.0 && !(rad > 0.5 * c->thickness))
+    return PFAM_EDOM;
 
   nv = (size_t)(n_span + 1) * (size_t)n_around + 2 * ((size_t)(n_tip - 1) * (size_t)n_around + 1);
   nf = (size_t)n_span * (size_t)n_around + 2 * (size_t)n_tip * (size_t)n_around;
