@@ -191,8 +191,8 @@ static void test_syntax(void **state)
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0.5 2 0\nf 1 2 3 4 5\n",
         "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 4 0 0\nf 1 2 3 4 5\n",
         /* a pentagram: every corner convex, and it winds twice */
-        "v 1 0 0\nv -0.809 0.588 0\nv 0.309 -0.951 0\nv 0.309 0.951 0\nv -0.809 -0.588 0\n"
-        "f 1 2 3 4 5\n"};
+        ("v 1 0 0\nv -0.809 0.588 0\nv 0.309 -0.951 0\nv 0.309 0.951 0\nv -0.809 -0.588 0\n"
+         "f 1 2 3 4 5\n")};
     size_t c;
     for (c = 0; c < 3; ++c) {
       pfamt_fill(&r, sizeof r);
