@@ -104,11 +104,11 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
   for (p = 0; p < npanels; ++p) {
     const svg_panel *pp = &panels[p];
     const svg_view *view = ex != NULL && ex->views != NULL ? &ex->views[p] : NULL;
-    const int zoom = view != NULL && plottable(view->x_lo) && plottable(view->x_hi) &&
-                     view->x_lo < view->x_hi;
-    const window win = {zoom ? view->x_lo : -(double)INFINITY,
-                        zoom ? view->x_hi : (double)INFINITY};
-    const double x0 = zoom ? view->x_lo : sx0, x1 = zoom ? view->x_hi : sx1;
+    const double vlo = view != NULL ? view->x_lo : (double)NAN;
+    const double vhi = view != NULL ? view->x_hi : (double)NAN;
+    const int zoom = plottable(vlo) && plottable(vhi) && vlo < vhi; /* NaN: no view */
+    const window win = {zoom ? vlo : -(double)INFINITY, zoom ? vhi : (double)INFINITY};
+    const double x0 = zoom ? vlo : sx0, x1 = zoom ? vhi : sx1;
     const double dx = tick_step(x1 - x0);
     const double top = MT + cap + p * (ph + GAP + cap), left = ML, right = W - MR,
                  bottom = top + ph;

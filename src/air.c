@@ -128,7 +128,7 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
 {
   pfam_mat6 A;
   pfam_status s;
-  pfami_xd ax, a2, xx, yy, zz, rx;
+  pfami_xd ax, a2, xx, yy, zz;
   double sin_th = 0.0, o0, o1, o2, V, zb, sx, syy, szz, J[3], r[3], mr[3], m, Gz;
   int e, i, j;
 
@@ -174,7 +174,7 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
   /* the centroid, zb 2^e below P0 = (0, 0, -R_m), or at (0, 0, -R) for the
    * flat wing; R_m = (b - t)/(2 sin Theta) rounded once, as the mesh's */
   if (c->arc_half_angle > 0.0) {
-    rx = pfami_xdiv(pfami_x(c->span - c->thickness), pfami_x(2.0 * sin_th));
+    const pfami_xd rx = pfami_xdiv(pfami_x(c->span - c->thickness), pfami_x(2.0 * sin_th));
     Gz = pfami_xval(pfami_xadd(pfami_x2(-rx.m, rx.e), pfami_x2(zb, e)));
   } else {
     Gz = -c->arc_radius;

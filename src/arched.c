@@ -64,7 +64,7 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
 {
   pfam_terms f, r;
   pfam_status s;
-  double th, R, hs, apc, r2m, den, sin_th;
+  double th, R, hs, apc, sin_th;
   int moderate;
 
   if (out == NULL)
@@ -86,8 +86,8 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
   } else {
     pfami_flat_terms(c, &f);
     pfami_arch(c, sin_th, &hs, &apc); /* Eqs. 43, 44: the arc's centroid is the pitch centre */
-    r2m = R * R * f.m[1];     /* J_c11 = R^2 m_f22, Eq. 45 */
-    den = r2m + f.I[0];
+    const double r2m = R * R * f.m[1]; /* J_c11 = R^2 m_f22, Eq. 45 */
+    const double den = r2m + f.I[0];
 
     r.a_pc = apc;
     r.a_rc = apc * (r2m / den); /* Eq. 50 */

@@ -198,7 +198,7 @@ static int coincident_pair(const pfam_mesh *m, long *a, long *b)
     }
   qsort(p, n, sizeof *p, point_cmp);
   for (i = 0; i + 1 < n && !found; ++i)
-    if (memcmp(p[i].x, p[i + 1].x, sizeof p[i].x) == 0) {
+    if (pfami_same_point(p[i].x, p[i + 1].x)) {
       *a = p[i].i;
       *b = p[i + 1].i;
       found = 1;

@@ -75,6 +75,13 @@ typedef struct pfami_panel {
   double diam;     /* largest vertex-to-vertex distance */
 } pfami_panel;
 
+/* Two points at the same place, by value (so 0 and -0 agree; the mesh's
+ * coordinates are finite) */
+static inline int pfami_same_point(const double a[3], const double b[3])
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
 /* 3 for a triangle (f[3] < 0), else 4 */
 static inline int pfami_face_size(const long f[4])
 {

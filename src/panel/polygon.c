@@ -64,8 +64,8 @@ static int is_ear(const poly *g, size_t i)
     return 1;
   for (j = g->next[c]; j != a; j = g->next[j]) {
     const double *x = g->p[j];
-    if (g->turn[j] > 0 || memcmp(x, g->p[a], sizeof g->p[a]) == 0 ||
-        memcmp(x, g->p[i], sizeof g->p[i]) == 0 || memcmp(x, g->p[c], sizeof g->p[c]) == 0)
+    if (g->turn[j] > 0 || pfami_same_point(x, g->p[a]) || pfami_same_point(x, g->p[i]) ||
+        pfami_same_point(x, g->p[c]))
       continue;
     if (in_triangle(g->p[a], g->p[i], g->p[c], x))
       return 0;
