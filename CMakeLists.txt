@@ -215,6 +215,13 @@ if(PFAM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Octave and MATLAB functions (MEX) for the core library, in build/matlab
+# (needs Octave's mkoctfile or MATLAB; matlab/CMakeLists.txt).
+option(PFAM_BUILD_MEX "Build the Octave and MATLAB functions (MEX) in build/matlab" OFF)
+if(PFAM_BUILD_MEX)
+  add_subdirectory(matlab)
+endif()
+
 if(PFAM_INSTALL)
   include(CMakePackageConfigHelpers)
   set(PFAM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/parafoil_am")
