@@ -80,26 +80,21 @@ if(TARGET parafoil_am_panel)
   endif()
 endif()
 
-# The Python wrapper (examples/python), when python3 exists: its numbers
-# against the C library's, and its exceptions. It needs a shared library; a
-# static build makes one from the same sources for the test.
-find_program(PFAM_PYTHON3 NAMES python3)
-if(PFAM_PYTHON3)
-  if(BUILD_SHARED_LIBS)
-    set(_pfam_pylib parafoil_am)
-  else()
-    add_library(pfam_python_lib SHARED $<TARGET_OBJECTS:pfam_core_objects>)
-    set_target_properties(pfam_python_lib PROPERTIES OUTPUT_NAME parafoil_am
-                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-    target_link_libraries(pfam_python_lib PRIVATE m)
-    set(_pfam_pylib pfam_python_lib)
-  endif()
+# The Python package (examples/python), with Debian's /usr/bin/python3 when it
+# exists: tests/python/run.sh installs it into a venv in the build tree as the
+# README says (its extension compiles the library's sources in) and runs
+# test_parafoil_am.py from there: its numbers against the C library's
+# (pfam_reference) and pfam-panel's, batches against scalar calls, errors.
+# Without numpy, the Python headers, venv or setuptools it skips and says why.
+find_program(PFAM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(PFAM_PYTHON NAMES python3)
+if(PFAM_PYTHON AND UNIX AND TARGET pfam-panel)
   add_executable(pfam_reference python/pfam_reference.c)
   target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
-  add_test(NAME python COMMAND ${PFAM_PYTHON3} -m unittest -v test_parafoil_am
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python PROPERTIES ENVIRONMENT
-    "PFAM_LIBRARY=$<TARGET_FILE:${_pfam_pylib}>;PFAM_REFERENCE=$<TARGET_FILE:pfam_reference>;PYTHONPATH=${PROJECT_SOURCE_DIR}/examples/python")
+  add_test(NAME python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
+           $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>)
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 # No heap: the library's own sources, linked with allocation wrappers.
