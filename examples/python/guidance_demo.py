@@ -3,11 +3,12 @@
 A guidance-style loop of the kind prototyped before porting to C: the
 vehicle of pfam-sim (the paper's arched canopy, Snowflake aerodynamic
 coefficients applied at the canopy, a payload below the confluence point), its
-dynamics from libparafoil_am (pfam_accelerations with the Barrows apparent
-mass), and a proportional-derivative heading controller on the asymmetric
-brake. Prints a summary, and saves a plot if matplotlib is importable.
+dynamics from the parafoil_am package (accelerations(), the C library's
+pfam_accelerations, with the Barrows apparent mass), and a
+proportional-derivative heading controller on the asymmetric brake. Prints a summary, and saves a plot if matplotlib is importable.
 
-Run: python3 examples/python/guidance_demo.py [target heading, deg]
+Run, with the package installed as the README says (a venv v):
+  v/bin/python examples/python/guidance_demo.py [target heading, deg]
 """
 
 import math
@@ -88,7 +89,7 @@ def main(target_deg=90.0):
 
     final = log[-1]
     settle = next((s[0] for s in log if abs(s[1] - target_deg) < 5.0), float("nan"))
-    print(f"parafoil_am {pfam.version()} ({pfam.library_path})")
+    print(f"parafoil_am {pfam.version()} ({pfam.__file__})")
     print(f"target heading {target_deg:.0f} deg: reached within 5 deg at t = {settle:.1f} s; "
           f"at t = {final[0]:.0f} s heading {final[1]:.1f} deg, bank {final[2]:.1f} deg, "
           f"brake {final[3]:+.2f}")
