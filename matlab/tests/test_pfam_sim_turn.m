@@ -14,6 +14,7 @@ function nfail = test_pfam_sim_turn(pfam_sim, out)
 %   step (its brake is on for t >= 15 s, and that stage is at t = 15 s),
 %   so its state there already rolls (r = 0.106 deg/s) and its figure is
 %   0.2-0.5% stronger than the ode45 run's, which restarts at the step.
+  warning('off', 'Octave:gnuplot-graphics'); % headless Octave plots with gnuplot: no notice
   evalin('base', sprintf('out = ''%s'';', out));
   evalin('base', 'pfam_sim_turn');
   run = evalin('base', 'run');
