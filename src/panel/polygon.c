@@ -25,6 +25,12 @@ typedef struct poly {
   size_t reflex;      /* how many are reflex */
 } poly;
 
+/* two points of the plane at the same place, by value */
+static int same2(const double a[2], const double b[2])
+{
+  return a[0] == b[0] && a[1] == b[1];
+}
+
 static double cross2(const double a[2], const double b[2], const double c[2])
 {
   return (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
@@ -64,8 +70,7 @@ static int is_ear(const poly *g, size_t i)
     return 1;
   for (j = g->next[c]; j != a; j = g->next[j]) {
     const double *x = g->p[j];
-    if (g->turn[j] > 0 || pfami_same_point(x, g->p[a]) || pfami_same_point(x, g->p[i]) ||
-        pfami_same_point(x, g->p[c]))
+    if (g->turn[j] > 0 || same2(x, g->p[a]) || same2(x, g->p[i]) || same2(x, g->p[c]))
       continue;
     if (in_triangle(g->p[a], g->p[i], g->p[c], x))
       return 0;
