@@ -434,6 +434,12 @@ static void free_ops(operand *ops, int n)
 
 static const char *const canopy_fields[7] = {"span", "chord", "thickness", "arc_radius",
                                              "arc_half_angle", "k_A", "k_B"};
+static const char *const canopy_names[7] = {"canopy.span",      "canopy.chord",
+                                            "canopy.thickness", "canopy.arc_radius",
+                                            "canopy.arc_half_angle", "canopy.k_A",
+                                            "canopy.k_B"};
+/* the members' names as interned strings, and "hstar" (module init) */
+static PyObject *canopy_attr[8];
 
 /* hstar from the canopy's string; -1 (no Python error) when it is not one */
 static int hstar_of(PyObject *h)
@@ -456,7 +462,7 @@ static int get_canopy(PyObject *c, const char *function, operand *ops, int *hsta
   for (i = 0; i < 7; ++i)
     operand_init(&ops[i]);
   for (i = 0; i < 7; ++i) {
-    PyObject *v = PyObject_GetAttrString(c, canopy_fields[i]);
+    PyObject *v = PyObject_GetAttr(c, canopy_attr[i]);
     int r;
     if (v == NULL) {
       PyErr_Format(PyExc_TypeError, "%s: expected a Canopy, got %s (no .%s)", function,
@@ -464,18 +470,14 @@ static int get_canopy(PyObject *c, const char *function, operand *ops, int *hsta
       free_ops(ops, i);
       return -1;
     }
-    {
-      char name[32];
-      snprintf(name, sizeof name, "canopy.%s", canopy_fields[i]);
-      r = get_operand(v, 0, 0, 0, name, &ops[i]);
-    }
+    r = get_operand(v, 0, 0, 0, canopy_names[i], &ops[i]);
     Py_DECREF(v);
     if (r != 0) {
       free_ops(ops, i);
       return -1;
     }
   }
-  h = PyObject_GetAttrString(c, "hstar");
+  h = PyObject_GetAttr(c, canopy_attr[7]);
   if (h == NULL) {
     free_ops(ops, 7);
     return -1;
@@ -1838,6 +1840,14 @@ PyMODINIT_FUNC PyInit__core(void)
 {
   PyObject *m;
   import_array();
+  {
+    int i;
+    for (i = 0; i < 8; ++i) {
+      canopy_attr[i] = PyUnicode_InternFromString(i < 7 ? canopy_fields[i] : "hstar");
+      if (canopy_attr[i] == NULL)
+        return NULL;
+    }
+  }
   m = PyModule_Create(&module);
   if (m == NULL)
     return NULL;
