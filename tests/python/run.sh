@@ -32,7 +32,7 @@ if [ ! -x "$venv/bin/pip" ]; then
   rm -rf "$venv"
   "$py" -m venv --system-site-packages "$venv"
 fi
-# a fresh build of the extension from the sources as they are now
+# the extension rebuilt when a source or header changed (setup.py lists them)
 "$venv/bin/pip" install --no-build-isolation --no-index --no-deps --force-reinstall \
   --disable-pip-version-check --root-user-action=ignore -q "$src/examples/python"
 cd "$work"
