@@ -544,6 +544,25 @@ static void test_symmetry_checks(void **state)
     pfam_mesh_free(&c);
   }
   {
+    /* only the first face split in two (the second half at the end): the
+     * check names face 1, the first whose mirror image is missing */
+    pfam_mesh c = pfamt_cube(2, 1.0), m;
+    const long *f = c.f[0];
+    assert_status(pfam_mesh_alloc(c.nv, c.nf + 1, &m), PFAM_OK);
+    memcpy(m.v, c.v, c.nv * sizeof *m.v);
+    memcpy(m.f, c.f, c.nf * sizeof *m.f);
+    m.f[c.nf][0] = f[0];
+    m.f[c.nf][1] = f[2];
+    m.f[c.nf][2] = f[3];
+    m.f[c.nf][3] = -1;
+    m.f[0][3] = -1; /* (f0, f1, f2) */
+    assert_status(pfam_mesh_check(&m, why), PFAM_OK);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
+    assert_non_null(strstr(why, "face 1 has no mirror image among the faces"));
+    pfam_mesh_free(&m);
+    pfam_mesh_free(&c);
+  }
+  {
     /* offset along x and z, reference point off the plane */
     const double off[3] = {5.0, 0.0, -7.0}, ref[3] = {4.0, 0.3, -6.5};
     pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
@@ -811,6 +830,31 @@ static void test_richardson(void **state)
     assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
     B.m[1][1] = A2.m[1][1] - 0.2 * A2.m[2][2]; /* 20%: taken */
     assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+  }
+  /* the same two bodies a hundred times larger, where the inertias
+   * (length^5) are far above the masses (length^3): masses are compared
+   * with masses */
+  {
+    pfam_mat6 B = A1, C = A2;
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j) {
+        const double L = pow(100.0, 3 + (i >= 3) + (j >= 3));
+        B.m[i][j] *= L;
+        C.m[i][j] *= L;
+      }
+    assert_true(C.m[3][3] > 100.0 * C.m[2][2] && C.m[5][5] > 100.0 * C.m[2][2]);
+    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R), PFAM_OK);
+    B.m[1][1] = C.m[1][1] - 0.3 * C.m[2][2];
+    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R), PFAM_EDOM);
+  }
+  pfamt_fill(&R, sizeof R);
+  /* an extrapolation that couples surge and pitch beyond what the two
+   * inertias allow (|A15| > sqrt(A11 A55)): not a generalized inertia */
+  {
+    pfam_mat6 B = A2;
+    B.m[0][4] = B.m[4][0] = A2.m[0][4] - 10.0 * sqrt(A2.m[0][0] * A2.m[4][4]);
+    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R), PFAM_ENOTSPD);
+    assert_untouched(&R);
   }
   pfamt_fill(&R, sizeof R);
   /* an extrapolation past zero: the coarse yaw inertia twice the fine one */
