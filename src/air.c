@@ -129,8 +129,8 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
   pfam_mat6 A;
   pfam_status s;
   pfami_xd ax, a2, xx, yy, zz;
-  double sin_th = 0.0, o0, o1, o2, V, zb, sx, syy, szz, J[3], r[3], mr[3], m, Gz;
-  int e, i, j;
+  double sin_th = 0.0, o0, o1, o2, V, zb, sx, syy, szz, J[3], r[3], m, Gz;
+  int e;
 
   if (o == NULL || A_o == NULL)
     return PFAM_EINVAL;
@@ -180,29 +180,14 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
     Gz = -c->arc_radius;
   }
 
-  /* Eq. 59's form about O, r = G - O, as pfam_rigid_matrix builds it */
+  /* Eq. 59's form about O, r = G - O (pfami_rigid_form, as pfam_rigid_matrix) */
   r[0] = 0.0 - o0; /* G = (0, 0, Gz) */
   r[1] = 0.0 - o1;
   r[2] = Gz - o2;
-  for (i = 0; i < 3; ++i)
-    mr[i] = m * r[i];
-  memset(&A, 0, sizeof A);
-  for (i = 0; i < 3; ++i)
-    A.m[i][i] = m;
-  A.m[0][4] = mr[2];
-  A.m[0][5] = -mr[1];
-  A.m[1][3] = -mr[2];
-  A.m[1][5] = mr[0];
-  A.m[2][3] = mr[1];
-  A.m[2][4] = -mr[0];
-  for (i = 0; i < 3; ++i)
-    for (j = i; j < 3; ++j)
-      A.m[3 + i][3 + j] = i == j ? J[i] + (mr[(i + 1) % 3] * r[(i + 1) % 3] +
-                                           mr[(i + 2) % 3] * r[(i + 2) % 3])
-                                 : -mr[i] * r[j];
-  for (i = 0; i < 6; ++i)
-    for (j = 0; j < i; ++j)
-      A.m[i][j] = A.m[j][i];
+  {
+    const double JG[3][3] = {{J[0], 0.0, 0.0}, {0.0, J[1], 0.0}, {0.0, 0.0, J[2]}};
+    pfami_rigid_form(m, r, JG, &A);
+  }
   if (!isfinite(Gz) || !pfami_mat6_finite(&A))
     return PFAM_EDOM;
   *A_o = A;

@@ -78,6 +78,42 @@ static inline int pfami_symmetric(const double *a, int n, double rtol)
   return !bad;
 }
 
+/* Eq. 59's form of a rigid body about O: [m I, -m r^x; m r^x, J_G - m r^x r^x]
+ * with r = G - O and J_G symmetric (its upper triangle is read), no checks.
+ * m r first: the coupling block uses it, and the inertia block built from the
+ * same products stays consistent with it at any magnitude (r_j^2 alone can
+ * underflow where m r_j r_j does not: found by fuzzing); the diagonal as m
+ * times the sum of the other two squares, since |r|^2 - r_i^2 cancels when r
+ * lies nearly along axis i (also found by fuzzing). The result is exactly
+ * symmetric. Used by pfam_rigid_matrix, pfam_enclosed_air_matrix and
+ * pfam_mesh_air_matrix. */
+static inline void pfami_rigid_form(double mass, const double r[3], const double J[3][3],
+                                    pfam_mat6 *A)
+{
+  double mr[3];
+  int i, j;
+  for (i = 0; i < 3; ++i)
+    mr[i] = mass * r[i];
+  memset(A, 0, sizeof *A);
+  for (i = 0; i < 3; ++i)
+    A->m[i][i] = mass;
+  /* upper-right block -m r^x, lower-left its transpose m r^x */
+  A->m[0][4] = mr[2];
+  A->m[0][5] = -mr[1];
+  A->m[1][3] = -mr[2];
+  A->m[1][5] = mr[0];
+  A->m[2][3] = mr[1];
+  A->m[2][4] = -mr[0];
+  for (i = 0; i < 3; ++i)
+    for (j = i; j < 3; ++j)
+      A->m[3 + i][3 + j] = J[i][j] + (i == j ? mr[(i + 1) % 3] * r[(i + 1) % 3] +
+                                                   mr[(i + 2) % 3] * r[(i + 2) % 3]
+                                             : -mr[i] * r[j]);
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < i; ++j)
+      A->m[i][j] = A->m[j][i];
+}
+
 /* out = a x b; out may alias a or b */
 static inline void pfami_cross(const double a[3], const double b[3], double out[3])
 {

@@ -40,7 +40,7 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
                               pfam_mat6 *A_o)
 {
   pfam_mat6 A;
-  double J[3][3], r[3], mr[3];
+  double J[3][3], r[3];
   int i, j;
 
   if (r_cg == NULL || J_cg == NULL || A_o == NULL)
@@ -58,31 +58,7 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
   r[1] = r_cg[1];
   r[2] = r_cg[2];
 
-  /* m r first: the coupling block uses it, and the inertia block built from
-   * the same products stays consistent with it at any magnitude (r_j^2 alone
-   * can underflow where m r_j r_j does not: found by fuzzing) */
-  for (i = 0; i < 3; ++i)
-    mr[i] = mass * r[i];
-  memset(&A, 0, sizeof A);
-  for (i = 0; i < 3; ++i)
-    A.m[i][i] = mass;
-  /* upper-right block -m r^x, lower-left its transpose m r^x */
-  A.m[0][4] = mr[2];
-  A.m[0][5] = -mr[1];
-  A.m[1][3] = -mr[2];
-  A.m[1][5] = mr[0];
-  A.m[2][3] = mr[1];
-  A.m[2][4] = -mr[0];
-  /* the diagonal as m times the sum of the other two squares: |r|^2 - r_i^2
-   * cancels when r lies nearly along axis i (also found by fuzzing) */
-  for (i = 0; i < 3; ++i)
-    for (j = i; j < 3; ++j)
-      A.m[3 + i][3 + j] = J[i][j] + (i == j ? mr[(i + 1) % 3] * r[(i + 1) % 3] +
-                                                  mr[(i + 2) % 3] * r[(i + 2) % 3]
-                                            : -mr[i] * r[j]);
-  for (i = 0; i < 6; ++i)
-    for (j = 0; j < i; ++j)
-      A.m[i][j] = A.m[j][i];
+  pfami_rigid_form(mass, r, (const double(*)[3])J, &A);
 
   if (!pfami_mat6_finite(&A))
     return PFAM_EDOM;

@@ -68,7 +68,7 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
 {
   pfam_mat6 A;
   pfam_status st;
-  double c[3], vol6, V, F[3], G[3], S[3][3], J[3][3], r[3], mr[3], o0[3], mass, jmax;
+  double c[3], vol6, V, F[3], G[3], S[3][3], J[3][3], r[3], o0[3], mass, jmax;
   size_t i;
   int e, j, l, under;
 
@@ -130,25 +130,7 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
     for (l = 0; l < 3; ++l)
       J[j][l] = scaled(rho, J[j][l], 5 * e);
   }
-  for (j = 0; j < 3; ++j)
-    mr[j] = mass * r[j];
-  memset(&A, 0, sizeof A);
-  for (j = 0; j < 3; ++j)
-    A.m[j][j] = mass;
-  A.m[0][4] = mr[2];
-  A.m[0][5] = -mr[1];
-  A.m[1][3] = -mr[2];
-  A.m[1][5] = mr[0];
-  A.m[2][3] = mr[1];
-  A.m[2][4] = -mr[0];
-  for (j = 0; j < 3; ++j)
-    for (l = j; l < 3; ++l)
-      A.m[3 + j][3 + l] = J[j][l] + (j == l ? mr[(j + 1) % 3] * r[(j + 1) % 3] +
-                                                  mr[(j + 2) % 3] * r[(j + 2) % 3]
-                                            : -mr[j] * r[l]);
-  for (j = 0; j < 6; ++j)
-    for (l = 0; l < j; ++l)
-      A.m[j][l] = A.m[l][j];
+  pfami_rigid_form(mass, r, (const double(*)[3])J, &A); /* Eq. 59's form */
   if (!pfami_mat6_finite(&A))
     return pfami_fail(why, PFAM_EDOM,
                       "the matrix overflows: the body's mass is %g times 2^%d, %g from the "
