@@ -363,9 +363,31 @@ def run_chunk(ids, inputs, sc):
     return out
 
 
+def _malloc_for_arrays():
+    """Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (to
+    give memory back to the system), which turns off glibc's adaptive
+    thresholds: every array of the step is then mapped and unmapped, or the
+    heap trimmed, again and again, and a chunk runs 9 times slower (0.82 s
+    against 7.4 s for 2500 trajectories over 1 s). Where that variable is
+    set, this process gets the thresholds glibc adapts up to (mmap 32 MiB,
+    trim twice that) through mallopt(). Elsewhere, or without glibc,
+    nothing changes."""
+    if "MALLOC_TRIM_THRESHOLD_" not in os.environ or not sys.platform.startswith("linux"):
+        return
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None)
+        M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+        libc.mallopt(M_MMAP_THRESHOLD, 32 << 20)
+        libc.mallopt(M_TRIM_THRESHOLD, 64 << 20)
+    except (OSError, AttributeError):
+        pass
+
+
 def task(ids, inputs, sc):
     """run_chunk() for a worker: the outcome, or {"error": message} (a
     StudyError's class does not survive the trip back from a Dask worker)."""
+    _malloc_for_arrays()
     try:
         return run_chunk(ids, inputs, sc)
     except StudyError as e:
@@ -390,6 +412,7 @@ def run_dask(address, workers, parts, sc, progress):
     try:
         import logging
 
+        import dask
         from dask.distributed import Client, LocalCluster
     except ImportError as e:
         raise StudyError(f"--dask needs dask.distributed ({e}; Debian: apt-get install "
@@ -406,8 +429,14 @@ def run_dask(address, workers, parts, sc, progress):
         if address:
             client = Client(address, timeout="20s")
         else:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=logging.ERROR)
+            # the workers' environment without MALLOC_TRIM_THRESHOLD_ (see
+            # _malloc_for_arrays), and no dashboard
+            environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+            environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+            with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                       processes=True, dashboard_address=None,
+                                       silence_logs=logging.ERROR)
             client = Client(cluster)
     except (OSError, TimeoutError, ValueError) as e:
         raise StudyError(f"--dask {address or '(a LocalCluster)'}: cannot reach the cluster: "
@@ -726,7 +755,7 @@ def study(o):
     else:
         got, started = run_dask(o.dask, workers, parts, sc, progress)
         where = (f"Dask at {o.dask}" if o.dask
-                 else f"Dask LocalCluster of {workers} processes")
+                 else f"Dask LocalCluster of {workers} process{'es' if workers != 1 else ''}")
     wall = time.perf_counter() - t0
     for r in got:
         if "error" in r:
