@@ -97,9 +97,10 @@ static void usage(FILE *f)
           "\n"
           "Numbers in json, csv and sdf have 17 significant digits; docs/simulators.md\n"
           "shows how to use them. Progress goes to stderr for runs longer than a\n"
-          "second. Exit status: 0\n"
-          "success, 1 a bad mesh, a value the library rejects or an output error\n"
-          "(the --write-mesh file is replaced only when written whole), 2 a usage error.\n",
+          "second.\n"
+          "Exit status: 0 success, 1 a bad mesh, a value the library rejects or an\n"
+          "output error (the --write-mesh file is replaced only when written whole),\n"
+          "2 a usage error.\n",
           pfam_cli_canopy_help);
 }
 
