@@ -232,6 +232,27 @@ class TheCsv(unittest.TestCase):
         self.assertEqual(text.count('<circle cx'), 5 + 1)  # the points and the CEP
 
 
+    def test_png(self):
+        # a PNG where matplotlib is importable; else exit 1, saying so
+        try:
+            import matplotlib  # noqa: F401
+            have = True
+        except ImportError:
+            have = False
+        with tempfile.TemporaryDirectory() as tmp:
+            png = os.path.join(tmp, "a.png")
+            p = study("--n", "5", "--duration", "0.5", "--csv", "", "--svg", "", "--png", png,
+                      check=False)
+            if have:
+                self.assertEqual(p.returncode, 0, p.stderr)
+                with open(png, "rb") as f:
+                    self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            else:
+                self.assertEqual(p.returncode, 1)
+                self.assertIn("--png needs matplotlib", p.stderr)
+                self.assertFalse(os.path.exists(png))
+
+
 class BadInput(unittest.TestCase):
     def usage(self, *args):
         p = study(*args, check=False)
