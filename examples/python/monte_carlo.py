@@ -624,7 +624,6 @@ def parser():
                     "metres, masses in kg; every draw is mean + sigma z, z normal.",
         epilog="Exit status: 0 success, 1 a value out of range or refused by the library "
                "(named), or an output error, 2 a usage error.")
-    a = p.add_argument
     g = p.add_argument_group("study")
     g.add_argument("--n", type=int, default=1000, help="trajectories [1000]")
     g.add_argument("--seed", type=int, default=1, help="random seed, >= 0 [1]")
@@ -670,7 +669,6 @@ def parser():
     g.add_argument("--svg", default="monte-carlo.svg",
                    help="the landing points [monte-carlo.svg]; '' skips it")
     g.add_argument("--png", default="", help="the landing points as PNG (needs matplotlib)")
-    del a
     return p
 
 
