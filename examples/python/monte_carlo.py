@@ -45,6 +45,7 @@ fault) or an output error, 2 a usage error.
 import argparse
 import math
 import os
+import stat
 import sys
 import tempfile
 import time
@@ -571,13 +572,29 @@ def png_write(path, res, stats, title):
     plt.close(fig)
 
 
+def _in_place(path):
+    """A target that is not a regular file (a device such as /dev/null, a
+    FIFO, or a link such as /dev/stdout) is written in place: renaming a
+    temporary over it would replace the device or the link with a file."""
+    if os.path.islink(path):
+        return True
+    try:
+        return not stat.S_ISREG(os.stat(path).st_mode)
+    except FileNotFoundError:
+        return False
+
+
 def write_files(files):
     """Writes every (path, writer) or none: each to a temporary beside its
-    path, then renamed into place. writer(f) writes to the text file f, or
-    is called with a path (for matplotlib) when it has .takes_path."""
+    path, then renamed into place once every file is whole (a device, FIFO
+    or link is written in place before the renames). writer(f) writes to the text file f, or is
+    called with a path (for matplotlib) when it has .takes_path."""
     done, path = [], None
     try:
+        direct = [(p, w) for p, w in files if _in_place(p)]
         for path, writer in files:
+            if (path, writer) in direct:
+                continue
             d = os.path.dirname(os.path.abspath(path))
             fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".tmp-", dir=d)
             done.append((tmp, path))
@@ -588,6 +605,12 @@ def write_files(files):
                 with os.fdopen(fd, "w", encoding="ascii", newline="\n") as f:
                     writer(f)
             os.chmod(tmp, 0o666 & ~_umask())
+        for path, writer in direct:
+            if getattr(writer, "takes_path", False):
+                writer(path)
+            else:
+                with open(path, "w", encoding="ascii", newline="\n") as f:
+                    writer(f)
         for tmp, path in done:
             os.replace(tmp, path)
     except OSError as e:

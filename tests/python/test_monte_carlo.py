@@ -17,6 +17,7 @@ the package). Reference numbers:
 import csv
 import io
 import os
+import stat
 import subprocess
 import sys
 import tempfile
@@ -331,6 +332,27 @@ class BadInput(unittest.TestCase):
                                        stderr=subprocess.PIPE, text=True)
                 self.assertEqual(q.returncode, 1)
                 self.assertIn("standard output", q.stderr)
+
+    def test_devices_and_links_are_written_in_place(self):
+        # a rename over /dev/full or a symbolic link would replace the device
+        # or the link with a regular file
+        with tempfile.TemporaryDirectory() as tmp:
+            real, link = os.path.join(tmp, "real.csv"), os.path.join(tmp, "link.csv")
+            svg = os.path.join(tmp, "a.svg")
+            open(real, "w").close()
+            os.symlink("real.csv", link)
+            study("--n", "2", "--duration", "0.1", "--csv", link, "--svg", svg)
+            self.assertTrue(os.path.islink(link))
+            with open(real) as f:
+                self.assertTrue(f.readline().startswith("id,"))
+            if os.path.exists("/dev/full") and stat.S_ISCHR(os.stat("/dev/full").st_mode):
+                os.unlink(svg)
+                p = study("--n", "2", "--duration", "0.1", "--csv", "/dev/full", "--svg", svg,
+                          check=False)
+                self.assertEqual(p.returncode, 1)
+                self.assertIn("/dev/full", p.stderr)
+                self.assertTrue(stat.S_ISCHR(os.stat("/dev/full").st_mode))
+                self.assertFalse(os.path.exists(svg), "both files or neither")
 
 
 if __name__ == "__main__":
