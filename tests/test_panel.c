@@ -311,6 +311,38 @@ static void test_canopy_mesh(void **state)
   assert_status(pfam_mesh_canopy(NULL, 16, 12, 2, &m), PFAM_EINVAL);
 }
 
+/* A sliver tetrahedron the mesh check accepts, whose four panels cannot
+ * resolve it: the system's matrix comes out 99.8% asymmetric, with a
+ * negative surge mass and roll inertia, which the coarse-mesh tolerance of
+ * the definiteness test would have let through. Refused, with the reason;
+ * the regular tetrahedron of four panels is solved (its matrix exactly
+ * symmetric). (Found by the OBJ fuzzer.) */
+static void test_unresolved_sliver(void **state)
+{
+  static const char sliver[] = "v 0 0 0\nv 1 0 0\nv 8.509936051484e-5 -1.0154111829790824 "
+                               "-2.2021728200758948\nv 0.35355339059327368 -1.0243046695792615 "
+                               "-2.2221213196322513\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+  static const char regular[] = "v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1\n"
+                                "f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
+  const double zero[3] = {0, 0, 0};
+  pfam_mesh m;
+  pfam_panel_result r;
+  char why[PFAM_WHY_LEN];
+  (void)state;
+  assert_status(pfam_mesh_parse_obj(sliver, sizeof sliver - 1, &m, why), PFAM_OK);
+  assert_status(pfam_mesh_check(&m, why), PFAM_OK);
+  pfamt_fill(&r, sizeof r);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_EMESH);
+  assert_non_null(strstr(why, "the panels do not resolve the body"));
+  assert_untouched(&r);
+  pfam_mesh_free(&m);
+  assert_status(pfam_mesh_parse_obj(regular, sizeof regular - 1, &m, why), PFAM_OK);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_OK);
+  assert_true(r.asymmetry < 1e-3 && r.A.m[0][0] > 0.0);
+  assert_rel(r.A.m[0][0], r.A.m[1][1], 1e-12);
+  pfam_mesh_free(&m);
+}
+
 /* The same body anywhere: a cube 10^6 and 10^12 from the origin gives, about
  * its centre, the matrix of the cube at the origin bit for bit (the
  * offsets and the cube's vertices, multiples of 1/8, are exact in binary,
@@ -968,6 +1000,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_rotation),
       cmocka_unit_test(test_symmetry_and_lu),
       cmocka_unit_test(test_canopy_mesh),
+      cmocka_unit_test(test_unresolved_sliver),
       cmocka_unit_test(test_position),
       cmocka_unit_test(test_scale),
       cmocka_unit_test(test_two_bodies),

@@ -341,9 +341,13 @@ typedef struct pfam_panel_result {
  *                          also a mesh that is not its own mirror image in
  *                          y = 0 vertex by vertex and face by face (within
  *                          1e-6 of its size), or has a face across or in
- *                          the plane; a singular system (LU).
+ *                          the plane; a singular system (LU); a computed
+ *                          matrix more than 10% asymmetric (panels too few
+ *                          or too ill-shaped to resolve the body: a
+ *                          resolved one is within 1e-3).
  * @retval PFAM_ENOTSPD     the computed matrix is not positive
- *                          semi-definite within the method's error.
+ *                          semi-definite within the method's error, or a
+ *                          translational mass is not positive.
  * @retval PFAM_ENOMEM
  * @retval PFAM_ECONVERGE   GMRES did not reach the tolerance within
  *                          max_iterations (try LU, or more iterations).

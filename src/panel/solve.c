@@ -14,6 +14,9 @@
 
 #include "panel_internal.h"
 
+/* The asymmetry beyond which a result is refused (see pfam_panel_solve). */
+#define MAX_ASYMMETRY 0.1
+
 pfam_panel_options pfam_panel_defaults(void)
 {
   pfam_panel_options o;
@@ -310,6 +313,23 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
       An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);
   if (!pfami_mat6_finite(&An))
     return pfami_fail(why, PFAM_EMESH, "the panel system gave a non-finite matrix");
+  /* The exact matrix is symmetric, and a discretization that resolves the
+   * body comes within 1e-3 of it (3e-5 for the canopy at 480 panels, 0 for a
+   * regular tetrahedron); far from it, as for a sliver of a few panels, the
+   * numbers mean nothing, however the check below's tolerance for coarse
+   * meshes would take them. A body's translational masses are positive. */
+  if (res.asymmetry > MAX_ASYMMETRY)
+    return pfami_fail(why, PFAM_EMESH,
+                      "the panels do not resolve the body: the computed matrix is %.3g "
+                      "asymmetric (a resolved one is within %g); use more, or better-shaped, "
+                      "panels",
+                      res.asymmetry, 1e-3);
+  for (k = 0; k < 3; ++k)
+    if (!(An.m[k][k] > 0.0))
+      return pfami_fail(why, PFAM_ENOTSPD,
+                        "the computed translational mass m%d%d = %g is not positive: the "
+                        "panels do not resolve the body",
+                        k + 1, k + 1, An.m[k][k]);
   if ((st = pfami_check_psd(&An, res.panels, o.tolerance, why)) != PFAM_OK)
     return st;
   /* to the reference point: the discrete problem moves exactly with it */
