@@ -75,6 +75,18 @@ int pfam_cli_double(const char *s, double *out)
   return 1;
 }
 
+int pfam_cli_format_parse(const char *s, pfam_cli_format *out)
+{
+  static const char *const names[4] = {"text", "json", "csv", "sdf"};
+  int k;
+  for (k = 0; k < 4; ++k)
+    if (strcmp(s, names[k]) == 0) {
+      *out = (pfam_cli_format)k;
+      return 1;
+    }
+  return 0;
+}
+
 int pfam_cli_vec3(const char *s, double out[3])
 {
   char buf[256], *p, *q;

@@ -33,6 +33,11 @@ int pfam_cli_double(const char *s, double *out);
 /* "X,Y,Z" as three doubles. Returns 1 on success. */
 int pfam_cli_vec3(const char *s, double out[3]);
 
+/* The output formats of pfam-print and pfam-panel. */
+typedef enum pfam_cli_format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF } pfam_cli_format;
+/* --format's value: text, json, csv or sdf. Returns 1 on success. */
+int pfam_cli_format_parse(const char *s, pfam_cli_format *out);
+
 /* A canopy from the command line: the flags given, and which of the three
  * quantities that are tied together (b = 2 R sin(Theta) + t) were given. */
 typedef struct pfam_cli_canopy {

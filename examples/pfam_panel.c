@@ -24,8 +24,6 @@
 
 #define PROG "pfam-panel"
 
-enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
-
 /* The air the mesh encloses (pfam_mesh_air_matrix): real mass, shown
  * beside the apparent mass at the same density. */
 typedef struct air {
@@ -37,7 +35,7 @@ typedef struct air {
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
   int canopy, panels, richardson, have_ref;
-  enum format format;
+  pfam_cli_format format;
   int mesh_axes;      /* 0: not given; 1: frd; 2: flu */
   pfam_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
@@ -179,15 +177,7 @@ static int parse_args(int argc, char **argv, options *o)
       if (!pfam_cli_double(val, &o->po.tolerance))
         return usage_error("malformed number '%s'", val);
     } else if (strcmp(it.name, "--format") == 0) {
-      if (strcmp(val, "text") == 0)
-        o->format = FMT_TEXT;
-      else if (strcmp(val, "json") == 0)
-        o->format = FMT_JSON;
-      else if (strcmp(val, "csv") == 0)
-        o->format = FMT_CSV;
-      else if (strcmp(val, "sdf") == 0)
-        o->format = FMT_SDF;
-      else
+      if (!pfam_cli_format_parse(val, &o->format))
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     } else if (strcmp(it.name, "--mesh-axes") == 0) {
       if (strcmp(val, "frd") == 0)

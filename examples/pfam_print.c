@@ -24,8 +24,6 @@
 
 #define PROG "pfam-print"
 
-enum format { FMT_TEXT, FMT_JSON, FMT_CSV, FMT_SDF };
-
 enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB };
 
 /* The air enclosed by the canopy (pfam_enclosed_air_matrix): real mass,
@@ -44,7 +42,7 @@ typedef struct options {
   enum model model;
   double ref[3];
   double density;
-  enum format format;
+  pfam_cli_format format;
 } options;
 
 static void usage(FILE *f)
@@ -169,15 +167,7 @@ static int parse_args(int argc, char **argv, options *o)
       else
         return usage_error("--model wants barrows, flat or lissaman-brown, got '%s'", val);
     } else { /* --format */
-      if (strcmp(val, "text") == 0)
-        o->format = FMT_TEXT;
-      else if (strcmp(val, "json") == 0)
-        o->format = FMT_JSON;
-      else if (strcmp(val, "csv") == 0)
-        o->format = FMT_CSV;
-      else if (strcmp(val, "sdf") == 0)
-        o->format = FMT_SDF;
-      else
+      if (!pfam_cli_format_parse(val, &o->format))
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     }
   }
