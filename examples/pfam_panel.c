@@ -391,15 +391,15 @@ int main(int argc, char **argv)
     s = pfam_mesh_canopy(&o.c, na, ns, nt, &m);
     if (s != PFAM_OK) {
       const char *field = "canopy";
-      const double th = o.c.arc_half_angle;
-      if (pfam_canopy_check(&o.c, &field) == PFAM_OK && s == PFAM_EDOM && th > 0.0 &&
-          !((o.c.span - o.c.thickness) / (2.0 * sin(th)) > 0.5 * o.c.thickness))
+      const int valid = pfam_canopy_check(&o.c, &field) == PFAM_OK;
+      const double rad = mesh_arc_radius(&o.c);
+      if (valid && s == PFAM_EDOM && o.c.arc_half_angle > 0.0 && !(rad > 0.5 * o.c.thickness))
         (void)snprintf(why, sizeof why,
                        "the arc's radius (b - t)/(2 sin Theta) = %g is not above t/2 = %g, so "
                        "the sections meet on the axis through the confluence point and the "
                        "surface bounds no body",
-                       (o.c.span - o.c.thickness) / (2.0 * sin(th)), 0.5 * o.c.thickness);
-      fail(pfam_canopy_check(&o.c, &field) != PFAM_OK ? field : "canopy mesh", s, why);
+                       rad, 0.5 * o.c.thickness);
+      fail(valid ? "canopy mesh" : field, s, why);
       goto out;
     }
     if (o.richardson) {
