@@ -14,6 +14,9 @@
 
 void pfam_output_init(void)
 {
+  /* room for a whole report or usage text, so that a failing write is
+   * the final fflush, whose errno pfam_output_stdout can still tell */
+  static char buf[1 << 16];
   int fd;
   /* in order, so that open() returns the lowest free number: fd itself */
   for (fd = 0; fd <= 2; ++fd)
@@ -22,6 +25,7 @@ void pfam_output_init(void)
       if (got >= 0 && got != fd)
         close(got);
     }
+  (void)setvbuf(stdout, buf, _IOFBF, sizeof buf);
 }
 
 int pfam_output_stdout(const char *prog)
