@@ -106,7 +106,11 @@ set(PFAM_PANEL_SOURCES
   src/panel/linsolve.c
   src/panel/solve.c
   src/panel/richardson.c
-  src/panel/mass.c)
+  src/panel/mass.c
+  src/panel/expansion.c
+  src/panel/tree.c
+  src/panel/threads.c
+  src/panel/fast.c)
 
 # Each source is compiled once, into an object library; the libraries, and
 # the tests that link the objects with wrapped allocators, use the objects.
@@ -165,6 +169,10 @@ if(PFAM_BUILD_PANEL)
     SOVERSION ${PROJECT_VERSION_MAJOR}
     EXPORT_NAME panel)
   target_link_libraries(parafoil_am_panel PUBLIC parafoil_am)
+  # the fast method's threads (POSIX threads: part of libc in glibc 2.34 on)
+  find_package(Threads REQUIRED)
+  target_link_libraries(pfam_panel_objects PRIVATE Threads::Threads)
+  target_link_libraries(parafoil_am_panel PRIVATE Threads::Threads)
   if(UNIX)
     target_link_libraries(parafoil_am_panel PRIVATE m)
   endif()
@@ -245,6 +253,10 @@ if(PFAM_INSTALL)
   # the project's own folders.
   file(WRITE "${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake.in" [=[
 @PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+if(@PFAM_BUILD_PANEL@)
+  find_dependency(Threads) # the panel module's threads
+endif()
 include("${CMAKE_CURRENT_LIST_DIR}/parafoil_amTargets.cmake")
 check_required_components(parafoil_am)
 ]=])
@@ -285,6 +297,12 @@ check_required_components(parafoil_am)
     set(PFAM_PC_CFLAGS "")
     set(PFAM_PC_LIBS " -lm")
   endif()
+  # a static panel library needs the thread library too
+  if(BUILD_SHARED_LIBS)
+    set(PFAM_PC_PANEL_LIBS "")
+  else()
+    set(PFAM_PC_PANEL_LIBS " -pthread")
+  endif()
   file(WRITE "${PROJECT_BINARY_DIR}/parafoil_am.pc.in" [=[
 prefix=@PFAM_PC_PREFIX@
 exec_prefix=${prefix}
@@ -314,8 +332,8 @@ Description: Panel-method apparent mass of closed surfaces (parafoil_am)
 Version: @PROJECT_VERSION@
 Requires: parafoil_am = @PROJECT_VERSION@
 Cflags: -I${includedir}@PFAM_PC_CFLAGS@
-Libs: -L${libdir} -lparafoil_am_panel
-Libs.private: -lm
+Libs: -L${libdir} -lparafoil_am_panel@PFAM_PC_PANEL_LIBS@
+Libs.private: -lm -pthread
 ]=])
     configure_file("${PROJECT_BINARY_DIR}/parafoil_am_panel.pc.in"
       "${PROJECT_BINARY_DIR}/parafoil_am_panel.pc" @ONLY)

@@ -67,6 +67,13 @@ static void usage(FILE *f)
           "  --exact-diameters D exact panel integrals out to D diameters, >= 7 [10]\n"
           "  --tolerance TOL     GMRES relative residual                [1e-10]\n"
           "  --max-iterations N  GMRES iterations before giving up      [600]\n"
+          "  --method dense|fast|auto\n"
+          "                      dense: the N x N matrix; fast: a tree code with\n"
+          "                      multipole expansions, O(N) memory (GMRES only);\n"
+          "                      auto: fast from 2000 unknowns       [auto]\n"
+          "  --far-tolerance E   fast: the far field's error in A, relative to\n"
+          "                      its largest entry, 1e-8 to 1e-2         [1e-5]\n"
+          "  --threads N         fast: threads, 0 for one per processor [0]\n"
           "  --richardson        also solve a mesh of half the resolution and\n"
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"
           "  --coarse FILE.obj   the coarser mesh for --richardson with --mesh\n"
@@ -173,6 +180,22 @@ static int parse_args(int argc, char **argv, options *o)
       if (!pfam_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
         return usage_error("--max-iterations wants a whole number from 1 to 1e6, got '%s'", val);
       o->po.max_iterations = (int)x;
+    } else if (strcmp(it.name, "--method") == 0) {
+      if (strcmp(val, "dense") == 0)
+        o->po.method = PFAM_PANEL_DENSE;
+      else if (strcmp(val, "fast") == 0)
+        o->po.method = PFAM_PANEL_FAST;
+      else if (strcmp(val, "auto") == 0)
+        o->po.method = PFAM_PANEL_AUTO;
+      else
+        return usage_error("--method wants dense, fast or auto, got '%s'", val);
+    } else if (strcmp(it.name, "--far-tolerance") == 0) {
+      if (!pfam_cli_double(val, &o->po.far_tolerance))
+        return usage_error("malformed number '%s'", val);
+    } else if (strcmp(it.name, "--threads") == 0) {
+      if (!pfam_cli_double(val, &x) || !(x >= 0 && x <= 1024) || x != floor(x))
+        return usage_error("--threads wants a whole number from 0 to 1024, got '%s'", val);
+      o->po.threads = (int)x;
     } else if (strcmp(it.name, "--tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.tolerance))
         return usage_error("malformed number '%s'", val);
@@ -513,6 +536,8 @@ int main(int argc, char **argv)
       pfam_report_matrix_json(&coarse.A);
       printf(",\"panels_coarse\":%zu", coarse.panels);
     }
+    printf(",\"method\":\"%s\",\"far_order\":%d,\"opening_angle\":%.17g",
+           res.method == PFAM_PANEL_FAST ? "fast" : "dense", res.far_order, res.opening_angle);
     printf(",\"panels\":%zu,\"unknowns\":%zu,\"asymmetry\":%.17g,\"iterations\":%d,"
            "\"bytes\":%zu,\"seconds\":%.17g,\"seconds_assembly\":%.17g,\"seconds_solve\":%.17g,"
            "\"size_ratio\":%.17g,",
@@ -558,6 +583,11 @@ int main(int argc, char **argv)
            "largest panel %.3g times the median\n",
            res.panels, res.unknowns, res.asymmetry, res.iterations, res.seconds,
            res.seconds_assembly, res.seconds_solve, (double)res.bytes / 1e6, res.size_ratio);
+    if (res.method == PFAM_PANEL_FAST)
+      printf("  fast method: expansions of order %d, opening angle %.2f\n", res.far_order,
+             res.opening_angle);
+    else
+      printf("  dense method\n");
     if (o.richardson)
       printf("  Richardson from %zu and %zu panels (error taken as O(1/N))\n", coarse.panels,
              res.panels);

@@ -273,6 +273,28 @@ typedef enum pfam_panel_solver {
   PFAM_PANEL_LU = 1     /**< blocked LU with partial pivoting, O(N^3) */
 } pfam_panel_solver;
 
+/**
+ * @brief How pfam_panel_solve() forms the panel system (docs/panel.md).
+ *
+ * Both methods use the same integrals: exact out to exact_diameters panel
+ * diameters, a point source and dipole beyond. Dense forms the N x N matrix
+ * (8 N^2 bytes, N^2 integrals). Fast clusters the panels in a tree, keeps
+ * only the near field's integrals (O(N) of them), and sums the far field by
+ * multipole expansions chosen for far_tolerance, with GMRES over the
+ * operator (no matrix), on several threads: O(N) memory, and about
+ * O(N log N) time.
+ */
+typedef enum pfam_panel_method {
+  PFAM_PANEL_AUTO = 0,  /**< fast from ::PFAM_PANEL_FAST_FROM panels on (GMRES, finite
+                             exact_diameters), else dense: the default */
+  PFAM_PANEL_DENSE = 1, /**< the dense matrix */
+  PFAM_PANEL_FAST = 2   /**< the tree (GMRES only; exact_diameters finite) */
+} pfam_panel_method;
+
+/** @brief The panel count from which ::PFAM_PANEL_AUTO picks the fast method
+ *         (the unknowns: half the panels with the symmetry plane). */
+#define PFAM_PANEL_FAST_FROM 2000
+
 /** @brief Progress callback: stage name and fraction done in [0, 1]. */
 typedef void (*pfam_panel_progress)(void *ctx, const char *stage, double fraction);
 
@@ -285,12 +307,19 @@ typedef struct pfam_panel_options {
   int max_iterations;          /**< GMRES iterations before ::PFAM_ECONVERGE, 1 to 10^6 (default 600) */
   pfam_panel_progress progress; /**< optional, may be NULL */
   void *progress_ctx;          /**< passed to progress */
+  pfam_panel_method method;    /**< default ::PFAM_PANEL_AUTO */
+  double far_tolerance;        /**< fast method: the far field's error in the matrix, relative to
+                                    its largest entry, in [1e-8, 1e-2] (default 1e-5) */
+  int threads;                 /**< fast method: threads, 0 (the default) for one per processor
+                                    online, else 1 to 1024 */
 } pfam_panel_options;
 
 /**
  * @brief The default options.
  * @return GMRES, no symmetry plane, exact integrals to 10 diameters,
- *         tolerance 1e-10, at most 600 iterations, no progress callback.
+ *         tolerance 1e-10, at most 600 iterations, no progress callback; the
+ *         method chosen by size (::PFAM_PANEL_AUTO), far-field tolerance
+ *         1e-5, a thread per processor.
  */
 PFAM_API pfam_panel_options pfam_panel_defaults(void);
 
@@ -308,6 +337,9 @@ typedef struct pfam_panel_result {
   double size_ratio;        /**< largest panel diameter over the median one: the error
                                  estimates (about 8/N) assume a mesh refined everywhere,
                                  and a ratio above about 8 says it is not */
+  pfam_panel_method method; /**< the method that ran: ::PFAM_PANEL_DENSE or ::PFAM_PANEL_FAST */
+  int far_order;            /**< fast: the order of the expansions (0 for dense) */
+  double opening_angle;     /**< fast: the opening angle of the tree (0 for dense) */
 } pfam_panel_result;
 
 /**

@@ -24,7 +24,7 @@
 
 /* the motion of each right-hand-side column: in order for the whole body;
  * the symmetric motions, then the antisymmetric ones, for the half */
-static const int motion_of[2][6] = {{0, 1, 2, 3, 4, 5}, {0, 2, 4, 1, 3, 5}};
+const int pfami_motion_of[2][6] = {{0, 1, 2, 3, 4, 5}, {0, 2, 4, 1, 3, 5}};
 
 pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half, pfami_problem *pb)
 {
@@ -58,23 +58,7 @@ void pfami_problem_free(pfami_arena *a, pfami_problem *pb)
   pfami_give(a, pb->bd, 6 * n, sizeof(double));
 }
 
-/* S and D of panel p at x: exact within the chosen number of diameters,
- * the one-point (monopole, and dipole for D) approximation beyond */
-static void influence(const pfami_panel *p, const double x[3], double far2, double *S, double *D)
-{
-  const double dx = x[0] - p->c[0], dy = x[1] - p->c[1], dz = x[2] - p->c[2];
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  if (r2 > far2 * p->diam * p->diam) {
-    const double r = sqrt(r2);
-    *S = p->area / r;
-    *D = p->area * (dx * p->n[0] + dy * p->n[1] + dz * p->n[2]) / (r2 * r);
-  } else {
-    pfami_panel_influence(p, x, S, D);
-  }
-}
-
-/* boundary data of the six unit motions at panel p, about ref */
-static void motions(const pfami_panel *p, const double ref[3], double b[6])
+void pfami_motions(const pfami_panel *p, const double ref[3], double b[6])
 {
   const double r[3] = {p->c[0] - ref[0], p->c[1] - ref[1], p->c[2] - ref[2]};
   b[0] = p->n[0];
@@ -99,7 +83,7 @@ static void assemble_full(const pfami_panel *P, double far2, const pfam_panel_op
     for (j = 0; j < n; ++j) {
       const double *bj = pb->bd + 6 * j;
       double S, D;
-      influence(&P[j], P[i].c, far2, &S, &D);
+      pfami_influence(&P[j], P[i].c, far2, &S, &D);
       if (j == i)
         D = 0.0; /* a flat panel does not see itself */
       row[j] = (i == j ? 0.5 : 0.0) - D * INV_4PI;
@@ -121,7 +105,7 @@ static void assemble_half(const pfami_panel *P, double far2, const pfam_panel_op
                           pfami_problem *pb)
 {
   const size_t n = pb->n;
-  const int *mo = motion_of[1];
+  const int *mo = pfami_motion_of[1];
   size_t i, j;
   int k;
   for (j = 0; j < n; ++j) {
@@ -131,8 +115,8 @@ static void assemble_half(const pfami_panel *P, double far2, const pfam_panel_op
     for (i = 0; i < n; ++i) {
       const double self = i == j ? 0.5 : 0.0;
       double S, D, Sm, Dm;
-      influence(&P[j], P[i].c, far2, &S, &D);
-      influence(&mirror, P[i].c, far2, &Sm, &Dm);
+      pfami_influence(&P[j], P[i].c, far2, &S, &D);
+      pfami_influence(&mirror, P[i].c, far2, &Sm, &Dm);
       if (j == i)
         D = 0.0;
       pb->M[0][i * n + j] = self - (D + Dm) * INV_4PI;
@@ -153,7 +137,7 @@ void pfami_assemble(const pfami_panel *P, const double ref[3], const pfam_panel_
   const double far2 = o->exact_diameters * o->exact_diameters;
   size_t j;
   for (j = 0; j < pb->n; ++j)
-    motions(&P[j], ref, pb->bd + 6 * j);
+    pfami_motions(&P[j], ref, pb->bd + 6 * j);
   if (pb->half)
     assemble_half(P, far2, o, pb);
   else
@@ -163,7 +147,7 @@ void pfami_assemble(const pfami_panel *P, const double ref[3], const pfam_panel_
 void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P, double rho, pfam_mat6 *A)
 {
   const size_t n = pb->n;
-  const int *mo = motion_of[pb->half];
+  const int *mo = pfami_motion_of[pb->half];
   /* each panel of the half stands for itself and its mirror image */
   const double w = pb->half ? -2.0 * rho : -rho;
   int c, k, l;

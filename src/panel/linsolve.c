@@ -9,11 +9,15 @@
 /* ---- GMRES ---------------------------------------------------------------- */
 
 /* y_r = M x_r for nr vectors at once: one pass over M (it dominates the
- * memory traffic) */
-static void matvec(const double *M, size_t n, int nr, double *const *x, double *const *y)
+ * memory traffic); the operator of a dense system */
+static void matvec(void *ctx, int nr, const int *cols, double *const *x, double *const *y)
 {
+  const pfami_dense *d = ctx;
+  const double *M = d->M;
+  const size_t n = d->n;
   size_t i, j;
   int r;
+  (void)cols;
   for (i = 0; i < n; ++i) {
     const double *row = M + i * n;
     double s[6] = {0, 0, 0, 0, 0, 0};
@@ -44,27 +48,35 @@ static double dot(const double *a, const double *b, size_t n)
 
 /*
  * GMRES(RESTART) with modified Gram-Schmidt and Givens rotations (Saad,
- * Iterative Methods for Sparse Linear Systems, Alg. 6.9), run for nr
- * right-hand sides in lockstep so that each step's matrix-vector products
- * share one pass over M. B and X are nr columns of n.
+ * Iterative Methods for Sparse Linear Systems, Alg. 6.9; with a right
+ * preconditioner P, Alg. 9.5: the Krylov space of A P^-1, x = x0 + P^-1 V y,
+ * so that the residual it monitors is the true one), run for nr right-hand
+ * sides in lockstep so that each step's products share one pass over the
+ * operator. B and X are nr columns of n.
  */
-static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, const double *B, double *X,
-                         double tol, int *iters, const pfam_panel_options *o)
+static pfam_status gmres(pfami_arena *ar, const pfami_operator *op, int nr, const double *B,
+                         double *X, double tol, int *iters, const pfam_panel_options *o)
 {
-  const size_t m = RESTART;
-  double *V[6], *H[6], *g[6], *cs[6], *sn[6], *W[6], *xs[6], *ws[6], bnorm[6];
-  int active[6], k_used[6], r, total = 0;
+  const size_t m = RESTART, n = op->n;
+  /* the Krylov vectors are taken as the basis grows: a solve that converges
+   * in k < RESTART steps holds k + 1 of them, not RESTART + 1 */
+  double *V[6][RESTART + 1];
+  double *H[6], *g[6], *cs[6], *sn[6], *W[6], *Z[6], *xs[6], *ws[6], *zs[6], bnorm[6];
+  int active[6], k_used[6], col[6], r, total = 0;
   pfam_status st = PFAM_OK;
   size_t j;
 
   for (r = 0; r < nr; ++r) {
-    V[r] = pfami_take(ar, (m + 1) * n, sizeof(double));
+    memset(V[r], 0, sizeof V[r]);
+    V[r][0] = pfami_take(ar, n, sizeof(double));
     H[r] = pfami_take(ar, (m + 1) * m, sizeof(double));
     g[r] = pfami_take(ar, m + 1, sizeof(double));
     cs[r] = pfami_take(ar, m, sizeof(double));
     sn[r] = pfami_take(ar, m, sizeof(double));
     W[r] = pfami_take(ar, n, sizeof(double));
-    if (!V[r] || !H[r] || !g[r] || !cs[r] || !sn[r] || !W[r]) {
+    Z[r] = op->precond != NULL ? pfami_take(ar, n, sizeof(double)) : NULL;
+    if (!V[r][0] || !H[r] || !g[r] || !cs[r] || !sn[r] || !W[r] ||
+        (op->precond != NULL && !Z[r])) {
       nr = r + 1;
       st = PFAM_ENOMEM;
       goto done;
@@ -77,16 +89,17 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
 
   for (;;) {
     int any = 0, na = 0, idx[6];
-    /* residuals r0 = b - M x of the active systems */
+    /* residuals r0 = b - A x of the active systems */
     for (r = 0; r < nr; ++r)
       if (active[r]) {
         xs[na] = X + (size_t)r * n;
         ws[na] = W[r];
+        col[na] = r;
         idx[na++] = r;
       }
     if (na == 0)
       break;
-    matvec(M, n, na, xs, ws);
+    op->apply(op->ctx, na, col, xs, ws);
     for (r = 0; r < nr; ++r) {
       double beta;
       size_t i;
@@ -100,7 +113,7 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
         continue;
       }
       for (i = 0; i < n; ++i)
-        V[r][i] = W[r][i] / beta;
+        V[r][0][i] = W[r][i] / beta;
       memset(g[r], 0, (m + 1) * sizeof(double));
       g[r][0] = beta;
       k_used[r] = 0;
@@ -118,21 +131,32 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
       na = 0;
       for (r = 0; r < nr; ++r)
         if (active[r] && k_used[r] == (int)j) {
-          xs[na] = V[r] + j * n;
-          ws[na] = V[r] + (j + 1) * n;
+          if (V[r][j + 1] == NULL && (V[r][j + 1] = pfami_take(ar, n, sizeof(double))) == NULL) {
+            st = PFAM_ENOMEM;
+            goto done;
+          }
+          xs[na] = V[r][j];
+          ws[na] = V[r][j + 1];
+          zs[na] = Z[r];
+          col[na] = r;
           idx[na++] = r;
         }
       /* na > 0: a system still growing has k_used == j */
-      matvec(M, n, na, xs, ws);
+      if (op->precond != NULL) {
+        op->precond(op->ctx, na, col, xs, zs);
+        op->apply(op->ctx, na, col, zs, ws);
+      } else {
+        op->apply(op->ctx, na, col, xs, ws);
+      }
       ++total;
       for (r = 0; r < na; ++r) {
         const int q = idx[r];
-        double *w = V[q] + (j + 1) * n, *h = H[q] + j * (m + 1), nw, t;
+        double *w = V[q][j + 1], *h = H[q] + j * (m + 1), nw, t;
         size_t i, l;
         for (i = 0; i <= j; ++i) { /* modified Gram-Schmidt */
-          h[i] = dot(w, V[q] + i * n, n);
+          h[i] = dot(w, V[q][i], n);
           for (l = 0; l < n; ++l)
-            w[l] -= h[i] * V[q][i * n + l];
+            w[l] -= h[i] * V[q][i][l];
         }
         nw = sqrt(dot(w, w, n));
         h[j + 1] = nw;
@@ -161,12 +185,14 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
       if (!growing)
         break;
     }
-    /* x += V y, with H y = g (upper triangular) */
+    /* x += P^-1 V y, with H y = g (upper triangular) */
+    na = 0;
     for (r = 0; r < nr; ++r) {
       const int k = k_used[r] < 0 ? -k_used[r] : k_used[r];
       double y[RESTART];
       int i, l;
       size_t e;
+      double *u = op->precond != NULL ? W[r] : X + (size_t)r * n;
       if (!active[r] || k == 0)
         continue;
       for (i = k - 1; i >= 0; --i) {
@@ -175,19 +201,35 @@ static pfam_status gmres(pfami_arena *ar, const double *M, size_t n, int nr, con
           s -= H[r][(size_t)l * (m + 1) + (size_t)i] * y[l];
         y[i] = s / H[r][(size_t)i * (m + 1) + (size_t)i];
       }
+      if (op->precond != NULL)
+        memset(u, 0, n * sizeof(double));
       for (i = 0; i < k; ++i)
         for (e = 0; e < n; ++e)
-          X[(size_t)r * n + e] += y[i] * V[r][(size_t)i * n + e];
+          u[e] += y[i] * V[r][i][e];
+      xs[na] = W[r];
+      zs[na] = Z[r];
+      col[na] = r;
+      idx[na++] = r;
+    }
+    if (op->precond != NULL && na > 0) {
+      op->precond(op->ctx, na, col, xs, zs);
+      for (r = 0; r < na; ++r) {
+        size_t e;
+        for (e = 0; e < n; ++e)
+          X[(size_t)idx[r] * n + e] += zs[r][e];
+      }
     }
   }
 done:
   for (r = 0; r < nr; ++r) {
-    pfami_give(ar, V[r], (m + 1) * n, sizeof(double));
+    for (j = 0; j <= m; ++j)
+      pfami_give(ar, V[r][j], n, sizeof(double));
     pfami_give(ar, H[r], (m + 1) * m, sizeof(double));
     pfami_give(ar, g[r], m + 1, sizeof(double));
     pfami_give(ar, cs[r], m, sizeof(double));
     pfami_give(ar, sn[r], m, sizeof(double));
     pfami_give(ar, W[r], n, sizeof(double));
+    pfami_give(ar, Z[r], n, sizeof(double));
   }
   *iters += total;
   return st;
@@ -285,7 +327,8 @@ static int lu_solve(pfami_arena *ar, double *M, size_t n, int nr, double *BX,
 pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *B, double *X,
                            const pfam_panel_options *o, int *iters, char *why)
 {
-  pfam_status st;
+  pfami_dense dense;
+  pfami_operator op;
   if (o->solver == PFAM_PANEL_LU) {
     const int ok = lu_solve(a, M, n, nr, B, o);
     if (ok < 0)
@@ -296,7 +339,20 @@ pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *
     memcpy(X, B, (size_t)nr * n * sizeof(double));
     return PFAM_OK;
   }
-  st = gmres(a, M, n, nr, B, X, o->tolerance, iters, o);
+  dense.M = M;
+  dense.n = n;
+  op.n = n;
+  op.apply = matvec;
+  op.precond = NULL;
+  op.ctx = &dense;
+  return pfami_gmres(a, &op, nr, B, X, o, iters, why);
+}
+
+pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, int nr, const double *B,
+                        double *X, const pfam_panel_options *o, int *iters, char *why)
+{
+  const size_t n = op->n;
+  const pfam_status st = gmres(a, op, nr, B, X, o->tolerance, iters, o);
   if (st == PFAM_ENOMEM)
     return pfami_fail(why, st, "out of memory for the GMRES basis of %zu unknowns", n);
   if (st == PFAM_ECONVERGE)

@@ -17,6 +17,10 @@
  *   linsolve.c   GMRES and LU
  *   solve.c      pfam_panel_solve: options, order of the steps, timing
  *   richardson.c pfam_panel_richardson
+ *   expansion.c  Cartesian multipole and local expansions (the fast far field)
+ *   tree.c       the k-d tree of points the fast method clusters panels by
+ *   threads.c    a parallel loop over pthreads
+ *   fast.c       the fast method: near field, far field, preconditioner
  */
 #ifndef PFAM_PANEL_INTERNAL_H
 #define PFAM_PANEL_INTERNAL_H
@@ -142,6 +146,25 @@ PFAMI_HIDDEN pfam_status pfami_polygon_split(const double (*v)[3], const long *i
 PFAMI_HIDDEN void pfami_panel_influence(const pfami_panel *p, const double x[3], double *S,
                                         double *D);
 
+/* S and D of panel p at x as both methods use them: exact within
+ * sqrt(far2) panel diameters; beyond, those of a source and a normal dipole
+ * of the panel's area at its centroid (the first terms of their multipole
+ * expansions, in error by about (diameter / distance)^2 relative). Inline:
+ * the dense assembly calls it N^2 times. */
+static inline void pfami_influence(const pfami_panel *p, const double x[3], double far2,
+                                   double *S, double *D)
+{
+  const double dx = x[0] - p->c[0], dy = x[1] - p->c[1], dz = x[2] - p->c[2];
+  const double r2 = dx * dx + dy * dy + dz * dz;
+  if (r2 > far2 * p->diam * p->diam) {
+    const double r = sqrt(r2);
+    *S = p->area / r;
+    *D = p->area * (dx * p->n[0] + dy * p->n[1] + dz * p->n[2]) / (r2 * r);
+  } else {
+    pfami_panel_influence(p, x, S, D);
+  }
+}
+
 /* ---- check.c, intersect.c ------------------------------------------------ */
 
 /* The connected components of a mesh's faces (joined across edges). */
@@ -202,6 +225,14 @@ PFAMI_HIDDEN void pfami_problem_free(pfami_arena *a, pfami_problem *pb);
 PFAMI_HIDDEN void pfami_assemble(const pfami_panel *P, const double ref[3],
                                  const pfam_panel_options *o, pfami_problem *pb);
 
+/* The boundary data dphi/dn of the six unit motions at panel p, about ref. */
+PFAMI_HIDDEN void pfami_motions(const pfami_panel *p, const double ref[3], double b[6]);
+
+/* The right-hand-side columns in the order of the motions: in order for
+ * the whole body; u, w, q then v, p, r for the half (the symmetric system,
+ * then the antisymmetric one). */
+PFAMI_HIDDEN extern const int pfami_motion_of[2][6];
+
 /* A_kl = -rho sum_i phi_k,i b_l,i area_i from the solutions (not yet
  * symmetrised). */
 PFAMI_HIDDEN void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P, double rho,
@@ -209,13 +240,152 @@ PFAMI_HIDDEN void pfami_added_mass(const pfami_problem *pb, const pfami_panel *P
 
 /* ---- linsolve.c ----------------------------------------------------------- */
 
+/* A linear operator for GMRES: y_r = A x_r for the na vectors x[r] of
+ * length n, of the right-hand-side columns cols[r] (an operator may treat
+ * columns differently: the symmetric and antisymmetric systems); precond,
+ * if not NULL, applies the inverse of a right preconditioner the same way. */
+typedef struct pfami_operator {
+  size_t n;
+  void (*apply)(void *ctx, int na, const int *cols, double *const *x, double *const *y);
+  void (*precond)(void *ctx, int na, const int *cols, double *const *x, double *const *y);
+  void *ctx;
+} pfami_operator;
+
+/* a dense n x n row-major matrix as an operator */
+typedef struct pfami_dense {
+  const double *M;
+  size_t n;
+} pfami_dense;
+
+/* Solves A X = B for nr <= 6 right-hand sides (columns of op->n) by GMRES
+ * to the tolerance of o, adding the iterations to *iters. */
+PFAMI_HIDDEN pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, int nr,
+                                     const double *B, double *X, const pfam_panel_options *o,
+                                     int *iters, char *why);
+
 /* Solves M X = B for nr right-hand sides (columns of n) with the solver of
  * o; LU overwrites M and B. Adds GMRES iterations to *iters. */
 PFAMI_HIDDEN pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *B,
                                         double *X, const pfam_panel_options *o, int *iters,
                                         char *why);
 
+/* ---- expansion.c ---------------------------------------------------------- */
+
+#define PFAMI_MAX_ORDER 8
+#define PFAMI_MAX_COEF 165  /* multi-indices of order <= PFAMI_MAX_ORDER */
+#define PFAMI_MAX_COEF2 969 /* ... of order <= 2 PFAMI_MAX_ORDER */
+#define PFAMI_LANES 6       /* vectors carried by every expansion */
+
+typedef struct pfami_recurrence {
+  int one[3], two[3]; /* indices of a_(m - e_d), a_(m - 2 e_d), or -1 */
+  double c1, c2;      /* (2|m| - 1)/|m| and (|m| - 1)/|m| */
+} pfami_recurrence;
+
+typedef struct pfami_term {
+  int out, in, a; /* coefficient indices, and the index of the factor */
+  double c;       /* the constant factor */
+} pfami_term;
+
+/* The tables of the expansions of order p (expansion.c). */
+typedef struct pfami_expansion {
+  int p, nc, nc2; /* order, coefficients of order <= p and <= 2p */
+  int (*k)[3];    /* the multi-indices, nc2 of them */
+  int index[2 * PFAMI_MAX_ORDER + 1][2 * PFAMI_MAX_ORDER + 1][2 * PFAMI_MAX_ORDER + 1];
+  pfami_recurrence *rec;
+  pfami_term *m2l, *shift;
+  int n_m2l, n_shift;
+} pfami_expansion;
+
+PFAMI_HIDDEN pfam_status pfami_expansion_make(pfami_arena *ar, int p, pfami_expansion *out);
+PFAMI_HIDDEN void pfami_expansion_free(pfami_arena *ar, pfami_expansion *e);
+/* h^k for the first nc multi-indices */
+PFAMI_HIDDEN void pfami_expansion_powers(const pfami_expansion *e, const double h[3], int nc,
+                                         double *pw);
+/* Adds to the moments M a panel at h from the centre, of area `area`
+ * with strengths w[PFAMI_LANES]: sources if nrm is NULL, else normal
+ * dipoles of unit normal nrm. */
+PFAMI_HIDDEN void pfami_p2m(const pfami_expansion *e, const double h[3], double area,
+                            const double *nrm, const double *w, double *M);
+/* M2M (up != 0; d = old centre - new centre) or L2L (up == 0; d = new
+ * centre - old centre), added to out */
+PFAMI_HIDDEN void pfami_shift(const pfami_expansion *e, const double d[3], int up,
+                              const double *in, double *out);
+/* Adds to L (about w) the field of M (about z), R = w - z */
+PFAMI_HIDDEN void pfami_m2l(const pfami_expansion *e, const double R[3], const double *M,
+                            double *L);
+/* Adds to phi[PFAMI_LANES] the local expansion L at h from its centre */
+PFAMI_HIDDEN void pfami_l2p(const pfami_expansion *e, const double h[3], const double *L,
+                            double *phi);
+/* Adds to phi[PFAMI_LANES] the field of M at R from its centre */
+PFAMI_HIDDEN void pfami_m2p(const pfami_expansion *e, const double R[3], const double *M,
+                            double *phi);
+
+/* ---- tree.c --------------------------------------------------------------- */
+
+/* Median splits halve the points: a tree of PFAMI_MAX_ITEMS points is at
+ * most 29 deep. */
+#define PFAMI_MAX_DEPTH 40
+/* The most points in a leaf of the fast method's trees. */
+#define PFAMI_FAST_LEAF 64
+
+typedef struct pfami_node {
+  size_t lo, hi;     /* the points perm[lo..hi) */
+  long child[2];     /* -1 for a leaf */
+  long parent;       /* -1 for the root */
+  int depth;
+  double c[3];       /* centre of the bounding box */
+  double r;          /* largest distance of a point from c */
+  double diam;       /* largest panel diameter below (sources), else 0 */
+} pfami_node;
+
+typedef struct pfami_tree {
+  size_t n, nn, cap; /* points, nodes, room for nodes */
+  size_t *perm;      /* tree order -> point */
+  size_t *pos;       /* point -> tree order */
+  pfami_node *node;  /* node 0 is the root; children after parents */
+  int depth;         /* the deepest node's depth */
+  size_t at[PFAMI_MAX_DEPTH + 2]; /* the nodes of depth d: [at[d], at[d + 1]) */
+} pfami_tree;
+
+/* The k-d tree of points x[n] (n >= 1): split at the median of the longest
+ * side of the bounding box until at most `leaf` points remain; diam[n]
+ * (may be NULL) the panel diameters. */
+PFAMI_HIDDEN pfam_status pfami_tree_build(pfami_arena *ar, const double (*x)[3],
+                                          const double *diam, size_t n, size_t leaf,
+                                          pfami_tree *t);
+PFAMI_HIDDEN void pfami_tree_free(pfami_arena *ar, pfami_tree *t);
+
+/* ---- threads.c ------------------------------------------------------------ */
+
+/* Calls fn(ctx, i) for every i in [0, n) on up to `threads` threads (the
+ * caller's among them), each i exactly once; the order is not fixed, so fn
+ * must write only what belongs to i. Runs on the calling thread alone when
+ * threads <= 1 or a thread cannot be started. */
+PFAMI_HIDDEN void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i),
+                                 void *ctx);
+/* The processors online (at least 1, at most 64). */
+PFAMI_HIDDEN int pfami_processors(void);
+
+/* ---- fast.c --------------------------------------------------------------- */
+
+/* The expansion order p and opening angle theta that keep the far field's
+ * error in the matrix below tol (relative to its largest entry). */
+PFAMI_HIDDEN void pfami_fast_params(double tol, int *p, double *theta);
+
+/* The fast method's solve of the problem of panels P (n of them; with
+ * half, the half at y > 0 of a symmetric body) about the origin, with
+ * expansions of order p (<= PFAMI_MAX_ORDER) and opening angle theta: A as
+ * pfami_added_mass gives it, and the diagnostics in res (iterations,
+ * unknowns, times, far_order, opening_angle). */
+PFAMI_HIDDEN pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n,
+                                          int half, const pfam_panel_options *o, int p,
+                                          double theta, pfam_mat6 *A, pfam_panel_result *res,
+                                          char *why);
+
 /* ---- solve.c -------------------------------------------------------------- */
+
+/* Monotonic wall-clock seconds. */
+PFAMI_HIDDEN double pfami_now(void);
 
 /* PFAM_OK if the symmetric matrix A of a solve over `panels` panels at GMRES
  * tolerance tol is positive semi-definite within the method's own error;

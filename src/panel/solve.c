@@ -27,10 +27,13 @@ pfam_panel_options pfam_panel_defaults(void)
   o.max_iterations = 600;
   o.progress = NULL;
   o.progress_ctx = NULL;
+  o.method = PFAM_PANEL_AUTO;
+  o.far_tolerance = 1e-5;
+  o.threads = 0;
   return o;
 }
 
-static double now(void)
+double pfami_now(void)
 {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -43,6 +46,12 @@ static pfam_status check_args(const double ref[3], double rho, const pfam_panel_
 {
   if (o->solver != PFAM_PANEL_GMRES && o->solver != PFAM_PANEL_LU)
     return pfami_fail(why, PFAM_EINVAL, "unknown solver %d", (int)o->solver);
+  if (o->method != PFAM_PANEL_AUTO && o->method != PFAM_PANEL_DENSE &&
+      o->method != PFAM_PANEL_FAST)
+    return pfami_fail(why, PFAM_EINVAL, "unknown method %d", (int)o->method);
+  if (o->method == PFAM_PANEL_FAST && o->solver == PFAM_PANEL_LU)
+    return pfami_fail(why, PFAM_EINVAL,
+                      "the fast method solves with GMRES: it has no matrix to factor");
   if (!pfami_all_finite(ref, 3))
     return pfami_fail(why, PFAM_ENONFINITE, "the reference point is NaN or infinite");
   if (!isfinite(rho))
@@ -51,6 +60,8 @@ static pfam_status check_args(const double ref[3], double rho, const pfam_panel_
     return pfami_fail(why, PFAM_ENONFINITE, "exact_diameters is NaN");
   if (!isfinite(o->tolerance))
     return pfami_fail(why, PFAM_ENONFINITE, "the tolerance is NaN or infinite");
+  if (!isfinite(o->far_tolerance))
+    return pfami_fail(why, PFAM_ENONFINITE, "the far-field tolerance is NaN or infinite");
   return PFAM_OK;
 }
 
@@ -64,6 +75,15 @@ static pfam_status check_domain(double rho, const pfam_panel_options *o, char *w
     return pfami_fail(why, PFAM_EDOM, "the tolerance %g is not in (0, 1e-3]", o->tolerance);
   if (o->max_iterations < 1 || o->max_iterations > 1000000)
     return pfami_fail(why, PFAM_EDOM, "max_iterations %d is not in [1, 10^6]", o->max_iterations);
+  if (!(o->far_tolerance >= 1e-8 && o->far_tolerance <= 1e-2))
+    return pfami_fail(why, PFAM_EDOM, "the far-field tolerance %g is not in [1e-8, 1e-2]",
+                      o->far_tolerance);
+  if (o->threads < 0 || o->threads > 1024)
+    return pfami_fail(why, PFAM_EDOM, "threads %d is not in [0, 1024]", o->threads);
+  if (o->method == PFAM_PANEL_FAST && isinf(o->exact_diameters))
+    return pfami_fail(why, PFAM_EDOM,
+                      "the fast method needs a finite exact_diameters: with exact integrals "
+                      "everywhere there is no far field to be fast about");
   return PFAM_OK;
 }
 
@@ -193,6 +213,17 @@ static pfam_status size_ratio(pfami_arena *ar, const pfami_panel *P, size_t n, d
   return PFAM_OK;
 }
 
+/* The method that runs for nu unknowns. */
+static pfam_panel_method pick(const pfam_panel_options *o, size_t nu)
+{
+  if (o->method != PFAM_PANEL_AUTO)
+    return o->method;
+  return o->solver == PFAM_PANEL_GMRES && isfinite(o->exact_diameters) &&
+                 nu >= PFAM_PANEL_FAST_FROM
+             ? PFAM_PANEL_FAST
+             : PFAM_PANEL_DENSE;
+}
+
 /* The matrix of the unit-size body about its centre (the origin, which
  * lies in the plane y = 0 for the symmetry option): panels, one problem,
  * solved (the mesh as given, m, for the messages of the mirror check). */
@@ -228,19 +259,27 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_me
       goto out;
     use = H;
   }
+  res->method = pick(o, nu);
+  if (res->method == PFAM_PANEL_FAST) {
+    int p;
+    double theta;
+    pfami_fast_params(o->far_tolerance, &p, &theta);
+    st = pfami_fast_solve(ar, use, nu, o->symmetry, o, p, theta, &res->A, res, why);
+    goto out;
+  }
   if ((st = pfami_problem_alloc(ar, nu, o->symmetry, &pb)) != PFAM_OK) {
     st = pfami_fail(why, st, "out of memory for the panel system of %zu unknowns (%.3g GB)", nu,
                     8e-9 * (double)nu * (double)nu * (o->symmetry ? 2.0 : 1.0));
     goto out;
   }
-  t0 = now();
+  t0 = pfami_now();
   pfami_assemble(use, centre, o, &pb);
-  res->seconds_assembly = now() - t0;
-  t0 = now();
+  res->seconds_assembly = pfami_now() - t0;
+  t0 = pfami_now();
   for (s = 0; s < pb.nsys && st == PFAM_OK; ++s)
     st = pfami_linsolve(ar, pb.M[s], nu, pb.nrhs, pb.B + (size_t)(s * pb.nrhs) * nu,
                         pb.X + (size_t)(s * pb.nrhs) * nu, o, &res->iterations, why);
-  res->seconds_solve = now() - t0;
+  res->seconds_solve = pfami_now() - t0;
   if (st == PFAM_OK) {
     pfami_added_mass(&pb, use, 1.0, &res->A);
     res->unknowns = nu;
@@ -261,7 +300,7 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
   pfam_mesh mn;
   pfam_mat6 An;
   pfam_status st;
-  double t0 = now(), amax = 0.0, asym = 0.0, c[3], s, refn[3];
+  double t0 = pfami_now(), amax = 0.0, asym = 0.0, c[3], s, refn[3];
   size_t i;
   int k, l, e, j;
 
@@ -346,7 +385,7 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
   if ((st = scale_back(&An, rho, e, &res.A, why)) != PFAM_OK)
     return st;
   res.bytes = ar.peak;
-  res.seconds = now() - t0;
+  res.seconds = pfami_now() - t0;
   pfami_progress(&o, "done", 1.0);
   *out = res;
   return PFAM_OK;
