@@ -51,10 +51,10 @@ if(TARGET parafoil_am_panel)
   add_library(pfam_testmesh STATIC mesh_support.c)
   target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport PRIVATE pfam_warnings)
   # ctest names start with "panel" so that `ctest -R panel` runs them all
-  foreach(topic panel mesh_check obj mesh_air)
+  foreach(topic panel mesh_check obj mesh_air panel_fast)
     add_executable(test_${topic} test_${topic}.c)
     target_link_libraries(test_${topic} PRIVATE pfam_testmesh pfam_warnings)
-    string(REGEX REPLACE "^panel_panel$" "panel" _name "panel_${topic}")
+    string(REGEX REPLACE "^panel_panel(_|$)" "panel\\1" _name "panel_${topic}")
     add_test(NAME ${_name} COMMAND test_${topic} ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
   # POSIX: fork, pipes, FIFOs and resource limits, for the reader and writer
@@ -65,9 +65,10 @@ if(TARGET parafoil_am_panel)
     add_executable(test_panel_internal test_panel_internal.c mesh_support.c
                    $<TARGET_OBJECTS:pfam_panel_objects>)
     target_include_directories(test_panel_internal PRIVATE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(test_panel_internal PRIVATE pfam_testsupport pfam_warnings)
+    target_link_libraries(test_panel_internal PRIVATE pfam_testsupport pfam_warnings
+                          Threads::Threads)
     target_link_options(test_panel_internal PRIVATE
-      "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=newlocale")
+      "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=newlocale,--wrap=pthread_create")
     target_compile_definitions(test_panel_internal PRIVATE _POSIX_C_SOURCE=200809L) # newlocale
     add_test(NAME panel_internal COMMAND test_panel_internal ${CMAKE_CURRENT_BINARY_DIR})
   endif()

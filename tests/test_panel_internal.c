@@ -16,6 +16,7 @@
  *   the LU solver's pivoting and singular systems.
  */
 #include <locale.h>
+#include <pthread.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,6 +36,21 @@ void __wrap_free(void *p);
 
 locale_t __real_newlocale(int mask, const char *name, locale_t base);
 locale_t __wrap_newlocale(int mask, const char *name, locale_t base);
+
+int __real_pthread_create(pthread_t *t, const pthread_attr_t *a, void *(*fn)(void *), void *arg);
+int __wrap_pthread_create(pthread_t *t, const pthread_attr_t *a, void *(*fn)(void *), void *arg);
+
+/* threads that may start before pthread_create refuses (-1: all) */
+static int threads_allowed = -1;
+
+int __wrap_pthread_create(pthread_t *t, const pthread_attr_t *a, void *(*fn)(void *), void *arg)
+{
+  if (threads_allowed == 0)
+    return 11; /* EAGAIN */
+  if (threads_allowed > 0)
+    --threads_allowed;
+  return __real_pthread_create(t, a, fn, arg);
+}
 
 static long calls, fail_at = -1, live;
 
@@ -202,13 +218,16 @@ static void test_every_allocation_fails(void **state)
 {
   pfam_mesh sphere = pfamt_ellipsoid(1, 1, 1, 1, 8, 4), cube = pfamt_cube(2, 1.0);
   pfam_mesh two, moved = pfamt_ellipsoid(1, 1, 1, 1, 8, 4);
-  const double apart[3] = {3, 0, 0};
+  pfam_mesh far, far_b = pfamt_ellipsoid(1, 1, 1, 1, 8, 6), far_a = pfamt_ellipsoid(1, 1, 1, 1, 8, 6);
+  const double apart[3] = {3, 0, 0}, far_apart[3] = {40, 0, 0};
   char path[4096];
   FILE *f;
   op o;
   (void)state;
   pfamt_affine(&moved, 1.0, apart);
   two = pfamt_merge(&sphere, &moved);
+  pfamt_affine(&far_b, 1.0, far_apart);
+  far = pfamt_merge(&far_a, &far_b);
   make_obj_text();
   snprintf(path, sizeof path, "%s/alloc.obj", scratch);
   f = fopen(path, "wb");
@@ -233,6 +252,18 @@ static void test_every_allocation_fails(void **state)
   o.opt.symmetry = 0;
   o.mesh = &two;
   fail_each(&o);
+  /* two bodies 40 apart: the fast method's far field joins them */
+  o.opt = pfam_panel_defaults();
+  o.opt.method = PFAM_PANEL_FAST;
+  o.opt.threads = 2;
+  o.name = "pfam_panel_solve (fast, two bodies)";
+  o.mesh = &far;
+  fail_each(&o);
+  o.name = "pfam_panel_solve (fast, two bodies, symmetry plane)";
+  o.opt.symmetry = 1;
+  fail_each(&o);
+  o.opt = pfam_panel_defaults();
+  o.mesh = &two;
 
   o.out_size = 0;
   o.run = run_check;
@@ -264,6 +295,9 @@ static void test_every_allocation_fails(void **state)
   pfam_mesh_free(&moved);
   pfam_mesh_free(&two);
   pfam_mesh_free(&cube);
+  pfam_mesh_free(&far);
+  pfam_mesh_free(&far_a);
+  pfam_mesh_free(&far_b);
 }
 
 /* The result test: an eigenvalue below -max(8/N, 30 tol) of the largest is
@@ -585,6 +619,216 @@ static void test_lu(void **state)
   assert_int_equal(iters, 0);
 }
 
+/* ---- the fast method's pieces -------------------------------------------- */
+
+/* Direct sums of sources q and normal dipoles m = area n w at y, seen at x */
+static void direct(const double (*y)[3], const double (*nrm)[3], const double *area,
+                   const double (*w)[PFAMI_LANES], int ny, int dipoles, const double x[3],
+                   double phi[PFAMI_LANES])
+{
+  int j, v;
+  for (v = 0; v < PFAMI_LANES; ++v)
+    phi[v] = 0.0;
+  for (j = 0; j < ny; ++j) {
+    const double d[3] = {x[0] - y[j][0], x[1] - y[j][1], x[2] - y[j][2]};
+    const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double g = dipoles ? area[j] * (d[0] * nrm[j][0] + d[1] * nrm[j][1] + d[2] * nrm[j][2]) /
+                                   (r * r * r)
+                             : area[j] / r;
+    for (v = 0; v < PFAMI_LANES; ++v)
+      phi[v] += g * w[j][v];
+  }
+}
+
+static double urand(unsigned *s)
+{
+  *s = *s * 1103515245u + 12345u;
+  return (double)((*s >> 8) & 0xFFFFu) / 65535.0 - 0.5;
+}
+
+/*
+ * The chain P2M -> M2M -> M2L -> L2L -> L2P of expansion.c against direct
+ * summation, for sources and for dipoles: clusters of radius 0.5 whose
+ * centres are 3.2 apart, so (r1 + r2)/d is about 0.35 (0.43 after the
+ * moves of the centres). The truncation error falls as that ratio to the
+ * power p + 1 (Lindsay and Krasny 2001), though not at every single step
+ * (the odd and even terms of a direction come in turns): every two orders
+ * must gain at least a factor 2.5 (about 6 in the limit), and order 8
+ * must be within 1e-5 of the largest potential for sources, 1e-4 for the
+ * dipoles, whose field falls a power faster.
+ */
+static void test_expansions(void **state)
+{
+  enum { NY = 24, NX = 10 };
+  double y[NY][3], nrm[NY][3], area[NY], w[NY][PFAMI_LANES], x[NX][3];
+  const double z[3] = {0.05, -0.02, 0.01}, zp[3] = {0.15, 0.1, -0.05};
+  const double c[3] = {3.0, 1.0, 0.5}, cp[3] = {2.9, 1.1, 0.45};
+  unsigned seed = 7;
+  int j, k, v, p, dip;
+  pfami_arena ar = {0, 0};
+  (void)state;
+  for (j = 0; j < NY; ++j) {
+    double len = 0.0;
+    for (k = 0; k < 3; ++k) {
+      y[j][k] = urand(&seed) * 0.8;
+      nrm[j][k] = urand(&seed);
+      len += nrm[j][k] * nrm[j][k];
+    }
+    for (k = 0; k < 3; ++k)
+      nrm[j][k] /= sqrt(len);
+    area[j] = 0.5 + urand(&seed);
+    for (v = 0; v < PFAMI_LANES; ++v)
+      w[j][v] = urand(&seed) + (v == 0 ? 1.0 : 0.0);
+  }
+  for (j = 0; j < NX; ++j)
+    for (k = 0; k < 3; ++k)
+      x[j][k] = cp[k] + urand(&seed) * 0.8;
+  for (dip = 0; dip < 2; ++dip) {
+    double errs[PFAMI_MAX_ORDER + 1];
+    for (p = 2; p <= PFAMI_MAX_ORDER; ++p) {
+      pfami_expansion e;
+      double M[PFAMI_MAX_COEF * PFAMI_LANES], M2[PFAMI_MAX_COEF * PFAMI_LANES];
+      double L[PFAMI_MAX_COEF * PFAMI_LANES], L2[PFAMI_MAX_COEF * PFAMI_LANES];
+      double err = 0.0, big = 0.0;
+      const double dz[3] = {z[0] - zp[0], z[1] - zp[1], z[2] - zp[2]};
+      const double R[3] = {c[0] - zp[0], c[1] - zp[1], c[2] - zp[2]};
+      const double dc[3] = {cp[0] - c[0], cp[1] - c[1], cp[2] - c[2]};
+      assert_status(pfami_expansion_make(&ar, p, &e), PFAM_OK);
+      memset(M, 0, sizeof M);
+      memset(M2, 0, sizeof M2);
+      memset(L, 0, sizeof L);
+      memset(L2, 0, sizeof L2);
+      for (j = 0; j < NY; ++j) {
+        const double h[3] = {y[j][0] - z[0], y[j][1] - z[1], y[j][2] - z[2]};
+        pfami_p2m(&e, h, area[j], dip ? nrm[j] : NULL, w[j], M);
+      }
+      pfami_shift(&e, dz, 1, M, M2);  /* moments about zp */
+      pfami_m2l(&e, R, M2, L);        /* local about c */
+      pfami_shift(&e, dc, 0, L, L2);  /* local about cp */
+      for (j = 0; j < NX; ++j) {
+        double ref[PFAMI_LANES], got[PFAMI_LANES] = {0, 0, 0, 0, 0, 0};
+        const double h[3] = {x[j][0] - cp[0], x[j][1] - cp[1], x[j][2] - cp[2]};
+        direct((const double(*)[3])y, (const double(*)[3])nrm, area,
+               (const double(*)[PFAMI_LANES])w, NY, dip, x[j], ref);
+        pfami_l2p(&e, h, L2, got);
+        for (v = 0; v < PFAMI_LANES; ++v) {
+          err = fmax(err, fabs(got[v] - ref[v]));
+          big = fmax(big, fabs(ref[v]));
+        }
+      }
+      err /= big;
+      print_message("%s, order %d: %.2e\n", dip ? "dipoles" : "sources", p, err);
+      errs[p] = err;
+      if (p >= 4)
+        assert_true(errs[p] < errs[p - 2] / 2.5);
+      pfami_expansion_free(&ar, &e);
+    }
+    assert_true(errs[PFAMI_MAX_ORDER] < (dip ? 1e-4 : 1e-5));
+  }
+  assert_int_equal(ar.bytes, 0);
+}
+
+/* The k-d tree: every point in exactly one leaf, no leaf over its size,
+ * children that split their parent's points, radii that hold them. */
+static void test_tree(void **state)
+{
+  enum { N = 1000 };
+  static double x[N][3], diam[N];
+  unsigned seed = 3;
+  size_t i, k, seen[N];
+  pfami_arena ar = {0, 0};
+  pfami_tree t;
+  (void)state;
+  for (i = 0; i < N; ++i) {
+    for (k = 0; k < 3; ++k)
+      x[i][k] = urand(&seed) * (k == 0 ? 10.0 : 1.0);
+    if (i % 10 == 0) /* repeated points must still split */
+      memcpy(x[i], x[0], sizeof x[i]);
+    diam[i] = 0.01 * (double)(i % 7);
+  }
+  assert_status(pfami_tree_build(&ar, (const double(*)[3])x, diam, N, 16, &t), PFAM_OK);
+  memset(seen, 0, sizeof seen);
+  for (k = 0; k < t.nn; ++k) {
+    const pfami_node *nd = &t.node[k];
+    double dmax = 0.0;
+    if (nd->child[0] < 0) {
+      assert_true(nd->hi - nd->lo <= 16 && nd->hi > nd->lo);
+      for (i = nd->lo; i < nd->hi; ++i)
+        ++seen[t.perm[i]];
+    } else {
+      const pfami_node *a = &t.node[nd->child[0]], *b = &t.node[nd->child[1]];
+      assert_int_equal(a->lo, nd->lo);
+      assert_int_equal(a->hi, b->lo);
+      assert_int_equal(b->hi, nd->hi);
+      assert_int_equal(a->depth, nd->depth + 1);
+      assert_true((size_t)nd->child[0] > k);
+    }
+    for (i = nd->lo; i < nd->hi; ++i) {
+      const double *q = x[t.perm[i]];
+      const double d = sqrt((q[0] - nd->c[0]) * (q[0] - nd->c[0]) +
+                            (q[1] - nd->c[1]) * (q[1] - nd->c[1]) +
+                            (q[2] - nd->c[2]) * (q[2] - nd->c[2]));
+      assert_true(d <= nd->r * (1.0 + 1e-15));
+      dmax = fmax(dmax, diam[t.perm[i]]);
+      assert_int_equal(t.pos[t.perm[i]], i);
+    }
+    assert_true(dmax == nd->diam);
+    assert_true(k >= t.at[nd->depth] && k < t.at[nd->depth + 1]);
+  }
+  for (i = 0; i < N; ++i)
+    assert_int_equal(seen[i], 1);
+  pfami_tree_free(&ar, &t);
+  assert_int_equal(ar.bytes, 0);
+  /* no room: nothing kept */
+  calls = 0;
+  fail_at = 2;
+  assert_status(pfami_tree_build(&ar, (const double(*)[3])x, diam, N, 16, &t), PFAM_ENOMEM);
+  fail_at = -1;
+  assert_int_equal(ar.bytes, 0);
+}
+
+/* Threads that cannot be started leave the work to those that can, and to
+ * the caller: the same matrix, bit for bit. */
+static void test_threads_refused(void **state)
+{
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 40, 20);
+  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_result r0, r1, r2;
+  const double ref[3] = {0, 0, 0};
+  char why[PFAM_WHY_LEN];
+  (void)state;
+  o.method = PFAM_PANEL_FAST;
+  o.exact_diameters = 7.0;
+  o.threads = 4;
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r0, why), PFAM_OK);
+  threads_allowed = 0;
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r1, why), PFAM_OK);
+  threads_allowed = 1;
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r2, why), PFAM_OK);
+  threads_allowed = -1;
+  assert_memory_equal(&r0.A, &r1.A, sizeof r0.A);
+  assert_memory_equal(&r0.A, &r2.A, sizeof r0.A);
+  pfam_mesh_free(&m);
+}
+
+/* The preconditioner's blocks: solved exactly, pivoting where it must, and
+ * a singular block left as the identity. */
+static void test_block_lu(void **state)
+{
+  double a[9] = {0, 2, 1, 1, 1, 0, 2, 0, 3}, b[3] = {3, 2, 5}, s[4] = {1, 2, 2, 4}, c[2] = {7, 8};
+  size_t piv[3];
+  (void)state;
+  pfami_block_lu(a, 3, piv);
+  pfami_block_solve(a, 3, piv, b); /* x = (1, 1, 1) */
+  assert_abs(b[0], 1.0, 1e-15);
+  assert_abs(b[1], 1.0, 1e-15);
+  assert_abs(b[2], 1.0, 1e-15);
+  pfami_block_lu(s, 2, piv);
+  assert_int_equal(piv[0], 2);
+  pfami_block_solve(s, 2, piv, c);
+  assert_true(c[0] == 7.0 && c[1] == 8.0);
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
@@ -596,6 +840,10 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_panel_projection),
       cmocka_unit_test(test_lu),
       cmocka_unit_test(test_byte_count),
+      cmocka_unit_test(test_expansions),
+      cmocka_unit_test(test_tree),
+      cmocka_unit_test(test_threads_refused),
+      cmocka_unit_test(test_block_lu),
   };
   if (argc > 1)
     scratch = argv[1];

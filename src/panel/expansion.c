@@ -234,13 +234,3 @@ void pfami_l2p(const pfami_expansion *e, const double h[3], const double *L, dou
     for (v = 0; v < LANES; ++v)
       phi[v] += pw[m] * L[m * LANES + v];
 }
-
-void pfami_m2p(const pfami_expansion *e, const double R[3], const double *M, double *phi)
-{
-  double a[PFAMI_MAX_COEF2];
-  int m, v;
-  taylor(e, R, a);
-  for (m = 0; m < e->nc; ++m)
-    for (v = 0; v < LANES; ++v)
-      phi[v] += a[m] * M[m * LANES + v];
-}

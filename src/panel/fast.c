@@ -340,35 +340,6 @@ static void op_apply(void *ctx, int na, const int *cols, double *const *x, doubl
 
 /* ---- the preconditioner --------------------------------------------------- */
 
-/* LU with partial pivoting of the m x m block a, in place; a zero pivot
- * leaves the block's preconditioner the identity (piv[0] = m marks it). */
-static void lu(double *a, size_t m, size_t *piv)
-{
-  size_t k, i, j;
-  for (k = 0; k < m; ++k) {
-    size_t p = k;
-    for (i = k + 1; i < m; ++i)
-      if (fabs(a[i * m + k]) > fabs(a[p * m + k]))
-        p = i;
-    piv[k] = p;
-    if (!(a[p * m + k] != 0.0)) {
-      piv[0] = m;
-      return;
-    }
-    if (p != k)
-      for (j = 0; j < m; ++j) {
-        const double t = a[k * m + j];
-        a[k * m + j] = a[p * m + j];
-        a[p * m + j] = t;
-      }
-    for (i = k + 1; i < m; ++i) {
-      const double l = (a[i * m + k] /= a[k * m + k]);
-      for (j = k + 1; j < m; ++j)
-        a[i * m + j] -= l * a[k * m + j];
-    }
-  }
-}
-
 static void pre_setup(void *ctx, size_t k)
 {
   fast *f = ctx;
@@ -392,7 +363,7 @@ static void pre_setup(void *ctx, size_t k)
         a[r * m + c] = (r == c ? 0.5 : 0.0) - INV_4PI * (Dv + sg * Dm);
       }
     }
-    lu(a, m, f->piv + S->lo + (size_t)sys * f->n);
+    pfami_block_lu(a, m, f->piv + S->lo + (size_t)sys * f->n);
   }
 }
 
@@ -415,24 +386,10 @@ static void pre_leaf(void *ctx, size_t k)
     const double *a = f->pre + f->pre_at[k] + (size_t)sys * m * m;
     const size_t *piv = f->piv + S->lo + (size_t)sys * f->n;
     double b[PFAMI_FAST_LEAF];
-    size_t i, j;
+    size_t i;
     for (i = 0; i < m; ++i)
       b[i] = pp->x[r][f->s.perm[S->lo + i]];
-    if (piv[0] != m) {
-      for (i = 0; i < m; ++i) {
-        const double t = b[i];
-        b[i] = b[piv[i]];
-        b[piv[i]] = t;
-      }
-      for (i = 1; i < m; ++i)
-        for (j = 0; j < i; ++j)
-          b[i] -= a[i * m + j] * b[j];
-      for (i = m; i-- > 0;) {
-        for (j = i + 1; j < m; ++j)
-          b[i] -= a[i * m + j] * b[j];
-        b[i] /= a[i * m + i];
-      }
-    }
+    pfami_block_solve(a, m, piv, b);
     for (i = 0; i < m; ++i)
       pp->y[r][f->s.perm[S->lo + i]] = b[i];
   }
@@ -618,15 +575,19 @@ static void right_hand_sides(fast *f, double *B)
 
 void pfami_fast_params(double tol, int *p, double *theta)
 {
-  /* measured: docs/panel.md, "The fast method" */
+  /* The error of the fast matrix against the dense one, relative to its
+   * largest entry, measured on an ellipsoid of 8192 panels and the canopy of
+   * 7680 (docs/panel.md, "The fast method"), is below each rung's tolerance
+   * by a factor of 2 to 10. The angle matters less than the order: the exact
+   * zone keeps far pairs well apart already. */
   static const struct {
     double tol, theta;
     int p;
-  } ladder[] = {{1e-3, 0.6, 2}, {1e-4, 0.5, 3}, {1e-5, 0.5, 4}, {1e-6, 0.45, 5},
-                {1e-7, 0.4, 6}, {1e-8, 0.35, 7}};
-  size_t i;
-  for (i = 0; i + 1 < sizeof ladder / sizeof ladder[0] && tol < ladder[i].tol; ++i)
-    ;
+  } ladder[] = {{5e-3, 0.45, 2}, {1e-3, 0.55, 3}, {2e-4, 0.55, 4}, {1e-5, 0.45, 5},
+                {3e-6, 0.45, 6}, {1e-6, 0.35, 6}, {3e-7, 0.45, 7}, {1e-7, 0.35, 7}};
+  size_t i = 0;
+  while (i + 1 < sizeof ladder / sizeof ladder[0] && tol < ladder[i].tol)
+    ++i;
   *p = ladder[i].p;
   *theta = ladder[i].theta;
 }

@@ -357,7 +357,57 @@ pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, int nr, const 
     return pfami_fail(why, st, "out of memory for the GMRES basis of %zu unknowns", n);
   if (st == PFAM_ECONVERGE)
     return pfami_fail(why, st,
-                      "GMRES did not reach the tolerance %g in %d iterations (try the LU solver)",
+                      "GMRES did not reach the tolerance %g in %d iterations (raise the iteration "
+                      "limit, or use the dense method's LU solver)",
                       o->tolerance, o->max_iterations);
   return st;
+}
+
+/* ---- small blocks --------------------------------------------------------- */
+
+void pfami_block_lu(double *a, size_t m, size_t *piv)
+{
+  size_t k, i, j;
+  for (k = 0; k < m; ++k) {
+    size_t p = k;
+    for (i = k + 1; i < m; ++i)
+      if (fabs(a[i * m + k]) > fabs(a[p * m + k]))
+        p = i;
+    piv[k] = p;
+    if (!(a[p * m + k] != 0.0)) {
+      piv[0] = m; /* singular: the block's inverse is taken as the identity */
+      return;
+    }
+    if (p != k)
+      for (j = 0; j < m; ++j) {
+        const double t = a[k * m + j];
+        a[k * m + j] = a[p * m + j];
+        a[p * m + j] = t;
+      }
+    for (i = k + 1; i < m; ++i) {
+      const double l = (a[i * m + k] /= a[k * m + k]);
+      for (j = k + 1; j < m; ++j)
+        a[i * m + j] -= l * a[k * m + j];
+    }
+  }
+}
+
+void pfami_block_solve(const double *a, size_t m, const size_t *piv, double *b)
+{
+  size_t i, j;
+  if (m == 0 || piv[0] == m)
+    return;
+  for (i = 0; i < m; ++i) {
+    const double t = b[i];
+    b[i] = b[piv[i]];
+    b[piv[i]] = t;
+  }
+  for (i = 1; i < m; ++i)
+    for (j = 0; j < i; ++j)
+      b[i] -= a[i * m + j] * b[j];
+  for (i = m; i-- > 0;) {
+    for (j = i + 1; j < m; ++j)
+      b[i] -= a[i * m + j] * b[j];
+    b[i] /= a[i * m + i];
+  }
 }

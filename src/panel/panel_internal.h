@@ -316,9 +316,7 @@ PFAMI_HIDDEN void pfami_m2l(const pfami_expansion *e, const double R[3], const d
 /* Adds to phi[PFAMI_LANES] the local expansion L at h from its centre */
 PFAMI_HIDDEN void pfami_l2p(const pfami_expansion *e, const double h[3], const double *L,
                             double *phi);
-/* Adds to phi[PFAMI_LANES] the field of M at R from its centre */
-PFAMI_HIDDEN void pfami_m2p(const pfami_expansion *e, const double R[3], const double *M,
-                            double *phi);
+
 
 /* ---- tree.c --------------------------------------------------------------- */
 
@@ -381,6 +379,14 @@ PFAMI_HIDDEN pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P,
                                           int half, const pfam_panel_options *o, int p,
                                           double theta, pfam_mat6 *A, pfam_panel_result *res,
                                           char *why);
+
+/* LU with partial pivoting of the m x m row-major block a, in place (Golub
+ * and Van Loan, Alg. 3.4.1), pivots in piv[m]; a singular block is marked
+ * (piv[0] = m) and block_solve then leaves b as it is: the identity, for a
+ * preconditioner. */
+PFAMI_HIDDEN void pfami_block_lu(double *a, size_t m, size_t *piv);
+/* b = A^-1 b with the factors of pfami_block_lu */
+PFAMI_HIDDEN void pfami_block_solve(const double *a, size_t m, const size_t *piv, double *b);
 
 /* ---- solve.c -------------------------------------------------------------- */
 

@@ -75,8 +75,8 @@ static pfam_status check_domain(double rho, const pfam_panel_options *o, char *w
     return pfami_fail(why, PFAM_EDOM, "the tolerance %g is not in (0, 1e-3]", o->tolerance);
   if (o->max_iterations < 1 || o->max_iterations > 1000000)
     return pfami_fail(why, PFAM_EDOM, "max_iterations %d is not in [1, 10^6]", o->max_iterations);
-  if (!(o->far_tolerance >= 1e-8 && o->far_tolerance <= 1e-2))
-    return pfami_fail(why, PFAM_EDOM, "the far-field tolerance %g is not in [1e-8, 1e-2]",
+  if (!(o->far_tolerance >= 1e-7 && o->far_tolerance <= 1e-2))
+    return pfami_fail(why, PFAM_EDOM, "the far-field tolerance %g is not in [1e-7, 1e-2]",
                       o->far_tolerance);
   if (o->threads < 0 || o->threads > 1024)
     return pfami_fail(why, PFAM_EDOM, "threads %d is not in [0, 1024]", o->threads);

@@ -39,7 +39,7 @@ static void *worker(void *arg)
 void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i), void *ctx)
 {
   pthread_t th[MAX_THREADS];
-  loop l;
+  loop l = {PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, NULL, NULL};
   int k, started = 0;
   size_t i;
   if (threads > MAX_THREADS)
@@ -49,17 +49,11 @@ void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i), void
       fn(ctx, i);
     return;
   }
-  l.next = 0;
   l.n = n;
   /* chunks small enough to balance, large enough that the lock is rare */
   l.chunk = n / ((size_t)threads * 16) + 1;
   l.fn = fn;
   l.ctx = ctx;
-  if (pthread_mutex_init(&l.lock, NULL) != 0) {
-    for (i = 0; i < n; ++i)
-      fn(ctx, i);
-    return;
-  }
   for (k = 0; k + 1 < threads; ++k) {
     if (pthread_create(&th[k], NULL, worker, &l) != 0)
       break; /* fewer threads: the work is shared among those there are */
