@@ -68,7 +68,8 @@ ext = Extension(
     # reader needs POSIX (newlocale, uselocale)
     define_macros=[("PFAM_BUILDING", None), ("_POSIX_C_SOURCE", "200809L"),
                    ("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
-    libraries=["m"] if os.name == "posix" else [],
+    # libm, and POSIX threads for the panel module's fast method
+    libraries=["m", "pthread"] if os.name == "posix" else [],
 )
 
 setup(

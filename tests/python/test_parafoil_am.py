@@ -529,6 +529,33 @@ class Panel(unittest.TestCase):
         for k in range(6):
             self.assertLess(abs(r.A[k, k] / exact[k, k] - 1), 8 * 8 / r.panels)
 
+    def test_fast_method(self):
+        # the fast method against the dense one on the same mesh: within its
+        # far-field tolerance of the largest entry (panel.h)
+        ax = (3.0, 2.0, 1.0)
+        v, f = pfam.ellipsoid_mesh(ax, 0, 40, 20)
+        d = pfam.panel_solve(v, f, method="dense", exact_diameters=7.0)
+        self.assertEqual(d.method, "dense")
+        for tol in (1e-3, 1e-6):
+            r = pfam.panel_solve(v, f, method="fast", exact_diameters=7.0, far_tolerance=tol,
+                                 threads=2)
+            self.assertEqual(r.method, "fast")
+            self.assertLessEqual(np.max(np.abs(r.A - d.A)) / np.max(np.abs(d.A)), tol)
+        one = pfam.panel_solve(v, f, method="fast", exact_diameters=7.0, threads=1)
+        two = pfam.panel_solve(v, f, method="fast", exact_diameters=7.0, threads=2)
+        self.assertTrue(np.array_equal(one.A, two.A))  # the same on any number of threads
+        self.assertEqual(pfam.panel_solve(v, f).method, "dense")  # auto: 800 panels
+        with self.assertRaises(ValueError):
+            pfam.panel_solve(v, f, method="treecode")
+        with self.assertRaises(ValueError):
+            pfam.panel_solve(v, f, method="fast", threads=-1)
+        with self.assertRaises(pfam.PfamError) as cm:
+            pfam.panel_solve(v, f, method="fast", solver="lu")
+        self.assertEqual(cm.exception.status, pfam.PFAM_EINVAL)
+        with self.assertRaises(pfam.PfamError) as cm:
+            pfam.panel_solve(v, f, method="fast", far_tolerance=1.0)
+        self.assertEqual(cm.exception.status, pfam.PFAM_EDOM)
+
     def test_mesh_air_of_a_cube(self):
         # the unit cube: volume 1, centroid (1/2, 1/2, 1/2), J_G = (1/6) I
         v, f = cube()

@@ -143,7 +143,8 @@
 #define DOC_PANEL_SOLVE                                                                           \
   "panel_solve(vertices, faces=None, ref=(0, 0, 0), density=1.0, symmetry=False,\n"             \
   "            solver='gmres', exact_diameters=10.0, tolerance=1e-10,\n"                        \
-  "            max_iterations=600, progress=None)\n\n"                                          \
+  "            max_iterations=600, progress=None, method='auto',\n"                            \
+  "            far_tolerance=1e-5, threads=0)\n\n"                                              \
   "The potential-flow apparent-mass matrix of one or more closed bodies about the\n"           \
   "point ref, by the panel method (pfam_panel_solve, docs/panel.md).\n\n" DOC_MESH_ARGS        \
   "ref: the reference point in the mesh's frame [length]. density: fluid density\n"            \
@@ -151,9 +152,14 @@
   "own mirror image). solver: 'gmres' or 'lu'. exact_diameters: exact integrals out\n"         \
   "to this many panel diameters (>= 7, inf for all). tolerance: GMRES relative\n"              \
   "residual in (0, 1e-3]. max_iterations: 1 to 10^6. progress: optional callable\n"            \
-  "progress(stage, fraction), called with the GIL held.\n"                                      \
+  "progress(stage, fraction), called with the GIL held. method: 'dense' (the N x N\n"         \
+  "matrix), 'fast' (a tree code, O(N) memory, GMRES only) or 'auto' (fast from\n"             \
+  "2000 unknowns). far_tolerance: the fast method's far-field error in A relative\n"          \
+  "to its largest entry, in [1e-7, 1e-2]. threads: the fast method's threads, 0 for\n"       \
+  "one per processor.\n"                                                                        \
   "Returns PanelResult(A, asymmetry, panels, unknowns, iterations, bytes,\n"                    \
-  "seconds_assembly, seconds_solve, seconds, size_ratio): A (6, 6) symmetrised;\n"             \
+  "seconds_assembly, seconds_solve, seconds, size_ratio, method): A (6, 6)\n"                  \
+  "symmetrised; method 'dense' or 'fast', the one that ran;\n"                                 \
   "asymmetry = max |A_ij - A_ji| / max |A_ij| before; bytes = peak memory.\n"                   \
   "The GIL is released while it solves. A mesh the checks refuse raises PfamError\n"           \
   "PFAM_EMESH whose .detail says why (the face, edge or component at fault).\n"

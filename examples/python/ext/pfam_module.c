@@ -1629,26 +1629,44 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
                                 PyObject *kwnames)
 {
   PyThreadState *save;
-  static const char *const names[] = {"vertices", "faces", "ref", "density", "symmetry",
-                                      "solver", "exact_diameters", "tolerance",
-                                      "max_iterations", "progress"};
-  PyObject *a[10], *A, *r;
+  static const char *const names[] = {"vertices",       "faces",         "ref",
+                                      "density",        "symmetry",      "solver",
+                                      "exact_diameters", "tolerance",    "max_iterations",
+                                      "progress",       "method",        "far_tolerance",
+                                      "threads"};
+  static const char *const methods[] = {"auto", "dense", "fast"};
+  PyObject *a[13], *A, *r;
   mesh_arg mesh;
   pfam_panel_options opt = pfam_panel_defaults();
   pfam_panel_result res;
   progress_ctx prog = {NULL, NULL};
   double ref[3] = {0.0, 0.0, 0.0}, rho = 1.0;
-  long maxit = opt.max_iterations;
+  long maxit = opt.max_iterations, threads = opt.threads;
   char why[PFAM_WHY_LEN];
   npy_intp dims[2] = {6, 6};
   int s;
   (void)self;
-  if (parse_args("panel_solve", args, nargs, kwnames, names, 1, 10, a) != 0)
+  if (parse_args("panel_solve", args, nargs, kwnames, names, 1, 13, a) != 0)
     return NULL;
   if (point_arg(a[2], "ref", ref) != 0 || float_arg(a[3], "density", &rho) != 0 ||
       float_arg(a[6], "exact_diameters", &opt.exact_diameters) != 0 ||
-      float_arg(a[7], "tolerance", &opt.tolerance) != 0)
+      float_arg(a[7], "tolerance", &opt.tolerance) != 0 ||
+      float_arg(a[11], "far_tolerance", &opt.far_tolerance) != 0)
     return NULL;
+  if (a[10] != NULL && a[10] != Py_None) {
+    int k, found = -1;
+    for (k = 0; k < 3 && PyUnicode_Check(a[10]); ++k)
+      if (PyUnicode_CompareWithASCIIString(a[10], methods[k]) == 0)
+        found = k;
+    if (found < 0) {
+      PyErr_Format(PyExc_ValueError, "method must be 'auto', 'dense' or 'fast', not %R", a[10]);
+      return NULL;
+    }
+    opt.method = found == 0 ? PFAM_PANEL_AUTO : found == 1 ? PFAM_PANEL_DENSE : PFAM_PANEL_FAST;
+  }
+  if (int_arg(a[12], "threads", 0, 1024, &threads) < 0)
+    return NULL;
+  opt.threads = (int)threads;
   if (a[4] != NULL) {
     const int t = PyObject_IsTrue(a[4]);
     if (t < 0)
@@ -1704,10 +1722,11 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
     return NULL;
   }
-  r = PyObject_CallFunction(panel_result_type, "Ndnnindddd", A, res.asymmetry,
+  r = PyObject_CallFunction(panel_result_type, "Ndnnindddds", A, res.asymmetry,
                             (Py_ssize_t)res.panels, (Py_ssize_t)res.unknowns, res.iterations,
                             (Py_ssize_t)res.bytes, res.seconds_assembly, res.seconds_solve,
-                            res.seconds, res.size_ratio);
+                            res.seconds, res.size_ratio,
+                            res.method == PFAM_PANEL_FAST ? "fast" : "dense");
   return r;
 }
 

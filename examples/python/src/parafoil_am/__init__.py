@@ -229,7 +229,8 @@ class PanelResult(NamedTuple):
     sides (0 for LU); bytes: peak memory allocated; seconds_assembly,
     seconds_solve, seconds: wall times; size_ratio: the largest panel
     diameter over the median one (above about 8, the mesh is not refined
-    everywhere and the error estimate of about 8/N does not hold).
+    everywhere and the error estimate of about 8/N does not hold); method:
+    'dense' or 'fast', the method that ran.
     """
     A: Any
     asymmetry: float
@@ -241,6 +242,7 @@ class PanelResult(NamedTuple):
     seconds_solve: float
     seconds: float
     size_ratio: float
+    method: str
 
 
 _core._setup(Canopy, Terms, PanelResult, _make_error)

@@ -75,6 +75,7 @@ class PanelResult(NamedTuple):
     seconds_solve: float
     seconds: float
     size_ratio: float
+    method: str
 
 def flat_terms(canopy: Canopy) -> Terms: ...
 def arched_terms(canopy: Canopy) -> Terms: ...
@@ -102,7 +103,9 @@ def panel_solve(vertices: Union[_ArrayLike, _Path], faces: Optional[_ArrayLike] 
                 ref: _ArrayLike = ..., density: float = ..., symmetry: bool = ...,
                 solver: str = ..., exact_diameters: float = ..., tolerance: float = ...,
                 max_iterations: int = ...,
-                progress: Optional[Callable[[str, float], Any]] = ...) -> PanelResult: ...
+                progress: Optional[Callable[[str, float], Any]] = ...,
+                method: str = ..., far_tolerance: float = ...,
+                threads: int = ...) -> PanelResult: ...
 def panel_richardson(A1: _ArrayLike, n1: float, A2: _ArrayLike, n2: float,
                      p: float = ...) -> npt.NDArray[np.float64]: ...
 def canopy_mesh(canopy: Canopy, panels: int = ..., n_around: Optional[int] = ...,
