@@ -72,7 +72,7 @@ static void usage(FILE *f)
           "                      multipole expansions, O(N) memory (GMRES only);\n"
           "                      auto: fast from 2000 unknowns       [auto]\n"
           "  --far-tolerance E   fast: the far field's error in A, relative to\n"
-          "                      its largest entry, 1e-8 to 1e-2         [1e-5]\n"
+          "                      its largest entry, 1e-7 to 1e-2         [1e-5]\n"
           "  --threads N         fast: threads, 0 for one per processor [0]\n"
           "  --richardson        also solve a mesh of half the resolution and\n"
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"

@@ -309,7 +309,7 @@ typedef struct pfam_panel_options {
   void *progress_ctx;          /**< passed to progress */
   pfam_panel_method method;    /**< default ::PFAM_PANEL_AUTO */
   double far_tolerance;        /**< fast method: the far field's error in the matrix, relative to
-                                    its largest entry, in [1e-8, 1e-2] (default 1e-5) */
+                                    its largest entry, in [1e-7, 1e-2] (default 1e-5) */
   int threads;                 /**< fast method: threads, 0 (the default) for one per processor
                                     online, else 1 to 1024 */
 } pfam_panel_options;
