@@ -72,6 +72,7 @@ typedef struct fast {
   size_t *pre_at;         /* offset of each source leaf's blocks */
   size_t *piv;            /* their pivots */
   int dipoles;            /* the strengths of this pass: 1 dipoles, 0 sources */
+  int split_s, split_t;   /* the depths below which whole subtrees go to threads */
 } fast;
 
 /* ---- interaction lists ---------------------------------------------------- */
@@ -184,11 +185,9 @@ static void near_setup(void *ctx, size_t k)
   }
 }
 
-/* F = (near blocks) x at one target leaf's targets */
-static void near_apply(void *ctx, size_t k)
+/* F = (near blocks) x at the targets of target leaf tn */
+static void near_rows(fast *f, size_t tn)
 {
-  fast *f = ctx;
-  const size_t tn = f->leaves_t[k];
   const pfami_node *T = &f->tt->node[tn];
   const float *Db = f->D + f->blk[tn];
   const size_t nc = f->cols[tn];
@@ -216,54 +215,58 @@ static void near_apply(void *ctx, size_t k)
 
 /* ---- the far field -------------------------------------------------------- */
 
-static void p2m_leaf(void *ctx, size_t k)
-{
-  fast *f = ctx;
-  const size_t sn = f->leaves_s[k];
-  const pfami_node *S = &f->s.node[sn];
-  double *M = f->M + sn * (size_t)f->e.nc * LANES;
-  size_t sp;
-  memset(M, 0, (size_t)f->e.nc * LANES * sizeof *M);
-  for (sp = S->lo; sp < S->hi; ++sp) {
-    const pfami_panel *p = &f->P[f->s.perm[sp]];
-    const double h[3] = {p->c[0] - S->c[0], p->c[1] - S->c[1], p->c[2] - S->c[2]};
-    pfami_p2m(&f->e, h, p->area, f->dipoles ? p->n : NULL, f->xs + sp * LANES, M);
-  }
-}
+/*
+ * Each pass runs the top of a tree on the calling thread and hands whole
+ * subtrees, those below the first depth with enough nodes for the threads,
+ * to the parallel loop: two synchronisations per product instead of one per
+ * depth, which on a busy machine costs a time slice each.
+ */
 
-/* the nodes of one depth: contiguous, the trees being breadth first */
-typedef struct depth_pass {
-  fast *f;
-  size_t base;
-} depth_pass;
-
-/* M2M into one source node that is not a leaf */
-static void m2m_node(void *ctx, size_t i)
+/* The moments of source node sn: from its panels at a leaf, else from its
+ * children's */
+static void up_one(fast *f, size_t sn)
 {
-  const depth_pass *dp = ctx;
-  fast *f = dp->f;
-  const size_t sn = dp->base + i;
   const pfami_node *S = &f->s.node[sn];
   const size_t w = (size_t)f->e.nc * LANES;
   double *M = f->M + sn * w;
-  int c;
-  if (S->child[0] < 0)
-    return;
   memset(M, 0, w * sizeof *M);
-  for (c = 0; c < 2; ++c) {
-    const pfami_node *C = &f->s.node[S->child[c]];
-    const double d[3] = {C->c[0] - S->c[0], C->c[1] - S->c[1], C->c[2] - S->c[2]};
-    pfami_shift(&f->e, d, 1, f->M + (size_t)S->child[c] * w, M);
+  if (S->child[0] < 0) {
+    size_t sp;
+    for (sp = S->lo; sp < S->hi; ++sp) {
+      const pfami_panel *p = &f->P[f->s.perm[sp]];
+      const double h[3] = {p->c[0] - S->c[0], p->c[1] - S->c[1], p->c[2] - S->c[2]};
+      pfami_p2m(&f->e, h, p->area, f->dipoles ? p->n : NULL, f->xs + sp * LANES, M);
+    }
+  } else {
+    int c;
+    for (c = 0; c < 2; ++c) {
+      const pfami_node *C = &f->s.node[S->child[c]];
+      const double d[3] = {C->c[0] - S->c[0], C->c[1] - S->c[1], C->c[2] - S->c[2]};
+      pfami_shift(&f->e, d, 1, f->M + (size_t)S->child[c] * w, M);
+    }
   }
 }
 
-/* L of one target node: its parent's, moved; its far pairs; at a leaf, the
- * field at its targets */
-static void down_node(void *ctx, size_t i)
+static void up_subtree(fast *f, size_t sn)
 {
-  const depth_pass *dp = ctx;
-  fast *f = dp->f;
-  const size_t tn = dp->base + i;
+  const pfami_node *S = &f->s.node[sn];
+  if (S->child[0] >= 0) {
+    up_subtree(f, (size_t)S->child[0]);
+    up_subtree(f, (size_t)S->child[1]);
+  }
+  up_one(f, sn);
+}
+
+static void up_task(void *ctx, size_t i)
+{
+  fast *f = ctx;
+  up_subtree(f, f->s.at[f->split_s] + i);
+}
+
+/* L of target node tn: its parent's, moved, and its far pairs; at a leaf,
+ * the field at its targets (with the near field first, for a product) */
+static void down_one(fast *f, size_t tn)
+{
   const pfami_node *T = &f->tt->node[tn];
   const size_t w = (size_t)f->e.nc * LANES;
   double *L = f->L + tn * w;
@@ -282,6 +285,8 @@ static void down_node(void *ctx, size_t i)
   }
   if (T->child[0] >= 0)
     return;
+  if (f->dipoles)
+    near_rows(f, tn);
   for (a = T->lo; a < T->hi; ++a) {
     const double *x = f->xt[f->tt->perm[a]];
     const double h[3] = {x[0] - T->c[0], x[1] - T->c[1], x[2] - T->c[2]};
@@ -289,21 +294,46 @@ static void down_node(void *ctx, size_t i)
   }
 }
 
-/* F += the far field of the strengths xs at the targets */
-static void far_apply(fast *f)
+static void down_subtree(fast *f, size_t tn)
 {
-  depth_pass dp;
+  const pfami_node *T = &f->tt->node[tn];
+  down_one(f, tn);
+  if (T->child[0] >= 0) {
+    down_subtree(f, (size_t)T->child[0]);
+    down_subtree(f, (size_t)T->child[1]);
+  }
+}
+
+static void down_task(void *ctx, size_t i)
+{
+  fast *f = ctx;
+  down_subtree(f, f->tt->at[f->split_t] + i);
+}
+
+/* the first depth of tree tr with 4 nodes per thread, or its deepest */
+static int split_depth(const pfami_tree *tr, int threads)
+{
   int d;
-  dp.f = f;
-  pfami_parallel(f->threads, f->nls, p2m_leaf, f);
-  for (d = f->s.depth - 1; d >= 0; --d) { /* the deepest nodes are leaves */
-    dp.base = f->s.at[d];
-    pfami_parallel(f->threads, f->s.at[d + 1] - f->s.at[d], m2m_node, &dp);
-  }
-  for (d = 0; d <= f->tt->depth; ++d) {
-    dp.base = f->tt->at[d];
-    pfami_parallel(f->threads, f->tt->at[d + 1] - f->tt->at[d], down_node, &dp);
-  }
+  for (d = 0; d < tr->depth; ++d)
+    if (tr->at[d + 1] - tr->at[d] >= 4 * (size_t)threads)
+      return d;
+  return tr->depth;
+}
+
+/* F = the near field (for dipoles; for sources F holds it already) plus the
+ * far field of the strengths xs, at the targets */
+static void field(fast *f)
+{
+  size_t i;
+  int d;
+  pfami_parallel(f->threads, f->s.at[f->split_s + 1] - f->s.at[f->split_s], up_task, f);
+  for (d = f->split_s - 1; d >= 0; --d)
+    for (i = f->s.at[d]; i < f->s.at[d + 1]; ++i)
+      up_one(f, i);
+  for (d = 0; d < f->split_t; ++d)
+    for (i = f->tt->at[d]; i < f->tt->at[d + 1]; ++i)
+      down_one(f, i);
+  pfami_parallel(f->threads, f->tt->at[f->split_t + 1] - f->tt->at[f->split_t], down_task, f);
 }
 
 /* ---- the operator --------------------------------------------------------- */
@@ -325,8 +355,7 @@ static void op_apply(void *ctx, int na, const int *cols, double *const *x, doubl
   int r;
   gather(f, na, x);
   f->dipoles = 1;
-  pfami_parallel(f->threads, f->nlt, near_apply, f);
-  far_apply(f);
+  field(f);
   for (r = 0; r < na; ++r) {
     const double sg = cols[r] < 3 ? 1.0 : -1.0;
     for (i = 0; i < f->n; ++i) {
@@ -503,6 +532,8 @@ static pfam_status setup(pfami_arena *ar, fast *f)
     return PFAM_ENOMEM;
   f->nls = leaves_of(&f->s, f->leaves_s);
   f->nlt = leaves_of(f->tt, f->leaves_t);
+  f->split_s = split_depth(&f->s, f->threads);
+  f->split_t = split_depth(f->tt, f->threads);
   for (k = 0; k < f->nlt; ++k) {
     const size_t tn = f->leaves_t[k];
     const pfami_node *T = &f->tt->node[tn];
@@ -561,7 +592,7 @@ static void right_hand_sides(fast *f, double *B)
   memcpy(f->xs, f->bs, f->n * LANES * sizeof *f->xs);
   memcpy(f->F, f->G, f->nt * LANES * sizeof *f->F);
   f->dipoles = 0;
-  far_apply(f);
+  field(f);
   for (c = 0; c < LANES; ++c) {
     const double sg = c < 3 ? 1.0 : -1.0;
     for (i = 0; i < f->n; ++i) {
