@@ -97,7 +97,8 @@ pfam_status pfami_expansion_make(pfami_arena *ar, int p, pfami_expansion *out)
     e.rec[m].c1 = (2.0 * s - 1.0) / s;
     e.rec[m].c2 = (s - 1.0) / s;
   }
-  /* M2L: every (n, k) of order <= p */
+  /* M2L: every (n, k) of order <= p, n by n, so that each L_n is summed in
+   * registers and stored once */
   cnt = 0;
   for (n = 0; n < e.nc; ++n)
     for (q = 0; q < e.nc; ++q) {
@@ -213,15 +214,20 @@ void pfami_shift(const pfami_expansion *e, const double d[3], int up, const doub
 void pfami_m2l(const pfami_expansion *e, const double R[3], const double *M, double *L)
 {
   double a[PFAMI_MAX_COEF2];
-  int t, v;
+  const pfami_term *t = e->m2l;
+  int n, k, v;
   taylor(e, R, a);
-  for (t = 0; t < e->n_m2l; ++t) {
-    const pfami_term *s = &e->m2l[t];
-    const double c = s->c * a[s->a];
-    const double *mi = M + s->in * LANES;
-    double *lo = L + s->out * LANES;
+  /* the terms are n by n, all k for each: L_n summed in registers */
+  for (n = 0; n < e->nc; ++n) {
+    double acc[LANES] = {0, 0, 0, 0, 0, 0};
+    for (k = 0; k < e->nc; ++k, ++t) {
+      const double c = t->c * a[t->a];
+      const double *mi = M + (size_t)k * LANES;
+      for (v = 0; v < LANES; ++v)
+        acc[v] += c * mi[v];
+    }
     for (v = 0; v < LANES; ++v)
-      lo[v] += c * mi[v];
+      L[n * LANES + v] += acc[v];
   }
 }
 

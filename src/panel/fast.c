@@ -247,14 +247,25 @@ static void up_one(fast *f, size_t sn)
   }
 }
 
+/* the subtree of sn, children before parents: a node is popped once to
+ * push its children and once, after them, to be done (the stack holds at
+ * most two entries a depth) */
 static void up_subtree(fast *f, size_t sn)
 {
-  const pfami_node *S = &f->s.node[sn];
-  if (S->child[0] >= 0) {
-    up_subtree(f, (size_t)S->child[0]);
-    up_subtree(f, (size_t)S->child[1]);
+  size_t stack[2 * PFAMI_MAX_DEPTH + 4];
+  int top = 0;
+  stack[top++] = 2 * sn;
+  while (top > 0) {
+    const size_t e = stack[--top], k = e / 2;
+    const pfami_node *S = &f->s.node[k];
+    if ((e & 1) != 0 || S->child[0] < 0) {
+      up_one(f, k);
+      continue;
+    }
+    stack[top++] = e | 1;
+    stack[top++] = 2 * (size_t)S->child[1];
+    stack[top++] = 2 * (size_t)S->child[0];
   }
-  up_one(f, sn);
 }
 
 static void up_task(void *ctx, size_t i)
@@ -294,13 +305,20 @@ static void down_one(fast *f, size_t tn)
   }
 }
 
+/* the subtree of tn, parents before children */
 static void down_subtree(fast *f, size_t tn)
 {
-  const pfami_node *T = &f->tt->node[tn];
-  down_one(f, tn);
-  if (T->child[0] >= 0) {
-    down_subtree(f, (size_t)T->child[0]);
-    down_subtree(f, (size_t)T->child[1]);
+  size_t stack[PFAMI_MAX_DEPTH + 4];
+  int top = 0;
+  stack[top++] = tn;
+  while (top > 0) {
+    const size_t k = stack[--top];
+    const pfami_node *T = &f->tt->node[k];
+    down_one(f, k);
+    if (T->child[0] >= 0) {
+      stack[top++] = (size_t)T->child[1];
+      stack[top++] = (size_t)T->child[0];
+    }
   }
 }
 
@@ -643,7 +661,7 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   f.threads = o->threads > 0 ? o->threads : pfami_processors();
   f.far2 = o->exact_diameters * o->exact_diameters;
   f.theta = theta;
-  if (pfami_expansion_make(ar, p, &f.e) != PFAM_OK || (st = setup(ar, &f)) != PFAM_OK) {
+  if (pfami_expansion_make(ar, p, &f.e) != PFAM_OK || setup(ar, &f) != PFAM_OK) {
     st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the fast method's tree of %zu panels",
                     n);
     goto out;

@@ -41,10 +41,10 @@ void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i), void
   pthread_t th[MAX_THREADS];
   loop l = {PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, NULL, NULL};
   int k, started = 0;
-  size_t i;
   if (threads > MAX_THREADS)
     threads = MAX_THREADS;
   if (threads <= 1 || n < 2) {
+    size_t i;
     for (i = 0; i < n; ++i)
       fn(ctx, i);
     return;

@@ -1634,7 +1634,7 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
                                       "exact_diameters", "tolerance",    "max_iterations",
                                       "progress",       "method",        "far_tolerance",
                                       "threads"};
-  static const char *const methods[] = {"auto", "dense", "fast"};
+  static const char *const method_names[] = {"auto", "dense", "fast"};
   PyObject *a[13], *A, *r;
   mesh_arg mesh;
   pfam_panel_options opt = pfam_panel_defaults();
@@ -1656,7 +1656,7 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
   if (a[10] != NULL && a[10] != Py_None) {
     int k, found = -1;
     for (k = 0; k < 3 && PyUnicode_Check(a[10]); ++k)
-      if (PyUnicode_CompareWithASCIIString(a[10], methods[k]) == 0)
+      if (PyUnicode_CompareWithASCIIString(a[10], method_names[k]) == 0)
         found = k;
     if (found < 0) {
       PyErr_Format(PyExc_ValueError, "method must be 'auto', 'dense' or 'fast', not %R", a[10]);
