@@ -96,12 +96,13 @@ static void test_matches_dense(void **state)
 }
 
 /* Each thread writes only its own nodes and rows, in a fixed order: the
- * matrix is the same bit for bit on one thread, two or seven. */
+ * matrix is the same bit for bit on one thread, two, seven or a hundred
+ * (more than the 64 the module starts). */
 static void test_threads_do_not_change_the_result(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 40, 20);
   pfam_panel_options o = with(PFAM_PANEL_FAST, 0, 1e-5);
-  pfam_panel_result r1, r2, r7;
+  pfam_panel_result r1, r2, r7, r100;
   (void)state;
   o.threads = 1;
   r1 = solve(&m, &o);
@@ -109,7 +110,10 @@ static void test_threads_do_not_change_the_result(void **state)
   r2 = solve(&m, &o);
   o.threads = 7;
   r7 = solve(&m, &o);
+  o.threads = 100;
+  r100 = solve(&m, &o);
   assert_memory_equal(&r1.A, &r2.A, sizeof r1.A);
+  assert_memory_equal(&r1.A, &r100.A, sizeof r1.A);
   assert_memory_equal(&r1.A, &r7.A, sizeof r1.A);
   assert_int_equal(r1.iterations, r7.iterations);
   pfam_mesh_free(&m);

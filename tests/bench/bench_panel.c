@@ -14,6 +14,8 @@
  * resolution with the one before (pfam_panel_richardson, error O(1/N)).
  * canopy: the arched canopy of Barrows (2002), Figs. 3-5, whose reference
  * is the dense matrix where it fits.
+ * Exits 1 if a fast matrix is farther from the dense one than the far-field
+ * tolerance allows (relative to the largest entry).
  */
 #include <math.h>
 #include <stdio.h>
@@ -248,6 +250,13 @@ int main(int argc, char **argv)
   }
   if (svg != NULL)
     plot(svg, rw, n, canopy);
+  for (k = 0; k < n; ++k)
+    if (rw[k].have_dense && !(rw[k].fast_vs_dense <= o.far_tolerance)) {
+      printf("\nFAILED: at %zu panels the fast matrix is %.2e from the dense one, beyond the "
+             "far-field tolerance %.0e\n",
+             rw[k].panels, rw[k].fast_vs_dense, o.far_tolerance);
+      return 1;
+    }
   return 0;
 usage:
   fprintf(stderr, "usage: pfam-panel-bench [--body ellipsoid|canopy] [--panels N1,N2,...] "
