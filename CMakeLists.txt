@@ -98,6 +98,7 @@ set(PFAM_PANEL_SOURCES
   src/panel/intersect.c
   src/panel/generate.c
   src/panel/obj.c
+  src/panel/input.c
   src/panel/polygon.c
   src/panel/geometry.c
   src/panel/influence.c

@@ -6,91 +6,18 @@
  * "f v1[/vt1[/vn1]] ..." faces with 1-based (or negative, relative)
  * indices. Everything else is ignored here.
  *
- * Numbers are read and written in the C locale whatever the caller's
- * locale is (a host program may have set one with a decimal comma): on
- * POSIX through a thread-local uselocale(), which leaves other threads
- * alone. Written numbers have 17 significant digits, which round-trip
- * exactly through a correctly rounded strtod.
+ * Numbers are read and written in the C locale (input.c). Written numbers
+ * have 17 significant digits, which round-trip exactly through a correctly
+ * rounded strtod.
  */
 #include <errno.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#if defined(_POSIX_VERSION) && _POSIX_VERSION >= 200809L
-#  include <locale.h>
-#  define PFAMI_HAVE_USELOCALE 1
-#endif
-
 #include "panel_internal.h"
 
-/* ---- the C locale for the calling thread ---------------------------------- */
-
-typedef struct c_locale {
-#if PFAMI_HAVE_USELOCALE
-  locale_t c, old;
-#else
-  int unused;
-#endif
-} c_locale;
-
-/* Switches the calling thread to the C locale for numbers; 0 if it cannot
- * (out of memory). */
-static int c_locale_enter(c_locale *l)
-{
-#if PFAMI_HAVE_USELOCALE
-  l->c = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
-  if (l->c == (locale_t)0)
-    return 0;
-  l->old = uselocale(l->c);
-#else
-  l->unused = 0;
-#endif
-  return 1;
-}
-
-static void c_locale_leave(c_locale *l)
-{
-#if PFAMI_HAVE_USELOCALE
-  uselocale(l->old);
-  freelocale(l->c);
-#else
-  (void)l;
-#endif
-}
-
 /* ---- reading ---------------------------------------------------------------- */
-
-/* growable arrays */
-typedef struct grow {
-  void *p;
-  size_t n, cap, size;
-} grow;
-
-static int reserve(grow *g, size_t n)
-{
-  if (n > g->cap) {
-    size_t cap = g->cap ? g->cap : 64;
-    void *q;
-    while (cap < n)
-      cap *= 2;
-    q = cap <= PFAMI_MAX_ITEMS ? realloc(g->p, cap * g->size) : NULL;
-    if (q == NULL)
-      return 0;
-    g->p = q;
-    g->cap = cap;
-  }
-  return 1;
-}
-
-static int push(grow *g, const void *item)
-{
-  if (!reserve(g, g->n + 1))
-    return 0;
-  memcpy((char *)g->p + g->n * g->size, item, g->size);
-  ++g->n;
-  return 1;
-}
 
 static int blank(char c)
 {
@@ -114,64 +41,6 @@ static const char *token(const char **p, const char *end, size_t *len)
 static int digit(char c)
 {
   return c >= '0' && c <= '9';
-}
-
-static int same_word(const char *s, size_t len, const char *w)
-{
-  size_t i;
-  for (i = 0; i < len; ++i)
-    if (w[i] == '\0' || (s[i] | 0x20) != w[i])
-      return 0;
-  return w[len] == '\0';
-}
-
-/* A decimal number, [+-](d+[.d*]|.d+)([eE][+-]d+), or inf, infinity or nan
- * in any case; every byte of the token is checked (a NUL is not a number). */
-static int number_syntax(const char *s, size_t len)
-{
-  size_t i = 0, d = 0;
-  if (i < len && (s[i] == '+' || s[i] == '-'))
-    ++i;
-  if (same_word(s + i, len - i, "inf") || same_word(s + i, len - i, "infinity") ||
-      same_word(s + i, len - i, "nan"))
-    return 1;
-  while (i < len && digit(s[i]))
-    ++i, ++d;
-  if (i < len && s[i] == '.') {
-    ++i;
-    while (i < len && digit(s[i]))
-      ++i, ++d;
-  }
-  if (d == 0)
-    return 0;
-  if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-    size_t e = 0;
-    ++i;
-    if (i < len && (s[i] == '+' || s[i] == '-'))
-      ++i;
-    while (i < len && digit(s[i]))
-      ++i, ++e;
-    if (e == 0)
-      return 0;
-  }
-  return i == len;
-}
-
-/* The number of a token; scratch holds its NUL-terminated copy (the buffer
- * need not be terminated, and a token has no length limit). Returns 1 on
- * success, 0 for a token that is not a number, -1 out of memory. */
-static int number(const char *s, size_t len, grow *scratch, double *out)
-{
-  char *buf, *e;
-  if (len == 0 || !number_syntax(s, len))
-    return 0;
-  if (!reserve(scratch, len + 1))
-    return -1;
-  buf = scratch->p;
-  memcpy(buf, s, len);
-  buf[len] = '\0';
-  *out = strtod(buf, &e); /* overflow gives +-HUGE_VAL, reported as not finite */
-  return e == buf + len;
 }
 
 /* An index at s[*i]: an optional sign and at least one digit. */
@@ -222,31 +91,13 @@ static int vindex(const char *s, size_t len, size_t nv, long *out)
   return 1;
 }
 
-/* Up to 24 bytes of a token for a message, with anything unprintable
- * (a NUL, say) shown as \xNN. */
-static const char *quoted(const char *t, size_t tl, char out[100])
-{
-  size_t i, o = 0;
-  for (i = 0; i < tl && i < 24; ++i) {
-    const unsigned char ch = (unsigned char)t[i];
-    if (ch >= 0x20 && ch < 0x7f)
-      out[o++] = (char)ch;
-    else
-      o += (size_t)sprintf(out + o, "\\x%02x", ch);
-  }
-  if (tl > 24)
-    o += (size_t)sprintf(out + o, "...");
-  out[o] = '\0';
-  return out;
-}
-
 /* The statements of one line: a vertex into V, a face (or its fan of
  * triangles) into F; idx and scratch are working space. */
-static pfam_status parse_line(const char *p, const char *eol, long line, grow *V, grow *F,
-                              grow *idx, grow *scratch, char *why)
+static pfam_status parse_line(const char *p, const char *eol, long line, pfami_grow *V,
+                              pfami_grow *F, pfami_grow *idx, pfami_grow *scratch, char *why)
 {
   size_t kl;
-  char q[100];
+  char q[PFAMI_QUOTED];
   const char *kw, *hash = memchr(p, '#', (size_t)(eol - p));
   if (hash != NULL)
     eol = hash; /* a comment to the end of the line */
@@ -257,27 +108,27 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
     for (k = 0; k < 3; ++k) {
       size_t tl;
       const char *t = token(&p, eol, &tl);
-      const int r = number(t, tl, scratch, &xyz[k]);
+      const int r = pfami_number(t, tl, scratch, &xyz[k]);
       if (r < 0)
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
       if (r == 0)
         return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex needs three numbers, got '%s'",
-                          line, quoted(t, tl, q));
+                          line, pfami_quoted(t, tl, q));
       if (!isfinite(xyz[k]))
         return pfami_fail(why, PFAM_ENONFINITE,
                           "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
-                          quoted(t, tl, q));
+                          pfami_quoted(t, tl, q));
     }
     for (;;) { /* a w, or a colour: numbers too, and ignored */
       size_t tl;
       const char *t = token(&p, eol, &tl);
       if (tl == 0)
         break;
-      if (!number_syntax(t, tl))
+      if (!pfami_number_syntax(t, tl))
         return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex line holds '%s', not a number",
-                          line, quoted(t, tl, q));
+                          line, pfami_quoted(t, tl, q));
     }
-    if (!push(V, xyz))
+    if (!pfami_push(V, xyz))
       return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu vertices)",
                         line, PFAMI_MAX_ITEMS);
   } else if (kl == 1 && kw[0] == 'f') {
@@ -296,8 +147,8 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
         return pfami_fail(why, PFAM_EMESH,
                           r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
                                 : "line %ld: face entry '%s' is not a vertex index (%zu read)",
-                          line, quoted(t, tl, q), V->n);
-      if (!push(idx, &v))
+                          line, pfami_quoted(t, tl, q), V->n);
+      if (!pfami_push(idx, &v))
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
     }
     k = idx->n;
@@ -306,14 +157,14 @@ static pfam_status parse_line(const char *p, const char *eol, long line, grow *V
       return pfami_fail(why, PFAM_EMESH, "line %ld: a face needs at least three vertices", line);
     if (k == 3) {
       const long f[4] = {ix[0], ix[1], ix[2], -1};
-      if (!push(F, f))
+      if (!pfami_push(F, f))
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
     } else {
       const char *reason = "";
       size_t made = 0;
       pfam_status st;
-      if (!reserve(F, F->n + k - 2))
+      if (!pfami_reserve(F, F->n + k - 2))
         return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
       st = pfami_polygon_split((const double(*)[3])V->p, ix, k, (long(*)[4])F->p + F->n, &made,
@@ -362,9 +213,9 @@ static int continued(const char *p, const char *eol)
   return eol > p && eol[-1] == '\\';
 }
 
-static int append(grow *g, const void *s, size_t n)
+static int append(pfami_grow *g, const void *s, size_t n)
 {
-  if (!reserve(g, g->n + n + 1))
+  if (!pfami_reserve(g, g->n + n + 1))
     return 0;
   memcpy((char *)g->p + g->n, s, n);
   g->n += n;
@@ -373,19 +224,20 @@ static int append(grow *g, const void *s, size_t n)
 
 pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, char *why)
 {
-  grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(long[4])};
-  grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1}, joined = {NULL, 0, 0, 1};
+  pfami_grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(long[4])};
+  pfami_grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1};
+  pfami_grow joined = {NULL, 0, 0, 1};
   const char *p, *end;
   pfam_status st = PFAM_OK;
   long line = 0;
-  c_locale loc;
+  pfami_c_locale loc;
   pfam_mesh m;
 
   if (out == NULL)
     return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
   if (text == NULL)
     return pfami_fail(why, PFAM_EINVAL, "no input");
-  if (!c_locale_enter(&loc))
+  if (!pfami_c_locale_enter(&loc))
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for the C locale");
   p = text;
   end = text + len;
@@ -416,7 +268,7 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
     }
     p = next_line(eol, end);
   }
-  c_locale_leave(&loc);
+  pfami_c_locale_leave(&loc);
   free(idx.p);
   free(scratch.p);
   free(joined.p);
@@ -435,80 +287,26 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
   return PFAM_OK;
 }
 
-/* The whole of a stream, whatever it is (a file, a pipe, a FIFO, a
- * terminal), into a buffer of *len bytes. */
-static pfam_status slurp(FILE *f, const char *name, char **buf, size_t *len, char *why)
-{
-  grow b = {NULL, 0, 0, 1};
-  for (;;) {
-    size_t got;
-    if (!reserve(&b, b.n + 65536)) {
-      free(b.p);
-      return pfami_fail(why, PFAM_ENOMEM, "out of memory reading %s (%zu bytes so far)", name,
-                        b.n);
-    }
-    got = fread((char *)b.p + b.n, 1, b.cap - b.n, f);
-    b.n += got;
-    if (got == 0)
-      break;
-  }
-  if (ferror(f)) {
-    const int e = errno;
-    free(b.p);
-    return pfami_fail(why, PFAM_EIO, "cannot read %s: %s", name,
-                      e == EISDIR ? "it is a directory" : e != 0 ? strerror(e) : "read error");
-  }
-  *buf = b.p;
-  *len = b.n;
-  return PFAM_OK;
-}
-
 pfam_status pfam_mesh_read_obj_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
 {
-  char *buf = NULL;
-  size_t len = 0;
-  pfam_status st;
-  if (f == NULL || out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s", f == NULL ? "stream" : "mesh to read into");
-  if (name == NULL)
-    name = "the input";
-  errno = 0;
-  if ((st = slurp(f, name, &buf, &len, why)) != PFAM_OK)
-    return st;
-  st = pfam_mesh_parse_obj(buf, len, out, why);
-  free(buf);
-  return st;
+  return pfami_read_stream(f, name, pfam_mesh_parse_obj, out, why);
 }
 
 pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out, char *why)
 {
-  struct stat sb;
-  FILE *f;
-  pfam_status st;
-  if (path == NULL || out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s", path == NULL ? "file name" : "mesh to read into");
-  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
-    return pfami_fail(why, PFAM_EIO, "cannot read %s: it is a directory", path);
-  errno = 0;
-  f = fopen(path, "rb");
-  if (f == NULL)
-    return pfami_fail(why, PFAM_EIO, "cannot open %s: %s", path,
-                      errno != 0 ? strerror(errno) : "unknown error");
-  st = pfam_mesh_read_obj_stream(f, path, out, why);
-  fclose(f);
-  return st;
+  return pfami_read_path(path, pfam_mesh_parse_obj, out, why);
 }
 
 /* ---- writing ---------------------------------------------------------------- */
 
 pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f)
 {
-  c_locale loc;
+  pfami_c_locale loc;
   size_t i;
   int ok;
   if (m == NULL || m->v == NULL || m->f == NULL || f == NULL)
     return PFAM_EINVAL;
-  if (!c_locale_enter(&loc))
+  if (!pfami_c_locale_enter(&loc))
     return PFAM_ENOMEM;
   ok = fprintf(f, "# parafoil_am %s: %zu vertices, %zu faces\n", pfam_version(), m->nv, m->nf) > 0;
   for (i = 0; i < m->nv && ok; ++i)
@@ -520,7 +318,7 @@ pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f)
     else
       ok = fprintf(f, "f %ld %ld %ld %ld\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1) > 0;
   }
-  c_locale_leave(&loc);
+  pfami_c_locale_leave(&loc);
   if (fflush(f) != 0 || ferror(f))
     ok = 0;
   return ok ? PFAM_OK : PFAM_EIO;

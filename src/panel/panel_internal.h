@@ -9,6 +9,7 @@
  *   intersect.c  crossing faces and nested components
  *   generate.c   the canopy and ellipsoid meshes
  *   obj.c        Wavefront OBJ reading and writing
+ *   input.c      what the readers share: whole files, numbers in the C locale
  *   polygon.c    faces of more than three vertices made into panels
  *   geometry.c   flat panels made from faces; face normals and volumes
  *   influence.c  the exact source and doublet integrals of a flat panel
@@ -24,6 +25,15 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
+
+#include <unistd.h> /* _POSIX_VERSION */
+
+#if defined(_POSIX_VERSION) && _POSIX_VERSION >= 200809L
+#  include <locale.h>
+#  define PFAMI_HAVE_USELOCALE 1
+#else
+#  define PFAMI_HAVE_USELOCALE 0
+#endif
 
 #include "../internal.h"
 #include "parafoil_am/panel.h"
@@ -121,6 +131,61 @@ PFAMI_HIDDEN double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t 
  * depend on where the body lies or on its units. */
 PFAMI_HIDDEN void pfami_unit_frame(const pfam_mesh *m, int keep_y, double c[3], int *e);
 PFAMI_HIDDEN void pfami_unit_copy(const pfam_mesh *m, const double c[3], int e, double (*v)[3]);
+
+/* ---- input.c -------------------------------------------------------------- */
+
+/* The C locale for numbers, for the calling thread only: enter() returns 0
+ * when it cannot be had (out of memory); leave() restores the thread's own. */
+typedef struct pfami_c_locale {
+#if PFAMI_HAVE_USELOCALE
+  locale_t c, old;
+#else
+  int unused;
+#endif
+} pfami_c_locale;
+
+PFAMI_HIDDEN int pfami_c_locale_enter(pfami_c_locale *l);
+PFAMI_HIDDEN void pfami_c_locale_leave(pfami_c_locale *l);
+
+/* A growable array of n items of `size` bytes (room for cap), at most
+ * PFAMI_MAX_ITEMS; reserve() and push() return 0 when memory runs out, the
+ * array as it was. */
+typedef struct pfami_grow {
+  void *p;
+  size_t n, cap, size;
+} pfami_grow;
+
+PFAMI_HIDDEN int pfami_reserve(pfami_grow *g, size_t n);
+PFAMI_HIDDEN int pfami_push(pfami_grow *g, const void *item);
+
+/* s[0, len) is the word w (lower case) in any case. */
+PFAMI_HIDDEN int pfami_same_word(const char *s, size_t len, const char *w);
+
+/* A decimal number, [+-](d+[.d*]|.d+)([eE][+-]d+), or inf, infinity or nan
+ * in any case; every byte of the token is checked (a NUL is not a number). */
+PFAMI_HIDDEN int pfami_number_syntax(const char *s, size_t len);
+
+/* The number of a token, read in the current locale (enter the C locale
+ * first); scratch holds its NUL-terminated copy (the buffer need not be
+ * terminated, and a token has no length limit). Returns 1 on success, 0 for
+ * a token that is not a number, -1 out of memory. */
+PFAMI_HIDDEN int pfami_number(const char *s, size_t len, pfami_grow *scratch, double *out);
+
+/* Up to 24 bytes of a token for a message, with anything unprintable (a
+ * NUL, say) shown as \xNN. */
+#define PFAMI_QUOTED 100
+PFAMI_HIDDEN const char *pfami_quoted(const char *t, size_t tl, char out[PFAMI_QUOTED]);
+
+/* A parser of a whole file in memory, as pfam_mesh_parse_obj(). */
+typedef pfam_status (*pfami_parser)(const char *data, size_t len, pfam_mesh *out, char *why);
+
+/* The whole of stream f (a file, a pipe, a FIFO; `name` in messages, NULL
+ * for "the input"), or of the file at path (a directory is PFAM_EIO), given
+ * to parse. */
+PFAMI_HIDDEN pfam_status pfami_read_stream(FILE *f, const char *name, pfami_parser parse,
+                                           pfam_mesh *out, char *why);
+PFAMI_HIDDEN pfam_status pfami_read_path(const char *path, pfami_parser parse, pfam_mesh *out,
+                                         char *why);
 
 /* ---- polygon.c ------------------------------------------------------------ */
 
