@@ -99,6 +99,7 @@ set(PFAM_PANEL_SOURCES
   src/panel/generate.c
   src/panel/obj.c
   src/panel/input.c
+  src/panel/stl.c
   src/panel/polygon.c
   src/panel/geometry.c
   src/panel/influence.c

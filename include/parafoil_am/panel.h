@@ -2,8 +2,8 @@
  * @file panel.h
  * @brief The optional panel module, libparafoil_am_panel: the potential-flow
  *        apparent-mass matrix of any closed surface, as the paper's VSAERO
- *        column, with meshes of canopies and ellipsoids and a Wavefront OBJ
- *        reader and writer.
+ *        column, with meshes of canopies and ellipsoids, a Wavefront OBJ
+ *        reader and writer, and an STL reader.
  *
  * Link with parafoil_am::panel (CMake) or -lparafoil_am_panel -lparafoil_am.
  * Unlike the core library this module allocates: its memory is O(N^2) for N
@@ -11,7 +11,8 @@
  * problem with the symmetry plane). Every allocation failure is reported as
  * ::PFAM_ENOMEM, with nothing leaked and the outputs untouched. It keeps no
  * global state and is reentrant; separate calls may run in separate threads
- * (the OBJ functions switch only the calling thread to the C locale).
+ * (the OBJ and STL functions switch only the calling thread to the C
+ * locale).
  *
  * Statuses: when several inputs are bad, the first of ::PFAM_EINVAL,
  * ::PFAM_ENONFINITE, ::PFAM_EDOM, then ::PFAM_EMESH decides (status.h); the
@@ -233,6 +234,135 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_obj_stream(FILE *f, const cha
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t len,
                                                         pfam_mesh *out, char *why);
+
+/**
+ * @brief Read an STL file, binary or ASCII, as CAD programs export it.
+ *
+ * - Binary: an 80-byte header (any bytes: it may begin with "solid"), a
+ *   little-endian uint32 count of triangles, and 50 bytes for each (twelve
+ *   little-endian IEEE float32, the normal then three vertices, and a
+ *   2-byte attribute, ignored); the size must be exactly 84 + 50 count
+ *   bytes, so that a truncated file is refused, naming both sizes.
+ * - ASCII: "solid [name]", then "facet normal ni nj nk", "outer loop",
+ *   three "vertex x y z", "endloop", "endfacet" for each triangle, then
+ *   "endsolid [name]". Keywords in any case, any white space and line ends
+ *   (LF, CR LF, CR) between them, a UTF-8 byte-order mark, several solids
+ *   one after another, names missing or different at "endsolid", and a
+ *   last "endsolid" missing are all read. Numbers as for
+ *   pfam_mesh_read_obj(): decimal, in the C locale, every byte checked.
+ * - Which: a file whose size is 84 + 50 times the count in its bytes 80 to
+ *   83 is binary, even if it begins with "solid"; one that begins with
+ *   "solid" and has no NUL byte among its first 84 is ASCII; anything else
+ *   is taken as binary (and refused if its size does not fit).
+ * - Facet normals are not used: as for OBJ, the winding decides the
+ *   outside (counter-clockwise seen from outside). A file wound the other
+ *   way (its normals then disagree with its winding) reads, and
+ *   pfam_mesh_check() reports it as wound inward.
+ * - Welding: the file repeats every shared vertex, and the copies are
+ *   merged. Vertices less than tol = 2^-23 L apart in each coordinate (L
+ *   the largest side of the bounding box of the file's vertices; 2^-23 is
+ *   float32's spacing relative to a number, FLT_EPSILON) always merge, and
+ *   so exactly equal ones always do; vertices 2 tol or more apart in a
+ *   coordinate never merge, but through a chain of others between them.
+ *   The merged vertex is the first of its copies in the order of x, then
+ *   y, then z, so that the mesh's geometry does not depend on the order of
+ *   the triangles; vertices are numbered in the order the triangles first
+ *   use them. O(N log N).
+ * - A triangle with two corners merged is dropped: it encloses nothing,
+ *   and without it a closed surface stays closed.
+ * - The welded surface must be watertight (every edge used by at least two
+ *   triangles); else ::PFAM_EMESH with a reason such as "the STL surface is
+ *   not watertight after welding vertices within 1.2e-07: edge 12-57 (at
+ *   0.5, 0.25, 1) is used by one face only (34 open edges in all)".
+ * - At most 2^28 triangles. Beyond watertightness the mesh is not checked:
+ *   call pfam_mesh_check().
+ *
+ * @param[in]  path  the file; any readable file, including a FIFO.
+ * @param[out] out   the mesh, all triangles; release with pfam_mesh_free().
+ *                   Untouched on failure.
+ * @param[out] why   optional: on failure, the reason (PFAM_WHY_LEN bytes),
+ *                   with the line (ASCII) or triangle (binary) at fault.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      a pointer is NULL.
+ * @retval PFAM_EIO         the file cannot be opened or read (a directory,
+ *                          say).
+ * @retval PFAM_ENONFINITE  a vertex coordinate is NaN or infinite (a
+ *                          normal's may be: it is not used).
+ * @retval PFAM_EMESH       an empty or malformed file, a binary one whose
+ *                          size does not fit its count, no triangles, more
+ *                          than 2^28, every triangle collapsed by the
+ *                          welding, or a surface not watertight.
+ * @retval PFAM_ENOMEM
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stl(const char *path, pfam_mesh *out,
+                                                       char *why);
+
+/**
+ * @brief As pfam_mesh_read_stl(), from an open stream, read to its end.
+ *
+ * Works on any stream: a file, a pipe, a FIFO or stdin (opened in binary
+ * mode where that differs).
+ *
+ * @param[in]  f     the stream.
+ * @param[in]  name  what to call it in messages, or NULL.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read_stl().
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stl_stream(FILE *f, const char *name,
+                                                              pfam_mesh *out, char *why);
+
+/**
+ * @brief As pfam_mesh_read_stl(), from a buffer in memory.
+ * @param[in]  data  the file's bytes (no terminating NUL needed); not NULL,
+ *                   even when @p len is 0.
+ * @param[in]  len   their number.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read_stl() except PFAM_EIO.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_stl(const char *data, size_t len,
+                                                        pfam_mesh *out, char *why);
+
+/**
+ * @brief Read a mesh file of any format the module reads, told by its
+ *        content, not its name.
+ *
+ * A binary STL (its size is 84 + 50 times the count in its bytes 80 to
+ * 83, or it has a NUL byte among its first 84, which no text file has),
+ * an ASCII STL (it begins with the word "solid"), else Wavefront OBJ; then
+ * as pfam_mesh_read_stl() or pfam_mesh_read_obj(). An empty file is read
+ * as OBJ (no vertices).
+ *
+ * @param[in]  path  the file; any readable file, including a FIFO.
+ * @param[out] out   the mesh; release with pfam_mesh_free(). Untouched on
+ *                   failure.
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read_stl() and pfam_mesh_read_obj().
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read(const char *path, pfam_mesh *out, char *why);
+
+/**
+ * @brief As pfam_mesh_read(), from an open stream, read to its end.
+ * @param[in]  f     the stream: a file, a pipe, a FIFO or stdin.
+ * @param[in]  name  what to call it in messages, or NULL.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read().
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stream(FILE *f, const char *name,
+                                                          pfam_mesh *out, char *why);
+
+/**
+ * @brief As pfam_mesh_read(), from a buffer in memory.
+ * @param[in]  data  the file's bytes; not NULL, even when @p len is 0.
+ * @param[in]  len   their number.
+ * @param[out] out   the mesh; release with pfam_mesh_free().
+ * @param[out] why   optional: on failure, the reason.
+ * @return the statuses of pfam_mesh_read() except PFAM_EIO.
+ */
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse(const char *data, size_t len, pfam_mesh *out,
+                                                    char *why);
 
 /**
  * @brief Write a mesh as Wavefront OBJ.

@@ -1,7 +1,8 @@
 /*
- * input.c: what the mesh readers share: whole streams and files into
+ * input.c: what the mesh readers share (whole streams and files into
  * memory, growable arrays, decimal numbers in the C locale, bytes quoted
- * for a message.
+ * for a message), and pfam_mesh_read, which tells the formats apart by
+ * their content.
  *
  * Numbers are read and written in the C locale whatever the caller's
  * locale is (a host program may have set one with a decimal comma): on
@@ -207,4 +208,27 @@ pfam_status pfami_read_path(const char *path, pfami_parser parse, pfam_mesh *out
   st = pfami_read_stream(f, path, parse, out, why);
   fclose(f);
   return st;
+}
+
+/* ---- any format ----------------------------------------------------------- */
+
+pfam_status pfam_mesh_parse(const char *data, size_t len, pfam_mesh *out, char *why)
+{
+  if (out == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
+  if (data == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no input");
+  if (pfami_stl_kind(data, len) != PFAMI_NOT_STL)
+    return pfam_mesh_parse_stl(data, len, out, why);
+  return pfam_mesh_parse_obj(data, len, out, why);
+}
+
+pfam_status pfam_mesh_read_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
+{
+  return pfami_read_stream(f, name, pfam_mesh_parse, out, why);
+}
+
+pfam_status pfam_mesh_read(const char *path, pfam_mesh *out, char *why)
+{
+  return pfami_read_path(path, pfam_mesh_parse, out, why);
 }

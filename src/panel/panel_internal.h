@@ -9,7 +9,8 @@
  *   intersect.c  crossing faces and nested components
  *   generate.c   the canopy and ellipsoid meshes
  *   obj.c        Wavefront OBJ reading and writing
- *   input.c      what the readers share: whole files, numbers in the C locale
+ *   input.c      what the readers share; pfam_mesh_read, any format by content
+ *   stl.c        STL reading (binary and ASCII), vertices welded
  *   polygon.c    faces of more than three vertices made into panels
  *   geometry.c   flat panels made from faces; face normals and volumes
  *   influence.c  the exact source and doublet integrals of a flat panel
@@ -186,6 +187,14 @@ PFAMI_HIDDEN pfam_status pfami_read_stream(FILE *f, const char *name, pfami_pars
                                            pfam_mesh *out, char *why);
 PFAMI_HIDDEN pfam_status pfami_read_path(const char *path, pfami_parser parse, pfam_mesh *out,
                                          char *why);
+
+/* ---- stl.c ---------------------------------------------------------------- */
+
+/* What a buffer holds, by its content: a binary STL (its size fits its
+ * triangle count, or it has a NUL byte among the first 84, which no text
+ * file has), an ASCII STL (it begins with the word "solid"), or neither. */
+typedef enum pfami_stl_kind_t { PFAMI_NOT_STL, PFAMI_STL_ASCII, PFAMI_STL_BINARY } pfami_stl_kind_t;
+PFAMI_HIDDEN pfami_stl_kind_t pfami_stl_kind(const char *data, size_t len);
 
 /* ---- polygon.c ------------------------------------------------------------ */
 
