@@ -9,7 +9,7 @@
  *   operation is run once to count its calls, then once for each k with the
  *   k-th call failing. (Allocations made inside the C library, by fopen or
  *   qsort, are not the module's and are not wrapped; newlocale, which the
- *   OBJ reader and writer call, is.)
+ *   OBJ reader and writer and the ASCII STL reader call, is.)
  * - The internal pieces that no valid mesh drives to every branch: the
  *   positive-semi-definiteness test of the result, the triangle-pair test
  *   of the crossing check, the influence integrals on an edge's line, and
@@ -133,6 +133,81 @@ static pfam_status run_read(const op *o, void *out, char *why)
   return pfam_mesh_read_obj(path, (pfam_mesh *)out, why);
 }
 
+/* An ellipsoid of 16 x 8 faces as STL, ASCII and binary: 224 triangles,
+ * across the growth of the reader's triangle array at 64 and 128 */
+static char *stl_ascii;
+static unsigned char *stl_binary;
+static size_t stl_ascii_len, stl_binary_len;
+
+static void put_le32(unsigned char *b, uint32_t u)
+{
+  int k;
+  for (k = 0; k < 4; ++k)
+    b[k] = (unsigned char)(u >> (8 * k));
+}
+
+static void make_stl(void)
+{
+  const double ax[3] = {3, 2, 1};
+  pfam_mesh m;
+  size_t i, nt = 0;
+  char *p;
+  unsigned char *b;
+  assert_status(pfam_mesh_ellipsoid(ax, 0, 16, 8, &m), PFAM_OK);
+  for (i = 0; i < m.nf; ++i)
+    nt += m.f[i][3] < 0 ? 1 : 2;
+  stl_ascii = malloc(300 * nt + 64);
+  stl_binary = calloc(84 + 50 * nt, 1);
+  assert_non_null(stl_ascii);
+  assert_non_null(stl_binary);
+  p = stl_ascii + sprintf(stl_ascii, "solid ellipsoid\n");
+  put_le32(stl_binary + 80, (uint32_t)nt);
+  b = stl_binary + 84;
+  for (i = 0; i < m.nf; ++i) {
+    const long *f = m.f[i];
+    const long tri[2][3] = {{f[0], f[1], f[2]}, {f[0], f[2], f[3]}};
+    int t, k, j;
+    for (t = 0; t < (f[3] < 0 ? 1 : 2); ++t, b += 50) {
+      p += sprintf(p, "facet normal 0 0 0\nouter loop\n");
+      for (k = 0; k < 3; ++k) {
+        const double *v = m.v[tri[t][k]];
+        p += sprintf(p, "vertex %.17g %.17g %.17g\n", v[0], v[1], v[2]);
+        for (j = 0; j < 3; ++j) {
+          const float x = (float)v[j];
+          uint32_t u;
+          memcpy(&u, &x, sizeof u);
+          put_le32(b + 12 + 12 * k + 4 * j, u);
+        }
+      }
+      p += sprintf(p, "endloop\nendfacet\n");
+    }
+  }
+  p += sprintf(p, "endsolid ellipsoid\n");
+  stl_ascii_len = (size_t)(p - stl_ascii);
+  stl_binary_len = 84 + 50 * nt;
+  pfam_mesh_free(&m);
+}
+
+static pfam_status run_parse_stl_ascii(const op *o, void *out, char *why)
+{
+  (void)o;
+  return pfam_mesh_parse_stl(stl_ascii, stl_ascii_len, (pfam_mesh *)out, why);
+}
+
+static pfam_status run_parse_stl_binary(const op *o, void *out, char *why)
+{
+  (void)o;
+  return pfam_mesh_parse((const char *)stl_binary, stl_binary_len, (pfam_mesh *)out, why);
+}
+
+static pfam_status run_read_stl(const op *o, void *out, char *why)
+{
+  char path[4096];
+  (void)o;
+  snprintf(path, sizeof path, "%s/alloc.stl", scratch);
+  return pfam_mesh_read(path, (pfam_mesh *)out, why);
+}
+
 static pfam_status run_write(const op *o, void *out, char *why)
 {
   char path[4096];
@@ -253,6 +328,23 @@ static void test_every_allocation_fails(void **state)
   o.run = run_read;
   o.name = "pfam_mesh_read_obj";
   fail_each(&o);
+  make_stl();
+  snprintf(path, sizeof path, "%s/alloc.stl", scratch);
+  f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(stl_ascii, 1, stl_ascii_len, f), stl_ascii_len);
+  fclose(f);
+  o.run = run_parse_stl_ascii;
+  o.name = "pfam_mesh_parse_stl (ASCII)";
+  fail_each(&o);
+  o.run = run_parse_stl_binary;
+  o.name = "pfam_mesh_parse (binary STL)";
+  fail_each(&o);
+  o.run = run_read_stl;
+  o.name = "pfam_mesh_read (ASCII STL)";
+  fail_each(&o);
+  free(stl_ascii);
+  free(stl_binary);
   o.run = run_canopy;
   o.name = "pfam_mesh_canopy";
   fail_each(&o);
