@@ -2,7 +2,8 @@
  * pfam-panel: the potential-flow apparent-mass matrix of a closed body by
  * the panel method of libparafoil_am_panel (the paper's VSAERO column).
  *
- *   pfam-panel --mesh FILE.obj [--ref X,Y,Z] [--density RHO] [--format text|json|csv|sdf]
+ *   pfam-panel --mesh FILE [--ref X,Y,Z] [--density RHO] [--format text|json|csv|sdf]
+ *     (FILE: Wavefront OBJ or STL, binary or ASCII, told apart by content)
  *   pfam-panel --canopy [geometry flags of pfam-print] --panels N [--write-mesh OUT.obj]
  *
  * Exit status: 0 success, 1 a bad mesh, a value the library rejects or an
@@ -46,13 +47,15 @@ typedef struct options {
 static void usage(FILE *f)
 {
   fprintf(f,
-          "usage: " PROG " --mesh FILE.obj [options]\n"
+          "usage: " PROG " --mesh FILE [options]\n"
           "       " PROG " --canopy [geometry] --panels N [--write-mesh OUT.obj] [options]\n"
           "The potential-flow apparent-mass matrix of a closed body (panel method).\n"
           "\n"
           "input (one of):\n"
-          "  --mesh FILE.obj     a closed, outward-wound surface (v and f lines);\n"
-          "                      - reads standard input\n"
+          "  --mesh FILE         a closed, outward-wound surface: Wavefront OBJ, or\n"
+          "                      STL (binary or ASCII; its repeated vertices\n"
+          "                      welded), told apart by content; - reads\n"
+          "                      standard input\n"
           "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n"
           "%s"
           "  --panels N          about N panels (the paper used 1920)   [1920]\n"
@@ -69,7 +72,7 @@ static void usage(FILE *f)
           "  --max-iterations N  GMRES iterations before giving up      [600]\n"
           "  --richardson        also solve a mesh of half the resolution and\n"
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"
-          "  --coarse FILE.obj   the coarser mesh for --richardson with --mesh\n"
+          "  --coarse FILE       the coarser mesh for --richardson with --mesh\n"
           "output:\n"
           "  --format text|json|csv|sdf                                 [text]\n"
           "                      text: a report; json: one object;\n"
@@ -249,12 +252,13 @@ static double mesh_arc_radius(const pfam_canopy *c)
                                  : c->arc_radius;
 }
 
-/* A mesh from a file, or from standard input for "-". */
+/* A mesh from a file, or from standard input for "-", OBJ or STL by its
+ * content. */
 static pfam_status read_mesh(const char *path, pfam_mesh *m, char *why)
 {
   if (strcmp(path, "-") == 0)
-    return pfam_mesh_read_obj_stream(stdin, "standard input", m, why);
-  return pfam_mesh_read_obj(path, m, why);
+    return pfam_mesh_read_stream(stdin, "standard input", m, why);
+  return pfam_mesh_read(path, m, why);
 }
 
 static int fail(const char *what, pfam_status s, const char *why)

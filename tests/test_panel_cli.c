@@ -7,7 +7,8 @@
  * The csv and sdf formats hold the numbers of the json one, bit for bit (sdf
  * turned into Gazebo's link frame: T A T^T, T = diag(1, -1, -1, 1, -1, -1),
  * computed here), and a mesh turned 180 degrees about x and solved again
- * gives that same element with --mesh-axes flu.
+ * gives that same element with --mesh-axes flu. --mesh reads OBJ and STL
+ * (binary and ASCII) by their content.
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
@@ -468,6 +469,99 @@ static void test_mesh_sources(void **state)
   assert_int_equal(run("--canopy --max-iterations 0"), 2);
 }
 
+/* The unit cube as its first ntri of 12 outward triangles, written by
+ * hand as OBJ (kind 0), ASCII STL (1) or binary STL with a "solid" header
+ * (2); coordinates 0 and 1, exact in float32 (1.0 is 0x3F800000). */
+static void write_cube(const char *path, int kind, int ntri)
+{
+  static const int v[8][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, 1, 1},
+                              {1, 0, 0}, {1, 0, 1}, {1, 1, 0}, {1, 1, 1}};
+  static const int f[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                               {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  FILE *o = fopen(path, "wb");
+  int i, k, j;
+  assert_non_null(o);
+  if (kind == 0)
+    for (i = 0; i < 8; ++i)
+      fprintf(o, "v %d %d %d\n", v[i][0], v[i][1], v[i][2]);
+  if (kind == 1)
+    fprintf(o, "solid cube\n");
+  if (kind == 2) {
+    fprintf(o, "%-80s", "solid cube (binary all the same)");
+    for (i = 0; i < 4; ++i) /* the count, little-endian */
+      putc(i == 0 ? ntri : 0, o);
+  }
+  for (i = 0; i < ntri; ++i) {
+    if (kind == 0)
+      fprintf(o, "f %d %d %d\n", f[i][0] + 1, f[i][1] + 1, f[i][2] + 1);
+    if (kind == 1)
+      fprintf(o, "facet normal 0 0 0\n  outer loop\n");
+    for (j = 0; kind == 2 && j < 12; ++j) /* the normal, 0: not used */
+      putc(0, o);
+    for (k = 0; k < 3 && kind != 0; ++k) {
+      const int *p = v[f[i][k]];
+      if (kind == 1)
+        fprintf(o, "    vertex %d %d %d\n", p[0], p[1], p[2]);
+      for (j = 0; kind == 2 && j < 3; ++j) {
+        putc(0, o);
+        putc(0, o);
+        putc(p[j] ? 0x80 : 0, o);
+        putc(p[j] ? 0x3F : 0, o);
+      }
+    }
+    if (kind == 1)
+      fprintf(o, "  endloop\nendfacet\n");
+    if (kind == 2) {
+      putc(0, o);
+      putc(0, o);
+    }
+  }
+  if (kind == 1)
+    fprintf(o, "endsolid\n");
+  assert_int_equal(fclose(o), 0);
+}
+
+/* --mesh reads OBJ, ASCII STL and binary STL by their content, whatever
+ * their names, and prints the same matrix for the cube bit for bit (the
+ * same triangles in the same order make the same panels), from a file and
+ * from standard input. An STL with a triangle missing is refused, exit 1,
+ * with the open edge. */
+static void test_stl_mesh(void **state)
+{
+  char path[3][4096], args[8192];
+  pfam_mat6 A, B;
+  int k;
+  (void)state;
+  snprintf(path[0], sizeof path[0], "%s/cube.obj", dir);
+  snprintf(path[1], sizeof path[1], "%s/cube-ascii.stl", dir);
+  snprintf(path[2], sizeof path[2], "%s/cube-binary.obj", dir); /* the name does not decide */
+  for (k = 0; k < 3; ++k)
+    write_cube(path[k], k, 12);
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", path[0]);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &A);
+  assert_true(A.m[0][0] > 0.0);
+  for (k = 1; k < 3; ++k) {
+    snprintf(args, sizeof args, "--mesh \"%s\" --format json", path[k]);
+    assert_int_equal(run(args), 0);
+    matrix_after(out, "A", &B);
+    assert_memory_equal(&A, &B, sizeof A);
+    snprintf(args, sizeof args, "--mesh - --format json < \"%s\"", path[k]);
+    assert_int_equal(run(args), 0);
+    matrix_after(out, "A", &B);
+    assert_memory_equal(&A, &B, sizeof A);
+  }
+  for (k = 1; k < 3; ++k) {
+    write_cube(path[k], k, 11);
+    snprintf(args, sizeof args, "--mesh \"%s\"", path[k]);
+    assert_int_equal(run(args), 1);
+    assert_string_equal(out, "");
+    assert_non_null(strstr(err, "the STL surface is not watertight after welding vertices "
+                                "within 1.2e-07: edge "));
+    assert_non_null(strstr(err, "(3 open edges in all)"));
+  }
+}
+
 /* --richardson with meshes that are not a refinement of one body: refused
  * with the reason, exit status 1, nothing printed on standard output. */
 static void test_richardson_refusals(void **state)
@@ -870,6 +964,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_sdf_ref),
       cmocka_unit_test(test_mesh_axes),
       cmocka_unit_test(test_enclosed_air),
+      cmocka_unit_test(test_stl_mesh),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");
