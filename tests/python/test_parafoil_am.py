@@ -520,6 +520,64 @@ class Panel(unittest.TestCase):
             pfam.read_mesh("/nonexistent/mesh.obj")
         self.assertEqual(cm.exception.status, pfam.PFAM_EIO)
 
+    def test_mesh_from_an_stl_path(self):
+        # the canopy's quadrilaterals split into triangles, written as binary
+        # STL (float32) and as ASCII STL (17 digits) with struct and format
+        # here: read_mesh() welds the repeated vertices back into the mesh
+        import struct
+        from pathlib import Path
+        c = pfam.Canopy.from_span_angle(3.0, 1.0, 0.15, 0.611)
+        v, f = pfam.canopy_mesh(c, panels=240)
+        tris = []
+        for q in f:
+            tris.append(q[:3])
+            if q[3] >= 0:
+                tris.append([q[0], q[2], q[3]])
+        tris = np.array(tris)
+        v32 = v.astype(np.float32).astype(np.float64)  # what the binary file holds
+        binary = b"solid canopy".ljust(80) + struct.pack("<I", len(tris))
+        for t in tris:
+            binary += struct.pack("<12fH", 0, 0, 0, *v[t].ravel(), 0)
+        ascii = "solid canopy\n" + "".join(
+            "facet normal 0 0 0\nouter loop\n" +
+            "".join("vertex %.17g %.17g %.17g\n" % tuple(v[k]) for k in t) +
+            "endloop\nendfacet\n" for t in tris) + "endsolid\n"
+        with tempfile.TemporaryDirectory() as d:
+            pb, pa = os.path.join(d, "canopy-binary.stl"), os.path.join(d, "canopy.obj")
+            with open(pb, "wb") as out:
+                out.write(binary)
+            with open(pa, "w") as out:  # named .obj: the content decides
+                out.write(ascii)
+            for path, want in ((pb, v32), (Path(pa), v)):
+                with self.subTest(path=str(path)):
+                    v2, f2 = pfam.read_mesh(path)
+                    self.assertEqual(f2.shape, (len(tris), 3))  # triangles only
+                    # the same points, bit for bit, in the order the triangles use them
+                    self.assertTrue(np.array_equal(np.sort(v2, axis=0), np.sort(want, axis=0)))
+                    self.assertTrue(np.array_equal(v2[f2], want[tris]))
+                    r = pfam.panel_solve(path)  # one diagonal each: not mirror-symmetric
+                    r0 = pfam.panel_solve(want, tris)
+                    self.assertTrue(np.array_equal(r.A, r0.A))
+                    ref = self.pfam_panel("--mesh", str(path))
+                    self.assertClose(r.A, ref["A"])
+                    self.assertClose(pfam.mesh_air_matrix(path), pfam.mesh_air_matrix(want, tris))
+            # float32 moves each vertex by 2^-24 of itself at most: the matrix
+            # moves by about that, far within 1e-6
+            self.assertClose(pfam.panel_solve(pb).A, pfam.panel_solve(v, tris).A, 1e-6)
+            with open(pb, "wb") as out:  # a triangle missing, and the count to fit
+                out.write(binary[:80] + struct.pack("<I", len(tris) - 1) + binary[134:])
+            with self.assertRaises(pfam.PfamError) as cm:
+                pfam.read_mesh(pb)
+            self.assertEqual(cm.exception.status, pfam.PFAM_EMESH)
+            self.assertIn("not watertight", cm.exception.detail)
+            self.assertIn("(3 open edges in all)", cm.exception.detail)
+            with open(pb, "wb") as out:  # cut short
+                out.write(binary[:-1])
+            with self.assertRaises(pfam.PfamError) as cm:
+                pfam.check_mesh(pb)
+            self.assertIn("truncated", cm.exception.detail)
+            self.assertEqual(cm.exception.function, "pfam_mesh_check")
+
     def test_ellipsoid_against_the_exact_matrix(self):
         # Lamb's exact ellipsoid: the panel method's error falls as about 8/N
         ax = (1.0, 0.6, 0.3)

@@ -138,7 +138,7 @@
   "The mesh: vertices, float array (V, 3) [length], and faces, integer array (F, 3)\n"         \
   "or (F, 4) of 0-based vertex indices (a negative 4th index makes a triangle),\n"             \
   "wound counter-clockwise seen from outside; or, with faces omitted, the path of\n"           \
-  "a Wavefront OBJ file (read as read_mesh() does).\n"
+  "a mesh file, Wavefront OBJ or STL (read as read_mesh() does).\n"
 
 #define DOC_PANEL_SOLVE                                                                           \
   "panel_solve(vertices, faces=None, ref=(0, 0, 0), density=1.0, symmetry=False,\n"             \
@@ -172,11 +172,15 @@
 
 #define DOC_READ_MESH                                                                             \
   "read_mesh(path)\n--\n\n"                                                                      \
-  "Read a Wavefront OBJ file (pfam_mesh_read_obj): 'v' and 'f' lines, faces of\n"              \
-  "more than four vertices split into triangle fans, in the C locale.\n"                        \
+  "Read a mesh file, told apart by its content, not its name (pfam_mesh_read):\n"              \
+  "Wavefront OBJ ('v' and 'f' lines, faces of more than four vertices split into\n"            \
+  "triangles) or STL, binary or ASCII, whose repeated vertices are welded (those\n"            \
+  "within 2^-23 of the bounding box's largest side merge, triangles that collapse\n"          \
+  "are dropped) and which must then be watertight. Numbers in the C locale.\n"                \
   "Returns (vertices (V, 3) float64, faces (F, 3) or (F, 4) int64, -1 in the 4th\n"           \
-  "column of a triangle). The mesh is not checked (check_mesh()). PfamError with\n"            \
-  "PFAM_EIO, PFAM_EMESH or PFAM_ENONFINITE and the line at fault in .detail.\n"
+  "column of a triangle). The mesh is not checked further (check_mesh()).\n"                  \
+  "PfamError with PFAM_EIO, PFAM_EMESH or PFAM_ENONFINITE and the line, triangle\n"          \
+  "or open edge at fault in .detail.\n"
 
 #define DOC_WRITE_MESH                                                                            \
   "write_mesh(path, vertices, faces)\n--\n\n"                                                    \

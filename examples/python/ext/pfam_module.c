@@ -12,7 +12,8 @@
  * side, parafoil_am/__init__.py) naming its index and, for a canopy, the
  * member at fault.
  *
- * The panel functions take a mesh as (vertices, faces) arrays or an OBJ path
+ * The panel functions take a mesh as (vertices, faces) arrays or the path of
+ * a mesh file (OBJ or STL, told apart by content: pfam_mesh_read)
  * and release the GIL while they work.
  */
 #define PY_SSIZE_T_CLEAN
@@ -1175,7 +1176,8 @@ static int is_path(PyObject *o)
   return PyUnicode_Check(o) || PyBytes_Check(o) || PyObject_HasAttrString(o, "__fspath__");
 }
 
-static int read_obj(PyObject *path, const char *function, pfam_mesh *m)
+/* The mesh file at path, OBJ or STL by its content */
+static int read_file(PyObject *path, const char *function, pfam_mesh *m)
 {
   PyThreadState *save;
   PyObject *bytes = NULL;
@@ -1185,7 +1187,7 @@ static int read_obj(PyObject *path, const char *function, pfam_mesh *m)
     return -1;
   why[0] = '\0';
   save = PyEval_SaveThread();
-  s = pfam_mesh_read_obj(PyBytes_AS_STRING(bytes), m, why);
+  s = pfam_mesh_read(PyBytes_AS_STRING(bytes), m, why);
   PyEval_RestoreThread(save);
   Py_DECREF(bytes);
   if (s != PFAM_OK) {
@@ -1203,13 +1205,13 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *function, m
   npy_intp nf, ncol, i, k;
   memset(out, 0, sizeof *out);
   if ((faces == NULL || faces == Py_None) && is_path(vertices)) {
-    if (read_obj(vertices, function, &out->m) != 0)
+    if (read_file(vertices, function, &out->m) != 0)
       return -1;
     out->library = 1;
     return 0;
   }
   if (faces == NULL || faces == Py_None) {
-    PyErr_Format(PyExc_TypeError, "%s: give (vertices, faces) or the path of an OBJ file",
+    PyErr_Format(PyExc_TypeError, "%s: give (vertices, faces) or the path of a mesh file",
                  function);
     return -1;
   }
@@ -1343,7 +1345,7 @@ static PyObject *py_read_mesh(PyObject *self, PyObject *const *args, Py_ssize_t 
   if (parse_args("read_mesh", args, nargs, kwnames, names, 1, 1, a) != 0)
     return NULL;
   memset(&m, 0, sizeof m);
-  if (read_obj(a[0], "pfam_mesh_read_obj", &m) != 0)
+  if (read_file(a[0], "pfam_mesh_read", &m) != 0)
     return NULL;
   r = mesh_to_arrays(&m);
   pfam_mesh_free(&m);

@@ -30,8 +30,9 @@ the origin at the confluence point of the suspension lines; state order
 length^5); heights a_pc, a_rc above the confluence point.
 
 The panel module: panel_solve() of any closed mesh, given as (vertices,
-faces) arrays or an OBJ path; canopy_mesh(), ellipsoid_mesh(), read_mesh(),
-write_mesh(), check_mesh(), mesh_air_matrix().
+faces) arrays or the path of an OBJ or STL file (binary or ASCII, told apart
+by content); canopy_mesh(), ellipsoid_mesh(), read_mesh() (OBJ or STL),
+write_mesh() (OBJ), check_mesh(), mesh_air_matrix().
 """
 
 import math
