@@ -510,7 +510,8 @@ static void test_not_watertight(void **state)
  * 1.2e-7 of the size); 1e-3 apart they do not, and nothing is closed (36
  * open edges: every triangle alone). Copies on either side of a cell's
  * boundary merge; the merged vertex is the least copy in x, y, z order,
- * whatever the order of the triangles. */
+ * whatever the order of the triangles; copies further apart merge through
+ * a chain of others. */
 static void test_weld_tolerance(void **state)
 {
   tris t = cube_tris();
@@ -580,6 +581,34 @@ static void test_weld_tolerance(void **state)
     free(b2);
     pfam_mesh_free(&m1);
     pfam_mesh_free(&m2);
+  }
+  { /* a chain: copies of corner 0 in cells (0, 0, 0), (1, 1, 1) and (0, 2, 2)
+     * of the grid of side t = 2^-23 (for this cube the cell of x is
+     * floor(x / t)); the third is 2.5 t from the first in y and z, beyond
+     * 2 t, and merges through the second */
+    const double c = 0x1p-23;
+    int seen = 0;
+    char *a;
+    pfam_mesh m;
+    for (i = 0; i < 12; ++i)
+      for (k = 0; k < 3; ++k)
+        if (t.t[i][3 * k] == 0 && t.t[i][3 * k + 1] == 0 && t.t[i][3 * k + 2] == 0) {
+          if (seen == 1)
+            t.t[i][3 * k] = t.t[i][3 * k + 1] = t.t[i][3 * k + 2] = 1.5 * c;
+          if (seen == 2)
+            t.t[i][3 * k + 1] = t.t[i][3 * k + 2] = 2.5 * c;
+          ++seen;
+        }
+    assert_int_equal(seen, 6);
+    a = ascii_stl(&t, 1.0, &len);
+    m = parse_ok(pfam_mesh_parse_stl, a, len);
+    assert_int_equal(m.nv, 8);
+    for (i = 0, seen = 0; i < 8; ++i) /* merged at the least copy, (0, 0, 0) */
+      seen += m.v[i][0] == 0.0 && m.v[i][1] == 0.0 && m.v[i][2] == 0.0;
+    assert_int_equal(seen, 1);
+    assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
+    pfam_mesh_free(&m);
+    free(a);
   }
   free(t.t);
 }
