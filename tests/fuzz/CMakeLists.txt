@@ -15,6 +15,9 @@ if(PFAM_BUILD_PANEL)
                  $<TARGET_OBJECTS:pfam_panel_objects>)
   list(APPEND _pfam_fuzzers fuzz_obj)
   target_compile_definitions(fuzz_obj PRIVATE _POSIX_C_SOURCE=200809L) # open_memstream
+  add_executable(fuzz_stl fuzz_stl.c $<TARGET_OBJECTS:pfam_core_objects>
+                 $<TARGET_OBJECTS:pfam_panel_objects>)
+  list(APPEND _pfam_fuzzers fuzz_stl)
 endif()
 foreach(t IN LISTS _pfam_fuzzers)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/include)

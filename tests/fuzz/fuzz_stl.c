@@ -1,0 +1,190 @@
+/*
+ * fuzz_stl: libFuzzer harness over the panel module's STL reader and the
+ * format detection of pfam_mesh_parse, then its mesh check.
+ *
+ * Invariants, each a trap when broken:
+ * - documented statuses only, and on error the output untouched and the
+ *   reason a terminated string;
+ * - pfam_mesh_parse gives exactly what pfam_mesh_parse_stl or
+ *   pfam_mesh_parse_obj gives (status, reason and mesh);
+ * - a read mesh is what the reader promises: triangles of three distinct
+ *   vertices in range, finite vertices all used and no two at the same
+ *   point, every edge used by two triangles at least (watertight);
+ * - it is deterministic, and for a binary file the same points whatever
+ *   the order of the triangles and the corner each starts from (the file
+ *   written again reversed, each triangle turned);
+ * - the mesh check gives a documented status.
+ * ASan and UBSan watch everything else, LeakSanitizer the frees.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <parafoil_am/panel.h>
+
+#define CHECK(c)                                                                                   \
+  do {                                                                                             \
+    if (!(c))                                                                                      \
+      __builtin_trap();                                                                            \
+  } while (0)
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static int same_mesh(const pfam_mesh *a, const pfam_mesh *b)
+{
+  return a->nv == b->nv && a->nf == b->nf && memcmp(a->v, b->v, a->nv * sizeof a->v[0]) == 0 &&
+         memcmp(a->f, b->f, a->nf * sizeof a->f[0]) == 0;
+}
+
+static int point_cmp(const void *pa, const void *pb)
+{
+  const double *a = (const double *)pa, *b = (const double *)pb;
+  int j;
+  for (j = 0; j < 3; ++j)
+    if (a[j] != b[j])
+      return a[j] < b[j] ? -1 : 1;
+  return 0;
+}
+
+static int pair_cmp(const void *pa, const void *pb)
+{
+  const long *a = (const long *)pa, *b = (const long *)pb;
+  if (a[0] != b[0])
+    return a[0] < b[0] ? -1 : 1;
+  return (a[1] > b[1]) - (a[1] < b[1]);
+}
+
+/* the vertices, sorted (a copy to free) */
+static double (*sorted_points(const pfam_mesh *m))[3]
+{
+  double(*p)[3] = malloc(m->nv * sizeof *p);
+  CHECK(p != NULL);
+  memcpy(p, m->v, m->nv * sizeof *p);
+  qsort(p, m->nv, sizeof *p, point_cmp);
+  return p;
+}
+
+static void promises(const pfam_mesh *m)
+{
+  unsigned char *used = calloc(m->nv, 1);
+  long(*e)[2] = malloc(3 * m->nf * sizeof *e);
+  double(*p)[3];
+  size_t i, g;
+  CHECK(m->nv > 0 && m->nf > 0 && used != NULL && e != NULL);
+  for (i = 0; i < m->nf; ++i) {
+    const long *f = m->f[i];
+    int k;
+    CHECK(f[3] == -1);
+    for (k = 0; k < 3; ++k) {
+      const long a = f[k], b = f[(k + 1) % 3];
+      CHECK(a >= 0 && (size_t)a < m->nv && a != b);
+      used[a] = 1;
+      e[3 * i + (size_t)k][0] = a < b ? a : b;
+      e[3 * i + (size_t)k][1] = a < b ? b : a;
+    }
+  }
+  for (i = 0; i < m->nv; ++i)
+    CHECK(used[i] && isfinite(m->v[i][0]) && isfinite(m->v[i][1]) && isfinite(m->v[i][2]));
+  qsort(e, 3 * m->nf, sizeof *e, pair_cmp);
+  for (g = 0; g < 3 * m->nf;) {
+    size_t h = g + 1;
+    while (h < 3 * m->nf && pair_cmp(e[h], e[g]) == 0)
+      ++h;
+    CHECK(h - g >= 2);
+    g = h;
+  }
+  p = sorted_points(m);
+  for (i = 1; i < m->nv; ++i)
+    CHECK(point_cmp(p[i - 1], p[i]) != 0);
+  free(p);
+  free(e);
+  free(used);
+}
+
+/* A binary file of size bytes (its size fits its count): written again with
+ * its triangles in reverse order, each starting from its second corner. */
+static void reordered(const uint8_t *data, size_t size, const pfam_mesh *m)
+{
+  const size_t n = (size - 84) / 50;
+  uint8_t *b = malloc(size);
+  pfam_mesh r;
+  size_t t;
+  CHECK(b != NULL);
+  memcpy(b, data, 84);
+  for (t = 0; t < n; ++t) {
+    const uint8_t *src = data + 84 + 50 * t;
+    uint8_t *dst = b + 84 + 50 * (n - 1 - t);
+    memcpy(dst, src, 12);            /* the normal */
+    memcpy(dst + 12, src + 24, 24);  /* corners 2 and 3 */
+    memcpy(dst + 36, src + 12, 12);  /* corner 1 */
+    memcpy(dst + 48, src + 48, 2);
+  }
+  CHECK(pfam_mesh_parse_stl((const char *)b, size, &r, NULL) == PFAM_OK);
+  CHECK(r.nv == m->nv && r.nf == m->nf);
+  {
+    double(*p)[3] = sorted_points(m), (*q)[3] = sorted_points(&r);
+    CHECK(memcmp(p, q, m->nv * sizeof *p) == 0);
+    free(p);
+    free(q);
+  }
+  pfam_mesh_free(&r);
+  free(b);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+  const char *d = (const char *)data;
+  pfam_mesh m, a, before;
+  char why[PFAM_WHY_LEN], why2[PFAM_WHY_LEN];
+  pfam_status s, t;
+  memset(&m, 0x5A, sizeof m);
+  before = m;
+  s = pfam_mesh_parse_stl(d, size, &m, why);
+  CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ENONFINITE || s == PFAM_ENOMEM);
+  if (s != PFAM_OK) {
+    CHECK(memcmp(&m, &before, sizeof m) == 0);
+    CHECK(memchr(why, '\0', sizeof why) != NULL);
+  }
+
+  /* pfam_mesh_parse: the STL reader's result, or the OBJ reader's */
+  memset(&a, 0x5A, sizeof a);
+  t = pfam_mesh_parse(d, size, &a, why2);
+  if (t == s && (s != PFAM_OK ? strcmp(why, why2) == 0 : same_mesh(&a, &m))) {
+    /* as STL */
+  } else {
+    pfam_mesh o;
+    char why3[PFAM_WHY_LEN];
+    memset(&o, 0x5A, sizeof o);
+    CHECK(pfam_mesh_parse_obj(d, size, &o, why3) == t);
+    if (t == PFAM_OK) {
+      CHECK(same_mesh(&a, &o));
+      pfam_mesh_free(&o);
+    } else {
+      CHECK(strcmp(why2, why3) == 0);
+    }
+  }
+  if (t == PFAM_OK)
+    pfam_mesh_free(&a);
+  else
+    CHECK(memcmp(&a, &before, sizeof a) == 0);
+
+  if (s != PFAM_OK)
+    return 0;
+  promises(&m);
+  CHECK(pfam_mesh_parse_stl(d, size, &a, NULL) == PFAM_OK); /* deterministic */
+  CHECK(same_mesh(&a, &m));
+  pfam_mesh_free(&a);
+  if (size >= 84 && (size - 84) % 50 == 0 &&
+      (size - 84) / 50 == ((size_t)data[80] | (size_t)data[81] << 8 | (size_t)data[82] << 16 |
+                           (size_t)data[83] << 24))
+    reordered(data, size, &m);
+  if (m.nf <= 2000) {
+    s = pfam_mesh_check(&m, why);
+    CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ENOMEM);
+    CHECK(memchr(why, '\0', sizeof why) != NULL);
+  }
+  pfam_mesh_free(&m);
+  return 0;
+}
