@@ -51,7 +51,7 @@ if(TARGET parafoil_am_panel)
   add_library(pfam_testmesh STATIC mesh_support.c)
   target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport PRIVATE pfam_warnings)
   # ctest names start with "panel" so that `ctest -R panel` runs them all
-  foreach(topic panel mesh_check obj stl mesh_air)
+  foreach(topic panel mesh_check obj mesh_air)
     add_executable(test_${topic} test_${topic}.c)
     target_link_libraries(test_${topic} PRIVATE pfam_testmesh pfam_warnings)
     string(REGEX REPLACE "^panel_panel$" "panel" _name "panel_${topic}")
@@ -59,7 +59,11 @@ if(TARGET parafoil_am_panel)
   endforeach()
   # POSIX: fork, pipes, FIFOs and resource limits, for the reader and writer
   target_compile_definitions(test_obj PRIVATE _POSIX_C_SOURCE=200809L)
+  # the STL reader, and pfam_mesh_read's choice of format (fork, pipes, FIFOs)
+  add_executable(test_stl test_stl.c)
+  target_link_libraries(test_stl PRIVATE pfam_testmesh pfam_warnings)
   target_compile_definitions(test_stl PRIVATE _POSIX_C_SOURCE=200809L)
+  add_test(NAME panel_stl COMMAND test_stl ${CMAKE_CURRENT_BINARY_DIR})
   # Every allocation of the module made to fail in turn: its objects linked
   # with wrapped allocators, as for test_noalloc below.
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
