@@ -677,6 +677,10 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   }
   pfami_progress(o, "near field", 0.0);
   right_hand_sides(&f, B);
+  /* what only the right-hand sides needed goes before the solve's peak */
+  pfami_give(ar, f.G, f.nt * LANES, sizeof *f.G);
+  pfami_give(ar, f.bs, f.n * LANES, sizeof *f.bs);
+  f.G = f.bs = NULL;
   res->seconds_assembly = (t1 = pfami_now()) - t0;
   op.n = n;
   op.apply = op_apply;

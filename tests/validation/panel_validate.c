@@ -31,19 +31,27 @@ static void target(int ok, const char *what)
   }
 }
 
-static pfam_panel_result solve(const pfam_mesh *m, const double ref[3], int symmetry)
+static pfam_panel_result solve_with(const pfam_mesh *m, const double ref[3], int symmetry,
+                                    pfam_panel_method method)
 {
   pfam_panel_options o = pfam_panel_defaults();
   pfam_panel_result r;
   char why[PFAM_WHY_LEN] = "";
   pfam_status s;
   o.symmetry = symmetry;
+  o.method = method;
   s = pfam_panel_solve(m, ref, 1.0, &o, &r, why);
   if (s != PFAM_OK) {
     fprintf(stderr, "pfam_panel_solve: %s: %s\n", pfam_strerror(s), why);
     exit(2);
   }
   return r;
+}
+
+/* the default method: chosen by size */
+static pfam_panel_result solve(const pfam_mesh *m, const double ref[3], int symmetry)
+{
+  return solve_with(m, ref, symmetry, PFAM_PANEL_AUTO);
 }
 
 static pfam_mesh ell_mesh(const double ax[3], int na, int nl)
@@ -240,16 +248,74 @@ static void wings(double *R2mf22)
   pfam_mesh_free(&mac);
 }
 
+/* The paper's two wings by the fast method at 1920 and 7680 panels (the
+ * symmetry plane): against the dense method and VSAERO, and Richardson
+ * from the two fast results. */
+static void fast_wings(void)
+{
+  static const char *const names[8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
+  const double zero[3] = {0, 0, 0};
+  const pfam_canopy wings[2] = {pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0), vsaero_arched()};
+  int w, i;
+  for (w = 0; w < 2; ++w) {
+    pfam_mesh m1 = canopy_mesh(&wings[w], 40, 40, 4), m2 = canopy_mesh(&wings[w], 80, 80, 8);
+    pfam_panel_result f1 = solve_with(&m1, zero, 1, PFAM_PANEL_FAST);
+    pfam_panel_result d1 = solve_with(&m1, zero, 1, PFAM_PANEL_DENSE);
+    pfam_panel_result f2 = solve_with(&m2, zero, 1, PFAM_PANEL_FAST);
+    pfam_mat6 R;
+    double tf[8], td[8], tr[8], worst = 0.0, diff = 0.0;
+    const int n = w == 0 ? 6 : 8;
+    if (pfam_panel_richardson(&f1.A, (double)f1.panels, &f2.A, (double)f2.panels, 1.0, &R))
+      exit(2);
+    if (w == 0) {
+      for (i = 0; i < 6; ++i) {
+        tf[i] = f1.A.m[i][i];
+        td[i] = d1.A.m[i][i];
+        tr[i] = R.m[i][i];
+      }
+    } else {
+      eight(&f1.A, tf);
+      eight(&d1.A, td);
+      eight(&R, tr);
+    }
+    printf("\n### The %s wing (Table %d) by the fast method, symmetry plane\n\n",
+           w == 0 ? "flat" : "arched", w + 1);
+    printf("| term | VSAERO | fast, %zu | fast vs dense | fast, %zu | Richardson (fast) | "
+           "Richardson vs VSAERO |\n|---|---|---|---|---|---|---|\n",
+           f1.panels, f2.panels);
+    for (i = 0; i < n; ++i) {
+      const double vs = w == 0 ? vs_flat[i] : vs_arch[i];
+      double t2[8];
+      if (w == 0)
+        t2[i] = f2.A.m[i][i];
+      else
+        eight(&f2.A, t2);
+      diff = fmax(diff, fabs(tf[i] / td[i] - 1.0));
+      worst = fmax(worst, fabs(pct(tr[i], vs)));
+      printf("| %s | %.4g | %.5g | %.1e | %.5g | %.5g | %+.1f%% |\n", names[i], vs, tf[i],
+             tf[i] / td[i] - 1.0, t2[i], tr[i], pct(tr[i], vs));
+    }
+    printf("\n%s: %.2f s and %.0f MB at %zu panels (dense: %.2f s, %.0f MB); %.2f s and "
+           "%.0f MB at %zu\n",
+           w == 0 ? "flat" : "arched", f1.seconds, (double)f1.bytes / 1e6, f1.panels,
+           d1.seconds, (double)d1.bytes / 1e6, f2.seconds, (double)f2.bytes / 1e6, f2.panels);
+    target(diff < 1e-4, "the fast method within 1e-4 of dense on the paper's wing");
+    target(worst < 3.0, "Richardson of the fast method within a few percent of VSAERO");
+    pfam_mesh_free(&m1);
+    pfam_mesh_free(&m2);
+  }
+}
+
 static void cost_table(int quick)
 {
   static const int na[] = {20, 40, 60, 80};
   const double zero[3] = {0, 0, 0};
   pfam_canopy arch = vsaero_arched();
   size_t k;
-  printf("\n### Cost against N (the arched canopy, GMRES, one core)\n\n");
-  printf("| panels | symmetry plane | assembly [s] | solve [s] | total [s] | GMRES iterations | "
-         "memory [MB] | m22 | I11 about c |\n");
-  printf("|---|---|---|---|---|---|---|---|---|\n");
+  printf("\n### Cost against N (the arched canopy, GMRES, the default method)\n\n");
+  printf("| panels | symmetry plane | method | assembly [s] | solve [s] | total [s] | "
+         "GMRES iterations | memory [MB] | m22 | I11 about c |\n");
+  printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (k = 0; k < sizeof na / sizeof na[0]; ++k) {
     int sym;
     if (quick && na[k] > 40)
@@ -257,8 +323,9 @@ static void cost_table(int quick)
     for (sym = 0; sym < 2; ++sym) {
       pfam_mesh m = canopy_mesh(&arch, na[k], na[k], na[k] / 10);
       pfam_panel_result r = solve(&m, zero, sym);
-      printf("| %zu | %s | %.2f | %.2f | %.2f | %d | %.0f | %.5f | %.5f |\n", r.panels,
-             sym ? "yes" : "no", r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations,
+      printf("| %zu | %s | %s | %.2f | %.2f | %.2f | %d | %.0f | %.5f | %.5f |\n", r.panels,
+             sym ? "yes" : "no", r.method == PFAM_PANEL_FAST ? "fast" : "dense",
+             r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations,
              (double)r.bytes / 1e6, r.A.m[1][1], r.A.m[3][3]);
       if (na[k] == 40 && !sym)
         target(r.seconds < 1.5, "about 2000 panels in under 1.5 s");
@@ -350,6 +417,8 @@ int main(int argc, char **argv)
   ellipsoid_table(e1, quick);
   ellipsoid_table(e2, quick);
   wings(&R2mf22);
+  if (!quick)
+    fast_wings();
   cost_table(quick);
   if (csv != NULL)
     fig6(csv, svg);
