@@ -87,6 +87,11 @@ static void test_matches_dense(void **state)
         if (k == 0) /* the far field is there to be in error: order 2 shows it */
           assert_true(e > 1e-7);
         assert_int_equal(f.panels, d.panels);
+        /* the block preconditioner: no more iterations than dense's, and
+         * fewer with the plane, whose two systems dense counts apart */
+        assert_true(f.iterations <= d.iterations);
+        if (sym)
+          assert_true(f.iterations < d.iterations);
         assert_int_equal(f.unknowns, d.unknowns);
         assert_true(f.asymmetry < 1e-3);
       }

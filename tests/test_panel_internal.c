@@ -903,6 +903,38 @@ static void test_threads_refused(void **state)
   pfam_mesh_free(&m);
 }
 
+/* pfami_fast_solve gives back every byte it takes, whole and half, and
+ * its matrix is the public solve's about the centre. */
+static void test_fast_bytes(void **state)
+{
+  pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 1, 24, 12);
+  pfam_panel_options o = pfam_panel_defaults();
+  pfami_arena ar = {0, 0};
+  pfami_panel *P = calloc(m.nf, sizeof *P), *H = calloc(m.nf, sizeof *H);
+  pfam_panel_result res;
+  pfam_mat6 A;
+  char why[PFAM_WHY_LEN];
+  size_t i, nh = 0;
+  (void)state;
+  assert_non_null(P);
+  assert_non_null(H);
+  o.exact_diameters = 7.0;
+  for (i = 0; i < m.nf; ++i)
+    pfami_panel_make(&m, i, &P[i]);
+  memset(&res, 0, sizeof res);
+  assert_status(pfami_fast_solve(&ar, P, m.nf, 0, &o, 4, 0.5, &A, &res, why), PFAM_OK);
+  assert_int_equal(ar.bytes, 0);
+  assert_true(ar.peak > 0);
+  assert_true(A.m[0][0] > 0.0 && res.iterations > 0 && res.far_order == 4);
+  assert_status(pfami_half_of(&m, P, m.nf, H, &nh, why), PFAM_OK);
+  assert_int_equal(nh, m.nf / 2);
+  assert_status(pfami_fast_solve(&ar, H, nh, 1, &o, 4, 0.5, &A, &res, why), PFAM_OK);
+  assert_int_equal(ar.bytes, 0);
+  free(P);
+  free(H);
+  pfam_mesh_free(&m);
+}
+
 /* The preconditioner's blocks: solved exactly, pivoting where it must, and
  * a singular block left as the identity. */
 static void test_block_lu(void **state)
@@ -936,6 +968,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_tree),
       cmocka_unit_test(test_threads_refused),
       cmocka_unit_test(test_block_lu),
+      cmocka_unit_test(test_fast_bytes),
   };
   if (argc > 1)
     scratch = argv[1];
