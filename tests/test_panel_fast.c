@@ -148,6 +148,31 @@ static void test_far_bodies(void **state)
   pfam_mesh_free(&two);
 }
 
+/* A plate 5000 times wider than thick: the system's conditioning grows as
+ * that ratio, and the near blocks, single precision otherwise, are kept in
+ * double (1e-4 off before); the memory says which. */
+static void test_thin_plate(void **state)
+{
+  pfam_mesh m = pfamt_cube(14, 1.0), c = pfamt_cube(14, 1.0);
+  pfam_panel_options of = with(PFAM_PANEL_FAST, 0, 1e-5), od = with(PFAM_PANEL_DENSE, 0, 1e-5);
+  pfam_panel_result f, d, fc;
+  size_t i;
+  (void)state;
+  for (i = 0; i < m.nv; ++i)
+    m.v[i][2] *= 2e-4;
+  of.tolerance = od.tolerance = 1e-12;
+  of.max_iterations = od.max_iterations = 5000;
+  f = solve(&m, &of);
+  d = solve(&m, &od);
+  fc = solve(&c, &of);
+  print_message("plate: %.2e from dense, %zu bytes (the cube: %zu)\n", rel_diff(&f.A, &d.A),
+                f.bytes, fc.bytes);
+  assert_true(rel_diff(&f.A, &d.A) <= 1e-5);
+  assert_true(f.bytes > fc.bytes + 4 * f.panels * 500);
+  pfam_mesh_free(&m);
+  pfam_mesh_free(&c);
+}
+
 /* PFAM_PANEL_AUTO: dense below PFAM_PANEL_FAST_FROM unknowns, fast from
  * there, and dense whatever the size where fast cannot run. */
 static void test_auto(void **state)
@@ -248,6 +273,7 @@ int main(void)
       cmocka_unit_test(test_matches_dense),
       cmocka_unit_test(test_threads_do_not_change_the_result),
       cmocka_unit_test(test_far_bodies),
+      cmocka_unit_test(test_thin_plate),
       cmocka_unit_test(test_auto),
       cmocka_unit_test(test_options),
       cmocka_unit_test(test_diagnostics),

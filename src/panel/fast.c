@@ -59,7 +59,10 @@ typedef struct fast {
   size_t *p2p_at, *p2p;   /* near pairs by target leaf */
   size_t nm2l, np2p;
   size_t *blk, *cols;     /* per target node: offset of its near block, its columns */
-  float *D;               /* the near blocks, in single precision (below) */
+  float *D;               /* the near blocks, in single precision (below), */
+  double *Dw;             /* or in double for a thin body: one of the two */
+  int wide;               /* 1: Dw */
+  unsigned char *thin;    /* per target leaf: a thin body seen there */
   size_t nD;
   size_t *leaves_s, *leaves_t; /* the leaves of each tree */
   size_t nls, nlt;
@@ -158,12 +161,10 @@ static void near_setup(void *ctx, size_t k)
   fast *f = ctx;
   const size_t tn = f->leaves_t[k];
   const pfami_node *T = &f->tt->node[tn];
-  float *Db = f->D + f->blk[tn];
   const size_t nc = f->cols[tn];
   size_t a;
   for (a = T->lo; a < T->hi; ++a) {
-    const size_t it = f->tt->perm[a];
-    float *row = Db + (a - T->lo) * nc;
+    const size_t it = f->tt->perm[a], r0 = f->blk[tn] + (a - T->lo) * nc;
     double g[LANES] = {0, 0, 0, 0, 0, 0};
     size_t q, c = 0;
     size_t v;
@@ -176,7 +177,10 @@ static void near_setup(void *ctx, size_t k)
         pfami_influence(&f->P[j], f->xt[it], f->far2, &Sv, &Dv);
         if (!f->half && it == j)
           Dv = 0.0; /* a flat panel does not see itself */
-        row[c++] = (float)Dv;
+        if (f->wide)
+          f->Dw[r0 + c++] = Dv;
+        else
+          f->D[r0 + c++] = (float)Dv;
         for (v = 0; v < LANES; ++v)
           g[v] += Sv * f->bs[sp * LANES + v];
       }
@@ -185,31 +189,71 @@ static void near_setup(void *ctx, size_t k)
   }
 }
 
+/* acc += the row's blocks times the strengths, for either precision */
+#define NEAR_ROW(row)                                                                            \
+  for (q = f->p2p_at[tn]; q < f->p2p_at[tn + 1]; ++q) {                                          \
+    const pfami_node *S = &f->s.node[f->p2p[q]];                                                 \
+    const double *x = f->xs + S->lo * LANES;                                                     \
+    const size_t m = S->hi - S->lo;                                                              \
+    size_t b;                                                                                    \
+    for (b = 0; b < m; ++b) {                                                                    \
+      const double d = (double)(row)[c + b];                                                     \
+      for (v = 0; v < LANES; ++v)                                                                \
+        acc[v] += d * x[b * LANES + v];                                                          \
+    }                                                                                            \
+    c += m;                                                                                      \
+  }
+
 /* F = (near blocks) x at the targets of target leaf tn */
 static void near_rows(fast *f, size_t tn)
 {
   const pfami_node *T = &f->tt->node[tn];
-  const float *Db = f->D + f->blk[tn];
   const size_t nc = f->cols[tn];
   size_t a;
   for (a = T->lo; a < T->hi; ++a) {
-    const float *row = Db + (a - T->lo) * nc;
+    const size_t r0 = f->blk[tn] + (a - T->lo) * nc;
     double acc[LANES] = {0, 0, 0, 0, 0, 0};
     size_t q, c = 0;
     size_t v;
-    for (q = f->p2p_at[tn]; q < f->p2p_at[tn + 1]; ++q) {
-      const pfami_node *S = &f->s.node[f->p2p[q]];
-      const double *x = f->xs + S->lo * LANES;
-      const size_t m = S->hi - S->lo;
-      size_t b;
-      for (b = 0; b < m; ++b) {
-        const double d = (double)row[c + b];
-        for (v = 0; v < LANES; ++v)
-          acc[v] += d * x[b * LANES + v];
-      }
-      c += m;
+    if (f->wide) {
+      NEAR_ROW(f->Dw + r0)
+    } else {
+      NEAR_ROW(f->D + r0)
     }
     memcpy(f->F + a * LANES, acc, sizeof acc);
+  }
+}
+
+/*
+ * A thin body: a target within a quarter of a panel's diameter of a panel
+ * that faces it (normals more than 120 degrees apart), as across a plate
+ * much thinner than its panels (not at a canopy's rounded edges, whose
+ * facing panels are about their own size apart). There the system's conditioning grows as the span over
+ * the thickness, and single-precision blocks would leave an error of
+ * 6e-8 times that (1.5e-4 for a plate 2e4 times wider than thick): such a
+ * body's blocks are kept in double. One flag per target leaf.
+ */
+static void thin_leaf(void *ctx, size_t k)
+{
+  fast *f = ctx;
+  const size_t tn = f->leaves_t[k];
+  const pfami_node *T = &f->tt->node[tn];
+  size_t a, q;
+  for (a = T->lo; a < T->hi && !f->thin[k]; ++a) {
+    const size_t it = f->tt->perm[a], i = it < f->n ? it : it - f->n;
+    const double *x = f->xt[it], *ni = f->P[i].n;
+    const double nt[3] = {ni[0], it < f->n ? ni[1] : -ni[1], ni[2]};
+    for (q = f->p2p_at[tn]; q < f->p2p_at[tn + 1]; ++q) {
+      const pfami_node *S = &f->s.node[f->p2p[q]];
+      size_t sp;
+      for (sp = S->lo; sp < S->hi; ++sp) {
+        const pfami_panel *p = &f->P[f->s.perm[sp]];
+        const double d[3] = {x[0] - p->c[0], x[1] - p->c[1], x[2] - p->c[2]};
+        if (nt[0] * p->n[0] + nt[1] * p->n[1] + nt[2] * p->n[2] < -0.5 &&
+            d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 0.0625 * p->diam * p->diam)
+          f->thin[k] = 1;
+      }
+    }
   }
 }
 
@@ -470,6 +514,7 @@ static void fast_free(pfami_arena *ar, fast *f)
   pfami_give(ar, f->M, f->s.nn * w, sizeof *f->M);
   pfami_give(ar, f->L, f->tt != NULL ? f->tt->nn * w : 0, sizeof *f->L);
   pfami_give(ar, f->D, f->nD, sizeof *f->D);
+  pfami_give(ar, f->Dw, f->nD, sizeof *f->Dw);
   pfami_give(ar, f->blk, f->tt != NULL ? f->tt->nn : 0, sizeof *f->blk);
   pfami_give(ar, f->cols, f->tt != NULL ? f->tt->nn : 0, sizeof *f->cols);
   pfami_give(ar, f->leaves_s, f->s.nn, sizeof *f->leaves_s);
@@ -563,14 +608,24 @@ static pfam_status setup(pfami_arena *ar, fast *f)
     total += (T->hi - T->lo) * c;
   }
   f->nD = total > 0 ? total : 1;
-  f->D = pfami_take(ar, f->nD, sizeof *f->D);
+  if ((f->thin = pfami_take(ar, f->nlt, 1)) == NULL)
+    return PFAM_ENOMEM;
+  pfami_parallel(f->threads, f->nlt, thin_leaf, f);
+  for (k = 0; k < f->nlt; ++k)
+    f->wide |= f->thin[k];
+  pfami_give(ar, f->thin, f->nlt, 1);
+  f->thin = NULL;
+  if (f->wide)
+    f->Dw = pfami_take(ar, f->nD, sizeof *f->Dw);
+  else
+    f->D = pfami_take(ar, f->nD, sizeof *f->D);
   f->M = pfami_take(ar, f->s.nn * (size_t)f->e.nc * LANES, sizeof *f->M);
   f->L = pfami_take(ar, f->tt->nn * (size_t)f->e.nc * LANES, sizeof *f->L);
   f->xs = pfami_take(ar, n * LANES, sizeof *f->xs);
   f->F = pfami_take(ar, f->nt * LANES, sizeof *f->F);
   f->G = pfami_take(ar, f->nt * LANES, sizeof *f->G);
   f->bs = pfami_take(ar, n * LANES, sizeof *f->bs);
-  if (f->D == NULL || f->M == NULL || f->L == NULL || f->xs == NULL || f->F == NULL ||
+  if ((f->D == NULL && f->Dw == NULL) || f->M == NULL || f->L == NULL || f->xs == NULL || f->F == NULL ||
       f->G == NULL || f->bs == NULL)
     return PFAM_ENOMEM;
   return PFAM_OK;
@@ -672,7 +727,7 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   if (B == NULL || pb.X == NULL || pb.bd == NULL || precond_setup(ar, &f) != PFAM_OK) {
     st = pfami_fail(why, PFAM_ENOMEM,
                     "out of memory for the near field of %zu panels (%.3g GB of blocks)", n,
-                    4e-9 * (double)f.nD);
+                    (f.wide ? 8e-9 : 4e-9) * (double)f.nD);
     goto out;
   }
   pfami_progress(o, "near field", 0.0);
