@@ -47,28 +47,6 @@ static int edge_cmp(const void *pa, const void *pb)
   return (a->face > b->face) - (a->face < b->face);
 }
 
-/* union-find over faces, with path halving */
-static size_t find(size_t *parent, size_t i)
-{
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-static void unite(size_t *parent, size_t a, size_t b)
-{
-  a = find(parent, a);
-  b = find(parent, b);
-  if (a != b) {
-    if (a < b)
-      parent[b] = a;
-    else
-      parent[a] = b;
-  }
-}
-
 /* Indices in range, no vertex twice in a face, finite coordinates. */
 static pfam_status check_faces(const pfam_mesh *m, char *why)
 {
@@ -261,7 +239,7 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
           "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
           e[g].face + 1, e[g + 1].face + 1, e[g].lo + 1, e[g].hi + 1);
     else
-      unite(parent, e[g].face, e[g + 1].face);
+      pfami_unite(parent, e[g].face, e[g + 1].face);
     g = h;
   }
   free(e);
@@ -281,7 +259,7 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
   pfam_status st = PFAM_OK;
 
   for (i = 0; i < mn->nf; ++i) /* roots first, then labels in order of first face */
-    parent[i] = find(parent, i);
+    parent[i] = pfami_find(parent, i);
   cs->comp = malloc(mn->nf * sizeof *cs->comp);
   if (cs->comp == NULL)
     return pfami_fail(why, PFAM_ENOMEM, "out of memory for the components");

@@ -239,6 +239,30 @@ static inline void pfami_influence(const pfami_panel *p, const double x[3], doub
   }
 }
 
+/* ---- union-find (check.c's components, stl.c's welding) ----------------- */
+
+/* The root of i, halving the path on the way. */
+static inline size_t pfami_find(size_t *parent, size_t i)
+{
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+/* Joins the sets of a and b; the smaller root stays the root, so that the
+ * result does not depend on the order of the joins. */
+static inline void pfami_unite(size_t *parent, size_t a, size_t b)
+{
+  a = pfami_find(parent, a);
+  b = pfami_find(parent, b);
+  if (a < b)
+    parent[b] = a;
+  else if (b < a)
+    parent[a] = b;
+}
+
 /* ---- check.c, intersect.c ------------------------------------------------ */
 
 /* The connected components of a mesh's faces (joined across edges). */

@@ -126,26 +126,6 @@ static size_t find_key(const int32_t (*key)[3], size_t nc, const int32_t k[3])
   return nc;
 }
 
-/* union-find over cells, with path halving, the smaller index the root */
-static size_t find(size_t *parent, size_t i)
-{
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-static void unite(size_t *parent, size_t a, size_t b)
-{
-  a = find(parent, a);
-  b = find(parent, b);
-  if (a < b)
-    parent[b] = a;
-  else
-    parent[a] = b;
-}
-
 /* a before b in the order of x, then y, then z */
 static int lex_less(const double a[3], const double b[3])
 {
@@ -302,11 +282,11 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
                             key[i][2] + d % 3 - 1};
       const size_t n = find_key((const int32_t(*)[3])key, nc, k);
       if (n < nc)
-        unite(parent, i, n);
+        pfami_unite(parent, i, n);
     }
   }
   for (i = 0; i < np; ++i) {
-    double *r = rep[find(parent, cell[i])];
+    double *r = rep[pfami_find(parent, cell[i])];
     if (lex_less(raw[i], r))
       memcpy(r, raw[i], sizeof raw[i]);
   }
@@ -315,7 +295,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
     size_t r[3];
     int k;
     for (k = 0; k < 3; ++k)
-      r[k] = find(parent, cell[3 * t + (size_t)k]);
+      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
     if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
       continue;
     ++kept;
@@ -347,7 +327,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
     size_t r[3];
     int k;
     for (k = 0; k < 3; ++k)
-      r[k] = find(parent, cell[3 * t + (size_t)k]);
+      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
     if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
       continue;
     for (k = 0; k < 3; ++k)
