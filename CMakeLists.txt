@@ -21,7 +21,7 @@ endif()
 
 option(BUILD_SHARED_LIBS "Build a shared library instead of a static one" OFF)
 option(PFAM_BUILD_TESTS "Build the tests (needs cmocka)" ${PFAM_TOP_LEVEL})
-option(PFAM_BUILD_EXAMPLES "Build the example programs" ${PFAM_TOP_LEVEL})
+option(PFAM_BUILD_PROGRAMS "Build the programs (pfam-print, pfam-sim, pfam-panel, ...)" ${PFAM_TOP_LEVEL})
 option(PFAM_BUILD_BENCHMARKS "Build the benchmark programs" ${PFAM_TOP_LEVEL})
 option(PFAM_WARNINGS_AS_ERRORS "Turn compiler warnings into errors" OFF)
 option(PFAM_INSTALL "Generate the install target" ${PFAM_TOP_LEVEL})
@@ -75,115 +75,19 @@ set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 
-# The sources of the core library and of the panel module.
-set(PFAM_SOURCES
-  src/status.c
-  src/version.c
-  src/canopy.c
-  src/flat.c
-  src/arched.c
-  src/matrix.c
-  src/translate.c
-  src/centres.c
-  src/rigid.c
-  src/dynamics.c
-  src/lissaman_brown.c
-  src/corrected.c
-  src/ellipsoid.c
-  src/air.c)
-set(PFAM_PANEL_SOURCES
-  src/panel/why.c
-  src/panel/memory.c
-  src/panel/mesh.c
-  src/panel/check.c
-  src/panel/intersect.c
-  src/panel/section.c
-  src/panel/generate.c
-  src/panel/obj.c
-  src/panel/input.c
-  src/panel/stl.c
-  src/panel/polygon.c
-  src/panel/geometry.c
-  src/panel/influence.c
-  src/panel/symmetry.c
-  src/panel/assembly.c
-  src/panel/linsolve.c
-  src/panel/solve.c
-  src/panel/richardson.c
-  src/panel/mass.c
-  src/panel/expansion.c
-  src/panel/tree.c
-  src/panel/threads.c
-  src/panel/fast.c)
-
-# Each source is compiled once, into an object library; the libraries, and
-# the tests that link the objects with wrapped allocators, use the objects.
-# Position-independent, so that the same objects make a shared library too.
-add_library(pfam_core_objects OBJECT ${PFAM_SOURCES})
-target_include_directories(pfam_core_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_definitions(pfam_core_objects PRIVATE PFAM_BUILDING)
-if(BUILD_SHARED_LIBS)
-  target_compile_definitions(pfam_core_objects PUBLIC PFAM_SHARED)
-endif()
-set_target_properties(pfam_core_objects PROPERTIES
-  C_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON
-  POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(pfam_core_objects PRIVATE pfam_warnings)
-
-add_library(parafoil_am $<TARGET_OBJECTS:pfam_core_objects>)
-add_library(parafoil_am::parafoil_am ALIAS parafoil_am)
-target_include_directories(parafoil_am PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-if(BUILD_SHARED_LIBS)
-  target_compile_definitions(parafoil_am PUBLIC PFAM_SHARED)
-endif()
-set_target_properties(parafoil_am PROPERTIES
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}
-  EXPORT_NAME parafoil_am)
-if(UNIX)
-  target_link_libraries(parafoil_am PRIVATE m)
-endif()
-
-# The optional panel module: potential flow about any closed surface. It
-# allocates (O(N^2) memory), so it is a library of its own.
+# The products, each in a folder of its own (src/*/CMakeLists.txt).
+add_subdirectory(src/core)     # libparafoil_am
 option(PFAM_BUILD_PANEL "Build the panel module libparafoil_am_panel" ON)
 if(PFAM_BUILD_PANEL)
-  add_library(pfam_panel_objects OBJECT ${PFAM_PANEL_SOURCES})
-  target_include_directories(pfam_panel_objects PUBLIC ${PROJECT_SOURCE_DIR}/include)
-  # POSIX: clock_gettime for the timings the result reports
-  target_compile_definitions(pfam_panel_objects PRIVATE PFAM_BUILDING _POSIX_C_SOURCE=200809L)
-  if(BUILD_SHARED_LIBS)
-    target_compile_definitions(pfam_panel_objects PUBLIC PFAM_SHARED)
-  endif()
-  set_target_properties(pfam_panel_objects PROPERTIES
-    C_VISIBILITY_PRESET hidden
-    POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(pfam_panel_objects PRIVATE pfam_warnings)
-
-  add_library(parafoil_am_panel $<TARGET_OBJECTS:pfam_panel_objects>)
-  add_library(parafoil_am::panel ALIAS parafoil_am_panel)
-  target_include_directories(parafoil_am_panel PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  set_target_properties(parafoil_am_panel PROPERTIES
-    VERSION ${PROJECT_VERSION}
-    SOVERSION ${PROJECT_VERSION_MAJOR}
-    EXPORT_NAME panel)
-  target_link_libraries(parafoil_am_panel PUBLIC parafoil_am)
-  # the fast method's threads (POSIX threads: part of libc in glibc 2.34 on)
+  # the fast method's threads (POSIX threads: part of libc in glibc 2.34 on);
+  # found here, so that the tests that link the panel's objects see it too
   find_package(Threads REQUIRED)
-  target_link_libraries(pfam_panel_objects PRIVATE Threads::Threads)
-  target_link_libraries(parafoil_am_panel PRIVATE Threads::Threads)
-  if(UNIX)
-    target_link_libraries(parafoil_am_panel PRIVATE m)
-  endif()
+  add_subdirectory(src/panel)  # libparafoil_am_panel
 endif()
 
-if(PFAM_BUILD_EXAMPLES)
-  add_subdirectory(examples)
+# The installed programs (pfam-print, pfam-sim, pfam-panel) and their support.
+if(PFAM_BUILD_PROGRAMS)
+  add_subdirectory(src/programs)
 endif()
 
 # The API reference: `cmake --build build --target docs` (needs Doxygen).
@@ -208,11 +112,13 @@ if(PFAM_TOP_LEVEL)
   endif()
 endif()
 
+# The benchmarks (src/bench) and the validation programs that write docs/
+# (src/validation): programs of the project's own, not installed.
 if(PFAM_BUILD_BENCHMARKS)
-  add_subdirectory(tests/bench)
-  if(TARGET parafoil_am_panel AND TARGET pfam_example_support)
-    add_subdirectory(tests/validation)
-  endif()
+  add_subdirectory(src/bench)
+endif()
+if(PFAM_BUILD_PROGRAMS)
+  add_subdirectory(src/validation)
 endif()
 
 if(PFAM_BUILD_FUZZERS)
@@ -228,10 +134,10 @@ if(PFAM_BUILD_TESTS)
 endif()
 
 # Octave and MATLAB functions (MEX) for the core library, in build/matlab
-# (needs Octave's mkoctfile or MATLAB; matlab/CMakeLists.txt).
+# (needs Octave's mkoctfile or MATLAB; src/matlab/CMakeLists.txt).
 option(PFAM_BUILD_MEX "Build the Octave and MATLAB functions (MEX) in build/matlab" OFF)
 if(PFAM_BUILD_MEX)
-  add_subdirectory(matlab)
+  add_subdirectory(src/matlab "${PROJECT_BINARY_DIR}/matlab")
 endif()
 
 if(PFAM_INSTALL)

@@ -1,5 +1,7 @@
-# Tests: cmocka unit tests, one executable per topic, plus the checks of the
-# example program, the no-allocation proof and a C++ consumer.
+# Tests: cmocka unit tests, one executable per topic, in folders that mirror
+# src/ (core/, panel/<subsystem>/, programs/, python/), with what they share in
+# support/; plus the no-allocation proof and a C++ consumer. ctest names are
+# the folder and the topic: core/canopy, panel/io/stl, programs/pfam-print.
 
 find_path(CMOCKA_INCLUDE_DIR cmocka.h)
 find_library(CMOCKA_LIBRARY cmocka)
@@ -9,70 +11,97 @@ if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
   return()
 endif()
 
-add_library(pfam_testsupport STATIC pfam_test.c)
+# support/: the tolerance ladder, sentinels, running a program, the paper's
+# tables (ref_barrows2002.h)
+add_library(pfam_testsupport STATIC support/pfam_test.c)
 target_include_directories(pfam_testsupport SYSTEM PUBLIC ${CMOCKA_INCLUDE_DIR})
-target_include_directories(pfam_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pfam_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(pfam_testsupport PUBLIC parafoil_am::parafoil_am ${CMOCKA_LIBRARY}
                       PRIVATE pfam_warnings)
 if(UNIX)
   target_link_libraries(pfam_testsupport PUBLIC m)
 endif()
-# POSIX: system() and the wait macros, for running the example programs
+# POSIX: system() and the wait macros, for running the programs
 target_compile_definitions(pfam_testsupport PRIVATE _POSIX_C_SOURCE=200809L)
 
-set(PFAM_UNIT_TESTS status canopy flat arched matrix translate centres lissaman_brown rigid
-    dynamics ellipsoid air)
-foreach(topic IN LISTS PFAM_UNIT_TESTS)
-  add_executable(test_${topic} test_${topic}.c)
-  target_link_libraries(test_${topic} PRIVATE pfam_testsupport pfam_warnings)
-  add_test(NAME ${topic} COMMAND test_${topic})
+# pfam_add_test(NAME SOURCE [ARGS...]): the program test_NAME (its / and -
+# made _: test_core_canopy, test_programs_pfam_print) built from SOURCE and
+# linked with the support library, run as ctest NAME with ARGS
+function(pfam_add_test name source)
+  string(REGEX REPLACE "[/-]" "_" _exe "${name}")
+  set(_exe "test_${_exe}")
+  add_executable(${_exe} ${source})
+  target_link_libraries(${_exe} PRIVATE pfam_testsupport pfam_warnings)
+  add_test(NAME ${name} COMMAND ${_exe} ${ARGN})
+  set(PFAM_LAST_TEST ${_exe} PARENT_SCOPE)
+endfunction()
+
+# ---- core/ ------------------------------------------------------------------
+foreach(topic status canopy flat arched matrix translate centres lissaman_brown rigid dynamics
+        ellipsoid air)
+  pfam_add_test(core/${topic} core/test_${topic}.c)
 endforeach()
-target_compile_definitions(test_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(test_core_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")
+# the corrected model, against the design-space map in docs/sweep
+pfam_add_test(core/corrected core/test_corrected.c ${PROJECT_SOURCE_DIR}/docs/sweep)
 
-# The corrected model, against the design-space map in docs/sweep
-add_executable(test_corrected test_corrected.c)
-target_link_libraries(test_corrected PRIVATE pfam_testsupport pfam_warnings)
-add_test(NAME corrected COMMAND test_corrected ${PROJECT_SOURCE_DIR}/docs/sweep)
-
-# pfam-print, run as a user would run it
-if(TARGET pfam-print)
-  add_executable(test_cli test_cli.c)
-  target_link_libraries(test_cli PRIVATE pfam_testsupport pfam_warnings)
-  # POSIX: system() and the wait macros
-  target_compile_definitions(test_cli PRIVATE _POSIX_C_SOURCE=200809L)
-  add_test(NAME cli COMMAND test_cli $<TARGET_FILE:pfam-print> ${CMAKE_CURRENT_BINARY_DIR})
+# No heap: the library's own sources, linked with allocation wrappers.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
+  add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c
+                 $<TARGET_OBJECTS:pfam_core_objects>)
+  target_include_directories(test_core_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
+                             ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_include_directories(test_core_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
+  target_link_libraries(test_core_noalloc PRIVATE ${CMOCKA_LIBRARY} m pfam_warnings)
+  target_compile_definitions(test_core_noalloc PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_options(test_core_noalloc PRIVATE
+    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
+  add_test(NAME core/noalloc COMMAND test_core_noalloc)
 endif()
 
-# pfam-sim and pfam-fig6, run as a user would run them
-if(TARGET pfam-sim AND TARGET pfam-fig6)
-  add_executable(test_sim test_sim.c)
-  target_link_libraries(test_sim PRIVATE pfam_testsupport pfam_warnings)
-  add_test(NAME sim COMMAND test_sim $<TARGET_FILE:pfam-sim> $<TARGET_FILE:pfam-fig6>
-           ${CMAKE_CURRENT_BINARY_DIR})
+# No allocation calls and no writable data, read from the object code.
+# Sanitizer and coverage instrumentation add data of their own, so
+# instrumented builds skip this check (the plain builds run it).
+if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
+   AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
+  add_test(NAME core/symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_symbols.cmake)
 endif()
 
-# The panel module, on small meshes
+# The headers compile as C++ (extern "C"), and a C++ program links.
+include(CheckLanguage)
+check_language(CXX)
+if(CMAKE_CXX_COMPILER)
+  enable_language(CXX)
+  add_executable(test_core_cxx core/test_cxx.cpp)
+  target_link_libraries(test_core_cxx PRIVATE parafoil_am::parafoil_am)
+  target_compile_options(test_core_cxx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra
+                         -Wpedantic -Wshadow -Wconversion -Wdouble-promotion>)
+  set_target_properties(test_core_cxx PROPERTIES CXX_STANDARD 98 CXX_STANDARD_REQUIRED ON
+                        CXX_EXTENSIONS OFF)
+  add_test(NAME core/cxx COMMAND test_core_cxx)
+endif()
+
+# ---- panel/ -----------------------------------------------------------------
 if(TARGET parafoil_am_panel)
-  add_library(pfam_testmesh STATIC mesh_support.c)
-  target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport PRIVATE pfam_warnings)
-  # ctest names start with "panel" so that `ctest -R panel` runs them all
-  foreach(topic panel section mesh_check obj mesh_air panel_fast)
-    add_executable(test_${topic} test_${topic}.c)
-    target_link_libraries(test_${topic} PRIVATE pfam_testmesh pfam_warnings)
-    string(REGEX REPLACE "^panel_panel(_|$)" "panel\\1" _name "panel_${topic}")
-    add_test(NAME ${_name} COMMAND test_${topic} ${CMAKE_CURRENT_BINARY_DIR})
+  # support/mesh_support.c: the panel tests' meshes
+  add_library(pfam_testmesh STATIC support/mesh_support.c)
+  target_link_libraries(pfam_testmesh PUBLIC parafoil_am::panel pfam_testsupport
+                        PRIVATE pfam_warnings)
+  set(_pfam_panel_tests mesh/check mesh/air io/obj io/stl shapes/section solver/solve fmm/fast)
+  foreach(t IN LISTS _pfam_panel_tests)
+    get_filename_component(_dir "${t}" DIRECTORY)
+    get_filename_component(_topic "${t}" NAME)
+    pfam_add_test(panel/${t} panel/${_dir}/test_${_topic}.c ${CMAKE_CURRENT_BINARY_DIR})
+    target_link_libraries(${PFAM_LAST_TEST} PRIVATE pfam_testmesh)
   endforeach()
-  # POSIX: fork, pipes, FIFOs and resource limits, for the reader and writer
-  target_compile_definitions(test_obj PRIVATE _POSIX_C_SOURCE=200809L)
-  # the STL reader, and pfam_mesh_read's choice of format (fork, pipes, FIFOs)
-  add_executable(test_stl test_stl.c)
-  target_link_libraries(test_stl PRIVATE pfam_testmesh pfam_warnings)
-  target_compile_definitions(test_stl PRIVATE _POSIX_C_SOURCE=200809L)
-  add_test(NAME panel_stl COMMAND test_stl ${CMAKE_CURRENT_BINARY_DIR})
+  # POSIX: fork, pipes, FIFOs and resource limits, for the readers and writer
+  target_compile_definitions(test_panel_io_obj PRIVATE _POSIX_C_SOURCE=200809L)
+  target_compile_definitions(test_panel_io_stl PRIVATE _POSIX_C_SOURCE=200809L)
   # Every allocation of the module made to fail in turn: its objects linked
-  # with wrapped allocators, as for test_noalloc below.
+  # with wrapped allocators, as for core/noalloc.
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-    add_executable(test_panel_internal test_panel_internal.c mesh_support.c
+    add_executable(test_panel_internal panel/test_internal.c support/mesh_support.c
                    $<TARGET_OBJECTS:pfam_panel_objects>)
     target_include_directories(test_panel_internal PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(test_panel_internal PRIVATE pfam_testsupport pfam_warnings
@@ -80,19 +109,30 @@ if(TARGET parafoil_am_panel)
     target_link_options(test_panel_internal PRIVATE
       "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=newlocale,--wrap=pthread_create")
     target_compile_definitions(test_panel_internal PRIVATE _POSIX_C_SOURCE=200809L) # newlocale
-    add_test(NAME panel_internal COMMAND test_panel_internal ${CMAKE_CURRENT_BINARY_DIR})
-  endif()
-  if(TARGET pfam-panel)
-    add_executable(test_panel_cli test_panel_cli.c)
-    target_link_libraries(test_panel_cli PRIVATE pfam_testsupport pfam_warnings)
-    target_compile_definitions(test_panel_cli PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
-    add_test(NAME panel_cli COMMAND test_panel_cli $<TARGET_FILE:pfam-panel>
-             ${CMAKE_CURRENT_BINARY_DIR})
+    add_test(NAME panel/internal COMMAND test_panel_internal ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()
 
-# The Python package (examples/python), with Debian's /usr/bin/python3 when it
-# exists: tests/python/run.sh installs it into a venv in the build tree as the
+# ---- programs/: each program run as a user would run it -----------------------
+if(TARGET pfam-print)
+  pfam_add_test(programs/pfam-print programs/test_pfam_print.c $<TARGET_FILE:pfam-print>
+                ${CMAKE_CURRENT_BINARY_DIR})
+  # POSIX: system() and the wait macros
+  target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L)
+endif()
+if(TARGET pfam-sim AND TARGET pfam-fig6)
+  pfam_add_test(programs/pfam-sim programs/test_pfam_sim.c $<TARGET_FILE:pfam-sim>
+                $<TARGET_FILE:pfam-fig6> ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+if(TARGET pfam-panel)
+  pfam_add_test(programs/pfam-panel programs/test_pfam_panel.c $<TARGET_FILE:pfam-panel>
+                ${CMAKE_CURRENT_BINARY_DIR})
+  target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
+endif()
+
+# ---- python/ ------------------------------------------------------------------
+# The Python package (src/python), with Debian's /usr/bin/python3 when it
+# exists: python/run.sh installs it into a venv in the build tree as the
 # README says (its extension compiles the library's sources in) and runs
 # test_parafoil_am.py from there: its numbers against the C library's
 # (pfam_reference) and pfam-panel's, batches against scalar calls, errors.
@@ -105,41 +145,13 @@ if(PFAM_PYTHON AND UNIX AND TARGET pfam-panel)
   add_test(NAME python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
            $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>)
-  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
-endif()
-
-# No heap: the library's own sources, linked with allocation wrappers.
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-  add_executable(test_noalloc test_noalloc.c pfam_test.c $<TARGET_OBJECTS:pfam_core_objects>)
-  target_include_directories(test_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
-                             ${CMAKE_CURRENT_SOURCE_DIR})
-  target_include_directories(test_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
-  target_link_libraries(test_noalloc PRIVATE ${CMOCKA_LIBRARY} m pfam_warnings)
-  target_compile_definitions(test_noalloc PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_options(test_noalloc PRIVATE
-    "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
-  add_test(NAME noalloc COMMAND test_noalloc)
-endif()
-
-# No allocation calls and no writable data, read from the object code.
-# Sanitizer and coverage instrumentation add data of their own, so
-# instrumented builds skip this check (the plain builds run it).
-if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
-   AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
-  add_test(NAME symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
-           -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
-endif()
-
-# The headers compile as C++ (extern "C"), and a C++ program links.
-include(CheckLanguage)
-check_language(CXX)
-if(CMAKE_CXX_COMPILER)
-  enable_language(CXX)
-  add_executable(test_cxx test_cxx.cpp)
-  target_link_libraries(test_cxx PRIVATE parafoil_am::parafoil_am)
-  target_compile_options(test_cxx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic
-                         -Wshadow -Wconversion -Wdouble-promotion>)
-  set_target_properties(test_cxx PROPERTIES CXX_STANDARD 98 CXX_STANDARD_REQUIRED ON
-                        CXX_EXTENSIONS OFF)
-  add_test(NAME cxx COMMAND test_cxx)
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS python)
+  # examples/python/monte_carlo.py, in one process and on a Dask cluster
+  add_test(NAME examples/python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
+           $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>
+           ${CMAKE_CURRENT_SOURCE_DIR}/examples/python)
+  set_tests_properties(examples/python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS python
+                       DEPENDS python RESOURCE_LOCK python_venv)
+  set_tests_properties(python PROPERTIES RESOURCE_LOCK python_venv)
 endif()

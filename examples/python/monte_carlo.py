@@ -1,6 +1,6 @@
 """monte_carlo: a dispersion study of pfam-sim's parafoil, batch-integrated with numpy.
 
-N trajectories of the vehicle of pfam-sim (examples/pfam_sim.c): the paper's
+N trajectories of the vehicle of pfam-sim (src/programs/pfam_sim.c): the paper's
 arched wing with the Snowflake aerodynamic coefficients at the canopy, a
 payload a quarter chord below the confluence point, the real mass built from
 the fabric, the payload and the enclosed air (enclosed_air_matrix()), the
@@ -19,7 +19,7 @@ built once per trajectory. A trajectory ends on the ground (its landing
 point interpolated within the step) or at --duration.
 
 With every sigma 0 and N = 1 it is pfam-sim's Barrows run
-(tests/python/test_monte_carlo.py checks the turn rate at 40 s and the roll
+(tests/examples/python/test_monte_carlo.py checks the turn rate at 40 s and the roll
 acceleration at the brake step against pfam-sim).
 
 Trajectory i's draws come from numpy's SeedSequence(seed, spawn_key=(i,)),
@@ -58,7 +58,7 @@ PROG = "monte_carlo"
 G0 = 9.80665
 DEG = 180.0 / math.pi
 
-# Snowflake ADS coefficients, as pfam-sim (see examples/pfam_sim.c for the source)
+# Snowflake ADS coefficients, as pfam-sim (see src/programs/pfam_sim.c for the source)
 CL0, CLa, CD0, CDa2, CYb = 0.091, 0.90, 0.25, 0.12, -0.23
 Clb, Clp, Clr, Clda = -0.036, -0.84, -0.082, -0.0035
 Cm0, Cma, Cmq = 0.35, -0.72, -1.49

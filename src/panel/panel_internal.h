@@ -41,7 +41,7 @@
 #  define PFAMI_HAVE_USELOCALE 0
 #endif
 
-#include "../internal.h"
+#include "../core/internal.h"
 #include "parafoil_am/panel.h"
 
 /* An upper bound on vertices and faces that keeps every size computation

@@ -1,4 +1,4 @@
-"""Tests of the Python package parafoil_am (examples/python), run by ctest and CI.
+"""Tests of the Python package parafoil_am (src/python), run by ctest and CI.
 
 The package is installed into a venv (tests/python/run.sh does it as the
 README says) and imported from outside the repository. Reference numbers:
@@ -102,7 +102,7 @@ class SameNumbersAsC(unittest.TestCase):
 class DocumentedValues(unittest.TestCase):
     def test_table2(self):
         # Barrows (2002) Table 2, approximation column, to half a unit of the
-        # last printed digit (tests/ref_barrows2002.h); m11 and m22 are the
+        # last printed digit (tests/support/ref_barrows2002.h); m11 and m22 are the
         # paper's known exceptions (docs/equations.md) and are left out
         t = pfam.arched_terms(pfam.Canopy(3.0, 1.0, 0.15, 2.5, 0.611))
         self.assertAlmostEqual(t.m[2], 1.77, delta=0.005)

@@ -1,0 +1,564 @@
+/*
+ * stl.c: STL meshes, binary and ASCII, as CAD programs export them.
+ *
+ * Reference: the StereoLithography Interface Specification (3D Systems,
+ * 1989). A binary file is an 80-byte header (free text, which often begins
+ * with "solid"), a uint32 count of triangles and, for each triangle, twelve
+ * float32 (the facet normal, then three vertices) and a 2-byte attribute,
+ * all little-endian: 84 + 50 count bytes. An ASCII file is
+ *   solid [name]
+ *     facet normal ni nj nk
+ *       outer loop
+ *         vertex x y z      (three times)
+ *       endloop
+ *     endfacet               (for each triangle)
+ *   endsolid [name]
+ * Here keywords are read in any case, with any white space and line ends
+ * between them; several solids may follow one another, a name may be
+ * missing or differ between "solid" and "endsolid", and a last "endsolid"
+ * may be missing.
+ *
+ * An STL file gives each triangle vertices of its own, so that each
+ * vertex of a closed surface is written about six times; the copies are
+ * welded here (weld() below), and a surface that is not closed once they
+ * are is refused, naming an open edge. Facet normals are read and not used:
+ * the winding (counter-clockwise seen from outside, as for OBJ) decides
+ * which side is out, as exporters write it; a file wound the other way has
+ * its normals disagree with its winding, and pfam_mesh_check() reports it
+ * as wound inward.
+ */
+#include <stdlib.h>
+
+#include "../panel_internal.h"
+
+/* The binary format's numbers are IEEE 754 binary32. */
+typedef char pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 &&
+                                   FLT_MAX_EXP == 128)
+                                      ? 1
+                                      : -1];
+
+/*
+ * Vertices are welded within WELD times the largest side L of the bounding
+ * box of all the file's vertices. A binary STL holds float32, whose numbers
+ * near a coordinate x are 2^-23 |x| apart (FLT_EPSILON |x|): two
+ * computations of one vertex that an exporter rounds to neighbouring
+ * float32 differ by FLT_EPSILON |x| <= FLT_EPSILON L for a body about the
+ * origin, and no mesh stored as float32 can tell apart vertices closer than
+ * that. It is far above the rounding of an ASCII file's decimal numbers
+ * (1e-16 of them for 17 digits), and far below the edges of any mesh the
+ * solver can use (2^28 faces on a sphere have edges of 1e-4 L).
+ */
+#define WELD ((double)FLT_EPSILON)
+
+/* ---- reading the formats ---------------------------------------------------- */
+
+static uint32_t le32(const unsigned char *b)
+{
+  return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+}
+
+static int space(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+/* The text begins (after a UTF-8 byte-order mark and white space) with the
+ * word "solid", in any case. */
+static int ascii_start(const char *d, size_t len)
+{
+  size_t i = len >= 3 && memcmp(d, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+  while (i < len && space(d[i]))
+    ++i;
+  return i + 5 <= len && pfami_same_word(d + i, 5, "solid") && (i + 5 == len || space(d[i + 5]));
+}
+
+pfami_stl_kind_t pfami_stl_kind(const char *data, size_t len)
+{
+  if (len >= 84) {
+    const uint32_t n = le32((const unsigned char *)data + 80);
+    if ((len - 84) % 50 == 0 && (len - 84) / 50 == n)
+      return PFAMI_STL_BINARY; /* even when the header begins with "solid" */
+    if (memchr(data, '\0', 84) != NULL)
+      return PFAMI_STL_BINARY; /* of the wrong size: refused as such */
+  }
+  return ascii_start(data, len) ? PFAMI_STL_ASCII : PFAMI_NOT_STL;
+}
+
+/* ---- welding ------------------------------------------------------------------ */
+
+/* A vertex of the file (its place i in it: 3 per triangle) in its cell
+ * c of the welding grid. */
+typedef struct cellpt {
+  int32_t c[3];
+  uint32_t i;
+} cellpt;
+
+static int key_cmp(const int32_t a[3], const int32_t b[3])
+{
+  int j;
+  for (j = 0; j < 3; ++j)
+    if (a[j] != b[j])
+      return a[j] < b[j] ? -1 : 1;
+  return 0;
+}
+
+static int cellpt_cmp(const void *pa, const void *pb)
+{
+  const cellpt *a = (const cellpt *)pa, *b = (const cellpt *)pb;
+  const int k = key_cmp(a->c, b->c);
+  return k != 0 ? k : (a->i > b->i) - (a->i < b->i);
+}
+
+/* The cell with key k among the nc sorted keys, or nc. */
+static size_t find_key(const int32_t (*key)[3], size_t nc, const int32_t k[3])
+{
+  size_t lo = 0, hi = nc;
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    const int c = key_cmp(key[mid], k);
+    if (c == 0)
+      return mid;
+    if (c < 0)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return nc;
+}
+
+/* a before b in the order of x, then y, then z */
+static int lex_less(const double a[3], const double b[3])
+{
+  int j;
+  for (j = 0; j < 3; ++j)
+    if (a[j] != b[j])
+      return a[j] < b[j];
+  return 0;
+}
+
+typedef struct edge {
+  long lo, hi;
+} edge;
+
+static int edge_cmp(const void *pa, const void *pb)
+{
+  const edge *a = (const edge *)pa, *b = (const edge *)pb;
+  if (a->lo != b->lo)
+    return a->lo < b->lo ? -1 : 1;
+  return (a->hi > b->hi) - (a->hi < b->hi);
+}
+
+/* PFAM_OK if every edge of the triangles of m is used by at least two of
+ * them; else PFAM_EMESH naming the first open edge (by vertex numbers) and
+ * counting them. */
+static pfam_status watertight(const pfam_mesh *m, double tol, char *why)
+{
+  const size_t ne = 3 * m->nf;
+  edge *e = malloc(ne * sizeof *e);
+  size_t i, g, open = 0, first = 0;
+  if (e == NULL)
+    return pfami_fail(why, PFAM_ENOMEM, "STL: out of memory for %zu edges", ne);
+  for (i = 0; i < m->nf; ++i) {
+    int a;
+    for (a = 0; a < 3; ++a) {
+      const long p = m->f[i][a], q = m->f[i][(a + 1) % 3];
+      e[3 * i + (size_t)a].lo = p < q ? p : q;
+      e[3 * i + (size_t)a].hi = p < q ? q : p;
+    }
+  }
+  qsort(e, ne, sizeof *e, edge_cmp);
+  for (g = 0; g < ne;) {
+    size_t h = g + 1;
+    while (h < ne && e[h].lo == e[g].lo && e[h].hi == e[g].hi)
+      ++h;
+    if (h - g == 1 && open++ == 0)
+      first = g;
+    g = h;
+  }
+  if (open > 0) {
+    const double *a = m->v[e[first].lo], *b = m->v[e[first].hi];
+    const pfam_status st = pfami_fail(
+        why, PFAM_EMESH,
+        "the STL surface is not watertight after welding vertices within %.2g: edge %ld-%ld "
+        "(at %.6g, %.6g, %.6g) is used by one face only (%zu open edges in all)",
+        tol, e[first].lo + 1, e[first].hi + 1, 0.5 * a[0] + 0.5 * b[0], 0.5 * a[1] + 0.5 * b[1],
+        0.5 * a[2] + 0.5 * b[2], open);
+    free(e);
+    return st;
+  }
+  free(e);
+  return PFAM_OK;
+}
+
+/*
+ * The mesh of nt triangles whose vertices are raw[3t], raw[3t+1],
+ * raw[3t+2] (finite), welded:
+ * - Each vertex falls in a cell of a grid of side tol = WELD L anchored at
+ *   the box's low corner (on the copy scaled by a power of two, so that
+ *   the cells do not depend on the units). Cells that touch, across a face,
+ *   an edge or a corner, are joined, and the vertices of each set of joined
+ *   cells become one: vertices less than tol apart in each coordinate
+ *   always merge, and exactly equal ones always fall in one cell; vertices
+ *   2 tol or more apart in some coordinate never merge but through others
+ *   between them (a chain, which no mesh coarser than tol has). Sorting
+ *   makes it O(N log N).
+ * - The merged vertex is the first of its copies in the order of x, then
+ *   y, then z (-0 read as 0): a copy itself, the same whatever the order of
+ *   the triangles. Vertices are numbered in the order the triangles first
+ *   use them.
+ * - A triangle that has two corners merged encloses nothing and is
+ *   dropped: its edges are the same edge, twice or once over, on either
+ *   side, so that a closed surface stays closed.
+ * - The result must be watertight: every edge used by two faces or more.
+ */
+static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char *why)
+{
+  const size_t np = 3 * nt;
+  cellpt *pt = NULL;
+  size_t *cell = NULL, *parent = NULL, nc = 0, i, t, kept = 0;
+  int32_t(*key)[3] = NULL;
+  double(*rep)[3] = NULL, lo[3], hi[3], half = 0.0, unit, tol;
+  long *vid = NULL, nv = 0;
+  pfam_mesh m = {0, 0, NULL, NULL};
+  pfam_status st = PFAM_OK;
+  int e, j;
+
+  for (j = 0; j < 3; ++j)
+    lo[j] = hi[j] = raw[0][j];
+  for (i = 1; i < np; ++i)
+    for (j = 0; j < 3; ++j) {
+      lo[j] = fmin(lo[j], raw[i][j]);
+      hi[j] = fmax(hi[j], raw[i][j]);
+    }
+  for (j = 0; j < 3; ++j) /* halves: no overflow near DBL_MAX */
+    half = fmax(half, 0.5 * hi[j] - 0.5 * lo[j]);
+  (void)frexp(half, &e); /* half = f 2^e, f in [0.5, 1), or 0 */
+  unit = WELD * ldexp(half, -e); /* a cell's side on the scaled copy */
+  tol = 2.0 * WELD * half;       /* WELD L, for messages */
+
+  pt = malloc(np * sizeof *pt);
+  cell = malloc(np * sizeof *cell);
+  if (pt == NULL || cell == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory welding %zu vertices", np);
+    goto out;
+  }
+  for (i = 0; i < np; ++i) {
+    for (j = 0; j < 3; ++j) {
+      const double u = ldexp(0.5 * raw[i][j] - 0.5 * lo[j], -e); /* in [0, 1) */
+      pt[i].c[j] = unit > 0.0 ? (int32_t)floor(u / unit) : 0;   /* at most 1/WELD */
+    }
+    pt[i].i = (uint32_t)i;
+  }
+  qsort(pt, np, sizeof *pt, cellpt_cmp);
+  for (i = 0; i < np; ++i)
+    nc += i == 0 || key_cmp(pt[i].c, pt[i - 1].c) != 0;
+  key = malloc(nc * sizeof *key);
+  parent = malloc(nc * sizeof *parent);
+  rep = malloc(nc * sizeof *rep);
+  vid = malloc(nc * sizeof *vid);
+  if (key == NULL || parent == NULL || rep == NULL || vid == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory welding %zu vertices", np);
+    goto out;
+  }
+  nc = 0;
+  for (i = 0; i < np; ++i) {
+    if (i == 0 || key_cmp(pt[i].c, pt[i - 1].c) != 0) {
+      memcpy(key[nc], pt[i].c, sizeof key[nc]);
+      parent[nc] = nc;
+      vid[nc] = -1;
+      for (j = 0; j < 3; ++j)
+        rep[nc][j] = HUGE_VAL;
+      ++nc;
+    }
+    cell[pt[i].i] = nc - 1;
+  }
+  free(pt);
+  pt = NULL;
+  /* each cell joined with the 13 of its 26 neighbours that come after it */
+  for (i = 0; i < nc; ++i) {
+    int d;
+    for (d = 14; d < 27; ++d) {
+      const int32_t k[3] = {key[i][0] + d / 9 - 1, key[i][1] + d / 3 % 3 - 1,
+                            key[i][2] + d % 3 - 1};
+      const size_t n = find_key((const int32_t(*)[3])key, nc, k);
+      if (n < nc)
+        pfami_unite(parent, i, n);
+    }
+  }
+  for (i = 0; i < np; ++i) {
+    double *r = rep[pfami_find(parent, cell[i])];
+    if (lex_less(raw[i], r))
+      memcpy(r, raw[i], sizeof raw[i]);
+  }
+  /* the triangles that stay, and their vertices numbered in order of use */
+  for (t = 0; t < nt; ++t) {
+    size_t r[3];
+    int k;
+    for (k = 0; k < 3; ++k)
+      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
+    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
+      continue;
+    ++kept;
+    for (k = 0; k < 3; ++k)
+      if (vid[r[k]] < 0)
+        vid[r[k]] = nv++;
+  }
+  if (kept == 0) {
+    st = pfami_fail(why, PFAM_EMESH,
+                    "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
+                    "has two corners at one point): no face is left",
+                    nt, tol);
+    goto out;
+  }
+  m.nv = (size_t)nv;
+  m.nf = kept;
+  m.v = malloc(m.nv * sizeof *m.v);
+  m.f = malloc(m.nf * sizeof *m.f);
+  if (m.v == NULL || m.f == NULL) {
+    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory for a mesh of %zu faces", kept);
+    goto out;
+  }
+  for (i = 0; i < nc; ++i)
+    if (parent[i] == i && vid[i] >= 0)
+      for (j = 0; j < 3; ++j)
+        m.v[vid[i]][j] = rep[i][j] + 0.0; /* -0 as 0 */
+  kept = 0;
+  for (t = 0; t < nt; ++t) {
+    size_t r[3];
+    int k;
+    for (k = 0; k < 3; ++k)
+      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
+    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
+      continue;
+    for (k = 0; k < 3; ++k)
+      m.f[kept][k] = vid[r[k]];
+    m.f[kept++][3] = -1;
+  }
+  st = watertight(&m, tol, why);
+out:
+  free(pt);
+  free(cell);
+  free(key);
+  free(parent);
+  free(rep);
+  free(vid);
+  if (st == PFAM_OK)
+    *out = m;
+  else
+    pfam_mesh_free(&m);
+  return st;
+}
+
+/* ---- binary ------------------------------------------------------------------- */
+
+static pfam_status parse_binary(const unsigned char *d, size_t len, pfam_mesh *out, char *why)
+{
+  uint32_t n;
+  unsigned long long want;
+  double(*v)[3];
+  size_t t;
+  pfam_status st;
+  if (len < 84)
+    return len == 0 ? pfami_fail(why, PFAM_EMESH, "STL: the input is empty")
+                    : pfami_fail(why, PFAM_EMESH,
+                                 "STL: %zu bytes, neither an ASCII STL (which begins with "
+                                 "'solid') nor a binary one (84 bytes at least)",
+                                 len);
+  n = le32(d + 80);
+  want = 84ULL + 50ULL * n;
+  if (want != (unsigned long long)len)
+    return pfami_fail(why, PFAM_EMESH,
+                      "binary STL: its header counts %lu triangles, which take 84 + 50 x %lu = "
+                      "%llu bytes, but it has %zu (%s, or not an STL file)",
+                      (unsigned long)n, (unsigned long)n, want, len,
+                      want > (unsigned long long)len ? "truncated"
+                                                     : "bytes after the last triangle");
+  if (n == 0 || n > PFAMI_MAX_ITEMS)
+    return pfami_fail(why, PFAM_EMESH, "binary STL: %lu triangles (at least 1, at most %zu)",
+                      (unsigned long)n, PFAMI_MAX_ITEMS);
+  v = malloc((size_t)n * 3 * sizeof *v);
+  if (v == NULL)
+    return pfami_fail(why, PFAM_ENOMEM, "binary STL: out of memory for %lu triangles",
+                      (unsigned long)n);
+  for (t = 0; t < n; ++t) {
+    const unsigned char *p = d + 84 + 50 * t + 12; /* past the normal */
+    size_t k;
+    for (k = 0; k < 9; ++k) {
+      const uint32_t u = le32(p + 4 * k);
+      float x;
+      if ((u & 0x7F800000UL) == 0x7F800000UL) { /* exponent all ones: Inf or NaN */
+        free(v);
+        return pfami_fail(why, PFAM_ENONFINITE,
+                          "binary STL, triangle %zu: vertex %zu has a NaN or infinite coordinate",
+                          t + 1, k / 3 + 1);
+      }
+      memcpy(&x, &u, sizeof x);
+      v[3 * t + k / 3][k % 3] = (double)x;
+    }
+  }
+  st = weld((const double(*)[3])v, n, out, why);
+  free(v);
+  return st;
+}
+
+/* ---- ASCII -------------------------------------------------------------------- */
+
+/* the text left, and the line it is at (lines end at LF, CR LF or CR) */
+typedef struct scan {
+  const char *p, *end;
+  long line;
+} scan;
+
+static const char *word(scan *s, size_t *len)
+{
+  const char *t;
+  while (s->p < s->end && space(*s->p)) {
+    if (*s->p == '\n' || (*s->p == '\r' && (s->p + 1 == s->end || s->p[1] != '\n')))
+      ++s->line;
+    ++s->p;
+  }
+  t = s->p;
+  while (s->p < s->end && !space(*s->p))
+    ++s->p;
+  *len = (size_t)(s->p - t);
+  return t;
+}
+
+/* a name after "solid" or "endsolid" */
+static void rest_of_line(scan *s)
+{
+  while (s->p < s->end && *s->p != '\n' && *s->p != '\r')
+    ++s->p;
+}
+
+static pfam_status unexpected(const scan *s, const char *want, const char *t, size_t len,
+                              char *why)
+{
+  char q[PFAMI_QUOTED];
+  if (len == 0)
+    return pfami_fail(why, PFAM_EMESH,
+                      "ASCII STL, line %ld: the text ends where %s should be (truncated?)",
+                      s->line, want);
+  return pfami_fail(why, PFAM_EMESH, "ASCII STL, line %ld: expected %s, got '%s'", s->line, want,
+                    pfami_quoted(t, len, q));
+}
+
+static pfam_status expect(scan *s, const char *w, const char *want, char *why)
+{
+  size_t len;
+  const char *t = word(s, &len);
+  return pfami_same_word(t, len, w) ? PFAM_OK : unexpected(s, want, t, len, why);
+}
+
+/* Three numbers; a vertex's must be finite (a normal's are not used). */
+static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3], char *why)
+{
+  int k;
+  for (k = 0; k < 3; ++k) {
+    size_t len;
+    const char *t = word(s, &len);
+    const int r = pfami_number(t, len, scratch, &x[k]);
+    if (r < 0)
+      return pfami_fail(why, PFAM_ENOMEM, "ASCII STL, line %ld: out of memory", s->line);
+    if (r == 0)
+      return unexpected(s, "a number", t, len, why);
+    if (vertex && !isfinite(x[k])) {
+      char q[PFAMI_QUOTED];
+      return pfami_fail(why, PFAM_ENONFINITE,
+                        "ASCII STL, line %ld: a vertex coordinate is NaN or infinite ('%s')",
+                        s->line, pfami_quoted(t, len, q));
+    }
+  }
+  return PFAM_OK;
+}
+
+/* The rest of a facet, after "facet", into T. */
+static pfam_status facet(scan *s, pfami_grow *T, pfami_grow *scratch, char *why)
+{
+  double tri[9], normal[3];
+  pfam_status st;
+  size_t len, k;
+  const char *t;
+  if ((st = expect(s, "normal", "'normal'", why)) != PFAM_OK ||
+      (st = numbers(s, 0, scratch, normal, why)) != PFAM_OK ||
+      (st = expect(s, "outer", "'outer'", why)) != PFAM_OK ||
+      (st = expect(s, "loop", "'loop'", why)) != PFAM_OK)
+    return st;
+  for (k = 0; k < 3; ++k)
+    if ((st = expect(s, "vertex", "'vertex'", why)) != PFAM_OK ||
+        (st = numbers(s, 1, scratch, tri + 3 * k, why)) != PFAM_OK)
+      return st;
+  t = word(s, &len);
+  if (pfami_same_word(t, len, "vertex"))
+    return pfami_fail(why, PFAM_EMESH,
+                      "ASCII STL, line %ld: a facet of more than three vertices (STL facets are "
+                      "triangles)",
+                      s->line);
+  if (!pfami_same_word(t, len, "endloop"))
+    return unexpected(s, "'endloop'", t, len, why);
+  if ((st = expect(s, "endfacet", "'endfacet'", why)) != PFAM_OK)
+    return st;
+  if (!pfami_push(T, tri))
+    return pfami_fail(why, PFAM_ENOMEM,
+                      "ASCII STL, line %ld: out of memory (or more than %zu triangles)", s->line,
+                      PFAMI_MAX_ITEMS);
+  return PFAM_OK;
+}
+
+static pfam_status parse_ascii(const char *data, size_t len, pfam_mesh *out, char *why)
+{
+  scan s;
+  pfami_grow T = {NULL, 0, 0, sizeof(double[9])}, scratch = {NULL, 0, 0, 1};
+  pfami_c_locale loc;
+  pfam_status st = PFAM_OK;
+  size_t wl;
+  s.p = data;
+  s.end = data + len;
+  s.line = 1;
+  if (!pfami_c_locale_enter(&loc))
+    return pfami_fail(why, PFAM_ENOMEM, "ASCII STL: out of memory for the C locale");
+  if (len >= 3 && memcmp(s.p, "\xEF\xBB\xBF", 3) == 0)
+    s.p += 3; /* a UTF-8 byte-order mark */
+  while (st == PFAM_OK) {
+    const char *t = word(&s, &wl);
+    if (wl == 0)
+      break; /* the end (a last "endsolid" may be missing) */
+    if (pfami_same_word(t, wl, "facet"))
+      st = facet(&s, &T, &scratch, why);
+    else if (pfami_same_word(t, wl, "solid") || pfami_same_word(t, wl, "endsolid"))
+      rest_of_line(&s); /* the solid's name, if any */
+    else
+      st = unexpected(&s, "'facet' or 'endsolid'", t, wl, why);
+  }
+  pfami_c_locale_leave(&loc);
+  free(scratch.p);
+  if (st == PFAM_OK && T.n == 0)
+    st = pfami_fail(why, PFAM_EMESH, "ASCII STL: no facets");
+  if (st == PFAM_OK)
+    st = weld((const double(*)[3])T.p, T.n, out, why);
+  free(T.p);
+  return st;
+}
+
+/* ---- the API ------------------------------------------------------------------ */
+
+pfam_status pfam_mesh_parse_stl(const char *data, size_t len, pfam_mesh *out, char *why)
+{
+  if (out == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
+  if (data == NULL)
+    return pfami_fail(why, PFAM_EINVAL, "no input");
+  if (pfami_stl_kind(data, len) == PFAMI_STL_ASCII)
+    return parse_ascii(data, len, out, why);
+  return parse_binary((const unsigned char *)data, len, out, why);
+}
+
+pfam_status pfam_mesh_read_stl_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
+{
+  return pfami_read_stream(f, name, pfam_mesh_parse_stl, out, why);
+}
+
+pfam_status pfam_mesh_read_stl(const char *path, pfam_mesh *out, char *why)
+{
+  return pfami_read_path(path, pfam_mesh_parse_stl, out, why);
+}
