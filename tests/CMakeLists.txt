@@ -37,10 +37,13 @@ function(pfam_add_test name source)
 endfunction()
 
 # ---- core/ ------------------------------------------------------------------
-foreach(topic status canopy flat arched matrix translate centres lissaman_brown rigid dynamics
+foreach(topic status diag canopy flat arched matrix translate centres lissaman_brown rigid dynamics
         ellipsoid air)
   pfam_add_test(core/${topic} core/test_${topic}.c)
 endforeach()
+# R_D is internal (pfami_carlson_rd): the ellipsoid's test links the objects
+target_sources(test_core_ellipsoid PRIVATE $<TARGET_OBJECTS:pfam_core_objects>)
+target_include_directories(test_core_ellipsoid PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_definitions(test_core_status PRIVATE PFAM_CMAKE_VERSION="${PROJECT_VERSION}")
 # the corrected model, against the design-space map in docs/sweep
 pfam_add_test(core/corrected core/test_corrected.c ${PROJECT_SOURCE_DIR}/docs/sweep)
@@ -50,7 +53,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
   add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c
                  $<TARGET_OBJECTS:pfam_core_objects>)
   target_include_directories(test_core_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
-                             ${CMAKE_CURRENT_SOURCE_DIR}/support)
+                             ${PROJECT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_include_directories(test_core_noalloc SYSTEM PRIVATE ${CMOCKA_INCLUDE_DIR})
   target_link_libraries(test_core_noalloc PRIVATE ${CMOCKA_LIBRARY} m pfam_warnings)
   target_compile_definitions(test_core_noalloc PRIVATE _POSIX_C_SOURCE=200809L)

@@ -15,6 +15,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "types.h"
 #include "canopy.h"
 
@@ -77,6 +78,8 @@ PFAM_BEGIN_DECLS
  * @param[in]  o     O relative to the confluence point, body axes
  *                   (x forward, y right, z down) [length]; any point.
  * @param[out] A_o   the matrix about O; untouched on error.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL, or hstar is unknown.
  * @retval PFAM_ENONFINITE  a canopy member, rho or a component of o is NaN
@@ -95,7 +98,7 @@ PFAM_BEGIN_DECLS
  * Aliasing: @p o may point into @p A_o. No allocation, no global state.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho,
-                                                             const double o[3], pfam_mat6 *A_o);
+                                                             const double o[3], pfam_mat6 *A_o, pfam_diag *diag);
 
 PFAM_END_DECLS
 

@@ -12,6 +12,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 
 PFAM_BEGIN_DECLS
 
@@ -65,21 +66,31 @@ typedef struct pfam_canopy {
 } pfam_canopy;
 
 /**
- * @brief A canopy with the paper's model constants.
+ * @brief A canopy from its five numbers, with the paper's model constants,
+ *        checked.
  *
  * Sets k_A = 0.85, k_B = 1.0 and h* = Theta/4, the choices behind Tables 1
- * and 2 (text after Eq. 40). Performs no check; the functions that use the
- * canopy do.
+ * and 2 (text after Eq. 40), and checks the canopy as pfam_canopy_check()
+ * does: an arched wing's span must fit its arc, b = 2 R sin(Theta) + t
+ * within ::PFAM_SPAN_RTOL (the paper's wing, b = 3, R = 2.5, Theta = 0.611,
+ * spans 3.018). To give two of b, R and Theta and derive the third, use
+ * pfam_canopy_from_span_angle() or pfam_canopy_from_span_radius().
  *
- * @param[in] span            b
- * @param[in] chord           c
- * @param[in] thickness       t (a length)
- * @param[in] arc_radius      R
- * @param[in] arc_half_angle  Theta [rad]
- * @return the canopy, by value.
+ * @param[in]  span            b
+ * @param[in]  chord           c
+ * @param[in]  thickness       t (a length)
+ * @param[in]  arc_radius      R (for a flat wing, the height of its centroid)
+ * @param[in]  arc_half_angle  Theta [rad]; 0 for a flat wing
+ * @param[out] out             the canopy; untouched on error.
+ * @param[out] diag            optional (may be NULL): on failure, the member at
+ *                             fault and why (diag.h); untouched on success.
+ * @retval PFAM_OK
+ * @retval PFAM_EINVAL      @p out is NULL.
+ * @return the statuses of pfam_canopy_check() otherwise.
  */
-PFAM_API pfam_canopy pfam_canopy_make(double span, double chord, double thickness,
-                                      double arc_radius, double arc_half_angle);
+PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_make(double span, double chord, double thickness,
+                                                     double arc_radius, double arc_half_angle,
+                                                     pfam_canopy *out, pfam_diag *diag);
 
 /**
  * @brief An arched canopy from its span and half-angle: R = (b - t) / (2 sin
@@ -90,6 +101,8 @@ PFAM_API pfam_canopy pfam_canopy_make(double span, double chord, double thicknes
  * @param[in]  thickness       t (a length)
  * @param[in]  arc_half_angle  Theta [rad], in (0, pi/2]
  * @param[out] out             the canopy; untouched on error.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      @p out is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -99,7 +112,7 @@ PFAM_API pfam_canopy pfam_canopy_make(double span, double chord, double thicknes
 PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_angle(double span, double chord,
                                                                 double thickness,
                                                                 double arc_half_angle,
-                                                                pfam_canopy *out);
+                                                                pfam_canopy *out, pfam_diag *diag);
 
 /**
  * @brief An arched canopy from its span and arc radius: Theta = asin((b - t)
@@ -111,6 +124,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_angle(double span, dou
  * @param[in]  thickness   t (a length)
  * @param[in]  arc_radius  R > 0
  * @param[out] out         the canopy; untouched on error.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      @p out is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -120,24 +135,25 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_angle(double span, dou
 PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_radius(double span, double chord,
                                                                  double thickness,
                                                                  double arc_radius,
-                                                                 pfam_canopy *out);
+                                                                 pfam_canopy *out, pfam_diag *diag);
 
 /**
  * @brief Check a canopy against the domain of the models.
  *
  * @param[in]  c      the canopy.
- * @param[out] field  optional (may be NULL). On failure, set to the name of
- *                    the first offending member ("span", "chord",
- *                    "thickness", "arc_radius", "arc_half_angle", "k_A",
- *                    "k_B", "hstar"), or "canopy" when @p c is NULL; "span"
- *                    also when an arched wing's span does not fit its arc.
- *                    Left untouched on success.
+ * @param[out] diag   optional (may be NULL). On failure, its field is the
+ *                    first offending member ("span", "chord", "thickness",
+ *                    "arc_radius", "arc_half_angle", "k_A", "k_B", "hstar"),
+ *                    or "canopy" when @p c is NULL; "span" also when an
+ *                    arched wing's span does not fit its arc ("b = 9 does
+ *                    not fit 2 R sin(Theta) + t = 3.018 within 5%").
+ *                    Untouched on success.
  * @retval PFAM_OK          the canopy is valid.
  * @retval PFAM_EINVAL      @p c is NULL or hstar is unknown.
  * @retval PFAM_ENONFINITE  a member is NaN or infinite.
  * @retval PFAM_EDOM        a member is outside the domain listed at ::pfam_canopy.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field);
+PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_check(const pfam_canopy *c, pfam_diag *diag);
 
 PFAM_END_DECLS
 

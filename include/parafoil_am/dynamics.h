@@ -13,6 +13,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "types.h"
 
 PFAM_BEGIN_DECLS
@@ -45,6 +46,8 @@ PFAM_BEGIN_DECLS
  * @param[in]  J_cg  inertia about the centre of mass [mass length^2];
  *                   symmetric (to ::PFAM_SYMMETRY_RTOL) and positive definite.
  * @param[out] A_o   the 6x6 matrix; exactly symmetric.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -59,7 +62,7 @@ PFAM_BEGIN_DECLS
  * another type in valid C, and the result is written last.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double r_cg[3],
-                                                      const pfam_mat3 *J_cg, pfam_mat6 *A_o);
+                                                      const pfam_mat3 *J_cg, pfam_mat6 *A_o, pfam_diag *diag);
 
 /**
  * @brief Linear and angular momentum about O, Eq. 26: [p; h] = A_o [v; w].
@@ -69,6 +72,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double 
  * @param[in]  w    angular velocity [rad/time].
  * @param[out] p    linear momentum.
  * @param[out] h    angular momentum about O.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -78,7 +83,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double 
  * p and h must not overlap each other.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_momentum(const pfam_mat6 *A_o, const double v[3],
-                                                  const double w[3], double p[3], double h[3]);
+                                                  const double w[3], double p[3], double h[3], pfam_diag *diag);
 
 /**
  * @brief Nonlinear (velocity-product) force and moment, Kirchhoff's form of
@@ -101,6 +106,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_momentum(const pfam_mat6 *A_o, const do
  * @param[in]  flags  0 or ::PFAM_OMIT_MUNK.
  * @param[out] f      nonlinear force.
  * @param[out] g      nonlinear moment about O.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL, or flags has an unknown bit.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -110,7 +117,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_momentum(const pfam_mat6 *A_o, const do
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const double v[3],
                                                    const double w[3], unsigned flags, double f[3],
-                                                   double g[3]);
+                                                   double g[3], pfam_diag *diag);
 
 /**
  * @brief Body-frame accelerations of a rigid body with real and apparent
@@ -140,6 +147,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const d
  * @param[in]  flags   0 or ::PFAM_OMIT_MUNK (apparent-mass terms only).
  * @param[out] dv      dv/dt as seen in the body frame.
  * @param[out] dw      dw/dt as seen in the body frame.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL, or flags has an unknown bit.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -162,7 +171,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_accelerations(const pfam_mat6 *A_real,
                                                        const double w[3], const double wind[3],
                                                        const double f_ext[3],
                                                        const double g_ext[3], unsigned flags,
-                                                       double dv[3], double dw[3]);
+                                                       double dv[3], double dw[3], pfam_diag *diag);
 
 PFAM_END_DECLS
 

@@ -8,6 +8,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "types.h"
 
 PFAM_BEGIN_DECLS
@@ -34,6 +35,8 @@ PFAM_BEGIN_DECLS
  * @param[in]  semi_axes  a, b, c > 0 [length].
  * @param[in]  rho        fluid density > 0.
  * @param[out] A          rho times diag(m11, m22, m33, I_x, I_y, I_z).
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an input is NaN or infinite.
@@ -45,26 +48,7 @@ PFAM_BEGIN_DECLS
  * Aliasing: @p semi_axes may point into @p A.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho,
-                                                          pfam_mat6 *A);
-
-/**
- * @brief Carlson's symmetric elliptic integral of the second kind,
- *        R_D(x, y, z) = (3/2) int_0^inf dt / ((t+z) sqrt((t+x)(t+y)(t+z))).
- *
- * Duplication algorithm (B. C. Carlson, "Numerical computation of real or
- * complex elliptic integrals", Numer. Algorithms 10, 1995), to a relative
- * error of a few ulps.
- *
- * @param[in]  x, y  >= 0, at most one of them zero.
- * @param[in]  z     > 0.
- * @param[out] out   R_D(x, y, z).
- * @retval PFAM_OK
- * @retval PFAM_EINVAL      @p out is NULL.
- * @retval PFAM_ENONFINITE  an argument is NaN or infinite.
- * @retval PFAM_EDOM        an argument is outside the domain, or the value
- *                          would overflow or underflow to zero.
- */
-PFAM_API PFAM_NODISCARD pfam_status pfam_carlson_rd(double x, double y, double z, double *out);
+                                                          pfam_mat6 *A, pfam_diag *diag);
 
 PFAM_END_DECLS
 

@@ -11,6 +11,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "types.h"
 #include "terms.h"
 
@@ -32,6 +33,8 @@ PFAM_BEGIN_DECLS
  * @param[in]  o    O relative to the confluence point, body axes, any point
  *                  (also off the plane of symmetry).
  * @param[out] A_o  rho times the matrix; exactly symmetric.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  a term, rho or a component of o is NaN or infinite.
@@ -41,7 +44,7 @@ PFAM_BEGIN_DECLS
  * Aliasing: @p o may point into @p A_o.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3],
-                                                pfam_mat6 *A_o);
+                                                pfam_mat6 *A_o, pfam_diag *diag);
 
 /**
  * @brief Move a generalized inertia from point O to point Q = O + d.
@@ -56,6 +59,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_matrix(const pfam_terms *t, double rho,
  * @param[in]  A_o  the matrix about O; every entry finite.
  * @param[in]  d    Q - O in body axes; finite.
  * @param[out] A_q  the matrix about Q.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an entry of A_o or of d is NaN or infinite.
@@ -64,7 +69,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_matrix(const pfam_terms *t, double rho,
  * Aliasing: @p A_q may be @p A_o; @p d may point into either.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3],
-                                                   pfam_mat6 *A_q);
+                                                   pfam_mat6 *A_q, pfam_diag *diag);
 
 /**
  * @brief Pitch- and roll-centre heights of a matrix about the confluence
@@ -77,6 +82,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const d
  * @param[in]  A_c   the matrix about the confluence point; every entry finite.
  * @param[out] a_pc  height of the pitch centre above the confluence point.
  * @param[out] a_rc  height of the roll centre above the confluence point.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  an entry of A_c is NaN or infinite.
@@ -85,7 +92,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const d
  * Aliasing: the outputs may point into @p A_c or at each other (a_rc is then
  * the value kept).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc);
+PFAM_API PFAM_NODISCARD pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc, pfam_diag *diag);
 
 PFAM_END_DECLS
 

@@ -16,6 +16,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "version.h"
 #include "types.h"
 #include "canopy.h"

@@ -17,8 +17,8 @@ PFAM_BEGIN_DECLS
  * byte-for-byte as it was. When several inputs are bad, the first failing
  * check decides the code, in this order: ::PFAM_EINVAL, ::PFAM_ENONFINITE,
  * ::PFAM_EDOM, ::PFAM_ENOTSPD. The codes from ::PFAM_ENOMEM on are returned by
- * the optional panel module (parafoil_am/panel.h) only. The core's functions
- * report through this status alone: they leave errno as it was.
+ * the optional panel module (parafoil_am/panel.h) only. The reason goes with
+ * the status through ::pfam_diag (diag.h); errno is left as it was.
  */
 typedef enum pfam_status {
   PFAM_OK = 0,          /**< success */
@@ -42,6 +42,17 @@ typedef enum pfam_status {
  * Thread-safe: the strings are constant.
  */
 PFAM_API const char *pfam_strerror(pfam_status s);
+
+/**
+ * @brief The name of a status code, as the header spells it.
+ *
+ * @param[in] s any value.
+ * @return a static string: "PFAM_OK", "PFAM_EDOM", ...; "PFAM_UNKNOWN" for a
+ *         code this version does not know. Never NULL.
+ *
+ * Thread-safe: the strings are constant.
+ */
+PFAM_API const char *pfam_status_name(pfam_status s);
 
 PFAM_END_DECLS
 

@@ -11,6 +11,7 @@
 
 #include "defs.h"
 #include "status.h"
+#include "diag.h"
 #include "canopy.h"
 
 PFAM_BEGIN_DECLS
@@ -45,6 +46,8 @@ typedef struct pfam_terms {
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
  * @param[out] out  the eight parameters.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
@@ -56,12 +59,11 @@ typedef struct pfam_terms {
  *                          exponent (docs/equations.md, "Range of the
  *                          arithmetic").
  *
- * Use pfam_canopy_check() to learn which member is at fault.
  *
  * Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3
  * (Lissaman and Brown, via the text after Eq. 39).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out);
+PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 
 /**
  * @brief Arched-wing terms, Eqs. 43-55.
@@ -84,6 +86,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
  * @param[out] out  the eight parameters.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
@@ -95,12 +99,11 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  *                          exponent (docs/equations.md, "Range of the
  *                          arithmetic").
  *
- * Use pfam_canopy_check() to learn which member is at fault.
  *
  * Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5,
  * Theta = 35 deg against potential-flow panel results (Table 2).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out);
+PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 
 /**
  * @brief The Lissaman-Brown (1993) ellipsoid-based terms, for comparison.
@@ -121,6 +124,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
  * @param[out] out  the eight parameters.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
@@ -133,7 +138,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam
  * Parafoil Dynamics", AIAA 93-1236, 1993.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c,
-                                                              pfam_terms *out);
+                                                              pfam_terms *out, pfam_diag *diag);
 
 /**
  * @name The box the corrected model was fitted over
@@ -153,23 +158,28 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy 
  * @brief Check a canopy against the domain of pfam_corrected_terms(): the
  *        canopy's own (pfam_canopy_check()) and the fitted box.
  *
+ * A bound is met within a relative 1e-9, so that a ratio computed from
+ * rounded lengths (b/c = 6.0000000001) is inside.
+ *
  * @param[in]  c      the canopy.
- * @param[out] field  optional (may be NULL). On failure, the member at
- *                    fault as pfam_canopy_check() names it; for the box,
- *                    "span" when b/c is outside [::PFAM_CORRECTED_AR_MIN,
- *                    ::PFAM_CORRECTED_AR_MAX], "thickness" when t/c is
- *                    outside [::PFAM_CORRECTED_TC_MIN,
- *                    ::PFAM_CORRECTED_TC_MAX], "arc_half_angle" when Theta
- *                    is above ::PFAM_CORRECTED_THETA_MAX. Untouched on
- *                    success. A bound is met within a relative 1e-9, so
- *                    that a ratio computed from rounded lengths (b/c =
- *                    6.0000000001) is inside.
+ * @param[out] diag   optional (may be NULL). On failure, its field is the
+ *                    member at fault as pfam_canopy_check() names it; for
+ *                    the box, "span" when b/c is outside
+ *                    [::PFAM_CORRECTED_AR_MIN, ::PFAM_CORRECTED_AR_MAX],
+ *                    "thickness" when t/c is outside
+ *                    [::PFAM_CORRECTED_TC_MIN, ::PFAM_CORRECTED_TC_MAX],
+ *                    "arc_half_angle" when Theta is above
+ *                    ::PFAM_CORRECTED_THETA_MAX, and its message the
+ *                    quantity and the box ("b/c = 7.2 is outside the
+ *                    corrected model's fitted box, b/c in [2, 6], t/c in
+ *                    [0.08, 0.25] and Theta in [0, 60 deg]"). Untouched on
+ *                    success.
  * @retval PFAM_OK          inside the box.
  * @retval PFAM_EINVAL      @p c is NULL or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member is NaN or infinite.
  * @retval PFAM_EDOM        outside the canopy's domain or outside the box.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_check(const pfam_canopy *c, const char **field);
+PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_check(const pfam_canopy *c, pfam_diag *diag);
 
 /**
  * @brief The corrected model: Barrows' arched-wing terms times correction
@@ -208,19 +218,22 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_check(const pfam_canopy *c, c
  *
  * @param[in]  c    the canopy (see ::pfam_canopy), inside the box.
  * @param[out] out  the eight parameters; untouched on error.
+ * @param[out] diag     optional (may be NULL): on failure, the member or argument at
+ *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
  * @retval PFAM_EDOM        the canopy is outside its domain or outside the
- *                          fitted box (pfam_corrected_check() names the
- *                          member), or the result would overflow.
+ *                          fitted box (the diag names the member and the
+ *                          box, as pfam_corrected_check()), or the result
+ *                          would overflow.
  *
  * Validity: the box above, for canopies with elliptic sections; within it
- * every term is within 3% of the panel method and both centres within 1%
+ * every term is within 1% of the panel method and both centres within 0.2%
  * of R, on canopies left out of the fit (docs/accuracy.md). Airfoil sections
  * move the terms by the amounts docs/accuracy.md lists.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out);
+PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 
 PFAM_END_DECLS
 

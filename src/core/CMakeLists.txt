@@ -15,7 +15,8 @@ set(PFAM_CORE_SOURCES
   lissaman_brown.c
   corrected.c
   ellipsoid.c
-  air.c)
+  air.c
+  diag.c)
 
 # Each source is compiled once, into an object library; the library, the
 # MEX functions and the tests that link the objects with wrapped allocators

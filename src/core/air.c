@@ -124,7 +124,7 @@ static void central(double l, double h, double th, double *V, double *zb, double
 }
 
 pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const double o[3],
-                                     pfam_mat6 *A_o)
+                                     pfam_mat6 *A_o, pfam_diag *diag)
 {
   pfam_mat6 A;
   pfam_status s;
@@ -132,21 +132,35 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
   double sin_th = 0.0, o0, o1, o2, V, zb, sx, syy, szz, J[3], r[3], m, Gz;
   int e;
 
-  if (o == NULL || A_o == NULL)
-    return PFAM_EINVAL;
-  s = pfami_canopy_check(c, NULL, &sin_th);
+  if (o == NULL)
+    return pfami_fail_null(diag, "o");
+  if (A_o == NULL)
+    return pfami_fail_null(diag, "A_o");
+  /* the canopy's EDOM waits for rho's and o's finiteness (status.h's order) */
+  s = pfami_canopy_check(c, diag, &sin_th);
   if (s == PFAM_EINVAL || s == PFAM_ENONFINITE)
     return s;
-  if (!isfinite(rho) || !pfami_all_finite(o, 3))
-    return PFAM_ENONFINITE;
+  if (!isfinite(rho))
+    return pfami_fail_nonfinite(diag, "rho", &rho, 1);
+  if (!pfami_all_finite(o, 3))
+    return pfami_fail_nonfinite(diag, "o", o, 3);
   if (s != PFAM_OK)
     return s;
-  if (!(rho > 0.0) || !(c->span > c->thickness))
-    return PFAM_EDOM;
+  if (!(rho > 0.0))
+    return pfam_diag_fail(diag, PFAM_EDOM, "rho", "rho = %g is not > 0", rho);
+  if (!(c->span > c->thickness))
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "b = %g is not more than the thickness, %g: the tip caps leave no "
+                          "room for the arc",
+                          c->span, c->thickness);
   /* R_m >= h, that is l >= h sin(Theta): else the sections cross the x axis
    * through the confluence point and the body overlaps itself */
   if (!(c->span - c->thickness >= c->thickness * sin_th))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "the arc's radius (b - t)/(2 sin Theta) = %.6g is below t/2 = %.6g, so the "
+                          "sections cross the axis through the confluence point and the body "
+                          "has no volume of its own",
+                          (c->span - c->thickness) / (2.0 * sin_th), 0.5 * c->thickness);
   o0 = o[0]; /* o may point into A_o */
   o1 = o[1];
   o2 = o[2];
@@ -189,7 +203,7 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
     pfami_rigid_form(m, r, JG, &A);
   }
   if (!isfinite(Gz) || !pfami_mat6_finite(&A))
-    return PFAM_EDOM;
+    return pfami_fail_overflow(diag, "the enclosed air's inertia about o");
   *A_o = A;
   return PFAM_OK;
 }

@@ -60,21 +60,22 @@ static void arched_x(const pfam_canopy *c, pfam_terms *out)
  * domain goes to arched_x() (or to the flat terms' own slow path when Theta
  * = 0), so only a result that does overflow is refused.
  */
-pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out)
+pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag)
 {
   pfam_status s;
   double sin_th;
 
   if (out == NULL)
-    return PFAM_EINVAL;
-  s = pfami_canopy_check(c, NULL, &sin_th);
+    return pfami_fail_null(diag, "out");
+  s = pfami_canopy_check(c, diag, &sin_th);
   if (s != PFAM_OK)
     return s;
-  return pfami_arched_terms(c, sin_th, out);
+  return pfami_arched_terms(c, sin_th, out, diag);
 }
 
 /* pfami_arched_terms: pfam_arched_terms for a checked canopy (internal.h). */
-pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *out)
+pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *out,
+                               pfam_diag *d)
 {
   pfam_terms f, r;
   double th, R, hs, apc;
@@ -82,7 +83,7 @@ pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *
 
   th = c->arc_half_angle;
   if (th == 0.0) /* a flat wing, exactly */
-    return pfam_flat_terms(c, out);
+    return pfam_flat_terms(c, out, d);
   R = c->arc_radius;
   {
     const double v[7] = {c->span, c->chord, c->thickness, c->k_A, c->k_B, R, th};
@@ -108,7 +109,7 @@ pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *
              c->thickness; /* Eq. 55 */
   }
   if (!pfami_terms_finite(&r))
-    return PFAM_EDOM; /* overflow */
+    return pfami_fail_overflow(d, pfami_bad_term(&r));
   *out = r;
   return PFAM_OK;
 }

@@ -6,12 +6,10 @@
  */
 #include "internal.h"
 
-/*
- * pfam_canopy_make: canopy with the constants used for Tables 1 and 2.
- * k_A = 0.85, k_B = 1.0 (text after Eq. 40), h* = Theta/4 (Eq. 43, right).
- */
-pfam_canopy pfam_canopy_make(double span, double chord, double thickness, double arc_radius,
-                             double arc_half_angle)
+/* A canopy with the constants used for Tables 1 and 2: k_A = 0.85,
+ * k_B = 1.0 (text after Eq. 40), h* = Theta/4 (Eq. 43, right); unchecked. */
+static pfam_canopy paper_canopy(double span, double chord, double thickness, double arc_radius,
+                                double arc_half_angle)
 {
   pfam_canopy c;
   c.span = span;
@@ -31,7 +29,7 @@ pfam_canopy pfam_canopy_make(double span, double chord, double thickness, double
  * Theta <= pi/2 is the semicircle, the end of Fig. 6. *sin_th is set to
  * sin(Theta) for Theta > 0 (0 otherwise), for the models to reuse.
  */
-pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double *sin_th)
+pfam_status pfami_canopy_check(const pfam_canopy *c, pfam_diag *d, double *sin_th)
 {
   /* chars, not pointers: the table stays in read-only data */
   static const char names[7][16] = {"span",           "chord", "thickness", "arc_radius",
@@ -40,9 +38,11 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double 
   int i;
 
   if (c == NULL)
-    return pfami_fail_field(PFAM_EINVAL, "canopy", field);
+    return pfam_diag_fail(d, PFAM_EINVAL, "canopy", "the canopy is NULL");
   if (c->hstar != PFAM_HSTAR_QUARTER_THETA && c->hstar != PFAM_HSTAR_ARC)
-    return pfami_fail_field(PFAM_EINVAL, "hstar", field);
+    return pfam_diag_fail(d, PFAM_EINVAL, "hstar",
+                          "hstar = %d is not PFAM_HSTAR_QUARTER_THETA (0) or PFAM_HSTAR_ARC (1)",
+                          (int)c->hstar);
 
   v[0] = c->span;
   v[1] = c->chord;
@@ -53,24 +53,30 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double 
   v[6] = c->k_B;
   for (i = 0; i < 7; ++i)
     if (!isfinite(v[i]))
-      return pfami_fail_field(PFAM_ENONFINITE, names[i], field);
+      return pfam_diag_fail(d, PFAM_ENONFINITE, names[i], "%s = %g", names[i], v[i]);
 
   if (!(c->span > 0.0))
-    return pfami_fail_field(PFAM_EDOM, "span", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "span", "span = %g is not > 0", c->span);
   if (!(c->chord > 0.0))
-    return pfami_fail_field(PFAM_EDOM, "chord", field);
-  if (!(c->thickness > 0.0) || c->thickness > c->chord)
-    return pfami_fail_field(PFAM_EDOM, "thickness", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "chord", "chord = %g is not > 0", c->chord);
+  if (!(c->thickness > 0.0))
+    return pfam_diag_fail(d, PFAM_EDOM, "thickness", "thickness = %g is not > 0", c->thickness);
+  if (c->thickness > c->chord)
+    return pfam_diag_fail(d, PFAM_EDOM, "thickness", "thickness = %g is more than the chord, %g",
+                          c->thickness, c->chord);
   if (c->arc_radius < 0.0)
-    return pfami_fail_field(PFAM_EDOM, "arc_radius", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "arc_radius", "arc_radius = %g is not %s", c->arc_radius,
+                          c->arc_half_angle == 0.0 ? ">= 0 for a flat wing" : "> 0");
   if (c->arc_half_angle < 0.0 || c->arc_half_angle > 0.5 * PFAMI_PI)
-    return pfami_fail_field(PFAM_EDOM, "arc_half_angle", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "arc_half_angle", "arc_half_angle = %g is not in [0, pi/2]",
+                          c->arc_half_angle);
   if (c->arc_half_angle > 0.0 && !(c->arc_radius > 0.0))
-    return pfami_fail_field(PFAM_EDOM, "arc_radius", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0",
+                          c->arc_radius);
   if (!(c->k_A > 0.0))
-    return pfami_fail_field(PFAM_EDOM, "k_A", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "k_A", "k_A = %g is not > 0", c->k_A);
   if (!(c->k_B > 0.0))
-    return pfami_fail_field(PFAM_EDOM, "k_B", field);
+    return pfam_diag_fail(d, PFAM_EDOM, "k_B", "k_B = %g is not > 0", c->k_B);
   /* the span of an arched wing is that of its arc and tip caps,
    * b = 2 R sin(Theta) + t, within 5% of b. h = R sin(Theta) is at most R,
    * but 2h + t may overflow for a span within 5% of it (b = 0.99 DBL_MAX,
@@ -87,42 +93,95 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field, double 
       t *= 0.5;
       h *= 0.5;
     }
-    if (!(fabs(b - (2.0 * h + t)) <= PFAM_SPAN_RTOL * b))
-      return pfami_fail_field(PFAM_EDOM, "span", field);
+    if (!(fabs(b - (2.0 * h + t)) <= PFAM_SPAN_RTOL * b)) {
+      const double arc = 2.0 * c->arc_radius * *sin_th + c->thickness;
+      if (isfinite(arc))
+        return pfam_diag_fail(d, PFAM_EDOM, "span",
+                              "b = %g does not fit 2 R sin(Theta) + t = %.4g within %g%%",
+                              c->span, arc, 100.0 * PFAM_SPAN_RTOL);
+      return pfam_diag_fail(d, PFAM_EDOM, "span", "b = %g does not fit 2 R sin(Theta) + t within %g%%",
+                            c->span, 100.0 * PFAM_SPAN_RTOL);
+    }
   }
   return PFAM_OK;
 }
 
 /* pfam_canopy_check: pfami_canopy_check, for callers. */
-pfam_status pfam_canopy_check(const pfam_canopy *c, const char **field)
+pfam_status pfam_canopy_check(const pfam_canopy *c, pfam_diag *diag)
 {
   double sin_th;
-  return pfami_canopy_check(c, field, &sin_th);
+  return pfami_canopy_check(c, diag, &sin_th);
 }
 
-/* pfam_canopy_from_span_angle: b = 2 R sin(Theta) + t solved for R. */
-pfam_status pfam_canopy_from_span_angle(double span, double chord, double thickness,
-                                        double arc_half_angle, pfam_canopy *out)
+/* pfam_canopy_make: the paper's constants, and the canopy checked. */
+pfam_status pfam_canopy_make(double span, double chord, double thickness, double arc_radius,
+                             double arc_half_angle, pfam_canopy *out, pfam_diag *diag)
 {
   pfam_canopy c;
   pfam_status s;
   double sin_th;
   if (out == NULL)
-    return PFAM_EINVAL;
-  if (!isfinite(span) || !isfinite(chord) || !isfinite(thickness) || !isfinite(arc_half_angle))
-    return PFAM_ENONFINITE;
-  if (!(arc_half_angle > 0.0 && arc_half_angle <= 0.5 * PFAMI_PI) || !(span > thickness))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EINVAL, "out", "the output canopy is NULL");
+  c = paper_canopy(span, chord, thickness, arc_radius, arc_half_angle);
+  if ((s = pfami_canopy_check(&c, diag, &sin_th)) != PFAM_OK)
+    return s;
+  *out = c;
+  return PFAM_OK;
+}
+
+/* PFAM_ENONFINITE naming the first of the four inputs that is not finite
+ * (x is the fourth, x_name its name), or PFAM_OK. */
+static pfam_status nonfinite(double span, double chord, double thickness, double x,
+                             const char *x_name, pfam_diag *d)
+{
+  static const char names[3][16] = {"span", "chord", "thickness"};
+  const double v[4] = {span, chord, thickness, x};
+  int i;
+  for (i = 0; i < 4; ++i)
+    if (!isfinite(v[i]))
+      return pfam_diag_fail(d, PFAM_ENONFINITE, i < 3 ? names[i] : x_name, "%s = %g",
+                            i < 3 ? names[i] : x_name, v[i]);
+  return PFAM_OK;
+}
+
+/* b > t, which both constructors need before the arc */
+static pfam_status span_over_thickness(double span, double thickness, pfam_diag *d)
+{
+  if (span > thickness)
+    return PFAM_OK;
+  return pfam_diag_fail(d, PFAM_EDOM, "span", "b = %g is not more than the thickness, %g", span,
+                        thickness);
+}
+
+/* pfam_canopy_from_span_angle: b = 2 R sin(Theta) + t solved for R. */
+pfam_status pfam_canopy_from_span_angle(double span, double chord, double thickness,
+                                        double arc_half_angle, pfam_canopy *out, pfam_diag *diag)
+{
+  pfam_canopy c;
+  pfam_status s;
+  double sin_th;
+  if (out == NULL)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "out", "the output canopy is NULL");
+  if ((s = nonfinite(span, chord, thickness, arc_half_angle, "arc_half_angle", diag)) != PFAM_OK)
+    return s;
+  if (!(arc_half_angle > 0.0 && arc_half_angle <= 0.5 * PFAMI_PI))
+    return pfam_diag_fail(diag, PFAM_EDOM, "arc_half_angle",
+                          "arc_half_angle = %g is not in (0, pi/2]", arc_half_angle);
+  if ((s = span_over_thickness(span, thickness, diag)) != PFAM_OK)
+    return s;
   /* one rounding after b - t: halving b and t first would round twice for
    * subnormal lengths (b, c, t = 3, 1, 1 units of 2^-1074 at Theta = pi/6
    * gave R = 4 units, not 2, and a canopy the check refuses); 2 sin(Theta)
    * is exact, and b - t overflows only for t < 0 (an infinite R, refused
    * below as EDOM, the status the check gives such a t) */
-  c = pfam_canopy_make(span, chord, thickness, (span - thickness) / (2.0 * sin(arc_half_angle)),
-                       arc_half_angle);
-  if (!isfinite(c.arc_radius))
-    return PFAM_EDOM; /* an angle so small that the radius overflows */
-  if ((s = pfami_canopy_check(&c, NULL, &sin_th)) != PFAM_OK)
+  c = paper_canopy(span, chord, thickness, (span - thickness) / (2.0 * sin(arc_half_angle)),
+                   arc_half_angle);
+  if (!isfinite(c.arc_radius)) /* an angle so small that the radius overflows */
+    return pfam_diag_fail(diag, PFAM_EDOM, "arc_half_angle",
+                          "arc_half_angle = %g gives an arc radius (b - t)/(2 sin Theta) "
+                          "beyond the largest double",
+                          arc_half_angle);
+  if ((s = pfami_canopy_check(&c, diag, &sin_th)) != PFAM_OK)
     return s;
   *out = c;
   return PFAM_OK;
@@ -130,28 +189,36 @@ pfam_status pfam_canopy_from_span_angle(double span, double chord, double thickn
 
 /* pfam_canopy_from_span_radius: b = 2 R sin(Theta) + t solved for Theta. */
 pfam_status pfam_canopy_from_span_radius(double span, double chord, double thickness,
-                                         double arc_radius, pfam_canopy *out)
+                                         double arc_radius, pfam_canopy *out, pfam_diag *diag)
 {
   pfam_canopy c;
   pfam_status s;
   double q, sin_th;
   if (out == NULL)
-    return PFAM_EINVAL;
-  if (!isfinite(span) || !isfinite(chord) || !isfinite(thickness) || !isfinite(arc_radius))
-    return PFAM_ENONFINITE;
-  if (!(arc_radius > 0.0) || !(span > thickness))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EINVAL, "out", "the output canopy is NULL");
+  if ((s = nonfinite(span, chord, thickness, arc_radius, "arc_radius", diag)) != PFAM_OK)
+    return s;
+  if (!(arc_radius > 0.0))
+    return pfam_diag_fail(diag, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0",
+                          arc_radius);
+  if ((s = span_over_thickness(span, thickness, diag)) != PFAM_OK)
+    return s;
   /* (b - t)/(2R), rounded once, as in pfam_canopy_from_span_angle: 2R
    * cannot overflow up to R = 2^1000, and beyond it (b - t)/2 is exact
    * unless b - t < 2^-1021, when q underflows to 0 anyway */
   q = arc_radius <= 0x1p1000 ? (span - thickness) / (2.0 * arc_radius)
                              : 0.5 * (span - thickness) / arc_radius;
-  if (!(q <= 1.0))
-    return PFAM_EDOM; /* more than the semicircle */
-  c = pfam_canopy_make(span, chord, thickness, arc_radius, asin(q));
-  if (!(c.arc_half_angle > 0.0))
-    return PFAM_EDOM; /* a half-angle that underflows: R beyond the span's reach */
-  if ((s = pfami_canopy_check(&c, NULL, &sin_th)) != PFAM_OK)
+  if (!(q <= 1.0)) /* more than the semicircle */
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "b - t = %g is more than 2 R = %g (beyond the semicircle)",
+                          span - thickness, 2.0 * arc_radius);
+  c = paper_canopy(span, chord, thickness, arc_radius, asin(q));
+  if (!(c.arc_half_angle > 0.0)) /* a half-angle that underflows: R beyond the span's reach */
+    return pfam_diag_fail(diag, PFAM_EDOM, "arc_radius",
+                          "arc_radius = %g is so large against b - t = %g that the half-angle "
+                          "asin((b - t)/(2 R)) underflows to 0",
+                          arc_radius, span - thickness);
+  if ((s = pfami_canopy_check(&c, diag, &sin_th)) != PFAM_OK)
     return s;
   *out = c;
   return PFAM_OK;

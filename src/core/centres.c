@@ -11,20 +11,28 @@
  * sign under which Eqs. 56 and 57 hold as printed (docs/conventions.md,
  * "Frame"; docs/equations.md, correction 6).
  */
-pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc)
+pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc, pfam_diag *diag)
 {
   double pc, rc;
 
-  if (A_c == NULL || a_pc == NULL || a_rc == NULL)
-    return PFAM_EINVAL;
+  if (A_c == NULL)
+    return pfami_fail_null(diag, "A_c");
+  if (a_pc == NULL)
+    return pfami_fail_null(diag, "a_pc");
+  if (a_rc == NULL)
+    return pfami_fail_null(diag, "a_rc");
   if (!pfami_mat6_finite(A_c))
-    return PFAM_ENONFINITE;
-  if (!(A_c->m[0][0] > 0.0) || !(A_c->m[1][1] > 0.0))
-    return PFAM_EDOM;
+    return pfami_fail_nonfinite6(diag, "A_c", A_c);
+  if (!(A_c->m[0][0] > 0.0) || !(A_c->m[1][1] > 0.0)) {
+    const int k = A_c->m[0][0] > 0.0 ? 1 : 0;
+    return pfam_diag_fail(diag, PFAM_EDOM, "A_c", "A_c[%d][%d] = %g is not > 0", k, k,
+                          A_c->m[k][k]);
+  }
   pc = -A_c->m[0][4] / A_c->m[0][0];
   rc = A_c->m[1][3] / A_c->m[1][1];
-  if (!isfinite(pc) || !isfinite(rc))
-    return PFAM_EDOM; /* e.g. a denormal diagonal */
+  if (!isfinite(pc) || !isfinite(rc)) /* e.g. a denormal diagonal */
+    return pfami_fail_overflow(diag, isfinite(pc) ? "a_rc = A_c[1][3] / A_c[1][1]"
+                                                  : "a_pc = -A_c[0][4] / A_c[0][0]");
   *a_pc = pc;
   *a_rc = rc;
   return PFAM_OK;

@@ -14,35 +14,56 @@
 /* a bound is met within this relative slack (terms.h) */
 #define BOX_SLACK 1e-9
 
+/* The refusal of a canopy outside the box: the quantity that is out (what,
+ * x), the member it names (field), and the box. x is written in full, so
+ * that a ratio just past a bound does not print as the bound. */
+static pfam_status outside(pfam_diag *d, const char *field, const char *what, double x)
+{
+  const double deg = 180.0 / PFAMI_PI;
+  if (field[0] == 'a') /* the half-angle, in radians and degrees */
+    return pfam_diag_fail(d, PFAM_EDOM, field,
+                          "Theta = %g rad (%.12g deg) is outside the corrected model's fitted "
+                          "box, b/c in [%g, %g], t/c in [%g, %g] and Theta in [0, %.12g deg]",
+                          x, x * deg, PFAM_CORRECTED_AR_MIN, PFAM_CORRECTED_AR_MAX,
+                          PFAM_CORRECTED_TC_MIN, PFAM_CORRECTED_TC_MAX,
+                          PFAM_CORRECTED_THETA_MAX * deg);
+  return pfam_diag_fail(d, PFAM_EDOM, field,
+                        "%s = %g is outside the corrected model's fitted box, b/c in [%g, %g], "
+                        "t/c in [%g, %g] and Theta in [0, %.12g deg]",
+                        what, x, PFAM_CORRECTED_AR_MIN, PFAM_CORRECTED_AR_MAX,
+                        PFAM_CORRECTED_TC_MIN, PFAM_CORRECTED_TC_MAX,
+                        PFAM_CORRECTED_THETA_MAX * deg);
+}
+
 /*
  * The canopy's check, then the box. AR = b/c and t/c are formed as ratios
  * of checked, positive lengths; a ratio that overflows or underflows is
  * outside the box.
  */
-static pfam_status corrected_check(const pfam_canopy *c, const char **field, double *ar,
-                                   double *tc, double *sin_th)
+static pfam_status corrected_check(const pfam_canopy *c, pfam_diag *d, double *ar, double *tc,
+                                   double *sin_th)
 {
-  const pfam_status s = pfami_canopy_check(c, field, sin_th); /* it names the member */
+  const pfam_status s = pfami_canopy_check(c, d, sin_th); /* it names the member */
   if (s != PFAM_OK)
     return s;
   *ar = c->span / c->chord;
   *tc = c->thickness / c->chord;
   if (!(*ar >= PFAM_CORRECTED_AR_MIN * (1.0 - BOX_SLACK) &&
         *ar <= PFAM_CORRECTED_AR_MAX * (1.0 + BOX_SLACK)))
-    return pfami_fail_field(PFAM_EDOM, "span", field);
+    return outside(d, "span", "b/c", *ar);
   if (!(*tc >= PFAM_CORRECTED_TC_MIN * (1.0 - BOX_SLACK) &&
         *tc <= PFAM_CORRECTED_TC_MAX * (1.0 + BOX_SLACK)))
-    return pfami_fail_field(PFAM_EDOM, "thickness", field);
+    return outside(d, "thickness", "t/c", *tc);
   if (!(c->arc_half_angle <= PFAM_CORRECTED_THETA_MAX * (1.0 + BOX_SLACK)))
-    return pfami_fail_field(PFAM_EDOM, "arc_half_angle", field);
+    return outside(d, "arc_half_angle", "Theta", c->arc_half_angle);
   return PFAM_OK;
 }
 
 /* pfam_corrected_check: see terms.h. */
-pfam_status pfam_corrected_check(const pfam_canopy *c, const char **field)
+pfam_status pfam_corrected_check(const pfam_canopy *c, pfam_diag *diag)
 {
   double ar, tc, sin_th;
-  return corrected_check(c, field, &ar, &tc, &sin_th);
+  return corrected_check(c, diag, &ar, &tc, &sin_th);
 }
 
 /* (1 - sin(2 th)/(2 th))/2 = (th - sin th cos th)/(2 th), the mean of
@@ -70,7 +91,7 @@ static double mean_sin2(double th, double sin_th)
  * and its centres stay at R. The factors are straight-line code, so that
  * their 24 short sums run side by side.
  */
-pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out)
+pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag)
 {
   double ar, tc, sin_th, q[20], f[8], x, y, z, w, k;
   pfam_canopy b;
@@ -79,15 +100,15 @@ pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out)
   int i;
 
   if (out == NULL)
-    return PFAM_EINVAL;
-  s = corrected_check(c, NULL, &ar, &tc, &sin_th);
+    return pfami_fail_null(diag, "out");
+  s = corrected_check(c, diag, &ar, &tc, &sin_th);
   if (s != PFAM_OK)
     return s;
   b = *c; /* the structure the factors were fitted to */
   b.k_A = 0.85;
   b.k_B = 1.0;
   b.hstar = PFAM_HSTAR_QUARTER_THETA;
-  s = pfami_arched_terms(&b, sin_th, &t);
+  s = pfami_arched_terms(&b, sin_th, &t, diag);
   if (s != PFAM_OK)
     return s; /* an overflow */
 
@@ -128,7 +149,7 @@ pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out)
   r.a_pc = t.a_pc + c->arc_radius * f[6];
   r.a_rc = r.a_pc * (1.0 - w * f[7]);
   if (!pfami_terms_finite(&r))
-    return PFAM_EDOM;
+    return pfami_fail_overflow(diag, pfami_bad_term(&r));
   *out = r;
   return PFAM_OK;
 }

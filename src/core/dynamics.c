@@ -52,18 +52,43 @@ static inline void nonlinear(const pfam_mat6 *A, const double v[3], const double
 }
 
 /* pfam_momentum: Eq. 26. */
+/* The first NULL of the pointers args[0, n), named names[i], as
+ * PFAM_EINVAL; PFAM_OK when there is none. (The names are arrays of chars,
+ * not pointers, so that the tables stay in read-only data.) */
+static pfam_status null_arg(pfam_diag *d, const void *const *args, const char (*names)[8], int n)
+{
+  int i;
+  for (i = 0; i < n; ++i)
+    if (args[i] == NULL)
+      return pfami_fail_null(d, names[i]);
+  return PFAM_OK;
+}
+
+/* A matrix and two vectors, all finite; else PFAM_ENONFINITE naming the first bad one. */
+static pfam_status nonfinite3(pfam_diag *d, const pfam_mat6 *A_o, const double v[3],
+                              const double w[3])
+{
+  pfam_status s = pfami_fail_nonfinite6(d, "A_o", A_o);
+  if (s == PFAM_OK && (s = pfami_fail_nonfinite(d, "v", v, 3)) == PFAM_OK)
+    s = pfami_fail_nonfinite(d, "w", w, 3);
+  return s;
+}
+
 pfam_status pfam_momentum(const pfam_mat6 *A_o, const double v[3], const double w[3], double p[3],
-                          double h[3])
+                          double h[3], pfam_diag *diag)
 {
   double y[6];
   int i;
-  if (A_o == NULL || v == NULL || w == NULL || p == NULL || h == NULL)
-    return PFAM_EINVAL;
+  if (A_o == NULL || v == NULL || w == NULL || p == NULL || h == NULL) {
+    static const char names[5][8] = {"A_o", "v", "w", "p", "h"};
+    const void *const args[5] = {A_o, v, w, p, h};
+    return null_arg(diag, args, names, 5);
+  }
   if (!pfami_mat6_finite(A_o) || !pfami_all_finite(v, 3) || !pfami_all_finite(w, 3))
-    return PFAM_ENONFINITE;
+    return nonfinite3(diag, A_o, v, w);
   mul6(A_o, v, w, y);
   if (!pfami_all_finite(y, 6))
-    return PFAM_EDOM;
+    return pfami_fail_overflow(diag, "the momentum A_o [v; w]");
   for (i = 0; i < 3; ++i) {
     p[i] = y[i];
     h[i] = y[3 + i];
@@ -72,48 +97,84 @@ pfam_status pfam_momentum(const pfam_mat6 *A_o, const double v[3], const double 
 }
 
 /* pfam_nonlinear: checked form of nonlinear(). */
+/* PFAM_EINVAL for flags with a bit that is not PFAM_OMIT_MUNK */
+static pfam_status bad_flags(pfam_diag *d, unsigned flags)
+{
+  return pfam_diag_fail(d, PFAM_EINVAL, "flags",
+                        "flags = %u has bits other than PFAM_OMIT_MUNK (%u)", flags,
+                        (unsigned)PFAM_OMIT_MUNK);
+}
+
 pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const double v[3], const double w[3],
-                           unsigned flags, double f[3], double g[3])
+                           unsigned flags, double f[3], double g[3], pfam_diag *diag)
 {
   double ff[3], gg[3];
-  if (A_o == NULL || v == NULL || w == NULL || f == NULL || g == NULL)
-    return PFAM_EINVAL;
+  if (A_o == NULL || v == NULL || w == NULL || f == NULL || g == NULL) {
+    static const char names[5][8] = {"A_o", "v", "w", "f", "g"};
+    const void *const args[5] = {A_o, v, w, f, g};
+    return null_arg(diag, args, names, 5);
+  }
   if (flags & ~PFAM_OMIT_MUNK)
-    return PFAM_EINVAL;
+    return bad_flags(diag, flags);
   if (!pfami_mat6_finite(A_o) || !pfami_all_finite(v, 3) || !pfami_all_finite(w, 3))
-    return PFAM_ENONFINITE;
+    return nonfinite3(diag, A_o, v, w);
   nonlinear(A_o, v, w, flags, ff, gg);
   if (!pfami_all_finite(ff, 3) || !pfami_all_finite(gg, 3))
-    return PFAM_EDOM;
+    return pfami_fail_overflow(diag, "the Kirchhoff terms -w x p and -v x p - w x h");
   memcpy(f, ff, sizeof ff);
   memcpy(g, gg, sizeof gg);
   return PFAM_OK;
 }
 
-/* On a failure path: a non-finite input, if there is one, is the cause. */
-static pfam_status failed(pfam_status s, const pfam_mat6 *A_real, const pfam_mat6 *A_app,
-                          const double v[3], const double w[3], const double wind[3],
-                          const double f_ext[3], const double g_ext[3])
+/* The inputs of pfam_accelerations, for its failure paths */
+typedef struct acc_in {
+  const pfam_mat6 *A_real, *A_app;
+  const double *v, *w, *wind, *f_ext, *g_ext;
+} acc_in;
+
+/* On a failure path: a non-finite input, if there is one, is the cause;
+ * else the failure s, which the caller has reported in d already. */
+static pfam_status failed(pfam_status s, const acc_in *in, pfam_diag *d)
 {
-  if (!pfami_mat6_finite(A_real) || !pfami_mat6_finite(A_app) || !pfami_all_finite(v, 3) ||
-      !pfami_all_finite(w, 3) || !pfami_all_finite(wind, 3) || !pfami_all_finite(f_ext, 3) ||
-      !pfami_all_finite(g_ext, 3))
-    return PFAM_ENONFINITE;
+  static const char names[5][8] = {"v", "w", "wind", "f_ext", "g_ext"};
+  const double *const vec[5] = {in->v, in->w, in->wind, in->f_ext, in->g_ext};
+  pfam_status t;
+  int k;
+  if ((t = pfami_fail_nonfinite6(d, "A_real", in->A_real)) != PFAM_OK ||
+      (t = pfami_fail_nonfinite6(d, "A_app", in->A_app)) != PFAM_OK)
+    return t;
+  for (k = 0; k < 5; ++k)
+    if ((t = pfami_fail_nonfinite(d, names[k], vec[k], 3)) != PFAM_OK)
+      return t;
   return s;
+}
+
+/* An overflow of finite inputs, after failed() */
+static pfam_status overflow(const acc_in *in, pfam_diag *d)
+{
+  (void)pfami_fail_overflow(d, "the accelerations (or the summed inertia A_real + A_app)");
+  return failed(PFAM_EDOM, in, d);
 }
 
 /* On a path that would report PFAM_ENOTSPD: an overflow of the summed
  * diagonal or of the right-hand side comes first in the order of status.h
  * (PFAM_EDOM), and a non-finite input before both. Only failure paths pay
  * for these scans. */
-static pfam_status not_spd(const double S[6][6], const double rhs[6], const pfam_mat6 *A_real,
-                           const pfam_mat6 *A_app, const double v[3], const double w[3],
-                           const double wind[3], const double f_ext[3], const double g_ext[3])
+static pfam_status not_spd(const double S[6][6], const double rhs[6], const acc_in *in,
+                           pfam_diag *d)
 {
-  const double diag[6] = {S[0][0], S[1][1], S[2][2], S[3][3], S[4][4], S[5][5]};
-  const pfam_status s =
-      pfami_all_finite(diag, 6) && pfami_all_finite(rhs, 6) ? PFAM_ENOTSPD : PFAM_EDOM;
-  return failed(s, A_real, A_app, v, w, wind, f_ext, g_ext);
+  const double dg[6] = {S[0][0], S[1][1], S[2][2], S[3][3], S[4][4], S[5][5]};
+  if (!pfami_all_finite(dg, 6) || !pfami_all_finite(rhs, 6))
+    return overflow(in, d);
+  if (!pfami_symmetric(&in->A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL))
+    (void)pfami_fail_asymmetric(d, "A_real", &in->A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL);
+  else if (!pfami_symmetric(&in->A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
+    (void)pfami_fail_asymmetric(d, "A_app", &in->A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL);
+  else
+    (void)pfam_diag_fail(d, PFAM_ENOTSPD, "",
+                         "the summed inertia A_real + A_app is not positive definite (its "
+                         "Cholesky factorization meets a pivot that is not positive)");
+  return failed(PFAM_ENOTSPD, in, d);
 }
 
 /*
@@ -138,16 +199,20 @@ static pfam_status not_spd(const double S[6][6], const double rhs[6], const pfam
  */
 pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, const double v[3],
                                const double w[3], const double wind[3], const double f_ext[3],
-                               const double g_ext[3], unsigned flags, double dv[3], double dw[3])
+                               const double g_ext[3], unsigned flags, double dv[3], double dw[3],
+                               pfam_diag *diag)
 {
   double S[6][6], rhs[6], x[6], c[3];
   int i, j;
 
   if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
-      f_ext == NULL || g_ext == NULL || dv == NULL || dw == NULL)
-    return PFAM_EINVAL;
+      f_ext == NULL || g_ext == NULL || dv == NULL || dw == NULL) {
+    static const char names[9][8] = {"A_real", "A_app", "v", "w", "wind", "f_ext", "g_ext", "dv", "dw"};
+    const void *const args[9] = {A_real, A_app, v, w, wind, f_ext, g_ext, dv, dw};
+    return null_arg(diag, args, names, 9);
+  }
   if (flags & ~PFAM_OMIT_MUNK)
-    return PFAM_EINVAL;
+    return bad_flags(diag, flags);
   /* the lower triangle of the symmetric part of the sum */
   for (i = 0; i < 6; ++i) {
     S[i][i] = A_real->m[i][i] + A_app->m[i][i];
@@ -171,18 +236,26 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
   for (i = 0; i < 6; ++i)
     rhs[i] -= A_app->m[i][0] * c[0] + A_app->m[i][1] * c[1] + A_app->m[i][2] * c[2];
   if (!pfami_symmetric(&A_real->m[0][0], 6, PFAM_SYMMETRY_RTOL) ||
-      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL))
-    return not_spd((const double(*)[6])S, rhs, A_real, A_app, v, w, wind, f_ext, g_ext);
+      !pfami_symmetric(&A_app->m[0][0], 6, PFAM_SYMMETRY_RTOL)) {
+    const acc_in in = {A_real, A_app, v, w, wind, f_ext, g_ext};
+    return not_spd((const double(*)[6])S, rhs, &in, diag);
+  }
   /* The sum of finite inputs can overflow only near DBL_MAX. On the diagonal
    * that is EDOM; off the diagonal it makes |S_ij| > sqrt(S_ii S_jj), which
    * the factorization reports as not positive definite, truly. */
   for (i = 0; i < 6; ++i)
-    if (!isfinite(S[i][i]))
-      return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
-  if (!pfami_chol6_solve((const double(*)[6])S, rhs, x))
-    return not_spd((const double(*)[6])S, rhs, A_real, A_app, v, w, wind, f_ext, g_ext);
-  if (!pfami_all_finite(x, 6)) /* a non-finite vector input, or overflow */
-    return failed(PFAM_EDOM, A_real, A_app, v, w, wind, f_ext, g_ext);
+    if (!isfinite(S[i][i])) {
+      const acc_in in = {A_real, A_app, v, w, wind, f_ext, g_ext};
+      return overflow(&in, diag);
+    }
+  if (!pfami_chol6_solve((const double(*)[6])S, rhs, x)) {
+    const acc_in in = {A_real, A_app, v, w, wind, f_ext, g_ext};
+    return not_spd((const double(*)[6])S, rhs, &in, diag);
+  }
+  if (!pfami_all_finite(x, 6)) { /* a non-finite vector input, or overflow */
+    const acc_in in = {A_real, A_app, v, w, wind, f_ext, g_ext};
+    return overflow(&in, diag);
+  }
   for (i = 0; i < 3; ++i) {
     dv[i] = x[i];
     dw[i] = x[3 + i];

@@ -52,7 +52,7 @@ static double rd(double x, double y, double z)
 }
 
 /* pfam_carlson_rd: the checked form of rd(). */
-pfam_status pfam_carlson_rd(double x, double y, double z, double *out)
+pfam_status pfami_carlson_rd(double x, double y, double z, double *out)
 {
   double r;
   if (out == NULL)
@@ -140,22 +140,28 @@ static pfami_xd rot(pfami_xd V, double sj, double sk, pfami_xd ci, pfami_xd cj, 
  * one rounding to double, so a result is refused only when it does overflow
  * or a mass underflows to zero.
  */
-pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_mat6 *A)
+pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_mat6 *A,
+                                  pfam_diag *diag)
 {
   pfam_mat6 M;
   double s[3], sig[3];
   pfami_xd c[3], V, d[6], two_thirds = pfami_x(2.0 / 3.0);
   int e[3], i, imax = 0, imin = 0, imid, j, spread;
 
-  if (semi_axes == NULL || A == NULL)
-    return PFAM_EINVAL;
-  if (!pfami_all_finite(semi_axes, 3) || !isfinite(rho))
-    return PFAM_ENONFINITE;
+  if (semi_axes == NULL)
+    return pfami_fail_null(diag, "semi_axes");
+  if (A == NULL)
+    return pfami_fail_null(diag, "A");
+  if (!pfami_all_finite(semi_axes, 3))
+    return pfami_fail_nonfinite(diag, "semi_axes", semi_axes, 3);
+  if (!isfinite(rho))
+    return pfami_fail_nonfinite(diag, "rho", &rho, 1);
   for (i = 0; i < 3; ++i)
     if (!(semi_axes[i] > 0.0))
-      return PFAM_EDOM;
+      return pfam_diag_fail(diag, PFAM_EDOM, "semi_axes", "semi_axes[%d] = %g is not > 0", i,
+                            semi_axes[i]);
   if (!(rho > 0.0))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, "rho", "rho = %g is not > 0", rho);
   for (i = 0; i < 3; ++i) {
     s[i] = semi_axes[i];
     (void)frexp(s[i], &e[i]);
@@ -171,7 +177,10 @@ pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_ma
   if (spread > 840) {
     spread = e[imax] - e[imid];
     if (spread > 760)
-      return PFAM_EDOM;
+      return pfam_diag_fail(diag, PFAM_EDOM, "semi_axes",
+                            "semi_axes %g, %g and %g are too far apart in size (more than 2^760 "
+                            "between the two largest) for double precision",
+                            semi_axes[0], semi_axes[1], semi_axes[2]);
   }
   j = (spread > 500 ? spread - 500 : 0) - e[imax];
   for (i = 0; i < 3; ++i)
@@ -204,7 +213,10 @@ pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_ma
     /* overflow, or underflow of a mass to zero; v < 0 cannot occur (every
      * term is a ratio of same-signed quantities) and is checked for safety */
     if (!isfinite(v) || v < 0.0 || (i < 3 && !(v > 0.0)))
-      return PFAM_EDOM;
+      return pfam_diag_fail(diag, PFAM_EDOM, "",
+                            "the matrix overflows or a mass underflows to 0 in double precision "
+                            "(A[%d][%d] = %g)",
+                            i, i, v);
     M.m[i][i] = v;
   }
   *A = M;

@@ -67,14 +67,14 @@ void pfami_flat_terms_x(const pfam_canopy *c, pfami_xterms *out)
  * fast path's range take the extended-exponent path, so only a result that
  * does overflow is refused.
  */
-pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out)
+pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag)
 {
   pfam_terms r;
   pfam_status s;
 
   if (out == NULL)
-    return PFAM_EINVAL;
-  s = pfam_canopy_check(c, NULL);
+    return pfami_fail_null(diag, "out");
+  s = pfam_canopy_check(c, diag);
   if (s != PFAM_OK)
     return s;
   if (pfami_flat_moderate(c)) {
@@ -90,8 +90,8 @@ pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out)
     r.a_pc = c->arc_radius;
     r.a_rc = c->arc_radius;
   }
-  if (!pfami_terms_finite(&r))
-    return PFAM_EDOM; /* overflow of b^3 t^2 or b S^2 */
+  if (!pfami_terms_finite(&r)) /* overflow of b^3 t^2 or b S^2 */
+    return pfami_fail_overflow(diag, pfami_bad_term(&r));
   *out = r;
   return PFAM_OK;
 }

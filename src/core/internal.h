@@ -306,24 +306,101 @@ static inline int pfami_flat_moderate(const pfam_canopy *c)
   return pfami_all_moderate(v, 5);
 }
 
-/* Sets *field (when given) to name and returns s: a refusal naming the
- * member at fault (pfam_canopy_check, pfam_corrected_check). */
-static inline pfam_status pfami_fail_field(pfam_status s, const char *name, const char **field)
+/* ---- failures (pfam_diag_fail, diag.c) ---------------------------------- */
+
+/* PFAM_EINVAL for the NULL pointer argument `name` */
+static inline pfam_status pfami_fail_null(pfam_diag *d, const char *name)
 {
-  if (field != NULL)
-    *field = name;
-  return s;
+  return pfam_diag_fail(d, PFAM_EINVAL, name, "a NULL pointer");
 }
+
+/* PFAM_ENONFINITE for the first of x[0, n) that is NaN or infinite, named
+ * name[i] (n > 1) or name (n == 1); PFAM_OK when all are finite. */
+static inline pfam_status pfami_fail_nonfinite(pfam_diag *d, const char *name, const double *x,
+                                               int n)
+{
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!isfinite(x[i])) {
+      if (n == 1)
+        return pfam_diag_fail(d, PFAM_ENONFINITE, name, "%s = %g", name, x[i]);
+      return pfam_diag_fail(d, PFAM_ENONFINITE, name, "%s[%d] = %g", name, i, x[i]);
+    }
+  return PFAM_OK;
+}
+
+/* As pfami_fail_nonfinite, for a 6x6 matrix (named A[i][j]) */
+static inline pfam_status pfami_fail_nonfinite6(pfam_diag *d, const char *name,
+                                                const pfam_mat6 *A)
+{
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j)
+      if (!isfinite(A->m[i][j]))
+        return pfam_diag_fail(d, PFAM_ENONFINITE, name, "%s[%d][%d] = %g", name, i, j,
+                              A->m[i][j]);
+  return PFAM_OK;
+}
+
+/* PFAM_ENOTSPD for an n x n matrix a (named name) that pfami_symmetric
+ * refused to rtol: the first pair that is out */
+static inline pfam_status pfami_fail_asymmetric(pfam_diag *d, const char *name, const double *a,
+                                                int n, double rtol)
+{
+  double mx = 0.0;
+  int i, j;
+  for (i = 0; i < n; ++i)
+    mx = fabs(a[i * n + i]) > mx ? fabs(a[i * n + i]) : mx;
+  for (i = 0; i < n; ++i)
+    for (j = i + 1; j < n; ++j)
+      if (fabs(a[i * n + j] - a[j * n + i]) > rtol * mx)
+        return pfam_diag_fail(d, PFAM_ENOTSPD, name,
+                              "%s is not symmetric: %s[%d][%d] = %g but %s[%d][%d] = %g, more "
+                              "than %g of the largest diagonal entry apart",
+                              name, name, i, j, a[i * n + j], name, j, i, a[j * n + i], rtol);
+  return pfam_diag_fail(d, PFAM_ENOTSPD, name, "%s is not symmetric", name);
+}
+
+/* PFAM_EDOM for a result beyond double precision (finite inputs whose
+ * product overflows): no one argument is at fault */
+static inline pfam_status pfami_fail_overflow(pfam_diag *d, const char *what)
+{
+  return pfam_diag_fail(d, PFAM_EDOM, "",
+                        "%s overflows double precision (the inputs are finite, but too large "
+                        "or too far apart in size for it)",
+                        what);
+}
+
+/* The first term of r that is not finite, for pfami_fail_overflow */
+static inline const char *pfami_bad_term(const pfam_terms *r)
+{
+  static const char names[8][8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
+  const double v[8] = {r->m[0], r->m[1], r->m[2], r->I[0], r->I[1], r->I[2], r->a_pc, r->a_rc};
+  int i;
+  for (i = 0; i < 7; ++i)
+    if (!isfinite(v[i]))
+      break;
+  return names[i];
+}
+
+/* Carlson's symmetric elliptic integral of the second kind (ellipsoid.c),
+ * R_D(x, y, z) = (3/2) int_0^inf dt / ((t+z) sqrt((t+x)(t+y)(t+z))), by
+ * the duplication algorithm (B. C. Carlson, "Numerical computation of real
+ * or complex elliptic integrals", Numer. Algorithms 10, 1995), to a few
+ * ulps: x, y >= 0, not both 0, z > 0. PFAM_EINVAL (out NULL),
+ * PFAM_ENONFINITE, PFAM_EDOM (outside the domain, or a value that
+ * overflows or underflows to 0), *out untouched. pfam_ellipsoid_matrix's
+ * yardstick; tested directly through the objects. */
+PFAMI_HIDDEN pfam_status pfami_carlson_rd(double x, double y, double z, double *out);
 
 /* pfam_canopy_check, also giving sin(Theta) (0 for a flat wing), which the
  * check needs for the span (b = 2 R sin(Theta) + t) and the models reuse. */
-PFAMI_HIDDEN pfam_status pfami_canopy_check(const pfam_canopy *c, const char **field,
-                                            double *sin_th);
+PFAMI_HIDDEN pfam_status pfami_canopy_check(const pfam_canopy *c, pfam_diag *d, double *sin_th);
 
 /* pfam_arched_terms for a canopy pfami_canopy_check accepted, with the
  * sin(Theta) it gave: PFAM_OK, or PFAM_EDOM on overflow. */
 PFAMI_HIDDEN pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th,
-                                            pfam_terms *out);
+                                            pfam_terms *out, pfam_diag *d);
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);

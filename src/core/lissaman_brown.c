@@ -38,7 +38,7 @@ static pfami_xd mul4(pfami_xd a, pfami_xd b, pfami_xd c, pfami_xd d)
  * left to right, as the formulas above are written, so that a canopy of
  * moderate size gives the bits that the same formulas give in double.
  */
-pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out)
+pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag)
 {
   pfam_terms r;
   pfam_status s;
@@ -46,8 +46,8 @@ pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out)
   double a, tsd;
 
   if (out == NULL)
-    return PFAM_EINVAL;
-  s = pfam_canopy_check(c, NULL);
+    return pfami_fail_null(diag, "out");
+  s = pfam_canopy_check(c, diag);
   if (s != PFAM_OK)
     return s;
   b = pfami_x(c->span);
@@ -81,7 +81,7 @@ pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out)
   r.a_pc = pfami_xval(centre);
   r.a_rc = r.a_pc;
   if (!pfami_terms_finite(&r))
-    return PFAM_EDOM;
+    return pfami_fail_overflow(diag, pfami_bad_term(&r));
   *out = r;
   return PFAM_OK;
 }

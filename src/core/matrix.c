@@ -8,19 +8,31 @@
 /* The inputs' checks in the order of status.h: every finiteness test (the
  * eight terms, rho, o) before any domain test, so that a NaN density beats a
  * negative mass. */
-static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3])
+static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3],
+                                pfam_diag *d)
 {
   const double v[12] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2],
                         t->a_pc, t->a_rc, rho,     o[0],    o[1],    o[2]};
   int k;
 
-  if (!pfami_all_finite(v, 12))
-    return PFAM_ENONFINITE;
-  for (k = 0; k < 3; ++k)
-    if (!(t->m[k] > 0.0) || t->I[k] < 0.0)
-      return PFAM_EDOM;
+  if (!pfami_all_finite(v, 12)) {
+    pfam_status s;
+    if ((s = pfami_fail_nonfinite(d, "terms.m", t->m, 3)) != PFAM_OK ||
+        (s = pfami_fail_nonfinite(d, "terms.I", t->I, 3)) != PFAM_OK ||
+        (s = pfami_fail_nonfinite(d, "terms.a_pc", &t->a_pc, 1)) != PFAM_OK ||
+        (s = pfami_fail_nonfinite(d, "terms.a_rc", &t->a_rc, 1)) != PFAM_OK ||
+        (s = pfami_fail_nonfinite(d, "rho", &rho, 1)) != PFAM_OK)
+      return s;
+    return pfami_fail_nonfinite(d, "o", o, 3);
+  }
+  for (k = 0; k < 3; ++k) {
+    if (!(t->m[k] > 0.0))
+      return pfam_diag_fail(d, PFAM_EDOM, "terms.m", "terms.m[%d] = %g is not > 0", k, t->m[k]);
+    if (t->I[k] < 0.0)
+      return pfam_diag_fail(d, PFAM_EDOM, "terms.I", "terms.I[%d] = %g is negative", k, t->I[k]);
+  }
   if (!(rho > 0.0))
-    return PFAM_EDOM;
+    return pfam_diag_fail(d, PFAM_EDOM, "rho", "rho = %g is not > 0", rho);
   return PFAM_OK;
 }
 
@@ -36,16 +48,21 @@ static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[
  * about 60 flops; only the upper triangle is computed, then mirrored, so the
  * result is exactly symmetric.
  */
-pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam_mat6 *A_o)
+pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam_mat6 *A_o,
+                        pfam_diag *diag)
 {
   pfam_mat6 A;
   double m[3], I[3], r[3][3], p3, a3;
   pfam_status s;
   int i, j, k;
 
-  if (t == NULL || o == NULL || A_o == NULL)
-    return PFAM_EINVAL;
-  s = check_inputs(t, rho, o);
+  if (t == NULL)
+    return pfami_fail_null(diag, "terms");
+  if (o == NULL)
+    return pfami_fail_null(diag, "o");
+  if (A_o == NULL)
+    return pfami_fail_null(diag, "A_o");
+  s = check_inputs(t, rho, o, diag);
   if (s != PFAM_OK)
     return s;
 
@@ -89,8 +106,8 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
     for (j = 0; j < i; ++j)
       A.m[i][j] = A.m[j][i];
 
-  if (!pfami_mat6_finite(&A))
-    return PFAM_EDOM; /* finite inputs whose product overflows */
+  if (!pfami_mat6_finite(&A)) /* finite inputs whose product overflows */
+    return pfami_fail_overflow(diag, "the matrix rho (terms) about o");
   *A_o = A;
   return PFAM_OK;
 }

@@ -37,18 +37,29 @@ static int spd3(const double J[3][3])
  * are equal, which keeps a symmetric J_cg bit for bit, subnormals included.
  */
 pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3 *J_cg,
-                              pfam_mat6 *A_o)
+                              pfam_mat6 *A_o, pfam_diag *diag)
 {
   pfam_mat6 A;
   double J[3][3], r[3];
   int i, j;
 
-  if (r_cg == NULL || J_cg == NULL || A_o == NULL)
-    return PFAM_EINVAL;
-  if (!isfinite(mass) || !pfami_all_finite(r_cg, 3) || !pfami_all_finite(&J_cg->m[0][0], 9))
-    return PFAM_ENONFINITE;
+  if (r_cg == NULL)
+    return pfami_fail_null(diag, "r_cg");
+  if (J_cg == NULL)
+    return pfami_fail_null(diag, "J_cg");
+  if (A_o == NULL)
+    return pfami_fail_null(diag, "A_o");
+  if (!isfinite(mass))
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "mass", "mass = %g", mass);
+  if (!pfami_all_finite(r_cg, 3))
+    return pfami_fail_nonfinite(diag, "r_cg", r_cg, 3);
+  for (i = 0; i < 3; ++i)
+    for (j = 0; j < 3; ++j)
+      if (!isfinite(J_cg->m[i][j]))
+        return pfam_diag_fail(diag, PFAM_ENONFINITE, "J_cg", "J_cg[%d][%d] = %g", i, j,
+                              J_cg->m[i][j]);
   if (!(mass > 0.0))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, "mass", "mass = %g is not > 0", mass);
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j) {
       const double a = J_cg->m[i][j], b = J_cg->m[j][i];
@@ -61,10 +72,13 @@ pfam_status pfam_rigid_matrix(double mass, const double r_cg[3], const pfam_mat3
   pfami_rigid_form(mass, r, (const double(*)[3])J, &A);
 
   if (!pfami_mat6_finite(&A))
-    return PFAM_EDOM;
-  if (!pfami_symmetric(&J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL) ||
-      !spd3((const double(*)[3])J))
-    return PFAM_ENOTSPD;
+    return pfami_fail_overflow(diag, "the inertia about O (m, m r and J_cg - m r^x r^x)");
+  if (!pfami_symmetric(&J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL))
+    return pfami_fail_asymmetric(diag, "J_cg", &J_cg->m[0][0], 3, PFAM_SYMMETRY_RTOL);
+  if (!spd3((const double(*)[3])J))
+    return pfam_diag_fail(diag, PFAM_ENOTSPD, "J_cg",
+                          "J_cg is not positive definite (its Cholesky factorization meets a "
+                          "pivot below 16 eps of its diagonal)");
   *A_o = A;
   return PFAM_OK;
 }

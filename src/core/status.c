@@ -1,5 +1,5 @@
 /*
- * status.c: pfam_strerror.
+ * status.c: pfam_strerror and pfam_status_name.
  */
 #include "internal.h"
 
@@ -31,5 +31,31 @@ const char *pfam_strerror(pfam_status s)
     return "iterative solver did not converge";
   default:
     return "unknown status";
+  }
+}
+
+const char *pfam_status_name(pfam_status s)
+{
+  switch (s) {
+  case PFAM_OK:
+    return "PFAM_OK";
+  case PFAM_EINVAL:
+    return "PFAM_EINVAL";
+  case PFAM_ENONFINITE:
+    return "PFAM_ENONFINITE";
+  case PFAM_EDOM:
+    return "PFAM_EDOM";
+  case PFAM_ENOTSPD:
+    return "PFAM_ENOTSPD";
+  case PFAM_ENOMEM:
+    return "PFAM_ENOMEM";
+  case PFAM_EMESH:
+    return "PFAM_EMESH";
+  case PFAM_EIO:
+    return "PFAM_EIO";
+  case PFAM_ECONVERGE:
+    return "PFAM_ECONVERGE";
+  default:
+    return "PFAM_UNKNOWN";
   }
 }

@@ -18,14 +18,19 @@
  * using (X d^x) row i = (X row i) x d and -(d^x Y) column j = (Y column j) x d.
  * No symmetry is assumed, so any 6x6 matrix is moved exactly; about 150 flops.
  */
-pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A_q)
+pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A_q,
+                           pfam_diag *diag)
 {
   pfam_mat6 A;
   double d0, d1, d2;
   int i, j;
 
-  if (A_o == NULL || d == NULL || A_q == NULL)
-    return PFAM_EINVAL;
+  if (A_o == NULL)
+    return pfami_fail_null(diag, "A_o");
+  if (d == NULL)
+    return pfami_fail_null(diag, "d");
+  if (A_q == NULL)
+    return pfami_fail_null(diag, "A_q");
   d0 = d[0]; /* d may point into A_q */
   d1 = d[1];
   d2 = d[2];
@@ -63,8 +68,14 @@ pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A
    * A_q12, so a NaN or Inf anywhere in the input (Inf * 0 = NaN included)
    * reaches the result. Only on failure are the inputs scanned, to tell a
    * bad input from an overflow. */
-  if (!pfami_mat6_finite(&A))
-    return (pfami_mat6_finite(A_o) && pfami_all_finite(d, 3)) ? PFAM_EDOM : PFAM_ENONFINITE;
+  if (!pfami_mat6_finite(&A)) {
+    const pfam_status s = pfami_fail_nonfinite6(diag, "A_o", A_o);
+    if (s != PFAM_OK)
+      return s;
+    if (!pfami_all_finite(d, 3))
+      return pfami_fail_nonfinite(diag, "d", d, 3);
+    return pfami_fail_overflow(diag, "the matrix moved by d");
+  }
   *A_q = A;
   return PFAM_OK;
 }

@@ -130,7 +130,7 @@ static void oracle(const pfam_canopy *c, double rho, const double o[3], pfam_mat
 static pfam_mat6 air(const pfam_canopy *c, double rho, const double o[3])
 {
   pfam_mat6 A;
-  assert_status(pfam_enclosed_air_matrix(c, rho, o, &A), PFAM_OK);
+  assert_status(pfam_enclosed_air_matrix(c, rho, o, &A, NULL), PFAM_OK);
   return A;
 }
 
@@ -175,20 +175,20 @@ static void test_quadrature(void **state)
   const double os[3][3] = {{0.0, 0.0, 0.0}, {0.3, -0.7, -2.2}, {-1.5, 2.0, 0.4}};
   int i, k;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &cs[0]), PFAM_OK);
-  cs[1] = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);          /* the paper's R */
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, half_pi, &cs[2]), PFAM_OK);
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 1.0, 1.2, &cs[3]), PFAM_OK); /* t = c */
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.05, &cs[4]), PFAM_OK);
-  cs[5] = pfam_canopy_make(3.0, 1.0, 0.15, 1.04 * 1.4250000000000000 / sin(0.611), 0.611);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &cs[0], NULL), PFAM_OK);
+  cs[1] = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);          /* the paper's R */
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, half_pi, &cs[2], NULL), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 1.0, 1.2, &cs[3], NULL), PFAM_OK); /* t = c */
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.05, &cs[4], NULL), PFAM_OK);
+  cs[5] = pfamt_canopy(3.0, 1.0, 0.15, 1.04 * 1.4250000000000000 / sin(0.611), 0.611);
   cs[5].span = 3.0;
   /* R_m = t/2 at the semicircle: b - t = t */
-  cs[6] = pfam_canopy_make(0.3, 1.0, 0.15, 0.075, half_pi);
-  cs[7] = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);  /* flat, about its centroid */
-  cs[8] = pfam_canopy_make(3.0, 0.8, 0.3, 1.7, 0.0);   /* flat, R places it */
+  cs[6] = pfamt_canopy(0.3, 1.0, 0.15, 0.075, half_pi);
+  cs[7] = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);  /* flat, about its centroid */
+  cs[8] = pfamt_canopy(3.0, 0.8, 0.3, 1.7, 0.0);   /* flat, R places it */
   /* a chord 2^200 times the span: c = 2^100, b = 3 2^-100 */
   assert_status(pfam_canopy_from_span_angle(3.0 * 0x1p-100, 0x1p100, 0.15 * 0x1p-100, 0.611,
-                                            &cs[9]),
+                                            &cs[9], NULL),
                 PFAM_OK);
   for (i = 0; i < 10; ++i)
     for (k = 0; k < 3; ++k) {
@@ -243,7 +243,7 @@ static void test_paper_wing_by_hand(void **state)
   pfam_canopy c;
   int k;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(b, 1.0, t, Th, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(b, 1.0, t, Th, &c, NULL), PFAM_OK);
   for (k = 0; k < 2; ++k) {
     const double rho = k == 0 ? 1.0 : 1.225;
     const pfam_mat6 A = air(&c, rho, o);
@@ -288,7 +288,7 @@ static void test_flat_wing(void **state)
   (void)state;
   for (k = 0; k < 2; ++k) {
     const double R = k == 0 ? 0.0 : 1.7;
-    const pfam_canopy c = pfam_canopy_make(b, cc, t, R, 0.0);
+    const pfam_canopy c = pfamt_canopy(b, cc, t, R, 0.0);
     const double o[3] = {0.0, 0.0, -R};
     const pfam_mat6 A = air(&c, 1.0, o);
     const double oc[3] = {0.0, 0.0, 0.0};
@@ -315,7 +315,7 @@ static void test_flat_wing(void **state)
  * Theta = 1e-300 (R = 1.4e300) they are the flat wing's to 2 eps. */
 static void test_flat_limit(void **state)
 {
-  const pfam_canopy f = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  const pfam_canopy f = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
   const double z[3] = {0.0, 0.0, 0.0};
   const pfam_mat6 F = air(&f, 1.0, z);
   double prev[4] = {0, 0, 0, 0};
@@ -326,7 +326,7 @@ static void test_flat_limit(void **state)
     pfam_canopy c;
     pfam_mat6 A;
     double g[3] = {0.0, 0.0, 0.0}, Gz, J[3], err[4];
-    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, th, &c), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, th, &c, NULL), PFAM_OK);
     g[2] = -c.arc_radius; /* about the confluence point m R^2 would overflow */
     A = air(&c, 1.0, g);
     g[2] += A.m[0][4] / A.m[0][0];
@@ -351,7 +351,7 @@ static void test_flat_limit(void **state)
  * pfam_rigid_matrix of the mass, G - O and the central inertias. */
 static void test_properties(void **state)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   const double o1[3] = {0.0, 0.0, 0.0}, o2[3] = {0.4, -1.1, -3.0};
   const double d[3] = {o2[0] - o1[0], o2[1] - o1[1], o2[2] - o1[2]};
   const pfam_mat6 A1 = air(&c, 1.225, o1), A2 = air(&c, 1.225, o2);
@@ -363,7 +363,7 @@ static void test_properties(void **state)
   assert_true(pfamt_asym(&A2) == 0.0);
   assert_true(pfamt_cholesky_ok(&A1));
   assert_true(pfamt_cholesky_ok(&A2));
-  assert_status(pfam_translate(&A1, d, &T), PFAM_OK);
+  assert_status(pfam_translate(&A1, d, &T, NULL), PFAM_OK);
   assert_mat6(&A2, &T, TOL_256EPS);
   centroid_of(&A1, o1, &Gz, Jd);
   memset(&J, 0, sizeof J);
@@ -373,7 +373,7 @@ static void test_properties(void **state)
   rg[0] = -o2[0];
   rg[1] = -o2[1];
   rg[2] = Gz - o2[2];
-  assert_status(pfam_rigid_matrix(A1.m[0][0], rg, &J, &R), PFAM_OK);
+  assert_status(pfam_rigid_matrix(A1.m[0][0], rg, &J, &R, NULL), PFAM_OK);
   assert_mat6(&A2, &R, TOL_256EPS);
   /* the kinetic energy is positive for any motion */
   {
@@ -393,9 +393,9 @@ static void test_scaling(void **state)
   (void)state;
   for (w = 0; w < 2; ++w) {
     if (w == 0)
-      assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c0), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c0, NULL), PFAM_OK);
     else
-      c0 = pfam_canopy_make(3.0, 1.0, 0.15, 1.2, 0.0);
+      c0 = pfamt_canopy(3.0, 1.0, 0.15, 1.2, 0.0);
     {
       const pfam_mat6 A = air(&c0, 1.0, o), A2 = air(&c0, 2.0, o), A3 = air(&c0, 1.225, o);
       for (i = 0; i < 6; ++i)
@@ -425,7 +425,7 @@ static void test_scaling(void **state)
 /* The shared table of bad canopies: each refused with its status and the
  * output untouched; the edges of the domain accepted. About (0, 0, -R),
  * near the centroid (a flat wing at R = 1e300 is in the table). */
-static pfam_status as_terms(const pfam_canopy *c, pfam_terms *out)
+static pfam_status as_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag)
 {
   pfam_mat6 A;
   double o[3] = {0.0, 0.0, 0.0};
@@ -433,7 +433,7 @@ static pfam_status as_terms(const pfam_canopy *c, pfam_terms *out)
   if (c != NULL)
     o[2] = -c->arc_radius;
   pfamt_fill(&A, sizeof A);
-  s = pfam_enclosed_air_matrix(c, 1.225, o, out != NULL ? &A : NULL);
+  s = pfam_enclosed_air_matrix(c, 1.225, o, out != NULL ? &A : NULL, diag);
   if (s == PFAM_OK) {
     memset(out, 0, sizeof *out);
     out->m[0] = A.m[0][0];
@@ -454,81 +454,81 @@ static void test_bad_canopies(void **state)
 static void test_status(void **state)
 {
   const double half_pi = 1.5707963267948966;
-  const pfam_canopy good = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy good = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   const double o[3] = {0.0, 0.0, 0.0}, onan[3] = {0.0, PFAMT_NAN, 0.0};
   pfam_canopy c;
   pfam_mat6 A;
   (void)state;
   pfamt_fill(&A, sizeof A);
   /* EINVAL */
-  assert_status(pfam_enclosed_air_matrix(NULL, 1.0, o, &A), PFAM_EINVAL);
-  assert_status(pfam_enclosed_air_matrix(&good, 1.0, NULL, &A), PFAM_EINVAL);
-  assert_status(pfam_enclosed_air_matrix(&good, 1.0, o, NULL), PFAM_EINVAL);
+  assert_status(pfam_enclosed_air_matrix(NULL, 1.0, o, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_enclosed_air_matrix(&good, 1.0, NULL, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_enclosed_air_matrix(&good, 1.0, o, NULL, NULL), PFAM_EINVAL);
   c = good;
   c.hstar = (pfam_hstar)5;
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EINVAL);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EINVAL);
   /* ENONFINITE */
-  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_NAN, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_INF, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_enclosed_air_matrix(&good, 1.0, onan, &A), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_NAN, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_INF, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&good, 1.0, onan, &A, NULL), PFAM_ENONFINITE);
   c = good;
   c.thickness = -PFAMT_INF;
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_ENONFINITE);
   /* EDOM: the density */
-  assert_status(pfam_enclosed_air_matrix(&good, 0.0, o, &A), PFAM_EDOM);
-  assert_status(pfam_enclosed_air_matrix(&good, -1.225, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&good, 0.0, o, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&good, -1.225, o, &A, NULL), PFAM_EDOM);
   /* EDOM: no room between the caps (flat, b = t and b < t) */
-  c = pfam_canopy_make(0.15, 1.0, 0.15, 0.0, 0.0);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  c = pfamt_canopy(0.15, 1.0, 0.15, 0.0, 0.0);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   c.span = 0.1;
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   /* arched, b < t within the span rule: b = 1, t = 1.02, R S = 0.001 */
-  c = pfam_canopy_make(1.0, 2.0, 1.02, 0.002, 0.5235987755982988);
+  c = pfamt_canopy(1.0, 2.0, 1.02, 0.002, 0.5235987755982988);
   assert_status(pfam_canopy_check(&c, NULL), PFAM_OK);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   /* R_m < t/2: b - t < t sin(Theta), a body that would overlap itself; the
    * edge b - t = t is accepted (test_quadrature) */
-  c = pfam_canopy_make(0.29, 1.0, 0.15, 0.07, half_pi);
+  c = pfamt_canopy(0.29, 1.0, 0.15, 0.07, half_pi);
   assert_status(pfam_canopy_check(&c, NULL), PFAM_OK);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   /* R_m overflows: b - t = 0.04 of a span that the arc (R sin Theta =
    * 1e-310) does not need, within the 5% of the rule */
-  c = pfam_canopy_make(1.0, 1.0, 0.96, 1.0, 1e-310);
+  c = pfamt_canopy(1.0, 1.0, 0.96, 1.0, 1e-310);
   assert_status(pfam_canopy_check(&c, NULL), PFAM_OK);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   /* the result overflows: lengths of 1e103 give inertias of 1e515, and a
    * point O far away gives m |r|^2 beyond range */
-  assert_status(pfam_canopy_from_span_angle(3e103, 1e103, 0.15e103, 0.611, &c), PFAM_OK);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_canopy_from_span_angle(3e103, 1e103, 0.15e103, 0.611, &c, NULL), PFAM_OK);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   {
     const double ofar[3] = {1e160, 0.0, 0.0};
-    assert_status(pfam_enclosed_air_matrix(&good, 1.0, ofar, &A), PFAM_EDOM);
+    assert_status(pfam_enclosed_air_matrix(&good, 1.0, ofar, &A, NULL), PFAM_EDOM);
   }
   /* the span rule, from pfam_canopy_check */
-  c = pfam_canopy_make(4.0, 1.0, 0.15, 2.5, 0.611);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A), PFAM_EDOM);
+  c = pfamt_canopy(4.0, 1.0, 0.15, 2.5, 0.611);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, o, &A, NULL), PFAM_EDOM);
   assert_untouched(&A);
 
   /* precedence */
   c = good;
   c.hstar = (pfam_hstar)5;
   c.span = PFAMT_NAN;
-  assert_status(pfam_enclosed_air_matrix(&c, PFAMT_NAN, onan, &A), PFAM_EINVAL);
-  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_NAN, NULL, &A), PFAM_EINVAL);
-  c = pfam_canopy_make(-3.0, 1.0, 0.15, 2.5, 0.611); /* EDOM canopy, NaN rho */
-  assert_status(pfam_enclosed_air_matrix(&c, PFAMT_NAN, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, onan, &A), PFAM_ENONFINITE);
-  assert_status(pfam_enclosed_air_matrix(&c, -1.0, o, &A), PFAM_EDOM);
+  assert_status(pfam_enclosed_air_matrix(&c, PFAMT_NAN, onan, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_enclosed_air_matrix(&good, PFAMT_NAN, NULL, &A, NULL), PFAM_EINVAL);
+  c = pfamt_canopy(-3.0, 1.0, 0.15, 2.5, 0.611); /* EDOM canopy, NaN rho */
+  assert_status(pfam_enclosed_air_matrix(&c, PFAMT_NAN, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, onan, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&c, -1.0, o, &A, NULL), PFAM_EDOM);
   c = good;
   c.k_A = PFAMT_NAN; /* a NaN member and a bad density */
-  assert_status(pfam_enclosed_air_matrix(&c, -1.0, o, &A), PFAM_ENONFINITE);
+  assert_status(pfam_enclosed_air_matrix(&c, -1.0, o, &A, NULL), PFAM_ENONFINITE);
   assert_untouched(&A);
 }
 
 /* o may point into A_o: the same result as from a separate o. */
 static void test_aliasing(void **state)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   const double o[3] = {0.25, -0.5, -1.75};
   pfam_mat6 W, A;
   int p;
@@ -537,14 +537,39 @@ static void test_aliasing(void **state)
   for (p = 0; p < 34; p += 11) {
     pfamt_fill(&A, sizeof A);
     memcpy(&A.m[0][0] + p, o, sizeof o);
-    assert_status(pfam_enclosed_air_matrix(&c, 1.225, &A.m[0][0] + p, &A), PFAM_OK);
+    assert_status(pfam_enclosed_air_matrix(&c, 1.225, &A.m[0][0] + p, &A, NULL), PFAM_OK);
     assert_memory_equal(&A, &W, sizeof A);
   }
+}
+
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_canopy c = pfamt_canopy(0.29, 1.0, 0.15, 0.07, 1.5707963267948966);
+  const double o[3] = {0.0, 0.0, 0.0};
+  pfam_mat6 A;
+  pfam_diag d = {0};
+  (void)state;
+  assert_status(pfam_enclosed_air_matrix(&c, 1.225, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "span",
+              "the arc's radius (b - t)/(2 sin Theta) = 0.07 is below t/2 = 0.075, so the "
+              "sections cross the axis through the confluence point and the body has no volume "
+              "of its own");
+  c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+  assert_status(pfam_enclosed_air_matrix(&c, PFAMT_NAN, o, &A, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "rho", "rho = nan");
+  c.span = 9.0; /* the canopy's EDOM waits for a non-finite o */
+  assert_status(pfam_enclosed_air_matrix(&c, 1.225, (double[3]){PFAMT_INF, 0.0, 0.0}, &A, &d),
+                PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "o", "o[0] = inf");
+  assert_status(pfam_enclosed_air_matrix(&c, 1.225, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "span", "does not fit");
 }
 
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_quadrature),   cmocka_unit_test(test_paper_wing_by_hand),
       cmocka_unit_test(test_flat_wing),    cmocka_unit_test(test_flat_limit),
       cmocka_unit_test(test_properties),   cmocka_unit_test(test_scaling),

@@ -12,14 +12,14 @@ static const double PI = 3.14159265358979323846;
 static pfam_terms arched(const pfam_canopy *c)
 {
   pfam_terms t;
-  assert_status(pfam_arched_terms(c, &t), PFAM_OK);
+  assert_status(pfam_arched_terms(c, &t, NULL), PFAM_OK);
   return t;
 }
 
 static pfam_terms flat(const pfam_canopy *c)
 {
   pfam_terms t;
-  assert_status(pfam_flat_terms(c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(c, &t, NULL), PFAM_OK);
   return t;
 }
 
@@ -28,7 +28,7 @@ static pfam_terms flat(const pfam_canopy *c)
 static pfam_canopy fitted(double b, double ch, double t, double th)
 {
   pfam_canopy c;
-  assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c, NULL), PFAM_OK);
   return c;
 }
 
@@ -147,7 +147,7 @@ static void test_theta_zero_is_flat(void **state)
   (void)state;
   for (h = 0; h < 2; ++h)
     for (i = 0; i < 3; ++i) {
-      pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, radii[i], 0.0);
+      pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, radii[i], 0.0);
       pfam_terms ta, tf;
       c.hstar = (pfam_hstar)h;
       ta = arched(&c);
@@ -159,11 +159,11 @@ static void test_theta_zero_is_flat(void **state)
 /* Theta = 0 follows the flat terms' overflow rule too. */
 static void test_theta_zero_overflow(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, 0.0);
+  pfam_canopy c = pfamt_canopy(1e120, 1e100, 1e100, 1e120, 0.0);
   pfam_terms t;
   (void)state;
   pfamt_fill(&t, sizeof t);
-  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
 }
 
@@ -234,7 +234,7 @@ static void test_large_radius_limit(void **state)
     const double R = 10.0 * pow(10.0, n);
     pfam_canopy c;
     pfam_terms t, f;
-    assert_status(pfam_canopy_from_span_radius(b, 1.0, 0.15, R, &c), PFAM_OK);
+    assert_status(pfam_canopy_from_span_radius(b, 1.0, 0.15, R, &c, NULL), PFAM_OK);
     t = arched(&c);
     f = flat(&c);
     {
@@ -276,7 +276,7 @@ static void test_hstar_arc(void **state)
  * caps: R = (b - t)/2 = 1.425). */
 static void test_semicircle(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 1.425, PI / 2.0);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 1.425, PI / 2.0);
   pfam_terms t = arched(&c);
   (void)state;
   assert_rel(t.a_pc, 1.425 * 2.0 / PI, TOL_2EPS);
@@ -288,7 +288,7 @@ static void test_scaling(void **state)
 {
   const double s = 0.37;
   pfam_canopy a = pfamt_paper_arched();
-  pfam_canopy b = pfam_canopy_make(3.0 * s, s, 0.15 * s, 2.5 * s, 0.611);
+  pfam_canopy b = pfamt_canopy(3.0 * s, s, 0.15 * s, 2.5 * s, 0.611);
   pfam_terms ta, tb;
   int k;
   (void)state;
@@ -313,7 +313,7 @@ static void test_power_of_two_scaling(void **state)
 {
   /* the paper's wing, and two with the radius that fits (R = 2.949, 3.358);
    * scaling by 2^k keeps the span rule exactly */
-  const pfam_canopy base[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
+  const pfam_canopy base[3] = {pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611),
                                fitted(4.0, 1.3, 0.2, 0.7), fitted(7.0, 0.9, 0.3, 1.5)};
   int n, h, k, i;
   (void)state;
@@ -364,7 +364,7 @@ static void test_huge_radius(void **state)
   for (n = 0; n < 2; ++n)
     for (h = 0; h < 2; ++h) {
       const double R = 1.425 / sin(th[n]);
-      pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, R, th[n]);
+      pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, R, th[n]);
       pfam_terms t, f;
       c.hstar = (pfam_hstar)h;
       t = arched(&c);
@@ -417,8 +417,8 @@ static void test_tiny_angle(void **state)
       assert_true(t.a_pc == c.arc_radius);
       assert_rel(t.a_rc / t.a_pc, tr.a_rc / tr.a_pc, TOL_2EPS);
       /* nor do the other models refuse it */
-      assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
-      assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+      assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
+      assert_status(pfam_lissaman_brown_terms(&c, &t, NULL), PFAM_OK);
     }
   }
 }
@@ -451,7 +451,7 @@ static void test_far_apart_magnitudes(void **state)
   {
     pfam_terms ft;
     pfamt_fill(&ft, sizeof ft);
-    assert_status(pfam_flat_terms(&c, &ft), PFAM_EDOM);
+    assert_status(pfam_flat_terms(&c, &ft, NULL), PFAM_EDOM);
     assert_untouched(&ft);
   }
 }
@@ -486,7 +486,7 @@ static void test_each_term_at_the_edge(void **state)
   assert_rel(t.I[1], 0.0308 * 1.7e308, TOL_16EPS);
   c = fitted(1.7e308, 1.3, 1e-320, half_pi);
   pfamt_fill(&t, sizeof t);
-  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
   c = fitted(1.3e103, 1.0, 1.0, 0.1);
   t = arched(&c);
@@ -494,7 +494,7 @@ static void test_each_term_at_the_edge(void **state)
              TOL_16EPS);
   c = fitted(1.3e103, 1.0, 1.0, 1.5);
   pfamt_fill(&t, sizeof t);
-  assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
 }
 
@@ -509,7 +509,7 @@ static void test_each_term_at_the_edge(void **state)
 static void test_span_near_dbl_max(void **state)
 {
   const double b = 0.99 * DBL_MAX, R = 0.51 * DBL_MAX, half_pi = 1.5707963267948966;
-  pfam_canopy c = pfam_canopy_make(b, 1.0, 1e-310, R, half_pi);
+  pfam_canopy c = pfamt_canopy(b, 1.0, 1e-310, R, half_pi);
   pfam_terms t;
   (void)state;
   t = arched(&c);
@@ -518,7 +518,7 @@ static void test_span_near_dbl_max(void **state)
   assert_rel(t.m[1], 0.055 * b * (b / t.a_pc) * (b / t.a_pc), TOL_16EPS);
   assert_rel(t.I[1], 0.0308 * b, TOL_16EPS);
   pfamt_fill(&t, sizeof t);
-  assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
 }
 
@@ -528,7 +528,7 @@ static void test_span_near_dbl_max(void **state)
  * (R^2 m_f22 is 2^-1570 of it). Tolerance 16 eps. */
 static void test_all_inputs_tiny(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(0x1p-100, 0x1p-100, 0x1p-100, 0x1p-600, 0x1p-70);
+  pfam_canopy c = pfamt_canopy(0x1p-100, 0x1p-100, 0x1p-100, 0x1p-600, 0x1p-70);
   pfam_terms t;
   (void)state;
   c.k_A = c.k_B = 0x1p-70;
@@ -538,7 +538,7 @@ static void test_all_inputs_tiny(void **state)
   assert_rel(t.m[2], 0.5 * PI / 4.0 * 0x1p-300, TOL_16EPS);
   /* all near 2^-500: every term underflows, a_pc^2 = 2^-1080 too, and the
    * canopy is not refused (0/0 must not arise from a_pc^2 in double) */
-  c = pfam_canopy_make(0x1p-500, 0x1p-500, 0x1p-500, 0x1p-540, 0x1p-500);
+  c = pfamt_canopy(0x1p-500, 0x1p-500, 0x1p-500, 0x1p-540, 0x1p-500);
   c.k_A = c.k_B = 0x1p-500;
   t = arched(&c);
   assert_true(t.m[0] == 0.0 && t.m[1] == 0.0 && t.I[0] == 0.0);

@@ -1,20 +1,117 @@
 /*
- * test_canopy.c: pfam_canopy_make and pfam_canopy_check.
+ * test_canopy.c: pfam_canopy_make, the constructors and pfam_canopy_check: the
+ * domain, and the words of every refusal.
  */
 #include <math.h>
 
 #include "pfam_test.h"
 
 /* The paper's constants: k_A = 0.85, k_B = 1.0 (text after Eq. 40) and
- * h* = Theta/4 (Eq. 43). */
+ * h* = Theta/4 (Eq. 43); the canopy checked, the output and the diag
+ * untouched on success and the output on failure. */
 static void test_make(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c, keep;
+  pfam_diag d;
   (void)state;
+  pfamt_fill(&d, sizeof d);
+  assert_status(pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611, &c, &d), PFAM_OK);
+  assert_untouched(&d);
   assert_true(c.span == 3.0 && c.chord == 1.0 && c.thickness == 0.15);
   assert_true(c.arc_radius == 2.5 && c.arc_half_angle == 0.611);
   assert_true(c.k_A == 0.85 && c.k_B == 1.0);
   assert_int_equal(c.hstar, PFAM_HSTAR_QUARTER_THETA);
+  assert_status(pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0, &c, NULL), PFAM_OK); /* flat, R = 0 */
+  /* refused: a span that does not fit its arc, a NaN, a NULL output */
+  pfamt_fill(&c, sizeof c);
+  keep = c;
+  memset(&d, 0, sizeof d);
+  assert_status(pfam_canopy_make(9.0, 1.0, 0.15, 2.5, 0.611, &c, &d), PFAM_EDOM);
+  assert_memory_equal(&c, &keep, sizeof c);
+  assert_diag(&d, PFAM_EDOM, "span", "b = 9 does not fit 2 R sin(Theta) + t = 3.018 within 5%");
+  assert_status(pfam_canopy_make(3.0, 1.0, PFAMT_NAN, 2.5, 0.611, &c, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "thickness", "thickness = nan");
+  assert_memory_equal(&c, &keep, sizeof c);
+  assert_status(pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611, NULL, &d), PFAM_EINVAL);
+  assert_diag(&d, PFAM_EINVAL, "out", NULL);
+}
+
+/* The words of each refusal, as every front end prints them (the programs,
+ * Python and Octave test the same words) */
+static void test_messages(void **state)
+{
+  static const struct {
+    double b, c, t, R, th;
+    const char *field, *message;
+  } cases[] = {
+      {-1.0, 1.0, 0.15, 2.5, 0.611, "span", "span = -1 is not > 0"},
+      {3.0, 0.0, 0.15, 2.5, 0.611, "chord", "chord = 0 is not > 0"},
+      {3.0, 1.0, 0.0, 2.5, 0.611, "thickness", "thickness = 0 is not > 0"},
+      {3.0, 1.0, 1.5, 2.5, 0.611, "thickness", "thickness = 1.5 is more than the chord, 1"},
+      {3.0, 1.0, 0.15, -2.5, 0.0, "arc_radius", "arc_radius = -2.5 is not >= 0 for a flat wing"},
+      {3.0, 1.0, 0.15, -2.5, 0.611, "arc_radius", "arc_radius = -2.5 is not > 0"},
+      {3.0, 1.0, 0.15, 0.0, 0.611, "arc_radius", "arc_radius = 0 is not > 0"},
+      {3.0, 1.0, 0.15, 2.5, 2.0, "arc_half_angle", "arc_half_angle = 2 is not in [0, pi/2]"},
+      {3.0, 1.0, 0.15, 2.5, -0.1, "arc_half_angle", "arc_half_angle = -0.1 is not in [0, pi/2]"},
+      {0.1, 1.0, 0.15, 2.5, 0.611, "span",
+       "b = 0.1 does not fit 2 R sin(Theta) + t = 3.018 within 5%"},
+      {3.0, 1.0, 0.15, 2.5, PFAMT_INF, "arc_half_angle", "arc_half_angle = inf"},
+      {3.0000000000000004, 1.0, 0.15, 1e300, 0.611, "span",
+       "b = 3.0000000000000004 does not fit 2 R sin(Theta) + t = 1.147e+300 within 5%"},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    pfam_canopy c = pfamt_canopy(cases[i].b, cases[i].c, cases[i].t, cases[i].R, cases[i].th);
+    pfam_diag d = {0};
+    assert_true(pfam_canopy_check(&c, &d) != PFAM_OK);
+    assert_string_equal(d.field, cases[i].field);
+    assert_string_equal(d.message, cases[i].message);
+  }
+  {
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_diag d = {0};
+    c.k_A = -0.5;
+    assert_status(pfam_canopy_check(&c, &d), PFAM_EDOM);
+    assert_string_equal(d.message, "k_A = -0.5 is not > 0");
+    c.k_A = 0.85;
+    c.hstar = (pfam_hstar)7;
+    assert_status(pfam_canopy_check(&c, &d), PFAM_EINVAL);
+    assert_string_equal(d.message,
+                        "hstar = 7 is not PFAM_HSTAR_QUARTER_THETA (0) or PFAM_HSTAR_ARC (1)");
+    assert_status(pfam_canopy_check(NULL, &d), PFAM_EINVAL);
+    assert_string_equal(d.field, "canopy");
+  }
+  /* the constructors' own refusals */
+  {
+    pfam_canopy c;
+    pfam_diag d = {0};
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.0, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "arc_half_angle", "arc_half_angle = 0 is not in (0, pi/2]");
+    assert_status(pfam_canopy_from_span_angle(1.0, 1.0, 2.0, 0.5, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "span", "b = 1 is not more than the thickness, 2");
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 4.9406564584124654e-324, &c, &d),
+                  PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "arc_half_angle", "beyond the largest double");
+    assert_status(pfam_canopy_from_span_radius(6.15, 1.0, 0.15, 2.5, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "span", "b - t = 6 is more than 2 R = 5 (beyond the semicircle)");
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, -1.0, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "arc_radius", "arc_radius = -1 is not > 0");
+    assert_status(pfam_canopy_from_span_radius(1.0, 1.0, 0.9999999999999999, DBL_MAX, &c, &d),
+                  PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "arc_radius", "underflows to 0");
+    assert_status(pfam_canopy_from_span_radius(3.0, PFAMT_NAN, 0.15, 2.5, &c, &d),
+                  PFAM_ENONFINITE);
+    assert_diag(&d, PFAM_ENONFINITE, "chord", "chord = nan");
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, -PFAMT_INF, &c, &d),
+                  PFAM_ENONFINITE);
+    assert_diag(&d, PFAM_ENONFINITE, "arc_radius", "arc_radius = -inf");
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, NULL, &d), PFAM_EINVAL);
+    assert_diag(&d, PFAM_EINVAL, "out", NULL);
+    /* a derived canopy the check refuses: its member, in the check's words */
+    assert_status(pfam_canopy_from_span_angle(3.0, 0.1, 0.15, 0.611, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "thickness", "thickness = 0.15 is more than the chord, 0.1");
+  }
 }
 
 /* The field name names the first offending member; untouched on success. */
@@ -34,8 +131,8 @@ static void test_field_names(void **state)
   size_t i;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-    const char *field = NULL;
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_diag field = {0};
     switch (cases[i].member) {
     case 0: c.span = cases[i].value; break;
     case 1: c.chord = cases[i].value; break;
@@ -47,17 +144,17 @@ static void test_field_names(void **state)
     default: c.hstar = (pfam_hstar)5; break;
     }
     assert_status(pfam_canopy_check(&c, &field), cases[i].status);
-    assert_non_null(field);
-    assert_string_equal(field, cases[i].name);
+    assert_string_equal(field.field, cases[i].name);
     assert_status(pfam_canopy_check(&c, NULL), cases[i].status);
   }
   {
-    const char *field = "unchanged";
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_diag field;
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfamt_fill(&field, sizeof field);
     assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
-    assert_string_equal(field, "unchanged");
+    assert_untouched(&field);
     assert_status(pfam_canopy_check(NULL, &field), PFAM_EINVAL);
-    assert_string_equal(field, "canopy");
+    assert_string_equal(field.field, "canopy");
   }
 }
 
@@ -69,9 +166,9 @@ static void test_nonfinite_field_names(void **state)
   int i;
   (void)state;
   for (i = 0; i < 7; ++i) {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
     double *m[7];
-    const char *field = NULL;
+    pfam_diag field = {0};
     m[0] = &c.span;
     m[1] = &c.chord;
     m[2] = &c.thickness;
@@ -81,22 +178,21 @@ static void test_nonfinite_field_names(void **state)
     m[6] = &c.k_B;
     *m[i] = i % 2 ? -PFAMT_INF : PFAMT_NAN;
     assert_status(pfam_canopy_check(&c, &field), PFAM_ENONFINITE);
-    assert_non_null(field);
-    assert_string_equal(field, names[i]);
+    assert_string_equal(field.field, names[i]);
   }
 }
 
 /* Precedence: EINVAL before ENONFINITE before EDOM. */
 static void test_precedence(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(-1.0, PFAMT_NAN, 0.15, 2.5, 0.611);
-  const char *field = NULL;
+  pfam_canopy c = pfamt_canopy(-1.0, PFAMT_NAN, 0.15, 2.5, 0.611);
+  pfam_diag field = {0};
   (void)state;
   assert_status(pfam_canopy_check(&c, &field), PFAM_ENONFINITE);
-  assert_string_equal(field, "chord");
+  assert_string_equal(field.field, "chord");
   c.hstar = (pfam_hstar)3;
   assert_status(pfam_canopy_check(&c, &field), PFAM_EINVAL);
-  assert_string_equal(field, "hstar");
+  assert_string_equal(field.field, "hstar");
 }
 
 /*
@@ -124,17 +220,17 @@ static void test_span_rule_edges(void **state)
     int k;
     assert_rel(L, 3.0, TOL_2EPS);
     for (k = 0; k < 6; ++k) {
-      pfam_canopy c = pfam_canopy_make(ok[k][0], 1.0, 0.15, ok[k][1], th[n]);
-      const char *field = "unchanged";
+      pfam_canopy c = pfamt_canopy(ok[k][0], 1.0, 0.15, ok[k][1], th[n]);
+      pfam_diag field;
+      pfamt_fill(&field, sizeof field);
       assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
-      assert_string_equal(field, "unchanged");
+      assert_untouched(&field);
     }
     for (k = 0; k < 4; ++k) {
-      pfam_canopy c = pfam_canopy_make(bad[k][0], 1.0, 0.15, bad[k][1], th[n]);
-      const char *field = NULL;
+      pfam_canopy c = pfamt_canopy(bad[k][0], 1.0, 0.15, bad[k][1], th[n]);
+      pfam_diag field = {0};
       assert_status(pfam_canopy_check(&c, &field), PFAM_EDOM);
-      assert_non_null(field);
-      assert_string_equal(field, "span");
+        assert_string_equal(field.field, "span");
       assert_status(pfam_canopy_check(&c, NULL), PFAM_EDOM);
     }
   }
@@ -149,7 +245,7 @@ static void test_span_rule_flat(void **state)
   (void)state;
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 3; ++j) {
-      pfam_canopy c = pfam_canopy_make(spans[j], 1.0, 1e-300, radii[i], 0.0);
+      pfam_canopy c = pfamt_canopy(spans[j], 1.0, 1e-300, radii[i], 0.0);
       assert_status(pfam_canopy_check(&c, NULL), PFAM_OK);
     }
 }
@@ -184,8 +280,8 @@ static void test_span_precedence(void **state)
   size_t i;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    pfam_canopy c = pfam_canopy_make(4.0, 1.0, 0.15, 2.5, 0.611);
-    const char *field = NULL;
+    pfam_canopy c = pfamt_canopy(4.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_diag field = {0};
     switch (cases[i].member) {
     case 0: c.span = cases[i].value; break;
     case 1: c.chord = cases[i].value; break;
@@ -198,8 +294,7 @@ static void test_span_precedence(void **state)
     default: break;
     }
     assert_status(pfam_canopy_check(&c, &field), cases[i].status);
-    assert_non_null(field);
-    assert_string_equal(field, cases[i].name);
+    assert_string_equal(field.field, cases[i].name);
   }
 }
 
@@ -211,14 +306,14 @@ static void test_flat_span(void **state)
   int i;
   (void)state;
   for (i = 0; i < 3; ++i) {
-    pfam_canopy c = pfam_canopy_make(spans[i], 1.0, 0.15, 2.5, 0.0);
-    const char *field = NULL;
+    pfam_canopy c = pfamt_canopy(spans[i], 1.0, 0.15, 2.5, 0.0);
+    pfam_diag field = {0};
     pfam_terms t;
     assert_status(pfam_canopy_check(&c, &field), PFAM_EDOM);
-    assert_string_equal(field, "span");
+    assert_string_equal(field.field, "span");
     memset(&t, PFAMT_SENTINEL, sizeof t);
-    assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
-    assert_status(pfam_arched_terms(&c, &t), PFAM_EDOM);
+    assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_EDOM);
+    assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_EDOM);
     assert_untouched(&t);
   }
 }
@@ -232,27 +327,28 @@ static void test_flat_span(void **state)
  */
 static void test_span_rule_near_dbl_max(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(0.99 * DBL_MAX, 1.0, 1e-310, 0.51 * DBL_MAX, 1.5707963267948966);
-  const char *field = NULL;
+  pfam_canopy c = pfamt_canopy(0.99 * DBL_MAX, 1.0, 1e-310, 0.51 * DBL_MAX, 1.5707963267948966);
+  pfam_diag field = {0};
   (void)state;
   assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
-  c = pfam_canopy_make(DBL_MAX, DBL_MAX, 0.96 * DBL_MAX, 0.03 * DBL_MAX, 1.5707963267948966);
+  c = pfamt_canopy(DBL_MAX, DBL_MAX, 0.96 * DBL_MAX, 0.03 * DBL_MAX, 1.5707963267948966);
   assert_status(pfam_canopy_check(&c, &field), PFAM_OK);
-  c = pfam_canopy_make(0.99 * DBL_MAX, 1.0, 1e-310, 0.525 * DBL_MAX, 1.5707963267948966);
+  c = pfamt_canopy(0.99 * DBL_MAX, 1.0, 1e-310, 0.525 * DBL_MAX, 1.5707963267948966);
   assert_status(pfam_canopy_check(&c, &field), PFAM_EDOM);
-  assert_string_equal(field, "span");
+  assert_string_equal(field.field, "span");
 }
 
 /* What a constructor returns: the given members as given, the paper's
  * constants, and a canopy the check accepts. */
 static void assert_made(const pfam_canopy *c, double b, double ch, double t)
 {
-  const char *field = "unchanged";
+  pfam_diag field;
+  pfamt_fill(&field, sizeof field);
   assert_true(c->span == b && c->chord == ch && c->thickness == t);
   assert_true(c->k_A == 0.85 && c->k_B == 1.0);
   assert_int_equal(c->hstar, PFAM_HSTAR_QUARTER_THETA);
   assert_status(pfam_canopy_check(c, &field), PFAM_OK);
-  assert_string_equal(field, "unchanged");
+  assert_untouched(&field);
 }
 
 /*
@@ -281,7 +377,7 @@ static void test_from_span_angle(void **state)
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     pfam_canopy c;
-    assert_status(pfam_canopy_from_span_angle(cases[i].b, cases[i].ch, cases[i].t, cases[i].th, &c),
+    assert_status(pfam_canopy_from_span_angle(cases[i].b, cases[i].ch, cases[i].t, cases[i].th, &c, NULL),
                   PFAM_OK);
     assert_made(&c, cases[i].b, cases[i].ch, cases[i].t);
     assert_true(c.arc_half_angle == cases[i].th);
@@ -311,7 +407,7 @@ static void test_from_span_radius(void **state)
   pfam_canopy c;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    assert_status(pfam_canopy_from_span_radius(cases[i].b, cases[i].ch, cases[i].t, cases[i].R, &c),
+    assert_status(pfam_canopy_from_span_radius(cases[i].b, cases[i].ch, cases[i].t, cases[i].R, &c, NULL),
                   PFAM_OK);
     assert_made(&c, cases[i].b, cases[i].ch, cases[i].t);
     assert_true(c.arc_radius == cases[i].R);
@@ -320,9 +416,9 @@ static void test_from_span_radius(void **state)
     else
       assert_rel(c.arc_half_angle, cases[i].th, 0x1p-50); /* 52 bits less 2 */
   }
-  assert_status(pfam_canopy_from_span_radius(3.0184341077400627, 1.0, 0.15, 2.5, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0184341077400627, 1.0, 0.15, 2.5, &c, NULL), PFAM_OK);
   assert_abs(c.arc_half_angle, 0.611, 1e-15);
-  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.425, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.425, &c, NULL), PFAM_OK);
   assert_true(c.arc_half_angle == 1.5707963267948966); /* asin(1), the check's own pi/2 */
 }
 
@@ -343,12 +439,12 @@ static void test_constructor_round_trips(void **state)
       const double b = dims[d][0], ch = dims[d][1], t = dims[d][2];
       const double cond = n < 7 ? tan(th[n]) / th[n] : 1.0;
       pfam_canopy a, r, a2;
-      assert_status(pfam_canopy_from_span_angle(b, ch, t, th[n], &a), PFAM_OK);
-      assert_status(pfam_canopy_from_span_radius(b, ch, t, a.arc_radius, &r), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(b, ch, t, th[n], &a, NULL), PFAM_OK);
+      assert_status(pfam_canopy_from_span_radius(b, ch, t, a.arc_radius, &r, NULL), PFAM_OK);
       assert_made(&r, b, ch, t);
       assert_true(r.arc_radius == a.arc_radius);
       assert_rel(r.arc_half_angle, th[n], TOL_16EPS * cond);
-      assert_status(pfam_canopy_from_span_angle(b, ch, t, r.arc_half_angle, &a2), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(b, ch, t, r.arc_half_angle, &a2, NULL), PFAM_OK);
       assert_rel(a2.arc_radius, a.arc_radius, 4.0 * DBL_EPSILON);
     }
 }
@@ -398,31 +494,31 @@ static void test_constructor_refusals(void **state)
   size_t i;
   int k, m;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, NULL), PFAM_EINVAL);
-  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, NULL), PFAM_EINVAL);
-  assert_status(pfam_canopy_from_span_angle(PFAMT_NAN, 1.0, 0.15, 0.611, NULL), PFAM_EINVAL);
-  assert_status(pfam_canopy_from_span_radius(3.0, PFAMT_NAN, 0.15, -1.0, NULL), PFAM_EINVAL);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, NULL, NULL), PFAM_EINVAL);
+  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, NULL, NULL), PFAM_EINVAL);
+  assert_status(pfam_canopy_from_span_angle(PFAMT_NAN, 1.0, 0.15, 0.611, NULL, NULL), PFAM_EINVAL);
+  assert_status(pfam_canopy_from_span_radius(3.0, PFAMT_NAN, 0.15, -1.0, NULL, NULL), PFAM_EINVAL);
   for (k = 0; k < 3; ++k)
     for (m = 0; m < 4; ++m) {
       double v[4] = {3.0, 1.0, 0.15, 0.611};
       v[m] = nonfinite[k];
       pfamt_fill(&c, sizeof c);
-      assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
       assert_untouched(&c);
       v[3] = m == 3 ? nonfinite[k] : 2.5;
-      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
       assert_untouched(&c);
       /* before the domain: with b < t and a negative angle or radius too */
       v[0] = m == 0 ? nonfinite[k] : 0.1;
       v[3] = m == 3 ? nonfinite[k] : -1.0;
-      assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c), PFAM_ENONFINITE);
-      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
       assert_untouched(&c);
     }
   for (i = 0; i < sizeof angle_edom / sizeof angle_edom[0]; ++i) {
     const double *v = angle_edom[i];
     pfamt_fill(&c, sizeof c);
-    if (pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c) != PFAM_EDOM) {
+    if (pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c, NULL) != PFAM_EDOM) {
       print_error("from_span_angle case %u: want PFAM_EDOM\n", (unsigned)i);
       fail();
     }
@@ -431,7 +527,7 @@ static void test_constructor_refusals(void **state)
   for (i = 0; i < sizeof radius_edom / sizeof radius_edom[0]; ++i) {
     const double *v = radius_edom[i];
     pfamt_fill(&c, sizeof c);
-    if (pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c) != PFAM_EDOM) {
+    if (pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL) != PFAM_EDOM) {
       print_error("from_span_radius case %u: want PFAM_EDOM\n", (unsigned)i);
       fail();
     }
@@ -439,10 +535,10 @@ static void test_constructor_refusals(void **state)
   }
   /* the edges, from the inside: pi/2 itself, b - t = 2R, and the radius
    * 1.425e308 just below DBL_MAX */
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, half_pi, &c), PFAM_OK);
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 1e-308, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, half_pi, &c, NULL), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 1e-308, &c, NULL), PFAM_OK);
   assert_rel(c.arc_radius, 1.425e308, TOL_2EPS);
-  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.425, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.425, &c, NULL), PFAM_OK);
 }
 
 /*
@@ -463,22 +559,22 @@ static void test_constructor_scaling(void **state)
   (void)state;
   for (n = 0; n < 3; ++n) {
     pfam_canopy a0, r0;
-    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, th[n], &a0), PFAM_OK);
-    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, &r0), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, th[n], &a0, NULL), PFAM_OK);
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, &r0, NULL), PFAM_OK);
     for (k = -1000; k <= 1000; k += 20) {
       assert_status(pfam_canopy_from_span_angle(ldexp(3.0, k), ldexp(1.0, k), ldexp(0.15, k), th[n],
-                                                &a),
+                                                &a, NULL),
                     PFAM_OK);
       assert_true(a.arc_radius == ldexp(a0.arc_radius, k));
       assert_status(pfam_canopy_from_span_radius(ldexp(3.0, k), ldexp(1.0, k), ldexp(0.15, k),
-                                                 ldexp(2.5, k), &b),
+                                                 ldexp(2.5, k), &b, NULL),
                     PFAM_OK);
       assert_true(b.arc_half_angle == r0.arc_half_angle);
     }
   }
-  assert_status(pfam_canopy_from_span_angle(3.0 * unit, unit, unit, 0.5235987755982988, &a), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0 * unit, unit, unit, 0.5235987755982988, &a, NULL), PFAM_OK);
   assert_true(a.arc_radius == 2.0 * unit);
-  assert_status(pfam_canopy_from_span_radius(3.0 * unit, unit, unit, 2.0 * unit, &b), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0 * unit, unit, unit, 2.0 * unit, &b, NULL), PFAM_OK);
   assert_rel(b.arc_half_angle, 0.5235987755982988, TOL_2EPS); /* asin(1/2) */
 }
 
@@ -486,6 +582,7 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_make),
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_field_names),
       cmocka_unit_test(test_flat_span),
       cmocka_unit_test(test_precedence),

@@ -16,15 +16,15 @@ static void test_recover(void **state)
   pfam_mat6 A, B;
   double pc, rc;
   (void)state;
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.225, zero, &A), PFAM_OK);
-  assert_status(pfam_centres(&A, &pc, &rc), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.225, zero, &A, NULL), PFAM_OK);
+  assert_status(pfam_centres(&A, &pc, &rc, NULL), PFAM_OK);
   assert_rel(pc, t.a_pc, TOL_2EPS);
   assert_rel(rc, t.a_rc, TOL_2EPS);
 
-  assert_status(pfam_matrix(&t, 1.225, elsewhere, &B), PFAM_OK);
-  assert_status(pfam_translate(&B, back, &B), PFAM_OK);
-  assert_status(pfam_centres(&B, &pc, &rc), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.225, elsewhere, &B, NULL), PFAM_OK);
+  assert_status(pfam_translate(&B, back, &B, NULL), PFAM_OK);
+  assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_OK);
   assert_rel(pc, t.a_pc, TOL_16EPS);
   assert_rel(rc, t.a_rc, TOL_256EPS);
 }
@@ -32,15 +32,15 @@ static void test_recover(void **state)
 /* The flat wing: both centres at the centroid, height R. */
 static void test_flat(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 4.0, 0.0);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 4.0, 0.0);
   pfam_terms t;
   const double zero[3] = {0, 0, 0};
   pfam_mat6 A;
   double pc, rc;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.0, zero, &A), PFAM_OK);
-  assert_status(pfam_centres(&A, &pc, &rc), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, zero, &A, NULL), PFAM_OK);
+  assert_status(pfam_centres(&A, &pc, &rc, NULL), PFAM_OK);
   assert_rel(pc, 4.0, TOL_2EPS);
   assert_rel(rc, 4.0, TOL_2EPS);
 }
@@ -56,8 +56,8 @@ static void test_aliasing(void **state)
   A.m[0][4] = -3.0;
   A.m[1][1] = 4.0;
   A.m[1][3] = 1.0;
-  assert_status(pfam_centres(&A, &want_pc, &want_rc), PFAM_OK);
-  assert_status(pfam_centres(&A, &A.m[0][0], &A.m[1][1]), PFAM_OK);
+  assert_status(pfam_centres(&A, &want_pc, &want_rc, NULL), PFAM_OK);
+  assert_status(pfam_centres(&A, &A.m[0][0], &A.m[1][1], NULL), PFAM_OK);
   assert_true(A.m[0][0] == want_pc && A.m[1][1] == want_rc);
   assert_true(want_pc == 1.5 && want_rc == 0.25);
 }
@@ -80,7 +80,7 @@ static void test_bounds(void **state)
   in.A.m[1][3] = 1.0;
   for (i = 0; i < 8; ++i)
     in.after[i] = PFAMT_NAN;
-  assert_status(pfam_centres(&in.A, &pc, &rc), PFAM_OK);
+  assert_status(pfam_centres(&in.A, &pc, &rc, NULL), PFAM_OK);
   assert_true(pc == 1.5 && rc == 0.25);
 }
 
@@ -92,50 +92,68 @@ static void test_bad_input(void **state)
   double pc, rc;
   int i;
   (void)state;
-  assert_status(pfam_matrix(&t, 1.0, zero, &A), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, zero, &A, NULL), PFAM_OK);
   pfamt_fill(&pc, sizeof pc);
   pfamt_fill(&rc, sizeof rc);
-  assert_status(pfam_centres(NULL, &pc, &rc), PFAM_EINVAL);
-  assert_status(pfam_centres(&A, NULL, &rc), PFAM_EINVAL);
-  assert_status(pfam_centres(&A, &pc, NULL), PFAM_EINVAL);
+  assert_status(pfam_centres(NULL, &pc, &rc, NULL), PFAM_EINVAL);
+  assert_status(pfam_centres(&A, NULL, &rc, NULL), PFAM_EINVAL);
+  assert_status(pfam_centres(&A, &pc, NULL, NULL), PFAM_EINVAL);
   for (i = 0; i < 36; ++i) {
     pfam_mat6 B = A;
     B.m[i / 6][i % 6] = i % 2 ? PFAMT_NAN : -PFAMT_INF;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_ENONFINITE);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_ENONFINITE);
   }
   {
     pfam_mat6 B = A;
     B.m[0][0] = 0.0;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_EDOM);
     B.m[0][0] = -1.0;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_EDOM);
     B = A;
     B.m[1][1] = 0.0;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_EDOM);
     B = A;
     B.m[0][0] = 1e-310; /* finite, but -A15/A11 overflows */
     B.m[0][4] = 1e10;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_EDOM);
     B = A;
     B.m[1][1] = 1e-310; /* and A24/A22 */
     B.m[1][3] = 1e10;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_EDOM);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_EDOM);
   }
   /* precedence (status.h): NaN beats a bad diagonal; NULL beats both */
   {
     pfam_mat6 B = A;
     B.m[0][0] = -1.0;
     B.m[5][5] = PFAMT_NAN;
-    assert_status(pfam_centres(&B, &pc, &rc), PFAM_ENONFINITE);
-    assert_status(pfam_centres(&B, &pc, NULL), PFAM_EINVAL);
+    assert_status(pfam_centres(&B, &pc, &rc, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_centres(&B, &pc, NULL, NULL), PFAM_EINVAL);
   }
   assert_untouched(&pc);
   assert_untouched(&rc);
 }
 
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_mat6 A;
+  pfam_diag d = {0};
+  double pc, rc;
+  (void)state;
+  memset(&A, 0, sizeof A);
+  A.m[0][0] = 1.0;
+  assert_status(pfam_centres(&A, &pc, &rc, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "A_c", "A_c[1][1] = 0 is not > 0");
+  A.m[1][1] = 1.0;
+  A.m[3][5] = PFAMT_NAN;
+  assert_status(pfam_centres(&A, &pc, &rc, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "A_c", "A_c[3][5] = nan");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_recover),
       cmocka_unit_test(test_flat),
       cmocka_unit_test(test_aliasing),

@@ -106,9 +106,9 @@ static pfam_canopy row_canopy(const table *t, int r)
 {
   const double ar = t->v[r][col(t, "ar")], tc = t->v[r][col(t, "tc")];
   const double th = t->v[r][col(t, "theta_deg")] * DEG;
-  pfam_canopy c = pfam_canopy_make(ar, 1.0, tc, 2.5, 0.0);
+  pfam_canopy c = pfamt_canopy(ar, 1.0, tc, 2.5, 0.0);
   if (th > 0.0)
-    assert_status(pfam_canopy_from_span_angle(ar, 1.0, tc, th, &c), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(ar, 1.0, tc, th, &c, NULL), PFAM_OK);
   assert_rel(c.arc_radius, t->v[r][col(t, "arc_radius")], 1e-15);
   return c;
 }
@@ -122,7 +122,7 @@ static void errors(const table *t, int r, double e[8])
   double v[8];
   char name[32];
   int k;
-  assert_status(pfam_corrected_terms(&c, &m), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, &m, NULL), PFAM_OK);
   as_array(&m, v);
   for (k = 0; k < 8; ++k) {
     double p;
@@ -207,12 +207,12 @@ static void test_against_the_panel_method(void **state)
 static void test_vsaero_table2(void **state)
 {
   static const double vs[8] = {0.0503, 0.206, 1.90, 0.104, 0.0624, 0.0379, 2.38, 0.172};
-  const pfam_canopy c = pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
   pfam_terms m;
   double v[8];
   int k;
   (void)state;
-  assert_status(pfam_corrected_terms(&c, &m), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, &m, NULL), PFAM_OK);
   as_array(&m, v);
   for (k = 0; k < 6; ++k)
     assert_rel(v[k], vs[k], 0.02);
@@ -228,14 +228,14 @@ static void test_vsaero_table2(void **state)
  */
 static void test_flat_limit(void **state)
 {
-  const pfam_canopy flat = pfam_canopy_make(3.5, 1.2, 0.18, 2.0, 0.0);
+  const pfam_canopy flat = pfamt_canopy(3.5, 1.2, 0.18, 2.0, 0.0);
   pfam_terms f, a, bf;
   double vf[8], va[8];
   int k;
   (void)state;
-  assert_status(pfam_corrected_terms(&flat, &f), PFAM_OK);
+  assert_status(pfam_corrected_terms(&flat, &f, NULL), PFAM_OK);
   assert_true(f.a_pc == 2.0 && f.a_rc == 2.0);
-  assert_status(pfam_flat_terms(&flat, &bf), PFAM_OK);
+  assert_status(pfam_flat_terms(&flat, &bf, NULL), PFAM_OK);
   /* corrected, but not far from Barrows' flat wing (the panel method's
    * flat wing is within 20% of Eqs. 34-39 over the box) */
   for (k = 0; k < 3; ++k) {
@@ -252,8 +252,8 @@ static void test_flat_limit(void **state)
     int i;
     for (i = 0; i < 3; ++i) {
       pfam_canopy c;
-      assert_status(pfam_canopy_from_span_angle(3.5, 1.2, 0.18, th[i], &c), PFAM_OK);
-      assert_status(pfam_corrected_terms(&c, &a), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(3.5, 1.2, 0.18, th[i], &c, NULL), PFAM_OK);
+      assert_status(pfam_corrected_terms(&c, &a, NULL), PFAM_OK);
       as_array(&a, va);
       for (k = 0; k < 6; ++k)
         assert_rel(va[k], vf[k], tol[i]);
@@ -277,10 +277,10 @@ static void test_continuous(void **state)
     pfam_canopy c1, c2;
     pfam_terms t1, t2;
     double v1[8], v2[8];
-    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.1 - 1e-12, &c1), PFAM_OK);
-    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.1 + 1e-12, &c2), PFAM_OK);
-    assert_status(pfam_corrected_terms(&c1, &t1), PFAM_OK);
-    assert_status(pfam_corrected_terms(&c2, &t2), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.1 - 1e-12, &c1, NULL), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.1 + 1e-12, &c2, NULL), PFAM_OK);
+    assert_status(pfam_corrected_terms(&c1, &t1, NULL), PFAM_OK);
+    assert_status(pfam_corrected_terms(&c2, &t2, NULL), PFAM_OK);
     as_array(&t1, v1);
     as_array(&t2, v2);
     for (k = 0; k < 8; ++k)
@@ -301,8 +301,8 @@ static void test_continuous(void **state)
         ar = 2.0 + 4.0 * u;
       else
         tc = 0.08 + 0.17 * u;
-      assert_status(pfam_canopy_from_span_angle(ar, 1.0, tc, th, &c), PFAM_OK);
-      assert_status(pfam_corrected_terms(&c, &m), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(ar, 1.0, tc, th, &c, NULL), PFAM_OK);
+      assert_status(pfam_corrected_terms(&c, &m, NULL), PFAM_OK);
       as_array(&m, v);
       if (n > 0)
         for (k = 0; k < 8; ++k) {
@@ -327,14 +327,14 @@ static void test_scaling(void **state)
   const double L = 0.37;
   int k;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(4.2, 1.0, 0.13, 40.0 * DEG, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(4.2, 1.0, 0.13, 40.0 * DEG, &c, NULL), PFAM_OK);
   s = c;
   s.span *= L;
   s.chord *= L;
   s.thickness *= L;
   s.arc_radius *= L;
-  assert_status(pfam_corrected_terms(&c, &a), PFAM_OK);
-  assert_status(pfam_corrected_terms(&s, &b), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, &a, NULL), PFAM_OK);
+  assert_status(pfam_corrected_terms(&s, &b, NULL), PFAM_OK);
   for (k = 0; k < 3; ++k) {
     assert_rel(b.m[k], a.m[k] * L * L * L, TOL_256EPS);
     assert_rel(b.I[k], a.I[k] * L * L * L * L * L, TOL_256EPS);
@@ -349,13 +349,13 @@ static void test_constants_unused(void **state)
   pfam_canopy c, d;
   pfam_terms a, b;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(5.0, 1.0, 0.2, 25.0 * DEG, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(5.0, 1.0, 0.2, 25.0 * DEG, &c, NULL), PFAM_OK);
   d = c;
   d.k_A = 0.6;
   d.k_B = 2.0;
   d.hstar = PFAM_HSTAR_ARC;
-  assert_status(pfam_corrected_terms(&c, &a), PFAM_OK);
-  assert_status(pfam_corrected_terms(&d, &b), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, &a, NULL), PFAM_OK);
+  assert_status(pfam_corrected_terms(&d, &b, NULL), PFAM_OK);
   assert_memory_equal(&a, &b, sizeof a);
 }
 
@@ -381,23 +381,29 @@ static void test_box(void **state)
   size_t i;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    pfam_canopy c = pfam_canopy_make(cases[i].ar, 1.0, cases[i].tc, 2.5, 0.0);
+    pfam_canopy c = pfamt_canopy(cases[i].ar, 1.0, cases[i].tc, 2.5, 0.0);
     pfam_terms t;
-    const char *field = "untouched";
+    pfam_diag field, tdiag = {0};
+    pfamt_fill(&field, sizeof field);
     if (cases[i].th_deg > 0.0)
       assert_status(pfam_canopy_from_span_angle(cases[i].ar, 1.0, cases[i].tc,
-                                                cases[i].th_deg * DEG, &c),
+                                                cases[i].th_deg * DEG, &c, NULL),
                     PFAM_OK);
     memset(&t, PFAMT_SENTINEL, sizeof t);
-    assert_status(pfam_corrected_terms(&c, &t), cases[i].s);
+    assert_status(pfam_corrected_terms(&c, &t, &tdiag), cases[i].s);
     assert_status(pfam_corrected_check(&c, &field), cases[i].s);
     assert_status(pfam_corrected_check(&c, NULL), cases[i].s);
     if (cases[i].s == PFAM_OK) {
       assert_true(terms_finite(&t));
-      assert_string_equal(field, "untouched");
+      assert_untouched(&field);
     } else {
       assert_untouched(&t);
-      assert_string_equal(field, cases[i].field);
+      assert_diag(&field, PFAM_EDOM, cases[i].field,
+                  "is outside the corrected model's fitted box, b/c in [2, 6], t/c in [0.08, "
+                  "0.25] and Theta in [0, 60 deg]");
+      /* the model says what its check says */
+      assert_string_equal(tdiag.field, field.field);
+      assert_string_equal(tdiag.message, field.message);
     }
   }
 }
@@ -417,53 +423,76 @@ static void test_box_edges(void **state)
     const int is_ar = i < 2;
     const double beyond = nextafter(edge[i], out[i]);
     pfam_canopy c =
-        pfam_canopy_make(is_ar ? edge[i] : 3.0, 1.0, is_ar ? 0.15 : edge[i], 2.5, 0.0);
-    const char *field = "untouched";
+        pfamt_canopy(is_ar ? edge[i] : 3.0, 1.0, is_ar ? 0.15 : edge[i], 2.5, 0.0);
+    pfam_diag field;
     pfam_terms t;
+    pfamt_fill(&field, sizeof field);
     assert_status(pfam_corrected_check(&c, &field), PFAM_OK);
-    assert_status(pfam_corrected_terms(&c, &t), PFAM_OK);
-    assert_string_equal(field, "untouched");
+    assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_OK);
+    assert_untouched(&field);
     if (is_ar)
       c.span = beyond;
     else
       c.thickness = beyond;
     assert_status(pfam_corrected_check(&c, &field), PFAM_EDOM);
-    assert_string_equal(field, is_ar ? "span" : "thickness");
+    assert_string_equal(field.field, is_ar ? "span" : "thickness");
   }
+}
+
+/* The words of the box's refusal: the quantity in full (a ratio just past
+ * a bound does not print as the bound), Theta in radians and degrees */
+static void test_box_messages(void **state)
+{
+  pfam_canopy c = pfamt_canopy(7.2, 1.0, 0.15, 2.5, 0.0);
+  pfam_diag d = {0};
+  (void)state;
+  assert_status(pfam_corrected_check(&c, &d), PFAM_EDOM);
+  assert_string_equal(d.field, "span");
+  assert_string_equal(d.message, "b/c = 7.2 is outside the corrected model's fitted box, b/c in "
+                                 "[2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]");
+  c.span = 6.0000001;
+  assert_status(pfam_corrected_check(&c, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "span", "b/c = 6.0000001 is outside");
+  c = pfamt_canopy(3.0, 1.0, 0.3, 2.5, 0.0);
+  assert_status(pfam_corrected_check(&c, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "thickness", "t/c = 0.3 is outside");
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 1.2, &c, NULL), PFAM_OK);
+  assert_status(pfam_corrected_check(&c, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "arc_half_angle", "Theta = 1.2 rad (68.7549354157 deg) is outside");
 }
 
 static void test_bad_input(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
   pfam_terms t;
-  const char *field = NULL;
+  pfam_diag field = {0};
   (void)state;
   memset(&t, PFAMT_SENTINEL, sizeof t);
-  assert_status(pfam_corrected_terms(NULL, &t), PFAM_EINVAL);
-  assert_status(pfam_corrected_terms(&c, NULL), PFAM_EINVAL);
+  assert_status(pfam_corrected_terms(NULL, &t, NULL), PFAM_EINVAL);
+  assert_status(pfam_corrected_terms(&c, NULL, NULL), PFAM_EINVAL);
   assert_status(pfam_corrected_check(NULL, &field), PFAM_EINVAL);
-  assert_string_equal(field, "canopy");
+  assert_string_equal(field.field, "canopy");
   c.span = PFAMT_NAN;
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_ENONFINITE);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_ENONFINITE);
   assert_status(pfam_corrected_check(&c, &field), PFAM_ENONFINITE);
-  assert_string_equal(field, "span");
-  c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  assert_string_equal(field.field, "span");
+  c = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
   c.hstar = (pfam_hstar)7;
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_EINVAL);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_EINVAL);
   /* the canopy's own domain first: a span that does not fit its arc */
-  c = pfam_canopy_make(3.0, 1.0, 0.15, 1.0, 0.5);
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_EDOM);
+  c = pfamt_canopy(3.0, 1.0, 0.15, 1.0, 0.5);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_EDOM);
   assert_status(pfam_corrected_check(&c, &field), PFAM_EDOM);
-  assert_string_equal(field, "span");
+  assert_string_equal(field.field, "span");
   /* a flat wing with R = 0: centres at the origin, no 0/0 */
-  c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  c = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
   assert_untouched(&t);
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_OK);
   assert_true(t.a_pc == 0.0 && t.a_rc == 0.0 && terms_finite(&t));
   /* the largest lengths: an overflow is refused, not passed on */
-  c = pfam_canopy_make(3e100, 1e100, 1.5e99, 0.0, 0.0);
+  c = pfamt_canopy(3e100, 1e100, 1.5e99, 0.0, 0.0);
   memset(&t, PFAMT_SENTINEL, sizeof t);
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
   /* a result that only the factor makes overflow: the flat wing AR 6,
    * t/c 0.08 has I11 6.3% above Eq. 37 (docs/sweep/grid.csv); scaled so
@@ -471,16 +500,16 @@ static void test_bad_input(void **state)
   {
     const double L = pow(DBL_MAX / 1.03 / (0.055 * 6.0 / 7.0 * 6.0 * 36.0), 0.2);
     pfam_terms f;
-    c = pfam_canopy_make(6.0 * L, L, 0.08 * L, 0.0, 0.0);
-    assert_status(pfam_flat_terms(&c, &f), PFAM_OK);
+    c = pfamt_canopy(6.0 * L, L, 0.08 * L, 0.0, 0.0);
+    assert_status(pfam_flat_terms(&c, &f, NULL), PFAM_OK);
     assert_true(f.I[0] > DBL_MAX / 1.04);
     memset(&t, PFAMT_SENTINEL, sizeof t);
-    assert_status(pfam_corrected_terms(&c, &t), PFAM_EDOM);
+    assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_EDOM);
     assert_untouched(&t);
   }
   /* small ones are fine */
-  c = pfam_canopy_make(3e-60, 1e-60, 1.5e-61, 0.0, 0.0);
-  assert_status(pfam_corrected_terms(&c, &t), PFAM_OK);
+  c = pfamt_canopy(3e-60, 1e-60, 1.5e-61, 0.0, 0.0);
+  assert_status(pfam_corrected_terms(&c, &t, NULL), PFAM_OK);
   assert_true(terms_finite(&t) && t.m[0] > 0.0);
 }
 
@@ -492,6 +521,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_continuous),       cmocka_unit_test(test_scaling),
       cmocka_unit_test(test_constants_unused), cmocka_unit_test(test_box),
       cmocka_unit_test(test_box_edges),
+      cmocka_unit_test(test_box_messages),
       cmocka_unit_test(test_bad_input),
   };
   if (argc > 1)

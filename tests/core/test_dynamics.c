@@ -24,14 +24,14 @@ typedef struct sys {
 
 static void make_sys(sys *s)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   pfam_terms t;
   const double o[3] = {0.0, 0.0, 0.0}, r[3] = {0.05, 0.0, 0.4};
   const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
   memset(s, 0, sizeof *s);
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.225, o, &s->A_a), PFAM_OK);
-  assert_status(pfam_rigid_matrix(12.0, r, &J, &s->A_R), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.225, o, &s->A_a, NULL), PFAM_OK);
+  assert_status(pfam_rigid_matrix(12.0, r, &J, &s->A_R, NULL), PFAM_OK);
 }
 
 static void add6(const pfam_mat6 *A, const pfam_mat6 *B, pfam_mat6 *C)
@@ -56,12 +56,12 @@ static void deriv(const sys *s, const double x[9], double dx[9])
     pfam_mat6 A;
     double p[3], h[3];
     add6(&s->A_R, &s->A_a, &A);
-    assert_status(pfam_momentum(&A, v, w, p, h), PFAM_OK);
+    assert_status(pfam_momentum(&A, v, w, p, h, NULL), PFAM_OK);
     f[0] += 2.0 * (w[1] * p[2] - w[2] * p[1]);
     f[1] += 2.0 * (w[2] * p[0] - w[0] * p[2]);
     f[2] += 2.0 * (w[0] * p[1] - w[1] * p[0]);
   }
-  assert_status(pfam_accelerations(&s->A_R, &s->A_a, v, w, W, f, g, s->flags, dx, dx + 3),
+  assert_status(pfam_accelerations(&s->A_R, &s->A_a, v, w, W, f, g, s->flags, dx, dx + 3, NULL),
                 PFAM_OK);
   dx[6] = -(w[1] * W[2] - w[2] * W[1]);
   dx[7] = -(w[2] * W[0] - w[0] * W[2]);
@@ -94,7 +94,7 @@ static void invariants(const sys *s, const double x[9], double out[3])
   pfam_mat6 A;
   double p[3], h[3];
   add6(&s->A_R, &s->A_a, &A);
-  assert_status(pfam_momentum(&A, x, x + 3, p, h), PFAM_OK);
+  assert_status(pfam_momentum(&A, x, x + 3, p, h, NULL), PFAM_OK);
   out[0] = 0.5 * pfamt_quad(&A, x, x + 3);
   out[1] = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   out[2] = p[0] * h[0] + p[1] * h[1] + p[2] * h[2];
@@ -184,8 +184,8 @@ static void test_reference_point_independence(void **state)
   int i, fl;
   (void)state;
   make_sys(&s);
-  assert_status(pfam_translate(&s.A_R, d, &AqR), PFAM_OK);
-  assert_status(pfam_translate(&s.A_a, d, &Aqa), PFAM_OK);
+  assert_status(pfam_translate(&s.A_R, d, &AqR, NULL), PFAM_OK);
+  assert_status(pfam_translate(&s.A_a, d, &Aqa, NULL), PFAM_OK);
   vq[0] = v[0] + w[1] * d[2] - w[2] * d[1];
   vq[1] = v[1] + w[2] * d[0] - w[0] * d[2];
   vq[2] = v[2] + w[0] * d[1] - w[1] * d[0];
@@ -193,8 +193,8 @@ static void test_reference_point_independence(void **state)
   gq[1] = g[1] - (d[2] * f[0] - d[0] * f[2]);
   gq[2] = g[2] - (d[0] * f[1] - d[1] * f[0]);
   for (fl = 0; fl < 2; ++fl) {
-    assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, f, g, 0u, dvo, dwo), PFAM_OK);
-    assert_status(pfam_accelerations(&AqR, &Aqa, vq, w, wind, f, gq, 0u, dvq, dwq), PFAM_OK);
+    assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, f, g, 0u, dvo, dwo, NULL), PFAM_OK);
+    assert_status(pfam_accelerations(&AqR, &Aqa, vq, w, wind, f, gq, 0u, dvq, dwq, NULL), PFAM_OK);
     wxd[0] = dwo[1] * d[2] - dwo[2] * d[1];
     wxd[1] = dwo[2] * d[0] - dwo[0] * d[2];
     wxd[2] = dwo[0] * d[1] - dwo[1] * d[0];
@@ -215,7 +215,7 @@ static void test_moving_with_the_air(void **state)
   int i;
   (void)state;
   make_sys(&s);
-  assert_status(pfam_accelerations(&s.A_R, &s.A_a, wind, z, wind, z, z, 0u, dv, dw), PFAM_OK);
+  assert_status(pfam_accelerations(&s.A_R, &s.A_a, wind, z, wind, z, z, 0u, dv, dw, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i) {
     assert_abs(dv[i], 0.0, 1e-13);
     assert_abs(dw[i], 0.0, 1e-13);
@@ -270,7 +270,7 @@ static void cross3(const double a[3], const double b[3], double c[3])
  * term by term, once Eq. 60-61's sign and Eq. 68's order are corrected. */
 static void test_paper_equations(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   pfam_terms t;
   const double rho = 1.225, o[3] = {0.3, 0.0, -1.0};
   const double v[3] = {9.0, 1.2, 2.5}, w[3] = {0.3, -0.2, 0.5};
@@ -282,8 +282,8 @@ static void test_paper_equations(void **state)
   double f[3], g[3], fw[3], gw[3], printed[3], diff = 0.0;
   int i, j;
   (void)state;
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, rho, o, &Aa), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, rho, o, &Aa, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i)
     M[i][i] = rho * t.m[i];
   a_ro[0] = -o[0];
@@ -319,14 +319,14 @@ static void test_paper_equations(void **state)
   cross3(w, DTMv, x2);
   mv3(J, w, q);
   cross3(w, q, x3);
-  assert_status(pfam_nonlinear(&Aa, v, w, PFAM_OMIT_MUNK, f, g), PFAM_OK);
+  assert_status(pfam_nonlinear(&Aa, v, w, PFAM_OMIT_MUNK, f, g, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i) {
     gw[i] = x1[i] + x2[i] - x3[i];
     assert_rel_floor(f[i], -fw[i], TOL_256EPS, 1.0);
     assert_rel_floor(g[i], gw[i], TOL_256EPS, 1.0);
   }
   /* Eq. 66 (Munk kept): g = -v x M (v - D w) + w x D^T M v - w x J w */
-  assert_status(pfam_nonlinear(&Aa, v, w, 0u, f, g), PFAM_OK);
+  assert_status(pfam_nonlinear(&Aa, v, w, 0u, f, g, NULL), PFAM_OK);
   {
     double Mq[3], vMq[3];
     for (i = 0; i < 3; ++i)
@@ -355,8 +355,8 @@ static void test_paper_equations(void **state)
 
   /* Real mass: Eq. 60 corrected, f = -w x m (v - r^x w); Eq. 67,
    * g = m r^x v^x w - w^x J_oR w. */
-  assert_status(pfam_rigid_matrix(mR, r, &Jcg, &AR), PFAM_OK);
-  assert_status(pfam_nonlinear(&AR, v, w, 0u, f, g), PFAM_OK);
+  assert_status(pfam_rigid_matrix(mR, r, &Jcg, &AR, NULL), PFAM_OK);
+  assert_status(pfam_nonlinear(&AR, v, w, 0u, f, g, NULL), PFAM_OK);
   {
     double rw[3], vw[3], rvw[3];
     cross3(r, w, rw);
@@ -388,8 +388,8 @@ static void test_munk_flag(void **state)
   int i;
   (void)state;
   make_sys(&s);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, f0, g0), PFAM_OK);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, PFAM_OMIT_MUNK, f1, g1), PFAM_OK);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, f0, g0, NULL), PFAM_OK);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, PFAM_OMIT_MUNK, f1, g1, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i)
     Av[i] = s.A_a.m[i][0] * v[0] + s.A_a.m[i][1] * v[1] + s.A_a.m[i][2] * v[2];
   cross3(v, Av, vAv);
@@ -400,8 +400,8 @@ static void test_munk_flag(void **state)
   assert_true(fabs(vAv[0]) + fabs(vAv[1]) + fabs(vAv[2]) > 1.0); /* not vacuous */
 
   /* in the accelerations: (A_R + A_a)(x'_omit - x'_keep) = [0; u x (A11a u)] */
-  assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, 0u, dv0, dw0), PFAM_OK);
-  assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, PFAM_OMIT_MUNK, dv1, dw1),
+  assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, 0u, dv0, dw0, NULL), PFAM_OK);
+  assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, PFAM_OMIT_MUNK, dv1, dw1, NULL),
                 PFAM_OK);
   add6(&s.A_R, &s.A_a, &A);
   for (i = 0; i < 3; ++i) {
@@ -427,7 +427,7 @@ static void test_momentum(void **state)
   int i;
   (void)state;
   make_sys(&s);
-  assert_status(pfam_momentum(&s.A_a, v, w, p, h), PFAM_OK);
+  assert_status(pfam_momentum(&s.A_a, v, w, p, h, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i) {
     double pi = 0.0, hi = 0.0;
     int j;
@@ -438,7 +438,7 @@ static void test_momentum(void **state)
     assert_rel(p[i] + 1.0, pi + 1.0, TOL_16EPS);
     assert_rel(h[i] + 1.0, hi + 1.0, TOL_16EPS);
   }
-  assert_status(pfam_momentum(&s.A_a, v, w, v, w), PFAM_OK);
+  assert_status(pfam_momentum(&s.A_a, v, w, v, w, NULL), PFAM_OK);
   assert_memory_equal(v, p, sizeof p);
   assert_memory_equal(w, h, sizeof h);
 }
@@ -456,30 +456,30 @@ static void test_bad_input(void **state)
   pfamt_fill(b, sizeof b);
 
   /* NULLs */
-  assert_status(pfam_momentum(NULL, v, w, a, b), PFAM_EINVAL);
-  assert_status(pfam_momentum(&s.A_a, NULL, w, a, b), PFAM_EINVAL);
-  assert_status(pfam_momentum(&s.A_a, v, NULL, a, b), PFAM_EINVAL);
-  assert_status(pfam_momentum(&s.A_a, v, w, NULL, b), PFAM_EINVAL);
-  assert_status(pfam_momentum(&s.A_a, v, w, a, NULL), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(NULL, v, w, 0u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, NULL, w, 0u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, v, NULL, 0u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, NULL, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, a, NULL), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, 2u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, v, w, 0x80000000u, a, b), PFAM_EINVAL);
+  assert_status(pfam_momentum(NULL, v, w, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_momentum(&s.A_a, NULL, w, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_momentum(&s.A_a, v, NULL, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_momentum(&s.A_a, v, w, NULL, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_momentum(&s.A_a, v, w, a, NULL, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(NULL, v, w, 0u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, NULL, w, 0u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, v, NULL, 0u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, NULL, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, 0u, a, NULL, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, 2u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, v, w, 0x80000000u, a, b, NULL), PFAM_EINVAL);
   {
     const pfam_mat6 *R = &s.A_R, *P = &s.A_a;
-    assert_status(pfam_accelerations(NULL, P, v, w, z, z, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, NULL, v, w, z, z, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, NULL, w, z, z, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, NULL, z, z, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, NULL, z, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, z, NULL, z, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, z, z, NULL, 0u, a, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 0u, NULL, b), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 0u, a, NULL), PFAM_EINVAL);
-    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 4u, a, b), PFAM_EINVAL);
+    assert_status(pfam_accelerations(NULL, P, v, w, z, z, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, NULL, v, w, z, z, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, NULL, w, z, z, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, NULL, z, z, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, NULL, z, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, z, NULL, z, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, z, z, NULL, 0u, a, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 0u, NULL, b, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 0u, a, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_accelerations(R, P, v, w, z, z, z, 4u, a, b, NULL), PFAM_EINVAL);
   }
 
   /* non-finite: every matrix entry, every vector component */
@@ -487,20 +487,20 @@ static void test_bad_input(void **state)
     for (i = 0; i < 36; ++i) {
       pfam_mat6 B = s.A_a;
       B.m[i / 6][i % 6] = nonfinite[k];
-      assert_status(pfam_momentum(&B, v, w, a, b), PFAM_ENONFINITE);
-      assert_status(pfam_nonlinear(&B, v, w, 0u, a, b), PFAM_ENONFINITE);
-      assert_status(pfam_accelerations(&s.A_R, &B, v, w, z, z, z, 0u, a, b), PFAM_ENONFINITE);
-      assert_status(pfam_accelerations(&B, &s.A_a, v, w, z, z, z, 0u, a, b), PFAM_ENONFINITE);
+      assert_status(pfam_momentum(&B, v, w, a, b, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_nonlinear(&B, v, w, 0u, a, b, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_accelerations(&s.A_R, &B, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_accelerations(&B, &s.A_a, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENONFINITE);
     }
     for (i = 0; i < 15; ++i) {
       double vec[5][3] = {{9, 1, 2}, {0.3, -0.2, 0.5}, {0, 0, 0}, {0, 0, 100}, {0, 0, 0}};
       vec[i / 3][i % 3] = nonfinite[k];
       assert_status(pfam_accelerations(&s.A_R, &s.A_a, vec[0], vec[1], vec[2], vec[3], vec[4],
-                                       0u, a, b),
+                                       0u, a, b, NULL),
                     PFAM_ENONFINITE);
       if (i < 6) {
-        assert_status(pfam_momentum(&s.A_a, vec[0], vec[1], a, b), PFAM_ENONFINITE);
-        assert_status(pfam_nonlinear(&s.A_a, vec[0], vec[1], 0u, a, b), PFAM_ENONFINITE);
+        assert_status(pfam_momentum(&s.A_a, vec[0], vec[1], a, b, NULL), PFAM_ENONFINITE);
+        assert_status(pfam_nonlinear(&s.A_a, vec[0], vec[1], 0u, a, b, NULL), PFAM_ENONFINITE);
       }
     }
   }
@@ -510,36 +510,36 @@ static void test_bad_input(void **state)
     pfam_mat6 B = s.A_R, Z, N;
     int j;
     B.m[0][4] += 1e-6;
-    assert_status(pfam_accelerations(&B, &s.A_a, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
-    assert_status(pfam_accelerations(&s.A_R, &B, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+    assert_status(pfam_accelerations(&B, &s.A_a, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
+    assert_status(pfam_accelerations(&s.A_R, &B, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
     memset(&Z, 0, sizeof Z);
     {
       double ok1[3], ok2[3]; /* the apparent mass alone is positive definite */
-      assert_status(pfam_accelerations(&Z, &s.A_a, v, w, z, z, z, 0u, ok1, ok2), PFAM_OK);
+      assert_status(pfam_accelerations(&Z, &s.A_a, v, w, z, z, z, 0u, ok1, ok2, NULL), PFAM_OK);
     }
     for (i = 0; i < 6; ++i)
       for (j = 0; j < 6; ++j)
         N.m[i][j] = -s.A_R.m[i][j];
-    assert_status(pfam_accelerations(&s.A_R, &N, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+    assert_status(pfam_accelerations(&s.A_R, &N, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
     N = s.A_R;
     N.m[5][5] = -N.m[5][5];
-    assert_status(pfam_accelerations(&N, &Z, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+    assert_status(pfam_accelerations(&N, &Z, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
     /* the apparent mass alone with I = 0 is only semi-definite: singular */
     {
       pfam_terms t = {{0.05, 0.2, 1.8}, {0.0, 0.07, 0.04}, 2.3, 0.2};
       const double o[3] = {0, 0, 0};
-      assert_status(pfam_matrix(&t, 1.0, o, &N), PFAM_OK);
+      assert_status(pfam_matrix(&t, 1.0, o, &N, NULL), PFAM_OK);
       N.m[3][3] = N.m[1][3] * N.m[1][3] / N.m[1][1]; /* roll row dependent on sway */
-      assert_status(pfam_accelerations(&Z, &N, v, w, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+      assert_status(pfam_accelerations(&Z, &N, v, w, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
     }
   }
   /* finite inputs, overflowing result */
   {
     const double huge[3] = {1e200, 1e200, 1e200}, max[3] = {1e308, 1e308, 1e308};
-    assert_status(pfam_momentum(&s.A_a, max, max, a, b), PFAM_EDOM);
-    assert_status(pfam_nonlinear(&s.A_a, huge, huge, 0u, a, b), PFAM_EDOM);
-    assert_status(pfam_nonlinear(&s.A_a, huge, z, 0u, a, b), PFAM_EDOM); /* g alone */
-    assert_status(pfam_accelerations(&s.A_R, &s.A_a, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
+    assert_status(pfam_momentum(&s.A_a, max, max, a, b, NULL), PFAM_EDOM);
+    assert_status(pfam_nonlinear(&s.A_a, huge, huge, 0u, a, b, NULL), PFAM_EDOM);
+    assert_status(pfam_nonlinear(&s.A_a, huge, z, 0u, a, b, NULL), PFAM_EDOM); /* g alone */
+    assert_status(pfam_accelerations(&s.A_R, &s.A_a, huge, huge, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
   }
   assert_untouched(&a);
   assert_untouched(&b);
@@ -610,8 +610,8 @@ static void test_near_symmetric_pair(void **state)
     const unsigned flags = fl ? PFAM_OMIT_MUNK : 0u;
     for (i = 0; i < 3; ++i)
       u[i] = v[i] - wind[i];
-    assert_status(pfam_nonlinear(&R, v, w, 0u, fr, gr), PFAM_OK);
-    assert_status(pfam_nonlinear(&A, u, w, flags, fa, ga), PFAM_OK);
+    assert_status(pfam_nonlinear(&R, v, w, 0u, fr, gr, NULL), PFAM_OK);
+    assert_status(pfam_nonlinear(&A, u, w, flags, fa, ga, NULL), PFAM_OK);
     cross3(w, wind, c);
     for (i = 0; i < 6; ++i) {
       for (j = 0; j < 6; ++j)
@@ -620,7 +620,7 @@ static void test_near_symmetric_pair(void **state)
                 (A.m[i][0] * c[0] + A.m[i][1] * c[1] + A.m[i][2] * c[2]);
     }
     gauss6(M, x);
-    assert_status(pfam_accelerations(&R, &A, v, w, wind, f, g, flags, dv, dw), PFAM_OK);
+    assert_status(pfam_accelerations(&R, &A, v, w, wind, f, g, flags, dv, dw, NULL), PFAM_OK);
     for (i = 0; i < 6; ++i)
       big = fmax(big, fabs(x[i]));
     for (i = 0; i < 3; ++i) {
@@ -647,12 +647,12 @@ static void test_pivot_threshold(void **state)
     S.m[i][i] = 1.0;
   S.m[0][1] = S.m[1][0] = l;
   S.m[1][1] = l * l + 32.0 * DBL_EPSILON;
-  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw), PFAM_OK);
+  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw, NULL), PFAM_OK);
   /* and the solution is right: dv0 + l dv1 = 1, l dv0 + S11 dv1 = 2 */
   assert_rel(dv[1], (2.0 - l) / (32.0 * DBL_EPSILON), 1e-3);
   S.m[1][1] = l * l + 30.0 * DBL_EPSILON;
-  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw), PFAM_ENOTSPD);
-  assert_status(pfam_accelerations(&Z, &S, z, z, z, f, z, 0u, dv, dw), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&S, &Z, z, z, z, f, z, 0u, dv, dw, NULL), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&Z, &S, z, z, z, f, z, 0u, dv, dw, NULL), PFAM_ENOTSPD);
 }
 
 /* The Munk flag on a general (non-symmetric) matrix still changes g by
@@ -670,8 +670,8 @@ static void test_munk_flag_general(void **state)
       seed = seed * 1103515245u + 12345u;
       A.m[i][j] = (double)(seed >> 8) / 16777216.0 - 0.5;
     }
-  assert_status(pfam_nonlinear(&A, v, w, 0u, f0, g0), PFAM_OK);
-  assert_status(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, f1, g1), PFAM_OK);
+  assert_status(pfam_nonlinear(&A, v, w, 0u, f0, g0, NULL), PFAM_OK);
+  assert_status(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, f1, g1, NULL), PFAM_OK);
   for (i = 0; i < 3; ++i)
     Av[i] = A.m[i][0] * v[0] + A.m[i][1] * v[1] + A.m[i][2] * v[2];
   cross3(v, Av, vAv);
@@ -695,11 +695,11 @@ static void test_overflow_each_component(void **state)
   A.m[4][3] = 1e307; /* h_y = 1e308, finite; g_z = -(w x h)_z = -w_x h_y = -1e309 */
   pfamt_fill(f, sizeof f);
   pfamt_fill(g, sizeof g);
-  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g), PFAM_EDOM);
+  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g, NULL), PFAM_EDOM);
   assert_untouched(&f);
   assert_untouched(&g);
   A.m[4][3] = 1e306; /* g_z = -1e308: in range */
-  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g), PFAM_OK);
+  assert_status(pfam_nonlinear(&A, z, w, 0u, f, g, NULL), PFAM_OK);
   assert_rel(g[2], -1e308, TOL_2EPS);
 }
 
@@ -733,13 +733,13 @@ static void test_bounds(void **state)
   v.after = w.after = z.after = PFAMT_NAN;
 #define GUARDS_OK()                                                                                  assert_true(pfamt_is_sentinel(out.before, sizeof out.before) &&                                              pfamt_is_sentinel(out.between, sizeof out.between) &&                                            pfamt_is_sentinel(out.after, sizeof out.after))
   pfamt_fill(&out, sizeof out);
-  assert_status(pfam_momentum(&P.A, v.x, w.x, out.x, out.y), PFAM_OK);
+  assert_status(pfam_momentum(&P.A, v.x, w.x, out.x, out.y, NULL), PFAM_OK);
   GUARDS_OK();
-  assert_status(pfam_nonlinear(&P.A, v.x, w.x, 0u, out.x, out.y), PFAM_OK);
+  assert_status(pfam_nonlinear(&P.A, v.x, w.x, 0u, out.x, out.y, NULL), PFAM_OK);
   GUARDS_OK();
-  assert_status(pfam_nonlinear(&P.A, v.x, w.x, PFAM_OMIT_MUNK, out.x, out.y), PFAM_OK);
+  assert_status(pfam_nonlinear(&P.A, v.x, w.x, PFAM_OMIT_MUNK, out.x, out.y, NULL), PFAM_OK);
   GUARDS_OK();
-  assert_status(pfam_accelerations(&R.A, &P.A, v.x, w.x, z.x, z.x, z.x, 0u, out.x, out.y),
+  assert_status(pfam_accelerations(&R.A, &P.A, v.x, w.x, z.x, z.x, z.x, 0u, out.x, out.y, NULL),
                 PFAM_OK);
   GUARDS_OK();
 #undef GUARDS_OK
@@ -766,16 +766,16 @@ static void test_precedence(void **state)
   pfamt_fill(a, sizeof a);
   pfamt_fill(b, sizeof b);
   /* overflow and asymmetry; overflow and an indefinite sum */
-  assert_status(pfam_accelerations(&asym, &s.A_a, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
-  assert_status(pfam_accelerations(&s.A_R, &asym, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
-  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, z, z, 0u, a, b), PFAM_EDOM);
+  assert_status(pfam_accelerations(&asym, &s.A_a, huge, huge, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
+  assert_status(pfam_accelerations(&s.A_R, &asym, huge, huge, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
+  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
   /* the diagonal of the sum overflows, and the pair is not symmetric */
   {
     pfam_mat6 R1 = s.A_R, R2 = s.A_R;
     R1.m[5][5] = 1.7e308;
     R2.m[5][5] = 1.7e308;
     R2.m[0][4] += 1e300; /* asymmetric beyond 1e-12 of the largest diagonal entry */
-    assert_status(pfam_accelerations(&R1, &R2, z, z, z, z, z, 0u, a, b), PFAM_EDOM);
+    assert_status(pfam_accelerations(&R1, &R2, z, z, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
   }
   /* only the last component of the right-hand side overflows, the pair is
    * not symmetric: g_z = -(w x h)_z = -w_x h_y with h_y = 1e308, w_x = 10 */
@@ -787,31 +787,68 @@ static void test_precedence(void **state)
       I6.m[i][i] = 1.0;
     B = I6;
     B.m[4][3] = 1e307;
-    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b), PFAM_EDOM);
+    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
     B.m[4][3] = 1e306; /* g_z = -1e308, in range: only the asymmetry is left */
-    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+    assert_status(pfam_accelerations(&I6, &B, z, w10, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
   }
   /* non-finite beats overflow and asymmetry */
-  assert_status(pfam_accelerations(&asym, &s.A_a, huge, nan3, z, z, z, 0u, a, b),
+  assert_status(pfam_accelerations(&asym, &s.A_a, huge, nan3, z, z, z, 0u, a, b, NULL),
                 PFAM_ENONFINITE);
-  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, nan3, z, 0u, a, b),
+  assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, nan3, z, 0u, a, b, NULL),
                 PFAM_ENONFINITE);
   /* a bad flag beats a non-finite input */
-  assert_status(pfam_accelerations(&asym, &s.A_a, nan3, nan3, z, z, z, 2u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 4u, a, b), PFAM_EINVAL);
-  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 0u, a, b), PFAM_ENONFINITE);
-  assert_status(pfam_momentum(&s.A_a, huge, nan3, a, b), PFAM_ENONFINITE);
+  assert_status(pfam_accelerations(&asym, &s.A_a, nan3, nan3, z, z, z, 2u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 4u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 0u, a, b, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_momentum(&s.A_a, huge, nan3, a, b, NULL), PFAM_ENONFINITE);
   assert_untouched(&a);
   assert_untouched(&b);
   /* each alone, for contrast */
-  assert_status(pfam_accelerations(&asym, &s.A_a, z, z, z, z, z, 0u, a, b), PFAM_ENOTSPD);
-  assert_status(pfam_accelerations(&s.A_R, &neg, z, z, z, z, z, 0u, a, b), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&asym, &s.A_a, z, z, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
+  assert_status(pfam_accelerations(&s.A_R, &neg, z, z, z, z, z, 0u, a, b, NULL), PFAM_ENOTSPD);
   assert_untouched(&a);
+}
+
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_mat6 A, B;
+  pfam_diag d = {0};
+  const double v[3] = {7.8, 0.0, 4.1}, w[3] = {0.2, 0.0, 0.0}, z[3] = {0.0, 0.0, 0.0};
+  double x[3], y[3];
+  int i;
+  (void)state;
+  memset(&A, 0, sizeof A);
+  for (i = 0; i < 6; ++i)
+    A.m[i][i] = 1.0 + i;
+  B = A;
+  assert_status(pfam_nonlinear(&A, v, w, 2U, x, y, &d), PFAM_EINVAL);
+  assert_diag(&d, PFAM_EINVAL, "flags", "flags = 2 has bits other than PFAM_OMIT_MUNK (1)");
+  B.m[2][4] = PFAMT_INF;
+  assert_status(pfam_momentum(&B, v, w, x, y, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "A_o", "A_o[2][4] = inf");
+  B = A;
+  B.m[0][5] = 0.5;
+  assert_status(pfam_accelerations(&A, &B, v, w, z, z, z, 0U, x, y, &d), PFAM_ENOTSPD);
+  assert_diag(&d, PFAM_ENOTSPD, "A_app",
+              "A_app is not symmetric: A_app[0][5] = 0.5 but A_app[5][0] = 0");
+  B = A;
+  B.m[3][3] = -10.0;
+  assert_status(pfam_accelerations(&A, &B, v, w, z, z, z, 0U, x, y, &d), PFAM_ENOTSPD);
+  assert_diag(&d, PFAM_ENOTSPD, "", "A_real + A_app is not positive definite");
+  /* a non-finite input names itself, before the failure it causes */
+  assert_status(pfam_accelerations(&A, &B, v, w, (double[3]){0.0, PFAMT_NAN, 0.0}, z, z, 0U, x,
+                                   y, &d),
+                PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "wind", "wind[1] = nan");
+  assert_status(pfam_accelerations(&A, &A, v, w, z, z, z, 0U, x, NULL, &d), PFAM_EINVAL);
+  assert_diag(&d, PFAM_EINVAL, "dw", "a NULL pointer");
 }
 
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_kirchhoff_invariants),
       cmocka_unit_test(test_printed_sign_drifts),
       cmocka_unit_test(test_reference_point_independence),

@@ -1,10 +1,12 @@
 /*
- * test_ellipsoid.c: pfam_ellipsoid_matrix (Lamb, Hydrodynamics, sec. 373)
+ * test_ellipsoid.c: pfam_ellipsoid_matrix (Lamb, Hydrodynamics, sec. 373, NULL)
  * and pfam_carlson_rd.
  */
 #include <math.h>
 
 #include "pfam_test.h"
+
+#include "internal.h" /* pfami_carlson_rd */
 
 static const double PI = 3.14159265358979323846;
 
@@ -12,7 +14,7 @@ static pfam_mat6 ell(double a, double b, double c, double rho)
 {
   const double s[3] = {a, b, c};
   pfam_mat6 A;
-  assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+  assert_status(pfam_ellipsoid_matrix(s, rho, &A, NULL), PFAM_OK);
   return A;
 }
 
@@ -21,41 +23,41 @@ static void test_carlson_rd(void **state)
 {
   double r;
   (void)state;
-  assert_status(pfam_carlson_rd(2.0, 2.0, 2.0, &r), PFAM_OK);
+  assert_status(pfami_carlson_rd(2.0, 2.0, 2.0, &r), PFAM_OK);
   assert_rel(r, pow(2.0, -1.5), TOL_16EPS); /* R_D(x,x,x) = x^-3/2 */
-  assert_status(pfam_carlson_rd(0.0, 3.0, 3.0, &r), PFAM_OK);
+  assert_status(pfami_carlson_rd(0.0, 3.0, 3.0, &r), PFAM_OK);
   assert_rel(r, 3.0 * PI / (4.0 * pow(3.0, 1.5)), TOL_16EPS); /* R_D(0,y,y) = 3 pi/(4 y^3/2) */
-  assert_status(pfam_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
+  assert_status(pfami_carlson_rd(0.0, 2.0, 1.0, &r), PFAM_OK);
   assert_rel(r, 1.7972103521034, 1e-13);
-  assert_status(pfam_carlson_rd(2.0, 3.0, 4.0, &r), PFAM_OK);
+  assert_status(pfami_carlson_rd(2.0, 3.0, 4.0, &r), PFAM_OK);
   assert_rel(r, 0.16510527294261, 1e-13);
   /* homogeneity of degree -3/2 */
   {
     double r1, r2;
-    assert_status(pfam_carlson_rd(0.3, 7.0, 2.0, &r1), PFAM_OK);
-    assert_status(pfam_carlson_rd(0.3e6, 7.0e6, 2.0e6, &r2), PFAM_OK);
+    assert_status(pfami_carlson_rd(0.3, 7.0, 2.0, &r1), PFAM_OK);
+    assert_status(pfami_carlson_rd(0.3e6, 7.0e6, 2.0e6, &r2), PFAM_OK);
     assert_rel(r2, r1 * 1e-9, TOL_16EPS);
   }
   /* the coefficients of any ellipsoid sum to 2 */
   {
     const double a = 1.7, b = 0.4, c = 0.031;
     double ra, rb, rc;
-    assert_status(pfam_carlson_rd(b * b, c * c, a * a, &ra), PFAM_OK);
-    assert_status(pfam_carlson_rd(c * c, a * a, b * b, &rb), PFAM_OK);
-    assert_status(pfam_carlson_rd(a * a, b * b, c * c, &rc), PFAM_OK);
+    assert_status(pfami_carlson_rd(b * b, c * c, a * a, &ra), PFAM_OK);
+    assert_status(pfami_carlson_rd(c * c, a * a, b * b, &rb), PFAM_OK);
+    assert_status(pfami_carlson_rd(a * a, b * b, c * c, &rc), PFAM_OK);
     assert_rel(2.0 / 3.0 * a * b * c * (ra + rb + rc), 2.0, TOL_16EPS);
   }
   r = 7.0;
-  assert_status(pfam_carlson_rd(0.0, 0.0, 1.0, &r), PFAM_EDOM);
-  assert_status(pfam_carlson_rd(-1.0, 1.0, 1.0, &r), PFAM_EDOM);
-  assert_status(pfam_carlson_rd(1.0, -1.0, 1.0, &r), PFAM_EDOM);
-  assert_status(pfam_carlson_rd(1.0, 1.0, -1.0, &r), PFAM_EDOM);
-  assert_status(pfam_carlson_rd(1.0, 1.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
-  assert_status(pfam_carlson_rd(1e-300, 1e-300, 1e-300, &r), PFAM_EDOM); /* 1e450 overflows */
-  assert_status(pfam_carlson_rd(1.0, 1.0, 0.0, &r), PFAM_EDOM);
-  assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
-  assert_status(pfam_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);
-  assert_status(pfam_carlson_rd(1.0, 1.0, 1.0, NULL), PFAM_EINVAL);
+  assert_status(pfami_carlson_rd(0.0, 0.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfami_carlson_rd(-1.0, 1.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfami_carlson_rd(1.0, -1.0, 1.0, &r), PFAM_EDOM);
+  assert_status(pfami_carlson_rd(1.0, 1.0, -1.0, &r), PFAM_EDOM);
+  assert_status(pfami_carlson_rd(1.0, 1.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
+  assert_status(pfami_carlson_rd(1e-300, 1e-300, 1e-300, &r), PFAM_EDOM); /* 1e450 overflows */
+  assert_status(pfami_carlson_rd(1.0, 1.0, 0.0, &r), PFAM_EDOM);
+  assert_status(pfami_carlson_rd(PFAMT_NAN, 1.0, 1.0, &r), PFAM_ENONFINITE);
+  assert_status(pfami_carlson_rd(1.0, PFAMT_INF, 1.0, &r), PFAM_ENONFINITE);
+  assert_status(pfami_carlson_rd(1.0, 1.0, 1.0, NULL), PFAM_EINVAL);
   /* Near the centre of the Taylor series (relative spread below 0.0015 at
    * once, or after one or two duplication steps) and far from it, against
    * R_D to 50 digits (mpmath's elliprd). The series' third- and fourth-order
@@ -69,13 +71,13 @@ static void test_carlson_rd(void **state)
     };
     size_t n;
     for (n = 0; n < sizeof ref / sizeof ref[0]; ++n) {
-      assert_status(pfam_carlson_rd(ref[n][0], ref[n][1], ref[n][2], &r), PFAM_OK);
+      assert_status(pfami_carlson_rd(ref[n][0], ref[n][1], ref[n][2], &r), PFAM_OK);
       assert_rel(r, ref[n][3], TOL_16EPS);
     }
     r = 7.0;
   }
   /* a value that underflows to 0 (found by fuzz_core) */
-  assert_status(pfam_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303,
+  assert_status(pfami_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303,
                                 2.075787209226805e+301, &r),
                 PFAM_EDOM);
   assert_true(r == 7.0);
@@ -257,7 +259,7 @@ static void test_thin_disk_extreme(void **state)
       double want[6], got[6];
       const double s[3] = {a, b, t};
       pfam_mat6 A;
-      assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+      assert_status(pfam_ellipsoid_matrix(s, rho, &A, NULL), PFAM_OK);
       want[0] = al * V / 2.0;
       want[1] = be * V / 2.0;
       want[2] = 4.0 / 3.0 * PI * a * b * b / E;
@@ -311,8 +313,8 @@ static void test_needle(void **state)
     const double flat_thin[3] = {1.0, 1.0, 1e-320}; /* m11 ~ 3e-640 rho */
     pfam_mat6 A;
     pfamt_fill(&A, sizeof A);
-    assert_status(pfam_ellipsoid_matrix(thin, ldexp(1.0, 1020), &A), PFAM_EDOM);
-    assert_status(pfam_ellipsoid_matrix(flat_thin, ldexp(1.0, 1020), &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(thin, ldexp(1.0, 1020), &A, NULL), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(flat_thin, ldexp(1.0, 1020), &A, NULL), PFAM_EDOM);
     assert_untouched(&A);
   }
 }
@@ -371,13 +373,13 @@ static void test_permutations_extreme(void **state)
   (void)state;
   for (q = 0; q < 4; ++q) {
     pfam_mat6 B;
-    assert_status(pfam_ellipsoid_matrix(sets[q], rho, &B), PFAM_OK);
+    assert_status(pfam_ellipsoid_matrix(sets[q], rho, &B, NULL), PFAM_OK);
     for (p = 0; p < 6; ++p) {
       double s[3];
       pfam_mat6 A;
       for (i = 0; i < 3; ++i)
         s[i] = sets[q][perm[p][i]];
-      assert_status(pfam_ellipsoid_matrix(s, rho, &A), PFAM_OK);
+      assert_status(pfam_ellipsoid_matrix(s, rho, &A, NULL), PFAM_OK);
       for (i = 0; i < 3; ++i) {
         const int k = perm[p][i];
         assert_rel(A.m[i][i], B.m[k][k], TOL_16EPS);
@@ -407,11 +409,11 @@ static void test_bounds(void **state)
   (void)state;
   in.after = PFAMT_NAN;
   pfamt_fill(&out, sizeof out);
-  assert_status(pfam_ellipsoid_matrix(in.s, 1.0, &out.A), PFAM_OK);
+  assert_status(pfam_ellipsoid_matrix(in.s, 1.0, &out.A, NULL), PFAM_OK);
   assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
   assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
   pfamt_fill(&rd, sizeof rd);
-  assert_status(pfam_carlson_rd(1.0, 2.0, 3.0, &rd.r), PFAM_OK);
+  assert_status(pfami_carlson_rd(1.0, 2.0, 3.0, &rd.r), PFAM_OK);
   assert_true(pfamt_is_sentinel(rd.before, sizeof rd.before));
   assert_true(pfamt_is_sentinel(rd.after, sizeof rd.after));
 }
@@ -424,45 +426,60 @@ static void test_bad_input(void **state)
   int i, k;
   (void)state;
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_ellipsoid_matrix(NULL, 1.0, &A), PFAM_EINVAL);
-  assert_status(pfam_ellipsoid_matrix(ok, 1.0, NULL), PFAM_EINVAL);
+  assert_status(pfam_ellipsoid_matrix(NULL, 1.0, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_ellipsoid_matrix(ok, 1.0, NULL, NULL), PFAM_EINVAL);
   for (k = 0; k < 3; ++k) {
-    assert_status(pfam_ellipsoid_matrix(ok, nf[k], &A), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(ok, nf[k], &A, NULL), PFAM_ENONFINITE);
     for (i = 0; i < 3; ++i) {
       double s[3] = {1.0, 2.0, 3.0};
       s[i] = nf[k];
-      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A), PFAM_ENONFINITE);
+      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A, NULL), PFAM_ENONFINITE);
       s[i] = k == 0 ? 0.0 : k == 1 ? -1.0 : -0.0;
-      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A), PFAM_EDOM);
+      assert_status(pfam_ellipsoid_matrix(s, 1.0, &A, NULL), PFAM_EDOM);
     }
   }
-  assert_status(pfam_ellipsoid_matrix(ok, 0.0, &A), PFAM_EDOM);
-  assert_status(pfam_ellipsoid_matrix(ok, -1.0, &A), PFAM_EDOM);
+  assert_status(pfam_ellipsoid_matrix(ok, 0.0, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_ellipsoid_matrix(ok, -1.0, &A, NULL), PFAM_EDOM);
   {
     const double huge[3] = {1e110, 1e110, 1e110}, tiny[3] = {1e-110, 1e-110, 1e-110};
-    assert_status(pfam_ellipsoid_matrix(huge, 1.0, &A), PFAM_EDOM);
-    assert_status(pfam_ellipsoid_matrix(tiny, 1.0, &A), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(huge, 1.0, &A, NULL), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(tiny, 1.0, &A, NULL), PFAM_EDOM);
   }
   /* precedence (status.h): a non-finite input beats a bad one; NULL both */
   {
     const double neg[3] = {-1.0, 2.0, 3.0}, nan3[3] = {1.0, PFAMT_NAN, -3.0};
     double r = 7.0;
-    assert_status(pfam_ellipsoid_matrix(neg, PFAMT_NAN, &A), PFAM_ENONFINITE);
-    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, &A), PFAM_ENONFINITE);
-    assert_status(pfam_ellipsoid_matrix(nan3, -1.0, &A), PFAM_ENONFINITE);
-    assert_status(pfam_ellipsoid_matrix(neg, -1.0, &A), PFAM_EDOM);
-    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, NULL), PFAM_EINVAL);
-    assert_status(pfam_carlson_rd(-1.0, 1.0, PFAMT_INF, &r), PFAM_ENONFINITE);
-    assert_status(pfam_carlson_rd(0.0, 0.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
-    assert_status(pfam_carlson_rd(PFAMT_NAN, 1.0, 1.0, NULL), PFAM_EINVAL);
+    assert_status(pfam_ellipsoid_matrix(neg, PFAMT_NAN, &A, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, &A, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(nan3, -1.0, &A, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_ellipsoid_matrix(neg, -1.0, &A, NULL), PFAM_EDOM);
+    assert_status(pfam_ellipsoid_matrix(nan3, 1.0, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfami_carlson_rd(-1.0, 1.0, PFAMT_INF, &r), PFAM_ENONFINITE);
+    assert_status(pfami_carlson_rd(0.0, 0.0, PFAMT_NAN, &r), PFAM_ENONFINITE);
+    assert_status(pfami_carlson_rd(PFAMT_NAN, 1.0, 1.0, NULL), PFAM_EINVAL);
     assert_true(r == 7.0);
   }
   assert_untouched(&A);
 }
 
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_mat6 A;
+  pfam_diag d = {0};
+  (void)state;
+  assert_status(pfam_ellipsoid_matrix((double[3]){1.0, -2.0, 3.0}, 1.0, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "semi_axes", "semi_axes[1] = -2 is not > 0");
+  assert_status(pfam_ellipsoid_matrix((double[3]){1.0, 2.0, 3.0}, 0.0, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "rho", "rho = 0 is not > 0");
+  assert_status(pfam_ellipsoid_matrix((double[3]){1e300, 1e-300, 1e-300}, 1.0, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "semi_axes", "too far apart in size");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_carlson_rd),      cmocka_unit_test(test_sphere),
       cmocka_unit_test(test_prolate_spheroids), cmocka_unit_test(test_thin_disk),
       cmocka_unit_test(test_thin_precision),  cmocka_unit_test(test_paper_kB),

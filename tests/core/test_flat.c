@@ -21,7 +21,7 @@ static void test_table1(void **state)
   pfam_terms t;
   int k;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   for (k = 0; k < 6; ++k) {
     if (k == REF_M11)
       continue; /* the one exception, below */
@@ -43,7 +43,7 @@ static void test_table1_m11_exception(void **state)
   pfam_terms t;
   const double eq34 = 0.85 * PI * (0.15 * 0.15 * 3.0 / 4.0);
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[0], eq34, TOL_2EPS);
   assert_rel(eq34, 0.045062219624928596, TOL_2EPS); /* independent evaluation */
   assert_abs(t.m[0], ref_table1[REF_M11].approx, 2e-4);
@@ -61,7 +61,7 @@ static void test_table1_accuracy_claim(void **state)
   pfam_terms t;
   int k;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   for (k = 0; k < 5; ++k)
     assert_true(fabs(term(&t, k) / ref_table1[k].vsaero - 1.0) < 0.10);
   assert_true(fabs(t.I[2] / ref_table1[REF_I33].vsaero - 1.0) > 0.25);
@@ -71,13 +71,13 @@ static void test_table1_accuracy_claim(void **state)
 /* Each equation term by term, independently written, on a non-paper case. */
 static void test_equations(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.0);
+  pfam_canopy c = pfamt_canopy(8.0, 2.5, 0.4, 6.0, 0.0);
   pfam_terms t;
   const double b = 8.0, ch = 2.5, th = 0.4, AR = b / ch, S = b * ch;
   (void)state;
   c.k_A = 0.9;
   c.k_B = 0.339;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[0], 0.9 * PI * th * th * b / 4.0, TOL_16EPS);
   assert_rel(t.m[1], 0.339 * PI * th * th * ch / 4.0, TOL_16EPS);
   assert_rel(t.m[2], AR / (1.0 + AR) * PI * ch * ch * b / 4.0, TOL_16EPS);
@@ -96,11 +96,11 @@ static void test_theta_ignored_and_r_zero(void **state)
   b.arc_radius = 2.5;
   b.arc_half_angle = 0.611;
   a.arc_radius = 2.5;
-  assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
-  assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+  assert_status(pfam_flat_terms(&a, &ta, NULL), PFAM_OK);
+  assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
   assert_memory_equal(&ta, &tb, sizeof ta);
   a.arc_radius = 0.0;
-  assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
+  assert_status(pfam_flat_terms(&a, &ta, NULL), PFAM_OK);
   assert_true(ta.a_pc == 0.0 && ta.a_rc == 0.0);
 }
 
@@ -108,13 +108,13 @@ static void test_theta_ignored_and_r_zero(void **state)
 static void test_scaling(void **state)
 {
   const double s = 3.7;
-  pfam_canopy a = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.0);
-  pfam_canopy b = pfam_canopy_make(3.0 * s, s, 0.15 * s, 2.5 * s, 0.0);
+  pfam_canopy a = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.0);
+  pfam_canopy b = pfamt_canopy(3.0 * s, s, 0.15 * s, 2.5 * s, 0.0);
   pfam_terms ta, tb;
   int k;
   (void)state;
-  assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
-  assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+  assert_status(pfam_flat_terms(&a, &ta, NULL), PFAM_OK);
+  assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
   for (k = 0; k < 3; ++k) {
     assert_rel(tb.m[k], ta.m[k] * s * s * s, TOL_16EPS);
     assert_rel(tb.I[k], ta.I[k] * s * s * s * s * s, TOL_16EPS);
@@ -126,10 +126,10 @@ static void test_scaling(void **state)
 /* Limits: m33 tends to strip theory pi c^2 b/4 as AR grows (Eq. 36). */
 static void test_high_aspect_ratio_limit(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(1e6, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy c = pfamt_canopy(1e6, 1.0, 0.15, 0.0, 0.0);
   pfam_terms t;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[2], PI * 1e6 / 4.0, 1.1e-6); /* AR/(1+AR) = 1 - 1e-6 */
 }
 
@@ -141,8 +141,8 @@ static void test_k_factors(void **state)
   (void)state;
   b.k_A = 2.0 * a.k_A;
   b.k_B = 0.339;
-  assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
-  assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+  assert_status(pfam_flat_terms(&a, &ta, NULL), PFAM_OK);
+  assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
   assert_rel(tb.m[0], 2.0 * ta.m[0], TOL_2EPS);
   assert_rel(tb.m[1], 0.339 * ta.m[1], TOL_2EPS);
   assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[1] == ta.I[1] &&
@@ -162,10 +162,10 @@ static void test_power_of_two_scaling(void **state)
   (void)state;
   for (n = 0; n < 2; ++n)
     for (k = -300; k <= 200; k += 20) {
-      pfam_canopy a = pfam_canopy_make(8.0, 2.5, 0.4, 6.0, 0.0), b;
+      pfam_canopy a = pfamt_canopy(8.0, 2.5, 0.4, 6.0, 0.0), b;
       pfam_terms ta, tb;
       if (n == 1)
-        assert_status(pfam_canopy_from_span_angle(8.0, 2.5, 0.4, 0.5, &a), PFAM_OK);
+        assert_status(pfam_canopy_from_span_angle(8.0, 2.5, 0.4, 0.5, &a, NULL), PFAM_OK);
       a.k_A = 0.9;
       a.k_B = 0.339;
       b = a;
@@ -173,8 +173,8 @@ static void test_power_of_two_scaling(void **state)
       b.chord = ldexp(a.chord, k);
       b.thickness = ldexp(a.thickness, k);
       b.arc_radius = ldexp(a.arc_radius, k);
-      assert_status(pfam_flat_terms(&a, &ta), PFAM_OK);
-      assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+      assert_status(pfam_flat_terms(&a, &ta, NULL), PFAM_OK);
+      assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
       for (i = 0; i < 3; ++i) {
         assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
         assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
@@ -183,7 +183,7 @@ static void test_power_of_two_scaling(void **state)
       b = a;
       b.k_A = ldexp(a.k_A, k);
       b.k_B = ldexp(a.k_B, -k);
-      assert_status(pfam_flat_terms(&b, &tb), PFAM_OK);
+      assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
       assert_true(tb.m[0] == ldexp(ta.m[0], k) && tb.m[1] == ldexp(ta.m[1], -k));
       assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[2] == ta.I[2]);
     }
@@ -199,19 +199,19 @@ static void test_power_of_two_scaling(void **state)
  */
 static void test_extreme_magnitudes(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(1e120, 1e-100, 1e-100, 0.0, 0.0);
+  pfam_canopy c = pfamt_canopy(1e120, 1e-100, 1e-100, 0.0, 0.0);
   pfam_terms t;
   double b = 1e120, ch = 1e-100, th = 1e-100;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.I[2], 0.055 * (b * th) * (b * th) * b, TOL_16EPS);
   assert_rel(t.I[0], 0.055 * (b * ch) * (b * ch) * b, TOL_16EPS); /* f = 1 */
   assert_rel(t.I[1], 0.0308 * (ch * b) * ch * ch * ch, TOL_16EPS);
   assert_rel(t.m[2], PI / 4.0 * (ch * b) * ch, TOL_16EPS);
   b = 1e100;
   ch = th = 1e-160;
-  c = pfam_canopy_make(b, ch, th, 0.0, 0.0);
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
+  c = pfamt_canopy(b, ch, th, 0.0, 0.0);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[0], 0.85 * PI / 4.0 * (th * b) * th, TOL_16EPS);
   assert_rel(t.m[2], PI / 4.0 * (ch * b) * ch, TOL_16EPS);
   assert_rel(t.I[2], 0.055 * (b * th) * (b * th) * b, TOL_16EPS);
@@ -220,20 +220,20 @@ static void test_extreme_magnitudes(void **state)
 
 static void test_bad_input(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(2e103, 1.0, 1e-100, 0.0, 0.0);
+  pfam_canopy c = pfamt_canopy(2e103, 1.0, 1e-100, 0.0, 0.0);
   pfam_terms t;
   (void)state;
   pfamt_check_bad_canopies(pfam_flat_terms);
   /* far beyond DBL_MAX (I33 = 5.5e1498): refused, through the slow path */
   {
-    pfam_canopy h = pfam_canopy_make(1e300, 1e300, 1e300, 0.0, 0.0);
+    pfam_canopy h = pfamt_canopy(1e300, 1e300, 1e300, 0.0, 0.0);
     pfamt_fill(&t, sizeof t);
-    assert_status(pfam_flat_terms(&h, &t), PFAM_EDOM);
+    assert_status(pfam_flat_terms(&h, &t, NULL), PFAM_EDOM);
     assert_untouched(&t);
   }
   /* I11 = 0.055 b S^2 = 4.4e308 overflows while the masses do not */
   pfamt_fill(&t, sizeof t);
-  assert_status(pfam_flat_terms(&c, &t), PFAM_EDOM);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_EDOM);
   assert_untouched(&t);
 }
 

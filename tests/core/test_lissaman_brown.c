@@ -17,10 +17,10 @@ static const double PI = 3.14159265358979323846;
  */
 static void test_hand_checked(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   pfam_terms t, ba;
   (void)state;
-  assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_lissaman_brown_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[0], 0.047752107592499995, TOL_16EPS);
   assert_rel(t.m[1], 0.1156207287290625, TOL_16EPS);
   assert_rel(t.m[2], 1.8060846869688312, TOL_16EPS);
@@ -32,7 +32,7 @@ static void test_hand_checked(void **state)
   assert_rel(t.a_pc, 2.5 * sin(0.611) / 0.611, TOL_2EPS);
   assert_true(t.a_rc == t.a_pc);
   /* Barrows' m22 is about twice as large on this wing (0.116 against 0.222) */
-  assert_status(pfam_arched_terms(&c, &ba), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &ba, NULL), PFAM_OK);
   assert_rel(ba.m[1] / t.m[1], 1.92, 0.01);
   /* and its roll inertia about the roll centre ten times smaller */
   assert_true(t.I[0] / ba.I[0] > 10.0);
@@ -43,11 +43,11 @@ static void test_hand_checked(void **state)
  * and 0.0555 against 0.055 for yaw. I11 and I22 are identical. */
 static void test_flat_against_barrows(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(4.0, 1.3, 0.2, 3.0, 0.0);
+  pfam_canopy c = pfamt_canopy(4.0, 1.3, 0.2, 3.0, 0.0);
   pfam_terms lb, bf;
   (void)state;
-  assert_status(pfam_lissaman_brown_terms(&c, &lb), PFAM_OK);
-  assert_status(pfam_flat_terms(&c, &bf), PFAM_OK);
+  assert_status(pfam_lissaman_brown_terms(&c, &lb, NULL), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &bf, NULL), PFAM_OK);
   assert_rel(lb.m[0] / bf.m[0], 0.666 / (0.85 * PI / 4.0), TOL_16EPS);
   assert_rel(lb.m[1] / bf.m[1], 0.267 / (1.0 * PI / 4.0), TOL_16EPS);
   assert_rel(lb.m[2] / bf.m[2], 0.785 / (PI / 4.0), TOL_16EPS);
@@ -59,7 +59,7 @@ static void test_flat_against_barrows(void **state)
    * give the same masses to the rounding of the published constants */
   c.k_A = 0.848;
   c.k_B = 0.339;
-  assert_status(pfam_flat_terms(&c, &bf), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &bf, NULL), PFAM_OK);
   assert_rel(lb.m[0], bf.m[0], 5e-4);
   assert_rel(lb.m[1], bf.m[1], 3e-3);
 }
@@ -67,12 +67,12 @@ static void test_flat_against_barrows(void **state)
 /* h* follows the canopy's option. */
 static void test_hstar_option(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   pfam_terms t;
   const double as = (1.0 - cos(0.611)) / (2.0 * sin(0.611));
   (void)state;
   c.hstar = PFAM_HSTAR_ARC;
-  assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_lissaman_brown_terms(&c, &t, NULL), PFAM_OK);
   assert_rel(t.m[0], 0.666 * (1.0 + 8.0 / 3.0 * as * as) * 0.0225 * 3.0, TOL_16EPS);
   assert_rel(t.I[2], 0.0555 * (1.0 + 8.0 * as * as) * 0.0225 * 27.0, TOL_16EPS);
 }
@@ -106,9 +106,9 @@ static void test_other_chords(void **state)
       const double as = h ? (1.0 - cos(th)) / (2.0 * sin(th)) : th / 4.0;
       pfam_canopy c;
       pfam_terms t, w;
-      assert_status(pfam_canopy_from_span_angle(3.3 * ch, ch, 0.17 * ch, th, &c), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(3.3 * ch, ch, 0.17 * ch, th, &c, NULL), PFAM_OK);
       c.hstar = (pfam_hstar)h;
-      assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+      assert_status(pfam_lissaman_brown_terms(&c, &t, NULL), PFAM_OK);
       literal(&c, as, &w);
       for (k = 0; k < 3; ++k) {
         assert_rel(t.m[k], w.m[k], TOL_256EPS);
@@ -133,15 +133,15 @@ static void test_power_of_two_scaling(void **state)
     for (k = -300; k <= 200; k += 25) {
       pfam_canopy a, b;
       pfam_terms ta, tb;
-      assert_status(pfam_canopy_from_span_angle(4.0, 1.3, 0.2, 0.6, &a), PFAM_OK);
+      assert_status(pfam_canopy_from_span_angle(4.0, 1.3, 0.2, 0.6, &a, NULL), PFAM_OK);
       a.hstar = (pfam_hstar)h;
       b = a;
       b.span = ldexp(a.span, k);
       b.chord = ldexp(a.chord, k);
       b.thickness = ldexp(a.thickness, k);
       b.arc_radius = ldexp(a.arc_radius, k);
-      assert_status(pfam_lissaman_brown_terms(&a, &ta), PFAM_OK);
-      assert_status(pfam_lissaman_brown_terms(&b, &tb), PFAM_OK);
+      assert_status(pfam_lissaman_brown_terms(&a, &ta, NULL), PFAM_OK);
+      assert_status(pfam_lissaman_brown_terms(&b, &tb, NULL), PFAM_OK);
       for (i = 0; i < 3; ++i) {
         assert_true(tb.m[i] == ldexp(ta.m[i], 3 * k));
         assert_true(tb.I[i] == ldexp(ta.I[i], 5 * k));
@@ -161,10 +161,10 @@ static void test_power_of_two_scaling(void **state)
 static void test_extreme_magnitudes(void **state)
 {
   const double b = 1e110, ch = 1e-60, t = 1e-61, th = 0.5, as = th / 4.0, ts = t / ch;
-  pfam_canopy c = pfam_canopy_make(b, ch, t, b / (2.0 * sin(th)), th);
+  pfam_canopy c = pfamt_canopy(b, ch, t, b / (2.0 * sin(th)), th);
   pfam_terms r;
   (void)state;
-  assert_status(pfam_lissaman_brown_terms(&c, &r), PFAM_OK);
+  assert_status(pfam_lissaman_brown_terms(&c, &r, NULL), PFAM_OK);
   assert_rel(r.m[1], 0.267 * 2.0 * (as * b) * (as * b) * (1.0 - ts * ts) * ch, TOL_16EPS);
   assert_rel(r.I[1], 0.0308 * PI / 6.0 * as * as * ts * ts * (b * ch) * (b * ch) * b, TOL_16EPS);
   assert_rel(r.I[0], 0.055 * (b * ch) * (b * ch) * b, TOL_16EPS);
@@ -186,9 +186,9 @@ static void test_tiny_angle(void **state)
     pfam_canopy c;
     pfam_terms r;
     const double q = th * b / (4.0 * t);
-    assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(b, ch, t, th, &c, NULL), PFAM_OK);
     c.hstar = (pfam_hstar)h;
-    assert_status(pfam_lissaman_brown_terms(&c, &r), PFAM_OK);
+    assert_status(pfam_lissaman_brown_terms(&c, &r, NULL), PFAM_OK);
     assert_rel(q, 0.25, TOL_2EPS);
     assert_rel(r.m[1], 0.267 * (1.0 + 2.0 * q * q * (1.0 - ts * ts)) * (t * t) * ch, TOL_16EPS);
     assert_rel(c.arc_radius, 5e149, TOL_2EPS);

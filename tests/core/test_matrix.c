@@ -79,7 +79,7 @@ static pfam_terms paper_arched(void)
 {
   pfam_canopy c = pfamt_paper_arched();
   pfam_terms t;
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
   return t;
 }
 
@@ -107,7 +107,7 @@ static void test_eq27_literal(void **state)
   for (k = 0; k < 2; ++k)
     for (i = 0; i < NPOINTS; ++i) {
       pfam_mat6 A, B;
-      assert_status(pfam_matrix(&ts[k], 1.225, points[i], &A), PFAM_OK);
+      assert_status(pfam_matrix(&ts[k], 1.225, points[i], &A, NULL), PFAM_OK);
       eq27(&ts[k], 1.225, points[i], &B);
       assert_mat6(&A, &B, TOL_16EPS);
     }
@@ -125,7 +125,7 @@ static void test_eq29_on_axis(void **state)
     const double apo = t.a_pc - heights[n], aro = t.a_rc - heights[n];
     double W[6][6] = {{0}};
     pfam_mat6 A;
-    assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+    assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
     W[0][0] = t.m[0];
     W[1][1] = t.m[1];
     W[2][2] = t.m[2];
@@ -158,7 +158,7 @@ static void test_symmetric_positive_definite(void **state)
   for (k = 0; k < 2; ++k)
     for (i = 0; i < NPOINTS; ++i) {
       pfam_mat6 A;
-      assert_status(pfam_matrix(&ts[k], 1.0, points[i], &A), PFAM_OK);
+      assert_status(pfam_matrix(&ts[k], 1.0, points[i], &A, NULL), PFAM_OK);
       assert_true(pfamt_asym(&A) == 0.0);
       assert_true(pfamt_cholesky_ok(&A));
     }
@@ -172,8 +172,8 @@ static void test_eq45(void **state)
   const double o[3] = {0.0, 0.0, 0.0};
   pfam_mat6 A;
   (void)state;
-  assert_status(pfam_flat_terms(&c, &f), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &f, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
   assert_rel(A.m[3][3], REF_ARC_RADIUS * REF_ARC_RADIUS * f.m[1], TOL_16EPS);
 }
 
@@ -186,24 +186,24 @@ static void test_minimum_inertia_centres(void **state)
   const double d = 1e-3;
   double o[3] = {0.0, 0.0, -t.a_rc};
   (void)state;
-  assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
   assert_rel(A.m[3][3], t.I[0], TOL_2EPS);
   o[2] = -t.a_rc + d;
-  assert_status(pfam_matrix(&t, 1.0, o, &B), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &B, NULL), PFAM_OK);
   assert_true(B.m[3][3] > A.m[3][3]);
   assert_rel(B.m[3][3] - A.m[3][3], t.m[1] * d * d, 1e-6);
   o[2] = -t.a_rc - d;
-  assert_status(pfam_matrix(&t, 1.0, o, &B), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &B, NULL), PFAM_OK);
   assert_true(B.m[3][3] > A.m[3][3]);
 
   o[2] = -t.a_pc;
-  assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
   assert_rel(A.m[4][4], t.I[1], TOL_2EPS);
   o[2] = -t.a_pc + d;
-  assert_status(pfam_matrix(&t, 1.0, o, &B), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &B, NULL), PFAM_OK);
   assert_true(B.m[4][4] > A.m[4][4]);
   o[2] = -t.a_pc - d;
-  assert_status(pfam_matrix(&t, 1.0, o, &B), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &B, NULL), PFAM_OK);
   assert_true(B.m[4][4] > A.m[4][4]);
 }
 
@@ -214,8 +214,8 @@ static void test_linear_in_rho(void **state)
   pfam_mat6 A1, A2;
   int i, j;
   (void)state;
-  assert_status(pfam_matrix(&t, 1.0, points[5], &A1), PFAM_OK);
-  assert_status(pfam_matrix(&t, 0.7364, points[5], &A2), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, points[5], &A1, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 0.7364, points[5], &A2, NULL), PFAM_OK);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
       assert_rel_floor(A2.m[i][j], 0.7364 * A1.m[i][j], TOL_16EPS, 1e-300);
@@ -226,16 +226,16 @@ static void test_scaling(void **state)
 {
   const double s = 2.9;
   pfam_canopy c = pfamt_paper_arched();
-  pfam_canopy cs = pfam_canopy_make(3.0 * s, s, 0.15 * s, 2.5 * s, 0.611);
+  pfam_canopy cs = pfamt_canopy(3.0 * s, s, 0.15 * s, 2.5 * s, 0.611);
   const double o[3] = {0.2, -0.1, 0.5}, os[3] = {0.2 * s, -0.1 * s, 0.5 * s};
   pfam_terms t, ts;
   pfam_mat6 A, As;
   int i, j;
   (void)state;
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_arched_terms(&cs, &ts), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
-  assert_status(pfam_matrix(&ts, 1.0, os, &As), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_arched_terms(&cs, &ts, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&ts, 1.0, os, &As, NULL), PFAM_OK);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j) {
       const double p = pow(s, 3 + (i >= 3) + (j >= 3));
@@ -253,8 +253,8 @@ static void test_flat_diagonal_at_centroid(void **state)
   int i, j;
   (void)state;
   c.arc_radius = 2.5;
-  assert_status(pfam_flat_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+  assert_status(pfam_flat_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
       if (i != j)
@@ -271,10 +271,10 @@ static void test_aliasing(void **state)
   const pfam_terms t = odd_terms();
   pfam_mat6 A, B;
   (void)state;
-  assert_status(pfam_matrix(&t, 1.0, points[6], &B), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, points[6], &B, NULL), PFAM_OK);
   memset(&A, 0, sizeof A);
   memcpy(&A.m[2][0], points[6], sizeof points[6]);
-  assert_status(pfam_matrix(&t, 1.0, &A.m[2][0], &A), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, &A.m[2][0], &A, NULL), PFAM_OK);
   assert_memory_equal(&A, &B, sizeof A);
 }
 
@@ -288,10 +288,10 @@ static void test_bad_input(void **state)
   (void)state;
 
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_matrix(NULL, 1.0, o, &A), PFAM_EINVAL);
-  assert_status(pfam_matrix(&good, 1.0, NULL, &A), PFAM_EINVAL);
+  assert_status(pfam_matrix(NULL, 1.0, o, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_matrix(&good, 1.0, NULL, &A, NULL), PFAM_EINVAL);
   assert_untouched(&A);
-  assert_status(pfam_matrix(&good, 1.0, o, NULL), PFAM_EINVAL);
+  assert_status(pfam_matrix(&good, 1.0, o, NULL, NULL), PFAM_EINVAL);
 
   for (k = 0; k < 3; ++k) {
     /* each of the 8 terms, each non-finite value */
@@ -299,14 +299,14 @@ static void test_bad_input(void **state)
       pfam_terms t = good;
       double *p = f < 3 ? &t.m[f] : f < 6 ? &t.I[f - 3] : f == 6 ? &t.a_pc : &t.a_rc;
       *p = nonfinite[k];
-      assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_ENONFINITE);
+      assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_ENONFINITE);
       assert_untouched(&A);
     }
-    assert_status(pfam_matrix(&good, nonfinite[k], o, &A), PFAM_ENONFINITE);
+    assert_status(pfam_matrix(&good, nonfinite[k], o, &A, NULL), PFAM_ENONFINITE);
     for (f = 0; f < 3; ++f) {
       double ob[3] = {0.0, 0.0, 0.0};
       ob[f] = nonfinite[k];
-      assert_status(pfam_matrix(&good, 1.0, ob, &A), PFAM_ENONFINITE);
+      assert_status(pfam_matrix(&good, 1.0, ob, &A, NULL), PFAM_ENONFINITE);
     }
     assert_untouched(&A);
   }
@@ -314,22 +314,22 @@ static void test_bad_input(void **state)
   for (f = 0; f < 3; ++f) {
     pfam_terms t = good;
     t.m[f] = 0.0;
-    assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_EDOM);
     t.m[f] = -1.0;
-    assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_EDOM);
     t = good;
     t.I[f] = -1e-300;
-    assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_EDOM);
+    assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_EDOM);
     assert_untouched(&A);
   }
-  assert_status(pfam_matrix(&good, 0.0, o, &A), PFAM_EDOM);
-  assert_status(pfam_matrix(&good, -1.225, o, &A), PFAM_EDOM);
+  assert_status(pfam_matrix(&good, 0.0, o, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_matrix(&good, -1.225, o, &A, NULL), PFAM_EDOM);
   assert_untouched(&A);
 
   /* finite but overflowing: m (o)^2 */
   {
     const double far[3] = {1e200, 0.0, 0.0};
-    assert_status(pfam_matrix(&good, 1.0, far, &A), PFAM_EDOM);
+    assert_status(pfam_matrix(&good, 1.0, far, &A, NULL), PFAM_EDOM);
     assert_untouched(&A);
   }
 
@@ -337,7 +337,7 @@ static void test_bad_input(void **state)
   {
     pfam_terms t = good;
     t.I[0] = 0.0;
-    assert_status(pfam_matrix(&t, 1.0, o, &A), PFAM_OK);
+    assert_status(pfam_matrix(&t, 1.0, o, &A, NULL), PFAM_OK);
   }
 }
 
@@ -363,7 +363,7 @@ static void test_bounds(void **state)
   t.after = PFAMT_NAN;
   o.after = PFAMT_NAN;
   pfamt_fill(&out, sizeof out);
-  assert_status(pfam_matrix(&t.t, 1.225, o.o, &out.A), PFAM_OK);
+  assert_status(pfam_matrix(&t.t, 1.225, o.o, &out.A, NULL), PFAM_OK);
   assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
   assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
   eq27(&t.t, 1.225, o.o, &W);
@@ -381,18 +381,49 @@ static void test_precedence(void **state)
   bad.m[1] = -1.0;
   nan_t.a_rc = PFAMT_INF;
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_matrix(&bad, PFAMT_NAN, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_matrix(&bad, 1.0, nan_o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_matrix(&bad, -PFAMT_INF, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_matrix(&nan_t, -1.0, o, &A), PFAM_ENONFINITE);
-  assert_status(pfam_matrix(&bad, 0.0, o, &A), PFAM_EDOM);
-  assert_status(pfam_matrix(&nan_t, PFAMT_NAN, NULL, &A), PFAM_EINVAL);
+  assert_status(pfam_matrix(&bad, PFAMT_NAN, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, 1.0, nan_o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, -PFAMT_INF, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&nan_t, -1.0, o, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_matrix(&bad, 0.0, o, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_matrix(&nan_t, PFAMT_NAN, NULL, &A, NULL), PFAM_EINVAL);
   assert_untouched(&A);
+}
+
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_terms t;
+  pfam_mat6 A;
+  pfam_diag d = {0};
+  const double o[3] = {0.0, 0.0, 0.0}, bad_o[3] = {0.0, PFAMT_NAN, 0.0};
+  (void)state;
+  assert_status(pfam_arched_terms(&(pfam_canopy){3.0, 1.0, 0.15, 2.5, 0.611, 0.85, 1.0,
+                                                 PFAM_HSTAR_QUARTER_THETA},
+                                  &t, NULL),
+                PFAM_OK);
+  assert_status(pfam_matrix(&t, -1.225, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "rho", "rho = -1.225 is not > 0");
+  assert_status(pfam_matrix(&t, 1.225, bad_o, &A, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "o", "o[1] = nan");
+  t.m[2] = 0.0;
+  assert_status(pfam_matrix(&t, 1.225, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "terms.m", "terms.m[2] = 0 is not > 0");
+  t.m[2] = 1.0;
+  t.I[1] = -0.5;
+  assert_status(pfam_matrix(&t, 1.225, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "terms.I", "terms.I[1] = -0.5 is negative");
+  t.I[1] = 1e300;
+  assert_status(pfam_matrix(&t, 1e10, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "", "overflows double precision");
+  assert_status(pfam_matrix(NULL, 1.225, o, &A, &d), PFAM_EINVAL);
+  assert_diag(&d, PFAM_EINVAL, "terms", "a NULL pointer");
 }
 
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_eq27_literal),
       cmocka_unit_test(test_eq29_on_axis),
       cmocka_unit_test(test_symmetric_positive_definite),

@@ -28,7 +28,7 @@ static void test_eq59_literal(void **state)
       W.m[3 + i][3 + j] = J0.m[i][j] - m * xx;
     }
   }
-  assert_status(pfam_rigid_matrix(m, r0, &J0, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(m, r0, &J0, &A, NULL), PFAM_OK);
   assert_mat6(&A, &W, TOL_16EPS);
   assert_true(pfamt_asym(&A) == 0.0);
   assert_true(pfamt_cholesky_ok(&A));
@@ -47,7 +47,7 @@ static void test_kinetic_energy(void **state)
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j)
       Jw += w[i] * J0.m[i][j] * w[j];
-  assert_status(pfam_rigid_matrix(m, r0, &J0, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(m, r0, &J0, &A, NULL), PFAM_OK);
   assert_rel(pfamt_quad(&A, v, w), m * (vc[0] * vc[0] + vc[1] * vc[1] + vc[2] * vc[2]) + Jw,
              TOL_256EPS);
 }
@@ -58,8 +58,8 @@ static void test_translate_to_cg(void **state)
   pfam_mat6 A, B, W;
   int i, j;
   (void)state;
-  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &A), PFAM_OK);
-  assert_status(pfam_translate(&A, r0, &B), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &A, NULL), PFAM_OK);
+  assert_status(pfam_translate(&A, r0, &B, NULL), PFAM_OK);
   memset(&W, 0, sizeof W);
   for (i = 0; i < 3; ++i) {
     W.m[i][i] = 3.5;
@@ -76,10 +76,10 @@ static void test_near_symmetric(void **state)
   const pfam_mat3 Jup = {{{0.5, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 2.0}}};
   pfam_mat6 A, B;
   (void)state;
-  assert_status(pfam_rigid_matrix(3.5, r0, &Jup, &A), PFAM_OK); /* rising diagonal */
+  assert_status(pfam_rigid_matrix(3.5, r0, &Jup, &A, NULL), PFAM_OK); /* rising diagonal */
   J.m[0][1] += 1e-15;
-  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A), PFAM_OK);
-  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &B), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A, NULL), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J0, &B, NULL), PFAM_OK);
   assert_mat6(&A, &B, 1e-14);
   assert_true(pfamt_asym(&A) == 0.0);
 }
@@ -92,13 +92,13 @@ static void test_offset_along_an_axis(void **state)
   const pfam_mat3 J = {{{1e-300, 0, 0}, {0, 1e-300, 0}, {0, 0, 1e-300}}};
   pfam_mat6 A;
   (void)state;
-  assert_status(pfam_rigid_matrix(12.0, r, &J, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(12.0, r, &J, &A, NULL), PFAM_OK);
   assert_rel(A.m[3][3], 1e-300 + 12.0 * r[2] * r[2], TOL_16EPS);
   assert_true(fabs(A.m[3][5]) <= sqrt(A.m[3][3]) * sqrt(A.m[5][5]) * (1.0 + 1e-12));
   /* a huge mass with a tiny offset: m r^2 must not underflow in r^2 first */
   {
     const double r2[3] = {0.0, -2.35e-185, 0.0};
-    assert_status(pfam_rigid_matrix(5.5e303, r2, &J, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(5.5e303, r2, &J, &A, NULL), PFAM_OK);
     assert_rel(A.m[3][3], 1e-300 + 5.5e303 * -2.35e-185 * -2.35e-185, 1e-14);
     assert_true(fabs(A.m[2][3]) <= sqrt(A.m[2][2]) * sqrt(A.m[3][3]) * (1.0 + 1e-12));
   }
@@ -111,44 +111,44 @@ static void test_bad_input(void **state)
   int i, k;
   (void)state;
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_rigid_matrix(1.0, NULL, &J0, &A), PFAM_EINVAL);
-  assert_status(pfam_rigid_matrix(1.0, r0, NULL, &A), PFAM_EINVAL);
-  assert_status(pfam_rigid_matrix(1.0, r0, &J0, NULL), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1.0, NULL, &J0, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1.0, r0, NULL, &A, NULL), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J0, NULL, NULL), PFAM_EINVAL);
   for (k = 0; k < 3; ++k) {
-    assert_status(pfam_rigid_matrix(nonfinite[k], r0, &J0, &A), PFAM_ENONFINITE);
+    assert_status(pfam_rigid_matrix(nonfinite[k], r0, &J0, &A, NULL), PFAM_ENONFINITE);
     for (i = 0; i < 3; ++i) {
       double r[3] = {0.1, 0.2, 0.3};
       r[i] = nonfinite[k];
-      assert_status(pfam_rigid_matrix(1.0, r, &J0, &A), PFAM_ENONFINITE);
+      assert_status(pfam_rigid_matrix(1.0, r, &J0, &A, NULL), PFAM_ENONFINITE);
     }
     for (i = 0; i < 9; ++i) {
       pfam_mat3 J = J0;
       J.m[i / 3][i % 3] = nonfinite[k];
-      assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENONFINITE);
+      assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENONFINITE);
     }
   }
-  assert_status(pfam_rigid_matrix(0.0, r0, &J0, &A), PFAM_EDOM);
-  assert_status(pfam_rigid_matrix(-1.0, r0, &J0, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(0.0, r0, &J0, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &J0, &A, NULL), PFAM_EDOM);
   {
     pfam_mat3 J = J0;
     J.m[0][1] += 1e-6; /* not symmetric */
-    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
     J = J0;
     J.m[2][2] = -0.6; /* indefinite */
-    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
     memset(&J, 0, sizeof J);
     J.m[0][0] = J.m[1][1] = 1.0; /* singular */
-    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
     J = J0;
     J.m[0][0] = 0.0; /* the first pivot */
-    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
     J = J0;
     J.m[1][1] = J.m[0][1] * J.m[0][1] / J.m[0][0]; /* the second pivot, exactly 0 */
-    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
   }
   {
     const double far[3] = {1e200, 0.0, 0.0};
-    assert_status(pfam_rigid_matrix(1e200, far, &J0, &A), PFAM_EDOM);
+    assert_status(pfam_rigid_matrix(1e200, far, &J0, &A, NULL), PFAM_EDOM);
   }
   assert_untouched(&A);
 }
@@ -174,58 +174,58 @@ static void test_definiteness_pivots(void **state)
   assert_true(J.m[1][1] - l10 * l10 == 32.0 * ulp); /* exact */
   assert_true(32.0 * ulp > 16.0 * DBL_EPSILON * J.m[1][1]);
   assert_true(32.0 * ulp < 16.16 * DBL_EPSILON * J.m[1][1]); /* the margin is 0.6% */
-  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_OK);
   J.m[1][1] = l10 * l10 + 30.0 * ulp;
-  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
   /* the third pivot likewise: J20 = l10, J21 = 0 make it exactly J22 - l10^2 */
   {
     pfam_mat3 K = {{{1.0, 0.0, l10}, {0.0, 1.0, 0.0}, {l10, 0.0, l10 * l10 + 32.0 * ulp}}};
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     K.m[2][2] = l10 * l10 + 30.0 * ulp;
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD);
   }
   /* l21 = (J21 - l20 l10)/sqrt(d1): with J21 = l20 l10 = 0.27 it is 0 and
    * J = [[1, 0.9, 0.3], [0.9, 1, 0.27], [0.3, 0.27, 1]] is definite
    * (d2 = 0.91); J21 = -0.27 makes l21^2 = 0.54^2/0.19 and d2 < 0 */
   {
     pfam_mat3 K = {{{1.0, 0.9, 0.3}, {0.9, 1.0, 0.27}, {0.3, 0.27, 1.0}}};
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     K.m[1][2] = K.m[2][1] = -0.27;
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD);
   }
   /* a first pivot other than 1: l10 = J10/sqrt(J00), l20 = J20/sqrt(J00).
    * J = [[4, 0, 0.9], [0, 1, 0], [0.9, 0, 0.25]] has d2 = 0.25 - 0.2025 > 0,
    * and J22 = 0.2 makes it indefinite; the same through J10. */
   {
     pfam_mat3 K = {{{4.0, 0.0, 0.9}, {0.0, 1.0, 0.0}, {0.9, 0.0, 0.25}}};
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     K.m[2][2] = 0.2;
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD);
     memset(&K, 0, sizeof K);
     K.m[0][0] = 4.0;
     K.m[0][1] = K.m[1][0] = 0.9;
     K.m[1][1] = 0.25;
     K.m[2][2] = 1.0;
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     K.m[1][1] = 0.2;
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD);
   }
   /* rounding-level second pivot, harmless third */
   J.m[1][1] = l10 * l10 + 8.0 * ulp;
-  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
   /* J21 decides: with J = [[1, 0.9, 0], [0.9, 1, x], [0, x, 1]], d1 = 0.19
    * and d2 = 1 - x^2/0.19 */
   {
     pfam_mat3 K = {{{1.0, 0.9, 0.0}, {0.9, 1.0, 0.44}, {0.0, 0.44, 1.0}}};
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD); /* 0.44^2 > 0.19 */
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD); /* 0.44^2 > 0.19 */
     K.m[1][2] = K.m[2][1] = 0.43; /* 0.43^2 < 0.19 */
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     /* J21 = 0: J20 decides, through l20 and l21 = -l20 l10/sqrt(d1) */
     K.m[1][2] = K.m[2][1] = 0.0;
     K.m[0][2] = K.m[2][0] = 0.45; /* d2 = 1 - 0.2025 - 0.863 < 0 */
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_ENOTSPD);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD);
     K.m[0][2] = K.m[2][0] = 0.3; /* d2 = 1 - 0.09 - 0.384 > 0 */
-    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A), PFAM_OK);
+    assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
   }
 }
 
@@ -243,8 +243,8 @@ static void test_symmetric_part(void **state)
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j)
       S.m[i][j] = 0.5 * (J.m[i][j] + J.m[j][i]);
-  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A), PFAM_OK);
-  assert_status(pfam_rigid_matrix(3.5, r0, &S, &B), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &J, &A, NULL), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, r0, &S, &B, NULL), PFAM_OK);
   assert_memory_equal(&A, &B, sizeof A);
 }
 
@@ -257,9 +257,9 @@ static void test_symmetry_scale(void **state)
   pfam_mat6 A;
   (void)state;
   J.m[1][2] = 1e-17;
-  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_ENOTSPD);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_ENOTSPD);
   J.m[1][2] = 1e-19;
-  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(1.0, r0, &J, &A, NULL), PFAM_OK);
 }
 
 /* Reads and writes stay within the arrays: r_cg followed by a NaN, and the
@@ -277,7 +277,7 @@ static void test_bounds(void **state)
   (void)state;
   in.after = PFAMT_NAN;
   pfamt_fill(&out, sizeof out);
-  assert_status(pfam_rigid_matrix(3.5, in.r, &J0, &out.A), PFAM_OK);
+  assert_status(pfam_rigid_matrix(3.5, in.r, &J0, &out.A, NULL), PFAM_OK);
   assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
   assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
 }
@@ -294,24 +294,47 @@ static void test_precedence(void **state)
   asym.m[0][1] += 1e-3;
   indef.m[2][2] = -0.6;
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_rigid_matrix(1e200, far, &asym, &A), PFAM_EDOM);
-  assert_status(pfam_rigid_matrix(1e200, far, &indef, &A), PFAM_EDOM);
-  assert_status(pfam_rigid_matrix(-1.0, r0, &asym, &A), PFAM_EDOM);
-  assert_status(pfam_rigid_matrix(-1.0, r0, &indef, &A), PFAM_EDOM);
-  assert_status(pfam_rigid_matrix(1.0, nan_r, &asym, &A), PFAM_ENONFINITE);
-  assert_status(pfam_rigid_matrix(-1.0, nan_r, &J0, &A), PFAM_ENONFINITE);
-  assert_status(pfam_rigid_matrix(PFAMT_INF, far, &indef, &A), PFAM_ENONFINITE);
-  assert_status(pfam_rigid_matrix(PFAMT_NAN, r0, &J0, NULL), PFAM_EINVAL);
+  assert_status(pfam_rigid_matrix(1e200, far, &asym, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(1e200, far, &indef, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &asym, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(-1.0, r0, &indef, &A, NULL), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(1.0, nan_r, &asym, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(-1.0, nan_r, &J0, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(PFAMT_INF, far, &indef, &A, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_rigid_matrix(PFAMT_NAN, r0, &J0, NULL, NULL), PFAM_EINVAL);
   assert_untouched(&A);
   /* each alone, for contrast */
-  assert_status(pfam_rigid_matrix(1.0, r0, &asym, &A), PFAM_ENOTSPD);
-  assert_status(pfam_rigid_matrix(1e200, far, &J0, &A), PFAM_EDOM);
+  assert_status(pfam_rigid_matrix(1.0, r0, &asym, &A, NULL), PFAM_ENOTSPD);
+  assert_status(pfam_rigid_matrix(1e200, far, &J0, &A, NULL), PFAM_EDOM);
   assert_untouched(&A);
+}
+
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  const double r[3] = {0.0, 0.0, -0.25};
+  pfam_mat3 J = {{{8.0, 0.0, 0.0}, {0.0, 7.0, 0.0}, {0.0, 0.0, 1.0}}};
+  pfam_mat6 A;
+  pfam_diag d = {0};
+  (void)state;
+  assert_status(pfam_rigid_matrix(0.0, r, &J, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "mass", "mass = 0 is not > 0");
+  J.m[0][1] = 1.0;
+  assert_status(pfam_rigid_matrix(9.0, r, &J, &A, &d), PFAM_ENOTSPD);
+  assert_diag(&d, PFAM_ENOTSPD, "J_cg", "J_cg is not symmetric: J_cg[0][1] = 1 but J_cg[1][0] = 0");
+  J.m[0][1] = 0.0;
+  J.m[2][2] = -1.0;
+  assert_status(pfam_rigid_matrix(9.0, r, &J, &A, &d), PFAM_ENOTSPD);
+  assert_diag(&d, PFAM_ENOTSPD, "J_cg", "is not positive definite");
+  J.m[1][2] = PFAMT_NAN;
+  assert_status(pfam_rigid_matrix(9.0, r, &J, &A, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "J_cg", "J_cg[1][2] = nan");
 }
 
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
       cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
       cmocka_unit_test(test_offset_along_an_axis), cmocka_unit_test(test_bad_input),

@@ -50,7 +50,7 @@ static void test_naive_congruence(void **state)
   pfamt_mat6_transpose(&T, &Tt);
   pfamt_mat6_mul(&A, &T, &W);
   pfamt_mat6_mul(&Tt, &W, &W);
-  assert_status(pfam_translate(&A, d, &Q), PFAM_OK);
+  assert_status(pfam_translate(&A, d, &Q, NULL), PFAM_OK);
   assert_mat6(&Q, &W, TOL_16EPS);
 }
 
@@ -66,9 +66,9 @@ static void test_matches_matrix(void **state)
     for (k = 0; k < 4; ++k) {
       const double q[3] = {os[i][0] + ds[k][0], os[i][1] + ds[k][1], os[i][2] + ds[k][2]};
       pfam_mat6 Ao, Aq, W;
-      assert_status(pfam_matrix(&odd, 1.1, os[i], &Ao), PFAM_OK);
-      assert_status(pfam_matrix(&odd, 1.1, q, &W), PFAM_OK);
-      assert_status(pfam_translate(&Ao, ds[k], &Aq), PFAM_OK);
+      assert_status(pfam_matrix(&odd, 1.1, os[i], &Ao, NULL), PFAM_OK);
+      assert_status(pfam_matrix(&odd, 1.1, q, &W, NULL), PFAM_OK);
+      assert_status(pfam_translate(&Ao, ds[k], &Aq, NULL), PFAM_OK);
       assert_mat6(&Aq, &W, TOL_16EPS);
     }
 }
@@ -81,12 +81,12 @@ static void test_round_trip_and_composition(void **state)
   const double m1[3] = {-0.4, 0.9, -1.6}, d12[3] = {-1.6, -0.6, 1.85};
   pfam_mat6 A, B, C, D;
   (void)state;
-  assert_status(pfam_matrix(&odd, 1.0, o, &A), PFAM_OK);
-  assert_status(pfam_translate(&A, d1, &B), PFAM_OK);
-  assert_status(pfam_translate(&B, m1, &C), PFAM_OK);
+  assert_status(pfam_matrix(&odd, 1.0, o, &A, NULL), PFAM_OK);
+  assert_status(pfam_translate(&A, d1, &B, NULL), PFAM_OK);
+  assert_status(pfam_translate(&B, m1, &C, NULL), PFAM_OK);
   assert_mat6(&C, &A, TOL_16EPS);
-  assert_status(pfam_translate(&B, d2, &C), PFAM_OK);
-  assert_status(pfam_translate(&A, d12, &D), PFAM_OK);
+  assert_status(pfam_translate(&B, d2, &C, NULL), PFAM_OK);
+  assert_status(pfam_translate(&A, d12, &D, NULL), PFAM_OK);
   assert_mat6(&C, &D, TOL_16EPS);
 }
 
@@ -99,8 +99,8 @@ static void test_kinetic_energy_invariant(void **state)
                         v[2] + w[0] * d[1] - w[1] * d[0]};
   pfam_mat6 A, B;
   (void)state;
-  assert_status(pfam_matrix(&odd, 1.0, o, &A), PFAM_OK);
-  assert_status(pfam_translate(&A, d, &B), PFAM_OK);
+  assert_status(pfam_matrix(&odd, 1.0, o, &A, NULL), PFAM_OK);
+  assert_status(pfam_translate(&A, d, &B, NULL), PFAM_OK);
   assert_rel(pfamt_quad(&B, vq, w), pfamt_quad(&A, v, w), TOL_256EPS);
 }
 
@@ -128,7 +128,7 @@ static void test_parallel_axis_eq59(void **state)
       W.m[3 + i][3 + j] = J[i][j] - m * xx;
     }
   }
-  assert_status(pfam_translate(&A, mr, &B), PFAM_OK);
+  assert_status(pfam_translate(&A, mr, &B, NULL), PFAM_OK);
   assert_mat6(&B, &W, TOL_16EPS);
 }
 
@@ -138,11 +138,11 @@ static void test_symmetry_and_identity(void **state)
   const double o[3] = {0.5, 0.5, -3.0}, d[3] = {-0.7, 1.3, 2.9}, z[3] = {0, 0, 0};
   pfam_mat6 A, B;
   (void)state;
-  assert_status(pfam_matrix(&odd, 1.0, o, &A), PFAM_OK);
-  assert_status(pfam_translate(&A, d, &B), PFAM_OK);
+  assert_status(pfam_matrix(&odd, 1.0, o, &A, NULL), PFAM_OK);
+  assert_status(pfam_translate(&A, d, &B, NULL), PFAM_OK);
   assert_true(pfamt_asym(&B) <= 4.0 * DBL_EPSILON * pfamt_maxabs(&B));
   assert_true(pfamt_cholesky_ok(&B));
-  assert_status(pfam_translate(&A, z, &B), PFAM_OK);
+  assert_status(pfam_translate(&A, z, &B, NULL), PFAM_OK);
   assert_mat6(&B, &A, 0.0);
 }
 
@@ -153,11 +153,11 @@ static void test_aliasing(void **state)
   pfam_mat6 A, B, W;
   double d[3];
   (void)state;
-  assert_status(pfam_matrix(&odd, 1.0, o, &A), PFAM_OK);
+  assert_status(pfam_matrix(&odd, 1.0, o, &A, NULL), PFAM_OK);
   memcpy(d, &A.m[3][0], sizeof d);
-  assert_status(pfam_translate(&A, d, &W), PFAM_OK);
+  assert_status(pfam_translate(&A, d, &W, NULL), PFAM_OK);
   B = A;
-  assert_status(pfam_translate(&B, &B.m[3][0], &B), PFAM_OK);
+  assert_status(pfam_translate(&B, &B.m[3][0], &B, NULL), PFAM_OK);
   assert_memory_equal(&B, &W, sizeof B);
 }
 
@@ -186,12 +186,12 @@ static void test_bounds(void **state)
     in.after[i] = PFAMT_NAN;
   d.after = far.after = PFAMT_NAN;
   pfamt_fill(&out, sizeof out);
-  assert_status(pfam_translate(&in.A, d.d, &out.Q), PFAM_OK);
+  assert_status(pfam_translate(&in.A, d.d, &out.Q, NULL), PFAM_OK);
   assert_true(pfamt_is_sentinel(out.before, sizeof out.before));
   assert_true(pfamt_is_sentinel(out.after, sizeof out.after));
-  assert_status(pfam_translate(&in.A, d.d, &W), PFAM_OK);
+  assert_status(pfam_translate(&in.A, d.d, &W, NULL), PFAM_OK);
   assert_memory_equal(&W, &out.Q, sizeof W);
-  assert_status(pfam_translate(&in.A, far.d, &W), PFAM_EDOM); /* not ENONFINITE */
+  assert_status(pfam_translate(&in.A, far.d, &W, NULL), PFAM_EDOM); /* not ENONFINITE */
 }
 
 static void test_bad_input(void **state)
@@ -203,26 +203,26 @@ static void test_bad_input(void **state)
   (void)state;
   general(&A);
   pfamt_fill(&Q, sizeof Q);
-  assert_status(pfam_translate(NULL, d, &Q), PFAM_EINVAL);
-  assert_status(pfam_translate(&A, NULL, &Q), PFAM_EINVAL);
-  assert_status(pfam_translate(&A, d, NULL), PFAM_EINVAL);
+  assert_status(pfam_translate(NULL, d, &Q, NULL), PFAM_EINVAL);
+  assert_status(pfam_translate(&A, NULL, &Q, NULL), PFAM_EINVAL);
+  assert_status(pfam_translate(&A, d, NULL, NULL), PFAM_EINVAL);
   assert_untouched(&Q);
   for (k = 0; k < 3; ++k) {
     for (i = 0; i < 36; ++i) {
       pfam_mat6 B = A;
       B.m[i / 6][i % 6] = nonfinite[k];
-      assert_status(pfam_translate(&B, d, &Q), PFAM_ENONFINITE);
+      assert_status(pfam_translate(&B, d, &Q, NULL), PFAM_ENONFINITE);
     }
     for (i = 0; i < 3; ++i) {
       double db[3] = {0.1, 0.2, 0.3};
       db[i] = nonfinite[k];
-      assert_status(pfam_translate(&A, db, &Q), PFAM_ENONFINITE);
+      assert_status(pfam_translate(&A, db, &Q, NULL), PFAM_ENONFINITE);
     }
     assert_untouched(&Q);
   }
   {
     const double far[3] = {1e160, -1e160, 1e160};
-    assert_status(pfam_translate(&A, far, &Q), PFAM_EDOM);
+    assert_status(pfam_translate(&A, far, &Q, NULL), PFAM_EDOM);
     assert_untouched(&Q);
   }
   /* precedence (status.h): a non-finite entry beats an overflow; NULL both */
@@ -230,15 +230,30 @@ static void test_bad_input(void **state)
     const double far[3] = {1e160, -1e160, 1e160};
     pfam_mat6 B = A;
     B.m[5][0] = PFAMT_NAN;
-    assert_status(pfam_translate(&B, far, &Q), PFAM_ENONFINITE);
-    assert_status(pfam_translate(&B, far, NULL), PFAM_EINVAL);
+    assert_status(pfam_translate(&B, far, &Q, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_translate(&B, far, NULL, NULL), PFAM_EINVAL);
     assert_untouched(&Q);
   }
+}
+
+/* The words of each refusal (diag.h), as the front ends print them */
+static void test_messages(void **state)
+{
+  pfam_mat6 A, Q;
+  pfam_diag d = {0};
+  (void)state;
+  memset(&A, 0, sizeof A);
+  A.m[0][0] = DBL_MAX;
+  assert_status(pfam_translate(&A, (double[3]){0.0, 0.0, 10.0}, &Q, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "", "the matrix moved by d overflows double precision");
+  assert_status(pfam_translate(&A, (double[3]){0.0, PFAMT_NAN, 0.0}, &Q, &d), PFAM_ENONFINITE);
+  assert_diag(&d, PFAM_ENONFINITE, "d", "d[1] = nan");
 }
 
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_messages),
       cmocka_unit_test(test_naive_congruence),
       cmocka_unit_test(test_matches_matrix),
       cmocka_unit_test(test_round_trip_and_composition),

@@ -46,6 +46,8 @@
 
 #include <parafoil_am/parafoil_am.h>
 
+#include "internal.h" /* pfami_carlson_rd */
+
 #define CHECK(c)                                                                                   \
   do {                                                                                             \
     if (!(c))                                                                                      \
@@ -84,10 +86,34 @@ static void check_status(pfam_status s)
         s == PFAM_ENOTSPD);
 }
 
-/* the output of a call: finite and as promised on success, untouched otherwise */
+/* The diag of the call just made (dg() gave it, filled): untouched on
+ * success; else its status, a NUL-terminated field and a non-empty,
+ * NUL-terminated message, index_base kept. */
+static pfam_diag DG;
+static pfam_diag *dg(void)
+{
+  fill(&DG, sizeof DG);
+  return &DG;
+}
+static void check_diag(pfam_status s)
+{
+  if (s == PFAM_OK) {
+    CHECK(filled(&DG, sizeof DG));
+    return;
+  }
+  CHECK(DG.status == s);
+  CHECK(filled(&DG.index_base, sizeof DG.index_base));
+  CHECK(memchr(DG.field, '\0', sizeof DG.field) != NULL);
+  CHECK(memchr(DG.message, '\0', sizeof DG.message) != NULL);
+  CHECK(DG.message[0] != '\0');
+}
+
+/* the output of a call made with dg(): finite and as promised on success,
+ * untouched otherwise, and the diag as check_diag says */
 static void check_out(pfam_status s, const void *out, size_t n)
 {
   check_status(s);
+  check_diag(s);
   if (s == PFAM_OK)
     CHECK(finite_all((const double *)out, n / sizeof(double)));
   else
@@ -360,18 +386,23 @@ static void run_corrected(const pfam_canopy *c)
   const char *want_field;
   int either;
   const pfam_status want = canopy_expect(c, &want_field, &either);
-  const char *field = (const char *)&FILL;
   pfam_terms t;
+  pfam_diag terms_diag;
   pfam_status s, sc;
   fill(&t, sizeof t);
-  s = pfam_corrected_terms(c, &t);
+  s = pfam_corrected_terms(c, &t, dg());
   check_out(s, &t, sizeof t);
-  sc = pfam_corrected_check(c, &field);
+  terms_diag = DG;
+  sc = pfam_corrected_check(c, dg());
   check_status(sc);
+  check_diag(sc);
   if (!either)
     check_first(s, want, 0);
+  /* the model and its check say the same, in the same words (but where
+   * only the model's result overflows) */
   if (sc != PFAM_OK)
-    CHECK(s == sc && field != (const char *)&FILL);
+    CHECK(s == sc && strcmp(DG.field, terms_diag.field) == 0 &&
+          strcmp(DG.message, terms_diag.message) == 0);
   if (s == PFAM_OK)
     CHECK(t.m[0] >= 0.0 && t.m[1] >= 0.0 && t.m[2] >= 0.0 && t.I[0] >= 0.0 && t.I[1] >= 0.0 &&
           t.I[2] >= 0.0);
@@ -386,22 +417,21 @@ static void run_canopy(const pfam_canopy *c, int which)
   const pfam_status want = canopy_expect(c, &want_field, &either);
   pfam_status s;
   if (which == 0) {
-    const char *field = (const char *)&FILL;
-    s = pfam_canopy_check(c, &field);
+    s = pfam_canopy_check(c, dg());
     check_status(s);
+    check_diag(s);
     if (either) {
-      CHECK(s == PFAM_OK ? field == (const char *)&FILL
-                         : s == PFAM_EDOM && strcmp(field, "span") == 0);
+      CHECK(s == PFAM_OK || (s == PFAM_EDOM && strcmp(DG.field, "span") == 0));
     } else {
       CHECK(s == want);
-      CHECK(s == PFAM_OK ? field == (const char *)&FILL : strcmp(field, want_field) == 0);
+      CHECK(s == PFAM_OK || strcmp(DG.field, want_field) == 0);
     }
   } else {
     pfam_terms t;
     fill(&t, sizeof t);
-    s = which == 1 ? pfam_flat_terms(c, &t)
-        : which == 2 ? pfam_arched_terms(c, &t)
-                     : pfam_lissaman_brown_terms(c, &t);
+    s = which == 1 ? pfam_flat_terms(c, &t, dg())
+        : which == 2 ? pfam_arched_terms(c, &t, dg())
+                     : pfam_lissaman_brown_terms(c, &t, dg());
     check_out(s, &t, sizeof t);
     check_first(s, want, 0);
     if (want == PFAM_OK && !either && canopy_log2_max(c, which) < 1000.0)
@@ -420,9 +450,10 @@ static void run_constructor(const double *d, int from_angle)
   int required = 0; /* OK required, not just allowed */
   int exact = 0;    /* and the arc fits b - t to rounding */
   fill(&c, sizeof c);
-  s = from_angle ? pfam_canopy_from_span_angle(b, ch, t, x, &c)
-                 : pfam_canopy_from_span_radius(b, ch, t, x, &c);
+  s = from_angle ? pfam_canopy_from_span_angle(b, ch, t, x, &c, dg())
+                 : pfam_canopy_from_span_radius(b, ch, t, x, &c, dg());
   check_status(s);
+  check_diag(s);
   if (nonfinite(d, 4)) {
     first = PFAM_ENONFINITE;
   } else if (!(b > t) || !(ch > 0.0) || !(t > 0.0 && t <= ch) ||
@@ -520,7 +551,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pfam_mat6 A;
     memcpy(&t, d, sizeof t);
     fill(&A, sizeof A);
-    s = pfam_matrix(&t, d[8], d + 9, &A);
+    s = pfam_matrix(&t, d[8], d + 9, &A, dg());
     check_out(s, &A, sizeof A);
     if (nonfinite(d, 12))
       check_first(s, PFAM_ENONFINITE, 0);
@@ -537,11 +568,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pfam_mat6 A, Q, B;
     memcpy(&A, d, sizeof A);
     fill(&Q, sizeof Q);
-    s = pfam_translate(&A, d + 36, &Q);
+    s = pfam_translate(&A, d + 36, &Q, dg());
     check_out(s, &Q, sizeof Q);
     check_first(s, nonfinite(d, 39) ? PFAM_ENONFINITE : PFAM_OK, 0);
     B = A;
-    CHECK(pfam_translate(&B, d + 36, &B) == s);
+    CHECK(pfam_translate(&B, d + 36, &B, NULL) == s);
     CHECK(s != PFAM_OK || memcmp(&B, &Q, sizeof B) == 0);
     CHECK(s == PFAM_OK || memcmp(&B, &A, sizeof B) == 0);
     break;
@@ -551,7 +582,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double pr[2];
     memcpy(&A, d, sizeof A);
     fill(pr, sizeof pr);
-    s = pfam_centres(&A, &pr[0], &pr[1]);
+    s = pfam_centres(&A, &pr[0], &pr[1], dg());
     check_out(s, pr, sizeof pr);
     check_first(s, nonfinite(d, 36)                            ? PFAM_ENONFINITE
                    : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
@@ -564,7 +595,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pfam_mat6 A;
     memcpy(&J, d + 4, sizeof J);
     fill(&A, sizeof A);
-    s = pfam_rigid_matrix(d[0], d + 1, &J, &A);
+    s = pfam_rigid_matrix(d[0], d + 1, &J, &A, dg());
     check_out(s, &A, sizeof A);
     if (s == PFAM_OK)
       check_psd_shape(&A);
@@ -588,7 +619,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double ph[6];
     memcpy(&A, d, sizeof A);
     fill(ph, sizeof ph);
-    s = pfam_momentum(&A, d + 36, d + 39, ph, ph + 3);
+    s = pfam_momentum(&A, d + 36, d + 39, ph, ph + 3, dg());
     check_out(s, ph, sizeof ph);
     check_first(s, nonfinite(d, 42) ? PFAM_ENONFINITE : PFAM_OK, 0);
     break;
@@ -598,7 +629,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double fg[6];
     memcpy(&A, d, sizeof A);
     fill(fg, sizeof fg);
-    s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3);
+    s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3, dg());
     check_out(s, fg, sizeof fg);
     check_first(s, ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
                    : nonfinite(d, 42)                    ? PFAM_ENONFINITE
@@ -614,7 +645,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(&A.m[4][4], d + 64, 8 * sizeof(double));
     fill(rates, sizeof rates);
     s = pfam_accelerations(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (unsigned)e, rates,
-                           rates + 3);
+                           rates + 3, dg());
     check_out(s, rates, sizeof rates);
     if (((unsigned)e & ~PFAM_OMIT_MUNK) != 0u) {
       check_first(s, PFAM_EINVAL, 1);
@@ -644,7 +675,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       R.m[i][i] = fabs(R.m[i][i]) + 6.0 * (fabs(d[90]) < 1e3 ? fabs(d[90]) : 1.0);
     fill(rates, sizeof rates);
     s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u,
-                           rates, rates + 3);
+                           rates, rates + 3, dg());
     check_out(s, rates, sizeof rates);
     if (nonfinite(&R.m[0][0], 36) || nonfinite(&A.m[0][0], 36) || nonfinite(d + 42, 15)) {
       check_first(s, PFAM_ENONFINITE, 1);
@@ -661,7 +692,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pfam_mat6 A;
     int i, j;
     fill(&A, sizeof A);
-    s = pfam_ellipsoid_matrix(d, d[3], &A);
+    s = pfam_ellipsoid_matrix(d, d[3], &A, dg());
     check_out(s, &A, sizeof A);
     check_first(s, nonfinite(d, 4)                                         ? PFAM_ENONFINITE
                    : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
@@ -678,8 +709,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   case 13: { /* pfam_carlson_rd */
     double r;
     fill(&r, sizeof r);
-    s = pfam_carlson_rd(d[0], d[1], d[2], &r);
-    check_out(s, &r, sizeof r);
+    s = pfami_carlson_rd(d[0], d[1], d[2], &r); /* internal: no diag */
+    check_status(s);
+    CHECK(s == PFAM_OK ? isfinite(r) : filled(&r, sizeof r));
     check_first(s, nonfinite(d, 3) ? PFAM_ENONFINITE
                    : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
                        ? PFAM_EDOM
@@ -688,10 +720,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     CHECK(s != PFAM_OK || r > 0.0);
     break;
   }
-  default: { /* strerror and version: never NULL, for any code */
-    const char *t = pfam_strerror((pfam_status)e);
-    CHECK(t != NULL && t[0] != '\0');
+  default: { /* strerror, status_name and version: never NULL, for any code;
+                and the line of any diag, NUL-terminated or not, within its room */
+    const char *t = pfam_strerror((pfam_status)e), *nm = pfam_status_name((pfam_status)e);
+    pfam_diag any;
+    char line[64];
+    size_t n;
+    CHECK(t != NULL && t[0] != '\0' && nm != NULL && strncmp(nm, "PFAM_", 5) == 0);
     CHECK(pfam_version() != NULL);
+    memcpy(&any, d, sizeof any < sizeof(double) * 8 ? sizeof any : sizeof(double) * 8);
+    memset((char *)&any + sizeof(double) * 8, 'x', sizeof any - sizeof(double) * 8);
+    any.status = (pfam_status)e;
+    fill(line, sizeof line);
+    n = pfam_diag_format(&any, "where", line, (size_t)(e & 63));
+    CHECK(n > 0);
+    if ((e & 63) > 0)
+      CHECK(memchr(line, '\0', (size_t)(e & 63)) != NULL &&
+            filled(line + (e & 63), sizeof line - (size_t)(e & 63)));
+    else
+      CHECK(filled(line, sizeof line));
     break;
   }
   }

@@ -147,14 +147,43 @@ void pfamt_mat6_transpose(const pfam_mat6 *A, pfam_mat6 *T)
   *T = R;
 }
 
+pfam_canopy pfamt_canopy(double span, double chord, double thickness, double arc_radius,
+                         double arc_half_angle)
+{
+  pfam_canopy c;
+  c.span = span;
+  c.chord = chord;
+  c.thickness = thickness;
+  c.arc_radius = arc_radius;
+  c.arc_half_angle = arc_half_angle;
+  c.k_A = 0.85;
+  c.k_B = 1.0;
+  c.hstar = PFAM_HSTAR_QUARTER_THETA;
+  return c;
+}
+
 pfam_canopy pfamt_paper_flat(void)
 {
-  return pfam_canopy_make(REF_SPAN, REF_CHORD, REF_THICKNESS, 0.0, 0.0);
+  return pfamt_canopy(REF_SPAN, REF_CHORD, REF_THICKNESS, 0.0, 0.0);
 }
 
 pfam_canopy pfamt_paper_arched(void)
 {
-  return pfam_canopy_make(REF_SPAN, REF_CHORD, REF_THICKNESS, REF_ARC_RADIUS, REF_ARC_HALF_ANGLE);
+  return pfamt_canopy(REF_SPAN, REF_CHORD, REF_THICKNESS, REF_ARC_RADIUS, REF_ARC_HALF_ANGLE);
+}
+
+void pfamt_diag_is(const pfam_diag *d, pfam_status status, const char *field, const char *part,
+                   const char *file, int line)
+{
+  const int ok = d->status == status && strcmp(d->field, field) == 0 && d->message[0] != '\0' &&
+                 (part == NULL || strstr(d->message, part) != NULL);
+  if (!ok) {
+    print_error("%s:%d: diag: status %d, field \"%s\", message \"%s\"; want status %d, field "
+                "\"%s\", a message with \"%s\"\n",
+                file, line, (int)d->status, d->field, d->message, (int)status, field,
+                part != NULL ? part : "");
+    fail();
+  }
 }
 
 /* One bad canopy: which member, what value, and the status it must give. */
@@ -207,83 +236,94 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
       {3, 2.3, PFAM_EDOM}, {3, 2.8, PFAM_EDOM}, {3, 1e300, PFAM_EDOM}, {3, 1e-300, PFAM_EDOM},
       {4, 0.5, PFAM_EDOM}, {4, 0.75, PFAM_EDOM}, {4, half_pi, PFAM_EDOM}, {4, 1e-300, PFAM_EDOM},
   };
+  static const char *const names[8] = {"span",           "chord", "thickness", "arc_radius",
+                                       "arc_half_angle", "k_A",   "k_B",       "hstar"};
   size_t i;
   pfam_terms out;
+  pfam_diag d;
 
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+    /* the member at fault: the one set, but the span for an arc it does not fit */
+    const int span_rule = cases[i].want == PFAM_EDOM &&
+                          ((cases[i].member == 0 && cases[i].value > 0.0) ||
+                           (cases[i].member == 3 && cases[i].value > 0.0) ||
+                           (cases[i].member == 4 && cases[i].value > 0.0 &&
+                            cases[i].value <= half_pi));
     set_member(&c, cases[i].member, cases[i].value);
     pfamt_fill(&out, sizeof out);
-    if (fn(&c, &out) != cases[i].want) {
+    memset(&d, 0, sizeof d);
+    if (fn(&c, &out, &d) != cases[i].want) {
       print_error("bad canopy case %u (member %d, value %g): want status %d, got %d\n",
                   (unsigned)i, cases[i].member, cases[i].value, (int)cases[i].want,
-                  (int)fn(&c, &out));
+                  (int)fn(&c, &out, NULL));
       fail();
     }
+    assert_diag(&d, cases[i].want, span_rule ? "span" : names[cases[i].member], NULL);
     assert_untouched(&out);
   }
 
   /* two bad members at once: the first code of EINVAL, ENONFINITE, EDOM
    * (status.h) wins, whichever member comes first in the struct */
   {
-    pfam_canopy c = pfam_canopy_make(-3.0, 1.0, 0.15, 2.5, PFAMT_NAN); /* EDOM, then NaN */
+    pfam_canopy c = pfamt_canopy(-3.0, 1.0, 0.15, 2.5, PFAMT_NAN); /* EDOM, then NaN */
     pfamt_fill(&out, sizeof out);
-    assert_status(fn(&c, &out), PFAM_ENONFINITE);
-    c = pfam_canopy_make(3.0, 1.0, 2.0, 2.5, 0.611); /* t > c, and k_B infinite */
+    assert_status(fn(&c, &out, NULL), PFAM_ENONFINITE);
+    c = pfamt_canopy(3.0, 1.0, 2.0, 2.5, 0.611); /* t > c, and k_B infinite */
     c.k_B = PFAMT_INF;
-    assert_status(fn(&c, &out), PFAM_ENONFINITE);
+    assert_status(fn(&c, &out, NULL), PFAM_ENONFINITE);
     c.hstar = (pfam_hstar)7; /* and an unknown enum */
-    assert_status(fn(&c, &out), PFAM_EINVAL);
-    c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, -0.5); /* overflow and Theta < 0 */
-    assert_status(fn(&c, &out), PFAM_EDOM);
-    assert_status(fn(NULL, NULL), PFAM_EINVAL);
+    assert_status(fn(&c, &out, NULL), PFAM_EINVAL);
+    c = pfamt_canopy(1e120, 1e100, 1e100, 1e120, -0.5); /* overflow and Theta < 0 */
+    assert_status(fn(&c, &out, NULL), PFAM_EDOM);
+    assert_status(fn(NULL, NULL, NULL), PFAM_EINVAL);
     /* a span that does not fit the arc (b = 4 against 3.018), with a
      * non-finite member, then an unknown enum: those come first */
-    c = pfam_canopy_make(4.0, 1.0, 0.15, 2.5, 0.611);
-    assert_status(fn(&c, &out), PFAM_EDOM);
+    c = pfamt_canopy(4.0, 1.0, 0.15, 2.5, 0.611);
+    assert_status(fn(&c, &out, NULL), PFAM_EDOM);
     c.k_B = PFAMT_NAN;
-    assert_status(fn(&c, &out), PFAM_ENONFINITE);
+    assert_status(fn(&c, &out, NULL), PFAM_ENONFINITE);
     c.hstar = (pfam_hstar)2;
-    assert_status(fn(&c, &out), PFAM_EINVAL);
+    assert_status(fn(&c, &out, NULL), PFAM_EINVAL);
     assert_untouched(&out);
   }
 
   /* NULL arguments */
   {
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
     pfamt_fill(&out, sizeof out);
-    assert_status(fn(NULL, &out), PFAM_EINVAL);
+    assert_status(fn(NULL, &out, NULL), PFAM_EINVAL);
     assert_untouched(&out);
-    assert_status(fn(&c, NULL), PFAM_EINVAL);
+    assert_status(fn(&c, NULL, NULL), PFAM_EINVAL);
   }
 
   /* the edges themselves are inside the domain */
   {
     /* t = c, and the semicircle of that wing: b = 2R + t */
-    pfam_canopy c = pfam_canopy_make(3.0, 1.0, 1.0, 1.0, half_pi);
-    assert_status(fn(&c, &out), PFAM_OK);
-    c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0); /* flat, R = 0 */
-    assert_status(fn(&c, &out), PFAM_OK);
-    c = pfam_canopy_make(3.0, 1.0, 0.15, 1e300, 0.0); /* flat: any R, the span is free */
-    assert_status(fn(&c, &out), PFAM_OK);
+    pfam_canopy c = pfamt_canopy(3.0, 1.0, 1.0, 1.0, half_pi);
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
+    c = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0); /* flat, R = 0 */
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
+    c = pfamt_canopy(3.0, 1.0, 0.15, 1e300, 0.0); /* flat: any R, the span is free */
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
     /* the span rule's edges from the inside (the table above has them from
      * the outside): b in [L/1.05, L/0.95], L = 3.0184, and for b = 3, R in
      * [(0.95 b - t), (1.05 b - t)]/(2 sin Theta) = [2.3532, 2.6147] */
-    c = pfam_canopy_make(2.8748, 1.0, 0.15, 2.5, 0.611);
-    assert_status(fn(&c, &out), PFAM_OK);
+    c = pfamt_canopy(2.8748, 1.0, 0.15, 2.5, 0.611);
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
     c.span = 3.1772;
-    assert_status(fn(&c, &out), PFAM_OK);
-    c = pfam_canopy_make(3.0, 1.0, 0.15, 2.3533, 0.611);
-    assert_status(fn(&c, &out), PFAM_OK);
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
+    c = pfamt_canopy(3.0, 1.0, 0.15, 2.3533, 0.611);
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
     c.arc_radius = 2.6146;
-    assert_status(fn(&c, &out), PFAM_OK);
+    assert_status(fn(&c, &out, NULL), PFAM_OK);
   }
 
   /* finite inputs whose result overflows: b^3 t^2 */
   {
-    pfam_canopy c = pfam_canopy_make(1e120, 1e100, 1e100, 1e120, 0.5);
+    pfam_canopy c = pfamt_canopy(1e120, 1e100, 1e100, 1e120, 0.5);
     pfamt_fill(&out, sizeof out);
-    assert_status(fn(&c, &out), PFAM_EDOM);
+    assert_status(fn(&c, &out, NULL), PFAM_EDOM);
     assert_untouched(&out);
   }
 }

@@ -68,12 +68,25 @@ void pfamt_mat6_transpose(const pfam_mat6 *A, pfam_mat6 *T);
 /* the paper's canopies */
 pfam_canopy pfamt_paper_flat(void);
 pfam_canopy pfamt_paper_arched(void);
+/* A canopy with the paper's constants (k_A = 0.85, k_B = 1, h* = Theta/4),
+ * NOT checked: the tests' way to make the canopies the library refuses. */
+pfam_canopy pfamt_canopy(double span, double chord, double thickness, double arc_radius,
+                         double arc_half_angle);
+
+/* A diag a failed call filled: its status, its field (exactly) and a message
+ * that contains `part` (NULL: any non-empty message); prints all three on a
+ * mismatch. */
+void pfamt_diag_is(const pfam_diag *d, pfam_status status, const char *field, const char *part,
+                   const char *file, int line);
+#define assert_diag(d, status, field, part)                                                      \
+  pfamt_diag_is((d), (status), (field), (part), __FILE__, __LINE__)
 
 
 
 /* Runs every bad canopy of the shared table through fn and asserts the exact
- * status and that the output is untouched. Used by each terms function. */
-typedef pfam_status (*pfamt_terms_fn)(const pfam_canopy *c, pfam_terms *out);
+ * status, the member the diag names and that the output is untouched. Used
+ * by each terms function. */
+typedef pfam_status (*pfamt_terms_fn)(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 void pfamt_check_bad_canopies(pfamt_terms_fn fn);
 /* Runs "prog args" through the shell with stdout and stderr captured in
  * files under dir (named after tag), read back into out and err (NUL
