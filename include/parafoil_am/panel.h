@@ -440,7 +440,16 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  *   the triangles; vertices are numbered in the order the triangles first
  *   use them. O(N log N).
  * - A triangle with two corners merged is dropped: it encloses nothing,
- *   and without it a closed surface stays closed.
+ *   and without it a closed surface stays closed. On success @p why, when
+ *   not NULL, is "" or a note counting them ("STL: 2 of its 14 triangles
+ *   dropped, enclosing nothing: 2 of zero area in the file, 0 collapsed by
+ *   welding vertices within 1.2e-07").
+ * - Binary: float32 holds a coordinate x only to its spacing there,
+ *   2^-23 |x| or less. A body far from the origin, whose farthest
+ *   coordinate's spacing s is more than 2^-14 L, is refused (::PFAM_EMESH,
+ *   naming s, s/L and how many triangles the rounding collapsed): the
+ *   rounding has moved its vertices by up to s/2, and its matrix by about
+ *   2 s/L (docs/panel.md).
  * - The welded surface must be watertight (every edge used by at least two
  *   triangles); else ::PFAM_EMESH with a reason such as "the STL surface is
  *   not watertight after welding vertices within 1.2e-07: edge 12-57 (at
@@ -452,7 +461,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  * @param[out] out   the mesh, all triangles; release with pfam_mesh_free().
  *                   Untouched on failure.
  * @param[out] why   optional: on failure, the reason (PFAM_WHY_LEN bytes),
- *                   with the line (ASCII) or triangle (binary) at fault.
+ *                   with the line (ASCII) or triangle (binary) at fault;
+ *                   on success "" or the note of the triangles dropped.
  * @retval PFAM_OK
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_EIO         the file cannot be opened or read (a directory,
@@ -462,7 +472,9 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  * @retval PFAM_EMESH       an empty or malformed file, a binary one whose
  *                          size does not fit its count, no triangles, more
  *                          than 2^28, every triangle collapsed by the
- *                          welding, or a surface not watertight.
+ *                          welding, a surface not watertight, or a binary
+ *                          file whose float32 spacing is more than 2^-14
+ *                          of the body's size.
  * @retval PFAM_ENOMEM
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stl(const char *path, pfam_mesh *out,

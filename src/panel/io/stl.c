@@ -50,6 +50,25 @@ typedef char pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 &&
  */
 #define WELD ((double)FLT_EPSILON)
 
+/*
+ * A binary STL whose float32 coordinates are more than COARSE times the
+ * body's size L apart is refused. Float32 holds a coordinate x to its
+ * spacing there, 2^-23 |x| or less: for a body about the origin that is
+ * 2^-23 L or less, but a body far from the origin (a part placed in a
+ * large assembly, a site in map coordinates) is held only to the spacing
+ * at its farthest coordinate, s, whatever its size. Rounding to it moves
+ * every vertex by up to s/2 and collapses the triangles smaller than s
+ * (which the welding then drops): the body is another one. Measured on the
+ * paper's canopy (2952 triangles, L = 3) moved away from the origin, the
+ * matrix moves by 1.3 to 2.1 times s/L, and triangles collapse from
+ * s/L = 2.6e-3 on; at the bound, 2^-14 = 6.1e-5 (a body about 500 of its
+ * sizes from the origin), the matrix moves by about 1.2e-4 of its largest
+ * entry, a thirtieth of the panel method's own error at the paper's 1920
+ * panels (about 8/N). The welding's drops change the body by at most the
+ * weld tolerance, 2^-23 L, below that.
+ */
+#define COARSE 0x1p-14
+
 /* ---- reading the formats ---------------------------------------------------- */
 
 static uint32_t le32(const unsigned char *b)
@@ -190,6 +209,27 @@ static pfam_status watertight(const pfam_mesh *m, double tol, char *why)
   return PFAM_OK;
 }
 
+/* The spacing of float32 numbers at x (finite): 2^(e - 23) for |x| in
+ * [2^e, 2^(e+1)); 0 for x = 0. */
+static double float32_spacing(double x)
+{
+  int e;
+  if (x == 0.0)
+    return 0.0;
+  (void)frexp(fabs(x), &e); /* |x| = f 2^e, f in [0.5, 1) */
+  return ldexp(1.0, e - 1 - (FLT_MANT_DIG - 1));
+}
+
+/* The triangle's corners span no area in the file: its cross product is
+ * exactly zero (two corners equal, or all three on one line). */
+static int zero_area(const double (*p)[3])
+{
+  const double a[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+  const double b[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+  return a[1] * b[2] - a[2] * b[1] == 0.0 && a[2] * b[0] - a[0] * b[2] == 0.0 &&
+         a[0] * b[1] - a[1] * b[0] == 0.0;
+}
+
 /*
  * The mesh of nt triangles whose vertices are raw[3t], raw[3t+1],
  * raw[3t+2] (finite), welded:
@@ -210,14 +250,19 @@ static pfam_status watertight(const pfam_mesh *m, double tol, char *why)
  *   dropped: its edges are the same edge, twice or once over, on either
  *   side, so that a closed surface stays closed.
  * - The result must be watertight: every edge used by two faces or more.
+ * - float32 (a binary file): the spacing of float32 at the farthest
+ *   coordinate must be at most COARSE L.
+ * On success why, when not NULL, holds "" or a note counting the
+ * triangles dropped.
  */
-static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char *why)
+static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mesh *out,
+                        char *why)
 {
   const size_t np = 3 * nt;
   cellpt *pt = NULL;
-  size_t *cell = NULL, *parent = NULL, nc = 0, i, t, kept = 0;
+  size_t *cell = NULL, *parent = NULL, nc = 0, i, t, kept = 0, flat = 0, welded = 0;
   int32_t(*key)[3] = NULL;
-  double(*rep)[3] = NULL, lo[3], hi[3], half = 0.0, unit, tol;
+  double(*rep)[3] = NULL, lo[3], hi[3], half = 0.0, far = 0.0, unit, tol;
   long *vid = NULL, nv = 0;
   pfam_mesh m = {0, 0, NULL, NULL};
   pfam_status st = PFAM_OK;
@@ -230,8 +275,10 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
       lo[j] = fmin(lo[j], raw[i][j]);
       hi[j] = fmax(hi[j], raw[i][j]);
     }
-  for (j = 0; j < 3; ++j) /* halves: no overflow near DBL_MAX */
+  for (j = 0; j < 3; ++j) { /* halves: no overflow near DBL_MAX */
     half = fmax(half, 0.5 * hi[j] - 0.5 * lo[j]);
+    far = fmax(far, fmax(fabs(lo[j]), fabs(hi[j])));
+  }
   (void)frexp(half, &e); /* half = f 2^e, f in [0.5, 1), or 0 */
   unit = WELD * ldexp(half, -e); /* a cell's side on the scaled copy */
   tol = 2.0 * WELD * half;       /* WELD L, for messages */
@@ -296,12 +343,30 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
     int k;
     for (k = 0; k < 3; ++k)
       r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
-    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
+    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0]) {
+      if (zero_area(raw + 3 * t))
+        ++flat;
+      else
+        ++welded;
       continue;
+    }
     ++kept;
     for (k = 0; k < 3; ++k)
       if (vid[r[k]] < 0)
         vid[r[k]] = nv++;
+  }
+  if (float32 && half > 0.0 && float32_spacing(far) > COARSE * 2.0 * half) {
+    const double sp = float32_spacing(far);
+    char lost[64] = "";
+    if (flat + welded > 0)
+      (void)snprintf(lost, sizeof lost, " and collapsed %zu of its %zu triangles", flat + welded,
+                     nt);
+    st = pfami_fail(why, PFAM_EMESH,
+                    "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
+                    "%.2g of the body's size %.3g (more than 2^-14): rounding has moved its "
+                    "vertices%s; move the body near the origin, or export ASCII",
+                    far, sp, sp / (2.0 * half), 2.0 * half, lost);
+    goto out;
   }
   if (kept == 0) {
     st = pfami_fail(why, PFAM_EMESH,
@@ -335,6 +400,14 @@ static pfam_status weld(const double (*raw)[3], size_t nt, pfam_mesh *out, char 
     m.f[kept++][3] = -1;
   }
   st = watertight(&m, tol, why);
+  if (st == PFAM_OK && why != NULL) {
+    why[0] = '\0';
+    if (flat + welded > 0)
+      (void)pfami_fail(why, PFAM_OK,
+                       "STL: %zu of its %zu triangles dropped, enclosing nothing: %zu of zero "
+                       "area in the file, %zu collapsed by welding vertices within %.2g",
+                       flat + welded, nt, flat, welded, tol);
+  }
 out:
   free(pt);
   free(cell);
@@ -396,7 +469,7 @@ static pfam_status parse_binary(const unsigned char *d, size_t len, pfam_mesh *o
       v[3 * t + k / 3][k % 3] = (double)x;
     }
   }
-  st = weld((const double(*)[3])v, n, out, why);
+  st = weld((const double(*)[3])v, n, 1, out, why);
   free(v);
   return st;
 }
@@ -535,7 +608,7 @@ static pfam_status parse_ascii(const char *data, size_t len, pfam_mesh *out, cha
   if (st == PFAM_OK && T.n == 0)
     st = pfami_fail(why, PFAM_EMESH, "ASCII STL: no facets");
   if (st == PFAM_OK)
-    st = weld((const double(*)[3])T.p, T.n, out, why);
+    st = weld((const double(*)[3])T.p, T.n, 0, out, why);
   free(T.p);
   return st;
 }

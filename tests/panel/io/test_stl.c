@@ -614,8 +614,9 @@ static void test_weld_tolerance(void **state)
 }
 
 /* Triangles that collapse once welded (two corners equal, or within the
- * tolerance) are dropped and the cube stays closed; a file of nothing
- * else is refused. A cube wound inward (its normals still outward) reads,
+ * tolerance) are dropped and the cube stays closed, and why counts them
+ * (of zero area in the file, or with area and collapsed by the welding);
+ * a file of nothing else is refused. A cube wound inward (its normals still outward) reads,
  * and pfam_mesh_check says it is wound inward. */
 static void test_collapsed_and_inward(void **state)
 {
@@ -625,15 +626,36 @@ static void test_collapsed_and_inward(void **state)
   unsigned char *bin;
   size_t len, i;
   pfam_mesh m;
+  char why[PFAM_WHY_LEN];
   (void)state;
   memcpy(u.t, t.t, 12 * sizeof t.t[0]);
   memcpy(u.t[12], p, sizeof p);
   memcpy(u.t[13], q, sizeof q);
   bin = binary_stl(&u, "", 1.0, &len);
-  m = parse_ok(pfam_mesh_parse_stl, bin, len);
+  assert_status(pfam_mesh_parse_stl((const char *)bin, len, &m, why), PFAM_OK);
   assert_int_equal(m.nf, 12);
   assert_int_equal(m.nv, 8); /* (0.5, 0, 0) is used by no face that is left */
   assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
+  /* float32 makes q's corners 2 and 3 one number: both are of zero area in
+   * the file */
+  assert_string_equal(why, "STL: 2 of its 14 triangles dropped, enclosing nothing: 2 of zero "
+                           "area in the file, 0 collapsed by welding vertices within 1.2e-07");
+  pfam_mesh_free(&m);
+  free(bin);
+  { /* in ASCII, q has area (1e-9 of the size), and the welding collapses it */
+    char *a = ascii_stl(&u, 1.0, &len);
+    assert_status(pfam_mesh_parse_stl(a, len, &m, why), PFAM_OK);
+    assert_int_equal(m.nf, 12);
+    assert_string_equal(why, "STL: 2 of its 14 triangles dropped, enclosing nothing: 1 of zero "
+                             "area in the file, 1 collapsed by welding vertices within 1.2e-07");
+    pfam_mesh_free(&m);
+    free(a);
+  }
+  /* nothing dropped: why is emptied */
+  bin = binary_stl(&t, "", 1.0, &len);
+  strcpy(why, "stale");
+  assert_status(pfam_mesh_parse_stl((const char *)bin, len, &m, why), PFAM_OK);
+  assert_string_equal(why, "");
   pfam_mesh_free(&m);
   free(bin);
   u.n = 1;
@@ -666,6 +688,85 @@ static void test_collapsed_and_inward(void **state)
   free(bin);
   free(u.t);
   free(t.t);
+}
+
+/* A body far from the origin in float32: the ellipsoid of semi-axes 1,
+ * 0.6, 0.3 (L = 2, its largest side, exact in float32 at every offset
+ * here) moved by (X, X, X). Float32 holds its coordinates to the spacing s
+ * at X + 1: 2^(e - 23) for X + 1 in [2^e, 2^(e+1)). With s at most 2^-14 L
+ * it reads, and its matrix about (X, X, X) is that of the ellipsoid about
+ * the origin to the rounding of the vertices (the matrix moves by 1.3 to
+ * 2.1 times s/L, stl.c; 4 s/L here); above, it is refused (PFAM_EMESH),
+ * naming s, s/L and L, and counting the triangles that rounding collapsed
+ * (two corners one float32, counted here). The bound itself: X = 1500
+ * (s = 2^-13 = 2^-14 L) reads, X = 2100 (s = 2^-12) does not. */
+static void test_far_from_origin(void **state)
+{
+  static const struct {
+    double X;
+    int reads;
+  } cases[] = {{0.0, 1}, {64.0, 1}, {1500.0, 1}, {2100.0, 0}, {131072.0, 0}, {4194304.0, 0}};
+  pfam_mesh e = pfamt_ellipsoid(1.0, 0.6, 0.3, 0, 16, 8);
+  tris t = mesh_tris(&e), u = tris_alloc(t.n);
+  pfam_mat6 A0;
+  size_t c;
+  (void)state;
+  for (c = 0; c < sizeof cases / sizeof cases[0]; ++c) {
+    const double X = cases[c].X;
+    const double s = ldexp(1.0, ilogb(X + 1.0) - 23), L = 2.0;
+    size_t i, len, lost = 0;
+    unsigned char *bin;
+    int k;
+    for (i = 0; i < t.n; ++i) {
+      float f[9];
+      for (k = 0; k < 9; ++k) {
+        u.t[i][k] = t.t[i][k] + X;
+        f[k] = (float)u.t[i][k];
+      }
+      lost += memcmp(f, f + 3, 3 * sizeof f[0]) == 0 || memcmp(f + 3, f + 6, 3 * sizeof f[0]) == 0 ||
+              memcmp(f + 6, f, 3 * sizeof f[0]) == 0;
+    }
+    bin = binary_stl(&u, "far", 1.0, &len);
+    if (cases[c].reads) {
+      const double ref[3] = {X, X, X};
+      pfam_mesh m = parse_ok(pfam_mesh_parse_stl, bin, len);
+      pfam_panel_options o = pfam_panel_defaults();
+      pfam_panel_result r;
+      char why[PFAM_WHY_LEN] = "";
+      assert_int_equal(lost, 0);
+      assert_int_equal(m.nf, t.n);
+      assert_true(s <= 0x1p-14 * L);
+      o.solver = PFAM_PANEL_LU;
+      if (pfam_panel_solve(&m, ref, 1.0, &o, &r, why) != PFAM_OK)
+        fail_msg("solve: %s", why);
+      if (X == 0.0)
+        A0 = r.A;
+      else
+        assert_mat6(&r.A, &A0, 4.0 * s / L);
+      pfam_mesh_free(&m);
+    } else {
+      char want[PFAM_WHY_LEN];
+      assert_true(s > 0x1p-14 * L);
+      snprintf(want, sizeof want,
+               "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, %.2g of "
+               "the body's size %.3g (more than 2^-14): rounding has moved its vertices",
+               X + 1.0, s, s / L, L);
+      parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH, want);
+      if (lost > 0) {
+        snprintf(want, sizeof want, " and collapsed %zu of its %zu triangles; move the body",
+                 lost, t.n);
+        parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH, want);
+      } else {
+        parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH,
+                    "vertices; move the body near the origin, or export ASCII");
+      }
+      assert_true(X < 4e6 || lost > 10); /* s = 0.5: rounding collapses many */
+    }
+    free(bin);
+  }
+  free(t.t);
+  free(u.t);
+  pfam_mesh_free(&e);
 }
 
 /* Binary files of the wrong size, empty, short, with no triangles, with a
@@ -1022,6 +1123,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_not_watertight),
       cmocka_unit_test(test_weld_tolerance),
       cmocka_unit_test(test_collapsed_and_inward),
+      cmocka_unit_test(test_far_from_origin),
       cmocka_unit_test(test_binary_refusals),
       cmocka_unit_test(test_ascii_forms),
       cmocka_unit_test(test_ascii_refusals),
