@@ -448,8 +448,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_parse_obj(const char *text, size_t
  *   2^-23 |x| or less. A body far from the origin, whose farthest
  *   coordinate's spacing s is more than 2^-14 L, is refused (::PFAM_EMESH,
  *   naming s, s/L and how many triangles the rounding collapsed): the
- *   rounding has moved its vertices by up to s/2, and its matrix by about
- *   2 s/L (docs/panel.md).
+ *   rounding has moved its vertices by up to s/2, and its matrix by up to
+ *   about 2 s/L (docs/panel.md).
  * - The welded surface must be watertight (every edge used by at least two
  *   triangles); else ::PFAM_EMESH with a reason such as "the STL surface is
  *   not watertight after welding vertices within 1.2e-07: edge 12-57 (at

@@ -59,11 +59,11 @@ typedef char pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 &&
  * at its farthest coordinate, s, whatever its size. Rounding to it moves
  * every vertex by up to s/2 and collapses the triangles smaller than s
  * (which the welding then drops): the body is another one. Measured on the
- * paper's canopy (2952 triangles, L = 3) moved away from the origin, the
- * matrix moves by 1.3 to 2.1 times s/L, and triangles collapse from
- * s/L = 2.6e-3 on; at the bound, 2^-14 = 6.1e-5 (a body about 500 of its
- * sizes from the origin), the matrix moves by about 1.2e-4 of its largest
- * entry, a thirtieth of the panel method's own error at the paper's 1920
+ * paper's canopy (2952 triangles, L = 3) moved 10 to 10^5 along (1, 1, 1),
+ * the matrix moves by up to 2.1 times s/L, and 24 triangles collapse at
+ * s/L = 2.6e-3 (10^5 away); at the bound, 2^-14 = 6.1e-5 (a body 512 to
+ * 1024 of its sizes from the origin), it moves by up to about 1.2e-4 of its
+ * largest entry, 3% of the panel method's own error at the paper's 1920
  * panels (about 8/N). The welding's drops change the body by at most the
  * weld tolerance, 2^-23 L, below that.
  */
