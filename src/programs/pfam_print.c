@@ -8,7 +8,9 @@
  * Theta = 0.611 rad, R = (b - t)/(2 sin Theta) = 2.484; about the confluence point, rho = 1.
  *
  * Formats: text, json, csv (a header line and one data line) and sdf
- * (SDFormat's <fluid_added_mass>, in Gazebo's link frame; docs/simulators.md).
+ * (SDFormat's <fluid_added_mass>, in Gazebo's link frame; docs/simulators.md),
+ * which needs --density: no density is assumed for SI output. An option
+ * the chosen model does not use is a usage error.
  *
  * Exit status: 0 success, 1 a value the library rejects or an output error,
  * 2 a usage error.
@@ -40,6 +42,7 @@ typedef struct air {
 
 typedef struct options {
   pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
+  int have_kA, have_kB, have_hstar, have_density; /* given */
   pfam_canopy canopy;
   enum model model;
   double ref[3];
@@ -63,13 +66,17 @@ static void usage(FILE *f)
           "                      corrected: Barrows' terms times factors fitted to\n"
           "                      the panel method (docs/accuracy.md), for b/c in\n"
           "                      [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]\n"
-          "                      only: a canopy outside is refused (exit status 1);\n"
-          "                      --kA, --kB and --hstar are checked but not used\n"
+          "                      only: a canopy outside is refused (exit status 1)\n"
           "  --flat              the same as --model flat\n"
+          "  An option the model does not use is a usage error: --kA, --kB and\n"
+          "  --hstar with corrected (its fit replaces them), --kA and --kB with\n"
+          "  lissaman-brown (its own constants), --hstar and a --half-angle other\n"
+          "  than 0 with flat; json lists the canopy's members the model ignores.\n"
           "reference point and density:\n"
           "  --ref X,Y,Z         O relative to the confluence point, body axes\n"
           "                      (x forward, y right, z down) [0,0,0]\n"
-          "  --density RHO       air density                  [1]\n"
+          "  --density RHO       air density; sdf needs it given (in kg/m^3;\n"
+          "                      sea-level air is 1.225)      [1]\n"
           "output:\n"
           "  --format text|json|csv|sdf                       [text]\n"
           "                      text: a report, and the air the canopy encloses\n"
@@ -93,7 +100,9 @@ static void usage(FILE *f)
           "                      later) for a Gazebo link whose origin is O,\n"
           "                      in the link frame x forward, y left, z up\n"
           "                      (entries with one index among v w q r change\n"
-          "                      sign); give --density in kg/m^3, lengths in m\n"
+          "                      sign); give --density in kg/m^3, lengths in m;\n"
+          "                      a comment before it gives the density, the\n"
+          "                      canopy's lengths and its enclosed air\n"
           "  --help              this text\n"
           "\n"
           "Numbers in json, csv and sdf have 17 significant digits: they read back\n"
@@ -120,6 +129,39 @@ static int known(const char *name)
   for (i = 0; i < sizeof names / sizeof names[0]; ++i)
     if (strcmp(name, names[i]) == 0)
       return 1;
+  return 0;
+}
+
+/* The canopy members the model does not use (terms.h), as json names
+ * them: none for Barrows' arched wing. */
+static const char *const *unused_members(enum model m)
+{
+  static const char *const none[] = {NULL}, *const corrected[] = {"k_A", "k_B", "hstar", NULL},
+                           *const lb[] = {"k_A", "k_B", NULL},
+                           *const flat[] = {"arc_half_angle", "hstar", NULL};
+  return m == MODEL_CORRECTED ? corrected : m == MODEL_LB ? lb : m == MODEL_FLAT ? flat : none;
+}
+
+/* An option the model would ignore is a usage error: its value would be
+ * echoed as if it had counted. Returns 0 or the exit status. */
+static int used_by_model(const options *o)
+{
+  if (o->model == MODEL_CORRECTED && (o->have_kA || o->have_kB || o->have_hstar))
+    return usage_error("%s is not used by the corrected model: its fitted factors replace k_A, "
+                       "k_B and h* (leave it out, or use --model barrows)",
+                       o->have_kA ? "--kA" : o->have_kB ? "--kB" : "--hstar");
+  if (o->model == MODEL_LB && (o->have_kA || o->have_kB))
+    return usage_error("%s is not used by the Lissaman-Brown model: its constants 0.666 and "
+                       "0.267 stand for k_A and k_B (leave it out)",
+                       o->have_kA ? "--kA" : "--kB");
+  if (o->model == MODEL_FLAT && o->have_hstar)
+    return usage_error("%s", "--hstar is not used by the flat model: h* (Eq. 43) is the arch's "
+                             "(leave it out)");
+  if (o->model == MODEL_FLAT && o->cc.angle && o->cc.c.arc_half_angle != 0.0)
+    return usage_error("%s", "--half-angle is not used by the flat model, which sets Theta to 0 "
+                             "(leave it out, or use --model barrows)");
+  if (o->format == FMT_SDF && !o->have_density)
+    return usage_error("%s", pfam_report_density_needed);
   return 0;
 }
 
@@ -156,11 +198,16 @@ static int parse_args(int argc, char **argv, options *o)
                              ? "--hstar wants quarter-theta or arc, got '%s'"
                              : "malformed number '%s'",
                          val);
-    if (k > 0)
+    if (k > 0) {
+      o->have_kA |= strcmp(it.name, "--kA") == 0;
+      o->have_kB |= strcmp(it.name, "--kB") == 0;
+      o->have_hstar |= strcmp(it.name, "--hstar") == 0;
       continue;
+    }
     if (strcmp(it.name, "--density") == 0) {
       if (!pfam_cli_double(val, &o->density))
         return usage_error("malformed number '%s'", val);
+      o->have_density = 1;
     } else if (strcmp(it.name, "--ref") == 0) {
       if (!pfam_cli_vec3(val, o->ref))
         return usage_error("--ref wants X,Y,Z, got '%s'", val);
@@ -181,7 +228,7 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     }
   }
-  return 0;
+  return used_by_model(o);
 }
 
 /* the name --model takes: what json, csv and text print reads back */
@@ -206,10 +253,14 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
 {
   int i, j;
   const pfam_canopy *c = &o->canopy;
+  const char *const *u = unused_members(o->model);
   printf("{\"model\":\"%s\",", model_key(o->model));
   printf("\"canopy\":");
   pfam_report_canopy_json(c);
-  printf(",");
+  printf(",\"unused\":[");
+  for (i = 0; u[i] != NULL; ++i)
+    printf("%s\"%s\"", i ? "," : "", u[i]);
+  printf("],");
   printf("\"terms\":{\"m11\":%.17g,\"m22\":%.17g,\"m33\":%.17g,\"I11\":%.17g,\"I22\":%.17g,"
          "\"I33\":%.17g,\"a_pc\":%.17g,\"a_rc\":%.17g},",
          t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
@@ -276,12 +327,13 @@ static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
 {
   pfam_mat6 L;
   pfam_report_link_frame(A, &L);
-  printf("<!-- parafoil_am %s, pfam-print: %s, density %.9g.\n", pfam_version(),
+  printf("<!-- parafoil_am %s, pfam-print: %s, density %.9g kg/m^3.\n", pfam_version(),
          model_title(o->model), o->density);
-  printf("     About O = (%.9g, %.9g, %.9g) from the confluence point in body\n",
+  printf("     About O = (%.9g, %.9g, %.9g) m from the confluence point in body\n",
          o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0);
   printf("     axes (x forward, y right, z down): the link origin must be there.\n");
   printf("     Entries in the link frame: x forward, y left, z up.\n");
+  pfam_report_sdf_canopy(&o->canopy);
   /* the air's centroid from the link origin, turned into the link frame */
   if (e->status != PFAM_OK) {
     printf("     No enclosed air for this canopy: %s. -->\n", pfam_strerror(e->status));
@@ -306,6 +358,10 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   pfam_report_canopy_text(c);
   if (o->model == MODEL_CORRECTED)
     printf("  (k_A, k_B and h* are checked but not used: the fit replaces them)\n");
+  else if (o->model == MODEL_LB)
+    printf("  (k_A and k_B are checked but not used: the model's constants stand for them)\n");
+  else if (o->model == MODEL_FLAT)
+    printf("  (h* is not used: it is the arch's)\n");
   printf("\n");
   printf("terms, per unit density\n");
   printf("  m11  %-12.6g m22  %-12.6g m33  %.6g\n", t->m[0], t->m[1], t->m[2]);
@@ -401,6 +457,7 @@ int main(int argc, char **argv)
   int rc;
 
   pfam_output_init();
+  memset(&o, 0, sizeof o);
   pfam_cli_canopy_init(&o.cc);
   o.model = MODEL_ARCHED;
   o.ref[0] = o.ref[1] = o.ref[2] = 0.0;

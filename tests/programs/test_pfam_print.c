@@ -333,7 +333,7 @@ static void test_corrected(void **state)
   assert_int_equal(run("--model corrected --density 1.225 --ref 0.1,-0.2,0.3 --format sdf"), 0);
   assert_string_equal(err, "");
   assert_non_null(strstr(out, "pfam-print: corrected model (Barrows 2002 with factors fitted "
-                              "to the panel method), density 1.225."));
+                              "to the panel method), density 1.225 kg/m^3."));
   sdf_matrix(out, &L);
   link_frame(&A, &W);
   for (i = 0; i < 6; ++i)
@@ -403,7 +403,8 @@ static void test_corrected_outside_box(void **state)
       /* both b/c and t/c outside: b/c is named first, as pfam_corrected_check does */
       {"--span 8 --thickness 0.01", "b/c = 8"},
   };
-  static const char *const fmt[] = {"", " --format json", " --format csv", " --format sdf"};
+  static const char *const fmt[] = {"", " --format json", " --format csv",
+                                    " --format sdf --density 1.225"};
   size_t i, f;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
@@ -432,9 +433,11 @@ static void test_corrected_outside_box(void **state)
   assert_non_null(strstr(err, "invalid span: "));
   assert_non_null(strstr(err, pfam_strerror(PFAM_EDOM)));
   assert_null(strstr(err, "fitted over"));
-  assert_int_equal(run("--model corrected --kB nan"), 1);
-  assert_non_null(strstr(err, "invalid k_B: "));
+  assert_int_equal(run("--model corrected --thickness nan"), 1);
+  assert_non_null(strstr(err, "invalid thickness: "));
   assert_non_null(strstr(err, pfam_strerror(PFAM_ENONFINITE)));
+  /* k_B, which the model does not use, is refused as an option, not checked */
+  assert_int_equal(run("--model corrected --kB nan"), 2);
 }
 
 /* Every model name round-trips: --model X prints X in json, csv and text,
@@ -580,8 +583,8 @@ static void test_csv(void **state)
  * the paper's wing shows on A15 and A24. */
 static void test_sdf(void **state)
 {
-  const char *const cases[] = {"", "--ref 0.1,-0.2,0.3 --density 1.225",
-                               "--model lissaman-brown --ref 0,0,-2.3",
+  const char *const cases[] = {"--density 1", "--ref 0.1,-0.2,0.3 --density 1.225",
+                               "--model lissaman-brown --ref 0,0,-2.3 --density 1.1",
                                "--model corrected --ref 0,0,-2.3 --density 1.225",
                                "--flat --ref -0.4,0.7,0.2 --density 0.9"};
   size_t n;
@@ -621,7 +624,7 @@ static void test_sdf(void **state)
     pfam_terms t;
     pfam_mat6 A, L;
     expect(c, 0, 1.0, o, &t, &A);
-    assert_int_equal(run("--format sdf"), 0);
+    assert_int_equal(run("--format sdf --density 1"), 0);
     sdf_matrix(out, &L);
     assert_rel(L.m[0][4], t.m[0] * t.a_pc, TOL_2EPS);
     assert_rel(L.m[1][3], -t.m[1] * t.a_rc, TOL_2EPS);
@@ -645,7 +648,7 @@ static void test_sdf_ref(void **state)
   sdf_matrix(out, &L0);
   assert_int_equal(run("--format sdf --density 1.225 --ref 0.3,-0.45,-1.6"), 0);
   sdf_matrix(out, &Ld);
-  assert_non_null(strstr(out, "About O = (0.3, -0.45, -1.6) from the confluence point"));
+  assert_non_null(strstr(out, "About O = (0.3, -0.45, -1.6) m from the confluence point"));
   assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
   assert_mat6(&Ld, &M, TOL_256EPS);
   /* and moved the wrong way (by d itself, ignoring the turn) it differs */
@@ -776,7 +779,8 @@ static void test_enclosed_air(void **state)
     size_t f;
     for (f = 0; f < 4; ++f) {
       char args[256];
-      snprintf(args, sizeof args, "--half-angle 1.5 --radius 0.07 --format %s", fmt[f]);
+      snprintf(args, sizeof args, "--half-angle 1.5 --radius 0.07 --format %s%s", fmt[f],
+               f == 2 ? " --density 1" : "");
       assert_int_equal(run(args), 0);
       assert_non_null(strstr(err, "pfam-print: no enclosed air: the arc's radius (b - t)/(2 sin "
                                   "Theta) = 0.07 is below t/2 = 0.075"));
@@ -789,7 +793,7 @@ static void test_enclosed_air(void **state)
     assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format csv"), 0);
     tail = out + strlen(out) - 12;
     assert_string_equal(tail, ",,,,,,,,,,,\n"); /* the eleven air columns, empty */
-    assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format sdf"), 0);
+    assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format sdf --density 1"), 0);
     assert_non_null(strstr(out, "No enclosed air for this canopy"));
     {
       pfam_mat6 L;
@@ -946,8 +950,12 @@ static int sh(const char *script)
  * exit status 1 and the reason on stderr. */
 static void test_stdout_errors(void **state)
 {
-  const char *args[] = {"",       "--format json", "--format csv", "--format sdf",
-                        "--model lissaman-brown", "--model corrected --format sdf",
+  const char *args[] = {"",
+                        "--format json",
+                        "--format csv",
+                        "--format sdf --density 1.225",
+                        "--model lissaman-brown",
+                        "--model corrected --format sdf --density 1.225",
                         "--help"};
   char script[8192], msg[256];
   size_t i;
@@ -1046,8 +1054,9 @@ static void test_edge_values(void **state)
       {
         static const char *const fmt[] = {"", " --format csv", " --format sdf"};
         size_t f;
-        for (f = 0; f < 3; ++f) {
-          snprintf(args, sizeof args, "%s%s", cases[i].args, fmt[f]);
+        for (f = 0; f < 3; ++f) { /* sdf needs a density */
+          snprintf(args, sizeof args, "%s%s%s", cases[i].args, fmt[f],
+                   f == 2 && strstr(cases[i].args, "--density") == NULL ? " --density 1" : "");
           assert_int_equal(run(args), 0);
           assert_null(strstr(out, "nan"));
           assert_null(strstr(out, "inf"));
@@ -1064,6 +1073,100 @@ static void test_edge_values(void **state)
   }
 }
 
+/* SDFormat is SI: --format sdf without --density is a usage error (exit
+ * 2, nothing on stdout) naming --density and sea-level air's 1.225
+ * kg/m^3, never a block at density 1; given, the comment states the
+ * density with its unit and the canopy's lengths (the extents of its
+ * body), the radius the one the model used. */
+static void test_sdf_density(void **state)
+{
+  const pfam_canopy c = default_canopy();
+  char want[256];
+  (void)state;
+  assert_int_equal(run("--format sdf"), 2);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "pfam-print: --format sdf needs --density RHO in kg/m^3 (sea-level "
+                              "air is 1.225)"));
+  assert_int_equal(run("--model corrected --format sdf"), 2);
+  assert_int_equal(run("--format sdf --density 1.225"), 0);
+  assert_non_null(strstr(out, "arched-wing model, density 1.225 kg/m^3.\n"));
+  snprintf(want, sizeof want,
+           "     The canopy, lengths in m: span 3, chord 1, thickness 0.15,\n"
+           "     arc radius %.9g, arc half-angle 0.611 rad.\n",
+           c.arc_radius);
+  assert_non_null(strstr(out, want));
+  assert_non_null(strstr(out, "arc radius 2.48393365,"));
+  /* the other formats keep their default of 1, and say it */
+  assert_int_equal(run("--format json"), 0);
+  assert_true(pfamt_json_number(out, "density") == 1.0);
+  assert_int_equal(run(""), 0);
+  assert_non_null(strstr(out, "density 1; state order"));
+}
+
+/* An option the chosen model does not use (terms.h) is a usage error
+ * naming it: k_A, k_B and h* for the corrected model, k_A and k_B for
+ * Lissaman-Brown, h* and a half-angle other than 0 for the flat wing. What
+ * a model does use stays accepted, and json lists, for every model, the
+ * canopy members it ignores. */
+static void test_unused_options(void **state)
+{
+  static const struct {
+    const char *args, *why;
+  } refused[] = {
+      {"--model corrected --kA 0.5", "--kA is not used by the corrected model: its fitted "
+                                     "factors replace k_A, k_B and h*"},
+      {"--model corrected --kB 1", "--kB is not used by the corrected model"},
+      {"--model corrected --hstar arc", "--hstar is not used by the corrected model"},
+      {"--model corrected --hstar quarter-theta", "--hstar is not used by the corrected model"},
+      {"--model lissaman-brown --kA 0.9", "--kA is not used by the Lissaman-Brown model"},
+      {"--model lissaman-brown --kB 0.339", "--kB is not used by the Lissaman-Brown model"},
+      {"--flat --hstar arc", "--hstar is not used by the flat model"},
+      {"--model flat --half-angle 0.3", "--half-angle is not used by the flat model, which sets "
+                                        "Theta to 0"},
+      {"--flat --half-angle-deg 10", "--half-angle is not used by the flat model"},
+  };
+  static const struct {
+    const char *args, *unused;
+  } taken[] = {
+      {"", "\"unused\":[],"},
+      {"--hstar arc --kA 0.9 --kB 1.1", "\"unused\":[],"},
+      {"--model lissaman-brown --hstar arc", "\"unused\":[\"k_A\",\"k_B\"],"},
+      {"--flat --kA 0.9 --kB 1.1 --radius 2", "\"unused\":[\"arc_half_angle\",\"hstar\"],"},
+      {"--flat --half-angle 0", "\"unused\":[\"arc_half_angle\",\"hstar\"],"},
+      {"--model corrected", "\"unused\":[\"k_A\",\"k_B\",\"hstar\"],"},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof refused / sizeof refused[0]; ++i) {
+    char args[256];
+    snprintf(args, sizeof args, "%s --format json", refused[i].args);
+    if (run(args) != 2 || strstr(err, refused[i].why) == NULL ||
+        strncmp(err, "pfam-print: ", 12) != 0) {
+      print_error("'%s': want exit status 2 and '%s', got\n%s\n", args, refused[i].why, err);
+      fail();
+    }
+    assert_string_equal(out, "");
+  }
+  for (i = 0; i < sizeof taken / sizeof taken[0]; ++i) {
+    char args[256];
+    snprintf(args, sizeof args, "%s --format json", taken[i].args);
+    assert_int_equal(run(args), 0);
+    assert_true(pfamt_json_object(out));
+    if (strstr(out, taken[i].unused) == NULL) {
+      print_error("'%s': want %s in\n%s\n", args, taken[i].unused, out);
+      fail();
+    }
+  }
+  /* the given k_A is the one used */
+  assert_int_equal(run("--flat --kA 0.5 --format json"), 0);
+  assert_true(pfamt_json_number(out, "k_A") == 0.5);
+  assert_int_equal(run("--model lissaman-brown"), 0);
+  assert_non_null(strstr(out, "(k_A and k_B are checked but not used: the model's constants "
+                              "stand for them)"));
+  assert_int_equal(run("--flat"), 0);
+  assert_non_null(strstr(out, "(h* is not used: it is the arch's)"));
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
@@ -1076,6 +1179,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_enclosed_air),
       cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
       cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
+      cmocka_unit_test(test_sdf_density),   cmocka_unit_test(test_unused_options),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_cli PFAM_PRINT SCRATCH_DIR\n");

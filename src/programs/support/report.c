@@ -109,3 +109,29 @@ void pfam_report_sdf_element(const pfam_mat6 *A_link)
     }
   printf("</fluid_added_mass>\n");
 }
+
+const char pfam_report_density_needed[] =
+    "--format sdf needs --density RHO in kg/m^3 (sea-level air is 1.225): SDFormat is SI, "
+    "and no density is assumed for it";
+
+void pfam_report_json_string(const char *s)
+{
+  putchar('"');
+  for (; *s != '\0'; ++s) {
+    const unsigned char ch = (unsigned char)*s;
+    if (ch == '"' || ch == '\\')
+      printf("\\%c", ch);
+    else if (ch < 0x20)
+      printf("\\u%04x", ch);
+    else
+      putchar(ch);
+  }
+  putchar('"');
+}
+
+void pfam_report_sdf_canopy(const pfam_canopy *c)
+{
+  printf("     The canopy, lengths in m: span %.9g, chord %.9g, thickness %.9g,\n", c->span,
+         c->chord, c->thickness);
+  printf("     arc radius %.9g, arc half-angle %.9g rad.\n", c->arc_radius, c->arc_half_angle);
+}

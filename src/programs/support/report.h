@@ -42,4 +42,17 @@ void pfam_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out);
  * the element at column 0 and its entries indented by two spaces. */
 void pfam_report_sdf_element(const pfam_mat6 *A_link);
 
+/* The usage error of a physical format (sdf) without --density, the same
+ * words in pfam-print and pfam-panel: SDFormat is SI, and no density is
+ * assumed for it. */
+extern const char pfam_report_density_needed[];
+
+/* s as a JSON string, quoted and escaped (RFC 8259), no newline. */
+void pfam_report_json_string(const char *s);
+
+/* The canopy's lengths and arc for the comment of an SDF block, "     " at
+ * the head of each line, no "--" (XML comments forbid it): span, chord,
+ * thickness, R and Theta, in metres, radians. */
+void pfam_report_sdf_canopy(const pfam_canopy *c);
+
 #endif /* PFAM_REPORT_H */
