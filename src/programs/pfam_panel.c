@@ -2,8 +2,10 @@
  * pfam-panel: the potential-flow apparent-mass matrix of a closed body by
  * the panel method of libparafoil_am_panel (the paper's VSAERO column).
  *
- *   pfam-panel --mesh FILE [--ref X,Y,Z] [--density RHO] [--format text|json|csv|sdf]
- *     (FILE: Wavefront OBJ or STL, binary or ASCII, told apart by content)
+ *   pfam-panel --mesh FILE [--mesh-unit m|cm|mm|in|ft] [--mesh-axes frd|flu]
+ *              [--ref X,Y,Z] [--density RHO] [--format text|json|csv|sdf]
+ *     (FILE: Wavefront OBJ or STL, binary or ASCII, told apart by content;
+ *     sdf needs --density, and with --mesh also --mesh-unit and --mesh-axes)
  *   pfam-panel --canopy [geometry flags of pfam-print] [--section S] [--camber F]
  *              [--camber-position P] --panels N [--write-mesh OUT.obj]
  *
@@ -12,6 +14,7 @@
  */
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,11 +37,20 @@ typedef struct air {
   double G[3];         /* the centroid, mesh coordinates */
 } air;
 
+/* The units --mesh-unit takes, in metres. */
+static const struct {
+  const char *name;
+  double metres;
+} units[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"ft", 0.3048}};
+
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
   int canopy, panels, richardson, have_ref;
   pfam_cli_format format;
   int mesh_axes;      /* 0: not given; 1: frd; 2: flu */
+  int mesh_unit;      /* 0: not given; else 1 + its index in units[] */
+  char canopy_flag[64]; /* the first geometry flag given, or "" */
+  int have_panels, have_density, have_tolerance, have_iterations, have_far, have_threads;
   pfam_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
   const char *section_spec;           /* --section, or NULL */
@@ -62,8 +74,25 @@ static void usage(FILE *f)
           "                      STL (binary or ASCII; its repeated vertices\n"
           "                      welded), told apart by content; - reads\n"
           "                      standard input\n"
+          "  --mesh-unit U       m, cm, mm, in or ft: the unit of the file's\n"
+          "                      coordinates (and of --ref), turned into metres\n"
+          "                      as they are read: every length, mass and inertia\n"
+          "                      printed is then SI. Without it they are in the\n"
+          "                      file's own unit, which the reports say; sdf\n"
+          "                      needs it with --mesh\n"
+          "  --mesh-axes frd|flu the axes of the file's coordinates: frd (x\n"
+          "                      forward, y right, z down, the library's body\n"
+          "                      axes) or flu (x forward, y left, z up, Gazebo's\n"
+          "                      link frame; z-up CAD is flu). The matrix, --ref\n"
+          "                      and the air stay in the file's axes; the centres\n"
+          "                      are heights with z down, and sdf turns frd into\n"
+          "                      the link frame. Without it the centres take frd;\n"
+          "                      sdf needs it with --mesh\n"
           "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n"
           "%s"
+          "  An arched canopy is meshed on the arc its span and half-angle give,\n"
+          "  R = (b - t)/(2 sin Theta): a --radius more than rounding from it is\n"
+          "  replaced, with a warning, and every report shows the canopy solved.\n"
           "  --panels N          about N panels (the paper used 1920)   [1920]\n"
           "  --write-mesh FILE   also write the generated mesh as OBJ\n",
           pfam_cli_canopy_help);
@@ -83,15 +112,21 @@ static void usage(FILE *f)
           "                      chord, above 0.05 and below 0.95 (ellipse, naca4)\n"
           "                      [the section's; 0.5]\n"
           "reference point and density:\n"
-          "  --ref X,Y,Z         reference point, mesh coordinates (for --canopy the\n"
-          "                      confluence point is the origin)        [0,0,0]\n"
-          "  --density RHO       fluid density                          [1]\n"
+          "  --ref X,Y,Z         reference point, in the mesh file's coordinates and\n"
+          "                      unit (reports give it converted, in metres, with\n"
+          "                      --mesh-unit); for --canopy the confluence point\n"
+          "                      is the origin                         [0,0,0]\n"
+          "  --density RHO       fluid density; sdf needs it given (in kg/m^3;\n"
+          "                      sea-level air is 1.225)                [1]\n");
+  fprintf(f,
           "method:\n"
           "  --symmetry          use the plane y = 0 (mirror-symmetric meshes)\n"
           "  --solver gmres|lu   linear solver                          [gmres]\n"
           "  --exact-diameters D exact panel integrals out to D diameters, >= 7 [10]\n"
           "  --tolerance TOL     GMRES relative residual                [1e-10]\n"
           "  --max-iterations N  GMRES iterations before giving up      [600]\n"
+          "                      (both refused with --solver lu, which does not\n"
+          "                      iterate)\n"
           "  --method dense|fast|auto\n"
           "                      dense: the N x N matrix; fast: a tree code with\n"
           "                      multipole expansions, O(N) memory (GMRES only);\n"
@@ -99,30 +134,40 @@ static void usage(FILE *f)
           "  --far-tolerance E   fast: the far field's error in A, relative to\n"
           "                      its largest entry, 1e-7 to 1e-2         [1e-5]\n"
           "  --threads N         fast: threads, 0 for one per processor [0]\n"
+          "                      (both refused with --method dense or --solver\n"
+          "                      lu; with auto, a warning when dense runs)\n"
           "  --richardson        also solve a mesh of half the resolution and\n"
           "                      extrapolate (--canopy; with --mesh give --coarse)\n"
-          "  --coarse FILE       the coarser mesh for --richardson with --mesh\n"
+          "  --coarse FILE       the coarser mesh for --richardson with --mesh\n");
+  fprintf(f,
           "output:\n"
           "  --format text|json|csv|sdf                                 [text]\n"
           "                      text: a report; json: one object;\n"
           "                      csv: a header line and one data line, the\n"
           "                      columns source (canopy or mesh), panels,\n"
           "                      richardson (1 if A is extrapolated), density,\n"
-          "                      ref_x, ref_y, ref_z, a_pc, a_rc (empty unless\n"
-          "                      --ref is the origin and the matrix has the\n"
-          "                      canopy's symmetry), A11, A12, ..., A66 (row by\n"
-          "                      row, 1-based), then the enclosed air's\n"
-          "                      air_volume, air_mass, air_x, air_y, air_z (its\n"
-          "                      centroid); text and json show the air too\n"
-          "                      (real mass, at --density);\n"
+          "                      ref_x, ref_y, ref_z, a_pc, a_rc (Eqs. 56-57,\n"
+          "                      heights above the origin with z down; empty\n"
+          "                      unless --ref is the origin, and when a centre\n"
+          "                      is below it, which stderr explains; meaningful\n"
+          "                      for a body with the canopy's symmetry), A11,\n"
+          "                      A12, ..., A66 (row by row, 1-based), the\n"
+          "                      enclosed air's air_volume, air_mass, air_x,\n"
+          "                      air_y, air_z (its centroid), then length_unit\n"
+          "                      (m; file: the mesh file's own; given: the\n"
+          "                      geometry flags'), mesh_axes (frd, flu, or empty:\n"
+          "                      not given), the body's bounding box box_min_x,\n"
+          "                      box_min_y, box_min_z, box_max_x, box_max_y,\n"
+          "                      box_max_z, and the canopy solved: span, chord,\n"
+          "                      thickness, arc_radius, arc_half_angle (empty\n"
+          "                      for --mesh); text and json show the air, the\n"
+          "                      box and the canopy too (the air is real mass,\n"
+          "                      at --density), and json lists the warnings;\n"
           "                      sdf: SDFormat's <fluid_added_mass> (1.10 and\n"
           "                      later) for a Gazebo link whose origin is --ref,\n"
-          "                      in the link frame x forward, y left, z up\n"
-          "  --mesh-axes frd|flu the axes of --mesh's coordinates, for sdf:\n"
-          "                      frd (x forward, y right, z down, the library's\n"
-          "                      body axes: turned 180 degrees about x into the\n"
-          "                      link frame) or flu (already the link frame's:\n"
-          "                      printed as it is)                      [frd]\n"
+          "                      in the link frame x forward, y left, z up, SI;\n"
+          "                      a comment before it gives the density, the\n"
+          "                      body's box and its enclosed air\n"
           "  --help\n"
           "\n"
           "Numbers in json, csv and sdf have 17 significant digits; docs/simulators.md\n"
@@ -171,8 +216,11 @@ static int parse_args(int argc, char **argv, options *o)
     k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
       return usage_error("malformed value '%s'", val);
-    if (k > 0)
+    if (k > 0) {
+      if (o->canopy_flag[0] == '\0')
+        memcpy(o->canopy_flag, it.name, sizeof o->canopy_flag);
       continue;
+    }
     if (strcmp(it.name, "--mesh") == 0)
       o->mesh = val;
     else if (strcmp(it.name, "--section") == 0)
@@ -197,10 +245,12 @@ static int parse_args(int argc, char **argv, options *o)
     } else if (strcmp(it.name, "--density") == 0) {
       if (!pfam_cli_double(val, &o->density))
         return usage_error("malformed number '%s'", val);
+      o->have_density = 1;
     } else if (strcmp(it.name, "--panels") == 0) {
       if (!pfam_cli_double(val, &x) || !(x >= 16 && x <= 2e6) || x != floor(x))
         return usage_error("--panels wants a whole number from 16 to 2e6, got '%s'", val);
       o->panels = (int)x;
+      o->have_panels = 1;
     } else if (strcmp(it.name, "--solver") == 0) {
       if (strcmp(val, "gmres") == 0)
         o->po.solver = PFAM_PANEL_GMRES;
@@ -215,6 +265,7 @@ static int parse_args(int argc, char **argv, options *o)
       if (!pfam_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
         return usage_error("--max-iterations wants a whole number from 1 to 1e6, got '%s'", val);
       o->po.max_iterations = (int)x;
+      o->have_iterations = 1;
     } else if (strcmp(it.name, "--method") == 0) {
       if (strcmp(val, "dense") == 0)
         o->po.method = PFAM_PANEL_DENSE;
@@ -227,13 +278,16 @@ static int parse_args(int argc, char **argv, options *o)
     } else if (strcmp(it.name, "--far-tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.far_tolerance))
         return usage_error("malformed number '%s'", val);
+      o->have_far = 1;
     } else if (strcmp(it.name, "--threads") == 0) {
       if (!pfam_cli_double(val, &x) || !(x >= 0 && x <= 1024) || x != floor(x))
         return usage_error("--threads wants a whole number from 0 to 1024, got '%s'", val);
       o->po.threads = (int)x;
+      o->have_threads = 1;
     } else if (strcmp(it.name, "--tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.tolerance))
         return usage_error("malformed number '%s'", val);
+      o->have_tolerance = 1;
     } else if (strcmp(it.name, "--format") == 0) {
       if (!pfam_cli_format_parse(val, &o->format))
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
@@ -244,6 +298,13 @@ static int parse_args(int argc, char **argv, options *o)
         o->mesh_axes = 2;
       else
         return usage_error("--mesh-axes wants frd or flu, got '%s'", val);
+    } else if (strcmp(it.name, "--mesh-unit") == 0) {
+      size_t u;
+      for (u = 0; u < sizeof units / sizeof units[0] && strcmp(val, units[u].name) != 0; ++u)
+        ;
+      if (u == sizeof units / sizeof units[0])
+        return usage_error("--mesh-unit wants m, cm, mm, in or ft, got '%s'", val);
+      o->mesh_unit = (int)u + 1;
     } else
       return usage_error("unknown option '%s'", it.name);
   }
@@ -260,9 +321,37 @@ static int parse_args(int argc, char **argv, options *o)
     return usage_error("%s", "--write-mesh goes with --canopy");
   if ((o->section_spec != NULL || o->have_camber || o->have_position) && !o->canopy)
     return usage_error("%s", "--section, --camber and --camber-position go with --canopy");
-  if (o->mesh_axes != 0 && (o->mesh == NULL || o->format != FMT_SDF))
-    return usage_error("%s", "--mesh-axes goes with --mesh and --format sdf (a --canopy mesh is "
-                             "in the library's body axes, x forward, y right, z down)");
+  /* options the chosen input or method would not use */
+  if (o->mesh != NULL && o->canopy_flag[0] != '\0')
+    return usage_error("%s goes with --canopy: a --mesh is solved as its file has it",
+                       o->canopy_flag);
+  if (o->mesh != NULL && o->have_panels)
+    return usage_error("%s", "--panels goes with --canopy: a --mesh is solved as its file has it");
+  if (o->mesh_axes != 0 && o->mesh == NULL)
+    return usage_error("%s", "--mesh-axes goes with --mesh (a --canopy mesh is in the library's "
+                             "body axes, x forward, y right, z down)");
+  if (o->mesh_unit != 0 && o->mesh == NULL)
+    return usage_error("%s", "--mesh-unit goes with --mesh (a --canopy's lengths are those of "
+                             "its geometry flags)");
+  if (o->po.solver == PFAM_PANEL_LU && (o->have_tolerance || o->have_iterations))
+    return usage_error("%s goes with --solver gmres: LU does not iterate",
+                       o->have_tolerance ? "--tolerance" : "--max-iterations");
+  if ((o->po.solver == PFAM_PANEL_LU || o->po.method == PFAM_PANEL_DENSE) &&
+      (o->have_far || o->have_threads))
+    return usage_error("%s goes with --method fast or auto: the dense method (the only one "
+                       "with --solver lu) has no far field and runs on one thread",
+                       o->have_far ? "--far-tolerance" : "--threads");
+  /* SDFormat is SI, in the link frame: a mesh file says neither its unit
+   * nor which way is up, and no density is assumed */
+  if (o->format == FMT_SDF && !o->have_density)
+    return usage_error("%s", pfam_report_density_needed);
+  if (o->format == FMT_SDF && o->mesh != NULL && o->mesh_unit == 0)
+    return usage_error("%s", "--format sdf with --mesh needs --mesh-unit m|cm|mm|in|ft: "
+                             "SDFormat is in metres, and a mesh file does not say its unit");
+  if (o->format == FMT_SDF && o->mesh != NULL && o->mesh_axes == 0)
+    return usage_error("%s", "--format sdf with --mesh needs --mesh-axes frd|flu: which way is "
+                             "up in the file decides the signs in the link frame (z-up CAD is "
+                             "flu)");
   return 0;
 }
 
@@ -310,9 +399,11 @@ static double mesh_arc_radius(const pfam_canopy *c)
 }
 
 /* A mesh from a file, or from standard input for "-", OBJ or STL by its
- * content. */
+ * content; why holds the reader's note on success (the STL triangles it
+ * dropped), or "". */
 static pfam_status read_mesh(const char *path, pfam_mesh *m, char *why)
 {
+  why[0] = '\0';
   if (strcmp(path, "-") == 0)
     return pfam_mesh_read_stream(stdin, "standard input", m, why);
   return pfam_mesh_read(path, m, why);
@@ -324,6 +415,74 @@ static int fail(const char *what, pfam_status s, const char *why)
   return 1;
 }
 
+/* What the run said on stderr beside its progress (warnings and notes),
+ * kept for json's "warnings". */
+static struct {
+  char text[8][2 * PFAM_WHY_LEN];
+  int n;
+} said;
+
+/* Prints "pfam-panel: " and the message on stderr, and keeps it. */
+static void say(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+static void say(const char *fmt, ...)
+{
+  char msg[2 * PFAM_WHY_LEN];
+  va_list ap;
+  va_start(ap, fmt);
+  (void)vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  fprintf(stderr, PROG ": %s\n", msg);
+  if (said.n < (int)(sizeof said.text / sizeof said.text[0]))
+    memcpy(said.text[said.n++], msg, sizeof msg);
+}
+
+/* Multiplies every coordinate by f (metres per unit of the file). */
+static void scale_mesh(pfam_mesh *m, double f)
+{
+  size_t i;
+  int j;
+  for (i = 0; i < m->nv; ++i)
+    for (j = 0; j < 3; ++j)
+      m->v[i][j] *= f;
+}
+
+/* The body's bounding box, in the mesh's coordinates. */
+typedef struct box {
+  double lo[3], hi[3];
+} box;
+
+static box mesh_box(const pfam_mesh *m)
+{
+  box b;
+  size_t i;
+  int j;
+  for (j = 0; j < 3; ++j)
+    b.lo[j] = b.hi[j] = m->nv > 0 ? m->v[0][j] : 0.0;
+  for (i = 1; i < m->nv; ++i)
+    for (j = 0; j < 3; ++j) {
+      b.lo[j] = fmin(b.lo[j], m->v[i][j]);
+      b.hi[j] = fmax(b.hi[j], m->v[i][j]);
+    }
+  return b;
+}
+
+/* The unit of every length printed: "m" (a --mesh with --mesh-unit),
+ * "file" (a --mesh without: the file's own) or "given" (the --canopy
+ * flags'). */
+static const char *length_unit(const options *o)
+{
+  return o->canopy ? "given" : o->mesh_unit != 0 ? "m" : "file";
+}
+
+static const char *axes_name(int axes)
+{
+  return axes == 2 ? "flu" : axes == 1 ? "frd" : "";
+}
+
 static void print_matrix_text(const char *title, const pfam_mat6 *A)
 {
   printf("%s\n", title);
@@ -332,14 +491,18 @@ static void print_matrix_text(const char *title, const pfam_mat6 *A)
 
 /* One header line and one data line (the columns are listed in --help). */
 static void print_csv(const options *o, const pfam_panel_result *res, const pfam_mat6 *A,
-                      int have_centres, double a_pc, double a_rc, const air *e)
+                      int have_centres, double a_pc, double a_rc, const air *e, const box *b)
 {
   const double v[] = {o->density, o->ref[0], o->ref[1], o->ref[2]};
   const double x[] = {e->volume, e->mass, e->G[0], e->G[1], e->G[2]};
+  const double k[] = {o->c.span, o->c.chord, o->c.thickness, o->c.arc_radius,
+                      o->c.arc_half_angle};
   size_t i;
   printf("source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
   pfam_report_matrix_csv_header();
   printf(",air_volume,air_mass,air_x,air_y,air_z");
+  printf(",length_unit,mesh_axes,box_min_x,box_min_y,box_min_z,box_max_x,box_max_y,box_max_z,"
+         "span,chord,thickness,arc_radius,arc_half_angle");
   printf("\n%s,%zu,%d", o->canopy ? "canopy" : "mesh", res->panels, o->richardson ? 1 : 0);
   for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
     printf(",");
@@ -359,30 +522,58 @@ static void print_csv(const options *o, const pfam_panel_result *res, const pfam
     if (e->status == PFAM_OK) /* empty fields when there is none */
       pfam_report_number(x[i]);
   }
+  printf(",%s,%s", length_unit(o), o->canopy ? "frd" : axes_name(o->mesh_axes));
+  for (i = 0; i < 6; ++i) {
+    printf(",");
+    pfam_report_number(i < 3 ? b->lo[i] : b->hi[i - 3]);
+  }
+  for (i = 0; i < sizeof k / sizeof k[0]; ++i) {
+    printf(",");
+    if (o->canopy)
+      pfam_report_number(k[i]);
+  }
   printf("\n");
 }
 
 /* SDFormat's <fluid_added_mass>, after a comment that says what it is (no
- * "--" inside it, which XML forbids in a comment); the mesh's path is left
- * out of the comment for that reason. */
+ * "--" inside it, which XML forbids in a comment, so no flag is named);
+ * the mesh's path is left out of the comment for that reason. Lengths are
+ * metres: the sdf format needs --mesh-unit with --mesh, and takes the
+ * --canopy flags as metres. */
 static void print_sdf(const options *o, const pfam_panel_result *res, const pfam_mat6 *A,
-                      const air *e)
+                      const air *e, const box *b)
 {
   pfam_mat6 L;
   const int flu = o->mesh_axes == 2;
+  const double s = flu ? 1.0 : -1.0; /* y and z into the link frame */
+  double lo[3], hi[3];
+  int j;
   if (flu)
     L = *A;
   else
     pfam_report_link_frame(A, &L);
+  for (j = 0; j < 3; ++j) { /* the box from the link origin, in the link frame */
+    const double a = b->lo[j] - o->ref[j], z = b->hi[j] - o->ref[j];
+    lo[j] = (j == 0 || s > 0.0 ? a : -z) + 0.0;
+    hi[j] = (j == 0 || s > 0.0 ? z : -a) + 0.0;
+  }
   printf("<!-- parafoil_am %s, pfam-panel: panel method, %s, %zu panels%s,\n", pfam_version(),
          o->canopy ? "the canopy of Barrows (2002)" : "a mesh", res->panels,
          o->richardson ? " (Richardson-extrapolated)" : "");
-  printf("     density %.9g. About (%.9g, %.9g, %.9g) in %s\n", o->density,
+  printf("     density %.9g kg/m^3. About (%.9g, %.9g, %.9g) m in %s\n", o->density,
          o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0,
          o->canopy ? "body axes from the confluence point" : "the mesh's coordinates");
   printf("     (%s): the link origin must be there.\n",
          flu ? "x forward, y left, z up" : "x forward, y right, z down");
   printf("     Entries in the link frame: x forward, y left, z up.\n");
+  if (o->canopy)
+    pfam_report_sdf_canopy(&o->c);
+  else
+    printf("     The mesh's coordinates were in %s, turned into metres.\n",
+           units[o->mesh_unit - 1].name);
+  printf("     The body spans x %.9g to %.9g, y %.9g to %.9g, z %.9g to %.9g m\n", lo[0], hi[0],
+         lo[1], hi[1], lo[2], hi[2]);
+  printf("     from the link origin in the link frame.\n");
   if (e->status == PFAM_OK) {
     /* the centroid from the link origin, in the link frame */
     const double r[3] = {e->G[0] - o->ref[0], e->G[1] - o->ref[1], e->G[2] - o->ref[2]};
@@ -463,6 +654,82 @@ static const char *section_name(pfam_section_kind k)
   return k == PFAM_SECTION_NACA4 ? "naca4" : k == PFAM_SECTION_CLARKY ? "clarky" : "ellipse";
 }
 
+
+/* The canopy solved. pfam_mesh_canopy() meshes an arched canopy on the
+ * arc that spans b with its half-angle, R = (b - t)/(2 sin Theta): when
+ * the flags gave another R (all three of --span, --radius and
+ * --half-angle, which may be 5% apart), that is the canopy every report
+ * echoes and the parametric model is compared on, and stderr says so. R
+ * derived from two of them is that one to rounding (1e-9), and stays. */
+static void solved_canopy(options *o)
+{
+  const double R = o->c.arc_radius, Rm = mesh_arc_radius(&o->c);
+  int digits = 4;
+  char a[32], g[32];
+  if (!(o->c.arc_half_angle > 0.0) || !isfinite(Rm) || !(Rm > 0.0) || !isfinite(R) ||
+      fabs(Rm - R) <= 1e-9 * fabs(R))
+    return; /* a flat wing, equal to rounding, or a canopy the library refuses */
+  do { /* as few digits as tell them apart */
+    (void)snprintf(a, sizeof a, "%.*g", digits, Rm);
+    (void)snprintf(g, sizeof g, "%.*g", digits, R);
+  } while (strcmp(a, g) == 0 && ++digits < 17);
+  say("warning: R = %s from b and Theta (%s given): the canopy is meshed on the arc that spans "
+      "b, and every report shows that one",
+      a, g);
+  o->c.arc_radius = Rm;
+}
+
+/* The centres of Eqs. 56-57, heights above the origin with z down, from
+ * the matrix turned into the library's axes (frd) when the mesh's are flu
+ * (pfam_report_link_frame's turn is its own inverse). Only about the
+ * origin. A canopy's centres are above its confluence point: a centre
+ * below the origin (by more than 1e-6 of the body's size, beyond rounding)
+ * says the body is upside down in the axes read (the paper's wing in 240
+ * panels, z up, read as frd: a_pc = -2.36), and is left out with a
+ * warning. Returns 1 with a_pc and a_rc set when they are printed. */
+static int centres(const options *o, const pfam_mat6 *A, const box *b, double *a_pc,
+                   double *a_rc)
+{
+  pfam_mat6 F;
+  double pc, rc, size = 0.0;
+  int j;
+  if (o->ref[0] != 0.0 || o->ref[1] != 0.0 || o->ref[2] != 0.0)
+    return 0;
+  if (o->mesh_axes == 2)
+    pfam_report_link_frame(A, &F);
+  else
+    F = *A;
+  if (pfam_centres(&F, &pc, &rc) != PFAM_OK)
+    return 0;
+  for (j = 0; j < 3; ++j)
+    size = fmax(size, b->hi[j] - b->lo[j]);
+  if (pc < -1e-6 * size || rc < -1e-6 * size) {
+    say("warning: no centres: a_pc = %.6g and a_rc = %.6g would be below the origin (heights "
+        "with z down), where a canopy's are above its confluence point: %s",
+        pc, rc,
+        o->canopy             ? "this body is not the canopy's shape"
+        : o->mesh_axes == 0   ? "the mesh is upside down as frd; a z-up mesh wants --mesh-axes flu"
+                              : "check --mesh-axes, and that the origin is the confluence point");
+    return 0;
+  }
+  *a_pc = pc + 0.0; /* no "-0" printed */
+  *a_rc = rc + 0.0;
+  return 1;
+}
+
+/* the unit of the lengths, for the text report */
+static const char *unit_text(const options *o)
+{
+  static char buf[96];
+  if (o->canopy)
+    return "in the unit of the geometry flags";
+  if (o->mesh_unit == 0)
+    return "in the mesh file's own unit (--mesh-unit turns them into metres)";
+  (void)snprintf(buf, sizeof buf, "in m (the file's %s, turned into metres)",
+                 units[o->mesh_unit - 1].name);
+  return buf;
+}
+
 int main(int argc, char **argv)
 {
   options o;
@@ -472,11 +739,13 @@ int main(int argc, char **argv)
   progress prog;
   char why[PFAM_WHY_LEN] = "";
   pfam_status s;
-  int rc, have_centres = 0, have_param = 0;
+  int rc, have_centres = 0, have_param = 0, unused_fast = 0, i;
   double a_pc = 0.0, a_rc = 0.0;
   pfam_terms param;
   pfam_mat6 Ap;
+  const pfam_mat6 *A;
   air e;
+  box bb;
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
@@ -492,11 +761,15 @@ int main(int argc, char **argv)
   if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.c = o.cc.c;
+  if (o.canopy)
+    solved_canopy(&o);
+  if (o.mesh_unit != 0) /* --ref is in the file's unit, as its coordinates */
+    for (i = 0; i < 3; ++i)
+      o.ref[i] *= units[o.mesh_unit - 1].metres;
   prog.t0 = now();
   prog.last = 0.0;
   o.po.progress = on_progress;
   o.po.progress_ctx = &prog;
-
   rc = 1; /* every early exit below goes through out: */
   if (o.canopy) {
     int na, ns, nt;
@@ -557,9 +830,17 @@ int main(int argc, char **argv)
       fail(o.mesh, s, why);
       goto out;
     }
+    if (why[0] != '\0') /* what the reader dropped */
+      say("note: %s: %s", strcmp(o.mesh, "-") == 0 ? "standard input" : o.mesh, why);
     if (o.coarse != NULL && (s = read_mesh(o.coarse, &mc, why)) != PFAM_OK) {
       fail(o.coarse, s, why);
       goto out;
+    }
+    if (o.coarse != NULL && why[0] != '\0')
+      say("note: %s: %s", strcmp(o.coarse, "-") == 0 ? "standard input" : o.coarse, why);
+    if (o.mesh_unit > 1) { /* into metres; m is 1 */
+      scale_mesh(&m, units[o.mesh_unit - 1].metres);
+      scale_mesh(&mc, units[o.mesh_unit - 1].metres);
     }
   }
 
@@ -596,34 +877,38 @@ int main(int argc, char **argv)
     }
   }
   if (res.size_ratio > 8.0) /* the matrix is right for the mesh, but the mesh is coarse somewhere */
-    fprintf(stderr,
-            PROG ": warning: the largest panel is %.3g times the median one; the error is that "
-                 "of the largest panels, not about 8/N: refine the mesh where they are\n",
-            res.size_ratio);
-  {
-    const pfam_mat6 *A = o.richardson ? &Rx : &res.A;
-    if (o.ref[0] == 0.0 && o.ref[1] == 0.0 && o.ref[2] == 0.0)
-      have_centres = pfam_centres(A, &a_pc, &a_rc) == PFAM_OK;
-    a_pc += 0.0; /* no "-0" printed */
-    a_rc += 0.0;
-  }
+    say("warning: the largest panel is %.3g times the median one; the error is that of the "
+        "largest panels, not about 8/N: refine the mesh where they are",
+        res.size_ratio);
+  /* --method auto chose dense: the fast method's options went unused */
+  unused_fast = res.method == PFAM_PANEL_DENSE && (o.have_far || o.have_threads);
+  if (unused_fast)
+    say("warning: %s not used: --method auto chose the dense method for %zu unknowns (the fast "
+        "one runs from %d)",
+        o.have_far && o.have_threads ? "--far-tolerance and --threads"
+        : o.have_far                 ? "--far-tolerance"
+                                     : "--threads",
+        res.unknowns, PFAM_PANEL_FAST_FROM);
+  A = o.richardson ? &Rx : &res.A;
+  bb = mesh_box(&m);
+  have_centres = centres(&o, A, &bb, &a_pc, &a_rc);
   if (o.canopy) {
     if ((s = pfam_arched_terms(&o.c, &param)) == PFAM_OK)
       s = pfam_matrix(&param, o.density, o.ref, &Ap);
     have_param = s == PFAM_OK;
     if (!have_param) /* say why the comparison is missing */
-      fprintf(stderr, PROG ": no parametric comparison: %s\n", pfam_strerror(s));
+      say("no parametric comparison: %s", pfam_strerror(s));
   }
   why[0] = '\0';
   e.status = mesh_air(&m, o.density, &e, why);
   if (e.status != PFAM_OK) /* the matrix stands; say why the air is missing */
-    fprintf(stderr, PROG ": no enclosed air: %s%s%s\n", pfam_strerror(e.status),
-            why[0] ? ": " : "", why);
+    say("no enclosed air: %s%s%s", pfam_strerror(e.status), why[0] ? ": " : "", why);
+
 
   if (o.format == FMT_CSV) {
-    print_csv(&o, &res, o.richardson ? &Rx : &res.A, have_centres, a_pc, a_rc, &e);
+    print_csv(&o, &res, A, have_centres, a_pc, a_rc, &e, &bb);
   } else if (o.format == FMT_SDF) {
-    print_sdf(&o, &res, o.richardson ? &Rx : &res.A, &e);
+    print_sdf(&o, &res, A, &e, &bb);
   } else if (o.format == FMT_JSON) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
     if (o.canopy) { /* the canopy meshed, and the radius of the arc meshed */
@@ -636,7 +921,7 @@ int main(int argc, char **argv)
              o.c.thickness / o.c.chord);
     }
     printf("\"A\":");
-    pfam_report_matrix_json(o.richardson ? &Rx : &res.A);
+    pfam_report_matrix_json(A);
     if (o.richardson) {
       printf(",\"A_fine\":");
       pfam_report_matrix_json(&res.A);
@@ -663,7 +948,22 @@ int main(int argc, char **argv)
       printf(",\"enclosed_air\":{\"volume\":%.17g,\"mass\":%.17g,\"centroid\":[%.17g,%.17g,"
              "%.17g]}",
              e.volume, e.mass, e.G[0], e.G[1], e.G[2]);
-    printf("}\n");
+    printf(",\"length_unit\":\"%s\"", length_unit(&o));
+    if (o.mesh_unit != 0)
+      printf(",\"mesh_unit\":\"%s\"", units[o.mesh_unit - 1].name);
+    if (o.canopy || o.mesh_axes != 0)
+      printf(",\"mesh_axes\":\"%s\"", o.canopy ? "frd" : axes_name(o.mesh_axes));
+    else
+      printf(",\"mesh_axes\":null");
+    printf(",\"bounding_box\":{\"min\":[%.17g,%.17g,%.17g],\"max\":[%.17g,%.17g,%.17g]}",
+           bb.lo[0] + 0.0, bb.lo[1] + 0.0, bb.lo[2] + 0.0, bb.hi[0] + 0.0, bb.hi[1] + 0.0,
+           bb.hi[2] + 0.0);
+    printf(",\"warnings\":[");
+    for (i = 0; i < said.n; ++i) {
+      printf("%s", i ? "," : "");
+      pfam_report_json_string(said.text[i]);
+    }
+    printf("]}\n");
   } else {
     printf("parafoil_am %s: panel method, %s\n\n", pfam_version(),
            o.canopy ? "canopy of Barrows (2002), Figs. 3-5" : o.mesh);
@@ -680,8 +980,17 @@ int main(int argc, char **argv)
     }
     print_matrix_text(o.richardson ? "A, Richardson-extrapolated (rows and columns u v w p q r):"
                                    : "A (rows and columns u v w p q r):",
-                      o.richardson ? &Rx : &res.A);
+                      A);
     printf("\nabout (%g, %g, %g), density %g\n", o.ref[0], o.ref[1], o.ref[2], o.density);
+    printf("body (its bounding box): x %g to %g, y %g to %g, z %g to %g\n", bb.lo[0] + 0.0,
+           bb.hi[0] + 0.0, bb.lo[1] + 0.0, bb.hi[1] + 0.0, bb.lo[2] + 0.0, bb.hi[2] + 0.0);
+    printf("lengths %s\n", unit_text(&o));
+    if (!o.canopy)
+      printf("mesh axes: %s\n",
+             o.mesh_axes == 2   ? "flu (x forward, y left, z up); the centres from the matrix "
+                                  "turned into frd"
+             : o.mesh_axes == 1 ? "frd (x forward, y right, z down)"
+                                : "not given; the centres take frd (x forward, y right, z down)");
     if (have_centres)
       printf("centres (Eqs. 56-57): a_pc = %.6g, a_rc = %.6g (heights above the origin)\n", a_pc,
              a_rc);
@@ -703,10 +1012,14 @@ int main(int argc, char **argv)
       printf("  fast method: expansions of order %d, opening angle %.2f\n", res.far_order,
              res.opening_angle);
     else
-      printf("  dense method\n");
+      printf("  dense method%s\n", unused_fast ? " (auto's choice: the fast method's options "
+                                                 "are not used)"
+                                               : "");
     if (o.richardson)
       printf("  Richardson from %zu and %zu panels (error taken as O(1/N))\n", coarse.panels,
              res.panels);
+    for (i = 0; i < said.n; ++i)
+      printf("%s%s\n", i ? "  " : "\nwarnings and notes (also on stderr):\n  ", said.text[i]);
   }
   rc = 0;
 out:

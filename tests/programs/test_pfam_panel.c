@@ -124,13 +124,34 @@ static const char *csv_header(void)
   for (i = 1; i <= 6; ++i)
     for (j = 1; j <= 6; ++j)
       snprintf(h + strlen(h), sizeof h - strlen(h), ",A%d%d", i, j);
-  strcat(h, ",air_volume,air_mass,air_x,air_y,air_z\n");
+  strcat(h, ",air_volume,air_mass,air_x,air_y,air_z,length_unit,mesh_axes,box_min_x,box_min_y,"
+            "box_min_z,box_max_x,box_max_y,box_max_z,span,chord,thickness,arc_radius,"
+            "arc_half_angle\n");
   return h;
 }
 
+/* The n numbers of "key":[...] in s. */
+static void numbers_after(const char *s, const char *key, double *v, int n)
+{
+  char pat[64];
+  const char *p;
+  int i;
+  snprintf(pat, sizeof pat, "\"%s\":[", key);
+  p = strstr(s, pat);
+  assert_non_null(p);
+  p += strlen(pat);
+  for (i = 0; i < n; ++i) {
+    char *end;
+    v[i] = strtod(p, &end);
+    assert_true(end != p && *end == (i + 1 < n ? ',' : ']'));
+    p = end + 1;
+  }
+}
+
 /* Checks the data line after the header against the json document js of
- * the same run: panels, density, ref, the centres (or empty fields) and
- * the matrix of key. */
+ * the same run: panels, density, ref, the centres (or empty fields), the
+ * matrix of key, the air, the unit and axes, the bounding box and the
+ * canopy (empty fields for a mesh). */
 static void csv_check(const char *csv, const char *js, const char *source, int richardson,
                       const char *key)
 {
@@ -195,13 +216,60 @@ static void csv_check(const char *csv, const char *js, const char *source, int r
       p = end;
     }
   }
+  { /* the unit and axes as the json names them (null: empty) */
+    char field[64], *q;
+    const char *keys[2] = {"length_unit", "mesh_axes"};
+    for (i = 0; i < 2; ++i) {
+      char pat[64];
+      const char *v;
+      snprintf(pat, sizeof pat, "\"%s\":", keys[i]);
+      v = strstr(js, pat);
+      assert_non_null(v);
+      v += strlen(pat);
+      if (strncmp(v, "null", 4) == 0)
+        field[0] = '\0';
+      else {
+        assert_true(*v == '"');
+        snprintf(field, sizeof field, "%s", v + 1);
+        q = strchr(field, '"');
+        assert_non_null(q);
+        *q = '\0';
+      }
+      assert_true(*p == ',');
+      assert_true(strncmp(p + 1, field, strlen(field)) == 0);
+      p += 1 + strlen(field);
+    }
+  }
+  { /* the box, then the canopy or five empty fields */
+    double box[6];
+    numbers_after(js, "min", box, 3);
+    numbers_after(js, "max", box + 3, 3);
+    for (i = 0; i < 6; ++i) {
+      assert_true(*p == ',');
+      assert_true(strtod(p + 1, &end) == box[i]);
+      p = end;
+    }
+    if (strcmp(source, "canopy") == 0) {
+      const char *c = strstr(js, "\"canopy\":{");
+      const char *const keys[5] = {"span", "chord", "thickness", "arc_radius", "arc_half_angle"};
+      assert_non_null(c);
+      for (i = 0; i < 5; ++i) {
+        assert_true(*p == ',');
+        assert_true(strtod(p + 1, &end) == pfamt_json_number(c, keys[i]));
+        p = end;
+      }
+    } else {
+      assert_true(strncmp(p, ",,,,,", 5) == 0);
+      p += 5;
+    }
+  }
   assert_string_equal(p, "\n");
 }
 
 /* csv and sdf of the canopy: the json's numbers, the sdf's turned */
 static void test_csv_and_sdf(void **state)
 {
-  const char *const refs[] = {"", "--ref 0.2,-0.3,-1.1 --density 1.225"};
+  const char *const refs[] = {"--density 1", "--ref 0.2,-0.3,-1.1 --density 1.225"};
   size_t n;
   (void)state;
   for (n = 0; n < 2; ++n) {
@@ -238,9 +306,10 @@ static void test_sdf_ref(void **state)
   const double d_link[3] = {0.2, 0.3, 1.1};
   pfam_mat6 L0, Ld, M;
   (void)state;
-  assert_int_equal(run("--canopy --panels 240 --symmetry --format sdf"), 0);
+  assert_int_equal(run("--canopy --panels 240 --symmetry --format sdf --density 1"), 0);
   sdf_matrix(out, &L0);
-  assert_int_equal(run("--canopy --panels 240 --symmetry --ref 0.2,-0.3,-1.1 --format sdf"), 0);
+  assert_int_equal(
+      run("--canopy --panels 240 --symmetry --ref 0.2,-0.3,-1.1 --format sdf --density 1"), 0);
   sdf_matrix(out, &Ld);
   assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
   assert_mat6(&Ld, &M, 1e-12);
@@ -260,23 +329,27 @@ static void test_mesh_axes(void **state)
   (void)state;
   snprintf(path, sizeof path, "%s/axes.obj", dir);
   snprintf(turned, sizeof turned, "%s/axes_flu.obj", dir);
-  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s\" --format sdf", path);
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s\" --format sdf --density 1",
+           path);
   assert_int_equal(run(args), 0);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf", path);
+  /* sdf of a --mesh needs its axes and its unit (and any sdf a density) */
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
+           "--mesh-unit m", path);
+  assert_int_equal(run(args), 2);
+  assert_non_null(strstr(err, "pfam-panel: --format sdf with --mesh needs --mesh-axes frd|flu: "
+                              "which way is up in the file decides the signs"));
+  assert_string_equal(out, "");
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
+           "--mesh-unit m --mesh-axes frd", path);
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "the mesh's coordinates"));
   sdf_matrix(out, &Lf);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes frd",
-           path);
-  assert_int_equal(run(args), 0);
-  sdf_matrix(out, &Lt);
-  assert_memory_equal(&Lf, &Lt, sizeof Lf);
   /* --mesh-axes flu on the same mesh: the matrix as it is */
   snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format json", path);
   assert_int_equal(run(args), 0);
   matrix_after(out, "A", &A);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu",
-           path);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu "
+           "--mesh-unit m --density 1", path);
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &Lt);
   for (i = 0; i < 6; ++i)
@@ -296,8 +369,8 @@ static void test_mesh_axes(void **state)
   }
   fclose(in);
   assert_int_equal(fclose(to), 0);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0.2,0.5 --format sdf --mesh-axes flu",
-           turned);
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0.2,0.5 --format sdf --mesh-axes flu "
+           "--mesh-unit m --density 1", turned);
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &Lt);
   assert_mat6(&Lt, &Lf, 1e-8);
@@ -333,7 +406,8 @@ static void test_enclosed_air(void **state)
   assert_rel(pfamt_json_number(e, "volume"), 1.0, 1e-14);
   assert_rel(pfamt_json_number(e, "mass"), 1.225, 1e-14);
   assert_non_null(strstr(e, "\"centroid\":[0.5"));
-  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225 --ref 0.5,0.5,0 --format sdf", path);
+  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225 --ref 0.5,0.5,0 --format sdf "
+           "--mesh-unit m --mesh-axes frd", path);
   assert_int_equal(run(args), 0);
   /* the centroid 0.5 below the reference point in the mesh's (frd) axes, z
    * down: 0.5 below it in the link frame too, z up */
@@ -818,9 +892,7 @@ static void test_usage_and_values(void **state)
                          "--canopy --ref 0x10,0,0",
                          "--canopy --format SDF",
                          "--canopy --format sdf --mesh-axes flu",
-                         "--mesh x.obj --format sdf --mesh-axes up",
-                         "--mesh x.obj --format csv --mesh-axes frd",
-                         "--mesh x.obj --mesh-axes flu"};
+                         "--mesh x.obj --format sdf --mesh-axes up"};
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
@@ -905,7 +977,7 @@ static void test_stdout_errors(void **state)
 {
   const char *args[] = {"--canopy --panels 100", "--canopy --panels 100 --format json",
                         "--canopy --panels 100 --format csv",
-                        "--canopy --panels 100 --format sdf", "--help"};
+                        "--canopy --panels 100 --format sdf --density 1.225", "--help"};
   char script[8192], msg[256];
   size_t i;
   (void)state;
@@ -1062,9 +1134,406 @@ static void test_edge_values(void **state)
    * comparison is left out, and stderr says why */
   assert_int_equal(run("--canopy --panels 100 --kA 4.9e-324 --format json"), 0);
   assert_true(pfamt_json_object(out));
-  assert_null(strstr(out, "parametric"));
+  assert_null(strstr(out, "\"parametric\":"));
+  assert_non_null(strstr(out, "\"warnings\":[\"no parametric comparison: "));
   assert_non_null(strstr(err, "pfam-panel: no parametric comparison: "));
   assert_non_null(strstr(err, pfam_strerror(PFAM_EDOM)));
+}
+
+/* ---- the traps at the door ------------------------------------------- */
+
+/* A copy of the OBJ file from with every vertex (x, y, z) written as
+ * (f x, sy y, sz z) to 17 digits. */
+static void transform_obj(const char *from, const char *to, double f, double sy, double sz)
+{
+  FILE *in = fopen(from, "r"), *o = fopen(to, "w");
+  char line[512];
+  assert_non_null(in);
+  assert_non_null(o);
+  while (fgets(line, sizeof line, in) != NULL) {
+    double x, y, z;
+    if (sscanf(line, "v %lf %lf %lf", &x, &y, &z) == 3)
+      fprintf(o, "v %.17g %.17g %.17g\n", f * x, sy * y * f, sz * z * f);
+    else
+      fputs(line, o);
+  }
+  fclose(in);
+  assert_int_equal(fclose(o), 0);
+}
+
+/* the largest |A_ij - B_ij| over the largest |B_ij| */
+static double rel_diff(const pfam_mat6 *A, const pfam_mat6 *B)
+{
+  double d = 0.0, m = 0.0;
+  int i, j;
+  for (i = 0; i < 6; ++i)
+    for (j = 0; j < 6; ++j) {
+      d = fmax(d, fabs(A->m[i][j] - B->m[i][j]));
+      m = fmax(m, fabs(B->m[i][j]));
+    }
+  return d / m;
+}
+
+/* --mesh-unit: the paper's canopy written in millimetres and read with
+ * --mesh-unit mm is the canopy in metres: the same matrix to rounding
+ * (1e-12: the coordinates are scaled twice, the solver's result does not
+ * depend on the scale otherwise), about the same point with --ref in the
+ * file's millimetres, echoed in metres; read without a unit it is a body
+ * 1000 times larger (A11 10^9 times, to 1e-12), and every report says its
+ * lengths are the file's own. sdf needs the unit; with it the element is
+ * that of the metre file. The factors: a unit cube in each unit has the
+ * volume and the box of the unit in metres (1e-15). */
+static void test_mesh_unit(void **state)
+{
+  static const struct {
+    const char *name;
+    double metres;
+  } units[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"ft", 0.3048}};
+  char m_path[4096], mm_path[4096], cube[4096], args[8192], js[sizeof out];
+  pfam_mat6 A, B, L, M;
+  double ref[3], box_m[6];
+  size_t u;
+  (void)state;
+  snprintf(m_path, sizeof m_path, "%s/unit_m.obj", dir);
+  snprintf(mm_path, sizeof mm_path, "%s/unit_mm.obj", dir);
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s\"", m_path);
+  assert_int_equal(run(args), 0);
+  transform_obj(m_path, mm_path, 1000.0, 1.0, 1.0);
+
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0,-0.5 --density 1.225 --format json",
+           m_path);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &A);
+  assert_non_null(strstr(out, "\"length_unit\":\"file\""));
+  numbers_after(out, "min", box_m, 3);
+  numbers_after(out, "max", box_m + 3, 3);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --mesh-unit mm --ref 100,0,-500 --density 1.225 --format json",
+           mm_path);
+  assert_int_equal(run(args), 0);
+  memcpy(js, out, sizeof out);
+  matrix_after(js, "A", &B);
+  assert_true(rel_diff(&B, &A) < 1e-12);
+  assert_non_null(strstr(js, "\"length_unit\":\"m\",\"mesh_unit\":\"mm\""));
+  numbers_after(js, "reference_point", ref, 3);
+  assert_rel(ref[0], 0.1, 1e-15);
+  assert_true(ref[1] == 0.0);
+  assert_rel(ref[2], -0.5, 1e-15);
+  { /* the box in metres: the metre file's, to the rounding of the scaling */
+    double box[6];
+    int j;
+    numbers_after(js, "min", box, 3);
+    numbers_after(js, "max", box + 3, 3);
+    for (j = 0; j < 6; ++j)
+      assert_true(fabs(box[j] - box_m[j]) <= 1e-15 * 3.0);
+    assert_true(box_m[4] > 1.4 && box_m[4] < 1.5); /* inside b/2: the caps lean in */
+  }
+  /* without the unit: the file's millimetres, a body 1000 times larger */
+  snprintf(args, sizeof args, "--mesh \"%s\" --ref 100,0,-500 --density 1.225 --format json",
+           mm_path);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &B);
+  assert_rel(B.m[0][0], 1e9 * A.m[0][0], 1e-12);
+  assert_non_null(strstr(out, "\"length_unit\":\"file\""));
+  assert_null(strstr(out, "mesh_unit"));
+  snprintf(args, sizeof args, "--mesh \"%s\"", mm_path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "\nlengths in the mesh file's own unit (--mesh-unit turns them "
+                              "into metres)\n"));
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit mm", mm_path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "\nlengths in m (the file's mm, turned into metres)\n"));
+  snprintf(args, sizeof args, "--mesh \"%s\" --format csv", mm_path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, ",file,,")); /* length_unit, then mesh_axes not given */
+  /* sdf: refused without the unit, and with it the metre file's element */
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-axes frd --density 1.225 --format sdf",
+           mm_path);
+  assert_int_equal(run(args), 2);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "pfam-panel: --format sdf with --mesh needs --mesh-unit "
+                              "m|cm|mm|in|ft: SDFormat is in metres"));
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --mesh-unit mm --mesh-axes frd --density 1.225 --format sdf", mm_path);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "The mesh's coordinates were in mm, turned into metres."));
+  sdf_matrix(out, &L);
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit m --mesh-axes frd --density 1.225 "
+           "--format sdf", m_path);
+  assert_int_equal(run(args), 0);
+  sdf_matrix(out, &M);
+  assert_true(rel_diff(&L, &M) < 1e-12);
+  assert_true(M.m[0][0] > 0.05 && M.m[0][0] < 0.08); /* kg: 0.0734 at 1.225 kg/m^3 */
+
+  snprintf(cube, sizeof cube, "%s/unit_cube.obj", dir);
+  write_cube(cube, 0, 12);
+  for (u = 0; u < sizeof units / sizeof units[0]; ++u) {
+    const double f = units[u].metres;
+    double lo[3], hi[3];
+    int j;
+    snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit %s --format json", cube,
+             units[u].name);
+    assert_int_equal(run(args), 0);
+    assert_rel(pfamt_json_number(strstr(out, "enclosed_air"), "volume"), f * f * f, 1e-14);
+    numbers_after(out, "min", lo, 3);
+    numbers_after(out, "max", hi, 3);
+    for (j = 0; j < 3; ++j) {
+      assert_true(lo[j] == 0.0);
+      assert_true(hi[j] == f);
+    }
+  }
+  /* the sdf comment's box: from the link origin in the link frame (y and
+   * z turned for frd) */
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit cm --mesh-axes frd --ref 0.5,0.5,0 "
+           "--density 1.225 --format sdf", cube);
+  assert_int_equal(run(args), 0);
+  assert_non_null(strstr(out, "About (0.005, 0.005, 0) m in the mesh's coordinates"));
+  assert_non_null(strstr(out, "The body spans x -0.005 to 0.005, y -0.005 to 0.005, z -0.01 to 0 "
+                              "m\n"));
+}
+
+/* A z-up mesh (the canopy turned 180 degrees about x, as CAD draws it)
+ * read as frd puts the canopy below the confluence point: its centres
+ * would be a_pc = -2.36, a_rc = -0.184. They are left out, in every format,
+ * with a warning that names --mesh-axes flu, and exit status 0 (the matrix
+ * stands). With --mesh-axes flu they are the frd mesh's, to the solver's
+ * tolerance (1e-8); with --mesh-axes frd on it, the warning says to check
+ * the axes. */
+static void test_centres_upside_down(void **state)
+{
+  char path[4096], turned[4096], args[8192];
+  double pc, rc;
+  (void)state;
+  snprintf(path, sizeof path, "%s/up.obj", dir);
+  snprintf(turned, sizeof turned, "%s/up_flu.obj", dir);
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s\"", path);
+  assert_int_equal(run(args), 0);
+  transform_obj(path, turned, 1.0, -1.0, -1.0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", path);
+  assert_int_equal(run(args), 0);
+  pc = pfamt_json_number(out, "a_pc");
+  rc = pfamt_json_number(out, "a_rc");
+  assert_true(pc > 2.0 && rc > 0.1);
+  assert_non_null(strstr(out, "\"mesh_axes\":null"));
+
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", turned);
+  assert_int_equal(run(args), 0);
+  assert_true(pfamt_json_object(out));
+  assert_null(strstr(out, "\"a_pc\""));
+  assert_non_null(strstr(err, "pfam-panel: warning: no centres: a_pc = -2.3"));
+  assert_non_null(strstr(err, "would be below the origin (heights with z down), where a "
+                              "canopy's are above its confluence point: the mesh is upside down "
+                              "as frd; a z-up mesh wants --mesh-axes flu\n"));
+  assert_non_null(strstr(out, "\"warnings\":[\"warning: no centres: a_pc = -2.3"));
+  snprintf(args, sizeof args, "--mesh \"%s\" --format csv", turned);
+  assert_int_equal(run(args), 0);
+  {
+    const char *p = strchr(out, '\n');
+    int k;
+    assert_non_null(p);
+    for (k = 0; k < 7; ++k) /* past source ... ref_z */
+      p = strchr(p + 1, ',');
+    assert_true(strncmp(p, ",,,", 3) == 0); /* a_pc and a_rc empty */
+  }
+  snprintf(args, sizeof args, "--mesh \"%s\"", turned);
+  assert_int_equal(run(args), 0);
+  assert_null(strstr(out, "centres (Eqs. 56-57)"));
+  assert_non_null(strstr(out, "mesh axes: not given; the centres take frd"));
+
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-axes flu --format json", turned);
+  assert_int_equal(run(args), 0);
+  assert_rel(pfamt_json_number(out, "a_pc"), pc, 1e-8);
+  assert_rel(pfamt_json_number(out, "a_rc"), rc, 1e-8);
+  assert_non_null(strstr(out, "\"mesh_axes\":\"flu\""));
+  assert_string_equal(err, "");
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-axes frd --format json", turned);
+  assert_int_equal(run(args), 0);
+  assert_null(strstr(out, "\"a_pc\""));
+  assert_non_null(strstr(err, "check --mesh-axes, and that the origin is the confluence point"));
+  /* the frd mesh with its axes given: the same centres as without */
+  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-axes frd --format json", path);
+  assert_int_equal(run(args), 0);
+  assert_true(pfamt_json_number(out, "a_pc") == pc);
+}
+
+/* All three of --span, --radius and --half-angle (5% apart at most): the
+ * mesh is on the arc R = (b - t)/(2 sin Theta) = 2.484 that spans b, not
+ * on R = 2.5. That canopy is the one echoed, in json, csv, text and sdf,
+ * the parametric model is compared on it (the run with R derived gives
+ * the same numbers, bit for bit), and stderr says R was replaced. Two
+ * flags, R derived to rounding, say nothing. */
+static void test_canopy_solved(void **state)
+{
+  const double Rm = (0.5 * 3.0 - 0.5 * 0.15) / sin(0.611);
+  char js[sizeof out];
+  pfam_mat6 A, B, P, Q;
+  pfam_canopy c;
+  pfam_terms t;
+  const double o[3] = {0, 0, 0};
+  (void)state;
+  assert_int_equal(run("--canopy --span 3 --radius 2.5 --half-angle 0.611 --panels 240 "
+                       "--format json"),
+                   0);
+  memcpy(js, out, sizeof out);
+  assert_true(pfamt_json_number(strstr(js, "\"canopy\":"), "arc_radius") == Rm);
+  assert_true(pfamt_json_number(js, "mesh_arc_radius") == Rm);
+  assert_string_equal(err, "pfam-panel: warning: R = 2.484 from b and Theta (2.5 given): the "
+                           "canopy is meshed on the arc that spans b, and every report shows "
+                           "that one\n");
+  assert_non_null(strstr(js, "\"warnings\":[\"warning: R = 2.484 from b and Theta (2.5 given)"));
+  matrix_after(js, "A", &A);
+  matrix_after(js, "parametric", &P);
+  c = pfam_canopy_make(3.0, 1.0, 0.15, Rm, 0.611);
+  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &Q), PFAM_OK);
+  assert_memory_equal(&P, &Q, sizeof P);
+  assert_int_equal(run("--canopy --span 3 --half-angle 0.611 --panels 240 --format json"), 0);
+  assert_string_equal(err, "");
+  matrix_after(out, "A", &B);
+  assert_memory_equal(&A, &B, sizeof A);
+  matrix_after(out, "parametric", &Q);
+  assert_memory_equal(&P, &Q, sizeof P);
+  assert_int_equal(run("--canopy --span 3 --radius 2.5 --half-angle 0.611 --panels 240 "
+                       "--format csv"),
+                   0);
+  csv_check(out, js, "canopy", 0, "A");
+  assert_int_equal(run("--canopy --span 3 --radius 2.5 --half-angle 0.611 --panels 240"), 0);
+  assert_non_null(strstr(out, "  arc radius R       2.48393\n"));
+  assert_non_null(strstr(out, "warnings and notes (also on stderr):\n  warning: R = 2.484"));
+  assert_int_equal(run("--canopy --span 3 --radius 2.5 --half-angle 0.611 --panels 240 "
+                       "--format sdf --density 1.225"),
+                   0);
+  assert_non_null(strstr(out, "arc radius 2.48393365, arc half-angle 0.611 rad."));
+  /* R and Theta given, the span derived: R stays, nothing said */
+  assert_int_equal(run("--canopy --radius 2.5 --half-angle 0.611 --panels 240 --format json"), 0);
+  assert_true(pfamt_json_number(strstr(out, "\"canopy\":"), "arc_radius") == 2.5);
+  assert_string_equal(err, "");
+}
+
+/* Options the chosen input or method does not use are usage errors (exit
+ * 2, one message naming the option, nothing on stdout): geometry flags
+ * and --panels with --mesh, --mesh-unit and --mesh-axes with --canopy,
+ * GMRES's with LU, the fast method's with dense or LU; sdf without a
+ * density. With --method auto the fast method's options are taken, and
+ * when dense runs a warning says they went unused (json: "method":"dense"
+ * and the warning; text: the dense line says so). */
+static void test_unused_options(void **state)
+{
+  static const struct {
+    const char *args, *why;
+  } cases[] = {
+      {"--mesh x.obj --span 3", "--span goes with --canopy: a --mesh is solved as its file has it"},
+      {"--mesh x.obj --kA 0.9", "--kA goes with --canopy"},
+      {"--mesh x.obj --hstar arc", "--hstar goes with --canopy"},
+      {"--mesh x.obj --panels 100", "--panels goes with --canopy"},
+      {"--canopy --mesh-unit mm", "--mesh-unit goes with --mesh"},
+      {"--canopy --mesh-axes frd", "--mesh-axes goes with --mesh"},
+      {"--mesh x.obj --mesh-unit km", "--mesh-unit wants m, cm, mm, in or ft, got 'km'"},
+      {"--canopy --solver lu --tolerance 1e-8", "--tolerance goes with --solver gmres: LU does "
+                                                "not iterate"},
+      {"--canopy --solver lu --max-iterations 5", "--max-iterations goes with --solver gmres"},
+      {"--canopy --method dense --far-tolerance 1e-3", "--far-tolerance goes with --method fast "
+                                                       "or auto"},
+      {"--canopy --solver lu --threads 2", "--threads goes with --method fast or auto"},
+      {"--canopy --format sdf", "--format sdf needs --density RHO in kg/m^3 (sea-level air is "
+                                "1.225)"},
+      {"--mesh x.obj --format sdf --mesh-unit m --mesh-axes frd",
+       "--format sdf needs --density"},
+      {"--mesh x.obj --format sdf --density 1 --mesh-axes flu", "needs --mesh-unit"},
+      {"--mesh x.obj --format sdf --density 1 --mesh-unit mm", "needs --mesh-axes frd|flu"},
+  };
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+    if (run(cases[i].args) != 2 || strncmp(err, "pfam-panel: ", 12) != 0 ||
+        strstr(err, cases[i].why) == NULL) {
+      print_error("'%s': want exit status 2 and '%s', got\n%s\n", cases[i].args, cases[i].why,
+                  err);
+      fail();
+    }
+    assert_string_equal(out, "");
+  }
+  assert_int_equal(run("--canopy --panels 240 --far-tolerance 1e-4 --threads 2 --format json"), 0);
+  assert_non_null(strstr(out, "\"method\":\"dense\""));
+  assert_non_null(strstr(err, "pfam-panel: warning: --far-tolerance and --threads not used: "
+                              "--method auto chose the dense method for 224 unknowns (the fast "
+                              "one runs from 2000)\n"));
+  assert_non_null(strstr(out, "\"warnings\":[\"warning: --far-tolerance and --threads not used"));
+  assert_int_equal(run("--canopy --panels 240 --threads 2"), 0);
+  assert_non_null(strstr(out, "  dense method (auto's choice: the fast method's options are not "
+                              "used)\n"));
+  /* taken where they count: fast, and auto without them */
+  assert_int_equal(run("--canopy --panels 240 --method fast --threads 2 --format json"), 0);
+  assert_non_null(strstr(out, "\"method\":\"fast\""));
+  assert_string_equal(err, "");
+  assert_int_equal(run("--canopy --panels 240 --format json"), 0);
+  assert_non_null(strstr(out, "\"warnings\":[]}"));
+  assert_string_equal(err, "");
+}
+
+/* The STL reader's notes and refusals at the door: a cube with a
+ * triangle of zero area (two corners equal) reads, and stderr (and json's
+ * warnings) count the triangle dropped; a cube 2^20 from the origin in
+ * float32 (spacing 0.125 there, 1/8 of its size) is refused, exit 1,
+ * nothing on stdout. */
+static void test_stl_at_the_door(void **state)
+{
+  char path[4096], args[8192];
+  FILE *f;
+  int i, k, j;
+  (void)state;
+  snprintf(path, sizeof path, "%s/cube-sliver.stl", dir);
+  write_cube(path, 1, 12);
+  f = fopen(path, "a");
+  assert_non_null(f);
+  fputs("solid sliver\nfacet normal 0 0 0\nouter loop\nvertex 0.5 0 0\nvertex 0.5 0 0\n"
+        "vertex 1 0 0\nendloop\nendfacet\nendsolid\n",
+        f);
+  assert_int_equal(fclose(f), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\" --format json", path);
+  assert_int_equal(run(args), 0);
+  assert_true(pfamt_json_number(out, "panels") == 12);
+  assert_non_null(strstr(err, "cube-sliver.stl: STL: 1 of its 13 triangles dropped, enclosing "
+                              "nothing: 1 of zero area in the file, 0 collapsed by welding "
+                              "vertices within 1.2e-07\n"));
+  assert_non_null(strstr(out, "\"warnings\":[\"note: "));
+
+  snprintf(path, sizeof path, "%s/cube-far.stl", dir);
+  f = fopen(path, "wb");
+  assert_non_null(f);
+  {
+    static const int v[8][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, 1, 1},
+                                {1, 0, 0}, {1, 0, 1}, {1, 1, 0}, {1, 1, 1}};
+    static const int fc[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5},
+                                  {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6},
+                                  {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+    fprintf(f, "%-80s", "cube far away");
+    for (i = 0; i < 4; ++i)
+      putc(i == 0 ? 12 : 0, f);
+    for (i = 0; i < 12; ++i) {
+      for (j = 0; j < 12; ++j)
+        putc(0, f);
+      for (k = 0; k < 3; ++k)
+        for (j = 0; j < 3; ++j) { /* 2^20 + v, exact in float32, little-endian */
+          const float x = (float)(1048576.0 + v[fc[i][k]][j]);
+          unsigned char b[4];
+          uint32_t u;
+          int q;
+          memcpy(&u, &x, sizeof u);
+          for (q = 0; q < 4; ++q)
+            b[q] = (unsigned char)(u >> (8 * q));
+          fwrite(b, 1, 4, f);
+        }
+      putc(0, f);
+      putc(0, f);
+    }
+  }
+  assert_int_equal(fclose(f), 0);
+  snprintf(args, sizeof args, "--mesh \"%s\"", path);
+  assert_int_equal(run(args), 1);
+  assert_string_equal(out, "");
+  assert_non_null(strstr(err, "binary STL: float32 holds coordinates as far out as 1.05e+06 only "
+                              "to 0.12, 0.12 of the body's size 1 (more than 2^-14)"));
 }
 
 int main(int argc, char **argv)
@@ -1083,6 +1552,11 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_mesh_axes),
       cmocka_unit_test(test_enclosed_air),
       cmocka_unit_test(test_stl_mesh),
+      cmocka_unit_test(test_mesh_unit),
+      cmocka_unit_test(test_centres_upside_down),
+      cmocka_unit_test(test_canopy_solved),
+      cmocka_unit_test(test_unused_options),
+      cmocka_unit_test(test_stl_at_the_door),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_panel_cli PFAM_PANEL SCRATCH_DIR\n");
