@@ -66,11 +66,15 @@ static void test_conversions(void **state)
   /* not literals, so that the compiler's format check lets the rest through */
   const char *rest = "%q 100%";
   const char *volatile null = NULL; /* the compiler would see the NULL otherwise */
+  /* through a pointer, which has no format attribute: the compiler would
+   * refuse the formats the function must survive */
+  pfam_status (*unchecked)(pfam_diag *, pfam_status, const char *, const char *, ...) =
+      pfam_diag_fail;
   (void)state;
   (void)pfam_diag_fail(&d, PFAM_EMESH, "mesh", "%s %c %d %u %ld %lu %zu %%", "face", 'x', -3, 4U,
                        -5L, 6UL, (size_t)7);
   assert_string_equal(d.message, "face x -3 4 -5 6 7 %");
-  (void)pfam_diag_fail(&d, PFAM_EMESH, "mesh", rest);
+  (void)unchecked(&d, PFAM_EMESH, "mesh", rest);
   assert_string_equal(d.message, "%q 100%");
   (void)pfam_diag_fail(&d, PFAM_EMESH, "mesh", "%s", null);
   assert_string_equal(d.message, "(null)");
