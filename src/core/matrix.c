@@ -70,6 +70,15 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
     m[k] = rho * t->m[k];
     I[k] = rho * t->I[k];
   }
+  /* a mass below the normal range has lost its precision (a density of
+   * 5e-324 gave a matrix of zeros): refused, as the panel module refuses
+   * its own */
+  for (k = 0; k < 3; ++k)
+    if (!(m[k] >= DBL_MIN))
+      return pfam_diag_fail(diag, PFAM_EDOM, "rho",
+                            "the apparent mass underflows: rho terms.m[%d] = %g x %g is below the "
+                            "normal range of double precision",
+                            k, rho, t->m[k]);
   /* a_po = (-o1, -o2, -a_pc - o3), a_ro = (-o1, -o2, -a_rc - o3): centres at
    * (0, 0, -a) with z down. Their x and y components coincide. */
   p3 = -t->a_pc - o[2];

@@ -418,6 +418,16 @@ static void test_messages(void **state)
   assert_diag(&d, PFAM_EDOM, "", "overflows double precision");
   assert_status(pfam_matrix(NULL, 1.225, o, &A, &d), PFAM_EINVAL);
   assert_diag(&d, PFAM_EINVAL, "terms", "a NULL pointer");
+  /* a density so small that the masses underflow: refused, never a matrix
+   * of zeros; the smallest normal mass is accepted */
+  t.I[1] = 0.5;
+  pfamt_fill(&A, sizeof A);
+  assert_status(pfam_matrix(&t, 5e-324, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "rho", "the apparent mass underflows");
+  assert_untouched(&A);
+  t.m[0] = t.m[1] = t.m[2] = 1.0;
+  assert_status(pfam_matrix(&t, DBL_MIN, o, &A, &d), PFAM_OK);
+  assert_status(pfam_matrix(&t, nextafter(DBL_MIN, 0.0), o, &A, &d), PFAM_EDOM);
 }
 
 int main(void)
