@@ -473,7 +473,24 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+  return pfam_cli_usage_line(PROG, fmt, arg);
+}
+
+/* the options that take a value, beside the canopy's */
+static int known(const char *name)
+{
+  static const char names[][20] = {"--span",         "--chord",       "--thickness",
+                                   "--radius",       "--half-angle",  "--half-angle-deg",
+                                   "--kA",           "--kB",          "--hstar",
+                                   "--duration",     "--step",        "--brake",
+                                   "--brake-time",   "--density",     "--canopy-mass",
+                                   "--payload-mass", "--wind",        "--csv",
+                                   "--svg"};
+  size_t i;
+  for (i = 0; i < sizeof names / sizeof names[0]; ++i)
+    if (strcmp(name, names[i]) == 0)
+      return 1;
+  return 0;
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -498,23 +515,25 @@ static int parse_args(int argc, char **argv, options *o)
     size_t i;
     int k, done = 0;
     if (r < 0)
-      return usage_error("unexpected argument '%s'", argv[it.i]);
+      return pfam_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       exit(pfam_output_stdout(PROG));
     }
+    if (!known(it.name))
+      return usage_error("unknown option '%s'", it.name);
     val = pfam_cli_value(&it);
     if (val == NULL)
-      return usage_error("option '%s' needs a value (or is unknown)", it.name);
+      return usage_error("%s needs a value", it.name);
     k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return usage_error("malformed value '%s'", val);
+      return pfam_cli_bad_value(PROG, it.name, val);
     if (k > 0)
       continue;
     for (i = 0; i < sizeof nums / sizeof nums[0] && !done; ++i)
       if (strcmp(it.name, nums[i].name) == 0) {
         if (!pfam_cli_double(val, (double *)(void *)((char *)o + nums[i].off)))
-          return usage_error("malformed number '%s'", val);
+          return pfam_cli_bad_value(PROG, it.name, val);
         done = 1;
       }
     if (done)
@@ -524,10 +543,8 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--wind wants N,E,D, got '%s'", val);
     } else if (strcmp(it.name, "--csv") == 0) {
       o->csv = val;
-    } else if (strcmp(it.name, "--svg") == 0) {
-      o->svg = val;
     } else {
-      return usage_error("unknown option '%s'", it.name);
+      o->svg = val;
     }
   }
   return 0;

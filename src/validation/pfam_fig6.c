@@ -37,7 +37,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+  return pfam_cli_usage_line(PROG, fmt, arg);
 }
 
 /* the curves, for the CSV writer */
@@ -76,7 +76,7 @@ int main(int argc, char **argv)
   while ((r = pfam_cli_next(&it)) != 0) {
     const char *val;
     if (r < 0)
-      return usage_error("unexpected argument '%s'", argv[it.i]);
+      return pfam_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       return pfam_output_stdout(PROG);
@@ -86,7 +86,7 @@ int main(int argc, char **argv)
       return usage_error("unknown option '%s'", it.name);
     val = pfam_cli_value(&it);
     if (val == NULL)
-      return usage_error("option '%s' needs a value", it.name);
+      return usage_error("%s needs a value", it.name);
     if (strcmp(it.name, "--csv") == 0)
       csv = val;
     else if (strcmp(it.name, "--svg") == 0)

@@ -353,15 +353,49 @@ static void test_wind(void **state)
   }
 }
 
+/* A usage error is one line on stderr, "prog: reason; see --help", the
+ * reason given by want; nothing on stdout. */
+static void assert_usage_line(const char *prog, const char *args, const char *want)
+{
+  char line[1024];
+  snprintf(line, sizeof line, "%s: %s; see --help\n", prog, want);
+  if (strcmp(err, line) != 0) {
+    print_error("'%s': stderr is not the line\n%sbut\n%s\n", args, line, err);
+    fail();
+  }
+  assert_string_equal(out, "");
+}
+
 static void test_sim_errors(void **state)
 {
-  const char *usage[] = {"--bogus 1", "--duration", "--duration x", "--wind 1,2", "stray"};
+  static const struct {
+    const char *args, *why;
+  } usage[] = {
+      {"--bogus 1", "unknown option '--bogus'"},
+      {"--duration", "--duration needs a value"},
+      {"--duration x", "--duration wants a number, got 'x'"},
+      {"--span 3x", "--span wants a number, got '3x'"},
+      {"--hstar half", "--hstar wants quarter-theta or arc, got 'half'"},
+      {"--wind 1,2", "--wind wants N,E,D, got '1,2'"},
+      {"stray", "unexpected argument 'stray'"},
+      /* a repeated option: the second value would silently replace the first */
+      {"--span 3 --span 4", "--span given twice"},
+      {"--brake=0.5 --brake 0.2", "--brake given twice"},
+      {"--csv a.csv --svg b.svg --csv c.csv", "--csv given twice"},
+      {"--half-angle 0.6 --half-angle-deg 35", "--half-angle-deg given twice (as --half-angle "
+                                                "before)"},
+      {"--half-angle-deg 35 --half-angle=0.6", "--half-angle given twice (as --half-angle-deg "
+                                                "before)"},
+  };
   const char *bad[] = {"--span -1", "--thickness nan", "--step 0", "--brake 2",
                        "--payload-mass 0", "--duration 1e9"};
   size_t i;
   (void)state;
-  for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
-    assert_int_equal(pfamt_run(sim, usage[i], dir, "e", out, sizeof out, err, sizeof err), 2);
+  for (i = 0; i < sizeof usage / sizeof usage[0]; ++i) {
+    assert_int_equal(pfamt_run(sim, usage[i].args, dir, "e", out, sizeof out, err, sizeof err),
+                     2);
+    assert_usage_line("pfam-sim", usage[i].args, usage[i].why);
+  }
   for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
     if (pfamt_run(sim, bad[i], dir, "e", out, sizeof out, err, sizeof err) != 1) {
       print_error("'%s' did not give exit status 1\n", bad[i]);
@@ -513,8 +547,10 @@ static void test_sim_edge_values(void **state)
     int st;
     remove(csv);
     remove(svg);
-    snprintf(args, sizeof args, "--duration 0.1 %s --csv \"%s\" --svg \"%s\"", cases[k].args, csv,
-             svg);
+    /* a short run, unless the case is the duration (an option is given once) */
+    snprintf(args, sizeof args, "%s %s --csv \"%s\" --svg \"%s\"",
+             strncmp(cases[k].args, "--duration ", 11) == 0 ? "" : "--duration 0.1",
+             cases[k].args, csv, svg);
     st = pfamt_run(sim, args, dir, "edge", out, sizeof out, err, sizeof err);
     if (st != cases[k].status) {
       print_error("'%s': exit status %d, want %d; stderr:\n%s\n", cases[k].args, st,
@@ -762,7 +798,9 @@ static void test_fig6_edge_values(void **state)
       {"--max-ratio inf", 2, "--max-ratio wants"},
       {"--max-ratio 1000.0000000000002", 2, "--max-ratio wants"},
       {"--bogus 1", 2, "unknown option '--bogus'"},
-      {"--points", 2, "needs a value"},
+      {"--points", 2, "--points needs a value"},
+      {"--points 5 --points 6", 2, "pfam-fig6: --points given twice; see --help\n"},
+      {"--max-ratio 2 --csv x.csv", 2, "pfam-fig6: --csv given twice; see --help\n"},
       {"--points 2", 0, NULL},
       {"--points 2001 --max-ratio 1000", 0, NULL},
       {"--max-ratio 0.5000000000000001", 0, NULL},
@@ -784,7 +822,9 @@ static void test_fig6_edge_values(void **state)
       assert_false(has_nonfinite(out));
     } else {
       assert_clean_message("pfam-fig6: ", cases[k].why);
-      assert_non_null(strstr(err, "usage:"));
+      /* one line, not the help */
+      assert_non_null(strstr(err, "; see --help\n"));
+      assert_true(strchr(err, '\n') == err + strlen(err) - 1);
       assert_string_equal(out, "");
     }
   }

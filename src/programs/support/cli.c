@@ -34,23 +34,104 @@ void pfam_cli_init(pfam_cli *it, int argc, char **argv)
   it->argv = argv;
 }
 
+/* The length of the name of argument arg, "--flag" of "--flag=VALUE". */
+static size_t name_length(const char *arg)
+{
+  const char *eq = strchr(arg, '=');
+  return eq != NULL ? (size_t)(eq - arg) : strlen(arg);
+}
+
+/* The setting an option name stands for: the names that set the same
+ * value as another map to it, so that giving both is refused as a
+ * repeat. */
+static const char *setting(const char *name, size_t n)
+{
+  static const char *const alias[][2] = {{"--half-angle-deg", "--half-angle"},
+                                         {"--flat", "--model"}};
+  size_t k;
+  for (k = 0; k < sizeof alias / sizeof alias[0]; ++k)
+    if (strlen(alias[k][0]) == n && strncmp(name, alias[k][0], n) == 0)
+      return alias[k][1];
+  return NULL;
+}
+
+/* 1 if the option names a (n bytes) and b (m bytes) set the same value */
+static int same_setting(const char *a, size_t n, const char *b, size_t m)
+{
+  const char *sa = setting(a, n), *sb = setting(b, m);
+  if (sa != NULL) {
+    a = sa;
+    n = strlen(sa);
+  }
+  if (sb != NULL) {
+    b = sb;
+    m = strlen(sb);
+  }
+  return n == m && strncmp(a, b, n) == 0;
+}
+
 int pfam_cli_next(pfam_cli *it)
 {
   const char *arg, *eq;
   size_t n;
+  int k;
   if (++it->i >= it->argc)
     return 0;
   arg = it->argv[it->i];
-  if (strncmp(arg, "--", 2) != 0)
+  if (strncmp(arg, "--", 2) != 0) {
+    it->bad = PFAM_CLI_NOT_OPTION;
     return -1;
+  }
   eq = strchr(arg, '=');
-  n = eq != NULL ? (size_t)(eq - arg) : strlen(arg);
-  if (n >= sizeof it->name)
+  n = name_length(arg);
+  if (n >= sizeof it->name) {
+    it->bad = PFAM_CLI_TOO_LONG;
     return -1;
+  }
   memcpy(it->name, arg, n);
   it->name[n] = '\0';
   it->eq = eq != NULL ? eq + 1 : NULL;
+  for (k = 0; k < it->nseen; ++k) {
+    const char *b = it->argv[it->seen[k]];
+    if (same_setting(arg, n, b, name_length(b))) {
+      it->bad = PFAM_CLI_TWICE;
+      it->first = it->seen[k];
+      return -1;
+    }
+  }
+  if (it->nseen == PFAM_CLI_MAX_SEEN) {
+    it->bad = PFAM_CLI_TOO_MANY;
+    return -1;
+  }
+  it->seen[it->nseen++] = it->i;
   return 1;
+}
+
+int pfam_cli_bad_argument(const char *prog, const pfam_cli *it)
+{
+  const char *arg = it->i < it->argc ? it->argv[it->i] : "";
+  switch (it->bad) {
+  case PFAM_CLI_TWICE: {
+    const char *first = it->argv[it->first];
+    const int n = (int)name_length(first);
+    if ((size_t)n == strlen(it->name) && strncmp(first, it->name, (size_t)n) == 0)
+      fprintf(stderr, "%s: %s given twice; see --help\n", prog, it->name);
+    else
+      fprintf(stderr, "%s: %s given twice (as %.*s before); see --help\n", prog, it->name, n,
+              first);
+    break;
+  }
+  case PFAM_CLI_TOO_LONG:
+    fprintf(stderr, "%s: unknown option '%s'; see --help\n", prog, arg);
+    break;
+  case PFAM_CLI_TOO_MANY:
+    fprintf(stderr, "%s: more than %d options; see --help\n", prog, PFAM_CLI_MAX_SEEN);
+    break;
+  default:
+    fprintf(stderr, "%s: unexpected argument '%s'; see --help\n", prog, arg);
+    break;
+  }
+  return 2;
 }
 
 const char *pfam_cli_value(pfam_cli *it)
@@ -111,6 +192,14 @@ int pfam_cli_vec3(const char *s, double out[3])
   return 1;
 }
 
+int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg)
+{
+  fprintf(stderr, "%s: ", prog);
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "; see --help\n");
+  return 2;
+}
+
 int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
                          const char *arg)
 {
@@ -118,6 +207,14 @@ int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fm
   fprintf(stderr, fmt, arg);
   fprintf(stderr, "\n");
   usage(stderr);
+  return 2;
+}
+
+int pfam_cli_bad_value(const char *prog, const char *name, const char *val)
+{
+  fprintf(stderr, "%s: %s wants %s, got '%s'; see --help\n", prog, name,
+          strcmp(name, "--hstar") == 0 ? "quarter-theta or arc" : "a number",
+          val != NULL ? val : "");
   return 2;
 }
 

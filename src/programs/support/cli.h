@@ -10,19 +10,42 @@
 
 #include <parafoil_am/parafoil_am.h>
 
+/* The options an iteration remembers, to refuse one given twice: more
+ * than any program has (an unknown option ends the parse at once). */
+#define PFAM_CLI_MAX_SEEN 64
+
+/* Why pfam_cli_next returned -1. */
+typedef enum pfam_cli_bad {
+  PFAM_CLI_NOT_OPTION, /* an argument that does not start with "--" */
+  PFAM_CLI_TOO_LONG,   /* a name longer than pfam_cli.name holds */
+  PFAM_CLI_TWICE,      /* an option given before (it->name), under this name or another */
+  PFAM_CLI_TOO_MANY    /* more than PFAM_CLI_MAX_SEEN different options */
+} pfam_cli_bad;
+
 typedef struct pfam_cli {
   int argc;
   char **argv;
   int i;            /* index of the current argument */
   char name[64];    /* "--flag" */
   const char *eq;   /* value after '=', or NULL */
+  pfam_cli_bad bad; /* after a -1 from pfam_cli_next */
+  int first;        /* for PFAM_CLI_TWICE: the index of the earlier one */
+  int seen[PFAM_CLI_MAX_SEEN]; /* the indices of the options so far */
+  int nseen;
 } pfam_cli;
 
 /* Starts an iteration over argv[1..argc-1]. */
 void pfam_cli_init(pfam_cli *it, int argc, char **argv);
 /* Advances to the next option. Returns 1 with it->name set, 0 at the end,
- * -1 for an argument that is not an option or is too long. */
+ * -1 (it->bad says why) for an argument that is not an option, a name too
+ * long, or an option given twice: a second value would silently replace
+ * the first. Two names for one setting count as the same option
+ * (--half-angle and --half-angle-deg; --flat and --model). */
 int pfam_cli_next(pfam_cli *it);
+/* The usage error for pfam_cli_next's -1: "prog: --span given twice; see
+ * --help" (or "unexpected argument 'x'", "unknown option '...'") on
+ * stderr. Returns 2. */
+int pfam_cli_bad_argument(const char *prog, const pfam_cli *it);
 /* The value of the current option (after '=' or the next argument), or
  * NULL if there is none. */
 const char *pfam_cli_value(pfam_cli *it);
@@ -65,10 +88,18 @@ int pfam_cli_canopy_flag(const char *name, const char *val, pfam_cli_canopy *cc)
  * which relation fails and with what values. */
 int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc);
 
-/* Prints "prog: " and the formatted message (one %s for arg) to stderr,
- * then the usage text through usage(stderr); returns 2, the usage exit status. */
+/* A usage error, in one line on stderr: "prog: " and the formatted message
+ * (one %s for arg), then "; see --help" (the help is not repeated: the
+ * line that says what is wrong would scroll away). The message names the
+ * option. Returns 2, the usage exit status. */
+int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg);
+/* The same, then the usage text through usage(stderr). */
 int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
                          const char *arg);
+/* The usage error for a malformed value of option name: "prog: NAME wants
+ * a number, got 'VAL'; see --help" (for --hstar: quarter-theta or arc).
+ * Returns 2. */
+int pfam_cli_bad_value(const char *prog, const char *name, const char *val);
 
 /* Help text for the canopy flags. */
 extern const char pfam_cli_canopy_help[];
