@@ -180,7 +180,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+  return pfam_cli_usage_line(PROG, fmt, arg);
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -193,7 +193,7 @@ static int parse_args(int argc, char **argv, options *o)
     int k;
     double x;
     if (r < 0)
-      return usage_error("unexpected argument '%s'", argv[it.i]);
+      return pfam_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       exit(pfam_output_stdout(PROG));
@@ -215,7 +215,7 @@ static int parse_args(int argc, char **argv, options *o)
       return usage_error("option '%s' needs a value (or is unknown)", it.name);
     k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return usage_error("malformed value '%s'", val);
+      return pfam_cli_bad_value(PROG, it.name, val);
     if (k > 0) {
       if (o->canopy_flag[0] == '\0')
         memcpy(o->canopy_flag, it.name, sizeof o->canopy_flag);
@@ -227,11 +227,11 @@ static int parse_args(int argc, char **argv, options *o)
       o->section_spec = val;
     else if (strcmp(it.name, "--camber") == 0) {
       if (!pfam_cli_double(val, &o->camber))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_camber = 1;
     } else if (strcmp(it.name, "--camber-position") == 0) {
       if (!pfam_cli_double(val, &o->camber_position))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_position = 1;
     }
     else if (strcmp(it.name, "--coarse") == 0)
@@ -244,7 +244,7 @@ static int parse_args(int argc, char **argv, options *o)
       o->have_ref = 1;
     } else if (strcmp(it.name, "--density") == 0) {
       if (!pfam_cli_double(val, &o->density))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_density = 1;
     } else if (strcmp(it.name, "--panels") == 0) {
       if (!pfam_cli_double(val, &x) || !(x >= 16 && x <= 2e6) || x != floor(x))
@@ -260,7 +260,7 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--solver wants gmres or lu, got '%s'", val);
     } else if (strcmp(it.name, "--exact-diameters") == 0) {
       if (!pfam_cli_double(val, &o->po.exact_diameters))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
     } else if (strcmp(it.name, "--max-iterations") == 0) {
       if (!pfam_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
         return usage_error("--max-iterations wants a whole number from 1 to 1e6, got '%s'", val);
@@ -277,7 +277,7 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--method wants dense, fast or auto, got '%s'", val);
     } else if (strcmp(it.name, "--far-tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.far_tolerance))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_far = 1;
     } else if (strcmp(it.name, "--threads") == 0) {
       if (!pfam_cli_double(val, &x) || !(x >= 0 && x <= 1024) || x != floor(x))
@@ -286,7 +286,7 @@ static int parse_args(int argc, char **argv, options *o)
       o->have_threads = 1;
     } else if (strcmp(it.name, "--tolerance") == 0) {
       if (!pfam_cli_double(val, &o->po.tolerance))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_tolerance = 1;
     } else if (strcmp(it.name, "--format") == 0) {
       if (!pfam_cli_format_parse(val, &o->format))

@@ -115,7 +115,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+  return pfam_cli_usage_line(PROG, fmt, arg);
 }
 
 /* the options that take a value */
@@ -175,7 +175,7 @@ static int parse_args(int argc, char **argv, options *o)
     const char *val;
     int k;
     if (r < 0)
-      return usage_error("unexpected argument '%s'", argv[it.i]);
+      return pfam_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       exit(pfam_output_stdout(PROG));
@@ -194,10 +194,7 @@ static int parse_args(int argc, char **argv, options *o)
 
     k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return usage_error(strcmp(it.name, "--hstar") == 0
-                             ? "--hstar wants quarter-theta or arc, got '%s'"
-                             : "malformed number '%s'",
-                         val);
+      return pfam_cli_bad_value(PROG, it.name, val);
     if (k > 0) {
       o->have_kA |= strcmp(it.name, "--kA") == 0;
       o->have_kB |= strcmp(it.name, "--kB") == 0;
@@ -206,7 +203,7 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (strcmp(it.name, "--density") == 0) {
       if (!pfam_cli_double(val, &o->density))
-        return usage_error("malformed number '%s'", val);
+        return pfam_cli_bad_value(PROG, it.name, val);
       o->have_density = 1;
     } else if (strcmp(it.name, "--ref") == 0) {
       if (!pfam_cli_vec3(val, o->ref))

@@ -892,7 +892,8 @@ static void test_usage_and_values(void **state)
                          "--canopy --ref 0x10,0,0",
                          "--canopy --format SDF",
                          "--canopy --format sdf --mesh-axes flu",
-                         "--mesh x.obj --format sdf --mesh-axes up"};
+                         "--mesh x.obj --format sdf --mesh-axes up",
+                         "--canopy --panels 100 --panels=200"};
   const char *values[] = {"--canopy --panels 100 --density 0",
                           "--canopy --panels 100 --exact-diameters 3",
                           "--canopy --panels 100 --thickness 2",
@@ -1108,7 +1109,8 @@ static void test_edge_values(void **state)
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     int st;
-    snprintf(args, sizeof args, "--canopy --panels 100 %s --format json", cases[i].args);
+    snprintf(args, sizeof args, "--canopy %s %s --format json", /* an option is given once */
+             strncmp(cases[i].args, "--panels ", 9) == 0 ? "" : "--panels 100", cases[i].args);
     st = run(args);
     if (st != cases[i].status) {
       print_error("'%s': exit status %d, want %d\n%s\n", cases[i].args, st, cases[i].status, err);

@@ -885,7 +885,7 @@ static void test_geometry_rule(void **state)
   }
 }
 
-/* Usage errors: exit 2, usage on stderr, nothing on stdout. */
+/* Usage errors: exit 2, one line on stderr, nothing on stdout. */
 static void test_usage_errors(void **state)
 {
   const char *bad[] = {"--bogus",          "--span",          "--span 3x",
@@ -893,7 +893,8 @@ static void test_usage_errors(void **state)
                        "--format xml",     "--hstar half",    "extra",
                        "--flat=1",         "--density 1e",    "--format SDF",
                        "--format",         "--model arched-wing",
-                       "--model Corrected"};
+                       "--model Corrected", "--span 3 --span=4",
+                       "--flat --model barrows"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -902,7 +903,7 @@ static void test_usage_errors(void **state)
       fail();
     }
     assert_string_equal(out, "");
-    assert_non_null(strstr(err, "usage:"));
+    assert_non_null(strstr(err, "; see --help\n"));
   }
   assert_int_equal(run("--help"), 0);
   assert_non_null(strstr(out, "usage:"));

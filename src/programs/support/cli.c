@@ -200,16 +200,6 @@ int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg)
   return 2;
 }
 
-int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
-                         const char *arg)
-{
-  fprintf(stderr, "%s: ", prog);
-  fprintf(stderr, fmt, arg);
-  fprintf(stderr, "\n");
-  usage(stderr);
-  return 2;
-}
-
 int pfam_cli_bad_value(const char *prog, const char *name, const char *val)
 {
   fprintf(stderr, "%s: %s wants %s, got '%s'; see --help\n", prog, name,

@@ -93,9 +93,6 @@ int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc);
  * line that says what is wrong would scroll away). The message names the
  * option. Returns 2, the usage exit status. */
 int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg);
-/* The same, then the usage text through usage(stderr). */
-int pfam_cli_usage_error(const char *prog, void (*usage)(FILE *), const char *fmt,
-                         const char *arg);
 /* The usage error for a malformed value of option name: "prog: NAME wants
  * a number, got 'VAL'; see --help" (for --hstar: quarter-theta or arc).
  * Returns 2. */
