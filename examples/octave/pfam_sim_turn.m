@@ -22,9 +22,8 @@
 %   -DPFAM_BUILD_MEX=ON:
 %     addpath build/matlab; addpath matlab/examples; pfam_sim_turn
 %   It prints, per model, the roll acceleration at the brake step and the
-%   turn rate at the end (pfam-sim prints -5.29, -4.22, -5.22 deg/s^2 and
-%   7.282, 7.275, 7.283 deg/s; it integrates the brake into the RK4 step
-%   that ends at the step, so its state there already rolls a little), and plots the roll acceleration about the
+%   turn rate at the end (pfam-sim prints -5.26717, -4.21552, -5.18859
+%   deg/s^2 and 7.282, 7.275, 7.283 deg/s), and plots the roll acceleration about the
 %   step, the roll rate, the bank and the turn rate: on the screen, or to
 %   the file named by a variable out set before the script runs (its
 %   extension picks the format, e.g. out = 'turn.svg'), or to

@@ -15,7 +15,10 @@ half-angle, with R from the span rule b = 2 R sin(Theta) + t
 All N states (position, attitude quaternion, v, omega) are integrated
 together by a fixed-step RK4, a few batch calls (accelerations() on every
 state at each stage) and array arithmetic per step; A_real and A_app are
-built once per trajectory. A trajectory ends on the ground (its landing
+built once per trajectory. The brake is held constant over each step, and
+the step that contains --brake-time is split there (as in pfam-sim): the
+roll acceleration at the brake step is the response to the brake alone,
+from the state at that time. A trajectory ends on the ground (its landing
 point interpolated within the step) or at --duration.
 
 With every sigma 0 and N = 1 it is pfam-sim's Barrows run
@@ -307,44 +310,57 @@ def run_chunk(ids, inputs, sc):
         return duration if k >= steps else k * h0
 
     seen_brake = False
+
+    def at_brake(x, cur):
+        # the roll acceleration at the brake step: the brake on, from the
+        # state at the brake time (pfam-sim's at_step())
+        d = deriv(veh, rho, brake, x, cur)
+        out["pdot_brake_dps2"][live] = d[10] * DEG
+
     with np.errstate(all="ignore"):
         for k in range(steps):
-            t = time_at(k)
-            h = time_at(k + 1) - t
-            cur = ids[live]
-            if not seen_brake and t >= brake_time:
-                # the roll acceleration at the first step on or after the
-                # brake time, as pfam-sim's summary
-                seen_brake = True
-                d = deriv(veh, rho, brake, x, cur)
-                out["pdot_brake_dps2"][live] = d[10] * DEG
-            da0 = brake if t >= brake_time else 0.0
-            dah = brake if t + 0.5 * h >= brake_time else 0.0
-            da1 = brake if t + h >= brake_time else 0.0
-            k1 = deriv(veh, rho, da0, x, cur)
-            k2 = deriv(veh, rho, dah, x + 0.5 * h * k1, cur)
-            k3 = deriv(veh, rho, dah, x + 0.5 * h * k2, cur)
-            k4 = deriv(veh, rho, da1, x + h * k3, cur)
-            xn = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-            q = xn[3:7]
-            q /= np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-            down = np.flatnonzero(xn[2] >= 0.0)  # on or below the ground
-            if down.size:
-                j = live[down]
-                a0, a1 = -x[2, down], -xn[2, down]
-                s = a0 / (a0 - a1)  # where the step crosses the ground
-                out["landed"][j] = 1.0
-                out["t_end_s"][j] = t + s * h
-                out["north_m"][j] = x[0, down] + s * (xn[0, down] - x[0, down])
-                out["east_m"][j] = x[1, down] + s * (xn[1, down] - x[1, down])
-                final[:, j] = xn[:, down]
-                keep = np.flatnonzero(xn[2] < 0.0)
-                live = live[keep]
-                xn = xn[:, keep]
-                veh = _take(veh, keep)
+            t0, t1 = time_at(k), time_at(k + 1)
+            # the brake is held over each RK4 step, and the step that
+            # contains the brake time is split there (pfam-sim's advance()):
+            # no stage before the step sees the brake
+            if t0 < brake_time < t1:
+                parts = ((t0, brake_time, 0.0), (brake_time, t1, brake))
+            else:
+                parts = ((t0, t1, brake if t0 >= brake_time else 0.0),)
+            for t, te, da in parts:
+                h = te - t
+                cur = ids[live]
+                if not seen_brake and t >= brake_time:
+                    seen_brake = True
+                    at_brake(x, cur)
+                k1 = deriv(veh, rho, da, x, cur)
+                k2 = deriv(veh, rho, da, x + 0.5 * h * k1, cur)
+                k3 = deriv(veh, rho, da, x + 0.5 * h * k2, cur)
+                k4 = deriv(veh, rho, da, x + h * k3, cur)
+                xn = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+                q = xn[3:7]
+                q /= np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+                down = np.flatnonzero(xn[2] >= 0.0)  # on or below the ground
+                if down.size:
+                    j = live[down]
+                    a0, a1 = -x[2, down], -xn[2, down]
+                    s = a0 / (a0 - a1)  # where the step crosses the ground
+                    out["landed"][j] = 1.0
+                    out["t_end_s"][j] = t + s * h
+                    out["north_m"][j] = x[0, down] + s * (xn[0, down] - x[0, down])
+                    out["east_m"][j] = x[1, down] + s * (xn[1, down] - x[1, down])
+                    final[:, j] = xn[:, down]
+                    keep = np.flatnonzero(xn[2] < 0.0)
+                    live = live[keep]
+                    xn = xn[:, keep]
+                    veh = _take(veh, keep)
+                x = xn
                 if live.size == 0:
                     break
-            x = xn
+            if live.size == 0:
+                break
+        if live.size and not seen_brake and duration >= brake_time:
+            at_brake(x, ids[live])  # the brake steps in at the end
         if live.size:  # in the air at the end of the run
             out["t_end_s"][live] = duration
             out["north_m"][live] = x[0]

@@ -35,7 +35,9 @@
  * over the 3.5 s about the step, the roll rate over the 8 s about it, and
  * the bank and turn rate over the whole run (both files or neither); and a
  * summary with the roll acceleration at the step and its peak for each
- * model.
+ * model. The brake is held constant over each RK4 step; the step that
+ * contains --brake-time is split there, where the response to the brake
+ * alone is taken.
  */
 #include <math.h>
 #include <stddef.h>
@@ -83,7 +85,8 @@ typedef struct vehicle {
   double r_solid[3]; /* centre of the solid mass relative to O */
   double r_aero[3];  /* where the aerodynamic force acts (the canopy), from O */
   const aero *k;
-  double brake, brake_time, wind_n[3];
+  double da; /* the asymmetric brake applied now: the run sets it per step */
+  double wind_n[3];
 } vehicle;
 
 /* ---- small vector helpers ------------------------------------------- */
@@ -202,8 +205,7 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   veh->r_aero[0] = veh->r_aero[1] = 0.0;
   veh->r_aero[2] = z_can - z_cg;
   veh->k = &SNOWFLAKE;
-  veh->brake = o->brake;
-  veh->brake_time = o->brake_time;
+  veh->da = 0.0;
   memcpy(veh->wind_n, o->wind, sizeof veh->wind_n);
   return PFAM_OK;
 }
@@ -214,12 +216,12 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
 /* External force and moment about O, and the body-axis wind. The
  * aerodynamic force and the coefficient moments act at the canopy, r_aero,
  * with the airspeed there; r_aero x F carries them to O. */
-static void loads(const vehicle *veh, double t, const double x[NX], double f[3], double g[3],
+static void loads(const vehicle *veh, const double x[NX], double f[3], double g[3],
                   double wind_b[3], double *alpha, double *beta, double *V)
 {
   const aero *k = veh->k;
   const double *v = x + 7, *w = x + 10;
-  const double da = t >= veh->brake_time ? veh->brake : 0.0;
+  const double da = veh->da;
   double R[3][3], va[3], wr[3], qbar, a, bta, CL, CD, CY, gb[3], fg[3], mg[3], fa[3], ma[3];
   int i;
   quat_dcm(x + 3, R);
@@ -264,12 +266,12 @@ static void loads(const vehicle *veh, double t, const double x[NX], double f[3],
   }
 }
 
-static pfam_status deriv(const vehicle *veh, double t, const double x[NX], double dx[NX])
+static pfam_status deriv(const vehicle *veh, const double x[NX], double dx[NX])
 {
   const double *q = x + 3, *v = x + 7, *w = x + 10;
   double f[3], g[3], wind_b[3], a, b, V, R[3][3];
   int i;
-  loads(veh, t, x, f, g, wind_b, &a, &b, &V);
+  loads(veh, x, f, g, wind_b, &a, &b, &V);
   quat_dcm(q, R);
   for (i = 0; i < 3; ++i)
     dx[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2];
@@ -281,24 +283,25 @@ static pfam_status deriv(const vehicle *veh, double t, const double x[NX], doubl
                             dx + 7, dx + 10);
 }
 
-static pfam_status rk4(const vehicle *veh, double t, double h, double x[NX])
+/* One RK4 step of h, the brake held at veh->da throughout. */
+static pfam_status rk4(const vehicle *veh, double h, double x[NX])
 {
   double k1[NX], k2[NX], k3[NX], k4[NX], y[NX], n;
   pfam_status s;
   int i;
-  if ((s = deriv(veh, t, x, k1)) != PFAM_OK)
+  if ((s = deriv(veh, x, k1)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + 0.5 * h * k1[i];
-  if ((s = deriv(veh, t + 0.5 * h, y, k2)) != PFAM_OK)
+  if ((s = deriv(veh, y, k2)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + 0.5 * h * k2[i];
-  if ((s = deriv(veh, t + 0.5 * h, y, k3)) != PFAM_OK)
+  if ((s = deriv(veh, y, k3)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + h * k3[i];
-  if ((s = deriv(veh, t + h, y, k4)) != PFAM_OK)
+  if ((s = deriv(veh, y, k4)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -313,6 +316,8 @@ typedef struct trace {
   int n;
   double *t, *phi, *p, *pdot, *turn, *theta, *psi, *q, *r, *V, *alpha, *beta, *alt;
   double *dpdot; /* pdot minus the no-apparent-mass run's at the same time */
+  int has_step;     /* the brake steps in within the run (or before it) */
+  double pdot_step; /* the roll acceleration at the step, deg/s^2 */
 } trace;
 
 static int trace_alloc(trace *tr, int n)
@@ -380,8 +385,46 @@ static double time_at(const options *o, long n, long steps)
   return n >= steps ? o->duration : (double)n * o->step;
 }
 
-/* Runs one model; records every `every` steps and the last. Returns the
- * library status (PFAM_ENONFINITE for a record that is not finite). */
+/* The roll acceleration at the brake step, into tr: dp/dt from the state
+ * x at the step time, with the brake on (veh->da). */
+static pfam_status at_step(const vehicle *veh, const double x[NX], trace *tr)
+{
+  double dx[NX];
+  const pfam_status s = deriv(veh, x, dx);
+  if (s != PFAM_OK)
+    return s;
+  tr->pdot_step = dx[10] * 180.0 / PI;
+  tr->has_step = 1;
+  return isfinite(tr->pdot_step) ? PFAM_OK : PFAM_ENONFINITE;
+}
+
+/* Advances x from t to t1. The brake steps in at t_b: a step that contains
+ * t_b is split there, and each part holds the brake constant, so that no
+ * RK4 stage beyond t_b applies the brake to the state before it (the state
+ * at t_b would already roll, and a discontinuity inside a step costs RK4
+ * its order). At t_b, the response to the brake alone goes into tr. */
+static pfam_status advance(vehicle *veh, const options *o, double t, double t1, double x[NX],
+                           trace *tr)
+{
+  const double tb = o->brake_time;
+  pfam_status s;
+  if (t < tb && tb < t1) {
+    veh->da = 0.0;
+    if ((s = rk4(veh, tb - t, x)) != PFAM_OK)
+      return s;
+    veh->da = o->brake;
+    if ((s = at_step(veh, x, tr)) != PFAM_OK)
+      return s;
+    return rk4(veh, t1 - tb, x);
+  }
+  veh->da = t >= tb ? o->brake : 0.0;
+  return rk4(veh, t1 - t, x);
+}
+
+/* Runs one model; records every `every` steps and the last, and the roll
+ * acceleration at the brake step if it is within the run (at its start for
+ * a brake from t <= 0). Returns the library status (PFAM_ENONFINITE for a
+ * record that is not finite). */
 static pfam_status run(const options *o, enum model m, long every, trace *tr, double t_start)
 {
   vehicle veh;
@@ -390,6 +433,7 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
   const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
   double x[NX] = {0};
   long n;
+  tr->has_step = 0;
   if (s != PFAM_OK)
     return s;
   x[2] = -1000.0;
@@ -407,13 +451,18 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
   }
   for (n = 0; n <= steps; ++n) {
     const double t = time_at(o, n, steps);
+    veh.da = t >= o->brake_time ? o->brake : 0.0;
+    /* the step on a step boundary, or before the start: the response to
+     * the brake alone, from the state there (advance() finds the others) */
+    if (!tr->has_step && t >= o->brake_time && (s = at_step(&veh, x, tr)) != PFAM_OK)
+      return s;
     if (n % every == 0 || n == steps) {
       double dx[NX], f[3], g[3], wb[3], a, b, V, phi, th, psi;
       const int i = tr->n++;
-      s = deriv(&veh, t, x, dx);
+      s = deriv(&veh, x, dx);
       if (s != PFAM_OK)
         return s;
-      loads(&veh, t, x, f, g, wb, &a, &b, &V);
+      loads(&veh, x, f, g, wb, &a, &b, &V);
       euler(x + 3, &phi, &th, &psi);
       tr->t[i] = t;
       tr->phi[i] = phi * 180.0 / PI;
@@ -434,7 +483,7 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
       if (i > 0 && i % 500 == 0 && wall() - t_start > 1.0)
         fprintf(stderr, PROG ": %s: t = %.0f of %.0f s\n", model_name[m], t, o->duration);
     }
-    if (n < steps && (s = rk4(&veh, t, time_at(o, n + 1, steps) - t, x)) != PFAM_OK)
+    if (n < steps && (s = advance(&veh, o, t, time_at(o, n + 1, steps), x, tr)) != PFAM_OK)
       return s;
   }
   return PFAM_OK;
@@ -465,6 +514,11 @@ static void usage(FILE *f)
           "  --svg PATH          plot                         [pfam-sim.svg]\n"
           "                      both are written or neither; '' skips one\n"
           "  --help              this text\n"
+          "\n"
+          "The summary gives per model the roll acceleration at the brake step (the\n"
+          "brake on, from the glide's state at that time; '-' if the run ends first),\n"
+          "the peaks of |p'| and |p| from the step on, and the bank and turn rate at\n"
+          "the end.\n"
           "\n"
           "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
           "2 a usage error.\n",
@@ -616,15 +670,6 @@ static void zoom(svg_view *v, const options *o, double lo, double hi)
   }
 }
 
-/* the roll acceleration at the step: the first record at or after it */
-static double pdot_at_step(const trace *tr, const options *o)
-{
-  int i;
-  for (i = 0; i < tr->n; ++i)
-    if (tr->t[i] >= o->brake_time)
-      return tr->pdot[i];
-  return 0.0;
-}
 
 static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
 {
@@ -635,8 +680,11 @@ static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
     const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
     for (k = 0; k < NPANELS; ++k)
       pl->s[k][m] = base;
-    snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s: %.3g", model_label[m],
-             pdot_at_step(&tr[m], o));
+    if (tr[m].has_step)
+      snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s: %.3g", model_label[m],
+               tr[m].pdot_step);
+    else /* no step within the run */
+      snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s", model_label[m]);
     pl->s[0][m].label = pl->step_label[m];
     pl->s[0][m].y = tr[m].pdot;
     pl->s[1][m].y = tr[m].dpdot;
@@ -784,17 +832,18 @@ int main(int argc, char **argv)
   printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
          "@end [deg]", "@end [d/s]");
   for (m = 0; m < NMODELS; ++m) {
-    double pk = 0.0, pp = 0.0, p0 = 0.0;
-    int i, last = tr[m].n - 1, seen = 0;
+    /* the response to the brake alone, from trim, to 6 digits as the CSV */
+    double pk = tr[m].has_step ? fabs(tr[m].pdot_step) : 0.0, pp = 0.0;
+    char p0[32] = "-";
+    int i, last = tr[m].n - 1;
+    if (tr[m].has_step)
+      snprintf(p0, sizeof p0, "%.6g", tr[m].pdot_step);
     for (i = 0; i < tr[m].n; ++i)
       if (tr[m].t[i] >= o.brake_time) {
-        if (!seen)
-          p0 = tr[m].pdot[i]; /* the response to the brake alone, from trim */
-        seen = 1;
         pk = fmax(pk, fabs(tr[m].pdot[i]));
         pp = fmax(pp, fabs(tr[m].p[i]));
       }
-    printf("  %-24s %12.4g %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
+    printf("  %-24s %12s %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
            tr[m].phi[last], tr[m].turn[last]);
   }
   if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */

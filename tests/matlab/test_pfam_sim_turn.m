@@ -9,11 +9,11 @@ function nfail = test_pfam_sim_turn(pfam_sim, out)
 %   (checked when Octave has a graphics toolkit).
 %
 %   Tolerances: the turn rate at 40 s to 2e-3 deg/s (pfam-sim prints 4
-%   digits, 7.282); the roll acceleration at the brake step to 1%: pfam-sim
-%   applies the brake in the last stage of the RK4 step that ends at the
-%   step (its brake is on for t >= 15 s, and that stage is at t = 15 s),
-%   so its state there already rolls (r = 0.106 deg/s) and its figure is
-%   0.2-0.5% stronger than the ode45 run's, which restarts at the step.
+%   digits, 7.282); the roll acceleration at the brake step to 1e-3
+%   relative: both take it from the state at the step with the brake on
+%   (pfam-sim splits its RK4 step there, ode45 restarts there), and they
+%   agreed to the 4 digits the example printed (-5.267, -4.216, -5.189
+%   against -5.26717, -4.21552, -5.18859: within 2.4e-4 after rounding).
   warning('off', 'Octave:gnuplot-graphics'); % headless Octave plots with gnuplot: no notice
   evalin('base', sprintf('out = ''%s'';', out));
   evalin('base', 'pfam_sim_turn');
@@ -34,7 +34,7 @@ function nfail = test_pfam_sim_turn(pfam_sim, out)
     checks = {abs(run{m}.turn_end - sim(5)) <= 2e-3, ...
               sprintf('turn rate at the end: ode45 %.6g, pfam-sim %.6g deg/s', ...
                       run{m}.turn_end, sim(5));
-              abs(run{m}.pdot_step / sim(1) - 1) <= 0.01, ...
+              abs(run{m}.pdot_step / sim(1) - 1) <= 1e-3, ...
               sprintf('roll acceleration at the step: ode45 %.6g, pfam-sim %.6g deg/s^2', ...
                       run{m}.pdot_step, sim(1))};
     for k = 1:2

@@ -326,6 +326,88 @@ static void test_roll_difference(void **state)
   assert_non_null(strstr(text, ">Turn rate, the whole run<"));
 }
 
+/* The summary's "p' at step" of the model labelled label, from out: 1 and
+ * the number, or 0 for "-" (no step within the run). */
+static int summary_pdot(const char *label, double *v)
+{
+  const char *line = strstr(out, label);
+  char word[64];
+  assert_non_null(line);
+  assert_int_equal(sscanf(line + strlen(label), "%63s", word), 1);
+  if (strcmp(word, "-") == 0)
+    return 0;
+  assert_int_equal(sscanf(word, "%lf", v), 1);
+  return 1;
+}
+
+static const char *const sim_labels[3] = {"no apparent mass", "Lissaman-Brown (1993)",
+                                          "Barrows (2002) arched"};
+
+/* The roll acceleration at the brake step is the response to the brake
+ * alone: from the state the glide has at the step time, the brake on.
+ * - Against examples/octave/pfam_sim_turn.m, which flies the same vehicle
+ *   with ode45 (RelTol 1e-9) restarted at the step and prints -5.267,
+ *   -4.216 and -5.189 deg/s^2 (README.md): to half a unit of their 4th
+ *   digit, 5e-4, plus 1e-4 for the two integrators.
+ * - The step off the grids of the records (20 ms) and of RK4 (5 ms): the
+ *   same response, but for the glide's own drift over the shift (the trim
+ *   is approximate; 1.3e-5 relative over 2.5 ms at t = 4 s). The first
+ *   record after the step, which the summary used to print, is up to 20 ms
+ *   into the roll: 4% weaker without apparent mass for a step at 4.001 s.
+ * - On the grid, the CSV's record at the step carries the same value, to
+ *   its 6 digits: no RK4 stage before the step applies the brake. */
+static void test_step_response(void **state)
+{
+  static const double ode45[3] = {-5.267, -4.216, -5.189};
+  static const char *const shifted[] = {"4.001", "4.0025", "3.999", "4.019"};
+  const char *models[3] = {"none", "lissaman-brown", "barrows"};
+  char args[16384], csv[4096];
+  double ref[3], v;
+  size_t k;
+  int m, n;
+  (void)state;
+  assert_int_equal(pfamt_run(sim, "--duration 15.5 --csv '' --svg ''", dir, "step", out,
+                             sizeof out, err, sizeof err),
+                   0);
+  for (m = 0; m < 3; ++m) {
+    assert_true(summary_pdot(sim_labels[m], &v));
+    print_message("%s: p' at the step %.6g deg/s^2, ode45 %.4g\n", sim_labels[m], v, ode45[m]);
+    assert_abs(v, ode45[m], 6e-4);
+  }
+
+  snprintf(csv, sizeof csv, "%s/step.csv", dir);
+  snprintf(args, sizeof args, "--duration 5 --brake-time 4 --csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "step", out, sizeof out, err, sizeof err), 0);
+  n = read_sim_csv(csv);
+  for (m = 0; m < 3; ++m) {
+    const row *r = at(n, models[m], 4.0);
+    char a[32], b[32];
+    assert_true(r->t == 4.0);
+    assert_true(summary_pdot(sim_labels[m], &ref[m]));
+    snprintf(a, sizeof a, "%.6g", r->pdot);
+    snprintf(b, sizeof b, "%.6g", ref[m]);
+    assert_string_equal(a, b);
+  }
+  for (k = 0; k < sizeof shifted / sizeof shifted[0]; ++k) {
+    snprintf(args, sizeof args, "--duration 5 --brake-time %s --csv '' --svg ''", shifted[k]);
+    assert_int_equal(pfamt_run(sim, args, dir, "step", out, sizeof out, err, sizeof err), 0);
+    for (m = 0; m < 3; ++m) {
+      assert_true(summary_pdot(sim_labels[m], &v));
+      if (!(fabs(v / ref[m] - 1.0) <= 1.5e-4)) {
+        print_error("brake at %s s: %s %.6g, at 4 s %.6g\n", shifted[k], sim_labels[m], v, ref[m]);
+        fail();
+      }
+    }
+  }
+  /* no step within the run: no value, and not 0 */
+  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time 2 --csv '' --svg ''", dir, "step",
+                             out, sizeof out, err, sizeof err),
+                   0);
+  for (m = 0; m < 3; ++m)
+    assert_false(summary_pdot(sim_labels[m], &v));
+  assert_non_null(strstr(out, "(after the end of the run)"));
+}
+
 /* Galilean invariance through the whole program: a steady wind changes the
  * ground track, not the air-relative motion. */
 static void test_wind(void **state)
@@ -835,6 +917,7 @@ int main(int argc, char **argv)
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_turn),
       cmocka_unit_test(test_roll_difference),
+      cmocka_unit_test(test_step_response),
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),

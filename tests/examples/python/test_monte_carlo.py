@@ -4,8 +4,10 @@ repository). The study runs as a program, with this Python (the venv with
 the package). Reference numbers:
 - pfam-sim (PFAM_SIM, else the pfam-sim beside PFAM_PANEL or PFAM_REFERENCE):
   with N = 1 and no dispersion the study is pfam-sim's Barrows run, whose CSV
-  prints 6 significant digits; the study must agree to 1e-5 relative (half a
-  unit of the 6th digit is 5e-6; the two sum in different orders);
+  and whose summary's roll acceleration at the brake step print 6 significant
+  digits; the study must agree to 1e-5 relative (half a unit of the 6th digit
+  is 5e-6; the two sum in different orders), for a brake step on the grid of
+  the steps and off it;
 - the draws, derived here from their definition: trajectory i's inputs are
   mean + sigma z, z the first 9 standard normals of numpy's
   SeedSequence(seed, spawn_key=(i,)) through PCG64; R from the span rule;
@@ -80,16 +82,23 @@ def expected_draws(seed, ids, mean=MEAN, sigma=SIGMA):
     return np.array(out)
 
 
+def sim_pdot_at_step(stdout):
+    """The Barrows row's "p' at step" of pfam-sim's summary (6 digits)."""
+    line = next(ln for ln in stdout.splitlines() if ln.strip().startswith("Barrows (2002) arched"))
+    return line.split("arched", 1)[1].split()[0]
+
+
 class AgainstPfamSim(unittest.TestCase):
     """N = 1, --nominal: pfam-sim's Barrows run (40 s, 5 ms, brake 0.5 at 15 s,
     from 1000 m)."""
 
     @classmethod
     def setUpClass(cls):
-        sim = pfam_sim()
+        cls.sim = sim = pfam_sim()
         cls.tmp = tempfile.TemporaryDirectory()
-        subprocess.run([sim, "--csv", "sim.csv", "--svg", ""], cwd=cls.tmp.name,
-                       capture_output=True, text=True, check=True)
+        p = subprocess.run([sim, "--csv", "sim.csv", "--svg", ""], cwd=cls.tmp.name,
+                           capture_output=True, text=True, check=True)
+        cls.sim_pdot = sim_pdot_at_step(p.stdout)
         with open(os.path.join(cls.tmp.name, "sim.csv")) as f:
             rows = [r for r in csv.DictReader(f) if r["model"] == "barrows"]
         cls.sim_end = rows[-1]
@@ -117,9 +126,31 @@ class AgainstPfamSim(unittest.TestCase):
         self.close(self.mc["altitude_m"], self.sim_end["altitude_m"], "altitude at 40 s")
 
     def test_roll_acceleration_at_the_brake_step(self):
-        self.assertEqual(float(self.sim_step["t_s"]), 15.0)
-        self.close(self.mc["pdot_brake_dps2"], self.sim_step["pdot_dps2"],
+        self.close(self.mc["pdot_brake_dps2"], self.sim_pdot,
                    "roll acceleration at the brake step")
+        # on the grid, the CSV's record at the step is the same response
+        self.assertEqual(float(self.sim_step["t_s"]), 15.0)
+        self.assertEqual(self.sim_step["pdot_dps2"], self.sim_pdot)
+
+    def test_a_brake_step_off_the_grid(self):
+        # 2.0013 s: inside a 5 ms step and between pfam-sim's 20 ms records;
+        # both take the response at the step itself, from the state there
+        p = subprocess.run([self.sim, "--duration", "3", "--brake-time", "2.0013", "--csv", "",
+                            "--svg", ""], capture_output=True, text=True, check=True)
+        want = sim_pdot_at_step(p.stdout)
+        _, got, _ = study_csv(self.tmp.name, "off.csv", "--n", "1", "--nominal", "--duration",
+                              "3", "--altitude", "1000", "--brake-time", "2.0013")
+        self.close(got[0]["pdot_brake_dps2"], want, "roll acceleration at a step at 2.0013 s")
+        self.close(got[0]["turn_rate_dps"], self._sim_csv_end(["--duration", "3",
+                                                               "--brake-time", "2.0013"]),
+                   "turn rate at 3 s")
+
+    def _sim_csv_end(self, args):
+        path = os.path.join(self.tmp.name, "off-sim.csv")
+        subprocess.run([self.sim, *args, "--csv", path, "--svg", ""], capture_output=True,
+                       text=True, check=True)
+        with open(path) as f:
+            return [r for r in csv.DictReader(f) if r["model"] == "barrows"][-1]["turn_rate_dps"]
 
     def test_the_vehicle_is_pfam_sims(self):
         # pfam-sim's defaults, and R = (b - t) / (2 sin Theta)
