@@ -8,7 +8,7 @@
  * edge values of every numeric flag give a clear status, never a NaN.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat */
+#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat, symlink */
 #endif
 #include <ctype.h>
 #include <dirent.h>
@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "pfam_test.h"
 
@@ -751,6 +752,28 @@ static void test_sim_files(void **state)
   assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
   assert_non_null(strstr(err, "given twice"));
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  /* two names of a file that is not there yet: the SVG would replace the
+   * CSV all the same, and "wrote" would name both */
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/new.csv\" --svg \"%s/../files/./new.csv\"",
+           d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-sim: cannot write %s/../files/./new.csv: the same file as %s/new.csv (no file "
+           "written)\n",
+           d, d);
+  assert_string_equal(err, msg);
+  assert_null(strstr(out, "wrote"));
+  assert_false(exists(slurp_path(d, "new.csv")));
+  /* a dangling link names the file its target would create */
+  assert_int_equal(symlink("new.svg", slurp_path(d, "link.svg")), 0);
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/link.svg\" --svg \"%s/new.svg\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-sim: cannot write %s/new.svg: the same file as %s/link.svg (no file written)\n", d,
+           d);
+  assert_string_equal(err, msg);
+  assert_false(exists(slurp_path(d, "new.svg")));
+  assert_int_equal(remove(slurp_path(d, "link.svg")), 0);
 
   /* success replaces the older file, with the mode a new file gets */
   snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/keep.svg\"", d, d);
@@ -851,6 +874,16 @@ static void test_fig6_output(void **state)
   snprintf(script, sizeof script, "exec \"%s\" --help >/dev/full", fig6);
   assert_int_equal(sh(script), 1);
   assert_string_equal(err, msg);
+
+  /* two names of one new file: refused, naming both, nothing written */
+  snprintf(args, sizeof args, "--points 5 --csv \"%s/n.csv\" --svg \"%s/./n.csv\"", d, d);
+  assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-fig6: cannot write %s/./n.csv: the same file as %s/n.csv (no file written)\n", d,
+           d);
+  assert_string_equal(err, msg);
+  assert_string_equal(out, "");
+  assert_false(exists(slurp_path(d, "n.csv")));
 
   /* an empty path skips that file */
   snprintf(args, sizeof args, "--points 5 --csv \"\" --svg \"%s/g.svg\"", d);

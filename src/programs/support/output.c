@@ -1,6 +1,9 @@
 /*
  * output.c: standard output checked, files written all or none (output.h).
  */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath (glibc declares it for X/Open only) */
+#endif
 #include "output.h"
 
 #include <errno.h>
@@ -60,6 +63,7 @@ typedef struct slot {
   int known;    /* it exists: dev and ino say which file it is */
   dev_t dev;
   ino_t ino;
+  char *where;  /* it does not exist: the real path it would be created at */
 } slot;
 
 /* A new file "path.tmp-XXXXXX", created exclusively with the mode fopen()
@@ -129,9 +133,73 @@ static int fill(FILE *f, const pfam_output_file *file, int sync)
   return e;
 }
 
+/* The first n bytes of a, then b, in a new string; NULL without memory. */
+static char *concat(const char *a, size_t n, const char *b)
+{
+  const size_t nb = strlen(b);
+  char *r = malloc(n + nb + 1);
+  if (r != NULL) {
+    memcpy(r, a, n);
+    memcpy(r + n, b, nb + 1);
+  }
+  return r;
+}
+
+/* The file a path that does not exist would create, as the real path of
+ * its folder and its name, so that "x", "./x" and "sub/../x" compare
+ * equal; a dangling symbolic link is followed to the file its target
+ * names. NULL when that cannot be told (a folder that does not exist, a
+ * name that ends in '/', a loop of links): writing it then fails on its
+ * own. */
+static char *where_new(const char *path)
+{
+  char *p = concat(path, strlen(path), ""), *dir = NULL, *real = NULL, *r = NULL;
+  const char *slash, *name;
+  int hops;
+  for (hops = 0; p != NULL; ++hops) {
+    struct stat sb;
+    char target[4096], *q;
+    ssize_t k;
+    if (lstat(p, &sb) != 0 || !S_ISLNK(sb.st_mode))
+      break;
+    k = hops < 40 ? readlink(p, target, sizeof target - 1) : -1;
+    if (k < 0 || (size_t)k >= sizeof target - 1)
+      goto out;
+    target[k] = '\0';
+    slash = strrchr(p, '/');
+    /* a relative target is relative to the link's folder */
+    q = target[0] == '/' || slash == NULL ? concat(target, strlen(target), "")
+                                          : concat(p, (size_t)(slash - p) + 1, target);
+    free(p);
+    p = q;
+  }
+  if (p == NULL)
+    goto out;
+  slash = strrchr(p, '/');
+  name = slash != NULL ? slash + 1 : p;
+  if (*name == '\0' || strcmp(name, ".") == 0 || strcmp(name, "..") == 0)
+    goto out;
+  dir = slash == NULL ? concat(".", 1, "") : concat(p, slash == p ? 1 : (size_t)(slash - p), "");
+  if (dir == NULL || (real = realpath(dir, NULL)) == NULL)
+    goto out;
+  r = concat(real, strlen(real), strcmp(real, "/") == 0 ? "" : "/");
+  if (r != NULL) {
+    char *t = concat(r, strlen(r), name);
+    free(r);
+    r = t;
+  }
+out:
+  free(p);
+  free(dir);
+  free(real);
+  return r;
+}
+
 /* Checks the targets before anything is written. Returns 0, or the errno
- * (EEXIST: the same file twice) with *bad the index of the file at fault. */
-static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *bad)
+ * (EEXIST: the same file twice) with *bad the index of the file at fault
+ * and *first that of the file it repeats. */
+static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *bad,
+                    size_t *first)
 {
   struct stat so;
   const int have_out = fstat(STDOUT_FILENO, &so) == 0;
@@ -144,8 +212,20 @@ static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *ba
     if (p == NULL || p[0] == '\0')
       return ENOENT;
     for (j = 0; j < i; ++j)
-      if (strcmp(files[j].path, p) == 0)
+      if (strcmp(files[j].path, p) == 0) {
+        *first = j;
         return EEXIST;
+      }
+    if (stat(p, &sb) != 0 && errno == ENOENT) {
+      /* new (or a dangling link): the same file as another new target if
+       * it would be created at the same real path */
+      s[i].where = where_new(p);
+      for (j = 0; j < i && s[i].where != NULL; ++j)
+        if (s[j].where != NULL && strcmp(s[j].where, s[i].where) == 0) {
+          *first = j;
+          return EEXIST;
+        }
+    }
     if (lstat(p, &sb) != 0) {
       if (errno != ENOENT)
         return errno;
@@ -173,8 +253,10 @@ static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *ba
     }
     /* the same file under two names: the second would replace the first */
     for (j = 0; j < i; ++j)
-      if (s[j].known && s[j].dev == sb.st_dev && s[j].ino == sb.st_ino)
+      if (s[j].known && s[j].dev == sb.st_dev && s[j].ino == sb.st_ino) {
+        *first = j;
         return EEXIST;
+      }
   }
   return 0;
 }
@@ -197,7 +279,7 @@ static void report(const char *prog, const pfam_output_file *files, const slot *
 int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
 {
   slot *s;
-  size_t i, j, bad = 0;
+  size_t i, j, bad = 0, first = 0;
   int e, pass, rc = 1;
   if (n == 0)
     return 0;
@@ -206,8 +288,20 @@ int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
     fprintf(stderr, "%s: out of memory\n", prog);
     return 1;
   }
-  if ((e = classify(files, n, s, &bad)) != 0) {
-    report(prog, files, s, n, bad, e == EEXIST ? "given twice" : strerror(e));
+  if ((e = classify(files, n, s, &bad, &first)) != 0) {
+    if (e == EEXIST && strcmp(files[first].path, files[bad].path) != 0) {
+      /* two names for one file: the second would replace the first */
+      const char *lead = "the same file as ";
+      char *why = malloc(strlen(lead) + strlen(files[first].path) + 1);
+      if (why != NULL) {
+        strcpy(why, lead);
+        strcat(why, files[first].path);
+      }
+      report(prog, files, s, n, bad, why != NULL ? why : "the same file as another");
+      free(why);
+    } else {
+      report(prog, files, s, n, bad, e == EEXIST ? "given twice" : strerror(e));
+    }
     goto out;
   }
   /* the temporaries first, then the targets written in place: a failure
@@ -257,11 +351,13 @@ int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
     }
   rc = 0;
 out:
-  for (i = 0; i < n; ++i)
+  for (i = 0; i < n; ++i) {
     if (s[i].tmp != NULL) {
       remove(s[i].tmp);
       free(s[i].tmp);
     }
+    free(s[i].where);
+  }
   free(s);
   return rc;
 }

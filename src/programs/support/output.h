@@ -42,7 +42,12 @@ typedef struct pfam_output_file {
  * regular file (a FIFO, a device, a symbolic link such as /dev/stdout) is
  * written directly, after the temporaries, and cannot be taken back; the
  * file standard output goes to is written through stdout itself; a
- * directory is an error.
+ * directory is an error. Two targets that are one file are an error
+ * ("given twice", or "the same file as PATH" for two names of it): the
+ * second would replace the first. Existing files are compared by device
+ * and inode, new ones by where they would be created (the real path of
+ * the folder, and the name; a dangling symbolic link followed), so "x"
+ * and "./x" are one file before x exists as well as after.
  * The residual window: a rename that fails after an earlier one succeeded
  * (only a concurrent change to the folder makes a rename beside a written
  * temporary fail). A new target already placed is then removed again; an
