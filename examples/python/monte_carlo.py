@@ -600,11 +600,41 @@ def _in_place(path):
         return False
 
 
+def _identity(path):
+    """Which file path is: its device and inode if it exists, else where it
+    would be created (the real path, a dangling link followed), so that "x"
+    and "./x" are one file before x exists as well as after; None when that
+    cannot be told (writing it then fails on its own)."""
+    try:
+        st = os.stat(path)
+        return ("inode", st.st_dev, st.st_ino)
+    except FileNotFoundError:
+        return ("new", os.path.realpath(path))
+    except OSError:
+        return None
+
+
+def check_targets(paths):
+    """Two targets that are one file: the second would replace the first
+    (and "wrote" name both). StudyError naming both."""
+    seen = []
+    for path in paths:
+        ident = _identity(path)
+        for p, i in seen:
+            if p == path:
+                raise StudyError(f"cannot write {path}: given twice")
+            if ident is not None and ident == i:
+                raise StudyError(f"cannot write {path}: the same file as {p}")
+        seen.append((path, ident))
+
+
 def write_files(files):
     """Writes every (path, writer) or none: each to a temporary beside its
     path, then renamed into place once every file is whole (a device, FIFO
     or link is written in place before the renames). writer(f) writes to the text file f, or is
-    called with a path (for matplotlib) when it has .takes_path."""
+    called with a path (for matplotlib) when it has .takes_path. Two paths
+    of one file are refused first (check_targets)."""
+    check_targets([p for p, _ in files])
     done, path = [], None
     try:
         direct = [(p, w) for p, w in files if _in_place(p)]
@@ -654,8 +684,42 @@ def _vec3(text):
     return v
 
 
+def _once(base):
+    """The argparse action base, refusing an option given twice: the
+    second value would silently replace the first."""
+    class Once(base):
+        def __call__(self, parser, namespace, values, option_string=None):
+            first = parser.given.get(self.dest)
+            if first is not None:
+                parser.error(f"{option_string} given twice" if first == option_string
+                             else f"{option_string} given twice (as {first} before)")
+            parser.given[self.dest] = option_string
+            super().__call__(parser, namespace, values, option_string)
+    return Once
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a usage error in one line, "monte_carlo: REASON; see
+    --help" (the reason names the option), and an option given twice
+    refused."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.given = {}
+        self.register("action", None, _once(argparse._StoreAction))
+        self.register("action", "store", _once(argparse._StoreAction))
+        self.register("action", "store_true", _once(argparse._StoreTrueAction))
+
+    def parse_args(self, args=None, namespace=None):
+        self.given = {}
+        return super().parse_args(args, namespace)
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message}; see --help\n")
+
+
 def parser():
-    p = argparse.ArgumentParser(
+    p = Parser(
         prog=PROG, formatter_class=argparse.RawDescriptionHelpFormatter,
         description="A Monte-Carlo dispersion study of pfam-sim's parafoil and payload: N "
                     "trajectories with dispersed wind, masses and geometry, from a release "
@@ -756,7 +820,7 @@ def check(o):
 
 
 def main(argv=None):
-    o = parser().parse_args(argv)  # exits 2 with the usage on a wrong option
+    o = parser().parse_args(argv)  # exits 2 with one line on a wrong option
     try:
         return study(o)
     except StudyError as e:
@@ -766,6 +830,7 @@ def main(argv=None):
 
 def study(o):
     check(o)
+    check_targets([p for p in (o.csv, o.svg, o.png) if p])  # before the runs, not after
     mean, sigma = means_sigmas(o)
     ids = np.arange(o.n)
     inputs = draw(o.seed, ids, mean, sigma)

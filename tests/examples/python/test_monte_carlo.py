@@ -289,8 +289,12 @@ class BadInput(unittest.TestCase):
     def usage(self, *args):
         p = study(*args, check=False)
         self.assertEqual(p.returncode, 2, f"{args}: {p.stderr}")
-        self.assertIn("usage:", p.stderr)
+        # one line naming the option, not the usage
+        self.assertTrue(p.stderr.startswith("monte_carlo: "), p.stderr)
+        self.assertTrue(p.stderr.endswith("; see --help\n"), p.stderr)
+        self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
         self.assertEqual(p.stdout, "")
+        return p.stderr
 
     def refused(self, *args, says=()):
         p = study("--csv", "", "--svg", "", *args, check=False)
@@ -302,10 +306,15 @@ class BadInput(unittest.TestCase):
 
     def test_usage_errors(self):
         self.usage("--bogus")
-        self.usage("--n", "ten")
-        self.usage("--step", "fast")
+        self.assertIn("--n", self.usage("--n", "ten"))
+        self.assertIn("--step", self.usage("--step", "fast"))
         self.usage("--wind", "1,2")
         self.usage("--dask", "tcp://a:1", "extra")
+        # an option given twice: the second value would replace the first
+        self.assertEqual(self.usage("--n", "3", "--n", "4"),
+                         "monte_carlo: --n given twice; see --help\n")
+        self.assertEqual(self.usage("--nominal", "--seed", "2", "--nominal"),
+                         "monte_carlo: --nominal given twice; see --help\n")
 
     def test_impossible_values(self):
         self.refused("--n", "-5", says=("--n", "-5"))
@@ -363,6 +372,27 @@ class BadInput(unittest.TestCase):
                                        stderr=subprocess.PIPE, text=True)
                 self.assertEqual(q.returncode, 1)
                 self.assertIn("standard output", q.stderr)
+
+    def test_two_names_of_one_file(self):
+        # the SVG would replace the CSV, and "wrote" name both: refused
+        # before the runs, naming both, whether or not the file exists yet
+        with tempfile.TemporaryDirectory() as tmp:
+            for csv_path, svg_path in (("x", "./x"), ("x", "x"), ("x", os.path.join(tmp, "x")),
+                                       ("link", "target")):
+                if csv_path == "link":
+                    os.symlink("target", os.path.join(tmp, "link"))
+                p = study("--n", "2", "--duration", "0.1", "--csv", csv_path, "--svg", svg_path,
+                          check=False, cwd=tmp)
+                self.assertEqual(p.returncode, 1, p.stderr)
+                why = "given twice" if csv_path == svg_path else f"the same file as {csv_path}"
+                self.assertEqual(p.stderr, f"monte_carlo: cannot write {svg_path}: {why}\n")
+                self.assertEqual(p.stdout, "")
+                self.assertEqual(sorted(os.listdir(tmp)), ["link"] if csv_path == "link" else [])
+            open(os.path.join(tmp, "target"), "w").close()  # and once the file is there
+            p = study("--n", "2", "--duration", "0.1", "--csv", "target", "--svg", "link",
+                      check=False, cwd=tmp)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertEqual(p.stderr, "monte_carlo: cannot write link: the same file as target\n")
 
     def test_devices_and_links_are_written_in_place(self):
         # a rename over /dev/full or a symbolic link would replace the device
