@@ -421,22 +421,32 @@ static pfam_status advance(vehicle *veh, const options *o, double t, double t1, 
   return rk4(veh, t1 - t, x);
 }
 
+/* The release altitude: the ground is this far below the start. */
+#define RELEASE_M 1000.0
+
 /* Runs one model; records every `every` steps and the last, and the roll
  * acceleration at the brake step if it is within the run (at its start for
- * a brake from t <= 0). Returns the library status (PFAM_ENONFINITE for a
- * record that is not finite). */
-static pfam_status run(const options *o, enum model m, long every, trace *tr, double t_start)
+ * a brake from t <= 0). With ground set, the run ends where the vehicle
+ * reaches the ground: the step that crosses it is taken again, shortened
+ * to where the altitude, linear over the step, is 0, and *t_ground says
+ * when (+inf if it stays in the air). Returns the library status
+ * (PFAM_ENONFINITE for a record that is not finite). */
+static pfam_status run(const options *o, enum model m, long every, int ground, trace *tr,
+                       double t_start, double *t_ground)
 {
   vehicle veh;
   pfam_status s = build(o, m, &veh);
   const long steps = step_count(o);
   const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
-  double x[NX] = {0};
+  double x[NX] = {0}, t = 0.0;
   long n;
+  int end = 0;
+  tr->n = 0;
   tr->has_step = 0;
+  *t_ground = (double)INFINITY;
   if (s != PFAM_OK)
     return s;
-  x[2] = -1000.0;
+  x[2] = -RELEASE_M;
   x[3] = cos(0.5 * th0);
   x[5] = sin(0.5 * th0);
   /* trim is relative to the air: the inertial velocity adds the wind */
@@ -449,14 +459,13 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
     for (i = 0; i < 3; ++i)
       x[7 + i] += R[0][i] * o->wind[0] + R[1][i] * o->wind[1] + R[2][i] * o->wind[2];
   }
-  for (n = 0; n <= steps; ++n) {
-    const double t = time_at(o, n, steps);
+  for (n = 0;; ++n) {
     veh.da = t >= o->brake_time ? o->brake : 0.0;
     /* the step on a step boundary, or before the start: the response to
      * the brake alone, from the state there (advance() finds the others) */
     if (!tr->has_step && t >= o->brake_time && (s = at_step(&veh, x, tr)) != PFAM_OK)
       return s;
-    if (n % every == 0 || n == steps) {
+    if (n % every == 0 || end) {
       double dx[NX], f[3], g[3], wb[3], a, b, V, phi, th, psi;
       const int i = tr->n++;
       s = deriv(&veh, x, dx);
@@ -483,8 +492,27 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
       if (i > 0 && i % 500 == 0 && wall() - t_start > 1.0)
         fprintf(stderr, PROG ": %s: t = %.0f of %.0f s\n", model_name[m], t, o->duration);
     }
-    if (n < steps && (s = advance(&veh, o, t, time_at(o, n + 1, steps), x, tr)) != PFAM_OK)
-      return s;
+    if (end)
+      break;
+    {
+      double t1 = time_at(o, n + 1, steps), x0[NX];
+      const int had_step = tr->has_step;
+      memcpy(x0, x, sizeof x0);
+      if ((s = advance(&veh, o, t, t1, x, tr)) != PFAM_OK)
+        return s;
+      if (ground && x[2] >= 0.0) { /* on or below the ground */
+        const double h0 = -x0[2], h1 = -x[2]; /* the heights at the step's ends */
+        t1 = t + h0 / (h0 - h1) * (t1 - t);
+        memcpy(x, x0, sizeof x0);
+        tr->has_step = had_step; /* a brake step beyond the ground is not in the run */
+        if ((s = advance(&veh, o, t, t1, x, tr)) != PFAM_OK)
+          return s;
+        *t_ground = t1;
+        end = 1;
+      }
+      t = t1;
+      end = end || n + 1 == steps;
+    }
   }
   return PFAM_OK;
 }
@@ -506,6 +534,9 @@ static void usage(FILE *f)
           "  --wind N,E,D        steady wind, earth axes, m/s [0,0,0]\n"
           "scenario:\n"
           "  --duration S        simulated time               [40]\n"
+          "                      the runs end sooner where the first of them reaches\n"
+          "                      the ground, 1000 m below the release (the summary\n"
+          "                      says so)\n"
           "  --step S            RK4 step                     [0.005]\n"
           "  --brake DA          asymmetric brake, -1..1      [0.5]\n"
           "  --brake-time S      when the brake steps in      [15]\n"
@@ -737,8 +768,8 @@ int main(int argc, char **argv)
   const char *err, *field = "canopy";
   pfam_status s;
   long steps, every;
-  double per;
-  int rc, m, n_rec;
+  double per, t_ground[NMODELS], asked, simulated;
+  int rc, m, n_rec, pass, lander = -1;
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
@@ -758,6 +789,7 @@ int main(int argc, char **argv)
   if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.canopy = o.cc.c;
+  asked = o.duration;
   if ((err = scenario_error(&o)) != NULL) {
     fprintf(stderr, PROG ": %s\n", err);
     return 1;
@@ -790,14 +822,28 @@ int main(int argc, char **argv)
       goto out;
     }
   }
+  /* Every run to the ground or to --duration; if one reaches the ground,
+   * all three again to that time, so that their records stay at the same
+   * times and the run ends with none of them below the ground. */
   t0 = wall();
-  for (m = 0; m < NMODELS; ++m) {
-    s = run(&o, (enum model)m, every, &tr[m], t0);
-    if (s != PFAM_OK) {
-      fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
-              model_name[m], pfam_strerror(s));
-      goto out;
+  simulated = 0.0;
+  for (pass = 0; pass < 2; ++pass) {
+    for (m = 0; m < NMODELS; ++m) {
+      s = run(&o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m]);
+      if (s != PFAM_OK) {
+        fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
+                model_name[m], pfam_strerror(s));
+        goto out;
+      }
+      simulated += tr[m].t[tr[m].n - 1];
+      if (pass == 0 && t_ground[m] < o.duration &&
+          (lander < 0 || t_ground[m] < t_ground[lander]))
+        lander = m;
     }
+    if (lander < 0)
+      break;
+    if (pass == 0)
+      o.duration = t_ground[lander];
   }
   elapsed = wall() - t0;
   /* the difference from the run without apparent mass, record by record
@@ -822,6 +868,10 @@ int main(int argc, char **argv)
 
   printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
          o.duration, o.step);
+  if (lander >= 0)
+    printf("  the runs end at t = %g s, where the %s run reaches the ground, %g m below the "
+           "release (--duration %g)\n",
+           o.duration, model_label[lander], RELEASE_M, asked);
   printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
          o.canopy.span, o.canopy.chord, o.canopy.thickness, o.canopy.arc_radius,
          o.canopy.arc_half_angle, o.payload_mass);
@@ -847,7 +897,7 @@ int main(int argc, char **argv)
            tr[m].phi[last], tr[m].turn[last]);
   }
   if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */
-    const double speed = NMODELS * o.duration / elapsed;
+    const double speed = simulated / elapsed;
     if (speed >= 100.0)
       printf("\n  speed: %.0f", speed);
     else /* a short run: %.0f would say 0 */

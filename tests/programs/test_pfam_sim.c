@@ -128,7 +128,7 @@ static void assert_clean_message(const char *prog, const char *what)
   }
 }
 
-#define MAXROWS 4000
+#define MAXROWS 40000 /* a run to the ground: 3 x 12000 records */
 typedef struct row {
   char model[32];
   double t, phi, p, pdot, turn, V, alpha;
@@ -159,6 +159,7 @@ static int read_sim_csv(const char *path)
                      14);
     ++n;
   }
+  assert_true(n < MAXROWS); /* not cut short */
   fclose(f);
   return n;
 }
@@ -407,6 +408,53 @@ static void test_step_response(void **state)
   for (m = 0; m < 3; ++m)
     assert_false(summary_pdot(sim_labels[m], &v));
   assert_non_null(strstr(out, "(after the end of the run)"));
+}
+
+/* A run longer than the descent ends where the first model reaches the
+ * ground, 1000 m below the release, and says so: every model's records
+ * end there, none below the ground (to the rounding of 1000 m, 1e-9),
+ * the first to land at 0. Before, --duration 1000 ended 3183 m below it. */
+static void test_ground(void **state)
+{
+  const char *models[3] = {"none", "lissaman-brown", "barrows"};
+  char args[16384], csv[4096];
+  const char *say;
+  double t_end, lowest = 1e300;
+  int n, m;
+  (void)state;
+  snprintf(csv, sizeof csv, "%s/ground.csv", dir);
+  snprintf(args, sizeof args, "--duration 1000 --csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "ground", out, sizeof out, err, sizeof err), 0);
+  say = strstr(out, "  the runs end at t = ");
+  assert_non_null(say);
+  assert_int_equal(sscanf(say, "  the runs end at t = %lf s, where the ", &t_end), 1);
+  assert_non_null(strstr(say, " run reaches the ground, 1000 m below the release (--duration "
+                              "1000)\n"));
+  assert_true(t_end > 100.0 && t_end < 1000.0);
+  n = read_sim_csv(csv);
+  for (m = 0; m < 3; ++m) {
+    const row *r = last(n, models[m]);
+    assert_rel(r->t, t_end, 1e-5); /* the summary's %g: 6 digits */
+    assert_true(r->t == last(n, "none")->t);
+  }
+  {
+    FILE *f = fopen(csv, "r");
+    char line[1024];
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    while (fgets(line, sizeof line, f) != NULL) {
+      const char *c = line;
+      double alt;
+      int k;
+      for (k = 0; k < 13; ++k) /* the 14th column, altitude_m */
+        c = strchr(c, ',') + 1;
+      assert_int_equal(sscanf(c, "%lf", &alt), 1);
+      assert_true(alt >= -1e-9);
+      lowest = fmin(lowest, alt);
+    }
+    fclose(f);
+  }
+  assert_abs(lowest, 0.0, 1e-9);
 }
 
 /* Galilean invariance through the whole program: a steady wind changes the
@@ -951,6 +999,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_turn),
       cmocka_unit_test(test_roll_difference),
       cmocka_unit_test(test_step_response),
+      cmocka_unit_test(test_ground),
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),
