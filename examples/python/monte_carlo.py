@@ -163,8 +163,21 @@ def build(inputs, ids, rho):
         r[:, 2] = z_cg
         A_real = pfam.translate(A_c, r)
         A_app = pfam.matrix(terms, rho, r)  # the apparent mass about O
+        A_unit = pfam.matrix(terms, 1.0, r)
     except pfam.PfamError as e:
         raise StudyError(_refused(e, ids, "the dispersed vehicle is refused")) from None
+    # an entry that matters (above 1e-6 of the largest diagonal entry of its
+    # block at unit density) below the normal range at rho: the trajectory
+    # would fly with no apparent mass (pfam-sim and pfam-panel refuse it)
+    du, da = np.diagonal(A_unit, axis1=1, axis2=2), np.diagonal(A_app, axis1=1, axis2=2)
+    big = np.concatenate([np.repeat(du[:, :3].max(axis=1, keepdims=True), 3, axis=1),
+                          np.repeat(du[:, 3:].max(axis=1, keepdims=True), 3, axis=1)], axis=1)
+    low = np.argwhere((du > 1e-6 * big) & ~(np.abs(da) >= sys.float_info.min))
+    if low.size:
+        k, i = low[0]
+        raise StudyError(f"trajectory {int(ids[k])}: the apparent mass underflows at density "
+                         f"{rho!r}: its entry ({i + 1}, {i + 1}) is {da[k, i]!r}, below the "
+                         "normal range of double precision")
     span = canopy.span
     return {"A_real": A_real, "A_app": A_app, "R": R, "b": span, "c": c,
             "S": span * c, "m_solid": m_s, "rs": z_s - z_cg, "ra": z_can - z_cg,

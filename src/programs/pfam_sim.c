@@ -39,6 +39,7 @@
  * contains --brake-time is split there, where the response to the brake
  * alone is taken.
  */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -86,6 +87,7 @@ typedef struct vehicle {
   double r_aero[3];  /* where the aerodynamic force acts (the canopy), from O */
   const aero *k;
   double da; /* the asymmetric brake applied now: the run sets it per step */
+  int underflow; /* build's PFAM_EDOM: the diagonal entry of A_app that underflows, or -1 */
   double wind_n[3];
 } vehicle;
 
@@ -146,12 +148,13 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   const double df = z_can - z_s, dp = z_pay - z_s;
   double y2, z2, z_cg, r[3] = {0.0, 0.0, 0.0};
   pfam_mat3 J = {{{0}}};
-  pfam_mat6 A_c, A_air;
+  pfam_mat6 A_c, A_air, A_unit;
   pfam_terms t;
   pfam_status s;
-  double o_app[3];
+  double o_app[3], dmax[2] = {0.0, 0.0};
   int i, j;
 
+  veh->underflow = -1;
   /* the fabric: second moments of the arc about its centroid */
   if (th > 0.0) {
     const double zbar = R * sin(th) / th;
@@ -191,8 +194,20 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
     if (s != PFAM_OK)
       return s;
     s = pfam_matrix(&t, rho, o_app, &veh->A_app);
+    if (s == PFAM_OK)
+      s = pfam_matrix(&t, 1.0, o_app, &A_unit);
     if (s != PFAM_OK)
       return s;
+    /* an entry that matters (above 1e-6 of the largest diagonal entry of
+     * its block at unit density) below the normal range at rho: the model
+     * would be flown with no apparent mass, as pfam-panel refuses */
+    for (i = 0; i < 6; ++i)
+      dmax[i / 3] = fmax(dmax[i / 3], A_unit.m[i][i]);
+    for (i = 0; i < 6; ++i)
+      if (A_unit.m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(veh->A_app.m[i][i]) >= DBL_MIN)) {
+        veh->underflow = i;
+        return PFAM_EDOM;
+      }
   }
 
   veh->S = c->span * c->chord;
@@ -531,6 +546,7 @@ static void usage(FILE *f)
           "  --canopy-mass KG    solid canopy mass            [0.8]\n"
           "  --payload-mass KG   payload mass                 [8]\n"
           "  --density RHO       air density, kg/m^3          [1.225]\n"
+          "                      (refused if the apparent mass underflows)\n"
           "  --wind N,E,D        steady wind, earth axes, m/s [0,0,0]\n"
           "scenario:\n"
           "  --duration S        simulated time               [40]\n"
@@ -817,8 +833,16 @@ int main(int argc, char **argv)
   for (m = 0; m < NMODELS; ++m) {
     vehicle veh;
     if ((s = build(&o, (enum model)m, &veh)) != PFAM_OK) {
-      fprintf(stderr, PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
-              model_name[m], pfam_strerror(s));
+      if (veh.underflow >= 0)
+        fprintf(stderr,
+                PROG ": model %s: the apparent mass underflows at density %g: its entry (%d, "
+                     "%d) is %g, below the normal range of double precision\n",
+                model_name[m], o.density, veh.underflow + 1, veh.underflow + 1,
+                veh.A_app.m[veh.underflow][veh.underflow]);
+      else
+        fprintf(stderr,
+                PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
+                model_name[m], pfam_strerror(s));
       goto out;
     }
   }

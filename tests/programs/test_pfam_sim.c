@@ -652,7 +652,7 @@ static void test_sim_edge_values(void **state)
       {"--brake -1", 0},            {"--brake nan", 1},         {"--brake -inf", 1},
       {"--brake-time 1e300", 0},    {"--brake-time -1e300", 0}, {"--brake-time 4.9e-324", 0},
       {"--brake-time nan", 1},      {"--brake-time inf", 1},    {"--density 1e300", 0},
-      {"--density 4.9e-324", 0},    {"--density -1", 1},        {"--density nan", 1},
+      {"--density 4.9e-324", 1},    {"--density -1", 1},        {"--density nan", 1},
       {"--density inf", 1},         {"--canopy-mass 1e300", 0}, {"--canopy-mass 4.9e-324", 0},
       {"--canopy-mass -1", 1},      {"--canopy-mass nan", 1},   {"--canopy-mass inf", 1},
       {"--payload-mass 1e300", 0},  {"--payload-mass 1e-300", 0}, {"--payload-mass -1", 1},
@@ -702,6 +702,19 @@ static void test_sim_edge_values(void **state)
       assert_false(exists(csv) || exists(svg));
     }
   }
+  /* A density that underflows the apparent mass would fly both models
+   * without it, as the run without apparent mass: refused as pfam-panel
+   * refuses it (m11 of Lissaman-Brown is 0.0478 rho at the paper's wing). */
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-307 --csv '' --svg ''", dir,
+                             "edge", out, sizeof out, err, sizeof err),
+                   1);
+  assert_string_equal(err, "pfam-sim: model lissaman-brown: the apparent mass underflows at "
+                           "density 1e-307: its entry (1, 1) is 4.77521e-309, below the normal "
+                           "range of double precision\n");
+  assert_string_equal(out, "");
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-300 --csv '' --svg ''", dir,
+                             "edge", out, sizeof out, err, sizeof err),
+                   0);
 }
 
 /* Standard output that cannot be written: exit 1 and the reason, files
