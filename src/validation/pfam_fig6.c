@@ -31,6 +31,8 @@ static void usage(FILE *f)
              "Fig. 6 of Barrows (2002): roll inertia about the roll centre vs R/b, AR = 3.\n"
              "Defaults: fig6.csv, fig6.svg, R/b from 0.5 to 5 (at most 1000), 400 points\n"
              "(2 to %d). Both files are written or neither; an empty PATH skips one.\n"
+             "R/b is written, and the ticks labelled, with the digits that tell them\n"
+             "apart (6 at least).\n"
              "Exit status: 0 success, 1 an output error, 2 a usage error.\n",
           MAXPTS);
 }
@@ -44,6 +46,7 @@ static int usage_error(const char *fmt, const char *arg)
 typedef struct fig {
   const double *ratio, *theta, *I11, *If11, *Jc11;
   int n;
+  int digits; /* of R/b: enough to tell the rows apart (svg_digits) */
 } fig;
 
 static void put_csv(FILE *f, const void *ctx)
@@ -52,8 +55,8 @@ static void put_csv(FILE *f, const void *ctx)
   int i;
   fprintf(f, "R_over_b,arc_half_angle_rad,I11_roll_centre,I_f11_flat,J_c11_confluence\n");
   for (i = 0; i < g->n; ++i)
-    fprintf(f, "%.6g,%.9g,%.9g,%.9g,%.9g\n", g->ratio[i], g->theta[i], g->I11[i], g->If11[i],
-            g->Jc11[i]);
+    fprintf(f, "%.*g,%.9g,%.9g,%.9g,%.9g\n", g->digits, g->ratio[i], g->theta[i], g->I11[i],
+            g->If11[i], g->Jc11[i]);
 }
 
 static void put_svg(FILE *f, const void *ctx)
@@ -69,7 +72,7 @@ int main(int argc, char **argv)
   pfam_cli it;
   pfam_terms flat;
   pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  int r, i, n;
+  int r, i, n, digits = 6;
 
   pfam_output_init();
   pfam_cli_init(&it, argc, argv);
@@ -123,6 +126,12 @@ int main(int argc, char **argv)
     If11[i] = flat.I[0];
     Jc11[i] = a.arc_radius * a.arc_radius * flat.m[1]; /* Eq. 45 */
   }
+  /* R/b to the digits that tell the rows apart: 6 (%g's) unless they are
+   * closer than that, as from 0.5 to 0.5000001 */
+  for (i = 0; i < n; ++i) {
+    const int d = svg_digits(ratio[i], (max_ratio - 0.5) / (double)(n - 1));
+    digits = d > digits ? d : digits;
+  }
 
   {
     const svg_series s[3] = {
@@ -134,7 +143,7 @@ int main(int argc, char **argv)
     const svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
                            "t = 0.15)",
                            "R / b", &p, 1};
-    const fig g = {ratio, theta, I11, If11, Jc11, n};
+    const fig g = {ratio, theta, I11, If11, Jc11, n, digits};
     pfam_output_file files[2];
     size_t nf = 0;
     if (csv[0] != '\0') /* an empty path: that file is not wanted */
@@ -143,9 +152,9 @@ int main(int argc, char **argv)
       files[nf++] = (pfam_output_file){svg, put_svg, &plot};
     if (pfam_output_files(PROG, files, nf) != 0)
       return 1;
-    printf("pfam-fig6: %d points, R/b from 0.5 to %g; I11 = %.4g at R/b = 0.5, %.4g at %g "
+    printf("pfam-fig6: %d points, R/b from 0.5 to %.*g; I11 = %.4g at R/b = 0.5, %.4g at %.*g "
            "(flat limit %.4g)",
-           n, max_ratio, I11[0], I11[n - 1], max_ratio, flat.I[0]);
+           n, digits, max_ratio, I11[0], I11[n - 1], digits, max_ratio, flat.I[0]);
     pfam_output_print_names("; wrote ", files, nf);
     printf("\n");
   }

@@ -570,6 +570,54 @@ static void test_fig6(void **state)
   assert_rel(I11, If11, 0.05); /* at R/b = 20, within 5% of the flat wing */
 }
 
+/* R/b from 0.5 to 0.5000001: the CSV's R/b column and the plot's ticks
+ * have the digits that tell them apart (each within a thousandth of their
+ * spacing of its value), where %g printed 0.5 for every one; and the
+ * default run keeps %g's 6 digits. */
+static void test_fig6_close_ratios(void **state)
+{
+  char args[16384], csv[4096], svg[4096], line[512], prev[64] = "";
+  const char *text, *p;
+  const double spacing = 1e-7 / 4.0; /* (0.5000001 - 0.5) / 4 */
+  double ratio;
+  FILE *f;
+  int n = 0, ticks = 0;
+  (void)state;
+  snprintf(csv, sizeof csv, "%s/close.csv", dir);
+  snprintf(svg, sizeof svg, "%s/close.svg", dir);
+  snprintf(args, sizeof args, "--max-ratio 0.5000001 --points 5 --csv \"%s\" --svg \"%s\"", csv,
+           svg);
+  assert_int_equal(pfamt_run(fig6, args, dir, "close", out, sizeof out, err, sizeof err), 0);
+  assert_non_null(strstr(out, "R/b from 0.5 to 0.5000001;"));
+  f = fopen(csv, "r");
+  assert_non_null(f);
+  assert_non_null(fgets(line, sizeof line, f));
+  while (fgets(line, sizeof line, f) != NULL) {
+    assert_int_equal(sscanf(line, "%lf,", &ratio), 1);
+    assert_abs(ratio, 0.5 + n * spacing, 1e-3 * spacing);
+    ++n;
+  }
+  fclose(f);
+  assert_int_equal(n, 5);
+  /* the x ticks: 0.5, 0.50000002, ... read apart */
+  text = slurp(svg);
+  for (p = text; (p = strstr(p, "text-anchor=\"middle\">0.5")) != NULL; ++p) {
+    char label[64];
+    double v;
+    assert_int_equal(sscanf(p + 21, "%63[^<]", label), 1);
+    assert_string_not_equal(label, prev);
+    v = strtod(label, NULL);
+    assert_abs(v, 0.5 + ticks * 2e-8, 2e-11);
+    snprintf(prev, sizeof prev, "%s", label);
+    ++ticks;
+  }
+  assert_true(ticks >= 4);
+  /* the default: 6 digits, as before */
+  snprintf(args, sizeof args, "--csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(fig6, args, dir, "close", out, sizeof out, err, sizeof err), 0);
+  assert_non_null(strstr(slurp(csv), "\n0.511278,"));
+}
+
 /* Tiny steps at the edge of what pfam-sim accepts: no int overflow in the
  * recording interval (UBSan), and the records of a correct run, the last
  * on --duration. */
@@ -1016,6 +1064,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),
+      cmocka_unit_test(test_fig6_close_ratios),
       cmocka_unit_test(test_tiny_steps),
       cmocka_unit_test(test_last_record),
       cmocka_unit_test(test_sim_edge_values),

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #define W 1000.0
 #define PH 230.0 /* panel height */
@@ -19,6 +20,18 @@
 static int plottable(double v)
 {
   return isfinite(v) && fabs(v) <= 1e300;
+}
+
+int svg_digits(double v, double step)
+{
+  char buf[64];
+  int p;
+  for (p = 6; p < 17; ++p) {
+    snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (fabs(strtod(buf, NULL) - v) <= 1e-3 * step)
+      break;
+  }
+  return p;
 }
 
 /* a "nice" tick step for the range */
@@ -135,8 +148,8 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
       const double yy = PY(yt), v = fabs(yt) < 1e-9 * dy ? 0.0 : yt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
               left, yy, right, yy);
-      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%g</text>\n", left - 6.0,
-              yy + 4.0, v);
+      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.*g</text>\n", left - 6.0,
+              yy + 4.0, svg_digits(v, dy), v);
     }
     i0 = ceil(x0 / dx);
     for (k = 0; k <= MAXTICKS && (i0 + k) * dx <= x1 + 1e-9 * dx; ++k) {
@@ -144,8 +157,8 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
       const double xx = PX(xt), v = fabs(xt) < 1e-9 * dx ? 0.0 : xt;
       fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
               xx, top, xx, bottom);
-      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", xx,
-              bottom + 16.0, v);
+      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.*g</text>\n", xx,
+              bottom + 16.0, svg_digits(v, dx), v);
     }
     fprintf(f, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" text-anchor=\"middle\">%s"
                "</text>\n",

@@ -42,6 +42,11 @@ typedef struct svg_extras {
   double mark_x;          /* panel whose range holds it; NULL for none */
 } svg_extras;
 
+/* The significant digits, at least 6 (those of printf's %g) and at most
+ * 17, with which "%.*g" prints v to within a thousandth of step (> 0): so
+ * that labels step apart read apart, e.g. ticks 2.5e-8 apart about 0.5. */
+int svg_digits(double v, double step);
+
 /* Prints the plot to f; the caller checks the stream (pfam_output_files).
  * Points that are not finite or beyond 1e300 in magnitude are skipped. */
 void svg_print(FILE *f, const svg_plot *plot);
