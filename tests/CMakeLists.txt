@@ -130,6 +130,16 @@ if(TARGET pfam-panel)
   target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
 endif()
 
+# ---- validation/ and bench/: the programs at their doors -----------------------
+# usage, output and round-trip errors of pfam-sweep, pfam-panel-validate and
+# pfam-bench (POSIX sh; 0.2 s: the failing paths end before the solves)
+if(UNIX AND TARGET pfam-sweep AND TARGET pfam-panel-validate AND TARGET pfam-bench)
+  add_test(NAME validation/programs
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_programs.sh
+                   $<TARGET_FILE:pfam-sweep> $<TARGET_FILE:pfam-panel-validate>
+                   $<TARGET_FILE:pfam-bench> ${CMAKE_CURRENT_BINARY_DIR}/validation)
+endif()
+
 # ---- python/ ------------------------------------------------------------------
 # The Python package (src/python), with Debian's /usr/bin/python3 when it
 # exists: python/run.sh installs it into a venv in the build tree as the

@@ -8,9 +8,15 @@
  * shared timing code adds nothing per call.
  *
  * usage: pfam-bench [calls-per-batch [batches]]
+ *   whole numbers, 1e6 as well as 1000000: calls 1 to 1e9, batches 1 to
+ *   1001. Exit status: 0, 1 an error writing standard output, 2 a usage
+ *   error.
  */
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include <parafoil_am/parafoil_am.h>
@@ -31,6 +37,22 @@ static int cmp(const void *a, const void *b)
 }
 
 #define MAXREPS 1001
+#define MAXCALLS 1e9
+
+/* A whole number in [1, max] from s, decimal ("1e6" is a million; atol
+ * read it as 1). Returns 1 on success. */
+static int whole(const char *s, double max, double *out)
+{
+  char *end;
+  double v;
+  if (*s == '\0' || strpbrk(s, "xX") != NULL) /* no hexadecimal */
+    return 0;
+  v = strtod(s, &end);
+  if (*end != '\0' || !(v >= 1.0 && v <= max) || v != floor(v))
+    return 0;
+  *out = v;
+  return 1;
+}
 
 /* the state a benchmark sets up once */
 typedef struct bench {
@@ -146,14 +168,29 @@ int main(int argc, char **argv)
   };
   const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
   const double o[3] = {0.0, 0.0, 0.0}, rcg[3] = {0.05, 0.0, 0.4};
-  const long n = argc > 1 ? atol(argv[1]) : 200000;
-  const int reps = argc > 2 ? atoi(argv[2]) : 31;
+  double calls = 200000.0, batches = 31.0;
+  long n;
+  int reps;
   bench b;
   size_t k;
-  if (n < 1 || reps < 1 || reps > MAXREPS) {
-    fprintf(stderr, "usage: pfam-bench [calls-per-batch [batches (1..%d)]]\n", MAXREPS);
+  if (argc > 3) {
+    fprintf(stderr, "pfam-bench: unexpected argument '%s'; usage: pfam-bench [calls-per-batch "
+                    "[batches]]\n",
+            argv[3]);
     return 2;
   }
+  if (argc > 1 && !whole(argv[1], MAXCALLS, &calls)) {
+    fprintf(stderr, "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '%s'\n",
+            argv[1]);
+    return 2;
+  }
+  if (argc > 2 && !whole(argv[2], MAXREPS, &batches)) {
+    fprintf(stderr, "pfam-bench: batches wants a whole number from 1 to %d, got '%s'\n", MAXREPS,
+            argv[2]);
+    return 2;
+  }
+  n = (long)calls;
+  reps = (int)batches;
   /* the paper's arched wing about the confluence point, a 12 kg real mass */
   b.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
   if (pfam_arched_terms(&b.c, &b.terms) != PFAM_OK ||
@@ -165,5 +202,12 @@ int main(int argc, char **argv)
   printf("parafoil_am %s: median ns per call, %d batches of %ld calls\n", pfam_version(), reps, n);
   for (k = 0; k < sizeof benches / sizeof benches[0]; ++k)
     printf("  %-20s %8.1f ns\n", benches[k].name, time_batches(benches[k].batch, &b, n, reps));
+  /* figures that did not reach standard output are no figures */
+  errno = 0;
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "pfam-bench: error writing standard output%s%s\n", errno != 0 ? ": " : "",
+            errno != 0 ? strerror(errno) : "");
+    return 1;
+  }
   return 0;
 }

@@ -6,6 +6,10 @@
  * usage: pfam-panel-validate [--quick] [--fig6 CSV SVG]
  *   --quick  skip the 8000-panel runs (for a first look; the 8000-panel and
  *            Richardson targets are then not checked)
+ *   --fig6   also Fig. 6 from the panel code, as CSV and SVG (both or
+ *            neither, checked before the runs)
+ * Exit status: 0 every target met, 1 a target missed, a failed solve or an
+ * output error (standard output is checked), 2 a usage error.
  *
  * References: the exact ellipsoid (pfam_ellipsoid_matrix, Lamb sec. 373);
  * the VSAERO columns of Tables 1 and 2 of Barrows (2002); Eq. 45 and
@@ -20,7 +24,10 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "eight_terms.h"
+#include "output.h"
 #include "svgplot.h"
+
+#define PROG "pfam-panel-validate"
 
 static int failures;
 
@@ -30,6 +37,13 @@ static void target(int ok, const char *what)
     printf("\n**TARGET MISSED: %s**\n", what);
     ++failures;
   }
+}
+
+/* A computation that cannot go on: exit status 1, not 2 (a usage error). */
+static void die(const char *what)
+{
+  fprintf(stderr, PROG ": %s failed\n", what);
+  exit(1);
 }
 
 static pfam_panel_result solve_with(const pfam_mesh *m, const double ref[3], int symmetry,
@@ -43,8 +57,8 @@ static pfam_panel_result solve_with(const pfam_mesh *m, const double ref[3], int
   o.method = method;
   s = pfam_panel_solve(m, ref, 1.0, &o, &r, why);
   if (s != PFAM_OK) {
-    fprintf(stderr, "pfam_panel_solve: %s: %s\n", pfam_strerror(s), why);
-    exit(2);
+    fprintf(stderr, PROG ": pfam_panel_solve: %s: %s\n", pfam_strerror(s), why);
+    exit(1);
   }
   return r;
 }
@@ -63,7 +77,7 @@ static pfam_mesh ell_mesh(const double ax[3], int na, int nl)
     if (ax[k] > ax[polar])
       polar = k;
   if (pfam_mesh_ellipsoid(ax, polar, na, nl, &m) != PFAM_OK)
-    exit(2);
+    die("pfam_mesh_ellipsoid");
   return m;
 }
 
@@ -71,7 +85,7 @@ static pfam_mesh canopy_mesh(const pfam_canopy *c, int na, int ns, int nt)
 {
   pfam_mesh m;
   if (pfam_mesh_canopy(c, na, ns, nt, &m) != PFAM_OK)
-    exit(2);
+    die("pfam_mesh_canopy");
   return m;
 }
 
@@ -116,13 +130,13 @@ static void ellipsoid_table(const double ax[3], int quick)
   double w1 = 0.0, w2 = 0.0, wr = 0.0, off = 0.0;
   int i, j;
   if (pfam_ellipsoid_matrix(ax, 1.0, &E) != PFAM_OK)
-    exit(2);
+    die("pfam_ellipsoid_matrix");
   if (!quick) {
     m2 = ell_mesh(ax, 96, 80);
     r2 = solve(&m2, zero, 0);
     if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R) !=
         PFAM_OK)
-      exit(2);
+      die("pfam_panel_richardson");
   }
   printf("\n### Ellipsoid (%g, %g, %g)\n\n", ax[0], ax[1], ax[2]);
   printf("| term | exact | %zu panels | %s | %s |\n", r1.panels,
@@ -167,7 +181,7 @@ static const double vs_arch[8] = {0.0503, 0.206, 1.90, 0.104, 0.0624, 0.0379, 2.
 static void eight(const pfam_mat6 *A, double t[8])
 {
   if (eight_terms(A, t) != 0)
-    exit(2);
+    die("the eight terms of a matrix");
 }
 
 /* The paper's arched wing as its panel code saw it: R = 2.5 and Theta =
@@ -196,7 +210,7 @@ static void wings(double *R2mf22)
   if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf) ||
       pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra) ||
       pfam_flat_terms(&flat, &pf) || pfam_arched_terms(&arch, &pa))
-    exit(2);
+    die("the wings' Richardson or parametric terms");
 
   printf("\n### The flat wing (Table 1), about its centroid: %zu panels, symmetry plane\n\n",
          rf.panels);
@@ -261,7 +275,7 @@ static void fast_wings(void)
     double tf[8], td[8], tr[8], worst = 0.0, diff = 0.0;
     const int n = w == 0 ? 6 : 8;
     if (pfam_panel_richardson(&f1.A, (double)f1.panels, &f2.A, (double)f2.panels, 1.0, &R))
-      exit(2);
+      die("pfam_panel_richardson");
     if (w == 0) {
       for (i = 0; i < 6; ++i) {
         tf[i] = f1.A.m[i][i];
@@ -331,20 +345,45 @@ static void cost_table(int quick)
   }
 }
 
-/* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15, and
- * the arc that spans b with its caps, sin(Theta) = (b - t)/(2R), for both */
-static void fig6(const char *csv, const char *svg)
-{
-  enum { NPT = 11 };
-  static const double ratios[NPT] = {0.5, 0.6, 0.7, 0.8333, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0};
+enum { NPT = 11 };
+
+/* the curves of Fig. 6, for the writers */
+typedef struct fig6_curves {
   double x[NPT], eq53[NPT], panel[NPT], flat[NPT];
+  svg_series s[3];
+  svg_panel p;
+  svg_plot plot;
+} fig6_curves;
+
+static void put_fig6_csv(FILE *f, const void *ctx)
+{
+  const fig6_curves *g = (const fig6_curves *)ctx;
+  int i;
+  fprintf(f, "R_over_b,I11_panel,I11_eq53,I_f11_flat_panel\n");
+  for (i = 0; i < NPT; ++i)
+    fprintf(f, "%.6g,%.9g,%.9g,%.9g\n", g->x[i], g->panel[i], g->eq53[i], g->flat[i]);
+}
+
+static void put_fig6_svg(FILE *f, const void *ctx)
+{
+  svg_print(f, &((const fig6_curves *)ctx)->plot);
+}
+
+/* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15, and
+ * the arc that spans b with its caps, sin(Theta) = (b - t)/(2R), for both.
+ * Writes files[0] (the CSV) and files[1] (the SVG), both or neither;
+ * returns 0, or 1 after the message of an output error. */
+static int fig6(pfam_output_file files[2])
+{
+  static const double ratios[NPT] = {0.5, 0.6, 0.7, 0.8333, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0};
+  static fig6_curves g;
+  double *x = g.x, *eq53 = g.eq53, *panel = g.panel, *flat = g.flat;
   const double zero[3] = {0, 0, 0};
   pfam_terms ft;
   pfam_canopy fc = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  FILE *f;
   int i;
   if (pfam_flat_terms(&fc, &ft) != PFAM_OK)
-    exit(2);
+    die("pfam_flat_terms");
   {
     pfam_mesh m = canopy_mesh(&fc, 40, 40, 4);
     pfam_panel_result r = solve(&m, zero, 1);
@@ -362,7 +401,7 @@ static void fig6(const char *csv, const char *svg)
     double e[8];
     if (pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 3.0 * ratios[i], &c) != PFAM_OK ||
         pfam_arched_terms(&c, &t) != PFAM_OK)
-      exit(2);
+      die("a Fig. 6 canopy");
     m = canopy_mesh(&c, 40, 40, 4);
     r = solve(&m, zero, 1);
     eight(&r.A, e);
@@ -373,41 +412,78 @@ static void fig6(const char *csv, const char *svg)
            t.I[0], pct(t.I[0], e[3]));
     pfam_mesh_free(&m);
   }
-  if (csv != NULL && (f = fopen(csv, "w")) != NULL) {
-    fprintf(f, "R_over_b,I11_panel,I11_eq53,I_f11_flat_panel\n");
-    for (i = 0; i < NPT; ++i)
-      fprintf(f, "%.6g,%.9g,%.9g,%.9g\n", x[i], panel[i], eq53[i], flat[i]);
-    fclose(f);
-  }
-  if (svg != NULL) {
-    const svg_series s[3] = {{"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0},
-                             {"Eq. 53", "#d62728", x, eq53, NPT, 0},
-                             {"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1}};
-    const svg_panel p = {"I11 about the roll centre / rho", s, 3};
-    if (svg_write(svg, "Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b", &p,
-                  1) != 0)
-      fprintf(stderr, "cannot write %s\n", svg);
-  }
+  g.s[0] = (svg_series){"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0};
+  g.s[1] = (svg_series){"Eq. 53", "#d62728", x, eq53, NPT, 0};
+  g.s[2] = (svg_series){"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1};
+  g.p = (svg_panel){"I11 about the roll centre / rho", g.s, 3};
+  g.plot = (svg_plot){"Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b",
+                      &g.p, 1};
+  files[0].write = put_fig6_csv;
+  files[0].ctx = &g;
+  files[1].write = put_fig6_svg;
+  files[1].ctx = &g;
+  return pfam_output_files(PROG, files, 2);
+}
+
+static void usage(FILE *f)
+{
+  fprintf(f, "usage: " PROG " [--quick] [--fig6 CSV SVG]\n"
+             "The panel module at about 2000 and 8000 panels against the exact ellipsoid\n"
+             "and the VSAERO columns of Barrows (2002): the tables of docs/validation.md.\n"
+             "  --quick          skip the 8000-panel runs and their targets\n"
+             "  --fig6 CSV SVG   also Fig. 6 from the panel code (both files or neither)\n"
+             "Exit status: 0 every target met, 1 a target missed, a failed solve or an\n"
+             "output error, 2 a usage error.\n");
+}
+
+static int usage_error(const char *fmt, const char *arg)
+{
+  fprintf(stderr, PROG ": ");
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "; see --help\n");
+  return 2;
 }
 
 int main(int argc, char **argv)
 {
   const double e1[3] = {3, 2, 1}, e2[3] = {1.5, 0.5, 0.075};
-  const char *csv = NULL, *svg = NULL;
+  pfam_output_file files[2] = {{NULL, NULL, NULL}, {NULL, NULL, NULL}};
   double R2mf22;
   int quick = 0, i;
+  pfam_output_init();
   for (i = 1; i < argc; ++i) {
-    if (strcmp(argv[i], "--quick") == 0)
+    if (strcmp(argv[i], "--help") == 0) {
+      usage(stdout);
+      return pfam_output_stdout(PROG);
+    } else if (strcmp(argv[i], "--quick") == 0) {
+      if (quick)
+        return usage_error("%s given twice", argv[i]);
       quick = 1;
-    else if (strcmp(argv[i], "--fig6") == 0 && i + 2 < argc) {
-      csv = argv[++i];
-      svg = argv[++i];
+    } else if (strcmp(argv[i], "--fig6") == 0) {
+      if (files[0].path != NULL)
+        return usage_error("%s given twice", argv[i]);
+      if (i + 2 >= argc)
+        return usage_error("%s wants two paths, CSV and SVG", argv[i]);
+      files[0].path = argv[++i];
+      files[1].path = argv[++i];
     } else {
-      fprintf(stderr, "usage: pfam-panel-validate [--quick] [--fig6 CSV SVG]\n");
-      return 2;
+      return usage_error(strncmp(argv[i], "--", 2) == 0 ? "unknown option '%s'"
+                                                        : "unexpected argument '%s'",
+                         argv[i]);
     }
   }
+  /* what the run cannot write, before the minutes it takes */
+  if (files[0].path != NULL) {
+    for (i = 0; i < 2; ++i) {
+      files[i].write = put_fig6_csv; /* not called by the check */
+      files[i].ctx = NULL;
+    }
+    if (pfam_output_check(PROG, files, 2) != 0)
+      return 1;
+  }
   printf("## Panel method validation (parafoil_am %s)\n", pfam_version());
+  if (pfam_output_stdout(PROG) != 0) /* a standard output that takes nothing, found now */
+    return 1;
   sphere_table();
   ellipsoid_table(e1, quick);
   ellipsoid_table(e2, quick);
@@ -415,9 +491,9 @@ int main(int argc, char **argv)
   if (!quick)
     fast_wings();
   cost_table(quick);
-  if (csv != NULL)
-    fig6(csv, svg);
+  if (files[0].path != NULL && fig6(files) != 0)
+    return pfam_output_exit(PROG, 1);
   printf("\n%s: %d target%s missed\n", failures ? "FAILED" : "passed", failures,
          failures == 1 ? "" : "s");
-  return failures ? 1 : 0;
+  return pfam_output_exit(PROG, failures ? 1 : 0);
 }

@@ -29,9 +29,12 @@
  *   --camber F replaces the section's maximum camber (pfam_section).
  *   --check FILE: compare every row computed with the row of FILE for the
  *   same canopy and section, made with the same meshes (relative 1e-6 on
- *   every term), and exit 1 on a difference or a missing row.
+ *   every term), and exit 1 on a difference or a missing row. The row's
+ *   AR, t/c and Theta are written with the digits that read back as the
+ *   same doubles (6 at least), so that a run's own output checks.
  *   --out FILE: written when every canopy succeeded, beside FILE and renamed
- *   into place; without it, the CSV goes to standard output. Exit status 0,
+ *   into place (checked before the runs); without it, the CSV goes to
+ *   standard output. An option is given at most once. Exit status 0,
  *   1 (a canopy failed, a check failed, or an output error), 2 (usage).
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
@@ -74,11 +77,26 @@ typedef struct options {
   "                  [--seed S] [--n-around N] [--section S] [--camber F]\n"                    \
   "                  [--out FILE] [--check FILE] [--quiet]\n"
 
+/* A usage error in one line: "pfam-sweep: --opt wants ...; see --help". */
 static int usage(const char *msg, const char *opt)
 {
-  fprintf(stderr, "pfam-sweep: %s%s%s\n" USAGE, opt != NULL ? opt : "", opt != NULL ? ": " : "",
-          msg);
+  fprintf(stderr, "pfam-sweep: %s%s%s; see --help\n", opt != NULL ? opt : "",
+          opt != NULL ? " " : "", msg);
   return 2;
+}
+
+/* The significant digits, 6 at least, with which %.*g prints v so that it
+ * reads back as v: the CSV's AR, t/c and Theta, which --check matches. */
+static int exact_digits(double v)
+{
+  char buf[64];
+  int p;
+  for (p = 6; p < 17; ++p) {
+    snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (strtod(buf, NULL) == v)
+      break;
+  }
+  return p;
 }
 
 static int parse_list(const char *s, list *l)
@@ -122,6 +140,14 @@ static void from_terms(const pfam_terms *p, double t[NCOL])
 typedef struct point {
   double ar, tc, theta_deg;
 } point;
+
+/* "AR 3.1234567, t/c 0.15, Theta 30", the digits as the CSV has them */
+static const char *point_name(const point *p, char *buf, size_t len)
+{
+  snprintf(buf, len, "AR %.*g, t/c %.*g, Theta %.*g", exact_digits(p->ar), p->ar,
+           exact_digits(p->tc), p->tc, exact_digits(p->theta_deg), p->theta_deg);
+  return buf;
+}
 
 typedef struct row {
   point p;
@@ -177,7 +203,7 @@ static void section_label(const options *o, double tc, char *buf, size_t len)
     if (fabs(pct - round(pct)) < 1e-9 && pct < 99.5)
       snprintf(buf, len, "naca4:%.2s%02d%s", name + 6, (int)round(pct), rest);
     else
-      snprintf(buf, len, "naca4:%.2sxx;t/c=%g%s", name + 6, tc, rest);
+      snprintf(buf, len, "naca4:%.2sxx;t/c=%.*g%s", name + 6, exact_digits(tc), tc, rest);
   } else {
     snprintf(buf, len, "%s", name);
   }
@@ -194,8 +220,8 @@ static int compute(const point *p, const options *o, row *w)
   w->p = *p;
   section_label(o, p->tc, w->section, sizeof w->section);
   if (make_canopy(p, &w->c) != 0) {
-    fprintf(stderr, "pfam-sweep: no canopy AR %g, t/c %g, Theta %g deg\n", p->ar, p->tc,
-            p->theta_deg);
+    char name[128];
+    fprintf(stderr, "pfam-sweep: no canopy %s deg\n", point_name(p, name, sizeof name));
     return -1;
   }
   if (solve_at(&w->c, &o->section, o->n_around / 2, p->ar, &rc) != 0 ||
@@ -252,9 +278,10 @@ static void put8(FILE *f, const double *v, int digits)
 
 static void write_row(FILE *f, const row *w)
 {
-  fprintf(f, "%.6g,%.6g,%.6g,%.17g,%.17g,%.17g,%.17g,%zu,%zu,%d,%.3f", w->p.ar, w->p.tc,
-          w->p.theta_deg, w->c.span, w->c.chord, w->c.thickness, w->c.arc_radius, w->n_coarse,
-          w->n_fine, w->iterations, w->seconds);
+  fprintf(f, "%.*g,%.*g,%.*g,%.17g,%.17g,%.17g,%.17g,%zu,%zu,%d,%.3f", exact_digits(w->p.ar),
+          w->p.ar, exact_digits(w->p.tc), w->p.tc, exact_digits(w->p.theta_deg), w->p.theta_deg,
+          w->c.span, w->c.chord, w->c.thickness, w->c.arc_radius, w->n_coarse, w->n_fine,
+          w->iterations, w->seconds);
   put8(f, w->panel, 12);
   fprintf(f, ",%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g", w->change[0], w->change[1],
           w->change[2], w->change[3], w->change[4], w->change[5], w->change[6], w->change[7]);
@@ -269,7 +296,7 @@ static void write_row(FILE *f, const row *w)
 static int check_row(const char *path, const row *w)
 {
   FILE *f = fopen(path, "r");
-  char line[8192];
+  char line[8192], name[128];
   int found = 0, bad = 0;
   if (f == NULL) {
     fprintf(stderr, "pfam-sweep: %s: %s\n", path, strerror(errno));
@@ -289,27 +316,25 @@ static int check_row(const char *path, const row *w)
     }
     if (k < 11 + NCOL)
       continue; /* the header, or a short line */
-    if (fabs(v[0] - w->p.ar) > 1e-9 || fabs(v[1] - w->p.tc) > 1e-9 ||
-        fabs(v[2] - w->p.theta_deg) > 1e-9)
-      continue;
+    if (v[0] != w->p.ar || v[1] != w->p.tc || v[2] != w->p.theta_deg)
+      continue; /* another canopy: the three read back as written (exact_digits) */
     if (sec == NULL || strncmp(sec + 1, w->section, ls) != 0 ||
         strspn(sec + 1 + ls, "\r\n") != strlen(sec + 1 + ls))
       continue; /* another section */
     found = 1;
     if (v[8] != (double)w->n_fine) {
       fprintf(stderr,
-              "pfam-sweep: AR %g, t/c %g, Theta %g: %s's row has %.0f panels on the fine "
-              "mesh, this run %zu: give the --n-around it was made with (80 for the map)\n",
-              w->p.ar, w->p.tc, w->p.theta_deg, path, v[8], w->n_fine);
+              "pfam-sweep: %s: %s's row has %.0f panels on the fine mesh, this run %zu: give "
+              "the --n-around it was made with (80 for the map)\n",
+              point_name(&w->p, name, sizeof name), path, v[8], w->n_fine);
       bad = 1;
       continue;
     }
     for (k = 0; k < NCOL; ++k) {
       const double want = v[11 + k], scale = k < 6 ? fabs(want) : w->c.arc_radius;
       if (!(fabs(w->panel[k] - want) <= 1e-6 * scale)) {
-        fprintf(stderr,
-                "pfam-sweep: AR %g, t/c %g, Theta %g: %s = %.9g here, %.9g in %s\n", w->p.ar,
-                w->p.tc, w->p.theta_deg, term_names[k], w->panel[k], want, path);
+        fprintf(stderr, "pfam-sweep: %s: %s = %.9g here, %.9g in %s\n",
+                point_name(&w->p, name, sizeof name), term_names[k], w->panel[k], want, path);
         bad = 1;
       }
     }
@@ -321,8 +346,8 @@ static int check_row(const char *path, const row *w)
   }
   fclose(f);
   if (!found)
-    fprintf(stderr, "pfam-sweep: AR %g, t/c %g, Theta %g, section %s: no row in %s\n", w->p.ar,
-            w->p.tc, w->p.theta_deg, w->section, path);
+    fprintf(stderr, "pfam-sweep: %s, section %s: no row in %s\n",
+            point_name(&w->p, name, sizeof name), w->section, path);
   return found && !bad ? 0 : -1;
 }
 
@@ -356,7 +381,7 @@ static int parse(int argc, char **argv, options *o)
   static const double ar[] = {2, 3, 4, 5, 6}, tc[] = {0.08, 0.11, 0.15, 0.2, 0.25},
                       th[] = {0, 10, 20, 30, 40, 50, 60};
   double camber = -1.0;
-  int i;
+  int i, seen[16], nseen = 0; /* the indices of the options given */
   memset(o, 0, sizeof *o);
   set_list(&o->ar, ar, 5);
   set_list(&o->tc, tc, 5);
@@ -368,10 +393,19 @@ static int parse(int argc, char **argv, options *o)
   for (i = 1; i < argc; ++i) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     char *end;
+    int k;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       fputs(USAGE, stdout);
       return -1;
     }
+    if (strncmp(a, "--", 2) != 0)
+      return usage("is not an option", a);
+    /* a second value would silently replace the first */
+    for (k = 0; k < nseen; ++k)
+      if (strcmp(argv[seen[k]], a) == 0)
+        return usage("given twice", a);
+    if (nseen < (int)(sizeof seen / sizeof seen[0]))
+      seen[nseen++] = i;
     if (strcmp(a, "--quiet") == 0) {
       o->quiet = 1;
       continue;
@@ -379,7 +413,7 @@ static int parse(int argc, char **argv, options *o)
     if (strcmp(a, "--ar") && strcmp(a, "--tc") && strcmp(a, "--theta") && strcmp(a, "--random") &&
         strcmp(a, "--n-around") && strcmp(a, "--seed") && strcmp(a, "--out") &&
         strcmp(a, "--check") && strcmp(a, "--section") && strcmp(a, "--camber"))
-      return usage("unknown option", a);
+      return usage("is unknown", a);
     if (v == NULL)
       return usage("wants a value", a);
     ++i;
@@ -493,6 +527,15 @@ int main(int argc, char **argv)
           pts[n].tc = o.tc.v[j];
           pts[n].theta_deg = o.theta.v[k];
         }
+  if (o.out != NULL) { /* a file that cannot be written, before the runs */
+    const pfam_output_file file = {o.out, put_csv, NULL};
+    if (pfam_output_check("pfam-sweep", &file, 1) != 0) {
+      free(pts);
+      free(rows);
+      free(ok);
+      return 1;
+    }
+  }
   clock_gettime(CLOCK_MONOTONIC, &t0);
   for (i = 0; i < n; ++i) {
     row *w = &rows[i];
@@ -501,9 +544,11 @@ int main(int argc, char **argv)
       continue;
     }
     ok[i] = 1;
-    if (!o.quiet)
-      fprintf(stderr, "pfam-sweep: %d/%d AR %g t/c %g Theta %g: %zu+%zu panels, %.2f s\n",
-              i + 1, n, w->p.ar, w->p.tc, w->p.theta_deg, w->n_coarse, w->n_fine, w->seconds);
+    if (!o.quiet) {
+      char name[128];
+      fprintf(stderr, "pfam-sweep: %d/%d %s: %zu+%zu panels, %.2f s\n", i + 1, n,
+              point_name(&w->p, name, sizeof name), w->n_coarse, w->n_fine, w->seconds);
+    }
     if (o.check != NULL && check_row(o.check, w) != 0)
       failed = 1;
   }

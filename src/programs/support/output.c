@@ -276,7 +276,9 @@ static void report(const char *prog, const pfam_output_file *files, const slot *
       fprintf(stderr, "%s: %s was written: the set is incomplete\n", prog, files[j].path);
 }
 
-int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
+/* Writes the set, or with check_only only checks it (pfam_output_check). */
+static int output_files(const char *prog, const pfam_output_file *files, size_t n,
+                        int check_only)
 {
   slot *s;
   size_t i, j, bad = 0, first = 0;
@@ -302,6 +304,22 @@ int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
     } else {
       report(prog, files, s, n, bad, e == EEXIST ? "given twice" : strerror(e));
     }
+    goto out;
+  }
+  if (check_only) { /* a temporary beside each target that will have one */
+    for (i = 0; i < n; ++i) {
+      FILE *f;
+      if (s[i].direct)
+        continue;
+      e = 0;
+      f = temp_beside(files[i].path, &s[i].tmp, &e);
+      if (f == NULL) {
+        report(prog, files, s, n, i, strerror(e != 0 ? e : EIO));
+        goto out;
+      }
+      fclose(f); /* removed below */
+    }
+    rc = 0;
     goto out;
   }
   /* the temporaries first, then the targets written in place: a failure
@@ -360,6 +378,16 @@ out:
   }
   free(s);
   return rc;
+}
+
+int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
+{
+  return output_files(prog, files, n, 0);
+}
+
+int pfam_output_check(const char *prog, const pfam_output_file *files, size_t n)
+{
+  return output_files(prog, files, n, 1);
 }
 
 void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n)

@@ -58,6 +58,13 @@ typedef struct pfam_output_file {
  */
 int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n);
 
+/* The checks of pfam_output_files, before a long computation: the targets
+ * (two names of one file, a directory, a folder that does not exist or
+ * cannot be written, which a temporary created and removed at once
+ * finds). Writes nothing else and opens no target; a FIFO or a device is
+ * not checked. Returns 0, or 1 with pfam_output_files's message. */
+int pfam_output_check(const char *prog, const pfam_output_file *files, size_t n);
+
 /* Prints lead and the paths to stdout ("a", "a and b", "a, b and c");
  * nothing at all when n is 0. */
 void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n);

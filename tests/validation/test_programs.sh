@@ -1,0 +1,93 @@
+#!/bin/sh
+# The validation and benchmark programs at their doors, as ctest runs them:
+#   test_programs.sh PFAM_SWEEP PFAM_PANEL_VALIDATE PFAM_BENCH WORK_DIR
+# Each case is a mistake that used to give a wrong answer or lost output
+# with exit status 0: now a refusal with its status and one line, or the
+# right answer. The runs are short (a 16-face sweep; the failing paths of
+# pfam-panel-validate end before its solves).
+set -u
+sweep=$1 validate=$2 bench=$3 work=$4
+fails=0
+fail() {
+  echo "FAIL: $*"
+  fails=$((fails + 1))
+}
+# run CMD...: exit status in st, stdout in out, stderr in err
+run() {
+  "$@" >"$work/out" 2>"$work/err"
+  st=$?
+  out=$(cat "$work/out")
+  err=$(cat "$work/err")
+}
+# expect STATUS STDERR CMD...: the status, and stderr exactly (one line)
+expect() {
+  want=$1 line=$2
+  shift 2
+  run "$@"
+  [ "$st" -eq "$want" ] || fail "$*: exit status $st, want $want ($err)"
+  [ "$err" = "$line" ] || fail "$*: stderr '$err', want '$line'"
+}
+rm -rf "$work"
+mkdir -p "$work" || exit 1
+
+# pfam-sweep --check on its own output: AR, t/c and Theta with more than 6
+# digits are written so that they read back as the same doubles (they were
+# written to 6 and matched to 1e-9: "no row")
+canopy="--n-around 16 --ar 3.1234567 --tc 0.1234567 --theta 30.1234567"
+# shellcheck disable=SC2086
+run "$sweep" $canopy --out "$work/sweep.csv" --quiet
+[ "$st" -eq 0 ] || fail "pfam-sweep --out: exit status $st ($err)"
+row=$(sed -n 2p "$work/sweep.csv" | cut -d, -f1-3)
+[ "$row" = "3.1234567,0.1234567,30.1234567" ] || fail "pfam-sweep wrote '$row'"
+# shellcheck disable=SC2086
+run "$sweep" $canopy --check "$work/sweep.csv" --quiet
+[ "$st" -eq 0 ] || fail "pfam-sweep --check of its own output: exit status $st ($err)"
+run "$sweep" --n-around 16 --ar 3.1234568 --tc 0.1234567 --theta 30.1234567 \
+  --check "$work/sweep.csv" --quiet
+[ "$st" -eq 1 ] || fail "pfam-sweep --check of another canopy: exit status $st"
+[ "$err" = "pfam-sweep: AR 3.1234568, t/c 0.1234567, Theta 30.1234567, section ellipse: no row in $work/sweep.csv" ] ||
+  fail "pfam-sweep --check of another canopy: '$err'"
+expect 2 "pfam-sweep: --ar given twice; see --help" "$sweep" --ar 2 --ar 3
+expect 1 "pfam-sweep: cannot write $work/none/x.csv: No such file or directory" \
+  "$sweep" --n-around 16 --ar 3 --tc 0.15 --theta 30 --out "$work/none/x.csv"
+
+# pfam-panel-validate: its output checked, and found unwritable before the
+# runs (it exited 0 with the tables in /dev/full, or the --fig6 files in a
+# folder that is not there)
+if [ -w /dev/full ]; then
+  "$validate" --quick >/dev/full 2>"$work/err"
+  st=$?
+  [ "$st" -eq 1 ] || fail "pfam-panel-validate >/dev/full: exit status $st"
+  grep -q "^pfam-panel-validate: error writing standard output" "$work/err" ||
+    fail "pfam-panel-validate >/dev/full: $(cat "$work/err")"
+fi
+expect 1 "pfam-panel-validate: cannot write $work/none/f.csv: No such file or directory (no file written)" \
+  "$validate" --quick --fig6 "$work/none/f.csv" "$work/f.svg"
+expect 1 "pfam-panel-validate: cannot write $work/./f.csv: the same file as $work/f.csv (no file written)" \
+  "$validate" --quick --fig6 "$work/f.csv" "$work/./f.csv"
+expect 2 "pfam-panel-validate: --quick given twice; see --help" "$validate" --quick --quick
+expect 2 "pfam-panel-validate: --fig6 wants two paths, CSV and SVG; see --help" \
+  "$validate" --fig6 "$work/f.csv"
+[ ! -e "$work/f.csv" ] && [ ! -e "$work/f.svg" ] || fail "pfam-panel-validate left a file"
+
+# pfam-bench: numbers read whole (atol took 1e6 for 1), its output checked
+run "$bench" 1e3 1
+[ "$st" -eq 0 ] || fail "pfam-bench 1e3 1: exit status $st ($err)"
+case "$out" in
+*"median ns per call, 1 batches of 1000 calls"*) ;;
+*) fail "pfam-bench 1e3 1: $out" ;;
+esac
+expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '2.5'" "$bench" 2.5
+expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '1000x'" \
+  "$bench" 1000x
+expect 2 "pfam-bench: batches wants a whole number from 1 to 1001, got '0'" "$bench" 100 0
+if [ -w /dev/full ]; then
+  "$bench" 100 1 >/dev/full 2>"$work/err"
+  st=$?
+  [ "$st" -eq 1 ] || fail "pfam-bench >/dev/full: exit status $st"
+  grep -q "^pfam-bench: error writing standard output" "$work/err" ||
+    fail "pfam-bench >/dev/full: $(cat "$work/err")"
+fi
+
+[ "$fails" -eq 0 ] || exit 1
+echo "validation and benchmark programs: every case passed"
