@@ -15,7 +15,10 @@ half-angle, with R from the span rule b = 2 R sin(Theta) + t
 All N states (position, attitude quaternion, v, omega) are integrated
 together by a fixed-step RK4, a few batch calls (accelerations() on every
 state at each stage) and array arithmetic per step; A_real and A_app are
-built once per trajectory. A trajectory ends on the ground (its landing
+built once per trajectory. The brake is held constant over each step, and
+the step that contains --brake-time is split there (as in pfam-sim): the
+roll acceleration at the brake step is the response to the brake alone,
+from the state at that time. A trajectory ends on the ground (its landing
 point interpolated within the step) or at --duration.
 
 With every sigma 0 and N = 1 it is pfam-sim's Barrows run
@@ -160,8 +163,21 @@ def build(inputs, ids, rho):
         r[:, 2] = z_cg
         A_real = pfam.translate(A_c, r)
         A_app = pfam.matrix(terms, rho, r)  # the apparent mass about O
+        A_unit = pfam.matrix(terms, 1.0, r)
     except pfam.PfamError as e:
         raise StudyError(_refused(e, ids, "the dispersed vehicle is refused")) from None
+    # an entry that matters (above 1e-6 of the largest diagonal entry of its
+    # block at unit density) below the normal range at rho: the trajectory
+    # would fly with no apparent mass (pfam-sim and pfam-panel refuse it)
+    du, da = np.diagonal(A_unit, axis1=1, axis2=2), np.diagonal(A_app, axis1=1, axis2=2)
+    big = np.concatenate([np.repeat(du[:, :3].max(axis=1, keepdims=True), 3, axis=1),
+                          np.repeat(du[:, 3:].max(axis=1, keepdims=True), 3, axis=1)], axis=1)
+    low = np.argwhere((du > 1e-6 * big) & ~(np.abs(da) >= sys.float_info.min))
+    if low.size:
+        k, i = low[0]
+        raise StudyError(f"trajectory {int(ids[k])}: the apparent mass underflows at density "
+                         f"{rho!r}: its entry ({i + 1}, {i + 1}) is {da[k, i]!r}, below the "
+                         "normal range of double precision")
     span = canopy.span
     return {"A_real": A_real, "A_app": A_app, "R": R, "b": span, "c": c,
             "S": span * c, "m_solid": m_s, "rs": z_s - z_cg, "ra": z_can - z_cg,
@@ -307,44 +323,57 @@ def run_chunk(ids, inputs, sc):
         return duration if k >= steps else k * h0
 
     seen_brake = False
+
+    def at_brake(x, cur):
+        # the roll acceleration at the brake step: the brake on, from the
+        # state at the brake time (pfam-sim's at_step())
+        d = deriv(veh, rho, brake, x, cur)
+        out["pdot_brake_dps2"][live] = d[10] * DEG
+
     with np.errstate(all="ignore"):
         for k in range(steps):
-            t = time_at(k)
-            h = time_at(k + 1) - t
-            cur = ids[live]
-            if not seen_brake and t >= brake_time:
-                # the roll acceleration at the first step on or after the
-                # brake time, as pfam-sim's summary
-                seen_brake = True
-                d = deriv(veh, rho, brake, x, cur)
-                out["pdot_brake_dps2"][live] = d[10] * DEG
-            da0 = brake if t >= brake_time else 0.0
-            dah = brake if t + 0.5 * h >= brake_time else 0.0
-            da1 = brake if t + h >= brake_time else 0.0
-            k1 = deriv(veh, rho, da0, x, cur)
-            k2 = deriv(veh, rho, dah, x + 0.5 * h * k1, cur)
-            k3 = deriv(veh, rho, dah, x + 0.5 * h * k2, cur)
-            k4 = deriv(veh, rho, da1, x + h * k3, cur)
-            xn = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-            q = xn[3:7]
-            q /= np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-            down = np.flatnonzero(xn[2] >= 0.0)  # on or below the ground
-            if down.size:
-                j = live[down]
-                a0, a1 = -x[2, down], -xn[2, down]
-                s = a0 / (a0 - a1)  # where the step crosses the ground
-                out["landed"][j] = 1.0
-                out["t_end_s"][j] = t + s * h
-                out["north_m"][j] = x[0, down] + s * (xn[0, down] - x[0, down])
-                out["east_m"][j] = x[1, down] + s * (xn[1, down] - x[1, down])
-                final[:, j] = xn[:, down]
-                keep = np.flatnonzero(xn[2] < 0.0)
-                live = live[keep]
-                xn = xn[:, keep]
-                veh = _take(veh, keep)
+            t0, t1 = time_at(k), time_at(k + 1)
+            # the brake is held over each RK4 step, and the step that
+            # contains the brake time is split there (pfam-sim's advance()):
+            # no stage before the step sees the brake
+            if t0 < brake_time < t1:
+                parts = ((t0, brake_time, 0.0), (brake_time, t1, brake))
+            else:
+                parts = ((t0, t1, brake if t0 >= brake_time else 0.0),)
+            for t, te, da in parts:
+                h = te - t
+                cur = ids[live]
+                if not seen_brake and t >= brake_time:
+                    seen_brake = True
+                    at_brake(x, cur)
+                k1 = deriv(veh, rho, da, x, cur)
+                k2 = deriv(veh, rho, da, x + 0.5 * h * k1, cur)
+                k3 = deriv(veh, rho, da, x + 0.5 * h * k2, cur)
+                k4 = deriv(veh, rho, da, x + h * k3, cur)
+                xn = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+                q = xn[3:7]
+                q /= np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+                down = np.flatnonzero(xn[2] >= 0.0)  # on or below the ground
+                if down.size:
+                    j = live[down]
+                    a0, a1 = -x[2, down], -xn[2, down]
+                    s = a0 / (a0 - a1)  # where the step crosses the ground
+                    out["landed"][j] = 1.0
+                    out["t_end_s"][j] = t + s * h
+                    out["north_m"][j] = x[0, down] + s * (xn[0, down] - x[0, down])
+                    out["east_m"][j] = x[1, down] + s * (xn[1, down] - x[1, down])
+                    final[:, j] = xn[:, down]
+                    keep = np.flatnonzero(xn[2] < 0.0)
+                    live = live[keep]
+                    xn = xn[:, keep]
+                    veh = _take(veh, keep)
+                x = xn
                 if live.size == 0:
                     break
-            x = xn
+            if live.size == 0:
+                break
+        if live.size and not seen_brake and duration >= brake_time:
+            at_brake(x, ids[live])  # the brake steps in at the end
         if live.size:  # in the air at the end of the run
             out["t_end_s"][live] = duration
             out["north_m"][live] = x[0]
@@ -584,11 +613,41 @@ def _in_place(path):
         return False
 
 
+def _identity(path):
+    """Which file path is: its device and inode if it exists, else where it
+    would be created (the real path, a dangling link followed), so that "x"
+    and "./x" are one file before x exists as well as after; None when that
+    cannot be told (writing it then fails on its own)."""
+    try:
+        st = os.stat(path)
+        return ("inode", st.st_dev, st.st_ino)
+    except FileNotFoundError:
+        return ("new", os.path.realpath(path))
+    except OSError:
+        return None
+
+
+def check_targets(paths):
+    """Two targets that are one file: the second would replace the first
+    (and "wrote" name both). StudyError naming both."""
+    seen = []
+    for path in paths:
+        ident = _identity(path)
+        for p, i in seen:
+            if p == path:
+                raise StudyError(f"cannot write {path}: given twice")
+            if ident is not None and ident == i:
+                raise StudyError(f"cannot write {path}: the same file as {p}")
+        seen.append((path, ident))
+
+
 def write_files(files):
     """Writes every (path, writer) or none: each to a temporary beside its
     path, then renamed into place once every file is whole (a device, FIFO
     or link is written in place before the renames). writer(f) writes to the text file f, or is
-    called with a path (for matplotlib) when it has .takes_path."""
+    called with a path (for matplotlib) when it has .takes_path. Two paths
+    of one file are refused first (check_targets)."""
+    check_targets([p for p, _ in files])
     done, path = [], None
     try:
         direct = [(p, w) for p, w in files if _in_place(p)]
@@ -638,8 +697,42 @@ def _vec3(text):
     return v
 
 
+def _once(base):
+    """The argparse action base, refusing an option given twice: the
+    second value would silently replace the first."""
+    class Once(base):
+        def __call__(self, parser, namespace, values, option_string=None):
+            first = parser.given.get(self.dest)
+            if first is not None:
+                parser.error(f"{option_string} given twice" if first == option_string
+                             else f"{option_string} given twice (as {first} before)")
+            parser.given[self.dest] = option_string
+            super().__call__(parser, namespace, values, option_string)
+    return Once
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a usage error in one line, "monte_carlo: REASON; see
+    --help" (the reason names the option), and an option given twice
+    refused."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.given = {}
+        self.register("action", None, _once(argparse._StoreAction))
+        self.register("action", "store", _once(argparse._StoreAction))
+        self.register("action", "store_true", _once(argparse._StoreTrueAction))
+
+    def parse_args(self, args=None, namespace=None):
+        self.given = {}
+        return super().parse_args(args, namespace)
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message}; see --help\n")
+
+
 def parser():
-    p = argparse.ArgumentParser(
+    p = Parser(
         prog=PROG, formatter_class=argparse.RawDescriptionHelpFormatter,
         description="A Monte-Carlo dispersion study of pfam-sim's parafoil and payload: N "
                     "trajectories with dispersed wind, masses and geometry, from a release "
@@ -740,7 +833,7 @@ def check(o):
 
 
 def main(argv=None):
-    o = parser().parse_args(argv)  # exits 2 with the usage on a wrong option
+    o = parser().parse_args(argv)  # exits 2 with one line on a wrong option
     try:
         return study(o)
     except StudyError as e:
@@ -750,6 +843,7 @@ def main(argv=None):
 
 def study(o):
     check(o)
+    check_targets([p for p in (o.csv, o.svg, o.png) if p])  # before the runs, not after
     mean, sigma = means_sigmas(o)
     ids = np.arange(o.n)
     inputs = draw(o.seed, ids, mean, sigma)

@@ -35,8 +35,11 @@
  * over the 3.5 s about the step, the roll rate over the 8 s about it, and
  * the bank and turn rate over the whole run (both files or neither); and a
  * summary with the roll acceleration at the step and its peak for each
- * model.
+ * model. The brake is held constant over each RK4 step; the step that
+ * contains --brake-time is split there, where the response to the brake
+ * alone is taken.
  */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -83,7 +86,9 @@ typedef struct vehicle {
   double r_solid[3]; /* centre of the solid mass relative to O */
   double r_aero[3];  /* where the aerodynamic force acts (the canopy), from O */
   const aero *k;
-  double brake, brake_time, wind_n[3];
+  double da; /* the asymmetric brake applied now: the run sets it per step */
+  int underflow; /* build's PFAM_EDOM: the diagonal entry of A_app that underflows, or -1 */
+  double wind_n[3];
 } vehicle;
 
 /* ---- small vector helpers ------------------------------------------- */
@@ -143,12 +148,13 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   const double df = z_can - z_s, dp = z_pay - z_s;
   double y2, z2, z_cg, r[3] = {0.0, 0.0, 0.0};
   pfam_mat3 J = {{{0}}};
-  pfam_mat6 A_c, A_air;
+  pfam_mat6 A_c, A_air, A_unit;
   pfam_terms t;
   pfam_status s;
-  double o_app[3];
+  double o_app[3], dmax[2] = {0.0, 0.0};
   int i, j;
 
+  veh->underflow = -1;
   /* the fabric: second moments of the arc about its centroid */
   if (th > 0.0) {
     const double zbar = R * sin(th) / th;
@@ -188,8 +194,20 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
     if (s != PFAM_OK)
       return s;
     s = pfam_matrix(&t, rho, o_app, &veh->A_app);
+    if (s == PFAM_OK)
+      s = pfam_matrix(&t, 1.0, o_app, &A_unit);
     if (s != PFAM_OK)
       return s;
+    /* an entry that matters (above 1e-6 of the largest diagonal entry of
+     * its block at unit density) below the normal range at rho: the model
+     * would be flown with no apparent mass, as pfam-panel refuses */
+    for (i = 0; i < 6; ++i)
+      dmax[i / 3] = fmax(dmax[i / 3], A_unit.m[i][i]);
+    for (i = 0; i < 6; ++i)
+      if (A_unit.m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(veh->A_app.m[i][i]) >= DBL_MIN)) {
+        veh->underflow = i;
+        return PFAM_EDOM;
+      }
   }
 
   veh->S = c->span * c->chord;
@@ -202,8 +220,7 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   veh->r_aero[0] = veh->r_aero[1] = 0.0;
   veh->r_aero[2] = z_can - z_cg;
   veh->k = &SNOWFLAKE;
-  veh->brake = o->brake;
-  veh->brake_time = o->brake_time;
+  veh->da = 0.0;
   memcpy(veh->wind_n, o->wind, sizeof veh->wind_n);
   return PFAM_OK;
 }
@@ -214,12 +231,12 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
 /* External force and moment about O, and the body-axis wind. The
  * aerodynamic force and the coefficient moments act at the canopy, r_aero,
  * with the airspeed there; r_aero x F carries them to O. */
-static void loads(const vehicle *veh, double t, const double x[NX], double f[3], double g[3],
+static void loads(const vehicle *veh, const double x[NX], double f[3], double g[3],
                   double wind_b[3], double *alpha, double *beta, double *V)
 {
   const aero *k = veh->k;
   const double *v = x + 7, *w = x + 10;
-  const double da = t >= veh->brake_time ? veh->brake : 0.0;
+  const double da = veh->da;
   double R[3][3], va[3], wr[3], qbar, a, bta, CL, CD, CY, gb[3], fg[3], mg[3], fa[3], ma[3];
   int i;
   quat_dcm(x + 3, R);
@@ -264,12 +281,12 @@ static void loads(const vehicle *veh, double t, const double x[NX], double f[3],
   }
 }
 
-static pfam_status deriv(const vehicle *veh, double t, const double x[NX], double dx[NX])
+static pfam_status deriv(const vehicle *veh, const double x[NX], double dx[NX])
 {
   const double *q = x + 3, *v = x + 7, *w = x + 10;
   double f[3], g[3], wind_b[3], a, b, V, R[3][3];
   int i;
-  loads(veh, t, x, f, g, wind_b, &a, &b, &V);
+  loads(veh, x, f, g, wind_b, &a, &b, &V);
   quat_dcm(q, R);
   for (i = 0; i < 3; ++i)
     dx[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2];
@@ -281,24 +298,25 @@ static pfam_status deriv(const vehicle *veh, double t, const double x[NX], doubl
                             dx + 7, dx + 10);
 }
 
-static pfam_status rk4(const vehicle *veh, double t, double h, double x[NX])
+/* One RK4 step of h, the brake held at veh->da throughout. */
+static pfam_status rk4(const vehicle *veh, double h, double x[NX])
 {
   double k1[NX], k2[NX], k3[NX], k4[NX], y[NX], n;
   pfam_status s;
   int i;
-  if ((s = deriv(veh, t, x, k1)) != PFAM_OK)
+  if ((s = deriv(veh, x, k1)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + 0.5 * h * k1[i];
-  if ((s = deriv(veh, t + 0.5 * h, y, k2)) != PFAM_OK)
+  if ((s = deriv(veh, y, k2)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + 0.5 * h * k2[i];
-  if ((s = deriv(veh, t + 0.5 * h, y, k3)) != PFAM_OK)
+  if ((s = deriv(veh, y, k3)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     y[i] = x[i] + h * k3[i];
-  if ((s = deriv(veh, t + h, y, k4)) != PFAM_OK)
+  if ((s = deriv(veh, y, k4)) != PFAM_OK)
     return s;
   for (i = 0; i < NX; ++i)
     x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -313,6 +331,8 @@ typedef struct trace {
   int n;
   double *t, *phi, *p, *pdot, *turn, *theta, *psi, *q, *r, *V, *alpha, *beta, *alt;
   double *dpdot; /* pdot minus the no-apparent-mass run's at the same time */
+  int has_step;     /* the brake steps in within the run (or before it) */
+  double pdot_step; /* the roll acceleration at the step, deg/s^2 */
 } trace;
 
 static int trace_alloc(trace *tr, int n)
@@ -380,19 +400,68 @@ static double time_at(const options *o, long n, long steps)
   return n >= steps ? o->duration : (double)n * o->step;
 }
 
-/* Runs one model; records every `every` steps and the last. Returns the
- * library status (PFAM_ENONFINITE for a record that is not finite). */
-static pfam_status run(const options *o, enum model m, long every, trace *tr, double t_start)
+/* The roll acceleration at the brake step, into tr: dp/dt from the state
+ * x at the step time, with the brake on (veh->da). */
+static pfam_status at_step(const vehicle *veh, const double x[NX], trace *tr)
+{
+  double dx[NX];
+  const pfam_status s = deriv(veh, x, dx);
+  if (s != PFAM_OK)
+    return s;
+  tr->pdot_step = dx[10] * 180.0 / PI;
+  tr->has_step = 1;
+  return isfinite(tr->pdot_step) ? PFAM_OK : PFAM_ENONFINITE;
+}
+
+/* Advances x from t to t1. The brake steps in at t_b: a step that contains
+ * t_b is split there, and each part holds the brake constant, so that no
+ * RK4 stage beyond t_b applies the brake to the state before it (the state
+ * at t_b would already roll, and a discontinuity inside a step costs RK4
+ * its order). At t_b, the response to the brake alone goes into tr. */
+static pfam_status advance(vehicle *veh, const options *o, double t, double t1, double x[NX],
+                           trace *tr)
+{
+  const double tb = o->brake_time;
+  pfam_status s;
+  if (t < tb && tb < t1) {
+    veh->da = 0.0;
+    if ((s = rk4(veh, tb - t, x)) != PFAM_OK)
+      return s;
+    veh->da = o->brake;
+    if ((s = at_step(veh, x, tr)) != PFAM_OK)
+      return s;
+    return rk4(veh, t1 - tb, x);
+  }
+  veh->da = t >= tb ? o->brake : 0.0;
+  return rk4(veh, t1 - t, x);
+}
+
+/* The release altitude: the ground is this far below the start. */
+#define RELEASE_M 1000.0
+
+/* Runs one model; records every `every` steps and the last, and the roll
+ * acceleration at the brake step if it is within the run (at its start for
+ * a brake from t <= 0). With ground set, the run ends where the vehicle
+ * reaches the ground: the step that crosses it is taken again, shortened
+ * to where the altitude, linear over the step, is 0, and *t_ground says
+ * when (+inf if it stays in the air). Returns the library status
+ * (PFAM_ENONFINITE for a record that is not finite). */
+static pfam_status run(const options *o, enum model m, long every, int ground, trace *tr,
+                       double t_start, double *t_ground)
 {
   vehicle veh;
   pfam_status s = build(o, m, &veh);
   const long steps = step_count(o);
   const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
-  double x[NX] = {0};
+  double x[NX] = {0}, t = 0.0;
   long n;
+  int end = 0;
+  tr->n = 0;
+  tr->has_step = 0;
+  *t_ground = (double)INFINITY;
   if (s != PFAM_OK)
     return s;
-  x[2] = -1000.0;
+  x[2] = -RELEASE_M;
   x[3] = cos(0.5 * th0);
   x[5] = sin(0.5 * th0);
   /* trim is relative to the air: the inertial velocity adds the wind */
@@ -405,15 +474,19 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
     for (i = 0; i < 3; ++i)
       x[7 + i] += R[0][i] * o->wind[0] + R[1][i] * o->wind[1] + R[2][i] * o->wind[2];
   }
-  for (n = 0; n <= steps; ++n) {
-    const double t = time_at(o, n, steps);
-    if (n % every == 0 || n == steps) {
+  for (n = 0;; ++n) {
+    veh.da = t >= o->brake_time ? o->brake : 0.0;
+    /* the step on a step boundary, or before the start: the response to
+     * the brake alone, from the state there (advance() finds the others) */
+    if (!tr->has_step && t >= o->brake_time && (s = at_step(&veh, x, tr)) != PFAM_OK)
+      return s;
+    if (n % every == 0 || end) {
       double dx[NX], f[3], g[3], wb[3], a, b, V, phi, th, psi;
       const int i = tr->n++;
-      s = deriv(&veh, t, x, dx);
+      s = deriv(&veh, x, dx);
       if (s != PFAM_OK)
         return s;
-      loads(&veh, t, x, f, g, wb, &a, &b, &V);
+      loads(&veh, x, f, g, wb, &a, &b, &V);
       euler(x + 3, &phi, &th, &psi);
       tr->t[i] = t;
       tr->phi[i] = phi * 180.0 / PI;
@@ -434,8 +507,27 @@ static pfam_status run(const options *o, enum model m, long every, trace *tr, do
       if (i > 0 && i % 500 == 0 && wall() - t_start > 1.0)
         fprintf(stderr, PROG ": %s: t = %.0f of %.0f s\n", model_name[m], t, o->duration);
     }
-    if (n < steps && (s = rk4(&veh, t, time_at(o, n + 1, steps) - t, x)) != PFAM_OK)
-      return s;
+    if (end)
+      break;
+    {
+      double t1 = time_at(o, n + 1, steps), x0[NX];
+      const int had_step = tr->has_step;
+      memcpy(x0, x, sizeof x0);
+      if ((s = advance(&veh, o, t, t1, x, tr)) != PFAM_OK)
+        return s;
+      if (ground && x[2] >= 0.0) { /* on or below the ground */
+        const double h0 = -x0[2], h1 = -x[2]; /* the heights at the step's ends */
+        t1 = t + h0 / (h0 - h1) * (t1 - t);
+        memcpy(x, x0, sizeof x0);
+        tr->has_step = had_step; /* a brake step beyond the ground is not in the run */
+        if ((s = advance(&veh, o, t, t1, x, tr)) != PFAM_OK)
+          return s;
+        *t_ground = t1;
+        end = 1;
+      }
+      t = t1;
+      end = end || n + 1 == steps;
+    }
   }
   return PFAM_OK;
 }
@@ -454,9 +546,13 @@ static void usage(FILE *f)
           "  --canopy-mass KG    solid canopy mass            [0.8]\n"
           "  --payload-mass KG   payload mass                 [8]\n"
           "  --density RHO       air density, kg/m^3          [1.225]\n"
+          "                      (refused if the apparent mass underflows)\n"
           "  --wind N,E,D        steady wind, earth axes, m/s [0,0,0]\n"
           "scenario:\n"
           "  --duration S        simulated time               [40]\n"
+          "                      the runs end sooner where the first of them reaches\n"
+          "                      the ground, 1000 m below the release (the summary\n"
+          "                      says so)\n"
           "  --step S            RK4 step                     [0.005]\n"
           "  --brake DA          asymmetric brake, -1..1      [0.5]\n"
           "  --brake-time S      when the brake steps in      [15]\n"
@@ -466,6 +562,11 @@ static void usage(FILE *f)
           "                      both are written or neither; '' skips one\n"
           "  --help              this text\n"
           "\n"
+          "The summary gives per model the roll acceleration at the brake step (the\n"
+          "brake on, from the glide's state at that time; '-' if the run ends first),\n"
+          "the peaks of |p'| and |p| from the step on, and the bank and turn rate at\n"
+          "the end.\n"
+          "\n"
           "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
           "2 a usage error.\n",
           pfam_cli_canopy_help);
@@ -473,7 +574,24 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_error(PROG, usage, fmt, arg);
+  return pfam_cli_usage_line(PROG, fmt, arg);
+}
+
+/* the options that take a value, beside the canopy's */
+static int known(const char *name)
+{
+  static const char names[][20] = {"--span",         "--chord",       "--thickness",
+                                   "--radius",       "--half-angle",  "--half-angle-deg",
+                                   "--kA",           "--kB",          "--hstar",
+                                   "--duration",     "--step",        "--brake",
+                                   "--brake-time",   "--density",     "--canopy-mass",
+                                   "--payload-mass", "--wind",        "--csv",
+                                   "--svg"};
+  size_t i;
+  for (i = 0; i < sizeof names / sizeof names[0]; ++i)
+    if (strcmp(name, names[i]) == 0)
+      return 1;
+  return 0;
 }
 
 static int parse_args(int argc, char **argv, options *o)
@@ -498,23 +616,25 @@ static int parse_args(int argc, char **argv, options *o)
     size_t i;
     int k, done = 0;
     if (r < 0)
-      return usage_error("unexpected argument '%s'", argv[it.i]);
+      return pfam_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
       exit(pfam_output_stdout(PROG));
     }
+    if (!known(it.name))
+      return usage_error("unknown option '%s'", it.name);
     val = pfam_cli_value(&it);
     if (val == NULL)
-      return usage_error("option '%s' needs a value (or is unknown)", it.name);
+      return usage_error("%s needs a value", it.name);
     k = pfam_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return usage_error("malformed value '%s'", val);
+      return pfam_cli_bad_value(PROG, it.name, val);
     if (k > 0)
       continue;
     for (i = 0; i < sizeof nums / sizeof nums[0] && !done; ++i)
       if (strcmp(it.name, nums[i].name) == 0) {
         if (!pfam_cli_double(val, (double *)(void *)((char *)o + nums[i].off)))
-          return usage_error("malformed number '%s'", val);
+          return pfam_cli_bad_value(PROG, it.name, val);
         done = 1;
       }
     if (done)
@@ -524,10 +644,8 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--wind wants N,E,D, got '%s'", val);
     } else if (strcmp(it.name, "--csv") == 0) {
       o->csv = val;
-    } else if (strcmp(it.name, "--svg") == 0) {
-      o->svg = val;
     } else {
-      return usage_error("unknown option '%s'", it.name);
+      o->svg = val;
     }
   }
   return 0;
@@ -599,15 +717,6 @@ static void zoom(svg_view *v, const options *o, double lo, double hi)
   }
 }
 
-/* the roll acceleration at the step: the first record at or after it */
-static double pdot_at_step(const trace *tr, const options *o)
-{
-  int i;
-  for (i = 0; i < tr->n; ++i)
-    if (tr->t[i] >= o->brake_time)
-      return tr->pdot[i];
-  return 0.0;
-}
 
 static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
 {
@@ -618,8 +727,11 @@ static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
     const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
     for (k = 0; k < NPANELS; ++k)
       pl->s[k][m] = base;
-    snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s: %.3g", model_label[m],
-             pdot_at_step(&tr[m], o));
+    if (tr[m].has_step)
+      snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s: %.3g", model_label[m],
+               tr[m].pdot_step);
+    else /* no step within the run */
+      snprintf(pl->step_label[m], sizeof pl->step_label[m], "%s", model_label[m]);
     pl->s[0][m].label = pl->step_label[m];
     pl->s[0][m].y = tr[m].pdot;
     pl->s[1][m].y = tr[m].dpdot;
@@ -672,8 +784,8 @@ int main(int argc, char **argv)
   const char *err, *field = "canopy";
   pfam_status s;
   long steps, every;
-  double per;
-  int rc, m, n_rec;
+  double per, t_ground[NMODELS], asked, simulated;
+  int rc, m, n_rec, pass, lander = -1;
 
   pfam_output_init();
   memset(&o, 0, sizeof o);
@@ -693,6 +805,7 @@ int main(int argc, char **argv)
   if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.canopy = o.cc.c;
+  asked = o.duration;
   if ((err = scenario_error(&o)) != NULL) {
     fprintf(stderr, PROG ": %s\n", err);
     return 1;
@@ -720,19 +833,41 @@ int main(int argc, char **argv)
   for (m = 0; m < NMODELS; ++m) {
     vehicle veh;
     if ((s = build(&o, (enum model)m, &veh)) != PFAM_OK) {
-      fprintf(stderr, PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
-              model_name[m], pfam_strerror(s));
+      if (veh.underflow >= 0)
+        fprintf(stderr,
+                PROG ": model %s: the apparent mass underflows at density %g: its entry (%d, "
+                     "%d) is %g, below the normal range of double precision\n",
+                model_name[m], o.density, veh.underflow + 1, veh.underflow + 1,
+                veh.A_app.m[veh.underflow][veh.underflow]);
+      else
+        fprintf(stderr,
+                PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
+                model_name[m], pfam_strerror(s));
       goto out;
     }
   }
+  /* Every run to the ground or to --duration; if one reaches the ground,
+   * all three again to that time, so that their records stay at the same
+   * times and the run ends with none of them below the ground. */
   t0 = wall();
-  for (m = 0; m < NMODELS; ++m) {
-    s = run(&o, (enum model)m, every, &tr[m], t0);
-    if (s != PFAM_OK) {
-      fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
-              model_name[m], pfam_strerror(s));
-      goto out;
+  simulated = 0.0;
+  for (pass = 0; pass < 2; ++pass) {
+    for (m = 0; m < NMODELS; ++m) {
+      s = run(&o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m]);
+      if (s != PFAM_OK) {
+        fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
+                model_name[m], pfam_strerror(s));
+        goto out;
+      }
+      simulated += tr[m].t[tr[m].n - 1];
+      if (pass == 0 && t_ground[m] < o.duration &&
+          (lander < 0 || t_ground[m] < t_ground[lander]))
+        lander = m;
     }
+    if (lander < 0)
+      break;
+    if (pass == 0)
+      o.duration = t_ground[lander];
   }
   elapsed = wall() - t0;
   /* the difference from the run without apparent mass, record by record
@@ -757,6 +892,10 @@ int main(int argc, char **argv)
 
   printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
          o.duration, o.step);
+  if (lander >= 0)
+    printf("  the runs end at t = %g s, where the %s run reaches the ground, %g m below the "
+           "release (--duration %g)\n",
+           o.duration, model_label[lander], RELEASE_M, asked);
   printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
          o.canopy.span, o.canopy.chord, o.canopy.thickness, o.canopy.arc_radius,
          o.canopy.arc_half_angle, o.payload_mass);
@@ -767,21 +906,22 @@ int main(int argc, char **argv)
   printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
          "@end [deg]", "@end [d/s]");
   for (m = 0; m < NMODELS; ++m) {
-    double pk = 0.0, pp = 0.0, p0 = 0.0;
-    int i, last = tr[m].n - 1, seen = 0;
+    /* the response to the brake alone, from trim, to 6 digits as the CSV */
+    double pk = tr[m].has_step ? fabs(tr[m].pdot_step) : 0.0, pp = 0.0;
+    char p0[32] = "-";
+    int i, last = tr[m].n - 1;
+    if (tr[m].has_step)
+      snprintf(p0, sizeof p0, "%.6g", tr[m].pdot_step);
     for (i = 0; i < tr[m].n; ++i)
       if (tr[m].t[i] >= o.brake_time) {
-        if (!seen)
-          p0 = tr[m].pdot[i]; /* the response to the brake alone, from trim */
-        seen = 1;
         pk = fmax(pk, fabs(tr[m].pdot[i]));
         pp = fmax(pp, fabs(tr[m].p[i]));
       }
-    printf("  %-24s %12.4g %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
+    printf("  %-24s %12s %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
            tr[m].phi[last], tr[m].turn[last]);
   }
   if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */
-    const double speed = NMODELS * o.duration / elapsed;
+    const double speed = simulated / elapsed;
     if (speed >= 100.0)
       printf("\n  speed: %.0f", speed);
     else /* a short run: %.0f would say 0 */

@@ -8,7 +8,7 @@
  * edge values of every numeric flag give a clear status, never a NaN.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat */
+#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat, symlink */
 #endif
 #include <ctype.h>
 #include <dirent.h>
@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "pfam_test.h"
 
@@ -127,7 +128,7 @@ static void assert_clean_message(const char *prog, const char *what)
   }
 }
 
-#define MAXROWS 4000
+#define MAXROWS 40000 /* a run to the ground: 3 x 12000 records */
 typedef struct row {
   char model[32];
   double t, phi, p, pdot, turn, V, alpha;
@@ -158,6 +159,7 @@ static int read_sim_csv(const char *path)
                      14);
     ++n;
   }
+  assert_true(n < MAXROWS); /* not cut short */
   fclose(f);
   return n;
 }
@@ -326,6 +328,135 @@ static void test_roll_difference(void **state)
   assert_non_null(strstr(text, ">Turn rate, the whole run<"));
 }
 
+/* The summary's "p' at step" of the model labelled label, from out: 1 and
+ * the number, or 0 for "-" (no step within the run). */
+static int summary_pdot(const char *label, double *v)
+{
+  const char *line = strstr(out, label);
+  char word[64];
+  assert_non_null(line);
+  assert_int_equal(sscanf(line + strlen(label), "%63s", word), 1);
+  if (strcmp(word, "-") == 0)
+    return 0;
+  assert_int_equal(sscanf(word, "%lf", v), 1);
+  return 1;
+}
+
+static const char *const sim_labels[3] = {"no apparent mass", "Lissaman-Brown (1993)",
+                                          "Barrows (2002) arched"};
+
+/* The roll acceleration at the brake step is the response to the brake
+ * alone: from the state the glide has at the step time, the brake on.
+ * - Against examples/octave/pfam_sim_turn.m, which flies the same vehicle
+ *   with ode45 (RelTol 1e-9) restarted at the step and prints -5.267,
+ *   -4.216 and -5.189 deg/s^2 (README.md): to half a unit of their 4th
+ *   digit, 5e-4, plus 1e-4 for the two integrators.
+ * - The step off the grids of the records (20 ms) and of RK4 (5 ms): the
+ *   same response, but for the glide's own drift over the shift (the trim
+ *   is approximate; 1.3e-5 relative over 2.5 ms at t = 4 s). The first
+ *   record after the step, which the summary used to print, is up to 20 ms
+ *   into the roll: 4% weaker without apparent mass for a step at 4.001 s.
+ * - On the grid, the CSV's record at the step carries the same value, to
+ *   its 6 digits: no RK4 stage before the step applies the brake. */
+static void test_step_response(void **state)
+{
+  static const double ode45[3] = {-5.267, -4.216, -5.189};
+  static const char *const shifted[] = {"4.001", "4.0025", "3.999", "4.019"};
+  const char *models[3] = {"none", "lissaman-brown", "barrows"};
+  char args[16384], csv[4096];
+  double ref[3], v;
+  size_t k;
+  int m, n;
+  (void)state;
+  assert_int_equal(pfamt_run(sim, "--duration 15.5 --csv '' --svg ''", dir, "step", out,
+                             sizeof out, err, sizeof err),
+                   0);
+  for (m = 0; m < 3; ++m) {
+    assert_true(summary_pdot(sim_labels[m], &v));
+    print_message("%s: p' at the step %.6g deg/s^2, ode45 %.4g\n", sim_labels[m], v, ode45[m]);
+    assert_abs(v, ode45[m], 6e-4);
+  }
+
+  snprintf(csv, sizeof csv, "%s/step.csv", dir);
+  snprintf(args, sizeof args, "--duration 5 --brake-time 4 --csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "step", out, sizeof out, err, sizeof err), 0);
+  n = read_sim_csv(csv);
+  for (m = 0; m < 3; ++m) {
+    const row *r = at(n, models[m], 4.0);
+    char a[32], b[32];
+    assert_true(r->t == 4.0);
+    assert_true(summary_pdot(sim_labels[m], &ref[m]));
+    snprintf(a, sizeof a, "%.6g", r->pdot);
+    snprintf(b, sizeof b, "%.6g", ref[m]);
+    assert_string_equal(a, b);
+  }
+  for (k = 0; k < sizeof shifted / sizeof shifted[0]; ++k) {
+    snprintf(args, sizeof args, "--duration 5 --brake-time %s --csv '' --svg ''", shifted[k]);
+    assert_int_equal(pfamt_run(sim, args, dir, "step", out, sizeof out, err, sizeof err), 0);
+    for (m = 0; m < 3; ++m) {
+      assert_true(summary_pdot(sim_labels[m], &v));
+      if (!(fabs(v / ref[m] - 1.0) <= 1.5e-4)) {
+        print_error("brake at %s s: %s %.6g, at 4 s %.6g\n", shifted[k], sim_labels[m], v, ref[m]);
+        fail();
+      }
+    }
+  }
+  /* no step within the run: no value, and not 0 */
+  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time 2 --csv '' --svg ''", dir, "step",
+                             out, sizeof out, err, sizeof err),
+                   0);
+  for (m = 0; m < 3; ++m)
+    assert_false(summary_pdot(sim_labels[m], &v));
+  assert_non_null(strstr(out, "(after the end of the run)"));
+}
+
+/* A run longer than the descent ends where the first model reaches the
+ * ground, 1000 m below the release, and says so: every model's records
+ * end there, none below the ground (to the rounding of 1000 m, 1e-9),
+ * the first to land at 0. Before, --duration 1000 ended 3183 m below it. */
+static void test_ground(void **state)
+{
+  const char *models[3] = {"none", "lissaman-brown", "barrows"};
+  char args[16384], csv[4096];
+  const char *say;
+  double t_end, lowest = 1e300;
+  int n, m;
+  (void)state;
+  snprintf(csv, sizeof csv, "%s/ground.csv", dir);
+  snprintf(args, sizeof args, "--duration 1000 --csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(sim, args, dir, "ground", out, sizeof out, err, sizeof err), 0);
+  say = strstr(out, "  the runs end at t = ");
+  assert_non_null(say);
+  assert_int_equal(sscanf(say, "  the runs end at t = %lf s, where the ", &t_end), 1);
+  assert_non_null(strstr(say, " run reaches the ground, 1000 m below the release (--duration "
+                              "1000)\n"));
+  assert_true(t_end > 100.0 && t_end < 1000.0);
+  n = read_sim_csv(csv);
+  for (m = 0; m < 3; ++m) {
+    const row *r = last(n, models[m]);
+    assert_rel(r->t, t_end, 1e-5); /* the summary's %g: 6 digits */
+    assert_true(r->t == last(n, "none")->t);
+  }
+  {
+    FILE *f = fopen(csv, "r");
+    char line[1024];
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    while (fgets(line, sizeof line, f) != NULL) {
+      const char *c = line;
+      double alt;
+      int k;
+      for (k = 0; k < 13; ++k) /* the 14th column, altitude_m */
+        c = strchr(c, ',') + 1;
+      assert_int_equal(sscanf(c, "%lf", &alt), 1);
+      assert_true(alt >= -1e-9);
+      lowest = fmin(lowest, alt);
+    }
+    fclose(f);
+  }
+  assert_abs(lowest, 0.0, 1e-9);
+}
+
 /* Galilean invariance through the whole program: a steady wind changes the
  * ground track, not the air-relative motion. */
 static void test_wind(void **state)
@@ -353,15 +484,49 @@ static void test_wind(void **state)
   }
 }
 
+/* A usage error is one line on stderr, "prog: reason; see --help", the
+ * reason given by want; nothing on stdout. */
+static void assert_usage_line(const char *prog, const char *args, const char *want)
+{
+  char line[1024];
+  snprintf(line, sizeof line, "%s: %s; see --help\n", prog, want);
+  if (strcmp(err, line) != 0) {
+    print_error("'%s': stderr is not the line\n%sbut\n%s\n", args, line, err);
+    fail();
+  }
+  assert_string_equal(out, "");
+}
+
 static void test_sim_errors(void **state)
 {
-  const char *usage[] = {"--bogus 1", "--duration", "--duration x", "--wind 1,2", "stray"};
+  static const struct {
+    const char *args, *why;
+  } usage[] = {
+      {"--bogus 1", "unknown option '--bogus'"},
+      {"--duration", "--duration needs a value"},
+      {"--duration x", "--duration wants a number, got 'x'"},
+      {"--span 3x", "--span wants a number, got '3x'"},
+      {"--hstar half", "--hstar wants quarter-theta or arc, got 'half'"},
+      {"--wind 1,2", "--wind wants N,E,D, got '1,2'"},
+      {"stray", "unexpected argument 'stray'"},
+      /* a repeated option: the second value would silently replace the first */
+      {"--span 3 --span 4", "--span given twice"},
+      {"--brake=0.5 --brake 0.2", "--brake given twice"},
+      {"--csv a.csv --svg b.svg --csv c.csv", "--csv given twice"},
+      {"--half-angle 0.6 --half-angle-deg 35", "--half-angle-deg given twice (as --half-angle "
+                                                "before)"},
+      {"--half-angle-deg 35 --half-angle=0.6", "--half-angle given twice (as --half-angle-deg "
+                                                "before)"},
+  };
   const char *bad[] = {"--span -1", "--thickness nan", "--step 0", "--brake 2",
                        "--payload-mass 0", "--duration 1e9"};
   size_t i;
   (void)state;
-  for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
-    assert_int_equal(pfamt_run(sim, usage[i], dir, "e", out, sizeof out, err, sizeof err), 2);
+  for (i = 0; i < sizeof usage / sizeof usage[0]; ++i) {
+    assert_int_equal(pfamt_run(sim, usage[i].args, dir, "e", out, sizeof out, err, sizeof err),
+                     2);
+    assert_usage_line("pfam-sim", usage[i].args, usage[i].why);
+  }
   for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
     if (pfamt_run(sim, bad[i], dir, "e", out, sizeof out, err, sizeof err) != 1) {
       print_error("'%s' did not give exit status 1\n", bad[i]);
@@ -403,6 +568,54 @@ static void test_fig6(void **state)
   fclose(f);
   assert_int_equal(n, 50);
   assert_rel(I11, If11, 0.05); /* at R/b = 20, within 5% of the flat wing */
+}
+
+/* R/b from 0.5 to 0.5000001: the CSV's R/b column and the plot's ticks
+ * have the digits that tell them apart (each within a thousandth of their
+ * spacing of its value), where %g printed 0.5 for every one; and the
+ * default run keeps %g's 6 digits. */
+static void test_fig6_close_ratios(void **state)
+{
+  char args[16384], csv[4096], svg[4096], line[512], prev[64] = "";
+  const char *text, *p;
+  const double spacing = 1e-7 / 4.0; /* (0.5000001 - 0.5) / 4 */
+  double ratio;
+  FILE *f;
+  int n = 0, ticks = 0;
+  (void)state;
+  snprintf(csv, sizeof csv, "%s/close.csv", dir);
+  snprintf(svg, sizeof svg, "%s/close.svg", dir);
+  snprintf(args, sizeof args, "--max-ratio 0.5000001 --points 5 --csv \"%s\" --svg \"%s\"", csv,
+           svg);
+  assert_int_equal(pfamt_run(fig6, args, dir, "close", out, sizeof out, err, sizeof err), 0);
+  assert_non_null(strstr(out, "R/b from 0.5 to 0.5000001;"));
+  f = fopen(csv, "r");
+  assert_non_null(f);
+  assert_non_null(fgets(line, sizeof line, f));
+  while (fgets(line, sizeof line, f) != NULL) {
+    assert_int_equal(sscanf(line, "%lf,", &ratio), 1);
+    assert_abs(ratio, 0.5 + n * spacing, 1e-3 * spacing);
+    ++n;
+  }
+  fclose(f);
+  assert_int_equal(n, 5);
+  /* the x ticks: 0.5, 0.50000002, ... read apart */
+  text = slurp(svg);
+  for (p = text; (p = strstr(p, "text-anchor=\"middle\">0.5")) != NULL; ++p) {
+    char label[64];
+    double v;
+    assert_int_equal(sscanf(p + 21, "%63[^<]", label), 1);
+    assert_string_not_equal(label, prev);
+    v = strtod(label, NULL);
+    assert_abs(v, 0.5 + ticks * 2e-8, 2e-11);
+    snprintf(prev, sizeof prev, "%s", label);
+    ++ticks;
+  }
+  assert_true(ticks >= 4);
+  /* the default: 6 digits, as before */
+  snprintf(args, sizeof args, "--csv \"%s\" --svg ''", csv);
+  assert_int_equal(pfamt_run(fig6, args, dir, "close", out, sizeof out, err, sizeof err), 0);
+  assert_non_null(strstr(slurp(csv), "\n0.511278,"));
 }
 
 /* Tiny steps at the edge of what pfam-sim accepts: no int overflow in the
@@ -487,7 +700,7 @@ static void test_sim_edge_values(void **state)
       {"--brake -1", 0},            {"--brake nan", 1},         {"--brake -inf", 1},
       {"--brake-time 1e300", 0},    {"--brake-time -1e300", 0}, {"--brake-time 4.9e-324", 0},
       {"--brake-time nan", 1},      {"--brake-time inf", 1},    {"--density 1e300", 0},
-      {"--density 4.9e-324", 0},    {"--density -1", 1},        {"--density nan", 1},
+      {"--density 4.9e-324", 1},    {"--density -1", 1},        {"--density nan", 1},
       {"--density inf", 1},         {"--canopy-mass 1e300", 0}, {"--canopy-mass 4.9e-324", 0},
       {"--canopy-mass -1", 1},      {"--canopy-mass nan", 1},   {"--canopy-mass inf", 1},
       {"--payload-mass 1e300", 0},  {"--payload-mass 1e-300", 0}, {"--payload-mass -1", 1},
@@ -513,8 +726,10 @@ static void test_sim_edge_values(void **state)
     int st;
     remove(csv);
     remove(svg);
-    snprintf(args, sizeof args, "--duration 0.1 %s --csv \"%s\" --svg \"%s\"", cases[k].args, csv,
-             svg);
+    /* a short run, unless the case is the duration (an option is given once) */
+    snprintf(args, sizeof args, "%s %s --csv \"%s\" --svg \"%s\"",
+             strncmp(cases[k].args, "--duration ", 11) == 0 ? "" : "--duration 0.1",
+             cases[k].args, csv, svg);
     st = pfamt_run(sim, args, dir, "edge", out, sizeof out, err, sizeof err);
     if (st != cases[k].status) {
       print_error("'%s': exit status %d, want %d; stderr:\n%s\n", cases[k].args, st,
@@ -535,6 +750,19 @@ static void test_sim_edge_values(void **state)
       assert_false(exists(csv) || exists(svg));
     }
   }
+  /* A density that underflows the apparent mass would fly both models
+   * without it, as the run without apparent mass: refused as pfam-panel
+   * refuses it (m11 of Lissaman-Brown is 0.0478 rho at the paper's wing). */
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-307 --csv '' --svg ''", dir,
+                             "edge", out, sizeof out, err, sizeof err),
+                   1);
+  assert_string_equal(err, "pfam-sim: model lissaman-brown: the apparent mass underflows at "
+                           "density 1e-307: its entry (1, 1) is 4.77521e-309, below the normal "
+                           "range of double precision\n");
+  assert_string_equal(out, "");
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-300 --csv '' --svg ''", dir,
+                             "edge", out, sizeof out, err, sizeof err),
+                   0);
 }
 
 /* Standard output that cannot be written: exit 1 and the reason, files
@@ -633,6 +861,28 @@ static void test_sim_files(void **state)
   assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
   assert_non_null(strstr(err, "given twice"));
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
+  /* two names of a file that is not there yet: the SVG would replace the
+   * CSV all the same, and "wrote" would name both */
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/new.csv\" --svg \"%s/../files/./new.csv\"",
+           d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-sim: cannot write %s/../files/./new.csv: the same file as %s/new.csv (no file "
+           "written)\n",
+           d, d);
+  assert_string_equal(err, msg);
+  assert_null(strstr(out, "wrote"));
+  assert_false(exists(slurp_path(d, "new.csv")));
+  /* a dangling link names the file its target would create */
+  assert_int_equal(symlink("new.svg", slurp_path(d, "link.svg")), 0);
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/link.svg\" --svg \"%s/new.svg\"", d, d);
+  assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-sim: cannot write %s/new.svg: the same file as %s/link.svg (no file written)\n", d,
+           d);
+  assert_string_equal(err, msg);
+  assert_false(exists(slurp_path(d, "new.svg")));
+  assert_int_equal(remove(slurp_path(d, "link.svg")), 0);
 
   /* success replaces the older file, with the mode a new file gets */
   snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/keep.svg\"", d, d);
@@ -734,6 +984,16 @@ static void test_fig6_output(void **state)
   assert_int_equal(sh(script), 1);
   assert_string_equal(err, msg);
 
+  /* two names of one new file: refused, naming both, nothing written */
+  snprintf(args, sizeof args, "--points 5 --csv \"%s/n.csv\" --svg \"%s/./n.csv\"", d, d);
+  assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
+  snprintf(msg, sizeof msg,
+           "pfam-fig6: cannot write %s/./n.csv: the same file as %s/n.csv (no file written)\n", d,
+           d);
+  assert_string_equal(err, msg);
+  assert_string_equal(out, "");
+  assert_false(exists(slurp_path(d, "n.csv")));
+
   /* an empty path skips that file */
   snprintf(args, sizeof args, "--points 5 --csv \"\" --svg \"%s/g.svg\"", d);
   assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 0);
@@ -762,7 +1022,9 @@ static void test_fig6_edge_values(void **state)
       {"--max-ratio inf", 2, "--max-ratio wants"},
       {"--max-ratio 1000.0000000000002", 2, "--max-ratio wants"},
       {"--bogus 1", 2, "unknown option '--bogus'"},
-      {"--points", 2, "needs a value"},
+      {"--points", 2, "--points needs a value"},
+      {"--points 5 --points 6", 2, "pfam-fig6: --points given twice; see --help\n"},
+      {"--max-ratio 2 --csv x.csv", 2, "pfam-fig6: --csv given twice; see --help\n"},
       {"--points 2", 0, NULL},
       {"--points 2001 --max-ratio 1000", 0, NULL},
       {"--max-ratio 0.5000000000000001", 0, NULL},
@@ -784,7 +1046,9 @@ static void test_fig6_edge_values(void **state)
       assert_false(has_nonfinite(out));
     } else {
       assert_clean_message("pfam-fig6: ", cases[k].why);
-      assert_non_null(strstr(err, "usage:"));
+      /* one line, not the help */
+      assert_non_null(strstr(err, "; see --help\n"));
+      assert_true(strchr(err, '\n') == err + strlen(err) - 1);
       assert_string_equal(out, "");
     }
   }
@@ -795,9 +1059,12 @@ int main(int argc, char **argv)
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_turn),
       cmocka_unit_test(test_roll_difference),
+      cmocka_unit_test(test_step_response),
+      cmocka_unit_test(test_ground),
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_fig6),
+      cmocka_unit_test(test_fig6_close_ratios),
       cmocka_unit_test(test_tiny_steps),
       cmocka_unit_test(test_last_record),
       cmocka_unit_test(test_sim_edge_values),

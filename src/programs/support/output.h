@@ -42,7 +42,12 @@ typedef struct pfam_output_file {
  * regular file (a FIFO, a device, a symbolic link such as /dev/stdout) is
  * written directly, after the temporaries, and cannot be taken back; the
  * file standard output goes to is written through stdout itself; a
- * directory is an error.
+ * directory is an error. Two targets that are one file are an error
+ * ("given twice", or "the same file as PATH" for two names of it): the
+ * second would replace the first. Existing files are compared by device
+ * and inode, new ones by where they would be created (the real path of
+ * the folder, and the name; a dangling symbolic link followed), so "x"
+ * and "./x" are one file before x exists as well as after.
  * The residual window: a rename that fails after an earlier one succeeded
  * (only a concurrent change to the folder makes a rename beside a written
  * temporary fail). A new target already placed is then removed again; an
@@ -52,6 +57,13 @@ typedef struct pfam_output_file {
  * on stderr.
  */
 int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n);
+
+/* The checks of pfam_output_files, before a long computation: the targets
+ * (two names of one file, a directory, a folder that does not exist or
+ * cannot be written, which a temporary created and removed at once
+ * finds). Writes nothing else and opens no target; a FIFO or a device is
+ * not checked. Returns 0, or 1 with pfam_output_files's message. */
+int pfam_output_check(const char *prog, const pfam_output_file *files, size_t n);
 
 /* Prints lead and the paths to stdout ("a", "a and b", "a, b and c");
  * nothing at all when n is 0. */
