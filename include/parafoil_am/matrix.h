@@ -39,8 +39,9 @@ PFAM_BEGIN_DECLS
  * @retval PFAM_EINVAL      a pointer is NULL.
  * @retval PFAM_ENONFINITE  a term, rho or a component of o is NaN or infinite.
  * @retval PFAM_EDOM        m[k] <= 0, I[k] < 0 or rho <= 0, a mass rho
- *                          m[k] that underflows below the normal range of
- *                          double precision (DBL_MIN), or a result that
+ *                          m[k], or an inertia rho I[k] above 1e-6 of the
+ *                          largest, that underflows below the normal range
+ *                          of double precision (DBL_MIN), or a result that
  *                          would overflow.
  *
  * Aliasing: @p o may point into @p A_o.

@@ -85,7 +85,7 @@ static double batch_arched(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     b->c.arc_radius = 2.5 + 1e-9 * (double)(i & 1023); /* a consistent span throughout */
-    if (pfam_arched_terms(&b->c, &out) == PFAM_OK)
+    if (pfam_arched_terms(&b->c, &out, NULL) == PFAM_OK)
       acc += out.I[0];
   }
   return acc;
@@ -98,7 +98,7 @@ static double batch_corrected(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     b->c.arc_radius = 2.5 + 1e-9 * (double)(i & 1023);
-    if (pfam_corrected_terms(&b->c, &out) == PFAM_OK)
+    if (pfam_corrected_terms(&b->c, &out, NULL) == PFAM_OK)
       acc += out.I[0];
   }
   return acc;
@@ -111,7 +111,7 @@ static double batch_matrix(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     o[2] = -0.5 + 1e-9 * (double)(i & 1023);
-    if (pfam_matrix(&b->terms, 1.225, o, &A) == PFAM_OK)
+    if (pfam_matrix(&b->terms, 1.225, o, &A, NULL) == PFAM_OK)
       acc += A.m[4][4];
   }
   return acc;
@@ -124,7 +124,7 @@ static double batch_translate(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     d[2] = 1.5 + 1e-9 * (double)(i & 1023);
-    if (pfam_translate(&b->A, d, &B) == PFAM_OK)
+    if (pfam_translate(&b->A, d, &B, NULL) == PFAM_OK)
       acc += B.m[3][3];
   }
   return acc;
@@ -136,7 +136,7 @@ static double batch_nonlinear(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     v[0] = 10.0 + 1e-9 * (double)(i & 1023);
-    if (pfam_nonlinear(&b->A, v, w, 0u, f, g) == PFAM_OK)
+    if (pfam_nonlinear(&b->A, v, w, 0u, f, g, NULL) == PFAM_OK)
       acc += g[0];
   }
   return acc;
@@ -149,7 +149,7 @@ static double batch_accelerations(bench *b, long n)
   long i;
   for (i = 0; i < n; ++i) {
     v[0] = 10.0 + 1e-9 * (double)(i & 1023);
-    if (pfam_accelerations(&b->A_real, &b->A, v, w, wind, f, g, 0u, dv, dw) == PFAM_OK)
+    if (pfam_accelerations(&b->A_real, &b->A, v, w, wind, f, g, 0u, dv, dw, NULL) == PFAM_OK)
       acc += dw[0];
   }
   return acc;
@@ -192,10 +192,10 @@ int main(int argc, char **argv)
   n = (long)calls;
   reps = (int)batches;
   /* the paper's arched wing about the confluence point, a 12 kg real mass */
-  b.c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  if (pfam_arched_terms(&b.c, &b.terms) != PFAM_OK ||
-      pfam_matrix(&b.terms, 1.225, o, &b.A) != PFAM_OK ||
-      pfam_rigid_matrix(12.0, rcg, &J, &b.A_real) != PFAM_OK) {
+  if (pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611, &b.c, NULL) != PFAM_OK ||
+      pfam_arched_terms(&b.c, &b.terms, NULL) != PFAM_OK ||
+      pfam_matrix(&b.terms, 1.225, o, &b.A, NULL) != PFAM_OK ||
+      pfam_rigid_matrix(12.0, rcg, &J, &b.A_real, NULL) != PFAM_OK) {
     fprintf(stderr, "pfam-bench: set-up failed\n");
     return 1;
   }

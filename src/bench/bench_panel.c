@@ -114,8 +114,8 @@ static void plot(const char *path, const row *rw, int n, int canopy)
 {
   double xf[MAXN], tf[MAXN], mf[MAXN], xd[MAXN], td[MAXN], md[MAXN], xe[2], te[2], me[2];
   int k, nf = 0, nd = 0;
-  svg_series ts[3], ms[3];
-  svg_panel panels[2];
+  pfamp_svg_series ts[3], ms[3];
+  pfamp_svg_panel panels[2];
   for (k = 0; k < n; ++k) {
     xf[nf] = log10((double)rw[k].panels);
     tf[nf] = log10(rw[k].fast.seconds);
@@ -135,15 +135,15 @@ static void plot(const char *path, const row *rw, int n, int canopy)
     me[0] = md[nd - 1];
     me[1] = md[nd - 1] + 2.0 * (xe[1] - xe[0]);
   }
-  ts[0] = (svg_series){"fast", "#1f77b4", xf, tf, nf, 0};
-  ts[1] = (svg_series){"dense", "#d62728", xd, td, nd, 0};
-  ts[2] = (svg_series){"dense, as N^2 beyond", "#d62728", xe, te, nd > 0 ? 2 : 0, 1};
-  ms[0] = (svg_series){"fast", "#1f77b4", xf, mf, nf, 0};
-  ms[1] = (svg_series){"dense", "#d62728", xd, md, nd, 0};
-  ms[2] = (svg_series){"dense, as N^2 beyond", "#d62728", xe, me, nd > 0 ? 2 : 0, 1};
-  panels[0] = (svg_panel){"log10 time [s]", ts, 3};
-  panels[1] = (svg_panel){"log10 peak memory [MB]", ms, 3};
-  if (svg_write(path, canopy ? "Panel method cost: the arched canopy"
+  ts[0] = (pfamp_svg_series){"fast", "#1f77b4", xf, tf, nf, 0};
+  ts[1] = (pfamp_svg_series){"dense", "#d62728", xd, td, nd, 0};
+  ts[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", xe, te, nd > 0 ? 2 : 0, 1};
+  ms[0] = (pfamp_svg_series){"fast", "#1f77b4", xf, mf, nf, 0};
+  ms[1] = (pfamp_svg_series){"dense", "#d62728", xd, md, nd, 0};
+  ms[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", xe, me, nd > 0 ? 2 : 0, 1};
+  panels[0] = (pfamp_svg_panel){"log10 time [s]", ts, 3};
+  panels[1] = (pfamp_svg_panel){"log10 peak memory [MB]", ms, 3};
+  if (pfamp_svg_write(path, canopy ? "Panel method cost: the arched canopy"
                              : "Panel method cost: ellipsoid (3, 2, 1)",
                 "log10 panels", panels, 2) != 0) {
     fprintf(stderr, "pfam-panel-bench: cannot write %s\n", path);

@@ -79,6 +79,17 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
                             "the apparent mass underflows: rho terms.m[%d] = %g x %g is below the "
                             "normal range of double precision",
                             k, rho, t->m[k]);
+  /* and an inertia that matters (above 1e-6 of the largest), as the panel
+   * module's rule; a zero one is a term the model does not have */
+  {
+    const double Imax = fmax(t->I[0], fmax(t->I[1], t->I[2]));
+    for (k = 0; k < 3; ++k)
+      if (t->I[k] > 1e-6 * Imax && !(I[k] >= DBL_MIN))
+        return pfam_diag_fail(diag, PFAM_EDOM, "rho",
+                              "the apparent inertia underflows: rho terms.I[%d] = %g x %g is below "
+                              "the normal range of double precision",
+                              k, rho, t->I[k]);
+  }
   /* a_po = (-o1, -o2, -a_pc - o3), a_ro = (-o1, -o2, -a_rc - o3): centres at
    * (0, 0, -a) with z down. Their x and y components coincide. */
   p3 = -t->a_pc - o[2];

@@ -2,8 +2,8 @@
 # (support/: flag parsing, matrix output, SVG plots and checked output).
 
 # output.c: POSIX open, rename, fsync
-add_library(pfam_program_support STATIC support/cli.c support/report.c support/svgplot.c
-            support/output.c)
+add_library(pfam_program_support STATIC support/cli.c support/failure.c support/report.c
+            support/svgplot.c support/output.c)
 target_link_libraries(pfam_program_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
 target_compile_definitions(pfam_program_support PRIVATE _POSIX_C_SOURCE=200809L)
 target_include_directories(pfam_program_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -46,12 +46,12 @@ static const struct {
 typedef struct options {
   const char *mesh, *coarse, *write_mesh;
   int canopy, panels, richardson, have_ref;
-  pfam_cli_format format;
+  pfamp_cli_format format;
   int mesh_axes;      /* 0: not given; 1: frd; 2: flu */
   int mesh_unit;      /* 0: not given; else 1 + its index in units[] */
   char canopy_flag[64]; /* the first geometry flag given, or "" */
   int have_panels, have_density, have_tolerance, have_iterations, have_far, have_threads;
-  pfam_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
+  pfamp_cli_canopy cc; /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
   const char *section_spec;           /* --section, or NULL */
   double camber, camber_position;     /* --camber, --camber-position */
@@ -95,7 +95,7 @@ static void usage(FILE *f)
           "  replaced, with a warning, and every report shows the canopy solved.\n"
           "  --panels N          about N panels (the paper used 1920)   [1920]\n"
           "  --write-mesh FILE   also write the generated mesh as OBJ\n",
-          pfam_cli_canopy_help);
+          pfamp_cli_canopy_help);
   fprintf(f,
           "section (with --canopy):\n"
           "  --section S         ellipse: the paper's; naca4:MPXX: NACA 4-digit, camber\n"
@@ -180,23 +180,23 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_line(PROG, fmt, arg);
+  return pfamp_cli_usage_line(PROG, fmt, arg);
 }
 
 static int parse_args(int argc, char **argv, options *o)
 {
-  pfam_cli it;
+  pfamp_cli it;
   int r;
-  pfam_cli_init(&it, argc, argv);
-  while ((r = pfam_cli_next(&it)) != 0) {
+  pfamp_cli_init(&it, argc, argv);
+  while ((r = pfamp_cli_next(&it)) != 0) {
     const char *val;
     int k;
     double x;
     if (r < 0)
-      return pfam_cli_bad_argument(PROG, &it);
+      return pfamp_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(pfam_output_stdout(PROG));
+      exit(pfamp_output_stdout(PROG));
     }
     if (strcmp(it.name, "--canopy") == 0 || strcmp(it.name, "--symmetry") == 0 ||
         strcmp(it.name, "--richardson") == 0) {
@@ -210,12 +210,12 @@ static int parse_args(int argc, char **argv, options *o)
         o->richardson = 1;
       continue;
     }
-    val = pfam_cli_value(&it);
+    val = pfamp_cli_value(&it);
     if (val == NULL)
       return usage_error("option '%s' needs a value (or is unknown)", it.name);
-    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
+    k = pfamp_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return pfam_cli_bad_value(PROG, it.name, val);
+      return pfamp_cli_bad_value(PROG, it.name, val);
     if (k > 0) {
       if (o->canopy_flag[0] == '\0')
         memcpy(o->canopy_flag, it.name, sizeof o->canopy_flag);
@@ -226,12 +226,12 @@ static int parse_args(int argc, char **argv, options *o)
     else if (strcmp(it.name, "--section") == 0)
       o->section_spec = val;
     else if (strcmp(it.name, "--camber") == 0) {
-      if (!pfam_cli_double(val, &o->camber))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->camber))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_camber = 1;
     } else if (strcmp(it.name, "--camber-position") == 0) {
-      if (!pfam_cli_double(val, &o->camber_position))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->camber_position))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_position = 1;
     }
     else if (strcmp(it.name, "--coarse") == 0)
@@ -239,15 +239,15 @@ static int parse_args(int argc, char **argv, options *o)
     else if (strcmp(it.name, "--write-mesh") == 0)
       o->write_mesh = val;
     else if (strcmp(it.name, "--ref") == 0) {
-      if (!pfam_cli_vec3(val, o->ref))
+      if (!pfamp_cli_vec3(val, o->ref))
         return usage_error("--ref wants X,Y,Z, got '%s'", val);
       o->have_ref = 1;
     } else if (strcmp(it.name, "--density") == 0) {
-      if (!pfam_cli_double(val, &o->density))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->density))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_density = 1;
     } else if (strcmp(it.name, "--panels") == 0) {
-      if (!pfam_cli_double(val, &x) || !(x >= 16 && x <= 2e6) || x != floor(x))
+      if (!pfamp_cli_double(val, &x) || !(x >= 16 && x <= 2e6) || x != floor(x))
         return usage_error("--panels wants a whole number from 16 to 2e6, got '%s'", val);
       o->panels = (int)x;
       o->have_panels = 1;
@@ -259,10 +259,10 @@ static int parse_args(int argc, char **argv, options *o)
       else
         return usage_error("--solver wants gmres or lu, got '%s'", val);
     } else if (strcmp(it.name, "--exact-diameters") == 0) {
-      if (!pfam_cli_double(val, &o->po.exact_diameters))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->po.exact_diameters))
+        return pfamp_cli_bad_value(PROG, it.name, val);
     } else if (strcmp(it.name, "--max-iterations") == 0) {
-      if (!pfam_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
+      if (!pfamp_cli_double(val, &x) || !(x >= 1 && x <= 1e6) || x != floor(x))
         return usage_error("--max-iterations wants a whole number from 1 to 1e6, got '%s'", val);
       o->po.max_iterations = (int)x;
       o->have_iterations = 1;
@@ -276,20 +276,20 @@ static int parse_args(int argc, char **argv, options *o)
       else
         return usage_error("--method wants dense, fast or auto, got '%s'", val);
     } else if (strcmp(it.name, "--far-tolerance") == 0) {
-      if (!pfam_cli_double(val, &o->po.far_tolerance))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->po.far_tolerance))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_far = 1;
     } else if (strcmp(it.name, "--threads") == 0) {
-      if (!pfam_cli_double(val, &x) || !(x >= 0 && x <= 1024) || x != floor(x))
+      if (!pfamp_cli_double(val, &x) || !(x >= 0 && x <= 1024) || x != floor(x))
         return usage_error("--threads wants a whole number from 0 to 1024, got '%s'", val);
       o->po.threads = (int)x;
       o->have_threads = 1;
     } else if (strcmp(it.name, "--tolerance") == 0) {
-      if (!pfam_cli_double(val, &o->po.tolerance))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->po.tolerance))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_tolerance = 1;
     } else if (strcmp(it.name, "--format") == 0) {
-      if (!pfam_cli_format_parse(val, &o->format))
+      if (!pfamp_cli_format_parse(val, &o->format))
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     } else if (strcmp(it.name, "--mesh-axes") == 0) {
       if (strcmp(val, "frd") == 0)
@@ -343,12 +343,12 @@ static int parse_args(int argc, char **argv, options *o)
                        o->have_far ? "--far-tolerance" : "--threads");
   /* SDFormat is SI, in the link frame: a mesh file says neither its unit
    * nor which way is up, and no density is assumed */
-  if (o->format == FMT_SDF && !o->have_density)
-    return usage_error("%s", pfam_report_density_needed);
-  if (o->format == FMT_SDF && o->mesh != NULL && o->mesh_unit == 0)
+  if (o->format == PFAMP_FORMAT_SDF && !o->have_density)
+    return usage_error("%s", pfamp_report_density_needed);
+  if (o->format == PFAMP_FORMAT_SDF && o->mesh != NULL && o->mesh_unit == 0)
     return usage_error("%s", "--format sdf with --mesh needs --mesh-unit m|cm|mm|in|ft: "
                              "SDFormat is in metres, and a mesh file does not say its unit");
-  if (o->format == FMT_SDF && o->mesh != NULL && o->mesh_axes == 0)
+  if (o->format == PFAMP_FORMAT_SDF && o->mesh != NULL && o->mesh_axes == 0)
     return usage_error("%s", "--format sdf with --mesh needs --mesh-axes frd|flu: which way is "
                              "up in the file decides the signs in the link frame (z-up CAD is "
                              "flu)");
@@ -486,7 +486,7 @@ static const char *axes_name(int axes)
 static void print_matrix_text(const char *title, const pfam_mat6 *A)
 {
   printf("%s\n", title);
-  pfam_report_matrix_text(A);
+  pfamp_report_matrix_text(A);
 }
 
 /* One header line and one data line (the columns are listed in --help). */
@@ -499,38 +499,38 @@ static void print_csv(const options *o, const pfam_panel_result *res, const pfam
                       o->c.arc_half_angle};
   size_t i;
   printf("source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
-  pfam_report_matrix_csv_header();
+  pfamp_report_matrix_csv_header();
   printf(",air_volume,air_mass,air_x,air_y,air_z");
   printf(",length_unit,mesh_axes,box_min_x,box_min_y,box_min_z,box_max_x,box_max_y,box_max_z,"
          "span,chord,thickness,arc_radius,arc_half_angle");
   printf("\n%s,%zu,%d", o->canopy ? "canopy" : "mesh", res->panels, o->richardson ? 1 : 0);
   for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
     printf(",");
-    pfam_report_number(v[i]);
+    pfamp_report_number(v[i]);
   }
   printf(",");
   if (have_centres) {
-    pfam_report_number(a_pc);
+    pfamp_report_number(a_pc);
     printf(",");
-    pfam_report_number(a_rc);
+    pfamp_report_number(a_rc);
   } else {
     printf(",");
   }
-  pfam_report_matrix_csv(A);
+  pfamp_report_matrix_csv(A);
   for (i = 0; i < sizeof x / sizeof x[0]; ++i) {
     printf(",");
     if (e->status == PFAM_OK) /* empty fields when there is none */
-      pfam_report_number(x[i]);
+      pfamp_report_number(x[i]);
   }
   printf(",%s,%s", length_unit(o), o->canopy ? "frd" : axes_name(o->mesh_axes));
   for (i = 0; i < 6; ++i) {
     printf(",");
-    pfam_report_number(i < 3 ? b->lo[i] : b->hi[i - 3]);
+    pfamp_report_number(i < 3 ? b->lo[i] : b->hi[i - 3]);
   }
   for (i = 0; i < sizeof k / sizeof k[0]; ++i) {
     printf(",");
     if (o->canopy)
-      pfam_report_number(k[i]);
+      pfamp_report_number(k[i]);
   }
   printf("\n");
 }
@@ -551,7 +551,7 @@ static void print_sdf(const options *o, const pfam_panel_result *res, const pfam
   if (flu)
     L = *A;
   else
-    pfam_report_link_frame(A, &L);
+    pfamp_report_link_frame(A, &L);
   for (j = 0; j < 3; ++j) { /* the box from the link origin, in the link frame */
     const double a = b->lo[j] - o->ref[j], z = b->hi[j] - o->ref[j];
     lo[j] = (j == 0 || s > 0.0 ? a : -z) + 0.0;
@@ -567,7 +567,7 @@ static void print_sdf(const options *o, const pfam_panel_result *res, const pfam
          flu ? "x forward, y left, z up" : "x forward, y right, z down");
   printf("     Entries in the link frame: x forward, y left, z up.\n");
   if (o->canopy)
-    pfam_report_sdf_canopy(&o->c);
+    pfamp_report_sdf_canopy(&o->c);
   else
     printf("     The mesh's coordinates were in %s, turned into metres.\n",
            units[o->mesh_unit - 1].name);
@@ -583,7 +583,7 @@ static void print_sdf(const options *o, const pfam_panel_result *res, const pfam
     printf("     from the link origin in the link frame.\n");
   }
   printf("     -->\n");
-  pfam_report_sdf_element(&L);
+  pfamp_report_sdf_element(&L);
 }
 
 /* The mesh's enclosed air at the density of the apparent mass; the volume
@@ -681,7 +681,7 @@ static void solved_canopy(options *o)
 
 /* The centres of Eqs. 56-57, heights above the origin with z down, from
  * the matrix turned into the library's axes (frd) when the mesh's are flu
- * (pfam_report_link_frame's turn is its own inverse). Only about the
+ * (pfamp_report_link_frame's turn is its own inverse). Only about the
  * origin. A canopy's centres are above its confluence point: a centre
  * below the origin (by more than 1e-6 of the body's size, beyond rounding)
  * says the body is upside down in the axes read (the paper's wing in 240
@@ -696,7 +696,7 @@ static int centres(const options *o, const pfam_mat6 *A, const box *b, double *a
   if (o->ref[0] != 0.0 || o->ref[1] != 0.0 || o->ref[2] != 0.0)
     return 0;
   if (o->mesh_axes == 2)
-    pfam_report_link_frame(A, &F);
+    pfamp_report_link_frame(A, &F);
   else
     F = *A;
   if (pfam_centres(&F, &pc, &rc) != PFAM_OK)
@@ -747,10 +747,10 @@ int main(int argc, char **argv)
   air e;
   box bb;
 
-  pfam_output_init();
+  pfamp_output_init();
   memset(&o, 0, sizeof o);
   memset(&e, 0, sizeof e);
-  pfam_cli_canopy_init(&o.cc);
+  pfamp_cli_canopy_init(&o.cc);
   o.density = 1.0;
   o.panels = 1920;
   o.po = pfam_panel_defaults();
@@ -758,7 +758,7 @@ int main(int argc, char **argv)
     return rc;
   if ((rc = resolve_section(&o)) != 0)
     return rc;
-  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+  if ((rc = pfamp_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.c = o.cc.c;
   if (o.canopy)
@@ -905,15 +905,15 @@ int main(int argc, char **argv)
     say("no enclosed air: %s%s%s", pfam_strerror(e.status), why[0] ? ": " : "", why);
 
 
-  if (o.format == FMT_CSV) {
+  if (o.format == PFAMP_FORMAT_CSV) {
     print_csv(&o, &res, A, have_centres, a_pc, a_rc, &e, &bb);
-  } else if (o.format == FMT_SDF) {
+  } else if (o.format == PFAMP_FORMAT_SDF) {
     print_sdf(&o, &res, A, &e, &bb);
-  } else if (o.format == FMT_JSON) {
+  } else if (o.format == PFAMP_FORMAT_JSON) {
     printf("{\"source\":\"%s\",", o.canopy ? "canopy" : "mesh");
     if (o.canopy) { /* the canopy meshed, and the radius of the arc meshed */
       printf("\"canopy\":");
-      pfam_report_canopy_json(&o.c);
+      pfamp_report_canopy_json(&o.c);
       printf(",\"mesh_arc_radius\":%.17g,", mesh_arc_radius(&o.c));
       printf("\"section\":{\"kind\":\"%s\",\"camber\":%.17g,\"camber_position\":%.17g,"
              "\"thickness_ratio\":%.17g},",
@@ -921,12 +921,12 @@ int main(int argc, char **argv)
              o.c.thickness / o.c.chord);
     }
     printf("\"A\":");
-    pfam_report_matrix_json(A);
+    pfamp_report_matrix_json(A);
     if (o.richardson) {
       printf(",\"A_fine\":");
-      pfam_report_matrix_json(&res.A);
+      pfamp_report_matrix_json(&res.A);
       printf(",\"A_coarse\":");
-      pfam_report_matrix_json(&coarse.A);
+      pfamp_report_matrix_json(&coarse.A);
       printf(",\"panels_coarse\":%zu", coarse.panels);
     }
     printf(",\"method\":\"%s\",\"far_order\":%d,\"opening_angle\":%.17g",
@@ -942,7 +942,7 @@ int main(int argc, char **argv)
       printf(",\"a_pc\":%.17g,\"a_rc\":%.17g", a_pc, a_rc);
     if (have_param) {
       printf(",\"parametric\":");
-      pfam_report_matrix_json(&Ap);
+      pfamp_report_matrix_json(&Ap);
     }
     if (e.status == PFAM_OK)
       printf(",\"enclosed_air\":{\"volume\":%.17g,\"mass\":%.17g,\"centroid\":[%.17g,%.17g,"
@@ -961,14 +961,14 @@ int main(int argc, char **argv)
     printf(",\"warnings\":[");
     for (i = 0; i < said.n; ++i) {
       printf("%s", i ? "," : "");
-      pfam_report_json_string(said.text[i]);
+      pfamp_report_json_string(said.text[i]);
     }
     printf("]}\n");
   } else {
     printf("parafoil_am %s: panel method, %s\n\n", pfam_version(),
            o.canopy ? "canopy of Barrows (2002), Figs. 3-5" : o.mesh);
     if (o.canopy) {
-      pfam_report_canopy_text(&o.c);
+      pfamp_report_canopy_text(&o.c);
       printf("  meshed: %.6g wide, on an arc of radius %.6g\n", o.c.span, mesh_arc_radius(&o.c));
       printf("  section: %s, %.4g thick over the chord, ", section_name(o.section.kind),
              o.c.thickness / o.c.chord);
@@ -1025,5 +1025,5 @@ int main(int argc, char **argv)
 out:
   pfam_mesh_free(&m);
   pfam_mesh_free(&mc);
-  return pfam_output_exit(PROG, rc);
+  return pfamp_output_exit(PROG, rc);
 }

@@ -23,6 +23,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "failure.h"
 #include "output.h"
 #include "report.h"
 
@@ -41,13 +42,13 @@ typedef struct air {
 } air;
 
 typedef struct options {
-  pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
+  pfamp_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
   int have_kA, have_kB, have_hstar, have_density; /* given */
   pfam_canopy canopy;
   enum model model;
   double ref[3];
   double density;
-  pfam_cli_format format;
+  pfamp_cli_format format;
 } options;
 
 static void usage(FILE *f)
@@ -110,12 +111,12 @@ static void usage(FILE *f)
           "\n"
           "Values may also be given as --flag=VALUE. Exit status: 0 success,\n"
           "1 a value the library rejects or an output error, 2 a usage error.\n",
-          pfam_cli_canopy_help);
+          pfamp_cli_canopy_help);
 }
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_line(PROG, fmt, arg);
+  return pfamp_cli_usage_line(PROG, fmt, arg);
 }
 
 /* the options that take a value */
@@ -160,25 +161,25 @@ static int used_by_model(const options *o)
   if (o->model == MODEL_FLAT && o->cc.angle && o->cc.c.arc_half_angle != 0.0)
     return usage_error("%s", "--half-angle is not used by the flat model, which sets Theta to 0 "
                              "(leave it out, or use --model barrows)");
-  if (o->format == FMT_SDF && !o->have_density)
-    return usage_error("%s", pfam_report_density_needed);
+  if (o->format == PFAMP_FORMAT_SDF && !o->have_density)
+    return usage_error("%s", pfamp_report_density_needed);
   return 0;
 }
 
 /* Returns 0 to go on, or the exit status. */
 static int parse_args(int argc, char **argv, options *o)
 {
-  pfam_cli it;
+  pfamp_cli it;
   int r;
-  pfam_cli_init(&it, argc, argv);
-  while ((r = pfam_cli_next(&it)) != 0) {
+  pfamp_cli_init(&it, argc, argv);
+  while ((r = pfamp_cli_next(&it)) != 0) {
     const char *val;
     int k;
     if (r < 0)
-      return pfam_cli_bad_argument(PROG, &it);
+      return pfamp_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(pfam_output_stdout(PROG));
+      exit(pfamp_output_stdout(PROG));
     }
     if (strcmp(it.name, "--flat") == 0) {
       if (it.eq != NULL)
@@ -188,13 +189,13 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (!known(it.name))
       return usage_error("unknown option '%s'", argv[it.i]);
-    val = pfam_cli_value(&it);
+    val = pfamp_cli_value(&it);
     if (val == NULL)
       return usage_error("option '%s' needs a value", it.name);
 
-    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
+    k = pfamp_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return pfam_cli_bad_value(PROG, it.name, val);
+      return pfamp_cli_bad_value(PROG, it.name, val);
     if (k > 0) {
       o->have_kA |= strcmp(it.name, "--kA") == 0;
       o->have_kB |= strcmp(it.name, "--kB") == 0;
@@ -202,11 +203,11 @@ static int parse_args(int argc, char **argv, options *o)
       continue;
     }
     if (strcmp(it.name, "--density") == 0) {
-      if (!pfam_cli_double(val, &o->density))
-        return pfam_cli_bad_value(PROG, it.name, val);
+      if (!pfamp_cli_double(val, &o->density))
+        return pfamp_cli_bad_value(PROG, it.name, val);
       o->have_density = 1;
     } else if (strcmp(it.name, "--ref") == 0) {
-      if (!pfam_cli_vec3(val, o->ref))
+      if (!pfamp_cli_vec3(val, o->ref))
         return usage_error("--ref wants X,Y,Z, got '%s'", val);
     } else if (strcmp(it.name, "--model") == 0) {
       if (strcmp(val, "barrows") == 0 || strcmp(val, "arched") == 0)
@@ -221,7 +222,7 @@ static int parse_args(int argc, char **argv, options *o)
         return usage_error("--model wants barrows, flat, lissaman-brown or corrected, got '%s'",
                            val);
     } else { /* --format */
-      if (!pfam_cli_format_parse(val, &o->format))
+      if (!pfamp_cli_format_parse(val, &o->format))
         return usage_error("--format wants text, json, csv or sdf, got '%s'", val);
     }
   }
@@ -253,7 +254,7 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
   const char *const *u = unused_members(o->model);
   printf("{\"model\":\"%s\",", model_key(o->model));
   printf("\"canopy\":");
-  pfam_report_canopy_json(c);
+  pfamp_report_canopy_json(c);
   printf(",\"unused\":[");
   for (i = 0; u[i] != NULL; ++i)
     printf("%s\"%s\"", i ? "," : "", u[i]);
@@ -263,7 +264,7 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
          t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
   printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":", o->density,
          o->ref[0], o->ref[1], o->ref[2]);
-  pfam_report_matrix_json(A);
+  pfamp_report_matrix_json(A);
   if (e->status != PFAM_OK) { /* left out; stderr says why */
     printf("}\n");
     return;
@@ -278,7 +279,7 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
     printf("]");
   }
   printf("],\"A\":");
-  pfam_report_matrix_json(&e->A);
+  pfamp_report_matrix_json(&e->A);
   printf("}}\n");
 }
 
@@ -296,24 +297,24 @@ static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A,
   size_t i;
   printf("model,span,chord,thickness,arc_radius,arc_half_angle,k_A,k_B,hstar,density,ref_x,"
          "ref_y,ref_z,m11,m22,m33,I11,I22,I33,a_pc,a_rc");
-  pfam_report_matrix_csv_header();
+  pfamp_report_matrix_csv_header();
   printf(",air_volume,air_mass,air_x,air_y,air_z,air_Jxx,air_Jyy,air_Jzz,air_Jxy,air_Jxz,"
          "air_Jyz");
   printf("\n%s", model_key(o->model));
   for (i = 0; i < sizeof v / sizeof v[0]; ++i) {
     printf(",");
-    pfam_report_number(v[i]);
+    pfamp_report_number(v[i]);
   }
   printf(",%s", c->hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
   for (i = 0; i < sizeof w / sizeof w[0]; ++i) {
     printf(",");
-    pfam_report_number(w[i]);
+    pfamp_report_number(w[i]);
   }
-  pfam_report_matrix_csv(A);
+  pfamp_report_matrix_csv(A);
   for (i = 0; i < sizeof x / sizeof x[0]; ++i) {
     printf(",");
     if (e->status == PFAM_OK) /* empty fields when there is none */
-      pfam_report_number(x[i]);
+      pfamp_report_number(x[i]);
   }
   printf("\n");
 }
@@ -323,18 +324,18 @@ static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A,
 static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
 {
   pfam_mat6 L;
-  pfam_report_link_frame(A, &L);
+  pfamp_report_link_frame(A, &L);
   printf("<!-- parafoil_am %s, pfam-print: %s, density %.9g kg/m^3.\n", pfam_version(),
          model_title(o->model), o->density);
   printf("     About O = (%.9g, %.9g, %.9g) m from the confluence point in body\n",
          o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0);
   printf("     axes (x forward, y right, z down): the link origin must be there.\n");
   printf("     Entries in the link frame: x forward, y left, z up.\n");
-  pfam_report_sdf_canopy(&o->canopy);
+  pfamp_report_sdf_canopy(&o->canopy);
   /* the air's centroid from the link origin, turned into the link frame */
   if (e->status != PFAM_OK) {
     printf("     No enclosed air for this canopy: %s. -->\n", pfam_strerror(e->status));
-    pfam_report_sdf_element(&L);
+    pfamp_report_sdf_element(&L);
     return;
   }
   printf("     The enclosed air is real mass, for <mass> and <inertia>, not here:\n");
@@ -344,7 +345,7 @@ static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
   printf("     ixx %.9g, iyy %.9g, izz %.9g,\n", e->J.m[0][0], e->J.m[1][1], e->J.m[2][2]);
   printf("     ixy %.9g, ixz %.9g, iyz %.9g. -->\n", -e->J.m[0][1] + 0.0, -e->J.m[0][2] + 0.0,
          e->J.m[1][2] + 0.0);
-  pfam_report_sdf_element(&L);
+  pfamp_report_sdf_element(&L);
 }
 
 static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A, const air *e)
@@ -352,7 +353,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   const pfam_canopy *c = &o->canopy;
   printf("parafoil_am %s: %s (--model %s)\n\n", pfam_version(), model_title(o->model),
          model_key(o->model));
-  pfam_report_canopy_text(c);
+  pfamp_report_canopy_text(c);
   if (o->model == MODEL_CORRECTED)
     printf("  (k_A, k_B and h* are checked but not used: the fit replaces them)\n");
   else if (o->model == MODEL_LB)
@@ -368,7 +369,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("A_o about O = (%g, %g, %g) from the confluence point (x fwd, y right, z down),\n",
          o->ref[0], o->ref[1], o->ref[2]);
   printf("density %g; state order [u v w p q r]\n\n", o->density);
-  pfam_report_matrix_text(A);
+  pfamp_report_matrix_text(A);
   if (e->status != PFAM_OK) {
     printf("\nenclosed air: none for this canopy (%s)\n", pfam_strerror(e->status));
     return;
@@ -381,7 +382,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("                              Jxy %-12.6g Jxz %-12.6g Jyz %.6g\n", e->J.m[0][1],
          e->J.m[0][2], e->J.m[1][2]);
   printf("\nA_air about O (pfam_enclosed_air_matrix)\n\n");
-  pfam_report_matrix_text(&e->A);
+  pfamp_report_matrix_text(&e->A);
 }
 
 /* The enclosed air at the density of the apparent mass. The geometry comes
@@ -391,11 +392,11 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
  * density; the mass and inertia are those times the density, and the 6x6
  * about O is taken at the density itself. Returns the status of the first
  * call that fails. */
-static pfam_status enclosed_air(const options *o, air *e)
+static pfam_status enclosed_air(const options *o, air *e, pfam_diag *d)
 {
   static const double c[3] = {0.0, 0.0, 0.0};
   pfam_mat6 Ac, AG;
-  pfam_status s = pfam_enclosed_air_matrix(&o->canopy, 1.0, c, &Ac);
+  pfam_status s = pfam_enclosed_air_matrix(&o->canopy, 1.0, c, &Ac, d);
   int i, j;
   if (s != PFAM_OK)
     return s;
@@ -405,9 +406,11 @@ static pfam_status enclosed_air(const options *o, air *e)
   e->G[1] = -Ac.m[0][5] / e->volume + 0.0;
   e->G[2] = Ac.m[0][4] / e->volume + 0.0;
   if (!isfinite(e->mass))
-    return PFAM_EDOM;
-  if ((s = pfam_enclosed_air_matrix(&o->canopy, 1.0, e->G, &AG)) != PFAM_OK ||
-      (s = pfam_enclosed_air_matrix(&o->canopy, o->density, o->ref, &e->A)) != PFAM_OK)
+    return pfam_diag_fail(d, PFAM_EDOM, "density",
+                          "the enclosed air's mass, density %g x volume %g, overflows",
+                          o->density, e->volume);
+  if ((s = pfam_enclosed_air_matrix(&o->canopy, 1.0, e->G, &AG, d)) != PFAM_OK ||
+      (s = pfam_enclosed_air_matrix(&o->canopy, o->density, o->ref, &e->A, d)) != PFAM_OK)
     return s;
   for (i = 0; i < 3; ++i)
     for (j = 0; j < 3; ++j)
@@ -415,33 +418,6 @@ static pfam_status enclosed_air(const options *o, air *e)
   return PFAM_OK;
 }
 
-static int rejected(const char *what, pfam_status s)
-{
-  fprintf(stderr, PROG ": invalid %s: %s\n", what, pfam_strerror(s));
-  return 1;
-}
-
-/* A canopy outside the corrected model's box (field as
- * pfam_corrected_check names it): the box, and the quantity that is out of
- * it, to 12 digits so that a ratio just past a bound does not print as the
- * bound. The model does not extrapolate. */
-static int outside_box(const pfam_canopy *c, const char *field)
-{
-  const double deg = 180.0 / 3.14159265358979323846;
-  fprintf(stderr,
-          PROG ": the corrected model is fitted over b/c in [%g, %g], t/c in [%g, %g] and "
-               "Theta in [0, %g deg]; this canopy has ",
-          PFAM_CORRECTED_AR_MIN, PFAM_CORRECTED_AR_MAX, PFAM_CORRECTED_TC_MIN,
-          PFAM_CORRECTED_TC_MAX, PFAM_CORRECTED_THETA_MAX * deg);
-  if (strcmp(field, "span") == 0)
-    fprintf(stderr, "b/c = %.12g", c->span / c->chord);
-  else if (strcmp(field, "thickness") == 0)
-    fprintf(stderr, "t/c = %.12g", c->thickness / c->chord);
-  else
-    fprintf(stderr, "Theta = %.12g deg", c->arc_half_angle * deg);
-  fprintf(stderr, " (use --model barrows, or the panel method, pfam-panel)\n");
-  return 1;
-}
 
 int main(int argc, char **argv)
 {
@@ -450,16 +426,16 @@ int main(int argc, char **argv)
   pfam_mat6 A;
   air e;
   pfam_status s;
-  const char *field = "canopy";
+  pfam_diag d = {0};
   int rc;
 
-  pfam_output_init();
+  pfamp_output_init();
   memset(&o, 0, sizeof o);
-  pfam_cli_canopy_init(&o.cc);
+  pfamp_cli_canopy_init(&o.cc);
   o.model = MODEL_ARCHED;
   o.ref[0] = o.ref[1] = o.ref[2] = 0.0;
   o.density = 1.0;
-  o.format = FMT_TEXT;
+  o.format = PFAMP_FORMAT_TEXT;
   rc = parse_args(argc, argv, &o);
   if (rc != 0)
     return rc;
@@ -467,55 +443,34 @@ int main(int argc, char **argv)
     o.cc.c.arc_half_angle = 0.0;
     o.cc.angle = 1;
   }
-  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+  if ((rc = pfamp_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.canopy = o.cc.c;
 
-  s = pfam_canopy_check(&o.canopy, &field);
-  if (s != PFAM_OK)
-    return rejected(field, s);
-  /* the canopy is valid, so what the corrected model refuses is its box */
-  if (o.model == MODEL_CORRECTED && pfam_corrected_check(&o.canopy, &field) != PFAM_OK)
-    return outside_box(&o.canopy, field);
-  s = o.model == MODEL_FLAT        ? pfam_flat_terms(&o.canopy, &t)
-      : o.model == MODEL_LB        ? pfam_lissaman_brown_terms(&o.canopy, &t)
-      : o.model == MODEL_CORRECTED ? pfam_corrected_terms(&o.canopy, &t)
-                                   : pfam_arched_terms(&o.canopy, &t);
-  if (s != PFAM_OK)
-    return rejected("canopy (result out of range)", s);
-  if (!isfinite(o.density) || !(o.density > 0.0))
-    return rejected("density", isfinite(o.density) ? PFAM_EDOM : PFAM_ENONFINITE);
-  if (!isfinite(o.ref[0]) || !isfinite(o.ref[1]) || !isfinite(o.ref[2]))
-    return rejected("reference point", PFAM_ENONFINITE);
-  s = pfam_matrix(&t, o.density, o.ref, &A);
-  if (s != PFAM_OK)
-    return rejected("canopy, reference point and density (the matrix is out of range)", s);
+  s = o.model == MODEL_FLAT        ? pfam_flat_terms(&o.canopy, &t, &d)
+      : o.model == MODEL_LB        ? pfam_lissaman_brown_terms(&o.canopy, &t, &d)
+      : o.model == MODEL_CORRECTED ? pfam_corrected_terms(&o.canopy, &t, &d)
+                                   : pfam_arched_terms(&o.canopy, &t, &d);
+  if (s != PFAM_OK) /* the corrected model does not extrapolate: say what does */
+    return pfamp_fail(PROG, &d,
+                      o.model == MODEL_CORRECTED && strstr(d.message, "fitted box") != NULL
+                          ? "use --model barrows, or the panel method, pfam-panel"
+                          : NULL);
+  if ((s = pfam_matrix(&t, o.density, o.ref, &A, &d)) != PFAM_OK)
+    return pfamp_fail(PROG, &d, NULL);
   /* a canopy the apparent-mass model takes but whose body has no volume of
    * its own: the matrix is printed without the air, and stderr says why */
-  e.status = enclosed_air(&o, &e);
-  if (e.status != PFAM_OK) {
-    const pfam_canopy *c = &o.canopy;
-    const double Rm = c->arc_half_angle > 0.0
-                          ? (0.5 * c->span - 0.5 * c->thickness) / sin(c->arc_half_angle)
-                          : c->arc_radius;
-    if (c->arc_half_angle > 0.0 && Rm < 0.5 * c->thickness)
-      fprintf(stderr,
-              PROG ": no enclosed air: the arc's radius (b - t)/(2 sin Theta) = %g is below "
-                   "t/2 = %g, so the sections cross the axis through the confluence point "
-                   "and the body has no volume of its own\n",
-              Rm, 0.5 * c->thickness);
-    else
-      fprintf(stderr, PROG ": no enclosed air: %s (the result is out of range)\n",
-              pfam_strerror(e.status));
-  }
+  e.status = enclosed_air(&o, &e, &d);
+  if (e.status != PFAM_OK)
+    pfamp_warn(PROG, "no enclosed air", &d);
 
-  if (o.format == FMT_JSON)
+  if (o.format == PFAMP_FORMAT_JSON)
     print_json(&o, &t, &A, &e);
-  else if (o.format == FMT_CSV)
+  else if (o.format == PFAMP_FORMAT_CSV)
     print_csv(&o, &t, &A, &e);
-  else if (o.format == FMT_SDF)
+  else if (o.format == PFAMP_FORMAT_SDF)
     print_sdf(&o, &A, &e);
   else
     print_text(&o, &t, &A, &e);
-  return pfam_output_exit(PROG, 0);
+  return pfamp_output_exit(PROG, 0);
 }

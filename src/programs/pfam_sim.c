@@ -50,6 +50,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "failure.h"
 #include "output.h"
 #include "svgplot.h"
 
@@ -73,7 +74,7 @@ static const char *const model_label[NMODELS] = {"no apparent mass", "Lissaman-B
 static const char *const model_color[NMODELS] = {"#7f7f7f", "#1f77b4", "#d62728"};
 
 typedef struct options {
-  pfam_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
+  pfamp_cli_canopy cc; /* the flags; canopy below once the geometry rule is applied */
   pfam_canopy canopy;
   double duration, step, brake, brake_time, density, canopy_mass, payload_mass;
   double wind[3]; /* earth axes: north, east, down */
@@ -87,8 +88,8 @@ typedef struct vehicle {
   double r_aero[3];  /* where the aerodynamic force acts (the canopy), from O */
   const aero *k;
   double da; /* the asymmetric brake applied now: the run sets it per step */
-  int underflow; /* build's PFAM_EDOM: the diagonal entry of A_app that underflows, or -1 */
   double wind_n[3];
+  pfam_diag *diag; /* where a failed library call says why */
 } vehicle;
 
 /* ---- small vector helpers ------------------------------------------- */
@@ -136,7 +137,7 @@ static void euler(const double q[4], double *phi, double *theta, double *psi)
  *   positive definite inertia);
  * - the enclosed air, pfam_enclosed_air_matrix() (the model's body:
  *   elliptic sections along the arc, tip caps). */
-static pfam_status build(const options *o, enum model m, vehicle *veh)
+static pfam_status build(const options *o, enum model m, vehicle *veh, pfam_diag *d)
 {
   const pfam_canopy *c = &o->canopy;
   const double th = c->arc_half_angle, R = c->arc_radius, rho = o->density;
@@ -146,15 +147,15 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   const double z_s = (m_f * z_can + m_p * z_pay) / m_s;   /* the solid's centroid */
   const double zero[3] = {0.0, 0.0, 0.0};
   const double df = z_can - z_s, dp = z_pay - z_s;
+  veh->diag = d;
   double y2, z2, z_cg, r[3] = {0.0, 0.0, 0.0};
   pfam_mat3 J = {{{0}}};
-  pfam_mat6 A_c, A_air, A_unit;
+  pfam_mat6 A_c, A_air;
   pfam_terms t;
   pfam_status s;
-  double o_app[3], dmax[2] = {0.0, 0.0};
+  double o_app[3];
   int i, j;
 
-  veh->underflow = -1;
   /* the fabric: second moments of the arc about its centroid */
   if (th > 0.0) {
     const double zbar = R * sin(th) / th;
@@ -169,10 +170,10 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   J.m[1][1] = m_f * (c->chord * c->chord / 12.0 + z2 + df * df) + m_p * (0.09 / 6.0 + dp * dp);
   J.m[2][2] = m_f * (c->chord * c->chord / 12.0 + y2) + m_p * 0.09 / 6.0;
   r[2] = z_s;
-  if ((s = pfam_rigid_matrix(m_s, r, &J, &A_c)) != PFAM_OK)
+  if ((s = pfam_rigid_matrix(m_s, r, &J, &A_c, d)) != PFAM_OK)
     return s;
   /* the enclosed air */
-  if ((s = pfam_enclosed_air_matrix(c, rho, zero, &A_air)) != PFAM_OK)
+  if ((s = pfam_enclosed_air_matrix(c, rho, zero, &A_air, d)) != PFAM_OK)
     return s;
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
@@ -180,7 +181,7 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   /* O, the centre of the real mass: on the z axis, where A_15 / A_11 puts it */
   z_cg = A_c.m[0][4] / A_c.m[0][0];
   r[2] = z_cg;
-  if ((s = pfam_translate(&A_c, r, &veh->A_real)) != PFAM_OK)
+  if ((s = pfam_translate(&A_c, r, &veh->A_real, d)) != PFAM_OK)
     return s;
 
   /* apparent mass about O: the library's matrix at O = (0, 0, z_cg) from c */
@@ -190,24 +191,13 @@ static pfam_status build(const options *o, enum model m, vehicle *veh)
   if (m == NONE) {
     memset(&veh->A_app, 0, sizeof veh->A_app);
   } else {
-    s = m == BARROWS ? pfam_arched_terms(c, &t) : pfam_lissaman_brown_terms(c, &t);
+    /* the library refuses a density whose apparent mass underflows, which
+     * would fly the model with none */
+    s = m == BARROWS ? pfam_arched_terms(c, &t, d) : pfam_lissaman_brown_terms(c, &t, d);
     if (s != PFAM_OK)
       return s;
-    s = pfam_matrix(&t, rho, o_app, &veh->A_app);
-    if (s == PFAM_OK)
-      s = pfam_matrix(&t, 1.0, o_app, &A_unit);
-    if (s != PFAM_OK)
+    if ((s = pfam_matrix(&t, rho, o_app, &veh->A_app, d)) != PFAM_OK)
       return s;
-    /* an entry that matters (above 1e-6 of the largest diagonal entry of
-     * its block at unit density) below the normal range at rho: the model
-     * would be flown with no apparent mass, as pfam-panel refuses */
-    for (i = 0; i < 6; ++i)
-      dmax[i / 3] = fmax(dmax[i / 3], A_unit.m[i][i]);
-    for (i = 0; i < 6; ++i)
-      if (A_unit.m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(veh->A_app.m[i][i]) >= DBL_MIN)) {
-        veh->underflow = i;
-        return PFAM_EDOM;
-      }
   }
 
   veh->S = c->span * c->chord;
@@ -295,7 +285,7 @@ static pfam_status deriv(const vehicle *veh, const double x[NX], double dx[NX])
   dx[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
   dx[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
   return pfam_accelerations(&veh->A_real, &veh->A_app, v, w, wind_b, f, g, PFAM_OMIT_MUNK,
-                            dx + 7, dx + 10);
+                            dx + 7, dx + 10, veh->diag);
 }
 
 /* One RK4 step of h, the brake held at veh->da throughout. */
@@ -447,10 +437,10 @@ static pfam_status advance(vehicle *veh, const options *o, double t, double t1, 
  * when (+inf if it stays in the air). Returns the library status
  * (PFAM_ENONFINITE for a record that is not finite). */
 static pfam_status run(const options *o, enum model m, long every, int ground, trace *tr,
-                       double t_start, double *t_ground)
+                       double t_start, double *t_ground, pfam_diag *d)
 {
   vehicle veh;
-  pfam_status s = build(o, m, &veh);
+  pfam_status s = build(o, m, &veh, d);
   const long steps = step_count(o);
   const double V0 = 9.0, a0 = 0.45, th0 = 0.0;
   double x[NX] = {0}, t = 0.0;
@@ -569,12 +559,12 @@ static void usage(FILE *f)
           "\n"
           "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
           "2 a usage error.\n",
-          pfam_cli_canopy_help);
+          pfamp_cli_canopy_help);
 }
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_line(PROG, fmt, arg);
+  return pfamp_cli_usage_line(PROG, fmt, arg);
 }
 
 /* the options that take a value, beside the canopy's */
@@ -608,39 +598,39 @@ static int parse_args(int argc, char **argv, options *o)
       {"--canopy-mass", offsetof(options, canopy_mass)},
       {"--payload-mass", offsetof(options, payload_mass)},
   };
-  pfam_cli it;
+  pfamp_cli it;
   int r;
-  pfam_cli_init(&it, argc, argv);
-  while ((r = pfam_cli_next(&it)) != 0) {
+  pfamp_cli_init(&it, argc, argv);
+  while ((r = pfamp_cli_next(&it)) != 0) {
     const char *val;
     size_t i;
     int k, done = 0;
     if (r < 0)
-      return pfam_cli_bad_argument(PROG, &it);
+      return pfamp_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      exit(pfam_output_stdout(PROG));
+      exit(pfamp_output_stdout(PROG));
     }
     if (!known(it.name))
       return usage_error("unknown option '%s'", it.name);
-    val = pfam_cli_value(&it);
+    val = pfamp_cli_value(&it);
     if (val == NULL)
       return usage_error("%s needs a value", it.name);
-    k = pfam_cli_canopy_flag(it.name, val, &o->cc);
+    k = pfamp_cli_canopy_flag(it.name, val, &o->cc);
     if (k < 0)
-      return pfam_cli_bad_value(PROG, it.name, val);
+      return pfamp_cli_bad_value(PROG, it.name, val);
     if (k > 0)
       continue;
     for (i = 0; i < sizeof nums / sizeof nums[0] && !done; ++i)
       if (strcmp(it.name, nums[i].name) == 0) {
-        if (!pfam_cli_double(val, (double *)(void *)((char *)o + nums[i].off)))
-          return pfam_cli_bad_value(PROG, it.name, val);
+        if (!pfamp_cli_double(val, (double *)(void *)((char *)o + nums[i].off)))
+          return pfamp_cli_bad_value(PROG, it.name, val);
         done = 1;
       }
     if (done)
       continue;
     if (strcmp(it.name, "--wind") == 0) {
-      if (!pfam_cli_vec3(val, o->wind))
+      if (!pfamp_cli_vec3(val, o->wind))
         return usage_error("--wind wants N,E,D, got '%s'", val);
     } else if (strcmp(it.name, "--csv") == 0) {
       o->csv = val;
@@ -697,16 +687,16 @@ static void put_csv(FILE *f, const void *ctx)
  * The bank and the turn rate are over the whole run. */
 #define NPANELS 5
 typedef struct plot {
-  svg_series s[NPANELS][NMODELS];
-  svg_panel panels[NPANELS];
-  svg_view views[NPANELS];
-  svg_extras extras;
+  pfamp_svg_series s[NPANELS][NMODELS];
+  pfamp_svg_panel panels[NPANELS];
+  pfamp_svg_view views[NPANELS];
+  pfamp_svg_extras extras;
   char title[160], step_label[NMODELS][80], caption[NPANELS][120];
-  svg_plot svg;
+  pfamp_svg_plot svg;
 } plot;
 
 /* [brake + lo, brake + hi] within the run, or the whole run (0, 0) */
-static void zoom(svg_view *v, const options *o, double lo, double hi)
+static void zoom(pfamp_svg_view *v, const options *o, double lo, double hi)
 {
   const double a = fmax(0.0, o->brake_time + lo), b = fmin(o->duration, o->brake_time + hi);
   v->x_lo = 0.0;
@@ -724,7 +714,7 @@ static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
                                               "p [deg/s]", "bank [deg]", "turn rate [deg/s]"};
   int m, k;
   for (m = 0; m < NMODELS; ++m) {
-    const svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
+    const pfamp_svg_series base = {model_label[m], model_color[m], tr[m].t, NULL, tr[m].n, m == 0};
     for (k = 0; k < NPANELS; ++k)
       pl->s[k][m] = base;
     if (tr[m].has_step)
@@ -773,7 +763,7 @@ static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
 static void put_svg(FILE *f, const void *ctx)
 {
   const plot *pl = (const plot *)ctx;
-  svg_print_ex(f, &pl->svg, &pl->extras);
+  pfamp_svg_print_ex(f, &pl->svg, &pl->extras);
 }
 
 int main(int argc, char **argv)
@@ -781,16 +771,17 @@ int main(int argc, char **argv)
   options o;
   trace tr[NMODELS];
   double t0, elapsed;
-  const char *err, *field = "canopy";
+  const char *err;
+  pfam_diag d = {0};
   pfam_status s;
   long steps, every;
   double per, t_ground[NMODELS], asked, simulated;
   int rc, m, n_rec, pass, lander = -1;
 
-  pfam_output_init();
+  pfamp_output_init();
   memset(&o, 0, sizeof o);
   memset(tr, 0, sizeof tr); /* trace_free() is safe on every path */
-  pfam_cli_canopy_init(&o.cc);
+  pfamp_cli_canopy_init(&o.cc);
   o.duration = 40.0;
   o.step = 0.005;
   o.brake = 0.5;
@@ -802,7 +793,7 @@ int main(int argc, char **argv)
   o.svg = "pfam-sim.svg";
   if ((rc = parse_args(argc, argv, &o)) != 0)
     return rc;
-  if ((rc = pfam_cli_canopy_finish(PROG, &o.cc)) != 0)
+  if ((rc = pfamp_cli_canopy_finish(PROG, &o.cc)) != 0)
     return rc;
   o.canopy = o.cc.c;
   asked = o.duration;
@@ -810,10 +801,8 @@ int main(int argc, char **argv)
     fprintf(stderr, PROG ": %s\n", err);
     return 1;
   }
-  if ((s = pfam_canopy_check(&o.canopy, &field)) != PFAM_OK) {
-    fprintf(stderr, PROG ": invalid %s: %s\n", field, pfam_strerror(s));
-    return 1;
-  }
+  if (pfam_canopy_check(&o.canopy, &d) != PFAM_OK)
+    return pfamp_fail(PROG, &d, NULL);
 
   /* record at about 50 Hz; per is +inf for a subnormal step, and at most
    * steps records (<= 2e7 + 1, scenario_error) fit in an int */
@@ -832,17 +821,10 @@ int main(int argc, char **argv)
    * before any run */
   for (m = 0; m < NMODELS; ++m) {
     vehicle veh;
-    if ((s = build(&o, (enum model)m, &veh)) != PFAM_OK) {
-      if (veh.underflow >= 0)
-        fprintf(stderr,
-                PROG ": model %s: the apparent mass underflows at density %g: its entry (%d, "
-                     "%d) is %g, below the normal range of double precision\n",
-                model_name[m], o.density, veh.underflow + 1, veh.underflow + 1,
-                veh.A_app.m[veh.underflow][veh.underflow]);
-      else
-        fprintf(stderr,
-                PROG ": model %s: %s (the canopy, masses or density are out of its range)\n",
-                model_name[m], pfam_strerror(s));
+    if (build(&o, (enum model)m, &veh, &d) != PFAM_OK) {
+      char where[64];
+      snprintf(where, sizeof where, PROG ": model %s", model_name[m]);
+      (void)pfamp_fail(where, &d, NULL);
       goto out;
     }
   }
@@ -853,10 +835,12 @@ int main(int argc, char **argv)
   simulated = 0.0;
   for (pass = 0; pass < 2; ++pass) {
     for (m = 0; m < NMODELS; ++m) {
-      s = run(&o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m]);
+      s = run(&o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m], &d);
       if (s != PFAM_OK) {
-        fprintf(stderr, PROG ": model %s: %s (the vehicle left the model's domain)\n",
-                model_name[m], pfam_strerror(s));
+        char where[96];
+        snprintf(where, sizeof where, PROG ": model %s (the vehicle left the model's domain)",
+                 model_name[m]);
+        (void)pfamp_fail(where, &d, NULL);
         goto out;
       }
       simulated += tr[m].t[tr[m].n - 1];
@@ -931,21 +915,21 @@ int main(int argc, char **argv)
 
   {
     plot pl;
-    pfam_output_file files[2];
+    pfamp_output_file files[2];
     size_t nf = 0;
     make_plot(&pl, tr, &o);
     if (o.csv[0] != '\0')
-      files[nf++] = (pfam_output_file){o.csv, put_csv, tr};
+      files[nf++] = (pfamp_output_file){o.csv, put_csv, tr};
     if (o.svg[0] != '\0')
-      files[nf++] = (pfam_output_file){o.svg, put_svg, &pl};
-    if (pfam_output_files(PROG, files, nf) != 0)
+      files[nf++] = (pfamp_output_file){o.svg, put_svg, &pl};
+    if (pfamp_output_files(PROG, files, nf) != 0)
       goto out;
     if (nf > 0) {
-      pfam_output_print_names("  wrote ", files, nf);
+      pfamp_output_print_names("  wrote ", files, nf);
       printf("\n");
     }
   }
-  rc = pfam_output_exit(PROG, 0);
+  rc = pfamp_output_exit(PROG, 0);
 out:
   for (m = 0; m < NMODELS; ++m)
     trace_free(&tr[m]);

@@ -350,9 +350,9 @@ enum { NPT = 11 };
 /* the curves of Fig. 6, for the writers */
 typedef struct fig6_curves {
   double x[NPT], eq53[NPT], panel[NPT], flat[NPT];
-  svg_series s[3];
-  svg_panel p;
-  svg_plot plot;
+  pfamp_svg_series s[3];
+  pfamp_svg_panel p;
+  pfamp_svg_plot plot;
 } fig6_curves;
 
 static void put_fig6_csv(FILE *f, const void *ctx)
@@ -366,14 +366,14 @@ static void put_fig6_csv(FILE *f, const void *ctx)
 
 static void put_fig6_svg(FILE *f, const void *ctx)
 {
-  svg_print(f, &((const fig6_curves *)ctx)->plot);
+  pfamp_svg_print(f, &((const fig6_curves *)ctx)->plot);
 }
 
 /* Fig. 6 from the panel code, beside Eq. 53: b = 3, c = 1, t = 0.15, and
  * the arc that spans b with its caps, sin(Theta) = (b - t)/(2R), for both.
  * Writes files[0] (the CSV) and files[1] (the SVG), both or neither;
  * returns 0, or 1 after the message of an output error. */
-static int fig6(pfam_output_file files[2])
+static int fig6(pfamp_output_file files[2])
 {
   static const double ratios[NPT] = {0.5, 0.6, 0.7, 0.8333, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0};
   static fig6_curves g;
@@ -412,17 +412,17 @@ static int fig6(pfam_output_file files[2])
            t.I[0], pct(t.I[0], e[3]));
     pfam_mesh_free(&m);
   }
-  g.s[0] = (svg_series){"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0};
-  g.s[1] = (svg_series){"Eq. 53", "#d62728", x, eq53, NPT, 0};
-  g.s[2] = (svg_series){"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1};
-  g.p = (svg_panel){"I11 about the roll centre / rho", g.s, 3};
-  g.plot = (svg_plot){"Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b",
+  g.s[0] = (pfamp_svg_series){"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0};
+  g.s[1] = (pfamp_svg_series){"Eq. 53", "#d62728", x, eq53, NPT, 0};
+  g.s[2] = (pfamp_svg_series){"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1};
+  g.p = (pfamp_svg_panel){"I11 about the roll centre / rho", g.s, 3};
+  g.plot = (pfamp_svg_plot){"Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b",
                       &g.p, 1};
   files[0].write = put_fig6_csv;
   files[0].ctx = &g;
   files[1].write = put_fig6_svg;
   files[1].ctx = &g;
-  return pfam_output_files(PROG, files, 2);
+  return pfamp_output_files(PROG, files, 2);
 }
 
 static void usage(FILE *f)
@@ -447,14 +447,14 @@ static int usage_error(const char *fmt, const char *arg)
 int main(int argc, char **argv)
 {
   const double e1[3] = {3, 2, 1}, e2[3] = {1.5, 0.5, 0.075};
-  pfam_output_file files[2] = {{NULL, NULL, NULL}, {NULL, NULL, NULL}};
+  pfamp_output_file files[2] = {{NULL, NULL, NULL}, {NULL, NULL, NULL}};
   double R2mf22;
   int quick = 0, i;
-  pfam_output_init();
+  pfamp_output_init();
   for (i = 1; i < argc; ++i) {
     if (strcmp(argv[i], "--help") == 0) {
       usage(stdout);
-      return pfam_output_stdout(PROG);
+      return pfamp_output_stdout(PROG);
     } else if (strcmp(argv[i], "--quick") == 0) {
       if (quick)
         return usage_error("%s given twice", argv[i]);
@@ -478,11 +478,11 @@ int main(int argc, char **argv)
       files[i].write = put_fig6_csv; /* not called by the check */
       files[i].ctx = NULL;
     }
-    if (pfam_output_check(PROG, files, 2) != 0)
+    if (pfamp_output_check(PROG, files, 2) != 0)
       return 1;
   }
   printf("## Panel method validation (parafoil_am %s)\n", pfam_version());
-  if (pfam_output_stdout(PROG) != 0) /* a standard output that takes nothing, found now */
+  if (pfamp_output_stdout(PROG) != 0) /* a standard output that takes nothing, found now */
     return 1;
   sphere_table();
   ellipsoid_table(e1, quick);
@@ -492,8 +492,8 @@ int main(int argc, char **argv)
     fast_wings();
   cost_table(quick);
   if (files[0].path != NULL && fig6(files) != 0)
-    return pfam_output_exit(PROG, 1);
+    return pfamp_output_exit(PROG, 1);
   printf("\n%s: %d target%s missed\n", failures ? "FAILED" : "passed", failures,
          failures == 1 ? "" : "s");
-  return pfam_output_exit(PROG, failures ? 1 : 0);
+  return pfamp_output_exit(PROG, failures ? 1 : 0);
 }

@@ -19,6 +19,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "cli.h"
+#include "failure.h"
 #include "output.h"
 #include "svgplot.h"
 
@@ -39,7 +40,7 @@ static void usage(FILE *f)
 
 static int usage_error(const char *fmt, const char *arg)
 {
-  return pfam_cli_usage_line(PROG, fmt, arg);
+  return pfamp_cli_usage_line(PROG, fmt, arg);
 }
 
 /* the curves, for the CSV writer */
@@ -61,7 +62,7 @@ static void put_csv(FILE *f, const void *ctx)
 
 static void put_svg(FILE *f, const void *ctx)
 {
-  svg_print(f, (const svg_plot *)ctx);
+  pfamp_svg_print(f, (const pfamp_svg_plot *)ctx);
 }
 
 int main(int argc, char **argv)
@@ -69,25 +70,26 @@ int main(int argc, char **argv)
   static double ratio[MAXPTS], theta[MAXPTS], I11[MAXPTS], If11[MAXPTS], Jc11[MAXPTS];
   const char *csv = "fig6.csv", *svg = "fig6.svg";
   double max_ratio = 5.0, points = 400.0;
-  pfam_cli it;
+  pfamp_cli it;
   pfam_terms flat;
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy c;
+  pfam_diag d = {0};
   int r, i, n, digits = 6;
 
-  pfam_output_init();
-  pfam_cli_init(&it, argc, argv);
-  while ((r = pfam_cli_next(&it)) != 0) {
+  pfamp_output_init();
+  pfamp_cli_init(&it, argc, argv);
+  while ((r = pfamp_cli_next(&it)) != 0) {
     const char *val;
     if (r < 0)
-      return pfam_cli_bad_argument(PROG, &it);
+      return pfamp_cli_bad_argument(PROG, &it);
     if (strcmp(it.name, "--help") == 0) {
       usage(stdout);
-      return pfam_output_stdout(PROG);
+      return pfamp_output_stdout(PROG);
     }
     if (strcmp(it.name, "--csv") != 0 && strcmp(it.name, "--svg") != 0 &&
         strcmp(it.name, "--max-ratio") != 0 && strcmp(it.name, "--points") != 0)
       return usage_error("unknown option '%s'", it.name);
-    val = pfam_cli_value(&it);
+    val = pfamp_cli_value(&it);
     if (val == NULL)
       return usage_error("%s needs a value", it.name);
     if (strcmp(it.name, "--csv") == 0)
@@ -95,31 +97,32 @@ int main(int argc, char **argv)
     else if (strcmp(it.name, "--svg") == 0)
       svg = val;
     else if (strcmp(it.name, "--max-ratio") == 0) {
-      if (!pfam_cli_double(val, &max_ratio) || !(max_ratio > 0.5 && max_ratio <= 1e3))
+      if (!pfamp_cli_double(val, &max_ratio) || !(max_ratio > 0.5 && max_ratio <= 1e3))
         return usage_error("--max-ratio wants a number in (0.5, 1000], got '%s'", val);
-    } else if (!pfam_cli_double(val, &points) || !(points >= 2.0 && points <= MAXPTS) ||
+    } else if (!pfamp_cli_double(val, &points) || !(points >= 2.0 && points <= MAXPTS) ||
                points != floor(points)) {
       return usage_error("--points wants a whole number from 2 to 2001, got '%s'", val);
     }
   }
   n = (int)points;
 
-  if (pfam_flat_terms(&c, &flat) != PFAM_OK) {
-    fprintf(stderr, PROG ": the flat wing of Eq. 37 failed\n");
-    return 1;
-  }
+  /* the flat wing of Eq. 37, AR = 3 */
+  if (pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0, &c, &d) != PFAM_OK ||
+      pfam_flat_terms(&c, &flat, &d) != PFAM_OK)
+    return pfamp_fail(PROG, &d, NULL);
   for (i = 0; i < n; ++i) {
     pfam_terms t;
     pfam_status s;
     pfam_canopy a;
     ratio[i] = 0.5 + (max_ratio - 0.5) * (double)i / (double)(n - 1);
     /* the arc that spans b with its tip caps: sin(Theta) = (b - t)/(2 R) */
-    s = pfam_canopy_from_span_radius(c.span, c.chord, c.thickness, ratio[i] * c.span, &a);
+    s = pfam_canopy_from_span_radius(c.span, c.chord, c.thickness, ratio[i] * c.span, &a, &d);
     if (s == PFAM_OK)
-      s = pfam_arched_terms(&a, &t);
+      s = pfam_arched_terms(&a, &t, &d);
     if (s != PFAM_OK) {
-      fprintf(stderr, PROG ": R/b = %g: %s\n", ratio[i], pfam_strerror(s));
-      return 1;
+      char where[64];
+      snprintf(where, sizeof where, PROG ": R/b = %g", ratio[i]);
+      return pfamp_fail(where, &d, NULL);
     }
     theta[i] = a.arc_half_angle;
     I11[i] = t.I[0];
@@ -129,34 +132,34 @@ int main(int argc, char **argv)
   /* R/b to the digits that tell the rows apart: 6 (%g's) unless they are
    * closer than that, as from 0.5 to 0.5000001 */
   for (i = 0; i < n; ++i) {
-    const int d = svg_digits(ratio[i], (max_ratio - 0.5) / (double)(n - 1));
-    digits = d > digits ? d : digits;
+    const int dg = svg_digits(ratio[i], (max_ratio - 0.5) / (double)(n - 1));
+    digits = dg > digits ? dg : digits;
   }
 
   {
-    const svg_series s[3] = {
+    const pfamp_svg_series s[3] = {
         {"I11 about the roll centre (Eq. 53)", "#d62728", ratio, I11, n, 0},
         {"flat wing I_f11 (Eq. 37)", "#1f77b4", ratio, If11, n, 1},
         {"J_c11 = R^2 m_f22 (Eq. 45)", "#7f7f7f", ratio, Jc11, n, 1},
     };
-    const svg_panel p = {"roll inertia / rho [chord^5]", s, 3};
-    const svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
+    const pfamp_svg_panel p = {"roll inertia / rho [chord^5]", s, 3};
+    const pfamp_svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
                            "t = 0.15)",
                            "R / b", &p, 1};
     const fig g = {ratio, theta, I11, If11, Jc11, n, digits};
-    pfam_output_file files[2];
+    pfamp_output_file files[2];
     size_t nf = 0;
     if (csv[0] != '\0') /* an empty path: that file is not wanted */
-      files[nf++] = (pfam_output_file){csv, put_csv, &g};
+      files[nf++] = (pfamp_output_file){csv, put_csv, &g};
     if (svg[0] != '\0')
-      files[nf++] = (pfam_output_file){svg, put_svg, &plot};
-    if (pfam_output_files(PROG, files, nf) != 0)
+      files[nf++] = (pfamp_output_file){svg, put_svg, &plot};
+    if (pfamp_output_files(PROG, files, nf) != 0)
       return 1;
     printf("pfam-fig6: %d points, R/b from 0.5 to %.*g; I11 = %.4g at R/b = 0.5, %.4g at %.*g "
            "(flat limit %.4g)",
            n, digits, max_ratio, I11[0], I11[n - 1], digits, max_ratio, flat.I[0]);
-    pfam_output_print_names("; wrote ", files, nf);
+    pfamp_output_print_names("; wrote ", files, nf);
     printf("\n");
   }
-  return pfam_output_exit(PROG, 0);
+  return pfamp_output_exit(PROG, 0);
 }

@@ -466,7 +466,7 @@ static int parse(int argc, char **argv, options *o)
   return 0;
 }
 
-/* the CSV, for pfam_output_files and standard output */
+/* the CSV, for pfamp_output_files and standard output */
 typedef struct table {
   const row *rows;
   const int *ok;
@@ -493,9 +493,9 @@ int main(int argc, char **argv)
   unsigned long long state;
   struct timespec t0, t1;
 
-  pfam_output_init();
+  pfamp_output_init();
   if ((rc = parse(argc, argv, &o)) != 0)
-    return rc < 0 ? pfam_output_stdout("pfam-sweep") : rc;
+    return rc < 0 ? pfamp_output_stdout("pfam-sweep") : rc;
   n = o.random > 0 ? o.random : o.ar.n * o.tc.n * o.theta.n;
   pts = malloc(sizeof *pts * (size_t)n);
   rows = malloc(sizeof *rows * (size_t)n);
@@ -528,8 +528,8 @@ int main(int argc, char **argv)
           pts[n].theta_deg = o.theta.v[k];
         }
   if (o.out != NULL) { /* a file that cannot be written, before the runs */
-    const pfam_output_file file = {o.out, put_csv, NULL};
-    if (pfam_output_check("pfam-sweep", &file, 1) != 0) {
+    const pfamp_output_file file = {o.out, put_csv, NULL};
+    if (pfamp_output_check("pfam-sweep", &file, 1) != 0) {
       free(pts);
       free(rows);
       free(ok);
@@ -561,8 +561,8 @@ int main(int argc, char **argv)
      * sweep (written beside it and renamed), and never by a failed one */
     const table t = {rows, ok, n};
     if (o.out != NULL) {
-      const pfam_output_file file = {o.out, put_csv, &t};
-      rc = failed ? 0 : pfam_output_files("pfam-sweep", &file, 1);
+      const pfamp_output_file file = {o.out, put_csv, &t};
+      rc = failed ? 0 : pfamp_output_files("pfam-sweep", &file, 1);
       if (failed)
         fprintf(stderr, "pfam-sweep: %s left as it was: a canopy failed\n", o.out);
     } else {
@@ -573,5 +573,5 @@ int main(int argc, char **argv)
   free(pts);
   free(rows);
   free(ok);
-  return pfam_output_exit("pfam-sweep", rc != 0 ? rc : failed);
+  return pfamp_output_exit("pfam-sweep", rc != 0 ? rc : failed);
 }

@@ -426,8 +426,19 @@ static void test_messages(void **state)
   assert_diag(&d, PFAM_EDOM, "rho", "the apparent mass underflows");
   assert_untouched(&A);
   t.m[0] = t.m[1] = t.m[2] = 1.0;
+  t.I[0] = t.I[1] = t.I[2] = 0.0;
   assert_status(pfam_matrix(&t, DBL_MIN, o, &A, &d), PFAM_OK);
   assert_status(pfam_matrix(&t, nextafter(DBL_MIN, 0.0), o, &A, &d), PFAM_EDOM);
+  /* an inertia that matters underflows: refused; one below 1e-6 of the
+   * largest, or zero, may */
+  t.I[0] = 1.0;
+  t.I[1] = 1e-300;
+  t.I[2] = 0.0;
+  t.m[0] = t.m[1] = t.m[2] = 1e10;
+  assert_status(pfam_matrix(&t, 1e-20, o, &A, &d), PFAM_OK);
+  t.I[1] = 0.5;
+  assert_status(pfam_matrix(&t, 1e-308, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "rho", "the apparent inertia underflows: rho terms.I[0]");
 }
 
 int main(void)

@@ -1,5 +1,5 @@
 /*
- * test_panel_cli.c: pfam-panel, run as a user would run it.
+ * test_pfam_panel.c: pfam-panel, run as a user would run it.
  * argv[1]: pfam-panel, argv[2]: a scratch directory.
  * Also: output that cannot be written (stdout, --write-mesh on a full disk,
  * in a missing folder, onto a directory) gives exit status 1 and leaves no

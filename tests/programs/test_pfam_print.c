@@ -1,5 +1,5 @@
 /*
- * test_cli.c: pfam-print, run as a user would run it.
+ * test_pfam_print.c: pfam-print, run as a user would run it.
  *
  * argv[1]: the pfam-print executable; argv[2]: a scratch directory.
  * Every number printed in JSON, CSV and SDF (17 significant digits) must read
@@ -32,7 +32,7 @@ static int run(const char *args)
 static pfam_canopy default_canopy(void)
 {
   pfam_canopy c;
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c, NULL), PFAM_OK);
   return c;
 }
 
@@ -168,8 +168,8 @@ static void link_frame(const pfam_mat6 *A, pfam_mat6 *L)
 static void expect(pfam_canopy c, int flat, double rho, const double o[3], pfam_terms *t,
                    pfam_mat6 *A)
 {
-  assert_status(flat ? pfam_flat_terms(&c, t) : pfam_arched_terms(&c, t), PFAM_OK);
-  assert_status(pfam_matrix(t, rho, o, A), PFAM_OK);
+  assert_status(flat ? pfam_flat_terms(&c, t, NULL) : pfam_arched_terms(&c, t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(t, rho, o, A, NULL), PFAM_OK);
 }
 
 static void test_default_table(void **state)
@@ -204,7 +204,7 @@ static void test_json(void **state)
   const char *p;
   int i, j;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c, NULL), PFAM_OK);
   c.hstar = PFAM_HSTAR_ARC;
   c.k_A = 0.848;
   assert_int_equal(run("--span 4 --chord=1.2 --thickness 0.2 --half-angle 0.5 "
@@ -236,7 +236,7 @@ static void test_json(void **state)
 
 static void test_flat_and_degrees(void **state)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.0);
+  pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.0);
   const double o[3] = {0, 0, 0};
   pfam_terms t;
   pfam_mat6 A;
@@ -261,7 +261,7 @@ static void test_models(void **state)
   assert_int_equal(run("--model lissaman-brown --format json"), 0);
   assert_true(pfamt_json_object(out));
   assert_non_null(strstr(out, "\"model\":\"lissaman-brown\""));
-  assert_status(pfam_lissaman_brown_terms(&c, &t), PFAM_OK);
+  assert_status(pfam_lissaman_brown_terms(&c, &t, NULL), PFAM_OK);
   assert_true(pfamt_json_number(out, "m22") == t.m[1]);
   assert_true(pfamt_json_number(out, "a_rc") == t.a_rc);
   assert_int_equal(run("--model lissaman-brown"), 0);
@@ -273,8 +273,8 @@ static void test_models(void **state)
 static void expect_corrected(pfam_canopy c, double rho, const double o[3], pfam_terms *t,
                              pfam_mat6 *A)
 {
-  assert_status(pfam_corrected_terms(&c, t), PFAM_OK);
-  assert_status(pfam_matrix(t, rho, o, A), PFAM_OK);
+  assert_status(pfam_corrected_terms(&c, t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(t, rho, o, A, NULL), PFAM_OK);
 }
 
 /* --model corrected on the default canopy (b/c = 3, t/c = 0.15, Theta = 35
@@ -292,7 +292,7 @@ static void test_corrected(void **state)
   (void)state;
   expect_corrected(c, 1.225, o, &t, &A);
   /* the model is not Barrows' own: at least one term differs */
-  assert_status(pfam_arched_terms(&c, &ta), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &ta, NULL), PFAM_OK);
   assert_true(t.m[1] != ta.m[1]);
 
   assert_int_equal(run("--model corrected --density 1.225 --ref 0.1,-0.2,0.3 --format json"), 0);
@@ -387,29 +387,48 @@ static void test_corrected(void **state)
  * domain is refused as for the other models. */
 static void test_corrected_outside_box(void **state)
 {
-  static const char box[] = "pfam-print: the corrected model is fitted over b/c in [2, 6], t/c "
-                            "in [0.08, 0.25] and Theta in [0, 60 deg]; this canopy has ";
-  static const char hint[] = " (use --model barrows, or the panel method, pfam-panel)\n";
+  static const char hint[] = "; use --model barrows, or the panel method, pfam-panel\n";
+  const double deg = 3.14159265358979323846 / 180.0;
+  /* each command line and the canopy it makes: b, c, t and Theta (R
+   * derived), or with R given the span derived */
   static const struct {
-    const char *args, *has;
+    const char *args;
+    double b, c, t, x;
+    int radius_given;
   } cases[] = {
-      {"--span 7.2", "b/c = 7.2"},
-      {"--span 3 --chord 2", "b/c = 1.5"},
-      {"--span 6.1 --chord 1", "b/c = 6.1"},
-      {"--thickness 0.3", "t/c = 0.3"},
-      {"--thickness 0.05", "t/c = 0.05"},
-      {"--half-angle-deg 70", "Theta = 70 deg"},
-      {"--half-angle 1.5 --radius 1.6", "Theta = 85.9436692696 deg"},
+      {"--span 7.2", 7.2, 1.0, 0.15, 0.611, 0},
+      {"--span 3 --chord 2", 3.0, 2.0, 0.15, 0.611, 0},
+      {"--span 6.1 --chord 1", 6.1, 1.0, 0.15, 0.611, 0},
+      {"--thickness 0.3", 3.0, 1.0, 0.3, 0.611, 0},
+      {"--thickness 0.05", 3.0, 1.0, 0.05, 0.611, 0},
+      {"--half-angle-deg 70", 3.0, 1.0, 0.15, -70.0, 0},
+      {"--half-angle 1.5 --radius 1.6", 0.0, 1.0, 0.15, 1.5, 1},
       /* both b/c and t/c outside: b/c is named first, as pfam_corrected_check does */
-      {"--span 8 --thickness 0.01", "b/c = 8"},
+      {"--span 8 --thickness 0.01", 8.0, 1.0, 0.01, 0.611, 0},
   };
   static const char *const fmt[] = {"", " --format json", " --format csv",
                                     " --format sdf --density 1.225"};
   size_t i, f;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    char args[256], want[512];
-    snprintf(want, sizeof want, "%s%s%s", box, cases[i].has, hint);
+    char args[256], line[1024], want[1100];
+    pfam_canopy c;
+    pfam_diag d = {0};
+    /* the words are the library's: the same line as pfam_diag_format's */
+    if (cases[i].radius_given)
+      assert_status(pfam_canopy_make(2.0 * 1.6 * sin(1.5) + cases[i].t, cases[i].c, cases[i].t,
+                                     1.6, cases[i].x, &c, NULL),
+                    PFAM_OK);
+    else
+      assert_status(pfam_canopy_from_span_angle(cases[i].b, cases[i].c, cases[i].t,
+                                                cases[i].x < 0.0 ? -cases[i].x * deg : cases[i].x,
+                                                &c, NULL),
+                    PFAM_OK);
+    assert_status(pfam_corrected_check(&c, &d), PFAM_EDOM);
+    (void)pfam_diag_format(&d, "pfam-print", line, sizeof line);
+    snprintf(want, sizeof want, "%s%s", line, hint);
+    assert_non_null(strstr(want, "is outside the corrected model's fitted box, b/c in [2, 6], t/c "
+                                 "in [0.08, 0.25] and Theta in [0, 60 deg]"));
     for (f = 0; f < sizeof fmt / sizeof fmt[0]; ++f) {
       snprintf(args, sizeof args, "--model corrected %s%s", cases[i].args, fmt[f]);
       if (run(args) != 1 || strcmp(err, want) != 0) {
@@ -422,20 +441,24 @@ static void test_corrected_outside_box(void **state)
     snprintf(args, sizeof args, "--model barrows %s --format json", cases[i].args);
     assert_int_equal(run(args), 0);
   }
+  assert_int_equal(run("--model corrected --span 7.2"), 1);
+  assert_string_equal(err, "pfam-print: PFAM_EDOM: span: b/c = 7.2 is outside the corrected "
+                           "model's fitted box, b/c in [2, 6], t/c in [0.08, 0.25] and Theta in "
+                           "[0, 60 deg] (finite input outside the model's domain); use --model "
+                           "barrows, or the panel method, pfam-panel\n");
   /* just outside a bound, by more than the 1e-9 the library allows: the
    * ratio is printed to 12 digits, not as the bound itself */
   assert_int_equal(run("--model corrected --span 6.00000001"), 1);
-  assert_non_null(strstr(err, "this canopy has b/c = 6.00000001 (use"));
+  assert_non_null(strstr(err, "b/c = 6.00000001 is outside"));
   /* within 1e-9 of the bound: inside */
   assert_int_equal(run("--model corrected --span 6.000000001 --format json"), 0);
   /* the canopy's own domain comes first, and is said as for the other models */
   assert_int_equal(run("--model corrected --span -1"), 1);
-  assert_non_null(strstr(err, "invalid span: "));
-  assert_non_null(strstr(err, pfam_strerror(PFAM_EDOM)));
-  assert_null(strstr(err, "fitted over"));
+  assert_string_equal(err, "pfam-print: PFAM_EDOM: span: b = -1 is not more than the thickness, "
+                           "0.15 (finite input outside the model's domain)\n");
   assert_int_equal(run("--model corrected --thickness nan"), 1);
-  assert_non_null(strstr(err, "invalid thickness: "));
-  assert_non_null(strstr(err, pfam_strerror(PFAM_ENONFINITE)));
+  assert_string_equal(err, "pfam-print: PFAM_ENONFINITE: thickness: thickness = nan (NaN or "
+                           "infinite input)\n");
   /* k_B, which the model does not use, is refused as an option, not checked */
   assert_int_equal(run("--model corrected --kB nan"), 2);
 }
@@ -499,7 +522,7 @@ static void test_csv(void **state)
   double G[3];
   int i, j, k = 0;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(4.0, 1.2, 0.2, 0.5, &c, NULL), PFAM_OK);
   c.hstar = PFAM_HSTAR_ARC;
   assert_int_equal(run("--format csv --span 4 --chord 1.2 --thickness 0.2 --half-angle 0.5 "
                        "--hstar arc --density 1.225 --ref 0.25,-0.5,-1"),
@@ -550,11 +573,11 @@ static void test_csv(void **state)
   /* the enclosed air, as --help defines its columns: the air of unit
    * density about c gives the volume and the centroid, about the centroid
    * the inertia per unit density; mass and inertia are those times rho */
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, (const double[3]){0, 0, 0}, &Ac), PFAM_OK);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, (const double[3]){0, 0, 0}, &Ac, NULL), PFAM_OK);
   G[0] = Ac.m[1][5] / Ac.m[0][0] + 0.0;
   G[1] = -Ac.m[0][5] / Ac.m[0][0] + 0.0;
   G[2] = Ac.m[0][4] / Ac.m[0][0];
-  assert_status(pfam_enclosed_air_matrix(&c, 1.0, G, &AG), PFAM_OK);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.0, G, &AG, NULL), PFAM_OK);
   names[k] = "air_volume", want[k++] = Ac.m[0][0];
   names[k] = "air_mass", want[k++] = 1.225 * Ac.m[0][0];
   for (i = 0; i < 3; ++i)
@@ -649,10 +672,10 @@ static void test_sdf_ref(void **state)
   assert_int_equal(run("--format sdf --density 1.225 --ref 0.3,-0.45,-1.6"), 0);
   sdf_matrix(out, &Ld);
   assert_non_null(strstr(out, "About O = (0.3, -0.45, -1.6) m from the confluence point"));
-  assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
+  assert_status(pfam_translate(&L0, d_link, &M, NULL), PFAM_OK);
   assert_mat6(&Ld, &M, TOL_256EPS);
   /* and moved the wrong way (by d itself, ignoring the turn) it differs */
-  assert_status(pfam_translate(&L0, d, &M), PFAM_OK);
+  assert_status(pfam_translate(&L0, d, &M, NULL), PFAM_OK);
   assert_true(fabs(M.m[0][4] - Ld.m[0][4]) > 0.1 * fabs(Ld.m[0][4]));
 }
 
@@ -732,7 +755,7 @@ static void test_enclosed_air(void **state)
     json_matrix(e, "A", &A);
     for (i = 0; i < 3; ++i)
       r[i] = G[i] - o[i];
-    assert_status(pfam_rigid_matrix(mass, r, &J, &R6), PFAM_OK);
+    assert_status(pfam_rigid_matrix(mass, r, &J, &R6, NULL), PFAM_OK);
     assert_mat6(&A, &R6, 1e-13);
 
     /* csv: the same numbers, in its last eleven columns */
@@ -782,8 +805,8 @@ static void test_enclosed_air(void **state)
       snprintf(args, sizeof args, "--half-angle 1.5 --radius 0.07 --format %s%s", fmt[f],
                f == 2 ? " --density 1" : "");
       assert_int_equal(run(args), 0);
-      assert_non_null(strstr(err, "pfam-print: no enclosed air: the arc's radius (b - t)/(2 sin "
-                                  "Theta) = 0.07 is below t/2 = 0.075"));
+      assert_non_null(strstr(err, "pfam-print: no enclosed air: span: the arc's radius (b - t)/(2 "
+                                  "sin Theta) = 0.07 is below t/2 = 0.075"));
       assert_null(strstr(out, "nan"));
     }
     assert_int_equal(run("--half-angle 1.5 --radius 0.07 --format json"), 0);
@@ -864,17 +887,19 @@ static void test_geometry_rule(void **state)
   /* three that disagree: the relation and both values said, nothing printed */
   assert_int_equal(run("--span 3 --radius 2.5 --half-angle 0.4"), 1);
   assert_string_equal(out, "");
-  assert_non_null(strstr(err, "pfam-print: the span does not fit the arc: b = 2 R sin(Theta) + t "
-                              "wants 2.09709 for R = 2.5 and Theta = 0.4, but --span is 3"));
+  assert_string_equal(err, "pfam-print: PFAM_EDOM: span: b = 3 does not fit 2 R sin(Theta) + t = "
+                           "2.097 within 5% (finite input outside the model's domain); give two "
+                           "of --span, --radius and --half-angle and the third is derived\n");
   /* the example of a wing described inconsistently: a tiny arc on R = 2.5 */
   assert_int_equal(run("--span 3 --radius 2.5 --half-angle 1e-12"), 1);
-  assert_non_null(strstr(err, "does not fit the arc"));
+  assert_non_null(strstr(err, "does not fit 2 R sin(Theta) + t"));
   /* a span wider than the semicircle of the radius */
   assert_int_equal(run("--span 10 --radius 2"), 1);
-  assert_non_null(strstr(err, "b - t = 9.85 is more than the diameter 2 R = 4"));
+  assert_non_null(strstr(err, "span: b - t = 9.85 is more than 2 R = 4 (beyond the semicircle)"));
   /* a half-angle so small that the radius is beyond double precision */
   assert_int_equal(run("--half-angle 4.9e-324"), 1);
-  assert_non_null(strstr(err, "too small for the span"));
+  assert_non_null(strstr(err, "arc_half_angle: arc_half_angle = 4.94065645841247e-324 gives an arc "
+                              "radius (b - t)/(2 sin Theta) beyond the largest double"));
   /* and a consistent tiny arc is a nearly flat wing: m22 within 1e-6 of the
    * flat wing's */
   assert_int_equal(run("--half-angle 1e-9 --format json"), 0);
@@ -909,7 +934,8 @@ static void test_usage_errors(void **state)
   assert_non_null(strstr(out, "usage:"));
 }
 
-/* Values the library rejects: exit 1, strerror text and the input named. */
+/* Values the library rejects: exit 1, its line (strerror's text, the field
+ * and what is wrong). */
 static void test_rejected_values(void **state)
 {
   static const struct {
@@ -921,9 +947,9 @@ static void test_rejected_values(void **state)
       {"--thickness 2", "thickness", PFAM_EDOM},
       {"--half-angle 2", "arc_half_angle", PFAM_EDOM},
       {"--kB 0", "k_B", PFAM_EDOM},
-      {"--density 0", "density", PFAM_EDOM},
-      {"--density inf", "density", PFAM_ENONFINITE},
-      {"--ref 0,nan,0", "reference point", PFAM_ENONFINITE},
+      {"--density 0", "rho: rho = 0 is not > 0", PFAM_EDOM},
+      {"--density inf", "rho: rho = inf", PFAM_ENONFINITE},
+      {"--ref 0,nan,0", "o: o[1] = nan", PFAM_ENONFINITE},
       {"--radius 0", "arc_radius", PFAM_EDOM},
   };
   size_t i;
@@ -991,48 +1017,50 @@ static void test_edge_values(void **state)
     int status;
     const char *why;
   } cases[] = {
-      {"--span 1e300", 1, "out of range"},
-      {"--span 1e-300", 1, "invalid span"}, /* below the thickness */
-      {"--span -1", 1, "invalid span"},
-      {"--span -inf", 1, "invalid span"},
-      {"--chord 1e300", 1, "out of range"},
-      {"--chord 4.9e-324", 1, "invalid thickness"},
-      {"--chord nan", 1, "invalid chord"},
-      {"--thickness 1e300", 1, "invalid thickness"},
-      {"--thickness 1e-300", 1, "out of range"},
-      {"--thickness inf", 1, "invalid thickness"},
-      {"--radius 1e300", 1, "out of range"},
-      {"--radius 4.9e-324", 1, "more than the diameter"},
-      {"--radius -1", 1, "invalid arc_radius"},
-      {"--half-angle 1e300", 1, "invalid arc_half_angle"},
-      {"--half-angle 4.9e-324", 1, "too small for the span"},
-      {"--half-angle -inf", 1, "invalid arc_half_angle"},
-      {"--half-angle-deg 1e300", 1, "invalid arc_half_angle"},
-      {"--half-angle-deg 1e-300", 1, "out of range"}, /* R = 1e302: the matrix overflows */
-      {"--half-angle-deg nan", 1, "invalid arc_half_angle"},
+      /* the library's words: its field and what is wrong */
+      {"--span 1e300", 1, "overflows double precision"},
+      {"--span 1e-300", 1, "span: b = 1e-300 is not more than the thickness, 0.15"},
+      {"--span -1", 1, "span: b = -1 is not more than the thickness"},
+      {"--span -inf", 1, "span: span = -inf"},
+      {"--chord 1e300", 1, "overflows double precision"},
+      {"--chord 4.9e-324", 1, "thickness: thickness = 0.15 is more than the chord"},
+      {"--chord nan", 1, "chord: chord = nan"},
+      {"--thickness 1e300", 1, "span: b = 3 is not more than the thickness, 1e+300"},
+      {"--thickness 1e-300", 1, "terms.m: terms.m[0] = 0 is not > 0"}, /* t^2 underflows */
+      {"--thickness inf", 1, "thickness: thickness = inf"},
+      {"--radius 1e300", 1, "overflows double precision"},
+      {"--radius 4.9e-324", 1, "is more than 2 R"},
+      {"--radius -1", 1, "arc_radius: arc_radius = -1 is not > 0"},
+      {"--half-angle 1e300", 1, "arc_half_angle: arc_half_angle = 1e+300 is not in (0, pi/2]"},
+      {"--half-angle 4.9e-324", 1, "beyond the largest double"},
+      {"--half-angle -inf", 1, "arc_half_angle: arc_half_angle = -inf"},
+      {"--half-angle-deg 1e300", 1, "arc_half_angle: arc_half_angle"},
+      {"--half-angle-deg 1e-300", 1, "overflows double precision"}, /* R = 1e302 */
+      {"--half-angle-deg nan", 1, "arc_half_angle: arc_half_angle = nan"},
       {"--kA 1e300", 0, NULL},
-      {"--kA 4.9e-324", 1, "out of range"},
-      {"--kA -1", 1, "invalid k_A"},
+      {"--kA 4.9e-324", 1, "terms.m: terms.m[0] = 0 is not > 0"}, /* m11 underflows */
+      {"--kA -1", 1, "k_A: k_A = -1 is not > 0"},
       {"--kB 1e300", 0, NULL},
       {"--kB 4.9e-324", 0, NULL},
-      {"--kB inf", 1, "invalid k_B"},
+      {"--kB inf", 1, "k_B: k_B = inf"},
       {"--density 1e300", 0, NULL},
-      {"--density 4.9e-324", 0, NULL},
-      {"--density -1", 1, "invalid density"},
-      {"--density -inf", 1, "invalid density"},
-      {"--ref 1e300,0,0", 1, "out of range"},
-      {"--ref 0,0,-1e300", 1, "out of range"},
+      /* a matrix of zeros once, with exit 0: its masses underflow */
+      {"--density 4.9e-324", 1, "rho: the apparent mass underflows"},
+      {"--density -1", 1, "rho: rho = -1 is not > 0"},
+      {"--density -inf", 1, "rho: rho = -inf"},
+      {"--ref 1e300,0,0", 1, "overflows double precision"},
+      {"--ref 0,0,-1e300", 1, "overflows double precision"},
       {"--ref 4.9e-324,4.9e-324,4.9e-324", 0, NULL},
-      {"--ref 0,inf,0", 1, "invalid reference point"},
-      {"--model flat --span 1e300", 1, "out of range"},
-      {"--model lissaman-brown --span 1e-300", 1, "invalid"},
+      {"--ref 0,inf,0", 1, "o: o[1] = inf"},
+      {"--model flat --span 1e300", 1, "overflows double precision"},
+      {"--model lissaman-brown --span 1e-300", 1, "span: b = 1e-300"},
       {"--model lissaman-brown --density 1e300", 0, NULL},
-      {"--model corrected --span 1e300", 1, "fitted over"},
-      {"--model corrected --chord 1e300", 1, "fitted over"},
-      {"--model corrected --chord nan", 1, "invalid chord"},
+      {"--model corrected --span 1e300", 1, "is outside the corrected model's fitted box"},
+      {"--model corrected --chord 1e300", 1, "is outside the corrected model's fitted box"},
+      {"--model corrected --chord nan", 1, "chord: chord = nan"},
       {"--model corrected --density 1e300", 0, NULL},
-      {"--model corrected --density 4.9e-324", 0, NULL},
-      {"--model corrected --ref 1e300,0,0", 1, "out of range"},
+      {"--model corrected --density 4.9e-324", 1, "rho: the apparent mass underflows"},
+      {"--model corrected --ref 1e300,0,0", 1, "overflows double precision"},
   };
   char args[1024];
   size_t i;

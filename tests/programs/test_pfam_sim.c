@@ -1,5 +1,5 @@
 /*
- * test_sim.c: the simulator examples, pfam-sim and pfam-fig6, run as a user
+ * test_pfam_sim.c: the simulator examples, pfam-sim and pfam-fig6, run as a user
  * runs them; their CSV output is read back and checked.
  *
  * argv[1]: pfam-sim, argv[2]: pfam-fig6, argv[3]: a scratch directory.
@@ -554,9 +554,9 @@ static void test_fig6(void **state)
   while (fgets(line, sizeof line, f) != NULL) {
     assert_int_equal(sscanf(line, "%lf,%lf,%lf,%lf,%lf", &ratio, &th, &I11, &If11, &Jc), 5);
     if (n == 0) { /* the semicircle: against the library directly */
-      pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 1.5, 1.5707963267948966);
+      pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 1.5, 1.5707963267948966);
       pfam_terms t;
-      assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
+      assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
       assert_rel(ratio, 0.5, TOL_2EPS);
       assert_rel(I11, t.I[0], 1e-8);
     }
@@ -756,9 +756,10 @@ static void test_sim_edge_values(void **state)
   assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-307 --csv '' --svg ''", dir,
                              "edge", out, sizeof out, err, sizeof err),
                    1);
-  assert_string_equal(err, "pfam-sim: model lissaman-brown: the apparent mass underflows at "
-                           "density 1e-307: its entry (1, 1) is 4.77521e-309, below the normal "
-                           "range of double precision\n");
+  assert_string_equal(err, "pfam-sim: model lissaman-brown: PFAM_EDOM: rho: the apparent mass "
+                           "underflows: rho terms.m[0] = 1e-307 x 0.047752107592499995 is below "
+                           "the normal range of double precision (finite input outside the "
+                           "model's domain)\n");
   assert_string_equal(out, "");
   assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-300 --csv '' --svg ''", dir,
                              "edge", out, sizeof out, err, sizeof err),

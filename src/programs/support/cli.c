@@ -2,13 +2,14 @@
  * cli.c: command-line parsing shared by the example programs (cli.h).
  */
 #include "cli.h"
+#include "failure.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-const char pfam_cli_canopy_help[] =
+const char pfamp_cli_canopy_help[] =
     "geometry (any consistent length unit):\n"
     "  --span B            span b, tip caps included    [3]\n"
     "  --chord C           chord c                      [1]\n"
@@ -27,7 +28,7 @@ const char pfam_cli_canopy_help[] =
     "  --kB K              3-D correction k_B           [1.0]\n"
     "  --hstar quarter-theta|arc   h* of Eq. 43         [quarter-theta]\n";
 
-void pfam_cli_init(pfam_cli *it, int argc, char **argv)
+void pfamp_cli_init(pfamp_cli *it, int argc, char **argv)
 {
   memset(it, 0, sizeof *it);
   it->argc = argc;
@@ -70,7 +71,7 @@ static int same_setting(const char *a, size_t n, const char *b, size_t m)
   return n == m && strncmp(a, b, n) == 0;
 }
 
-int pfam_cli_next(pfam_cli *it)
+int pfamp_cli_next(pfamp_cli *it)
 {
   const char *arg, *eq;
   size_t n;
@@ -107,7 +108,7 @@ int pfam_cli_next(pfam_cli *it)
   return 1;
 }
 
-int pfam_cli_bad_argument(const char *prog, const pfam_cli *it)
+int pfamp_cli_bad_argument(const char *prog, const pfamp_cli *it)
 {
   const char *arg = it->i < it->argc ? it->argv[it->i] : "";
   switch (it->bad) {
@@ -134,7 +135,7 @@ int pfam_cli_bad_argument(const char *prog, const pfam_cli *it)
   return 2;
 }
 
-const char *pfam_cli_value(pfam_cli *it)
+const char *pfamp_cli_value(pfamp_cli *it)
 {
   if (it->eq != NULL)
     return it->eq;
@@ -143,7 +144,7 @@ const char *pfam_cli_value(pfam_cli *it)
   return NULL;
 }
 
-int pfam_cli_double(const char *s, double *out)
+int pfamp_cli_double(const char *s, double *out)
 {
   char *end;
   double v;
@@ -156,19 +157,19 @@ int pfam_cli_double(const char *s, double *out)
   return 1;
 }
 
-int pfam_cli_format_parse(const char *s, pfam_cli_format *out)
+int pfamp_cli_format_parse(const char *s, pfamp_cli_format *out)
 {
   static const char *const names[4] = {"text", "json", "csv", "sdf"};
   int k;
   for (k = 0; k < 4; ++k)
     if (strcmp(s, names[k]) == 0) {
-      *out = (pfam_cli_format)k;
+      *out = (pfamp_cli_format)k;
       return 1;
     }
   return 0;
 }
 
-int pfam_cli_vec3(const char *s, double out[3])
+int pfamp_cli_vec3(const char *s, double out[3])
 {
   char buf[256], *p, *q;
   double v[3];
@@ -184,7 +185,7 @@ int pfam_cli_vec3(const char *s, double out[3])
       return 0;
     if (q != NULL)
       *q = '\0';
-    if (!pfam_cli_double(p, &v[i]))
+    if (!pfamp_cli_double(p, &v[i]))
       return 0;
     p = q != NULL ? q + 1 : p;
   }
@@ -192,7 +193,7 @@ int pfam_cli_vec3(const char *s, double out[3])
   return 1;
 }
 
-int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg)
+int pfamp_cli_usage_line(const char *prog, const char *fmt, const char *arg)
 {
   fprintf(stderr, "%s: ", prog);
   fprintf(stderr, fmt, arg);
@@ -200,7 +201,7 @@ int pfam_cli_usage_line(const char *prog, const char *fmt, const char *arg)
   return 2;
 }
 
-int pfam_cli_bad_value(const char *prog, const char *name, const char *val)
+int pfamp_cli_bad_value(const char *prog, const char *name, const char *val)
 {
   fprintf(stderr, "%s: %s wants %s, got '%s'; see --help\n", prog, name,
           strcmp(name, "--hstar") == 0 ? "quarter-theta or arc" : "a number",
@@ -208,13 +209,15 @@ int pfam_cli_bad_value(const char *prog, const char *name, const char *val)
   return 2;
 }
 
-void pfam_cli_canopy_init(pfam_cli_canopy *cc)
+void pfamp_cli_canopy_init(pfamp_cli_canopy *cc)
 {
-  cc->c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  /* the paper's wing (b, c, t, R, Theta) with its constants */
+  const pfam_canopy paper = {3.0, 1.0, 0.15, 2.5, 0.611, 0.85, 1.0, PFAM_HSTAR_QUARTER_THETA};
+  cc->c = paper;
   cc->span = cc->radius = cc->angle = cc->thickness = 0;
 }
 
-int pfam_cli_canopy_flag(const char *name, const char *val, pfam_cli_canopy *cc)
+int pfamp_cli_canopy_flag(const char *name, const char *val, pfamp_cli_canopy *cc)
 {
   pfam_canopy *c = &cc->c;
   double *target = NULL;
@@ -248,31 +251,26 @@ int pfam_cli_canopy_flag(const char *name, const char *val, pfam_cli_canopy *cc)
   } else {
     return 0;
   }
-  if (!pfam_cli_double(val, target))
+  if (!pfamp_cli_double(val, target))
     return -1;
   if (strcmp(name, "--half-angle-deg") == 0)
     *target *= 3.14159265358979323846 / 180.0;
   return 1;
 }
 
-int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc)
+int pfamp_cli_canopy_finish(const char *prog, pfamp_cli_canopy *cc)
 {
-  pfam_canopy *c = &cc->c, d;
-  const double b = c->span, t = c->thickness, R = c->arc_radius, th = c->arc_half_angle;
-  pfam_status s = PFAM_OK;
-  if (cc->angle && th == 0.0)
+  pfam_canopy *c = &cc->c, made;
+  pfam_diag d = {0};
+  if (cc->angle && c->arc_half_angle == 0.0)
     return 0; /* a flat wing: no arc to fit */
   if (cc->span && cc->radius && cc->angle) {
-    const double arc = 2.0 * R * sin(th) + t;
-    /* NaN and out-of-range values are for the library to name */
-    if (isfinite(arc) && isfinite(b) && b > 0.0 && !(fabs(b - arc) <= PFAM_SPAN_RTOL * b)) {
-      fprintf(stderr,
-              "%s: the span does not fit the arc: b = 2 R sin(Theta) + t wants %.6g for R = %g "
-              "and Theta = %g, but --span is %g (more than 5%% apart); give two of --span, "
-              "--radius and --half-angle and the third is derived\n",
-              prog, arc, R, th, b);
-      return 1;
-    }
+    /* the span rule, b = 2 R sin(Theta) + t, in the library's words; any
+     * other fault is for the model's own call to name */
+    if (pfam_canopy_check(c, &d) == PFAM_EDOM && strcmp(d.field, "span") == 0 &&
+        strstr(d.message, "does not fit") != NULL)
+      return pfamp_fail(prog, &d,
+                        "give two of --span, --radius and --half-angle and the third is derived");
     return 0;
   }
   if (!cc->span && !(cc->radius && cc->angle))
@@ -280,34 +278,17 @@ int pfam_cli_canopy_finish(const char *prog, pfam_cli_canopy *cc)
   if (cc->span + cc->radius + cc->angle < 2)
     cc->angle = 1; /* and its half-angle, 0.611 */
   if (!cc->radius) {
-    s = pfam_canopy_from_span_angle(b, c->chord, t, c->arc_half_angle, &d);
-    if (s == PFAM_OK) {
-      c->arc_radius = d.arc_radius;
-    } else if (isfinite(b) && isfinite(t) && b > t && c->arc_half_angle > 0.0 &&
-               c->arc_half_angle <= 0.5 * 3.14159265358979323846 &&
-               !isfinite((0.5 * b - 0.5 * t) / sin(c->arc_half_angle))) {
-      fprintf(stderr,
-              "%s: the half-angle %g is too small for the span: R = (b - t)/(2 sin Theta) "
-              "is beyond double precision\n",
-              prog, c->arc_half_angle);
-      return 1;
-    }
+    if (pfam_canopy_from_span_angle(c->span, c->chord, c->thickness, c->arc_half_angle, &made,
+                                    &d) != PFAM_OK)
+      return pfamp_fail(prog, &d, NULL);
+    c->arc_radius = made.arc_radius;
   } else if (!cc->angle) {
-    s = pfam_canopy_from_span_radius(b, c->chord, t, R, &d);
-    if (s == PFAM_OK)
-      c->arc_half_angle = d.arc_half_angle;
-    else if (isfinite(b) && isfinite(t) && isfinite(R) && R > 0.0 && b - t > 2.0 * R) {
-      fprintf(stderr,
-              "%s: the span does not fit the arc: b - t = %g is more than the diameter 2 R = %g "
-              "(the semicircle)\n",
-              prog, b - t, 2.0 * R);
-      return 1;
-    }
+    if (pfam_canopy_from_span_radius(c->span, c->chord, c->thickness, c->arc_radius, &made,
+                                     &d) != PFAM_OK)
+      return pfamp_fail(prog, &d, NULL);
+    c->arc_half_angle = made.arc_half_angle;
   } else {
-    c->span = 2.0 * R * sin(th) + t;
+    c->span = 2.0 * c->arc_radius * sin(c->arc_half_angle) + c->thickness;
   }
-  /* a derivation that failed leaves the given values for the library to
-   * refuse, naming the field at fault */
-  (void)s;
   return 0;
 }

@@ -15,10 +15,10 @@
 #include <time.h>
 #include <unistd.h>
 
-void pfam_output_init(void)
+void pfamp_output_init(void)
 {
   /* room for a whole report or usage text, so that a failing write is
-   * the final fflush, whose errno pfam_output_stdout can still tell */
+   * the final fflush, whose errno pfamp_output_stdout can still tell */
   static char buf[1 << 16];
   int fd;
   /* in order, so that open() returns the lowest free number: fd itself */
@@ -31,7 +31,7 @@ void pfam_output_init(void)
   (void)setvbuf(stdout, buf, _IOFBF, sizeof buf);
 }
 
-int pfam_output_stdout(const char *prog)
+int pfamp_output_stdout(const char *prog)
 {
   int e = 0;
   if (fflush(stdout) != 0)
@@ -46,9 +46,9 @@ int pfam_output_stdout(const char *prog)
   return 1;
 }
 
-int pfam_output_exit(const char *prog, int rc)
+int pfamp_output_exit(const char *prog, int rc)
 {
-  const int bad = pfam_output_stdout(prog);
+  const int bad = pfamp_output_stdout(prog);
   return rc == 0 ? bad : rc;
 }
 
@@ -117,7 +117,7 @@ static FILE *temp_beside(const char *path, char **name, int *err)
 
 /* Prints the content, then flushes, syncs (a temporary) and closes.
  * Returns 0 or the errno of the first failure. */
-static int fill(FILE *f, const pfam_output_file *file, int sync)
+static int fill(FILE *f, const pfamp_output_file *file, int sync)
 {
   int e = 0;
   errno = 0;
@@ -198,7 +198,7 @@ out:
 /* Checks the targets before anything is written. Returns 0, or the errno
  * (EEXIST: the same file twice) with *bad the index of the file at fault
  * and *first that of the file it repeats. */
-static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *bad,
+static int classify(const pfamp_output_file *files, size_t n, slot *s, size_t *bad,
                     size_t *first)
 {
   struct stat so;
@@ -263,7 +263,7 @@ static int classify(const pfam_output_file *files, size_t n, slot *s, size_t *ba
 
 /* The message for a failure at file i, then the files of the set written
  * all the same: in place, or replaced before a later rename failed. */
-static void report(const char *prog, const pfam_output_file *files, const slot *s, size_t n,
+static void report(const char *prog, const pfamp_output_file *files, const slot *s, size_t n,
                    size_t i, const char *why)
 {
   size_t j, kept = 0;
@@ -276,8 +276,8 @@ static void report(const char *prog, const pfam_output_file *files, const slot *
       fprintf(stderr, "%s: %s was written: the set is incomplete\n", prog, files[j].path);
 }
 
-/* Writes the set, or with check_only only checks it (pfam_output_check). */
-static int output_files(const char *prog, const pfam_output_file *files, size_t n,
+/* Writes the set, or with check_only only checks it (pfamp_output_check). */
+static int output_files(const char *prog, const pfamp_output_file *files, size_t n,
                         int check_only)
 {
   slot *s;
@@ -380,17 +380,17 @@ out:
   return rc;
 }
 
-int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n)
+int pfamp_output_files(const char *prog, const pfamp_output_file *files, size_t n)
 {
   return output_files(prog, files, n, 0);
 }
 
-int pfam_output_check(const char *prog, const pfam_output_file *files, size_t n)
+int pfamp_output_check(const char *prog, const pfamp_output_file *files, size_t n)
 {
   return output_files(prog, files, n, 1);
 }
 
-void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n)
+void pfamp_output_print_names(const char *lead, const pfamp_output_file *files, size_t n)
 {
   size_t i;
   for (i = 0; i < n; ++i)

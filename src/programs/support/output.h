@@ -4,8 +4,8 @@
  * temporary beside the target and renamed into place, all of a set or none.
  * POSIX (open, rename, fsync): compile with _POSIX_C_SOURCE=200809L.
  */
-#ifndef PFAM_OUTPUT_H
-#define PFAM_OUTPUT_H
+#ifndef PFAMP_OUTPUT_H
+#define PFAMP_OUTPUT_H
 
 #include <stddef.h>
 #include <stdio.h>
@@ -13,24 +13,24 @@
 /* Call first in main: a closed descriptor 0, 1 or 2 is opened read-only on
  * /dev/null, so that no file opened later takes its number (stdout's
  * buffer would land in it) and writes to a closed stdout fail visibly. */
-void pfam_output_init(void);
+void pfamp_output_init(void);
 
 /* Flushes standard output and checks its error flag. Returns 0 if every
  * write reached it; otherwise prints "prog: error writing standard output"
  * with the reason to stderr and returns 1, the output-error exit status. */
-int pfam_output_stdout(const char *prog);
+int pfamp_output_stdout(const char *prog);
 
 /* The exit status of a run that got to its end with status rc: rc, or 1
  * if rc is 0 and standard output failed. */
-int pfam_output_exit(const char *prog, int rc);
+int pfamp_output_exit(const char *prog, int rc);
 
 /* One output file: its path and the function that prints its content (the
  * stream's error flag is checked afterwards, so it need not check). */
-typedef struct pfam_output_file {
+typedef struct pfamp_output_file {
   const char *path;
   void (*write)(FILE *f, const void *ctx);
   const void *ctx;
-} pfam_output_file;
+} pfamp_output_file;
 
 /*
  * Writes n files as a set: all of them or none. Each target that is a
@@ -56,17 +56,17 @@ typedef struct pfam_output_file {
  * Returns 0, or 1 (the exit status) with "prog: cannot write PATH: reason"
  * on stderr.
  */
-int pfam_output_files(const char *prog, const pfam_output_file *files, size_t n);
+int pfamp_output_files(const char *prog, const pfamp_output_file *files, size_t n);
 
-/* The checks of pfam_output_files, before a long computation: the targets
+/* The checks of pfamp_output_files, before a long computation: the targets
  * (two names of one file, a directory, a folder that does not exist or
  * cannot be written, which a temporary created and removed at once
  * finds). Writes nothing else and opens no target; a FIFO or a device is
- * not checked. Returns 0, or 1 with pfam_output_files's message. */
-int pfam_output_check(const char *prog, const pfam_output_file *files, size_t n);
+ * not checked. Returns 0, or 1 with pfamp_output_files's message. */
+int pfamp_output_check(const char *prog, const pfamp_output_file *files, size_t n);
 
 /* Prints lead and the paths to stdout ("a", "a and b", "a, b and c");
  * nothing at all when n is 0. */
-void pfam_output_print_names(const char *lead, const pfam_output_file *files, size_t n);
+void pfamp_output_print_names(const char *lead, const pfamp_output_file *files, size_t n);
 
-#endif /* PFAM_OUTPUT_H */
+#endif /* PFAMP_OUTPUT_H */

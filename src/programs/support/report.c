@@ -7,7 +7,7 @@
 
 static const char *const axis[6] = {"u", "v", "w", "p", "q", "r"};
 
-void pfam_report_matrix_text(const pfam_mat6 *A)
+void pfamp_report_matrix_text(const pfam_mat6 *A)
 {
   int i, j;
   printf("      ");
@@ -22,7 +22,7 @@ void pfam_report_matrix_text(const pfam_mat6 *A)
   }
 }
 
-void pfam_report_matrix_json(const pfam_mat6 *A)
+void pfamp_report_matrix_json(const pfam_mat6 *A)
 {
   int i, j;
   printf("[");
@@ -40,7 +40,7 @@ static const char *hstar_name(pfam_hstar h)
   return h == PFAM_HSTAR_ARC ? "arc" : "quarter-theta";
 }
 
-void pfam_report_canopy_text(const pfam_canopy *c)
+void pfamp_report_canopy_text(const pfam_canopy *c)
 {
   printf("canopy\n");
   printf("  span b             %.6g\n", c->span);
@@ -53,7 +53,7 @@ void pfam_report_canopy_text(const pfam_canopy *c)
   printf("  h* (Eq. 43)        %s\n", hstar_name(c->hstar));
 }
 
-void pfam_report_canopy_json(const pfam_canopy *c)
+void pfamp_report_canopy_json(const pfam_canopy *c)
 {
   printf("{\"span\":%.17g,\"chord\":%.17g,\"thickness\":%.17g,\"arc_radius\":%.17g,"
          "\"arc_half_angle\":%.17g,\"k_A\":%.17g,\"k_B\":%.17g,\"hstar\":\"%s\"}",
@@ -61,12 +61,12 @@ void pfam_report_canopy_json(const pfam_canopy *c)
          hstar_name(c->hstar));
 }
 
-void pfam_report_number(double x)
+void pfamp_report_number(double x)
 {
   printf("%.17g", x + 0.0); /* -0 + 0 is +0 */
 }
 
-void pfam_report_matrix_csv_header(void)
+void pfamp_report_matrix_csv_header(void)
 {
   int i, j;
   for (i = 0; i < 6; ++i)
@@ -74,17 +74,17 @@ void pfam_report_matrix_csv_header(void)
       printf(",A%d%d", i + 1, j + 1);
 }
 
-void pfam_report_matrix_csv(const pfam_mat6 *A)
+void pfamp_report_matrix_csv(const pfam_mat6 *A)
 {
   int i, j;
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j) {
       printf(",");
-      pfam_report_number(A->m[i][j]);
+      pfamp_report_number(A->m[i][j]);
     }
 }
 
-void pfam_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out)
+void pfamp_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out)
 {
   /* v = (u, v, w) and w = (p, q, r) both turn as vectors under the proper
    * rotation diag(1, -1, -1): v' = T3 v, w' = T3 w, and the kinetic energy
@@ -96,7 +96,7 @@ void pfam_report_link_frame(const pfam_mat6 *A, pfam_mat6 *out)
       out->m[i][j] = t[i] * t[j] * A->m[i][j] + 0.0;
 }
 
-void pfam_report_sdf_element(const pfam_mat6 *A_link)
+void pfamp_report_sdf_element(const pfam_mat6 *A_link)
 {
   static const char name[] = "xyzpqr";
   int i, j;
@@ -104,17 +104,17 @@ void pfam_report_sdf_element(const pfam_mat6 *A_link)
   for (i = 0; i < 6; ++i)
     for (j = i; j < 6; ++j) {
       printf("  <%c%c>", name[i], name[j]);
-      pfam_report_number(A_link->m[i][j]);
+      pfamp_report_number(A_link->m[i][j]);
       printf("</%c%c>\n", name[i], name[j]);
     }
   printf("</fluid_added_mass>\n");
 }
 
-const char pfam_report_density_needed[] =
+const char pfamp_report_density_needed[] =
     "--format sdf needs --density RHO in kg/m^3 (sea-level air is 1.225): SDFormat is SI, "
     "and no density is assumed for it";
 
-void pfam_report_json_string(const char *s)
+void pfamp_report_json_string(const char *s)
 {
   putchar('"');
   for (; *s != '\0'; ++s) {
@@ -129,7 +129,7 @@ void pfam_report_json_string(const char *s)
   putchar('"');
 }
 
-void pfam_report_sdf_canopy(const pfam_canopy *c)
+void pfamp_report_sdf_canopy(const pfam_canopy *c)
 {
   printf("     The canopy, lengths in m: span %.9g, chord %.9g, thickness %.9g,\n", c->span,
          c->chord, c->thickness);

@@ -53,7 +53,7 @@ static int inside(const window *w, double x)
 }
 
 /* The range of x (use_x) or y over the plottable points whose x is in w. */
-static void range(const svg_series *s, int ns, int use_x, const window *w, double *lo, double *hi)
+static void range(const pfamp_svg_series *s, int ns, int use_x, const window *w, double *lo, double *hi)
 {
   int i, k;
   *lo = (double)INFINITY;
@@ -75,20 +75,20 @@ static void range(const svg_series *s, int ns, int use_x, const window *w, doubl
 
 /* point i of s is drawn in w, and so are its neighbours, for the line
  * that leaves the frame (clipped) */
-static int point_in(const svg_series *s, int i, const window *w)
+static int point_in(const pfamp_svg_series *s, int i, const window *w)
 {
   return i >= 0 && i < s->n && plottable(s->x[i]) && plottable(s->y[i]) && inside(w, s->x[i]);
 }
 
-void svg_print(FILE *f, const svg_plot *plot)
+void pfamp_svg_print(FILE *f, const pfamp_svg_plot *plot)
 {
-  svg_print_ex(f, plot, NULL);
+  pfamp_svg_print_ex(f, plot, NULL);
 }
 
-void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
+void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_extras *ex)
 {
   static const window all = {-(double)INFINITY, (double)INFINITY};
-  const svg_panel *panels = plot->panels;
+  const pfamp_svg_panel *panels = plot->panels;
   const int npanels = plot->npanels;
   const double ph = ex != NULL && ex->panel_height > 0.0 ? ex->panel_height : PH;
   double sx0, sx1, cap = 0.0;
@@ -115,8 +115,8 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
           "<text x=\"%.0f\" y=\"28\" font-size=\"16\" font-weight=\"bold\">%s</text>\n",
           W, H, W, H, ML, plot->title);
   for (p = 0; p < npanels; ++p) {
-    const svg_panel *pp = &panels[p];
-    const svg_view *view = ex != NULL && ex->views != NULL ? &ex->views[p] : NULL;
+    const pfamp_svg_panel *pp = &panels[p];
+    const pfamp_svg_view *view = ex != NULL && ex->views != NULL ? &ex->views[p] : NULL;
     const double vlo = view != NULL ? view->x_lo : (double)NAN;
     const double vhi = view != NULL ? view->x_hi : (double)NAN;
     const int zoom = plottable(vlo) && plottable(vhi) && vlo < vhi; /* NaN: no view */
@@ -173,7 +173,7 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
               xm + 4.0, top + 13.0, ex->mark_label);
     }
     for (k = 0; k < pp->nseries; ++k) {
-      const svg_series *s = &pp->series[k];
+      const pfamp_svg_series *s = &pp->series[k];
       int pen = 0;
       fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.8\"%s", s->color,
               s->dashed ? " stroke-dasharray=\"6 4\"" : "");
@@ -205,15 +205,15 @@ void svg_print_ex(FILE *f, const svg_plot *plot, const svg_extras *ex)
   fprintf(f, "</svg>\n");
 }
 
-int svg_write(const char *path, const char *title, const char *xlabel, const svg_panel *panels,
+int pfamp_svg_write(const char *path, const char *title, const char *xlabel, const pfamp_svg_panel *panels,
               int npanels)
 {
-  const svg_plot plot = {title, xlabel, panels, npanels};
+  const pfamp_svg_plot plot = {title, xlabel, panels, npanels};
   FILE *f = fopen(path, "w");
   int bad;
   if (f == NULL)
     return -1;
-  svg_print(f, &plot);
+  pfamp_svg_print(f, &plot);
   bad = fflush(f) != 0 || ferror(f);
   return fclose(f) == 0 && !bad ? 0 : -1;
 }
