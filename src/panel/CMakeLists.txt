@@ -3,7 +3,7 @@
 # is a library of its own, built on the core. One folder per subsystem.
 
 set(PFAM_PANEL_SOURCES
-  why.c
+  fail.c
   memory.c
   # mesh/: storage, the closed-surface checks, panels and volumes
   mesh/mesh.c
@@ -17,6 +17,7 @@ set(PFAM_PANEL_SOURCES
   io/input.c
   io/obj.c
   io/stl.c
+  io/output.c
   # shapes/: the generated meshes (canopies and their sections, ellipsoids)
   shapes/section.c
   shapes/generate.c

@@ -28,7 +28,7 @@
  * the six unit motions at once, with a fixed count so that the inner loops
  * vectorise.
  */
-#include "../panel_internal.h"
+#include "fmm_internal.h"
 
 #define LANES PFAMI_LANES
 

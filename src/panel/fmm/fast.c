@@ -34,7 +34,7 @@
  * Every parallel step writes only what belongs to its own node or leaf, in
  * a fixed order: the result does not depend on the number of threads.
  */
-#include "../panel_internal.h"
+#include "fmm_internal.h"
 
 #define INV_4PI (1.0 / PFAMI_FOUR_PI)
 #define LANES ((size_t)PFAMI_LANES)
@@ -698,7 +698,7 @@ void pfami_fast_params(double tol, int *p, double *theta)
 
 pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, int half,
                              const pfam_panel_options *o, int p, double theta, pfam_mat6 *A,
-                             pfam_panel_result *res, char *why)
+                             pfam_panel_result *res, pfam_diag *diag)
 {
   fast f;
   pfami_problem pb;
@@ -717,7 +717,7 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   f.far2 = o->exact_diameters * o->exact_diameters;
   f.theta = theta;
   if (pfami_expansion_make(ar, p, &f.e) != PFAM_OK || setup(ar, &f) != PFAM_OK) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the fast method's tree of %zu panels",
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the fast method's tree of %zu panels",
                     n);
     goto out;
   }
@@ -725,8 +725,7 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   pb.X = pfami_take(ar, 6 * n, sizeof *pb.X);
   pb.bd = pfami_take(ar, 6 * n, sizeof *pb.bd);
   if (B == NULL || pb.X == NULL || pb.bd == NULL || precond_setup(ar, &f) != PFAM_OK) {
-    st = pfami_fail(why, PFAM_ENOMEM,
-                    "out of memory for the near field of %zu panels (%.3g GB of blocks)", n,
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the near field of %zu panels (%.3g GB of blocks)", n,
                     (f.wide ? 8e-9 : 4e-9) * (double)f.nD);
     goto out;
   }
@@ -741,7 +740,7 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   op.apply = op_apply;
   op.precond = op_precond;
   op.ctx = &f;
-  st = pfami_gmres(ar, &op, 6, B, pb.X, o, &res->iterations, why);
+  st = pfami_gmres(ar, &op, 6, B, pb.X, o, &res->iterations, diag);
   res->seconds_solve = pfami_now() - t1;
   if (st == PFAM_OK) {
     size_t j;

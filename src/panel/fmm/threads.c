@@ -8,7 +8,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
-#include "../panel_internal.h"
+#include "fmm_internal.h"
 
 #define MAX_THREADS 64
 

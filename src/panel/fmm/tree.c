@@ -8,7 +8,7 @@
  * the longest side of their bounding box (a balanced tree whatever the
  * mesh: refined patches get deeper branches of their own).
  */
-#include "../panel_internal.h"
+#include "fmm_internal.h"
 
 /* Reorders p[0..n) so that p[k] has the k-th smallest coordinate ax, those
  * before it no larger and those after no smaller (Hoare's selection with

@@ -1,8 +1,8 @@
 /*
  * input.c: what the mesh readers share (whole streams and files into
  * memory, growable arrays, decimal numbers in the C locale, bytes quoted
- * for a message), and pfam_mesh_read, which tells the formats apart by
- * their content.
+ * for a message), and the readers of each source (pfam_mesh_read_file,
+ * _stream, _memory), which tell the formats apart by their content.
  *
  * Numbers are read and written in the C locale whatever the caller's
  * locale is (a host program may have set one with a decimal comma): on
@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
-#include "../panel_internal.h"
+#include "io_internal.h"
 
 /* ---- the C locale for the calling thread ---------------------------------- */
 
@@ -146,16 +146,18 @@ const char *pfami_quoted(const char *t, size_t tl, char out[PFAMI_QUOTED])
 /* ---- whole streams and files ---------------------------------------------- */
 
 /* The whole of a stream, whatever it is (a file, a pipe, a FIFO, a
- * terminal), into a buffer of *len bytes. */
-static pfam_status slurp(FILE *f, const char *name, char **buf, size_t *len, char *why)
+ * terminal), into a buffer of *len bytes; field and name for messages. */
+static pfam_status slurp(FILE *f, const char *field, const char *name, char **buf, size_t *len,
+                         pfam_diag *diag)
 {
   pfami_grow b = {NULL, 0, 0, 1};
+  errno = 0;
   for (;;) {
     size_t got;
     if (!pfami_reserve(&b, b.n + 65536)) {
       free(b.p);
-      return pfami_fail(why, PFAM_ENOMEM, "out of memory reading %s (%zu bytes so far)", name,
-                        b.n);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory reading %s (%zu bytes so far)",
+                            name, b.n);
     }
     got = fread((char *)b.p + b.n, 1, b.cap - b.n, f);
     b.n += got;
@@ -165,70 +167,195 @@ static pfam_status slurp(FILE *f, const char *name, char **buf, size_t *len, cha
   if (ferror(f)) {
     const int e = errno;
     free(b.p);
-    return pfami_fail(why, PFAM_EIO, "cannot read %s: %s", name,
-                      e == EISDIR ? "it is a directory" : e != 0 ? strerror(e) : "read error");
+    return pfam_diag_fail(diag, PFAM_EIO, field, "cannot read %s: %s", name,
+                          e == EISDIR ? "it is a directory" : e != 0 ? strerror(e) : "read error");
   }
   *buf = b.p;
   *len = b.n;
   return PFAM_OK;
 }
 
-pfam_status pfami_read_stream(FILE *f, const char *name, pfami_parser parse, pfam_mesh *out,
-                              char *why)
+/* ---- options -------------------------------------------------------------- */
+
+pfam_status pfam_mesh_read_options_init(pfam_mesh_read_options *o, size_t size, pfam_diag *diag)
 {
+  if (o == NULL)
+    return pfami_fail_null(diag, "o");
+  if (size < sizeof *o)
+    return pfami_check_size(o, size, sizeof *o, "size", diag);
+  memset(o, 0, size);
+  o->size = size;
+  o->format = PFAM_MESH_AUTO;
+  o->scale = 1.0;
+  return PFAM_OK;
+}
+
+pfam_status pfam_length_unit(const char *name, double *metres, pfam_diag *diag)
+{
+  static const struct {
+    const char *name;
+    double metres;
+  } units[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"ft", 0.3048}};
+  size_t i;
+  if (name == NULL)
+    return pfami_fail_null(diag, "name");
+  if (metres == NULL)
+    return pfami_fail_null(diag, "metres");
+  for (i = 0; i < sizeof units / sizeof units[0]; ++i)
+    if (strcmp(name, units[i].name) == 0) {
+      *metres = units[i].metres;
+      return PFAM_OK;
+    }
+  {
+    char q[PFAMI_QUOTED];
+    return pfam_diag_fail(diag, PFAM_EINVAL, "name", "%s is not m, cm, mm, in or ft",
+                          pfami_quoted(name, strlen(name), q));
+  }
+}
+
+/* The options (NULL: the defaults) and the info's size, checked; *format
+ * and *scale set. */
+static pfam_status read_args(const pfam_mesh_read_options *opt, const pfam_mesh_read_info *info,
+                             pfam_mesh_format *format, double *scale, pfam_diag *diag)
+{
+  pfam_status st;
+  *format = PFAM_MESH_AUTO;
+  *scale = 1.0;
+  if (info != NULL && info->size < sizeof *info)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "info.size",
+                          "%zu bytes is smaller than this version's struct (%zu): set it to "
+                          "sizeof the struct",
+                          info->size, sizeof *info);
+  if (opt == NULL)
+    return PFAM_OK;
+  if ((st = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) != PFAM_OK)
+    return st;
+  if (opt->format != PFAM_MESH_AUTO && opt->format != PFAM_MESH_OBJ &&
+      opt->format != PFAM_MESH_STL)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "options.format",
+                          "%d is not PFAM_MESH_AUTO, PFAM_MESH_OBJ or PFAM_MESH_STL",
+                          (int)opt->format);
+  if (!isfinite(opt->scale))
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "options.scale", "scale = %g", opt->scale);
+  if (!(opt->scale > 0.0))
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.scale", "scale = %g is not positive",
+                          opt->scale);
+  *format = opt->format;
+  *scale = opt->scale;
+  return PFAM_OK;
+}
+
+/* data[0, len) in the format asked for (AUTO: by content), scaled. */
+static pfam_status parse_any(const char *data, size_t len, const char *field,
+                             pfam_mesh_format format, double scale, pfam_mesh *out,
+                             pfam_mesh_read_info *info, pfam_diag *diag)
+{
+  pfami_parse ps;
+  pfam_mesh m;
+  pfam_status st;
+  ps.field = field;
+  ps.dropped = 0;
+  ps.note[0] = '\0';
+  if (format == PFAM_MESH_AUTO)
+    format = pfami_stl_kind(data, len) != PFAMI_NOT_STL ? PFAM_MESH_STL : PFAM_MESH_OBJ;
+  st = format == PFAM_MESH_STL ? pfami_parse_stl(data, len, &ps, &m, diag)
+                               : pfami_parse_obj(data, len, &ps, &m, diag);
+  if (st != PFAM_OK)
+    return st;
+  if (scale != 1.0) {
+    size_t i;
+    int j;
+    for (i = 0; i < m.nv; ++i)
+      for (j = 0; j < 3; ++j) {
+        const double x = m.v[i][j];
+        m.v[i][j] *= scale;
+        if (!isfinite(m.v[i][j])) {
+          st = pfam_diag_fail(diag, PFAM_EDOM, "options.scale",
+                              "vertex %zu's coordinate %g times the scale %g overflows",
+                              i + (size_t)pfami_base(diag), x, scale);
+          pfam_mesh_free(&m);
+          return st;
+        }
+      }
+  }
+  if (info != NULL) { /* the 1.0 members; a later version's are not ours */
+    info->format = format;
+    info->dropped = ps.dropped;
+    memcpy(info->note, ps.note, sizeof info->note);
+  }
+  *out = m;
+  return PFAM_OK;
+}
+
+/* ---- the readers ------------------------------------------------------------ */
+
+static pfam_status read_stream(FILE *f, const char *field, const char *name,
+                               const pfam_mesh_read_options *opt, pfam_mesh *out,
+                               pfam_mesh_read_info *info, pfam_diag *diag)
+{
+  pfam_mesh_format format;
+  double scale;
   char *buf = NULL;
   size_t len = 0;
   pfam_status st;
-  if (f == NULL || out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s", f == NULL ? "stream" : "mesh to read into");
-  if (name == NULL)
-    name = "the input";
-  errno = 0;
-  if ((st = slurp(f, name, &buf, &len, why)) != PFAM_OK)
+  if ((st = read_args(opt, info, &format, &scale, diag)) != PFAM_OK)
     return st;
-  st = parse(buf, len, out, why);
+  if ((st = slurp(f, field, name, &buf, &len, diag)) != PFAM_OK)
+    return st;
+  st = parse_any(buf, len, field, format, scale, out, info, diag);
   free(buf);
   return st;
 }
 
-pfam_status pfami_read_path(const char *path, pfami_parser parse, pfam_mesh *out, char *why)
+pfam_status pfam_mesh_read_stream(FILE *f, const char *name, const pfam_mesh_read_options *opt,
+                                  pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
+{
+  if (f == NULL)
+    return pfami_fail_null(diag, "f");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
+  return read_stream(f, "f", name != NULL ? name : "the input", opt, out, info, diag);
+}
+
+pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt,
+                                pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
 {
   struct stat sb;
+  pfam_mesh_format format;
+  double scale;
   FILE *f;
   pfam_status st;
-  if (path == NULL || out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s", path == NULL ? "file name" : "mesh to read into");
+  if (path == NULL)
+    return pfami_fail_null(diag, "path");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
+  if ((st = read_args(opt, info, &format, &scale, diag)) != PFAM_OK)
+    return st;
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
-    return pfami_fail(why, PFAM_EIO, "cannot read %s: it is a directory", path);
+    return pfam_diag_fail(diag, PFAM_EIO, "path", "cannot read %s: it is a directory", path);
   errno = 0;
   f = fopen(path, "rb");
   if (f == NULL)
-    return pfami_fail(why, PFAM_EIO, "cannot open %s: %s", path,
-                      errno != 0 ? strerror(errno) : "unknown error");
-  st = pfami_read_stream(f, path, parse, out, why);
+    return pfam_diag_fail(diag, PFAM_EIO, "path", "cannot open %s: %s", path,
+                          errno != 0 ? strerror(errno) : "unknown error");
+  st = read_stream(f, "path", path, opt, out, info, diag);
   fclose(f);
   return st;
 }
 
-/* ---- any format ----------------------------------------------------------- */
-
-pfam_status pfam_mesh_parse(const char *data, size_t len, pfam_mesh *out, char *why)
+pfam_status pfam_mesh_read_memory(const void *data, size_t len, const char *name,
+                                  const pfam_mesh_read_options *opt, pfam_mesh *out,
+                                  pfam_mesh_read_info *info, pfam_diag *diag)
 {
-  if (out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
+  pfam_mesh_format format;
+  double scale;
+  pfam_status st;
+  (void)name; /* the bytes' own messages name lines and triangles */
   if (data == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no input");
-  if (pfami_stl_kind(data, len) != PFAMI_NOT_STL)
-    return pfam_mesh_parse_stl(data, len, out, why);
-  return pfam_mesh_parse_obj(data, len, out, why);
-}
-
-pfam_status pfam_mesh_read_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
-{
-  return pfami_read_stream(f, name, pfam_mesh_parse, out, why);
-}
-
-pfam_status pfam_mesh_read(const char *path, pfam_mesh *out, char *why)
-{
-  return pfami_read_path(path, pfam_mesh_parse, out, why);
+    return pfami_fail_null(diag, "data");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
+  if ((st = read_args(opt, info, &format, &scale, diag)) != PFAM_OK)
+    return st;
+  return parse_any((const char *)data, len, "data", format, scale, out, info, diag);
 }

@@ -15,7 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "../panel_internal.h"
+#include "io_internal.h"
 
 /* ---- reading ---------------------------------------------------------------- */
 
@@ -57,7 +57,7 @@ static int index_digits(const char *s, size_t len, size_t *i)
 /* The vertex index of a face entry "v", "v/t", "v/t/n" or "v//n", 1-based
  * or negative (relative to the nv vertices read so far): 1 with the
  * 0-based index, 0 for a malformed entry, -1 for one out of range. */
-static int vindex(const char *s, size_t len, size_t nv, long *out)
+static int vindex(const char *s, size_t len, size_t nv, int32_t *out)
 {
   size_t i = 0;
   unsigned long v = 0;
@@ -87,14 +87,15 @@ static int vindex(const char *s, size_t len, size_t nv, long *out)
     return 0;
   if (big || v > nv)
     return -1;
-  *out = neg ? (long)(nv - v) : (long)v - 1;
+  *out = neg ? (int32_t)(nv - v) : (int32_t)v - 1;
   return 1;
 }
 
 /* The statements of one line: a vertex into V, a face (or its fan of
  * triangles) into F; idx and scratch are working space. */
 static pfam_status parse_line(const char *p, const char *eol, long line, pfami_grow *V,
-                              pfami_grow *F, pfami_grow *idx, pfami_grow *scratch, char *why)
+                              pfami_grow *F, pfami_grow *idx, pfami_grow *scratch,
+                              const char *field, pfam_diag *diag)
 {
   size_t kl;
   char q[PFAMI_QUOTED];
@@ -110,13 +111,12 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
       const char *t = token(&p, eol, &tl);
       const int r = pfami_number(t, tl, scratch, &xyz[k]);
       if (r < 0)
-        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
       if (r == 0)
-        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex needs three numbers, got '%s'",
+        return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a vertex needs three numbers, got '%s'",
                           line, pfami_quoted(t, tl, q));
       if (!isfinite(xyz[k]))
-        return pfami_fail(why, PFAM_ENONFINITE,
-                          "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
+        return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
                           pfami_quoted(t, tl, q));
     }
     for (;;) { /* a w, or a colour: numbers too, and ignored */
@@ -125,59 +125,58 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
       if (tl == 0)
         break;
       if (!pfami_number_syntax(t, tl))
-        return pfami_fail(why, PFAM_EMESH, "line %ld: a vertex line holds '%s', not a number",
+        return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a vertex line holds '%s', not a number",
                           line, pfami_quoted(t, tl, q));
     }
     if (!pfami_push(V, xyz))
-      return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu vertices)",
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu vertices)",
                         line, PFAMI_MAX_ITEMS);
   } else if (kl == 1 && kw[0] == 'f') {
-    const long *ix;
+    const int32_t *ix;
     size_t k;
     idx->n = 0;
     for (;;) {
       size_t tl;
       const char *t = token(&p, eol, &tl);
-      long v = 0;
+      int32_t v = 0;
       int r;
       if (tl == 0)
         break;
       r = vindex(t, tl, V->n, &v);
       if (r <= 0)
-        return pfami_fail(why, PFAM_EMESH,
-                          r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
+        return pfam_diag_fail(diag, PFAM_EMESH, field, r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
                                 : "line %ld: face entry '%s' is not a vertex index (%zu read)",
                           line, pfami_quoted(t, tl, q), V->n);
       if (!pfami_push(idx, &v))
-        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
     }
     k = idx->n;
     ix = idx->p;
     if (k < 3)
-      return pfami_fail(why, PFAM_EMESH, "line %ld: a face needs at least three vertices", line);
+      return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a face needs at least three vertices", line);
     if (k == 3) {
-      const long f[4] = {ix[0], ix[1], ix[2], -1};
+      const int32_t f[4] = {ix[0], ix[1], ix[2], -1};
       if (!pfami_push(F, f))
-        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
     } else {
       const char *reason = "";
       size_t made = 0;
       pfam_status st;
       if (!pfami_reserve(F, F->n + k - 2))
-        return pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory (or more than %zu faces)",
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu faces)",
                           line, PFAMI_MAX_ITEMS);
-      st = pfami_polygon_split((const double(*)[3])V->p, ix, k, (long(*)[4])F->p + F->n, &made,
+      st = pfami_polygon_split((const double(*)[3])V->p, ix, k, (int32_t(*)[4])F->p + F->n, &made,
                                &reason);
       if (st == PFAM_ENOMEM)
-        return pfami_fail(why, st, "line %ld: out of memory", line);
+        return pfam_diag_fail(diag, st, "", "line %ld: out of memory", line);
       if (st != PFAM_OK && k == 4) {
         /* a quadrilateral that cannot be split stays as written, for the
          * mesh check to name what is wrong with it */
-        memcpy((long(*)[4])F->p + F->n, ix, 4 * sizeof *ix);
+        memcpy((int32_t(*)[4])F->p + F->n, ix, 4 * sizeof *ix);
         made = 1;
       } else if (st != PFAM_OK) {
-        return pfami_fail(why, st, "line %ld: a face of %zu vertices cannot be made into panels: %s",
+        return pfam_diag_fail(diag, st, field, "line %ld: a face of %zu vertices cannot be made into panels: %s",
                           line, k, reason);
       }
       F->n += made;
@@ -222,23 +221,21 @@ static int append(pfami_grow *g, const void *s, size_t n)
   return 1;
 }
 
-pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, char *why)
+pfam_status pfami_parse_obj(const char *text, size_t len, pfami_parse *ps, pfam_mesh *out,
+                            pfam_diag *diag)
 {
-  pfami_grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(long[4])};
-  pfami_grow idx = {NULL, 0, 0, sizeof(long)}, scratch = {NULL, 0, 0, 1};
+  pfami_grow V = {NULL, 0, 0, sizeof(double[3])}, F = {NULL, 0, 0, sizeof(int32_t[4])};
+  pfami_grow idx = {NULL, 0, 0, sizeof(int32_t)}, scratch = {NULL, 0, 0, 1};
   pfami_grow joined = {NULL, 0, 0, 1};
   const char *p, *end;
   pfam_status st = PFAM_OK;
   long line = 0;
   pfami_c_locale loc;
   pfam_mesh m;
+  const char *field = ps->field;
 
-  if (out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
-  if (text == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no input");
   if (!pfami_c_locale_enter(&loc))
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for the C locale");
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the C locale");
   p = text;
   end = text + len;
   if (len >= 3 && memcmp(p, "\xEF\xBB\xBF", 3) == 0)
@@ -247,7 +244,7 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
     const char *eol = line_end(p, end);
     const long first = ++line;
     if (!continued(p, eol)) {
-      st = parse_line(p, eol, first, &V, &F, &idx, &scratch, why);
+      st = parse_line(p, eol, first, &V, &F, &idx, &scratch, field, diag);
     } else { /* lines ending in a backslash, joined */
       joined.n = 0;
       while (st == PFAM_OK && continued(p, eol)) {
@@ -255,16 +252,16 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
         while (bs[-1] != '\\')
           --bs;
         if (!append(&joined, p, (size_t)(bs - 1 - p)) || !append(&joined, " ", 1))
-          st = pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+          st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
         p = next_line(eol, end);
         eol = line_end(p, end);
         ++line;
       }
       if (st == PFAM_OK && !append(&joined, p, (size_t)(eol - p)))
-        st = pfami_fail(why, PFAM_ENOMEM, "line %ld: out of memory", line);
+        st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
       if (st == PFAM_OK)
         st = parse_line(joined.p, (const char *)joined.p + joined.n, first, &V, &F, &idx, &scratch,
-                        why);
+                        field, diag);
     }
     p = next_line(eol, end);
   }
@@ -273,7 +270,7 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
   free(scratch.p);
   free(joined.p);
   if (st == PFAM_OK && (V.n == 0 || F.n == 0))
-    st = pfami_fail(why, PFAM_EMESH, "no %s in the input", V.n == 0 ? "vertices" : "faces");
+    st = pfam_diag_fail(diag, PFAM_EMESH, field, "no %s in the input", V.n == 0 ? "vertices" : "faces");
   if (st != PFAM_OK) {
     free(V.p);
     free(F.p);
@@ -287,102 +284,35 @@ pfam_status pfam_mesh_parse_obj(const char *text, size_t len, pfam_mesh *out, ch
   return PFAM_OK;
 }
 
-pfam_status pfam_mesh_read_obj_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
-{
-  return pfami_read_stream(f, name, pfam_mesh_parse_obj, out, why);
-}
-
-pfam_status pfam_mesh_read_obj(const char *path, pfam_mesh *out, char *why)
-{
-  return pfami_read_path(path, pfam_mesh_parse_obj, out, why);
-}
-
 /* ---- writing ---------------------------------------------------------------- */
 
-pfam_status pfam_mesh_write_obj_stream(const pfam_mesh *m, FILE *f)
+pfam_status pfami_write_obj(const pfam_mesh *m, FILE *f, const char *field, const char *name,
+                            pfam_diag *diag)
 {
   pfami_c_locale loc;
   size_t i;
   int ok;
-  if (m == NULL || m->v == NULL || m->f == NULL || f == NULL)
-    return PFAM_EINVAL;
   if (!pfami_c_locale_enter(&loc))
-    return PFAM_ENOMEM;
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the C locale");
+  errno = 0;
   ok = fprintf(f, "# parafoil_am %s: %zu vertices, %zu faces\n", pfam_version(), m->nv, m->nf) > 0;
   for (i = 0; i < m->nv && ok; ++i)
     ok = fprintf(f, "v %.17g %.17g %.17g\n", m->v[i][0], m->v[i][1], m->v[i][2]) > 0;
   for (i = 0; i < m->nf && ok; ++i) {
-    const long *q = m->f[i];
+    const int32_t *q = m->f[i];
     if (q[3] < 0)
-      ok = fprintf(f, "f %ld %ld %ld\n", q[0] + 1, q[1] + 1, q[2] + 1) > 0;
+      ok = fprintf(f, "f %ld %ld %ld\n", (long)q[0] + 1, (long)q[1] + 1, (long)q[2] + 1) > 0;
     else
-      ok = fprintf(f, "f %ld %ld %ld %ld\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1) > 0;
+      ok = fprintf(f, "f %ld %ld %ld %ld\n", (long)q[0] + 1, (long)q[1] + 1, (long)q[2] + 1,
+                   (long)q[3] + 1) > 0;
   }
   pfami_c_locale_leave(&loc);
   if (fflush(f) != 0 || ferror(f))
     ok = 0;
-  return ok ? PFAM_OK : PFAM_EIO;
-}
-
-/* A new file beside path, "path.tmp-PID-K" for the first K free, created
- * exclusively ("wx": a file left by another writer is never reused) with
- * the mode a plain fopen() gives (0666 less the umask). NULL when no such
- * file can be made (a missing folder, say). */
-static FILE *temp_beside(const char *path, char *name, size_t cap)
-{
-  unsigned k;
-  for (k = 0;; ++k) {
-    FILE *f;
-    (void)snprintf(name, cap, "%s.tmp-%ld-%u", path, (long)getpid(), k);
-    errno = 0;
-    f = fopen(name, "wx");
-    if (f != NULL || errno != EEXIST || k == 999)
-      return f;
+  if (!ok) {
+    const int e = errno;
+    return pfam_diag_fail(diag, PFAM_EIO, field, "cannot write %s: %s", name,
+                          e != 0 ? strerror(e) : "write error");
   }
-}
-
-/*
- * pfam_mesh_write_obj: to a temporary file beside path, then renamed over
- * it, so that a failure (a full disk, say) leaves no partial file and an
- * older file at path intact. A path that exists and is not a regular file
- * (a FIFO, a device, a symbolic link such as /dev/stdout) is written
- * directly, so that it stays what it is.
- */
-pfam_status pfam_mesh_write_obj(const pfam_mesh *m, const char *path)
-{
-  struct stat sb;
-  char *tmp = NULL;
-  int direct;
-  FILE *f;
-  pfam_status st;
-  if (m == NULL || m->v == NULL || m->f == NULL || path == NULL)
-    return PFAM_EINVAL;
-  direct = lstat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
-  if (!direct) {
-    const size_t cap = strlen(path) + 48;
-    tmp = malloc(cap);
-    if (tmp == NULL)
-      return PFAM_ENOMEM;
-    f = temp_beside(path, tmp, cap);
-  } else {
-    f = fopen(path, "w");
-  }
-  if (f == NULL) {
-    free(tmp);
-    return PFAM_EIO;
-  }
-  st = pfam_mesh_write_obj_stream(m, f);
-  if (fclose(f) != 0)
-    st = st == PFAM_OK ? PFAM_EIO : st;
-  if (tmp != NULL) {
-    if (st == PFAM_OK && rename(tmp, path) != 0)
-      st = PFAM_EIO;
-    if (st != PFAM_OK) {
-      const int e = errno; /* the failure's, not the clean-up's */
-      (void)remove(tmp);
-      errno = e;
-    }
-    free(tmp);
-  }
-  return st;
+  return PFAM_OK;
 }

@@ -27,9 +27,10 @@
  * its normals disagree with its winding, and pfam_mesh_check() reports it
  * as wound inward.
  */
+#include <errno.h>
 #include <stdlib.h>
 
-#include "../panel_internal.h"
+#include "io_internal.h"
 
 /* The binary format's numbers are IEEE 754 binary32. */
 typedef char pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 &&
@@ -156,7 +157,7 @@ static int lex_less(const double a[3], const double b[3])
 }
 
 typedef struct edge {
-  long lo, hi;
+  int32_t lo, hi;
 } edge;
 
 static int edge_cmp(const void *pa, const void *pb)
@@ -170,17 +171,18 @@ static int edge_cmp(const void *pa, const void *pb)
 /* PFAM_OK if every edge of the triangles of m is used by at least two of
  * them; else PFAM_EMESH naming the first open edge (by vertex numbers) and
  * counting them. */
-static pfam_status watertight(const pfam_mesh *m, double tol, char *why)
+static pfam_status watertight(const pfam_mesh *m, double tol, const pfami_parse *ps,
+                              pfam_diag *diag)
 {
   const size_t ne = 3 * m->nf;
   edge *e = malloc(ne * sizeof *e);
   size_t i, g, open = 0, first = 0;
   if (e == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "STL: out of memory for %zu edges", ne);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for %zu edges", ne);
   for (i = 0; i < m->nf; ++i) {
     int a;
     for (a = 0; a < 3; ++a) {
-      const long p = m->f[i][a], q = m->f[i][(a + 1) % 3];
+      const int32_t p = m->f[i][a], q = m->f[i][(a + 1) % 3];
       e[3 * i + (size_t)a].lo = p < q ? p : q;
       e[3 * i + (size_t)a].hi = p < q ? q : p;
     }
@@ -196,11 +198,9 @@ static pfam_status watertight(const pfam_mesh *m, double tol, char *why)
   }
   if (open > 0) {
     const double *a = m->v[e[first].lo], *b = m->v[e[first].hi];
-    const pfam_status st = pfami_fail(
-        why, PFAM_EMESH,
-        "the STL surface is not watertight after welding vertices within %.2g: edge %ld-%ld "
+    const pfam_status st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "the STL surface is not watertight after welding vertices within %.2g: edge %ld-%ld "
         "(at %.6g, %.6g, %.6g) is used by one face only (%zu open edges in all)",
-        tol, e[first].lo + 1, e[first].hi + 1, 0.5 * a[0] + 0.5 * b[0], 0.5 * a[1] + 0.5 * b[1],
+        tol, (long)e[first].lo + pfami_base(diag), (long)e[first].hi + pfami_base(diag), 0.5 * a[0] + 0.5 * b[0], 0.5 * a[1] + 0.5 * b[1],
         0.5 * a[2] + 0.5 * b[2], open);
     free(e);
     return st;
@@ -252,18 +252,17 @@ static int zero_area(const double (*p)[3])
  * - The result must be watertight: every edge used by two faces or more.
  * - float32 (a binary file): the spacing of float32 at the farthest
  *   coordinate must be at most COARSE L.
- * On success why, when not NULL, holds "" or a note counting the
- * triangles dropped.
+ * On success ps->dropped and ps->note count the triangles dropped.
  */
-static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mesh *out,
-                        char *why)
+static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_parse *ps,
+                        pfam_mesh *out, pfam_diag *diag)
 {
   const size_t np = 3 * nt;
   cellpt *pt = NULL;
   size_t *cell = NULL, *parent = NULL, nc = 0, i, t, kept = 0, flat = 0, welded = 0;
   int32_t(*key)[3] = NULL;
   double(*rep)[3] = NULL, lo[3], hi[3], half = 0.0, far = 0.0, unit, tol;
-  long *vid = NULL, nv = 0;
+  int32_t *vid = NULL, nv = 0;
   pfam_mesh m = {0, 0, NULL, NULL};
   pfam_status st = PFAM_OK;
   int e, j;
@@ -286,7 +285,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mes
   pt = malloc(np * sizeof *pt);
   cell = malloc(np * sizeof *cell);
   if (pt == NULL || cell == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory welding %zu vertices", np);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
     goto out;
   }
   for (i = 0; i < np; ++i) {
@@ -304,7 +303,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mes
   rep = malloc(nc * sizeof *rep);
   vid = malloc(nc * sizeof *vid);
   if (key == NULL || parent == NULL || rep == NULL || vid == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory welding %zu vertices", np);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
     goto out;
   }
   nc = 0;
@@ -361,16 +360,14 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mes
     if (flat + welded > 0)
       (void)snprintf(lost, sizeof lost, " and collapsed %zu of its %zu triangles", flat + welded,
                      nt);
-    st = pfami_fail(why, PFAM_EMESH,
-                    "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
+    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
                     "%.2g of the body's size %.3g (more than 2^-14): rounding has moved its "
                     "vertices%s; move the body near the origin, or export ASCII",
                     far, sp, sp / (2.0 * half), 2.0 * half, lost);
     goto out;
   }
   if (kept == 0) {
-    st = pfami_fail(why, PFAM_EMESH,
-                    "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
+    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
                     "has two corners at one point): no face is left",
                     nt, tol);
     goto out;
@@ -380,7 +377,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mes
   m.v = malloc(m.nv * sizeof *m.v);
   m.f = malloc(m.nf * sizeof *m.f);
   if (m.v == NULL || m.f == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "STL: out of memory for a mesh of %zu faces", kept);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for a mesh of %zu faces", kept);
     goto out;
   }
   for (i = 0; i < nc; ++i)
@@ -399,14 +396,16 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfam_mes
       m.f[kept][k] = vid[r[k]];
     m.f[kept++][3] = -1;
   }
-  st = watertight(&m, tol, why);
-  if (st == PFAM_OK && why != NULL) {
-    why[0] = '\0';
-    if (flat + welded > 0)
-      (void)pfami_fail(why, PFAM_OK,
-                       "STL: %zu of its %zu triangles dropped, enclosing nothing: %zu of zero "
-                       "area in the file, %zu collapsed by welding vertices within %.2g",
-                       flat + welded, nt, flat, welded, tol);
+  st = watertight(&m, tol, ps, diag);
+  if (st == PFAM_OK && flat + welded > 0) {
+    pfam_diag nd; /* the note, its numbers with '.' as a diag's are */
+    memset(&nd, 0, sizeof nd);
+    (void)pfam_diag_fail(&nd, PFAM_OK, NULL,
+                         "STL: %zu of its %zu triangles dropped, enclosing nothing: %zu of zero "
+                         "area in the file, %zu collapsed by welding vertices within %.2g",
+                         flat + welded, nt, flat, welded, tol);
+    memcpy(ps->note, nd.message, sizeof ps->note);
+    ps->dropped = flat + welded;
   }
 out:
   free(pt);
@@ -424,7 +423,8 @@ out:
 
 /* ---- binary ------------------------------------------------------------------- */
 
-static pfam_status parse_binary(const unsigned char *d, size_t len, pfam_mesh *out, char *why)
+static pfam_status parse_binary(const unsigned char *d, size_t len, pfami_parse *ps,
+                                pfam_mesh *out, pfam_diag *diag)
 {
   uint32_t n;
   unsigned long long want;
@@ -432,26 +432,24 @@ static pfam_status parse_binary(const unsigned char *d, size_t len, pfam_mesh *o
   size_t t;
   pfam_status st;
   if (len < 84)
-    return len == 0 ? pfami_fail(why, PFAM_EMESH, "STL: the input is empty")
-                    : pfami_fail(why, PFAM_EMESH,
-                                 "STL: %zu bytes, neither an ASCII STL (which begins with "
+    return len == 0 ? pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: the input is empty")
+                    : pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: %zu bytes, neither an ASCII STL (which begins with "
                                  "'solid') nor a binary one (84 bytes at least)",
                                  len);
   n = le32(d + 80);
   want = 84ULL + 50ULL * n;
   if (want != (unsigned long long)len)
-    return pfami_fail(why, PFAM_EMESH,
-                      "binary STL: its header counts %lu triangles, which take 84 + 50 x %lu = "
-                      "%llu bytes, but it has %zu (%s, or not an STL file)",
-                      (unsigned long)n, (unsigned long)n, want, len,
+    return pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: its header counts %lu triangles, which take 84 + 50 x %lu = "
+                      "%.17g bytes, but it has %zu (%s, or not an STL file)",
+                      (unsigned long)n, (unsigned long)n, (double)want, len,
                       want > (unsigned long long)len ? "truncated"
                                                      : "bytes after the last triangle");
   if (n == 0 || n > PFAMI_MAX_ITEMS)
-    return pfami_fail(why, PFAM_EMESH, "binary STL: %lu triangles (at least 1, at most %zu)",
+    return pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: %lu triangles (at least 1, at most %zu)",
                       (unsigned long)n, PFAMI_MAX_ITEMS);
   v = malloc((size_t)n * 3 * sizeof *v);
   if (v == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "binary STL: out of memory for %lu triangles",
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "binary STL: out of memory for %lu triangles",
                       (unsigned long)n);
   for (t = 0; t < n; ++t) {
     const unsigned char *p = d + 84 + 50 * t + 12; /* past the normal */
@@ -461,15 +459,14 @@ static pfam_status parse_binary(const unsigned char *d, size_t len, pfam_mesh *o
       float x;
       if ((u & 0x7F800000UL) == 0x7F800000UL) { /* exponent all ones: Inf or NaN */
         free(v);
-        return pfami_fail(why, PFAM_ENONFINITE,
-                          "binary STL, triangle %zu: vertex %zu has a NaN or infinite coordinate",
+        return pfam_diag_fail(diag, PFAM_ENONFINITE, ps->field, "binary STL, triangle %zu: vertex %zu has a NaN or infinite coordinate",
                           t + 1, k / 3 + 1);
       }
       memcpy(&x, &u, sizeof x);
       v[3 * t + k / 3][k % 3] = (double)x;
     }
   }
-  st = weld((const double(*)[3])v, n, 1, out, why);
+  st = weld((const double(*)[3])v, n, 1, ps, out, diag);
   free(v);
   return st;
 }
@@ -505,26 +502,27 @@ static void rest_of_line(scan *s)
 }
 
 static pfam_status unexpected(const scan *s, const char *want, const char *t, size_t len,
-                              char *why)
+                              const char *field, pfam_diag *diag)
 {
   char q[PFAMI_QUOTED];
   if (len == 0)
-    return pfami_fail(why, PFAM_EMESH,
-                      "ASCII STL, line %ld: the text ends where %s should be (truncated?)",
+    return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: the text ends where %s should be (truncated?)",
                       s->line, want);
-  return pfami_fail(why, PFAM_EMESH, "ASCII STL, line %ld: expected %s, got '%s'", s->line, want,
+  return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: expected %s, got '%s'", s->line, want,
                     pfami_quoted(t, len, q));
 }
 
-static pfam_status expect(scan *s, const char *w, const char *want, char *why)
+static pfam_status expect(scan *s, const char *w, const char *want, const char *field,
+                          pfam_diag *diag)
 {
   size_t len;
   const char *t = word(s, &len);
-  return pfami_same_word(t, len, w) ? PFAM_OK : unexpected(s, want, t, len, why);
+  return pfami_same_word(t, len, w) ? PFAM_OK : unexpected(s, want, t, len, field, diag);
 }
 
 /* Three numbers; a vertex's must be finite (a normal's are not used). */
-static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3], char *why)
+static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3],
+                           const char *field, pfam_diag *diag)
 {
   int k;
   for (k = 0; k < 3; ++k) {
@@ -532,13 +530,12 @@ static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3]
     const char *t = word(s, &len);
     const int r = pfami_number(t, len, scratch, &x[k]);
     if (r < 0)
-      return pfami_fail(why, PFAM_ENOMEM, "ASCII STL, line %ld: out of memory", s->line);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "ASCII STL, line %ld: out of memory", s->line);
     if (r == 0)
-      return unexpected(s, "a number", t, len, why);
+      return unexpected(s, "a number", t, len, field, diag);
     if (vertex && !isfinite(x[k])) {
       char q[PFAMI_QUOTED];
-      return pfami_fail(why, PFAM_ENONFINITE,
-                        "ASCII STL, line %ld: a vertex coordinate is NaN or infinite ('%s')",
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "ASCII STL, line %ld: a vertex coordinate is NaN or infinite ('%s')",
                         s->line, pfami_quoted(t, len, q));
     }
   }
@@ -546,39 +543,39 @@ static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3]
 }
 
 /* The rest of a facet, after "facet", into T. */
-static pfam_status facet(scan *s, pfami_grow *T, pfami_grow *scratch, char *why)
+static pfam_status facet(scan *s, pfami_grow *T, pfami_grow *scratch, const char *field,
+                         pfam_diag *diag)
 {
   double tri[9], normal[3];
   pfam_status st;
   size_t len, k;
   const char *t;
-  if ((st = expect(s, "normal", "'normal'", why)) != PFAM_OK ||
-      (st = numbers(s, 0, scratch, normal, why)) != PFAM_OK ||
-      (st = expect(s, "outer", "'outer'", why)) != PFAM_OK ||
-      (st = expect(s, "loop", "'loop'", why)) != PFAM_OK)
+  if ((st = expect(s, "normal", "'normal'", field, diag)) != PFAM_OK ||
+      (st = numbers(s, 0, scratch, normal, field, diag)) != PFAM_OK ||
+      (st = expect(s, "outer", "'outer'", field, diag)) != PFAM_OK ||
+      (st = expect(s, "loop", "'loop'", field, diag)) != PFAM_OK)
     return st;
   for (k = 0; k < 3; ++k)
-    if ((st = expect(s, "vertex", "'vertex'", why)) != PFAM_OK ||
-        (st = numbers(s, 1, scratch, tri + 3 * k, why)) != PFAM_OK)
+    if ((st = expect(s, "vertex", "'vertex'", field, diag)) != PFAM_OK ||
+        (st = numbers(s, 1, scratch, tri + 3 * k, field, diag)) != PFAM_OK)
       return st;
   t = word(s, &len);
   if (pfami_same_word(t, len, "vertex"))
-    return pfami_fail(why, PFAM_EMESH,
-                      "ASCII STL, line %ld: a facet of more than three vertices (STL facets are "
+    return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: a facet of more than three vertices (STL facets are "
                       "triangles)",
                       s->line);
   if (!pfami_same_word(t, len, "endloop"))
-    return unexpected(s, "'endloop'", t, len, why);
-  if ((st = expect(s, "endfacet", "'endfacet'", why)) != PFAM_OK)
+    return unexpected(s, "'endloop'", t, len, field, diag);
+  if ((st = expect(s, "endfacet", "'endfacet'", field, diag)) != PFAM_OK)
     return st;
   if (!pfami_push(T, tri))
-    return pfami_fail(why, PFAM_ENOMEM,
-                      "ASCII STL, line %ld: out of memory (or more than %zu triangles)", s->line,
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "ASCII STL, line %ld: out of memory (or more than %zu triangles)", s->line,
                       PFAMI_MAX_ITEMS);
   return PFAM_OK;
 }
 
-static pfam_status parse_ascii(const char *data, size_t len, pfam_mesh *out, char *why)
+static pfam_status parse_ascii(const char *data, size_t len, pfami_parse *ps, pfam_mesh *out,
+                               pfam_diag *diag)
 {
   scan s;
   pfami_grow T = {NULL, 0, 0, sizeof(double[9])}, scratch = {NULL, 0, 0, 1};
@@ -589,7 +586,7 @@ static pfam_status parse_ascii(const char *data, size_t len, pfam_mesh *out, cha
   s.end = data + len;
   s.line = 1;
   if (!pfami_c_locale_enter(&loc))
-    return pfami_fail(why, PFAM_ENOMEM, "ASCII STL: out of memory for the C locale");
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "ASCII STL: out of memory for the C locale");
   if (len >= 3 && memcmp(s.p, "\xEF\xBB\xBF", 3) == 0)
     s.p += 3; /* a UTF-8 byte-order mark */
   while (st == PFAM_OK) {
@@ -597,41 +594,105 @@ static pfam_status parse_ascii(const char *data, size_t len, pfam_mesh *out, cha
     if (wl == 0)
       break; /* the end (a last "endsolid" may be missing) */
     if (pfami_same_word(t, wl, "facet"))
-      st = facet(&s, &T, &scratch, why);
+      st = facet(&s, &T, &scratch, ps->field, diag);
     else if (pfami_same_word(t, wl, "solid") || pfami_same_word(t, wl, "endsolid"))
       rest_of_line(&s); /* the solid's name, if any */
     else
-      st = unexpected(&s, "'facet' or 'endsolid'", t, wl, why);
+      st = unexpected(&s, "'facet' or 'endsolid'", t, wl, ps->field, diag);
   }
   pfami_c_locale_leave(&loc);
   free(scratch.p);
   if (st == PFAM_OK && T.n == 0)
-    st = pfami_fail(why, PFAM_EMESH, "ASCII STL: no facets");
+    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "ASCII STL: no facets");
   if (st == PFAM_OK)
-    st = weld((const double(*)[3])T.p, T.n, 0, out, why);
+    st = weld((const double(*)[3])T.p, T.n, 0, ps, out, diag);
   free(T.p);
   return st;
 }
 
-/* ---- the API ------------------------------------------------------------------ */
+/* ---- the parser --------------------------------------------------------------- */
 
-pfam_status pfam_mesh_parse_stl(const char *data, size_t len, pfam_mesh *out, char *why)
+pfam_status pfami_parse_stl(const char *data, size_t len, pfami_parse *ps, pfam_mesh *out,
+                            pfam_diag *diag)
 {
-  if (out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no mesh to read into");
-  if (data == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no input");
   if (pfami_stl_kind(data, len) == PFAMI_STL_ASCII)
-    return parse_ascii(data, len, out, why);
-  return parse_binary((const unsigned char *)data, len, out, why);
+    return parse_ascii(data, len, ps, out, diag);
+  return parse_binary((const unsigned char *)data, len, ps, out, diag);
 }
 
-pfam_status pfam_mesh_read_stl_stream(FILE *f, const char *name, pfam_mesh *out, char *why)
+/* ---- writing (binary) ------------------------------------------------------------ */
+
+static void put_le32(unsigned char *b, uint32_t u)
 {
-  return pfami_read_stream(f, name, pfam_mesh_parse_stl, out, why);
+  b[0] = (unsigned char)(u & 0xFFU);
+  b[1] = (unsigned char)(u >> 8 & 0xFFU);
+  b[2] = (unsigned char)(u >> 16 & 0xFFU);
+  b[3] = (unsigned char)(u >> 24 & 0xFFU);
 }
 
-pfam_status pfam_mesh_read_stl(const char *path, pfam_mesh *out, char *why)
+static void put_float(unsigned char *b, double x)
 {
-  return pfami_read_path(path, pfam_mesh_parse_stl, out, why);
+  const float f = (float)x; /* rounded to nearest, as a CAD program's export */
+  uint32_t u;
+  memcpy(&u, &f, sizeof u);
+  put_le32(b, u);
+}
+
+/*
+ * The binary format (the StereoLithography Interface Specification, 3D
+ * Systems, 1989): an 80-byte header, the little-endian uint32 count, then
+ * for each triangle its unit normal (from its float32 corners' cross
+ * product, in double; zero for a triangle of no area there), its three
+ * vertices, all float32, and a zero attribute. The header does not begin
+ * with "solid", so that no reader takes the file for ASCII.
+ */
+pfam_status pfami_write_stl(const pfam_mesh *m, FILE *f, const char *field, const char *name,
+                            pfam_diag *diag)
+{
+  unsigned char hdr[84], rec[50];
+  size_t i, nt = 0;
+  int ok;
+  for (i = 0; i < m->nf; ++i)
+    nt += pfami_face_size(m->f[i]) == 3 ? 1 : 2;
+  if (nt > 0xFFFFFFFFUL)
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "%zu triangles do not fit a binary STL's count (at most 2^32 - 1)", nt);
+  memset(hdr, 0, sizeof hdr);
+  (void)snprintf((char *)hdr, 80, "parafoil_am %s binary STL, %zu triangles", pfam_version(), nt);
+  put_le32(hdr + 80, (uint32_t)nt);
+  errno = 0;
+  ok = fwrite(hdr, 1, sizeof hdr, f) == sizeof hdr;
+  for (i = 0; i < m->nf && ok; ++i) {
+    int32_t tri[2][3];
+    const int n = pfami_face_triangles(m, m->f[i], tri);
+    int t;
+    for (t = 0; t < n && ok; ++t) {
+      double p[3][3], a[3], b[3], nn[3], len;
+      int k, j;
+      for (k = 0; k < 3; ++k)
+        for (j = 0; j < 3; ++j)
+          p[k][j] = (double)(float)m->v[tri[t][k]][j];
+      for (j = 0; j < 3; ++j) {
+        a[j] = p[1][j] - p[0][j];
+        b[j] = p[2][j] - p[0][j];
+      }
+      pfami_cross(a, b, nn);
+      len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      memset(rec, 0, sizeof rec);
+      for (j = 0; j < 3; ++j)
+        put_float(rec + 4 * j, len > 0.0 && isfinite(len) ? nn[j] / len : 0.0);
+      for (k = 0; k < 3; ++k)
+        for (j = 0; j < 3; ++j)
+          put_float(rec + 12 + 12 * k + 4 * j, p[k][j]);
+      ok = fwrite(rec, 1, sizeof rec, f) == sizeof rec;
+    }
+  }
+  if (fflush(f) != 0 || ferror(f))
+    ok = 0;
+  if (!ok) {
+    const int e = errno;
+    return pfam_diag_fail(diag, PFAM_EIO, field, "cannot write %s: %s", name,
+                          e != 0 ? strerror(e) : "write error");
+  }
+  return PFAM_OK;
 }

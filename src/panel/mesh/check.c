@@ -12,11 +12,12 @@
  * Every geometric test works on the unit-size copy of the mesh
  * (pfami_unit_copy), with tolerances relative to that size, so that a mesh
  * gets the same verdict wherever it lies and whatever its units. Messages
- * number faces, vertices and components from 1, as an OBJ file does.
+ * number faces, vertices and components from the diag's index_base (0 as
+ * C arrays have them, 1 as an OBJ file does).
  */
 #include <stdlib.h>
 
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 /* A face smaller than this, against the mesh's size, cannot be told from
  * a point; an edge shorter than this against its face's longest edge, or a
@@ -48,25 +49,27 @@ static int edge_cmp(const void *pa, const void *pb)
 }
 
 /* Indices in range, no vertex twice in a face, finite coordinates. */
-static pfam_status check_faces(const pfam_mesh *m, char *why)
+static pfam_status check_faces(const pfam_mesh *m, pfam_diag *diag)
 {
+  const long base = pfami_base(diag);
   size_t i;
   for (i = 0; i < m->nv; ++i)
     if (!pfami_all_finite(m->v[i], 3))
-      return pfami_fail(why, PFAM_ENONFINITE, "vertex %zu has a NaN or infinite coordinate",
-                        i + 1);
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, "mesh", "vertex %zu has a NaN or infinite coordinate",
+                        i + (size_t)base);
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     const int k = pfami_face_size(f);
     int a, b;
     for (a = 0; a < k; ++a)
       if (f[a] < 0 || (size_t)f[a] >= m->nv)
-        return pfami_fail(why, PFAM_EMESH, "face %zu refers to vertex %ld, but there are %zu",
-                          i + 1, f[a] + 1, m->nv);
+        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu refers to vertex %ld, but there are %zu",
+                          i + (size_t)base, f[a] + base, m->nv);
     for (a = 0; a < k; ++a)
       for (b = a + 1; b < k; ++b)
         if (f[a] == f[b])
-          return pfami_fail(why, PFAM_EMESH, "face %zu uses vertex %ld twice", i + 1, f[a] + 1);
+          return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu uses vertex %ld twice",
+                                i + (size_t)base, f[a] + base);
   }
   return PFAM_OK;
 }
@@ -74,12 +77,13 @@ static pfam_status check_faces(const pfam_mesh *m, char *why)
 /* Every face the flat panel the solver makes of it, on the unit-size
  * copy: not too small to resolve, no edge of zero length, some area, and
  * for a quadrilateral, nearly planar and convex. */
-static pfam_status check_shapes(const pfam_mesh *mn, char *why)
+static pfam_status check_shapes(const pfam_mesh *mn, pfam_diag *diag)
 {
+  const long base = pfami_base(diag);
   char name[PFAMI_FACE_NAME];
   size_t i;
   for (i = 0; i < mn->nf; ++i) {
-    const long *f = mn->f[i];
+    const int32_t *f = mn->f[i];
     const int k = pfami_face_size(f);
     double nn[3], len, longest = 0.0, mean[3] = {0, 0, 0}, warp = 0.0;
     int a, j;
@@ -90,22 +94,21 @@ static pfam_status check_shapes(const pfam_mesh *mn, char *why)
                                      (q[2] - p[2]) * (q[2] - p[2])));
       }
     if (!(longest > TINY_FACE))
-      return pfami_fail(why, PFAM_EMESH,
-                        "%s is degenerate: %g of the mesh's size, below what its coordinates "
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: %.6g of the mesh's size, below what its coordinates "
                         "resolve",
-                        pfami_face_name(mn, i, name), longest);
+                        pfami_face_name(mn, i, base, name), longest);
     for (a = 0; a < k; ++a) {
       const double *p = mn->v[f[a]], *q = mn->v[f[(a + 1) % k]];
       const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
       if (!(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > DEGENERATE * longest))
-        return pfami_fail(why, PFAM_EMESH, "%s is degenerate: its vertices %ld and %ld coincide",
-                          pfami_face_name(mn, i, name), f[a] + 1, f[(a + 1) % k] + 1);
+        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: its vertices %ld and %ld coincide",
+                          pfami_face_name(mn, i, base, name), f[a] + base, f[(a + 1) % k] + base);
     }
     pfami_newell(mn, f, nn);
     len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
     if (!(0.5 * len > DEGENERATE * longest * longest))
-      return pfami_fail(why, PFAM_EMESH, "%s is degenerate: its area is zero",
-                        pfami_face_name(mn, i, name));
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: its area is zero",
+                        pfami_face_name(mn, i, base, name));
     if (k == 3)
       continue;
     for (j = 0; j < 3; ++j) {
@@ -122,16 +125,14 @@ static pfam_status check_shapes(const pfam_mesh *mn, char *why)
                              (p[2] - mean[2]) * nn[2]));
       pfami_cross(e1, e2, cr);
       if (cr[0] * nn[0] + cr[1] * nn[1] + cr[2] * nn[2] < -DEGENERATE * longest * longest)
-        return pfami_fail(why, PFAM_EMESH,
-                          "%s is a non-convex quadrilateral (reflex at vertex %ld): split it "
+        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is a non-convex quadrilateral (reflex at vertex %ld): split it "
                           "into triangles",
-                          pfami_face_name(mn, i, name), f[a] + 1);
+                          pfami_face_name(mn, i, base, name), f[a] + base);
     }
     if (warp > MAX_WARP * longest)
-      return pfami_fail(why, PFAM_EMESH,
-                        "%s is not planar: a vertex lies %.2g of its size off its mean plane "
-                        "(at most %g); split it into triangles",
-                        pfami_face_name(mn, i, name), warp / longest, MAX_WARP);
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is not planar: a vertex lies %.2g of its size off its mean plane "
+                        "(at most %.6g); split it into triangles",
+                        pfami_face_name(mn, i, base, name), warp / longest, MAX_WARP);
   }
   return PFAM_OK;
 }
@@ -140,7 +141,7 @@ static pfam_status check_shapes(const pfam_mesh *mn, char *why)
  * for an open edge (an unwelded mesh, as STL files are). */
 typedef struct point {
   double x[3];
-  long i;
+  int32_t i;
 } point;
 
 static int point_cmp(const void *pa, const void *pb)
@@ -153,7 +154,7 @@ static int point_cmp(const void *pa, const void *pb)
   return (a->i > b->i) - (a->i < b->i);
 }
 
-static int coincident_pair(const pfam_mesh *m, long *a, long *b)
+static int coincident_pair(const pfam_mesh *m, int32_t *a, int32_t *b)
 {
   point *p = malloc(m->nv * sizeof *p);
   size_t i, n = 0;
@@ -172,7 +173,7 @@ static int coincident_pair(const pfam_mesh *m, long *a, long *b)
   for (i = 0; i < m->nv; ++i)
     if (used[i]) {
       memcpy(p[n].x, m->v[i], sizeof p[n].x);
-      p[n++].i = (long)i;
+      p[n++].i = (int32_t)i;
     }
   qsort(p, n, sizeof *p, point_cmp);
   for (i = 0; i + 1 < n && !found; ++i)
@@ -188,8 +189,9 @@ static int coincident_pair(const pfam_mesh *m, long *a, long *b)
 
 /* Every edge used by two faces in opposite directions; the faces across
  * each edge are joined in parent, so that each set is one component. */
-static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
+static pfam_status check_edges(const pfam_mesh *m, size_t *parent, pfam_diag *diag)
 {
+  const long base = pfami_base(diag);
   pfam_status st = PFAM_OK;
   size_t i, ne = 0, g;
   edge *e;
@@ -197,14 +199,14 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
     ne += (size_t)pfami_face_size(m->f[i]);
   e = malloc(ne * sizeof *e);
   if (e == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu edges", ne);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu edges", ne);
   ne = 0;
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     const int k = pfami_face_size(f);
     int a;
     for (a = 0; a < k; ++a) {
-      const long p = f[a], q = f[(a + 1) % k];
+      const int32_t p = f[a], q = f[(a + 1) % k];
       e[ne].lo = p < q ? p : q;
       e[ne].hi = p < q ? q : p;
       e[ne].dir = p < q ? 1 : -1;
@@ -218,26 +220,23 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
     while (h < ne && e[h].lo == e[g].lo && e[h].hi == e[g].hi)
       ++h;
     if (h - g == 1) {
-      long va, vb;
+      int32_t va, vb;
       if (coincident_pair(m, &va, &vb))
-        st = pfami_fail(why, PFAM_EMESH,
-                        "edge %ld-%ld is used by face %zu only: the mesh is not closed "
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by face %zu only: the mesh is not closed "
                         "(vertices %ld and %ld are at the same point: weld duplicate vertices)",
-                        e[g].lo + 1, e[g].hi + 1, e[g].face + 1, va + 1, vb + 1);
+                        e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base, va + base,
+                        vb + base);
       else
-        st = pfami_fail(why, PFAM_EMESH,
-                        "edge %ld-%ld is used by face %zu only: the mesh is not closed",
-                        e[g].lo + 1, e[g].hi + 1, e[g].face + 1);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by face %zu only: the mesh is not closed",
+                        e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base);
     }
     else if (h - g > 2)
-      st = pfami_fail(why, PFAM_EMESH,
-                      "edge %ld-%ld is used by %zu faces (%zu, %zu, ...): not a manifold",
-                      e[g].lo + 1, e[g].hi + 1, h - g, e[g].face + 1, e[g + 1].face + 1);
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by %zu faces (%zu, %zu, ...): not a manifold",
+                      e[g].lo + base, e[g].hi + base, h - g, e[g].face + (size_t)base,
+                      e[g + 1].face + (size_t)base);
     else if (e[g].dir == e[g + 1].dir)
-      st = pfami_fail(
-          why, PFAM_EMESH,
-          "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
-          e[g].face + 1, e[g + 1].face + 1, e[g].lo + 1, e[g].hi + 1);
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
+          e[g].face + (size_t)base, e[g + 1].face + (size_t)base, e[g].lo + base, e[g].hi + base);
     else
       pfami_unite(parent, e[g].face, e[g + 1].face);
     g = h;
@@ -252,8 +251,9 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, char *why)
  * c. Each must enclose a positive volume, taken about its own centroid.
  */
 static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_components *cs,
-                                    char *why)
+                                    pfam_diag *diag)
 {
+  const size_t base = (size_t)pfami_base(diag);
   size_t i, nc = 0, *count = NULL;
   double *vol = NULL, *area = NULL, (*cen)[3] = NULL;
   pfam_status st = PFAM_OK;
@@ -262,7 +262,7 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
     parent[i] = pfami_find(parent, i);
   cs->comp = malloc(mn->nf * sizeof *cs->comp);
   if (cs->comp == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for the components");
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the components");
   for (i = 0; i < mn->nf; ++i)
     if (parent[i] == i)
       cs->comp[i] = nc++;
@@ -275,7 +275,7 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
   area = calloc(nc, sizeof *area);
   cen = calloc(nc, sizeof *cen);
   if (cs->first == NULL || count == NULL || vol == NULL || area == NULL || cen == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu components", nc);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu components", nc);
     goto out;
   }
   for (i = mn->nf; i-- > 0;)
@@ -305,21 +305,19 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
   for (i = 0; i < nc && st == PFAM_OK; ++i) {
     const double flat = FLAT_VOLUME * area[i] * sqrt(area[i]);
     if (fabs(vol[i]) <= flat)
-      st = pfami_fail(why, PFAM_EMESH,
-                      "component %zu (%zu faces from face %zu) encloses no volume: a sheet, or "
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (%zu faces from face %zu) encloses no volume: a sheet, or "
                       "faces back to back",
-                      i + 1, count[i], cs->first[i] + 1);
+                      i + base, count[i], cs->first[i] + base);
     else if (vol[i] < 0.0)
-      st = pfami_fail(why, PFAM_EMESH,
-                      "component %zu (%zu faces from face %zu) is wound inward: its normals point "
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (%zu faces from face %zu) is wound inward: its normals point "
                       "into the body; reverse its faces",
-                      i + 1, count[i], cs->first[i] + 1);
+                      i + base, count[i], cs->first[i] + base);
   }
   /* bodies that touch at a vertex they share are not apart */
   if (st == PFAM_OK && nc > 1) {
     size_t *vc = malloc(mn->nv * sizeof *vc);
     if (vc == NULL) {
-      st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu vertices", mn->nv);
+      st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu vertices", mn->nv);
       goto out;
     }
     for (i = 0; i < mn->nv; ++i)
@@ -331,10 +329,9 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
         if (*c == nc)
           *c = cs->comp[i];
         else if (*c != cs->comp[i])
-          st = pfami_fail(why, PFAM_EMESH,
-                          "vertex %ld is shared by components %zu and %zu: bodies that touch "
+          st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "vertex %ld is shared by components %zu and %zu: bodies that touch "
                           "are not apart",
-                          mn->f[i][k] + 1, *c + 1, cs->comp[i] + 1);
+                          (long)mn->f[i][k] + (long)base, *c + base, cs->comp[i] + base);
       }
     }
     free(vc);
@@ -353,7 +350,7 @@ void pfami_components_free(pfami_components *cs)
   free(cs->first);
 }
 
-pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
+pfam_status pfam_mesh_check(const pfam_mesh *m, pfam_diag *diag)
 {
   pfami_components cs = {0, NULL, NULL};
   pfam_mesh mn;
@@ -363,14 +360,14 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
   int e;
 
   if (m == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no mesh");
+    return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "no mesh");
   if (m->v == NULL || m->f == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "the mesh has no %s array",
+    return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "the mesh has no %s array",
                       m->v == NULL ? "vertex" : "face");
   if (m->nv < 4 || m->nf < 4 || m->nv > PFAMI_MAX_ITEMS || m->nf > PFAMI_MAX_ITEMS)
-    return pfami_fail(why, PFAM_EMESH, "%zu vertices and %zu faces cannot close a surface",
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%zu vertices and %zu faces cannot close a surface",
                       m->nv, m->nf);
-  if ((st = check_faces(m, why)) != PFAM_OK)
+  if ((st = check_faces(m, diag)) != PFAM_OK)
     return st;
 
   mn.nv = m->nv;
@@ -379,17 +376,17 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, char *why)
   mn.v = malloc(m->nv * sizeof *mn.v);
   parent = malloc(m->nf * sizeof *parent);
   if (mn.v == NULL || parent == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for a mesh of %zu vertices", m->nv);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for a mesh of %zu vertices", m->nv);
     goto out;
   }
   pfami_unit_frame(m, 0, c, &e);
   pfami_unit_copy(m, c, e, mn.v);
   for (i = 0; i < m->nf; ++i)
     parent[i] = i;
-  if ((st = check_shapes(&mn, why)) != PFAM_OK || (st = check_edges(&mn, parent, why)) != PFAM_OK ||
-      (st = check_components(&mn, parent, &cs, why)) != PFAM_OK)
+  if ((st = check_shapes(&mn, diag)) != PFAM_OK || (st = check_edges(&mn, parent, diag)) != PFAM_OK ||
+      (st = check_components(&mn, parent, &cs, diag)) != PFAM_OK)
     goto out;
-  st = pfami_check_crossings(&mn, &cs, why);
+  st = pfami_check_crossings(&mn, &cs, diag);
 out:
   pfami_components_free(&cs);
   free(parent);

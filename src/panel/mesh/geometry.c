@@ -5,11 +5,11 @@
  * Every quantity here is formed from differences of vertex coordinates, so
  * that it is as accurate for a mesh far from the origin as for one about it.
  */
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 /* Newell's formula (twice the vector area) with the vertices taken relative
  * to the face's first one. */
-void pfami_newell(const pfam_mesh *m, const long f[4], double out[3])
+void pfami_newell(const pfam_mesh *m, const int32_t f[4], double out[3])
 {
   const int k = pfami_face_size(f);
   const double *o = m->v[f[0]];
@@ -46,7 +46,7 @@ static void edge_frames(pfami_panel *p)
 
 void pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
 {
-  const long *f = m->f[i];
+  const int32_t *f = m->f[i];
   const int k = pfami_face_size(f);
   double nn[3], len, mean[3] = {0, 0, 0}, a2 = 0.0, cx[3] = {0, 0, 0};
   int a, b, j;
@@ -123,7 +123,7 @@ static double dist2(const double *a, const double *b)
   return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
 }
 
-int pfami_face_triangles(const pfam_mesh *m, const long f[4], long tri[2][3])
+int pfami_face_triangles(const pfam_mesh *m, const int32_t f[4], int32_t tri[2][3])
 {
   double d02, d13;
   int s;
@@ -150,7 +150,7 @@ double pfami_volume6(const pfam_mesh *m, const size_t *idx, size_t nf, const dou
   double vol = 0.0;
   size_t i;
   for (i = 0; i < nf; ++i) {
-    long tri[2][3];
+    int32_t tri[2][3];
     const int nt = pfami_face_triangles(m, m->f[idx != NULL ? idx[i] : i], tri);
     int t;
     for (t = 0; t < nt; ++t) {

@@ -19,13 +19,13 @@
  */
 #include <stdlib.h>
 
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 #define EPS 1e-10
 #define LEAF 4
 
 typedef struct tri {
-  long v[3];
+  int32_t v[3];
   size_t face;
 } tri;
 
@@ -238,11 +238,11 @@ static int coplanar(const double *p0, const double *p1, const double *p2, const 
 /* Two triangles in one plane overlap over an area: a vertex or the centroid
  * of one strictly inside the other, or two edges crossing strictly. Shared
  * vertices (same index) do not count as inside. */
-static int coplanar_overlap(const double *const s[3], const long is[3], const double *const t[3],
-                            const long it[3], const double n[3], double eps)
+static int coplanar_overlap(const double *const s[3], const int32_t is[3], const double *const t[3],
+                            const int32_t it[3], const double n[3], double eps)
 {
   const double *const *tt[2] = {s, t};
-  const long *ii[2] = {is, it};
+  const int32_t *ii[2] = {is, it};
   /* the products below are of (distance x length)^2: eps^2 times a length^4 */
   double eps2 = 0.0;
   int w, k, l;
@@ -290,11 +290,11 @@ static int coplanar_overlap(const double *const s[3], const long is[3], const do
   return 0;
 }
 
-int pfami_triangles_meet(const double *const s[3], const long is[3], const double *const t[3],
-                         const long it[3])
+int pfami_triangles_meet(const double *const s[3], const int32_t is[3], const double *const t[3],
+                         const int32_t it[3])
 {
   double ns[3], nt[3], eps = 0.0;
-  long shared = -1;
+  int32_t shared = -1;
   int k, l, nshared = 0;
   for (k = 0; k < 3; ++k)
     for (l = 0; l < 3; ++l)
@@ -446,15 +446,17 @@ static double solid_angle(const double *a, const double *b, const double *c, con
 }
 
 /* No component inside another. */
-static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components *cs, char *why)
+static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components *cs,
+                                 pfam_diag *diag)
 {
+  const size_t base = (size_t)pfami_base(diag);
   double (*lo)[3] = malloc(cs->n * sizeof *lo), (*hi)[3] = malloc(cs->n * sizeof *hi);
   double *w = calloc(cs->n, sizeof *w);
   pfam_status st = PFAM_OK;
   size_t a, i;
   int j;
   if (lo == NULL || hi == NULL || w == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu components", cs->n);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu components", cs->n);
     goto out;
   }
   for (a = 0; a < cs->n; ++a)
@@ -474,7 +476,7 @@ static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components
   for (a = 0; a < cs->n && st == PFAM_OK; ++a) {
     /* a point of component a: the centroid of its first face's first
      * triangle */
-    const long *f = h->m->f[cs->first[a]];
+    const int32_t *f = h->m->f[cs->first[a]];
     double x[3];
     size_t b;
     for (j = 0; j < 3; ++j)
@@ -488,10 +490,9 @@ static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components
     }
     for (b = 0; b < cs->n; ++b)
       if (w[b] > 2.0 * PFAMI_PI) /* a winding number above 1/2 */
-        st = pfami_fail(why, PFAM_EMESH,
-                        "component %zu (from face %zu) lies inside component %zu (from face "
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (from face %zu) lies inside component %zu (from face "
                         "%zu): nested surfaces do not bound a body",
-                        a + 1, cs->first[a] + 1, b + 1, cs->first[b] + 1);
+                        a + base, cs->first[a] + base, b + base, cs->first[b] + base);
   }
 out:
   free(lo);
@@ -500,8 +501,10 @@ out:
   return st;
 }
 
-pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs, char *why)
+pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs,
+                                  pfam_diag *diag)
 {
+  const size_t base = (size_t)pfami_base(diag);
   bvh h;
   tri *t = NULL;
   size_t nt = 0, i;
@@ -516,12 +519,12 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   h.box = malloc(nt * sizeof *h.box);
   h.nodes = malloc(2 * nt * sizeof *h.nodes);
   if (t == NULL || h.order == NULL || h.cen == NULL || h.box == NULL || h.nodes == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the crossing test of %zu triangles", nt);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the crossing test of %zu triangles", nt);
     goto out;
   }
   nt = 0;
   for (i = 0; i < mn->nf; ++i) {
-    long parts[2][3];
+    int32_t parts[2][3];
     const int n = pfami_face_triangles(mn, mn->f[i], parts);
     int k;
     for (k = 0; k < n; ++k, ++nt) {
@@ -545,24 +548,23 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   {
     crossing c;
     if (!find_crossing(&h, &c)) {
-      st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the crossing test");
+      st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the crossing test");
       goto out;
     }
     if (c.fa != (size_t)-1) {
       const size_t fa = c.fa, fb = c.fb;
       if (cs->comp[fa] == cs->comp[fb])
-        st = pfami_fail(why, PFAM_EMESH, "faces %zu and %zu cross: the surface intersects itself",
-                        fa + 1, fb + 1);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu cross: the surface intersects itself",
+                        fa + base, fb + base);
       else
-        st = pfami_fail(why, PFAM_EMESH,
-                        "faces %zu and %zu cross: components %zu and %zu overlap (several "
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu cross: components %zu and %zu overlap (several "
                         "bodies must be apart)",
-                        fa + 1, fb + 1, cs->comp[fa] + 1, cs->comp[fb] + 1);
+                        fa + base, fb + base, cs->comp[fa] + base, cs->comp[fb] + base);
       goto out;
     }
   }
   if (cs->n > 1)
-    st = check_nesting(&h, nt, cs, why);
+    st = check_nesting(&h, nt, cs, diag);
 out:
   free(t);
   free(h.order);

@@ -12,7 +12,7 @@
  * (Tonon, J. Math. Stat. 1 (2005), Eqs. 2-3), and the signed sum over a
  * closed, outward surface is the body's.
  */
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 /* The volume and first moment (k = 1), or the second moments (k = 2), of
  * the unit-size copy's faces about P, each vertex taken as (v - c) 2^-e - P
@@ -24,7 +24,7 @@ static void moments(const pfam_mesh *m, const double c[3], int e, const double P
   size_t i;
   int t, a, j, l;
   for (i = 0; i < m->nf; ++i) {
-    long tri[2][3];
+    int32_t tri[2][3];
     const int nt = pfami_face_triangles(m, m->f[i], tri);
     for (t = 0; t < nt; ++t) {
       double p[3][3], s[3], cr[3], D;
@@ -64,7 +64,7 @@ static double scaled(double rho, double x, int p)
 }
 
 pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[3],
-                                 pfam_mat6 *A_o, char *why)
+                                 pfam_mat6 *A_o, pfam_diag *diag)
 {
   pfam_mat6 A;
   pfam_status st;
@@ -73,22 +73,23 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
   int e, j, l, under;
 
   if (m == NULL || o == NULL || A_o == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s",
-                      m == NULL ? "mesh" : o == NULL ? "reference point" : "result");
+    return pfam_diag_fail(diag, PFAM_EINVAL, m == NULL ? "m" : o == NULL ? "o" : "A_o", "no %s",
+                          m == NULL ? "mesh" : o == NULL ? "reference point" : "result");
   if (m->v == NULL || m->f == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "the mesh has no %s array",
+    return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "the mesh has no %s array",
                       m->v == NULL ? "vertex" : "face");
   if (!pfami_all_finite(o, 3))
-    return pfami_fail(why, PFAM_ENONFINITE, "the reference point is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "o", "the reference point is NaN or infinite");
   if (!isfinite(rho))
-    return pfami_fail(why, PFAM_ENONFINITE, "the density is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "rho", "the density is NaN or infinite");
   for (i = 0; i < m->nv; ++i)
     if (!pfami_all_finite(m->v[i], 3))
-      return pfami_fail(why, PFAM_ENONFINITE, "vertex %zu has a NaN or infinite coordinate",
-                        i + 1);
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, "mesh",
+                            "vertex %zu has a NaN or infinite coordinate",
+                            i + (size_t)pfami_base(diag));
   if (!(rho > 0.0))
-    return pfami_fail(why, PFAM_EDOM, "the density %g is not positive", rho);
-  if ((st = pfam_mesh_check(m, why)) != PFAM_OK)
+    return pfam_diag_fail(diag, PFAM_EDOM, "rho", "the density %.6g is not positive", rho);
+  if ((st = pfam_mesh_check(m, diag)) != PFAM_OK)
     return st;
   for (j = 0; j < 3; ++j)
     o0[j] = o[j]; /* o may point into A_o */
@@ -121,9 +122,9 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
   for (j = 0; j < 3; ++j)
     under |= J[j][j] > 1e-6 * jmax && !(scaled(rho, J[j][j], 5 * e) >= DBL_MIN);
   if (under)
-    return pfami_fail(why, PFAM_EDOM,
-                      "the matrix underflows: the body's mass is %g times 2^%d, below the "
-                      "normal range of double precision",
+    return pfam_diag_fail(diag, PFAM_EDOM, "",
+                          "the matrix underflows: the body's mass is %.6g times 2^%d, below the "
+                          "normal range of double precision",
                       rho * V, 3 * e);
   for (j = 0; j < 3; ++j) {
     r[j] = (c[j] - o0[j]) + pfami_xval(pfami_x2(G[j], e));
@@ -132,9 +133,9 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
   }
   pfami_rigid_form(mass, r, (const double(*)[3])J, &A); /* Eq. 59's form */
   if (!pfami_mat6_finite(&A))
-    return pfami_fail(why, PFAM_EDOM,
-                      "the matrix overflows: the body's mass is %g times 2^%d, %g from the "
-                      "reference point",
+    return pfam_diag_fail(diag, PFAM_EDOM, "",
+                          "the matrix overflows: the body's mass is %.6g times 2^%d, %.6g from "
+                          "the reference point",
                       rho * V, 3 * e, fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2]))));
   *A_o = A;
   return PFAM_OK;

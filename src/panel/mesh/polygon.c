@@ -12,7 +12,7 @@
  */
 #include <stdlib.h>
 
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 /* A corner whose turn is below this, against the product of its two edge
  * lengths, is straight. */
@@ -78,7 +78,8 @@ static int is_ear(const poly *g, size_t i)
   return 1;
 }
 
-pfam_status pfami_polygon_split(const double (*v)[3], const long *ix, size_t k, long (*out)[4],
+pfam_status pfami_polygon_split(const double (*v)[3], const int32_t *ix, size_t k,
+                                int32_t (*out)[4],
                                 size_t *nout, const char **reason)
 {
   double n[3] = {0, 0, 0}, u[3], w[3], len;

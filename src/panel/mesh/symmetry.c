@@ -10,7 +10,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "../panel_internal.h"
+#include "mesh_internal.h"
 
 #define PFAMI_MIRROR_RTOL 1e-6
 
@@ -109,10 +109,10 @@ static size_t grid_nearest(const grid *g, const double q[3], double tol)
 /* A face as its vertex indices rotated so that the smallest comes first
  * (the cyclic order, and so the orientation, is kept). */
 typedef struct key {
-  long v[4];
+  int32_t v[4];
 } key;
 
-static key canonical(const long *f, int k)
+static key canonical(const int32_t *f, int k)
 {
   key r = {{-1, -1, -1, -1}};
   int a, s = 0;
@@ -135,11 +135,12 @@ static int key_cmp(const void *pa, const void *pb)
 }
 
 /* The faces' own checks: none across the plane or in it. */
-static pfam_status faces_off_plane(const pfam_mesh *m, double tol, char *why)
+static pfam_status faces_off_plane(const pfam_mesh *m, double tol, pfam_diag *diag)
 {
+  const size_t base = (size_t)pfami_base(diag);
   size_t i;
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     const int k = pfami_face_size(f);
     double ylo = HUGE_VAL, yhi = -HUGE_VAL;
     int a;
@@ -148,18 +149,18 @@ static pfam_status faces_off_plane(const pfam_mesh *m, double tol, char *why)
       yhi = fmax(yhi, m->v[f[a]][1]);
     }
     if (ylo < -tol && yhi > tol)
-      return pfami_fail(why, PFAM_EMESH,
-                        "face %zu crosses the symmetry plane y = 0 (its vertices reach y = %g "
-                        "and y = %g)",
-                        i + 1, ylo, yhi);
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu crosses the symmetry plane y = 0 (its vertices reach y = %.6g "
+                        "and y = %.6g)",
+                        i + base, ylo, yhi);
     if (!(ylo < -tol) && !(yhi > tol))
-      return pfami_fail(why, PFAM_EMESH, "face %zu lies in the symmetry plane y = 0", i + 1);
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu lies in the symmetry plane y = 0",
+                            i + base);
   }
   return PFAM_OK;
 }
 
 pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pfami_panel *H,
-                          size_t *nh, char *why)
+                          size_t *nh, pfam_diag *diag)
 {
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, tol;
   size_t i, np = 0, *mir = NULL;
@@ -167,6 +168,7 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
   key *keys = NULL;
   grid g = {NULL, {0, 0, 0}, 0.0, 0, NULL, NULL};
   pfam_status st = PFAM_OK;
+  const size_t base = (size_t)pfami_base(diag);
   int j, a;
 
   /* the size of the mesh: the box of the vertices its faces use */
@@ -174,7 +176,7 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
   mir = malloc(m->nv * sizeof *mir);
   keys = malloc(m->nf * sizeof *keys);
   if (used == NULL || mir == NULL || keys == NULL) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the symmetry check");
     goto out;
   }
   for (i = 0; i < m->nf; ++i)
@@ -189,12 +191,12 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
   tol = PFAMI_MIRROR_RTOL * sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
                                  (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  if ((st = faces_off_plane(m, tol, why)) != PFAM_OK)
+  if ((st = faces_off_plane(m, tol, diag)) != PFAM_OK)
     goto out;
 
   /* the mirror partner of every vertex that a face uses */
   if (!grid_build(&g, m, used, lo, 2.0 * tol)) {
-    st = pfami_fail(why, PFAM_ENOMEM, "out of memory for the symmetry check");
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the symmetry check");
     goto out;
   }
   for (i = 0; i < m->nv && st == PFAM_OK; ++i) {
@@ -204,10 +206,9 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
       continue;
     mir[i] = grid_nearest(&g, q, tol);
     if (mir[i] == NONE)
-      st = pfami_fail(why, PFAM_EMESH,
-                      "the mesh is not mirror-symmetric about y = 0: vertex %zu (%g, %g, %g) has "
-                      "no vertex at its mirror image (within %g of the mesh's size)",
-                      i + 1, m->v[i][0], m->v[i][1], m->v[i][2], PFAMI_MIRROR_RTOL);
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the mesh is not mirror-symmetric about y = 0: vertex %zu (%.6g, %.6g, %.6g) has "
+                      "no vertex at its mirror image (within %.6g of the mesh's size)",
+                      i + base, m->v[i][0], m->v[i][1], m->v[i][2], PFAMI_MIRROR_RTOL);
   }
   if (st != PFAM_OK)
     goto out;
@@ -217,18 +218,17 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
     keys[i] = canonical(m->f[i], pfami_face_size(m->f[i]));
   qsort(keys, m->nf, sizeof *keys, key_cmp);
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     const int k = pfami_face_size(f);
-    long r[4];
+    int32_t r[4];
     key want;
     for (a = 0; a < k; ++a)
-      r[a] = (long)mir[f[(k - a) % k]];
+      r[a] = (int32_t)mir[f[(k - a) % k]];
     want = canonical(r, k);
     if (bsearch(&want, keys, m->nf, sizeof *keys, key_cmp) == NULL) {
-      st = pfami_fail(why, PFAM_EMESH,
-                      "the mesh is not mirror-symmetric about y = 0: face %zu has no mirror "
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the mesh is not mirror-symmetric about y = 0: face %zu has no mirror "
                       "image among the faces",
-                      i + 1);
+                      i + base);
       goto out;
     }
   }

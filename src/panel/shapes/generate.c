@@ -5,7 +5,7 @@
  * wing: elliptic sections, ellipsoidal tip caps semicircular in x = const
  * planes); Eqs. 41-43 (the arch). Other sections: section.c.
  */
-#include "../panel_internal.h"
+#include "shapes_internal.h"
 
 /* ---- generators ------------------------------------------------------- */
 
@@ -17,21 +17,22 @@ typedef struct builder {
   size_t nf;
 } builder;
 
+/* (the meshes have at most 2^25 vertices: the indices fit int32_t) */
 static void quad(builder *b, long a0, long a1, long b1, long b0)
 {
-  long *f = b->m.f[b->nf++];
-  f[0] = a0;
-  f[1] = a1;
-  f[2] = b1;
-  f[3] = b0;
+  int32_t *f = b->m.f[b->nf++];
+  f[0] = (int32_t)a0;
+  f[1] = (int32_t)a1;
+  f[2] = (int32_t)b1;
+  f[3] = (int32_t)b0;
 }
 
 static void tri(builder *b, long p, long q, long r)
 {
-  long *f = b->m.f[b->nf++];
-  f[0] = p;
-  f[1] = q;
-  f[2] = r;
+  int32_t *f = b->m.f[b->nf++];
+  f[0] = (int32_t)p;
+  f[1] = (int32_t)q;
+  f[2] = (int32_t)r;
   f[3] = -1;
 }
 
@@ -94,7 +95,7 @@ static void section_frame(const pfam_canopy *c, double rad, double th, double q,
   }
 }
 
-static int even_in(int n, int lo, int hi)
+static int even_in(size_t n, size_t lo, size_t hi)
 {
   return n >= lo && n <= hi && n % 2 == 0;
 }
@@ -122,25 +123,74 @@ static void section_point(const pfami_section *S, const pfam_canopy *c, double p
 }
 
 /* Of two statuses of checks, the one the order EINVAL, ENONFINITE, EDOM
- * puts first (status.h). */
-static pfam_status first_of(pfam_status a, pfam_status b)
+ * puts first (status.h); a when they are equal. */
+static int second_first(pfam_status a, pfam_status b)
 {
-  if (a == PFAM_OK)
-    return b;
   if (b == PFAM_OK)
-    return a;
-  return a > b ? a : b; /* EINVAL -1, ENONFINITE -2, EDOM -3 */
+    return 0;
+  if (a == PFAM_OK)
+    return 1;
+  return b > a; /* EINVAL -1, ENONFINITE -2, EDOM -3 */
 }
 
-pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int n_tip,
-                             pfam_mesh *out)
+pfam_status pfam_canopy_mesh_options_init(pfam_canopy_mesh_options *o, size_t size,
+                                          pfam_diag *diag)
 {
-  const pfam_section e = pfam_section_ellipse();
-  return pfam_mesh_canopy_section(c, &e, n_around, n_span, n_tip, out);
+  if (o == NULL)
+    return pfami_fail_null(diag, "o");
+  if (size < sizeof *o)
+    return pfami_check_size(o, size, sizeof *o, "size", diag);
+  memset(o, 0, size);
+  o->size = size;
+  o->section = pfam_section_ellipse();
+  o->panels = 1920;
+  o->n_around = 40;
+  o->n_span = 40;
+  o->n_tip = 4;
+  return PFAM_OK;
+}
+
+/* The resolutions of the options: for panels > 0, n_around = n_span =
+ * 2 round(sqrt(panels / 1.2) / 2), at least 8, and n_tip = n_around / 10,
+ * at least 1, so that a mesh of about 1.2 n_around^2 panels has the
+ * paper's proportions (1920: 40, 40, 4); checked. */
+static pfam_status resolution(const pfam_canopy_mesh_options *o, int *na, int *ns, int *nt,
+                              pfam_diag *diag)
+{
+  size_t a = o->n_around, sp = o->n_span, tp = o->n_tip;
+  if (o->panels > 0) {
+    if (o->panels > PFAMI_MAX_ITEMS)
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.panels", "panels = %zu is above %zu",
+                            o->panels, PFAMI_MAX_ITEMS);
+    a = 2 * (size_t)floor(0.5 * sqrt((double)o->panels / 1.2) + 0.5);
+    if (a < 8)
+      a = 8;
+    sp = a;
+    tp = a / 10 > 0 ? a / 10 : 1;
+    if (a > 4096 || tp > 256)
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.panels",
+                            "panels = %zu asks for %zu faces around and along and %zu rings on "
+                            "each cap, beyond 4096 and 256",
+                            o->panels, a, tp);
+  } else {
+    if (!even_in(a, 8, 4096))
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.n_around",
+                            "n_around = %zu is not even in [8, 4096]", a);
+    if (!even_in(sp, 2, 4096))
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.n_span",
+                            "n_span = %zu is not even in [2, 4096]", sp);
+    if (tp < 1 || tp > 256)
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.n_tip", "n_tip = %zu is not in [1, 256]",
+                            tp);
+  }
+  *na = (int)a;
+  *ns = (int)sp;
+  *nt = (int)tp;
+  return PFAM_OK;
 }
 
 /*
- * pfam_mesh_canopy_section: see panel.h. The section at a station has
+ * pfam_mesh_canopy: see mesh_shapes.h. The section at a station has
  * centre C, thickness direction nr (up, radially out of the arc) and
  * spanwise direction s; its points are C + x e_x + h nr (section_point).
  * A cap at a tip is
@@ -150,39 +200,66 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, int n_around, int n_span, int
  * line; for the paper's ellipse (h_P = 0) the half-ellipsoid whose x = const
  * sections are semicircles of the local half-thickness.
  */
-pfam_status pfam_mesh_canopy_section(const pfam_canopy *c, const pfam_section *sec, int n_around,
-                                     int n_span, int n_tip, pfam_mesh *out)
+pfam_status pfam_mesh_canopy(const pfam_canopy *c, const pfam_canopy_mesh_options *opt,
+                             pfam_mesh *out, pfam_diag *diag)
 {
   builder b;
-  pfam_status s;
-  const char *field;
+  pfam_status s, ss;
+  pfam_canopy_mesh_options opts;
+  const pfam_section *sec;
+  pfam_diag dc, ds;
   size_t nv, nf;
   long v = 0, left0, right0, pole_l, pole_r;
-  int k, j, r, side;
+  int k, j, r, side, n_around = 0, n_span = 0, n_tip = 0;
   double rad = 0.0, hp, form;
   pfami_section S;
 
-  if (out == NULL || sec == NULL)
-    return PFAM_EINVAL;
-  s = first_of(pfam_canopy_check(c, &field), pfami_section_check(sec));
-  if (s != PFAM_OK)
+  if (c == NULL)
+    return pfami_fail_null(diag, "c");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
+  if (opt != NULL && (s = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) !=
+                         PFAM_OK)
     return s;
-  if (!even_in(n_around, 8, 4096) || !even_in(n_span, 2, 4096) || n_tip < 1 || n_tip > 256)
-    return PFAM_EDOM;
-  if (!(c->span > c->thickness))
-    return PFAM_EDOM; /* no room for the constant part between the caps */
+  if (opt != NULL)
+    opts = *opt;
+  else if ((s = pfam_canopy_mesh_options_init(&opts, sizeof opts, diag)) != PFAM_OK)
+    return s;
+  sec = &opts.section;
+  /* the canopy's and the section's failures in the order of status.h */
+  memset(&dc, 0, sizeof dc);
+  memset(&ds, 0, sizeof ds);
+  dc.index_base = ds.index_base = diag != NULL ? diag->index_base : 0;
+  s = pfam_canopy_check(c, &dc);
+  ss = pfami_section_check(sec, "section", &ds);
+  if (s != PFAM_OK || ss != PFAM_OK) {
+    const int second = second_first(s, ss);
+    if (diag != NULL)
+      *diag = second ? ds : dc;
+    return second ? ss : s;
+  }
+  if ((s = resolution(&opts, &n_around, &n_span, &n_tip, diag)) != PFAM_OK)
+    return s;
+  if (!(c->span > c->thickness)) /* no room for the constant part between the caps */
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "b = %g is not above t = %g: no room between the tip caps", c->span,
+                          c->thickness);
   if (c->arc_half_angle > 0.0 && !isfinite(rad = mesh_radius(c)))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "the arc's radius (b - t)/(2 sin Theta) overflows double precision");
   /* the inner surface is rad - t/2 from the x axis through the confluence
    * point: at or below it the sections meet or cross there, and the surface
    * is no body (b - t <= t sin(Theta), as pfam_enclosed_air_matrix refuses
    * below it) */
   if (c->arc_half_angle > 0.0 && !(rad > 0.5 * c->thickness))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, "span",
+                          "the arc's radius (b - t)/(2 sin Theta) = %g is not above t/2 = %g: "
+                          "the sections would meet on the x axis through the confluence point",
+                          rad, 0.5 * c->thickness);
 
   nv = (size_t)(n_span + 1) * (size_t)n_around + 2 * ((size_t)(n_tip - 1) * (size_t)n_around + 1);
   nf = (size_t)n_span * (size_t)n_around + 2 * (size_t)n_tip * (size_t)n_around;
-  s = pfam_mesh_alloc(nv, nf, &b.m);
+  s = pfam_mesh_alloc(nv, nf, &b.m, diag);
   if (s != PFAM_OK)
     return s;
   b.nf = 0;
@@ -267,33 +344,44 @@ pfam_status pfam_mesh_canopy_section(const pfam_canopy *c, const pfam_section *s
   return PFAM_OK;
 }
 
-/* pfam_mesh_ellipsoid: see panel.h. Rings k = 1..n_along-1 at
+/* pfam_mesh_ellipsoid: see mesh_shapes.h. Rings k = 1..n_along-1 at
  * psi = -pi/2 + pi k/n_along, poles at -+ the polar semi-axis; the other two
  * axes, in cyclic order after the polar one, carry cos(phi) and sin(phi). */
-pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, int n_around,
-                                int n_along, pfam_mesh *out)
+pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, size_t na,
+                                size_t nl, pfam_mesh *out, pfam_diag *diag)
 {
   builder b;
   pfam_status s;
   size_t nv, nf;
   long v = 0;
-  int k, j, p, a1, a2;
+  int k, j, p, a1, a2, n_around, n_along;
 
-  if (semi_axes == NULL || out == NULL)
-    return PFAM_EINVAL;
+  if (semi_axes == NULL)
+    return pfami_fail_null(diag, "semi_axes");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
   if (polar_axis < 0 || polar_axis > 2)
-    return PFAM_EINVAL;
-  if (!pfami_all_finite(semi_axes, 3))
-    return PFAM_ENONFINITE;
-  if (!(semi_axes[0] > 0.0 && semi_axes[1] > 0.0 && semi_axes[2] > 0.0) ||
-      !even_in(n_around, 8, 4096) || n_along < 2 || n_along > 4096)
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EINVAL, "polar_axis", "polar_axis = %d is not 0, 1 or 2",
+                          polar_axis);
+  if ((s = pfami_fail_nonfinite(diag, "semi_axes", semi_axes, 3)) != PFAM_OK)
+    return s;
+  for (j = 0; j < 3; ++j)
+    if (!(semi_axes[j] > 0.0))
+      return pfam_diag_fail(diag, PFAM_EDOM, "semi_axes", "semi_axes[%d] = %g is not positive", j,
+                            semi_axes[j]);
+  if (!even_in(na, 8, 4096))
+    return pfam_diag_fail(diag, PFAM_EDOM, "n_around", "n_around = %zu is not even in [8, 4096]",
+                          na);
+  if (nl < 2 || nl > 4096)
+    return pfam_diag_fail(diag, PFAM_EDOM, "n_along", "n_along = %zu is not in [2, 4096]", nl);
+  n_around = (int)na;
+  n_along = (int)nl;
   p = polar_axis;
   a1 = (p + 1) % 3;
   a2 = (p + 2) % 3;
   nv = (size_t)(n_along - 1) * (size_t)n_around + 2;
   nf = (size_t)n_along * (size_t)n_around;
-  s = pfam_mesh_alloc(nv, nf, &b.m);
+  s = pfam_mesh_alloc(nv, nf, &b.m, diag);
   if (s != PFAM_OK)
     return s;
   b.nf = 0;

@@ -15,7 +15,26 @@
  * y_c +- (t/2) T, the thickness laid off normal to the chord (the common
  * simplification), so that t is exactly the section's maximum thickness.
  */
-#include "../panel_internal.h"
+#include "shapes_internal.h"
+
+/* A name for a message: at most 24 of its bytes, the unprintable shown as
+ * \xNN. */
+#define PFAMI_QUOTED 100
+static const char *spec_quoted(const char *t, char out[PFAMI_QUOTED])
+{
+  size_t i, o = 0;
+  for (i = 0; t[i] != '\0' && i < 24; ++i) {
+    const unsigned char ch = (unsigned char)t[i];
+    if (ch >= 0x20 && ch < 0x7f)
+      out[o++] = (char)ch;
+    else
+      o += (size_t)snprintf(out + o, 5, "\\x%02x", ch);
+  }
+  if (t[i] != '\0')
+    o += (size_t)snprintf(out + o, 4, "...");
+  out[o] = '\0';
+  return out;
+}
 
 /* ---- NACA 4-digit ------------------------------------------------------ */
 
@@ -198,22 +217,34 @@ static int naca_line(pfam_section_kind k)
   return k != PFAM_SECTION_CLARKY;
 }
 
-pfam_status pfami_section_check(const pfam_section *s)
+pfam_status pfami_section_check(const pfam_section *s, const char *prefix, pfam_diag *diag)
 {
+  char field[PFAM_DIAG_FIELD_LEN];
   if (s == NULL)
-    return PFAM_EINVAL;
+    return pfami_fail_null(diag, prefix);
   if (s->kind != PFAM_SECTION_ELLIPSE && s->kind != PFAM_SECTION_NACA4 &&
-      s->kind != PFAM_SECTION_CLARKY)
-    return PFAM_EINVAL;
+      s->kind != PFAM_SECTION_CLARKY) {
+    (void)snprintf(field, sizeof field, "%s.kind", prefix);
+    return pfam_diag_fail(diag, PFAM_EINVAL, field,
+                          "kind = %d is not PFAM_SECTION_ELLIPSE, _NACA4 or _CLARKY", (int)s->kind);
+  }
+  (void)snprintf(field, sizeof field, "%s.camber", prefix);
   if (!isfinite(s->camber))
-    return PFAM_ENONFINITE;
-  if (naca_line(s->kind) && s->camber > 0.0 && !isfinite(s->camber_position))
-    return PFAM_ENONFINITE;
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "camber = %g", s->camber);
+  if (naca_line(s->kind) && s->camber > 0.0 && !isfinite(s->camber_position)) {
+    (void)snprintf(field, sizeof field, "%s.camber_position", prefix);
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "camber_position = %g",
+                          s->camber_position);
+  }
   if (!(s->camber >= 0.0 && s->camber <= PFAM_SECTION_MAX_CAMBER))
-    return PFAM_EDOM;
+    return pfam_diag_fail(diag, PFAM_EDOM, field, "camber = %g is not in [0, %g]", s->camber,
+                          PFAM_SECTION_MAX_CAMBER);
   if (naca_line(s->kind) && s->camber > 0.0 &&
-      !(s->camber_position > 0.05 && s->camber_position < 0.95))
-    return PFAM_EDOM;
+      !(s->camber_position > 0.05 && s->camber_position < 0.95)) {
+    (void)snprintf(field, sizeof field, "%s.camber_position", prefix);
+    return pfam_diag_fail(diag, PFAM_EDOM, field, "camber_position = %g is not in (0.05, 0.95)",
+                          s->camber_position);
+  }
   return PFAM_OK;
 }
 
@@ -254,21 +285,40 @@ void pfami_section_at(const pfami_section *S, double x, double *mean, double *fo
 }
 
 pfam_status pfam_section_eval(const pfam_section *s, double thickness_ratio, double x,
-                              double *mean, double *half_thickness)
+                              double *mean, double *half_thickness, pfam_diag *diag)
 {
   pfami_section S;
+  pfam_diag sd;
   pfam_status st;
   double m, f;
-  if (mean == NULL || half_thickness == NULL)
-    return PFAM_EINVAL;
-  st = pfami_section_check(s);
-  if (st == PFAM_EINVAL)
+  if (mean == NULL)
+    return pfami_fail_null(diag, "mean");
+  if (half_thickness == NULL)
+    return pfami_fail_null(diag, "half_thickness");
+  /* the section's own failure waits for the order of status.h */
+  memset(&sd, 0, sizeof sd);
+  sd.index_base = diag != NULL ? diag->index_base : 0;
+  st = pfami_section_check(s, "s", &sd);
+  if (st == PFAM_EINVAL || st == PFAM_ENONFINITE) {
+    if (diag != NULL)
+      *diag = sd;
     return st;
-  if (st == PFAM_ENONFINITE || !isfinite(thickness_ratio) || !isfinite(x))
-    return PFAM_ENONFINITE;
-  if (st != PFAM_OK || !(thickness_ratio > 0.0 && thickness_ratio <= 1.0) ||
-      !(x >= 0.0 && x <= 1.0))
-    return PFAM_EDOM;
+  }
+  if (!isfinite(thickness_ratio))
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "thickness_ratio", "thickness_ratio = %g",
+                          thickness_ratio);
+  if (!isfinite(x))
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "x", "x = %g", x);
+  if (st != PFAM_OK) {
+    if (diag != NULL)
+      *diag = sd;
+    return st;
+  }
+  if (!(thickness_ratio > 0.0 && thickness_ratio <= 1.0))
+    return pfam_diag_fail(diag, PFAM_EDOM, "thickness_ratio",
+                          "thickness_ratio = %g is not in (0, 1]", thickness_ratio);
+  if (!(x >= 0.0 && x <= 1.0))
+    return pfam_diag_fail(diag, PFAM_EDOM, "x", "x = %g is not in [0, 1]", x);
   pfami_section_init(s, &S);
   pfami_section_at(&S, x, &m, &f);
   *mean = m;
@@ -276,12 +326,16 @@ pfam_status pfam_section_eval(const pfam_section *s, double thickness_ratio, dou
   return PFAM_OK;
 }
 
-pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thickness_ratio)
+pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thickness_ratio,
+                               pfam_diag *diag)
 {
   pfam_section s = pfam_section_ellipse();
   double tr = 0.0;
-  if (spec == NULL || out == NULL)
-    return PFAM_EINVAL;
+  char q[PFAMI_QUOTED];
+  if (spec == NULL)
+    return pfami_fail_null(diag, "section");
+  if (out == NULL)
+    return pfami_fail_null(diag, "out");
   if (strcmp(spec, "ellipse") == 0) {
     /* the paper's: no camber, no thickness of its own */
   } else if (strncmp(spec, "naca4:", 6) == 0) {
@@ -289,13 +343,19 @@ pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thic
     int k;
     for (k = 0; k < 4; ++k)
       if (d[k] < '0' || d[k] > '9')
-        return PFAM_EINVAL;
-    if (d[4] != '\0')
-      return PFAM_EINVAL;
+        break;
+    if (k < 4 || d[4] != '\0')
+      return pfam_diag_fail(diag, PFAM_EINVAL, "section", "%s is not naca4: and four digits",
+                            spec_quoted(spec, q));
     /* M0XX (camber at the leading edge), 0PXX with P > 0 (a position of no
      * camber) and MP00 (no thickness) are digits of no section */
-    if ((d[0] != '0') != (d[1] != '0') || (d[2] == '0' && d[3] == '0'))
-      return PFAM_EDOM;
+    if ((d[0] != '0') != (d[1] != '0'))
+      return pfam_diag_fail(diag, PFAM_EDOM, "section",
+                            "%s has %s: camber and its position are both zero or both not",
+                            spec, d[0] != '0' ? "camber at the leading edge"
+                                              : "a position of no camber");
+    if (d[2] == '0' && d[3] == '0')
+      return pfam_diag_fail(diag, PFAM_EDOM, "section", "%s has no thickness", spec);
     s.kind = PFAM_SECTION_NACA4;
     if (d[0] != '0') {
       s.camber = (d[0] - '0') / 100.0;
@@ -311,7 +371,8 @@ pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thic
     s.camber_position = where * where;
     tr = PFAM_SECTION_CLARKY_THICKNESS;
   } else {
-    return PFAM_EINVAL;
+    return pfam_diag_fail(diag, PFAM_EINVAL, "section",
+                          "%s is not ellipse, naca4:MPXX or clarky", spec_quoted(spec, q));
   }
   *out = s;
   if (thickness_ratio != NULL)

@@ -16,7 +16,7 @@
  * a + or a - sign: two systems over the half at y > 0, with no coupling
  * between the two sets of motions.
  */
-#include "../panel_internal.h"
+#include "solver_internal.h"
 
 /* 1/(4 pi), multiplied: a division in the inner loops costs more than the
  * influence integrals' own arithmetic spares */

@@ -7,7 +7,7 @@
  * J. Eng. Math. 20, 1986. The edge-by-edge form below is written out in
  * docs/panel.md ("Integrals").
  */
-#include "../panel_internal.h"
+#include "solver_internal.h"
 
 /*
  * pfami_panel_influence: for a field point x, with d = (x - c).n its height

@@ -2,7 +2,7 @@
  * linsolve.c: the linear solvers of the dense panel systems: restarted
  * GMRES for several right-hand sides in lockstep, and a blocked LU.
  */
-#include "../panel_internal.h"
+#include "solver_internal.h"
 
 #define RESTART 40
 
@@ -325,17 +325,16 @@ static int lu_solve(pfami_arena *ar, double *M, size_t n, int nr, double *BX,
 }
 
 pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *B, double *X,
-                           const pfam_panel_options *o, int *iters, char *why)
+                           const pfam_panel_options *o, int *iters, pfam_diag *diag)
 {
   pfami_dense dense;
   pfami_operator op;
-  if (o->solver == PFAM_PANEL_LU) {
+  if (o->engine == PFAM_ENGINE_DENSE_LU) {
     const int ok = lu_solve(a, M, n, nr, B, o);
     if (ok < 0)
-      return pfami_fail(why, PFAM_ENOMEM, "out of memory for the LU pivots of %zu unknowns", n);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the LU pivots of %zu unknowns", n);
     if (ok == 0)
-      return pfami_fail(why, PFAM_EMESH,
-                        "the panel system is singular: the surface is not the boundary of a body");
+      return pfam_diag_fail(diag, PFAM_EMESH, "", "the panel system is singular: the surface is not the boundary of a body");
     memcpy(X, B, (size_t)nr * n * sizeof(double));
     return PFAM_OK;
   }
@@ -345,19 +344,18 @@ pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *
   op.apply = matvec;
   op.precond = NULL;
   op.ctx = &dense;
-  return pfami_gmres(a, &op, nr, B, X, o, iters, why);
+  return pfami_gmres(a, &op, nr, B, X, o, iters, diag);
 }
 
 pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, int nr, const double *B,
-                        double *X, const pfam_panel_options *o, int *iters, char *why)
+                        double *X, const pfam_panel_options *o, int *iters, pfam_diag *diag)
 {
   const size_t n = op->n;
   const pfam_status st = gmres(a, op, nr, B, X, o->tolerance, iters, o);
   if (st == PFAM_ENOMEM)
-    return pfami_fail(why, st, "out of memory for the GMRES basis of %zu unknowns", n);
+    return pfam_diag_fail(diag, st, "", "out of memory for the GMRES basis of %zu unknowns", n);
   if (st == PFAM_ECONVERGE)
-    return pfami_fail(why, st,
-                      "GMRES did not reach the tolerance %g in %d iterations (raise the iteration "
+    return pfam_diag_fail(diag, st, "", "GMRES did not reach the tolerance %.6g in %d iterations (raise the iteration "
                       "limit, or use the dense method's LU solver)",
                       o->tolerance, o->max_iterations);
   return st;

@@ -12,25 +12,41 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "../panel_internal.h"
+#include "solver_internal.h"
+#include "../fmm/fmm_internal.h" /* the fast engine */
 
 /* The asymmetry beyond which a result is refused (see pfam_panel_solve). */
 #define MAX_ASYMMETRY 0.1
 
-pfam_panel_options pfam_panel_defaults(void)
+pfam_status pfam_panel_options_init(pfam_panel_options *o, size_t size, pfam_diag *diag)
 {
-  pfam_panel_options o;
-  o.solver = PFAM_PANEL_GMRES;
-  o.symmetry = 0;
-  o.exact_diameters = 10.0;
-  o.tolerance = 1e-10;
-  o.max_iterations = 600;
-  o.progress = NULL;
-  o.progress_ctx = NULL;
-  o.method = PFAM_PANEL_AUTO;
-  o.far_tolerance = 1e-5;
-  o.threads = 0;
-  return o;
+  if (o == NULL)
+    return pfami_fail_null(diag, "o");
+  if (size < sizeof *o)
+    return pfami_check_size(o, size, sizeof *o, "size", diag);
+  memset(o, 0, size);
+  o->size = size;
+  o->engine = PFAM_ENGINE_AUTO;
+  o->symmetry = 0;
+  o->exact_diameters = 10.0;
+  o->tolerance = 1e-10;
+  o->max_iterations = 600;
+  o->progress = NULL;
+  o->progress_ctx = NULL;
+  o->far_tolerance = 1e-5;
+  o->threads = 0;
+  return PFAM_OK;
+}
+
+pfam_status pfam_panel_result_init(pfam_panel_result *r, size_t size, pfam_diag *diag)
+{
+  if (r == NULL)
+    return pfami_fail_null(diag, "r");
+  if (size < sizeof *r)
+    return pfami_check_size(r, size, sizeof *r, "size", diag);
+  memset(r, 0, size);
+  r->size = size;
+  return PFAM_OK;
 }
 
 double pfami_now(void)
@@ -42,48 +58,51 @@ double pfami_now(void)
 
 /* The arguments other than the mesh, in the order of status.h. */
 static pfam_status check_args(const double ref[3], double rho, const pfam_panel_options *o,
-                              char *why)
+                              pfam_diag *diag)
 {
-  if (o->solver != PFAM_PANEL_GMRES && o->solver != PFAM_PANEL_LU)
-    return pfami_fail(why, PFAM_EINVAL, "unknown solver %d", (int)o->solver);
-  if (o->method != PFAM_PANEL_AUTO && o->method != PFAM_PANEL_DENSE &&
-      o->method != PFAM_PANEL_FAST)
-    return pfami_fail(why, PFAM_EINVAL, "unknown method %d", (int)o->method);
-  if (o->method == PFAM_PANEL_FAST && o->solver == PFAM_PANEL_LU)
-    return pfami_fail(why, PFAM_EINVAL,
-                      "the fast method solves with GMRES: it has no matrix to factor");
+  if (o->engine != PFAM_ENGINE_AUTO && o->engine != PFAM_ENGINE_DENSE_GMRES &&
+      o->engine != PFAM_ENGINE_DENSE_LU && o->engine != PFAM_ENGINE_FAST)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "options.engine", "unknown engine %d",
+                          (int)o->engine);
   if (!pfami_all_finite(ref, 3))
-    return pfami_fail(why, PFAM_ENONFINITE, "the reference point is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "ref", "the reference point is NaN or infinite");
   if (!isfinite(rho))
-    return pfami_fail(why, PFAM_ENONFINITE, "the density is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "rho", "the density is NaN or infinite");
   if (isnan(o->exact_diameters))
-    return pfami_fail(why, PFAM_ENONFINITE, "exact_diameters is NaN");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "options.exact_diameters",
+                          "exact_diameters is NaN");
   if (!isfinite(o->tolerance))
-    return pfami_fail(why, PFAM_ENONFINITE, "the tolerance is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "options.tolerance",
+                          "the tolerance is NaN or infinite");
   if (!isfinite(o->far_tolerance))
-    return pfami_fail(why, PFAM_ENONFINITE, "the far-field tolerance is NaN or infinite");
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, "options.far_tolerance",
+                          "the far-field tolerance is NaN or infinite");
   return PFAM_OK;
 }
 
-static pfam_status check_domain(double rho, const pfam_panel_options *o, char *why)
+static pfam_status check_domain(double rho, const pfam_panel_options *o, pfam_diag *diag)
 {
   if (!(rho > 0.0))
-    return pfami_fail(why, PFAM_EDOM, "the density %g is not positive", rho);
+    return pfam_diag_fail(diag, PFAM_EDOM, "rho", "the density %.6g is not positive", rho);
   if (!(o->exact_diameters >= 7.0))
-    return pfami_fail(why, PFAM_EDOM, "exact_diameters %g is below 7", o->exact_diameters);
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.exact_diameters",
+                          "exact_diameters %.6g is below 7", o->exact_diameters);
   if (!(o->tolerance > 0.0 && o->tolerance <= 1e-3))
-    return pfami_fail(why, PFAM_EDOM, "the tolerance %g is not in (0, 1e-3]", o->tolerance);
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.tolerance",
+                          "the tolerance %.6g is not in (0, 1e-3]", o->tolerance);
   if (o->max_iterations < 1 || o->max_iterations > 1000000)
-    return pfami_fail(why, PFAM_EDOM, "max_iterations %d is not in [1, 10^6]", o->max_iterations);
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.max_iterations",
+                          "max_iterations %d is not in [1, 10^6]", o->max_iterations);
   if (!(o->far_tolerance >= 1e-7 && o->far_tolerance <= 1e-2))
-    return pfami_fail(why, PFAM_EDOM, "the far-field tolerance %g is not in [1e-7, 1e-2]",
-                      o->far_tolerance);
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.far_tolerance",
+                          "the far-field tolerance %.6g is not in [1e-7, 1e-2]", o->far_tolerance);
   if (o->threads < 0 || o->threads > 1024)
-    return pfami_fail(why, PFAM_EDOM, "threads %d is not in [0, 1024]", o->threads);
-  if (o->method == PFAM_PANEL_FAST && isinf(o->exact_diameters))
-    return pfami_fail(why, PFAM_EDOM,
-                      "the fast method needs a finite exact_diameters: with exact integrals "
-                      "everywhere there is no far field to be fast about");
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.threads", "threads %d is not in [0, 1024]",
+                          o->threads);
+  if (o->engine == PFAM_ENGINE_FAST && isinf(o->exact_diameters))
+    return pfam_diag_fail(diag, PFAM_EDOM, "options.exact_diameters",
+                          "the fast method needs a finite exact_diameters: with exact integrals "
+                          "everywhere there is no far field to be fast about");
   return PFAM_OK;
 }
 
@@ -137,7 +156,7 @@ static void eigenvalues6(const pfam_mat6 *A, double lam[6])
  * eigenvalue below -max(8/N, 30 tol) times the largest is more than the
  * method's error, and the result is refused.
  */
-pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, char *why)
+pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, pfam_diag *diag)
 {
   double lam[6], lmax = 0.0, lmin = HUGE_VAL, bound;
   int k;
@@ -148,12 +167,10 @@ pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, char 
   }
   bound = fmax(8.0 / (double)panels, 30.0 * tol);
   if (!(lmax > 0.0))
-    return pfami_fail(why, PFAM_ENOTSPD,
-                      "the computed matrix is zero: the panels enclose no fluid that moves "
+    return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed matrix is zero: the panels enclose no fluid that moves "
                       "(faces that coincide?)");
   if (lmin < -bound * lmax)
-    return pfami_fail(why, PFAM_ENOTSPD,
-                      "the computed matrix is not positive semi-definite (eigenvalue %.3g "
+    return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed matrix is not positive semi-definite (eigenvalue %.3g "
                       "against a largest of %.3g): the mesh is not the surface of a body in "
                       "an unbounded fluid",
                       lmin, lmax);
@@ -164,7 +181,7 @@ pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, char 
  * L = 2^e: exact but for the one rounding of rho. Refused if an entry
  * overflows, or if a diagonal entry that matters (above 1e-6 of the largest
  * diagonal entry of its block) underflows out of the normal range. */
-static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 *A, char *why)
+static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 *A, pfam_diag *diag)
 {
   double dmax[2] = {0.0, 0.0};
   int i, j;
@@ -175,13 +192,11 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
       const int p = 3 + (i >= 3) + (j >= 3);
       const double v = rho * ldexp(An->m[i][j], p * e);
       if (!isfinite(v))
-        return pfami_fail(why, PFAM_EDOM,
-                          "the matrix overflows: its entry (%d, %d) is %g times 2^%d, beyond "
+        return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix overflows: its entry (%d, %d) is %.6g times 2^%d, beyond "
                           "double precision",
                           i + 1, j + 1, rho * An->m[i][j], p * e);
       if (i == j && An->m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(v) >= DBL_MIN))
-        return pfami_fail(why, PFAM_EDOM,
-                          "the matrix underflows: its entry (%d, %d) is %g times 2^%d, below "
+        return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix underflows: its entry (%d, %d) is %.6g times 2^%d, below "
                           "the normal range of double precision",
                           i + 1, j + 1, rho * An->m[i][j], p * e);
       A->m[i][j] = v;
@@ -197,12 +212,12 @@ static int cmp_double(const void *pa, const void *pb)
 
 /* The largest panel diameter over the median one. */
 static pfam_status size_ratio(pfami_arena *ar, const pfami_panel *P, size_t n, double *ratio,
-                              char *why)
+                              pfam_diag *diag)
 {
   double *d = pfami_take(ar, n, sizeof *d), big = 0.0;
   size_t i;
   if (d == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu panels", n);
   for (i = 0; i < n; ++i) {
     d[i] = P[i].diam;
     big = fmax(big, d[i]);
@@ -213,23 +228,23 @@ static pfam_status size_ratio(pfami_arena *ar, const pfami_panel *P, size_t n, d
   return PFAM_OK;
 }
 
-/* The method that runs for nu unknowns. */
-static pfam_panel_method pick(const pfam_panel_options *o, size_t nu)
+/* The engine that runs for nu unknowns. */
+static pfam_panel_engine pick(const pfam_panel_options *o, size_t nu)
 {
-  if (o->method != PFAM_PANEL_AUTO)
-    return o->method;
-  return o->solver == PFAM_PANEL_GMRES && isfinite(o->exact_diameters) &&
-                 nu >= PFAM_PANEL_FAST_FROM
-             ? PFAM_PANEL_FAST
-             : PFAM_PANEL_DENSE;
+  if (o->engine != PFAM_ENGINE_AUTO)
+    return o->engine;
+  return isfinite(o->exact_diameters) && nu >= PFAM_PANEL_FAST_FROM ? PFAM_ENGINE_FAST
+                                                                     : PFAM_ENGINE_DENSE_GMRES;
 }
 
 /* The matrix of the unit-size body about its centre (the origin, which
  * lies in the plane y = 0 for the symmetry option): panels, one problem,
  * solved (the mesh as given, m, for the messages of the mirror check). */
 static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_mesh *mn,
-                              const pfam_panel_options *o, pfam_panel_result *res, char *why)
+                              const pfam_panel_options *o, pfam_panel_result *res,
+                              pfam_diag *diag)
 {
+  pfam_panel_options run = *o; /* with the engine picked */
   const double centre[3] = {0.0, 0.0, 0.0};
   const size_t n = mn->nf;
   pfami_panel *P = pfami_take(ar, n, sizeof *P), *H = NULL;
@@ -242,33 +257,34 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_me
 
   memset(&pb, 0, sizeof pb);
   if (P == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu panels", n);
   for (i = 0; i < n; ++i)
     pfami_panel_make(mn, i, &P[i]);
-  if ((st = size_ratio(ar, P, n, &res->size_ratio, why)) != PFAM_OK)
+  if ((st = size_ratio(ar, P, n, &res->size_ratio, diag)) != PFAM_OK)
     goto out;
   if (o->symmetry) {
     H = pfami_take(ar, n, sizeof *H);
     if (H == NULL) {
-      st = pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu panels", n);
+      st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu panels", n);
       goto out;
     }
     /* the mirror check on the mesh as given, so that its messages are in
      * the user's coordinates */
-    if ((st = pfami_half_of(m, P, n, H, &nu, why)) != PFAM_OK)
+    if ((st = pfami_half_of(m, P, n, H, &nu, diag)) != PFAM_OK)
       goto out;
     use = H;
   }
-  res->method = pick(o, nu);
-  if (res->method == PFAM_PANEL_FAST) {
+  res->engine = run.engine = pick(o, nu);
+  o = &run;
+  if (res->engine == PFAM_ENGINE_FAST) {
     int p;
     double theta;
     pfami_fast_params(o->far_tolerance, &p, &theta);
-    st = pfami_fast_solve(ar, use, nu, o->symmetry, o, p, theta, &res->A, res, why);
+    st = pfami_fast_solve(ar, use, nu, o->symmetry, o, p, theta, &res->A, res, diag);
     goto out;
   }
   if ((st = pfami_problem_alloc(ar, nu, o->symmetry, &pb)) != PFAM_OK) {
-    st = pfami_fail(why, st, "out of memory for the panel system of %zu unknowns (%.3g GB)", nu,
+    st = pfam_diag_fail(diag, st, "", "out of memory for the panel system of %zu unknowns (%.3g GB)", nu,
                     8e-9 * (double)nu * (double)nu * (o->symmetry ? 2.0 : 1.0));
     goto out;
   }
@@ -278,7 +294,7 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_me
   t0 = pfami_now();
   for (s = 0; s < pb.nsys && st == PFAM_OK; ++s)
     st = pfami_linsolve(ar, pb.M[s], nu, pb.nrhs, pb.B + (size_t)(s * pb.nrhs) * nu,
-                        pb.X + (size_t)(s * pb.nrhs) * nu, o, &res->iterations, why);
+                        pb.X + (size_t)(s * pb.nrhs) * nu, o, &res->iterations, diag);
   res->seconds_solve = pfami_now() - t0;
   if (st == PFAM_OK) {
     pfami_added_mass(&pb, use, 1.0, &res->A);
@@ -292,9 +308,10 @@ out:
 }
 
 pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho,
-                             const pfam_panel_options *opt, pfam_panel_result *out, char *why)
+                             const pfam_panel_options *opt, pfam_panel_result *out,
+                             pfam_diag *diag)
 {
-  const pfam_panel_options o = opt != NULL ? *opt : pfam_panel_defaults();
+  pfam_panel_options o;
   pfam_panel_result res;
   pfami_arena ar = {0, 0};
   pfam_mesh mn;
@@ -304,20 +321,38 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
   size_t i;
   int k, l, e, j;
 
-  if (m == NULL || ref == NULL || out == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "no %s", m == NULL ? "mesh" : ref == NULL ? "reference point" : "result");
+  if (m == NULL)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "m", "no mesh");
+  if (ref == NULL)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "ref", "no reference point");
+  if (out == NULL)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "out", "no result");
   if (m->v == NULL || m->f == NULL)
-    return pfami_fail(why, PFAM_EINVAL, "the mesh has no %s array", m->v == NULL ? "vertex" : "face");
-  if ((st = check_args(ref, rho, &o, why)) != PFAM_OK)
+    return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "the mesh has no %s array",
+                          m->v == NULL ? "vertex" : "face");
+  if (opt != NULL &&
+      (st = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) != PFAM_OK)
+    return st;
+  if (out->size < sizeof *out) /* an output: the bytes beyond are the caller's */
+    return pfam_diag_fail(diag, PFAM_EINVAL, "out.size",
+                          "%zu bytes is smaller than this version's struct (%zu): prepare it "
+                          "with pfam_panel_result_init",
+                          out->size, sizeof *out);
+  if (opt != NULL)
+    o = *opt;
+  else if ((st = pfam_panel_options_init(&o, sizeof o, diag)) != PFAM_OK)
+    return st;
+  if ((st = check_args(ref, rho, &o, diag)) != PFAM_OK)
     return st;
   /* the mesh's own NaN check comes before the domain of the other inputs */
   for (i = 0; i < m->nv; ++i)
     if (!pfami_all_finite(m->v[i], 3))
-      return pfami_fail(why, PFAM_ENONFINITE, "vertex %zu has a NaN or infinite coordinate",
-                        i + 1);
-  if ((st = check_domain(rho, &o, why)) != PFAM_OK)
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, "mesh",
+                            "vertex %zu has a NaN or infinite coordinate",
+                            i + (size_t)pfami_base(diag));
+  if ((st = check_domain(rho, &o, diag)) != PFAM_OK)
     return st;
-  if ((st = pfam_mesh_check(m, why)) != PFAM_OK)
+  if ((st = pfam_mesh_check(m, diag)) != PFAM_OK)
     return st;
 
   /* the unit-size copy */
@@ -327,15 +362,16 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
   mn.f = m->f;
   mn.v = pfami_take(&ar, m->nv, sizeof *mn.v);
   if (mn.v == NULL)
-    return pfami_fail(why, PFAM_ENOMEM, "out of memory for %zu vertices", m->nv);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for %zu vertices", m->nv);
   pfami_unit_copy(m, c, e, mn.v);
   s = ldexp(1.0, -e);
   for (j = 0; j < 3; ++j)
     refn[j] = (ref[j] - c[j]) * s;
 
   memset(&res, 0, sizeof res);
+  res.size = out->size;
   res.panels = m->nf;
-  st = solve_unit(&ar, m, &mn, &o, &res, why);
+  st = solve_unit(&ar, m, &mn, &o, &res, diag);
   pfami_give(&ar, mn.v, m->nv, sizeof *mn.v);
   if (st != PFAM_OK)
     return st;
@@ -351,42 +387,39 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
     for (l = 0; l < k; ++l)
       An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);
   if (!pfami_mat6_finite(&An))
-    return pfami_fail(why, PFAM_EMESH, "the panel system gave a non-finite matrix");
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the panel system gave a non-finite matrix");
   /* The exact matrix is symmetric, and a discretization that resolves the
    * body comes within 1e-3 of it (3e-5 for the canopy at 480 panels, 0 for a
    * regular tetrahedron); far from it, as for a sliver of a few panels, the
    * numbers mean nothing, however the check below's tolerance for coarse
    * meshes would take them. A body's translational masses are positive. */
   if (res.asymmetry > MAX_ASYMMETRY)
-    return pfami_fail(why, PFAM_EMESH,
-                      "the panels do not resolve the body: the computed matrix is %.3g "
-                      "asymmetric (a resolved one is within %g); use more, or better-shaped, "
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the panels do not resolve the body: the computed matrix is %.3g "
+                      "asymmetric (a resolved one is within %.6g); use more, or better-shaped, "
                       "panels",
                       res.asymmetry, 1e-3);
   for (k = 0; k < 3; ++k)
     if (!(An.m[k][k] > 0.0))
-      return pfami_fail(why, PFAM_ENOTSPD,
-                        "the computed translational mass m%d%d = %g is not positive: the "
+      return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed translational mass m%d%d = %.6g is not positive: the "
                         "panels do not resolve the body",
                         k + 1, k + 1, An.m[k][k]);
-  if ((st = pfami_check_psd(&An, res.panels, o.tolerance, why)) != PFAM_OK)
+  if ((st = pfami_check_psd(&An, res.panels, o.tolerance, diag)) != PFAM_OK)
     return st;
   /* to the reference point: the discrete problem moves exactly with it */
   if (refn[0] != 0.0 || refn[1] != 0.0 || refn[2] != 0.0) {
-    if (pfam_translate(&An, refn, &An) != PFAM_OK)
-      return pfami_fail(why, PFAM_EDOM,
-                        "the matrix overflows at the reference point, %g mesh sizes from the "
+    if (pfam_translate(&An, refn, &An, NULL) != PFAM_OK)
+      return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix overflows at the reference point, %.6g mesh sizes from the "
                         "body's centre",
                         fmax(fabs(refn[0]), fmax(fabs(refn[1]), fabs(refn[2]))));
     for (k = 0; k < 6; ++k) /* the move rounds each half of the matrix on its own */
       for (l = 0; l < k; ++l)
         An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);
   }
-  if ((st = scale_back(&An, rho, e, &res.A, why)) != PFAM_OK)
+  if ((st = scale_back(&An, rho, e, &res.A, diag)) != PFAM_OK)
     return st;
   res.bytes = ar.peak;
   res.seconds = pfami_now() - t0;
   pfami_progress(&o, "done", 1.0);
-  *out = res;
+  *out = res; /* the 1.0 struct: a later version's members beyond are not ours */
   return PFAM_OK;
 }
