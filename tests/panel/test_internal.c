@@ -24,6 +24,7 @@
 #include "mesh_support.h"
 #include "pfam_test.h"
 #include "panel/panel_internal.h"
+#include "panel/fmm/fmm_internal.h" /* and the solver's and the mesh's */
 
 void *__real_malloc(size_t n);
 void *__real_calloc(size_t n, size_t m);
@@ -99,20 +100,20 @@ static const char *scratch = ".";
 /* An operation under test: fills *out (a mesh or a result) on success. */
 typedef struct op {
   const char *name;
-  pfam_status (*run)(const struct op *o, void *out, char *why);
+  pfam_status (*run)(const struct op *o, void *out, pfam_diag *why);
   size_t out_size;
   int makes_mesh; /* on success *out is a mesh to free */
   const pfam_mesh *mesh;
   pfam_panel_options opt;
 } op;
 
-static pfam_status run_solve(const op *o, void *out, char *why)
+static pfam_status run_solve(const op *o, void *out, pfam_diag *why)
 {
   const double ref[3] = {0.1, 0.2, -0.3};
   return pfam_panel_solve(o->mesh, ref, 1.0, &o->opt, (pfam_panel_result *)out, why);
 }
 
-static pfam_status run_check(const op *o, void *out, char *why)
+static pfam_status run_check(const op *o, void *out, pfam_diag *why)
 {
   (void)out;
   return pfam_mesh_check(o->mesh, why);
@@ -135,18 +136,18 @@ static void make_obj_text(void)
   obj_len = (size_t)(p - obj_text);
 }
 
-static pfam_status run_parse(const op *o, void *out, char *why)
+static pfam_status run_parse(const op *o, void *out, pfam_diag *why)
 {
   (void)o;
-  return pfam_mesh_parse_obj(obj_text, obj_len, (pfam_mesh *)out, why);
+  return pfam_mesh_read_memory(obj_text, obj_len, NULL, &pfamt_as_obj, (pfam_mesh *)out, NULL, why);
 }
 
-static pfam_status run_read(const op *o, void *out, char *why)
+static pfam_status run_read(const op *o, void *out, pfam_diag *why)
 {
   char path[4096];
   (void)o;
   snprintf(path, sizeof path, "%s/alloc.obj", scratch);
-  return pfam_mesh_read_obj(path, (pfam_mesh *)out, why);
+  return pfam_mesh_read_file(path, &pfamt_as_obj, (pfam_mesh *)out, NULL, why);
 }
 
 /* An ellipsoid of 16 x 8 faces as STL, ASCII and binary: 224 triangles,
@@ -169,7 +170,7 @@ static void make_stl(void)
   size_t i, nt = 0;
   char *p;
   unsigned char *b;
-  assert_status(pfam_mesh_ellipsoid(ax, 0, 16, 8, &m), PFAM_OK);
+  assert_status(pfam_mesh_ellipsoid(ax, 0, 16, 8, &m, NULL), PFAM_OK);
   for (i = 0; i < m.nf; ++i)
     nt += m.f[i][3] < 0 ? 1 : 2;
   stl_ascii = malloc(300 * nt + 64);
@@ -180,8 +181,8 @@ static void make_stl(void)
   put_le32(stl_binary + 80, (uint32_t)nt);
   b = stl_binary + 84;
   for (i = 0; i < m.nf; ++i) {
-    const long *f = m.f[i];
-    const long tri[2][3] = {{f[0], f[1], f[2]}, {f[0], f[2], f[3]}};
+    const int32_t *f = m.f[i];
+    const int32_t tri[2][3] = {{f[0], f[1], f[2]}, {f[0], f[2], f[3]}};
     int t, k, j;
     for (t = 0; t < (f[3] < 0 ? 1 : 2); ++t, b += 50) {
       p += sprintf(p, "facet normal 0 0 0\nouter loop\n");
@@ -204,60 +205,60 @@ static void make_stl(void)
   pfam_mesh_free(&m);
 }
 
-static pfam_status run_parse_stl_ascii(const op *o, void *out, char *why)
+static pfam_status run_parse_stl_ascii(const op *o, void *out, pfam_diag *why)
 {
   (void)o;
-  return pfam_mesh_parse_stl(stl_ascii, stl_ascii_len, (pfam_mesh *)out, why);
+  return pfam_mesh_read_memory(stl_ascii, stl_ascii_len, NULL, &pfamt_as_stl, (pfam_mesh *)out, NULL, why);
 }
 
-static pfam_status run_parse_stl_binary(const op *o, void *out, char *why)
+static pfam_status run_parse_stl_binary(const op *o, void *out, pfam_diag *why)
 {
   (void)o;
-  return pfam_mesh_parse((const char *)stl_binary, stl_binary_len, (pfam_mesh *)out, why);
+  return pfam_mesh_read_memory((const char *)stl_binary, stl_binary_len, NULL, NULL, (pfam_mesh *)out, NULL, why);
 }
 
-static pfam_status run_read_stl(const op *o, void *out, char *why)
+static pfam_status run_read_stl(const op *o, void *out, pfam_diag *why)
 {
   char path[4096];
   (void)o;
   snprintf(path, sizeof path, "%s/alloc.stl", scratch);
-  return pfam_mesh_read(path, (pfam_mesh *)out, why);
+  return pfam_mesh_read_file(path, NULL, (pfam_mesh *)out, NULL, why);
 }
 
-static pfam_status run_write(const op *o, void *out, char *why)
+static pfam_status run_write(const op *o, void *out, pfam_diag *why)
 {
   char path[4096];
   (void)out;
   (void)why;
   snprintf(path, sizeof path, "%s/alloc-written.obj", scratch);
-  return pfam_mesh_write_obj(o->mesh, path);
+  return pfam_mesh_write_file(o->mesh, path, PFAM_MESH_OBJ, NULL);
 }
 
-static pfam_status run_canopy(const op *o, void *out, char *why)
+static pfam_status run_canopy(const op *o, void *out, pfam_diag *why)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   (void)o;
   (void)why;
-  return pfam_mesh_canopy(&c, 16, 12, 2, (pfam_mesh *)out);
+  return pfamt_mesh_canopy(&c, NULL, 16, 12, 2, (pfam_mesh *)out);
 }
 
-static pfam_status run_canopy_section(const op *o, void *out, char *why)
+static pfam_status run_canopy_section(const op *o, void *out, pfam_diag *why)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   pfam_section s;
   (void)o;
   (void)why;
-  if (pfam_section_parse("clarky", &s, NULL) != PFAM_OK)
+  if (pfam_section_parse("clarky", &s, NULL, NULL) != PFAM_OK)
     return PFAM_EINVAL;
-  return pfam_mesh_canopy_section(&c, &s, 16, 12, 2, (pfam_mesh *)out);
+  return pfamt_mesh_canopy(&c, &s, 16, 12, 2, (pfam_mesh *)out);
 }
 
-static pfam_status run_ellipsoid(const op *o, void *out, char *why)
+static pfam_status run_ellipsoid(const op *o, void *out, pfam_diag *why)
 {
   const double ax[3] = {3, 2, 1};
   (void)o;
   (void)why;
-  return pfam_mesh_ellipsoid(ax, 0, 16, 8, (pfam_mesh *)out);
+  return pfam_mesh_ellipsoid(ax, 0, 16, 8, (pfam_mesh *)out, NULL);
 }
 
 /* Runs o once (counting its calls), then with each call failing in turn. */
@@ -267,35 +268,36 @@ static void fail_each(const op *o)
     pfam_mesh m;
     pfam_panel_result r;
   } out;
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   long n, k;
   pfam_status s;
   assert_true(o->out_size <= sizeof out);
+  pfamt_fill(&out, sizeof out); /* a result's size: the sentinel's, above 1.0's */
   calls = 0;
   fail_at = -1;
-  s = o->run(o, &out, why);
+  s = o->run(o, &out, &why);
   n = calls;
   if (s != PFAM_OK)
-    fail_msg("%s: %s", o->name, why);
+    fail_msg("%s: %s", o->name, why.message);
   if (o->makes_mesh)
     pfam_mesh_free(&out.m);
   assert_true(n > 0);
   for (k = 1; k <= n; ++k) {
     const long live0 = live;
     pfamt_fill(&out, sizeof out);
-    strcpy(why, "");
+    why.message[0] = '\0';
     calls = 0;
     fail_at = k;
-    s = o->run(o, &out, why);
+    s = o->run(o, &out, &why);
     fail_at = -1;
     if (s != PFAM_ENOMEM || live != live0 || !pfamt_is_sentinel(&out, o->out_size))
       fail_msg("%s, allocation %ld of %ld failing: status %d (want %d), %ld blocks leaked, "
                "output %s; why: '%s'",
                o->name, k, n, (int)s, (int)PFAM_ENOMEM, live - live0,
-               pfamt_is_sentinel(&out, o->out_size) ? "untouched" : "written", why);
+               pfamt_is_sentinel(&out, o->out_size) ? "untouched" : "written", why.message);
     if (o->run != run_write && o->run != run_canopy && o->run != run_canopy_section &&
-        o->run != run_ellipsoid && strstr(why, "memory") == NULL)
-      fail_msg("%s, allocation %ld: no reason given ('%s')", o->name, k, why);
+        o->run != run_ellipsoid && strstr(why.message, "memory") == NULL)
+      fail_msg("%s, allocation %ld: no reason given ('%s')", o->name, k, why.message);
   }
   print_message("%s: %ld allocation calls, each made to fail\n", o->name, n);
 }
@@ -322,7 +324,7 @@ static void test_every_allocation_fails(void **state)
   fclose(f);
 
   memset(&o, 0, sizeof o);
-  o.opt = pfam_panel_defaults();
+  o.opt = pfamt_panel_defaults();
   o.out_size = sizeof(pfam_panel_result);
   o.run = run_solve;
   o.name = "pfam_panel_solve (GMRES)";
@@ -332,15 +334,15 @@ static void test_every_allocation_fails(void **state)
   o.opt.symmetry = 1;
   fail_each(&o);
   o.name = "pfam_panel_solve (LU, symmetry plane)";
-  o.opt.solver = PFAM_PANEL_LU;
+  o.opt.engine = PFAM_ENGINE_DENSE_LU;
   fail_each(&o);
   o.name = "pfam_panel_solve (LU, two bodies)";
   o.opt.symmetry = 0;
   o.mesh = &two;
   fail_each(&o);
   /* two bodies 40 apart: the fast method's far field joins them */
-  o.opt = pfam_panel_defaults();
-  o.opt.method = PFAM_PANEL_FAST;
+  o.opt = pfamt_panel_defaults();
+  o.opt.engine = PFAM_ENGINE_FAST;
   o.opt.threads = 2;
   o.name = "pfam_panel_solve (fast, two bodies)";
   o.mesh = &far;
@@ -348,7 +350,7 @@ static void test_every_allocation_fails(void **state)
   o.name = "pfam_panel_solve (fast, two bodies, symmetry plane)";
   o.opt.symmetry = 1;
   fail_each(&o);
-  o.opt = pfam_panel_defaults();
+  o.opt = pfamt_panel_defaults();
   o.mesh = &two;
 
   o.out_size = 0;
@@ -359,16 +361,16 @@ static void test_every_allocation_fails(void **state)
   o.mesh = &cube;
   fail_each(&o);
   o.run = run_write;
-  o.name = "pfam_mesh_write_obj";
+  o.name = "pfam_mesh_write_file (OBJ)";
   fail_each(&o);
 
   o.out_size = sizeof(pfam_mesh);
   o.makes_mesh = 1;
   o.run = run_parse;
-  o.name = "pfam_mesh_parse_obj";
+  o.name = "pfam_mesh_read_memory (OBJ)";
   fail_each(&o);
   o.run = run_read;
-  o.name = "pfam_mesh_read_obj";
+  o.name = "pfam_mesh_read_file (OBJ)";
   fail_each(&o);
   make_stl();
   snprintf(path, sizeof path, "%s/alloc.stl", scratch);
@@ -377,13 +379,13 @@ static void test_every_allocation_fails(void **state)
   assert_int_equal(fwrite(stl_ascii, 1, stl_ascii_len, f), stl_ascii_len);
   fclose(f);
   o.run = run_parse_stl_ascii;
-  o.name = "pfam_mesh_parse_stl (ASCII)";
+  o.name = "pfam_mesh_read_memory (ASCII STL)";
   fail_each(&o);
   o.run = run_parse_stl_binary;
-  o.name = "pfam_mesh_parse (binary STL)";
+  o.name = "pfam_mesh_read_memory (binary STL)";
   fail_each(&o);
   o.run = run_read_stl;
-  o.name = "pfam_mesh_read (ASCII STL)";
+  o.name = "pfam_mesh_read_file (ASCII STL)";
   fail_each(&o);
   free(stl_ascii);
   free(stl_binary);
@@ -391,7 +393,7 @@ static void test_every_allocation_fails(void **state)
   o.name = "pfam_mesh_canopy";
   fail_each(&o);
   o.run = run_canopy_section;
-  o.name = "pfam_mesh_canopy_section";
+  o.name = "pfam_mesh_canopy (Clark Y)";
   fail_each(&o);
   o.run = run_ellipsoid;
   o.name = "pfam_mesh_ellipsoid";
@@ -411,31 +413,32 @@ static void test_every_allocation_fails(void **state)
 static void test_psd_bound(void **state)
 {
   pfam_mat6 A;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_diag why = PFAMT_DIAG1;
   int i;
   (void)state;
   memset(&A, 0, sizeof A);
   for (i = 0; i < 6; ++i)
     A.m[i][i] = i < 3 ? 2.0 : 1e-3;
-  assert_status(pfami_check_psd(&A, 192, 1e-10, why), PFAM_OK);
+  assert_status(pfami_check_psd(&A, 192, 1e-10, &why), PFAM_OK);
   A.m[5][5] = -0.025 * 2.0; /* within 8/192 = 4.2% and 30e-3 = 3% of the largest */
-  assert_status(pfami_check_psd(&A, 192, 1e-10, why), PFAM_OK);
-  assert_status(pfami_check_psd(&A, 1920, 1e-10, why), PFAM_ENOTSPD);
-  assert_non_null(strstr(why, "not positive semi-definite"));
-  assert_status(pfami_check_psd(&A, 1920, 1e-3, why), PFAM_OK); /* 30 tol = 3% */
+  assert_status(pfami_check_psd(&A, 192, 1e-10, &why), PFAM_OK);
+  assert_status(pfami_check_psd(&A, 1920, 1e-10, &why), PFAM_ENOTSPD);
+  assert_non_null(strstr(why.message, "not positive semi-definite"));
+  assert_status(pfami_check_psd(&A, 1920, 1e-3, &why), PFAM_OK); /* 30 tol = 3% */
   /* indefinite through a coupling, every diagonal entry positive */
   memset(&A, 0, sizeof A);
   for (i = 0; i < 6; ++i)
     A.m[i][i] = 1.0;
   A.m[0][4] = A.m[4][0] = 1.5;
-  assert_status(pfami_check_psd(&A, 100000, 1e-10, why), PFAM_ENOTSPD);
+  assert_status(pfami_check_psd(&A, 100000, 1e-10, &why), PFAM_ENOTSPD);
   A.m[0][4] = A.m[4][0] = 0.99;
-  assert_status(pfami_check_psd(&A, 100000, 1e-10, why), PFAM_OK);
+  assert_status(pfami_check_psd(&A, 100000, 1e-10, &why), PFAM_OK);
   memset(&A, 0, sizeof A); /* nothing at all */
-  assert_status(pfami_check_psd(&A, 100, 1e-10, why), PFAM_ENOTSPD);
+  assert_status(pfami_check_psd(&A, 100, 1e-10, &why), PFAM_ENOTSPD);
 }
 
-static int meet(const double s[3][3], const long is[3], const double t[3][3], const long it[3])
+static int meet(const double s[3][3], const int32_t is[3], const double t[3][3],
+                const int32_t it[3])
 {
   const double *ps[3] = {s[0], s[1], s[2]}, *pt[3] = {t[0], t[1], t[2]};
   const int a = pfami_triangles_meet(ps, is, pt, it), b = pfami_triangles_meet(pt, it, ps, is);
@@ -447,7 +450,7 @@ static int meet(const double s[3][3], const long is[3], const double t[3][3], co
 static void test_triangles_meet(void **state)
 {
   static const double base[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  static const long i0[3] = {0, 1, 2}, i1[3] = {3, 4, 5};
+  static const int32_t i0[3] = {0, 1, 2}, i1[3] = {3, 4, 5};
   (void)state;
   /* a triangle piercing the base, and one just above it */
   {
@@ -479,7 +482,7 @@ static void test_triangles_meet(void **state)
   /* sharing a vertex: coplanar fan neighbours do not meet, a fold does; a
    * triangle through the other away from the shared vertex does */
   {
-    const long share[3] = {0, 6, 7};
+    const int32_t share[3] = {0, 6, 7};
     const double fan[3][3] = {{0, 0, 0}, {0, 1, 0}, {-1, 1, 0}};
     const double fold[3][3] = {{0, 0, 0}, {0.6, 0.3, 0}, {0.3, 0.6, 0}};
     const double through[3][3] = {{0, 0, 0}, {0.4, 0.4, -1}, {0.4, 0.4, 1}};
@@ -491,7 +494,7 @@ static void test_triangles_meet(void **state)
   }
   /* sharing an edge: never tested, whatever the geometry */
   {
-    const long edge[3] = {0, 1, 9};
+    const int32_t edge[3] = {0, 1, 9};
     const double flap[3][3] = {{0, 0, 0}, {1, 0, 0}, {0.2, 0.5, 0}}; /* folded onto it */
     assert_int_equal(meet(base, i0, flap, edge), 0);
   }
@@ -569,7 +572,7 @@ static void test_influence_quadrature(void **state)
   pfami_panel p;
   size_t k;
   (void)state;
-  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &m, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
   pfami_panel_make(&m, 0, &p);
   for (k = 0; k < sizeof pts / sizeof pts[0]; ++k) {
     double S, D, Sq, Dq;
@@ -650,11 +653,11 @@ static void test_influence_on_edge_line(void **state)
 static void test_byte_count(void **state)
 {
   pfam_mesh s = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfami_arena ar = {0, 0};
   pfami_problem pb;
   pfami_panel *P;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_diag why = PFAMT_DIAG1;
   int half, iters = 0;
   size_t i;
   void *p;
@@ -676,7 +679,7 @@ static void test_byte_count(void **state)
     assert_status(pfami_problem_alloc(&ar, n, half, &pb), PFAM_OK);
     assert_true(ar.bytes >= (half ? 2 : 1) * n * n * sizeof(double));
     pfami_assemble(P, centre, &o, &pb); /* (the half's panels are not the half: the bytes count) */
-    assert_status(pfami_linsolve(&ar, pb.M[0], n, pb.nrhs, pb.B, pb.X, &o, &iters, why), PFAM_OK);
+    assert_status(pfami_linsolve(&ar, pb.M[0], n, pb.nrhs, pb.B, pb.X, &o, &iters, &why), PFAM_OK);
     pfami_problem_free(&ar, &pb);
     assert_int_equal(ar.bytes, 0);
   }
@@ -689,18 +692,18 @@ static void test_byte_count(void **state)
  * singular one, which is a mesh that bounds no body. */
 static void test_lu(void **state)
 {
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfami_arena ar = {0, 0};
   /* rows chosen so that partial pivoting swaps them; x = (1, 2, 3) */
   double M[9] = {1e-3, 1, 2, 4, 1, 0, 2, 5, 1}, B[3], X[3];
   const double x[3] = {1, 2, 3};
-  char why[PFAM_WHY_LEN] = "";
+  pfam_diag why = PFAMT_DIAG1;
   int iters = 0, i;
   (void)state;
-  o.solver = PFAM_PANEL_LU;
+  o.engine = PFAM_ENGINE_DENSE_LU;
   for (i = 0; i < 3; ++i)
     B[i] = M[3 * i] * x[0] + M[3 * i + 1] * x[1] + M[3 * i + 2] * x[2];
-  assert_status(pfami_linsolve(&ar, M, 3, 1, B, X, &o, &iters, why), PFAM_OK);
+  assert_status(pfami_linsolve(&ar, M, 3, 1, B, X, &o, &iters, &why), PFAM_OK);
   for (i = 0; i < 3; ++i)
     assert_rel(X[i], x[i], TOL_256EPS);
   assert_int_equal(ar.bytes, 0); /* everything given back */
@@ -712,14 +715,14 @@ static void test_lu(void **state)
     const double want[3] = {1, 2, 3};
     for (i = 0; i < 3; ++i)
       c[i] = P[3 * i] * want[0] + P[3 * i + 1] * want[1] + P[3 * i + 2] * want[2];
-    assert_status(pfami_linsolve(&ar, P, 3, 1, c, z, &o, &iters, why), PFAM_OK);
+    assert_status(pfami_linsolve(&ar, P, 3, 1, c, z, &o, &iters, &why), PFAM_OK);
     for (i = 0; i < 3; ++i)
       assert_rel(z[i], want[i], 1e-12);
   }
   {
     double S[9] = {1, 2, 3, 2, 4, 6, 1, 1, 1}, b[3] = {1, 2, 3}, y[3];
-    assert_status(pfami_linsolve(&ar, S, 3, 1, b, y, &o, &iters, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "singular"));
+    assert_status(pfami_linsolve(&ar, S, 3, 1, b, y, &o, &iters, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "singular"));
     assert_int_equal(ar.bytes, 0);
   }
   assert_int_equal(iters, 0);
@@ -898,19 +901,19 @@ static void test_tree(void **state)
 static void test_threads_refused(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 40, 20);
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r0, r1, r2;
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r0 = pfamt_result(), r1 = pfamt_result(), r2 = pfamt_result();
   const double ref[3] = {0, 0, 0};
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
-  o.method = PFAM_PANEL_FAST;
+  o.engine = PFAM_ENGINE_FAST;
   o.exact_diameters = 7.0;
   o.threads = 4;
-  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r0, why), PFAM_OK);
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r0, &why), PFAM_OK);
   threads_allowed = 0;
-  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r1, why), PFAM_OK);
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r1, &why), PFAM_OK);
   threads_allowed = 1;
-  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r2, why), PFAM_OK);
+  assert_status(pfam_panel_solve(&m, ref, 1.0, &o, &r2, &why), PFAM_OK);
   threads_allowed = -1;
   assert_memory_equal(&r0.A, &r1.A, sizeof r0.A);
   assert_memory_equal(&r0.A, &r2.A, sizeof r0.A);
@@ -922,12 +925,12 @@ static void test_threads_refused(void **state)
 static void test_fast_bytes(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 1, 24, 12);
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfami_arena ar = {0, 0};
   pfami_panel *P = calloc(m.nf, sizeof *P), *H = calloc(m.nf, sizeof *H);
-  pfam_panel_result res;
+  pfam_panel_result res = pfamt_result();
   pfam_mat6 A;
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   size_t i, nh = 0;
   (void)state;
   assert_non_null(P);
@@ -936,13 +939,13 @@ static void test_fast_bytes(void **state)
   for (i = 0; i < m.nf; ++i)
     pfami_panel_make(&m, i, &P[i]);
   memset(&res, 0, sizeof res);
-  assert_status(pfami_fast_solve(&ar, P, m.nf, 0, &o, 4, 0.5, &A, &res, why), PFAM_OK);
+  assert_status(pfami_fast_solve(&ar, P, m.nf, 0, &o, 4, 0.5, &A, &res, &why), PFAM_OK);
   assert_int_equal(ar.bytes, 0);
   assert_true(ar.peak > 0);
   assert_true(A.m[0][0] > 0.0 && res.iterations > 0 && res.far_order == 4);
-  assert_status(pfami_half_of(&m, P, m.nf, H, &nh, why), PFAM_OK);
+  assert_status(pfami_half_of(&m, P, m.nf, H, &nh, &why), PFAM_OK);
   assert_int_equal(nh, m.nf / 2);
-  assert_status(pfami_fast_solve(&ar, H, nh, 1, &o, 4, 0.5, &A, &res, why), PFAM_OK);
+  assert_status(pfami_fast_solve(&ar, H, nh, 1, &o, 4, 0.5, &A, &res, &why), PFAM_OK);
   assert_int_equal(ar.bytes, 0);
   free(P);
   free(H);

@@ -9,7 +9,7 @@
 
 #include "pfam_test.h"
 
-static long cube_vertex(long *idx, int n, int i, int j, int k)
+static int32_t cube_vertex(int32_t *idx, int n, int i, int j, int k)
 {
   return idx[((size_t)i * (size_t)(n + 1) + (size_t)j) * (size_t)(n + 1) + (size_t)k];
 }
@@ -17,21 +17,21 @@ static long cube_vertex(long *idx, int n, int i, int j, int k)
 pfam_mesh pfamt_cube(int n, double side)
 {
   const size_t n1 = (size_t)n + 1;
-  long *idx = malloc(n1 * n1 * n1 * sizeof *idx);
+  int32_t *idx = malloc(n1 * n1 * n1 * sizeof *idx);
   size_t nv = n1 * n1 * n1 - (n1 - 2) * (n1 - 2) * (n1 - 2), v = 0, f = 0;
   pfam_mesh m;
   int i, j, k, a, b;
   assert_non_null(idx);
-  assert_status(pfam_mesh_alloc(nv, 6 * (size_t)n * (size_t)n, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(nv, 6 * (size_t)n * (size_t)n, &m, NULL), PFAM_OK);
   for (i = 0; i <= n; ++i)
     for (j = 0; j <= n; ++j)
       for (k = 0; k <= n; ++k) {
-        long *p = &idx[((size_t)i * n1 + (size_t)j) * n1 + (size_t)k];
+        int32_t *p = &idx[((size_t)i * n1 + (size_t)j) * n1 + (size_t)k];
         if (i == 0 || i == n || j == 0 || j == n || k == 0 || k == n) {
           m.v[v][0] = side * ((double)i / n - 0.5);
           m.v[v][1] = side * ((double)j / n - 0.5);
           m.v[v][2] = side * ((double)k / n - 0.5);
-          *p = (long)v++;
+          *p = (int32_t)v++;
         } else {
           *p = -1;
         }
@@ -65,7 +65,7 @@ pfam_mesh pfamt_ellipsoid(double a, double b, double c, int polar, int n_around,
 {
   const double s[3] = {a, b, c};
   pfam_mesh m;
-  assert_status(pfam_mesh_ellipsoid(s, polar, n_around, n_along, &m), PFAM_OK);
+  assert_status(pfam_mesh_ellipsoid(s, polar, (size_t)n_around, (size_t)n_along, &m, NULL), PFAM_OK);
   return m;
 }
 
@@ -74,13 +74,13 @@ pfam_mesh pfamt_merge(const pfam_mesh *a, const pfam_mesh *b)
   pfam_mesh m;
   size_t i;
   int k;
-  assert_status(pfam_mesh_alloc(a->nv + b->nv, a->nf + b->nf, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(a->nv + b->nv, a->nf + b->nf, &m, NULL), PFAM_OK);
   memcpy(m.v, a->v, a->nv * sizeof *m.v);
   memcpy(m.v + a->nv, b->v, b->nv * sizeof *m.v);
   memcpy(m.f, a->f, a->nf * sizeof *m.f);
   for (i = 0; i < b->nf; ++i)
     for (k = 0; k < 4; ++k)
-      m.f[a->nf + i][k] = b->f[i][k] < 0 ? -1 : b->f[i][k] + (long)a->nv;
+      m.f[a->nf + i][k] = b->f[i][k] < 0 ? -1 : b->f[i][k] + (int32_t)a->nv;
   return m;
 }
 
@@ -97,9 +97,9 @@ void pfamt_reverse(pfam_mesh *m, size_t f0, size_t f1)
 {
   size_t i;
   for (i = f0; i < f1; ++i) {
-    long *f = m->f[i];
+    int32_t *f = m->f[i];
     const int last = f[3] < 0 ? 2 : 3;
-    const long t = f[1];
+    const int32_t t = f[1];
     f[1] = f[last];
     f[last] = t;
   }
@@ -108,12 +108,49 @@ void pfamt_reverse(pfam_mesh *m, size_t f0, size_t f1)
 void pfamt_check_says(const pfam_mesh *m, pfam_status want, const char *needle1,
                       const char *needle2, const char *file, int line)
 {
-  char why[PFAM_WHY_LEN] = "";
-  const pfam_status got = pfam_mesh_check(m, why);
-  if (got != want || (needle1 != NULL && strstr(why, needle1) == NULL) ||
-      (needle2 != NULL && strstr(why, needle2) == NULL)) {
-    print_error("pfam_mesh_check: want %d ('%s', '%s'), got %d: '%s'\n", (int)want,
-                needle1 ? needle1 : "", needle2 ? needle2 : "", (int)got, why);
+  pfam_diag d;
+  pfam_status got;
+  memset(&d, 0, sizeof d);
+  d.index_base = 1; /* numbered as the OBJ files the needles were written for */
+  got = pfam_mesh_check(m, &d);
+  if (got == PFAM_OK)
+    d.message[0] = '\0'; /* untouched: never set */
+  if (got != want || (got != PFAM_OK && (d.status != got || strcmp(d.field, "mesh") != 0)) ||
+      (needle1 != NULL && strstr(d.message, needle1) == NULL) ||
+      (needle2 != NULL && strstr(d.message, needle2) == NULL)) {
+    print_error("pfam_mesh_check: want %d ('%s', '%s'), got %d: %s: '%s'\n", (int)want,
+                needle1 ? needle1 : "", needle2 ? needle2 : "", (int)got, d.field, d.message);
     _fail(file, line);
   }
+}
+
+const pfam_mesh_read_options pfamt_as_obj = {sizeof(pfam_mesh_read_options), PFAM_MESH_OBJ, 1.0};
+const pfam_mesh_read_options pfamt_as_stl = {sizeof(pfam_mesh_read_options), PFAM_MESH_STL, 1.0};
+
+pfam_panel_options pfamt_panel_defaults(void)
+{
+  pfam_panel_options o;
+  assert_status(pfam_panel_options_init(&o, sizeof o, NULL), PFAM_OK);
+  return o;
+}
+
+pfam_panel_result pfamt_result(void)
+{
+  pfam_panel_result r;
+  assert_status(pfam_panel_result_init(&r, sizeof r, NULL), PFAM_OK);
+  return r;
+}
+
+pfam_status pfamt_mesh_canopy(const pfam_canopy *c, const pfam_section *s, int n_around, int n_span, int n_tip, pfam_mesh *out)
+{
+  pfam_canopy_mesh_options o;
+  assert_status(pfam_canopy_mesh_options_init(&o, sizeof o, NULL), PFAM_OK);
+  if (s != NULL)
+    o.section = *s;
+  o.panels = 0;
+  /* negative counts as the huge size_t they become: refused as out of range */
+  o.n_around = (size_t)n_around;
+  o.n_span = (size_t)n_span;
+  o.n_tip = (size_t)n_tip;
+  return pfam_mesh_canopy(c, &o, out, NULL);
 }

@@ -31,18 +31,18 @@ static double rel_diff(const pfam_mat6 *A, const pfam_mat6 *B)
 static pfam_panel_result solve(const pfam_mesh *m, const pfam_panel_options *o)
 {
   const double ref[3] = {0.1, -0.2, 0.3};
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
-  const pfam_status s = pfam_panel_solve(m, ref, 1.225, o, &r, why);
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
+  const pfam_status s = pfam_panel_solve(m, ref, 1.225, o, &r, &why);
   if (s != PFAM_OK)
-    fail_msg("pfam_panel_solve: %s: %s", pfam_strerror(s), why);
+    fail_msg("pfam_panel_solve: %s: %s", pfam_strerror(s), why.message);
   return r;
 }
 
-static pfam_panel_options with(pfam_panel_method method, int symmetry, double far_tol)
+static pfam_panel_options with(pfam_panel_engine engine, int symmetry, double far_tol)
 {
-  pfam_panel_options o = pfam_panel_defaults();
-  o.method = method;
+  pfam_panel_options o = pfamt_panel_defaults();
+  o.engine = engine;
   o.symmetry = symmetry;
   o.far_tolerance = far_tol;
   o.exact_diameters = 7.0;
@@ -51,9 +51,9 @@ static pfam_panel_options with(pfam_panel_method method, int symmetry, double fa
 
 static pfam_mesh canopy(int na, int ns, int nt)
 {
-  const pfam_canopy c = pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfamt_canopy(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
   pfam_mesh m;
-  assert_status(pfam_mesh_canopy(&c, na, ns, nt, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, na, ns, nt, &m), PFAM_OK);
   return m;
 }
 
@@ -69,19 +69,19 @@ static void test_matches_dense(void **state)
   (void)state;
   for (b = 0; b < 2; ++b)
     for (sym = 0; sym < 2; ++sym) {
-      const pfam_panel_options od = with(PFAM_PANEL_DENSE, sym, 1e-5);
+      const pfam_panel_options od = with(PFAM_ENGINE_DENSE_GMRES, sym, 1e-5);
       const pfam_panel_result d = solve(meshes[b], &od);
-      assert_int_equal(d.method, PFAM_PANEL_DENSE);
+      assert_int_equal(d.engine, PFAM_ENGINE_DENSE_GMRES);
       assert_int_equal(d.far_order, 0);
       for (k = 0; k < sizeof tols / sizeof tols[0]; ++k) {
-        const pfam_panel_options of = with(PFAM_PANEL_FAST, sym, tols[k]);
+        const pfam_panel_options of = with(PFAM_ENGINE_FAST, sym, tols[k]);
         const pfam_panel_result f = solve(meshes[b], &of);
         const double e = rel_diff(&f.A, &d.A);
         print_message("%s, %s: far tolerance %.0e: %.2e from dense (order %d, angle %.2f, "
                       "%d iterations against %d)\n",
                       b ? "canopy" : "ellipsoid", sym ? "half" : "whole", tols[k], e,
                       f.far_order, f.opening_angle, f.iterations, d.iterations);
-        assert_int_equal(f.method, PFAM_PANEL_FAST);
+        assert_int_equal(f.engine, PFAM_ENGINE_FAST);
         assert_true(f.far_order >= 2 && f.far_order <= 8);
         assert_true(e <= tols[k]);
         if (k == 0) /* the far field is there to be in error: order 2 shows it */
@@ -106,8 +106,8 @@ static void test_matches_dense(void **state)
 static void test_threads_do_not_change_the_result(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 40, 20);
-  pfam_panel_options o = with(PFAM_PANEL_FAST, 0, 1e-5);
-  pfam_panel_result r1, r2, r7, r100;
+  pfam_panel_options o = with(PFAM_ENGINE_FAST, 0, 1e-5);
+  pfam_panel_result r1 = pfamt_result(), r2 = pfamt_result(), r7 = pfamt_result(), r100 = pfamt_result();
   (void)state;
   o.threads = 1;
   r1 = solve(&m, &o);
@@ -132,8 +132,8 @@ static void test_far_bodies(void **state)
   pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 2, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 2, 16, 12);
   const double apart[3] = {40, 0, 0};
   pfam_mesh two;
-  pfam_panel_options of = with(PFAM_PANEL_FAST, 0, 1e-7), od = with(PFAM_PANEL_DENSE, 0, 1e-5);
-  pfam_panel_result f, d, one;
+  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-7), od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
+  pfam_panel_result f = pfamt_result(), d = pfamt_result(), one = pfamt_result();
   (void)state;
   pfamt_affine(&b, 1.0, apart);
   two = pfamt_merge(&a, &b);
@@ -154,8 +154,8 @@ static void test_far_bodies(void **state)
 static void test_thin_plate(void **state)
 {
   pfam_mesh m = pfamt_cube(14, 1.0), c = pfamt_cube(14, 1.0);
-  pfam_panel_options of = with(PFAM_PANEL_FAST, 0, 1e-5), od = with(PFAM_PANEL_DENSE, 0, 1e-5);
-  pfam_panel_result f, d, fc;
+  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-5), od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
+  pfam_panel_result f = pfamt_result(), d = pfamt_result(), fc = pfamt_result();
   size_t i;
   (void)state;
   for (i = 0; i < m.nv; ++i)
@@ -173,29 +173,29 @@ static void test_thin_plate(void **state)
   pfam_mesh_free(&c);
 }
 
-/* PFAM_PANEL_AUTO: dense below PFAM_PANEL_FAST_FROM unknowns, fast from
+/* PFAM_ENGINE_AUTO: dense below PFAM_ENGINE_FAST__FROM unknowns, fast from
  * there, and dense whatever the size where fast cannot run. */
 static void test_auto(void **state)
 {
   pfam_mesh small = pfamt_ellipsoid(3, 2, 1, 0, 24, 12);
   pfam_mesh big = pfamt_ellipsoid(3, 2, 1, 0, 64, 32); /* 2048 panels */
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r;
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r = pfamt_result();
   (void)state;
-  assert_int_equal(o.method, PFAM_PANEL_AUTO);
+  assert_int_equal(o.engine, PFAM_ENGINE_AUTO);
   assert_int_equal(big.nf, 2048);
   r = solve(&small, &o);
-  assert_int_equal(r.method, PFAM_PANEL_DENSE);
+  assert_int_equal(r.engine, PFAM_ENGINE_DENSE_GMRES);
   r = solve(&big, &o);
-  assert_int_equal(r.method, PFAM_PANEL_FAST);
+  assert_int_equal(r.engine, PFAM_ENGINE_FAST);
   assert_true(r.far_order > 0 && r.opening_angle > 0.0);
   o.symmetry = 1; /* 1024 unknowns */
   r = solve(&big, &o);
-  assert_int_equal(r.method, PFAM_PANEL_DENSE);
+  assert_int_equal(r.engine, PFAM_ENGINE_DENSE_GMRES);
   o.symmetry = 0;
   o.exact_diameters = PFAMT_INF;
   r = solve(&big, &o);
-  assert_int_equal(r.method, PFAM_PANEL_DENSE);
+  assert_int_equal(r.engine, PFAM_ENGINE_DENSE_GMRES);
   pfam_mesh_free(&small);
   pfam_mesh_free(&big);
 }
@@ -204,13 +204,13 @@ static void expect(const pfam_mesh *m, const pfam_panel_options *o, pfam_status 
                    const char *needle)
 {
   const double ref[3] = {0, 0, 0};
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_panel_solve(m, ref, 1.0, o, &r, why), want);
+  assert_status(pfam_panel_solve(m, ref, 1.0, o, &r, &why), want);
   assert_untouched(&r);
-  if (strstr(why, needle) == NULL)
-    fail_msg("'%s' does not say '%s'", why, needle);
+  if (strstr(why.message, needle) == NULL)
+    fail_msg("'%s' does not say '%s'", why.message, needle);
 }
 
 /* Every option of the method has a status, in the order of status.h. */
@@ -219,14 +219,11 @@ static void test_options(void **state)
   pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 2, 8, 6);
   pfam_panel_options o;
   (void)state;
-  o = with((pfam_panel_method)7, 0, 1e-5);
-  expect(&m, &o, PFAM_EINVAL, "unknown method 7");
-  o = with(PFAM_PANEL_FAST, 0, 1e-5);
-  o.solver = PFAM_PANEL_LU;
-  expect(&m, &o, PFAM_EINVAL, "GMRES");
+  o = with((pfam_panel_engine)7, 0, 1e-5);
+  expect(&m, &o, PFAM_EINVAL, "unknown engine 7");
   o.far_tolerance = PFAMT_NAN; /* EINVAL first */
-  expect(&m, &o, PFAM_EINVAL, "GMRES");
-  o = with(PFAM_PANEL_FAST, 0, PFAMT_NAN);
+  expect(&m, &o, PFAM_EINVAL, "unknown engine 7");
+  o = with(PFAM_ENGINE_FAST, 0, PFAMT_NAN);
   expect(&m, &o, PFAM_ENONFINITE, "far-field tolerance");
   o.far_tolerance = PFAMT_INF;
   expect(&m, &o, PFAM_ENONFINITE, "far-field tolerance");
@@ -234,19 +231,19 @@ static void test_options(void **state)
   expect(&m, &o, PFAM_EDOM, "far-field tolerance 1e-08 is not in [1e-7, 1e-2]");
   o.far_tolerance = 0.02;
   expect(&m, &o, PFAM_EDOM, "far-field tolerance 0.02");
-  o = with(PFAM_PANEL_FAST, 0, 1e-5);
+  o = with(PFAM_ENGINE_FAST, 0, 1e-5);
   o.threads = -1;
   expect(&m, &o, PFAM_EDOM, "threads -1");
   o.threads = 1025;
   expect(&m, &o, PFAM_EDOM, "threads 1025");
-  o = with(PFAM_PANEL_FAST, 0, 1e-5);
+  o = with(PFAM_ENGINE_FAST, 0, 1e-5);
   o.exact_diameters = PFAMT_INF;
   expect(&m, &o, PFAM_EDOM, "finite exact_diameters");
   o.max_iterations = 1;
   o.exact_diameters = 7.0;
   expect(&m, &o, PFAM_ECONVERGE, "did not reach the tolerance");
   /* the dense method ignores the fast one's options, but not their domain */
-  o = with(PFAM_PANEL_DENSE, 0, 1e-5);
+  o = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
   o.threads = -1;
   expect(&m, &o, PFAM_EDOM, "threads -1");
   pfam_mesh_free(&m);
@@ -257,7 +254,7 @@ static void test_options(void **state)
 static void test_diagnostics(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 48, 24);
-  const pfam_panel_options of = with(PFAM_PANEL_FAST, 0, 1e-5);
+  const pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-5);
   const pfam_panel_result f = solve(&m, &of);
   (void)state;
   assert_true(f.seconds_assembly > 0.0 && f.seconds_solve > 0.0);

@@ -49,7 +49,8 @@ static void assert_same_mesh(const pfam_mesh *a, const pfam_mesh *b)
  * shortest form needs all 17 digits. */
 static void test_round_trip(void **state)
 {
-  char path[4096], why[PFAM_WHY_LEN];
+  char path[4096];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh m, r;
   const double special[] = {DBL_MIN, -DBL_MAX, DBL_MAX, 4.9406564584124654e-324, -0.0,
                             0.1, 1.0 / 3.0, 2.0 / 3.0, 9007199254740993.0, 1e-310,
@@ -59,11 +60,11 @@ static void test_round_trip(void **state)
   (void)state;
   /* triangles, which the reader keeps as they are (it may split a
    * quadrilateral of random vertices) */
-  assert_status(pfam_mesh_alloc(100, 98, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(100, 98, &m, NULL), PFAM_OK);
   for (i = 0; i < m.nf; ++i) {
-    m.f[i][0] = (long)i;
-    m.f[i][1] = (long)i + 1;
-    m.f[i][2] = (long)i + 2;
+    m.f[i][0] = (int32_t)i;
+    m.f[i][1] = (int32_t)i + 1;
+    m.f[i][2] = (int32_t)i + 2;
     m.f[i][3] = -1;
   }
   for (i = 0; i < m.nv; ++i) { /* pseudo-random finite bit patterns */
@@ -82,8 +83,8 @@ static void test_round_trip(void **state)
   for (i = 0; i < sizeof special / sizeof special[0]; ++i)
     m.v[i / 3][i % 3] = special[i];
   snprintf(path, sizeof path, "%s/roundtrip.obj", scratch);
-  assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
+  assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
   assert_same_mesh(&r, &m);
   assert_true(signbit(r.v[1][1])); /* -0 stays negative */
   pfam_mesh_free(&r);
@@ -94,18 +95,18 @@ static void test_round_trip(void **state)
  * statements, fans of large faces, numbers of any length. */
 static void test_syntax(void **state)
 {
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh r;
   (void)state;
   { /* a tetrahedron with every face syntax, a quad split, comments, normals */
     static const char txt[] = "# tetra\nmtllib x.mtl\no t\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                               "v 0 0 1 1.0\nvn 0 0 1\nvt 0 0\ng a\ns off\nl 1 2\n"
                               "f 1 3 2\r\nf 1/1 2/1 4/1\nf -3//1 -2//1 -1//1\nf 1/1/1 4/1/1 3/1/1";
-    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     assert_int_equal(r.nv, 4);
     assert_int_equal(r.nf, 4);
     assert_true(r.f[2][0] == 1 && r.f[2][1] == 2 && r.f[2][2] == 3 && r.f[2][3] < 0);
-    assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+    assert_status(pfam_mesh_check(&r, &why), PFAM_OK);
     pfam_mesh_free(&r);
   }
   { /* what editors and exporters write: a byte-order mark, CR LF and lone
@@ -115,12 +116,12 @@ static void test_syntax(void **state)
     static const char txt[] = "\xEF\xBB\xBF" "v 0 0 0 # the origin\r\nv 1.e0 0 0 1.0\rv 0 +.1e1 0 "
                               "0.5 0.5 0.5\nv 0 0 \\  \n  1.\nf 1 3 2 # bottom\nf 1 2 \\\n 4\n"
                               "f 2 3 4\r\nf 3 1 4";
-    assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     assert_int_equal(r.nv, 4);
     assert_int_equal(r.nf, 4);
     assert_true(r.v[0][0] == 0.0 && r.v[1][0] == 1.0 && r.v[2][1] == 1.0 && r.v[3][2] == 1.0);
     assert_true(r.f[1][0] == 0 && r.f[1][1] == 1 && r.f[1][2] == 3);
-    assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+    assert_status(pfam_mesh_check(&r, &why), PFAM_OK);
     pfam_mesh_free(&r);
   }
   { /* polygons become triangles that cover them, wound as they are, none of
@@ -140,10 +141,10 @@ static void test_syntax(void **state)
     size_t c, i;
     for (c = 0; c < sizeof txt / sizeof txt[0]; ++c) {
       double sum = 0.0;
-      assert_status(pfam_mesh_parse_obj(txt[c], strlen(txt[c]), &r, why), PFAM_OK);
+      assert_status(pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
       assert_int_equal(r.nf, faces[c]);
       for (i = 0; i < r.nf; ++i) {
-        const long *f = r.f[i];
+        const int32_t *f = r.f[i];
         const int k = f[3] < 0 ? 3 : 4;
         double a = 0.0;
         int j;
@@ -170,14 +171,14 @@ static void test_syntax(void **state)
     for (k = 0; k < 10001; ++k)
       p += sprintf(p, " %d", k + 1);
     p += sprintf(p, "\n");
-    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "more vertices than can be split (10000)"));
+    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "more vertices than can be split (10000)"));
     free(txt);
   }
   { /* a quadrilateral whose edges cross is kept as written, for the mesh
      * check to refuse with its own reason */
     static const char bow[] = "v 0 0 0\nv 1 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n";
-    assert_status(pfam_mesh_parse_obj(bow, sizeof bow - 1, &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(bow, sizeof bow - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     assert_int_equal(r.nf, 1);
     assert_true(r.f[0][0] == 0 && r.f[0][1] == 1 && r.f[0][2] == 2 && r.f[0][3] == 3);
     pfam_mesh_free(&r);
@@ -196,8 +197,8 @@ static void test_syntax(void **state)
     size_t c;
     for (c = 0; c < 3; ++c) {
       pfamt_fill(&r, sizeof r);
-      assert_status(pfam_mesh_parse_obj(txt[c], strlen(txt[c]), &r, why), PFAM_EMESH);
-      assert_non_null(strstr(why, "line 6: a face of 5 vertices cannot be made into panels"));
+      assert_status(pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EMESH);
+      assert_non_null(strstr(why.message, "line 6: a face of 5 vertices cannot be made into panels"));
       assert_untouched(&r);
     }
   }
@@ -213,7 +214,7 @@ static void test_syntax(void **state)
     for (k = 0; k < 1000; ++k)
       p += sprintf(p, " %d", k + 1);
     p += sprintf(p, "\n");
-    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     assert_int_equal(r.nf, 998);
     {
       double sum = 0.0; /* they cover the 1000-gon, of area 500 sin(2 pi / 1000) */
@@ -236,7 +237,7 @@ static void test_syntax(void **state)
     for (k = 0; k < 400; ++k)
       *p++ = (char)('0' + (k * 7) % 10);
     p += sprintf(p, "e-3 -1e+2 +.5\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    assert_status(pfam_mesh_parse_obj(txt, (size_t)(p - txt), &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     assert_true(r.v[0][0] == strtod(txt + 2, NULL));
     assert_true(r.v[0][1] == -100.0 && r.v[0][2] == 0.5);
     pfam_mesh_free(&r);
@@ -286,27 +287,27 @@ static void test_not_meshes(void **state)
       {"", 0, "no vertices", PFAM_EMESH},
       {"\x89PNG\r\n\x1a\n", 0, "no vertices", PFAM_EMESH},
   };
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh r;
   size_t k;
   (void)state;
   for (k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
     const size_t len = bad[k].len ? bad[k].len : strlen(bad[k].text);
     pfamt_fill(&r, sizeof r);
-    strcpy(why, "");
-    if (pfam_mesh_parse_obj(bad[k].text, len, &r, why) != bad[k].s ||
-        strstr(why, bad[k].needle) == NULL) {
-      print_error("case %zu: want %d '%s', got '%s'\n", k, (int)bad[k].s, bad[k].needle, why);
+    why.message[0] = '\0';
+    if (pfam_mesh_read_memory(bad[k].text, len, NULL, &pfamt_as_obj, &r, NULL, &why) != bad[k].s ||
+        strstr(why.message, bad[k].needle) == NULL) {
+      print_error("case %zu: want %d '%s', got '%s'\n", k, (int)bad[k].s, bad[k].needle, why.message);
       fail();
     }
     assert_untouched(&r);
   }
   /* NULL is refused before any pointer arithmetic on it */
-  assert_status(pfam_mesh_parse_obj(NULL, 100, &r, why), PFAM_EINVAL);
-  assert_status(pfam_mesh_parse_obj(NULL, 0, &r, why), PFAM_EINVAL);
-  assert_status(pfam_mesh_parse_obj("v", 1, NULL, why), PFAM_EINVAL);
-  assert_status(pfam_mesh_read_obj(NULL, &r, why), PFAM_EINVAL);
-  assert_status(pfam_mesh_read_obj_stream(NULL, "x", &r, why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_memory(NULL, 100, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_memory(NULL, 0, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_memory("v", 1, NULL, &pfamt_as_obj, NULL, NULL, &why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_file(NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EINVAL);
+  assert_status(pfam_mesh_read_stream(NULL, "x", &pfamt_as_obj, &r, NULL, &why), PFAM_EINVAL);
   assert_untouched(&r);
 }
 
@@ -316,23 +317,24 @@ static void test_files_and_streams(void **state)
 {
   static const char tetra[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
                               "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
-  char path[4096], why[PFAM_WHY_LEN];
+  char path[4096];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh r;
   int fd[2];
   pid_t pid;
   int st;
   (void)state;
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_mesh_read_obj(scratch, &r, why), PFAM_EIO);
-  assert_non_null(strstr(why, "it is a directory"));
+  assert_status(pfam_mesh_read_file(scratch, &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
+  assert_non_null(strstr(why.message, "it is a directory"));
   snprintf(path, sizeof path, "%s/does-not-exist/none.obj", scratch);
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_EIO);
-  assert_non_null(strstr(why, "cannot open"));
+  assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
+  assert_non_null(strstr(why.message, "cannot open"));
   {
     FILE *d = fopen(scratch, "rb"); /* a directory, opened as a stream */
     if (d != NULL) {
-      assert_status(pfam_mesh_read_obj_stream(d, NULL, &r, why), PFAM_EIO);
-      assert_non_null(strstr(why, "cannot read the input"));
+      assert_status(pfam_mesh_read_stream(d, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
+      assert_non_null(strstr(why.message, "cannot read the input"));
       fclose(d);
     }
   }
@@ -354,12 +356,12 @@ static void test_files_and_streams(void **state)
   {
     FILE *f = fdopen(fd[0], "rb");
     assert_non_null(f);
-    assert_status(pfam_mesh_read_obj_stream(f, "the pipe", &r, why), PFAM_OK);
+    assert_status(pfam_mesh_read_stream(f, "the pipe", &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
     fclose(f);
   }
   assert_int_equal(waitpid(pid, &st, 0), pid);
   assert_int_equal(r.nf, 4);
-  assert_status(pfam_mesh_check(&r, why), PFAM_OK);
+  assert_status(pfam_mesh_check(&r, &why), PFAM_OK);
   pfam_mesh_free(&r);
 
   /* a FIFO, by its path */
@@ -374,7 +376,7 @@ static void test_files_and_streams(void **state)
       _exit(1);
     _exit(0);
   }
-  assert_status(pfam_mesh_read_obj(path, &r, why), PFAM_OK);
+  assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
   assert_int_equal(waitpid(pid, &st, 0), pid);
   assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
   assert_int_equal(r.nv, 4);
@@ -391,7 +393,8 @@ static void test_locale(void **state)
                                       "de_DE", "fr_FR", "ru_RU.UTF-8", "nl_NL.UTF-8"};
   static const char txt[] = "v 0.5 -1.25 3e-1\nv 1.5 0 0\nv 0 2.5 0\nv 0 0 1\n"
                             "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
-  char *old = setlocale(LC_ALL, NULL), saved[256], path[4096], why[PFAM_WHY_LEN], buf[4096];
+  char *old = setlocale(LC_ALL, NULL), saved[256], path[4096], buf[4096];
+  pfam_diag why = PFAMT_DIAG1;
   const char *got = NULL;
   pfam_mesh r, back;
   size_t k, n;
@@ -415,10 +418,10 @@ static void test_locale(void **state)
     print_message("test_locale: no comma-decimal locale installed, skipped\n");
     skip();
   }
-  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &r, why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
   assert_true(r.v[0][0] == 0.5 && r.v[0][1] == -1.25 && r.v[0][2] == 0.3);
   snprintf(path, sizeof path, "%s/locale.obj", scratch);
-  assert_status(pfam_mesh_write_obj(&r, path), PFAM_OK);
+  assert_status(pfam_mesh_write_file(&r, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
   f = fopen(path, "rb");
   assert_non_null(f);
   n = fread(buf, 1, sizeof buf - 1, f);
@@ -432,7 +435,7 @@ static void test_locale(void **state)
       assert_true(eol == NULL || memchr(line, ',', (size_t)(eol - line)) == NULL);
     }
   }
-  assert_status(pfam_mesh_read_obj(path, &back, why), PFAM_OK);
+  assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &back, NULL, &why), PFAM_OK);
   assert_same_mesh(&back, &r);
   {
     char probe[16]; /* and the caller's locale is as it was */
@@ -493,7 +496,7 @@ static void test_writer_failures(void **state)
     signal(SIGXFSZ, SIG_IGN);
     if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
       _exit(3);
-    _exit(pfam_mesh_write_obj(&m, path) == PFAM_EIO ? 0 : 1);
+    _exit(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL) == PFAM_EIO ? 0 : 1);
   }
   assert_int_equal(waitpid(pid, &st, 0), pid);
   assert_true(WIFEXITED(st));
@@ -507,11 +510,11 @@ static void test_writer_failures(void **state)
   assert_int_equal(files_named(dir, "mesh.obj.tmp"), 0);
 
   /* and the same write with room succeeds, replacing the file */
-  assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
+  assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
   assert_int_equal(files_named(dir, "mesh.obj"), 1);
   {
     pfam_mesh r;
-    assert_status(pfam_mesh_read_obj(path, &r, NULL), PFAM_OK);
+    assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, NULL), PFAM_OK);
     assert_same_mesh(&r, &m);
     pfam_mesh_free(&r);
   }
@@ -522,7 +525,7 @@ static void test_writer_failures(void **state)
     snprintf(path, sizeof path, "%s/mesh.obj", dir);
     snprintf(stale, sizeof stale, "%s.tmp-%ld-0", path, (long)getpid());
     write_file(stale, "another writer's\n", 17);
-    assert_status(pfam_mesh_write_obj(&m, path), PFAM_OK);
+    assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
     f = fopen(stale, "rb");
     assert_non_null(f);
     n = fread(buf, 1, sizeof buf, f);
@@ -532,10 +535,10 @@ static void test_writer_failures(void **state)
     assert_int_equal(files_named(dir, "mesh.obj.tmp"), 0);
   }
   snprintf(path, sizeof path, "%s/no-such-folder/mesh.obj", dir);
-  assert_status(pfam_mesh_write_obj(&m, path), PFAM_EIO);
-  assert_status(pfam_mesh_write_obj(&m, dir), PFAM_EIO); /* a directory */
-  assert_status(pfam_mesh_write_obj(&m, "/dev/full"), PFAM_EIO);
-  assert_status(pfam_mesh_write_obj(&m, "/dev/null"), PFAM_OK); /* not replaced */
+  assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_EIO);
+  assert_status(pfam_mesh_write_file(&m, dir, PFAM_MESH_OBJ, NULL), PFAM_EIO); /* a directory */
+  assert_status(pfam_mesh_write_file(&m, "/dev/full", PFAM_MESH_OBJ, NULL), PFAM_EIO);
+  assert_status(pfam_mesh_write_file(&m, "/dev/null", PFAM_MESH_OBJ, NULL), PFAM_OK); /* not replaced */
   {
     struct stat sb;
     assert_int_equal(stat("/dev/null", &sb), 0);
@@ -543,11 +546,11 @@ static void test_writer_failures(void **state)
   }
   f = fopen("/dev/full", "w");
   assert_non_null(f);
-  assert_status(pfam_mesh_write_obj_stream(&m, f), PFAM_EIO);
+  assert_status(pfam_mesh_write_stream(&m, f, PFAM_MESH_OBJ, NULL), PFAM_EIO);
   fclose(f);
-  assert_status(pfam_mesh_write_obj_stream(&m, NULL), PFAM_EINVAL);
-  assert_status(pfam_mesh_write_obj(NULL, path), PFAM_EINVAL);
-  assert_status(pfam_mesh_write_obj(&m, NULL), PFAM_EINVAL);
+  assert_status(pfam_mesh_write_stream(&m, NULL, PFAM_MESH_OBJ, NULL), PFAM_EINVAL);
+  assert_status(pfam_mesh_write_file(NULL, path, PFAM_MESH_OBJ, NULL), PFAM_EINVAL);
+  assert_status(pfam_mesh_write_file(&m, NULL, PFAM_MESH_OBJ, NULL), PFAM_EINVAL);
   pfam_mesh_free(&m);
   snprintf(path, sizeof path, "%s/mesh.obj", dir);
   assert_int_equal(remove(path), 0);

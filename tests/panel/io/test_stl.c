@@ -75,8 +75,8 @@ static tris mesh_tris(const pfam_mesh *m)
   r = tris_alloc(n);
   n = 0;
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
-    long t[2][3];
+    const int32_t *f = m->f[i];
+    int32_t t[2][3];
     int nt = 1, a, k;
     if (f[3] < 0) {
       memcpy(t[0], f, sizeof t[0]);
@@ -88,11 +88,11 @@ static tris mesh_tris(const pfam_mesh *m)
       }
       nt = 2;
       if (d02 <= d13) {
-        const long a0[3] = {f[0], f[1], f[2]}, a1[3] = {f[0], f[2], f[3]};
+        const int32_t a0[3] = {f[0], f[1], f[2]}, a1[3] = {f[0], f[2], f[3]};
         memcpy(t[0], a0, sizeof a0);
         memcpy(t[1], a1, sizeof a1);
       } else {
-        const long a0[3] = {f[0], f[1], f[3]}, a1[3] = {f[1], f[2], f[3]};
+        const int32_t a0[3] = {f[0], f[1], f[3]}, a1[3] = {f[1], f[2], f[3]};
         memcpy(t[0], a0, sizeof a0);
         memcpy(t[1], a1, sizeof a1);
       }
@@ -111,7 +111,7 @@ static pfam_mesh tris_mesh(const tris *t)
   pfam_mesh m;
   size_t i, nv = 0;
   int k;
-  assert_status(pfam_mesh_alloc(3 * t->n, t->n, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(3 * t->n, t->n, &m, NULL), PFAM_OK);
   for (i = 0; i < t->n; ++i) {
     for (k = 0; k < 3; ++k) {
       const double *p = &t->t[i][3 * k];
@@ -120,7 +120,7 @@ static pfam_mesh tris_mesh(const tris *t)
         ;
       if (j == nv)
         memcpy(m.v[nv++], p, sizeof m.v[0]);
-      m.f[i][k] = (long)j;
+      m.f[i][k] = (int32_t)j;
     }
     m.f[i][3] = -1;
   }
@@ -249,12 +249,12 @@ static double random_unit(void)
 static pfam_mat6 solve_lu(const pfam_mesh *m)
 {
   const double ref[3] = {0.5, 0.5, 0.5};
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
-  o.solver = PFAM_PANEL_LU; /* rounding only, no iteration tolerance */
-  if (pfam_panel_solve(m, ref, 1.0, &o, &r, why) != PFAM_OK)
-    fail_msg("solve: %s", why);
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
+  o.engine = PFAM_ENGINE_DENSE_LU; /* rounding only, no iteration tolerance */
+  if (pfam_panel_solve(m, ref, 1.0, &o, &r, &why) != PFAM_OK)
+    fail_msg("solve: %s", why.message);
   return r.A;
 }
 
@@ -262,9 +262,9 @@ static double volume(const pfam_mesh *m)
 {
   const double o[3] = {0, 0, 0};
   pfam_mat6 A;
-  char why[PFAM_WHY_LEN] = "";
-  if (pfam_mesh_air_matrix(m, 1.0, o, &A, why) != PFAM_OK)
-    fail_msg("air: %s", why);
+  pfam_diag why = PFAMT_DIAG1;
+  if (pfam_mesh_air_matrix(m, 1.0, o, &A, &why) != PFAM_OK)
+    fail_msg("air: %s", why.message);
   return A.m[0][0];
 }
 
@@ -294,27 +294,27 @@ static void assert_same_points(const pfam_mesh *a, const pfam_mesh *b)
   free(pb);
 }
 
-static pfam_mesh parse_ok(pfam_status (*parse)(const char *, size_t, pfam_mesh *, char *),
-                          const void *data, size_t len)
+/* read as the options say: a format forced, or NULL (told by content) */
+static pfam_mesh parse_ok(const pfam_mesh_read_options *parse, const void *data, size_t len)
 {
   pfam_mesh m;
-  char why[PFAM_WHY_LEN] = "";
-  if (parse((const char *)data, len, &m, why) != PFAM_OK)
-    fail_msg("parse: %s", why);
+  pfam_diag why = PFAMT_DIAG1;
+  if (pfam_mesh_read_memory(data, len, NULL, parse, &m, NULL, &why) != PFAM_OK)
+    fail_msg("parse: %s", why.message);
   return m;
 }
 
 /* parse fails with status s, why holding needle, the output untouched */
-static void parse_fails(pfam_status (*parse)(const char *, size_t, pfam_mesh *, char *),
-                        const void *data, size_t len, pfam_status s, const char *needle)
+static void parse_fails(const pfam_mesh_read_options *parse, const void *data, size_t len,
+                        pfam_status s, const char *needle)
 {
   pfam_mesh m;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_diag why = PFAMT_DIAG1;
   pfam_status got;
   pfamt_fill(&m, sizeof m);
-  got = parse((const char *)data, len, &m, why);
-  if (got != s || strstr(why, needle) == NULL)
-    fail_msg("want %d '%s', got %d '%s'", (int)s, needle, (int)got, why);
+  got = pfam_mesh_read_memory(data, len, NULL, parse, &m, NULL, &why);
+  if (got != s || why.status != s || strstr(why.message, needle) == NULL)
+    fail_msg("want %d '%s', got %d '%s'", (int)s, needle, (int)got, why.message);
   assert_untouched(&m);
 }
 
@@ -322,7 +322,7 @@ static void parse_fails(pfam_status (*parse)(const char *, size_t, pfam_mesh *, 
 
 /* The cube by hand, as ASCII, as binary, as binary with a "solid" header,
  * with its normals reversed (they are not used), and through
- * pfam_mesh_parse: 8 vertices, 12 faces, volume 1 (exact coordinates: to
+ * (const pfam_mesh_read_options *)NULL: 8 vertices, 12 faces, volume 1 (exact coordinates: to
  * rounding), the OBJ cube's added mass to rounding (LU, same faces in the
  * same order: 16 eps of the largest entry). */
 static void test_cube(void **state)
@@ -330,7 +330,7 @@ static void test_cube(void **state)
   tris t = cube_tris();
   size_t len, k;
   char *obj = cube_obj(&len), *ascii, *ascii_flipped;
-  pfam_mesh mo = parse_ok(pfam_mesh_parse_obj, obj, len);
+  pfam_mesh mo = parse_ok(&pfamt_as_obj, obj, len);
   const pfam_mat6 Ao = solve_lu(&mo);
   unsigned char *bin[3];
   size_t blen[3], alen, aflen;
@@ -346,7 +346,7 @@ static void test_cube(void **state)
                     : k % 5 == 1 ? (const void *)ascii_flipped
                                  : (const void *)bin[k % 5 - 2];
     const size_t n = k % 5 == 0 ? alen : k % 5 == 1 ? aflen : blen[k % 5 - 2];
-    pfam_mesh m = parse_ok(k < 5 ? pfam_mesh_parse_stl : pfam_mesh_parse, d, n);
+    pfam_mesh m = parse_ok(k < 5 ? &pfamt_as_stl : (const pfam_mesh_read_options *)NULL, d, n);
     pfam_mat6 A;
     assert_int_equal(m.nv, 8);
     assert_int_equal(m.nf, 12);
@@ -357,8 +357,8 @@ static void test_cube(void **state)
     assert_mat6(&A, &Ao, TOL_16EPS);
     pfam_mesh_free(&m);
   }
-  { /* and pfam_mesh_parse still reads the OBJ as OBJ */
-    pfam_mesh m = parse_ok(pfam_mesh_parse, obj, len);
+  { /* and (const pfam_mesh_read_options *)NULL still reads the OBJ as OBJ */
+    pfam_mesh m = parse_ok((const pfam_mesh_read_options *)NULL, obj, len);
     assert_int_equal(m.nv, 8);
     assert_memory_equal(m.v, mo.v, sizeof cube_v);
     pfam_mesh_free(&m);
@@ -397,7 +397,7 @@ static void test_ellipsoid_float32(void **state)
       tf.t[i][k] = (double)(float)t.t[i][k];
   mf = tris_mesh(&tf);
   bin = binary_stl(&t, "ellipsoid", 1.0, &len);
-  s = parse_ok(pfam_mesh_parse_stl, bin, len);
+  s = parse_ok(&pfamt_as_stl, bin, len);
   assert_int_equal(s.nv, e.nv);
   assert_int_equal(s.nf, t.n);
   assert_same_points(&s, &mf);
@@ -445,8 +445,8 @@ static void test_order(void **state)
     memcpy(t.t[i], tmp, sizeof tmp);
   }
   b2 = binary_stl(&t, "shuffled", -1.0, &l2);
-  a = parse_ok(pfam_mesh_parse_stl, b1, l1);
-  b = parse_ok(pfam_mesh_parse_stl, b2, l2);
+  a = parse_ok(&pfamt_as_stl, b1, l1);
+  b = parse_ok(&pfamt_as_stl, b2, l2);
   assert_int_equal(a.nf, b.nf);
   assert_same_points(&a, &b);
   A1 = solve_lu(&a);
@@ -456,7 +456,7 @@ static void test_order(void **state)
   { /* the same shuffled triangles in ASCII: the doubles themselves */
     pfam_mesh d = tris_mesh(&t);
     a2 = ascii_stl(&t, 1.0, &la);
-    b = parse_ok(pfam_mesh_parse_stl, a2, la);
+    b = parse_ok(&pfamt_as_stl, a2, la);
     assert_same_points(&b, &d);
     pfam_mesh_free(&d);
     pfam_mesh_free(&b);
@@ -478,7 +478,8 @@ static void test_not_watertight(void **state)
   const size_t gone = 6; /* triangle 2 3 7 of the face y = 1 */
   unsigned char *bin;
   size_t len, i;
-  char mid[3][64], why[PFAM_WHY_LEN];
+  char mid[3][64];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh m;
   int k, found = 0;
   (void)state;
@@ -493,13 +494,13 @@ static void test_not_watertight(void **state)
   }
   bin = binary_stl(&u, "open", 1.0, &len);
   pfamt_fill(&m, sizeof m);
-  assert_status(pfam_mesh_parse_stl((const char *)bin, len, &m, why), PFAM_EMESH);
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, NULL, &why), PFAM_EMESH);
   assert_untouched(&m);
-  assert_non_null(strstr(why, "the STL surface is not watertight after welding vertices within "
+  assert_non_null(strstr(why.message, "the STL surface is not watertight after welding vertices within "
                               "1.2e-07: edge "));
-  assert_non_null(strstr(why, "is used by one face only (3 open edges in all)"));
+  assert_non_null(strstr(why.message, "is used by one face only (3 open edges in all)"));
   for (k = 0; k < 3; ++k)
-    found += strstr(why, mid[k]) != NULL;
+    found += strstr(why.message, mid[k]) != NULL;
   assert_int_equal(found, 1);
   free(bin);
   free(u.t);
@@ -527,7 +528,7 @@ static void test_weld_tolerance(void **state)
         u.t[i][k] = t.t[i][k] + jitter * random_unit();
     a = ascii_stl(&u, 1.0, &len);
     if (r == 0) {
-      pfam_mesh m = parse_ok(pfam_mesh_parse_stl, a, len);
+      pfam_mesh m = parse_ok(&pfamt_as_stl, a, len);
       assert_int_equal(m.nv, 8);
       assert_int_equal(m.nf, 12);
       assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
@@ -543,7 +544,7 @@ static void test_weld_tolerance(void **state)
       assert_rel(volume(&m), 1.0, 1e-8); /* a change of about 3 jitter */
       pfam_mesh_free(&m);
     } else {
-      parse_fails(pfam_mesh_parse_stl, a, len, PFAM_EMESH, "(36 open edges in all)");
+      parse_fails(&pfamt_as_stl, a, len, PFAM_EMESH, "(36 open edges in all)");
     }
     free(a);
     free(u.t);
@@ -569,8 +570,8 @@ static void test_weld_tolerance(void **state)
       memcpy(t.t[11 - i], tmp, sizeof tmp);
     }
     b2 = binary_stl(&t, "a corner written twice", 1.0, &l2);
-    m1 = parse_ok(pfam_mesh_parse_stl, b1, l1);
-    m2 = parse_ok(pfam_mesh_parse_stl, b2, l2);
+    m1 = parse_ok(&pfamt_as_stl, b1, l1);
+    m2 = parse_ok(&pfamt_as_stl, b2, l2);
     assert_int_equal(m1.nv, 8);
     assert_same_points(&m1, &m2);
     for (i = 0, changed = 0; i < 8; ++i)
@@ -601,7 +602,7 @@ static void test_weld_tolerance(void **state)
         }
     assert_int_equal(seen, 6);
     a = ascii_stl(&t, 1.0, &len);
-    m = parse_ok(pfam_mesh_parse_stl, a, len);
+    m = parse_ok(&pfamt_as_stl, a, len);
     assert_int_equal(m.nv, 8);
     for (i = 0, seen = 0; i < 8; ++i) /* merged at the least copy, (0, 0, 0) */
       seen += m.v[i][0] == 0.0 && m.v[i][1] == 0.0 && m.v[i][2] == 0.0;
@@ -626,47 +627,55 @@ static void test_collapsed_and_inward(void **state)
   unsigned char *bin;
   size_t len, i;
   pfam_mesh m;
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
+  pfam_mesh_read_info info;
   (void)state;
+  info.size = sizeof info;
   memcpy(u.t, t.t, 12 * sizeof t.t[0]);
   memcpy(u.t[12], p, sizeof p);
   memcpy(u.t[13], q, sizeof q);
   bin = binary_stl(&u, "", 1.0, &len);
-  assert_status(pfam_mesh_parse_stl((const char *)bin, len, &m, why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
   assert_int_equal(m.nf, 12);
   assert_int_equal(m.nv, 8); /* (0.5, 0, 0) is used by no face that is left */
   assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
   /* float32 makes q's corners 2 and 3 one number: both are of zero area in
    * the file */
-  assert_string_equal(why, "STL: 2 of its 14 triangles dropped, enclosing nothing: 2 of zero "
+  assert_string_equal(info.note, "STL: 2 of its 14 triangles dropped, enclosing nothing: 2 of zero "
                            "area in the file, 0 collapsed by welding vertices within 1.2e-07");
+  assert_int_equal(info.dropped, 2);
+  assert_int_equal(info.format, PFAM_MESH_STL);
+  assert_string_equal(why.message, ""); /* the diag untouched on success */
   pfam_mesh_free(&m);
   free(bin);
   { /* in ASCII, q has area (1e-9 of the size), and the welding collapses it */
     char *a = ascii_stl(&u, 1.0, &len);
-    assert_status(pfam_mesh_parse_stl(a, len, &m, why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(a, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
     assert_int_equal(m.nf, 12);
-    assert_string_equal(why, "STL: 2 of its 14 triangles dropped, enclosing nothing: 1 of zero "
+    assert_string_equal(info.note, "STL: 2 of its 14 triangles dropped, enclosing nothing: 1 of zero "
                              "area in the file, 1 collapsed by welding vertices within 1.2e-07");
+    assert_int_equal(info.dropped, 2);
     pfam_mesh_free(&m);
     free(a);
   }
-  /* nothing dropped: why is emptied */
+  /* nothing dropped: the note is emptied */
   bin = binary_stl(&t, "", 1.0, &len);
-  strcpy(why, "stale");
-  assert_status(pfam_mesh_parse_stl((const char *)bin, len, &m, why), PFAM_OK);
-  assert_string_equal(why, "");
+  strcpy(info.note, "stale");
+  info.dropped = 99;
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
+  assert_string_equal(info.note, "");
+  assert_int_equal(info.dropped, 0);
   pfam_mesh_free(&m);
   free(bin);
   u.n = 1;
   memcpy(u.t[0], p, sizeof p);
   bin = binary_stl(&u, "", 1.0, &len);
-  parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH,
               "all 1 triangles collapse when vertices within");
   free(bin);
   memset(u.t[0], 0, sizeof u.t[0]); /* one point: no size at all */
   bin = binary_stl(&u, "", 1.0, &len);
-  parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH, "no face is left");
+  parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, "no face is left");
   free(bin);
 
   u.n = 12;
@@ -680,7 +689,7 @@ static void test_collapsed_and_inward(void **state)
     unsigned char *b2 = binary_stl(&u, "", 1.0, &len);
     for (i = 0; i < 12; ++i) /* copy the outward normals over */
       memcpy(b2 + 84 + 50 * i, bin + 84 + 50 * i, 12);
-    m = parse_ok(pfam_mesh_parse_stl, b2, len);
+    m = parse_ok(&pfamt_as_stl, b2, len);
     assert_check(&m, PFAM_EMESH, "is wound inward", "reverse its faces");
     pfam_mesh_free(&m);
     free(b2);
@@ -729,35 +738,35 @@ static void test_far_from_origin(void **state)
     bin = binary_stl(&u, "far", 1.0, &len);
     if (cases[c].reads) {
       const double ref[3] = {X, X, X};
-      pfam_mesh m = parse_ok(pfam_mesh_parse_stl, bin, len);
-      pfam_panel_options o = pfam_panel_defaults();
-      pfam_panel_result r;
-      char why[PFAM_WHY_LEN] = "";
+      pfam_mesh m = parse_ok(&pfamt_as_stl, bin, len);
+      pfam_panel_options o = pfamt_panel_defaults();
+      pfam_panel_result r = pfamt_result();
+      pfam_diag why = PFAMT_DIAG1;
       assert_int_equal(lost, 0);
       assert_int_equal(m.nf, t.n);
       assert_true(s <= 0x1p-14 * L);
-      o.solver = PFAM_PANEL_LU;
-      if (pfam_panel_solve(&m, ref, 1.0, &o, &r, why) != PFAM_OK)
-        fail_msg("solve: %s", why);
+      o.engine = PFAM_ENGINE_DENSE_LU;
+      if (pfam_panel_solve(&m, ref, 1.0, &o, &r, &why) != PFAM_OK)
+        fail_msg("solve: %s", why.message);
       if (X == 0.0)
         A0 = r.A;
       else
         assert_mat6(&r.A, &A0, 4.0 * s / L);
       pfam_mesh_free(&m);
     } else {
-      char want[PFAM_WHY_LEN];
+      char want[PFAM_DIAG_MESSAGE_LEN];
       assert_true(s > 0x1p-14 * L);
       snprintf(want, sizeof want,
                "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, %.2g of "
                "the body's size %.3g (more than 2^-14): rounding has moved its vertices",
                X + 1.0, s, s / L, L);
-      parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH, want);
+      parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, want);
       if (lost > 0) {
         snprintf(want, sizeof want, " and collapsed %zu of its %zu triangles; move the body",
                  lost, t.n);
-        parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH, want);
+        parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, want);
       } else {
-        parse_fails(pfam_mesh_parse_stl, bin, len, PFAM_EMESH,
+        parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH,
                     "vertices; move the body near the origin, or export ASCII");
       }
       assert_true(X < 4e6 || lost > 10); /* s = 0.5: rounding collapses many */
@@ -778,28 +787,28 @@ static void test_binary_refusals(void **state)
   unsigned char *b = binary_stl(&t, "solid cube", 1.0, &len);
   (void)state;
   assert_int_equal(len, 684);
-  parse_fails(pfam_mesh_parse_stl, b, 683, PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, b, 683, PFAM_EMESH,
               "binary STL: its header counts 12 triangles, which take 84 + 50 x 12 = 684 "
               "bytes, but it has 683 (truncated, or not an STL file)");
-  parse_fails(pfam_mesh_parse, b, 683, PFAM_EMESH, "but it has 683 (truncated");
-  parse_fails(pfam_mesh_parse, b, 100, PFAM_EMESH, "but it has 100 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 683, PFAM_EMESH, "but it has 683 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 100, PFAM_EMESH, "but it has 100 (truncated");
   put_le32(b + 80, 13);
-  parse_fails(pfam_mesh_parse, b, len, PFAM_EMESH, "= 734 bytes, but it has 684 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, len, PFAM_EMESH, "= 734 bytes, but it has 684 (truncated");
   put_le32(b + 80, 11);
-  parse_fails(pfam_mesh_parse_stl, b, len, PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, b, len, PFAM_EMESH,
               "= 634 bytes, but it has 684 (bytes after the last triangle");
   put_le32(b + 80, 0);
-  parse_fails(pfam_mesh_parse_stl, b, 84, PFAM_EMESH, "binary STL: 0 triangles (at least 1");
+  parse_fails(&pfamt_as_stl, b, 84, PFAM_EMESH, "binary STL: 0 triangles (at least 1");
   put_le32(b + 80, 12);
-  parse_fails(pfam_mesh_parse_stl, b, 0, PFAM_EMESH, "STL: the input is empty");
-  parse_fails(pfam_mesh_parse, b, 0, PFAM_EMESH, "no vertices in the input"); /* as OBJ */
-  parse_fails(pfam_mesh_parse_stl, "hello", 5, PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, b, 0, PFAM_EMESH, "STL: the input is empty");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 0, PFAM_EMESH, "no vertices in the input"); /* as OBJ */
+  parse_fails(&pfamt_as_stl, "hello", 5, PFAM_EMESH,
               "STL: 5 bytes, neither an ASCII STL (which begins with 'solid') nor a binary one");
-  parse_fails(pfam_mesh_parse, "hello", 5, PFAM_EMESH, "no vertices"); /* as OBJ */
+  parse_fails((const pfam_mesh_read_options *)NULL, "hello", 5, PFAM_EMESH, "no vertices"); /* as OBJ */
   { /* a text of 84 bytes or more that is no STL: as binary, of the wrong size */
     char txt[200];
     memset(txt, 'x', sizeof txt);
-    parse_fails(pfam_mesh_parse_stl, txt, sizeof txt, PFAM_EMESH, "or not an STL file");
+    parse_fails(&pfamt_as_stl, txt, sizeof txt, PFAM_EMESH, "or not an STL file");
   }
   { /* a quiet NaN, -infinity and a signalling NaN */
     static const uint32_t bad[] = {0x7FC00000UL, 0xFF800000UL, 0x7F800001UL};
@@ -809,7 +818,7 @@ static void test_binary_refusals(void **state)
       assert_non_null(c);
       memcpy(c, b, len);
       put_le32(c + 84 + 50 * 2 + 12 + 4 * 4, bad[k]); /* triangle 3, vertex 2, y */
-      parse_fails(pfam_mesh_parse_stl, c, len, PFAM_ENONFINITE,
+      parse_fails(&pfamt_as_stl, c, len, PFAM_ENONFINITE,
                   "binary STL, triangle 3: vertex 2 has a NaN or infinite coordinate");
       free(c);
     }
@@ -820,7 +829,7 @@ static void test_binary_refusals(void **state)
     assert_non_null(c);
     memcpy(c, b, len);
     put_le32(c + 84 + 50 * 4, 0x7FC00000UL);
-    m = parse_ok(pfam_mesh_parse_stl, c, len);
+    m = parse_ok(&pfamt_as_stl, c, len);
     assert_int_equal(m.nf, 12);
     pfam_mesh_free(&m);
     free(c);
@@ -868,7 +877,7 @@ static void test_ascii_forms(void **state)
                    style[s][7]);
     }
     p += sprintf(p, "%s%s", style[s][6], style[s][6][0] ? style[s][7] : "");
-    m = parse_ok(pfam_mesh_parse, txt, (size_t)(p - txt));
+    m = parse_ok((const pfam_mesh_read_options *)NULL, txt, (size_t)(p - txt));
     assert_int_equal(m.nv, 8);
     assert_int_equal(m.nf, 12);
     assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
@@ -916,40 +925,40 @@ static void test_ascii_refusals(void **state)
   size_t k;
   (void)state;
   for (k = 0; k < sizeof bad / sizeof bad[0]; ++k)
-    parse_fails(k % 2 ? pfam_mesh_parse : pfam_mesh_parse_stl, bad[k].text,
+    parse_fails(k % 2 ? (const pfam_mesh_read_options *)NULL : &pfamt_as_stl, bad[k].text,
                 bad[k].len ? bad[k].len : strlen(bad[k].text), bad[k].s, bad[k].needle);
   snprintf(txt, sizeof txt, "%s%svertex 1 1 1\nendloop\nendfacet\n", head, tri);
-  parse_fails(pfam_mesh_parse_stl, txt, strlen(txt), PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 7: a facet of more than three vertices (STL facets are triangles)");
   snprintf(txt, sizeof txt, "%s%send\n", head, tri);
-  parse_fails(pfam_mesh_parse_stl, txt, strlen(txt), PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 7: expected 'endloop', got 'end'");
   snprintf(txt, sizeof txt, "%s%sendloop\nendfacets\n", head, tri);
-  parse_fails(pfam_mesh_parse_stl, txt, strlen(txt), PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 8: expected 'endfacet', got 'endfacets'");
   snprintf(txt, sizeof txt, "%s%sendloop\n", head, tri);
-  parse_fails(pfam_mesh_parse_stl, txt, strlen(txt), PFAM_EMESH,
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 8: the text ends where 'endfacet' should be");
   /* one triangle alone: read, and open */
   snprintf(txt, sizeof txt, "%s%sendloop\nendfacet\n", head, tri);
-  parse_fails(pfam_mesh_parse_stl, txt, strlen(txt), PFAM_EMESH, "(3 open edges in all)");
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH, "(3 open edges in all)");
   /* a NUL byte in the first 84 of a "solid" text: taken as binary */
   memset(txt, ' ', 100);
   memcpy(txt, "solid x\n", 8);
   txt[40] = '\0';
-  parse_fails(pfam_mesh_parse, txt, 100, PFAM_EMESH, "binary STL: its header counts");
+  parse_fails((const pfam_mesh_read_options *)NULL, txt, 100, PFAM_EMESH, "binary STL: its header counts");
   {
     pfam_mesh m;
     pfamt_fill(&m, sizeof m);
-    assert_status(pfam_mesh_parse_stl(NULL, 0, &m, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_parse(NULL, 0, &m, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_parse_stl("solid", 5, NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_parse("solid", 5, NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read_stl(NULL, &m, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read(NULL, &m, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read_stl("x.stl", NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read_stl_stream(NULL, "x", &m, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read_stream(NULL, "x", &m, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_memory(NULL, 0, NULL, &pfamt_as_stl, &m, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_memory(NULL, 0, NULL, NULL, &m, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_memory("solid", 5, NULL, &pfamt_as_stl, NULL, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_memory("solid", 5, NULL, NULL, NULL, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_file(NULL, &pfamt_as_stl, &m, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_file(NULL, NULL, &m, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_file("x.stl", &pfamt_as_stl, NULL, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_stream(NULL, "x", &pfamt_as_stl, &m, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_stream(NULL, "x", NULL, &m, NULL, NULL), PFAM_EINVAL);
     assert_untouched(&m);
   }
 }
@@ -962,7 +971,8 @@ static void test_files_and_streams(void **state)
   size_t blen, alen, olen;
   unsigned char *bin = binary_stl(&t, "solid cube", 1.0, &blen);
   char *ascii = ascii_stl(&t, 1.0, &alen), *obj = cube_obj(&olen);
-  char path[4096], why[PFAM_WHY_LEN];
+  char path[4096];
+  pfam_diag why = PFAMT_DIAG1;
   pfam_mesh m;
   int fd[2], st, k;
   pid_t pid;
@@ -973,32 +983,32 @@ static void test_files_and_streams(void **state)
     snprintf(path, sizeof path, "%s/%s", scratch, name);
     write_file(path, k == 0 ? (const void *)bin : k == 1 ? (const void *)ascii : (const void *)obj,
                k == 0 ? blen : k == 1 ? alen : olen);
-    assert_status(pfam_mesh_read(path, &m, why), PFAM_OK);
+    assert_status(pfam_mesh_read_file(path, NULL, &m, NULL, &why), PFAM_OK);
     assert_int_equal(m.nv, 8);
     assert_int_equal(m.nf, 12);
     pfam_mesh_free(&m);
     if (k < 2) {
-      assert_status(pfam_mesh_read_stl(path, &m, why), PFAM_OK);
+      assert_status(pfam_mesh_read_file(path, &pfamt_as_stl, &m, NULL, &why), PFAM_OK);
       assert_int_equal(m.nf, 12);
       pfam_mesh_free(&m);
     } else {
-      assert_status(pfam_mesh_read_stl(path, &m, why), PFAM_EMESH);
+      assert_status(pfam_mesh_read_file(path, &pfamt_as_stl, &m, NULL, &why), PFAM_EMESH);
     }
     (void)remove(path);
   }
   pfamt_fill(&m, sizeof m);
-  assert_status(pfam_mesh_read_stl(scratch, &m, why), PFAM_EIO);
-  assert_non_null(strstr(why, "it is a directory"));
-  assert_status(pfam_mesh_read(scratch, &m, why), PFAM_EIO);
-  assert_non_null(strstr(why, "it is a directory"));
+  assert_status(pfam_mesh_read_file(scratch, &pfamt_as_stl, &m, NULL, &why), PFAM_EIO);
+  assert_non_null(strstr(why.message, "it is a directory"));
+  assert_status(pfam_mesh_read_file(scratch, NULL, &m, NULL, &why), PFAM_EIO);
+  assert_non_null(strstr(why.message, "it is a directory"));
   snprintf(path, sizeof path, "%s/does-not-exist/none.stl", scratch);
-  assert_status(pfam_mesh_read(path, &m, why), PFAM_EIO);
-  assert_non_null(strstr(why, "cannot open"));
+  assert_status(pfam_mesh_read_file(path, NULL, &m, NULL, &why), PFAM_EIO);
+  assert_non_null(strstr(why.message, "cannot open"));
   {
     FILE *d = fopen(scratch, "rb"); /* a directory, opened as a stream */
     if (d != NULL) {
-      assert_status(pfam_mesh_read_stl_stream(d, NULL, &m, why), PFAM_EIO);
-      assert_non_null(strstr(why, "cannot read the input"));
+      assert_status(pfam_mesh_read_stream(d, NULL, &pfamt_as_stl, &m, NULL, &why), PFAM_EIO);
+      assert_non_null(strstr(why.message, "cannot read the input"));
       fclose(d);
     }
   }
@@ -1020,8 +1030,8 @@ static void test_files_and_streams(void **state)
     {
       FILE *f = fdopen(fd[0], "rb");
       assert_non_null(f);
-      assert_status(k == 0 ? pfam_mesh_read_stl_stream(f, "the pipe", &m, why)
-                           : pfam_mesh_read_stream(f, "the pipe", &m, why),
+      assert_status(k == 0 ? pfam_mesh_read_stream(f, "the pipe", &pfamt_as_stl, &m, NULL, &why)
+                           : pfam_mesh_read_stream(f, "the pipe", NULL, &m, NULL, &why),
                     PFAM_OK);
       fclose(f);
     }
@@ -1043,7 +1053,7 @@ static void test_files_and_streams(void **state)
       _exit(1);
     _exit(0);
   }
-  assert_status(pfam_mesh_read(path, &m, why), PFAM_OK);
+  assert_status(pfam_mesh_read_file(path, NULL, &m, NULL, &why), PFAM_OK);
   assert_int_equal(waitpid(pid, &st, 0), pid);
   assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 0);
   assert_int_equal(m.nv, 8);
@@ -1094,7 +1104,7 @@ static void test_locale(void **state)
     print_message("test_locale: no comma-decimal locale installed, skipped\n");
     skip();
   }
-  m = parse_ok(pfam_mesh_parse, ascii, len);
+  m = parse_ok((const pfam_mesh_read_options *)NULL, ascii, len);
   assert_int_equal(m.nv, 8);
   for (i = 0; i < 8; ++i)
     for (k = 0; k < 3; ++k)

@@ -19,10 +19,10 @@ static const double PI = 3.14159265358979323846;
 static pfam_mat6 mesh_air(const pfam_mesh *m, double rho, const double o[3])
 {
   pfam_mat6 A;
-  char why[PFAM_WHY_LEN] = "";
-  pfam_status s = pfam_mesh_air_matrix(m, rho, o, &A, why);
+  pfam_diag why = PFAMT_DIAG1;
+  pfam_status s = pfam_mesh_air_matrix(m, rho, o, &A, &why);
   if (s != PFAM_OK)
-    print_error("pfam_mesh_air_matrix: %s\n", why);
+    print_error("pfam_mesh_air_matrix: %s\n", why.message);
   assert_status(s, PFAM_OK);
   return A;
 }
@@ -90,7 +90,7 @@ static void test_boxes(void **state)
     J.m[0][0] = mass * (sy * sy + sz * sz) / 12.0;
     J.m[1][1] = mass * (sx * sx + sz * sz) / 12.0;
     J.m[2][2] = mass * (sx * sx + sy * sy) / 12.0;
-    assert_status(pfam_rigid_matrix(mass, r, &J, &W), PFAM_OK);
+    assert_status(pfam_rigid_matrix(mass, r, &J, &W, NULL), PFAM_OK);
     A = mesh_air(&m, rho, o);
     assert_blocks(&A, &W, TOL_16EPS);
     assert_true(pfamt_asym(&A) == 0.0);
@@ -180,8 +180,8 @@ static void test_canopy_converges(void **state)
   double Em, EG[3], EJ[3][3], prev[5] = {0, 0, 0, 0, 0}, got[5], want[5];
   int nt, q;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
-  assert_status(pfam_enclosed_air_matrix(&c, 1.225, z, &E), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c, NULL), PFAM_OK);
+  assert_status(pfam_enclosed_air_matrix(&c, 1.225, z, &E, NULL), PFAM_OK);
   central(&E, z, &Em, EG, EJ);
   want[0] = Em;
   want[1] = EG[2];
@@ -193,7 +193,7 @@ static void test_canopy_converges(void **state)
     pfam_mesh m;
     pfam_mat6 A;
     double mass, G[3], J[3][3], err[5];
-    assert_status(pfam_mesh_canopy(&c, 10 * nt, 10 * nt, nt, &m), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&c, NULL, 10 * nt, 10 * nt, nt, &m), PFAM_OK);
     A = mesh_air(&m, 1.225, z);
     central(&A, z, &mass, G, J);
     got[0] = mass;
@@ -243,12 +243,12 @@ static void test_translation_and_scaling(void **state)
   double of[3];
   int i, j, k;
   (void)state;
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
-  assert_status(pfam_mesh_canopy(&c, 40, 40, 4, &m), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c, NULL), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, 40, 40, 4, &m), PFAM_OK);
   A = mesh_air(&m, 1.225, o);
   for (k = 0; k < 2; ++k) {
     const double *d = k == 0 ? far : p2;
-    assert_status(pfam_mesh_canopy(&c, 40, 40, 4, &mf), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&c, NULL, 40, 40, 4, &mf), PFAM_OK);
     pfamt_affine(&mf, 1.0, d);
     for (j = 0; j < 3; ++j)
       of[j] = o[j] + d[j];
@@ -281,7 +281,7 @@ static void test_translation_and_scaling(void **state)
     pfam_mesh_free(&cu);
   }
   /* scaled by 2^-40 (O too): mass 2^-120, coupling 2^-160, inertia 2^-200 */
-  assert_status(pfam_mesh_canopy(&c, 40, 40, 4, &mf), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, 40, 40, 4, &mf), PFAM_OK);
   {
     const double zero[3] = {0.0, 0.0, 0.0};
     const double os[3] = {ldexp(o[0], -40), ldexp(o[1], -40), ldexp(o[2], -40)};
@@ -314,9 +314,9 @@ static void test_rotation(void **state)
       const double K = i == j ? 0.0 : ((j - i + 3) % 3 == 1 ? -ax[3 - i - j] : ax[3 - i - j]);
       Q[i][j] = (i == j ? cos(ang) : 0.0) + sin(ang) * K + (1.0 - cos(ang)) * ax[i] * ax[j];
     }
-  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c), PFAM_OK);
-  assert_status(pfam_mesh_canopy(&c, 40, 40, 4, &m), PFAM_OK);
-  assert_status(pfam_mesh_canopy(&c, 40, 40, 4, &mr), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &c, NULL), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, 40, 40, 4, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, 40, 40, 4, &mr), PFAM_OK);
   for (v = 0; v < mr.nv; ++v) {
     double p[3];
     for (i = 0; i < 3; ++i)
@@ -352,8 +352,9 @@ static void test_bad_meshes(void **state)
   const double o[3] = {0.0, 0.0, 0.0};
   pfam_mesh m = pfamt_cube(2, 1.0), far = pfamt_cube(1, 1.0);
   pfam_mat6 A;
-  pfam_panel_result res;
-  char why[PFAM_WHY_LEN], why_solve[PFAM_WHY_LEN];
+  pfam_panel_result res = pfamt_result();
+  pfam_diag why_solve = PFAMT_DIAG1;
+  pfam_diag why = PFAMT_DIAG1;
   const double d[3] = {7e15, 0.0, 0.0};
   int k;
   (void)state;
@@ -368,12 +369,13 @@ static void test_bad_meshes(void **state)
     if (k == 2)
       pfamt_affine(&far, 1.0, d);
     pfamt_fill(&A, sizeof A);
-    why[0] = why_solve[0] = '\0';
-    assert_status(pfam_mesh_air_matrix(t, 1.0, o, &A, why), PFAM_EMESH);
+    why.message[0] = why_solve.message[0] = '\0';
+    assert_status(pfam_mesh_air_matrix(t, 1.0, o, &A, &why), PFAM_EMESH);
     assert_untouched(&A);
-    assert_status(pfam_panel_solve(t, o, 1.0, NULL, &res, why_solve), PFAM_EMESH);
-    assert_string_equal(why, why_solve);
-    assert_true(strlen(why) > 10);
+    assert_status(pfam_panel_solve(t, o, 1.0, NULL, &res, &why_solve), PFAM_EMESH);
+    assert_string_equal(why.message, why_solve.message);
+    assert_string_equal(why.field, "mesh");
+    assert_true(strlen(why.message) > 10);
     assert_status(pfam_mesh_air_matrix(t, 1.0, o, &A, NULL), PFAM_EMESH);
     assert_untouched(&A);
   }
@@ -402,42 +404,42 @@ static void test_status(void **state)
   const double o[3] = {0.0, 0.0, 0.0}, onan[3] = {PFAMT_NAN, 0.0, 0.0};
   pfam_mesh m = pfamt_cube(1, 1.0), bad = pfamt_cube(1, 1.0), nov;
   pfam_mat6 A;
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
   pfamt_fill(&A, sizeof A);
-  assert_status(pfam_mesh_air_matrix(NULL, 1.0, o, &A, why), PFAM_EINVAL);
-  assert_non_null(strstr(why, "no mesh"));
-  assert_status(pfam_mesh_air_matrix(&m, 1.0, NULL, &A, why), PFAM_EINVAL);
-  assert_non_null(strstr(why, "reference point"));
-  assert_status(pfam_mesh_air_matrix(&m, 1.0, o, NULL, why), PFAM_EINVAL);
-  assert_non_null(strstr(why, "result"));
+  assert_status(pfam_mesh_air_matrix(NULL, 1.0, o, &A, &why), PFAM_EINVAL);
+  assert_non_null(strstr(why.message, "no mesh"));
+  assert_status(pfam_mesh_air_matrix(&m, 1.0, NULL, &A, &why), PFAM_EINVAL);
+  assert_non_null(strstr(why.message, "reference point"));
+  assert_status(pfam_mesh_air_matrix(&m, 1.0, o, NULL, &why), PFAM_EINVAL);
+  assert_non_null(strstr(why.message, "result"));
   nov = m;
   nov.v = NULL;
-  assert_status(pfam_mesh_air_matrix(&nov, 1.0, o, &A, why), PFAM_EINVAL);
-  assert_non_null(strstr(why, "vertex array"));
+  assert_status(pfam_mesh_air_matrix(&nov, 1.0, o, &A, &why), PFAM_EINVAL);
+  assert_non_null(strstr(why.message, "vertex array"));
   nov = m;
   nov.f = NULL;
-  assert_status(pfam_mesh_air_matrix(&nov, 1.0, o, &A, why), PFAM_EINVAL);
-  assert_non_null(strstr(why, "face array"));
-  assert_status(pfam_mesh_air_matrix(&m, PFAMT_NAN, o, &A, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "density"));
-  assert_status(pfam_mesh_air_matrix(&m, PFAMT_INF, o, &A, why), PFAM_ENONFINITE);
-  assert_status(pfam_mesh_air_matrix(&m, 1.0, onan, &A, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "reference point"));
+  assert_status(pfam_mesh_air_matrix(&nov, 1.0, o, &A, &why), PFAM_EINVAL);
+  assert_non_null(strstr(why.message, "face array"));
+  assert_status(pfam_mesh_air_matrix(&m, PFAMT_NAN, o, &A, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "density"));
+  assert_status(pfam_mesh_air_matrix(&m, PFAMT_INF, o, &A, &why), PFAM_ENONFINITE);
+  assert_status(pfam_mesh_air_matrix(&m, 1.0, onan, &A, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "reference point"));
   bad.v[3][1] = PFAMT_INF;
-  assert_status(pfam_mesh_air_matrix(&bad, 1.0, o, &A, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "vertex 4"));
-  assert_status(pfam_mesh_air_matrix(&m, 0.0, o, &A, why), PFAM_EDOM);
-  assert_non_null(strstr(why, "density"));
-  assert_status(pfam_mesh_air_matrix(&m, -1.0, o, &A, why), PFAM_EDOM);
+  assert_status(pfam_mesh_air_matrix(&bad, 1.0, o, &A, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "vertex 4"));
+  assert_status(pfam_mesh_air_matrix(&m, 0.0, o, &A, &why), PFAM_EDOM);
+  assert_non_null(strstr(why.message, "density"));
+  assert_status(pfam_mesh_air_matrix(&m, -1.0, o, &A, &why), PFAM_EDOM);
   /* overflow: a cube of side 1e100 has inertias of 1e500; a point 1e160
    * away gives m |r|^2 of 1e320 */
   {
     pfam_mesh big = pfamt_cube(1, 1e100);
     const double ofar[3] = {0.0, 1e160, 0.0};
-    assert_status(pfam_mesh_air_matrix(&big, 1.0, o, &A, why), PFAM_EDOM);
-    assert_non_null(strstr(why, "overflows"));
-    assert_status(pfam_mesh_air_matrix(&m, 1.0, ofar, &A, why), PFAM_EDOM);
+    assert_status(pfam_mesh_air_matrix(&big, 1.0, o, &A, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "overflows"));
+    assert_status(pfam_mesh_air_matrix(&m, 1.0, ofar, &A, &why), PFAM_EDOM);
     pfam_mesh_free(&big);
   }
   /* underflow: a cube of side 1e-100 has a volume of 1e-300 but inertias of
@@ -445,10 +447,10 @@ static void test_status(void **state)
    * a density of 1e-310 makes a unit cube's mass subnormal */
   {
     pfam_mesh tiny = pfamt_cube(1, 1e-100);
-    assert_status(pfam_mesh_air_matrix(&tiny, 1.0, o, &A, why), PFAM_EDOM);
-    assert_non_null(strstr(why, "underflows"));
+    assert_status(pfam_mesh_air_matrix(&tiny, 1.0, o, &A, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "underflows"));
     pfam_mesh_free(&tiny);
-    assert_status(pfam_mesh_air_matrix(&m, 1e-310, o, &A, why), PFAM_EDOM);
+    assert_status(pfam_mesh_air_matrix(&m, 1e-310, o, &A, &why), PFAM_EDOM);
   }
   assert_untouched(&A);
 
@@ -467,10 +469,10 @@ static void test_status(void **state)
         box.v[i][2] *= w;
       }
       if (k == 0) { /* J_xx/J_yy = 2e-4: refused */
-        assert_status(pfam_mesh_air_matrix(&box, rho, o, &A, why), PFAM_EDOM);
-        assert_non_null(strstr(why, "underflows"));
+        assert_status(pfam_mesh_air_matrix(&box, rho, o, &A, &why), PFAM_EDOM);
+        assert_non_null(strstr(why.message, "underflows"));
       } else { /* 2e-8: negligible, kept as the subnormal it is */
-        assert_status(pfam_mesh_air_matrix(&box, rho, o, &B, why), PFAM_OK);
+        assert_status(pfam_mesh_air_matrix(&box, rho, o, &B, &why), PFAM_OK);
         assert_true(B.m[3][3] < DBL_MIN && B.m[4][4] >= DBL_MIN);
       }
       pfam_mesh_free(&box);
@@ -479,13 +481,13 @@ static void test_status(void **state)
   assert_untouched(&A);
 
   /* precedence */
-  assert_status(pfam_mesh_air_matrix(&m, PFAMT_NAN, NULL, &A, why), PFAM_EINVAL);
-  assert_status(pfam_mesh_air_matrix(&bad, -1.0, o, &A, why), PFAM_ENONFINITE);
-  assert_status(pfam_mesh_air_matrix(&bad, 1.0, onan, &A, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "reference point"));
+  assert_status(pfam_mesh_air_matrix(&m, PFAMT_NAN, NULL, &A, &why), PFAM_EINVAL);
+  assert_status(pfam_mesh_air_matrix(&bad, -1.0, o, &A, &why), PFAM_ENONFINITE);
+  assert_status(pfam_mesh_air_matrix(&bad, 1.0, onan, &A, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "reference point"));
   --m.nf; /* open, and a bad density: EDOM first */
-  assert_status(pfam_mesh_air_matrix(&m, 0.0, o, &A, why), PFAM_EDOM);
-  assert_status(pfam_mesh_air_matrix(&m, 1.0, o, &A, why), PFAM_EMESH);
+  assert_status(pfam_mesh_air_matrix(&m, 0.0, o, &A, &why), PFAM_EDOM);
+  assert_status(pfam_mesh_air_matrix(&m, 1.0, o, &A, &why), PFAM_EMESH);
   ++m.nf;
   assert_untouched(&A);
   /* why may be NULL on success; o may point into A_o */

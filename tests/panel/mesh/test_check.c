@@ -16,7 +16,7 @@
 static void test_topology(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
-  long save[4];
+  int32_t save[4];
   double vsave[3];
   (void)state;
   assert_check(&m, PFAM_OK, NULL, NULL);
@@ -31,12 +31,12 @@ static void test_topology(void **state)
   assert_check(&m, PFAM_EMESH, "faces 3 and 11 run along edge", "inconsistent orientation");
   memcpy(m.f[10], save, sizeof save);
 
-  m.f[7][2] = (long)m.nv; /* out of range */
+  m.f[7][2] = (int32_t)m.nv; /* out of range */
   assert_check(&m, PFAM_EMESH, "face 8 refers to vertex", NULL);
   m.f[7][2] = -5;
   assert_check(&m, PFAM_EMESH, "face 8 refers to vertex -4", NULL);
   m.f[7][2] = m.f[7][1];
-  m.f[7][0] = (long)m.nv + 3; /* the first vertex of a face too */
+  m.f[7][0] = (int32_t)m.nv + 3; /* the first vertex of a face too */
   assert_check(&m, PFAM_EMESH, "face 8 refers to vertex", NULL);
   m.f[7][0] = m.f[8][0];
   m.f[7][2] = m.f[7][0]; /* repeated vertex */
@@ -57,12 +57,12 @@ static void test_topology(void **state)
   m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4); /* a triangle of zero area, named with its vertices */
   {
     char want[160];
-    const long *f = m.f[2];
+    const int32_t *f = m.f[2];
     m.v[f[2]][0] = 0.5 * (m.v[f[0]][0] + m.v[f[1]][0]); /* its third vertex onto its first edge */
     m.v[f[2]][1] = 0.5 * (m.v[f[0]][1] + m.v[f[1]][1]);
     m.v[f[2]][2] = 0.5 * (m.v[f[0]][2] + m.v[f[1]][2]);
     snprintf(want, sizeof want, "face 3 (vertices %ld %ld %ld) is degenerate: its area is zero",
-             f[0] + 1, f[1] + 1, f[2] + 1);
+             (long)f[0] + 1, (long)f[1] + 1, (long)f[2] + 1);
     assert_check(&m, PFAM_EMESH, want, NULL);
   }
   pfam_mesh_free(&m);
@@ -85,8 +85,8 @@ static void test_topology(void **state)
           int k;
           for (f = a.nf; f < m.nf; ++f)
             for (k = 0; k < 4; ++k)
-              if (m.f[f][k] == (long)i)
-                m.f[f][k] = (long)j;
+              if (m.f[f][k] == (int32_t)i)
+                m.f[f][k] = (int32_t)j;
         }
     assert_check(&m, PFAM_EMESH, "edge 7-8 is used by 4 faces (2, 4, ...)", "not a manifold");
     pfam_mesh_free(&m);
@@ -98,17 +98,18 @@ static void test_topology(void **state)
     memcpy(m.v[m.f[3][2]], m.v[m.f[3][1]], sizeof m.v[0]);
     assert_check(&m, PFAM_EMESH, "degenerate: its vertices", "coincide");
     {
-      char why[PFAM_WHY_LEN], want[128];
+      char want[128];
+      pfam_diag why = PFAMT_DIAG1;
       long a = -1, b = -1;
       int k;
-      assert_status(pfam_mesh_check(&m, why), PFAM_EMESH);
+      assert_status(pfam_mesh_check(&m, &why), PFAM_EMESH);
       for (k = 0; k < 4; ++k) /* the two coincident vertices of the face named */
         if (memcmp(m.v[m.f[3][k]], m.v[m.f[3][(k + 1) % 4]], sizeof m.v[0]) == 0) {
           a = m.f[3][k] + 1;
           b = m.f[3][(k + 1) % 4] + 1;
         }
       snprintf(want, sizeof want, "its vertices %ld and %ld coincide", a, b);
-      assert_non_null(strstr(why, want));
+      assert_non_null(strstr(why.message, want));
     }
     pfam_mesh_free(&m);
   }
@@ -117,7 +118,7 @@ static void test_topology(void **state)
   memset(&m, 0, sizeof m);
   m.nv = m.nf = 8;
   assert_check(&m, PFAM_EINVAL, "no vertex array", NULL);
-  assert_status(pfam_mesh_alloc(3, 4, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(3, 4, &m, NULL), PFAM_OK);
   assert_check(&m, PFAM_EMESH, "cannot close a surface", NULL);
   pfam_mesh_free(&m);
 }
@@ -242,10 +243,10 @@ static void test_crossing(void **state)
   m = pfamt_merge(&a, &b);
   assert_check(&m, PFAM_EMESH, "cross", "components 1 and 2 overlap");
   {
-    char why[PFAM_WHY_LEN];
+    pfam_diag why = PFAMT_DIAG1;
     unsigned long fa = 0, fb = 0;
-    assert_status(pfam_mesh_check(&m, why), PFAM_EMESH); /* the faces named are the crossing pair */
-    assert_int_equal(sscanf(why, "faces %lu and %lu cross", &fa, &fb), 2);
+    assert_status(pfam_mesh_check(&m, &why), PFAM_EMESH); /* the faces named are the crossing pair */
+    assert_int_equal(sscanf(why.message, "faces %lu and %lu cross", &fa, &fb), 2);
     assert_true(fa >= 1 && fa <= a.nf && fb > a.nf && fb <= m.nf);
   }
   pfam_mesh_free(&m);
@@ -310,7 +311,7 @@ static void test_panel_shapes(void **state)
                             "f 5 6 8\n";
   pfam_mesh m, c = pfamt_cube(2, 1.0);
   (void)state;
-  assert_status(pfam_mesh_parse_obj(tet, sizeof tet - 1, &m, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
   assert_check(&m, PFAM_EMESH, "face 1 (vertices 3 2 1 4) is not planar", "split it into triangles");
   pfam_mesh_free(&m);
   { /* a dart: the centre vertex of a face of the 2 x 2 cube pulled across a diagonal */
@@ -339,8 +340,8 @@ static void test_panel_shapes(void **state)
           int k;
           for (f = c.nf; f < u.nf; ++f)
             for (k = 0; k < 4; ++k)
-              if (u.f[f][k] == (long)i)
-                u.f[f][k] = (long)j;
+              if (u.f[f][k] == (int32_t)i)
+                u.f[f][k] = (int32_t)j;
         }
     assert_check(&u, PFAM_EMESH, "is shared by components 1 and 2", "not apart");
     pfam_mesh_free(&u);
@@ -350,11 +351,11 @@ static void test_panel_shapes(void **state)
     pfam_mesh w;
     size_t i;
     int k;
-    assert_status(pfam_mesh_alloc(4 * c.nf, c.nf, &w), PFAM_OK);
+    assert_status(pfam_mesh_alloc(4 * c.nf, c.nf, &w, NULL), PFAM_OK);
     for (i = 0; i < c.nf; ++i)
       for (k = 0; k < 4; ++k) {
         memcpy(w.v[4 * i + (size_t)k], c.v[c.f[i][k]], sizeof w.v[0]);
-        w.f[i][k] = (long)(4 * i + (size_t)k);
+        w.f[i][k] = (int32_t)(4 * i + (size_t)k);
       }
     assert_check(&w, PFAM_EMESH, "edge 1-2 is used by face 1 only: the mesh is not closed (vertices",
                  "weld duplicate vertices");
@@ -379,7 +380,7 @@ static void test_flat_body(void **state)
                             "f 1 2 4\nf 2 3 4\nf 3 1 4\nf 1 3 2\n";
   pfam_mesh m;
   (void)state;
-  assert_status(pfam_mesh_parse_obj(txt, sizeof txt - 1, &m, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
   assert_check(&m, PFAM_EMESH, "component 1", "encloses no volume");
   pfam_mesh_free(&m);
 }
@@ -388,9 +389,9 @@ static void test_flat_body(void **state)
 static void test_valid_meshes(void **state)
 {
   static const double thin[][3] = {{1.5, 0.5, 0.075}, {1, 1, 1e-3}, {1, 1e-4, 1}, {10, 1, 1}};
-  const pfam_canopy canopies[3] = {pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611),
-                                   pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0),
-                                   pfam_canopy_make(6.0, 1.0, 0.02, 3.0, 1.5)};
+  const pfam_canopy canopies[3] = {pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611),
+                                   pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0),
+                                   pfamt_canopy(6.0, 1.0, 0.02, 3.0, 1.5)};
   size_t k;
   (void)state;
   for (k = 0; k < sizeof thin / sizeof thin[0]; ++k) {
@@ -400,7 +401,7 @@ static void test_valid_meshes(void **state)
   }
   for (k = 0; k < 3; ++k) {
     pfam_mesh m;
-    assert_status(pfam_mesh_canopy(&canopies[k], 64, 64, 6, &m), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&canopies[k], NULL, 64, 64, 6, &m), PFAM_OK);
     assert_check(&m, PFAM_OK, NULL, NULL);
     pfam_mesh_free(&m);
   }

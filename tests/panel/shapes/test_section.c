@@ -25,13 +25,13 @@
 static pfam_section parse(const char *spec, double *tr)
 {
   pfam_section s;
-  assert_status(pfam_section_parse(spec, &s, tr), PFAM_OK);
+  assert_status(pfam_section_parse(spec, &s, tr, NULL), PFAM_OK);
   return s;
 }
 
 static void eval(const pfam_section *s, double tr, double x, double *m, double *h)
 {
-  assert_status(pfam_section_eval(s, tr, x, m, h), PFAM_OK);
+  assert_status(pfam_section_eval(s, tr, x, m, h, NULL), PFAM_OK);
 }
 
 /* the maximum of f over [0, 1] by a scan and golden-section refinement:
@@ -137,19 +137,19 @@ static void test_parse(void **state)
     pfamt_fill(&s, sizeof s);
     pfamt_fill(&tr, sizeof tr);
     for (i = 0; i < sizeof einval / sizeof einval[0]; ++i) {
-      if (pfam_section_parse(einval[i], &s, &tr) != PFAM_EINVAL)
+      if (pfam_section_parse(einval[i], &s, &tr, NULL) != PFAM_EINVAL)
         fail_msg("'%s' was not refused as PFAM_EINVAL", einval[i]);
       assert_untouched(&s);
       assert_untouched(&tr);
     }
     for (i = 0; i < sizeof edom / sizeof edom[0]; ++i) {
-      if (pfam_section_parse(edom[i], &s, &tr) != PFAM_EDOM)
+      if (pfam_section_parse(edom[i], &s, &tr, NULL) != PFAM_EDOM)
         fail_msg("'%s' was not refused as PFAM_EDOM", edom[i]);
       assert_untouched(&s);
       assert_untouched(&tr);
     }
-    assert_status(pfam_section_parse(NULL, &s, &tr), PFAM_EINVAL);
-    assert_status(pfam_section_parse("clarky", NULL, &tr), PFAM_EINVAL);
+    assert_status(pfam_section_parse(NULL, &s, &tr, NULL), PFAM_EINVAL);
+    assert_status(pfam_section_parse("clarky", NULL, &tr, NULL), PFAM_EINVAL);
     assert_untouched(&s);
     assert_untouched(&tr);
   }
@@ -321,50 +321,50 @@ static void test_eval_refusals(void **state)
   (void)state;
   pfamt_fill(&m, sizeof m);
   pfamt_fill(&h, sizeof h);
-  assert_status(pfam_section_eval(NULL, 0.1, 0.5, &m, &h), PFAM_EINVAL);
-  assert_status(pfam_section_eval(&s, 0.1, 0.5, NULL, &h), PFAM_EINVAL);
-  assert_status(pfam_section_eval(&s, 0.1, 0.5, &m, NULL), PFAM_EINVAL);
+  assert_status(pfam_section_eval(NULL, 0.1, 0.5, &m, &h, NULL), PFAM_EINVAL);
+  assert_status(pfam_section_eval(&s, 0.1, 0.5, NULL, &h, NULL), PFAM_EINVAL);
+  assert_status(pfam_section_eval(&s, 0.1, 0.5, &m, NULL, NULL), PFAM_EINVAL);
   bad = s;
   bad.kind = (pfam_section_kind)3;
-  assert_status(pfam_section_eval(&bad, PFAMT_NAN, 0.5, &m, &h), PFAM_EINVAL);
+  assert_status(pfam_section_eval(&bad, PFAMT_NAN, 0.5, &m, &h, NULL), PFAM_EINVAL);
   bad.kind = (pfam_section_kind)-1;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_EINVAL);
-  assert_status(pfam_section_eval(&s, PFAMT_NAN, 0.5, &m, &h), PFAM_ENONFINITE);
-  assert_status(pfam_section_eval(&s, 0.1, PFAMT_INF, &m, &h), PFAM_ENONFINITE);
-  assert_status(pfam_section_eval(&s, 0.0, 0.5, &m, &h), PFAM_EDOM);
-  assert_status(pfam_section_eval(&s, 1.01, 0.5, &m, &h), PFAM_EDOM);
-  assert_status(pfam_section_eval(&s, 0.1, -1e-17, &m, &h), PFAM_EDOM);
-  assert_status(pfam_section_eval(&s, 0.1, 1.0 + 1e-15, &m, &h), PFAM_EDOM);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_EINVAL);
+  assert_status(pfam_section_eval(&s, PFAMT_NAN, 0.5, &m, &h, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_section_eval(&s, 0.1, PFAMT_INF, &m, &h, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_section_eval(&s, 0.0, 0.5, &m, &h, NULL), PFAM_EDOM);
+  assert_status(pfam_section_eval(&s, 1.01, 0.5, &m, &h, NULL), PFAM_EDOM);
+  assert_status(pfam_section_eval(&s, 0.1, -1e-17, &m, &h, NULL), PFAM_EDOM);
+  assert_status(pfam_section_eval(&s, 0.1, 1.0 + 1e-15, &m, &h, NULL), PFAM_EDOM);
   bad = s;
   bad.camber = PFAMT_NAN;
-  assert_status(pfam_section_eval(&bad, 0.0, 0.5, &m, &h), PFAM_ENONFINITE);
+  assert_status(pfam_section_eval(&bad, 0.0, 0.5, &m, &h, NULL), PFAM_ENONFINITE);
   bad.camber = 0.02;
   bad.camber_position = PFAMT_INF;
-  assert_status(pfam_section_eval(&bad, 0.0, 0.5, &m, &h), PFAM_ENONFINITE);
+  assert_status(pfam_section_eval(&bad, 0.0, 0.5, &m, &h, NULL), PFAM_ENONFINITE);
   bad.camber_position = 0.05;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_EDOM);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_EDOM);
   bad.camber_position = 0.95;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_EDOM);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_EDOM);
   bad.camber_position = 0.4;
   bad.camber = 0.2000001;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_EDOM);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_EDOM);
   bad.camber = -1e-300;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_EDOM);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_EDOM);
   assert_untouched(&m);
   assert_untouched(&h);
   /* what is not read may be anything: the position without camber, or of
    * the Clark Y; the limits themselves are in */
   bad.camber = 0.0;
   bad.camber_position = PFAMT_NAN;
-  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h), PFAM_OK);
+  assert_status(pfam_section_eval(&bad, 0.1, 0.5, &m, &h, NULL), PFAM_OK);
   bad = parse("clarky", NULL);
   bad.camber = 0.2;
   bad.camber_position = PFAMT_NAN;
-  assert_status(pfam_section_eval(&bad, 1.0, 1.0, &m, &h), PFAM_OK);
+  assert_status(pfam_section_eval(&bad, 1.0, 1.0, &m, &h, NULL), PFAM_OK);
   bad = parse("naca4:0012", NULL);
   bad.camber = 0.2;
   bad.camber_position = 0.0500001;
-  assert_status(pfam_section_eval(&bad, 1.0, 0.0, &m, &h), PFAM_OK);
+  assert_status(pfam_section_eval(&bad, 1.0, 0.0, &m, &h, NULL), PFAM_OK);
 }
 
 /* ---- the mesh ------------------------------------------------------------ */
@@ -378,12 +378,12 @@ static void test_ellipse_is_the_paper_mesh(void **state)
   int i;
   (void)state;
   cs[0] = pfamt_paper_arched();
-  cs[1] = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  assert_status(pfam_canopy_from_span_angle(2.0, 0.7, 0.2, 1.0, &cs[2]), PFAM_OK);
+  cs[1] = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
+  assert_status(pfam_canopy_from_span_angle(2.0, 0.7, 0.2, 1.0, &cs[2], NULL), PFAM_OK);
   for (i = 0; i < 3; ++i) {
     pfam_mesh a, b;
-    assert_status(pfam_mesh_canopy(&cs[i], 24, 16, 3, &a), PFAM_OK);
-    assert_status(pfam_mesh_canopy_section(&cs[i], &e, 24, 16, 3, &b), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&cs[i], NULL, 24, 16, 3, &a), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&cs[i], &e, 24, 16, 3, &b), PFAM_OK);
     assert_int_equal(a.nv, b.nv);
     assert_int_equal(a.nf, b.nf);
     assert_memory_equal(a.v, b.v, a.nv * sizeof a.v[0]);
@@ -412,19 +412,19 @@ static void test_meshes_accepted(void **state)
         pfam_section s = parse(specs[i], NULL);
         pfam_canopy c;
         pfam_mesh m;
-        char why[PFAM_WHY_LEN] = "";
+        pfam_diag why = PFAMT_DIAG1;
         const int na = 40, ns = 16, mid = ns / 2;
         double tmax = 0.0;
         int jv;
         if (i == 0)
           s.camber = k == 2 ? 0.2 : 0.0; /* the ellipse at the largest camber too */
         if (theta[j] == 0.0)
-          c = pfam_canopy_make(3.0, 1.0, tr[k], 0.0, 0.0);
+          c = pfamt_canopy(3.0, 1.0, tr[k], 0.0, 0.0);
         else
-          assert_status(pfam_canopy_from_span_angle(3.0, 1.0, tr[k], theta[j], &c), PFAM_OK);
-        assert_status(pfam_mesh_canopy_section(&c, &s, na, ns, 4, &m), PFAM_OK);
-        if (pfam_mesh_check(&m, why) != PFAM_OK)
-          fail_msg("%s, Theta %g, t/c %g: %s", specs[i], theta[j], tr[k], why);
+          assert_status(pfam_canopy_from_span_angle(3.0, 1.0, tr[k], theta[j], &c, NULL), PFAM_OK);
+        assert_status(pfamt_mesh_canopy(&c, &s, na, ns, 4, &m), PFAM_OK);
+        if (pfam_mesh_check(&m, &why) != PFAM_OK)
+          fail_msg("%s, Theta %g, t/c %g: %s", specs[i], theta[j], tr[k], why.message);
         /* the centre station (k = ns/2) lies in y = 0, up is -z; the chord
          * line is at z = -rad (arched) or -R (flat, R = 0 here) */
         for (jv = 0; jv < na; ++jv) {
@@ -473,7 +473,7 @@ static double mesh_volume(const pfam_canopy *c, const pfam_section *s, int na, i
   pfam_mesh m;
   pfam_mat6 A;
   const double o[3] = {0, 0, 0};
-  assert_status(pfam_mesh_canopy_section(c, s, na, ns, nt, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(c, s, na, ns, nt, &m), PFAM_OK);
   assert_status(pfam_mesh_air_matrix(&m, 1.0, o, &A, NULL), PFAM_OK);
   pfam_mesh_free(&m);
   return A.m[0][0];
@@ -486,7 +486,7 @@ static void test_volume(void **state)
   (void)state;
   for (i = 0; i < sizeof specs / sizeof specs[0]; ++i) {
     const pfam_section s = parse(specs[i], NULL);
-    const pfam_canopy flat = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+    const pfam_canopy flat = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
     pfam_canopy arched;
     const double area = integral(&s, 0.15, 0), centroid = integral(&s, 0.15, 1) / area;
     double want, v1, v2, rad;
@@ -496,7 +496,7 @@ static void test_volume(void **state)
     assert_true(v1 < v2 && v2 < want);
     assert_true((want - v1) / (want - v2) > 3.0 && (want - v1) / (want - v2) < 5.0);
     assert_rel(v2, want, 3e-3);
-    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &arched), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &arched, NULL), PFAM_OK);
     rad = (1.5 - 0.075) / sin(0.611);
     want = area * ((rad + centroid) * 2.0 * 0.611 + 0.1);
     v1 = mesh_volume(&arched, &s, 32, 32, 6);
@@ -515,22 +515,22 @@ static void test_volume(void **state)
 static void test_couplings(void **state)
 {
   static const char *const specs[] = {"ellipse", "naca4:0012", "naca4:4412", "clarky"};
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   size_t i;
   (void)state;
   o.tolerance = 1e-12;
   for (i = 0; i < sizeof specs / sizeof specs[0]; ++i) {
     const pfam_section s = parse(specs[i], NULL);
     pfam_mesh m;
-    pfam_panel_result r;
-    char why[PFAM_WHY_LEN] = "";
+    pfam_panel_result r = pfamt_result();
+    pfam_diag why = PFAMT_DIAG1;
     double c13, c15, c35;
-    assert_status(pfam_mesh_canopy_section(&c, &s, 20, 20, 2, &m), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&c, &s, 20, 20, 2, &m), PFAM_OK);
     assert_int_equal(m.nf, 480);
-    if (pfam_panel_solve(&m, zero, 1.0, &o, &r, why) != PFAM_OK)
-      fail_msg("%s: %s", specs[i], why);
+    if (pfam_panel_solve(&m, zero, 1.0, &o, &r, &why) != PFAM_OK)
+      fail_msg("%s: %s", specs[i], why.message);
     /* each coupling over the geometric mean of its two diagonal terms */
     c13 = fabs(r.A.m[0][2]) / sqrt(r.A.m[0][0] * r.A.m[2][2]);
     c15 = fabs(r.A.m[0][4]) / sqrt(r.A.m[0][0] * r.A.m[4][4]);
@@ -562,19 +562,24 @@ static void test_mesh_refusals(void **state)
   nan_s.camber = PFAMT_NAN;
   dom_s.camber = 0.3;
   pfamt_fill(&m, sizeof m);
-  assert_status(pfam_mesh_canopy_section(&ok, NULL, 16, 12, 2, &m), PFAM_EINVAL);
-  assert_status(pfam_mesh_canopy_section(NULL, &e, 16, 12, 2, &m), PFAM_EINVAL);
-  assert_status(pfam_mesh_canopy_section(&ok, &e, 16, 12, 2, NULL), PFAM_EINVAL);
-  assert_status(pfam_mesh_canopy_section(&dom_c, &bad_kind, 16, 12, 2, &m), PFAM_EINVAL);
-  assert_status(pfam_mesh_canopy_section(&nan_c, &dom_s, 16, 12, 2, &m), PFAM_ENONFINITE);
-  assert_status(pfam_mesh_canopy_section(&dom_c, &nan_s, 16, 12, 2, &m), PFAM_ENONFINITE);
-  assert_status(pfam_mesh_canopy_section(&ok, &nan_s, 16, 12, 2, &m), PFAM_ENONFINITE);
-  assert_status(pfam_mesh_canopy_section(&dom_c, &e, 16, 12, 2, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy_section(&ok, &dom_s, 16, 12, 2, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy_section(&ok, &e, 15, 12, 2, &m), PFAM_EDOM);
+  { /* the section's place: options whose size is not a struct's */
+    pfam_canopy_mesh_options bad;
+    assert_status(pfam_canopy_mesh_options_init(&bad, sizeof bad, NULL), PFAM_OK);
+    bad.size = sizeof bad - 1;
+    assert_status(pfam_mesh_canopy(&ok, &bad, &m, NULL), PFAM_EINVAL);
+  }
+  assert_status(pfamt_mesh_canopy(NULL, &e, 16, 12, 2, &m), PFAM_EINVAL);
+  assert_status(pfamt_mesh_canopy(&ok, &e, 16, 12, 2, NULL), PFAM_EINVAL);
+  assert_status(pfamt_mesh_canopy(&dom_c, &bad_kind, 16, 12, 2, &m), PFAM_EINVAL);
+  assert_status(pfamt_mesh_canopy(&nan_c, &dom_s, 16, 12, 2, &m), PFAM_ENONFINITE);
+  assert_status(pfamt_mesh_canopy(&dom_c, &nan_s, 16, 12, 2, &m), PFAM_ENONFINITE);
+  assert_status(pfamt_mesh_canopy(&ok, &nan_s, 16, 12, 2, &m), PFAM_ENONFINITE);
+  assert_status(pfamt_mesh_canopy(&dom_c, &e, 16, 12, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&ok, &dom_s, 16, 12, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&ok, &e, 15, 12, 2, &m), PFAM_EDOM);
   dom_s.camber = 0.02;
   dom_s.camber_position = 0.99;
-  assert_status(pfam_mesh_canopy_section(&ok, &dom_s, 16, 12, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&ok, &dom_s, 16, 12, 2, &m), PFAM_EDOM);
   assert_untouched(&m);
 }
 

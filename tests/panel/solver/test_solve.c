@@ -21,17 +21,17 @@ static pfam_mesh ellipsoid(double a, double b, double c, int polar, int na, int 
 {
   const double s[3] = {a, b, c};
   pfam_mesh m;
-  assert_status(pfam_mesh_ellipsoid(s, polar, na, nl, &m), PFAM_OK);
+  assert_status(pfam_mesh_ellipsoid(s, polar, (size_t)na, (size_t)nl, &m, NULL), PFAM_OK);
   return m;
 }
 
 static pfam_panel_result solve(const pfam_mesh *m, const double ref[3], pfam_panel_options *o)
 {
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
-  pfam_status s = pfam_panel_solve(m, ref, 1.0, o, &r, why);
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
+  pfam_status s = pfam_panel_solve(m, ref, 1.0, o, &r, &why);
   if (s != PFAM_OK)
-    fail_msg("pfam_panel_solve: %s: %s", pfam_strerror(s), why);
+    fail_msg("pfam_panel_solve: %s: %s", pfam_strerror(s), why.message);
   return r;
 }
 
@@ -46,7 +46,7 @@ static double rel_err(double got, double want)
 static void test_sphere_convergence(void **state)
 {
   const double zero[3] = {0, 0, 0}, m_exact = 2.0 / 3.0 * 3.14159265358979323846;
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh c = ellipsoid(1, 1, 1, 0, 16, 12), f = ellipsoid(1, 1, 1, 0, 32, 24);
   pfam_panel_result rc = solve(&c, zero, &o), rf = solve(&f, zero, &o);
   int k;
@@ -69,14 +69,14 @@ static void test_sphere_convergence(void **state)
 static void test_ellipsoid_richardson(void **state)
 {
   const double zero[3] = {0, 0, 0}, ax[3] = {3, 2, 1};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh c = ellipsoid(3, 2, 1, 0, 16, 12), f = ellipsoid(3, 2, 1, 0, 32, 24);
   pfam_panel_result rc = solve(&c, zero, &o), rf = solve(&f, zero, &o);
   pfam_mat6 E, R;
   int i, j;
   (void)state;
-  assert_status(pfam_ellipsoid_matrix(ax, 1.0, &E), PFAM_OK);
-  assert_status(pfam_panel_richardson(&rc.A, 192.0, &rf.A, 768.0, 1.0, &R), PFAM_OK);
+  assert_status(pfam_ellipsoid_matrix(ax, 1.0, &E, NULL), PFAM_OK);
+  assert_status(pfam_panel_richardson(&rc.A, 192.0, &rf.A, 768.0, 1.0, &R, NULL), PFAM_OK);
   for (i = 0; i < 6; ++i) {
     assert_true(rel_err(rf.A.m[i][i], E.m[i][i]) < 0.015);
     print_message("term %d: 192 panels %+.3f%%, 768 %+.3f%%, Richardson %+.4f%%\n", i,
@@ -96,15 +96,15 @@ static void test_ellipsoid_richardson(void **state)
 static void test_reference_point(void **state)
 {
   const double zero[3] = {0, 0, 0}, q[3] = {0.3, -0.2, 0.5};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh m = ellipsoid(3, 2, 1, 0, 16, 10);
-  pfam_panel_result r0, rq;
+  pfam_panel_result r0 = pfamt_result(), rq = pfamt_result();
   pfam_mat6 T;
   (void)state;
   o.tolerance = 1e-13;
   r0 = solve(&m, zero, &o);
   rq = solve(&m, q, &o);
-  assert_status(pfam_translate(&r0.A, q, &T), PFAM_OK);
+  assert_status(pfam_translate(&r0.A, q, &T, NULL), PFAM_OK);
   assert_mat6(&rq.A, &T, 1e-10);
   assert_true(fabs(rq.A.m[0][4]) > 0.1); /* coupling appears: not vacuous */
   pfam_mesh_free(&m);
@@ -115,7 +115,7 @@ static void test_reference_point(void **state)
     pfam_mesh c = pfamt_cube(2, 1.0);
     r0 = solve(&c, zero, &o);
     rq = solve(&c, two, &o);
-    assert_status(pfam_translate(&r0.A, two, &T), PFAM_OK);
+    assert_status(pfam_translate(&r0.A, two, &T, NULL), PFAM_OK);
     assert_mat6(&rq.A, &T, 1e-12);
     assert_true(fabs(rq.A.m[1][5]) > 0.5);
     pfam_mesh_free(&c);
@@ -127,11 +127,11 @@ static void test_rotation(void **state)
 {
   const double zero[3] = {0, 0, 0}, ang = 0.7, ax[3] = {1.0 / sqrt(14.0), 2.0 / sqrt(14.0),
                                                          3.0 / sqrt(14.0)};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh m = ellipsoid(3, 2, 1, 0, 16, 10), mr = ellipsoid(3, 2, 1, 0, 16, 10);
   double R[3][3];
   pfam_mat6 W, Rot, RotT;
-  pfam_panel_result r0, rr;
+  pfam_panel_result r0 = pfamt_result(), rr = pfamt_result();
   size_t i;
   int a, b;
   (void)state;
@@ -171,15 +171,15 @@ static void test_rotation(void **state)
 static void test_symmetry_and_lu(void **state)
 {
   const double ref[3] = {0.2, 0.0, -0.4}, ref_off[3] = {0.2, 0.3, -0.4};
-  pfam_panel_options o = pfam_panel_defaults(), os, ol;
+  pfam_panel_options o = pfamt_panel_defaults(), os, ol;
   pfam_mesh m = ellipsoid(3, 2, 1, 0, 16, 10);
-  pfam_panel_result full, half, lu, half_off, full_off;
+  pfam_panel_result full = pfamt_result(), half = pfamt_result(), lu = pfamt_result(), half_off = pfamt_result(), full_off = pfamt_result();
   (void)state;
   o.tolerance = 1e-13;
   os = o;
   os.symmetry = 1;
   ol = o;
-  ol.solver = PFAM_PANEL_LU;
+  ol.engine = PFAM_ENGINE_DENSE_LU;
   full = solve(&m, ref, &o);
   half = solve(&m, ref, &os);
   lu = solve(&m, ref, &ol);
@@ -198,15 +198,15 @@ static void test_symmetry_and_lu(void **state)
  * mirror symmetry (the symmetry-plane solve agrees with the full one). */
 static void test_canopy_mesh(void **state)
 {
-  pfam_canopy flat = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  pfam_canopy arched = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_panel_options o = pfam_panel_defaults(), os;
+  pfam_canopy flat = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy arched = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_panel_options o = pfamt_panel_defaults(), os;
   const double zero[3] = {0, 0, 0};
   pfam_mesh m;
   double lo = 1e9, hi = -1e9, zlo = 1e9;
   size_t i;
   (void)state;
-  assert_status(pfam_mesh_canopy(&flat, 16, 12, 2, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&flat, NULL, 16, 12, 2, &m), PFAM_OK);
   assert_int_equal(m.nf, 16 * 12 + 2 * 2 * 16);
   assert_int_equal(m.nv, 13 * 16 + 2 * (1 * 16 + 1));
   assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
@@ -217,7 +217,7 @@ static void test_canopy_mesh(void **state)
   assert_rel(hi - lo, 3.0, TOL_16EPS); /* the flat span includes the caps */
   pfam_mesh_free(&m);
 
-  assert_status(pfam_mesh_canopy(&arched, 16, 12, 2, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 16, 12, 2, &m), PFAM_OK);
   assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
   lo = 1e9;
   hi = -1e9;
@@ -243,7 +243,7 @@ static void test_canopy_mesh(void **state)
     pfam_mesh e;
     double top = 0.0;
     exact.span = 2.0 * 2.5 * sin(0.611) + 0.15;
-    assert_status(pfam_mesh_canopy(&exact, 16, 12, 2, &e), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&exact, NULL, 16, 12, 2, &e), PFAM_OK);
     for (i = 0; i < e.nv; ++i)
       top = fmin(top, e.v[i][2]);
     assert_rel(-top, 2.5 + 0.075, 1e-12);
@@ -256,7 +256,7 @@ static void test_canopy_mesh(void **state)
     const pfam_panel_result full = solve(&m, zero, &o), half = solve(&m, zero, &os);
     double a_pc, a_rc;
     assert_mat6(&half.A, &full.A, 1e-9);
-    assert_status(pfam_centres(&full.A, &a_pc, &a_rc), PFAM_OK);
+    assert_status(pfam_centres(&full.A, &a_pc, &a_rc, NULL), PFAM_OK);
     assert_true(a_pc > 2.2 && a_pc < 2.5 && a_rc > 0.0 && a_rc < 0.5); /* two centres */
   }
   pfam_mesh_free(&m);
@@ -264,10 +264,10 @@ static void test_canopy_mesh(void **state)
   /* the flat wing about its centroid: symmetric fore and aft, left and
    * right, up and down, so every coupling is zero */
   {
-    pfam_canopy f0 = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-    pfam_panel_result r;
+    pfam_canopy f0 = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);
+    pfam_panel_result r = pfamt_result();
     int i2, j2;
-    assert_status(pfam_mesh_canopy(&f0, 16, 12, 2, &m), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&f0, NULL, 16, 12, 2, &m), PFAM_OK);
     r = solve(&m, zero, &o);
     for (i2 = 0; i2 < 6; ++i2)
       for (j2 = 0; j2 < 6; ++j2)
@@ -276,39 +276,39 @@ static void test_canopy_mesh(void **state)
     pfam_mesh_free(&m);
   }
   /* the generator's largest and smallest counts */
-  assert_status(pfam_mesh_canopy(&arched, 8, 4096, 1, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 8, 4096, 1, &m), PFAM_OK);
   assert_int_equal(m.nf, 8 * 4096 + 2 * 8);
   pfam_mesh_free(&m);
-  assert_status(pfam_mesh_canopy(&arched, 8, 4098, 1, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy(&arched, 4098, 2, 1, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy(&arched, 8, 2, 257, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 8, 4098, 1, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 4098, 2, 1, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 8, 2, 257, &m), PFAM_EDOM);
   /* bad arguments */
-  assert_status(pfam_mesh_canopy(&arched, 15, 12, 2, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy(&arched, 16, 0, 2, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy(&arched, 16, 12, 0, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 15, 12, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 16, 0, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 16, 12, 0, &m), PFAM_EDOM);
   /* an arc so tight that its radius (b - t)/(2 sin Theta) is t/2 or less:
    * the sections would meet on the x axis, and the surface bound no body.
    * Just above t/2 the mesh is a body the check accepts. */
   {
     pfam_canopy tight;
     const double t = 0.15, th = 1.5;
-    assert_status(pfam_canopy_from_span_angle(t + t * sin(th), 1.0, t, th, &tight), PFAM_OK);
+    assert_status(pfam_canopy_from_span_angle(t + t * sin(th), 1.0, t, th, &tight, NULL), PFAM_OK);
     assert_true(tight.arc_radius <= 0.5 * t);
     m.nv = 77;
-    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_EDOM);
+    assert_status(pfamt_mesh_canopy(&tight, NULL, 16, 12, 2, &m), PFAM_EDOM);
     assert_int_equal(m.nv, 77); /* untouched */
     tight.arc_radius = 0.07; /* and below it, within the span rule's 5% */
     assert_status(pfam_canopy_check(&tight, NULL), PFAM_OK);
-    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_EDOM);
-    assert_status(pfam_canopy_from_span_angle(t + 1.02 * t * sin(th), 1.0, t, th, &tight),
+    assert_status(pfamt_mesh_canopy(&tight, NULL, 16, 12, 2, &m), PFAM_EDOM);
+    assert_status(pfam_canopy_from_span_angle(t + 1.02 * t * sin(th), 1.0, t, th, &tight, NULL),
                   PFAM_OK);
-    assert_status(pfam_mesh_canopy(&tight, 16, 12, 2, &m), PFAM_OK);
+    assert_status(pfamt_mesh_canopy(&tight, NULL, 16, 12, 2, &m), PFAM_OK);
     assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
     pfam_mesh_free(&m);
   }
   arched.span = -1.0;
-  assert_status(pfam_mesh_canopy(&arched, 16, 12, 2, &m), PFAM_EDOM);
-  assert_status(pfam_mesh_canopy(NULL, 16, 12, 2, &m), PFAM_EINVAL);
+  assert_status(pfamt_mesh_canopy(&arched, NULL, 16, 12, 2, &m), PFAM_EDOM);
+  assert_status(pfamt_mesh_canopy(NULL, NULL, 16, 12, 2, &m), PFAM_EINVAL);
 }
 
 /* A sliver tetrahedron the mesh check accepts, whose four panels cannot
@@ -326,18 +326,18 @@ static void test_unresolved_sliver(void **state)
                                 "f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
   const double zero[3] = {0, 0, 0};
   pfam_mesh m;
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN];
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
-  assert_status(pfam_mesh_parse_obj(sliver, sizeof sliver - 1, &m, why), PFAM_OK);
-  assert_status(pfam_mesh_check(&m, why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(sliver, sizeof sliver - 1, NULL, &pfamt_as_obj, &m, NULL, &why), PFAM_OK);
+  assert_status(pfam_mesh_check(&m, &why), PFAM_OK);
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "the panels do not resolve the body"));
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, &why), PFAM_EMESH);
+  assert_non_null(strstr(why.message, "the panels do not resolve the body"));
   assert_untouched(&r);
   pfam_mesh_free(&m);
-  assert_status(pfam_mesh_parse_obj(regular, sizeof regular - 1, &m, why), PFAM_OK);
-  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(regular, sizeof regular - 1, NULL, &pfamt_as_obj, &m, NULL, &why), PFAM_OK);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, &why), PFAM_OK);
   assert_true(r.asymmetry < 1e-3 && r.A.m[0][0] > 0.0);
   assert_rel(r.A.m[0][0], r.A.m[1][1], 1e-12);
   pfam_mesh_free(&m);
@@ -352,14 +352,14 @@ static void test_unresolved_sliver(void **state)
 static void test_position(void **state)
 {
   const double far[3][3] = {{0, 0, 0}, {1e6, 1e6, 1e6}, {1e12, -3e12, 2e12}};
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r0;
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r0 = pfamt_result();
   int k;
   (void)state;
   o.tolerance = 1e-13;
   for (k = 0; k < 3; ++k) {
     pfam_mesh m = pfamt_cube(4, 1.0), s = pfamt_ellipsoid(1, 1, 1, 0, 16, 12);
-    pfam_panel_result r, rs;
+    pfam_panel_result r = pfamt_result(), rs = pfamt_result();
     pfamt_affine(&m, 1.0, far[k]);
     r = solve(&m, far[k], &o);
     if (k == 0)
@@ -385,10 +385,10 @@ static void test_position(void **state)
 static void test_scale(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r1, r;
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r1 = pfamt_result(), r = pfamt_result();
   pfam_mesh m = pfamt_cube(3, 1.0);
-  char why[PFAM_WHY_LEN];
+  pfam_diag why = PFAMT_DIAG1;
   int e, i, j;
   (void)state;
   r1 = solve(&m, zero, &o);
@@ -410,18 +410,18 @@ static void test_scale(void **state)
   {
     pfam_mesh s = pfamt_cube(3, 1e100);
     pfamt_fill(&r, sizeof r);
-    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, why), PFAM_EDOM);
-    assert_non_null(strstr(why, "overflows"));
+    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "overflows"));
     assert_untouched(&r);
     pfam_mesh_free(&s);
     s = pfamt_cube(3, 1e-100);
-    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, why), PFAM_EDOM);
-    assert_non_null(strstr(why, "underflows"));
+    assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "underflows"));
     assert_untouched(&r);
     pfam_mesh_free(&s);
     s = pfamt_cube(3, 10.0); /* m11 about 950: times 1e308 */
-    assert_status(pfam_panel_solve(&s, zero, 1e308, &o, &r, why), PFAM_EDOM);
-    assert_non_null(strstr(why, "overflows"));
+    assert_status(pfam_panel_solve(&s, zero, 1e308, &o, &r, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "overflows"));
     assert_untouched(&r);
     pfam_mesh_free(&s);
   }
@@ -435,9 +435,9 @@ static void test_scale(void **state)
 static void test_two_bodies(void **state)
 {
   const double zero[3] = {0, 0, 0}, here[3] = {-5, 0, 0}, there[3] = {5, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 0, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 0, 16, 12), m;
-  pfam_panel_result one, two;
+  pfam_panel_result one = pfamt_result(), two = pfamt_result();
   (void)state;
   one = solve(&a, zero, &o);
   pfamt_affine(&a, 1.0, here);
@@ -462,7 +462,7 @@ static void half_moments(const pfam_mesh *m, double out[2][4], size_t count[2])
   memset(out, 0, 2 * sizeof out[0]);
   count[0] = count[1] = 0;
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     const int k = f[3] < 0 ? 3 : 4;
     double area = 0.0, c[3] = {0, 0, 0};
     int a, j;
@@ -500,9 +500,9 @@ static void half_moments(const pfam_mesh *m, double out[2][4], size_t count[2])
 static void test_symmetry_checks(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults(), os;
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN];
+  pfam_panel_options o = pfamt_panel_defaults(), os;
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
   os = o;
   os.symmetry = 1;
@@ -517,9 +517,9 @@ static void test_symmetry_checks(void **state)
     assert_int_equal(n[0], n[1]);
     for (j = 0; j < 4; ++j)
       assert_abs(h[0][j], h[1][j], 1e-12 * h[0][0]);
-    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "not mirror-symmetric about y = 0: vertex"));
-    assert_status(pfam_mesh_check(&m, why), PFAM_OK); /* a body, solved without the plane */
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "not mirror-symmetric about y = 0: vertex"));
+    assert_status(pfam_mesh_check(&m, &why), PFAM_OK); /* a body, solved without the plane */
     r = solve(&m, zero, &o);
     pfam_mesh_free(&m);
   }
@@ -527,8 +527,8 @@ static void test_symmetry_checks(void **state)
     pfam_mesh m = pfamt_cube(3, 1.0); /* an odd grid: the middle faces straddle y = 0 */
     char want[64];
     size_t i;
-    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "crosses the symmetry plane y = 0"));
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "crosses the symmetry plane y = 0"));
     for (i = 0; i < m.nf; ++i) { /* the first face with vertices on both sides is named */
       double lo = 1, hi = -1;
       int k;
@@ -540,15 +540,15 @@ static void test_symmetry_checks(void **state)
         break;
     }
     snprintf(want, sizeof want, "face %zu crosses", i + 1);
-    assert_non_null(strstr(why, want));
+    assert_non_null(strstr(why.message, want));
     pfam_mesh_free(&m);
   }
   {
     const double down[3] = {0, -0.5, 0};
     pfam_mesh m = pfamt_cube(2, 1.0); /* the body at y <= 0: its face at y = 0 */
     pfamt_affine(&m, 1.0, down);
-    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "lies in the symmetry plane"));
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "lies in the symmetry plane"));
     pfam_mesh_free(&m);
   }
   {
@@ -556,22 +556,22 @@ static void test_symmetry_checks(void **state)
      * diagonal and its y < 0 quads along the other */
     pfam_mesh c = pfamt_cube(2, 1.0), m;
     size_t i, t = 0;
-    assert_status(pfam_mesh_alloc(c.nv, 2 * c.nf, &m), PFAM_OK);
+    assert_status(pfam_mesh_alloc(c.nv, 2 * c.nf, &m, NULL), PFAM_OK);
     memcpy(m.v, c.v, c.nv * sizeof *m.v);
     for (i = 0; i < c.nf; ++i) {
-      const long *f = c.f[i];
+      const int32_t *f = c.f[i];
       const double y = c.v[f[0]][1] + c.v[f[1]][1] + c.v[f[2]][1] + c.v[f[3]][1];
       const int d = y > 0.0 ? 0 : 1; /* the diagonal from vertex d */
-      const long tri[2][3] = {{f[d], f[d + 1], f[(d + 2) % 4]}, {f[d], f[(d + 2) % 4], f[(d + 3) % 4]}};
+      const int32_t tri[2][3] = {{f[d], f[d + 1], f[(d + 2) % 4]}, {f[d], f[(d + 2) % 4], f[(d + 3) % 4]}};
       int q;
       for (q = 0; q < 2; ++q, ++t) {
         memcpy(m.f[t], tri[q], sizeof tri[q]);
         m.f[t][3] = -1;
       }
     }
-    assert_status(pfam_mesh_check(&m, why), PFAM_OK);
-    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "has no mirror image among the faces"));
+    assert_status(pfam_mesh_check(&m, &why), PFAM_OK);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "has no mirror image among the faces"));
     pfam_mesh_free(&m);
     pfam_mesh_free(&c);
   }
@@ -579,8 +579,8 @@ static void test_symmetry_checks(void **state)
     /* only the first face split in two (the second half at the end): the
      * check names face 1, the first whose mirror image is missing */
     pfam_mesh c = pfamt_cube(2, 1.0), m;
-    const long *f = c.f[0];
-    assert_status(pfam_mesh_alloc(c.nv, c.nf + 1, &m), PFAM_OK);
+    const int32_t *f = c.f[0];
+    assert_status(pfam_mesh_alloc(c.nv, c.nf + 1, &m, NULL), PFAM_OK);
     memcpy(m.v, c.v, c.nv * sizeof *m.v);
     memcpy(m.f, c.f, c.nf * sizeof *m.f);
     m.f[c.nf][0] = f[0];
@@ -588,9 +588,9 @@ static void test_symmetry_checks(void **state)
     m.f[c.nf][2] = f[3];
     m.f[c.nf][3] = -1;
     m.f[0][3] = -1; /* (f0, f1, f2) */
-    assert_status(pfam_mesh_check(&m, why), PFAM_OK);
-    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, why), PFAM_EMESH);
-    assert_non_null(strstr(why, "face 1 has no mirror image among the faces"));
+    assert_status(pfam_mesh_check(&m, &why), PFAM_OK);
+    assert_status(pfam_panel_solve(&m, zero, 1.0, &os, &r, &why), PFAM_EMESH);
+    assert_non_null(strstr(why.message, "face 1 has no mirror image among the faces"));
     pfam_mesh_free(&m);
     pfam_mesh_free(&c);
   }
@@ -598,7 +598,7 @@ static void test_symmetry_checks(void **state)
     /* offset along x and z, reference point off the plane */
     const double off[3] = {5.0, 0.0, -7.0}, ref[3] = {4.0, 0.3, -6.5};
     pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
-    pfam_panel_result full, half;
+    pfam_panel_result full = pfamt_result(), half = pfamt_result();
     pfamt_affine(&m, 1.0, off);
     o.tolerance = os.tolerance = 1e-13;
     full = solve(&m, ref, &o);
@@ -615,7 +615,7 @@ static void test_sphere_is_psd(void **state)
 {
   static const int res[][2] = {{8, 2}, {8, 4}, {12, 6}, {16, 12}, {24, 16}};
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   size_t k;
   int p;
   (void)state;
@@ -637,25 +637,25 @@ static void test_precedence(void **state)
   const double zero[3] = {0, 0, 0}, nan3[3] = {PFAMT_NAN, 0, 0};
   pfam_mesh m = pfamt_ellipsoid(1, 1, 1, 0, 8, 4), open = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
   pfam_mesh nanm = pfamt_ellipsoid(1, 1, 1, 0, 8, 4);
-  pfam_panel_options bad_solver = pfam_panel_defaults(), bad_tol = pfam_panel_defaults();
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN];
+  pfam_panel_options bad_solver = pfamt_panel_defaults(), bad_tol = pfamt_panel_defaults();
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
-  bad_solver.solver = (pfam_panel_solver)-1;
+  bad_solver.engine = (pfam_panel_engine)-1;
   bad_tol.tolerance = 2.0;
   open.nf -= 1;
   nanm.v[5][2] = PFAMT_NAN;
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_panel_solve(&m, nan3, PFAMT_NAN, &bad_solver, &r, why), PFAM_EINVAL);
-  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_solver, &r, why), PFAM_EINVAL);
-  assert_status(pfam_panel_solve(&m, nan3, -1.0, &bad_tol, &r, why), PFAM_ENONFINITE);
-  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_tol, &r, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "vertex 6"));
-  assert_status(pfam_panel_solve(&m, zero, PFAMT_INF, &bad_tol, &r, why), PFAM_ENONFINITE);
-  assert_status(pfam_panel_solve(&open, zero, -1.0, NULL, &r, why), PFAM_EDOM);
-  assert_non_null(strstr(why, "density"));
-  assert_status(pfam_panel_solve(&open, zero, 1.0, &bad_tol, &r, why), PFAM_EDOM);
-  assert_status(pfam_panel_solve(&open, zero, 1.0, NULL, &r, why), PFAM_EMESH);
+  assert_status(pfam_panel_solve(&m, nan3, PFAMT_NAN, &bad_solver, &r, &why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_solver, &r, &why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&m, nan3, -1.0, &bad_tol, &r, &why), PFAM_ENONFINITE);
+  assert_status(pfam_panel_solve(&nanm, zero, -1.0, &bad_tol, &r, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "vertex 6"));
+  assert_status(pfam_panel_solve(&m, zero, PFAMT_INF, &bad_tol, &r, &why), PFAM_ENONFINITE);
+  assert_status(pfam_panel_solve(&open, zero, -1.0, NULL, &r, &why), PFAM_EDOM);
+  assert_non_null(strstr(why.message, "density"));
+  assert_status(pfam_panel_solve(&open, zero, 1.0, &bad_tol, &r, &why), PFAM_EDOM);
+  assert_status(pfam_panel_solve(&open, zero, 1.0, NULL, &r, &why), PFAM_EMESH);
   assert_untouched(&r);
   pfam_mesh_free(&m);
   pfam_mesh_free(&open);
@@ -669,15 +669,15 @@ static void test_stray_vertices_and_zero_rhs(void **state)
 {
   const double zero[3] = {0, 0, 0};
   pfam_mesh e = pfamt_ellipsoid(3, 2, 1, 0, 16, 10), m, c = pfamt_cube(1, 1.0);
-  pfam_panel_options o = pfam_panel_defaults(), os;
-  pfam_panel_result a, b, r;
+  pfam_panel_options o = pfamt_panel_defaults(), os;
+  pfam_panel_result a = pfamt_result(), b = pfamt_result(), r = pfamt_result();
   int i, j;
   (void)state;
   o.tolerance = 1e-13;
   os = o;
   os.symmetry = 1;
   a = solve(&e, zero, &o);
-  assert_status(pfam_mesh_alloc(e.nv + 3, e.nf, &m), PFAM_OK);
+  assert_status(pfam_mesh_alloc(e.nv + 3, e.nf, &m, NULL), PFAM_OK);
   memcpy(m.v + 3, e.v, e.nv * sizeof *m.v);
   for (i = 0; i < 3; ++i) /* far off, and asymmetric */
     for (j = 0; j < 3; ++j)
@@ -703,13 +703,13 @@ static void test_stray_vertices_and_zero_rhs(void **state)
 static void test_gmres_restarts(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults(), ol;
+  pfam_panel_options o = pfamt_panel_defaults(), ol;
   pfam_mesh m = pfamt_ellipsoid(1, 1, 0.02, 2, 16, 10);
-  pfam_panel_result g, l;
+  pfam_panel_result g = pfamt_result(), l = pfamt_result();
   (void)state;
   o.tolerance = 1e-12;
   ol = o;
-  ol.solver = PFAM_PANEL_LU;
+  ol.engine = PFAM_ENGINE_DENSE_LU;
   g = solve(&m, zero, &o);
   l = solve(&m, zero, &ol);
   assert_true(g.iterations > 40);
@@ -723,14 +723,14 @@ static void test_gmres_restarts(void **state)
 static void test_far_field(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-  pfam_panel_options o = pfam_panel_defaults(), ox;
-  pfam_panel_result near, exact;
+  const pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_panel_options o = pfamt_panel_defaults(), ox;
+  pfam_panel_result near = pfamt_result(), exact = pfamt_result();
   pfam_mesh m;
   int k;
   double most = 0.0;
   (void)state;
-  assert_status(pfam_mesh_canopy(&c, 24, 24, 2, &m), PFAM_OK);
+  assert_status(pfamt_mesh_canopy(&c, NULL, 24, 24, 2, &m), PFAM_OK);
   ox = o;
   ox.exact_diameters = PFAMT_INF;
   near = solve(&m, zero, &o);
@@ -773,7 +773,7 @@ static void on_progress(void *ctx, const char *stage, double f)
 static void test_progress(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 12); /* 192 panels */
   calls c;
   int s;
@@ -783,7 +783,7 @@ static void test_progress(void **state)
     c.order_ok = 1;
     o.progress = on_progress;
     o.progress_ctx = &c;
-    o.solver = s == 0 ? PFAM_PANEL_GMRES : PFAM_PANEL_LU;
+    o.engine = s == 0 ? PFAM_ENGINE_DENSE_GMRES : PFAM_ENGINE_DENSE_LU;
     (void)solve(&m, zero, &o);
     assert_true(c.order_ok);
     assert_int_equal(c.assembly, 3); /* rows 0, 64 and 128 of 192 */
@@ -798,20 +798,20 @@ static void test_progress(void **state)
 static void test_not_converged(void **state)
 {
   const double zero[3] = {0, 0, 0};
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 10);
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   (void)state;
   o.max_iterations = 3;
   o.tolerance = 1e-14;
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ECONVERGE);
-  assert_non_null(strstr(why, "GMRES did not reach the tolerance 1e-14 in 3 iterations"));
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_ECONVERGE);
+  assert_non_null(strstr(why.message, "GMRES did not reach the tolerance 1e-14 in 3 iterations"));
   assert_untouched(&r);
   o.max_iterations = 0;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_EDOM);
-  assert_non_null(strstr(why, "max_iterations"));
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_EDOM);
+  assert_non_null(strstr(why.message, "max_iterations"));
   o.max_iterations = 40;
   o.tolerance = 1e-10;
   r = solve(&m, zero, &o); /* enough */
@@ -828,8 +828,8 @@ static void test_richardson(void **state)
   pfam_mat6 A1, A2, Ainf, R, E;
   int i, j;
   (void)state;
-  assert_status(pfam_ellipsoid_matrix(ax, 1.0, &E), PFAM_OK);
-  assert_status(pfam_translate(&E, d, &Ainf), PFAM_OK); /* with couplings */
+  assert_status(pfam_ellipsoid_matrix(ax, 1.0, &E, NULL), PFAM_OK);
+  assert_status(pfam_translate(&E, d, &Ainf, NULL), PFAM_OK); /* with couplings */
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j) {
       /* an error c/N, symmetric, 2% at N = 500 */
@@ -837,9 +837,9 @@ static void test_richardson(void **state)
       A1.m[i][j] = Ainf.m[i][j] + err;
       A2.m[i][j] = Ainf.m[i][j] + err * 500.0 / 2000.0;
     }
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_OK);
   assert_mat6(&R, &Ainf, TOL_256EPS);
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &A1), PFAM_OK); /* aliasing */
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &A1, NULL), PFAM_OK); /* aliasing */
   assert_mat6(&A1, &Ainf, TOL_256EPS);
   memcpy(&A1, &A2, sizeof A1);
   for (i = 0; i < 6; ++i)
@@ -847,21 +847,21 @@ static void test_richardson(void **state)
       A1.m[i][j] = Ainf.m[i][j] + 0.02 * Ainf.m[i][j] * (1.0 + 0.1 * (i + j));
   pfamt_fill(&R, sizeof R);
   /* not a refinement: the same count, more in the coarse one, or too close */
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 500.0, 1.0, &R), PFAM_EDOM);
-  assert_status(pfam_panel_richardson(&A1, 2000.0, &A2, 500.0, 1.0, &R), PFAM_EDOM);
-  assert_status(pfam_panel_richardson(&A1, 1500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
-  assert_status(pfam_panel_richardson(&A1, 1333.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 500.0, 1.0, &R, NULL), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 2000.0, &A2, 500.0, 1.0, &R, NULL), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 1500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 1333.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_OK);
   pfamt_fill(&R, sizeof R);
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 0.0, &R), PFAM_EDOM);
-  assert_status(pfam_panel_richardson(&A1, PFAMT_NAN, &A2, 2000.0, 1.0, &R), PFAM_ENONFINITE);
-  assert_status(pfam_panel_richardson(NULL, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EINVAL);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 0.0, &R, NULL), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, PFAMT_NAN, &A2, 2000.0, 1.0, &R, NULL), PFAM_ENONFINITE);
+  assert_status(pfam_panel_richardson(NULL, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_EINVAL);
   /* two bodies: a translational mass 30% apart */
   {
     pfam_mat6 B = A1;
     B.m[1][1] = A2.m[1][1] - 0.3 * A2.m[2][2];
-    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
+    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_EDOM);
     B.m[1][1] = A2.m[1][1] - 0.2 * A2.m[2][2]; /* 20%: taken */
-    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R), PFAM_OK);
+    assert_status(pfam_panel_richardson(&B, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_OK);
   }
   /* the same two bodies a hundred times larger, where the inertias
    * (length^5) are far above the masses (length^3): masses are compared
@@ -875,9 +875,9 @@ static void test_richardson(void **state)
         C.m[i][j] *= L;
       }
     assert_true(C.m[3][3] > 100.0 * C.m[2][2] && C.m[5][5] > 100.0 * C.m[2][2]);
-    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R), PFAM_OK);
+    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R, NULL), PFAM_OK);
     B.m[1][1] = C.m[1][1] - 0.3 * C.m[2][2];
-    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R), PFAM_EDOM);
+    assert_status(pfam_panel_richardson(&B, 500.0, &C, 2000.0, 1.0, &R, NULL), PFAM_EDOM);
   }
   pfamt_fill(&R, sizeof R);
   /* an extrapolation that couples surge and pitch beyond what the two
@@ -885,7 +885,7 @@ static void test_richardson(void **state)
   {
     pfam_mat6 B = A2;
     B.m[0][4] = B.m[4][0] = A2.m[0][4] - 10.0 * sqrt(A2.m[0][0] * A2.m[4][4]);
-    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R), PFAM_ENOTSPD);
+    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_ENOTSPD);
     assert_untouched(&R);
   }
   pfamt_fill(&R, sizeof R);
@@ -893,14 +893,14 @@ static void test_richardson(void **state)
   {
     pfam_mat6 B = A2;
     B.m[5][5] = 3.0 * A2.m[5][5];
-    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R), PFAM_ENOTSPD);
+    assert_status(pfam_panel_richardson(&B, 1000.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_ENOTSPD);
   }
   A1.m[2][3] = PFAMT_INF;
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_ENONFINITE);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_ENONFINITE);
   /* finite inputs whose extrapolation overflows */
   A1.m[2][3] = A1.m[3][2] = -1e308;
   A2.m[2][3] = A2.m[3][2] = 1e308;
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R), PFAM_EDOM);
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_EDOM);
   assert_untouched(&R);
 }
 
@@ -908,82 +908,82 @@ static void test_solve_bad_input(void **state)
 {
   const double zero[3] = {0, 0, 0}, nan3[3] = {0, PFAMT_NAN, 0};
   pfam_mesh m = ellipsoid(1, 1, 1, 0, 8, 4), shifted = ellipsoid(1, 1, 1, 0, 8, 4);
-  pfam_panel_options o = pfam_panel_defaults();
-  pfam_panel_result r;
-  char why[PFAM_WHY_LEN];
+  pfam_panel_options o = pfamt_panel_defaults();
+  pfam_panel_result r = pfamt_result();
+  pfam_diag why = PFAMT_DIAG1;
   size_t i;
   (void)state;
   pfamt_fill(&r, sizeof r);
-  assert_status(pfam_panel_solve(NULL, zero, 1.0, NULL, &r, why), PFAM_EINVAL);
-  assert_status(pfam_panel_solve(&m, NULL, 1.0, NULL, &r, why), PFAM_EINVAL);
-  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, NULL, why), PFAM_EINVAL);
-  assert_status(pfam_panel_solve(&m, zero, 0.0, NULL, &r, why), PFAM_EDOM);
-  assert_status(pfam_panel_solve(&m, zero, PFAMT_NAN, NULL, &r, why), PFAM_ENONFINITE);
-  assert_status(pfam_panel_solve(&m, nan3, 1.0, NULL, &r, why), PFAM_ENONFINITE);
-  o.solver = (pfam_panel_solver)7;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_EINVAL);
-  o = pfam_panel_defaults();
+  assert_status(pfam_panel_solve(NULL, zero, 1.0, NULL, &r, &why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&m, NULL, 1.0, NULL, &r, &why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, NULL, &why), PFAM_EINVAL);
+  assert_status(pfam_panel_solve(&m, zero, 0.0, NULL, &r, &why), PFAM_EDOM);
+  assert_status(pfam_panel_solve(&m, zero, PFAMT_NAN, NULL, &r, &why), PFAM_ENONFINITE);
+  assert_status(pfam_panel_solve(&m, nan3, 1.0, NULL, &r, &why), PFAM_ENONFINITE);
+  o.engine = (pfam_panel_engine)7;
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_EINVAL);
+  o = pfamt_panel_defaults();
   o.exact_diameters = 5.0;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_EDOM);
-  o = pfam_panel_defaults();
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_EDOM);
+  o = pfamt_panel_defaults();
   o.tolerance = 0.0;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_EDOM);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_EDOM);
   /* the symmetry plane with a mesh that is not symmetric about y = 0 */
   for (i = 0; i < shifted.nv; ++i)
     shifted.v[i][1] += 0.25;
-  o = pfam_panel_defaults();
+  o = pfamt_panel_defaults();
   o.symmetry = 1;
-  assert_status(pfam_panel_solve(&shifted, zero, 1.0, &o, &r, why), PFAM_EMESH);
-  assert_non_null(strstr(why, "symmetr"));
+  assert_status(pfam_panel_solve(&shifted, zero, 1.0, &o, &r, &why), PFAM_EMESH);
+  assert_non_null(strstr(why.message, "symmetr"));
   /* an open mesh */
   m.nf -= 2;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, why), PFAM_EMESH);
+  assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, &why), PFAM_EMESH);
   m.nf += 2;
   assert_untouched(&r);
-  o = pfam_panel_defaults();
+  o = pfamt_panel_defaults();
   o.exact_diameters = PFAMT_NAN;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "exact_diameters"));
-  o = pfam_panel_defaults();
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "exact_diameters"));
+  o = pfamt_panel_defaults();
   o.tolerance = PFAMT_INF;
-  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, why), PFAM_ENONFINITE);
-  assert_non_null(strstr(why, "tolerance"));
+  assert_status(pfam_panel_solve(&m, zero, 1.0, &o, &r, &why), PFAM_ENONFINITE);
+  assert_non_null(strstr(why.message, "tolerance"));
   {
     pfam_mesh none = m;
     none.v = NULL;
-    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, why), PFAM_EINVAL);
-    assert_non_null(strstr(why, "no vertex array"));
+    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, &why), PFAM_EINVAL);
+    assert_non_null(strstr(why.message, "no vertex array"));
     none = m;
     none.f = NULL;
-    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, why), PFAM_EINVAL);
-    assert_non_null(strstr(why, "no face array"));
+    assert_status(pfam_panel_solve(&none, zero, 1.0, NULL, &r, &why), PFAM_EINVAL);
+    assert_non_null(strstr(why.message, "no face array"));
   }
   assert_untouched(&r);
   /* the generators' own arguments */
   {
     const double ax[3] = {1, 1, 1}, bad[3] = {1, -1, 1}, nan_ax[3] = {1, PFAMT_NAN, 1};
-    const pfam_canopy ok = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
-    pfam_canopy thick = pfam_canopy_make(0.1, 1.0, 0.15, 0.0, 0.0); /* span below t */
+    const pfam_canopy ok = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
+    pfam_canopy thick = pfamt_canopy(0.1, 1.0, 0.15, 0.0, 0.0); /* span below t */
     pfam_mesh e;
     pfamt_fill(&e, sizeof e);
-    assert_status(pfam_mesh_ellipsoid(ax, 3, 8, 4, &e), PFAM_EINVAL);
-    assert_status(pfam_mesh_ellipsoid(NULL, 0, 8, 4, &e), PFAM_EINVAL);
-    assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 4, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_ellipsoid(nan_ax, 0, 8, 4, &e), PFAM_ENONFINITE);
-    assert_status(pfam_mesh_ellipsoid(bad, 0, 8, 4, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_ellipsoid(ax, 3, 8, 4, &e, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(NULL, 0, 8, 4, &e, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 4, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(nan_ax, 0, 8, 4, &e, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_mesh_ellipsoid(bad, 0, 8, 4, &e, NULL), PFAM_EDOM);
     {
       const double flat_x[3] = {0, 1, 1};
-      assert_status(pfam_mesh_ellipsoid(flat_x, 0, 8, 4, &e), PFAM_EDOM);
+      assert_status(pfam_mesh_ellipsoid(flat_x, 0, 8, 4, &e, NULL), PFAM_EDOM);
     }
-    assert_status(pfam_mesh_ellipsoid(ax, 0, 7, 4, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 1, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_canopy(&ok, 16, 12, 2, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_canopy(&thick, 16, 12, 2, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_alloc(0, 4, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_alloc(4, (size_t)1 << 29, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_alloc((size_t)1 << 29, 4, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_alloc(4, 0, &e), PFAM_EDOM);
-    assert_status(pfam_mesh_alloc(4, 4, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_ellipsoid(ax, 0, 7, 4, &e, NULL), PFAM_EDOM);
+    assert_status(pfam_mesh_ellipsoid(ax, 0, 8, 1, &e, NULL), PFAM_EDOM);
+    assert_status(pfamt_mesh_canopy(&ok, NULL, 16, 12, 2, NULL), PFAM_EINVAL);
+    assert_status(pfamt_mesh_canopy(&thick, NULL, 16, 12, 2, &e), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(0, 4, &e, NULL), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, (size_t)1 << 29, &e, NULL), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc((size_t)1 << 29, 4, &e, NULL), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, 0, &e, NULL), PFAM_EDOM);
+    assert_status(pfam_mesh_alloc(4, 4, NULL, NULL), PFAM_EINVAL);
     assert_untouched(&e);
   }
   pfam_mesh_free(&m);
