@@ -98,6 +98,11 @@ if(TARGET parafoil_am_panel)
     pfam_add_test(panel/${t} panel/${_dir}/test_${_topic}.c ${CMAKE_CURRENT_BINARY_DIR})
     target_link_libraries(${PFAM_LAST_TEST} PRIVATE pfam_testmesh)
   endforeach()
+  # the 1.0 API as a caller meets it: the diag, versioned structs, units,
+  # the STL writer, engines, canopy options
+  pfam_add_test(panel/api panel/test_api.c ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(${PFAM_LAST_TEST} PRIVATE pfam_testmesh)
+  target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L) # stat
   # POSIX: fork, pipes, FIFOs and resource limits, for the readers and writer
   target_compile_definitions(test_panel_io_obj PRIVATE _POSIX_C_SOURCE=200809L)
   target_compile_definitions(test_panel_io_stl PRIVATE _POSIX_C_SOURCE=200809L)
