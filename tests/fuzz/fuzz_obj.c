@@ -4,7 +4,8 @@
  *
  * Invariants, each a trap when broken:
  * - documented statuses only, and on error the output untouched and the
- *   reason a terminated string;
+ *   diag holding the status and a terminated, non-empty message; on
+ *   success the diag untouched;
  * - a parsed mesh has its indices in range, and written then read back it
  *   is the same mesh bit for bit;
  * - the solver gives the mesh check's own verdict on a mesh the check
@@ -29,6 +30,31 @@
     if (!(c))                                                                                      \
       __builtin_trap();                                                                            \
   } while (0)
+
+/* A diag before a call: every byte but index_base set, so that a call that
+ * writes it on success is seen. */
+static void diag_arm(pfam_diag *d)
+{
+  memset(d, 0x5A, sizeof *d);
+  d->index_base = 0;
+}
+
+/* After the call that returned s: on failure the diag holds s, a
+ * NUL-terminated field and a NUL-terminated, non-empty message; on success
+ * it is as diag_arm left it. */
+static void diag_after(const pfam_diag *d, pfam_status s)
+{
+  pfam_diag armed;
+  diag_arm(&armed);
+  if (s == PFAM_OK) {
+    CHECK(memcmp(d, &armed, sizeof *d) == 0);
+    return;
+  }
+  CHECK(d->status == s);
+  CHECK(memchr(d->field, '\0', sizeof d->field) != NULL);
+  CHECK(memchr(d->message, '\0', sizeof d->message) != NULL);
+  CHECK(d->message[0] != '\0');
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -66,6 +92,9 @@ static void extremes(const pfam_mat6 *A, double *lo, double *hi)
   }
 }
 
+/* the OBJ reader alone, as before the readers were one */
+static const pfam_mesh_read_options as_obj = {sizeof(pfam_mesh_read_options), PFAM_MESH_OBJ, 1.0};
+
 static void round_trip(const pfam_mesh *m)
 {
   char *buf = NULL;
@@ -73,9 +102,9 @@ static void round_trip(const pfam_mesh *m)
   FILE *f = open_memstream(&buf, &len);
   pfam_mesh r;
   CHECK(f != NULL);
-  CHECK(pfam_mesh_write_obj_stream(m, f) == PFAM_OK);
+  CHECK(pfam_mesh_write_stream(m, f, PFAM_MESH_OBJ, NULL) == PFAM_OK);
   fclose(f);
-  CHECK(pfam_mesh_parse_obj(buf, len, &r, NULL) == PFAM_OK);
+  CHECK(pfam_mesh_read_memory(buf, len, NULL, &as_obj, &r, NULL, NULL) == PFAM_OK);
   CHECK(r.nv == m->nv && r.nf == m->nf);
   CHECK(memcmp(r.v, m->v, m->nv * sizeof m->v[0]) == 0);
   for (i = 0; i < m->nf; ++i)
@@ -89,16 +118,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   const double ref[3] = {0.0, 0.0, 0.0};
   pfam_mesh m, before;
   pfam_panel_result r, rb;
-  char why[PFAM_WHY_LEN], why2[PFAM_WHY_LEN];
+  pfam_diag why, why2;
   pfam_status s, c;
   size_t i;
   memset(&m, 0x5A, sizeof m);
   before = m;
-  s = pfam_mesh_parse_obj((const char *)data, size, &m, why);
+  diag_arm(&why);
+  s = pfam_mesh_read_memory(data, size, NULL, &as_obj, &m, NULL, &why);
   CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ENONFINITE || s == PFAM_ENOMEM);
+  diag_after(&why, s);
   if (s != PFAM_OK) {
     CHECK(memcmp(&m, &before, sizeof m) == 0);
-    CHECK(memchr(why, '\0', sizeof why) != NULL);
     return 0;
   }
   CHECK(m.nv > 0 && m.nf > 0);
@@ -109,15 +139,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   }
   if (m.nv <= 2000)
     round_trip(&m);
-  c = pfam_mesh_check(&m, why);
+  diag_arm(&why);
+  c = pfam_mesh_check(&m, &why);
   CHECK(c == PFAM_OK || c == PFAM_EMESH || c == PFAM_ENOMEM);
-  CHECK(memchr(why, '\0', sizeof why) != NULL);
+  diag_after(&why, c);
   if (m.nf <= 200) {
-    memset(&r, 0x5A, sizeof r);
+    memset(&r, 0x5A, sizeof r); /* a size above 1.0's: an output's bytes beyond are not read */
     rb = r;
-    s = pfam_panel_solve(&m, ref, 1.0, NULL, &r, why2);
+    diag_arm(&why2);
+    s = pfam_panel_solve(&m, ref, 1.0, NULL, &r, &why2);
+    diag_after(&why2, s);
     if (c != PFAM_OK) {
-      CHECK(s == c && strcmp(why, why2) == 0); /* the check's own verdict */
+      CHECK(s == c && strcmp(why.message, why2.message) == 0); /* the check's own verdict */
       CHECK(pfam_panel_solve(&m, ref, NAN, NULL, &r, NULL) == PFAM_ENONFINITE);
       CHECK(pfam_panel_solve(&m, ref, -1.0, NULL, &r, NULL) == PFAM_EDOM);
       CHECK(memcmp(&r, &rb, sizeof r) == 0);
@@ -125,9 +158,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ECONVERGE || s == PFAM_EDOM ||
             s == PFAM_ENOTSPD || s == PFAM_ENOMEM);
       if (s == PFAM_OK) {
-        const pfam_panel_options o = pfam_panel_defaults();
+        pfam_panel_options o;
         double lo, hi;
         int a, b;
+        CHECK(pfam_panel_options_init(&o, sizeof o, NULL) == PFAM_OK);
         for (a = 0; a < 6; ++a)
           for (b = 0; b < 6; ++b)
             CHECK(isfinite(r.A.m[a][b]) && r.A.m[a][b] == r.A.m[b][a]);

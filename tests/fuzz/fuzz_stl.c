@@ -1,12 +1,14 @@
 /*
  * fuzz_stl: libFuzzer harness over the panel module's STL reader and the
- * format detection of pfam_mesh_parse, then its mesh check.
+ * format detection of pfam_mesh_read_memory, then its mesh check.
  *
  * Invariants, each a trap when broken:
  * - documented statuses only, and on error the output untouched and the
  *   reason a terminated string;
- * - pfam_mesh_parse gives exactly what pfam_mesh_parse_stl or
- *   pfam_mesh_parse_obj gives (status, reason and mesh);
+ * - pfam_mesh_read_memory by content gives exactly what it gives with the
+ *   format forced to STL or OBJ (status, reason and mesh); every diag on
+ *   failure has its status and a non-empty message, and is untouched on
+ *   success;
  * - a read mesh is what the reader promises: triangles of three distinct
  *   vertices in range, finite vertices all used and no two at the same
  *   point, every edge used by two triangles at least (watertight);
@@ -29,6 +31,31 @@
     if (!(c))                                                                                      \
       __builtin_trap();                                                                            \
   } while (0)
+
+/* A diag before a call: every byte but index_base set, so that a call that
+ * writes it on success is seen. */
+static void diag_arm(pfam_diag *d)
+{
+  memset(d, 0x5A, sizeof *d);
+  d->index_base = 0;
+}
+
+/* After the call that returned s: on failure the diag holds s, a
+ * NUL-terminated field and a NUL-terminated, non-empty message; on success
+ * it is as diag_arm left it. */
+static void diag_after(const pfam_diag *d, pfam_status s)
+{
+  pfam_diag armed;
+  diag_arm(&armed);
+  if (s == PFAM_OK) {
+    CHECK(memcmp(d, &armed, sizeof *d) == 0);
+    return;
+  }
+  CHECK(d->status == s);
+  CHECK(memchr(d->field, '\0', sizeof d->field) != NULL);
+  CHECK(memchr(d->message, '\0', sizeof d->message) != NULL);
+  CHECK(d->message[0] != '\0');
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -74,7 +101,7 @@ static void promises(const pfam_mesh *m)
   size_t i, g;
   CHECK(m->nv > 0 && m->nf > 0 && used != NULL && e != NULL);
   for (i = 0; i < m->nf; ++i) {
-    const long *f = m->f[i];
+    const int32_t *f = m->f[i];
     int k;
     CHECK(f[3] == -1);
     for (k = 0; k < 3; ++k) {
@@ -105,6 +132,10 @@ static void promises(const pfam_mesh *m)
 
 /* A binary file of size bytes (its size fits its count): written again with
  * its triangles in reverse order, each starting from its second corner. */
+/* one reader's format forced, as before the readers were one */
+static const pfam_mesh_read_options as_stl = {sizeof(pfam_mesh_read_options), PFAM_MESH_STL, 1.0};
+static const pfam_mesh_read_options as_obj = {sizeof(pfam_mesh_read_options), PFAM_MESH_OBJ, 1.0};
+
 static void reordered(const uint8_t *data, size_t size, const pfam_mesh *m)
 {
   const size_t n = (size - 84) / 50;
@@ -121,7 +152,7 @@ static void reordered(const uint8_t *data, size_t size, const pfam_mesh *m)
     memcpy(dst + 36, src + 12, 12);  /* corner 1 */
     memcpy(dst + 48, src + 48, 2);
   }
-  CHECK(pfam_mesh_parse_stl((const char *)b, size, &r, NULL) == PFAM_OK);
+  CHECK(pfam_mesh_read_memory(b, size, NULL, &as_stl, &r, NULL, NULL) == PFAM_OK);
   CHECK(r.nv == m->nv && r.nf == m->nf);
   {
     double(*p)[3] = sorted_points(m), (*q)[3] = sorted_points(&r);
@@ -137,32 +168,36 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
   const char *d = (const char *)data;
   pfam_mesh m, a, before;
-  char why[PFAM_WHY_LEN], why2[PFAM_WHY_LEN];
+  pfam_diag why, why2;
   pfam_status s, t;
   memset(&m, 0x5A, sizeof m);
   before = m;
-  s = pfam_mesh_parse_stl(d, size, &m, why);
+  diag_arm(&why);
+  s = pfam_mesh_read_memory(d, size, NULL, &as_stl, &m, NULL, &why);
   CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ENONFINITE || s == PFAM_ENOMEM);
-  if (s != PFAM_OK) {
+  diag_after(&why, s);
+  if (s != PFAM_OK)
     CHECK(memcmp(&m, &before, sizeof m) == 0);
-    CHECK(memchr(why, '\0', sizeof why) != NULL);
-  }
 
-  /* pfam_mesh_parse: the STL reader's result, or the OBJ reader's */
+  /* by content: the STL reader's result, or the OBJ reader's */
   memset(&a, 0x5A, sizeof a);
-  t = pfam_mesh_parse(d, size, &a, why2);
-  if (t == s && (s != PFAM_OK ? strcmp(why, why2) == 0 : same_mesh(&a, &m))) {
+  diag_arm(&why2);
+  t = pfam_mesh_read_memory(d, size, NULL, NULL, &a, NULL, &why2);
+  diag_after(&why2, t);
+  if (t == s && (s != PFAM_OK ? strcmp(why.message, why2.message) == 0 : same_mesh(&a, &m))) {
     /* as STL */
   } else {
     pfam_mesh o;
-    char why3[PFAM_WHY_LEN];
+    pfam_diag why3;
     memset(&o, 0x5A, sizeof o);
-    CHECK(pfam_mesh_parse_obj(d, size, &o, why3) == t);
+    diag_arm(&why3);
+    CHECK(pfam_mesh_read_memory(d, size, NULL, &as_obj, &o, NULL, &why3) == t);
+    diag_after(&why3, t);
     if (t == PFAM_OK) {
       CHECK(same_mesh(&a, &o));
       pfam_mesh_free(&o);
     } else {
-      CHECK(strcmp(why2, why3) == 0);
+      CHECK(strcmp(why2.message, why3.message) == 0);
     }
   }
   if (t == PFAM_OK)
@@ -173,7 +208,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   if (s != PFAM_OK)
     return 0;
   promises(&m);
-  CHECK(pfam_mesh_parse_stl(d, size, &a, NULL) == PFAM_OK); /* deterministic */
+  CHECK(pfam_mesh_read_memory(d, size, NULL, &as_stl, &a, NULL, NULL) == PFAM_OK); /* deterministic */
   CHECK(same_mesh(&a, &m));
   pfam_mesh_free(&a);
   if (size >= 84 && (size - 84) % 50 == 0 &&
@@ -181,9 +216,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                            (size_t)data[83] << 24))
     reordered(data, size, &m);
   if (m.nf <= 2000) {
-    s = pfam_mesh_check(&m, why);
+    diag_arm(&why);
+    s = pfam_mesh_check(&m, &why);
     CHECK(s == PFAM_OK || s == PFAM_EMESH || s == PFAM_ENOMEM);
-    CHECK(memchr(why, '\0', sizeof why) != NULL);
+    diag_after(&why, s);
   }
   pfam_mesh_free(&m);
   return 0;
