@@ -181,7 +181,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_length_unit(const char *name, double *m
  *                          times it overflows.
  * @retval PFAM_EIO         the file cannot be opened or read (a directory,
  *                          say).
- * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite (or overflows).
+ * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite (or overflows), or
+ *                          the options' scale is.
  * @retval PFAM_EMESH       the file is malformed, empty, beyond a limit, or
  *                          (STL) not watertight or too far from the origin
  *                          for its float32 (see ::pfam_mesh_format).
@@ -251,6 +252,10 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_memory(const void *data, size
  *                     out.obj: No space left on device").
  * @retval PFAM_OK      success.
  * @retval PFAM_EINVAL  a pointer is NULL, or the format is unknown.
+ * @retval PFAM_ENONFINITE  STL: a coordinate is NaN or infinite (nothing is
+ *                          written).
+ * @retval PFAM_EDOM    STL: a coordinate is beyond float32's range (nothing is
+ *                      written).
  * @retval PFAM_EMESH   a face's index is out of range (nothing is written).
  * @retval PFAM_ENOMEM  no memory for the temporary file's name or the C
  *                      locale.

@@ -76,8 +76,7 @@ typedef struct pfam_section {
 
 /**
  * @brief The paper's section: an ellipse without camber (Barrows 2002,
- *        Figs. 3-5), which makes pfam_mesh_canopy() the same as
- *        pfam_mesh_canopy().
+ *        Figs. 3-5), the default of ::pfam_canopy_mesh_options.
  * @return kind ::PFAM_SECTION_ELLIPSE, camber 0, camber_position 0.5 (the
  *         mid-chord, for a camber set later).
  */

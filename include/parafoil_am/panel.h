@@ -38,7 +38,9 @@
  * struct's is refused (::PFAM_EINVAL, field "options.size"), and a larger
  * one is taken when the bytes beyond the members this version knows are
  * all zero (a newer caller asking for nothing this version lacks), else
- * refused.
+ * refused. The outputs (::pfam_panel_result, ::pfam_mesh_read_info) are
+ * refused only when smaller (field "out.size", "info.size"): the library
+ * writes their 1.0 members and leaves the bytes beyond as they were.
  *
  * Method (docs/panel.md): constant-strength flat panels, the direct (Green's
  * identity, Morino-type) formulation of the six unit-motion Neumann problems,

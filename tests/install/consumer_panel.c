@@ -13,13 +13,16 @@ int main(void)
 {
   const double ax[3] = {1.0, 1.0, 1.0}, ref[3] = {0.0, 0.0, 0.0};
   const double exact = 2.0 / 3.0 * 3.14159265358979323846;
-  pfam_mesh m;
+  pfam_mesh m = {0, 0, NULL, NULL};
   pfam_panel_result r;
-  char why[PFAM_WHY_LEN];
-  if (pfam_mesh_ellipsoid(ax, 1, 32, 24, &m) != PFAM_OK)
-    return 1;
-  if (pfam_panel_solve(&m, ref, 1.0, NULL, &r, why) != PFAM_OK) {
-    fprintf(stderr, "%s\n", why);
+  pfam_diag d = {0};
+  char line[512];
+  if (pfam_mesh_ellipsoid(ax, 1, 32, 24, &m, &d) != PFAM_OK ||
+      pfam_panel_result_init(&r, sizeof r, &d) != PFAM_OK ||
+      pfam_panel_solve(&m, ref, 1.0, NULL, &r, &d) != PFAM_OK) {
+    pfam_diag_format(&d, "consumer_panel", line, sizeof line);
+    fprintf(stderr, "%s\n", line);
+    pfam_mesh_free(&m);
     return 1;
   }
   pfam_mesh_free(&m);
