@@ -9,6 +9,10 @@
  * computed here), and a mesh turned 180 degrees about x and solved again
  * gives that same element with --mesh-axes flu. --mesh reads OBJ and STL
  * (binary and ASCII) by their content. --section and its thickness rule.
+ * A value or a mesh the library refuses is reported in the library's line
+ * (pfam_diag_format), which the tests pin, the mesh's faces and vertices
+ * numbered from 1. --engine and its two-word aliases --method and --solver;
+ * --richardson's coarse mesh.
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
@@ -32,6 +36,25 @@ static char out[1 << 16], err[1 << 16];
 static int run(const char *args)
 {
   return pfamt_run(prog, args, dir, "pfam-panel", out, sizeof out, err, sizeof err);
+}
+
+/* pfam_strerror's words, as pfam_diag_format ends the library's line */
+#define EINVAL_WORDS " (NULL pointer or unknown enum value)"
+#define ENONFINITE_WORDS " (NaN or infinite input)"
+#define EDOM_WORDS " (finite input outside the model's domain)"
+#define EMESH_WORDS " (malformed, open, misoriented or degenerate mesh)"
+#define EIO_WORDS " (file cannot be read or written)"
+#define ECONVERGE_WORDS " (iterative solver did not converge)"
+
+/* A run refused: exit status, nothing on stdout, and stderr exactly line. */
+static void expect(const char *args, int status, const char *line)
+{
+  const int st = run(args);
+  if (st != status || strcmp(err, line) != 0 || out[0] != '\0') {
+    print_error("'%s': exit status %d, want %d; stderr\n%swant\n%s", args, st, status, err,
+                line);
+    fail();
+  }
 }
 
 /* the 36 numbers of "key":[[...],...] */
@@ -311,7 +334,7 @@ static void test_sdf_ref(void **state)
   assert_int_equal(
       run("--canopy --panels 240 --symmetry --ref 0.2,-0.3,-1.1 --format sdf --density 1"), 0);
   sdf_matrix(out, &Ld);
-  assert_status(pfam_translate(&L0, d_link, &M), PFAM_OK);
+  assert_status(pfam_translate(&L0, d_link, &M, NULL), PFAM_OK);
   assert_mat6(&Ld, &M, 1e-12);
 }
 
@@ -443,7 +466,7 @@ static void test_canopy_json(void **state)
   assert_true(pfamt_json_number(out, "asymmetry") < 1e-2);
   assert_true(pfamt_json_number(out, "seconds") > 0.0);
   /* the centres printed are Eqs. 56-57 of the matrix printed */
-  assert_status(pfam_centres(&A, &pc, &rc), PFAM_OK);
+  assert_status(pfam_centres(&A, &pc, &rc, NULL), PFAM_OK);
   assert_rel(pfamt_json_number(out, "a_pc"), pc, 1e-15);
   assert_rel(pfamt_json_number(out, "a_rc"), rc, 1e-15);
   assert_non_null(strstr(out, "\"parametric\":[["));
@@ -521,45 +544,67 @@ static void test_sections(void **state)
   assert_int_equal(run("--canopy --panels 400 --section naca4:2415 --symmetry --format json"), 0);
   matrix_after(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
-  /* refusals: usage (2), values the library refuses (1, naming the section) */
+  /* refusals: usage (2), values the library refuses (1), each in the
+   * library's line (pfam_diag_format): the section's member at fault */
   {
     static const char *const usage[] = {
         "--mesh x.obj --section clarky",
         "--mesh x.obj --camber 0.02",
         "--mesh x.obj --camber-position 0.3",
-        "--canopy --section bogus",
-        "--canopy --section naca4:241",
-        "--canopy --section naca4:2012",
         "--canopy --section",
         "--canopy --section clarky --camber-position 0.3",
         "--canopy --camber 2%",
         "--canopy --camber-position x"};
-    static const char *const values[] = {"--canopy --panels 100 --camber 0.5",
-                                         "--canopy --panels 100 --camber -0.01",
-                                         "--canopy --panels 100 --camber nan",
-                                         "--canopy --panels 100 --camber 0.02 "
-                                         "--camber-position 0.99",
-                                         "--canopy --panels 100 --thickness -1 --camber nan",
-                                         "--canopy --panels 100 --section naca4:2412 --camber "
-                                         "0.02 --camber-position inf"};
+    static const struct {
+      const char *args, *line;
+    } sections[] = {
+        {"--canopy --section bogus",
+         "pfam-panel: --section: PFAM_EINVAL: section: bogus is not ellipse, naca4:MPXX or "
+         "clarky" EINVAL_WORDS "; see --help\n"},
+        {"--canopy --section naca4:241",
+         "pfam-panel: --section: PFAM_EINVAL: section: naca4:241 is not naca4: and four "
+         "digits" EINVAL_WORDS "; see --help\n"},
+        {"--canopy --section naca4:2012",
+         "pfam-panel: --section: PFAM_EDOM: section: naca4:2012 has camber at the leading edge: "
+         "camber and its position are both zero or both not" EDOM_WORDS "; see --help\n"},
+        {"--canopy --section naca4:2400",
+         "pfam-panel: --section: PFAM_EDOM: section: naca4:2400 has no thickness" EDOM_WORDS
+         "; see --help\n"},
+    };
+    static const struct {
+      const char *args, *line;
+    } values[] = {
+        {"--canopy --panels 100 --camber 0.5",
+         "pfam-panel: PFAM_EDOM: section.camber: camber = 0.5 is not in [0, 0.2]" EDOM_WORDS
+         "\n"},
+        {"--canopy --panels 100 --camber -0.01",
+         "pfam-panel: PFAM_EDOM: section.camber: camber = -0.01 is not in [0, 0.2]" EDOM_WORDS
+         "\n"},
+        {"--canopy --panels 100 --camber nan",
+         "pfam-panel: PFAM_ENONFINITE: section.camber: camber = nan" ENONFINITE_WORDS "\n"},
+        {"--canopy --panels 100 --camber 0.02 --camber-position 0.99",
+         "pfam-panel: PFAM_EDOM: section.camber_position: camber_position = 0.99 is not in "
+         "(0.05, 0.95)" EDOM_WORDS "\n"},
+        {"--canopy --panels 100 --section naca4:2412 --camber 0.02 --camber-position inf",
+         "pfam-panel: PFAM_ENONFINITE: section.camber_position: camber_position = "
+         "inf" ENONFINITE_WORDS "\n"},
+        /* the canopy's fault first when the library's status is its, and
+         * before the section's when the span rule needs the canopy */
+        {"--canopy --panels 100 --thickness nan --camber 0.5",
+         "pfam-panel: PFAM_ENONFINITE: thickness: thickness = nan" ENONFINITE_WORDS "\n"},
+        {"--canopy --panels 100 --thickness -1 --camber nan",
+         "pfam-panel: PFAM_EDOM: thickness: thickness = -1 is not > 0" EDOM_WORDS "\n"},
+    };
     size_t i;
     for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
       if (run(usage[i]) != 2) {
         print_error("'%s' did not give exit status 2\n", usage[i]);
         fail();
       }
-    for (i = 0; i < sizeof values / sizeof values[0]; ++i) {
-      if (run(values[i]) != 1) {
-        print_error("'%s' did not give exit status 1\n", values[i]);
-        fail();
-      }
-      assert_string_equal(out, "");
-      assert_non_null(strstr(err, "pfam-panel: section: "));
-    }
-    assert_non_null(strstr(err, "camber 0.02 at inf of the chord"));
-    /* the canopy's fault first when the library's status is its */
-    assert_int_equal(run("--canopy --panels 100 --thickness nan --camber 0.5"), 1);
-    assert_non_null(strstr(err, "pfam-panel: thickness: "));
+    for (i = 0; i < sizeof sections / sizeof sections[0]; ++i)
+      expect(sections[i].args, 2, sections[i].line);
+    for (i = 0; i < sizeof values / sizeof values[0]; ++i)
+      expect(values[i].args, 1, values[i].line);
   }
   assert_int_equal(run("--help"), 0);
   assert_non_null(strstr(out, "--section S"));
@@ -631,17 +676,22 @@ static void test_mesh_sources(void **state)
     (void)remove(fifo);
   }
 
-  snprintf(args, sizeof args, "--mesh \"%s\"", dir);
-  assert_int_equal(run(args), 1);
-  assert_non_null(strstr(err, "it is a directory"));
-  assert_int_equal(run("--mesh - < /dev/null"), 1);
-  assert_non_null(strstr(err, "no vertices"));
+  { /* the input named before the library's line */
+    char line[8192];
+    snprintf(args, sizeof args, "--mesh \"%s\"", dir);
+    snprintf(line, sizeof line,
+             "pfam-panel: %s: PFAM_EIO: path: cannot read %s: it is a directory" EIO_WORDS "\n",
+             dir, dir);
+    expect(args, 1, line);
+  }
+  expect("--mesh - < /dev/null", 1,
+         "pfam-panel: standard input: PFAM_EMESH: f: no vertices in the input" EMESH_WORDS "\n");
   /* an arc tighter than t/2: the canopy is refused for what it is, not for
    * the malformed faces its mesh would have */
-  assert_int_equal(run("--canopy --span 0.29 --thickness 0.15 --half-angle 1.5707963 --panels 480"),
-                   1);
-  assert_string_equal(out, "");
-  assert_non_null(strstr(err, "(b - t)/(2 sin Theta) = 0.07 is not above t/2 = 0.075"));
+  expect("--canopy --span 0.29 --thickness 0.15 --half-angle 1.5707963 --panels 480", 1,
+         "pfam-panel: PFAM_EDOM: span: the arc's radius (b - t)/(2 sin Theta) = "
+         "0.07000000000000002 is not above t/2 = 0.075: the sections would meet on the x axis "
+         "through the confluence point" EDOM_WORDS "\n");
   assert_int_equal(run("--mesh - --coarse - --richardson"), 2);
   {
     char path[4096];
@@ -652,11 +702,14 @@ static void test_mesh_sources(void **state)
     assert_int_equal(fwrite("v 0.5\0 1 2\n", 1, 12, f), 12);
     fclose(f);
     snprintf(args, sizeof args, "--mesh - < \"%s\"", path);
-    assert_int_equal(run(args), 1);
-    assert_non_null(strstr(err, "line 1: a vertex needs three numbers, got '0.5\\x00'"));
+    expect(args, 1,
+           "pfam-panel: standard input: PFAM_EMESH: f: line 1: a vertex needs three numbers, "
+           "got '0.5\\x00'" EMESH_WORDS "\n");
   }
-  assert_int_equal(run("--canopy --panels 240 --max-iterations 2 --tolerance 1e-12"), 1);
-  assert_non_null(strstr(err, "GMRES did not reach the tolerance"));
+  expect("--canopy --panels 240 --max-iterations 2 --tolerance 1e-12", 1,
+         "pfam-panel: canopy: PFAM_ECONVERGE: GMRES did not reach the tolerance 1e-12 in 2 "
+         "iterations (raise the iteration limit, or use the dense method's LU solver)"
+         ECONVERGE_WORDS "\n");
   assert_int_equal(run("--canopy --max-iterations 0"), 2);
 }
 
@@ -744,12 +797,15 @@ static void test_stl_mesh(void **state)
   }
   for (k = 1; k < 3; ++k) {
     write_cube(path[k], k, 11);
+    char line[8192];
     snprintf(args, sizeof args, "--mesh \"%s\"", path[k]);
-    assert_int_equal(run(args), 1);
-    assert_string_equal(out, "");
-    assert_non_null(strstr(err, "the STL surface is not watertight after welding vertices "
-                                "within 1.2e-07: edge "));
-    assert_non_null(strstr(err, "(3 open edges in all)"));
+    /* the vertices numbered from 1 in the order the triangles use them */
+    snprintf(line, sizeof line,
+             "pfam-panel: %s: PFAM_EMESH: path: the STL surface is not watertight after welding "
+             "vertices within 1.2e-07: edge 2-3 (at 0, 0.5, 1) is used by one face only (3 open "
+             "edges in all)" EMESH_WORDS "\n",
+             path[k]);
+    expect(args, 1, line);
   }
 }
 
@@ -767,18 +823,26 @@ static void test_richardson_refusals(void **state)
   assert_int_equal(run(args), 0);
   /* the same mesh twice */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
-  assert_int_equal(run(args), 1);
-  assert_string_equal(out, "");
-  assert_non_null(strstr(err, "at most 2/3 of the fine one's"));
+  expect(args, 1,
+         "pfam-panel: Richardson extrapolation: PFAM_EDOM: n1: n1 = 896 is above 2/3 of n2 = 896: "
+         "the extrapolation would amplify the difference of the two results more than "
+         "twofold" EDOM_WORDS "\n");
   /* coarse and fine swapped */
   snprintf(args, sizeof args, "--mesh \"%s/r1.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
-  assert_int_equal(run(args), 1);
-  assert_non_null(strstr(err, "at most 2/3"));
+  expect(args, 1,
+         "pfam-panel: Richardson extrapolation: PFAM_EDOM: n1: n1 = 896 is above 2/3 of n2 = 224: "
+         "the extrapolation would amplify the difference of the two results more than "
+         "twofold" EDOM_WORDS "\n");
   /* two bodies: a thick canopy as the "coarse" mesh of a thin one */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r3.obj\"", dir, dir);
   assert_int_equal(run(args), 1);
   assert_string_equal(out, "");
-  assert_non_null(strstr(err, "not two meshes of one body"));
+  {
+    const char *lead = "pfam-panel: Richardson extrapolation: PFAM_EDOM: A1: m11 differs between "
+                       "the two results by more than 25% of the largest translational mass (";
+    assert_true(strncmp(err, lead, strlen(lead)) == 0);
+  }
+  assert_non_null(strstr(err, "): two bodies, or a mesh far too coarse" EDOM_WORDS "\n"));
   /* and a real refinement works */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r1.obj\"", dir, dir);
   assert_int_equal(run(args), 0);
@@ -846,7 +910,7 @@ static void test_richardson(void **state)
 
 static void test_bad_meshes(void **state)
 {
-  char args[8192], path[4096];
+  char args[8192], path[4096], line[16384];
   FILE *f;
   (void)state;
   snprintf(path, sizeof path, "%s/open.obj", dir);
@@ -857,11 +921,14 @@ static void test_bad_meshes(void **state)
         "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n",
         f);
   fclose(f);
+  /* the vertices and faces numbered from 1, as the file numbers them: its
+   * v5 (0, 0, 1) and v6 (1, 0, 1), its second face */
   snprintf(args, sizeof args, "--mesh \"%s\"", path);
-  assert_int_equal(run(args), 1);
-  assert_string_equal(out, "");
-  assert_non_null(strstr(err, "edge"));
-  assert_non_null(strstr(err, "not closed"));
+  snprintf(line, sizeof line,
+           "pfam-panel: %s: PFAM_EMESH: mesh: edge 5-6 is used by face 2 only: the mesh is not "
+           "closed" EMESH_WORDS "\n",
+           path);
+  expect(args, 1, line);
 
   snprintf(path, sizeof path, "%s/garbled.obj", dir);
   f = fopen(path, "w");
@@ -869,12 +936,18 @@ static void test_bad_meshes(void **state)
   fputs("v 0 0 0\nv 1 0\n", f);
   fclose(f);
   snprintf(args, sizeof args, "--mesh \"%s\"", path);
-  assert_int_equal(run(args), 1);
-  assert_non_null(strstr(err, "line 2"));
+  snprintf(line, sizeof line,
+           "pfam-panel: %s: PFAM_EMESH: path: line 2: a vertex needs three numbers, got "
+           "''" EMESH_WORDS "\n",
+           path);
+  expect(args, 1, line);
 
   snprintf(args, sizeof args, "--mesh \"%s/missing.obj\"", dir);
-  assert_int_equal(run(args), 1);
-  assert_non_null(strstr(err, pfam_strerror(PFAM_EIO)));
+  snprintf(line, sizeof line,
+           "pfam-panel: %s/missing.obj: PFAM_EIO: path: cannot open %s/missing.obj: %s" EIO_WORDS
+           "\n",
+           dir, dir, strerror(ENOENT));
+  expect(args, 1, line);
 }
 
 static void test_usage_and_values(void **state)
@@ -1009,7 +1082,8 @@ static void test_write_mesh_errors(void **state)
   /* a folder that does not exist */
   snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s/no/m.obj\"", d);
   assert_int_equal(run(args), 1);
-  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s/no/m.obj: %s\n", d,
+  snprintf(msg, sizeof msg,
+           "pfam-panel: PFAM_EIO: path: cannot write %s/no/m.obj: %s" EIO_WORDS "\n", d,
            strerror(ENOENT));
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
@@ -1018,7 +1092,8 @@ static void test_write_mesh_errors(void **state)
   /* a directory */
   snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s\"", d);
   assert_int_equal(run(args), 1);
-  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", d, strerror(EISDIR));
+  snprintf(msg, sizeof msg, "pfam-panel: PFAM_EIO: path: cannot write %s: %s" EIO_WORDS "\n", d,
+           strerror(EISDIR));
   assert_string_equal(err, msg);
   assert_int_equal(entries(d, ""), 0);
 
@@ -1031,7 +1106,8 @@ static void test_write_mesh_errors(void **state)
            "trap \"\" XFSZ; ulimit -f 4; exec \"%s\" --canopy --panels 400 --write-mesh \"%s\"",
            prog, mesh);
   assert_int_equal(sh(script), 1);
-  snprintf(msg, sizeof msg, "pfam-panel: cannot write %s: %s\n", mesh, strerror(EFBIG));
+  snprintf(msg, sizeof msg, "pfam-panel: PFAM_EIO: path: cannot write %s: %s" EIO_WORDS "\n", mesh,
+           strerror(EFBIG));
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
   assert_string_equal(head(mesh), "# older\n");
@@ -1050,9 +1126,10 @@ static void test_write_mesh_errors(void **state)
 }
 
 /* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit
- * status 0 with a JSON document of finite numbers, 1 with a message (the
- * input named, or "canopy: " and the library's reason for a mesh or a
- * result it rejects), or 2 (a usage error). */
+ * status 0 with a JSON document of finite numbers, 1 with the library's
+ * line (the status, the member at fault and why; "canopy: " first for a
+ * mesh or a result the solve rejects, its faces numbered from 1), or 2 (a
+ * usage error). */
 static void test_edge_values(void **state)
 {
   static const struct {
@@ -1068,41 +1145,54 @@ static void test_edge_values(void **state)
       {"--panels 100.5", 2, "--panels wants a whole number"},
       {"--density 1e300", 0, NULL},
       {"--density 1e-300", 0, NULL},
-      {"--density 4.9e-324", 1, "canopy: "},
-      {"--density -1", 1, "the density -1 is not positive"},
-      {"--density nan", 1, "the density is NaN or infinite"},
-      {"--density -inf", 1, "the density is NaN or infinite"},
-      {"--tolerance 1e300", 1, "is not in (0, 1e-3]"},
-      {"--tolerance -1", 1, "is not in (0, 1e-3]"},
-      {"--tolerance nan", 1, "the tolerance is NaN or infinite"},
-      {"--tolerance inf", 1, "the tolerance is NaN or infinite"},
+      {"--density 4.9e-324", 1, "canopy: PFAM_EDOM: the matrix underflows: "},
+      {"--density -1", 1, "canopy: PFAM_EDOM: rho: the density -1 is not positive"},
+      {"--density nan", 1, "canopy: PFAM_ENONFINITE: rho: the density is NaN or infinite"},
+      {"--density -inf", 1, "canopy: PFAM_ENONFINITE: rho: the density is NaN or infinite"},
+      {"--tolerance 1e300", 1,
+       "PFAM_EDOM: options.tolerance: the tolerance 1e+300 is not in (0, 1e-3]"},
+      {"--tolerance -1", 1, "PFAM_EDOM: options.tolerance: the tolerance -1 is not in (0, 1e-3]"},
+      {"--tolerance nan", 1,
+       "PFAM_ENONFINITE: options.tolerance: the tolerance is NaN or infinite"},
+      {"--tolerance inf", 1,
+       "PFAM_ENONFINITE: options.tolerance: the tolerance is NaN or infinite"},
       {"--exact-diameters 1e300", 0, NULL},
       {"--exact-diameters inf", 0, NULL},
-      {"--exact-diameters 4.9e-324", 1, "is below 7"},
-      {"--exact-diameters -inf", 1, "is below 7"},
-      {"--exact-diameters nan", 1, "exact_diameters is NaN"},
-      {"--ref 1e300,0,0", 1, "canopy: "},
+      {"--exact-diameters 4.9e-324", 1, "PFAM_EDOM: options.exact_diameters: exact_diameters 4.9"},
+      {"--exact-diameters -inf", 1,
+       "PFAM_EDOM: options.exact_diameters: exact_diameters -inf is below 7"},
+      {"--exact-diameters nan", 1,
+       "PFAM_ENONFINITE: options.exact_diameters: exact_diameters is NaN"},
+      {"--ref 1e300,0,0", 1, "canopy: PFAM_EDOM: the matrix overflows at the reference point"},
       {"--ref 0,1e-300,0", 0, NULL},
-      {"--ref 0,inf,0", 1, "the reference point is NaN or infinite"},
-      {"--chord 1e300", 1, "canopy: "},
-      {"--chord 1e-300", 1, "thickness"},
-      {"--chord inf", 1, "chord"},
-      {"--thickness 1e300", 1, "thickness"},
-      {"--thickness 1e-300", 1, "canopy: "},
-      {"--thickness -1", 1, "thickness"},
-      {"--radius 1e300", 1, "canopy: "},
-      {"--radius 1e-300", 1, "more than the diameter"},
-      {"--radius nan", 1, "arc_radius"},
-      {"--half-angle 1e300", 1, "arc_half_angle"},
-      {"--half-angle 1e-300", 1, "canopy: "},
-      {"--half-angle -1", 1, "arc_half_angle"},
-      {"--half-angle-deg inf", 1, "arc_half_angle"},
+      {"--ref 0,inf,0", 1, "canopy: PFAM_ENONFINITE: ref: the reference point is NaN or infinite"},
+      {"--chord 1e300", 1,
+       "canopy: PFAM_EMESH: mesh: face 1 (vertices 1 2 12 11) is degenerate: its vertices 2 and "
+       "12 coincide"},
+      {"--chord 1e-300", 1,
+       "PFAM_EDOM: thickness: thickness = 0.15 is more than the chord, 1e-300"},
+      {"--chord inf", 1, "PFAM_ENONFINITE: chord: chord = inf"},
+      {"--thickness 1e300", 1, "PFAM_EDOM: span: b = 3 is not more than the thickness, 1e+300"},
+      {"--thickness 1e-300", 1,
+       "canopy: PFAM_EMESH: mesh: face 101 (vertices 111 2 1) is degenerate: its area is zero"},
+      {"--thickness -1", 1, "PFAM_EDOM: thickness: thickness = -1 is not > 0"},
+      {"--radius 1e300", 1,
+       "canopy: PFAM_EMESH: mesh: component 1 (120 faces from face 1) encloses no volume"},
+      {"--radius 1e-300", 1,
+       "PFAM_EDOM: span: b - t = 2.85 is more than 2 R = 2e-300 (beyond the semicircle)"},
+      {"--radius nan", 1, "PFAM_ENONFINITE: arc_radius: arc_radius = nan"},
+      {"--half-angle 1e300", 1,
+       "PFAM_EDOM: arc_half_angle: arc_half_angle = 1e+300 is not in (0, pi/2]"},
+      {"--half-angle 1e-300", 1,
+       "canopy: PFAM_EMESH: mesh: component 1 (120 faces from face 1) encloses no volume"},
+      {"--half-angle -1", 1, "PFAM_EDOM: arc_half_angle: arc_half_angle = -1 is not in (0, pi/2]"},
+      {"--half-angle-deg inf", 1, "PFAM_ENONFINITE: arc_half_angle: arc_half_angle = inf"},
       {"--kA 1e300", 0, NULL},
-      {"--kA -inf", 1, "k_A"},
+      {"--kA -inf", 1, "PFAM_ENONFINITE: k_A: k_A = -inf"},
       {"--kB 4.9e-324", 0, NULL},
-      {"--kB 0", 1, "k_B"},
-      {"--span -1", 1, "span"},
-      {"--span nan", 1, "span"},
+      {"--kB 0", 1, "PFAM_EDOM: k_B: k_B = 0 is not > 0"},
+      {"--span -1", 1, "PFAM_EDOM: span: b = -1 is not more than the thickness, 0.15"},
+      {"--span nan", 1, "PFAM_ENONFINITE: span: span = nan"},
   };
   char args[1024];
   size_t i;
@@ -1137,9 +1227,10 @@ static void test_edge_values(void **state)
   assert_int_equal(run("--canopy --panels 100 --kA 4.9e-324 --format json"), 0);
   assert_true(pfamt_json_object(out));
   assert_null(strstr(out, "\"parametric\":"));
-  assert_non_null(strstr(out, "\"warnings\":[\"no parametric comparison: "));
-  assert_non_null(strstr(err, "pfam-panel: no parametric comparison: "));
-  assert_non_null(strstr(err, pfam_strerror(PFAM_EDOM)));
+  assert_non_null(strstr(out, "\"warnings\":[\"no parametric comparison: terms.m: terms.m[0] = 0 "
+                              "is not > 0\"]"));
+  assert_string_equal(err, "pfam-panel: no parametric comparison: terms.m: terms.m[0] = 0 is not > "
+                           "0\n");
 }
 
 /* ---- the traps at the door ------------------------------------------- */
@@ -1385,9 +1476,9 @@ static void test_canopy_solved(void **state)
   assert_non_null(strstr(js, "\"warnings\":[\"warning: R = 2.484 from b and Theta (2.5 given)"));
   matrix_after(js, "A", &A);
   matrix_after(js, "parametric", &P);
-  c = pfam_canopy_make(3.0, 1.0, 0.15, Rm, 0.611);
-  assert_status(pfam_arched_terms(&c, &t), PFAM_OK);
-  assert_status(pfam_matrix(&t, 1.0, o, &Q), PFAM_OK);
+  assert_status(pfam_canopy_make(3.0, 1.0, 0.15, Rm, 0.611, &c, NULL), PFAM_OK);
+  assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
+  assert_status(pfam_matrix(&t, 1.0, o, &Q, NULL), PFAM_OK);
   assert_memory_equal(&P, &Q, sizeof P);
   assert_int_equal(run("--canopy --span 3 --half-angle 0.611 --panels 240 --format json"), 0);
   assert_string_equal(err, "");
@@ -1430,13 +1521,23 @@ static void test_unused_options(void **state)
       {"--mesh x.obj --panels 100", "--panels goes with --canopy"},
       {"--canopy --mesh-unit mm", "--mesh-unit goes with --mesh"},
       {"--canopy --mesh-axes frd", "--mesh-axes goes with --mesh"},
-      {"--mesh x.obj --mesh-unit km", "--mesh-unit wants m, cm, mm, in or ft, got 'km'"},
+      /* the unit's name refused in pfam_length_unit's words */
+      {"--mesh x.obj --mesh-unit km", "pfam-panel: --mesh-unit: PFAM_EINVAL: name: km is not m, "
+                                      "cm, mm, in or ft" EINVAL_WORDS "; see --help\n"},
       {"--canopy --solver lu --tolerance 1e-8", "--tolerance goes with --solver gmres: LU does "
                                                 "not iterate"},
       {"--canopy --solver lu --max-iterations 5", "--max-iterations goes with --solver gmres"},
       {"--canopy --method dense --far-tolerance 1e-3", "--far-tolerance goes with --method fast "
                                                        "or auto"},
       {"--canopy --solver lu --threads 2", "--threads goes with --method fast or auto"},
+      {"--canopy --engine dense-lu --tolerance 1e-8", "--tolerance goes with --engine auto, "
+                                                      "dense-gmres or fast: LU does not iterate"},
+      {"--canopy --engine dense-lu --max-iterations 5", "--max-iterations goes with --engine "
+                                                        "auto, dense-gmres or fast"},
+      {"--canopy --engine dense-gmres --far-tolerance 1e-3", "--far-tolerance goes with --engine "
+                                                             "fast or auto: the dense engines "
+                                                             "have no far field"},
+      {"--canopy --engine dense-lu --threads 2", "--threads goes with --engine fast or auto"},
       {"--canopy --format sdf", "--format sdf needs --density RHO in kg/m^3 (sea-level air is "
                                 "1.225)"},
       {"--mesh x.obj --format sdf --mesh-unit m --mesh-axes frd",
@@ -1464,6 +1565,10 @@ static void test_unused_options(void **state)
   assert_int_equal(run("--canopy --panels 240 --threads 2"), 0);
   assert_non_null(strstr(out, "  dense method (auto's choice: the fast method's options are not "
                               "used)\n"));
+  /* the same warning for --engine auto, in its words */
+  assert_int_equal(run("--canopy --panels 240 --engine auto --threads 2 --format json"), 0);
+  assert_string_equal(err, "pfam-panel: warning: --threads not used: --engine auto chose the "
+                           "dense-gmres engine for 224 unknowns (the fast one runs from 2000)\n");
   /* taken where they count: fast, and auto without them */
   assert_int_equal(run("--canopy --panels 240 --method fast --threads 2 --format json"), 0);
   assert_non_null(strstr(out, "\"method\":\"fast\""));
@@ -1471,6 +1576,113 @@ static void test_unused_options(void **state)
   assert_int_equal(run("--canopy --panels 240 --format json"), 0);
   assert_non_null(strstr(out, "\"warnings\":[]}"));
   assert_string_equal(err, "");
+}
+
+/* --engine, and --method with --solver, the same choice: each pair gives
+ * the other's matrix bit for bit (the same engine runs), and the json
+ * names it ("method" dense or fast, "engine" the one that ran). Auto runs
+ * dense-gmres below 2000 unknowns (240 panels, and 2100 with the symmetry
+ * plane: 1050) and fast from them (2100). Conflicts are usage errors. */
+static void test_engines(void **state)
+{
+  static const struct {
+    const char *a, *b, *method, *engine;
+  } same[] = {
+      {"", "--engine auto", "dense", "dense-gmres"},
+      {"--method auto --solver gmres", "--engine dense-gmres", "dense", "dense-gmres"},
+      {"--method dense", "--engine dense-gmres", "dense", "dense-gmres"},
+      {"--solver lu", "--engine dense-lu", "dense", "dense-lu"},
+      {"--method dense --solver lu", "--method auto --solver lu", "dense", "dense-lu"},
+      {"--method fast", "--engine fast", "fast", "fast"},
+  };
+  char args[512], want[64];
+  pfam_mat6 A, B;
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof same / sizeof same[0]; ++i) {
+    snprintf(args, sizeof args, "--canopy --panels 240 %s --format json", same[i].a);
+    assert_int_equal(run(args), 0);
+    matrix_after(out, "A", &A);
+    snprintf(want, sizeof want, "\"method\":\"%s\",\"engine\":\"%s\"", same[i].method,
+             same[i].engine);
+    assert_non_null(strstr(out, want));
+    snprintf(args, sizeof args, "--canopy --panels 240 %s --format json", same[i].b);
+    assert_int_equal(run(args), 0);
+    matrix_after(out, "A", &B);
+    assert_non_null(strstr(out, want));
+    assert_memory_equal(&A, &B, sizeof A);
+  }
+  assert_int_equal(run("--canopy --panels 240 --engine dense-lu --format json"), 0);
+  assert_true(pfamt_json_number(out, "iterations") == 0);
+  assert_int_equal(run("--canopy --panels 2100 --format json"), 0);
+  assert_non_null(strstr(out, "\"method\":\"fast\",\"engine\":\"fast\""));
+  assert_true(pfamt_json_number(out, "unknowns") == 2100);
+  assert_int_equal(run("--canopy --panels 2100 --symmetry --format json"), 0);
+  assert_non_null(strstr(out, "\"method\":\"dense\",\"engine\":\"dense-gmres\""));
+  assert_true(pfamt_json_number(out, "unknowns") == 1050);
+
+  expect("--canopy --engine gmres", 2,
+         "pfam-panel: --engine wants auto, dense-gmres, dense-lu or fast, got 'gmres'; see "
+         "--help\n");
+  expect("--canopy --engine fast --method fast", 2,
+         "pfam-panel: --method and --engine are one choice: give --engine, or --method and "
+         "--solver; see --help\n");
+  expect("--canopy --solver lu --engine dense-lu", 2,
+         "pfam-panel: --solver and --engine are one choice: give --engine, or --method and "
+         "--solver; see --help\n");
+  expect("--canopy --method fast --solver lu", 2,
+         "pfam-panel: --solver lu goes with --method dense or auto: the fast method solves with "
+         "GMRES, and has no matrix to factor; see --help\n");
+  expect("--canopy --engine dense-lu --engine fast", 2,
+         "pfam-panel: --engine given twice; see --help\n");
+  assert_int_equal(run("--help"), 0);
+  assert_non_null(strstr(out, "  --engine E  "));
+  assert_non_null(strstr(out, "  --method dense|fast|auto  --solver gmres|lu\n"));
+}
+
+/* --richardson's coarse canopy mesh has half the resolution each way,
+ * rounded up to even, and half the rings of each cap (at least 1): about
+ * N panels are n = 2 round(sqrt(N / 1.2) / 2) faces around and along and
+ * n / 10 rings (mesh_shapes.h), n (n + 2 rings) faces. 540: n = 22, 2
+ * rings, 572 faces; coarse 12, 1: 168. 1733: n = 38, 3 rings, 1672;
+ * coarse 20, 1: 440. The fine result is the run without --richardson bit
+ * for bit, and A the extrapolation (N2 A2 - N1 A1) / (N2 - N1) of the two
+ * printed (to rounding, 1e-13 of the largest entry). */
+static void test_richardson_resolution(void **state)
+{
+  static const struct {
+    int panels, fine, coarse;
+  } cases[] = {{540, 572, 168}, {1733, 1672, 440}};
+  char args[256], js[sizeof out];
+  pfam_mat6 A, F, C, P;
+  size_t k;
+  int i, j;
+  (void)state;
+  for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    double big = 0.0, n1, n2;
+    snprintf(args, sizeof args, "--canopy --panels %d --symmetry --richardson --format json",
+             cases[k].panels);
+    assert_int_equal(run(args), 0);
+    memcpy(js, out, sizeof out);
+    assert_true(pfamt_json_number(js, "panels") == cases[k].fine);
+    assert_true(pfamt_json_number(js, "panels_coarse") == cases[k].coarse);
+    matrix_after(js, "A", &A);
+    matrix_after(js, "A_fine", &F);
+    matrix_after(js, "A_coarse", &C);
+    snprintf(args, sizeof args, "--canopy --panels %d --symmetry --format json", cases[k].panels);
+    assert_int_equal(run(args), 0);
+    matrix_after(out, "A", &P);
+    assert_memory_equal(&F, &P, sizeof F);
+    n1 = cases[k].coarse;
+    n2 = cases[k].fine;
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j)
+        big = fmax(big, fabs(A.m[i][j]));
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j)
+        assert_true(fabs(A.m[i][j] - (n2 * F.m[i][j] - n1 * C.m[i][j]) / (n2 - n1)) <=
+                    1e-13 * big);
+  }
 }
 
 /* The STL reader's notes and refusals at the door: a cube with a
@@ -1558,6 +1770,8 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_centres_upside_down),
       cmocka_unit_test(test_canopy_solved),
       cmocka_unit_test(test_unused_options),
+      cmocka_unit_test(test_engines),
+      cmocka_unit_test(test_richardson_resolution),
       cmocka_unit_test(test_stl_at_the_door),
   };
   if (argc != 3) {
