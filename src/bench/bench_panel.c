@@ -15,7 +15,8 @@
  * canopy: the arched canopy of Barrows (2002), Figs. 3-5, whose reference
  * is the dense matrix where it fits.
  * Exits 1 if a fast matrix is farther from the dense one than the far-field
- * tolerance allows (relative to the largest entry).
+ * tolerance allows (relative to the largest entry), or after the library's
+ * line for a mesh or a solve it refuses; 2 for a usage error.
  */
 #include <math.h>
 #include <stdio.h>
@@ -25,6 +26,7 @@
 #include <parafoil_am/panel.h>
 #include <parafoil_am/parafoil_am.h>
 
+#include "failure.h"
 #include "svgplot.h"
 
 #define MAXN 32
@@ -61,36 +63,41 @@ static pfam_mesh make_mesh(int canopy, size_t n)
 {
   pfam_mesh m;
   pfam_status s;
-  if (canopy) { /* n = 1.2 n_around^2, as pfam-panel --panels */
-    const pfam_canopy c = pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
-    int a = 2 * (int)floor(0.5 * sqrt((double)n / 1.2) + 0.5);
-    s = pfam_mesh_canopy(&c, a, a, a / 10 > 0 ? a / 10 : 1, &m);
+  pfam_diag d = {0};
+  if (canopy) { /* about n panels, as pfam-panel --panels (pfam_canopy_mesh_options) */
+    pfam_canopy c;
+    pfam_canopy_mesh_options mo;
+    if ((s = pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611, &c, &d)) ==
+            PFAM_OK &&
+        (s = pfam_canopy_mesh_options_init(&mo, sizeof mo, &d)) == PFAM_OK) {
+      mo.panels = n;
+      s = pfam_mesh_canopy(&c, &mo, &m, &d);
+    }
   } else { /* n = n_around n_along, n_along = n_around / 2 */
     const double ax[3] = {3, 2, 1};
-    int a = 4 * (int)floor(sqrt(2.0 * (double)n) / 4.0 + 0.5);
-    s = pfam_mesh_ellipsoid(ax, 0, a, a / 2, &m);
+    const size_t a = 4 * (size_t)floor(sqrt(2.0 * (double)n) / 4.0 + 0.5);
+    s = pfam_mesh_ellipsoid(ax, 0, a, a / 2, &m, &d);
   }
   if (s != PFAM_OK) {
-    fprintf(stderr, "pfam-panel-bench: cannot mesh %zu panels: %s\n", n, pfam_strerror(s));
-    exit(2);
+    char where[96];
+    snprintf(where, sizeof where, "pfam-panel-bench: %zu panels", n);
+    exit(pfamp_fail(where, &d, NULL));
   }
   return m;
 }
 
-static pfam_panel_result solve(const pfam_mesh *m, pfam_panel_method method,
+static pfam_panel_result solve(const pfam_mesh *m, pfam_panel_engine engine,
                                const pfam_panel_options *base)
 {
   pfam_panel_options o = *base;
   pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
+  pfam_diag d = {0};
   const double ref[3] = {0, 0, 0};
-  pfam_status s;
-  o.method = method;
-  s = pfam_panel_solve(m, ref, 1.0, &o, &r, why);
-  if (s != PFAM_OK) {
-    fprintf(stderr, "pfam-panel-bench: %s: %s\n", pfam_strerror(s), why);
-    exit(2);
-  }
+  o.engine = engine;
+  d.index_base = 1;
+  if (pfam_panel_result_init(&r, sizeof r, &d) != PFAM_OK ||
+      pfam_panel_solve(m, ref, 1.0, &o, &r, &d) != PFAM_OK)
+    exit(pfamp_fail("pfam-panel-bench", &d, NULL));
   return r;
 }
 
@@ -156,10 +163,12 @@ int main(int argc, char **argv)
   size_t list[MAXN] = {2000, 4000, 8000, 16000, 20000, 50000, 100000, 200000}, dense_max = 20000;
   int n = 8, canopy = 0, i, k;
   const char *csv = NULL, *svg = NULL;
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o;
   pfam_mat6 E;
   const double ax[3] = {3, 2, 1};
   row rw[MAXN];
+  if (pfam_panel_options_init(&o, sizeof o, NULL) != PFAM_OK)
+    return 1;
   for (i = 1; i < argc; ++i) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (strcmp(a, "--symmetry") == 0) {
@@ -186,8 +195,8 @@ int main(int argc, char **argv)
     else
       goto usage;
   }
-  if (pfam_ellipsoid_matrix(ax, 1.0, &E) != PFAM_OK)
-    return 2;
+  if (pfam_ellipsoid_matrix(ax, 1.0, &E, NULL) != PFAM_OK)
+    return 1;
   printf("## Panel method cost, %s (parafoil_am %s)\n\n",
          canopy ? "arched canopy" : "ellipsoid (3, 2, 1)", pfam_version());
   printf("| panels | dense [s] | dense [MB] | fast [s] | fast [MB] | iterations | fast vs dense "
@@ -197,11 +206,11 @@ int main(int argc, char **argv)
     pfam_mesh m = make_mesh(canopy, list[k]);
     row *r = &rw[k];
     memset(r, 0, sizeof *r);
-    r->fast = solve(&m, PFAM_PANEL_FAST, &o);
+    r->fast = solve(&m, PFAM_ENGINE_FAST, &o);
     r->panels = r->fast.panels;
     r->have_dense = r->panels <= dense_max;
     if (r->have_dense) {
-      r->dense = solve(&m, PFAM_PANEL_DENSE, &o);
+      r->dense = solve(&m, PFAM_ENGINE_DENSE_GMRES, &o);
       r->fast_vs_dense = rel_max(&r->fast.A, &r->dense.A);
       r->err_dense = worst_diag(&r->dense.A, &E);
     }
@@ -210,7 +219,7 @@ int main(int argc, char **argv)
     if (k > 0) {
       pfam_mat6 R;
       if (pfam_panel_richardson(&rw[k - 1].fast.A, (double)rw[k - 1].panels, &r->fast.A,
-                                (double)r->panels, 1.0, &R) == PFAM_OK)
+                                (double)r->panels, 1.0, &R, NULL) == PFAM_OK)
         r->err_rich = worst_diag(&R, &E);
     }
     if (r->have_dense)

@@ -10,10 +10,10 @@
 /* The eight parameters of a matrix about the confluence point (Barrows
  * 2002, Eqs. 28, 29, 56, 57): m11, m22, m33, I11 about the roll centre, I22
  * about the pitch centre, I33, a_pc, a_rc. 0, or -1 when pfam_centres
- * refuses the matrix. */
-static int eight_terms(const pfam_mat6 *A, double t[8])
+ * refuses the matrix, with d (may be NULL) saying why. */
+static int eight_terms(const pfam_mat6 *A, double t[8], pfam_diag *d)
 {
-  if (pfam_centres(A, &t[6], &t[7]) != PFAM_OK)
+  if (pfam_centres(A, &t[6], &t[7], d) != PFAM_OK)
     return -1;
   t[0] = A->m[0][0];
   t[1] = A->m[1][1];

@@ -24,6 +24,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "eight_terms.h"
+#include "failure.h"
 #include "output.h"
 #include "svgplot.h"
 
@@ -39,54 +40,76 @@ static void target(int ok, const char *what)
   }
 }
 
-/* A computation that cannot go on: exit status 1, not 2 (a usage error). */
-static void die(const char *what)
+/* A computation that cannot go on, what failed and the library's line
+ * (d): exit status 1, not 2 (a usage error). */
+static void die(const char *what, const pfam_diag *d)
 {
-  fprintf(stderr, PROG ": %s failed\n", what);
-  exit(1);
+  char where[128];
+  (void)snprintf(where, sizeof where, PROG ": %s", what);
+  exit(pfamp_fail(where, d, NULL));
 }
 
 static pfam_panel_result solve_with(const pfam_mesh *m, const double ref[3], int symmetry,
-                                    pfam_panel_method method)
+                                    pfam_panel_engine engine)
 {
-  pfam_panel_options o = pfam_panel_defaults();
+  pfam_panel_options o;
   pfam_panel_result r;
-  char why[PFAM_WHY_LEN] = "";
-  pfam_status s;
+  pfam_diag d = {0};
+  d.index_base = 1;
+  if (pfam_panel_options_init(&o, sizeof o, &d) != PFAM_OK ||
+      pfam_panel_result_init(&r, sizeof r, &d) != PFAM_OK)
+    die("pfam_panel_solve", &d);
   o.symmetry = symmetry;
-  o.method = method;
-  s = pfam_panel_solve(m, ref, 1.0, &o, &r, why);
-  if (s != PFAM_OK) {
-    fprintf(stderr, PROG ": pfam_panel_solve: %s: %s\n", pfam_strerror(s), why);
-    exit(1);
-  }
+  o.engine = engine;
+  if (pfam_panel_solve(m, ref, 1.0, &o, &r, &d) != PFAM_OK)
+    die("pfam_panel_solve", &d);
   return r;
 }
 
-/* the default method: chosen by size */
+/* the default engine: chosen by size */
 static pfam_panel_result solve(const pfam_mesh *m, const double ref[3], int symmetry)
 {
-  return solve_with(m, ref, symmetry, PFAM_PANEL_AUTO);
+  return solve_with(m, ref, symmetry, PFAM_ENGINE_AUTO);
 }
 
-static pfam_mesh ell_mesh(const double ax[3], int na, int nl)
+static pfam_mesh ell_mesh(const double ax[3], size_t na, size_t nl)
 {
   pfam_mesh m;
+  pfam_diag d = {0};
   int polar = 0, k;
   for (k = 1; k < 3; ++k) /* the polar axis along the longest semi-axis */
     if (ax[k] > ax[polar])
       polar = k;
-  if (pfam_mesh_ellipsoid(ax, polar, na, nl, &m) != PFAM_OK)
-    die("pfam_mesh_ellipsoid");
+  if (pfam_mesh_ellipsoid(ax, polar, na, nl, &m, &d) != PFAM_OK)
+    die("pfam_mesh_ellipsoid", &d);
   return m;
 }
 
-static pfam_mesh canopy_mesh(const pfam_canopy *c, int na, int ns, int nt)
+/* the paper's ellipse, na faces around, ns along and nt rings on each cap */
+static pfam_mesh canopy_mesh(const pfam_canopy *c, size_t na, size_t ns, size_t nt)
 {
+  pfam_canopy_mesh_options mo;
   pfam_mesh m;
-  if (pfam_mesh_canopy(c, na, ns, nt, &m) != PFAM_OK)
-    die("pfam_mesh_canopy");
+  pfam_diag d = {0};
+  if (pfam_canopy_mesh_options_init(&mo, sizeof mo, &d) != PFAM_OK)
+    die("pfam_canopy_mesh_options_init", &d);
+  mo.panels = 0;
+  mo.n_around = na;
+  mo.n_span = ns;
+  mo.n_tip = nt;
+  if (pfam_mesh_canopy(c, &mo, &m, &d) != PFAM_OK)
+    die("pfam_mesh_canopy", &d);
   return m;
+}
+
+/* a canopy of the paper's constants, or exit 1 */
+static pfam_canopy canopy(double b, double c, double t, double R, double theta)
+{
+  pfam_canopy k;
+  pfam_diag d = {0};
+  if (pfam_canopy_make(b, c, t, R, theta, &k, &d) != PFAM_OK)
+    die("pfam_canopy_make", &d);
+  return k;
 }
 
 static double pct(double got, double want)
@@ -96,7 +119,7 @@ static double pct(double got, double want)
 
 static void sphere_table(void)
 {
-  static const int res[][2] = {{16, 12}, {32, 24}, {48, 36}, {64, 48}, {80, 64}};
+  static const size_t res[][2] = {{16, 12}, {32, 24}, {48, 36}, {64, 48}, {80, 64}};
   const double ax[3] = {1, 1, 1}, zero[3] = {0, 0, 0};
   const double exact = 2.0 / 3.0 * 3.14159265358979323846;
   double last = 0.0;
@@ -127,16 +150,17 @@ static void ellipsoid_table(const double ax[3], int quick)
   pfam_mat6 E, R;
   pfam_mesh m1 = ell_mesh(ax, 48, 40), m2;
   pfam_panel_result r1 = solve(&m1, zero, 0), r2;
+  pfam_diag d = {0};
   double w1 = 0.0, w2 = 0.0, wr = 0.0, off = 0.0;
   int i, j;
-  if (pfam_ellipsoid_matrix(ax, 1.0, &E) != PFAM_OK)
-    die("pfam_ellipsoid_matrix");
+  if (pfam_ellipsoid_matrix(ax, 1.0, &E, &d) != PFAM_OK)
+    die("pfam_ellipsoid_matrix", &d);
   if (!quick) {
     m2 = ell_mesh(ax, 96, 80);
     r2 = solve(&m2, zero, 0);
-    if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R) !=
-        PFAM_OK)
-      die("pfam_panel_richardson");
+    if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R,
+                              &d) != PFAM_OK)
+      die("pfam_panel_richardson", &d);
   }
   printf("\n### Ellipsoid (%g, %g, %g)\n\n", ax[0], ax[1], ax[2]);
   printf("| term | exact | %zu panels | %s | %s |\n", r1.panels,
@@ -177,11 +201,12 @@ static void ellipsoid_table(const double ax[3], int quick)
 static const double vs_flat[6] = {0.0466, 0.0176, 1.94, 1.041, 0.0646, 0.0257};
 static const double vs_arch[8] = {0.0503, 0.206, 1.90, 0.104, 0.0624, 0.0379, 2.38, 0.172};
 
-/* the eight parameters of a matrix about c (eight_terms.h), or exit 2 */
+/* the eight parameters of a matrix about c (eight_terms.h), or exit 1 */
 static void eight(const pfam_mat6 *A, double t[8])
 {
-  if (eight_terms(A, t) != 0)
-    die("the eight terms of a matrix");
+  pfam_diag d = {0};
+  if (eight_terms(A, t, &d) != 0)
+    die("the eight terms of a matrix", &d);
 }
 
 /* The paper's arched wing as its panel code saw it: R = 2.5 and Theta =
@@ -190,27 +215,30 @@ static void eight(const pfam_mat6 *A, double t[8])
  * is within the 5% the span check allows. */
 static pfam_canopy vsaero_arched(void)
 {
-  return pfam_canopy_make(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
+  return canopy(2.0 * 2.5 * sin(0.611) + 0.15, 1.0, 0.15, 2.5, 0.611);
 }
 
 static void wings(double *R2mf22)
 {
   static const char *const names[8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
   const double zero[3] = {0, 0, 0};
-  pfam_canopy flat = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
-  pfam_canopy arch = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611), meshed = vsaero_arched();
+  pfam_canopy flat = canopy(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy arch = canopy(3.0, 1.0, 0.15, 2.5, 0.611), meshed = vsaero_arched();
   pfam_mesh mf = canopy_mesh(&flat, 40, 40, 4), mfc = canopy_mesh(&flat, 20, 20, 2);
   pfam_mesh ma = canopy_mesh(&meshed, 40, 40, 4), mac = canopy_mesh(&meshed, 20, 20, 2);
   pfam_panel_result rf = solve(&mf, zero, 1), rfc = solve(&mfc, zero, 1);
   pfam_panel_result ra = solve(&ma, zero, 1), rac = solve(&mac, zero, 1);
   pfam_mat6 Rf, Ra;
   pfam_terms pf, pa;
+  pfam_diag d = {0};
   double ta[8], tr[8], worst = 0.0;
   int i;
-  if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf) ||
-      pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra) ||
-      pfam_flat_terms(&flat, &pf) || pfam_arched_terms(&arch, &pa))
-    die("the wings' Richardson or parametric terms");
+  if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf,
+                            &d) ||
+      pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra,
+                            &d) ||
+      pfam_flat_terms(&flat, &pf, &d) || pfam_arched_terms(&arch, &pa, &d))
+    die("the wings' Richardson or parametric terms", &d);
 
   printf("\n### The flat wing (Table 1), about its centroid: %zu panels, symmetry plane\n\n",
          rf.panels);
@@ -264,18 +292,19 @@ static void fast_wings(void)
 {
   static const char *const names[8] = {"m11", "m22", "m33", "I11", "I22", "I33", "a_pc", "a_rc"};
   const double zero[3] = {0, 0, 0};
-  const pfam_canopy wings[2] = {pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0), vsaero_arched()};
+  const pfam_canopy wings[2] = {canopy(3.0, 1.0, 0.15, 0.0, 0.0), vsaero_arched()};
   int w, i;
   for (w = 0; w < 2; ++w) {
     pfam_mesh m1 = canopy_mesh(&wings[w], 40, 40, 4), m2 = canopy_mesh(&wings[w], 80, 80, 8);
-    pfam_panel_result f1 = solve_with(&m1, zero, 1, PFAM_PANEL_FAST);
-    pfam_panel_result d1 = solve_with(&m1, zero, 1, PFAM_PANEL_DENSE);
-    pfam_panel_result f2 = solve_with(&m2, zero, 1, PFAM_PANEL_FAST);
+    pfam_panel_result f1 = solve_with(&m1, zero, 1, PFAM_ENGINE_FAST);
+    pfam_panel_result d1 = solve_with(&m1, zero, 1, PFAM_ENGINE_DENSE_GMRES);
+    pfam_panel_result f2 = solve_with(&m2, zero, 1, PFAM_ENGINE_FAST);
     pfam_mat6 R;
+    pfam_diag d = {0};
     double tf[8], td[8], tr[8], worst = 0.0, diff = 0.0;
     const int n = w == 0 ? 6 : 8;
-    if (pfam_panel_richardson(&f1.A, (double)f1.panels, &f2.A, (double)f2.panels, 1.0, &R))
-      die("pfam_panel_richardson");
+    if (pfam_panel_richardson(&f1.A, (double)f1.panels, &f2.A, (double)f2.panels, 1.0, &R, &d))
+      die("pfam_panel_richardson", &d);
     if (w == 0) {
       for (i = 0; i < 6; ++i) {
         tf[i] = f1.A.m[i][i];
@@ -317,7 +346,7 @@ static void fast_wings(void)
 
 static void cost_table(int quick)
 {
-  static const int na[] = {20, 40, 60, 80};
+  static const size_t na[] = {20, 40, 60, 80};
   const double zero[3] = {0, 0, 0};
   pfam_canopy arch = vsaero_arched();
   size_t k;
@@ -333,7 +362,7 @@ static void cost_table(int quick)
       pfam_mesh m = canopy_mesh(&arch, na[k], na[k], na[k] / 10);
       pfam_panel_result r = solve(&m, zero, sym);
       printf("| %zu | %s | %s | %.2f | %.2f | %.2f | %d | %.0f | %.5f | %.5f |\n", r.panels,
-             sym ? "yes" : "no", r.method == PFAM_PANEL_FAST ? "fast" : "dense",
+             sym ? "yes" : "no", r.engine == PFAM_ENGINE_FAST ? "fast" : "dense",
              r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations,
              (double)r.bytes / 1e6, r.A.m[1][1], r.A.m[3][3]);
       if (na[k] == 40 && !sym)
@@ -380,10 +409,11 @@ static int fig6(pfamp_output_file files[2])
   double *x = g.x, *eq53 = g.eq53, *panel = g.panel, *flat = g.flat;
   const double zero[3] = {0, 0, 0};
   pfam_terms ft;
-  pfam_canopy fc = pfam_canopy_make(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_canopy fc = canopy(3.0, 1.0, 0.15, 0.0, 0.0);
+  pfam_diag d = {0};
   int i;
-  if (pfam_flat_terms(&fc, &ft) != PFAM_OK)
-    die("pfam_flat_terms");
+  if (pfam_flat_terms(&fc, &ft, &d) != PFAM_OK)
+    die("pfam_flat_terms", &d);
   {
     pfam_mesh m = canopy_mesh(&fc, 40, 40, 4);
     pfam_panel_result r = solve(&m, zero, 1);
@@ -399,9 +429,9 @@ static int fig6(pfamp_output_file files[2])
     pfam_mesh m;
     pfam_panel_result r;
     double e[8];
-    if (pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 3.0 * ratios[i], &c) != PFAM_OK ||
-        pfam_arched_terms(&c, &t) != PFAM_OK)
-      die("a Fig. 6 canopy");
+    if (pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 3.0 * ratios[i], &c, &d) != PFAM_OK ||
+        pfam_arched_terms(&c, &t, &d) != PFAM_OK)
+      die("a Fig. 6 canopy", &d);
     m = canopy_mesh(&c, 40, 40, 4);
     r = solve(&m, zero, 1);
     eight(&r.A, e);

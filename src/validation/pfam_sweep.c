@@ -49,6 +49,7 @@
 #include <parafoil_am/parafoil_am.h>
 
 #include "eight_terms.h"
+#include "failure.h"
 #include "output.h"
 
 #define PI 3.14159265358979323846
@@ -158,37 +159,51 @@ typedef struct row {
   char section[80];
 } row;
 
-static int make_canopy(const point *p, pfam_canopy *c)
+/* A failure of a canopy's row: "pfam-sweep: AR ..., t/c ..., Theta ...: "
+ * and the library's line. Returns -1. */
+static int refused(const point *p, const pfam_diag *d)
 {
-  const double th = p->theta_deg * PI / 180.0;
-  if (th == 0.0) {
-    *c = pfam_canopy_make(p->ar, 1.0, p->tc, 2.5, 0.0);
-    return pfam_canopy_check(c, NULL) == PFAM_OK ? 0 : -1;
-  }
-  return pfam_canopy_from_span_angle(p->ar, 1.0, p->tc, th, c) == PFAM_OK ? 0 : -1;
+  char where[160], name[128];
+  snprintf(where, sizeof where, "pfam-sweep: %s", point_name(p, name, sizeof name));
+  (void)pfamp_fail(where, d, NULL);
+  return -1;
 }
 
-static int solve_at(const pfam_canopy *c, const pfam_section *sec, int na, double ar,
-                    pfam_panel_result *r)
+static pfam_status make_canopy(const point *p, pfam_canopy *c, pfam_diag *d)
+{
+  const double th = p->theta_deg * PI / 180.0;
+  if (th == 0.0)
+    return pfam_canopy_make(p->ar, 1.0, p->tc, 2.5, 0.0, c, d);
+  return pfam_canopy_from_span_angle(p->ar, 1.0, p->tc, th, c, d);
+}
+
+/* The canopy meshed with na faces around its sections, 2 round(na AR / 6)
+ * (at least 2) along the span and na / 10 rings (at least 1) on each cap,
+ * and solved with the symmetry plane. */
+static pfam_status solve_at(const pfam_canopy *c, const pfam_section *sec, size_t na, double ar,
+                            pfam_panel_result *r, pfam_diag *d)
 {
   const double zero[3] = {0, 0, 0};
-  const int ns = 2 * (int)lround(na * ar / 6.0), nt = na / 10 > 0 ? na / 10 : 1;
-  pfam_panel_options o = pfam_panel_defaults();
-  char why[PFAM_WHY_LEN] = "";
+  const long ns = 2 * lround((double)na * ar / 6.0);
+  pfam_canopy_mesh_options mo;
+  pfam_panel_options o;
   pfam_mesh m;
-  pfam_status s = pfam_mesh_canopy_section(c, sec, na, ns < 2 ? 2 : ns, nt, &m);
-  if (s != PFAM_OK) {
-    fprintf(stderr, "pfam-sweep: mesh: %s\n", pfam_strerror(s));
-    return -1;
-  }
+  pfam_status s;
+  if ((s = pfam_canopy_mesh_options_init(&mo, sizeof mo, d)) != PFAM_OK ||
+      (s = pfam_panel_options_init(&o, sizeof o, d)) != PFAM_OK ||
+      (s = pfam_panel_result_init(r, sizeof *r, d)) != PFAM_OK)
+    return s;
+  mo.section = *sec;
+  mo.panels = 0;
+  mo.n_around = na;
+  mo.n_span = ns < 2 ? 2 : (size_t)ns;
+  mo.n_tip = na / 10 > 0 ? na / 10 : 1;
+  if ((s = pfam_mesh_canopy(c, &mo, &m, d)) != PFAM_OK)
+    return s;
   o.symmetry = 1;
-  s = pfam_panel_solve(&m, zero, 1.0, &o, r, why);
+  s = pfam_panel_solve(&m, zero, 1.0, &o, r, d);
   pfam_mesh_free(&m);
-  if (s != PFAM_OK) {
-    fprintf(stderr, "pfam-sweep: solve: %s: %s\n", pfam_strerror(s), why);
-    return -1;
-  }
-  return 0;
+  return s;
 }
 
 /* The section as the row's canopy has it: a NACA spec with the thickness
@@ -214,23 +229,20 @@ static int compute(const point *p, const options *o, row *w)
   pfam_panel_result rc, rf;
   pfam_mat6 A;
   pfam_terms t;
+  pfam_diag d = {0};
   double fine[NCOL];
   int i;
   memset(w, 0, sizeof *w);
   w->p = *p;
   section_label(o, p->tc, w->section, sizeof w->section);
-  if (make_canopy(p, &w->c) != 0) {
-    char name[128];
-    fprintf(stderr, "pfam-sweep: no canopy %s deg\n", point_name(p, name, sizeof name));
-    return -1;
-  }
-  if (solve_at(&w->c, &o->section, o->n_around / 2, p->ar, &rc) != 0 ||
-      solve_at(&w->c, &o->section, o->n_around, p->ar, &rf) != 0)
-    return -1;
-  if (pfam_panel_richardson(&rc.A, (double)rc.panels, &rf.A, (double)rf.panels, 1.0, &A) !=
+  d.index_base = 1;
+  if (make_canopy(p, &w->c, &d) != PFAM_OK ||
+      solve_at(&w->c, &o->section, (size_t)o->n_around / 2, p->ar, &rc, &d) != PFAM_OK ||
+      solve_at(&w->c, &o->section, (size_t)o->n_around, p->ar, &rf, &d) != PFAM_OK ||
+      pfam_panel_richardson(&rc.A, (double)rc.panels, &rf.A, (double)rf.panels, 1.0, &A, &d) !=
           PFAM_OK ||
-      eight_terms(&A, w->panel) != 0 || eight_terms(&rf.A, fine) != 0)
-    return -1;
+      eight_terms(&A, w->panel, &d) != 0 || eight_terms(&rf.A, fine, &d) != 0)
+    return refused(p, &d);
   w->n_coarse = rc.panels;
   w->n_fine = rf.panels;
   w->seconds = rc.seconds + rf.seconds;
@@ -239,15 +251,15 @@ static int compute(const point *p, const options *o, row *w)
     w->change[i] = i < 6 ? fabs(fine[i] / w->panel[i] - 1.0)
                          : fabs(fine[i] - w->panel[i]) / w->c.arc_radius;
   /* the models, with the paper's constants, on the same canopy */
-  if (pfam_arched_terms(&w->c, &t) != PFAM_OK)
-    return -1;
+  if (pfam_arched_terms(&w->c, &t, &d) != PFAM_OK)
+    return refused(p, &d);
   from_terms(&t, w->barrows_q);
   w->c.hstar = PFAM_HSTAR_ARC;
-  if (pfam_arched_terms(&w->c, &t) != PFAM_OK)
-    return -1;
+  if (pfam_arched_terms(&w->c, &t, &d) != PFAM_OK)
+    return refused(p, &d);
   from_terms(&t, w->barrows_arc);
-  if (pfam_lissaman_brown_terms(&w->c, &t) != PFAM_OK)
-    return -1;
+  if (pfam_lissaman_brown_terms(&w->c, &t, &d) != PFAM_OK)
+    return refused(p, &d);
   from_terms(&t, w->lb);
   w->c.hstar = PFAM_HSTAR_QUARTER_THETA;
   return 0;
@@ -433,8 +445,11 @@ static int parse(int argc, char **argv, options *o)
       else
         o->n_around = (int)n;
     } else if (strcmp(a, "--section") == 0) {
-      if (pfam_section_parse(v, &o->section, NULL) != PFAM_OK)
-        return usage("wants ellipse, naca4:MPXX or clarky", a);
+      pfam_diag d = {0};
+      if (pfam_section_parse(v, &o->section, NULL, &d) != PFAM_OK) {
+        (void)pfamp_fail("pfam-sweep: --section", &d, "see --help");
+        return 2; /* a name of no section: a usage error, in the library's words */
+      }
       snprintf(o->section_name, sizeof o->section_name, "%.40s", v);
     } else if (strcmp(a, "--camber") == 0) {
       const double f = strtod(v, &end);

@@ -48,6 +48,12 @@ run "$sweep" --n-around 16 --ar 3.1234568 --tc 0.1234567 --theta 30.1234567 \
 [ "$err" = "pfam-sweep: AR 3.1234568, t/c 0.1234567, Theta 30.1234567, section ellipse: no row in $work/sweep.csv" ] ||
   fail "pfam-sweep --check of another canopy: '$err'"
 expect 2 "pfam-sweep: --ar given twice; see --help" "$sweep" --ar 2 --ar 3
+# a section or a canopy the library refuses: its line (pfam_diag_format),
+# the canopy named first
+expect 2 "pfam-sweep: --section: PFAM_EINVAL: section: bogus is not ellipse, naca4:MPXX or clarky (NULL pointer or unknown enum value); see --help" \
+  "$sweep" --section bogus
+expect 1 "pfam-sweep: AR 1, t/c 0.9, Theta 90: PFAM_EDOM: span: the arc's radius (b - t)/(2 sin Theta) = 0.04999999999999999 is not above t/2 = 0.45: the sections would meet on the x axis through the confluence point (finite input outside the model's domain)" \
+  "$sweep" --n-around 16 --ar 1 --tc 0.9 --theta 90 --quiet
 expect 1 "pfam-sweep: cannot write $work/none/x.csv: No such file or directory" \
   "$sweep" --n-around 16 --ar 3 --tc 0.15 --theta 30 --out "$work/none/x.csv"
 
