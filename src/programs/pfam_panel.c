@@ -1054,9 +1054,10 @@ static void print_json_canopy(const options *o)
 /* json: the engine that ran and the cost of the solve */
 static void print_json_solve(const pfam_panel_result *res)
 {
+  const int e = (int)res->engine; /* the one that ran: never auto */
   printf(",\"method\":\"%s\",\"engine\":\"%s\",\"far_order\":%d,\"opening_angle\":%.17g",
-         res->engine == PFAM_ENGINE_FAST ? "fast" : "dense", engine_names[res->engine],
-         res->far_order, res->opening_angle);
+         res->engine == PFAM_ENGINE_FAST ? "fast" : "dense",
+         e > 0 && e < 4 ? engine_names[e] : "unknown", res->far_order, res->opening_angle);
   printf(",\"panels\":%zu,\"unknowns\":%zu,\"asymmetry\":%.17g,\"iterations\":%d,"
          "\"bytes\":%zu,\"seconds\":%.17g,\"seconds_assembly\":%.17g,\"seconds_solve\":%.17g,"
          "\"size_ratio\":%.17g,",
