@@ -71,6 +71,26 @@ if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
            -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_symbols.cmake)
 endif()
 
+# A shared library exports exactly what its headers declare (PFAM_API).
+if(BUILD_SHARED_LIBS AND CMAKE_NM AND UNIX AND NOT APPLE)
+  set(_pfam_core_headers "")
+  foreach(h status diag version canopy terms matrix dynamics ellipsoid air)
+    list(APPEND _pfam_core_headers ${PROJECT_SOURCE_DIR}/include/parafoil_am/${h}.h)
+  endforeach()
+  add_test(NAME core/exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           -DLIB=$<TARGET_FILE:parafoil_am> "-DHEADERS=${_pfam_core_headers}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_exports.cmake)
+  if(TARGET parafoil_am_panel)
+    set(_pfam_panel_headers "")
+    foreach(h mesh mesh_io mesh_shapes panel)
+      list(APPEND _pfam_panel_headers ${PROJECT_SOURCE_DIR}/include/parafoil_am/${h}.h)
+    endforeach()
+    add_test(NAME panel/exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+             -DLIB=$<TARGET_FILE:parafoil_am_panel> "-DHEADERS=${_pfam_panel_headers}"
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_exports.cmake)
+  endif()
+endif()
+
 # The headers compile as C++ (extern "C"), and a C++ program links.
 include(CheckLanguage)
 check_language(CXX)
