@@ -499,6 +499,253 @@ static void run_constructor(const double *d, int from_angle)
   }
 }
 
+/* a canopy whose radius is fitted to its span, within +-20% */
+static void run_fitted(const double *d, int e)
+{
+  pfam_canopy c = canopy_from(d, e);
+  const double f = fabs(d[7]) < 0.2 ? d[7] : 0.0;
+  int k;
+  if (c.arc_half_angle > 0.0 && c.arc_half_angle <= 1.5707963267948966)
+    c.arc_radius = (c.span - c.thickness) / (2.0 * sin(c.arc_half_angle)) * (1.0 + f);
+  for (k = 0; k < 4; ++k)
+    run_canopy(&c, k);
+  run_corrected(&c);
+}
+
+/* pfam_matrix */
+static void run_matrix(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_terms t;
+  pfam_mat6 A;
+  memcpy(&t, d, sizeof t);
+  fill(&A, sizeof A);
+  s = pfam_matrix(&t, d[8], d + 9, &A, dg());
+  check_out(s, &A, sizeof A);
+  if (nonfinite(d, 12))
+    check_first(s, PFAM_ENONFINITE, 0);
+  else if (!(t.m[0] > 0.0 && t.m[1] > 0.0 && t.m[2] > 0.0 && t.I[0] >= 0.0 && t.I[1] >= 0.0 &&
+             t.I[2] >= 0.0 && d[8] > 0.0))
+    check_first(s, PFAM_EDOM, 0);
+  else
+    check_first(s, PFAM_OK, 0);
+  if (s == PFAM_OK)
+    check_psd_shape(&A);
+}
+
+/* pfam_translate, also in place */
+static void run_translate(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_mat6 A, Q, B;
+  memcpy(&A, d, sizeof A);
+  fill(&Q, sizeof Q);
+  s = pfam_translate(&A, d + 36, &Q, dg());
+  check_out(s, &Q, sizeof Q);
+  check_first(s, nonfinite(d, 39) ? PFAM_ENONFINITE : PFAM_OK, 0);
+  B = A;
+  CHECK(pfam_translate(&B, d + 36, &B, NULL) == s);
+  CHECK(s != PFAM_OK || memcmp(&B, &Q, sizeof B) == 0);
+  CHECK(s == PFAM_OK || memcmp(&B, &A, sizeof B) == 0);
+}
+
+/* pfam_centres */
+static void run_centres(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_mat6 A;
+  double pr[2];
+  memcpy(&A, d, sizeof A);
+  fill(pr, sizeof pr);
+  s = pfam_centres(&A, &pr[0], &pr[1], dg());
+  check_out(s, pr, sizeof pr);
+  check_first(s, nonfinite(d, 36)                            ? PFAM_ENONFINITE
+                 : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
+                                                          : PFAM_OK,
+              0);
+}
+
+/* pfam_rigid_matrix */
+static void run_rigid(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_mat3 J;
+  pfam_mat6 A;
+  memcpy(&J, d + 4, sizeof J);
+  fill(&A, sizeof A);
+  s = pfam_rigid_matrix(d[0], d + 1, &J, &A, dg());
+  check_out(s, &A, sizeof A);
+  if (s == PFAM_OK)
+    check_psd_shape(&A);
+  if (nonfinite(d, 13)) {
+    check_first(s, PFAM_ENONFINITE, 1);
+  } else if (!(d[0] > 0.0)) {
+    check_first(s, PFAM_EDOM, 1);
+  } else {
+    check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+    if (rigid_overflows(d[0], d + 1, &J))
+      CHECK(s == PFAM_EDOM); /* before ENOTSPD */
+    if (clearly_asymmetric(&J.m[0][0], 3))
+      CHECK(s != PFAM_OK);
+#endif
+  }
+}
+
+/* pfam_momentum */
+static void run_momentum(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_mat6 A;
+  double ph[6];
+  memcpy(&A, d, sizeof A);
+  fill(ph, sizeof ph);
+  s = pfam_momentum(&A, d + 36, d + 39, ph, ph + 3, dg());
+  check_out(s, ph, sizeof ph);
+  check_first(s, nonfinite(d, 42) ? PFAM_ENONFINITE : PFAM_OK, 0);
+}
+
+/* pfam_nonlinear, any flags */
+static void run_nonlinear(const double *d, int e)
+{
+  pfam_status s;
+  pfam_mat6 A;
+  double fg[6];
+  memcpy(&A, d, sizeof A);
+  fill(fg, sizeof fg);
+  s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3, dg());
+  check_out(s, fg, sizeof fg);
+  check_first(s, ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
+                 : nonfinite(d, 42)                    ? PFAM_ENONFINITE
+                                                       : PFAM_OK,
+              0);
+}
+
+/* pfam_accelerations on arbitrary matrices */
+static void run_accelerations_any(const double *d, int e)
+{
+  pfam_status s;
+  pfam_mat6 R, A;
+  double rates[6];
+  memcpy(&R, d, sizeof R);
+  memcpy(&A, d + 36, 28 * sizeof(double)); /* the rest of A from the vectors' bytes */
+  memcpy(&A.m[4][4], d + 64, 8 * sizeof(double));
+  fill(rates, sizeof rates);
+  s = pfam_accelerations(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (unsigned)e, rates,
+                         rates + 3, dg());
+  check_out(s, rates, sizeof rates);
+  if (((unsigned)e & ~PFAM_OMIT_MUNK) != 0u) {
+    check_first(s, PFAM_EINVAL, 1);
+  } else if (nonfinite(d, 87)) { /* R, A and the five vectors: d[0..86] */
+    check_first(s, PFAM_ENONFINITE, 1);
+  } else {
+    check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+    if (rhs_overflows(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (int)((unsigned)e & 1u)))
+      CHECK(s == PFAM_EDOM); /* before ENOTSPD */
+    if (clearly_asymmetric(&R.m[0][0], 6) || clearly_asymmetric(&A.m[0][0], 6))
+      CHECK(s != PFAM_OK);
+#endif
+  }
+}
+
+/* pfam_accelerations on symmetric matrices: reaches the solve */
+static void run_accelerations_symmetric(const double *d, int e)
+{
+  pfam_status s;
+  pfam_mat6 R, A;
+  double rates[6];
+  int i, j, k = 0;
+  for (i = 0; i < 6; ++i)
+    for (j = i; j < 6; ++j, ++k) {
+      R.m[i][j] = R.m[j][i] = d[k];
+      A.m[i][j] = A.m[j][i] = d[21 + k];
+    }
+  for (i = 0; i < 6; ++i) /* often positive definite */
+    R.m[i][i] = fabs(R.m[i][i]) + 6.0 * (fabs(d[90]) < 1e3 ? fabs(d[90]) : 1.0);
+  fill(rates, sizeof rates);
+  s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u,
+                         rates, rates + 3, dg());
+  check_out(s, rates, sizeof rates);
+  if (nonfinite(&R.m[0][0], 36) || nonfinite(&A.m[0][0], 36) || nonfinite(d + 42, 15)) {
+    check_first(s, PFAM_ENONFINITE, 1);
+  } else {
+    check_first(s, PFAM_OK, 1);
+#ifdef HAVE_WIDE_LDOUBLE
+    if (rhs_overflows(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (int)((unsigned)e & 1u)))
+      CHECK(s == PFAM_EDOM);
+#endif
+  }
+}
+
+/* pfam_ellipsoid_matrix */
+static void run_ellipsoid(const double *d, int e)
+{
+  (void)e;
+  pfam_status s;
+  pfam_mat6 A;
+  int i, j;
+  fill(&A, sizeof A);
+  s = pfam_ellipsoid_matrix(d, d[3], &A, dg());
+  check_out(s, &A, sizeof A);
+  check_first(s, nonfinite(d, 4)                                         ? PFAM_ENONFINITE
+                 : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
+                                                                           : PFAM_OK,
+              0);
+  if (s == PFAM_OK) {
+    check_psd_shape(&A);
+    for (i = 0; i < 6; ++i)
+      for (j = 0; j < 6; ++j)
+        CHECK(i == j || A.m[i][j] == 0.0);
+  }
+}
+
+/* pfam_carlson_rd */
+static void run_carlson_rd(const double *d, int e)
+{
+  (void)e;
+  double r;
+  pfam_status s;
+  fill(&r, sizeof r);
+  s = pfami_carlson_rd(d[0], d[1], d[2], &r); /* internal: no diag */
+  check_status(s);
+  CHECK(s == PFAM_OK ? isfinite(r) : filled(&r, sizeof r));
+  check_first(s, nonfinite(d, 3) ? PFAM_ENONFINITE
+                 : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
+                     ? PFAM_EDOM
+                     : PFAM_OK,
+              0);
+  CHECK(s != PFAM_OK || r > 0.0);
+}
+
+/* strerror, status_name and version: never NULL, for any code;
+   and the line of any diag, NUL-terminated or not, within its room */
+static void run_texts(const double *d, int e)
+{
+  const char *t = pfam_strerror((pfam_status)e), *nm = pfam_status_name((pfam_status)e);
+  pfam_diag any;
+  char line[64];
+  size_t n;
+  CHECK(t != NULL && t[0] != '\0' && nm != NULL && strncmp(nm, "PFAM_", 5) == 0);
+  CHECK(pfam_version() != NULL);
+  memcpy(&any, d, sizeof any < sizeof(double) * 8 ? sizeof any : sizeof(double) * 8);
+  memset((char *)&any + sizeof(double) * 8, 'x', sizeof any - sizeof(double) * 8);
+  any.status = (pfam_status)e;
+  fill(line, sizeof line);
+  n = pfam_diag_format(&any, "where", line, (size_t)(e & 63));
+  CHECK(n > 0);
+  if ((e & 63) > 0)
+    CHECK(memchr(line, '\0', (size_t)(e & 63)) != NULL &&
+          filled(line + (e & 63), sizeof line - (size_t)(e & 63)));
+  else
+    CHECK(filled(line, sizeof line));
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -506,7 +753,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   double d[100];
   int e = 0;
   unsigned sel;
-  pfam_status s;
   if (size < 1)
     return 0;
   sel = data[0] % 18u;
@@ -519,228 +765,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     else
       e = (int)(data[size - 1] % 4u) - 1; /* -1..2: the valid enums and two bad ones */
   }
-
-  switch (sel) {
-  case 0:
-  case 1:
-  case 2:
-  case 3: { /* the canopy check and the three term models */
+  if (sel <= 3) { /* the canopy check and the three term models */
     const pfam_canopy c = canopy_from(d, e);
     run_canopy(&c, (int)sel);
     if (sel == 2)
       run_corrected(&c);
-    break;
+    return 0;
   }
-  case 15:
-  case 16: /* the constructors */
+  if (sel == 15 || sel == 16) { /* the constructors */
     run_constructor(d, sel == 15);
-    break;
-  case 17: { /* a canopy whose radius is fitted to its span, within +-20% */
-    pfam_canopy c = canopy_from(d, e);
-    const double f = fabs(d[7]) < 0.2 ? d[7] : 0.0;
-    int k;
-    if (c.arc_half_angle > 0.0 && c.arc_half_angle <= 1.5707963267948966)
-      c.arc_radius = (c.span - c.thickness) / (2.0 * sin(c.arc_half_angle)) * (1.0 + f);
-    for (k = 0; k < 4; ++k)
-      run_canopy(&c, k);
-    run_corrected(&c);
-    break;
+    return 0;
   }
-  case 4: { /* pfam_matrix */
-    pfam_terms t;
-    pfam_mat6 A;
-    memcpy(&t, d, sizeof t);
-    fill(&A, sizeof A);
-    s = pfam_matrix(&t, d[8], d + 9, &A, dg());
-    check_out(s, &A, sizeof A);
-    if (nonfinite(d, 12))
-      check_first(s, PFAM_ENONFINITE, 0);
-    else if (!(t.m[0] > 0.0 && t.m[1] > 0.0 && t.m[2] > 0.0 && t.I[0] >= 0.0 && t.I[1] >= 0.0 &&
-               t.I[2] >= 0.0 && d[8] > 0.0))
-      check_first(s, PFAM_EDOM, 0);
-    else
-      check_first(s, PFAM_OK, 0);
-    if (s == PFAM_OK)
-      check_psd_shape(&A);
-    break;
-  }
-  case 5: { /* pfam_translate, also in place */
-    pfam_mat6 A, Q, B;
-    memcpy(&A, d, sizeof A);
-    fill(&Q, sizeof Q);
-    s = pfam_translate(&A, d + 36, &Q, dg());
-    check_out(s, &Q, sizeof Q);
-    check_first(s, nonfinite(d, 39) ? PFAM_ENONFINITE : PFAM_OK, 0);
-    B = A;
-    CHECK(pfam_translate(&B, d + 36, &B, NULL) == s);
-    CHECK(s != PFAM_OK || memcmp(&B, &Q, sizeof B) == 0);
-    CHECK(s == PFAM_OK || memcmp(&B, &A, sizeof B) == 0);
-    break;
-  }
-  case 6: { /* pfam_centres */
-    pfam_mat6 A;
-    double pr[2];
-    memcpy(&A, d, sizeof A);
-    fill(pr, sizeof pr);
-    s = pfam_centres(&A, &pr[0], &pr[1], dg());
-    check_out(s, pr, sizeof pr);
-    check_first(s, nonfinite(d, 36)                            ? PFAM_ENONFINITE
-                   : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
-                                                            : PFAM_OK,
-                0);
-    break;
-  }
-  case 7: { /* pfam_rigid_matrix */
-    pfam_mat3 J;
-    pfam_mat6 A;
-    memcpy(&J, d + 4, sizeof J);
-    fill(&A, sizeof A);
-    s = pfam_rigid_matrix(d[0], d + 1, &J, &A, dg());
-    check_out(s, &A, sizeof A);
-    if (s == PFAM_OK)
-      check_psd_shape(&A);
-    if (nonfinite(d, 13)) {
-      check_first(s, PFAM_ENONFINITE, 1);
-    } else if (!(d[0] > 0.0)) {
-      check_first(s, PFAM_EDOM, 1);
-    } else {
-      check_first(s, PFAM_OK, 1);
-#ifdef HAVE_WIDE_LDOUBLE
-      if (rigid_overflows(d[0], d + 1, &J))
-        CHECK(s == PFAM_EDOM); /* before ENOTSPD */
-      if (clearly_asymmetric(&J.m[0][0], 3))
-        CHECK(s != PFAM_OK);
-#endif
-    }
-    break;
-  }
-  case 8: { /* pfam_momentum */
-    pfam_mat6 A;
-    double ph[6];
-    memcpy(&A, d, sizeof A);
-    fill(ph, sizeof ph);
-    s = pfam_momentum(&A, d + 36, d + 39, ph, ph + 3, dg());
-    check_out(s, ph, sizeof ph);
-    check_first(s, nonfinite(d, 42) ? PFAM_ENONFINITE : PFAM_OK, 0);
-    break;
-  }
-  case 9: { /* pfam_nonlinear, any flags */
-    pfam_mat6 A;
-    double fg[6];
-    memcpy(&A, d, sizeof A);
-    fill(fg, sizeof fg);
-    s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3, dg());
-    check_out(s, fg, sizeof fg);
-    check_first(s, ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
-                   : nonfinite(d, 42)                    ? PFAM_ENONFINITE
-                                                         : PFAM_OK,
-                0);
-    break;
-  }
-  case 10: { /* pfam_accelerations on arbitrary matrices */
-    pfam_mat6 R, A;
-    double rates[6];
-    memcpy(&R, d, sizeof R);
-    memcpy(&A, d + 36, 28 * sizeof(double)); /* the rest of A from the vectors' bytes */
-    memcpy(&A.m[4][4], d + 64, 8 * sizeof(double));
-    fill(rates, sizeof rates);
-    s = pfam_accelerations(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (unsigned)e, rates,
-                           rates + 3, dg());
-    check_out(s, rates, sizeof rates);
-    if (((unsigned)e & ~PFAM_OMIT_MUNK) != 0u) {
-      check_first(s, PFAM_EINVAL, 1);
-    } else if (nonfinite(d, 87)) { /* R, A and the five vectors: d[0..86] */
-      check_first(s, PFAM_ENONFINITE, 1);
-    } else {
-      check_first(s, PFAM_OK, 1);
-#ifdef HAVE_WIDE_LDOUBLE
-      if (rhs_overflows(&R, &A, d + 72, d + 75, d + 78, d + 81, d + 84, (int)((unsigned)e & 1u)))
-        CHECK(s == PFAM_EDOM); /* before ENOTSPD */
-      if (clearly_asymmetric(&R.m[0][0], 6) || clearly_asymmetric(&A.m[0][0], 6))
-        CHECK(s != PFAM_OK);
-#endif
-    }
-    break;
-  }
-  case 11: { /* pfam_accelerations on symmetric matrices: reaches the solve */
-    pfam_mat6 R, A;
-    double rates[6];
-    int i, j, k = 0;
-    for (i = 0; i < 6; ++i)
-      for (j = i; j < 6; ++j, ++k) {
-        R.m[i][j] = R.m[j][i] = d[k];
-        A.m[i][j] = A.m[j][i] = d[21 + k];
-      }
-    for (i = 0; i < 6; ++i) /* often positive definite */
-      R.m[i][i] = fabs(R.m[i][i]) + 6.0 * (fabs(d[90]) < 1e3 ? fabs(d[90]) : 1.0);
-    fill(rates, sizeof rates);
-    s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u,
-                           rates, rates + 3, dg());
-    check_out(s, rates, sizeof rates);
-    if (nonfinite(&R.m[0][0], 36) || nonfinite(&A.m[0][0], 36) || nonfinite(d + 42, 15)) {
-      check_first(s, PFAM_ENONFINITE, 1);
-    } else {
-      check_first(s, PFAM_OK, 1);
-#ifdef HAVE_WIDE_LDOUBLE
-      if (rhs_overflows(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (int)((unsigned)e & 1u)))
-        CHECK(s == PFAM_EDOM);
-#endif
-    }
-    break;
-  }
-  case 12: { /* pfam_ellipsoid_matrix */
-    pfam_mat6 A;
-    int i, j;
-    fill(&A, sizeof A);
-    s = pfam_ellipsoid_matrix(d, d[3], &A, dg());
-    check_out(s, &A, sizeof A);
-    check_first(s, nonfinite(d, 4)                                         ? PFAM_ENONFINITE
-                   : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
-                                                                             : PFAM_OK,
-                0);
-    if (s == PFAM_OK) {
-      check_psd_shape(&A);
-      for (i = 0; i < 6; ++i)
-        for (j = 0; j < 6; ++j)
-          CHECK(i == j || A.m[i][j] == 0.0);
-    }
-    break;
-  }
-  case 13: { /* pfam_carlson_rd */
-    double r;
-    fill(&r, sizeof r);
-    s = pfami_carlson_rd(d[0], d[1], d[2], &r); /* internal: no diag */
-    check_status(s);
-    CHECK(s == PFAM_OK ? isfinite(r) : filled(&r, sizeof r));
-    check_first(s, nonfinite(d, 3) ? PFAM_ENONFINITE
-                   : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
-                       ? PFAM_EDOM
-                       : PFAM_OK,
-                0);
-    CHECK(s != PFAM_OK || r > 0.0);
-    break;
-  }
-  default: { /* strerror, status_name and version: never NULL, for any code;
-                and the line of any diag, NUL-terminated or not, within its room */
-    const char *t = pfam_strerror((pfam_status)e), *nm = pfam_status_name((pfam_status)e);
-    pfam_diag any;
-    char line[64];
-    size_t n;
-    CHECK(t != NULL && t[0] != '\0' && nm != NULL && strncmp(nm, "PFAM_", 5) == 0);
-    CHECK(pfam_version() != NULL);
-    memcpy(&any, d, sizeof any < sizeof(double) * 8 ? sizeof any : sizeof(double) * 8);
-    memset((char *)&any + sizeof(double) * 8, 'x', sizeof any - sizeof(double) * 8);
-    any.status = (pfam_status)e;
-    fill(line, sizeof line);
-    n = pfam_diag_format(&any, "where", line, (size_t)(e & 63));
-    CHECK(n > 0);
-    if ((e & 63) > 0)
-      CHECK(memchr(line, '\0', (size_t)(e & 63)) != NULL &&
-            filled(line + (e & 63), sizeof line - (size_t)(e & 63)));
-    else
-      CHECK(filled(line, sizeof line));
-    break;
-  }
+  {
+    static void (*const run[18])(const double *, int) = {
+        NULL,          NULL,          NULL,           NULL,
+        run_matrix,    run_translate, run_centres,    run_rigid,
+        run_momentum,  run_nonlinear, run_accelerations_any, run_accelerations_symmetric,
+        run_ellipsoid, run_carlson_rd, run_texts,     NULL,
+        NULL,          run_fitted};
+    run[sel](d, e);
   }
   return 0;
 }
