@@ -766,17 +766,155 @@ static void put_svg(FILE *f, const void *ctx)
   pfamp_svg_print_ex(f, &pl->svg, &pl->extras);
 }
 
+/* Every vehicle first: an input out of a model's range is told as such,
+ * before any run. Returns 0 or the exit status 1. */
+static int build_all(const options *o, pfam_diag *d)
+{
+  int m;
+  for (m = 0; m < NMODELS; ++m) {
+    vehicle veh;
+    if (build(o, (enum model)m, &veh, d) != PFAM_OK) {
+      char where[64];
+      snprintf(where, sizeof where, PROG ": model %s", model_name[m]);
+      return pfamp_fail(where, d, NULL);
+    }
+  }
+  return 0;
+}
+
+/* Every run to the ground or to --duration; if one reaches the ground, all
+ * three again to that time, so that their records stay at the same times
+ * and the run ends with none of them below the ground. *lander is the
+ * model that landed first, or -1; *simulated the seconds flown in all.
+ * Returns 0 or the exit status 1. */
+static int run_all(options *o, long every, trace *tr, int *lander, double *simulated,
+                   pfam_diag *d)
+{
+  double t_ground[NMODELS];
+  const double t0 = wall();
+  int m, pass;
+  *lander = -1;
+  *simulated = 0.0;
+  for (pass = 0; pass < 2; ++pass) {
+    for (m = 0; m < NMODELS; ++m) {
+      if (run(o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m], d) != PFAM_OK) {
+        char where[96];
+        snprintf(where, sizeof where, PROG ": model %s (the vehicle left the model's domain)",
+                 model_name[m]);
+        return pfamp_fail(where, d, NULL);
+      }
+      *simulated += tr[m].t[tr[m].n - 1];
+      if (pass == 0 && t_ground[m] < o->duration &&
+          (*lander < 0 || t_ground[m] < t_ground[*lander]))
+        *lander = m;
+    }
+    if (*lander < 0)
+      break;
+    if (pass == 0)
+      o->duration = t_ground[*lander];
+  }
+  return 0;
+}
+
+/* The difference from the run without apparent mass, record by record
+ * (the runs share their steps, so their records are at the same times).
+ * Returns 0 or the exit status 1. */
+static int differences(trace *tr)
+{
+  int m, i;
+  for (m = 0; m < NMODELS; ++m) {
+    if (tr[m].n != tr[NONE].n) {
+      fprintf(stderr, PROG ": model %s: %d records, not %d\n", model_name[m], tr[m].n,
+              tr[NONE].n);
+      return 1;
+    }
+    for (i = 0; i < tr[m].n; ++i) {
+      tr[m].dpdot[i] = tr[m].pdot[i] - tr[NONE].pdot[i];
+      if (!isfinite(tr[m].dpdot[i])) {
+        fprintf(stderr, PROG ": model %s: the roll acceleration's difference from the run "
+                        "without apparent mass overflows\n",
+                model_name[m]);
+        return 1;
+      }
+    }
+  }
+  return 0;
+}
+
+/* The summary on standard output: the scenario, a line per model, the speed. */
+static void summary(const options *o, const trace *tr, int lander, double asked,
+                    double simulated, double elapsed)
+{
+  int m;
+  printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
+         o->duration, o->step);
+  if (lander >= 0)
+    printf("  the runs end at t = %g s, where the %s run reaches the ground, %g m below the "
+           "release (--duration %g)\n",
+           o->duration, model_label[lander], RELEASE_M, asked);
+  printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
+         o->canopy.span, o->canopy.chord, o->canopy.thickness, o->canopy.arc_radius,
+         o->canopy.arc_half_angle, o->payload_mass);
+  printf("  brake %g at t = %g s%s\n\n", o->brake, o->brake_time,
+         o->brake_time > o->duration ? " (after the end of the run)" : "");
+  printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
+         "bank", "turn rate");
+  printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
+         "@end [deg]", "@end [d/s]");
+  for (m = 0; m < NMODELS; ++m) {
+    /* the response to the brake alone, from trim, to 6 digits as the CSV */
+    double pk = tr[m].has_step ? fabs(tr[m].pdot_step) : 0.0, pp = 0.0;
+    char p0[32] = "-";
+    int i, last = tr[m].n - 1;
+    if (tr[m].has_step)
+      snprintf(p0, sizeof p0, "%.6g", tr[m].pdot_step);
+    for (i = 0; i < tr[m].n; ++i)
+      if (tr[m].t[i] >= o->brake_time) {
+        pk = fmax(pk, fabs(tr[m].pdot[i]));
+        pp = fmax(pp, fabs(tr[m].p[i]));
+      }
+    printf("  %-24s %12s %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
+           tr[m].phi[last], tr[m].turn[last]);
+  }
+  if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */
+    const double speed = simulated / elapsed;
+    if (speed >= 100.0)
+      printf("\n  speed: %.0f", speed);
+    else /* a short run: %.0f would say 0 */
+      printf("\n  speed: %.3g", speed);
+    printf(" simulated seconds per wall-clock second (%d models, %.3f s)\n", NMODELS, elapsed);
+  }
+}
+
+/* The CSV and the SVG, both or neither. Returns 0 or the exit status 1. */
+static int write_files(const options *o, trace *tr)
+{
+  plot pl;
+  pfamp_output_file files[2];
+  size_t nf = 0;
+  make_plot(&pl, tr, o);
+  if (o->csv[0] != '\0')
+    files[nf++] = (pfamp_output_file){o->csv, put_csv, tr};
+  if (o->svg[0] != '\0')
+    files[nf++] = (pfamp_output_file){o->svg, put_svg, &pl};
+  if (pfamp_output_files(PROG, files, nf) != 0)
+    return 1;
+  if (nf > 0) {
+    pfamp_output_print_names("  wrote ", files, nf);
+    printf("\n");
+  }
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   options o;
   trace tr[NMODELS];
-  double t0, elapsed;
+  double t0, asked, simulated, per;
   const char *err;
   pfam_diag d = {0};
-  pfam_status s;
   long steps, every;
-  double per, t_ground[NMODELS], asked, simulated;
-  int rc, m, n_rec, pass, lander = -1;
+  int rc, m, n_rec, lander;
 
   pfamp_output_init();
   memset(&o, 0, sizeof o);
@@ -816,119 +954,14 @@ int main(int argc, char **argv)
       fprintf(stderr, PROG ": out of memory\n");
       goto out;
     }
-
-  /* every vehicle first: an input out of a model's range is told as such,
-   * before any run */
-  for (m = 0; m < NMODELS; ++m) {
-    vehicle veh;
-    if (build(&o, (enum model)m, &veh, &d) != PFAM_OK) {
-      char where[64];
-      snprintf(where, sizeof where, PROG ": model %s", model_name[m]);
-      (void)pfamp_fail(where, &d, NULL);
-      goto out;
-    }
-  }
-  /* Every run to the ground or to --duration; if one reaches the ground,
-   * all three again to that time, so that their records stay at the same
-   * times and the run ends with none of them below the ground. */
+  if (build_all(&o, &d) != 0)
+    goto out;
   t0 = wall();
-  simulated = 0.0;
-  for (pass = 0; pass < 2; ++pass) {
-    for (m = 0; m < NMODELS; ++m) {
-      s = run(&o, (enum model)m, every, pass == 0, &tr[m], t0, &t_ground[m], &d);
-      if (s != PFAM_OK) {
-        char where[96];
-        snprintf(where, sizeof where, PROG ": model %s (the vehicle left the model's domain)",
-                 model_name[m]);
-        (void)pfamp_fail(where, &d, NULL);
-        goto out;
-      }
-      simulated += tr[m].t[tr[m].n - 1];
-      if (pass == 0 && t_ground[m] < o.duration &&
-          (lander < 0 || t_ground[m] < t_ground[lander]))
-        lander = m;
-    }
-    if (lander < 0)
-      break;
-    if (pass == 0)
-      o.duration = t_ground[lander];
-  }
-  elapsed = wall() - t0;
-  /* the difference from the run without apparent mass, record by record
-   * (the runs share their steps, so their records are at the same times) */
-  for (m = 0; m < NMODELS; ++m) {
-    int i;
-    if (tr[m].n != tr[NONE].n) {
-      fprintf(stderr, PROG ": model %s: %d records, not %d\n", model_name[m], tr[m].n,
-              tr[NONE].n);
-      goto out;
-    }
-    for (i = 0; i < tr[m].n; ++i) {
-      tr[m].dpdot[i] = tr[m].pdot[i] - tr[NONE].pdot[i];
-      if (!isfinite(tr[m].dpdot[i])) {
-        fprintf(stderr, PROG ": model %s: the roll acceleration's difference from the run "
-                        "without apparent mass overflows\n",
-                model_name[m]);
-        goto out;
-      }
-    }
-  }
-
-  printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
-         o.duration, o.step);
-  if (lander >= 0)
-    printf("  the runs end at t = %g s, where the %s run reaches the ground, %g m below the "
-           "release (--duration %g)\n",
-           o.duration, model_label[lander], RELEASE_M, asked);
-  printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
-         o.canopy.span, o.canopy.chord, o.canopy.thickness, o.canopy.arc_radius,
-         o.canopy.arc_half_angle, o.payload_mass);
-  printf("  brake %g at t = %g s%s\n\n", o.brake, o.brake_time,
-         o.brake_time > o.duration ? " (after the end of the run)" : "");
-  printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
-         "bank", "turn rate");
-  printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
-         "@end [deg]", "@end [d/s]");
-  for (m = 0; m < NMODELS; ++m) {
-    /* the response to the brake alone, from trim, to 6 digits as the CSV */
-    double pk = tr[m].has_step ? fabs(tr[m].pdot_step) : 0.0, pp = 0.0;
-    char p0[32] = "-";
-    int i, last = tr[m].n - 1;
-    if (tr[m].has_step)
-      snprintf(p0, sizeof p0, "%.6g", tr[m].pdot_step);
-    for (i = 0; i < tr[m].n; ++i)
-      if (tr[m].t[i] >= o.brake_time) {
-        pk = fmax(pk, fabs(tr[m].pdot[i]));
-        pp = fmax(pp, fabs(tr[m].p[i]));
-      }
-    printf("  %-24s %12s %12.4g %10.4g %10.4g %10.4g\n", model_label[m], p0, pk, pp,
-           tr[m].phi[last], tr[m].turn[last]);
-  }
-  if (elapsed > 0.0) { /* a clock too coarse for the run would print inf */
-    const double speed = simulated / elapsed;
-    if (speed >= 100.0)
-      printf("\n  speed: %.0f", speed);
-    else /* a short run: %.0f would say 0 */
-      printf("\n  speed: %.3g", speed);
-    printf(" simulated seconds per wall-clock second (%d models, %.3f s)\n", NMODELS, elapsed);
-  }
-
-  {
-    plot pl;
-    pfamp_output_file files[2];
-    size_t nf = 0;
-    make_plot(&pl, tr, &o);
-    if (o.csv[0] != '\0')
-      files[nf++] = (pfamp_output_file){o.csv, put_csv, tr};
-    if (o.svg[0] != '\0')
-      files[nf++] = (pfamp_output_file){o.svg, put_svg, &pl};
-    if (pfamp_output_files(PROG, files, nf) != 0)
-      goto out;
-    if (nf > 0) {
-      pfamp_output_print_names("  wrote ", files, nf);
-      printf("\n");
-    }
-  }
+  if (run_all(&o, every, tr, &lander, &simulated, &d) != 0 || differences(tr) != 0)
+    goto out;
+  summary(&o, tr, lander, asked, simulated, wall() - t0);
+  if (write_files(&o, tr) != 0)
+    goto out;
   rc = pfamp_output_exit(PROG, 0);
 out:
   for (m = 0; m < NMODELS; ++m)
