@@ -76,10 +76,10 @@ typedef struct pfam_canopy {
  * spans 3.018). To give two of b, R and Theta and derive the third, use
  * pfam_canopy_from_span_angle() or pfam_canopy_from_span_radius().
  *
- * @param[in]  span            b
- * @param[in]  chord           c
- * @param[in]  thickness       t (a length)
- * @param[in]  arc_radius      R (for a flat wing, the height of its centroid)
+ * @param[in]  span            b [length]
+ * @param[in]  chord           c [length]
+ * @param[in]  thickness       t [length]
+ * @param[in]  arc_radius      R (for a flat wing, the height of its centroid) [length]
  * @param[in]  arc_half_angle  Theta [rad]; 0 for a flat wing
  * @param[out] out             the canopy; untouched on error.
  * @param[out] diag            optional (may be NULL): on failure, the member at
@@ -96,9 +96,9 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_make(double span, double chord, 
  * @brief An arched canopy from its span and half-angle: R = (b - t) / (2 sin
  *        Theta), with the paper's model constants (as pfam_canopy_make()).
  *
- * @param[in]  span            b, > thickness
- * @param[in]  chord           c
- * @param[in]  thickness       t (a length)
+ * @param[in]  span            b, > thickness [length]
+ * @param[in]  chord           c [length]
+ * @param[in]  thickness       t [length]
  * @param[in]  arc_half_angle  Theta [rad], in (0, pi/2]
  * @param[out] out             the canopy; untouched on error.
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
@@ -119,10 +119,10 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_canopy_from_span_angle(double span, dou
  *        / (2 R)), with the paper's model constants (as pfam_canopy_make()).
  *
  * @param[in]  span        b, > thickness and b - t <= 2 R (at most the
- *                         semicircle)
- * @param[in]  chord       c
- * @param[in]  thickness   t (a length)
- * @param[in]  arc_radius  R > 0
+ *                         semicircle) [length]
+ * @param[in]  chord       c [length]
+ * @param[in]  thickness   t [length]
+ * @param[in]  arc_radius  R > 0 [length]
  * @param[out] out         the canopy; untouched on error.
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.

@@ -70,8 +70,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double 
  * @param[in]  A_o  any 6x6 matrix, finite.
  * @param[in]  v    velocity of O [length/time].
  * @param[in]  w    angular velocity [rad/time].
- * @param[out] p    linear momentum.
- * @param[out] h    angular momentum about O.
+ * @param[out] p    linear momentum [mass length/time].
+ * @param[out] h    angular momentum about O [mass length^2/time].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
@@ -101,11 +101,12 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_momentum(const pfam_mat6 *A_o, const do
  * @param[in]  A_o    any 6x6 matrix, finite (symmetric for the result to be
  *                    Kirchhoff's).
  * @param[in]  v      velocity of O relative to the fluid the momenta belong
- *                    to (the air for apparent mass, inertial for real mass).
- * @param[in]  w      angular velocity.
+ *                    to (the air for apparent mass, inertial for real mass)
+ *                    [length/time].
+ * @param[in]  w      angular velocity [rad/time].
  * @param[in]  flags  0 or ::PFAM_OMIT_MUNK.
- * @param[out] f      nonlinear force.
- * @param[out] g      nonlinear moment about O.
+ * @param[out] f      nonlinear force [mass length/time^2].
+ * @param[out] g      nonlinear moment about O [mass length^2/time^2].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
@@ -137,16 +138,16 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const d
  * @param[in]  A_real  real-mass inertia about O (e.g. pfam_rigid_matrix()).
  * @param[in]  A_app   apparent-mass inertia about O, times density (e.g.
  *                     pfam_matrix()).
- * @param[in]  v       inertial velocity of O, body axes.
- * @param[in]  w       angular velocity, body axes.
+ * @param[in]  v       inertial velocity of O, body axes [length/time].
+ * @param[in]  w       angular velocity, body axes [rad/time].
  * @param[in]  wind    velocity of the air mass, body axes at this instant
- *                     (zeros for still air).
+ *                     (zeros for still air) [length/time].
  * @param[in]  f_ext   every other force: aerodynamic (from coefficients),
- *                     gravity, ... body axes.
- * @param[in]  g_ext   every other moment about O.
+ *                     gravity, ... body axes [force].
+ * @param[in]  g_ext   every other moment about O [force length].
  * @param[in]  flags   0 or ::PFAM_OMIT_MUNK (apparent-mass terms only).
- * @param[out] dv      dv/dt as seen in the body frame.
- * @param[out] dw      dw/dt as seen in the body frame.
+ * @param[out] dv      dv/dt as seen in the body frame [length/time^2].
+ * @param[out] dw      dw/dt as seen in the body frame [rad/time^2].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK

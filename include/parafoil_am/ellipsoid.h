@@ -33,7 +33,7 @@ PFAM_BEGIN_DECLS
  * (docs/equations.md, "Range of the arithmetic").
  *
  * @param[in]  semi_axes  a, b, c > 0 [length].
- * @param[in]  rho        fluid density > 0.
+ * @param[in]  rho        fluid density > 0 [mass/length^3].
  * @param[out] A          rho times diag(m11, m22, m33, I_x, I_y, I_z).
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.

@@ -29,10 +29,11 @@ PFAM_BEGIN_DECLS
  *
  * @param[in]  t    the eight parameters, per unit density.
  *                  Domain: m[k] > 0, I[k] >= 0, a_pc and a_rc finite.
- * @param[in]  rho  air density, > 0.
- * @param[in]  o    O relative to the confluence point, body axes, any point
+ * @param[in]  rho  air density, > 0 [mass/length^3].
+ * @param[in]  o    O relative to the confluence point, body axes [length], any point
  *                  (also off the plane of symmetry).
- * @param[out] A_o  rho times the matrix; exactly symmetric.
+ * @param[out] A_o  rho times the matrix [mass, mass length, mass length^2];
+ *                  exactly symmetric.
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK
@@ -57,7 +58,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_matrix(const pfam_terms *t, double rho,
  * pfam_matrix(o + d) to rounding.
  *
  * @param[in]  A_o  the matrix about O; every entry finite.
- * @param[in]  d    Q - O in body axes; finite.
+ * @param[in]  d    Q - O in body axes [length]; finite.
  * @param[out] A_q  the matrix about Q.
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
@@ -80,8 +81,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const d
  * source, e.g. a panel code, as the paper does for Table 2.
  *
  * @param[in]  A_c   the matrix about the confluence point; every entry finite.
- * @param[out] a_pc  height of the pitch centre above the confluence point.
- * @param[out] a_rc  height of the roll centre above the confluence point.
+ * @param[out] a_pc  height of the pitch centre above the confluence point [length].
+ * @param[out] a_rc  height of the roll centre above the confluence point [length].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK

@@ -45,7 +45,8 @@ typedef struct pfam_terms {
  * arc_half_angle is validated but otherwise ignored.
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
- * @param[out] out  the eight parameters.
+ * @param[out] out  the eight parameters, per unit density [length^3, length^5,
+ *                  length].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
@@ -85,7 +86,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  * ones, with an error of order (b/R)^2.
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
- * @param[out] out  the eight parameters.
+ * @param[out] out  the eight parameters, per unit density [length^3, length^5,
+ *                  length].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
@@ -123,7 +125,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam
  * 0.267 correspond to k_A = 0.848 and k_B = 0.339.
  *
  * @param[in]  c    the canopy (see ::pfam_canopy for the domain).
- * @param[out] out  the eight parameters.
+ * @param[out] out  the eight parameters, per unit density [length^3, length^5,
+ *                  length].
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
@@ -217,16 +220,18 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_check(const pfam_canopy *c, p
  * three times pfam_arched_terms().
  *
  * @param[in]  c    the canopy (see ::pfam_canopy), inside the box.
- * @param[out] out  the eight parameters; untouched on error.
+ * @param[out] out  the eight parameters, per unit density [length^3, length^5,
+ *                  length]; untouched on error.
  * @param[out] diag     optional (may be NULL): on failure, the member or argument at
  *                      fault and why (diag.h); untouched on success.
  * @retval PFAM_OK          success.
  * @retval PFAM_EINVAL      @p c or @p out is NULL, or c->hstar is unknown.
  * @retval PFAM_ENONFINITE  a member of @p c is NaN or infinite.
  * @retval PFAM_EDOM        the canopy is outside its domain or outside the
- *                          fitted box (the diag names the member and the
- *                          box, as pfam_corrected_check()), or the result
- *                          would overflow.
+ *                          fitted box, b/c in [2, 6], t/c in [0.08, 0.25]
+ *                          and Theta in [0, 60 deg] (the diag names the
+ *                          member and the box, as pfam_corrected_check()),
+ *                          or the result would overflow.
  *
  * Validity: the box above, for canopies with elliptic sections; within it
  * every term is within 1% of the panel method and both centres within 0.2%
