@@ -8,23 +8,10 @@
 # Every MEX file links the core statically (its position-independent
 # objects), so nothing else has to be found at run time.
 
-set(PFAM_MEX_FUNCTIONS
-  pfam_canopy_make
-  pfam_canopy_from_span_angle
-  pfam_canopy_from_span_radius
-  pfam_flat_terms
-  pfam_arched_terms
-  pfam_lissaman_brown_terms
-  pfam_corrected_terms
-  pfam_matrix
-  pfam_translate
-  pfam_centres
-  pfam_rigid_matrix
-  pfam_momentum
-  pfam_nonlinear
-  pfam_accelerations
-  pfam_ellipsoid_matrix
-  pfam_enclosed_air_matrix)
+# The functions: the list, the gateways (gateways/) and the help files (help/)
+# are generated from src/bindings/api.py and the headers by
+# src/bindings/generate.py.
+include("${CMAKE_CURRENT_SOURCE_DIR}/functions.cmake")
 
 if(PFAM_SANITIZE)
   message(FATAL_ERROR "PFAM_BUILD_MEX: not with PFAM_SANITIZE (Octave and MATLAB do not load "
@@ -107,6 +94,7 @@ endif()
 if(PFAM_BUILD_TESTS AND BUILD_TESTING AND PFAM_MKOCTFILE AND PFAM_OCTAVE)
   add_executable(pfam_mex_reference ${PROJECT_SOURCE_DIR}/tests/matlab/pfam_mex_reference.c)
   target_link_libraries(pfam_mex_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
+  target_include_directories(pfam_mex_reference PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   set(_pfam_print "")
   if(TARGET pfam-print)
     set(_pfam_print "$<TARGET_FILE:pfam-print>")

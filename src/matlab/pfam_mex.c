@@ -224,9 +224,9 @@ int pfamx_canopy(const char *fn, const mxArray *a, int k, const char *name, pfam
   for (i = 0; i < 7; ++i)
     if (!field_values(fn, a, k, name, CANOPY_FIELDS[i], 1, member[i]))
       return 0;
-  /* hstar: a name or a pfam_hstar value; an unknown one is passed on as the
-   * value after the last, which the library refuses with PFAM_EINVAL and
-   * pfam_canopy_check() names "hstar" */
+  /* hstar: a name or a pfam_hstar value; any other whole number is passed
+   * on as it is, and an unknown name as the value after the last, for the
+   * library to refuse (PFAM_EINVAL, field "hstar") in its words */
   h = mxGetField(a, 0, "hstar");
   out->hstar = (pfam_hstar)(PFAM_HSTAR_ARC + 1);
   if (mxIsChar(h) && mxGetNumberOfDimensions(h) == 2 && mxGetM(h) <= 1) {
@@ -239,10 +239,8 @@ int pfamx_canopy(const char *fn, const mxArray *a, int k, const char *name, pfam
     }
   } else if (real_double(h) && mxGetNumberOfElements(h) == 1) {
     const double x = mxGetPr(h)[0];
-    if (x == 0.0)
-      out->hstar = PFAM_HSTAR_QUARTER_THETA;
-    else if (x == 1.0)
-      out->hstar = PFAM_HSTAR_ARC;
+    if (x == floor(x) && x >= -2147483647.0 && x <= 2147483647.0)
+      out->hstar = (pfam_hstar)(int)x;
   } else {
     char size[64];
     size_text(h, size, sizeof size);
@@ -323,53 +321,23 @@ mxArray *pfamx_from_vec3(const double v[3])
   return a;
 }
 
-static const char *code_name(pfam_status s)
+void pfamx_diag_init(pfam_diag *d)
 {
-  switch (s) {
-  case PFAM_EINVAL:
-    return "EINVAL";
-  case PFAM_ENONFINITE:
-    return "ENONFINITE";
-  case PFAM_EDOM:
-    return "EDOM";
-  case PFAM_ENOTSPD:
-    return "ENOTSPD";
-  default:
-    return "EUNKNOWN";
-  }
+  memset(d, 0, sizeof *d);
+  d->index_base = 1;
 }
 
-void pfamx_fail(const char *fn, pfam_status s, const pfam_canopy *c)
+void pfamx_fail(const char *fn, const pfam_diag *d)
 {
-  char id[32];
-  const char *field = NULL;
-  snprintf(id, sizeof id, "pfam:%s", code_name(s));
-  if (c != NULL && pfam_canopy_check(c, &field) == s && field != NULL)
-    fail_with(id, fn, "invalid %s: %s (PFAM_%s)", field, pfam_strerror(s), code_name(s));
-  else
-    fail_with(id, fn, "%s (PFAM_%s)", pfam_strerror(s), code_name(s));
-}
-
-void pfamx_fail_corrected(const char *fn, pfam_status s, const pfam_canopy *c)
-{
-  const double deg = 180.0 / 3.14159265358979323846;
-  const char *field = NULL;
-  char what[64];
-  if (pfam_canopy_check(c, NULL) != PFAM_OK || pfam_corrected_check(c, &field) != s ||
-      field == NULL) {
-    pfamx_fail(fn, s, c); /* the canopy's own domain, or an overflow */
-    return;
-  }
-  /* 12 digits: a ratio just past a bound does not print as the bound */
-  if (strcmp(field, "span") == 0)
-    snprintf(what, sizeof what, "b/c = %.12g", c->span / c->chord);
-  else if (strcmp(field, "thickness") == 0)
-    snprintf(what, sizeof what, "t/c = %.12g", c->thickness / c->chord);
-  else
-    snprintf(what, sizeof what, "Theta = %.12g deg", c->arc_half_angle * deg);
-  fail_with("pfam:EDOM", fn,
-            "invalid %s: %s is outside the corrected model's fitted box, b/c in [%g, %g], t/c "
-            "in [%g, %g] and Theta in [0, %g deg]: %s (PFAM_EDOM)",
-            field, what, PFAM_CORRECTED_AR_MIN, PFAM_CORRECTED_AR_MAX, PFAM_CORRECTED_TC_MIN,
-            PFAM_CORRECTED_TC_MAX, PFAM_CORRECTED_THETA_MAX * deg, pfam_strerror(s));
+  char id[48], line[PFAM_DIAG_FIELD_LEN + PFAM_DIAG_MESSAGE_LEN + 256];
+  const char *name = pfam_status_name(d->status);
+  snprintf(id, sizeof id, "pfam:%s", strncmp(name, "PFAM_", 5) == 0 ? name + 5 : name);
+  /* Octave puts the function's name before the message itself */
+#ifdef PFAMX_OCTAVE
+  pfam_diag_format(d, NULL, line, sizeof line);
+  (void)fn;
+#else
+  pfam_diag_format(d, fn, line, sizeof line);
+#endif
+  mexErrMsgIdAndTxt(id, "%s", line);
 }

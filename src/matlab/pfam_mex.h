@@ -2,7 +2,9 @@
  * pfam_mex.h: what the MEX functions of src/matlab/ share: checking the
  * arguments Octave or MATLAB passes, converting structs and matrices both
  * ways, and raising the errors (README.md, "From Octave and
- * MATLAB").
+ * MATLAB"). The gateways (gateways/, one per function) and their help files
+ * are generated from src/bindings/api.py and the headers
+ * (src/bindings/generate.py); this runtime is written once, here.
  *
  * Prefix pfamx_ ("x" for MEX): these are not part of the C library, and
  * every MEX file links its own copy.
@@ -15,6 +17,8 @@
  * - a canopy is a 1x1 struct with exactly the C member names; hstar is the
  *   string 'quarter-theta' or 'arc' (as pfam-print names them) or the
  *   number 0 or 1 (the pfam_hstar values) on input, the string on output;
+ *   any other value is passed on (an unknown name as 2), for the library
+ *   to refuse in its words;
  * - terms are a 1x1 struct with m (1x3), I (1x3), a_pc and a_rc.
  *
  * Errors: every check raises with mexErrMsgIdAndTxt, which does not return
@@ -23,7 +27,8 @@
  * uninitialised value all the same, and every caller returns right after.
  * Identifiers: pfam:usage for a wrong argument count, class, size or field
  * (before any call into the library); pfam:EINVAL, pfam:ENONFINITE,
- * pfam:EDOM, pfam:ENOTSPD for the library's status.
+ * pfam:EDOM, pfam:ENOTSPD for the library's status, with the line
+ * pfam_diag_format makes of the diag the library filled as the message.
  */
 #ifndef PFAM_MEX_H
 #define PFAM_MEX_H
@@ -53,17 +58,13 @@ mxArray *pfamx_from_terms(const pfam_terms *t);
 mxArray *pfamx_from_mat6(const pfam_mat6 *A);
 mxArray *pfamx_from_vec3(const double v[3]);
 
-/* Raises the library's status s as pfam:<code>, with a message
- * "fn: <pfam_strerror(s)> (PFAM_<code>)"; when c is not NULL and
- * pfam_canopy_check() refuses it with the same status, the member at fault
- * is named as the C programs do: "fn: invalid span: ...". */
-void pfamx_fail(const char *fn, pfam_status s, const pfam_canopy *c);
+/* A diag for a call: zeroed, items numbered from 1 as MATLAB numbers them */
+void pfamx_diag_init(pfam_diag *d);
 
-/* As pfamx_fail for pfam_corrected_terms' status s on the canopy c: a valid
- * canopy that pfam_corrected_check() refuses is outside the fitted box, and
- * the message says the member, the quantity outside and the box:
- * "fn: invalid span: b/c = 7.2 is outside the corrected model's fitted box,
- * b/c in [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]: ...". */
-void pfamx_fail_corrected(const char *fn, pfam_status s, const pfam_canopy *c);
+/* Raises the status of the diag a failed call of fn filled, as pfam:EDOM
+ * (pfam_status_name without "PFAM_"), with pfam_diag_format's line as the
+ * message: "fn: PFAM_EDOM: span: b = 9 does not fit 2 R sin(Theta) + t =
+ * 3.018 within 5% (finite input outside the model's domain)". */
+void pfamx_fail(const char *fn, const pfam_diag *d);
 
 #endif /* PFAM_MEX_H */

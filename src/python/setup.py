@@ -4,6 +4,8 @@ The extension module parafoil_am._core is CPython and numpy C API code
 (ext/pfam_module.c) linked with every source of the core library and the
 panel module, read from the repository this folder sits in (../core,
 ../panel, ../../include): no shared library, no ctypes, nothing to find at run time.
+With PFAM_PY_CORE_ONLY=1 in the environment the module is built from the core
+alone, without the panel module's functions.
 pip builds in the source tree (its default since 21.3), so the relative paths
 hold; the version is the library's, read from include/parafoil_am/version.h.
 """
@@ -54,9 +56,12 @@ class BuildExt(build_ext):
         super().build_extensions()
 
 
-library = (_sources(_rel("src", "core", "*.c")) + _sources(_rel("src", "panel", "*.c")) +
-           _sources(_rel("src", "panel", "*", "*.c")))
-headers = (glob.glob(os.path.join(_rel("include", "parafoil_am"), "*.h")) +
+CORE_ONLY = os.environ.get("PFAM_PY_CORE_ONLY", "") not in ("", "0")
+library = _sources(_rel("src", "core", "*.c"))
+if not CORE_ONLY:
+    library += _sources(_rel("src", "panel", "*.c")) + _sources(_rel("src", "panel", "*", "*.c"))
+headers = ([os.path.join("ext", "pfam_generated.c")] +
+           glob.glob(os.path.join(_rel("include", "parafoil_am"), "*.h")) +
            glob.glob(os.path.join(_rel("src", "core"), "*.h")) +
            glob.glob(os.path.join(_rel("src", "panel"), "*.h")) +
            glob.glob(os.path.join(_rel("src", "panel", "*"), "*.h")))
@@ -69,7 +74,8 @@ ext = Extension(
     # PFAM_BUILDING as in the library's own build; the panel module's OBJ
     # reader needs POSIX (newlocale, uselocale)
     define_macros=[("PFAM_BUILDING", None), ("_POSIX_C_SOURCE", "200809L"),
-                   ("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")],
+                   ("NPY_NO_DEPRECATED_API", "NPY_1_7_API_VERSION")] +
+                  ([("PFAM_PY_CORE_ONLY", None)] if CORE_ONLY else []),
     # libm, and POSIX threads for the panel module's fast method
     libraries=["m", "pthread"] if os.name == "posix" else [],
 )

@@ -1,49 +1,73 @@
-% PFAM_ACCELERATIONS  Body-frame accelerations with real and apparent mass, Eq. 69.
+% PFAM_ACCELERATIONS  Body-frame accelerations of a rigid body with real and
+%                     apparent mass, in a steady uniform wind, Eq. 69
+%                     (corrected and generalized).
 %
 %   [dv, dw] = pfam_accelerations(A_real, A_app, v, w, wind, f_ext, g_ext)
 %   [dv, dw] = pfam_accelerations(A_real, A_app, v, w, wind, f_ext, g_ext, flags)
 %
-%   Solves, by a 6x6 L D L' factorization,
-%     (A_real + A_app) [dv; dw] = [f_ext; g_ext] + nl(A_real; v, w)
-%                   + nl(A_app; v - wind, w) - A_app [w x wind; 0]
-%   where nl is pfam_nonlinear (flags apply to the apparent-mass term only)
-%   and the last term is the rate of the earth-fixed steady wind seen from
-%   the body (docs/dynamics.md). Both matrices are about the same
-%   body-fixed point O.
+%   Solves (A_real + A_app) [dv; dw] = [f_ext; g_ext] + nl(A_real; v, w) +
+%   nl(A_app; v - wind, w) - A_app [w x wind; 0] by a 6x6 Cholesky
+%   factorization (square-root-free, L D L^T), where nl is
+%   pfam_nonlinear() (with flags applied to the apparent-mass term only).
+%   The apparent momenta use the air-relative velocity v - wind; the last
+%   term is the rate of the earth-fixed wind seen from the body,
+%   d(wind)/dt = -w x wind. For a rigid A_real (Eq. 59) this is exactly
+%   the still-air equation in air-relative variables (Galilean
+%   invariance). Derivation: docs/dynamics.md.
 %
-%   Inputs (vectors: 3 elements, row or column, body axes):
-%     A_real  real-mass inertia about O (pfam_rigid_matrix, plus
-%             pfam_enclosed_air_matrix), symmetric
-%     A_app   apparent-mass inertia about O times density (pfam_matrix),
-%             symmetric
-%     v       inertial velocity of O [m/s]
-%     w       angular velocity [rad/s]
-%     wind    velocity of the air mass [m/s] (zeros for still air)
-%     f_ext   every other force [N]: aerodynamic, gravity, ...
-%     g_ext   every other moment about O [N m]
-%     flags   0 (the default) or 1 = PFAM_OMIT_MUNK (drop the steady Munk
-%             moment from the apparent-mass terms)
+%   Inputs:
+%     A_real  real-mass inertia about O (e.g. pfam_rigid_matrix()); a real
+%             double 6x6 matrix, A(i, j) the C pfam_mat6's m[i-1][j-1].
+%     A_app   apparent-mass inertia about O, times density (e.g.
+%             pfam_matrix()); a real double 6x6 matrix, A(i, j) the C
+%             pfam_mat6's m[i-1][j-1].
+%     v       inertial velocity of O, body axes [length/time]; a real
+%             double array of 3 elements, row or column.
+%     w       angular velocity, body axes [rad/time]; a real double array
+%             of 3 elements, row or column.
+%     wind    velocity of the air mass, body axes at this instant (zeros
+%             for still air) [length/time]; a real double array of 3
+%             elements, row or column.
+%     f_ext   every other force: aerodynamic (from coefficients), gravity,
+%             ... body axes [force]; a real double array of 3 elements,
+%             row or column.
+%     g_ext   every other moment about O [force length]; a real double
+%             array of 3 elements, row or column.
+%     flags   0 or PFAM_OMIT_MUNK (apparent-mass terms only); 1 is
+%             PFAM_OMIT_MUNK; may be left out (0).
 %
-%   Outputs: dv [m/s^2] and dw [rad/s^2], 3x1, the rates of v and w as
-%   seen in the body frame (what an integrator of v and w integrates).
+%   Outputs:
+%     dv      dv/dt as seen in the body frame [length/time^2]; a 3x1
+%             column.
+%     dw      dw/dt as seen in the body frame [rad/time^2]; a 3x1 column.
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:EINVAL (flags has an unknown bit), pfam:ENONFINITE (a NaN
-%   or infinite input), pfam:EDOM (overflow), pfam:ENOTSPD (a matrix not
-%   symmetric to 1e-12, or A_real + A_app not positive definite),
-%   pfam:usage (wrong arguments).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      flags has an unknown bit.
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        the right-hand side, the diagonal of A_real + A_app
+%                      or the result would overflow (also when the
+%                      matrices are not symmetric or their sum not
+%                      positive definite as well: EDOM comes first,
+%                      status.h).
+%     pfam:ENOTSPD     A_real or A_app is not symmetric (to
+%                      PFAM_SYMMETRY_RTOL), or their sum is not positive
+%                      definite: a pivot of its L D L^T factorization at
+%                      or below 16 eps times its diagonal entry counts as
+%                      singular.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example (a glide: 9 m/s forward, 4 m/s down; see
-%   examples/octave/pfam_sim_turn.m for a whole simulation):
+%   Example:
 %     A_real = pfam_rigid_matrix(9.24, [0 0 0], diag([8.29 7.49 1.12]));
 %     t = pfam_arched_terms(pfam_canopy_from_span_angle(3, 1, 0.15, 0.611));
 %     A_app = pfam_matrix(t, 1.225, [0 0 -0.0988]);
 %     [dv, dw] = pfam_accelerations(A_real, A_app, [9 0 4], [0 0 0], ...
 %                                   [0 0 0], [0 0 -80], [0 0 0], 1)
 %
-%   See also PFAM_RIGID_MATRIX, PFAM_MATRIX, PFAM_NONLINEAR.
+%   See also PFAM_MOMENTUM, PFAM_NONLINEAR.
 %   C: pfam_accelerations (parafoil_am/dynamics.h).

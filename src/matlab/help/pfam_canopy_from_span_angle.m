@@ -1,26 +1,30 @@
-% PFAM_CANOPY_FROM_SPAN_ANGLE  An arched canopy from its span and half-angle.
+% PFAM_CANOPY_FROM_SPAN_ANGLE  An arched canopy from its span and
+%                              half-angle: R = (b - t) / (2 sin Theta), with
+%                              the paper's model constants (as
+%                              pfam_canopy_make()).
 %
-%   c = pfam_canopy_from_span_angle(span, chord, thickness, arc_half_angle)
+%   out = pfam_canopy_from_span_angle(span, chord, thickness, arc_half_angle)
 %
-%   R = (b - t) / (2 sin Theta), so that b = 2 R sin(Theta) + t exactly,
-%   with the model constants of pfam_canopy_make (k_A = 0.85, k_B = 1,
-%   hstar = 'quarter-theta').
+%   Inputs:
+%     span            b, > thickness [length]; a real double scalar.
+%     chord           c [length]; a real double scalar.
+%     thickness       t [length]; a real double scalar.
+%     arc_half_angle  Theta [rad], in (0, pi/2]; a real double scalar.
 %
-%   Inputs (real double scalars; lengths in any consistent unit):
-%     span            b > thickness
-%     chord           c
-%     thickness       t (a length)
-%     arc_half_angle  Theta [rad], in (0, pi/2]
+%   Outputs:
+%     out             the canopy; a canopy struct with the C member names;
+%                     hstar 'quarter-theta' or 'arc'.
 %
-%   Output: a canopy struct (see pfam_canopy_make).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        Theta out of (0, pi/2], b <= t, a radius that
+%                      overflows, or a canopy pfam_canopy_check() refuses.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite input), pfam:EDOM (Theta
-%   outside (0, pi/2], b <= t, a radius that overflows, or a canopy outside
-%   the models' domain; the member at fault is named when it can be, e.g.
-%   "invalid chord"), pfam:usage (wrong arguments).
+%   Example:
+%     c = pfam_canopy_from_span_angle(3, 1, 0.15, 0.611)  % R = 2.484
 %
-%   Example (pfam-sim's and pfam-print's default wing, R = 2.484):
-%     c = pfam_canopy_from_span_angle(3, 1, 0.15, 0.611);
-%
-%   See also PFAM_CANOPY_FROM_SPAN_RADIUS, PFAM_CANOPY_MAKE.
+%   See also PFAM_CANOPY_MAKE, PFAM_CANOPY_FROM_SPAN_RADIUS.
 %   C: pfam_canopy_from_span_angle (parafoil_am/canopy.h).

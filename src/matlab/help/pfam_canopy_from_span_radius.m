@@ -1,24 +1,28 @@
-% PFAM_CANOPY_FROM_SPAN_RADIUS  An arched canopy from its span and arc radius.
+% PFAM_CANOPY_FROM_SPAN_RADIUS  An arched canopy from its span and arc
+%                               radius: Theta = asin((b - t) / (2 R)), with
+%                               the paper's model constants (as
+%                               pfam_canopy_make()).
 %
-%   c = pfam_canopy_from_span_radius(span, chord, thickness, arc_radius)
+%   out = pfam_canopy_from_span_radius(span, chord, thickness, arc_radius)
 %
-%   Theta = asin((b - t) / (2 R)), with the model constants of
-%   pfam_canopy_make (k_A = 0.85, k_B = 1, hstar = 'quarter-theta').
+%   Inputs:
+%     span        b, > thickness and b - t <= 2 R (at most the semicircle)
+%                 [length]; a real double scalar.
+%     chord       c [length]; a real double scalar.
+%     thickness   t [length]; a real double scalar.
+%     arc_radius  R > 0 [length]; a real double scalar.
 %
-%   Inputs (real double scalars; lengths in any consistent unit):
-%     span        b > thickness, with b - t <= 2 R (at most the semicircle)
-%     chord       c
-%     thickness   t (a length)
-%     arc_radius  R > 0
+%   Outputs:
+%     out         the canopy; a canopy struct with the C member names;
+%                 hstar 'quarter-theta' or 'arc'.
 %
-%   Output: a canopy struct (see pfam_canopy_make).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        R <= 0, b <= t, b - t > 2 R, or a canopy
+%                      pfam_canopy_check() refuses.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite input), pfam:EDOM (R <= 0,
-%   b <= t, b - t > 2 R, or a canopy outside the models' domain; the member
-%   at fault is named when it can be), pfam:usage (wrong arguments).
-%
-%   Example:
-%     c = pfam_canopy_from_span_radius(4, 1.3, 0.2, 3);  % Theta = 0.6859 rad
-%
-%   See also PFAM_CANOPY_FROM_SPAN_ANGLE, PFAM_CANOPY_MAKE.
+%   See also PFAM_CANOPY_MAKE, PFAM_CANOPY_FROM_SPAN_ANGLE.
 %   C: pfam_canopy_from_span_radius (parafoil_am/canopy.h).

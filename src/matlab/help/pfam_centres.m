@@ -1,27 +1,33 @@
-% PFAM_CENTRES  Pitch- and roll-centre heights of a 6x6 matrix, Eqs. 56, 57.
+% PFAM_CENTRES  Pitch- and roll-centre heights of a matrix about the
+%               confluence point, Eqs. 56, 57.
 %
 %   [a_pc, a_rc] = pfam_centres(A_c)
 %
-%   a_pc = -A_c(1,5)/A_c(1,1) (56) and a_rc = A_c(2,4)/A_c(2,2) (57), for a
-%   matrix about the confluence point from any source (e.g. a panel code,
-%   as the paper does for Table 2).
+%   a_pc = -A_c15/A_c11 (56) and a_rc = A_c24/A_c22 (57), in the paper's
+%   1-based indices (m[0][4] and m[1][3] here). Works for a matrix from
+%   any source, e.g. a panel code, as the paper does for Table 2.
 %
-%   Input: A_c, 6x6 real double about the confluence point, finite.
-%   Outputs: the heights of the pitch and roll centres above the confluence
-%   point [length] (body axes x forward, y right, z down: the centres are
-%   at z = -a_pc and z = -a_rc).
+%   Inputs:
+%     A_c   the matrix about the confluence point; every entry finite; a
+%           real double 6x6 matrix, A(i, j) the C pfam_mat6's m[i-1][j-1].
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Outputs:
+%     a_pc  height of the pitch centre above the confluence point
+%           [length]; a double.
+%     a_rc  height of the roll centre above the confluence point [length];
+%           a double.
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite entry), pfam:EDOM
-%   (A_c(1,1) <= 0 or A_c(2,2) <= 0, or a ratio that overflows),
-%   pfam:usage (wrong arguments).
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Example:
-%     t = pfam_arched_terms(pfam_canopy_make(3, 1, 0.15, 2.5, 0.611));
-%     [a_pc, a_rc] = pfam_centres(pfam_matrix(t, 1, [0 0 0]))
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  an entry of A_c is NaN or infinite.
+%     pfam:EDOM        A_c11 <= 0 or A_c22 <= 0, or a ratio overflows.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   See also PFAM_MATRIX. C: pfam_centres (parafoil_am/matrix.h).
+%   See also PFAM_MATRIX, PFAM_TRANSLATE, PFAM_ELLIPSOID_MATRIX,
+%   PFAM_ENCLOSED_AIR_MATRIX, PFAM_RIGID_MATRIX.
+%   C: pfam_centres (parafoil_am/matrix.h).

@@ -1,48 +1,71 @@
-% PFAM_CORRECTED_TERMS  Barrows' terms times factors fitted to the panel method.
+% PFAM_CORRECTED_TERMS  The corrected model: Barrows' arched-wing terms
+%                       times correction factors fitted to the panel method
+%                       over the design space.
 %
-%   t = pfam_corrected_terms(c)
+%   out = pfam_corrected_terms(c)
 %
-%   The corrected model: the arched-wing terms of Eqs. 43-55 (with k_A =
-%   0.85, k_B = 1 and h* = Theta/4) times correction factors fitted
-%   to the panel method over the box b/c in [2, 6], t/c in [0.08, 0.25]
-%   and Theta in [0, 60 deg] (parafoil_am/terms.h gives the form of the
-%   factors). Within the box every term is within 3% of the panel method
-%   and both centres within 1% of R, on canopies left out of the fit
-%   (docs/accuracy.md). A canopy outside the box is refused, never
-%   extrapolated. k_A, k_B and hstar are checked but not used.
+%   With AR = b/c, t* = t/c, x = (AR - 4)/2, y = (t* - 0.165)/0.085 and z
+%   = (Theta / 60 deg)^2 (each in [-1, 1] or [0, 1] over the box), q_d the
+%   monomials of x, y, z of total degree at most d, and
+%   - B = the terms of pfam_arched_terms() for the canopy with the paper's
+%     constants k_A = 0.85, k_B = 1 and h* = Theta/4, Eqs. 43-55;
+%   - w = 1 - B.a_rc / B.a_pc = I_f11 / (R^2 m_f22 + I_f11) (Eq. 50), the
+%     share of the flat wing's roll inertia in the arched side mass (Eq.
+%     52);
+%   - k = s(Theta) / (AR^2 t*^2), s(Theta) = (1 - sin(2 Theta)/(2
+%     Theta))/2, the yaw inertia of the inclined sections turning
+%     chordwise (which goes as c^4 b s) against the t^2 b^3 of Eq. 55;
+%   - P = q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2, with degrees d0 <= 3 and
+%     d1, d2 <= 3 (or the block absent) chosen per term;
 %
-%   Input: c, a canopy struct (pfam_canopy_make). Domain (checked): that of
-%   pfam_arched_terms (span, chord, thickness > 0 and thickness <= chord;
-%   0 <= arc_half_angle <= pi/2; arc_radius > 0 when arc_half_angle > 0
-%   (>= 0 when flat); an arched span within 5% of 2 R sin(Theta) + t;
-%   k_A, k_B > 0; hstar 'quarter-theta' or 'arc' (0 or 1)), and the box,
-%   each bound met within a relative 1e-9.
+%   each term is
+%   - m_ii = B.m_ii P_i and I_ii = B.I_ii P_{3+i};
+%   - a_pc = B.a_pc + R (z q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2);
+%   - a_rc = a_pc (1 - w P_7);
 %
-%   Output: t, a struct of the eight parameters per unit air density
-%   (masses in length^3, inertias in length^5; multiply by rho, or give
-%   rho to pfam_matrix):
-%     t.m     [m11 m22 m33], apparent masses along x, y, z (1x3)
-%     t.I     [I11 I22 I33], about the roll centre, the pitch centre, and
-%             in yaw (1x3)
-%     t.a_pc  height of the pitch centre above the confluence point
-%     t.a_rc  height of the roll centre above the confluence point
-%   (body axes x forward, y right, z down: the centres are the points
-%   (0, 0, -a_pc) and (0, 0, -a_rc)).
+%   with 199 coefficients in all, fitted by least squares to the panel
+%   method's terms (Richardson-extrapolated, elliptic sections) on the 175
+%   canopies of the map; docs/accuracy.md gives the fit, its errors on
+%   canopies left out of it, and how to redo it.
 %
-%   Errors: pfam:EINVAL (unknown hstar), pfam:ENONFINITE (a NaN or
-%   infinite member), pfam:EDOM (a member outside the domain, a canopy
-%   outside the fitted box, or a result that would overflow). The message
-%   names the member at fault as pfam_canopy_check finds it or, outside
-%   the box, as pfam_corrected_check does: span for b/c, thickness for
-%   t/c, arc_half_angle for Theta, e.g.
-%     pfam_corrected_terms: invalid span: b/c = 7.2 is outside the
-%     corrected model's fitted box, b/c in [2, 6], t/c in [0.08, 0.25]
-%     and Theta in [0, 60 deg]: finite input outside the model's domain
-%     (PFAM_EDOM)
-%   pfam:usage: a wrong argument count, or c not such a struct.
+%   Properties: continuous in the canopy; dimensionally consistent (the
+%   factors depend on ratios only, so the terms scale as c^3 and c^5 and
+%   the centres as c); as Theta -> 0, z, w and k vanish and the terms tend
+%   to those at Theta = 0: the flat-wing terms of Eqs. 34-39 times the
+%   factors q_d0(x, y, 0) . C0, with both centres at height R. k_A, k_B
+%   and hstar of c are validated but not used: the fit replaces them.
+%   Costs about three times pfam_arched_terms().
+%
+%   Validity: the box above, for canopies with elliptic sections; within
+%   it every term is within 1% of the panel method and both centres within
+%   0.2% of R, on canopies left out of the fit (docs/accuracy.md). Airfoil
+%   sections move the terms by the amounts docs/accuracy.md lists.
+%
+%   Inputs:
+%     c    the canopy (see pfam_canopy), inside the box; a canopy struct
+%          with the C member names (pfam_canopy_make); hstar
+%          'quarter-theta' or 'arc' (or 0, 1).
+%
+%   Outputs:
+%     out  the eight parameters, per unit density [length^3, length^5,
+%          length]; a struct with m (1x3), I (1x3), a_pc and a_rc.
+%
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      c.hstar is unknown.
+%     pfam:ENONFINITE  a member of c is NaN or infinite.
+%     pfam:EDOM        the canopy is outside its domain or outside the
+%                      fitted box,
+%                      b/c in [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]
+%                      (the diag names the member and the box, as
+%                      pfam_corrected_check()), or the result would
+%                      overflow.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
 %   Example:
 %     t = pfam_corrected_terms(pfam_canopy_from_span_angle(3, 1, 0.15, 0.611))
 %
-%   See also PFAM_ARCHED_TERMS, PFAM_LISSAMAN_BROWN_TERMS. C:
-%   pfam_corrected_terms (parafoil_am/terms.h).
+%   See also PFAM_FLAT_TERMS, PFAM_ARCHED_TERMS,
+%   PFAM_LISSAMAN_BROWN_TERMS.
+%   C: pfam_corrected_terms (parafoil_am/terms.h).

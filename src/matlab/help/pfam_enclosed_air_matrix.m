@@ -1,36 +1,84 @@
-% PFAM_ENCLOSED_AIR_MATRIX  6x6 rigid-body inertia of the air inside the canopy.
+% PFAM_ENCLOSED_AIR_MATRIX  The 6x6 rigid-body inertia, about a point O, of
+%                           the air that fills the canopy's geometry.
 %
 %   A_o = pfam_enclosed_air_matrix(c, rho, o)
 %
-%   The air filling the canopy's body (elliptic sections of semi-axes c/2
-%   and t/2 along the arc, half-ellipsoid tip caps; parafoil_am/air.h and
-%   docs/dynamics.md section 2) is real mass, moving with the canopy: add
-%   this matrix to pfam_rigid_matrix's about the same point and pass the
-%   sum to pfam_accelerations as A_real. Closed form, Eq. 59's shape.
-%   The mass is A_o(1,1), the centroid O + [A_o(2,6), -A_o(1,6), A_o(1,5)]
-%   / A_o(1,1).
+%   The geometry is the one pfam_mesh_canopy() meshes (docs/panel.md),
+%   with a = c/2 and h = t/2:
+%   - an arched wing (Theta > 0): elliptic sections of semi-axes a (along
+%     x) and h (radially, in the y-z plane) whose centres run along the
+%     arc of half-angle Theta about the confluence point, on the radius
+%     that makes the body b wide across its tips, R_m = (b - t)/(2 sin
+%     Theta) (R itself when the span fits the arc exactly;
+%     pfam_canopy_check() allows 5%), so that the body is the torus
+%     segment traced by the section;
+%   - a flat wing (Theta = 0): a straight elliptic cylinder of length b -
+%     t along y, its axis at height R above the confluence point;
+%   - at each tip a cap, the half-ellipsoid of semi-axes a, h, h that
+%     continues the tip section along the arc's tangent (along y for the
+%     flat wing).
+%   The air is a rigid body of uniform density rho, so the result is A_o =
+%   [m I, -m r^x; m r^x, J_G - m r^x r^x], r = G - O, with the mass m, the
+%   centroid G and the inertia J_G about G of that body (Eq. 59's form, as
+%   pfam_rigid_matrix() builds it). Every moment is exact, in closed form:
+%   - the volume is Pappus's, V = (pi a h) 2 R_m Theta + (4/3) pi a h^2 (b
+%     - t in place of 2 R_m Theta for the flat wing);
+%   - the torus segment's moments integrate the section over the arc angle
+%     phi with dV = (R_m + s) dphi dA, where s is the distance from the
+%     arc across the section (outward) and dA = dx ds;
+%   - the caps' are those of the half-ellipsoid, placed and turned.
+%   docs/dynamics.md (section 2) gives the formulas and works the paper's
+%   wing by hand. By the canopy's symmetry G lies on the z axis and J_G is
+%   diagonal. The mass is A_o.m[0][0], the volume the mass over rho, and G
+%   = O + (A_o.m[1][5], -A_o.m[0][5], A_o.m[0][4]) / mass.
+%
+%   The moments are taken about the arc's midpoint (0, 0, -R_m), as the
+%   section's area times polynomials in c, t and b - t and ratios of Theta
+%   evaluated by series where the closed forms cancel (small Theta), and
+%   moved to O by the parallel-axis rule last: a nearly flat arc (R_m
+%   huge) loses no precision, Theta -> 0 tends continuously to the flat
+%   wing's numbers (about the centroid), no ratio of the lengths loses
+%   precision, and scaling every length by a power of two scales the
+%   result exactly (while it stays in the normal range; entries below it
+%   are rounded to subnormals or zero, not refused). The result is exactly
+%   symmetric and positive semi-definite (its Schur complement is J_G,
+%   diagonal and positive).
 %
 %   Inputs:
-%     c    a canopy struct (pfam_canopy_make); also span > thickness and,
-%          for an arched wing, (b - t) >= t sin(Theta)
-%     rho  density of the enclosed air > 0 [kg/m^3]
-%     o    O relative to the confluence point, body axes [m], 3 elements
+%     c    the canopy (k_A, k_B and hstar are checked, not used). Domain:
+%          pfam_canopy_check(), span > thickness, and for an arched wing
+%          R_m >= t/2, that is b - t >= t sin(Theta), so that no section
+%          crosses the x axis through the confluence point (the body would
+%          overlap itself; the paper's wing has R_m = 2.48, about 33 t/2);
+%          a canopy struct with the C member names (pfam_canopy_make);
+%          hstar 'quarter-theta' or 'arc' (or 0, 1).
+%     rho  the density of the enclosed air, > 0 [mass/length^3]: with SI
+%          lengths and kg/m^3 the result is in kg, kg m and kg m^2; a real
+%          double scalar.
+%     o    O relative to the confluence point, body axes (x forward, y
+%          right, z down) [length]; any point; a real double array of 3
+%          elements, row or column.
 %
-%   Output: A_o, 6x6 double, exactly symmetric (kg, kg m, kg m^2).
+%   Outputs:
+%     A_o  the matrix about O; 6x6, A(i, j) the C pfam_mat6's m[i-1][j-1].
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:EINVAL (unknown hstar), pfam:ENONFINITE (a NaN or
-%   infinite member, rho or o), pfam:EDOM (a canopy outside its domain,
-%   with the member named, or span <= thickness, an arc too tight for the
-%   body, rho <= 0, overflow), pfam:usage (wrong arguments).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      hstar is unknown.
+%     pfam:ENONFINITE  a canopy member, rho or a component of o is NaN or
+%                      infinite.
+%     pfam:EDOM        the canopy is outside its domain
+%                      (pfam_canopy_check()), span <= thickness (no room
+%                      between the caps), R_m < t/2, rho <= 0, R_m
+%                      overflows (a half-angle too small for the span), or
+%                      the result overflows.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example (the paper's wing at sea level: 0.452 kg of air):
-%     c = pfam_canopy_from_span_angle(3, 1, 0.15, 0.611);
-%     A = pfam_enclosed_air_matrix(c, 1.225, [0 0 0]);  A(1,1)
-%
-%   See also PFAM_RIGID_MATRIX, PFAM_ACCELERATIONS.
+%   See also PFAM_MATRIX, PFAM_TRANSLATE, PFAM_CENTRES,
+%   PFAM_ELLIPSOID_MATRIX, PFAM_RIGID_MATRIX.
 %   C: pfam_enclosed_air_matrix (parafoil_am/air.h).

@@ -1,41 +1,42 @@
-% PFAM_FLAT_TERMS  Flat-wing apparent-mass terms, Barrows (2002) Eqs. 34-39.
+% PFAM_FLAT_TERMS  Flat-wing terms, Eqs. 34-39.
 %
-%   t = pfam_flat_terms(c)
+%   out = pfam_flat_terms(c)
 %
-%   m11 = k_A pi t^2 b/4 (34), m22 = k_B pi t^2 c/4 (35),
-%   m33 = AR/(1+AR) pi c^2 b/4 (36), I11 = 0.055 AR/(1+AR) b S^2 (37),
-%   I22 = 0.0308 AR/(1+AR) c^3 S (38), I33 = 0.055 b^3 t^2 (39), with
-%   AR = b/c and S = b c. One centre, the centroid, at height R:
-%   a_pc = a_rc = arc_radius. arc_half_angle is checked but not used.
+%   m11 = k_A pi t^2 b/4 (34), m22 = k_B pi t^2 c/4 (35), m33 = AR/(1+AR)
+%   pi c^2 b/4 (36), I11 = 0.055 AR/(1+AR) b S^2 (37), I22 = 0.0308
+%   AR/(1+AR) c^3 S (38), I33 = 0.055 b^3 t^2 (39), with AR = b/c and S =
+%   b c.
 %
-%   Input: c, a canopy struct (pfam_canopy_make). Domain (checked):
-%   span, chord, thickness > 0 and thickness <= chord; 0 <= arc_half_angle
-%   <= pi/2; arc_radius > 0 when arc_half_angle > 0 (>= 0 when flat); an
-%   arched span within 5% of 2 R sin(Theta) + t; k_A, k_B > 0; hstar
-%   'quarter-theta' or 'arc' (0 or 1).
+%   A flat wing has one centre, its centroid, at height R above the
+%   confluence point: a_pc = a_rc = arc_radius. R = 0 makes the frame
+%   origin the centroid. arc_half_angle is validated but otherwise
+%   ignored.
 %
-%   Output: t, a struct of the eight parameters per unit air density
-%   (masses in length^3, inertias in length^5; multiply by rho, or give
-%   rho to pfam_matrix):
-%     t.m     [m11 m22 m33], apparent masses along x, y, z (1x3)
-%     t.I     [I11 I22 I33], about the roll centre, the pitch centre, and
-%             in yaw (1x3)
-%     t.a_pc  height of the pitch centre above the confluence point
-%     t.a_rc  height of the roll centre above the confluence point
-%   (body axes x forward, y right, z down: the centres are the points
-%   (0, 0, -a_pc) and (0, 0, -a_rc)).
+%   Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3
+%   (Lissaman and Brown, via the text after Eq. 39).
 %
-%   Errors: pfam:EINVAL (unknown hstar), pfam:ENONFINITE (a NaN or
-%   infinite member), pfam:EDOM (a member outside the domain, or a result
-%   that would overflow). The message names the member at fault as
-%   pfam_canopy_check finds it, e.g.
-%     pfam_arched_terms: invalid span: finite input outside the model's
-%     domain (PFAM_EDOM)
-%   pfam:usage: a wrong argument count, or c not such a struct.
+%   Inputs:
+%     c    the canopy (see pfam_canopy for the domain); a canopy struct
+%          with the C member names (pfam_canopy_make); hstar
+%          'quarter-theta' or 'arc' (or 0, 1).
 %
-%   Example (Table 1 of the paper: 0.0449, 0.0177, 1.77, 1.11, 0.0693,
-%   0.0334):
-%     t = pfam_flat_terms(pfam_canopy_make(3, 1, 0.15, 0, 0))
+%   Outputs:
+%     out  the eight parameters, per unit density [length^3, length^5,
+%          length]; a struct with m (1x3), I (1x3), a_pc and a_rc.
 %
-%   See also PFAM_ARCHED_TERMS, PFAM_MATRIX. C: pfam_flat_terms
-%   (parafoil_am/terms.h).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      c.hstar is unknown.
+%     pfam:ENONFINITE  a member of c is NaN or infinite.
+%     pfam:EDOM        a member of c is outside the domain of pfam_canopy,
+%                      or the result would overflow (e.g. b^3 t^2 beyond
+%                      DBL_MAX). An intermediate value never causes a
+%                      refusal: inputs outside [2^-64, 2^64) are evaluated
+%                      with an extended exponent (docs/equations.md,
+%                      "Range of the arithmetic").
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
+%
+%   See also PFAM_ARCHED_TERMS, PFAM_LISSAMAN_BROWN_TERMS,
+%   PFAM_CORRECTED_TERMS.
+%   C: pfam_flat_terms (parafoil_am/terms.h).

@@ -1,40 +1,44 @@
-% PFAM_LISSAMAN_BROWN_TERMS  The Lissaman-Brown (1993) ellipsoid-based terms.
+% PFAM_LISSAMAN_BROWN_TERMS  The Lissaman-Brown (1993) ellipsoid-based
+%                            terms, for comparison.
 %
-%   t = pfam_lissaman_brown_terms(c)
+%   out = pfam_lissaman_brown_terms(c)
 %
-%   For comparison with Barrows' model: with a* = h* (Eq. 43, following
-%   c.hstar), t* = t/c and AR = b/c, m11 = 0.666 (1 + 8/3 a*^2) t^2 b, ...
-%   (parafoil_am/terms.h lists all six). One centre, at the arc centroid
-%   a_pc = a_rc = R sin(Theta)/Theta (R when Theta = 0). k_A and k_B are
-%   checked but not used.
+%   Per unit density, with a* = h* (Eq. 43, following c.hstar), t* = t/c
+%   and AR = b/c:
+%   - m11 = 0.666 (1 + 8/3 a*^2) t^2 b
+%   - m22 = 0.267 [1 + 2 (a* / t*)^2 AR^2 (1 - t*^2)] t^2 c
+%   - m33 = 0.785 sqrt(1 + 2 a*^2 (1 - t*^2)) AR/(1+AR) b c^2
+%   - I11 = 0.055 AR/(1+AR) b^3 c^2
+%   - I22 = 0.0308 AR/(1+AR) [1 + (pi/6)(1+AR) AR a*^2 t*^2] c^4 b
+%   - I33 = 0.0555 (1 + 8 a*^2) t^2 b^3
 %
-%   Input: c, a canopy struct (pfam_canopy_make). Domain (checked):
-%   span, chord, thickness > 0 and thickness <= chord; 0 <= arc_half_angle
-%   <= pi/2; arc_radius > 0 when arc_half_angle > 0 (>= 0 when flat); an
-%   arched span within 5% of 2 R sin(Theta) + t; k_A, k_B > 0; hstar
-%   'quarter-theta' or 'arc' (0 or 1).
+%   The model has a single centre. This library puts it at the arc
+%   centroid, a_pc = a_rc = R sin(Theta)/Theta (Eq. 44), or at height R
+%   when Theta = 0. k_A and k_B are validated but not used: the model's
+%   constants 0.666 and 0.267 correspond to k_A = 0.848 and k_B = 0.339.
 %
-%   Output: t, a struct of the eight parameters per unit air density
-%   (masses in length^3, inertias in length^5; multiply by rho, or give
-%   rho to pfam_matrix):
-%     t.m     [m11 m22 m33], apparent masses along x, y, z (1x3)
-%     t.I     [I11 I22 I33], about the roll centre, the pitch centre, and
-%             in yaw (1x3)
-%     t.a_pc  height of the pitch centre above the confluence point
-%     t.a_rc  height of the roll centre above the confluence point
-%   (body axes x forward, y right, z down: the centres are the points
-%   (0, 0, -a_pc) and (0, 0, -a_rc)).
+%   Reference: P. B. S. Lissaman and G. J. Brown, "Apparent Mass Effects
+%   on Parafoil Dynamics", AIAA 93-1236, 1993.
 %
-%   Errors: pfam:EINVAL (unknown hstar), pfam:ENONFINITE (a NaN or
-%   infinite member), pfam:EDOM (a member outside the domain, or a result
-%   that would overflow). The message names the member at fault as
-%   pfam_canopy_check finds it, e.g.
-%     pfam_arched_terms: invalid span: finite input outside the model's
-%     domain (PFAM_EDOM)
-%   pfam:usage: a wrong argument count, or c not such a struct.
+%   Inputs:
+%     c    the canopy (see pfam_canopy for the domain); a canopy struct
+%          with the C member names (pfam_canopy_make); hstar
+%          'quarter-theta' or 'arc' (or 0, 1).
 %
-%   Example:
-%     t = pfam_lissaman_brown_terms(pfam_canopy_from_span_angle(3, 1, 0.15, 0.611))
+%   Outputs:
+%     out  the eight parameters, per unit density [length^3, length^5,
+%          length]; a struct with m (1x3), I (1x3), a_pc and a_rc.
 %
-%   See also PFAM_ARCHED_TERMS. C: pfam_lissaman_brown_terms
-%   (parafoil_am/terms.h).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      c.hstar is unknown.
+%     pfam:ENONFINITE  a member of c is NaN or infinite.
+%     pfam:EDOM        a member of c is outside the domain, or the result
+%                      would overflow (an intermediate value never causes
+%                      a refusal: the model is evaluated with an extended
+%                      exponent).
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
+%
+%   See also PFAM_FLAT_TERMS, PFAM_ARCHED_TERMS, PFAM_CORRECTED_TERMS.
+%   C: pfam_lissaman_brown_terms (parafoil_am/terms.h).

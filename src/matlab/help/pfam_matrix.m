@@ -1,37 +1,43 @@
-% PFAM_MATRIX  The 6x6 apparent-mass matrix about a point O, Eqs. 25, 27.
+% PFAM_MATRIX  The apparent-mass matrix A_o about a reference point O, Eqs.
+%              25, 27.
 %
 %   A_o = pfam_matrix(t, rho, o)
 %
-%   The kinetic energy of the air is 1/2 [v; w]' A_o [v; w], with
-%   T = 1/2 sum_k m_k ((v_o + w x a_ko)_k)^2 + 1/2 sum_k I_k w_k^2, where
-%   a_ko runs from O to the pitch centre for k = 1 and to the roll centre
-%   for k = 2, 3 (Eq. 4).
+%   Eq. 27 with J_o from Eq. 25 and Q = S2 a_pr^x M a_ro^x (the
+%   Nomenclature's Q; the sentence before Eq. 24 misprints a_po for a_ro).
+%   Equivalently, the kinetic energy of the air is T = 1/2 sum_k m_k ((v_o
+%   + omega x a_ko)_k)^2 + 1/2 sum_k I_k omega_k^2, where a_ko runs from O
+%   to the pitch centre for k = 1 and to the roll centre for k = 2, 3 (Eq.
+%   4). On the line through the centres this is Eq. 29.
 %
 %   Inputs:
-%     t    the eight terms (pfam_arched_terms, pfam_flat_terms,
-%          pfam_lissaman_brown_terms, or a struct of your own with the
-%          fields m, I (3 elements each), a_pc, a_rc), per unit density:
-%          m > 0, I >= 0, a_pc and a_rc finite
-%     rho  air density > 0 (e.g. 1.225 kg/m^3 with lengths in m)
-%     o    O relative to the confluence point, body axes [length]
-%          (3 elements, row or column), any point
+%     t    the eight parameters, per unit density. Domain: m[k] > 0, I[k]
+%          >= 0, a_pc and a_rc finite; a struct with m (1x3), I (1x3),
+%          a_pc and a_rc, per unit density.
+%     rho  air density, > 0 [mass/length^3]; a real double scalar.
+%     o    O relative to the confluence point, body axes [length], any
+%          point (also off the plane of symmetry); a real double array of
+%          3 elements, row or column.
 %
-%   Output: A_o, 6x6 double, rho times the matrix, exactly symmetric
-%   (kg, kg m, kg m^2 in SI).
+%   Outputs:
+%     A_o  rho times the matrix [mass, mass length, mass length^2];
+%          exactly symmetric; 6x6, A(i, j) the C pfam_mat6's m[i-1][j-1].
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite term, rho or o),
-%   pfam:EDOM (m <= 0, I < 0, rho <= 0, or overflow), pfam:usage (wrong
-%   arguments).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  a term, rho or a component of o is NaN or infinite.
+%     pfam:EDOM        m[k] <= 0, I[k] < 0 or rho <= 0, or the result
+%                      would overflow.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example (about the confluence point; A(1,5) = -rho m11 a_pc):
-%     t = pfam_arched_terms(pfam_canopy_make(3, 1, 0.15, 2.5, 0.611));
-%     A = pfam_matrix(t, 1.225, [0 0 0]);
-%     [a_pc, a_rc] = pfam_centres(A)   % 2.347, 0.212 back
+%   Example:
+%     A = pfam_matrix(pfam_arched_terms(pfam_canopy_make(3, 1, 0.15, 2.5, 0.611)), 1.225, [0 0 0])
 %
-%   See also PFAM_TRANSLATE, PFAM_CENTRES, PFAM_ACCELERATIONS.
+%   See also PFAM_TRANSLATE, PFAM_CENTRES, PFAM_ELLIPSOID_MATRIX,
+%   PFAM_ENCLOSED_AIR_MATRIX, PFAM_RIGID_MATRIX.
 %   C: pfam_matrix (parafoil_am/matrix.h).

@@ -1,26 +1,30 @@
-% PFAM_MOMENTUM  Linear and angular momentum about O, Eq. 26.
+% PFAM_MOMENTUM  Linear and angular momentum about O, Eq. 26: [p; h] = A_o
+%                [v; w].
 %
 %   [p, h] = pfam_momentum(A_o, v, w)
 %
-%   [p; h] = A_o [v; w].
-%
 %   Inputs:
-%     A_o  any 6x6 real double matrix, finite
-%     v    velocity of O [m/s], body axes, 3 elements
-%     w    angular velocity [rad/s], body axes, 3 elements
+%     A_o  any 6x6 matrix, finite; a real double 6x6 matrix, A(i, j) the C
+%          pfam_mat6's m[i-1][j-1].
+%     v    velocity of O [length/time]; a real double array of 3 elements,
+%          row or column.
+%     w    angular velocity [rad/time]; a real double array of 3 elements,
+%          row or column.
 %
-%   Outputs: p (linear momentum) and h (angular momentum about O), 3x1.
+%   Outputs:
+%     p    linear momentum [mass length/time]; a 3x1 column.
+%     h    angular momentum about O [mass length^2/time]; a 3x1 column.
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite input), pfam:EDOM
-%   (overflow), pfam:usage (wrong arguments).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        the result would overflow.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example:
-%     A = pfam_rigid_matrix(2, [0 0 0], eye(3));
-%     [p, h] = pfam_momentum(A, [1 0 0], [0 0 0.5])   % p = [2;0;0], h = [0;0;0.5]
-%
-%   See also PFAM_NONLINEAR. C: pfam_momentum (parafoil_am/dynamics.h).
+%   See also PFAM_NONLINEAR, PFAM_ACCELERATIONS.
+%   C: pfam_momentum (parafoil_am/dynamics.h).

@@ -1,37 +1,47 @@
-% PFAM_NONLINEAR  Velocity-product force and moment (Kirchhoff's form).
+% PFAM_NONLINEAR  Nonlinear (velocity-product) force and moment, Kirchhoff's
+%                 form of Eqs. 60-61 and 63-68, corrected.
 %
 %   [f, g] = pfam_nonlinear(A_o, v, w)
 %   [f, g] = pfam_nonlinear(A_o, v, w, flags)
 %
-%   With [p; h] = A_o [v; w]: f = -w x p and g = -v x p - w x h, the terms
-%   that join the external force and moment on the right of Eq. 69 (the
-%   paper's Eqs. 60-61 and 68, corrected; docs/equations.md).
+%   With [p; h] = A_o [v; w]: f = -w x p and g = -v x p - w x h. These are
+%   the terms that join the external force and moment on the right of Eq.
+%   69. The printed Eqs. 60 and 61 have f = +w x p, and Eq. 68 orders M_a
+%   D^T as D^T M_a; both are corrected here (docs/equations.md).
+%
+%   With PFAM_OMIT_MUNK, v x (A11 v) is added to g, which removes the
+%   steady-state Munk moment -v x (A11 v) (text after Eq. 66). For real
+%   mass (A11 = m I) that term is zero anyway.
 %
 %   Inputs:
-%     A_o    any 6x6 real double matrix, finite (symmetric for the result
-%            to be Kirchhoff's)
+%     A_o    any 6x6 matrix, finite (symmetric for the result to be
+%            Kirchhoff's); a real double 6x6 matrix, A(i, j) the C
+%            pfam_mat6's m[i-1][j-1].
 %     v      velocity of O relative to the fluid the momenta belong to
-%            [m/s], body axes, 3 elements
-%     w      angular velocity [rad/s], 3 elements
-%     flags  0 (the default) or 1 = PFAM_OMIT_MUNK: add v x (A_o(1:3,1:3) v)
-%            to g, which removes the steady Munk moment (for aerodynamic
-%            moment coefficients that already hold it)
+%            (the air for apparent mass, inertial for real mass)
+%            [length/time]; a real double array of 3 elements, row or
+%            column.
+%     w      angular velocity [rad/time]; a real double array of 3
+%            elements, row or column.
+%     flags  0 or PFAM_OMIT_MUNK; 1 is PFAM_OMIT_MUNK; may be left out
+%            (0).
 %
-%   Outputs: f [N] and g [N m] about O, 3x1.
+%   Outputs:
+%     f      nonlinear force [mass length/time^2]; a 3x1 column.
+%     g      nonlinear moment about O [mass length^2/time^2]; a 3x1
+%            column.
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:EINVAL (flags has an unknown bit), pfam:ENONFINITE (a NaN
-%   or infinite input), pfam:EDOM (overflow), pfam:usage (wrong arguments,
-%   or flags not a whole number from 0 to 2^32 - 1).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:EINVAL      flags has an unknown bit.
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        the result would overflow.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example:
-%     t = pfam_arched_terms(pfam_canopy_make(3, 1, 0.15, 2.5, 0.611));
-%     A = pfam_matrix(t, 1.225, [0 0 0]);
-%     [f, g] = pfam_nonlinear(A, [9 0 4], [0 0 0.1], 1)
-%
-%   See also PFAM_ACCELERATIONS, PFAM_MOMENTUM.
+%   See also PFAM_MOMENTUM, PFAM_ACCELERATIONS.
 %   C: pfam_nonlinear (parafoil_am/dynamics.h).

@@ -1,31 +1,40 @@
-% PFAM_RIGID_MATRIX  6x6 generalized inertia of the real mass about O, Eq. 59.
+% PFAM_RIGID_MATRIX  Generalized inertia of the real mass about O, Eq. 59.
 %
 %   A_o = pfam_rigid_matrix(mass, r_cg, J_cg)
 %
-%   A_o = [m I, -m r^x; m r^x, J_cg - m r^x r^x] (the parallel-axis
-%   theorem), r^x the cross-product matrix of r_cg. "Real mass" is the
-%   solid mass plus the enclosed air (pfam_enclosed_air_matrix, which can be
-%   added to this one about the same point).
+%   A_o = [m I, -m r^x; m r^x, J_cg - m r^x r^x], where r^x r^x is the
+%   cross product matrix of r_cg squared (J_oR of Eq. 59 by the
+%   parallel-axis theorem). "Real mass" is the solid mass plus the
+%   enclosed air (Nomenclature).
 %
 %   Inputs:
-%     mass  m > 0 [kg]
-%     r_cg  the centre of mass relative to O, body axes [m], 3 elements
-%     J_cg  3x3 inertia about the centre of mass [kg m^2], symmetric (to
-%           1e-12 relative) and positive definite
+%     mass  m > 0 [mass]; a real double scalar.
+%     r_cg  centre of real mass relative to O, body axes [length]; a real
+%           double array of 3 elements, row or column.
+%     J_cg  inertia about the centre of mass [mass length^2]; symmetric
+%           (to PFAM_SYMMETRY_RTOL) and positive definite; a real double
+%           3x3 matrix.
 %
-%   Output: A_o, 6x6 double, exactly symmetric.
+%   Outputs:
+%     A_o   the 6x6 matrix; exactly symmetric; 6x6, A(i, j) the C
+%           pfam_mat6's m[i-1][j-1].
 %
-%   Body axes: x forward, y right, z down; the state is [v; w] (velocity
-%   of the reference point, then angular velocity), so rows and columns
-%   1-3 are translation and 4-6 rotation (roll, pitch, yaw). A 6x6 matrix
-%   here is the C pfam_mat6 with A(i, j) = A.m[i-1][j-1].
+%   Body axes: x forward, y right, z down, origin at the confluence point;
+%   the state is [v; w], so rows and columns 1-3 of a 6x6 are translation
+%   and 4-6 rotation (roll, pitch, yaw).
 %
-%   Errors: pfam:ENONFINITE (a NaN or infinite input), pfam:EDOM
-%   (mass <= 0, or overflow), pfam:ENOTSPD (J_cg not symmetric or not
-%   positive definite), pfam:usage (wrong arguments).
+%   Errors (the identifier is pfam: and the library's status; the message is
+%   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
+%     pfam:ENONFINITE  an input is NaN or infinite.
+%     pfam:EDOM        mass <= 0, or the result would overflow (also when
+%                      J_cg is not symmetric or not positive definite as
+%                      well: EDOM comes first, status.h).
+%     pfam:ENOTSPD     J_cg is not symmetric, or not positive definite: a
+%                      Cholesky pivot at or below 16 eps times its
+%                      diagonal entry counts as singular.
+%     pfam:usage       a wrong argument count, class, size or struct
+%                      field, before the library is called.
 %
-%   Example (pfam-sim's vehicle: 9.24 kg, about its centre of mass):
-%     A_real = pfam_rigid_matrix(9.24, [0 0 0], diag([8.29 7.49 1.12]));
-%
-%   See also PFAM_ACCELERATIONS, PFAM_ENCLOSED_AIR_MATRIX.
+%   See also PFAM_MATRIX, PFAM_TRANSLATE, PFAM_CENTRES,
+%   PFAM_ELLIPSOID_MATRIX, PFAM_ENCLOSED_AIR_MATRIX.
 %   C: pfam_rigid_matrix (parafoil_am/dynamics.h).

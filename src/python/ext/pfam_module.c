@@ -2,30 +2,40 @@
  * parafoil_am._core: the C library (src/, compiled into this module) for
  * Python, through CPython's and numpy's C APIs.
  *
+ * This file is the runtime the wrappers share, written once: arguments by
+ * name, operands (an argument as doubles with leading and core dimensions),
+ * the broadcasting loop, canopies and terms, the errors, and the panel
+ * module's meshes and options. The wrappers themselves, their docstrings and
+ * the method table are generated from src/bindings/api.py and the headers
+ * (pfam_generated.c, included below).
+ *
  * Every function of the core broadcasts as a numpy ufunc does: each argument
  * has a core shape ((), (3,), (3, 3) or (6, 6)) and any leading dimensions;
  * the leading dimensions broadcast together to S, and every result has shape
  * S + its core shape. Element by element the one C function is called on the
  * same doubles, so a batch equals the scalar calls bit for bit. The loop runs
  * without the GIL from PFAM_PY_NOGIL elements on. The first element that the
- * library refuses stops the loop and raises PfamError (built by the Python
- * side, parafoil_am/__init__.py) naming its index and, for a canopy, the
- * member at fault.
+ * library refuses stops the loop and raises PfamError (parafoil_am/__init__.py)
+ * from the pfam_diag the library filled, with the element's index.
  *
  * The panel functions take a mesh as (vertices, faces) arrays or the path of
- * a mesh file (OBJ or STL, told apart by content: pfam_mesh_read)
- * and release the GIL while they work.
+ * a mesh file (pfam_mesh_read_file) and release the GIL while they work.
+ * Built with PFAM_PY_CORE_ONLY, the module has the core's functions only.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <numpy/arrayobject.h>
 
 #include <math.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include <parafoil_am/parafoil_am.h>
+#ifndef PFAM_PY_CORE_ONLY
 #include <parafoil_am/panel.h>
+#endif
 
 #if PY_VERSION_HEX < 0x030A0000
 static PyObject *Py_NewRef(PyObject *o)
@@ -43,21 +53,22 @@ static PyObject *canopy_type, *terms_type, *panel_result_type, *make_error;
 
 /* ---- errors ------------------------------------------------------------- */
 
-/* Raise PfamError through the Python factory:
- * make_error(status, function, field, canopy, index, detail). Any argument
- * but the first two may be NULL (passed as None). Steals nothing. */
-static PyObject *raise_pfam(int status, const char *function, const char *field,
-                            PyObject *canopy, PyObject *index, const char *detail)
+/* Raise PfamError for the diag a failed call filled: make_error(status,
+ * function, field, detail, index), field and detail the diag's (None when
+ * empty), index a tuple or NULL (None). PfamError's text is
+ * pfam_diag_format's line (_diag_format below). Steals nothing. */
+static PyObject *raise_diag(const char *function, const pfam_diag *d, PyObject *index)
 {
   PyObject *exc;
   if (make_error == NULL) {
-    PyErr_Format(PyExc_RuntimeError, "%s failed with status %d", function, status);
+    PyErr_Format(PyExc_RuntimeError, "%s failed with status %d", function, (int)d->status);
     return NULL;
   }
-  exc = PyObject_CallFunction(make_error, "isNOON", status, function,
-                              field ? PyUnicode_FromString(field) : Py_NewRef(Py_None),
-                              canopy ? canopy : Py_None, index ? index : Py_None,
-                              detail ? PyUnicode_FromString(detail) : Py_NewRef(Py_None));
+  exc = PyObject_CallFunction(make_error, "isNNO", (int)d->status, function,
+                              d->field[0] ? PyUnicode_FromString(d->field) : Py_NewRef(Py_None),
+                              d->message[0] ? PyUnicode_FromString(d->message)
+                                            : Py_NewRef(Py_None),
+                              index ? index : Py_None);
   if (exc != NULL) {
     PyErr_SetObject((PyObject *)Py_TYPE(exc), exc);
     Py_DECREF(exc);
@@ -257,11 +268,20 @@ static int get_operand(PyObject *obj, int core_nd, npy_intp c0, npy_intp c1, con
 /* ---- the broadcasting loop ---------------------------------------------------- */
 
 #define MAXOPS 16
-#define MAXOUT 6
+#define MAXOUT 8
+
+/* What a kernel reads beside its operands: the hstar of each canopy
+ * argument, the flags, and the hstar of a canopy result. */
+typedef struct pfamp_ctx {
+  int hstar[2];
+  unsigned flags;
+  int out_hstar;
+} pfamp_ctx;
 
 /* one element: in[i] points at operand i's core block, out[j] at result j's;
- * returns a pfam_status */
-typedef int (*kernel_fn)(void *ctx, const double *const *in, double *const *out);
+ * returns the C function's pfam_status, diag filled on failure */
+typedef int (*kernel_fn)(pfamp_ctx *ctx, const double *const *in, double *const *out,
+                         pfam_diag *diag);
 
 typedef struct loop {
   int nin, nout;
@@ -272,6 +292,7 @@ typedef struct loop {
   PyObject *out[MAXOUT];      /* results (new references) */
   PyObject *index;            /* the failing element's index, or NULL */
   int status;                 /* PFAM_OK, or the failing element's */
+  pfam_diag diag;             /* why it failed, as the library said it */
   int nd;                     /* broadcast leading dimensions */
   npy_intp shape[NPY_MAXDIMS];
 } loop;
@@ -318,8 +339,8 @@ static int broadcast(loop *L)
 
 /* Broadcast the operands, make the results and run kernel on every element.
  * Returns 0 (L->out filled, L->status = PFAM_OK), 1 (an element failed:
- * L->status, L->index set, results freed) or -1 (a Python error). */
-static int run_loop(loop *L, kernel_fn kernel, void *ctx)
+ * L->status, L->diag, L->index set, results freed) or -1 (a Python error). */
+static int run_loop(loop *L, kernel_fn kernel, pfamp_ctx *ctx)
 {
   npy_intp idx[NPY_MAXDIMS], bstr[MAXOPS][NPY_MAXDIMS], n, N = 1, size[MAXOUT];
   const double *in[MAXOPS];
@@ -327,6 +348,7 @@ static int run_loop(loop *L, kernel_fn kernel, void *ctx)
   int i, j, k, status = PFAM_OK;
   L->index = NULL;
   L->status = PFAM_OK;
+  memset(&L->diag, 0, sizeof L->diag); /* index_base 0: as Python indexes */
   for (j = 0; j < L->nout; ++j)
     L->out[j] = NULL;
   if (broadcast(L) != 0)
@@ -374,7 +396,7 @@ static int run_loop(loop *L, kernel_fn kernel, void *ctx)
     {
       PyThreadState *save = N >= PFAM_PY_NOGIL ? PyEval_SaveThread() : NULL;
       for (n = 0; n < N; ++n) {
-        status = kernel(ctx, in, out);
+        status = kernel(ctx, in, out, &L->diag);
         if (status != PFAM_OK)
           break;
         for (j = 0; j < L->nout; ++j)
@@ -435,14 +457,12 @@ static void free_ops(operand *ops, int n)
 
 static const char *const canopy_fields[7] = {"span", "chord", "thickness", "arc_radius",
                                              "arc_half_angle", "k_A", "k_B"};
-static const char *const canopy_names[7] = {"canopy.span",      "canopy.chord",
-                                            "canopy.thickness", "canopy.arc_radius",
-                                            "canopy.arc_half_angle", "canopy.k_A",
-                                            "canopy.k_B"};
 /* the members' names as interned strings, and "hstar" (module init) */
 static PyObject *canopy_attr[8];
 
-/* hstar from the canopy's string; -1 (no Python error) when it is not one */
+/* hstar from the canopy's string. Anything else is passed on as the value
+ * after the last, which the library refuses (PFAM_EINVAL, field "hstar"),
+ * so that it says why, as for any member. */
 static int hstar_of(PyObject *h)
 {
   if (PyUnicode_Check(h)) {
@@ -451,13 +471,18 @@ static int hstar_of(PyObject *h)
     if (PyUnicode_CompareWithASCIIString(h, "arc") == 0)
       return PFAM_HSTAR_ARC;
   }
-  return -1;
+  return PFAM_HSTAR_ARC + 1;
 }
 
-/* the canopy's seven numbers as operands ops[0..6] and its hstar; -1 on a
- * Python error (ops freed), -2 for an unknown hstar (PfamError raised) */
-static int get_canopy(PyObject *c, const char *function, operand *ops, int *hstar)
+/* the canopy's seven numbers as operands ops[0..6], named name.member in
+ * names[0..6], and its hstar; -1 on a Python error (ops freed) */
+static int get_canopy(PyObject *c, const char *pyname, operand *ops, const char **names,
+                      int *hstar)
 {
+  static const char *const full[7] = {"canopy.span",           "canopy.chord",
+                                      "canopy.thickness",      "canopy.arc_radius",
+                                      "canopy.arc_half_angle", "canopy.k_A",
+                                      "canopy.k_B"};
   int i;
   PyObject *h;
   for (i = 0; i < 7; ++i)
@@ -466,12 +491,13 @@ static int get_canopy(PyObject *c, const char *function, operand *ops, int *hsta
     PyObject *v = PyObject_GetAttr(c, canopy_attr[i]);
     int r;
     if (v == NULL) {
-      PyErr_Format(PyExc_TypeError, "%s: expected a Canopy, got %s (no .%s)", function,
+      PyErr_Format(PyExc_TypeError, "%s: expected a Canopy, got %s (no .%s)", pyname,
                    Py_TYPE(c)->tp_name, canopy_fields[i]);
       free_ops(ops, i);
       return -1;
     }
-    r = get_operand(v, 0, 0, 0, canopy_names[i], &ops[i]);
+    names[i] = full[i];
+    r = get_operand(v, 0, 0, 0, full[i], &ops[i]);
     Py_DECREF(v);
     if (r != 0) {
       free_ops(ops, i);
@@ -484,21 +510,11 @@ static int get_canopy(PyObject *c, const char *function, operand *ops, int *hsta
     return -1;
   }
   *hstar = hstar_of(h);
-  if (*hstar < 0) {
-    PyObject *t = Py_BuildValue("(dddddddO)", 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, h);
-    Py_DECREF(h);
-    free_ops(ops, 7);
-    if (t != NULL) {
-      raise_pfam(PFAM_EINVAL, function, "hstar", t, NULL, NULL);
-      Py_DECREF(t);
-    }
-    return -2;
-  }
   Py_DECREF(h);
   return 0;
 }
 
-static void read_canopy(const double *const *in, int hstar, pfam_canopy *c)
+static void pfamp_read_canopy(const double *const *in, int hstar, pfam_canopy *c)
 {
   c->span = in[0][0];
   c->chord = in[1][0];
@@ -510,320 +526,22 @@ static void read_canopy(const double *const *in, int hstar, pfam_canopy *c)
   c->hstar = (pfam_hstar)hstar;
 }
 
-/* PfamError for a canopy the library refused: the member at fault when
- * pfam_canopy_check() refuses it with the same status */
-static PyObject *raise_canopy(int status, const char *function, const pfam_canopy *c,
-                              PyObject *index)
+static void pfamp_write_canopy(const pfam_canopy *c, pfamp_ctx *ctx, double *const *out)
 {
-  const char *field = NULL;
-  PyObject *t;
-  if (pfam_canopy_check(c, &field) != status)
-    field = NULL;
-  t = Py_BuildValue("(ddddddds)", c->span, c->chord, c->thickness, c->arc_radius,
-                    c->arc_half_angle, c->k_A, c->k_B,
-                    c->hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
-  if (t == NULL)
-    return NULL;
-  raise_pfam(status, function, field, t, index, NULL);
-  Py_DECREF(t);
-  return NULL;
+  *out[0] = c->span;
+  *out[1] = c->chord;
+  *out[2] = c->thickness;
+  *out[3] = c->arc_radius;
+  *out[4] = c->arc_half_angle;
+  *out[5] = c->k_A;
+  *out[6] = c->k_B;
+  ctx->out_hstar = (int)c->hstar;
 }
-
-/* x as repr() writes it (7.2, not 7.2000000000000002) into buf */
-static int repr_of(double x, char *buf, size_t size)
-{
-  char *r = PyOS_double_to_string(x, 'r', 0, 0, NULL);
-  if (r == NULL)
-    return -1;
-  snprintf(buf, size, "%s", r);
-  PyMem_Free(r);
-  return 0;
-}
-
-/* PfamError for a canopy pfam_corrected_terms refused. Outside the fitted
- * box (a valid canopy that pfam_corrected_check refuses) the detail says
- * the box and the quantity outside it; otherwise as raise_canopy. */
-static PyObject *raise_corrected(int status, const char *function, const pfam_canopy *c,
-                                 PyObject *index)
-{
-  const double deg = 180.0 / 3.14159265358979323846;
-  const char *field = NULL;
-  char x[40], detail[320];
-  PyObject *t;
-  if (pfam_canopy_check(c, NULL) != PFAM_OK || pfam_corrected_check(c, &field) != status ||
-      field == NULL)
-    return raise_canopy(status, function, c, index);
-  if (strcmp(field, "span") == 0 || strcmp(field, "thickness") == 0) {
-    const int ar = strcmp(field, "span") == 0;
-    if (repr_of((ar ? c->span : c->thickness) / c->chord, x, sizeof x) != 0)
-      return NULL;
-    snprintf(detail, sizeof detail, "%s = %s", ar ? "b/c" : "t/c", x);
-  } else {
-    if (repr_of(c->arc_half_angle, x, sizeof x) != 0)
-      return NULL;
-    snprintf(detail, sizeof detail, "Theta = %s rad (%.12g deg)", x, c->arc_half_angle * deg);
-  }
-  snprintf(detail + strlen(detail), sizeof detail - strlen(detail),
-           " is outside the corrected model's fitted box, b/c in [%g, %g], t/c in [%g, %g] "
-           "and Theta in [0, %g deg]",
-           PFAM_CORRECTED_AR_MIN, PFAM_CORRECTED_AR_MAX, PFAM_CORRECTED_TC_MIN,
-           PFAM_CORRECTED_TC_MAX, PFAM_CORRECTED_THETA_MAX * deg);
-  t = Py_BuildValue("(ddddddds)", c->span, c->chord, c->thickness, c->arc_radius,
-                    c->arc_half_angle, c->k_A, c->k_B,
-                    c->hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
-  if (t == NULL)
-    return NULL;
-  raise_pfam(status, function, field, t, index, detail);
-  Py_DECREF(t);
-  return NULL;
-}
-
-/* a Terms (tuple subclass) from four new references, stolen */
-static PyObject *new_terms(PyObject *m, PyObject *I, PyObject *a_pc, PyObject *a_rc)
-{
-  PyTypeObject *tp = (PyTypeObject *)terms_type;
-  PyObject *t;
-  if (m == NULL || I == NULL || a_pc == NULL || a_rc == NULL || tp == NULL)
-    goto fail;
-  t = tp->tp_alloc(tp, 4);
-  if (t == NULL)
-    goto fail;
-  PyTuple_SET_ITEM(t, 0, m);
-  PyTuple_SET_ITEM(t, 1, I);
-  PyTuple_SET_ITEM(t, 2, a_pc);
-  PyTuple_SET_ITEM(t, 3, a_rc);
-  return t;
-fail:
-  if (tp == NULL && !PyErr_Occurred())
-    PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
-  Py_XDECREF(m);
-  Py_XDECREF(I);
-  Py_XDECREF(a_pc);
-  Py_XDECREF(a_rc);
-  return NULL;
-}
-
-typedef pfam_status (*terms_fn)(const pfam_canopy *, pfam_terms *);
-/* raises the PfamError of a refused canopy (raise_canopy, raise_corrected) */
-typedef PyObject *(*refusal_fn)(int, const char *, const pfam_canopy *, PyObject *);
-
-typedef struct terms_ctx {
-  terms_fn fn;
-  int hstar;
-  pfam_canopy c; /* the last element, the failing one after a failure */
-} terms_ctx;
-
-static int k_terms(void *vctx, const double *const *in, double *const *out)
-{
-  terms_ctx *ctx = (terms_ctx *)vctx;
-  pfam_terms t;
-  int s;
-  read_canopy(in, ctx->hstar, &ctx->c);
-  s = ctx->fn(&ctx->c, &t);
-  if (s == PFAM_OK) {
-    memcpy(out[0], t.m, sizeof t.m);
-    memcpy(out[1], t.I, sizeof t.I);
-    *out[2] = t.a_pc;
-    *out[3] = t.a_rc;
-  }
-  return s;
-}
-
-static PyObject *terms_call(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
-                            const char *pyname, const char *function, terms_fn fn,
-                            refusal_fn refused)
-{
-  static const char *const names[] = {"canopy"};
-  PyObject *a[1];
-  operand ops[7];
-  terms_ctx ctx;
-  loop L;
-  int r;
-  if (parse_args(pyname, args, nargs, kwnames, names, 1, 1, a) != 0)
-    return NULL;
-  if (get_canopy(a[0], function, ops, &ctx.hstar) != 0)
-    return NULL;
-  ctx.fn = fn;
-  L.nin = 7;
-  L.nout = 4;
-  L.ops = ops;
-  L.names = canopy_fields;
-  L.out_nd[0] = L.out_nd[1] = 1;
-  L.out_core[0][0] = L.out_core[1][0] = 3;
-  L.out_nd[2] = L.out_nd[3] = 0;
-  r = run_loop(&L, k_terms, &ctx);
-  free_ops(ops, 7);
-  if (r < 0)
-    return NULL;
-  if (r > 0) {
-    refused(L.status, function, &ctx.c, L.index);
-    Py_XDECREF(L.index);
-    return NULL;
-  }
-  return new_terms(L.out[0], L.out[1], L.out[2], L.out[3]);
-}
-
-static PyObject *py_flat_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                               PyObject *kwnames)
-{
-  (void)self;
-  return terms_call(args, nargs, kwnames, "flat_terms", "pfam_flat_terms", pfam_flat_terms,
-                    raise_canopy);
-}
-
-static PyObject *py_arched_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                 PyObject *kwnames)
-{
-  (void)self;
-  return terms_call(args, nargs, kwnames, "arched_terms", "pfam_arched_terms",
-                    pfam_arched_terms, raise_canopy);
-}
-
-static PyObject *py_lissaman_brown_terms(PyObject *self, PyObject *const *args,
-                                         Py_ssize_t nargs, PyObject *kwnames)
-{
-  (void)self;
-  return terms_call(args, nargs, kwnames, "lissaman_brown_terms", "pfam_lissaman_brown_terms",
-                    pfam_lissaman_brown_terms, raise_canopy);
-}
-
-static PyObject *py_corrected_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                    PyObject *kwnames)
-{
-  (void)self;
-  return terms_call(args, nargs, kwnames, "corrected_terms", "pfam_corrected_terms",
-                    pfam_corrected_terms, raise_corrected);
-}
-
-/* ---- the canopy constructors ---------------------------------------------------- */
-
-typedef struct ctor_ctx {
-  int by_angle;
-  double in[4]; /* the failing element's span, chord, thickness, angle or radius */
-} ctor_ctx;
-
-static int k_ctor(void *vctx, const double *const *in, double *const *out)
-{
-  ctor_ctx *ctx = (ctor_ctx *)vctx;
-  pfam_canopy c;
-  int s, i;
-  for (i = 0; i < 4; ++i)
-    ctx->in[i] = *(const double *)in[i];
-  s = ctx->by_angle
-          ? pfam_canopy_from_span_angle(ctx->in[0], ctx->in[1], ctx->in[2], ctx->in[3], &c)
-          : pfam_canopy_from_span_radius(ctx->in[0], ctx->in[1], ctx->in[2], ctx->in[3], &c);
-  if (s == PFAM_OK) {
-    *out[0] = c.arc_radius;
-    *out[1] = c.arc_half_angle;
-  }
-  return s;
-}
-
-/* The member a constructor refused, and the canopy it would have made (the
- * derived member clamped into range) for the message: the first non-finite
- * input, then pfam_canopy_check() of that canopy, then the constructor's
- * own conditions. */
-static const char *ctor_field(const ctor_ctx *ctx, int status, pfam_canopy *c)
-{
-  static const char *const angle_names[4] = {"span", "chord", "thickness", "arc_half_angle"};
-  static const char *const radius_names[4] = {"span", "chord", "thickness", "arc_radius"};
-  const double b = ctx->in[0], t = ctx->in[2], x = ctx->in[3], half_pi = 2.0 * atan(1.0);
-  const char *field = NULL;
-  if (status == PFAM_ENONFINITE) {
-    const char *const *names = ctx->by_angle ? angle_names : radius_names;
-    int i;
-    *c = pfam_canopy_make(b, ctx->in[1], t, ctx->by_angle ? 1.0 : x, ctx->by_angle ? x : 1.0);
-    for (i = 0; i < 4; ++i)
-      if (!isfinite(ctx->in[i]))
-        return names[i];
-    return NULL;
-  }
-  if (ctx->by_angle) {
-    const double R = (b - t) / (2.0 * sin(x));
-    *c = pfam_canopy_make(b, ctx->in[1], t, isfinite(R) ? R : 0.0, x);
-  } else {
-    const double s = (b - t) / (2.0 * x);
-    *c = pfam_canopy_make(b, ctx->in[1], t, x, s >= 1.0 ? half_pi : s > 0.0 ? asin(s) : 0.0);
-  }
-  if (pfam_canopy_check(c, &field) == status && field != NULL && c->arc_half_angle > 0.0)
-    return field;
-  if (ctx->by_angle && !(x > 0.0 && x <= half_pi))
-    return "arc_half_angle";
-  if (!ctx->by_angle && !(x > 0.0))
-    return "arc_radius";
-  if (!(b > t))
-    return "span";
-  if (!ctx->by_angle && b - t > 2.0 * x)
-    return "span";
-  return field;
-}
-
-static PyObject *ctor_call(PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
-                           int by_angle)
-{
-  static const char *const angle_names[] = {"span", "chord", "thickness", "arc_half_angle"};
-  static const char *const radius_names[] = {"span", "chord", "thickness", "arc_radius"};
-  const char *const *names = by_angle ? angle_names : radius_names;
-  const char *function = by_angle ? "pfam_canopy_from_span_angle" : "pfam_canopy_from_span_radius";
-  PyObject *a[4];
-  operand ops[4];
-  ctor_ctx ctx;
-  loop L;
-  int i, r;
-  if (parse_args(by_angle ? "from_span_angle" : "from_span_radius", args, nargs, kwnames, names,
-                 4, 4, a) != 0)
-    return NULL;
-  for (i = 0; i < 4; ++i) {
-    if (get_operand(a[i], 0, 0, 0, names[i], &ops[i]) != 0) {
-      free_ops(ops, i);
-      return NULL;
-    }
-  }
-  ctx.by_angle = by_angle;
-  L.nin = 4;
-  L.nout = 2;
-  L.ops = ops;
-  L.names = names;
-  L.out_nd[0] = L.out_nd[1] = 0;
-  r = run_loop(&L, k_ctor, &ctx);
-  free_ops(ops, 4);
-  if (r < 0)
-    return NULL;
-  if (r > 0) {
-    pfam_canopy c;
-    const char *field = ctor_field(&ctx, L.status, &c);
-    PyObject *t = Py_BuildValue("(ddddddds)", c.span, c.chord, c.thickness, c.arc_radius,
-                                c.arc_half_angle, c.k_A, c.k_B, "quarter-theta");
-    if (t != NULL) {
-      raise_pfam(L.status, function, field, field ? t : NULL, L.index, NULL);
-      Py_DECREF(t);
-    }
-    Py_XDECREF(L.index);
-    return NULL;
-  }
-  return Py_BuildValue("(NN)", L.out[0], L.out[1]);
-}
-
-static PyObject *py_from_span_angle(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                    PyObject *kwnames)
-{
-  (void)self;
-  return ctor_call(args, nargs, kwnames, 1);
-}
-
-static PyObject *py_from_span_radius(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                     PyObject *kwnames)
-{
-  (void)self;
-  return ctor_call(args, nargs, kwnames, 0);
-}
-
-/* ---- matrices and dynamics ----------------------------------------------------------- */
 
 /* a Terms-like object's four members as operands ops[0..3] */
-static int get_terms(PyObject *t, operand *ops)
+static int get_terms(PyObject *t, operand *ops, const char **names)
 {
-  static const char *const names[4] = {"m", "I", "a_pc", "a_rc"};
+  static const char *const members[4] = {"m", "I", "a_pc", "a_rc"};
   static const char *const full[4] = {"terms.m", "terms.I", "terms.a_pc", "terms.a_rc"};
   int i;
   for (i = 0; i < 4; ++i) {
@@ -833,7 +551,7 @@ static int get_terms(PyObject *t, operand *ops)
       v = PyTuple_GET_ITEM(t, i);
       Py_INCREF(v);
     } else {
-      v = PyObject_GetAttrString(t, names[i]);
+      v = PyObject_GetAttrString(t, members[i]);
       if (v == NULL) {
         PyErr_Format(PyExc_TypeError, "terms must be a Terms (m, I, a_pc, a_rc), not %s",
                      Py_TYPE(t)->tp_name);
@@ -841,6 +559,7 @@ static int get_terms(PyObject *t, operand *ops)
         return -1;
       }
     }
+    names[i] = full[i];
     r = get_operand(v, i < 2 ? 1 : 0, 3, 0, full[i], &ops[i]);
     Py_DECREF(v);
     if (r != 0) {
@@ -851,372 +570,195 @@ static int get_terms(PyObject *t, operand *ops)
   return 0;
 }
 
-static int k_matrix(void *ctx, const double *const *in, double *const *out)
+static void pfamp_read_terms(const double *const *in, pfam_terms *t)
 {
-  pfam_terms t;
-  (void)ctx;
-  memcpy(t.m, in[0], sizeof t.m);
-  memcpy(t.I, in[1], sizeof t.I);
-  t.a_pc = in[2][0];
-  t.a_rc = in[3][0];
-  return pfam_matrix(&t, in[4][0], in[5], (pfam_mat6 *)out[0]);
+  memcpy(t->m, in[0], sizeof t->m);
+  memcpy(t->I, in[1], sizeof t->I);
+  t->a_pc = in[2][0];
+  t->a_rc = in[3][0];
 }
 
-/* the common end of a call: the results, or PfamError for a failed element */
-static PyObject *finish(loop *L, int r, const char *function)
+static void pfamp_write_terms(const pfam_terms *t, double *const *out)
 {
-  if (r < 0)
-    return NULL;
-  if (r > 0) {
-    raise_pfam(L->status, function, NULL, NULL, L->index, NULL);
-    Py_XDECREF(L->index);
-    return NULL;
-  }
-  if (L->nout == 1)
-    return L->out[0];
-  if (L->nout == 2)
-    return Py_BuildValue("(NN)", L->out[0], L->out[1]);
-  return NULL;
+  memcpy(out[0], t->m, sizeof t->m);
+  memcpy(out[1], t->I, sizeof t->I);
+  *out[2] = t->a_pc;
+  *out[3] = t->a_rc;
 }
 
-static void set_out(loop *L, int nout, const int *nd, npy_intp c0)
-{
-  int j;
-  L->nout = nout;
-  for (j = 0; j < nout; ++j) {
-    L->out_nd[j] = nd[j];
-    L->out_core[j][0] = c0;
-    L->out_core[j][1] = c0;
-  }
-}
+/* ---- the generated wrappers' one call -------------------------------------------- */
 
-static const int ND_MAT[1] = {2}, ND_VEC2[2] = {1, 1}, ND_SCALAR2[2] = {0, 0};
+/* the kinds of api.py: of an argument, and of a result */
+enum { PFAMP_SCALAR, PFAMP_VEC3, PFAMP_MAT3, PFAMP_MAT6, PFAMP_CANOPY, PFAMP_TERMS, PFAMP_FLAGS };
 
-static PyObject *py_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                           PyObject *kwnames)
-{
-  static const char *const names[] = {"terms", "rho", "o"};
-  static const char *const opnames[] = {"terms.m", "terms.I", "terms.a_pc", "terms.a_rc",
-                                        "rho", "o"};
-  PyObject *a[3];
-  operand ops[6];
-  loop L;
-  int r;
-  (void)self;
-  if (parse_args("matrix", args, nargs, kwnames, names, 3, 3, a) != 0 || get_terms(a[0], ops))
-    return NULL;
-  if (get_operand(a[1], 0, 0, 0, "rho", &ops[4]) != 0) {
-    free_ops(ops, 4);
-    return NULL;
-  }
-  if (get_operand(a[2], 1, 3, 0, "o", &ops[5]) != 0) {
-    free_ops(ops, 5);
-    return NULL;
-  }
-  L.nin = 6;
-  L.ops = ops;
-  L.names = opnames;
-  set_out(&L, 1, ND_MAT, 6);
-  r = run_loop(&L, k_matrix, NULL);
-  free_ops(ops, 6);
-  return finish(&L, r, "pfam_matrix");
-}
+typedef struct pfamp_param {
+  int kind;
+  const double *dflt; /* the value when left out, or NULL (required; flags: 0) */
+} pfamp_param;
 
-/* Parse the arguments of a plain function: each a float64 operand with the
- * core shape given by cores ("s" scalar, "v" 3-vector, "m" 3x3, "M" 6x6);
- * the first nreq required, the rest default to the values in defaults. */
-static int get_plain(const char *pyname, PyObject *const *args, Py_ssize_t nargs,
-                     PyObject *kwnames, const char *const *names, const char *cores, int nreq,
-                     int nmax, operand *ops, PyObject **extra)
+typedef struct pfamp_sig {
+  const char *py_name, *c_name;
+  int nparams, nreq;
+  const char *const *names; /* of the parameters */
+  const pfamp_param *params;
+  int nresults;
+  const int *results;
+  kernel_fn kernel;
+} pfamp_sig;
+
+#define MAXARGS 10
+
+/* A result object from L->out[j..]: one array or float, or a Terms or a
+ * Canopy of several; steals L->out[j..] (set to NULL) */
+static PyObject *take_result(loop *L, int kind, int *j, const pfamp_ctx *ctx)
 {
-  PyObject *a[MAXOPS];
-  int n = (int)strlen(cores), i;
-  if (parse_args(pyname, args, nargs, kwnames, names, nreq, nmax, a) != 0)
-    return -1;
-  for (i = 0; i < n; ++i) {
-    const char k = cores[i];
-    const int nd = k == 's' ? 0 : k == 'v' ? 1 : 2;
-    const npy_intp c = k == 'M' ? 6 : 3;
-    if (get_operand(a[i], nd, c, c, names[i], &ops[i]) != 0) {
-      free_ops(ops, i);
-      return -1;
+  PyObject *r;
+  int k;
+  if (kind == PFAMP_TERMS) {
+    PyTypeObject *tp = (PyTypeObject *)terms_type;
+    if (tp == NULL) {
+      PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
+      return NULL;
     }
+    r = tp->tp_alloc(tp, 4);
+    if (r == NULL)
+      return NULL;
+    for (k = 0; k < 4; ++k) {
+      PyTuple_SET_ITEM(r, k, L->out[*j + k]);
+      L->out[*j + k] = NULL;
+    }
+    *j += 4;
+    return r;
   }
-  for (i = n; i < nmax; ++i)
-    extra[i - n] = a[i];
-  return 0;
+  if (kind == PFAMP_CANOPY) {
+    if (canopy_type == NULL) {
+      PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
+      return NULL;
+    }
+    r = PyObject_CallFunction(canopy_type, "OOOOOOOs", L->out[*j], L->out[*j + 1],
+                              L->out[*j + 2], L->out[*j + 3], L->out[*j + 4], L->out[*j + 5],
+                              L->out[*j + 6],
+                              ctx->out_hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
+    for (k = 0; k < 7; ++k)
+      Py_CLEAR(L->out[*j + k]);
+    *j += 7;
+    return r;
+  }
+  r = L->out[*j];
+  L->out[(*j)++] = NULL;
+  return r;
 }
 
-static int k_translate(void *ctx, const double *const *in, double *const *out)
-{
-  (void)ctx;
-  return pfam_translate((const pfam_mat6 *)in[0], in[1], (pfam_mat6 *)out[0]);
-}
-
-static PyObject *py_translate(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                              PyObject *kwnames)
-{
-  static const char *const names[] = {"A", "d"};
-  operand ops[2];
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("translate", args, nargs, kwnames, names, "Mv", 2, 2, ops, NULL) != 0)
-    return NULL;
-  L.nin = 2;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 1, ND_MAT, 6);
-  r = run_loop(&L, k_translate, NULL);
-  free_ops(ops, 2);
-  return finish(&L, r, "pfam_translate");
-}
-
-static int k_centres(void *ctx, const double *const *in, double *const *out)
-{
-  (void)ctx;
-  return pfam_centres((const pfam_mat6 *)in[0], out[0], out[1]);
-}
-
-static PyObject *py_centres(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
+/* Call a generated wrapper's C function (s) with the Python arguments:
+ * parse them by name, make the operands, broadcast, run, and return the
+ * results or raise PfamError from the failing element's diag. */
+static PyObject *pfamp_call(const pfamp_sig *s, PyObject *const *args, Py_ssize_t nargs,
                             PyObject *kwnames)
 {
-  static const char *const names[] = {"A_c"};
-  operand ops[1];
+  PyObject *a[MAXARGS], *res[MAXOUT], *r = NULL;
+  operand ops[MAXOPS];
+  const char *names[MAXOPS];
+  pfamp_ctx ctx;
   loop L;
-  int r;
-  (void)self;
-  if (get_plain("centres", args, nargs, kwnames, names, "M", 1, 1, ops, NULL) != 0)
+  int i, j, nops = 0, ncanopy = 0, rc;
+  if (parse_args(s->py_name, args, nargs, kwnames, s->names, s->nreq, s->nparams, a) != 0)
     return NULL;
-  L.nin = 1;
+  ctx.flags = 0u;
+  ctx.out_hstar = 0;
+  for (i = 0; i < s->nparams; ++i) {
+    const pfamp_param *p = &s->params[i];
+    switch (p->kind) {
+    case PFAMP_CANOPY:
+      if (get_canopy(a[i], s->py_name, &ops[nops], &names[nops], &ctx.hstar[ncanopy++]) != 0)
+        goto fail;
+      nops += 7;
+      break;
+    case PFAMP_TERMS:
+      if (get_terms(a[i], &ops[nops], &names[nops]) != 0)
+        goto fail;
+      nops += 4;
+      break;
+    case PFAMP_FLAGS:
+      if (a[i] != NULL) {
+        const int t = PyObject_IsTrue(a[i]);
+        if (t < 0)
+          goto fail;
+        ctx.flags = t ? PFAM_OMIT_MUNK : 0u;
+      }
+      break;
+    default: {
+      const int nd = p->kind == PFAMP_SCALAR ? 0 : p->kind == PFAMP_VEC3 ? 1 : 2;
+      const npy_intp c = p->kind == PFAMP_MAT6 ? 6 : 3;
+      names[nops] = s->names[i];
+      if (a[i] == NULL) { /* its default: one value, copied */
+        operand *op = &ops[nops];
+        operand_init(op);
+        memcpy(op->buf, p->dflt, (nd == 0 ? 1 : 3) * sizeof *op->buf);
+        op->data = op->buf;
+      } else if (get_operand(a[i], nd, c, c, s->names[i], &ops[nops]) != 0) {
+        goto fail;
+      }
+      ++nops;
+    }
+    }
+  }
+  L.nin = nops;
   L.ops = ops;
   L.names = names;
-  set_out(&L, 2, ND_SCALAR2, 0);
-  r = run_loop(&L, k_centres, NULL);
-  free_ops(ops, 1);
-  return finish(&L, r, "pfam_centres");
-}
-
-static int k_rigid(void *ctx, const double *const *in, double *const *out)
-{
-  (void)ctx;
-  return pfam_rigid_matrix(in[0][0], in[1],
-                           (const pfam_mat3 *)in[2], (pfam_mat6 *)out[0]);
-}
-
-static PyObject *py_rigid_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                 PyObject *kwnames)
-{
-  static const char *const names[] = {"mass", "r_cg", "J_cg"};
-  operand ops[3];
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("rigid_matrix", args, nargs, kwnames, names, "svm", 3, 3, ops, NULL) != 0)
+  L.nout = 0;
+  for (i = 0; i < s->nresults; ++i) {
+    const int k = s->results[i];
+    const int n = k == PFAMP_TERMS ? 4 : k == PFAMP_CANOPY ? 7 : 1;
+    for (j = 0; j < n; ++j) {
+      const int nd = k == PFAMP_TERMS ? (j < 2 ? 1 : 0)
+                     : k == PFAMP_VEC3 ? 1 : k == PFAMP_MAT6 ? 2 : 0;
+      const npy_intp c = k == PFAMP_MAT6 ? 6 : 3;
+      L.out_nd[L.nout] = nd;
+      L.out_core[L.nout][0] = c;
+      L.out_core[L.nout][1] = c;
+      ++L.nout;
+    }
+  }
+  rc = run_loop(&L, s->kernel, &ctx);
+  free_ops(ops, nops);
+  if (rc < 0)
     return NULL;
-  L.nin = 3;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 1, ND_MAT, 6);
-  r = run_loop(&L, k_rigid, NULL);
-  free_ops(ops, 3);
-  return finish(&L, r, "pfam_rigid_matrix");
-}
-
-static int k_momentum(void *ctx, const double *const *in, double *const *out)
-{
-  (void)ctx;
-  return pfam_momentum((const pfam_mat6 *)in[0], in[1], in[2],
-                       out[0], out[1]);
-}
-
-static PyObject *py_momentum(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                             PyObject *kwnames)
-{
-  static const char *const names[] = {"A", "v", "w"};
-  operand ops[3];
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("momentum", args, nargs, kwnames, names, "Mvv", 3, 3, ops, NULL) != 0)
-    return NULL;
-  L.nin = 3;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 2, ND_VEC2, 3);
-  r = run_loop(&L, k_momentum, NULL);
-  free_ops(ops, 3);
-  return finish(&L, r, "pfam_momentum");
-}
-
-/* omit_munk: any truth value, as the flags of the C call */
-static int flags_of(PyObject *omit, unsigned *flags)
-{
-  int t;
-  *flags = 0u;
-  if (omit == NULL)
-    return 0;
-  if ((t = PyObject_IsTrue(omit)) < 0)
-    return -1;
-  *flags = t ? PFAM_OMIT_MUNK : 0u;
-  return 0;
-}
-
-static int k_nonlinear(void *ctx, const double *const *in, double *const *out)
-{
-  return pfam_nonlinear((const pfam_mat6 *)in[0], in[1], in[2],
-                        *(const unsigned *)ctx, out[0], out[1]);
-}
-
-static PyObject *py_nonlinear(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                              PyObject *kwnames)
-{
-  static const char *const names[] = {"A", "v", "w", "omit_munk"};
-  operand ops[3];
-  PyObject *omit[1];
-  unsigned flags;
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("nonlinear", args, nargs, kwnames, names, "Mvv", 3, 4, ops, omit) != 0)
-    return NULL;
-  if (flags_of(omit[0], &flags) != 0) {
-    free_ops(ops, 3);
+  if (rc > 0) {
+    raise_diag(s->c_name, &L.diag, L.index);
+    Py_XDECREF(L.index);
     return NULL;
   }
-  L.nin = 3;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 2, ND_VEC2, 3);
-  r = run_loop(&L, k_nonlinear, &flags);
-  free_ops(ops, 3);
-  return finish(&L, r, "pfam_nonlinear");
-}
-
-static int k_accelerations(void *ctx, const double *const *in, double *const *out)
-{
-  return pfam_accelerations((const pfam_mat6 *)in[0], (const pfam_mat6 *)in[1],
-                            in[2], in[3], in[4],
-                            in[5], in[6], *(const unsigned *)ctx,
-                            out[0], out[1]);
-}
-
-static PyObject *py_accelerations(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                  PyObject *kwnames)
-{
-  static const char *const names[] = {"A_real", "A_app", "v", "w", "wind", "f_ext", "g_ext",
-                                      "omit_munk"};
-  operand ops[7];
-  PyObject *omit[1];
-  unsigned flags;
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("accelerations", args, nargs, kwnames, names, "MMvvvvv", 7, 8, ops, omit) != 0)
-    return NULL;
-  if (flags_of(omit[0], &flags) != 0) {
-    free_ops(ops, 7);
-    return NULL;
-  }
-  L.nin = 7;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 2, ND_VEC2, 3);
-  r = run_loop(&L, k_accelerations, &flags);
-  free_ops(ops, 7);
-  return finish(&L, r, "pfam_accelerations");
-}
-
-static int k_ellipsoid(void *ctx, const double *const *in, double *const *out)
-{
-  (void)ctx;
-  return pfam_ellipsoid_matrix(in[0], in[1][0],
-                               (pfam_mat6 *)out[0]);
-}
-
-static PyObject *py_ellipsoid_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                     PyObject *kwnames)
-{
-  static const char *const names[] = {"semi_axes", "rho"};
-  operand ops[2];
-  loop L;
-  int r;
-  (void)self;
-  if (get_plain("ellipsoid_matrix", args, nargs, kwnames, names, "vs", 2, 2, ops, NULL) != 0)
-    return NULL;
-  L.nin = 2;
-  L.ops = ops;
-  L.names = names;
-  set_out(&L, 1, ND_MAT, 6);
-  r = run_loop(&L, k_ellipsoid, NULL);
-  free_ops(ops, 2);
-  return finish(&L, r, "pfam_ellipsoid_matrix");
-}
-
-typedef struct air_ctx {
-  int hstar;
-  pfam_canopy c;
-} air_ctx;
-
-static int k_air(void *vctx, const double *const *in, double *const *out)
-{
-  air_ctx *ctx = (air_ctx *)vctx;
-  read_canopy(in, ctx->hstar, &ctx->c);
-  return pfam_enclosed_air_matrix(&ctx->c, in[7][0], in[8],
-                                  (pfam_mat6 *)out[0]);
-}
-
-static PyObject *py_enclosed_air_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                        PyObject *kwnames)
-{
-  static const char *const names[] = {"canopy", "rho", "o"};
-  static const char *const opnames[] = {"span", "chord", "thickness", "arc_radius",
-                                        "arc_half_angle", "k_A", "k_B", "rho", "o"};
-  PyObject *a[3];
-  operand ops[9];
-  air_ctx ctx;
-  loop L;
-  int r;
-  (void)self;
-  if (parse_args("enclosed_air_matrix", args, nargs, kwnames, names, 2, 3, a) != 0)
-    return NULL;
-  if (get_canopy(a[0], "pfam_enclosed_air_matrix", ops, &ctx.hstar) != 0)
-    return NULL;
-  if (get_operand(a[1], 0, 0, 0, "rho", &ops[7]) != 0) {
-    free_ops(ops, 7);
-    return NULL;
-  }
-  if (a[2] == NULL) {
-    operand_init(&ops[8]);
-    ops[8].buf[0] = ops[8].buf[1] = ops[8].buf[2] = 0.0;
-    ops[8].data = ops[8].buf;
-  } else if (get_operand(a[2], 1, 3, 0, "o", &ops[8]) != 0) {
-    free_ops(ops, 8);
-    return NULL;
-  }
-  L.nin = 9;
-  L.ops = ops;
-  L.names = opnames;
-  set_out(&L, 1, ND_MAT, 6);
-  r = run_loop(&L, k_air, &ctx);
-  free_ops(ops, 9);
-  if (r > 0) {
-    /* the canopy's member when pfam_canopy_check() names one; else the
-     * library's message (R_m < t/2, rho, o) */
-    const char *field = NULL;
-    if (pfam_canopy_check(&ctx.c, &field) == L.status) {
-      raise_canopy(L.status, "pfam_enclosed_air_matrix", &ctx.c, L.index);
-      Py_XDECREF(L.index);
+  for (i = 0, j = 0; i < s->nresults; ++i) {
+    res[i] = take_result(&L, s->results[i], &j, &ctx);
+    if (res[i] == NULL) {
+      while (i > 0)
+        Py_DECREF(res[--i]);
+      for (j = 0; j < L.nout; ++j)
+        Py_CLEAR(L.out[j]);
       return NULL;
     }
   }
-  return finish(&L, r, "pfam_enclosed_air_matrix");
+  if (s->nresults == 1)
+    return res[0];
+  r = PyTuple_New(s->nresults);
+  if (r == NULL) {
+    for (i = 0; i < s->nresults; ++i)
+      Py_DECREF(res[i]);
+    return NULL;
+  }
+  for (i = 0; i < s->nresults; ++i)
+    PyTuple_SET_ITEM(r, i, res[i]);
+  return r;
+fail:
+  free_ops(ops, nops);
+  return NULL;
 }
 
+#ifndef PFAM_PY_CORE_ONLY
 /* ---- meshes ----------------------------------------------------------------------- */
 
-/* A mesh that either borrows numpy arrays (faces copied when they have 3
- * columns) or was made by the library */
+/* A mesh that either borrows numpy arrays (faces copied as int32, with -1
+ * in the 4th column of a triangle) or was made by the library */
 typedef struct mesh_arg {
   pfam_mesh m;
   PyArrayObject *v, *f; /* owned, or NULL */
@@ -1237,43 +779,48 @@ static int is_path(PyObject *o)
   return PyUnicode_Check(o) || PyBytes_Check(o) || PyObject_HasAttrString(o, "__fspath__");
 }
 
-/* The mesh file at path, OBJ or STL by its content */
-static int read_file(PyObject *path, const char *function, pfam_mesh *m)
+/* The mesh file at path, by its content, coordinates times scale */
+static int read_file(PyObject *path, double scale, pfam_mesh *m)
 {
   PyThreadState *save;
   PyObject *bytes = NULL;
-  char why[PFAM_WHY_LEN];
+  pfam_mesh_read_options opt;
+  pfam_diag d;
   int s;
+  memset(&d, 0, sizeof d);
   if (!PyUnicode_FSConverter(path, &bytes))
     return -1;
-  why[0] = '\0';
-  save = PyEval_SaveThread();
-  s = pfam_mesh_read(PyBytes_AS_STRING(bytes), m, why);
-  PyEval_RestoreThread(save);
+  s = pfam_mesh_read_options_init(&opt, sizeof opt, &d);
+  if (s == PFAM_OK) {
+    opt.scale = scale;
+    save = PyEval_SaveThread();
+    s = pfam_mesh_read_file(PyBytes_AS_STRING(bytes), &opt, m, NULL, &d);
+    PyEval_RestoreThread(save);
+  }
   Py_DECREF(bytes);
   if (s != PFAM_OK) {
-    raise_pfam(s, function, NULL, NULL, NULL, why[0] ? why : NULL);
+    raise_diag("pfam_mesh_read_file", &d, NULL);
     return -1;
   }
   return 0;
 }
 
 /* (vertices, faces) arrays, or a path when faces is NULL or None */
-static int get_mesh(PyObject *vertices, PyObject *faces, const char *function, mesh_arg *out)
+static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname, mesh_arg *out)
 {
   PyArrayObject *v, *f, *f4;
   PyArray_Descr *kind;
   npy_intp nf, ncol, i, k;
   memset(out, 0, sizeof *out);
   if ((faces == NULL || faces == Py_None) && is_path(vertices)) {
-    if (read_file(vertices, function, &out->m) != 0)
+    if (read_file(vertices, 1.0, &out->m) != 0)
       return -1;
     out->library = 1;
     return 0;
   }
   if (faces == NULL || faces == Py_None) {
     PyErr_Format(PyExc_TypeError, "%s: give (vertices, faces) or the path of a mesh file",
-                 function);
+                 pyname);
     return -1;
   }
   if (PyUnicode_Check(vertices) || PyBytes_Check(vertices)) {
@@ -1313,7 +860,7 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *function, m
   {
     npy_intp dims[2];
     PyArrayObject *fl = (PyArrayObject *)PyArray_FromAny((PyObject *)f,
-                                                         PyArray_DescrFromType(NPY_LONG), 2, 2,
+                                                         PyArray_DescrFromType(NPY_INT64), 2, 2,
                                                          NPY_ARRAY_CARRAY_RO |
                                                              NPY_ARRAY_FORCECAST,
                                                          NULL);
@@ -1322,31 +869,34 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *function, m
       goto fail;
     dims[0] = nf;
     dims[1] = 4;
-    f4 = (PyArrayObject *)PyArray_SimpleNew(2, dims, NPY_LONG);
+    f4 = (PyArrayObject *)PyArray_SimpleNew(2, dims, NPY_INT32);
     if (f4 == NULL) {
       Py_DECREF(fl);
       goto fail;
     }
     for (i = 0; i < nf; ++i) {
-      const long *src = (const long *)PyArray_GETPTR2(fl, i, 0);
-      long *dst = (long *)PyArray_GETPTR2(f4, i, 0);
-      for (k = 0; k < ncol; ++k)
-        dst[k] = src[k];
-      if (ncol == 3)
-        dst[3] = -1;
-      for (k = 0; k < 3; ++k) {
-        if (dst[k] < 0) {
+      const int64_t *src = (const int64_t *)PyArray_GETPTR2(fl, i, 0);
+      int32_t *dst = (int32_t *)PyArray_GETPTR2(f4, i, 0);
+      for (k = 0; k < 4; ++k) {
+        const int64_t x = k < ncol ? src[k] : -1;
+        if (k < 3 && x < 0) {
           PyErr_Format(PyExc_ValueError,
-                       "faces[%ld, %ld] = %ld: vertex indices are 0-based and >= 0 (a "
+                       "faces[%ld, %ld] = %lld: vertex indices are 0-based and >= 0 (a "
                        "negative 4th index marks a triangle)",
-                       (long)i, (long)k, dst[k]);
+                       (long)i, (long)k, (long long)x);
           Py_DECREF(fl);
           Py_DECREF(f4);
           goto fail;
         }
+        if (x > INT32_MAX) { /* the library's faces are 32 bits */
+          PyErr_Format(PyExc_ValueError, "faces[%ld, %ld] = %lld does not fit 32 bits",
+                       (long)i, (long)k, (long long)x);
+          Py_DECREF(fl);
+          Py_DECREF(f4);
+          goto fail;
+        }
+        dst[k] = x < 0 ? -1 : (int32_t)x;
       }
-      if (dst[3] < 0)
-        dst[3] = -1;
     }
     Py_DECREF(fl);
   }
@@ -1354,14 +904,14 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *function, m
   out->m.nv = (size_t)PyArray_DIM(v, 0);
   out->m.nf = (size_t)nf;
   out->m.v = (double(*)[3])PyArray_DATA(v);
-  out->m.f = (long(*)[4])PyArray_DATA(f4);
+  out->m.f = (int32_t(*)[4])PyArray_DATA(f4);
   return 0;
 fail:
   mesh_arg_free(out);
   return -1;
 }
 
-/* (vertices (V, 3) float64, faces (F, 4) int, -1 in the 4th column of a
+/* (vertices (V, 3) float64, faces (F, 4) int64, -1 in the 4th column of a
  * triangle; (F, 3) when every face is a triangle) of a library mesh */
 static PyObject *mesh_to_arrays(const pfam_mesh *m)
 {
@@ -1377,7 +927,7 @@ static PyObject *mesh_to_arrays(const pfam_mesh *m)
   df[0] = (npy_intp)m->nf;
   df[1] = quads ? 4 : 3;
   v = PyArray_SimpleNew(2, dv, NPY_DOUBLE);
-  f = PyArray_SimpleNew(2, df, NPY_LONG);
+  f = PyArray_SimpleNew(2, df, NPY_INT64);
   if (v == NULL || f == NULL) {
     Py_XDECREF(v);
     Py_XDECREF(f);
@@ -1386,7 +936,7 @@ static PyObject *mesh_to_arrays(const pfam_mesh *m)
   if (m->nv > 0)
     memcpy(PyArray_DATA((PyArrayObject *)v), m->v, m->nv * sizeof *m->v);
   for (i = 0; i < m->nf; ++i) {
-    long *dst = (long *)PyArray_GETPTR2((PyArrayObject *)f, (npy_intp)i, 0);
+    int64_t *dst = (int64_t *)PyArray_GETPTR2((PyArrayObject *)f, (npy_intp)i, 0);
     dst[0] = m->f[i][0];
     dst[1] = m->f[i][1];
     dst[2] = m->f[i][2];
@@ -1394,131 +944,6 @@ static PyObject *mesh_to_arrays(const pfam_mesh *m)
       dst[3] = m->f[i][3] >= 0 ? m->f[i][3] : -1;
   }
   return Py_BuildValue("(NN)", v, f);
-}
-
-static PyObject *py_read_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                              PyObject *kwnames)
-{
-  static const char *const names[] = {"path"};
-  PyObject *a[1], *r;
-  pfam_mesh m;
-  (void)self;
-  if (parse_args("read_mesh", args, nargs, kwnames, names, 1, 1, a) != 0)
-    return NULL;
-  memset(&m, 0, sizeof m);
-  if (read_file(a[0], "pfam_mesh_read", &m) != 0)
-    return NULL;
-  r = mesh_to_arrays(&m);
-  pfam_mesh_free(&m);
-  return r;
-}
-
-static PyObject *py_write_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                               PyObject *kwnames)
-{
-  PyThreadState *save;
-  static const char *const names[] = {"path", "vertices", "faces"};
-  PyObject *a[3], *bytes = NULL;
-  mesh_arg mesh;
-  int s;
-  (void)self;
-  if (parse_args("write_mesh", args, nargs, kwnames, names, 3, 3, a) != 0)
-    return NULL;
-  if (get_mesh(a[1], a[2], "pfam_mesh_write_obj", &mesh) != 0)
-    return NULL;
-  if (!PyUnicode_FSConverter(a[0], &bytes)) {
-    mesh_arg_free(&mesh);
-    return NULL;
-  }
-  save = PyEval_SaveThread();
-  s = pfam_mesh_write_obj(&mesh.m, PyBytes_AS_STRING(bytes));
-  PyEval_RestoreThread(save);
-  Py_DECREF(bytes);
-  mesh_arg_free(&mesh);
-  if (s != PFAM_OK)
-    return raise_pfam(s, "pfam_mesh_write_obj", NULL, NULL, NULL, NULL);
-  return Py_NewRef(Py_None);
-}
-
-static PyObject *py_check_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                               PyObject *kwnames)
-{
-  PyThreadState *save;
-  static const char *const names[] = {"vertices", "faces"};
-  PyObject *a[2];
-  mesh_arg mesh;
-  char why[PFAM_WHY_LEN];
-  int s;
-  (void)self;
-  if (parse_args("check_mesh", args, nargs, kwnames, names, 1, 2, a) != 0)
-    return NULL;
-  if (get_mesh(a[0], a[1], "pfam_mesh_check", &mesh) != 0)
-    return NULL;
-  why[0] = '\0';
-  save = PyEval_SaveThread();
-  s = pfam_mesh_check(&mesh.m, why);
-  PyEval_RestoreThread(save);
-  mesh_arg_free(&mesh);
-  if (s != PFAM_OK)
-    return raise_pfam(s, "pfam_mesh_check", NULL, NULL, NULL, why[0] ? why : NULL);
-  return Py_NewRef(Py_None);
-}
-
-/* panel counts for about n panels, as pfam-panel chooses them:
- * n_around = n_span = 10 n_tip, n = 1.2 n_around^2 (1920: 40, 40, 4) */
-static void panel_counts(long n, int *na, int *ns, int *nt)
-{
-  int a = 2 * (int)floor(0.5 * sqrt((double)n / 1.2) + 0.5);
-  if (a < 8)
-    a = 8;
-  *na = a;
-  *ns = a;
-  *nt = a / 10 > 0 ? a / 10 : 1;
-}
-
-static int int_arg(PyObject *o, const char *name, long lo, long hi, long *out)
-{
-  long x;
-  if (o == NULL || o == Py_None)
-    return 0;
-  if (!PyLong_Check(o) || PyBool_Check(o)) {
-    PyErr_Format(PyExc_TypeError, "%s must be an int, not %s", name, Py_TYPE(o)->tp_name);
-    return -1;
-  }
-  x = PyLong_AsLong(o);
-  if (x == -1 && PyErr_Occurred())
-    return -1;
-  if (x < lo || x > hi) {
-    PyErr_Format(PyExc_ValueError, "%s must be from %ld to %ld, not %ld", name, lo, hi, x);
-    return -1;
-  }
-  *out = x;
-  return 1;
-}
-
-/* one canopy (every member a plain number) */
-static int scalar_canopy(PyObject *c, const char *function, pfam_canopy *out)
-{
-  operand ops[7];
-  int hstar, i;
-  if (get_canopy(c, function, ops, &hstar) != 0)
-    return -1;
-  for (i = 0; i < 7; ++i) {
-    if (ops[i].nd != 0) {
-      PyErr_Format(PyExc_ValueError, "%s takes one canopy: canopy.%s is an array", function,
-                   canopy_fields[i]);
-      free_ops(ops, 7);
-      return -1;
-    }
-  }
-  {
-    const double *in[7];
-    for (i = 0; i < 7; ++i)
-      in[i] = ops[i].data;
-    read_canopy(in, hstar, out);
-  }
-  free_ops(ops, 7);
-  return 0;
 }
 
 /* an optional number (a float, an int or a numpy number; not a bool): 0
@@ -1540,6 +965,145 @@ static int optional_number(PyObject *o, const char *name, double *out)
   return 1;
 }
 
+/* an optional int in [lo, hi]: 0 when absent or None, 1 when read, -1 with
+ * an exception */
+static int int_arg(PyObject *o, const char *name, long lo, long hi, long *out)
+{
+  long x;
+  if (o == NULL || o == Py_None)
+    return 0;
+  if (!PyLong_Check(o) || PyBool_Check(o)) {
+    PyErr_Format(PyExc_TypeError, "%s must be an int, not %s", name, Py_TYPE(o)->tp_name);
+    return -1;
+  }
+  x = PyLong_AsLong(o);
+  if (x == -1 && PyErr_Occurred())
+    return -1;
+  if (x < lo || x > hi) {
+    PyErr_Format(PyExc_ValueError, "%s must be from %ld to %ld, not %ld", name, lo, hi, x);
+    return -1;
+  }
+  *out = x;
+  return 1;
+}
+
+static PyObject *py_read_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
+                              PyObject *kwnames)
+{
+  static const char *const names[] = {"path", "unit", "scale"};
+  PyObject *a[3], *r;
+  pfam_mesh m;
+  double scale = 1.0;
+  int k;
+  (void)self;
+  if (parse_args("read_mesh", args, nargs, kwnames, names, 1, 3, a) != 0)
+    return NULL;
+  if (a[1] != NULL && a[1] != Py_None) {
+    pfam_diag d;
+    const char *unit;
+    memset(&d, 0, sizeof d);
+    if (a[2] != NULL && a[2] != Py_None) {
+      PyErr_SetString(PyExc_TypeError, "read_mesh: give unit or scale, not both");
+      return NULL;
+    }
+    if (!PyUnicode_Check(a[1])) {
+      PyErr_Format(PyExc_TypeError, "unit must be a str, not %s", Py_TYPE(a[1])->tp_name);
+      return NULL;
+    }
+    if ((unit = PyUnicode_AsUTF8(a[1])) == NULL)
+      return NULL;
+    if (pfam_length_unit(unit, &scale, &d) != PFAM_OK)
+      return raise_diag("pfam_length_unit", &d, NULL);
+  }
+  if ((k = optional_number(a[2], "scale", &scale)) < 0)
+    return NULL;
+  memset(&m, 0, sizeof m);
+  if (read_file(a[0], scale, &m) != 0)
+    return NULL;
+  r = mesh_to_arrays(&m);
+  pfam_mesh_free(&m);
+  return r;
+}
+
+static PyObject *py_write_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
+                               PyObject *kwnames)
+{
+  PyThreadState *save;
+  static const char *const names[] = {"path", "vertices", "faces"};
+  PyObject *a[3], *bytes = NULL;
+  mesh_arg mesh;
+  pfam_diag d;
+  int s;
+  (void)self;
+  if (parse_args("write_mesh", args, nargs, kwnames, names, 3, 3, a) != 0)
+    return NULL;
+  if (get_mesh(a[1], a[2], "write_mesh", &mesh) != 0)
+    return NULL;
+  if (!PyUnicode_FSConverter(a[0], &bytes)) {
+    mesh_arg_free(&mesh);
+    return NULL;
+  }
+  memset(&d, 0, sizeof d);
+  save = PyEval_SaveThread();
+  s = pfam_mesh_write_file(&mesh.m, PyBytes_AS_STRING(bytes), PFAM_MESH_AUTO, &d);
+  PyEval_RestoreThread(save);
+  Py_DECREF(bytes);
+  mesh_arg_free(&mesh);
+  if (s != PFAM_OK)
+    return raise_diag("pfam_mesh_write_file", &d, NULL);
+  return Py_NewRef(Py_None);
+}
+
+static PyObject *py_check_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
+                               PyObject *kwnames)
+{
+  PyThreadState *save;
+  static const char *const names[] = {"vertices", "faces"};
+  PyObject *a[2];
+  mesh_arg mesh;
+  pfam_diag d;
+  int s;
+  (void)self;
+  if (parse_args("check_mesh", args, nargs, kwnames, names, 1, 2, a) != 0)
+    return NULL;
+  if (get_mesh(a[0], a[1], "check_mesh", &mesh) != 0)
+    return NULL;
+  memset(&d, 0, sizeof d); /* faces numbered from 0, as the arrays index them */
+  save = PyEval_SaveThread();
+  s = pfam_mesh_check(&mesh.m, &d);
+  PyEval_RestoreThread(save);
+  mesh_arg_free(&mesh);
+  if (s != PFAM_OK)
+    return raise_diag("pfam_mesh_check", &d, NULL);
+  return Py_NewRef(Py_None);
+}
+
+/* one canopy (every member a plain number) */
+static int scalar_canopy(PyObject *c, const char *pyname, pfam_canopy *out)
+{
+  operand ops[7];
+  const char *names[7];
+  int hstar, i;
+  if (get_canopy(c, pyname, ops, names, &hstar) != 0)
+    return -1;
+  for (i = 0; i < 7; ++i) {
+    if (ops[i].nd != 0) {
+      PyErr_Format(PyExc_ValueError, "%s takes one canopy: canopy.%s is an array", pyname,
+                   canopy_fields[i]);
+      free_ops(ops, 7);
+      return -1;
+    }
+  }
+  {
+    const double *in[7];
+    for (i = 0; i < 7; ++i)
+      in[i] = ops[i].data;
+    pfamp_read_canopy(in, hstar, out);
+  }
+  free_ops(ops, 7);
+  return 0;
+}
+
 /* The section of canopy_mesh(): the name as pfam-panel takes it
  * (pfam_section_parse), camber and camber_position over its own; a naca4
  * name's thickness digits must be the canopy's t/c within 0.005 (the canopy
@@ -1553,7 +1117,7 @@ static int section_arg(PyObject *spec, PyObject *camber, PyObject *position,
   int k;
   if (spec != NULL && spec != Py_None) {
     const char *name;
-    int st;
+    pfam_diag d;
     if (!PyUnicode_Check(spec)) {
       PyErr_Format(PyExc_TypeError, "section must be a str, not %s", Py_TYPE(spec)->tp_name);
       return -1;
@@ -1561,11 +1125,9 @@ static int section_arg(PyObject *spec, PyObject *camber, PyObject *position,
     name = PyUnicode_AsUTF8(spec);
     if (name == NULL)
       return -1;
-    st = pfam_section_parse(name, &sec, &tr);
-    if (st != PFAM_OK) {
-      raise_pfam(st, "pfam_section_parse", "section", NULL, NULL,
-                 "section must be 'ellipse', 'naca4:MPXX' (four digits: camber M% at P0% of "
-                 "the chord, both 0 or neither; thickness XX% above 0) or 'clarky'");
+    memset(&d, 0, sizeof d);
+    if (pfam_section_parse(name, &sec, &tr, &d) != PFAM_OK) {
+      raise_diag("pfam_section_parse", &d, NULL);
       return -1;
     }
   }
@@ -1596,6 +1158,16 @@ static int section_arg(PyObject *spec, PyObject *camber, PyObject *position,
   return 0;
 }
 
+/* a count option: an int >= 0 (the library checks its range) */
+static int count_arg(PyObject *o, const char *name, size_t *out)
+{
+  long x = 0;
+  const int k = int_arg(o, name, 0, LONG_MAX, &x);
+  if (k > 0)
+    *out = (size_t)x;
+  return k;
+}
+
 static PyObject *py_canopy_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                 PyObject *kwnames)
 {
@@ -1604,75 +1176,48 @@ static PyObject *py_canopy_mesh(PyObject *self, PyObject *const *args, Py_ssize_
                                       "n_tip",  "section", "camber", "camber_position"};
   PyObject *a[8], *r;
   pfam_canopy c;
-  pfam_section sec;
+  pfam_canopy_mesh_options opt;
   pfam_mesh m;
-  long panels = 1920, na = 0, ns = 0, nt = 0;
-  int ina, ins, int_, s;
-  double ym, yt;
+  pfam_diag d;
+  long panels = 1920;
+  int s, k, given = 0;
   (void)self;
   if (parse_args("canopy_mesh", args, nargs, kwnames, names, 1, 8, a) != 0)
     return NULL;
-  if (scalar_canopy(a[0], "pfam_mesh_canopy", &c) != 0)
+  if (scalar_canopy(a[0], "canopy_mesh", &c) != 0)
     return NULL;
-  if (section_arg(a[5], a[6], a[7], &c, &sec) != 0)
+  memset(&d, 0, sizeof d);
+  if (pfam_canopy_mesh_options_init(&opt, sizeof opt, &d) != PFAM_OK)
+    return raise_diag("pfam_canopy_mesh_options_init", &d, NULL);
+  if (section_arg(a[5], a[6], a[7], &c, &opt.section) != 0)
     return NULL;
   if (int_arg(a[1], "panels", 16, 20000000, &panels) < 0)
     return NULL;
-  panel_counts(panels, &ina, &ins, &int_);
-  na = ina;
-  ns = ins;
-  nt = int_;
-  if (int_arg(a[2], "n_around", 8, 4096, &na) < 0 || int_arg(a[3], "n_span", 2, 4096, &ns) < 0 ||
-      int_arg(a[4], "n_tip", 1, 256, &nt) < 0)
-    return NULL;
+  /* the counts that the panel count gives (mesh_shapes.h: n_around = n_span =
+   * 2 round(sqrt(panels / 1.2) / 2), at least 8, n_tip = n_around / 10, at
+   * least 1), each given one in their place */
+  {
+    size_t na = (size_t)(2.0 * floor(0.5 * sqrt((double)panels / 1.2) + 0.5));
+    if (na < 8)
+      na = 8;
+    opt.n_around = na;
+    opt.n_span = na;
+    opt.n_tip = na / 10 > 0 ? na / 10 : 1;
+  }
+  for (k = 0; k < 3; ++k) {
+    size_t *dst = k == 0 ? &opt.n_around : k == 1 ? &opt.n_span : &opt.n_tip;
+    const int got = count_arg(a[2 + k], names[2 + k], dst);
+    if (got < 0)
+      return NULL;
+    given |= got;
+  }
+  opt.panels = given ? 0 : (size_t)panels;
   memset(&m, 0, sizeof m);
   save = PyEval_SaveThread();
-  s = pfam_mesh_canopy_section(&c, &sec, (int)na, (int)ns, (int)nt, &m);
+  s = pfam_mesh_canopy(&c, &opt, &m, &d);
   PyEval_RestoreThread(save);
-  if (s != PFAM_OK) {
-    if (pfam_canopy_check(&c, NULL) == s)
-      return raise_canopy(s, "pfam_mesh_canopy", &c, NULL);
-    if (pfam_section_eval(&sec, 0.1, 0.5, &ym, &yt) == s)
-      return raise_pfam(s, "pfam_mesh_canopy_section", "section", NULL, NULL,
-                        "camber must be 0 to 0.2, and camber_position (for the NACA mean "
-                        "line) in (0.05, 0.95)");
-    return raise_pfam(s, "pfam_mesh_canopy", NULL, NULL, NULL,
-                      s == PFAM_EDOM && (na % 2 || ns % 2) ? "n_around and n_span must be even"
-                                                           : NULL);
-  }
-  r = mesh_to_arrays(&m);
-  pfam_mesh_free(&m);
-  return r;
-}
-
-static PyObject *py_ellipsoid_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
-                                   PyObject *kwnames)
-{
-  static const char *const names[] = {"semi_axes", "polar_axis", "n_around", "n_along"};
-  PyObject *a[4], *r;
-  operand ax;
-  pfam_mesh m;
-  long polar = 0, na = 32, nl = 16;
-  int s;
-  (void)self;
-  if (parse_args("ellipsoid_mesh", args, nargs, kwnames, names, 1, 4, a) != 0)
-    return NULL;
-  if (int_arg(a[1], "polar_axis", 0, 2, &polar) < 0 ||
-      int_arg(a[2], "n_around", 8, 4096, &na) < 0 || int_arg(a[3], "n_along", 2, 4096, &nl) < 0)
-    return NULL;
-  if (get_operand(a[0], 1, 3, 0, "semi_axes", &ax) != 0)
-    return NULL;
-  if (ax.nd != 0) {
-    operand_free(&ax);
-    PyErr_SetString(PyExc_ValueError, "ellipsoid_mesh takes one ellipsoid: semi_axes (3,)");
-    return NULL;
-  }
-  memset(&m, 0, sizeof m);
-  s = pfam_mesh_ellipsoid(ax.data, (int)polar, (int)na, (int)nl, &m);
-  operand_free(&ax);
   if (s != PFAM_OK)
-    return raise_pfam(s, "pfam_mesh_ellipsoid", NULL, NULL, NULL,
-                      s == PFAM_EDOM && na % 2 ? "n_around must be even" : NULL);
+    return raise_diag("pfam_mesh_canopy", &d, NULL);
   r = mesh_to_arrays(&m);
   pfam_mesh_free(&m);
   return r;
@@ -1696,6 +1241,35 @@ static int point_arg(PyObject *o, const char *name, double out[3])
   return 0;
 }
 
+static PyObject *py_ellipsoid_mesh(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
+                                   PyObject *kwnames)
+{
+  static const char *const names[] = {"semi_axes", "polar_axis", "n_around", "n_along"};
+  PyObject *a[4], *r;
+  double ax[3];
+  pfam_mesh m;
+  pfam_diag d;
+  long polar = 0;
+  size_t na = 32, nl = 16;
+  int s;
+  (void)self;
+  if (parse_args("ellipsoid_mesh", args, nargs, kwnames, names, 1, 4, a) != 0)
+    return NULL;
+  if (int_arg(a[1], "polar_axis", INT_MIN, INT_MAX, &polar) < 0 ||
+      count_arg(a[2], "n_around", &na) < 0 || count_arg(a[3], "n_along", &nl) < 0)
+    return NULL;
+  if (point_arg(a[0], "semi_axes", ax) != 0)
+    return NULL;
+  memset(&m, 0, sizeof m);
+  memset(&d, 0, sizeof d);
+  s = pfam_mesh_ellipsoid(ax, (int)polar, na, nl, &m, &d);
+  if (s != PFAM_OK)
+    return raise_diag("pfam_mesh_ellipsoid", &d, NULL);
+  r = mesh_to_arrays(&m);
+  pfam_mesh_free(&m);
+  return r;
+}
+
 static int float_arg(PyObject *o, const char *name, double *out)
 {
   if (o == NULL)
@@ -1716,7 +1290,7 @@ static PyObject *py_mesh_air_matrix(PyObject *self, PyObject *const *args, Py_ss
   PyObject *a[4];
   mesh_arg mesh;
   double rho = 1.0, o[3] = {0.0, 0.0, 0.0};
-  char why[PFAM_WHY_LEN];
+  pfam_diag d;
   npy_intp dims[2] = {6, 6};
   PyObject *A;
   int s;
@@ -1725,21 +1299,21 @@ static PyObject *py_mesh_air_matrix(PyObject *self, PyObject *const *args, Py_ss
     return NULL;
   if (float_arg(a[2], "rho", &rho) != 0 || point_arg(a[3], "o", o) != 0)
     return NULL;
-  if (get_mesh(a[0], a[1], "pfam_mesh_air_matrix", &mesh) != 0)
+  if (get_mesh(a[0], a[1], "mesh_air_matrix", &mesh) != 0)
     return NULL;
   A = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
   if (A == NULL) {
     mesh_arg_free(&mesh);
     return NULL;
   }
-  why[0] = '\0';
+  memset(&d, 0, sizeof d);
   save = PyEval_SaveThread();
-  s = pfam_mesh_air_matrix(&mesh.m, rho, o, (pfam_mat6 *)PyArray_DATA((PyArrayObject *)A), why);
+  s = pfam_mesh_air_matrix(&mesh.m, rho, o, (pfam_mat6 *)PyArray_DATA((PyArrayObject *)A), &d);
   PyEval_RestoreThread(save);
   mesh_arg_free(&mesh);
   if (s != PFAM_OK) {
     Py_DECREF(A);
-    return raise_pfam(s, "pfam_mesh_air_matrix", NULL, NULL, NULL, why[0] ? why : NULL);
+    return raise_diag("pfam_mesh_air_matrix", &d, NULL);
   }
   return A;
 }
@@ -1772,67 +1346,116 @@ static void on_progress(void *vctx, const char *stage, double fraction)
   PyGILState_Release(g);
 }
 
+/* the index of o among the names, -1 when o is absent or None, -2 with
+ * ValueError when it is none of them */
+static int choice(PyObject *o, const char *what, const char *const *names, int n,
+                  const char *said)
+{
+  int k;
+  if (o == NULL || o == Py_None)
+    return -1;
+  for (k = 0; k < n && PyUnicode_Check(o); ++k)
+    if (PyUnicode_CompareWithASCIIString(o, names[k]) == 0)
+      return k;
+  PyErr_Format(PyExc_ValueError, "%s must be %s, not %R", what, said, o);
+  return -2;
+}
+
+static const char *engine_name(pfam_panel_engine e)
+{
+  return e == PFAM_ENGINE_FAST ? "fast" : e == PFAM_ENGINE_DENSE_LU ? "dense-lu" : "dense-gmres";
+}
+
+/* engine=, or method= and solver=, onto pfam_panel_engine: 0, or -1 with
+ * ValueError, or 1 with the refusal in d */
+static int engine_arg(PyObject *engine, PyObject *method, PyObject *solver,
+                      pfam_panel_engine *out, pfam_diag *d)
+{
+  static const char *const engines[] = {"auto", "dense-gmres", "dense-lu", "fast"};
+  static const char *const methods[] = {"auto", "dense", "fast"};
+  static const char *const solvers[] = {"gmres", "lu"};
+  const int e = choice(engine, "engine", engines, 4,
+                       "'auto', 'dense-gmres', 'dense-lu' or 'fast'");
+  const int m = choice(method, "method", methods, 3, "'auto', 'dense' or 'fast'");
+  const int s = choice(solver, "solver", solvers, 2, "'gmres' or 'lu'");
+  if (e == -2 || m == -2 || s == -2)
+    return -1;
+  if (e >= 0) {
+    if (m >= 0 || s >= 0) {
+      PyErr_SetString(PyExc_ValueError, "give engine, or method and solver, not both");
+      return -1;
+    }
+    *out = e == 0 ? PFAM_ENGINE_AUTO : e == 1 ? PFAM_ENGINE_DENSE_GMRES
+                                              : e == 2 ? PFAM_ENGINE_DENSE_LU : PFAM_ENGINE_FAST;
+    return 0;
+  }
+  if (m == 2) { /* fast: GMRES over the operator, the only solver it has */
+    if (s == 1) {
+      pfam_diag_fail(d, PFAM_EINVAL, "solver",
+                     "solver 'lu' does not go with method 'fast', which solves by GMRES");
+      return 1;
+    }
+    *out = PFAM_ENGINE_FAST;
+  } else if (m == 1 || s >= 0) {
+    *out = s == 1 ? PFAM_ENGINE_DENSE_LU : PFAM_ENGINE_DENSE_GMRES;
+  } else {
+    *out = PFAM_ENGINE_AUTO;
+  }
+  return 0;
+}
+
 static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                 PyObject *kwnames)
 {
   PyThreadState *save;
-  static const char *const names[] = {"vertices",       "faces",         "ref",
-                                      "density",        "symmetry",      "solver",
-                                      "exact_diameters", "tolerance",    "max_iterations",
-                                      "progress",       "method",        "far_tolerance",
-                                      "threads"};
-  static const char *const method_names[] = {"auto", "dense", "fast"};
-  PyObject *a[13], *A, *r;
+  static const char *const names[] = {"vertices",       "faces",     "ref",
+                                      "density",        "symmetry",  "solver",
+                                      "exact_diameters", "tolerance", "max_iterations",
+                                      "progress",       "method",    "far_tolerance",
+                                      "threads",        "engine"};
+  PyObject *a[14], *A, *r;
   mesh_arg mesh;
-  pfam_panel_options opt = pfam_panel_defaults();
+  pfam_panel_options opt;
   pfam_panel_result res;
+  pfam_diag d;
   progress_ctx prog = {NULL, NULL};
   double ref[3] = {0.0, 0.0, 0.0}, rho = 1.0;
-  long maxit = opt.max_iterations, threads = opt.threads;
-  char why[PFAM_WHY_LEN];
+  long maxit, threads;
   npy_intp dims[2] = {6, 6};
   int s;
   (void)self;
-  if (parse_args("panel_solve", args, nargs, kwnames, names, 1, 13, a) != 0)
+  if (parse_args("panel_solve", args, nargs, kwnames, names, 1, 14, a) != 0)
     return NULL;
+  memset(&d, 0, sizeof d); /* faces numbered from 0, as the arrays index them */
+  if (pfam_panel_options_init(&opt, sizeof opt, &d) != PFAM_OK ||
+      pfam_panel_result_init(&res, sizeof res, &d) != PFAM_OK)
+    return raise_diag("pfam_panel_options_init", &d, NULL);
+  maxit = opt.max_iterations;
+  threads = opt.threads;
   if (point_arg(a[2], "ref", ref) != 0 || float_arg(a[3], "density", &rho) != 0 ||
       float_arg(a[6], "exact_diameters", &opt.exact_diameters) != 0 ||
       float_arg(a[7], "tolerance", &opt.tolerance) != 0 ||
       float_arg(a[11], "far_tolerance", &opt.far_tolerance) != 0)
     return NULL;
-  if (a[10] != NULL && a[10] != Py_None) {
-    int k, found = -1;
-    for (k = 0; k < 3 && PyUnicode_Check(a[10]); ++k)
-      if (PyUnicode_CompareWithASCIIString(a[10], method_names[k]) == 0)
-        found = k;
-    if (found < 0) {
-      PyErr_Format(PyExc_ValueError, "method must be 'auto', 'dense' or 'fast', not %R", a[10]);
-      return NULL;
-    }
-    opt.method = found == 0 ? PFAM_PANEL_AUTO : found == 1 ? PFAM_PANEL_DENSE : PFAM_PANEL_FAST;
+  switch (engine_arg(a[13], a[10], a[5], &opt.engine, &d)) {
+  case 0:
+    break;
+  case 1:
+    return raise_diag("panel_solve", &d, NULL);
+  default:
+    return NULL;
   }
-  if (int_arg(a[12], "threads", 0, 1024, &threads) < 0)
+  if (int_arg(a[12], "threads", 0, 1024, &threads) < 0 ||
+      int_arg(a[8], "max_iterations", 1, 1000000, &maxit) < 0)
     return NULL;
   opt.threads = (int)threads;
+  opt.max_iterations = (int)maxit;
   if (a[4] != NULL) {
     const int t = PyObject_IsTrue(a[4]);
     if (t < 0)
       return NULL;
     opt.symmetry = t;
   }
-  if (a[5] != NULL && a[5] != Py_None) {
-    if (PyUnicode_Check(a[5]) && PyUnicode_CompareWithASCIIString(a[5], "gmres") == 0) {
-      opt.solver = PFAM_PANEL_GMRES;
-    } else if (PyUnicode_Check(a[5]) && PyUnicode_CompareWithASCIIString(a[5], "lu") == 0) {
-      opt.solver = PFAM_PANEL_LU;
-    } else {
-      PyErr_Format(PyExc_ValueError, "solver must be 'gmres' or 'lu', not %R", a[5]);
-      return NULL;
-    }
-  }
-  if (int_arg(a[8], "max_iterations", 1, 1000000, &maxit) < 0)
-    return NULL;
-  opt.max_iterations = (int)maxit;
   if (a[9] != NULL && a[9] != Py_None) {
     if (!PyCallable_Check(a[9])) {
       PyErr_SetString(PyExc_TypeError, "progress must be callable: progress(stage, fraction)");
@@ -1842,11 +1465,10 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     opt.progress = on_progress;
     opt.progress_ctx = &prog;
   }
-  if (get_mesh(a[0], a[1], "pfam_panel_solve", &mesh) != 0)
+  if (get_mesh(a[0], a[1], "panel_solve", &mesh) != 0)
     return NULL;
-  why[0] = '\0';
   save = PyEval_SaveThread();
-  s = pfam_panel_solve(&mesh.m, ref, rho, &opt, &res, why);
+  s = pfam_panel_solve(&mesh.m, ref, rho, &opt, &res, &d);
   PyEval_RestoreThread(save);
   mesh_arg_free(&mesh);
   if (prog.error != NULL) {
@@ -1859,7 +1481,7 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     return NULL;
   }
   if (s != PFAM_OK)
-    return raise_pfam(s, "pfam_panel_solve", NULL, NULL, NULL, why[0] ? why : NULL);
+    return raise_diag("pfam_panel_solve", &d, NULL);
   A = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
   if (A == NULL)
     return NULL;
@@ -1869,11 +1491,12 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
     return NULL;
   }
-  r = PyObject_CallFunction(panel_result_type, "Ndnnindddds", A, res.asymmetry,
+  r = PyObject_CallFunction(panel_result_type, "Ndnnindddds" "s", A, res.asymmetry,
                             (Py_ssize_t)res.panels, (Py_ssize_t)res.unknowns, res.iterations,
                             (Py_ssize_t)res.bytes, res.seconds_assembly, res.seconds_solve,
                             res.seconds, res.size_ratio,
-                            res.method == PFAM_PANEL_FAST ? "fast" : "dense");
+                            res.engine == PFAM_ENGINE_FAST ? "fast" : "dense",
+                            engine_name(res.engine));
   return r;
 }
 
@@ -1885,6 +1508,7 @@ static PyObject *py_panel_richardson(PyObject *self, PyObject *const *args, Py_s
   operand A1, A2;
   double n1 = 0.0, n2 = 0.0, p = 1.0;
   npy_intp dims[2] = {6, 6};
+  pfam_diag d;
   int s;
   (void)self;
   if (parse_args("panel_richardson", args, nargs, kwnames, names, 4, 5, a) != 0)
@@ -1910,16 +1534,18 @@ static PyObject *py_panel_richardson(PyObject *self, PyObject *const *args, Py_s
     operand_free(&A2);
     return NULL;
   }
+  memset(&d, 0, sizeof d);
   s = pfam_panel_richardson((const pfam_mat6 *)A1.data, n1, (const pfam_mat6 *)A2.data, n2, p,
-                            (pfam_mat6 *)PyArray_DATA((PyArrayObject *)A));
+                            (pfam_mat6 *)PyArray_DATA((PyArrayObject *)A), &d);
   operand_free(&A1);
   operand_free(&A2);
   if (s != PFAM_OK) {
     Py_DECREF(A);
-    return raise_pfam(s, "pfam_panel_richardson", NULL, NULL, NULL, NULL);
+    return raise_diag("pfam_panel_richardson", &d, NULL);
   }
   return A;
 }
+#endif /* PFAM_PY_CORE_ONLY */
 
 /* ---- the rest ------------------------------------------------------------------------ */
 
@@ -1930,13 +1556,57 @@ static PyObject *py_version(PyObject *self, PyObject *unused)
   return PyUnicode_FromString(pfam_version());
 }
 
+static int status_arg(PyObject *arg, pfam_status *s)
+{
+  const long x = PyLong_AsLong(arg);
+  if (x == -1 && PyErr_Occurred())
+    return -1;
+  *s = (pfam_status)(x < INT_MIN ? INT_MIN : x > INT_MAX ? INT_MAX : (int)x);
+  return 0;
+}
+
 static PyObject *py_strerror(PyObject *self, PyObject *arg)
 {
-  long s = PyLong_AsLong(arg);
+  pfam_status s;
   (void)self;
-  if (s == -1 && PyErr_Occurred())
+  if (status_arg(arg, &s) != 0)
     return NULL;
-  return PyUnicode_FromString(pfam_strerror((pfam_status)s));
+  return PyUnicode_FromString(pfam_strerror(s));
+}
+
+static PyObject *py_status_name(PyObject *self, PyObject *arg)
+{
+  pfam_status s;
+  (void)self;
+  if (status_arg(arg, &s) != 0)
+    return NULL;
+  return PyUnicode_FromString(pfam_status_name(s));
+}
+
+/* _diag_format(status, where, field, message): pfam_diag_format's line for a
+ * diag of these members (None for an empty field or message) */
+static PyObject *py_diag_format(PyObject *self, PyObject *args)
+{
+  PyObject *status, *field, *message;
+  const char *where;
+  pfam_diag d;
+  char line[PFAM_DIAG_FIELD_LEN + PFAM_DIAG_MESSAGE_LEN + 256];
+  (void)self;
+  if (!PyArg_ParseTuple(args, "OzOO:_diag_format", &status, &where, &field, &message))
+    return NULL;
+  memset(&d, 0, sizeof d);
+  if (status_arg(status, &d.status) != 0)
+    return NULL;
+  if (field != Py_None || message != Py_None) {
+    const char *f = field == Py_None ? "" : PyUnicode_AsUTF8(field);
+    const char *m = message == Py_None ? "" : PyUnicode_AsUTF8(message);
+    if (f == NULL || m == NULL)
+      return NULL;
+    snprintf(d.field, sizeof d.field, "%s", f);
+    snprintf(d.message, sizeof d.message, "%s", m);
+  }
+  pfam_diag_format(&d, where, line, sizeof line);
+  return PyUnicode_FromString(line);
 }
 
 static PyObject *py_setup(PyObject *self, PyObject *args)
@@ -1956,39 +1626,23 @@ static PyObject *py_setup(PyObject *self, PyObject *args)
   return Py_NewRef(Py_None);
 }
 
-#define FAST(name, fn, doc)                                                                     \
+#define PFAMP_FAST(name, fn, doc)                                                               \
   {                                                                                             \
     name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, doc                   \
   }
 
-#include "pfam_docs.h"
+/* the wrappers of every function in api.py, their docstrings, the method
+ * table's entries and the status codes */
+#include "pfam_generated.c"
 
 static PyMethodDef methods[] = {
-    FAST("flat_terms", py_flat_terms, DOC_FLAT_TERMS),
-    FAST("arched_terms", py_arched_terms, DOC_ARCHED_TERMS),
-    FAST("lissaman_brown_terms", py_lissaman_brown_terms, DOC_LISSAMAN_BROWN_TERMS),
-    FAST("corrected_terms", py_corrected_terms, DOC_CORRECTED_TERMS),
-    FAST("_from_span_angle", py_from_span_angle, NULL),
-    FAST("_from_span_radius", py_from_span_radius, NULL),
-    FAST("matrix", py_matrix, DOC_MATRIX),
-    FAST("translate", py_translate, DOC_TRANSLATE),
-    FAST("centres", py_centres, DOC_CENTRES),
-    FAST("rigid_matrix", py_rigid_matrix, DOC_RIGID_MATRIX),
-    FAST("momentum", py_momentum, DOC_MOMENTUM),
-    FAST("nonlinear", py_nonlinear, DOC_NONLINEAR),
-    FAST("accelerations", py_accelerations, DOC_ACCELERATIONS),
-    FAST("ellipsoid_matrix", py_ellipsoid_matrix, DOC_ELLIPSOID_MATRIX),
-    FAST("enclosed_air_matrix", py_enclosed_air_matrix, DOC_ENCLOSED_AIR_MATRIX),
-    FAST("read_mesh", py_read_mesh, DOC_READ_MESH),
-    FAST("write_mesh", py_write_mesh, DOC_WRITE_MESH),
-    FAST("check_mesh", py_check_mesh, DOC_CHECK_MESH),
-    FAST("canopy_mesh", py_canopy_mesh, DOC_CANOPY_MESH),
-    FAST("ellipsoid_mesh", py_ellipsoid_mesh, DOC_ELLIPSOID_MESH),
-    FAST("mesh_air_matrix", py_mesh_air_matrix, DOC_MESH_AIR_MATRIX),
-    FAST("panel_solve", py_panel_solve, DOC_PANEL_SOLVE),
-    FAST("panel_richardson", py_panel_richardson, DOC_PANEL_RICHARDSON),
-    {"version", py_version, METH_NOARGS, DOC_VERSION},
+    PFAMP_GENERATED_METHODS
+    {"version", py_version, METH_NOARGS,
+     "version()\n--\n\nThe version of the compiled-in C library, \"MAJOR.MINOR.PATCH\"."},
     {"strerror", py_strerror, METH_O, "strerror(status)\n--\n\npfam_strerror's text."},
+    {"status_name", py_status_name, METH_O,
+     "status_name(status)\n--\n\npfam_status_name's: \"PFAM_EDOM\"."},
+    {"_diag_format", py_diag_format, METH_VARARGS, NULL},
     {"_setup", py_setup, METH_VARARGS, NULL},
     {NULL, NULL, 0, NULL}};
 
@@ -2005,23 +1659,41 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT,
 
 PyMODINIT_FUNC PyInit__core(void)
 {
-  PyObject *m;
+  static const char *const public_names[] = {PFAMP_PUBLIC_NAMES};
+  PyObject *m, *names;
+  size_t i;
   import_array();
-  {
-    int i;
-    for (i = 0; i < 8; ++i) {
-      canopy_attr[i] = PyUnicode_InternFromString(i < 7 ? canopy_fields[i] : "hstar");
-      if (canopy_attr[i] == NULL)
-        return NULL;
-    }
+  for (i = 0; i < 8; ++i) {
+    canopy_attr[i] = PyUnicode_InternFromString(i < 7 ? canopy_fields[i] : "hstar");
+    if (canopy_attr[i] == NULL)
+      return NULL;
   }
   m = PyModule_Create(&module);
   if (m == NULL)
     return NULL;
-  if (PyModule_AddIntConstant(m, "PFAM_PY_NOGIL", PFAM_PY_NOGIL) != 0 ||
-      PyModule_AddIntConstant(m, "WHY_LEN", PFAM_WHY_LEN) != 0) {
-    Py_DECREF(m);
-    return NULL;
+  if (PyModule_AddIntConstant(m, "PFAM_PY_NOGIL", PFAM_PY_NOGIL) != 0)
+    goto fail;
+  for (i = 0; i < sizeof pfamp_statuses / sizeof pfamp_statuses[0]; ++i)
+    if (PyModule_AddIntConstant(m, pfamp_statuses[i].name, pfamp_statuses[i].value) != 0)
+      goto fail;
+  /* _PUBLIC: the functions the package exports, in the table's order */
+  names = PyTuple_New((Py_ssize_t)(sizeof public_names / sizeof public_names[0]));
+  if (names == NULL)
+    goto fail;
+  for (i = 0; i < sizeof public_names / sizeof public_names[0]; ++i) {
+    PyObject *s = PyUnicode_FromString(public_names[i]);
+    if (s == NULL) {
+      Py_DECREF(names);
+      goto fail;
+    }
+    PyTuple_SET_ITEM(names, (Py_ssize_t)i, s);
+  }
+  if (PyModule_AddObject(m, "_PUBLIC", names) != 0) {
+    Py_DECREF(names);
+    goto fail;
   }
   return m;
+fail:
+  Py_DECREF(m);
+  return NULL;
 }
