@@ -133,6 +133,19 @@ if(TARGET pfam-panel)
   target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
 endif()
 
+# ---- bindings/ ----------------------------------------------------------------
+# The binding table (src/bindings/api.py) against the headers, and the
+# generated wrappers, stubs and help files up to date (generate.py --check):
+# a header or table changed without running the generator fails here.
+find_program(PFAM_PYTHON3 NAMES python3)
+if(PFAM_PYTHON3)
+  add_test(NAME bindings/generate
+           COMMAND ${PFAM_PYTHON3} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/bindings
+                   -p "test_*.py")
+  add_test(NAME bindings/check
+           COMMAND ${PFAM_PYTHON3} ${PROJECT_SOURCE_DIR}/src/bindings/generate.py --check)
+endif()
+
 # ---- python/ ------------------------------------------------------------------
 # The Python package (src/python), with Debian's /usr/bin/python3 when it
 # exists: python/run.sh installs it into a venv in the build tree as the
@@ -145,6 +158,7 @@ find_program(PFAM_PYTHON NAMES python3)
 if(PFAM_PYTHON AND UNIX AND TARGET pfam-panel)
   add_executable(pfam_reference python/pfam_reference.c)
   target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
+  target_include_directories(pfam_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   add_test(NAME python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
            $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>)

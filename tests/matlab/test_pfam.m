@@ -12,7 +12,9 @@ function nfail = test_pfam(reference, pfam_print)
 %   against the C library (the reference program and pfam-print's json);
 %   the layout of matrices and vectors (A(i,j) is C's m[i-1][j-1]);
 %   properties and round trips; every error identifier, with the member at
-%   fault; the argument checks. Prints each failure and a closing line
+%   fault; each kind of refusal in the words of C's pfam_diag (the line
+%   pfam_diag_format makes, as the reference program prints it); the
+%   argument checks. Prints each failure and a closing line
 %   'N passed, N failed'; returns the number of failures (the exit status
 %   of the ctest command).
 
@@ -33,6 +35,7 @@ function nfail = test_pfam(reference, pfam_print)
   layout();
   properties_and_round_trips();
   error_identifiers();
+  same_words_as_c(reference);
   argument_checks();
 
   printf('octave MEX tests: %d passed, %d failed\n', PFAMT_PASS, PFAMT_FAIL);
@@ -147,7 +150,11 @@ function r = read_reference(reference)
   lines = strsplit(strtrim(out), "\n");
   for k = 1:numel(lines)
     w = strsplit(strtrim(lines{k}), ' ');
-    r.(w{1}) = str2double(w(2:end));
+    if strncmp(w{1}, 'msg_', 4) % a line of words: pfam_diag_format's
+      r.(w{1}) = strjoin(w(2:end), ' ');
+    else
+      r.(w{1}) = str2double(w(2:end));
+    end
   end
 end
 
@@ -430,25 +437,26 @@ function error_identifiers()
 
   % EINVAL: an unknown hstar (name or number), an unknown flag bit
   raises(@() pfam_arched_terms(setfield(c, 'hstar', 'exact')), 'pfam:EINVAL', ...
-         {'pfam_arched_terms', 'invalid hstar', einval}, 'hstar ''exact''');
-  raises(@() pfam_flat_terms(setfield(c, 'hstar', 2)), 'pfam:EINVAL', {'invalid hstar'}, ...
+         {'pfam_arched_terms', 'PFAM_EINVAL: hstar: hstar = 2 is not PFAM_HSTAR_QUARTER_THETA (0) or PFAM_HSTAR_ARC (1)', einval}, ...
+         'hstar ''exact''');
+  raises(@() pfam_flat_terms(setfield(c, 'hstar', 2)), 'pfam:EINVAL', {'hstar: hstar = 2 is not'}, ...
          'hstar 2');
   raises(@() pfam_enclosed_air_matrix(setfield(c, 'hstar', -1), 1, z), 'pfam:EINVAL', ...
-         {'invalid hstar'}, 'enclosed air, hstar -1');
+         {'hstar: hstar = -1 is not'}, 'enclosed air, hstar -1');
   raises(@() pfam_nonlinear(A, z, z, 2), 'pfam:EINVAL', {einval}, 'nonlinear flags 2');
   raises(@() pfam_accelerations(R, A, z, z, z, z, z, 4), 'pfam:EINVAL', {einval}, ...
          'accelerations flags 4');
 
   % ENONFINITE, each with its member or function
   raises(@() pfam_arched_terms(setfield(c, 'chord', NaN)), 'pfam:ENONFINITE', ...
-         {'invalid chord', enonfinite}, 'NaN chord');
+         {'chord: chord = nan', enonfinite}, 'NaN chord');
   raises(@() pfam_lissaman_brown_terms(setfield(c, 'k_B', Inf)), 'pfam:ENONFINITE', ...
-         {'invalid k_B'}, 'infinite k_B');
+         {'k_B: k_B = inf'}, 'infinite k_B');
   raises(@() pfam_corrected_terms(setfield(c, 'arc_radius', NaN)), 'pfam:ENONFINITE', ...
-         {'pfam_corrected_terms', 'invalid arc_radius', enonfinite}, 'corrected, NaN R');
+         {'pfam_corrected_terms', 'arc_radius: arc_radius = nan', enonfinite}, 'corrected, NaN R');
   % a NaN comes before the box: Theta = 1.3 is outside it, the NaN k_A is named
   raises(@() pfam_corrected_terms(setfield(setfield(c, 'arc_half_angle', 1.3), 'k_A', NaN)), ...
-         'pfam:ENONFINITE', {'invalid k_A'}, 'corrected, NaN k_A and Theta outside the box');
+         'pfam:ENONFINITE', {'k_A: k_A = nan'}, 'corrected, NaN k_A and Theta outside the box');
   raises(@() pfam_matrix(t, NaN, z), 'pfam:ENONFINITE', {'pfam_matrix', enonfinite}, 'NaN rho');
   raises(@() pfam_matrix(setfield(t, 'a_pc', Inf), 1, z), 'pfam:ENONFINITE', {}, 'infinite a_pc');
   raises(@() pfam_translate(A, [0 NaN 0]), 'pfam:ENONFINITE', {}, 'translate NaN d');
@@ -464,36 +472,41 @@ function error_identifiers()
   raises(@() pfam_enclosed_air_matrix(c, NaN, z), 'pfam:ENONFINITE', ...
          {'pfam_enclosed_air_matrix', enonfinite}, 'enclosed air NaN rho');
   raises(@() pfam_canopy_from_span_angle(3, NaN, 0.15, 0.611), 'pfam:ENONFINITE', ...
-         {'invalid chord'}, 'from_span_angle NaN chord');
+         {'chord: chord = nan'}, 'from_span_angle NaN chord');
   raises(@() pfam_canopy_from_span_radius(Inf, 1, 0.15, 2.5), 'pfam:ENONFINITE', {}, ...
          'from_span_radius Inf span');
 
   % EDOM, with the member pfam_canopy_check names
   raises(@() pfam_arched_terms(setfield(c, 'span', 9)), 'pfam:EDOM', ...
-         {'pfam_arched_terms', 'invalid span', edom}, 'a span that does not fit the arc');
-  raises(@() pfam_flat_terms(setfield(c, 'thickness', 2)), 'pfam:EDOM', {'invalid thickness'}, ...
+         {'pfam_arched_terms', 'span: b = 9 does not fit 2 R sin(Theta) + t = 3.018 within 5%', ...
+          edom}, 'a span that does not fit the arc');
+  raises(@() pfam_flat_terms(setfield(c, 'thickness', 2)), 'pfam:EDOM', ...
+         {'thickness: thickness = 2 is more than the chord, 1'}, ...
          'thickness > chord');
   raises(@() pfam_arched_terms(setfield(c, 'arc_half_angle', 2)), 'pfam:EDOM', ...
-         {'invalid arc_half_angle'}, 'Theta > pi/2');
-  raises(@() pfam_arched_terms(setfield(c, 'k_A', 0)), 'pfam:EDOM', {'invalid k_A'}, 'k_A = 0');
+         {'arc_half_angle: arc_half_angle = 2 is not in [0, pi/2]'}, 'Theta > pi/2');
+  raises(@() pfam_arched_terms(setfield(c, 'k_A', 0)), 'pfam:EDOM', {'k_A: k_A = 0 is not > 0'}, ...
+         'k_A = 0');
   % the corrected model: its canopy's own domain as above, then the fitted
   % box (terms.h), with the member pfam_corrected_check names and the box
   box = ['is outside the corrected model''s fitted box, b/c in [2, 6], t/c in [0.08, 0.25] ' ...
-         'and Theta in [0, 60 deg]: ' edom ' (PFAM_EDOM)'];
+         'and Theta in [0, 60 deg] (' edom ')'];
   raises(@() pfam_corrected_terms(setfield(c, 'span', 9)), 'pfam:EDOM', ...
-         {'pfam_corrected_terms', ['invalid span: ' edom]}, 'corrected, a span off its arc');
+         {'pfam_corrected_terms', ['PFAM_EDOM: span: b = 9 does not fit 2 R sin(Theta) + t = ' ...
+          '3.018 within 5% (' edom ')']}, 'corrected, a span off its arc');
   outside = {
     {pfam_canopy_from_span_angle(7.2, 1, 0.15, 0.611), 'span', 'b/c = 7.2'}
     {pfam_canopy_from_span_angle(3, 2, 0.2, 0.611), 'span', 'b/c = 1.5'}
     {pfam_canopy_from_span_angle(3, 1, 0.3, 0.611), 'thickness', 't/c = 0.3'}
     {pfam_canopy_from_span_angle(3, 1, 0.05, 0.611), 'thickness', 't/c = 0.05'}
-    {pfam_canopy_from_span_angle(3, 1, 0.15, 70 * pi / 180), 'arc_half_angle', 'Theta = 70 deg'}
+    {pfam_canopy_from_span_angle(3, 1, 0.15, 70 * pi / 180), 'arc_half_angle', ...
+     'Theta = 1.2217304763960306 rad (70 deg)'}
     {pfam_canopy_from_span_angle(8, 1, 0.01, 0.611), 'span', 'b/c = 8'}
   };
   for k = 1:numel(outside)
     [co, field, has] = outside{k}{:};
     raises(@() pfam_corrected_terms(co), 'pfam:EDOM', ...
-           {'pfam_corrected_terms', sprintf('invalid %s: %s %s', field, has, box)}, ...
+           {'pfam_corrected_terms', sprintf('PFAM_EDOM: %s: %s %s', field, has, box)}, ...
            sprintf('corrected, outside the box: %s', has));
     ok(isstruct(pfam_arched_terms(co)), sprintf('arched terms take %s', has));
   end
@@ -501,11 +514,11 @@ function error_identifiers()
   ok(isstruct(pfam_corrected_terms(pfam_canopy_from_span_angle(6 * (1 + 5e-10), 1, 0.15, ...
      0.6))), 'corrected, b/c just above 6 within 1e-9');
   raises(@() pfam_corrected_terms(pfam_canopy_from_span_angle(6 * (1 + 2e-9), 1, 0.15, 0.6)), ...
-         'pfam:EDOM', {'invalid span: b/c = 6.000000012 '}, 'corrected, b/c 2e-9 above 6');
+         'pfam:EDOM', {'span: b/c = 6.000000011999999 is outside'}, 'corrected, b/c 2e-9 above 6');
   ok(isstruct(pfam_corrected_terms(pfam_canopy_make(3, 1, 0.15, 0, 0))), ...
      'corrected, a flat wing with R = 0');
   raises(@() pfam_enclosed_air_matrix(setfield(c, 'chord', -1), 1, z), 'pfam:EDOM', ...
-         {'invalid chord'}, 'enclosed air, negative chord');
+         {'chord: chord = -1 is not > 0'}, 'enclosed air, negative chord');
   raises(@() pfam_enclosed_air_matrix(c, -1, z), 'pfam:EDOM', {edom}, 'enclosed air, rho < 0');
   raises(@() pfam_matrix(t, 0, z), 'pfam:EDOM', {edom}, 'rho = 0');
   raises(@() pfam_matrix(setfield(t, 'm', [1 0 1]), 1, z), 'pfam:EDOM', {}, 'm22 = 0');
@@ -513,7 +526,8 @@ function error_identifiers()
   raises(@() pfam_rigid_matrix(-1, z, eye(3)), 'pfam:EDOM', {}, 'negative mass');
   raises(@() pfam_ellipsoid_matrix([1 0 1], 1), 'pfam:EDOM', {}, 'ellipsoid zero axis');
   raises(@() pfam_translate(1e300 * ones(6), [1e300 0 0]), 'pfam:EDOM', {}, 'translate overflow');
-  raises(@() pfam_canopy_from_span_angle(3, -1, 0.15, 0.611), 'pfam:EDOM', {'invalid chord'}, ...
+  raises(@() pfam_canopy_from_span_angle(3, -1, 0.15, 0.611), 'pfam:EDOM', ...
+         {'chord: chord = -1 is not > 0'}, ...
          'from_span_angle negative chord');
   raises(@() pfam_canopy_from_span_angle(3, 1, 0.15, 0), 'pfam:EDOM', {edom}, ...
          'from_span_angle Theta = 0');
@@ -530,6 +544,44 @@ function error_identifiers()
   Ab = A;
   Ab(1, 2) = 1;
   raises(@() pfam_accelerations(R, Ab, z, z, z, z, z), 'pfam:ENOTSPD', {}, 'A_app not symmetric');
+end
+
+% ---- each kind of refusal in C's words ---------------------------------------------
+
+% f() must raise id with exactly the line the C program printed for the same
+% call (pfam_diag_format's, tests/support/refusals.h), which holds the words
+% pinned in tests/core/test_canopy.c, test_corrected.c and test_matrix.c
+function raises_line(f, id, line, words, what)
+  try
+    f();
+    ok(false, sprintf('%s: no error, want %s', what, id));
+  catch err
+    ok(strcmp(err.identifier, id) && strcmp(err.message, line) && ...
+       ~isempty(strfind(line, words)), ...
+       sprintf('%s: got %s "%s", want %s "%s" with "%s"', what, err.identifier, err.message, ...
+               id, line, words));
+  end
+end
+
+function same_words_as_c(reference)
+  r = read_reference(reference);
+  c = pfam_canopy_make(3, 1, 0.15, 2.5, 0.611);
+  raises_line(@() pfam_arched_terms(setfield(c, 'span', -1)), 'pfam:EDOM', r.msg_member, ...
+              'PFAM_EDOM: span: span = -1 is not > 0', 'a canopy member');
+  raises_line(@() pfam_arched_terms(setfield(c, 'span', 0.1)), 'pfam:EDOM', r.msg_span_rule, ...
+              'span: b = 0.1 does not fit 2 R sin(Theta) + t = 3.018 within 5%', 'the span rule');
+  raises_line(@() pfam_corrected_terms(setfield(setfield(c, 'span', 7.2), 'arc_half_angle', 0)), ...
+              'pfam:EDOM', r.msg_box, ['span: b/c = 7.2 is outside the corrected model''s ' ...
+              'fitted box, b/c in [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]'], ...
+              'the corrected model''s box');
+  raises_line(@() pfam_matrix(pfam_arched_terms(c), 1.225, [0 NaN 0]), 'pfam:ENONFINITE', ...
+              r.msg_nan, 'PFAM_ENONFINITE: o: o[1] = nan', 'a NaN argument');
+  raises_line(@() pfam_canopy_from_span_radius(6.15, 1, 0.15, 2.5), 'pfam:EDOM', ...
+              r.msg_constructor, 'span: b - t = 6 is more than 2 R = 5 (beyond the semicircle)', ...
+              'a constructor');
+  % pfam_canopy_make is checked, as in C: the same words as the check's
+  raises(@() pfam_canopy_make(0.1, 1, 0.15, 2.5, 0.611), 'pfam:EDOM', ...
+         {'pfam_canopy_make: PFAM_EDOM: span: b = 0.1 does not fit'}, 'pfam_canopy_make checks');
 end
 
 % ---- argument checks: pfam:usage -----------------------------------------------

@@ -1,12 +1,15 @@
 /*
  * pfam_reference: prints, as one JSON object at 17 significant digits, the
  * outputs of the C library for the fixed inputs that test_parafoil_am.py also
- * feeds the Python wrapper, so that the two can be compared exactly.
+ * feeds the Python wrapper, so that the two can be compared exactly, and
+ * pfam_diag_format's line of each refusal of refusals.h ("messages").
  */
 #include <stdio.h>
 #include <stdlib.h>
 
 #include <parafoil_am/parafoil_am.h>
+
+#include "refusals.h"
 
 static void m6(const char *key, const pfam_mat6 *A)
 {
@@ -32,6 +35,18 @@ static void terms(const char *key, const pfam_terms *t)
          t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
 }
 
+/* "key":"line", as JSON */
+static void message(const char *key, const char *line)
+{
+  printf("\"%s\":\"", key);
+  for (; *line; ++line) {
+    if (*line == '"' || *line == '\\')
+      putchar('\\');
+    putchar(*line);
+  }
+  printf("\",");
+}
+
 #define OK(call)                                                                                   \
   do {                                                                                             \
     if ((call) != PFAM_OK) {                                                                       \
@@ -42,7 +57,7 @@ static void terms(const char *key, const pfam_terms *t)
 
 int main(void)
 {
-  pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  pfam_canopy c;
   const double o[3] = {0.1, -0.2, 0.3}, d[3] = {0.5, 0.25, -1.5}, zero[3] = {0, 0, 0};
   const double r[3] = {0.05, 0.0, 0.4}, v[3] = {9.0, 1.2, 2.5}, w[3] = {0.3, -0.2, 0.5};
   const double wind[3] = {1.0, -2.0, 0.5}, f[3] = {5.0, -3.0, 110.0}, g[3] = {1.5, -8.0, 0.7};
@@ -53,28 +68,29 @@ int main(void)
   pfam_mat6 A, Q, A0, R, E;
   double pc, rc, p[3], h[3], f0[3], g0[3], f1[3], g1[3], dv[3], dw[3];
 
+  OK(pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611, &c, NULL));
   c.hstar = PFAM_HSTAR_ARC;
-  OK(pfam_arched_terms(&c, &ta));
-  OK(pfam_flat_terms(&c, &tf));
-  OK(pfam_lissaman_brown_terms(&c, &tl));
+  OK(pfam_arched_terms(&c, &ta, NULL));
+  OK(pfam_flat_terms(&c, &tf, NULL));
+  OK(pfam_lissaman_brown_terms(&c, &tl, NULL));
   /* the corrected model on the canopy above, on its flat wing and on one
    * near a corner of the fitted box (b/c = 5.6, t/c = 0.24, 57 deg) */
-  OK(pfam_corrected_terms(&c, &tc));
+  OK(pfam_corrected_terms(&c, &tc, NULL));
   c0 = c;
   c0.arc_half_angle = 0.0;
-  OK(pfam_corrected_terms(&c0, &tc0));
-  OK(pfam_canopy_from_span_angle(7.0, 1.25, 0.3, 0.995, &c1));
-  OK(pfam_corrected_terms(&c1, &tc1));
-  OK(pfam_matrix(&ta, 1.225, o, &A));
-  OK(pfam_translate(&A, d, &Q));
-  OK(pfam_matrix(&ta, 1.225, zero, &A0));
-  OK(pfam_centres(&A0, &pc, &rc));
-  OK(pfam_rigid_matrix(12.0, r, &J, &R));
-  OK(pfam_momentum(&A, v, w, p, h));
-  OK(pfam_nonlinear(&A, v, w, 0u, f0, g0));
-  OK(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, f1, g1));
-  OK(pfam_accelerations(&R, &A, v, w, wind, f, g, PFAM_OMIT_MUNK, dv, dw));
-  OK(pfam_ellipsoid_matrix(ax, 1.225, &E));
+  OK(pfam_corrected_terms(&c0, &tc0, NULL));
+  OK(pfam_canopy_from_span_angle(7.0, 1.25, 0.3, 0.995, &c1, NULL));
+  OK(pfam_corrected_terms(&c1, &tc1, NULL));
+  OK(pfam_matrix(&ta, 1.225, o, &A, NULL));
+  OK(pfam_translate(&A, d, &Q, NULL));
+  OK(pfam_matrix(&ta, 1.225, zero, &A0, NULL));
+  OK(pfam_centres(&A0, &pc, &rc, NULL));
+  OK(pfam_rigid_matrix(12.0, r, &J, &R, NULL));
+  OK(pfam_momentum(&A, v, w, p, h, NULL));
+  OK(pfam_nonlinear(&A, v, w, 0u, f0, g0, NULL));
+  OK(pfam_nonlinear(&A, v, w, PFAM_OMIT_MUNK, f1, g1, NULL));
+  OK(pfam_accelerations(&R, &A, v, w, wind, f, g, PFAM_OMIT_MUNK, dv, dw, NULL));
+  OK(pfam_ellipsoid_matrix(ax, 1.225, &E, NULL));
   printf("{");
   terms("arched", &ta);
   terms("flat", &tf);
@@ -96,6 +112,12 @@ int main(void)
   v3("dv", dv);
   v3("dw", dw);
   m6("ellipsoid", &E);
+  printf("\"messages\":{");
+  if (pfamt_refusals(message) != 0) {
+    fprintf(stderr, "pfam_reference: a refusal was not refused\n");
+    exit(1);
+  }
+  printf("\"end\":\"\"},");
   printf("\"version\":\"%s\"}\n", pfam_version());
   return 0;
 }

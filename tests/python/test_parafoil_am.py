@@ -305,7 +305,8 @@ class Broadcasting(unittest.TestCase):
 class Errors(unittest.TestCase):
     def assertStatus(self, status, fn, *args, field=None, index=None, **kw):
         """fn(*args) raises PfamError with this status, the library's text, this
-        field (None: not a canopy member) and index; returns the exception."""
+        field (the diag's: None when it names none) and index; returns the
+        exception."""
         with self.assertRaises(pfam.PfamError) as cm:
             fn(*args, **kw)
         e = cm.exception
@@ -334,7 +335,9 @@ class Errors(unittest.TestCase):
         self.assertIn("chord: chord = nan", str(e))
         e = self.assertStatus(pfam.PFAM_EINVAL, pfam.arched_terms,
                               pfam.Canopy(3, 1, 0.15, 2.5, 0.6, hstar="exact"), field="hstar")
-        self.assertIn("'exact'", str(e))
+        # an unknown name is passed on as the value after the last, in the library's words
+        self.assertIn("hstar: hstar = 2 is not PFAM_HSTAR_QUARTER_THETA (0) or PFAM_HSTAR_ARC (1)",
+                      str(e))
 
     def test_span_that_does_not_fit_its_arc(self):
         # canopy.h: an arched wing needs |b - (2 R sin(Theta) + t)| <= 5% of b;
@@ -478,11 +481,13 @@ class Errors(unittest.TestCase):
         o = np.zeros((4, 5, 3))
         o[3, 0, 1] = math.nan
         o[1, 2, 2] = math.inf
-        e = self.assertStatus(pfam.PFAM_ENONFINITE, pfam.matrix, t, 1.0, o, index=(1, 2))
+        e = self.assertStatus(pfam.PFAM_ENONFINITE, pfam.matrix, t, 1.0, o, field="o",
+                              index=(1, 2))
         self.assertEqual(e.function, "pfam_matrix")
+        self.assertEqual(e.detail, "o[2] = inf")
         rho = np.ones(6)
         rho[4] = -1.0
-        self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, rho, ZERO, index=(4,))
+        self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, rho, ZERO, field="rho", index=(4,))
         A = pfam.matrix(t, 1.0, ZERO)
         As = np.stack([A, A, np.zeros((6, 6))])
         self.assertStatus(pfam.PFAM_ENOTSPD, pfam.accelerations, As, As, V, W, WIND, F, G,
@@ -499,26 +504,29 @@ class Errors(unittest.TestCase):
                           0.15, 0.6, field="chord")
 
     def test_bad_values(self):
-        # not a canopy: no field, and the message is the library's
+        # not a canopy: the argument the diag names (the C name), and the message is the
+        # library's
         t = pfam.arched_terms(CANOPY)
-        e = self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, -1.0, ZERO)
-        self.assertEqual(str(e), f"pfam_matrix: PFAM_EDOM: {e.message}")
-        self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, 0.0, ZERO)
-        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.matrix, t, 1.0, (0, math.inf, 0))
+        e = self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, -1.0, ZERO, field="rho")
+        self.assertEqual(str(e), f"pfam_matrix: PFAM_EDOM: rho: rho = -1 is not > 0 ({e.message})")
+        self.assertStatus(pfam.PFAM_EDOM, pfam.matrix, t, 0.0, ZERO, field="rho")
+        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.matrix, t, 1.0, (0, math.inf, 0), field="o")
         A = pfam.matrix(t, 1.0, ZERO)
-        self.assertStatus(pfam.PFAM_EDOM, pfam.rigid_matrix, -1.0, R_CG, J)
+        self.assertStatus(pfam.PFAM_EDOM, pfam.rigid_matrix, -1.0, R_CG, J, field="mass")
         self.assertStatus(pfam.PFAM_ENOTSPD, pfam.rigid_matrix, 1.0, R_CG,
-                          [[1, 0, 0], [0, 1, 0], [0, 0, -1]])
+                          [[1, 0, 0], [0, 1, 0], [0, 0, -1]], field="J_cg")
         singular = [[0.0] * 6 for _ in range(6)]
         self.assertStatus(pfam.PFAM_ENOTSPD, pfam.accelerations, singular, singular, V, W,
                           ZERO, ZERO, ZERO)
-        self.assertStatus(pfam.PFAM_EDOM, pfam.centres, singular)
-        self.assertStatus(pfam.PFAM_EDOM, pfam.ellipsoid_matrix, (1, 0, 1), 1.0)
+        self.assertStatus(pfam.PFAM_EDOM, pfam.centres, singular, field="A_c")
+        self.assertStatus(pfam.PFAM_EDOM, pfam.ellipsoid_matrix, (1, 0, 1), 1.0,
+                          field="semi_axes")
         bad = A.copy()
         bad[2][3] = math.nan
-        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.translate, bad, D)
-        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.nonlinear, A, (math.nan, 0, 0), W)
-        self.assertStatus(pfam.PFAM_EDOM, pfam.enclosed_air_matrix, CANOPY, 0.0)
+        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.translate, bad, D, field="A_o")
+        self.assertStatus(pfam.PFAM_ENONFINITE, pfam.nonlinear, A, (math.nan, 0, 0), W,
+                          field="v")
+        self.assertStatus(pfam.PFAM_EDOM, pfam.enclosed_air_matrix, CANOPY, 0.0, field="rho")
         e = self.assertStatus(pfam.PFAM_EDOM, pfam.enclosed_air_matrix,
                               pfam.Canopy(9, 1, 0.15, 2.5, 0.611), 1.0, field="span")
         self.assertEqual(e.function, "pfam_enclosed_air_matrix")
@@ -557,6 +565,53 @@ class Errors(unittest.TestCase):
         # keywords work as the signatures say
         self.assertTrue(np.array_equal(pfam.matrix(terms=t, rho=1.0, o=ZERO), A))
         self.assertTrue(np.array_equal(pfam.matrix(t, o=ZERO, rho=1.0), A))
+
+
+class SameWordsAsC(unittest.TestCase):
+    """For each kind of refusal, PfamError says what C's pfam_diag says, in the
+    same words: its text is pfam_diag_format's line (printed by the
+    reference program for the same call), .field and .detail are the diag's.
+    The words are those pinned in tests/core/test_canopy.c (test_messages),
+    tests/core/test_corrected.c (test_box_messages) and test_matrix.c;
+    tests/matlab/test_pfam.m checks the same lines in Octave."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.lines = reference()["messages"]
+
+    def check(self, key, fn, args, field, detail, index=None):
+        with self.assertRaises(pfam.PfamError) as cm:
+            fn(*args)
+        e = cm.exception
+        self.assertEqual((e.field, e.detail), (field, detail))
+        want = self.lines[key] + ("" if index is None else f", at index {index}")
+        self.assertEqual(str(e), want)
+        return e
+
+    def test_a_canopy_member(self):
+        self.check("member", pfam.arched_terms, (pfam.Canopy(-1.0, 1.0, 0.15, 2.5, 0.611),),
+                   "span", "span = -1 is not > 0")
+        # and in a batch: the same line, with the element's index
+        spans = np.array([3.0, -1.0])
+        self.check("member", pfam.arched_terms, (pfam.Canopy(spans, 1.0, 0.15, 2.5, 0.611),),
+                   "span", "span = -1 is not > 0", index=(1,))
+
+    def test_the_span_rule(self):
+        self.check("span_rule", pfam.arched_terms, (pfam.Canopy(0.1, 1.0, 0.15, 2.5, 0.611),),
+                   "span", "b = 0.1 does not fit 2 R sin(Theta) + t = 3.018 within 5%")
+
+    def test_the_corrected_models_box(self):
+        self.check("box", pfam.corrected_terms, (pfam.Canopy(7.2, 1.0, 0.15, 2.5, 0.0),),
+                   "span", "b/c = 7.2 is outside the corrected model's fitted box, b/c in "
+                   "[2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg]")
+
+    def test_a_nan_argument(self):
+        t = pfam.arched_terms(pfam.Canopy(3.0, 1.0, 0.15, 2.5, 0.611))
+        self.check("nan", pfam.matrix, (t, 1.225, (0.0, math.nan, 0.0)), "o", "o[1] = nan")
+
+    def test_a_constructor(self):
+        self.check("constructor", pfam.Canopy.from_span_radius, (6.15, 1.0, 0.15, 2.5), "span",
+                   "b - t = 6 is more than 2 R = 5 (beyond the semicircle)")
 
 
 def cube(size=1.0, at=(0.0, 0.0, 0.0)):
