@@ -253,11 +253,11 @@ def retvals(doc, names, fn_names):
 
 # ---- Python ----------------------------------------------------------------------
 
-PY_IN = {"scalar": "PFAMP_SCALAR", "vec3": "PFAMP_VEC3", "mat3": "PFAMP_MAT3",
-         "mat6": "PFAMP_MAT6", "canopy": "PFAMP_CANOPY", "terms": "PFAMP_TERMS",
-         "flags": "PFAMP_FLAGS"}
-PY_OUT = {"out_scalar": "PFAMP_SCALAR", "out_vec3": "PFAMP_VEC3", "out_mat6": "PFAMP_MAT6",
-          "out_terms": "PFAMP_TERMS", "out_canopy": "PFAMP_CANOPY"}
+PY_IN = {"scalar": "PFPY_SCALAR", "vec3": "PFPY_VEC3", "mat3": "PFPY_MAT3",
+         "mat6": "PFPY_MAT6", "canopy": "PFPY_CANOPY", "terms": "PFPY_TERMS",
+         "flags": "PFPY_FLAGS"}
+PY_OUT = {"out_scalar": "PFPY_SCALAR", "out_vec3": "PFPY_VEC3", "out_mat6": "PFPY_MAT6",
+          "out_terms": "PFPY_TERMS", "out_canopy": "PFPY_CANOPY"}
 N_OPERANDS = {"canopy": 7, "terms": 4, "flags": 0}
 N_RESULTS = {"out_terms": 4, "out_canopy": 7}
 CORE_SHAPE = {"scalar": "()", "vec3": "(3,)", "mat3": "(3, 3)", "mat6": "(6, 6)",
@@ -387,7 +387,7 @@ def panel_doc(p, decls, fn_names):
 def py_kernel(f):
     """the kernel: one element's call of the C function"""
     head = f"static int k_{f.py}("
-    lines = [head + "pfamp_ctx *ctx, const double *const *in, double *const *out,",
+    lines = [head + "pfpy_ctx *ctx, const double *const *in, double *const *out,",
              " " * len(head) + "pfam_diag *diag)", "{"]
     decl, call, after = [], [], []
     i = j = ncanopy = 0
@@ -395,13 +395,13 @@ def py_kernel(f):
         k = a.kind
         if k == "canopy":
             decl.append(f"pfam_canopy a_{a.c_name};")
-            decl.append(f"pfamp_read_canopy(in + {i}, ctx->hstar[{ncanopy}], &a_{a.c_name});")
+            decl.append(f"pfpy_read_canopy(in + {i}, ctx->hstar[{ncanopy}], &a_{a.c_name});")
             call.append(f"&a_{a.c_name}")
             i += 7
             ncanopy += 1
         elif k == "terms":
             decl.append(f"pfam_terms a_{a.c_name};")
-            decl.append(f"pfamp_read_terms(in + {i}, &a_{a.c_name});")
+            decl.append(f"pfpy_read_terms(in + {i}, &a_{a.c_name});")
             call.append(f"&a_{a.c_name}")
             i += 4
         elif k == "flags":
@@ -430,17 +430,17 @@ def py_kernel(f):
         elif k == "out_terms":
             decl.append(f"pfam_terms a_{a.c_name};")
             call.append(f"&a_{a.c_name}")
-            after.append(f"pfamp_write_terms(&a_{a.c_name}, out + {j});")
+            after.append(f"pfpy_write_terms(&a_{a.c_name}, out + {j});")
             j += 4
         elif k == "out_canopy":
             decl.append(f"pfam_canopy a_{a.c_name};")
             call.append(f"&a_{a.c_name}")
-            after.append(f"pfamp_write_canopy(&a_{a.c_name}, ctx, out + {j});")
+            after.append(f"pfpy_write_canopy(&a_{a.c_name}, ctx, out + {j});")
             j += 7
         else:
             raise Error(f"{f.c_name}: unknown kind {k}")
-    decls_ = [d for d in decl if not d.startswith("pfamp_read")]
-    reads = [d for d in decl if d.startswith("pfamp_read")]
+    decls_ = [d for d in decl if not d.startswith("pfpy_read")]
+    reads = [d for d in decl if d.startswith("pfpy_read")]
     body = ["  " + d for d in decls_]
     if after:
         body.append("  int s;")
@@ -491,7 +491,7 @@ def python_c(decls, statuses):
                            f"{{{c_default(a)}}};")
         out.append(f"static const char *const n_{f.py}[] = {{"
                    + ", ".join(f'"{a.py or a.c_name}"' for a in params) + "};")
-        out.append(f"static const pfamp_param p_{f.py}[] = {{")
+        out.append(f"static const pfpy_param p_{f.py}[] = {{")
         for a in params:
             dflt = (f"d_{f.py}_{a.py or a.c_name}" if a.default is not None and a.kind != "flags"
                     else "NULL")
@@ -499,14 +499,14 @@ def python_c(decls, statuses):
         out.append("};")
         out.append(f"static const int r_{f.py}[] = {{"
                    + ", ".join(PY_OUT[a.kind] for a in results) + "};")
-        out.append(f"static const pfamp_sig s_{f.py} = {{\"{f.py}\", \"{f.c_name}\", "
+        out.append(f"static const pfpy_sig s_{f.py} = {{\"{f.py}\", \"{f.c_name}\", "
                    f"{len(params)}, {nreq}, n_{f.py}, p_{f.py}, {len(results)}, r_{f.py}, "
                    f"k_{f.py}}};")
         out.append(f"static PyObject *py_{f.py}(PyObject *self, PyObject *const *args, "
                    "Py_ssize_t nargs,")
         out.append("                          PyObject *kwnames)".replace(
             "                          ", " " * (len(f"static PyObject *py_{f.py}("))))
-        out += ["{", "  (void)self;", f"  return pfamp_call(&s_{f.py}, args, nargs, kwnames);",
+        out += ["{", "  (void)self;", f"  return pfpy_call(&s_{f.py}, args, nargs, kwnames);",
                 "}", ""]
         out.append(f"#define DOC_{f.py.upper()} \\")
         out.append("    " + c_string(py_doc(f, decls, fn_names)).replace("\n", " \\\n"))
@@ -520,28 +520,28 @@ def python_c(decls, statuses):
     out.append("#endif")
     out.append("")
     out.append("/* the functions the package exports, in order */")
-    out.append("#define PFAMP_GENERATED_METHODS \\")
+    out.append("#define PFPY_GENERATED_METHODS \\")
     core = [e for e in entries if not e[3]]
     panel = [e for e in entries if e[3]]
-    out += [f"  PFAMP_FAST(\"{n}\", {w}, {d}), \\" for n, w, d, _ in core]
-    out.append("  PFAMP_PANEL_METHODS")
+    out += [f"  PFPY_FAST(\"{n}\", {w}, {d}), \\" for n, w, d, _ in core]
+    out.append("  PFPY_PANEL_METHODS")
     out.append("#ifndef PFAM_PY_CORE_ONLY")
-    out.append("#define PFAMP_PANEL_METHODS \\")
-    out += [f"  PFAMP_FAST(\"{n}\", {w}, {d}), \\" for n, w, d, _ in panel]
+    out.append("#define PFPY_PANEL_METHODS \\")
+    out += [f"  PFPY_FAST(\"{n}\", {w}, {d}), \\" for n, w, d, _ in panel]
     out.append("/* */")
-    out.append("#define PFAMP_PANEL_NAMES " + ", ".join(f'"{n}"' for n, _, _, _ in panel) + ",")
+    out.append("#define PFPY_PANEL_NAMES " + ", ".join(f'"{n}"' for n, _, _, _ in panel) + ",")
     out.append("#else")
-    out.append("#define PFAMP_PANEL_METHODS")
-    out.append("#define PFAMP_PANEL_NAMES")
+    out.append("#define PFPY_PANEL_METHODS")
+    out.append("#define PFPY_PANEL_NAMES")
     out.append("#endif")
-    out.append("#define PFAMP_PUBLIC_NAMES " + ", ".join(f'"{n}"' for n, _, _, _ in core) +
-               ", PFAMP_PANEL_NAMES")
+    out.append("#define PFPY_PUBLIC_NAMES " + ", ".join(f'"{n}"' for n, _, _, _ in core) +
+               ", PFPY_PANEL_NAMES")
     out.append("")
     out.append("/* status.h's codes, as module constants */")
     out.append("static const struct {")
     out.append("  const char *name;")
     out.append("  int value;")
-    out.append("} pfamp_statuses[] = {")
+    out.append("} pfpy_statuses[] = {")
     out += [f"    {{\"{k}\", {k}}}," for k in statuses]
     out.append("};")
     return "\n".join(out) + "\n"

@@ -5,32 +5,32 @@
  * they call.
  */
 
-static int k_canopy_from_span_angle(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_canopy_from_span_angle(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                     pfam_diag *diag)
 {
   pfam_canopy a_out;
   int s;
   s = pfam_canopy_from_span_angle(in[0][0], in[1][0], in[2][0], in[3][0], &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_canopy(&a_out, ctx, out + 0);
+    pfpy_write_canopy(&a_out, ctx, out + 0);
   }
   return s;
 }
 
 static const char *const n_canopy_from_span_angle[] = {"span", "chord", "thickness", "arc_half_angle"};
-static const pfamp_param p_canopy_from_span_angle[] = {
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
+static const pfpy_param p_canopy_from_span_angle[] = {
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
 };
-static const int r_canopy_from_span_angle[] = {PFAMP_CANOPY};
-static const pfamp_sig s_canopy_from_span_angle = {"canopy_from_span_angle", "pfam_canopy_from_span_angle", 4, 4, n_canopy_from_span_angle, p_canopy_from_span_angle, 1, r_canopy_from_span_angle, k_canopy_from_span_angle};
+static const int r_canopy_from_span_angle[] = {PFPY_CANOPY};
+static const pfpy_sig s_canopy_from_span_angle = {"canopy_from_span_angle", "pfam_canopy_from_span_angle", 4, 4, n_canopy_from_span_angle, p_canopy_from_span_angle, 1, r_canopy_from_span_angle, k_canopy_from_span_angle};
 static PyObject *py_canopy_from_span_angle(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                            PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_canopy_from_span_angle, args, nargs, kwnames);
+  return pfpy_call(&s_canopy_from_span_angle, args, nargs, kwnames);
 }
 
 #define DOC_CANOPY_FROM_SPAN_ANGLE \
@@ -65,32 +65,32 @@ static PyObject *py_canopy_from_span_angle(PyObject *self, PyObject *const *args
     "Example: Canopy.from_span_angle(3.0, 1.0, 0.15, 0.611)  # R = 2.484\n" \
     ""
 
-static int k_canopy_from_span_radius(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_canopy_from_span_radius(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                      pfam_diag *diag)
 {
   pfam_canopy a_out;
   int s;
   s = pfam_canopy_from_span_radius(in[0][0], in[1][0], in[2][0], in[3][0], &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_canopy(&a_out, ctx, out + 0);
+    pfpy_write_canopy(&a_out, ctx, out + 0);
   }
   return s;
 }
 
 static const char *const n_canopy_from_span_radius[] = {"span", "chord", "thickness", "arc_radius"};
-static const pfamp_param p_canopy_from_span_radius[] = {
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_SCALAR, NULL},
+static const pfpy_param p_canopy_from_span_radius[] = {
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_SCALAR, NULL},
 };
-static const int r_canopy_from_span_radius[] = {PFAMP_CANOPY};
-static const pfamp_sig s_canopy_from_span_radius = {"canopy_from_span_radius", "pfam_canopy_from_span_radius", 4, 4, n_canopy_from_span_radius, p_canopy_from_span_radius, 1, r_canopy_from_span_radius, k_canopy_from_span_radius};
+static const int r_canopy_from_span_radius[] = {PFPY_CANOPY};
+static const pfpy_sig s_canopy_from_span_radius = {"canopy_from_span_radius", "pfam_canopy_from_span_radius", 4, 4, n_canopy_from_span_radius, p_canopy_from_span_radius, 1, r_canopy_from_span_radius, k_canopy_from_span_radius};
 static PyObject *py_canopy_from_span_radius(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                             PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_canopy_from_span_radius, args, nargs, kwnames);
+  return pfpy_call(&s_canopy_from_span_radius, args, nargs, kwnames);
 }
 
 #define DOC_CANOPY_FROM_SPAN_RADIUS \
@@ -124,31 +124,31 @@ static PyObject *py_canopy_from_span_radius(PyObject *self, PyObject *const *arg
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_flat_terms(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_flat_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                         pfam_diag *diag)
 {
   pfam_canopy a_c;
   pfam_terms a_out;
   int s;
-  pfamp_read_canopy(in + 0, ctx->hstar[0], &a_c);
+  pfpy_read_canopy(in + 0, ctx->hstar[0], &a_c);
   s = pfam_flat_terms(&a_c, &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_terms(&a_out, out + 0);
+    pfpy_write_terms(&a_out, out + 0);
   }
   return s;
 }
 
 static const char *const n_flat_terms[] = {"canopy"};
-static const pfamp_param p_flat_terms[] = {
-    {PFAMP_CANOPY, NULL},
+static const pfpy_param p_flat_terms[] = {
+    {PFPY_CANOPY, NULL},
 };
-static const int r_flat_terms[] = {PFAMP_TERMS};
-static const pfamp_sig s_flat_terms = {"flat_terms", "pfam_flat_terms", 1, 1, n_flat_terms, p_flat_terms, 1, r_flat_terms, k_flat_terms};
+static const int r_flat_terms[] = {PFPY_TERMS};
+static const pfpy_sig s_flat_terms = {"flat_terms", "pfam_flat_terms", 1, 1, n_flat_terms, p_flat_terms, 1, r_flat_terms, k_flat_terms};
 static PyObject *py_flat_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_flat_terms, args, nargs, kwnames);
+  return pfpy_call(&s_flat_terms, args, nargs, kwnames);
 }
 
 #define DOC_FLAT_TERMS \
@@ -193,31 +193,31 @@ static PyObject *py_flat_terms(PyObject *self, PyObject *const *args, Py_ssize_t
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_arched_terms(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_arched_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                           pfam_diag *diag)
 {
   pfam_canopy a_c;
   pfam_terms a_out;
   int s;
-  pfamp_read_canopy(in + 0, ctx->hstar[0], &a_c);
+  pfpy_read_canopy(in + 0, ctx->hstar[0], &a_c);
   s = pfam_arched_terms(&a_c, &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_terms(&a_out, out + 0);
+    pfpy_write_terms(&a_out, out + 0);
   }
   return s;
 }
 
 static const char *const n_arched_terms[] = {"canopy"};
-static const pfamp_param p_arched_terms[] = {
-    {PFAMP_CANOPY, NULL},
+static const pfpy_param p_arched_terms[] = {
+    {PFPY_CANOPY, NULL},
 };
-static const int r_arched_terms[] = {PFAMP_TERMS};
-static const pfamp_sig s_arched_terms = {"arched_terms", "pfam_arched_terms", 1, 1, n_arched_terms, p_arched_terms, 1, r_arched_terms, k_arched_terms};
+static const int r_arched_terms[] = {PFPY_TERMS};
+static const pfpy_sig s_arched_terms = {"arched_terms", "pfam_arched_terms", 1, 1, n_arched_terms, p_arched_terms, 1, r_arched_terms, k_arched_terms};
 static PyObject *py_arched_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                  PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_arched_terms, args, nargs, kwnames);
+  return pfpy_call(&s_arched_terms, args, nargs, kwnames);
 }
 
 #define DOC_ARCHED_TERMS \
@@ -273,31 +273,31 @@ static PyObject *py_arched_terms(PyObject *self, PyObject *const *args, Py_ssize
     "Example: arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))  # Table 2\n" \
     ""
 
-static int k_lissaman_brown_terms(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_lissaman_brown_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                   pfam_diag *diag)
 {
   pfam_canopy a_c;
   pfam_terms a_out;
   int s;
-  pfamp_read_canopy(in + 0, ctx->hstar[0], &a_c);
+  pfpy_read_canopy(in + 0, ctx->hstar[0], &a_c);
   s = pfam_lissaman_brown_terms(&a_c, &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_terms(&a_out, out + 0);
+    pfpy_write_terms(&a_out, out + 0);
   }
   return s;
 }
 
 static const char *const n_lissaman_brown_terms[] = {"canopy"};
-static const pfamp_param p_lissaman_brown_terms[] = {
-    {PFAMP_CANOPY, NULL},
+static const pfpy_param p_lissaman_brown_terms[] = {
+    {PFPY_CANOPY, NULL},
 };
-static const int r_lissaman_brown_terms[] = {PFAMP_TERMS};
-static const pfamp_sig s_lissaman_brown_terms = {"lissaman_brown_terms", "pfam_lissaman_brown_terms", 1, 1, n_lissaman_brown_terms, p_lissaman_brown_terms, 1, r_lissaman_brown_terms, k_lissaman_brown_terms};
+static const int r_lissaman_brown_terms[] = {PFPY_TERMS};
+static const pfpy_sig s_lissaman_brown_terms = {"lissaman_brown_terms", "pfam_lissaman_brown_terms", 1, 1, n_lissaman_brown_terms, p_lissaman_brown_terms, 1, r_lissaman_brown_terms, k_lissaman_brown_terms};
 static PyObject *py_lissaman_brown_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                          PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_lissaman_brown_terms, args, nargs, kwnames);
+  return pfpy_call(&s_lissaman_brown_terms, args, nargs, kwnames);
 }
 
 #define DOC_LISSAMAN_BROWN_TERMS \
@@ -347,31 +347,31 @@ static PyObject *py_lissaman_brown_terms(PyObject *self, PyObject *const *args, 
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_corrected_terms(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_corrected_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                              pfam_diag *diag)
 {
   pfam_canopy a_c;
   pfam_terms a_out;
   int s;
-  pfamp_read_canopy(in + 0, ctx->hstar[0], &a_c);
+  pfpy_read_canopy(in + 0, ctx->hstar[0], &a_c);
   s = pfam_corrected_terms(&a_c, &a_out, diag);
   if (s == PFAM_OK) {
-    pfamp_write_terms(&a_out, out + 0);
+    pfpy_write_terms(&a_out, out + 0);
   }
   return s;
 }
 
 static const char *const n_corrected_terms[] = {"canopy"};
-static const pfamp_param p_corrected_terms[] = {
-    {PFAMP_CANOPY, NULL},
+static const pfpy_param p_corrected_terms[] = {
+    {PFPY_CANOPY, NULL},
 };
-static const int r_corrected_terms[] = {PFAMP_TERMS};
-static const pfamp_sig s_corrected_terms = {"corrected_terms", "pfam_corrected_terms", 1, 1, n_corrected_terms, p_corrected_terms, 1, r_corrected_terms, k_corrected_terms};
+static const int r_corrected_terms[] = {PFPY_TERMS};
+static const pfpy_sig s_corrected_terms = {"corrected_terms", "pfam_corrected_terms", 1, 1, n_corrected_terms, p_corrected_terms, 1, r_corrected_terms, k_corrected_terms};
 static PyObject *py_corrected_terms(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                     PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_corrected_terms, args, nargs, kwnames);
+  return pfpy_call(&s_corrected_terms, args, nargs, kwnames);
 }
 
 #define DOC_CORRECTED_TERMS \
@@ -443,28 +443,28 @@ static PyObject *py_corrected_terms(PyObject *self, PyObject *const *args, Py_ss
     "Example: corrected_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))\n" \
     ""
 
-static int k_matrix(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                     pfam_diag *diag)
 {
   pfam_terms a_t;
   (void)ctx;
-  pfamp_read_terms(in + 0, &a_t);
+  pfpy_read_terms(in + 0, &a_t);
   return pfam_matrix(&a_t, in[4][0], in[5], (pfam_mat6 *)(void *)out[0], diag);
 }
 
 static const char *const n_matrix[] = {"terms", "rho", "o"};
-static const pfamp_param p_matrix[] = {
-    {PFAMP_TERMS, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_VEC3, NULL},
+static const pfpy_param p_matrix[] = {
+    {PFPY_TERMS, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_VEC3, NULL},
 };
-static const int r_matrix[] = {PFAMP_MAT6};
-static const pfamp_sig s_matrix = {"matrix", "pfam_matrix", 3, 3, n_matrix, p_matrix, 1, r_matrix, k_matrix};
+static const int r_matrix[] = {PFPY_MAT6};
+static const pfpy_sig s_matrix = {"matrix", "pfam_matrix", 3, 3, n_matrix, p_matrix, 1, r_matrix, k_matrix};
 static PyObject *py_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                            PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_matrix, args, nargs, kwnames);
+  return pfpy_call(&s_matrix, args, nargs, kwnames);
 }
 
 #define DOC_MATRIX \
@@ -509,7 +509,7 @@ static PyObject *py_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nar
     "Example: matrix(arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611)), 1.225, (0, 0, 0))\n" \
     ""
 
-static int k_translate(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_translate(pfpy_ctx *ctx, const double *const *in, double *const *out,
                        pfam_diag *diag)
 {
   (void)ctx;
@@ -517,17 +517,17 @@ static int k_translate(pfamp_ctx *ctx, const double *const *in, double *const *o
 }
 
 static const char *const n_translate[] = {"A", "d"};
-static const pfamp_param p_translate[] = {
-    {PFAMP_MAT6, NULL},
-    {PFAMP_VEC3, NULL},
+static const pfpy_param p_translate[] = {
+    {PFPY_MAT6, NULL},
+    {PFPY_VEC3, NULL},
 };
-static const int r_translate[] = {PFAMP_MAT6};
-static const pfamp_sig s_translate = {"translate", "pfam_translate", 2, 2, n_translate, p_translate, 1, r_translate, k_translate};
+static const int r_translate[] = {PFPY_MAT6};
+static const pfpy_sig s_translate = {"translate", "pfam_translate", 2, 2, n_translate, p_translate, 1, r_translate, k_translate};
 static PyObject *py_translate(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                               PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_translate, args, nargs, kwnames);
+  return pfpy_call(&s_translate, args, nargs, kwnames);
 }
 
 #define DOC_TRANSLATE \
@@ -564,7 +564,7 @@ static PyObject *py_translate(PyObject *self, PyObject *const *args, Py_ssize_t 
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_centres(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_centres(pfpy_ctx *ctx, const double *const *in, double *const *out,
                      pfam_diag *diag)
 {
   (void)ctx;
@@ -572,16 +572,16 @@ static int k_centres(pfamp_ctx *ctx, const double *const *in, double *const *out
 }
 
 static const char *const n_centres[] = {"A_c"};
-static const pfamp_param p_centres[] = {
-    {PFAMP_MAT6, NULL},
+static const pfpy_param p_centres[] = {
+    {PFPY_MAT6, NULL},
 };
-static const int r_centres[] = {PFAMP_SCALAR, PFAMP_SCALAR};
-static const pfamp_sig s_centres = {"centres", "pfam_centres", 1, 1, n_centres, p_centres, 2, r_centres, k_centres};
+static const int r_centres[] = {PFPY_SCALAR, PFPY_SCALAR};
+static const pfpy_sig s_centres = {"centres", "pfam_centres", 1, 1, n_centres, p_centres, 2, r_centres, k_centres};
 static PyObject *py_centres(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                             PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_centres, args, nargs, kwnames);
+  return pfpy_call(&s_centres, args, nargs, kwnames);
 }
 
 #define DOC_CENTRES \
@@ -620,7 +620,7 @@ static PyObject *py_centres(PyObject *self, PyObject *const *args, Py_ssize_t na
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_ellipsoid_matrix(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_ellipsoid_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                               pfam_diag *diag)
 {
   (void)ctx;
@@ -628,17 +628,17 @@ static int k_ellipsoid_matrix(pfamp_ctx *ctx, const double *const *in, double *c
 }
 
 static const char *const n_ellipsoid_matrix[] = {"semi_axes", "rho"};
-static const pfamp_param p_ellipsoid_matrix[] = {
-    {PFAMP_VEC3, NULL},
-    {PFAMP_SCALAR, NULL},
+static const pfpy_param p_ellipsoid_matrix[] = {
+    {PFPY_VEC3, NULL},
+    {PFPY_SCALAR, NULL},
 };
-static const int r_ellipsoid_matrix[] = {PFAMP_MAT6};
-static const pfamp_sig s_ellipsoid_matrix = {"ellipsoid_matrix", "pfam_ellipsoid_matrix", 2, 2, n_ellipsoid_matrix, p_ellipsoid_matrix, 1, r_ellipsoid_matrix, k_ellipsoid_matrix};
+static const int r_ellipsoid_matrix[] = {PFPY_MAT6};
+static const pfpy_sig s_ellipsoid_matrix = {"ellipsoid_matrix", "pfam_ellipsoid_matrix", 2, 2, n_ellipsoid_matrix, p_ellipsoid_matrix, 1, r_ellipsoid_matrix, k_ellipsoid_matrix};
 static PyObject *py_ellipsoid_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                      PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_ellipsoid_matrix, args, nargs, kwnames);
+  return pfpy_call(&s_ellipsoid_matrix, args, nargs, kwnames);
 }
 
 #define DOC_ELLIPSOID_MATRIX \
@@ -687,28 +687,28 @@ static PyObject *py_ellipsoid_matrix(PyObject *self, PyObject *const *args, Py_s
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_enclosed_air_matrix(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_enclosed_air_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                  pfam_diag *diag)
 {
   pfam_canopy a_c;
-  pfamp_read_canopy(in + 0, ctx->hstar[0], &a_c);
+  pfpy_read_canopy(in + 0, ctx->hstar[0], &a_c);
   return pfam_enclosed_air_matrix(&a_c, in[7][0], in[8], (pfam_mat6 *)(void *)out[0], diag);
 }
 
 static const double d_enclosed_air_matrix_o[] = {0.0, 0.0, 0.0};
 static const char *const n_enclosed_air_matrix[] = {"canopy", "rho", "o"};
-static const pfamp_param p_enclosed_air_matrix[] = {
-    {PFAMP_CANOPY, NULL},
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_VEC3, d_enclosed_air_matrix_o},
+static const pfpy_param p_enclosed_air_matrix[] = {
+    {PFPY_CANOPY, NULL},
+    {PFPY_SCALAR, NULL},
+    {PFPY_VEC3, d_enclosed_air_matrix_o},
 };
-static const int r_enclosed_air_matrix[] = {PFAMP_MAT6};
-static const pfamp_sig s_enclosed_air_matrix = {"enclosed_air_matrix", "pfam_enclosed_air_matrix", 3, 2, n_enclosed_air_matrix, p_enclosed_air_matrix, 1, r_enclosed_air_matrix, k_enclosed_air_matrix};
+static const int r_enclosed_air_matrix[] = {PFPY_MAT6};
+static const pfpy_sig s_enclosed_air_matrix = {"enclosed_air_matrix", "pfam_enclosed_air_matrix", 3, 2, n_enclosed_air_matrix, p_enclosed_air_matrix, 1, r_enclosed_air_matrix, k_enclosed_air_matrix};
 static PyObject *py_enclosed_air_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                         PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_enclosed_air_matrix, args, nargs, kwnames);
+  return pfpy_call(&s_enclosed_air_matrix, args, nargs, kwnames);
 }
 
 #define DOC_ENCLOSED_AIR_MATRIX \
@@ -789,7 +789,7 @@ static PyObject *py_enclosed_air_matrix(PyObject *self, PyObject *const *args, P
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_rigid_matrix(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_rigid_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                           pfam_diag *diag)
 {
   (void)ctx;
@@ -797,18 +797,18 @@ static int k_rigid_matrix(pfamp_ctx *ctx, const double *const *in, double *const
 }
 
 static const char *const n_rigid_matrix[] = {"mass", "r_cg", "J_cg"};
-static const pfamp_param p_rigid_matrix[] = {
-    {PFAMP_SCALAR, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_MAT3, NULL},
+static const pfpy_param p_rigid_matrix[] = {
+    {PFPY_SCALAR, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_MAT3, NULL},
 };
-static const int r_rigid_matrix[] = {PFAMP_MAT6};
-static const pfamp_sig s_rigid_matrix = {"rigid_matrix", "pfam_rigid_matrix", 3, 3, n_rigid_matrix, p_rigid_matrix, 1, r_rigid_matrix, k_rigid_matrix};
+static const int r_rigid_matrix[] = {PFPY_MAT6};
+static const pfpy_sig s_rigid_matrix = {"rigid_matrix", "pfam_rigid_matrix", 3, 3, n_rigid_matrix, p_rigid_matrix, 1, r_rigid_matrix, k_rigid_matrix};
 static PyObject *py_rigid_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                  PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_rigid_matrix, args, nargs, kwnames);
+  return pfpy_call(&s_rigid_matrix, args, nargs, kwnames);
 }
 
 #define DOC_RIGID_MATRIX \
@@ -850,7 +850,7 @@ static PyObject *py_rigid_matrix(PyObject *self, PyObject *const *args, Py_ssize
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_momentum(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_momentum(pfpy_ctx *ctx, const double *const *in, double *const *out,
                       pfam_diag *diag)
 {
   (void)ctx;
@@ -858,18 +858,18 @@ static int k_momentum(pfamp_ctx *ctx, const double *const *in, double *const *ou
 }
 
 static const char *const n_momentum[] = {"A", "v", "w"};
-static const pfamp_param p_momentum[] = {
-    {PFAMP_MAT6, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
+static const pfpy_param p_momentum[] = {
+    {PFPY_MAT6, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
 };
-static const int r_momentum[] = {PFAMP_VEC3, PFAMP_VEC3};
-static const pfamp_sig s_momentum = {"momentum", "pfam_momentum", 3, 3, n_momentum, p_momentum, 2, r_momentum, k_momentum};
+static const int r_momentum[] = {PFPY_VEC3, PFPY_VEC3};
+static const pfpy_sig s_momentum = {"momentum", "pfam_momentum", 3, 3, n_momentum, p_momentum, 2, r_momentum, k_momentum};
 static PyObject *py_momentum(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                              PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_momentum, args, nargs, kwnames);
+  return pfpy_call(&s_momentum, args, nargs, kwnames);
 }
 
 #define DOC_MOMENTUM \
@@ -903,26 +903,26 @@ static PyObject *py_momentum(PyObject *self, PyObject *const *args, Py_ssize_t n
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_nonlinear(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_nonlinear(pfpy_ctx *ctx, const double *const *in, double *const *out,
                        pfam_diag *diag)
 {
   return pfam_nonlinear((const pfam_mat6 *)(const void *)in[0], in[1], in[2], ctx->flags, out[0], out[1], diag);
 }
 
 static const char *const n_nonlinear[] = {"A", "v", "w", "omit_munk"};
-static const pfamp_param p_nonlinear[] = {
-    {PFAMP_MAT6, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_FLAGS, NULL},
+static const pfpy_param p_nonlinear[] = {
+    {PFPY_MAT6, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_FLAGS, NULL},
 };
-static const int r_nonlinear[] = {PFAMP_VEC3, PFAMP_VEC3};
-static const pfamp_sig s_nonlinear = {"nonlinear", "pfam_nonlinear", 4, 3, n_nonlinear, p_nonlinear, 2, r_nonlinear, k_nonlinear};
+static const int r_nonlinear[] = {PFPY_VEC3, PFPY_VEC3};
+static const pfpy_sig s_nonlinear = {"nonlinear", "pfam_nonlinear", 4, 3, n_nonlinear, p_nonlinear, 2, r_nonlinear, k_nonlinear};
 static PyObject *py_nonlinear(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                               PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_nonlinear, args, nargs, kwnames);
+  return pfpy_call(&s_nonlinear, args, nargs, kwnames);
 }
 
 #define DOC_NONLINEAR \
@@ -970,30 +970,30 @@ static PyObject *py_nonlinear(PyObject *self, PyObject *const *args, Py_ssize_t 
     "library refuses raises PfamError with its .index.\n" \
     ""
 
-static int k_accelerations(pfamp_ctx *ctx, const double *const *in, double *const *out,
+static int k_accelerations(pfpy_ctx *ctx, const double *const *in, double *const *out,
                            pfam_diag *diag)
 {
   return pfam_accelerations((const pfam_mat6 *)(const void *)in[0], (const pfam_mat6 *)(const void *)in[1], in[2], in[3], in[4], in[5], in[6], ctx->flags, out[0], out[1], diag);
 }
 
 static const char *const n_accelerations[] = {"A_real", "A_app", "v", "w", "wind", "f_ext", "g_ext", "omit_munk"};
-static const pfamp_param p_accelerations[] = {
-    {PFAMP_MAT6, NULL},
-    {PFAMP_MAT6, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_VEC3, NULL},
-    {PFAMP_FLAGS, NULL},
+static const pfpy_param p_accelerations[] = {
+    {PFPY_MAT6, NULL},
+    {PFPY_MAT6, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_VEC3, NULL},
+    {PFPY_FLAGS, NULL},
 };
-static const int r_accelerations[] = {PFAMP_VEC3, PFAMP_VEC3};
-static const pfamp_sig s_accelerations = {"accelerations", "pfam_accelerations", 8, 7, n_accelerations, p_accelerations, 2, r_accelerations, k_accelerations};
+static const int r_accelerations[] = {PFPY_VEC3, PFPY_VEC3};
+static const pfpy_sig s_accelerations = {"accelerations", "pfam_accelerations", 8, 7, n_accelerations, p_accelerations, 2, r_accelerations, k_accelerations};
 static PyObject *py_accelerations(PyObject *self, PyObject *const *args, Py_ssize_t nargs,
                                   PyObject *kwnames)
 {
   (void)self;
-  return pfamp_call(&s_accelerations, args, nargs, kwnames);
+  return pfpy_call(&s_accelerations, args, nargs, kwnames);
 }
 
 #define DOC_ACCELERATIONS \
@@ -1391,46 +1391,46 @@ static PyObject *py_accelerations(PyObject *self, PyObject *const *args, Py_ssiz
 #endif
 
 /* the functions the package exports, in order */
-#define PFAMP_GENERATED_METHODS \
-  PFAMP_FAST("canopy_from_span_angle", py_canopy_from_span_angle, DOC_CANOPY_FROM_SPAN_ANGLE), \
-  PFAMP_FAST("canopy_from_span_radius", py_canopy_from_span_radius, DOC_CANOPY_FROM_SPAN_RADIUS), \
-  PFAMP_FAST("flat_terms", py_flat_terms, DOC_FLAT_TERMS), \
-  PFAMP_FAST("arched_terms", py_arched_terms, DOC_ARCHED_TERMS), \
-  PFAMP_FAST("lissaman_brown_terms", py_lissaman_brown_terms, DOC_LISSAMAN_BROWN_TERMS), \
-  PFAMP_FAST("corrected_terms", py_corrected_terms, DOC_CORRECTED_TERMS), \
-  PFAMP_FAST("matrix", py_matrix, DOC_MATRIX), \
-  PFAMP_FAST("translate", py_translate, DOC_TRANSLATE), \
-  PFAMP_FAST("centres", py_centres, DOC_CENTRES), \
-  PFAMP_FAST("ellipsoid_matrix", py_ellipsoid_matrix, DOC_ELLIPSOID_MATRIX), \
-  PFAMP_FAST("enclosed_air_matrix", py_enclosed_air_matrix, DOC_ENCLOSED_AIR_MATRIX), \
-  PFAMP_FAST("rigid_matrix", py_rigid_matrix, DOC_RIGID_MATRIX), \
-  PFAMP_FAST("momentum", py_momentum, DOC_MOMENTUM), \
-  PFAMP_FAST("nonlinear", py_nonlinear, DOC_NONLINEAR), \
-  PFAMP_FAST("accelerations", py_accelerations, DOC_ACCELERATIONS), \
-  PFAMP_PANEL_METHODS
+#define PFPY_GENERATED_METHODS \
+  PFPY_FAST("canopy_from_span_angle", py_canopy_from_span_angle, DOC_CANOPY_FROM_SPAN_ANGLE), \
+  PFPY_FAST("canopy_from_span_radius", py_canopy_from_span_radius, DOC_CANOPY_FROM_SPAN_RADIUS), \
+  PFPY_FAST("flat_terms", py_flat_terms, DOC_FLAT_TERMS), \
+  PFPY_FAST("arched_terms", py_arched_terms, DOC_ARCHED_TERMS), \
+  PFPY_FAST("lissaman_brown_terms", py_lissaman_brown_terms, DOC_LISSAMAN_BROWN_TERMS), \
+  PFPY_FAST("corrected_terms", py_corrected_terms, DOC_CORRECTED_TERMS), \
+  PFPY_FAST("matrix", py_matrix, DOC_MATRIX), \
+  PFPY_FAST("translate", py_translate, DOC_TRANSLATE), \
+  PFPY_FAST("centres", py_centres, DOC_CENTRES), \
+  PFPY_FAST("ellipsoid_matrix", py_ellipsoid_matrix, DOC_ELLIPSOID_MATRIX), \
+  PFPY_FAST("enclosed_air_matrix", py_enclosed_air_matrix, DOC_ENCLOSED_AIR_MATRIX), \
+  PFPY_FAST("rigid_matrix", py_rigid_matrix, DOC_RIGID_MATRIX), \
+  PFPY_FAST("momentum", py_momentum, DOC_MOMENTUM), \
+  PFPY_FAST("nonlinear", py_nonlinear, DOC_NONLINEAR), \
+  PFPY_FAST("accelerations", py_accelerations, DOC_ACCELERATIONS), \
+  PFPY_PANEL_METHODS
 #ifndef PFAM_PY_CORE_ONLY
-#define PFAMP_PANEL_METHODS \
-  PFAMP_FAST("read_mesh", py_read_mesh, DOC_READ_MESH), \
-  PFAMP_FAST("write_mesh", py_write_mesh, DOC_WRITE_MESH), \
-  PFAMP_FAST("check_mesh", py_check_mesh, DOC_CHECK_MESH), \
-  PFAMP_FAST("canopy_mesh", py_canopy_mesh, DOC_CANOPY_MESH), \
-  PFAMP_FAST("ellipsoid_mesh", py_ellipsoid_mesh, DOC_ELLIPSOID_MESH), \
-  PFAMP_FAST("mesh_air_matrix", py_mesh_air_matrix, DOC_MESH_AIR_MATRIX), \
-  PFAMP_FAST("panel_solve", py_panel_solve, DOC_PANEL_SOLVE), \
-  PFAMP_FAST("panel_richardson", py_panel_richardson, DOC_PANEL_RICHARDSON), \
+#define PFPY_PANEL_METHODS \
+  PFPY_FAST("read_mesh", py_read_mesh, DOC_READ_MESH), \
+  PFPY_FAST("write_mesh", py_write_mesh, DOC_WRITE_MESH), \
+  PFPY_FAST("check_mesh", py_check_mesh, DOC_CHECK_MESH), \
+  PFPY_FAST("canopy_mesh", py_canopy_mesh, DOC_CANOPY_MESH), \
+  PFPY_FAST("ellipsoid_mesh", py_ellipsoid_mesh, DOC_ELLIPSOID_MESH), \
+  PFPY_FAST("mesh_air_matrix", py_mesh_air_matrix, DOC_MESH_AIR_MATRIX), \
+  PFPY_FAST("panel_solve", py_panel_solve, DOC_PANEL_SOLVE), \
+  PFPY_FAST("panel_richardson", py_panel_richardson, DOC_PANEL_RICHARDSON), \
 /* */
-#define PFAMP_PANEL_NAMES "read_mesh", "write_mesh", "check_mesh", "canopy_mesh", "ellipsoid_mesh", "mesh_air_matrix", "panel_solve", "panel_richardson",
+#define PFPY_PANEL_NAMES "read_mesh", "write_mesh", "check_mesh", "canopy_mesh", "ellipsoid_mesh", "mesh_air_matrix", "panel_solve", "panel_richardson",
 #else
-#define PFAMP_PANEL_METHODS
-#define PFAMP_PANEL_NAMES
+#define PFPY_PANEL_METHODS
+#define PFPY_PANEL_NAMES
 #endif
-#define PFAMP_PUBLIC_NAMES "canopy_from_span_angle", "canopy_from_span_radius", "flat_terms", "arched_terms", "lissaman_brown_terms", "corrected_terms", "matrix", "translate", "centres", "ellipsoid_matrix", "enclosed_air_matrix", "rigid_matrix", "momentum", "nonlinear", "accelerations", PFAMP_PANEL_NAMES
+#define PFPY_PUBLIC_NAMES "canopy_from_span_angle", "canopy_from_span_radius", "flat_terms", "arched_terms", "lissaman_brown_terms", "corrected_terms", "matrix", "translate", "centres", "ellipsoid_matrix", "enclosed_air_matrix", "rigid_matrix", "momentum", "nonlinear", "accelerations", PFPY_PANEL_NAMES
 
 /* status.h's codes, as module constants */
 static const struct {
   const char *name;
   int value;
-} pfamp_statuses[] = {
+} pfpy_statuses[] = {
     {"PFAM_OK", PFAM_OK},
     {"PFAM_EINVAL", PFAM_EINVAL},
     {"PFAM_ENONFINITE", PFAM_ENONFINITE},

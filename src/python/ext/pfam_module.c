@@ -272,15 +272,15 @@ static int get_operand(PyObject *obj, int core_nd, npy_intp c0, npy_intp c1, con
 
 /* What a kernel reads beside its operands: the hstar of each canopy
  * argument, the flags, and the hstar of a canopy result. */
-typedef struct pfamp_ctx {
+typedef struct pfpy_ctx {
   int hstar[2];
   unsigned flags;
   int out_hstar;
-} pfamp_ctx;
+} pfpy_ctx;
 
 /* one element: in[i] points at operand i's core block, out[j] at result j's;
  * returns the C function's pfam_status, diag filled on failure */
-typedef int (*kernel_fn)(pfamp_ctx *ctx, const double *const *in, double *const *out,
+typedef int (*kernel_fn)(pfpy_ctx *ctx, const double *const *in, double *const *out,
                          pfam_diag *diag);
 
 typedef struct loop {
@@ -340,7 +340,7 @@ static int broadcast(loop *L)
 /* Broadcast the operands, make the results and run kernel on every element.
  * Returns 0 (L->out filled, L->status = PFAM_OK), 1 (an element failed:
  * L->status, L->diag, L->index set, results freed) or -1 (a Python error). */
-static int run_loop(loop *L, kernel_fn kernel, pfamp_ctx *ctx)
+static int run_loop(loop *L, kernel_fn kernel, pfpy_ctx *ctx)
 {
   npy_intp idx[NPY_MAXDIMS], bstr[MAXOPS][NPY_MAXDIMS], n, N = 1, size[MAXOUT];
   const double *in[MAXOPS];
@@ -348,7 +348,11 @@ static int run_loop(loop *L, kernel_fn kernel, pfamp_ctx *ctx)
   int i, j, k, status = PFAM_OK;
   L->index = NULL;
   L->status = PFAM_OK;
-  memset(&L->diag, 0, sizeof L->diag); /* index_base 0: as Python indexes */
+  /* an empty diag, items numbered from 0 as Python indexes them (the
+   * library fills all of it on a failure and touches none on success) */
+  L->diag.index_base = 0;
+  L->diag.status = PFAM_OK;
+  L->diag.field[0] = L->diag.message[0] = '\0';
   for (j = 0; j < L->nout; ++j)
     L->out[j] = NULL;
   if (broadcast(L) != 0)
@@ -514,7 +518,7 @@ static int get_canopy(PyObject *c, const char *pyname, operand *ops, const char 
   return 0;
 }
 
-static void pfamp_read_canopy(const double *const *in, int hstar, pfam_canopy *c)
+static void pfpy_read_canopy(const double *const *in, int hstar, pfam_canopy *c)
 {
   c->span = in[0][0];
   c->chord = in[1][0];
@@ -526,7 +530,7 @@ static void pfamp_read_canopy(const double *const *in, int hstar, pfam_canopy *c
   c->hstar = (pfam_hstar)hstar;
 }
 
-static void pfamp_write_canopy(const pfam_canopy *c, pfamp_ctx *ctx, double *const *out)
+static void pfpy_write_canopy(const pfam_canopy *c, pfpy_ctx *ctx, double *const *out)
 {
   *out[0] = c->span;
   *out[1] = c->chord;
@@ -570,7 +574,7 @@ static int get_terms(PyObject *t, operand *ops, const char **names)
   return 0;
 }
 
-static void pfamp_read_terms(const double *const *in, pfam_terms *t)
+static void pfpy_read_terms(const double *const *in, pfam_terms *t)
 {
   memcpy(t->m, in[0], sizeof t->m);
   memcpy(t->I, in[1], sizeof t->I);
@@ -578,7 +582,7 @@ static void pfamp_read_terms(const double *const *in, pfam_terms *t)
   t->a_rc = in[3][0];
 }
 
-static void pfamp_write_terms(const pfam_terms *t, double *const *out)
+static void pfpy_write_terms(const pfam_terms *t, double *const *out)
 {
   memcpy(out[0], t->m, sizeof t->m);
   memcpy(out[1], t->I, sizeof t->I);
@@ -589,32 +593,32 @@ static void pfamp_write_terms(const pfam_terms *t, double *const *out)
 /* ---- the generated wrappers' one call -------------------------------------------- */
 
 /* the kinds of api.py: of an argument, and of a result */
-enum { PFAMP_SCALAR, PFAMP_VEC3, PFAMP_MAT3, PFAMP_MAT6, PFAMP_CANOPY, PFAMP_TERMS, PFAMP_FLAGS };
+enum { PFPY_SCALAR, PFPY_VEC3, PFPY_MAT3, PFPY_MAT6, PFPY_CANOPY, PFPY_TERMS, PFPY_FLAGS };
 
-typedef struct pfamp_param {
+typedef struct pfpy_param {
   int kind;
   const double *dflt; /* the value when left out, or NULL (required; flags: 0) */
-} pfamp_param;
+} pfpy_param;
 
-typedef struct pfamp_sig {
+typedef struct pfpy_sig {
   const char *py_name, *c_name;
   int nparams, nreq;
   const char *const *names; /* of the parameters */
-  const pfamp_param *params;
+  const pfpy_param *params;
   int nresults;
   const int *results;
   kernel_fn kernel;
-} pfamp_sig;
+} pfpy_sig;
 
 #define MAXARGS 10
 
 /* A result object from L->out[j..]: one array or float, or a Terms or a
  * Canopy of several; steals L->out[j..] (set to NULL) */
-static PyObject *take_result(loop *L, int kind, int *j, const pfamp_ctx *ctx)
+static PyObject *take_result(loop *L, int kind, int *j, const pfpy_ctx *ctx)
 {
   PyObject *r;
   int k;
-  if (kind == PFAMP_TERMS) {
+  if (kind == PFPY_TERMS) {
     PyTypeObject *tp = (PyTypeObject *)terms_type;
     if (tp == NULL) {
       PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
@@ -630,7 +634,7 @@ static PyObject *take_result(loop *L, int kind, int *j, const pfamp_ctx *ctx)
     *j += 4;
     return r;
   }
-  if (kind == PFAMP_CANOPY) {
+  if (kind == PFPY_CANOPY) {
     if (canopy_type == NULL) {
       PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
       return NULL;
@@ -652,13 +656,13 @@ static PyObject *take_result(loop *L, int kind, int *j, const pfamp_ctx *ctx)
 /* Call a generated wrapper's C function (s) with the Python arguments:
  * parse them by name, make the operands, broadcast, run, and return the
  * results or raise PfamError from the failing element's diag. */
-static PyObject *pfamp_call(const pfamp_sig *s, PyObject *const *args, Py_ssize_t nargs,
+static PyObject *pfpy_call(const pfpy_sig *s, PyObject *const *args, Py_ssize_t nargs,
                             PyObject *kwnames)
 {
   PyObject *a[MAXARGS], *res[MAXOUT], *r = NULL;
   operand ops[MAXOPS];
   const char *names[MAXOPS];
-  pfamp_ctx ctx;
+  pfpy_ctx ctx;
   loop L;
   int i, j, nops = 0, ncanopy = 0, rc;
   if (parse_args(s->py_name, args, nargs, kwnames, s->names, s->nreq, s->nparams, a) != 0)
@@ -666,19 +670,19 @@ static PyObject *pfamp_call(const pfamp_sig *s, PyObject *const *args, Py_ssize_
   ctx.flags = 0u;
   ctx.out_hstar = 0;
   for (i = 0; i < s->nparams; ++i) {
-    const pfamp_param *p = &s->params[i];
+    const pfpy_param *p = &s->params[i];
     switch (p->kind) {
-    case PFAMP_CANOPY:
+    case PFPY_CANOPY:
       if (get_canopy(a[i], s->py_name, &ops[nops], &names[nops], &ctx.hstar[ncanopy++]) != 0)
         goto fail;
       nops += 7;
       break;
-    case PFAMP_TERMS:
+    case PFPY_TERMS:
       if (get_terms(a[i], &ops[nops], &names[nops]) != 0)
         goto fail;
       nops += 4;
       break;
-    case PFAMP_FLAGS:
+    case PFPY_FLAGS:
       if (a[i] != NULL) {
         const int t = PyObject_IsTrue(a[i]);
         if (t < 0)
@@ -687,8 +691,8 @@ static PyObject *pfamp_call(const pfamp_sig *s, PyObject *const *args, Py_ssize_
       }
       break;
     default: {
-      const int nd = p->kind == PFAMP_SCALAR ? 0 : p->kind == PFAMP_VEC3 ? 1 : 2;
-      const npy_intp c = p->kind == PFAMP_MAT6 ? 6 : 3;
+      const int nd = p->kind == PFPY_SCALAR ? 0 : p->kind == PFPY_VEC3 ? 1 : 2;
+      const npy_intp c = p->kind == PFPY_MAT6 ? 6 : 3;
       names[nops] = s->names[i];
       if (a[i] == NULL) { /* its default: one value, copied */
         operand *op = &ops[nops];
@@ -708,11 +712,11 @@ static PyObject *pfamp_call(const pfamp_sig *s, PyObject *const *args, Py_ssize_
   L.nout = 0;
   for (i = 0; i < s->nresults; ++i) {
     const int k = s->results[i];
-    const int n = k == PFAMP_TERMS ? 4 : k == PFAMP_CANOPY ? 7 : 1;
+    const int n = k == PFPY_TERMS ? 4 : k == PFPY_CANOPY ? 7 : 1;
     for (j = 0; j < n; ++j) {
-      const int nd = k == PFAMP_TERMS ? (j < 2 ? 1 : 0)
-                     : k == PFAMP_VEC3 ? 1 : k == PFAMP_MAT6 ? 2 : 0;
-      const npy_intp c = k == PFAMP_MAT6 ? 6 : 3;
+      const int nd = k == PFPY_TERMS ? (j < 2 ? 1 : 0)
+                     : k == PFPY_VEC3 ? 1 : k == PFPY_MAT6 ? 2 : 0;
+      const npy_intp c = k == PFPY_MAT6 ? 6 : 3;
       L.out_nd[L.nout] = nd;
       L.out_core[L.nout][0] = c;
       L.out_core[L.nout][1] = c;
@@ -1098,7 +1102,7 @@ static int scalar_canopy(PyObject *c, const char *pyname, pfam_canopy *out)
     const double *in[7];
     for (i = 0; i < 7; ++i)
       in[i] = ops[i].data;
-    pfamp_read_canopy(in, hstar, out);
+    pfpy_read_canopy(in, hstar, out);
   }
   free_ops(ops, 7);
   return 0;
@@ -1626,7 +1630,7 @@ static PyObject *py_setup(PyObject *self, PyObject *args)
   return Py_NewRef(Py_None);
 }
 
-#define PFAMP_FAST(name, fn, doc)                                                               \
+#define PFPY_FAST(name, fn, doc)                                                               \
   {                                                                                             \
     name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, doc                   \
   }
@@ -1636,7 +1640,7 @@ static PyObject *py_setup(PyObject *self, PyObject *args)
 #include "pfam_generated.c"
 
 static PyMethodDef methods[] = {
-    PFAMP_GENERATED_METHODS
+    PFPY_GENERATED_METHODS
     {"version", py_version, METH_NOARGS,
      "version()\n--\n\nThe version of the compiled-in C library, \"MAJOR.MINOR.PATCH\"."},
     {"strerror", py_strerror, METH_O, "strerror(status)\n--\n\npfam_strerror's text."},
@@ -1659,7 +1663,7 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT,
 
 PyMODINIT_FUNC PyInit__core(void)
 {
-  static const char *const public_names[] = {PFAMP_PUBLIC_NAMES};
+  static const char *const public_names[] = {PFPY_PUBLIC_NAMES};
   PyObject *m, *names;
   size_t i;
   import_array();
@@ -1673,8 +1677,8 @@ PyMODINIT_FUNC PyInit__core(void)
     return NULL;
   if (PyModule_AddIntConstant(m, "PFAM_PY_NOGIL", PFAM_PY_NOGIL) != 0)
     goto fail;
-  for (i = 0; i < sizeof pfamp_statuses / sizeof pfamp_statuses[0]; ++i)
-    if (PyModule_AddIntConstant(m, pfamp_statuses[i].name, pfamp_statuses[i].value) != 0)
+  for (i = 0; i < sizeof pfpy_statuses / sizeof pfpy_statuses[0]; ++i)
+    if (PyModule_AddIntConstant(m, pfpy_statuses[i].name, pfpy_statuses[i].value) != 0)
       goto fail;
   /* _PUBLIC: the functions the package exports, in the table's order */
   names = PyTuple_New((Py_ssize_t)(sizeof public_names / sizeof public_names[0]));
