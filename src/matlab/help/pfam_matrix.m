@@ -30,8 +30,11 @@
 %   Errors (the identifier is pfam: and the library's status; the message is
 %   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
 %     pfam:ENONFINITE  a term, rho or a component of o is NaN or infinite.
-%     pfam:EDOM        m[k] <= 0, I[k] < 0 or rho <= 0, or the result
-%                      would overflow.
+%     pfam:EDOM        m[k] <= 0, I[k] < 0 or rho <= 0, a mass rho m[k],
+%                      or an inertia rho I[k] above 1e-6 of the largest,
+%                      that underflows below the normal range of double
+%                      precision (DBL_MIN), or a result that would
+%                      overflow.
 %     pfam:usage       a wrong argument count, class, size or struct
 %                      field, before the library is called.
 %

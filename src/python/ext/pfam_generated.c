@@ -495,7 +495,9 @@ static PyObject *py_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nar
     "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
     "an element:\n" \
     "  PFAM_ENONFINITE: a term, rho or a component of o is NaN or infinite.\n" \
-    "  PFAM_EDOM: m[k] <= 0, I[k] < 0 or rho <= 0, or the result would overflow.\n" \
+    "  PFAM_EDOM: m[k] <= 0, I[k] < 0 or rho <= 0, a mass rho m[k], or an inertia\n" \
+    "    rho I[k] above 1e-6 of the largest, that underflows below the normal\n" \
+    "    range of double precision (DBL_MIN), or a result that would overflow.\n" \
     "\n" \
     "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
     "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
