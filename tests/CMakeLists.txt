@@ -169,6 +169,9 @@ if(PFAM_PYTHON AND UNIX AND TARGET pfam-panel)
   add_executable(pfam_reference python/pfam_reference.c)
   target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
   target_include_directories(pfam_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # the panel module's refusal too (refusals.h)
+  target_link_libraries(pfam_reference PRIVATE parafoil_am::panel)
+  target_compile_definitions(pfam_reference PRIVATE PFAMT_WITH_PANEL)
   add_test(NAME python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
            $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>)

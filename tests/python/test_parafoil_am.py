@@ -609,6 +609,14 @@ class SameWordsAsC(unittest.TestCase):
         t = pfam.arched_terms(pfam.Canopy(3.0, 1.0, 0.15, 2.5, 0.611))
         self.check("nan", pfam.matrix, (t, 1.225, (0.0, math.nan, 0.0)), "o", "o[1] = nan")
 
+    def test_a_bad_mesh(self):
+        # faces numbered from 0, as the arrays index them (index_base 0)
+        v, f = cube()
+        f[3, 1] = 99
+        e = self.check("mesh", pfam.check_mesh, (v, f), "mesh",
+                       "face 3 refers to vertex 99, but there are 8")
+        self.assertEqual(e.status, pfam.PFAM_EMESH)
+
     def test_a_constructor(self):
         self.check("constructor", pfam.Canopy.from_span_radius, (6.15, 1.0, 0.15, 2.5), "span",
                    "b - t = 6 is more than 2 R = 5 (beyond the semicircle)")
@@ -685,9 +693,10 @@ class Panel(unittest.TestCase):
         e = status(pfam.canopy_mesh, c, panels=240, section="naca4:2015")
         self.assertEqual((e.status, e.field), (pfam.PFAM_EDOM, "section"))
         e = status(pfam.canopy_mesh, c, panels=240, camber=0.5)
-        self.assertEqual((e.status, e.field), (pfam.PFAM_EDOM, "section"))
+        self.assertEqual((e.status, e.field), (pfam.PFAM_EDOM, "section.camber"))
+        self.assertEqual(e.detail, "camber = 0.5 is not in [0, 0.2]")
         e = status(pfam.canopy_mesh, c, panels=240, camber=0.02, camber_position=float("nan"))
-        self.assertEqual((e.status, e.field), (pfam.PFAM_ENONFINITE, "section"))
+        self.assertEqual((e.status, e.field), (pfam.PFAM_ENONFINITE, "section.camber_position"))
         with self.assertRaisesRegex(ValueError, r"is 12% thick, but the canopy's t/c is 15%"):
             pfam.canopy_mesh(c, panels=240, section="naca4:2412")
         with self.assertRaises(ValueError):  # the Clark Y's mean line is its own

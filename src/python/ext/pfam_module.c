@@ -783,8 +783,9 @@ static int is_path(PyObject *o)
   return PyUnicode_Check(o) || PyBytes_Check(o) || PyObject_HasAttrString(o, "__fspath__");
 }
 
-/* The mesh file at path, by its content, coordinates times scale */
-static int read_file(PyObject *path, double scale, pfam_mesh *m)
+/* The mesh file at path, by its content, coordinates times scale; a
+ * refusal is raised as the C function's named (the one the caller binds) */
+static int read_file(PyObject *path, double scale, const char *function, pfam_mesh *m)
 {
   PyThreadState *save;
   PyObject *bytes = NULL;
@@ -803,21 +804,23 @@ static int read_file(PyObject *path, double scale, pfam_mesh *m)
   }
   Py_DECREF(bytes);
   if (s != PFAM_OK) {
-    raise_diag("pfam_mesh_read_file", &d, NULL);
+    raise_diag(function, &d, NULL);
     return -1;
   }
   return 0;
 }
 
-/* (vertices, faces) arrays, or a path when faces is NULL or None */
-static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname, mesh_arg *out)
+/* (vertices, faces) arrays, or a path when faces is NULL or None (read for
+ * the C function named) */
+static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname,
+                    const char *function, mesh_arg *out)
 {
   PyArrayObject *v, *f, *f4;
   PyArray_Descr *kind;
   npy_intp nf, ncol, i, k;
   memset(out, 0, sizeof *out);
   if ((faces == NULL || faces == Py_None) && is_path(vertices)) {
-    if (read_file(vertices, 1.0, &out->m) != 0)
+    if (read_file(vertices, 1.0, function, &out->m) != 0)
       return -1;
     out->library = 1;
     return 0;
@@ -1022,7 +1025,7 @@ static PyObject *py_read_mesh(PyObject *self, PyObject *const *args, Py_ssize_t 
   if ((k = optional_number(a[2], "scale", &scale)) < 0)
     return NULL;
   memset(&m, 0, sizeof m);
-  if (read_file(a[0], scale, &m) != 0)
+  if (read_file(a[0], scale, "pfam_mesh_read_file", &m) != 0)
     return NULL;
   r = mesh_to_arrays(&m);
   pfam_mesh_free(&m);
@@ -1041,7 +1044,7 @@ static PyObject *py_write_mesh(PyObject *self, PyObject *const *args, Py_ssize_t
   (void)self;
   if (parse_args("write_mesh", args, nargs, kwnames, names, 3, 3, a) != 0)
     return NULL;
-  if (get_mesh(a[1], a[2], "write_mesh", &mesh) != 0)
+  if (get_mesh(a[1], a[2], "write_mesh", "pfam_mesh_write_file", &mesh) != 0)
     return NULL;
   if (!PyUnicode_FSConverter(a[0], &bytes)) {
     mesh_arg_free(&mesh);
@@ -1070,7 +1073,7 @@ static PyObject *py_check_mesh(PyObject *self, PyObject *const *args, Py_ssize_t
   (void)self;
   if (parse_args("check_mesh", args, nargs, kwnames, names, 1, 2, a) != 0)
     return NULL;
-  if (get_mesh(a[0], a[1], "check_mesh", &mesh) != 0)
+  if (get_mesh(a[0], a[1], "check_mesh", "pfam_mesh_check", &mesh) != 0)
     return NULL;
   memset(&d, 0, sizeof d); /* faces numbered from 0, as the arrays index them */
   save = PyEval_SaveThread();
@@ -1303,7 +1306,7 @@ static PyObject *py_mesh_air_matrix(PyObject *self, PyObject *const *args, Py_ss
     return NULL;
   if (float_arg(a[2], "rho", &rho) != 0 || point_arg(a[3], "o", o) != 0)
     return NULL;
-  if (get_mesh(a[0], a[1], "mesh_air_matrix", &mesh) != 0)
+  if (get_mesh(a[0], a[1], "mesh_air_matrix", "pfam_mesh_air_matrix", &mesh) != 0)
     return NULL;
   A = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
   if (A == NULL) {
@@ -1445,7 +1448,7 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
   case 0:
     break;
   case 1:
-    return raise_diag("panel_solve", &d, NULL);
+    return raise_diag("pfam_panel_solve", &d, NULL);
   default:
     return NULL;
   }
@@ -1469,7 +1472,7 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     opt.progress = on_progress;
     opt.progress_ctx = &prog;
   }
-  if (get_mesh(a[0], a[1], "panel_solve", &mesh) != 0)
+  if (get_mesh(a[0], a[1], "panel_solve", "pfam_panel_solve", &mesh) != 0)
     return NULL;
   save = PyEval_SaveThread();
   s = pfam_panel_solve(&mesh.m, ref, rho, &opt, &res, &d);
