@@ -46,6 +46,7 @@ fault) or an output error, 2 a usage error.
 """
 
 import argparse
+import dataclasses
 import math
 import os
 import stat
@@ -109,12 +110,16 @@ def draw(seed, ids, mean, sigma):
 
 # ---- the vehicle -------------------------------------------------------------
 
+# a canopy's members, as PfamError.field names them
+CANOPY_MEMBERS = {f.name for f in dataclasses.fields(pfam.Canopy)}
+
+
 def _refused(e, ids, what):
     """The message for a PfamError of a batch over the trajectories ids: the
     trajectory (from .index) and the canopy member at fault (.field)."""
     who = ("a trajectory" if e.index is None or len(e.index) == 0
            else f"trajectory {int(ids[e.index[0]])}")
-    if e.field is not None:
+    if e.field in CANOPY_MEMBERS:  # else the field is an argument: rho, J_cg, ...
         return (f"{who}: the dispersed canopy's {e.field} is outside the model's domain: "
                 f"{e.detail or e.field} ({e.function}: {e.name})")
     return f"{who}: {what}: {e.function}: {e.name}: {e.detail or e.message}"

@@ -328,10 +328,11 @@ class BadInput(unittest.TestCase):
         self.refused("--payload-mass", "-8", says=("--payload-mass",))
         self.refused("--density", "inf", says=("--density",))
         # a density that underflows the apparent mass (m11 = 0.0477521 rho
-        # for the paper's wing): refused as pfam-sim and pfam-panel refuse it
+        # for the paper's wing): refused as pfam-sim and pfam-panel refuse it,
+        # by pfam_matrix itself, in its words
         self.refused("--n", "1", "--nominal", "--density", "1e-320",
-                     says=("trajectory 0: the apparent mass underflows at density 1e-320: its "
-                           "entry (1, 1) is ",))
+                     says=("trajectory 0: the dispersed vehicle is refused: pfam_matrix: "
+                           "PFAM_EDOM: the apparent mass underflows: rho terms.m[0] = ",))
 
     def test_a_dispersed_canopy_the_library_refuses(self):
         # thickness sigma 0.1 about 0.15: the first trajectory whose drawn
