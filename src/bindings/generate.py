@@ -654,6 +654,22 @@ def struct_members(name):
     raise Error(f"no struct {name} in the headers")
 
 
+def stub_def(name, params, ret, width=95):
+    """def name(params) -> ret: ..., the parameters wrapped inside the parentheses"""
+    head, tail = f"def {name}(", f") -> {ret}: ..."
+    lines, cur = [], head
+    for k, p in enumerate(params):
+        piece = p + (", " if k < len(params) - 1 else "")
+        last = k == len(params) - 1
+        if len(cur) + len(piece.rstrip()) + (len(tail) if last else 0) > width and \
+                cur.strip() != head.strip():
+            lines.append(cur.rstrip())
+            cur = " " * len(head)
+        cur += piece
+    lines.append(cur + tail)
+    return "\n".join(lines)
+
+
 def stubs(statuses):
     out = [STUB_HEAD]
     out += [f"{k}: int" for k in statuses]
@@ -675,9 +691,7 @@ def stubs(statuses):
             params.append(s + (" = ..." if a.default is not None else ""))
         res = [STUB_OUT[a.kind] for a in f.args if a.kind.startswith("out_")]
         ret = res[0] if len(res) == 1 else f"Tuple[{', '.join(res)}]"
-        line = f"def {f.py}({', '.join(params)}) -> {ret}: ..."
-        out.append(textwrap.fill(line, 95, subsequent_indent=" " * (len(f.py) + 5),
-                                 break_long_words=False, break_on_hyphens=False))
+        out.append(stub_def(f.py, params, ret))
     out.append(STUB_PANEL)
     return "\n".join(out)
 

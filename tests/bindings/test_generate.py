@@ -67,6 +67,27 @@ class Declarations(unittest.TestCase):
                          ["PFAM_OK", "PFAM_EINVAL", "PFAM_ENONFINITE", "PFAM_EDOM"])
 
 
+class Outputs(unittest.TestCase):
+    def test_the_stubs_and_the_generated_c_read(self):
+        import ast
+        files = generate.generate()
+        tree = ast.parse(files["src/python/parafoil_am/__init__.pyi"])
+        defs = {n.name: [a.arg for a in n.args.args] for n in tree.body
+                if isinstance(n, ast.FunctionDef)}
+        for f in api.CORE:
+            if f.py:  # every bound function, with its Python keywords in order
+                self.assertEqual(defs[f.py], [a.py or a.c_name for a in f.args
+                                              if not a.kind.startswith("out_")], f.py)
+        for p in api.PANEL:
+            self.assertIn(p.py, defs)
+        c = files["src/python/ext/pfam_generated.c"]
+        self.assertIn('PFPY_FAST("accelerations", py_accelerations, DOC_ACCELERATIONS)', c)
+        self.assertIn("pfam_matrix(&a_t, in[4][0], in[5], (pfam_mat6 *)(void *)out[0], diag)", c)
+        gw = files["src/matlab/gateways/pfam_nonlinear.c"]
+        self.assertIn("pfamx_nargs(fn, nlhs, nrhs, 3, 4, 2)", gw)
+        self.assertIn("(nrhs <= 3 || pfamx_flags(fn, prhs[3], 4, \"flags\", &flags))", gw)
+
+
 class Check(unittest.TestCase):
     def run_main(self, *argv):
         err = io.StringIO()
