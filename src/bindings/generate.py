@@ -247,7 +247,8 @@ def retvals(doc, names, fn_names):
         if code != "PFAM_OK" and text:
             out.append((code, text[0].upper() + text[1:] if code == "" else text))
     if doc["returns"]:
-        out.append(("", clean(doc["returns"], names, fn_names)))
+        text = clean(doc["returns"], names, fn_names)
+        out.append(("", text[0].upper() + text[1:]))
     return out
 
 

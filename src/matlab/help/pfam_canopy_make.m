@@ -26,7 +26,7 @@
 %
 %   Errors (the identifier is pfam: and the library's status; the message is
 %   pfam_diag_format's line, 'FN: PFAM_EDOM: FIELD: WHY (STRERROR)'):
-%     the statuses of pfam_canopy_check() otherwise.
+%     The statuses of pfam_canopy_check() otherwise.
 %     pfam:usage       a wrong argument count, class, size or struct
 %                      field, before the library is called.
 %
