@@ -460,6 +460,21 @@ def py_kernel(f):
     return lines + body + ["}"]
 
 
+def doc_def(name, text):
+    """a docstring as its lines (docl_NAME) and the buffer they are joined
+    into (DOC_NAME)"""
+    lines = text.split("\n")
+    out = [f"static const char *const docl_{name}[] = {{"]
+    for k, line in enumerate(lines):
+        if k == len(lines) - 1 and not line:
+            break
+        esc = line.replace("\\", "\\\\").replace('"', '\\"')
+        out.append(f'    "{esc}\\n",' if k < len(lines) - 1 else f'    "{esc}",')
+    out.append("    NULL};")
+    out.append(f"static char DOC_{name.upper()}[{len(text.encode()) + 1}];")
+    return out
+
+
 def c_default(a):
     v = ast.literal_eval(a.default)
     if a.kind == "flags":
@@ -509,16 +524,26 @@ def python_c(decls, statuses):
             "                          ", " " * (len(f"static PyObject *py_{f.py}("))))
         out += ["{", "  (void)self;", f"  return pfpy_call(&s_{f.py}, args, nargs, kwnames);",
                 "}", ""]
-        out.append(f"#define DOC_{f.py.upper()} \\")
-        out.append("    " + c_string(py_doc(f, decls, fn_names)).replace("\n", " \\\n"))
-        out.append("")
+        out += doc_def(f.py, py_doc(f, decls, fn_names)) + [""]
         entries.append((f.py, f"py_{f.py}", f"DOC_{f.py.upper()}", False))
     out.append("#ifndef PFAM_PY_CORE_ONLY")
     for p in api.PANEL:
-        out.append(f"#define DOC_{p.py.upper()} \\")
-        out.append("    " + c_string(panel_doc(p, decls, fn_names)).replace("\n", " \\\n"))
+        out += doc_def(p.py, panel_doc(p, decls, fn_names)) + [""]
         entries.append((p.py, f"py_{p.py}", f"DOC_{p.py.upper()}", True))
     out.append("#endif")
+    out.append("")
+    out.append("/* each docstring from its lines, joined by pfpy_docs_init() (one literal")
+    out.append(" * would be longer than ISO C's 4095) */")
+    out.append("static const struct {")
+    out.append("  char *buf;")
+    out.append("  const char *const *lines;")
+    out.append("} pfpy_docs[] = {")
+    for n, _, d, panel in entries:
+        if panel and not any(e[3] for e in entries[:entries.index((n, _, d, panel))]):
+            out.append("#ifndef PFAM_PY_CORE_ONLY")
+        out.append(f"    {{{d}, docl_{n}}},")
+    out.append("#endif")
+    out.append("};")
     out.append("")
     out.append("/* the functions the package exports, in order */")
     out.append("#define PFPY_GENERATED_METHODS \\")

@@ -611,6 +611,8 @@ class SameWordsAsC(unittest.TestCase):
 
     def test_a_bad_mesh(self):
         # faces numbered from 0, as the arrays index them (index_base 0)
+        if not hasattr(pfam, "check_mesh") or "mesh" not in self.lines:
+            self.skipTest("the package or the reference program has no panel module")
         v, f = cube()
         f[3, 1] = 99
         e = self.check("mesh", pfam.check_mesh, (v, f), "mesh",

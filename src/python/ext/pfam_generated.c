@@ -33,37 +33,38 @@ static PyObject *py_canopy_from_span_angle(PyObject *self, PyObject *const *args
   return pfpy_call(&s_canopy_from_span_angle, args, nargs, kwnames);
 }
 
-#define DOC_CANOPY_FROM_SPAN_ANGLE \
-    "canopy_from_span_angle(span, chord, thickness, arc_half_angle)\n" \
-    "--\n" \
-    "\n" \
-    "An arched canopy from its span and half-angle: R = (b - t) / (2 sin Theta),\n" \
-    "with the paper's model constants (as Canopy()) (pfam_canopy_from_span_angle,\n" \
-    "canopy.h).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  span: b, > thickness [length] (core shape ()).\n" \
-    "  chord: c [length] (core shape ()).\n" \
-    "  thickness: t [length] (core shape ()).\n" \
-    "  arc_half_angle: Theta [rad], in (0, pi/2] (core shape ()).\n" \
-    "\n" \
-    "Returns the canopy; a Canopy, its members of shape S (floats for one\n" \
-    "element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: Theta out of (0, pi/2], b <= t, a radius that overflows, or a\n" \
-    "    canopy pfam_canopy_check() refuses.\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    "\n" \
-    "Example: Canopy.from_span_angle(3.0, 1.0, 0.15, 0.611)  # R = 2.484\n" \
-    ""
+static const char *const docl_canopy_from_span_angle[] = {
+    "canopy_from_span_angle(span, chord, thickness, arc_half_angle)\n",
+    "--\n",
+    "\n",
+    "An arched canopy from its span and half-angle: R = (b - t) / (2 sin Theta),\n",
+    "with the paper's model constants (as Canopy()) (pfam_canopy_from_span_angle,\n",
+    "canopy.h).\n",
+    "\n",
+    "Arguments:\n",
+    "  span: b, > thickness [length] (core shape ()).\n",
+    "  chord: c [length] (core shape ()).\n",
+    "  thickness: t [length] (core shape ()).\n",
+    "  arc_half_angle: Theta [rad], in (0, pi/2] (core shape ()).\n",
+    "\n",
+    "Returns the canopy; a Canopy, its members of shape S (floats for one\n",
+    "element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: Theta out of (0, pi/2], b <= t, a radius that overflows, or a\n",
+    "    canopy pfam_canopy_check() refuses.\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    "\n",
+    "Example: Canopy.from_span_angle(3.0, 1.0, 0.15, 0.611)  # R = 2.484\n",
+    NULL};
+static char DOC_CANOPY_FROM_SPAN_ANGLE[1177];
 
 static int k_canopy_from_span_radius(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                      pfam_diag *diag)
@@ -93,36 +94,37 @@ static PyObject *py_canopy_from_span_radius(PyObject *self, PyObject *const *arg
   return pfpy_call(&s_canopy_from_span_radius, args, nargs, kwnames);
 }
 
-#define DOC_CANOPY_FROM_SPAN_RADIUS \
-    "canopy_from_span_radius(span, chord, thickness, arc_radius)\n" \
-    "--\n" \
-    "\n" \
-    "An arched canopy from its span and arc radius: Theta = asin((b - t) / (2\n" \
-    "R)), with the paper's model constants (as Canopy())\n" \
-    "(pfam_canopy_from_span_radius, canopy.h).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  span: b, > thickness and b - t <= 2 R (at most the semicircle) [length]\n" \
-    "    (core shape ()).\n" \
-    "  chord: c [length] (core shape ()).\n" \
-    "  thickness: t [length] (core shape ()).\n" \
-    "  arc_radius: R > 0 [length] (core shape ()).\n" \
-    "\n" \
-    "Returns the canopy; a Canopy, its members of shape S (floats for one\n" \
-    "element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: R <= 0, b <= t, b - t > 2 R, or a canopy pfam_canopy_check()\n" \
-    "    refuses.\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_canopy_from_span_radius[] = {
+    "canopy_from_span_radius(span, chord, thickness, arc_radius)\n",
+    "--\n",
+    "\n",
+    "An arched canopy from its span and arc radius: Theta = asin((b - t) / (2\n",
+    "R)), with the paper's model constants (as Canopy())\n",
+    "(pfam_canopy_from_span_radius, canopy.h).\n",
+    "\n",
+    "Arguments:\n",
+    "  span: b, > thickness and b - t <= 2 R (at most the semicircle) [length]\n",
+    "    (core shape ()).\n",
+    "  chord: c [length] (core shape ()).\n",
+    "  thickness: t [length] (core shape ()).\n",
+    "  arc_radius: R > 0 [length] (core shape ()).\n",
+    "\n",
+    "Returns the canopy; a Canopy, its members of shape S (floats for one\n",
+    "element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: R <= 0, b <= t, b - t > 2 R, or a canopy pfam_canopy_check()\n",
+    "    refuses.\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_CANOPY_FROM_SPAN_RADIUS[1111];
 
 static int k_flat_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                         pfam_diag *diag)
@@ -151,47 +153,48 @@ static PyObject *py_flat_terms(PyObject *self, PyObject *const *args, Py_ssize_t
   return pfpy_call(&s_flat_terms, args, nargs, kwnames);
 }
 
-#define DOC_FLAT_TERMS \
-    "flat_terms(canopy)\n" \
-    "--\n" \
-    "\n" \
-    "Flat-wing terms, Eqs. 34-39 (pfam_flat_terms, terms.h).\n" \
-    "\n" \
-    "m11 = k_A pi t^2 b/4 (34), m22 = k_B pi t^2 c/4 (35), m33 = AR/(1+AR) pi c^2\n" \
-    "b/4 (36), I11 = 0.055 AR/(1+AR) b S^2 (37), I22 = 0.0308 AR/(1+AR) c^3 S\n" \
-    "(38), I33 = 0.055 b^3 t^2 (39), with AR = b/c and S = b c.\n" \
-    "\n" \
-    "A flat wing has one centre, its centroid, at height R above the confluence\n" \
-    "point: a_pc = a_rc = arc_radius. R = 0 makes the frame origin the centroid.\n" \
-    "arc_half_angle is validated but otherwise ignored.\n" \
-    "\n" \
-    "Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3\n" \
-    "(Lissaman and Brown, via the text after Eq. 39).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n" \
-    "    members may be arrays, broadcast together).\n" \
-    "\n" \
-    "Returns the eight parameters, per unit density [length^3, length^5, length];\n" \
-    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n" \
-    "(floats for one element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: canopy.hstar is unknown.\n" \
-    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n" \
-    "  PFAM_EDOM: a member of canopy is outside the domain of pfam_canopy, or the\n" \
-    "    result would overflow (e.g. b^3 t^2 beyond DBL_MAX). An intermediate\n" \
-    "    value never causes a refusal: inputs outside [2^-64, 2^64) are evaluated\n" \
-    "    with an extended exponent (docs/equations.md, \"Range of the\n" \
-    "    arithmetic\").\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_flat_terms[] = {
+    "flat_terms(canopy)\n",
+    "--\n",
+    "\n",
+    "Flat-wing terms, Eqs. 34-39 (pfam_flat_terms, terms.h).\n",
+    "\n",
+    "m11 = k_A pi t^2 b/4 (34), m22 = k_B pi t^2 c/4 (35), m33 = AR/(1+AR) pi c^2\n",
+    "b/4 (36), I11 = 0.055 AR/(1+AR) b S^2 (37), I22 = 0.0308 AR/(1+AR) c^3 S\n",
+    "(38), I33 = 0.055 b^3 t^2 (39), with AR = b/c and S = b c.\n",
+    "\n",
+    "A flat wing has one centre, its centroid, at height R above the confluence\n",
+    "point: a_pc = a_rc = arc_radius. R = 0 makes the frame origin the centroid.\n",
+    "arc_half_angle is validated but otherwise ignored.\n",
+    "\n",
+    "Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3\n",
+    "(Lissaman and Brown, via the text after Eq. 39).\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n",
+    "    members may be arrays, broadcast together).\n",
+    "\n",
+    "Returns the eight parameters, per unit density [length^3, length^5, length];\n",
+    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n",
+    "(floats for one element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: canopy.hstar is unknown.\n",
+    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n",
+    "  PFAM_EDOM: a member of canopy is outside the domain of pfam_canopy, or the\n",
+    "    result would overflow (e.g. b^3 t^2 beyond DBL_MAX). An intermediate\n",
+    "    value never causes a refusal: inputs outside [2^-64, 2^64) are evaluated\n",
+    "    with an extended exponent (docs/equations.md, \"Range of the\n",
+    "    arithmetic\").\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_FLAT_TERMS[1769];
 
 static int k_arched_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                           pfam_diag *diag)
@@ -220,58 +223,59 @@ static PyObject *py_arched_terms(PyObject *self, PyObject *const *args, Py_ssize
   return pfpy_call(&s_arched_terms, args, nargs, kwnames);
 }
 
-#define DOC_ARCHED_TERMS \
-    "arched_terms(canopy)\n" \
-    "--\n" \
-    "\n" \
-    "Arched-wing terms, Eqs. 43-55 (pfam_arched_terms, terms.h).\n" \
-    "\n" \
-    "- h* from Eq. 43, as selected by canopy.hstar;\n" \
-    "- a_pc = R sin(Theta)/Theta, the arc centroid (44);\n" \
-    "- a_rc = a_pc m_f22 / (m_f22 + I_f11/R^2) (50);\n" \
-    "- m11 = k_A (1 + (8/3) h*^2) pi t^2 b/4 (51);\n" \
-    "- m22 = (R^2 m_f22 + I_f11)/a_pc^2 (52);\n" \
-    "- m33 = m_f33 (text after Eq. 52);\n" \
-    "- I11 = (a_pr/a_pc)^2 R^2 m_f22 + (a_rc/a_pc)^2 I_f11, a_pr = a_pc - a_rc\n" \
-    "  (53);\n" \
-    "- I22 = I_f22 (54);\n" \
-    "- I33 = 0.055 (1 + 8 h*^2) b^3 t^2 (55);\n" \
-    "\n" \
-    "where the f terms are those of flat_terms() for the same canopy.\n" \
-    "\n" \
-    "For Theta = 0 the result is exactly that of flat_terms(). As R grows with\n" \
-    "the span fixed (Theta = asin(b/2R)) the terms converge to the flat ones,\n" \
-    "with an error of order (b/R)^2.\n" \
-    "\n" \
-    "Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5, Theta =\n" \
-    "35 deg against potential-flow panel results (Table 2).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n" \
-    "    members may be arrays, broadcast together).\n" \
-    "\n" \
-    "Returns the eight parameters, per unit density [length^3, length^5, length];\n" \
-    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n" \
-    "(floats for one element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: canopy.hstar is unknown.\n" \
-    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n" \
-    "  PFAM_EDOM: a member of canopy is outside the domain of pfam_canopy, or the\n" \
-    "    result would overflow (e.g. b^3 t^2 beyond DBL_MAX). An intermediate\n" \
-    "    value never causes a refusal: inputs outside [2^-64, 2^64) are evaluated\n" \
-    "    with an extended exponent (docs/equations.md, \"Range of the\n" \
-    "    arithmetic\").\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    "\n" \
-    "Example: arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))  # Table 2\n" \
-    ""
+static const char *const docl_arched_terms[] = {
+    "arched_terms(canopy)\n",
+    "--\n",
+    "\n",
+    "Arched-wing terms, Eqs. 43-55 (pfam_arched_terms, terms.h).\n",
+    "\n",
+    "- h* from Eq. 43, as selected by canopy.hstar;\n",
+    "- a_pc = R sin(Theta)/Theta, the arc centroid (44);\n",
+    "- a_rc = a_pc m_f22 / (m_f22 + I_f11/R^2) (50);\n",
+    "- m11 = k_A (1 + (8/3) h*^2) pi t^2 b/4 (51);\n",
+    "- m22 = (R^2 m_f22 + I_f11)/a_pc^2 (52);\n",
+    "- m33 = m_f33 (text after Eq. 52);\n",
+    "- I11 = (a_pr/a_pc)^2 R^2 m_f22 + (a_rc/a_pc)^2 I_f11, a_pr = a_pc - a_rc\n",
+    "  (53);\n",
+    "- I22 = I_f22 (54);\n",
+    "- I33 = 0.055 (1 + 8 h*^2) b^3 t^2 (55);\n",
+    "\n",
+    "where the f terms are those of flat_terms() for the same canopy.\n",
+    "\n",
+    "For Theta = 0 the result is exactly that of flat_terms(). As R grows with\n",
+    "the span fixed (Theta = asin(b/2R)) the terms converge to the flat ones,\n",
+    "with an error of order (b/R)^2.\n",
+    "\n",
+    "Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5, Theta =\n",
+    "35 deg against potential-flow panel results (Table 2).\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n",
+    "    members may be arrays, broadcast together).\n",
+    "\n",
+    "Returns the eight parameters, per unit density [length^3, length^5, length];\n",
+    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n",
+    "(floats for one element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: canopy.hstar is unknown.\n",
+    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n",
+    "  PFAM_EDOM: a member of canopy is outside the domain of pfam_canopy, or the\n",
+    "    result would overflow (e.g. b^3 t^2 beyond DBL_MAX). An intermediate\n",
+    "    value never causes a refusal: inputs outside [2^-64, 2^64) are evaluated\n",
+    "    with an extended exponent (docs/equations.md, \"Range of the\n",
+    "    arithmetic\").\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    "\n",
+    "Example: arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))  # Table 2\n",
+    NULL};
+static char DOC_ARCHED_TERMS[2105];
 
 static int k_lissaman_brown_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                   pfam_diag *diag)
@@ -300,52 +304,53 @@ static PyObject *py_lissaman_brown_terms(PyObject *self, PyObject *const *args, 
   return pfpy_call(&s_lissaman_brown_terms, args, nargs, kwnames);
 }
 
-#define DOC_LISSAMAN_BROWN_TERMS \
-    "lissaman_brown_terms(canopy)\n" \
-    "--\n" \
-    "\n" \
-    "The Lissaman-Brown (1993) ellipsoid-based terms, for comparison\n" \
-    "(pfam_lissaman_brown_terms, terms.h).\n" \
-    "\n" \
-    "Per unit density, with a* = h* (Eq. 43, following canopy.hstar), t* = t/c\n" \
-    "and AR = b/c:\n" \
-    "- m11 = 0.666 (1 + 8/3 a*^2) t^2 b\n" \
-    "- m22 = 0.267 [1 + 2 (a* / t*)^2 AR^2 (1 - t*^2)] t^2 c\n" \
-    "- m33 = 0.785 sqrt(1 + 2 a*^2 (1 - t*^2)) AR/(1+AR) b c^2\n" \
-    "- I11 = 0.055 AR/(1+AR) b^3 c^2\n" \
-    "- I22 = 0.0308 AR/(1+AR) [1 + (pi/6)(1+AR) AR a*^2 t*^2] c^4 b\n" \
-    "- I33 = 0.0555 (1 + 8 a*^2) t^2 b^3\n" \
-    "\n" \
-    "The model has a single centre. This library puts it at the arc centroid,\n" \
-    "a_pc = a_rc = R sin(Theta)/Theta (Eq. 44), or at height R when Theta = 0.\n" \
-    "k_A and k_B are validated but not used: the model's constants 0.666 and\n" \
-    "0.267 correspond to k_A = 0.848 and k_B = 0.339.\n" \
-    "\n" \
-    "Reference: P. B. S. Lissaman and G. J. Brown, \"Apparent Mass Effects on\n" \
-    "Parafoil Dynamics\", AIAA 93-1236, 1993.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n" \
-    "    members may be arrays, broadcast together).\n" \
-    "\n" \
-    "Returns the eight parameters, per unit density [length^3, length^5, length];\n" \
-    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n" \
-    "(floats for one element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: canopy.hstar is unknown.\n" \
-    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n" \
-    "  PFAM_EDOM: a member of canopy is outside the domain, or the result would\n" \
-    "    overflow (an intermediate value never causes a refusal: the model is\n" \
-    "    evaluated with an extended exponent).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_lissaman_brown_terms[] = {
+    "lissaman_brown_terms(canopy)\n",
+    "--\n",
+    "\n",
+    "The Lissaman-Brown (1993) ellipsoid-based terms, for comparison\n",
+    "(pfam_lissaman_brown_terms, terms.h).\n",
+    "\n",
+    "Per unit density, with a* = h* (Eq. 43, following canopy.hstar), t* = t/c\n",
+    "and AR = b/c:\n",
+    "- m11 = 0.666 (1 + 8/3 a*^2) t^2 b\n",
+    "- m22 = 0.267 [1 + 2 (a* / t*)^2 AR^2 (1 - t*^2)] t^2 c\n",
+    "- m33 = 0.785 sqrt(1 + 2 a*^2 (1 - t*^2)) AR/(1+AR) b c^2\n",
+    "- I11 = 0.055 AR/(1+AR) b^3 c^2\n",
+    "- I22 = 0.0308 AR/(1+AR) [1 + (pi/6)(1+AR) AR a*^2 t*^2] c^4 b\n",
+    "- I33 = 0.0555 (1 + 8 a*^2) t^2 b^3\n",
+    "\n",
+    "The model has a single centre. This library puts it at the arc centroid,\n",
+    "a_pc = a_rc = R sin(Theta)/Theta (Eq. 44), or at height R when Theta = 0.\n",
+    "k_A and k_B are validated but not used: the model's constants 0.666 and\n",
+    "0.267 correspond to k_A = 0.848 and k_B = 0.339.\n",
+    "\n",
+    "Reference: P. B. S. Lissaman and G. J. Brown, \"Apparent Mass Effects on\n",
+    "Parafoil Dynamics\", AIAA 93-1236, 1993.\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: the canopy (see pfam_canopy for the domain) (a Canopy; its numeric\n",
+    "    members may be arrays, broadcast together).\n",
+    "\n",
+    "Returns the eight parameters, per unit density [length^3, length^5, length];\n",
+    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n",
+    "(floats for one element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: canopy.hstar is unknown.\n",
+    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n",
+    "  PFAM_EDOM: a member of canopy is outside the domain, or the result would\n",
+    "    overflow (an intermediate value never causes a refusal: the model is\n",
+    "    evaluated with an extended exponent).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_LISSAMAN_BROWN_TERMS[1926];
 
 static int k_corrected_terms(pfpy_ctx *ctx, const double *const *in, double *const *out,
                              pfam_diag *diag)
@@ -374,74 +379,75 @@ static PyObject *py_corrected_terms(PyObject *self, PyObject *const *args, Py_ss
   return pfpy_call(&s_corrected_terms, args, nargs, kwnames);
 }
 
-#define DOC_CORRECTED_TERMS \
-    "corrected_terms(canopy)\n" \
-    "--\n" \
-    "\n" \
-    "The corrected model: Barrows' arched-wing terms times correction factors\n" \
-    "fitted to the panel method over the design space (pfam_corrected_terms,\n" \
-    "terms.h).\n" \
-    "\n" \
-    "With AR = b/c, t* = t/c, x = (AR - 4)/2, y = (t* - 0.165)/0.085 and z =\n" \
-    "(Theta / 60 deg)^2 (each in [-1, 1] or [0, 1] over the box), q_d the\n" \
-    "monomials of x, y, z of total degree at most d, and\n" \
-    "- B = the terms of arched_terms() for the canopy with the paper's constants\n" \
-    "  k_A = 0.85, k_B = 1 and h* = Theta/4, Eqs. 43-55;\n" \
-    "- w = 1 - B.a_rc / B.a_pc = I_f11 / (R^2 m_f22 + I_f11) (Eq. 50), the share\n" \
-    "  of the flat wing's roll inertia in the arched side mass (Eq. 52);\n" \
-    "- k = s(Theta) / (AR^2 t*^2), s(Theta) = (1 - sin(2 Theta)/(2 Theta))/2, the\n" \
-    "  yaw inertia of the inclined sections turning chordwise (which goes as c^4\n" \
-    "  b s) against the t^2 b^3 of Eq. 55;\n" \
-    "- P = q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2, with degrees d0 <= 3 and d1, d2\n" \
-    "  <= 3 (or the block absent) chosen per term;\n" \
-    "\n" \
-    "each term is\n" \
-    "- m_ii = B.m_ii P_i and I_ii = B.I_ii P_{3+i};\n" \
-    "- a_pc = B.a_pc + R (z q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2);\n" \
-    "- a_rc = a_pc (1 - w P_7);\n" \
-    "\n" \
-    "with 199 coefficients in all, fitted by least squares to the panel method's\n" \
-    "terms (Richardson-extrapolated, elliptic sections) on the 175 canopies of\n" \
-    "the map; docs/accuracy.md gives the fit, its errors on canopies left out of\n" \
-    "it, and how to redo it.\n" \
-    "\n" \
-    "Properties: continuous in the canopy; dimensionally consistent (the factors\n" \
-    "depend on ratios only, so the terms scale as c^3 and c^5 and the centres as\n" \
-    "c); as Theta -> 0, z, w and k vanish and the terms tend to those at Theta =\n" \
-    "0: the flat-wing terms of Eqs. 34-39 times the factors q_d0(x, y, 0) . C0,\n" \
-    "with both centres at height R. k_A, k_B and hstar of canopy are validated\n" \
-    "but not used: the fit replaces them. Costs about three times arched_terms().\n" \
-    "\n" \
-    "Validity: the box above, for canopies with elliptic sections; within it\n" \
-    "every term is within 1% of the panel method and both centres within 0.2% of\n" \
-    "R, on canopies left out of the fit (docs/accuracy.md). Airfoil sections move\n" \
-    "the terms by the amounts docs/accuracy.md lists.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: the canopy (see pfam_canopy), inside the box (a Canopy; its\n" \
-    "    numeric members may be arrays, broadcast together).\n" \
-    "\n" \
-    "Returns the eight parameters, per unit density [length^3, length^5, length];\n" \
-    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n" \
-    "(floats for one element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: canopy.hstar is unknown.\n" \
-    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n" \
-    "  PFAM_EDOM: the canopy is outside its domain or outside the fitted box,\n" \
-    "    b/c in [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg] (the diag\n" \
-    "    names the member and the box, as pfam_corrected_check()), or the result\n" \
-    "    would overflow.\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    "\n" \
-    "Example: corrected_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))\n" \
-    ""
+static const char *const docl_corrected_terms[] = {
+    "corrected_terms(canopy)\n",
+    "--\n",
+    "\n",
+    "The corrected model: Barrows' arched-wing terms times correction factors\n",
+    "fitted to the panel method over the design space (pfam_corrected_terms,\n",
+    "terms.h).\n",
+    "\n",
+    "With AR = b/c, t* = t/c, x = (AR - 4)/2, y = (t* - 0.165)/0.085 and z =\n",
+    "(Theta / 60 deg)^2 (each in [-1, 1] or [0, 1] over the box), q_d the\n",
+    "monomials of x, y, z of total degree at most d, and\n",
+    "- B = the terms of arched_terms() for the canopy with the paper's constants\n",
+    "  k_A = 0.85, k_B = 1 and h* = Theta/4, Eqs. 43-55;\n",
+    "- w = 1 - B.a_rc / B.a_pc = I_f11 / (R^2 m_f22 + I_f11) (Eq. 50), the share\n",
+    "  of the flat wing's roll inertia in the arched side mass (Eq. 52);\n",
+    "- k = s(Theta) / (AR^2 t*^2), s(Theta) = (1 - sin(2 Theta)/(2 Theta))/2, the\n",
+    "  yaw inertia of the inclined sections turning chordwise (which goes as c^4\n",
+    "  b s) against the t^2 b^3 of Eq. 55;\n",
+    "- P = q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2, with degrees d0 <= 3 and d1, d2\n",
+    "  <= 3 (or the block absent) chosen per term;\n",
+    "\n",
+    "each term is\n",
+    "- m_ii = B.m_ii P_i and I_ii = B.I_ii P_{3+i};\n",
+    "- a_pc = B.a_pc + R (z q_d0 . C0 + w q_d1 . C1 + k q_d2 . C2);\n",
+    "- a_rc = a_pc (1 - w P_7);\n",
+    "\n",
+    "with 199 coefficients in all, fitted by least squares to the panel method's\n",
+    "terms (Richardson-extrapolated, elliptic sections) on the 175 canopies of\n",
+    "the map; docs/accuracy.md gives the fit, its errors on canopies left out of\n",
+    "it, and how to redo it.\n",
+    "\n",
+    "Properties: continuous in the canopy; dimensionally consistent (the factors\n",
+    "depend on ratios only, so the terms scale as c^3 and c^5 and the centres as\n",
+    "c); as Theta -> 0, z, w and k vanish and the terms tend to those at Theta =\n",
+    "0: the flat-wing terms of Eqs. 34-39 times the factors q_d0(x, y, 0) . C0,\n",
+    "with both centres at height R. k_A, k_B and hstar of canopy are validated\n",
+    "but not used: the fit replaces them. Costs about three times arched_terms().\n",
+    "\n",
+    "Validity: the box above, for canopies with elliptic sections; within it\n",
+    "every term is within 1% of the panel method and both centres within 0.2% of\n",
+    "R, on canopies left out of the fit (docs/accuracy.md). Airfoil sections move\n",
+    "the terms by the amounts docs/accuracy.md lists.\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: the canopy (see pfam_canopy), inside the box (a Canopy; its\n",
+    "    numeric members may be arrays, broadcast together).\n",
+    "\n",
+    "Returns the eight parameters, per unit density [length^3, length^5, length];\n",
+    "Terms(m, I, a_pc, a_rc): m and I of shape S + (3,), a_pc and a_rc of shape S\n",
+    "(floats for one element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: canopy.hstar is unknown.\n",
+    "  PFAM_ENONFINITE: a member of canopy is NaN or infinite.\n",
+    "  PFAM_EDOM: the canopy is outside its domain or outside the fitted box,\n",
+    "    b/c in [2, 6], t/c in [0.08, 0.25] and Theta in [0, 60 deg] (the diag\n",
+    "    names the member and the box, as pfam_corrected_check()), or the result\n",
+    "    would overflow.\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    "\n",
+    "Example: corrected_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611))\n",
+    NULL};
+static char DOC_CORRECTED_TERMS[3251];
 
 static int k_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                     pfam_diag *diag)
@@ -467,49 +473,50 @@ static PyObject *py_matrix(PyObject *self, PyObject *const *args, Py_ssize_t nar
   return pfpy_call(&s_matrix, args, nargs, kwnames);
 }
 
-#define DOC_MATRIX \
-    "matrix(terms, rho, o)\n" \
-    "--\n" \
-    "\n" \
-    "The apparent-mass matrix A_o about a reference point O, Eqs. 25, 27\n" \
-    "(pfam_matrix, matrix.h).\n" \
-    "\n" \
-    "Eq. 27 with J_o from Eq. 25 and Q = S2 a_pr^x M a_ro^x (the Nomenclature's\n" \
-    "Q; the sentence before Eq. 24 misprints a_po for a_ro). Equivalently, the\n" \
-    "kinetic energy of the air is T = 1/2 sum_k m_k ((v_o + omega x a_ko)_k)^2 +\n" \
-    "1/2 sum_k I_k omega_k^2, where a_ko runs from O to the pitch centre for k =\n" \
-    "1 and to the roll centre for k = 2, 3 (Eq. 4). On the line through the\n" \
-    "centres this is Eq. 29.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  terms: the eight parameters, per unit density. Domain: m[k] > 0, I[k] >=\n" \
-    "    0, a_pc and a_rc finite (Terms (m and I of core shape (3,), a_pc and\n" \
-    "    a_rc numbers), per unit density).\n" \
-    "  rho: air density, > 0 [mass/length^3] (core shape ()).\n" \
-    "  o: O relative to the confluence point, body axes [length], any point (also\n" \
-    "    off the plane of symmetry) (core shape (3,)).\n" \
-    "\n" \
-    "Returns rho times the matrix [mass, mass length, mass length^2]; exactly\n" \
-    "symmetric; shape S + (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: a term, rho or a component of o is NaN or infinite.\n" \
-    "  PFAM_EDOM: m[k] <= 0, I[k] < 0 or rho <= 0, a mass rho m[k], or an inertia\n" \
-    "    rho I[k] above 1e-6 of the largest, that underflows below the normal\n" \
-    "    range of double precision (DBL_MIN), or a result that would overflow.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    "\n" \
-    "Example: matrix(arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611)), 1.225, (0, 0, 0))\n" \
-    ""
+static const char *const docl_matrix[] = {
+    "matrix(terms, rho, o)\n",
+    "--\n",
+    "\n",
+    "The apparent-mass matrix A_o about a reference point O, Eqs. 25, 27\n",
+    "(pfam_matrix, matrix.h).\n",
+    "\n",
+    "Eq. 27 with J_o from Eq. 25 and Q = S2 a_pr^x M a_ro^x (the Nomenclature's\n",
+    "Q; the sentence before Eq. 24 misprints a_po for a_ro). Equivalently, the\n",
+    "kinetic energy of the air is T = 1/2 sum_k m_k ((v_o + omega x a_ko)_k)^2 +\n",
+    "1/2 sum_k I_k omega_k^2, where a_ko runs from O to the pitch centre for k =\n",
+    "1 and to the roll centre for k = 2, 3 (Eq. 4). On the line through the\n",
+    "centres this is Eq. 29.\n",
+    "\n",
+    "Arguments:\n",
+    "  terms: the eight parameters, per unit density. Domain: m[k] > 0, I[k] >=\n",
+    "    0, a_pc and a_rc finite (Terms (m and I of core shape (3,), a_pc and\n",
+    "    a_rc numbers), per unit density).\n",
+    "  rho: air density, > 0 [mass/length^3] (core shape ()).\n",
+    "  o: O relative to the confluence point, body axes [length], any point (also\n",
+    "    off the plane of symmetry) (core shape (3,)).\n",
+    "\n",
+    "Returns rho times the matrix [mass, mass length, mass length^2]; exactly\n",
+    "symmetric; shape S + (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: a term, rho or a component of o is NaN or infinite.\n",
+    "  PFAM_EDOM: m[k] <= 0, I[k] < 0 or rho <= 0, a mass rho m[k], or an inertia\n",
+    "    rho I[k] above 1e-6 of the largest, that underflows below the normal\n",
+    "    range of double precision (DBL_MIN), or a result that would overflow.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    "\n",
+    "Example: matrix(arched_terms(Canopy(3.0, 1.0, 0.15, 2.5, 0.611)), 1.225, (0, 0, 0))\n",
+    NULL};
+static char DOC_MATRIX[1964];
 
 static int k_translate(pfpy_ctx *ctx, const double *const *in, double *const *out,
                        pfam_diag *diag)
@@ -532,39 +539,40 @@ static PyObject *py_translate(PyObject *self, PyObject *const *args, Py_ssize_t 
   return pfpy_call(&s_translate, args, nargs, kwnames);
 }
 
-#define DOC_TRANSLATE \
-    "translate(A, d)\n" \
-    "--\n" \
-    "\n" \
-    "Move a generalized inertia from point O to point Q = O + d (pfam_translate,\n" \
-    "matrix.h).\n" \
-    "\n" \
-    "With v_o = v_q - omega x d the state transforms as x_o = T x_q, T = [I, d^x;\n" \
-    "0, I], and A_q = T^T A_o T, so that the kinetic energy 1/2 x^T A x of a\n" \
-    "given physical motion is unchanged. Valid for any 6x6 matrix (apparent,\n" \
-    "rigid, from a panel code); nothing of the Barrows structure is assumed.\n" \
-    "pfam_translate(pfam_matrix(o), d) equals pfam_matrix(o + d) to rounding.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A: the matrix about O; every entry finite (core shape (6, 6)).\n" \
-    "  d: Q - O in body axes [length]; finite (core shape (3,)).\n" \
-    "\n" \
-    "Returns the matrix about Q; shape S + (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an entry of A_o or of d is NaN or infinite.\n" \
-    "  PFAM_EDOM: the result would overflow.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_translate[] = {
+    "translate(A, d)\n",
+    "--\n",
+    "\n",
+    "Move a generalized inertia from point O to point Q = O + d (pfam_translate,\n",
+    "matrix.h).\n",
+    "\n",
+    "With v_o = v_q - omega x d the state transforms as x_o = T x_q, T = [I, d^x;\n",
+    "0, I], and A_q = T^T A_o T, so that the kinetic energy 1/2 x^T A x of a\n",
+    "given physical motion is unchanged. Valid for any 6x6 matrix (apparent,\n",
+    "rigid, from a panel code); nothing of the Barrows structure is assumed.\n",
+    "pfam_translate(pfam_matrix(o), d) equals pfam_matrix(o + d) to rounding.\n",
+    "\n",
+    "Arguments:\n",
+    "  A: the matrix about O; every entry finite (core shape (6, 6)).\n",
+    "  d: Q - O in body axes [length]; finite (core shape (3,)).\n",
+    "\n",
+    "Returns the matrix about Q; shape S + (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an entry of A_o or of d is NaN or infinite.\n",
+    "  PFAM_EDOM: the result would overflow.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_TRANSLATE[1344];
 
 static int k_centres(pfpy_ctx *ctx, const double *const *in, double *const *out,
                      pfam_diag *diag)
@@ -586,41 +594,42 @@ static PyObject *py_centres(PyObject *self, PyObject *const *args, Py_ssize_t na
   return pfpy_call(&s_centres, args, nargs, kwnames);
 }
 
-#define DOC_CENTRES \
-    "centres(A_c)\n" \
-    "--\n" \
-    "\n" \
-    "Pitch- and roll-centre heights of a matrix about the confluence point, Eqs.\n" \
-    "56, 57 (pfam_centres, matrix.h).\n" \
-    "\n" \
-    "a_pc = -A_c15/A_c11 (56) and a_rc = A_c24/A_c22 (57), in the paper's 1-based\n" \
-    "indices (m[0][4] and m[1][3] here). Works for a matrix from any source, e.g.\n" \
-    "a panel code, as the paper does for Table 2.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A_c: the matrix about the confluence point; every entry finite (core shape\n" \
-    "    (6, 6)).\n" \
-    "\n" \
-    "Returns (a_pc, a_rc):\n" \
-    "  a_pc: height of the pitch centre above the confluence point [length];\n" \
-    "    shape S (a float for one element).\n" \
-    "  a_rc: height of the roll centre above the confluence point [length]; shape\n" \
-    "    S (a float for one element).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an entry of A_c is NaN or infinite.\n" \
-    "  PFAM_EDOM: A_c11 <= 0 or A_c22 <= 0, or a ratio overflows.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_centres[] = {
+    "centres(A_c)\n",
+    "--\n",
+    "\n",
+    "Pitch- and roll-centre heights of a matrix about the confluence point, Eqs.\n",
+    "56, 57 (pfam_centres, matrix.h).\n",
+    "\n",
+    "a_pc = -A_c15/A_c11 (56) and a_rc = A_c24/A_c22 (57), in the paper's 1-based\n",
+    "indices (m[0][4] and m[1][3] here). Works for a matrix from any source, e.g.\n",
+    "a panel code, as the paper does for Table 2.\n",
+    "\n",
+    "Arguments:\n",
+    "  A_c: the matrix about the confluence point; every entry finite (core shape\n",
+    "    (6, 6)).\n",
+    "\n",
+    "Returns (a_pc, a_rc):\n",
+    "  a_pc: height of the pitch centre above the confluence point [length];\n",
+    "    shape S (a float for one element).\n",
+    "  a_rc: height of the roll centre above the confluence point [length]; shape\n",
+    "    S (a float for one element).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an entry of A_c is NaN or infinite.\n",
+    "  PFAM_EDOM: A_c11 <= 0 or A_c22 <= 0, or a ratio overflows.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_CENTRES[1371];
 
 static int k_ellipsoid_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                               pfam_diag *diag)
@@ -643,51 +652,52 @@ static PyObject *py_ellipsoid_matrix(PyObject *self, PyObject *const *args, Py_s
   return pfpy_call(&s_ellipsoid_matrix, args, nargs, kwnames);
 }
 
-#define DOC_ELLIPSOID_MATRIX \
-    "ellipsoid_matrix(semi_axes, rho)\n" \
-    "--\n" \
-    "\n" \
-    "Apparent-mass matrix of an ellipsoid about its centre\n" \
-    "(pfam_ellipsoid_matrix, ellipsoid.h).\n" \
-    "\n" \
-    "Lamb, Hydrodynamics, sec. 373. With semi-axes a, b, c along x, y, z, the\n" \
-    "volume V = (4/3) pi a b c and alpha0 = (2/3) a b c R_D(b^2, c^2, a^2) (and\n" \
-    "cyclically beta0, gamma0; Carlson's symmetric integral, by the duplication\n" \
-    "algorithm):\n" \
-    "- m11 = alpha0 / (2 - alpha0) V, and cyclically;\n" \
-    "- I_x = (V/5) (b^2-c^2)^2 (gamma0-beta0) / [2(b^2-c^2) +\n" \
-    "  (b^2+c^2)(beta0-gamma0)], and cyclically.\n" \
-    "The matrix is diagonal in the body axes. The forms are rearranged with\n" \
-    "alpha0 + beta0 + gamma0 = 2 so that no difference of nearly equal numbers\n" \
-    "remains, the semi-axes are scaled by a power of two before R_D, and the\n" \
-    "terms are formed with an extended exponent: thin disks keep full precision\n" \
-    "(16 eps against their closed forms) down to axis ratios of 1e-300. A needle\n" \
-    "whose middle semi-axis is below 2^-760 of the largest is refused with\n" \
-    "PFAM_EDOM, since no density gives it a nonzero m11 and a finite I22\n" \
-    "(docs/equations.md, \"Range of the arithmetic\").\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  semi_axes: a, b, c > 0 [length] (core shape (3,)).\n" \
-    "  rho: fluid density > 0 [mass/length^3] (core shape ()).\n" \
-    "\n" \
-    "Returns rho times diag(m11, m22, m33, I_x, I_y, I_z); shape S + (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: a semi-axis or rho is <= 0, or a term would overflow or a mass\n" \
-    "    underflow to zero (rho is applied before the one rounding to double), or\n" \
-    "    the needle above.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_ellipsoid_matrix[] = {
+    "ellipsoid_matrix(semi_axes, rho)\n",
+    "--\n",
+    "\n",
+    "Apparent-mass matrix of an ellipsoid about its centre\n",
+    "(pfam_ellipsoid_matrix, ellipsoid.h).\n",
+    "\n",
+    "Lamb, Hydrodynamics, sec. 373. With semi-axes a, b, c along x, y, z, the\n",
+    "volume V = (4/3) pi a b c and alpha0 = (2/3) a b c R_D(b^2, c^2, a^2) (and\n",
+    "cyclically beta0, gamma0; Carlson's symmetric integral, by the duplication\n",
+    "algorithm):\n",
+    "- m11 = alpha0 / (2 - alpha0) V, and cyclically;\n",
+    "- I_x = (V/5) (b^2-c^2)^2 (gamma0-beta0) / [2(b^2-c^2) +\n",
+    "  (b^2+c^2)(beta0-gamma0)], and cyclically.\n",
+    "The matrix is diagonal in the body axes. The forms are rearranged with\n",
+    "alpha0 + beta0 + gamma0 = 2 so that no difference of nearly equal numbers\n",
+    "remains, the semi-axes are scaled by a power of two before R_D, and the\n",
+    "terms are formed with an extended exponent: thin disks keep full precision\n",
+    "(16 eps against their closed forms) down to axis ratios of 1e-300. A needle\n",
+    "whose middle semi-axis is below 2^-760 of the largest is refused with\n",
+    "PFAM_EDOM, since no density gives it a nonzero m11 and a finite I22\n",
+    "(docs/equations.md, \"Range of the arithmetic\").\n",
+    "\n",
+    "Arguments:\n",
+    "  semi_axes: a, b, c > 0 [length] (core shape (3,)).\n",
+    "  rho: fluid density > 0 [mass/length^3] (core shape ()).\n",
+    "\n",
+    "Returns rho times diag(m11, m22, m33, I_x, I_y, I_z); shape S + (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: a semi-axis or rho is <= 0, or a term would overflow or a mass\n",
+    "    underflow to zero (rho is applied before the one rounding to double), or\n",
+    "    the needle above.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_ELLIPSOID_MATRIX[2071];
 
 static int k_enclosed_air_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                                  pfam_diag *diag)
@@ -713,83 +723,84 @@ static PyObject *py_enclosed_air_matrix(PyObject *self, PyObject *const *args, P
   return pfpy_call(&s_enclosed_air_matrix, args, nargs, kwnames);
 }
 
-#define DOC_ENCLOSED_AIR_MATRIX \
-    "enclosed_air_matrix(canopy, rho, o=(0.0, 0.0, 0.0))\n" \
-    "--\n" \
-    "\n" \
-    "The 6x6 rigid-body inertia, about a point O, of the air that fills the\n" \
-    "canopy's geometry (pfam_enclosed_air_matrix, air.h).\n" \
-    "\n" \
-    "The geometry is the one canopy_mesh() meshes (docs/panel.md), with a = c/2\n" \
-    "and h = t/2:\n" \
-    "- an arched wing (Theta > 0): elliptic sections of semi-axes a (along x) and\n" \
-    "  h (radially, in the y-z plane) whose centres run along the arc of\n" \
-    "  half-angle Theta about the confluence point, on the radius that makes the\n" \
-    "  body b wide across its tips, R_m = (b - t)/(2 sin Theta) (R itself when\n" \
-    "  the span fits the arc exactly; pfam_canopy_check() allows 5%), so that the\n" \
-    "  body is the torus segment traced by the section;\n" \
-    "- a flat wing (Theta = 0): a straight elliptic cylinder of length b - t\n" \
-    "  along y, its axis at height R above the confluence point;\n" \
-    "- at each tip a cap, the half-ellipsoid of semi-axes a, h, h that continues\n" \
-    "  the tip section along the arc's tangent (along y for the flat wing).\n" \
-    "The air is a rigid body of uniform density rho, so the result is A_o = [m I,\n" \
-    "-m r^x; m r^x, J_G - m r^x r^x], r = G - O, with the mass m, the centroid G\n" \
-    "and the inertia J_G about G of that body (Eq. 59's form, as rigid_matrix()\n" \
-    "builds it). Every moment is exact, in closed form:\n" \
-    "- the volume is Pappus's, V = (pi a h) 2 R_m Theta + (4/3) pi a h^2 (b - t\n" \
-    "  in place of 2 R_m Theta for the flat wing);\n" \
-    "- the torus segment's moments integrate the section over the arc angle phi\n" \
-    "  with dV = (R_m + s) dphi dA, where s is the distance from the arc across\n" \
-    "  the section (outward) and dA = dx ds;\n" \
-    "- the caps' are those of the half-ellipsoid, placed and turned.\n" \
-    "docs/dynamics.md (section 2) gives the formulas and works the paper's wing\n" \
-    "by hand. By the canopy's symmetry G lies on the z axis and J_G is diagonal.\n" \
-    "The mass is A_o.m[0][0], the volume the mass over rho, and G = O +\n" \
-    "(A_o.m[1][5], -A_o.m[0][5], A_o.m[0][4]) / mass.\n" \
-    "\n" \
-    "The moments are taken about the arc's midpoint (0, 0, -R_m), as the\n" \
-    "section's area times polynomials in c, t and b - t and ratios of Theta\n" \
-    "evaluated by series where the closed forms cancel (small Theta), and moved\n" \
-    "to O by the parallel-axis rule last: a nearly flat arc (R_m huge) loses no\n" \
-    "precision, Theta -> 0 tends continuously to the flat wing's numbers (about\n" \
-    "the centroid), no ratio of the lengths loses precision, and scaling every\n" \
-    "length by a power of two scales the result exactly (while it stays in the\n" \
-    "normal range; entries below it are rounded to subnormals or zero, not\n" \
-    "refused). The result is exactly symmetric and positive semi-definite (its\n" \
-    "Schur complement is J_G, diagonal and positive).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: the canopy (k_A, k_B and hstar are checked, not used). Domain:\n" \
-    "    pfam_canopy_check(), span > thickness, and for an arched wing R_m >=\n" \
-    "    t/2, that is b - t >= t sin(Theta), so that no section crosses the x\n" \
-    "    axis through the confluence point (the body would overlap itself; the\n" \
-    "    paper's wing has R_m = 2.48, about 33 t/2) (a Canopy; its numeric\n" \
-    "    members may be arrays, broadcast together).\n" \
-    "  rho: the density of the enclosed air, > 0 [mass/length^3]: with SI lengths\n" \
-    "    and kg/m^3 the result is in kg, kg m and kg m^2 (core shape ()).\n" \
-    "  o: O relative to the confluence point, body axes (x forward, y right, z\n" \
-    "    down) [length]; any point (core shape (3,); default (0.0, 0.0, 0.0)).\n" \
-    "\n" \
-    "Returns the matrix about O; shape S + (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: hstar is unknown.\n" \
-    "  PFAM_ENONFINITE: a canopy member, rho or a component of o is NaN or\n" \
-    "    infinite.\n" \
-    "  PFAM_EDOM: the canopy is outside its domain (pfam_canopy_check()), span <=\n" \
-    "    thickness (no room between the caps), R_m < t/2, rho <= 0, R_m overflows\n" \
-    "    (a half-angle too small for the span), or the result overflows.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_enclosed_air_matrix[] = {
+    "enclosed_air_matrix(canopy, rho, o=(0.0, 0.0, 0.0))\n",
+    "--\n",
+    "\n",
+    "The 6x6 rigid-body inertia, about a point O, of the air that fills the\n",
+    "canopy's geometry (pfam_enclosed_air_matrix, air.h).\n",
+    "\n",
+    "The geometry is the one canopy_mesh() meshes (docs/panel.md), with a = c/2\n",
+    "and h = t/2:\n",
+    "- an arched wing (Theta > 0): elliptic sections of semi-axes a (along x) and\n",
+    "  h (radially, in the y-z plane) whose centres run along the arc of\n",
+    "  half-angle Theta about the confluence point, on the radius that makes the\n",
+    "  body b wide across its tips, R_m = (b - t)/(2 sin Theta) (R itself when\n",
+    "  the span fits the arc exactly; pfam_canopy_check() allows 5%), so that the\n",
+    "  body is the torus segment traced by the section;\n",
+    "- a flat wing (Theta = 0): a straight elliptic cylinder of length b - t\n",
+    "  along y, its axis at height R above the confluence point;\n",
+    "- at each tip a cap, the half-ellipsoid of semi-axes a, h, h that continues\n",
+    "  the tip section along the arc's tangent (along y for the flat wing).\n",
+    "The air is a rigid body of uniform density rho, so the result is A_o = [m I,\n",
+    "-m r^x; m r^x, J_G - m r^x r^x], r = G - O, with the mass m, the centroid G\n",
+    "and the inertia J_G about G of that body (Eq. 59's form, as rigid_matrix()\n",
+    "builds it). Every moment is exact, in closed form:\n",
+    "- the volume is Pappus's, V = (pi a h) 2 R_m Theta + (4/3) pi a h^2 (b - t\n",
+    "  in place of 2 R_m Theta for the flat wing);\n",
+    "- the torus segment's moments integrate the section over the arc angle phi\n",
+    "  with dV = (R_m + s) dphi dA, where s is the distance from the arc across\n",
+    "  the section (outward) and dA = dx ds;\n",
+    "- the caps' are those of the half-ellipsoid, placed and turned.\n",
+    "docs/dynamics.md (section 2) gives the formulas and works the paper's wing\n",
+    "by hand. By the canopy's symmetry G lies on the z axis and J_G is diagonal.\n",
+    "The mass is A_o.m[0][0], the volume the mass over rho, and G = O +\n",
+    "(A_o.m[1][5], -A_o.m[0][5], A_o.m[0][4]) / mass.\n",
+    "\n",
+    "The moments are taken about the arc's midpoint (0, 0, -R_m), as the\n",
+    "section's area times polynomials in c, t and b - t and ratios of Theta\n",
+    "evaluated by series where the closed forms cancel (small Theta), and moved\n",
+    "to O by the parallel-axis rule last: a nearly flat arc (R_m huge) loses no\n",
+    "precision, Theta -> 0 tends continuously to the flat wing's numbers (about\n",
+    "the centroid), no ratio of the lengths loses precision, and scaling every\n",
+    "length by a power of two scales the result exactly (while it stays in the\n",
+    "normal range; entries below it are rounded to subnormals or zero, not\n",
+    "refused). The result is exactly symmetric and positive semi-definite (its\n",
+    "Schur complement is J_G, diagonal and positive).\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: the canopy (k_A, k_B and hstar are checked, not used). Domain:\n",
+    "    pfam_canopy_check(), span > thickness, and for an arched wing R_m >=\n",
+    "    t/2, that is b - t >= t sin(Theta), so that no section crosses the x\n",
+    "    axis through the confluence point (the body would overlap itself; the\n",
+    "    paper's wing has R_m = 2.48, about 33 t/2) (a Canopy; its numeric\n",
+    "    members may be arrays, broadcast together).\n",
+    "  rho: the density of the enclosed air, > 0 [mass/length^3]: with SI lengths\n",
+    "    and kg/m^3 the result is in kg, kg m and kg m^2 (core shape ()).\n",
+    "  o: O relative to the confluence point, body axes (x forward, y right, z\n",
+    "    down) [length]; any point (core shape (3,); default (0.0, 0.0, 0.0)).\n",
+    "\n",
+    "Returns the matrix about O; shape S + (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: hstar is unknown.\n",
+    "  PFAM_ENONFINITE: a canopy member, rho or a component of o is NaN or\n",
+    "    infinite.\n",
+    "  PFAM_EDOM: the canopy is outside its domain (pfam_canopy_check()), span <=\n",
+    "    thickness (no room between the caps), R_m < t/2, rho <= 0, R_m overflows\n",
+    "    (a half-angle too small for the span), or the result overflows.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_ENCLOSED_AIR_MATRIX[4284];
 
 static int k_rigid_matrix(pfpy_ctx *ctx, const double *const *in, double *const *out,
                           pfam_diag *diag)
@@ -813,44 +824,45 @@ static PyObject *py_rigid_matrix(PyObject *self, PyObject *const *args, Py_ssize
   return pfpy_call(&s_rigid_matrix, args, nargs, kwnames);
 }
 
-#define DOC_RIGID_MATRIX \
-    "rigid_matrix(mass, r_cg, J_cg)\n" \
-    "--\n" \
-    "\n" \
-    "Generalized inertia of the real mass about O, Eq. 59 (pfam_rigid_matrix,\n" \
-    "dynamics.h).\n" \
-    "\n" \
-    "A_o = [m I, -m r^x; m r^x, J_cg - m r^x r^x], where r^x r^x is the cross\n" \
-    "product matrix of r_cg squared (J_oR of Eq. 59 by the parallel-axis\n" \
-    "theorem). \"Real mass\" is the solid mass plus the enclosed air\n" \
-    "(Nomenclature).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  mass: m > 0 [mass] (core shape ()).\n" \
-    "  r_cg: centre of real mass relative to O, body axes [length] (core shape\n" \
-    "    (3,)).\n" \
-    "  J_cg: inertia about the centre of mass [mass length^2]; symmetric (to\n" \
-    "    PFAM_SYMMETRY_RTOL) and positive definite (core shape (3, 3)).\n" \
-    "\n" \
-    "Returns the 6x6 matrix; exactly symmetric; shape S + (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: mass <= 0, or the result would overflow (also when J_cg is not\n" \
-    "    symmetric or not positive definite as well: EDOM comes first, status.h).\n" \
-    "  PFAM_ENOTSPD: J_cg is not symmetric, or not positive definite: a Cholesky\n" \
-    "    pivot at or below 16 eps times its diagonal entry counts as singular.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_rigid_matrix[] = {
+    "rigid_matrix(mass, r_cg, J_cg)\n",
+    "--\n",
+    "\n",
+    "Generalized inertia of the real mass about O, Eq. 59 (pfam_rigid_matrix,\n",
+    "dynamics.h).\n",
+    "\n",
+    "A_o = [m I, -m r^x; m r^x, J_cg - m r^x r^x], where r^x r^x is the cross\n",
+    "product matrix of r_cg squared (J_oR of Eq. 59 by the parallel-axis\n",
+    "theorem). \"Real mass\" is the solid mass plus the enclosed air\n",
+    "(Nomenclature).\n",
+    "\n",
+    "Arguments:\n",
+    "  mass: m > 0 [mass] (core shape ()).\n",
+    "  r_cg: centre of real mass relative to O, body axes [length] (core shape\n",
+    "    (3,)).\n",
+    "  J_cg: inertia about the centre of mass [mass length^2]; symmetric (to\n",
+    "    PFAM_SYMMETRY_RTOL) and positive definite (core shape (3, 3)).\n",
+    "\n",
+    "Returns the 6x6 matrix; exactly symmetric; shape S + (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: mass <= 0, or the result would overflow (also when J_cg is not\n",
+    "    symmetric or not positive definite as well: EDOM comes first, status.h).\n",
+    "  PFAM_ENOTSPD: J_cg is not symmetric, or not positive definite: a Cholesky\n",
+    "    pivot at or below 16 eps times its diagonal entry counts as singular.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_RIGID_MATRIX[1611];
 
 static int k_momentum(pfpy_ctx *ctx, const double *const *in, double *const *out,
                       pfam_diag *diag)
@@ -874,36 +886,37 @@ static PyObject *py_momentum(PyObject *self, PyObject *const *args, Py_ssize_t n
   return pfpy_call(&s_momentum, args, nargs, kwnames);
 }
 
-#define DOC_MOMENTUM \
-    "momentum(A, v, w)\n" \
-    "--\n" \
-    "\n" \
-    "Linear and angular momentum about O, Eq. 26: [p; h] = A_o [v; w]\n" \
-    "(pfam_momentum, dynamics.h).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A: any 6x6 matrix, finite (core shape (6, 6)).\n" \
-    "  v: velocity of O [length/time] (core shape (3,)).\n" \
-    "  w: angular velocity [rad/time] (core shape (3,)).\n" \
-    "\n" \
-    "Returns (p, h):\n" \
-    "  p: linear momentum [mass length/time]; shape S + (3,).\n" \
-    "  h: angular momentum about O [mass length^2/time]; shape S + (3,).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: the result would overflow.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_momentum[] = {
+    "momentum(A, v, w)\n",
+    "--\n",
+    "\n",
+    "Linear and angular momentum about O, Eq. 26: [p; h] = A_o [v; w]\n",
+    "(pfam_momentum, dynamics.h).\n",
+    "\n",
+    "Arguments:\n",
+    "  A: any 6x6 matrix, finite (core shape (6, 6)).\n",
+    "  v: velocity of O [length/time] (core shape (3,)).\n",
+    "  w: angular velocity [rad/time] (core shape (3,)).\n",
+    "\n",
+    "Returns (p, h):\n",
+    "  p: linear momentum [mass length/time]; shape S + (3,).\n",
+    "  h: angular momentum about O [mass length^2/time]; shape S + (3,).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: the result would overflow.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_MOMENTUM[1094];
 
 static int k_nonlinear(pfpy_ctx *ctx, const double *const *in, double *const *out,
                        pfam_diag *diag)
@@ -927,50 +940,51 @@ static PyObject *py_nonlinear(PyObject *self, PyObject *const *args, Py_ssize_t 
   return pfpy_call(&s_nonlinear, args, nargs, kwnames);
 }
 
-#define DOC_NONLINEAR \
-    "nonlinear(A, v, w, omit_munk=False)\n" \
-    "--\n" \
-    "\n" \
-    "Nonlinear (velocity-product) force and moment, Kirchhoff's form of Eqs.\n" \
-    "60-61 and 63-68, corrected (pfam_nonlinear, dynamics.h).\n" \
-    "\n" \
-    "With [p; h] = A_o [v; w]: f = -w x p and g = -v x p - w x h. These are the\n" \
-    "terms that join the external force and moment on the right of Eq. 69. The\n" \
-    "printed Eqs. 60 and 61 have f = +w x p, and Eq. 68 orders M_a D^T as D^T\n" \
-    "M_a; both are corrected here (docs/equations.md).\n" \
-    "\n" \
-    "With PFAM_OMIT_MUNK, v x (A11 v) is added to g, which removes the\n" \
-    "steady-state Munk moment -v x (A11 v) (text after Eq. 66). For real mass\n" \
-    "(A11 = m I) that term is zero anyway.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A: any 6x6 matrix, finite (symmetric for the result to be Kirchhoff's)\n" \
-    "    (core shape (6, 6)).\n" \
-    "  v: velocity of O relative to the fluid the momenta belong to (the air for\n" \
-    "    apparent mass, inertial for real mass) [length/time] (core shape (3,)).\n" \
-    "  w: angular velocity [rad/time] (core shape (3,)).\n" \
-    "  omit_munk: 0 or PFAM_OMIT_MUNK (a truth value: True is PFAM_OMIT_MUNK;\n" \
-    "    default False).\n" \
-    "\n" \
-    "Returns (f, g):\n" \
-    "  f: nonlinear force [mass length/time^2]; shape S + (3,).\n" \
-    "  g: nonlinear moment about O [mass length^2/time^2]; shape S + (3,).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: flags has an unknown bit.\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: the result would overflow.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_nonlinear[] = {
+    "nonlinear(A, v, w, omit_munk=False)\n",
+    "--\n",
+    "\n",
+    "Nonlinear (velocity-product) force and moment, Kirchhoff's form of Eqs.\n",
+    "60-61 and 63-68, corrected (pfam_nonlinear, dynamics.h).\n",
+    "\n",
+    "With [p; h] = A_o [v; w]: f = -w x p and g = -v x p - w x h. These are the\n",
+    "terms that join the external force and moment on the right of Eq. 69. The\n",
+    "printed Eqs. 60 and 61 have f = +w x p, and Eq. 68 orders M_a D^T as D^T\n",
+    "M_a; both are corrected here (docs/equations.md).\n",
+    "\n",
+    "With PFAM_OMIT_MUNK, v x (A11 v) is added to g, which removes the\n",
+    "steady-state Munk moment -v x (A11 v) (text after Eq. 66). For real mass\n",
+    "(A11 = m I) that term is zero anyway.\n",
+    "\n",
+    "Arguments:\n",
+    "  A: any 6x6 matrix, finite (symmetric for the result to be Kirchhoff's)\n",
+    "    (core shape (6, 6)).\n",
+    "  v: velocity of O relative to the fluid the momenta belong to (the air for\n",
+    "    apparent mass, inertial for real mass) [length/time] (core shape (3,)).\n",
+    "  w: angular velocity [rad/time] (core shape (3,)).\n",
+    "  omit_munk: 0 or PFAM_OMIT_MUNK (a truth value: True is PFAM_OMIT_MUNK;\n",
+    "    default False).\n",
+    "\n",
+    "Returns (f, g):\n",
+    "  f: nonlinear force [mass length/time^2]; shape S + (3,).\n",
+    "  g: nonlinear moment about O [mass length^2/time^2]; shape S + (3,).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: flags has an unknown bit.\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: the result would overflow.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_NONLINEAR[1885];
 
 static int k_accelerations(pfpy_ctx *ctx, const double *const *in, double *const *out,
                            pfam_diag *diag)
@@ -998,399 +1012,449 @@ static PyObject *py_accelerations(PyObject *self, PyObject *const *args, Py_ssiz
   return pfpy_call(&s_accelerations, args, nargs, kwnames);
 }
 
-#define DOC_ACCELERATIONS \
-    "accelerations(A_real, A_app, v, w, wind, f_ext, g_ext, omit_munk=False)\n" \
-    "--\n" \
-    "\n" \
-    "Body-frame accelerations of a rigid body with real and apparent mass, in a\n" \
-    "steady uniform wind, Eq. 69 (corrected and generalized) (pfam_accelerations,\n" \
-    "dynamics.h).\n" \
-    "\n" \
-    "Solves (A_real + A_app) [dv; dw] = [f_ext; g_ext] + nl(A_real; v, w) +\n" \
-    "nl(A_app; v - wind, w) - A_app [w x wind; 0] by a 6x6 Cholesky factorization\n" \
-    "(square-root-free, L D L^T), where nl is nonlinear() (with omit_munk applied\n" \
-    "to the apparent-mass term only). The apparent momenta use the air-relative\n" \
-    "velocity v - wind; the last term is the rate of the earth-fixed wind seen\n" \
-    "from the body, d(wind)/dt = -w x wind. For a rigid A_real (Eq. 59) this is\n" \
-    "exactly the still-air equation in air-relative variables (Galilean\n" \
-    "invariance). Derivation: docs/dynamics.md.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A_real: real-mass inertia about O (e.g. rigid_matrix()) (core shape (6,\n" \
-    "    6)).\n" \
-    "  A_app: apparent-mass inertia about O, times density (e.g. matrix()) (core\n" \
-    "    shape (6, 6)).\n" \
-    "  v: inertial velocity of O, body axes [length/time] (core shape (3,)).\n" \
-    "  w: angular velocity, body axes [rad/time] (core shape (3,)).\n" \
-    "  wind: velocity of the air mass, body axes at this instant (zeros for still\n" \
-    "    air) [length/time] (core shape (3,)).\n" \
-    "  f_ext: every other force: aerodynamic (from coefficients), gravity, ...\n" \
-    "    body axes [force] (core shape (3,)).\n" \
-    "  g_ext: every other moment about O [force length] (core shape (3,)).\n" \
-    "  omit_munk: 0 or PFAM_OMIT_MUNK (apparent-mass terms only) (a truth value:\n" \
-    "    True is PFAM_OMIT_MUNK; default False).\n" \
-    "\n" \
-    "Returns (dv, dw):\n" \
-    "  dv: dv/dt as seen in the body frame [length/time^2]; shape S + (3,).\n" \
-    "  dw: dw/dt as seen in the body frame [rad/time^2]; shape S + (3,).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n" \
-    "an element:\n" \
-    "  PFAM_EINVAL: flags has an unknown bit.\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: the right-hand side, the diagonal of A_real + A_app or the\n" \
-    "    result would overflow (also when the matrices are not symmetric or their\n" \
-    "    sum not positive definite as well: EDOM comes first, status.h).\n" \
-    "  PFAM_ENOTSPD: A_real or A_app is not symmetric (to PFAM_SYMMETRY_RTOL), or\n" \
-    "    their sum is not positive definite: a pivot of its L D L^T factorization\n" \
-    "    at or below 16 eps times its diagonal entry counts as singular.\n" \
-    "\n" \
-    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n" \
-    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n" \
-    "\n" \
-    "Broadcasting: every argument may carry leading dimensions before its core\n" \
-    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n" \
-    "S followed by its own core shape. Each element is one call of the C\n" \
-    "function, so a batch equals the scalar calls bit for bit. An element the\n" \
-    "library refuses raises PfamError with its .index.\n" \
-    ""
+static const char *const docl_accelerations[] = {
+    "accelerations(A_real, A_app, v, w, wind, f_ext, g_ext, omit_munk=False)\n",
+    "--\n",
+    "\n",
+    "Body-frame accelerations of a rigid body with real and apparent mass, in a\n",
+    "steady uniform wind, Eq. 69 (corrected and generalized) (pfam_accelerations,\n",
+    "dynamics.h).\n",
+    "\n",
+    "Solves (A_real + A_app) [dv; dw] = [f_ext; g_ext] + nl(A_real; v, w) +\n",
+    "nl(A_app; v - wind, w) - A_app [w x wind; 0] by a 6x6 Cholesky factorization\n",
+    "(square-root-free, L D L^T), where nl is nonlinear() (with omit_munk applied\n",
+    "to the apparent-mass term only). The apparent momenta use the air-relative\n",
+    "velocity v - wind; the last term is the rate of the earth-fixed wind seen\n",
+    "from the body, d(wind)/dt = -w x wind. For a rigid A_real (Eq. 59) this is\n",
+    "exactly the still-air equation in air-relative variables (Galilean\n",
+    "invariance). Derivation: docs/dynamics.md.\n",
+    "\n",
+    "Arguments:\n",
+    "  A_real: real-mass inertia about O (e.g. rigid_matrix()) (core shape (6,\n",
+    "    6)).\n",
+    "  A_app: apparent-mass inertia about O, times density (e.g. matrix()) (core\n",
+    "    shape (6, 6)).\n",
+    "  v: inertial velocity of O, body axes [length/time] (core shape (3,)).\n",
+    "  w: angular velocity, body axes [rad/time] (core shape (3,)).\n",
+    "  wind: velocity of the air mass, body axes at this instant (zeros for still\n",
+    "    air) [length/time] (core shape (3,)).\n",
+    "  f_ext: every other force: aerodynamic (from coefficients), gravity, ...\n",
+    "    body axes [force] (core shape (3,)).\n",
+    "  g_ext: every other moment about O [force length] (core shape (3,)).\n",
+    "  omit_munk: 0 or PFAM_OMIT_MUNK (apparent-mass terms only) (a truth value:\n",
+    "    True is PFAM_OMIT_MUNK; default False).\n",
+    "\n",
+    "Returns (dv, dw):\n",
+    "  dv: dv/dt as seen in the body frame [length/time^2]; shape S + (3,).\n",
+    "  dw: dw/dt as seen in the body frame [rad/time^2]; shape S + (3,).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail, .index) when the library refuses\n",
+    "an element:\n",
+    "  PFAM_EINVAL: flags has an unknown bit.\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: the right-hand side, the diagonal of A_real + A_app or the\n",
+    "    result would overflow (also when the matrices are not symmetric or their\n",
+    "    sum not positive definite as well: EDOM comes first, status.h).\n",
+    "  PFAM_ENOTSPD: A_real or A_app is not symmetric (to PFAM_SYMMETRY_RTOL), or\n",
+    "    their sum is not positive definite: a pivot of its L D L^T factorization\n",
+    "    at or below 16 eps times its diagonal entry counts as singular.\n",
+    "\n",
+    "Frame: body axes, x forward, y right, z down, origin at the confluence point\n",
+    "of the suspension lines; state order [v; omega] (docs/conventions.md).\n",
+    "\n",
+    "Broadcasting: every argument may carry leading dimensions before its core\n",
+    "shape; they broadcast as numpy's do, and each result has the broadcast shape\n",
+    "S followed by its own core shape. Each element is one call of the C\n",
+    "function, so a batch equals the scalar calls bit for bit. An element the\n",
+    "library refuses raises PfamError with its .index.\n",
+    NULL};
+static char DOC_ACCELERATIONS[2819];
 
 #ifndef PFAM_PY_CORE_ONLY
-#define DOC_READ_MESH \
-    "read_mesh(path, unit=None, scale=None)\n" \
-    "--\n" \
-    "\n" \
-    "Read a mesh file (pfam_mesh_format says what each format holds)\n" \
-    "(pfam_mesh_read_file, mesh_io.h).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  path: the file, a str, bytes or os.PathLike.\n" \
-    "  unit: the length of the file's unit, one of 'm', 'cm', 'mm', 'in', 'ft'\n" \
-    "    (pfam_length_unit), to read it in metres; scale: the same as a number,\n" \
-    "    every coordinate multiplied by it (default 1). At most one of the two.\n" \
-    "\n" \
-    "Returns (vertices (V, 3) float64, faces (F, 3) or (F, 4) int32, -1 in the\n" \
-    "4th column of a triangle). The mesh is not checked further (check_mesh()).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_EINVAL: the options' size or format is wrong, or the info's size is\n" \
-    "    smaller than the 1.0 struct's.\n" \
-    "  PFAM_EDOM: the options' scale is not > 0, or a coordinate times it\n" \
-    "    overflows.\n" \
-    "  PFAM_EIO: the file cannot be opened or read (a directory, say).\n" \
-    "  PFAM_ENONFINITE: a coordinate is NaN or infinite (or overflows).\n" \
-    "  PFAM_EMESH: the file is malformed, empty, beyond a limit, or (STL) not\n" \
-    "    watertight or too far from the origin for its float32 (see\n" \
-    "    pfam_mesh_format).\n" \
-    ""
-#define DOC_WRITE_MESH \
-    "write_mesh(path, vertices, faces)\n" \
-    "--\n" \
-    "\n" \
-    "Write a mesh as OBJ or binary STL (pfam_mesh_write_file, mesh_io.h).\n" \
-    "\n" \
-    "OBJ numbers have 17 significant digits in the C locale, so that reading the\n" \
-    "file back gives the same doubles bit for bit; STL is float32 (CAD's own),\n" \
-    "each quadrilateral as the two triangles of its shorter diagonal\n" \
-    "(check_mesh()'s split). The file is written to a temporary beside path\n" \
-    "(\"PATH.tmp-PID-K\", created exclusively), then renamed over it: a failure (a\n" \
-    "full disk, say) leaves no partial file, and an older file at path as it was.\n" \
-    "A path that exists and is not a regular file (a FIFO, a device, a symbolic\n" \
-    "link such as /dev/stdout) is written directly.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  path: the file to write: binary STL when it ends in '.stl', else OBJ.\n" \
-    "  vertices, faces: the mesh, as canopy_mesh() returns it.\n" \
-    "\n" \
-    "Returns None.\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_EINVAL: the format is unknown.\n" \
-    "  PFAM_EMESH: a face's index is out of range (nothing is written).\n" \
-    "  PFAM_ENOMEM: no memory for the temporary file's name or the C locale.\n" \
-    "  PFAM_EIO: the file cannot be written (nothing is left behind).\n" \
-    ""
-#define DOC_CHECK_MESH \
-    "check_mesh(vertices, faces=None)\n" \
-    "--\n" \
-    "\n" \
-    "Check that a mesh bounds bodies that panel_solve() can solve\n" \
-    "(pfam_mesh_check, mesh.h).\n" \
-    "\n" \
-    "In this order:\n" \
-    "- at least 4 vertices and 4 faces, at most PFAM_MESH_MAX_ITEMS of each;\n" \
-    "- finite coordinates (every vertex, used or not);\n" \
-    "- vertex indices in range, no vertex twice in a face;\n" \
-    "- no face of zero area and no edge of zero length (below 1e-12 of the mesh's\n" \
-    "  size, squared for the area);\n" \
-    "- every edge shared by exactly two faces that run along it in opposite\n" \
-    "  directions (closed, manifold, consistently wound);\n" \
-    "- each connected component (faces joined across edges) encloses a positive\n" \
-    "  volume about its own centroid: wound outward, and not a sheet (volume\n" \
-    "  above 1e-9 of its area^3/2);\n" \
-    "- no two faces cross, overlap or touch (within 1e-10 of the mesh's size)\n" \
-    "  other than along their shared edges and vertices: no self-intersection and\n" \
-    "  no two bodies in contact. A bounding-volume hierarchy keeps this O(N log\n" \
-    "  N);\n" \
-    "- no component lies inside another (the winding number of a point of each\n" \
-    "  about the others).\n" \
-    "Every test works on a copy of the mesh moved to its own centre and scaled to\n" \
-    "unit size by a power of two, so the verdict does not depend on where the\n" \
-    "mesh lies or on its units; a mesh whose coordinates cannot resolve its own\n" \
-    "faces (a unit cube at 7e15, where doubles are 1 apart) is refused as\n" \
-    "degenerate. Vertices that no face uses are allowed.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n" \
-    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n" \
-    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n" \
-    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n" \
-    "    told by content, read as read_mesh() does).\n" \
-    "\n" \
-    "Returns None.\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_ENONFINITE: a vertex coordinate is NaN or infinite.\n" \
-    "  PFAM_EMESH: anything else listed above.\n" \
-    "  PFAM_ENOMEM: the working memory (O(N)) could not be had.\n" \
-    "\n" \
-    "Faces, vertices and components are numbered from 0 in the messages, as the\n" \
-    "arrays index them.\n" \
-    ""
-#define DOC_CANOPY_MESH \
-    "canopy_mesh(canopy, panels=1920, n_around=None, n_span=None, n_tip=None, section=None, camber=None, camber_position=None)\n" \
-    "--\n" \
-    "\n" \
-    "Mesh of the canopy of Barrows (2002), Figs. 3-5, with the paper's elliptic\n" \
-    "section or another (pfam_section) (pfam_mesh_canopy, mesh_shapes.h).\n" \
-    "\n" \
-    "- Elliptic sections of chord c and thickness t, at uniform angle around the\n" \
-    "  ellipse (clustered at the leading and trailing edges).\n" \
-    "- Ellipsoidal tip caps, semicircular in x = const planes: half-ellipsoids of\n" \
-    "  semi-axes (c/2, t/2, t/2) continuing the section at each tip.\n" \
-    "- Flat (Theta = 0): the constant section spans b - t, so that with the caps\n" \
-    "  the span is b. Arched (Theta > 0): the constant section lies on an arc of\n" \
-    "  half-angle Theta about the confluence point, and the caps continue it\n" \
-    "  along the arc's tangent; the arc's radius is the one that makes the mesh b\n" \
-    "  wide across its caps, (b - t)/(2 sin Theta), which is R for a canopy whose\n" \
-    "  span fits its arc exactly (pfam_canopy_check() allows 5%). The paper's\n" \
-    "  wing as VSAERO meshed it has R = 2.5 and Theta = 0.611, so b = 2 R\n" \
-    "  sin(Theta) + t = 3.018, its \"almost exactly 3\".\n" \
-    "- Spanwise stations in cosine spacing (clustered at the tips).\n" \
-    "\n" \
-    "Coordinates are body axes relative to the confluence point (canopy at\n" \
-    "negative z). Panels: n_around n_span quadrilaterals on the constant part and\n" \
-    "n_around n_tip on each cap (triangles at the cap apex).\n" \
-    "\n" \
-    "Sections other than the paper's ellipse:\n" \
-    "- Sections: the point at angle phi around the section is at x = (c/2)\n" \
-    "  cos(phi) (the leading edge forward, at +c/2; the trailing edge at -c/2; so\n" \
-    "  the points cluster at both edges as the ellipse's do), at the height y_c +\n" \
-    "  sign(sin phi) (t/2) T at its station (pfam_section_eval(), times c) along\n" \
-    "  the section's \"up\" direction, radially out of the arc (-z at the centre\n" \
-    "  section, away from the confluence point): the upper surface, and the\n" \
-    "  camber, are on the side away from the confluence point. The chord lies\n" \
-    "  where canopy_mesh()'s does.\n" \
-    "- Tips: the ring at angle psi of each cap is the tip section scaled by\n" \
-    "  cos(psi) toward its mid-chord point on the mean line (x = 0, height\n" \
-    "  y_c(c/2)) and moved out (t/2) sin(psi) along the span, 0 <= psi <= pi/2:\n" \
-    "  for an uncambered ellipse, the half-ellipsoid of canopy_mesh(). Each ring\n" \
-    "  lies in a plane of its own, parallel to the tip section's, and each face\n" \
-    "  between two rings is a flat trapezoid, so a cap cannot cross itself.\n" \
-    "- The camber raises the sections, so that an arched canopy with camber spans\n" \
-    "  a little more than b across its caps (up to 2 camber c sin(Theta)); the\n" \
-    "  arc's radius is canopy_mesh()'s.\n" \
-    "\n" \
-    "With pfam_section_ellipse() the section is the paper's ellipse exactly.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  canopy: a Canopy of plain numbers.\n" \
-    "  panels: about this many panels (options.panels); n_around, n_span, n_tip:\n" \
-    "    the three counts instead, each given one overriding panels' choice of\n" \
-    "    it.\n" \
-    "  section: 'ellipse' (the paper's, the default), 'naca4:MPXX' or 'clarky'\n" \
-    "    (pfam_section_parse, as pfam-panel --section); a naca4 name's XX digits\n" \
-    "    must be the canopy's t/c within 0.005. camber, camber_position: the mean\n" \
-    "    line's maximum over the chord and where it is, over the section's own.\n" \
-    "\n" \
-    "Returns (vertices (V, 3), faces (F, 4) with -1 for the triangles at the cap\n" \
-    "apexes), body axes from the confluence point [length].\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_EINVAL: the options' size is wrong, or the section's kind is unknown.\n" \
-    "  PFAM_ENONFINITE: a canopy member, the camber or the camber position (when\n" \
-    "    read) is NaN or infinite.\n" \
-    "  PFAM_EDOM: the canopy is outside pfam_canopy_check()'s domain, a count is\n" \
-    "    out of range, b <= t (no room between the caps), the arc's radius (b -\n" \
-    "    t)/(2 sin Theta) is not above t/2 (the sections would meet or cross on\n" \
-    "    the x axis through the confluence point, and the surface would bound no\n" \
-    "    body), the camber is outside [0, PFAM_SECTION_MAX_CAMBER] or its\n" \
-    "    position (when read) outside (0.05, 0.95).\n" \
-    "  PFAM_ENOMEM: When several inputs are bad the first of PFAM_EINVAL,\n" \
-    "    PFAM_ENONFINITE, PFAM_EDOM decides.\n" \
-    ""
-#define DOC_ELLIPSOID_MESH \
-    "ellipsoid_mesh(semi_axes, polar_axis=0, n_around=32, n_along=16)\n" \
-    "--\n" \
-    "\n" \
-    "Mesh of an ellipsoid with semi-axes along x, y, z, centred at 0\n" \
-    "(pfam_mesh_ellipsoid, mesh_shapes.h).\n" \
-    "\n" \
-    "Parametrised about a polar axis p (0 = x, 1 = y, 2 = z): the coordinate\n" \
-    "along p is s_p sin(psi), and the next two axes in cyclic order are s\n" \
-    "cos(psi) cos(phi) and s cos(psi) sin(phi), with uniform psi (n_along bands,\n" \
-    "triangles at the poles) and uniform phi (n_around). This clusters panels at\n" \
-    "the poles and, for a thin ellipsoid, at its edges. With n_along even there\n" \
-    "is a ring in the plane through the centre normal to p; with n_around\n" \
-    "divisible by 4 there are rings in the other two planes of symmetry, so that\n" \
-    "no face crosses the plane y = 0 (for the symmetry option of panel_solve()).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  semi_axes: a, b, c [length], one ellipsoid (3,).\n" \
-    "\n" \
-    "Returns (vertices, faces) as canopy_mesh().\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    ""
-#define DOC_MESH_AIR_MATRIX \
-    "mesh_air_matrix(vertices, faces=None, rho=1.0, o=(0.0, 0.0, 0.0))\n" \
-    "--\n" \
-    "\n" \
-    "The volume and the 6x6 rigid-body inertia, about a point O, of a uniform\n" \
-    "material (the air a canopy encloses) filling a closed mesh\n" \
-    "(pfam_mesh_air_matrix, panel.h).\n" \
-    "\n" \
-    "The enclosed air is real mass (Barrows 2002, Nomenclature; docs/dynamics.md,\n" \
-    "section 2): add this matrix to the solid mass's, about the same point, and\n" \
-    "never to the apparent mass of panel_solve(). The result has Eq. 59's form,\n" \
-    "as rigid_matrix() builds it, A_o = [m I, -m r^x; m r^x, J_G - m r^x r^x], r\n" \
-    "= G - O, with the mass m = rho V, the centroid G and the inertia J_G about G\n" \
-    "of the polyhedron whose faces are the mesh's (a quadrilateral as the two\n" \
-    "triangles of its shorter diagonal, the split check_mesh() uses). So the\n" \
-    "volume is A_o.m[0][0] with rho = 1, and G = O + (A_o.m[1][5], -A_o.m[0][5],\n" \
-    "A_o.m[0][4]) / m. For a mesh of several bodies it is their sum.\n" \
-    "\n" \
-    "Method: the divergence theorem over the triangles, in closed form (each the\n" \
-    "tetrahedron from a point over it), on the copy of the mesh moved to its own\n" \
-    "centre and scaled to unit size by a power of two (as the solver does); the\n" \
-    "second moments are taken about the centroid itself and the parallel-axis\n" \
-    "rule applied last. So the result does not depend on where the mesh lies but\n" \
-    "for the one rounding of each vertex's move (a body 10^6 away agrees with one\n" \
-    "at the origin to about 1e-10 of its size), scaling a mesh by a power of two\n" \
-    "scales the result exactly, and the matrix is exactly symmetric. An inscribed\n" \
-    "mesh of a smooth body underestimates its moments by O(h^2) for panels of\n" \
-    "size h (canopy_mesh()'s mesh tends to enclosed_air_matrix() so).\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n" \
-    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n" \
-    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n" \
-    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n" \
-    "    told by content, read as read_mesh() does).\n" \
-    "  rho: the density [mass/length^3]. o: the point O [length].\n" \
-    "\n" \
-    "Returns A_o, (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_ENONFINITE: o, rho or a vertex is NaN or infinite.\n" \
-    "  PFAM_EDOM: rho <= 0, or a result that overflows, or whose mass, or a\n" \
-    "    central moment above 1e-6 of the largest, underflows out of the normal\n" \
-    "    range (as panel_solve()).\n" \
-    "  PFAM_EMESH: see check_mesh().\n" \
-    "  PFAM_ENOMEM: the check's working memory (O(N)).\n" \
-    ""
-#define DOC_PANEL_SOLVE \
-    "panel_solve(vertices, faces=None, ref=(0.0, 0.0, 0.0), density=1.0, symmetry=False, solver=None, exact_diameters=10.0, tolerance=1e-10, max_iterations=600, progress=None, method=None, far_tolerance=1e-5, threads=0, engine=None)\n" \
-    "--\n" \
-    "\n" \
-    "The 6x6 apparent-mass matrix of one or more closed bodies about a point\n" \
-    "(pfam_panel_solve, panel.h).\n" \
-    "\n" \
-    "The mesh is checked with check_mesh(), then solved on a copy moved to its\n" \
-    "own centre and scaled to unit size by a power of two (so that the result\n" \
-    "does not depend on where the body lies or on its units, and the scaling back\n" \
-    "is exact); the matrix is solved about the centre and moved to ref with\n" \
-    "translate(), which the discrete problem obeys exactly. A matrix that is not\n" \
-    "positive semi-definite within the method's own error (an eigenvalue below\n" \
-    "-max(8/N, 30 tolerance) times the largest, for N panels) is refused, never\n" \
-    "returned.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n" \
-    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n" \
-    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n" \
-    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n" \
-    "    told by content, read as read_mesh() does).\n" \
-    "  ref: the reference point [length]. density: rho, > 0 [mass/length^3].\n" \
-    "    symmetry: use the plane y = 0 (options.symmetry).\n" \
-    "  engine: 'auto' (the default), 'dense-gmres', 'dense-lu' or 'fast'\n" \
-    "    (pfam_panel_engine). method='dense'|'fast'|'auto' and\n" \
-    "    solver='gmres'|'lu' are the same choice in two words, mapped onto it:\n" \
-    "    method 'dense' with solver 'gmres' (or none) is 'dense-gmres', with 'lu'\n" \
-    "    'dense-lu'; 'fast' is 'fast' (with solver 'lu' refused, PFAM_EINVAL);\n" \
-    "    solver alone picks the dense engine it names; give engine or method and\n" \
-    "    solver, not both.\n" \
-    "  exact_diameters, tolerance, max_iterations, far_tolerance, threads: the\n" \
-    "    options of the same names. progress: a callable progress(stage,\n" \
-    "    fraction), called with the GIL held; its first exception is raised when\n" \
-    "    the solve ends.\n" \
-    "\n" \
-    "Returns PanelResult(A, asymmetry, panels, unknowns, iterations, bytes,\n" \
-    "seconds_assembly, seconds_solve, seconds, size_ratio, method, engine): A (6,\n" \
-    "6) about ref, symmetrised; method 'dense' or 'fast' and engine\n" \
-    "'dense-gmres', 'dense-lu' or 'fast', the engine that ran.\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_EINVAL: the engine is unknown, or the options' or the result's size\n" \
-    "    is wrong.\n" \
-    "  PFAM_ENONFINITE: ref, rho, an option or a vertex is NaN or infinite\n" \
-    "    (exact_diameters may be +infinity).\n" \
-    "  PFAM_EDOM: rho <= 0, an option out of range, or a matrix that overflows or\n" \
-    "    underflows double precision (lengths of 1e100 give inertias of 1e500).\n" \
-    "  PFAM_EMESH: see check_mesh(); with the symmetry plane, also a mesh that is\n" \
-    "    not its own mirror image in y = 0 vertex by vertex and face by face\n" \
-    "    (within 1e-6 of its size), or has a face across or in the plane; a\n" \
-    "    singular system (LU); a computed matrix more than 10% asymmetric (panels\n" \
-    "    too few or too ill-shaped to resolve the body: a resolved one is within\n" \
-    "    1e-3).\n" \
-    "  PFAM_ENOTSPD: the computed matrix is not positive semi-definite within the\n" \
-    "    method's error, or a translational mass is not positive.\n" \
-    "  PFAM_ECONVERGE: GMRES did not reach the tolerance within max_iterations\n" \
-    "    (try LU, or more iterations).\n" \
-    "\n" \
-    "The GIL is released while it solves; faces and vertices are numbered from 0\n" \
-    "in the messages.\n" \
-    ""
-#define DOC_PANEL_RICHARDSON \
-    "panel_richardson(A1, n1, A2, n2, p=1.0)\n" \
-    "--\n" \
-    "\n" \
-    "Richardson extrapolation of two panel results to N -> infinity\n" \
-    "(pfam_panel_richardson, panel.h).\n" \
-    "\n" \
-    "With an error that falls as N^-p (p = 1 for this method: the error goes as\n" \
-    "the panel area), A_inf = (N2^p A2 - N1^p A1) / (N2^p - N1^p). The two\n" \
-    "results must be of one body about one point, the first from a mesh of at\n" \
-    "most 2/3 of the second's panels (the difference is then amplified at most\n" \
-    "twofold for p = 1), and no translational mass may differ between them by\n" \
-    "more than 25% of the largest (a larger difference means two bodies, or a\n" \
-    "mesh far too coarse). The result must be positive semi-definite within the\n" \
-    "finer solve's error (an eigenvalue no lower than -8/N2 of the largest).\n" \
-    "Pure; no allocation.\n" \
-    "\n" \
-    "Arguments:\n" \
-    "  A1, n1: the coarse result (6, 6) and its panel count; A2, n2: the fine\n" \
-    "    one; p: the order.\n" \
-    "\n" \
-    "Returns the extrapolated (6, 6).\n" \
-    "\n" \
-    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n" \
-    "  PFAM_ENONFINITE: an input is NaN or infinite.\n" \
-    "  PFAM_EDOM: n1, p out of range, the results too far apart, or an\n" \
-    "    extrapolation that overflows.\n" \
-    "  PFAM_ENOTSPD: the extrapolated matrix is not positive semi-definite.\n" \
-    ""
+static const char *const docl_read_mesh[] = {
+    "read_mesh(path, unit=None, scale=None)\n",
+    "--\n",
+    "\n",
+    "Read a mesh file (pfam_mesh_format says what each format holds)\n",
+    "(pfam_mesh_read_file, mesh_io.h).\n",
+    "\n",
+    "Arguments:\n",
+    "  path: the file, a str, bytes or os.PathLike.\n",
+    "  unit: the length of the file's unit, one of 'm', 'cm', 'mm', 'in', 'ft'\n",
+    "    (pfam_length_unit), to read it in metres; scale: the same as a number,\n",
+    "    every coordinate multiplied by it (default 1). At most one of the two.\n",
+    "\n",
+    "Returns (vertices (V, 3) float64, faces (F, 3) or (F, 4) int32, -1 in the\n",
+    "4th column of a triangle). The mesh is not checked further (check_mesh()).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_EINVAL: the options' size or format is wrong, or the info's size is\n",
+    "    smaller than the 1.0 struct's.\n",
+    "  PFAM_EDOM: the options' scale is not > 0, or a coordinate times it\n",
+    "    overflows.\n",
+    "  PFAM_EIO: the file cannot be opened or read (a directory, say).\n",
+    "  PFAM_ENONFINITE: a coordinate is NaN or infinite (or overflows).\n",
+    "  PFAM_EMESH: the file is malformed, empty, beyond a limit, or (STL) not\n",
+    "    watertight or too far from the origin for its float32 (see\n",
+    "    pfam_mesh_format).\n",
+    NULL};
+static char DOC_READ_MESH[1135];
+
+static const char *const docl_write_mesh[] = {
+    "write_mesh(path, vertices, faces)\n",
+    "--\n",
+    "\n",
+    "Write a mesh as OBJ or binary STL (pfam_mesh_write_file, mesh_io.h).\n",
+    "\n",
+    "OBJ numbers have 17 significant digits in the C locale, so that reading the\n",
+    "file back gives the same doubles bit for bit; STL is float32 (CAD's own),\n",
+    "each quadrilateral as the two triangles of its shorter diagonal\n",
+    "(check_mesh()'s split). The file is written to a temporary beside path\n",
+    "(\"PATH.tmp-PID-K\", created exclusively), then renamed over it: a failure (a\n",
+    "full disk, say) leaves no partial file, and an older file at path as it was.\n",
+    "A path that exists and is not a regular file (a FIFO, a device, a symbolic\n",
+    "link such as /dev/stdout) is written directly.\n",
+    "\n",
+    "Arguments:\n",
+    "  path: the file to write: binary STL when it ends in '.stl', else OBJ.\n",
+    "  vertices, faces: the mesh, as canopy_mesh() returns it.\n",
+    "\n",
+    "Returns None.\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_EINVAL: the format is unknown.\n",
+    "  PFAM_EMESH: a face's index is out of range (nothing is written).\n",
+    "  PFAM_ENOMEM: no memory for the temporary file's name or the C locale.\n",
+    "  PFAM_EIO: the file cannot be written (nothing is left behind).\n",
+    NULL};
+static char DOC_WRITE_MESH[1142];
+
+static const char *const docl_check_mesh[] = {
+    "check_mesh(vertices, faces=None)\n",
+    "--\n",
+    "\n",
+    "Check that a mesh bounds bodies that panel_solve() can solve\n",
+    "(pfam_mesh_check, mesh.h).\n",
+    "\n",
+    "In this order:\n",
+    "- at least 4 vertices and 4 faces, at most PFAM_MESH_MAX_ITEMS of each;\n",
+    "- finite coordinates (every vertex, used or not);\n",
+    "- vertex indices in range, no vertex twice in a face;\n",
+    "- no face of zero area and no edge of zero length (below 1e-12 of the mesh's\n",
+    "  size, squared for the area);\n",
+    "- every edge shared by exactly two faces that run along it in opposite\n",
+    "  directions (closed, manifold, consistently wound);\n",
+    "- each connected component (faces joined across edges) encloses a positive\n",
+    "  volume about its own centroid: wound outward, and not a sheet (volume\n",
+    "  above 1e-9 of its area^3/2);\n",
+    "- no two faces cross, overlap or touch (within 1e-10 of the mesh's size)\n",
+    "  other than along their shared edges and vertices: no self-intersection and\n",
+    "  no two bodies in contact. A bounding-volume hierarchy keeps this O(N log\n",
+    "  N);\n",
+    "- no component lies inside another (the winding number of a point of each\n",
+    "  about the others).\n",
+    "Every test works on a copy of the mesh moved to its own centre and scaled to\n",
+    "unit size by a power of two, so the verdict does not depend on where the\n",
+    "mesh lies or on its units; a mesh whose coordinates cannot resolve its own\n",
+    "faces (a unit cube at 7e15, where doubles are 1 apart) is refused as\n",
+    "degenerate. Vertices that no face uses are allowed.\n",
+    "\n",
+    "Arguments:\n",
+    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n",
+    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n",
+    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n",
+    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n",
+    "    told by content, read as read_mesh() does).\n",
+    "\n",
+    "Returns None.\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_ENONFINITE: a vertex coordinate is NaN or infinite.\n",
+    "  PFAM_EMESH: anything else listed above.\n",
+    "  PFAM_ENOMEM: the working memory (O(N)) could not be had.\n",
+    "\n",
+    "Faces, vertices and components are numbered from 0 in the messages, as the\n",
+    "arrays index them.\n",
+    NULL};
+static char DOC_CHECK_MESH[2099];
+
+static const char *const docl_canopy_mesh[] = {
+    "canopy_mesh(canopy, panels=1920, n_around=None, n_span=None, n_tip=None, section=None, camber=None, camber_position=None)\n",
+    "--\n",
+    "\n",
+    "Mesh of the canopy of Barrows (2002), Figs. 3-5, with the paper's elliptic\n",
+    "section or another (pfam_section) (pfam_mesh_canopy, mesh_shapes.h).\n",
+    "\n",
+    "- Elliptic sections of chord c and thickness t, at uniform angle around the\n",
+    "  ellipse (clustered at the leading and trailing edges).\n",
+    "- Ellipsoidal tip caps, semicircular in x = const planes: half-ellipsoids of\n",
+    "  semi-axes (c/2, t/2, t/2) continuing the section at each tip.\n",
+    "- Flat (Theta = 0): the constant section spans b - t, so that with the caps\n",
+    "  the span is b. Arched (Theta > 0): the constant section lies on an arc of\n",
+    "  half-angle Theta about the confluence point, and the caps continue it\n",
+    "  along the arc's tangent; the arc's radius is the one that makes the mesh b\n",
+    "  wide across its caps, (b - t)/(2 sin Theta), which is R for a canopy whose\n",
+    "  span fits its arc exactly (pfam_canopy_check() allows 5%). The paper's\n",
+    "  wing as VSAERO meshed it has R = 2.5 and Theta = 0.611, so b = 2 R\n",
+    "  sin(Theta) + t = 3.018, its \"almost exactly 3\".\n",
+    "- Spanwise stations in cosine spacing (clustered at the tips).\n",
+    "\n",
+    "Coordinates are body axes relative to the confluence point (canopy at\n",
+    "negative z). Panels: n_around n_span quadrilaterals on the constant part and\n",
+    "n_around n_tip on each cap (triangles at the cap apex).\n",
+    "\n",
+    "Sections other than the paper's ellipse:\n",
+    "- Sections: the point at angle phi around the section is at x = (c/2)\n",
+    "  cos(phi) (the leading edge forward, at +c/2; the trailing edge at -c/2; so\n",
+    "  the points cluster at both edges as the ellipse's do), at the height y_c +\n",
+    "  sign(sin phi) (t/2) T at its station (pfam_section_eval(), times c) along\n",
+    "  the section's \"up\" direction, radially out of the arc (-z at the centre\n",
+    "  section, away from the confluence point): the upper surface, and the\n",
+    "  camber, are on the side away from the confluence point. The chord lies\n",
+    "  where canopy_mesh()'s does.\n",
+    "- Tips: the ring at angle psi of each cap is the tip section scaled by\n",
+    "  cos(psi) toward its mid-chord point on the mean line (x = 0, height\n",
+    "  y_c(c/2)) and moved out (t/2) sin(psi) along the span, 0 <= psi <= pi/2:\n",
+    "  for an uncambered ellipse, the half-ellipsoid of canopy_mesh(). Each ring\n",
+    "  lies in a plane of its own, parallel to the tip section's, and each face\n",
+    "  between two rings is a flat trapezoid, so a cap cannot cross itself.\n",
+    "- The camber raises the sections, so that an arched canopy with camber spans\n",
+    "  a little more than b across its caps (up to 2 camber c sin(Theta)); the\n",
+    "  arc's radius is canopy_mesh()'s.\n",
+    "\n",
+    "With pfam_section_ellipse() the section is the paper's ellipse exactly.\n",
+    "\n",
+    "Arguments:\n",
+    "  canopy: a Canopy of plain numbers.\n",
+    "  panels: about this many panels (options.panels); n_around, n_span, n_tip:\n",
+    "    the three counts instead, each given one overriding panels' choice of\n",
+    "    it.\n",
+    "  section: 'ellipse' (the paper's, the default), 'naca4:MPXX' or 'clarky'\n",
+    "    (pfam_section_parse, as pfam-panel --section); a naca4 name's XX digits\n",
+    "    must be the canopy's t/c within 0.005. camber, camber_position: the mean\n",
+    "    line's maximum over the chord and where it is, over the section's own.\n",
+    "\n",
+    "Returns (vertices (V, 3), faces (F, 4) with -1 for the triangles at the cap\n",
+    "apexes), body axes from the confluence point [length].\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_EINVAL: the options' size is wrong, or the section's kind is unknown.\n",
+    "  PFAM_ENONFINITE: a canopy member, the camber or the camber position (when\n",
+    "    read) is NaN or infinite.\n",
+    "  PFAM_EDOM: the canopy is outside pfam_canopy_check()'s domain, a count is\n",
+    "    out of range, b <= t (no room between the caps), the arc's radius (b -\n",
+    "    t)/(2 sin Theta) is not above t/2 (the sections would meet or cross on\n",
+    "    the x axis through the confluence point, and the surface would bound no\n",
+    "    body), the camber is outside [0, PFAM_SECTION_MAX_CAMBER] or its\n",
+    "    position (when read) outside (0.05, 0.95).\n",
+    "  PFAM_ENOMEM: When several inputs are bad the first of PFAM_EINVAL,\n",
+    "    PFAM_ENONFINITE, PFAM_EDOM decides.\n",
+    NULL};
+static char DOC_CANOPY_MESH[4095];
+
+static const char *const docl_ellipsoid_mesh[] = {
+    "ellipsoid_mesh(semi_axes, polar_axis=0, n_around=32, n_along=16)\n",
+    "--\n",
+    "\n",
+    "Mesh of an ellipsoid with semi-axes along x, y, z, centred at 0\n",
+    "(pfam_mesh_ellipsoid, mesh_shapes.h).\n",
+    "\n",
+    "Parametrised about a polar axis p (0 = x, 1 = y, 2 = z): the coordinate\n",
+    "along p is s_p sin(psi), and the next two axes in cyclic order are s\n",
+    "cos(psi) cos(phi) and s cos(psi) sin(phi), with uniform psi (n_along bands,\n",
+    "triangles at the poles) and uniform phi (n_around). This clusters panels at\n",
+    "the poles and, for a thin ellipsoid, at its edges. With n_along even there\n",
+    "is a ring in the plane through the centre normal to p; with n_around\n",
+    "divisible by 4 there are rings in the other two planes of symmetry, so that\n",
+    "no face crosses the plane y = 0 (for the symmetry option of panel_solve()).\n",
+    "\n",
+    "Arguments:\n",
+    "  semi_axes: a, b, c [length], one ellipsoid (3,).\n",
+    "\n",
+    "Returns (vertices, faces) as canopy_mesh().\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    NULL};
+static char DOC_ELLIPSOID_MESH[944];
+
+static const char *const docl_mesh_air_matrix[] = {
+    "mesh_air_matrix(vertices, faces=None, rho=1.0, o=(0.0, 0.0, 0.0))\n",
+    "--\n",
+    "\n",
+    "The volume and the 6x6 rigid-body inertia, about a point O, of a uniform\n",
+    "material (the air a canopy encloses) filling a closed mesh\n",
+    "(pfam_mesh_air_matrix, panel.h).\n",
+    "\n",
+    "The enclosed air is real mass (Barrows 2002, Nomenclature; docs/dynamics.md,\n",
+    "section 2): add this matrix to the solid mass's, about the same point, and\n",
+    "never to the apparent mass of panel_solve(). The result has Eq. 59's form,\n",
+    "as rigid_matrix() builds it, A_o = [m I, -m r^x; m r^x, J_G - m r^x r^x], r\n",
+    "= G - O, with the mass m = rho V, the centroid G and the inertia J_G about G\n",
+    "of the polyhedron whose faces are the mesh's (a quadrilateral as the two\n",
+    "triangles of its shorter diagonal, the split check_mesh() uses). So the\n",
+    "volume is A_o.m[0][0] with rho = 1, and G = O + (A_o.m[1][5], -A_o.m[0][5],\n",
+    "A_o.m[0][4]) / m. For a mesh of several bodies it is their sum.\n",
+    "\n",
+    "Method: the divergence theorem over the triangles, in closed form (each the\n",
+    "tetrahedron from a point over it), on the copy of the mesh moved to its own\n",
+    "centre and scaled to unit size by a power of two (as the solver does); the\n",
+    "second moments are taken about the centroid itself and the parallel-axis\n",
+    "rule applied last. So the result does not depend on where the mesh lies but\n",
+    "for the one rounding of each vertex's move (a body 10^6 away agrees with one\n",
+    "at the origin to about 1e-10 of its size), scaling a mesh by a power of two\n",
+    "scales the result exactly, and the matrix is exactly symmetric. An inscribed\n",
+    "mesh of a smooth body underestimates its moments by O(h^2) for panels of\n",
+    "size h (canopy_mesh()'s mesh tends to enclosed_air_matrix() so).\n",
+    "\n",
+    "Arguments:\n",
+    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n",
+    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n",
+    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n",
+    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n",
+    "    told by content, read as read_mesh() does).\n",
+    "  rho: the density [mass/length^3]. o: the point O [length].\n",
+    "\n",
+    "Returns A_o, (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_ENONFINITE: o, rho or a vertex is NaN or infinite.\n",
+    "  PFAM_EDOM: rho <= 0, or a result that overflows, or whose mass, or a\n",
+    "    central moment above 1e-6 of the largest, underflows out of the normal\n",
+    "    range (as panel_solve()).\n",
+    "  PFAM_EMESH: see check_mesh().\n",
+    "  PFAM_ENOMEM: the check's working memory (O(N)).\n",
+    NULL};
+static char DOC_MESH_AIR_MATRIX[2475];
+
+static const char *const docl_panel_solve[] = {
+    "panel_solve(vertices, faces=None, ref=(0.0, 0.0, 0.0), density=1.0, symmetry=False, solver=None, exact_diameters=10.0, tolerance=1e-10, max_iterations=600, progress=None, method=None, far_tolerance=1e-5, threads=0, engine=None)\n",
+    "--\n",
+    "\n",
+    "The 6x6 apparent-mass matrix of one or more closed bodies about a point\n",
+    "(pfam_panel_solve, panel.h).\n",
+    "\n",
+    "The mesh is checked with check_mesh(), then solved on a copy moved to its\n",
+    "own centre and scaled to unit size by a power of two (so that the result\n",
+    "does not depend on where the body lies or on its units, and the scaling back\n",
+    "is exact); the matrix is solved about the centre and moved to ref with\n",
+    "translate(), which the discrete problem obeys exactly. A matrix that is not\n",
+    "positive semi-definite within the method's own error (an eigenvalue below\n",
+    "-max(8/N, 30 tolerance) times the largest, for N panels) is refused, never\n",
+    "returned.\n",
+    "\n",
+    "Arguments:\n",
+    "  vertices, faces: the mesh, vertices a float array (V, 3) [length] and\n",
+    "    faces an integer array (F, 3) or (F, 4) of 0-based vertex indices (a\n",
+    "    negative 4th index makes a triangle), wound counter-clockwise seen from\n",
+    "    outside; or, with faces omitted, the path of a mesh file (OBJ or STL,\n",
+    "    told by content, read as read_mesh() does).\n",
+    "  ref: the reference point [length]. density: rho, > 0 [mass/length^3].\n",
+    "    symmetry: use the plane y = 0 (options.symmetry).\n",
+    "  engine: 'auto' (the default), 'dense-gmres', 'dense-lu' or 'fast'\n",
+    "    (pfam_panel_engine). method='dense'|'fast'|'auto' and\n",
+    "    solver='gmres'|'lu' are the same choice in two words, mapped onto it:\n",
+    "    method 'dense' with solver 'gmres' (or none) is 'dense-gmres', with 'lu'\n",
+    "    'dense-lu'; 'fast' is 'fast' (with solver 'lu' refused, PFAM_EINVAL);\n",
+    "    solver alone picks the dense engine it names; give engine or method and\n",
+    "    solver, not both.\n",
+    "  exact_diameters, tolerance, max_iterations, far_tolerance, threads: the\n",
+    "    options of the same names. progress: a callable progress(stage,\n",
+    "    fraction), called with the GIL held; its first exception is raised when\n",
+    "    the solve ends.\n",
+    "\n",
+    "Returns PanelResult(A, asymmetry, panels, unknowns, iterations, bytes,\n",
+    "seconds_assembly, seconds_solve, seconds, size_ratio, method, engine): A (6,\n",
+    "6) about ref, symmetrised; method 'dense' or 'fast' and engine\n",
+    "'dense-gmres', 'dense-lu' or 'fast', the engine that ran.\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_EINVAL: the engine is unknown, or the options' or the result's size\n",
+    "    is wrong.\n",
+    "  PFAM_ENONFINITE: ref, rho, an option or a vertex is NaN or infinite\n",
+    "    (exact_diameters may be +infinity).\n",
+    "  PFAM_EDOM: rho <= 0, an option out of range, or a matrix that overflows or\n",
+    "    underflows double precision (lengths of 1e100 give inertias of 1e500).\n",
+    "  PFAM_EMESH: see check_mesh(); with the symmetry plane, also a mesh that is\n",
+    "    not its own mirror image in y = 0 vertex by vertex and face by face\n",
+    "    (within 1e-6 of its size), or has a face across or in the plane; a\n",
+    "    singular system (LU); a computed matrix more than 10% asymmetric (panels\n",
+    "    too few or too ill-shaped to resolve the body: a resolved one is within\n",
+    "    1e-3).\n",
+    "  PFAM_ENOTSPD: the computed matrix is not positive semi-definite within the\n",
+    "    method's error, or a translational mass is not positive.\n",
+    "  PFAM_ECONVERGE: GMRES did not reach the tolerance within max_iterations\n",
+    "    (try LU, or more iterations).\n",
+    "\n",
+    "The GIL is released while it solves; faces and vertices are numbered from 0\n",
+    "in the messages.\n",
+    NULL};
+static char DOC_PANEL_SOLVE[3452];
+
+static const char *const docl_panel_richardson[] = {
+    "panel_richardson(A1, n1, A2, n2, p=1.0)\n",
+    "--\n",
+    "\n",
+    "Richardson extrapolation of two panel results to N -> infinity\n",
+    "(pfam_panel_richardson, panel.h).\n",
+    "\n",
+    "With an error that falls as N^-p (p = 1 for this method: the error goes as\n",
+    "the panel area), A_inf = (N2^p A2 - N1^p A1) / (N2^p - N1^p). The two\n",
+    "results must be of one body about one point, the first from a mesh of at\n",
+    "most 2/3 of the second's panels (the difference is then amplified at most\n",
+    "twofold for p = 1), and no translational mass may differ between them by\n",
+    "more than 25% of the largest (a larger difference means two bodies, or a\n",
+    "mesh far too coarse). The result must be positive semi-definite within the\n",
+    "finer solve's error (an eigenvalue no lower than -8/N2 of the largest).\n",
+    "Pure; no allocation.\n",
+    "\n",
+    "Arguments:\n",
+    "  A1, n1: the coarse result (6, 6) and its panel count; A2, n2: the fine\n",
+    "    one; p: the order.\n",
+    "\n",
+    "Returns the extrapolated (6, 6).\n",
+    "\n",
+    "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
+    "  PFAM_ENONFINITE: an input is NaN or infinite.\n",
+    "  PFAM_EDOM: n1, p out of range, the results too far apart, or an\n",
+    "    extrapolation that overflows.\n",
+    "  PFAM_ENOTSPD: the extrapolated matrix is not positive semi-definite.\n",
+    NULL};
+static char DOC_PANEL_RICHARDSON[1184];
+
 #endif
+
+/* each docstring from its lines, joined by pfpy_docs_init() (one literal
+ * would be longer than ISO C's 4095) */
+static const struct {
+  char *buf;
+  const char *const *lines;
+} pfpy_docs[] = {
+    {DOC_CANOPY_FROM_SPAN_ANGLE, docl_canopy_from_span_angle},
+    {DOC_CANOPY_FROM_SPAN_RADIUS, docl_canopy_from_span_radius},
+    {DOC_FLAT_TERMS, docl_flat_terms},
+    {DOC_ARCHED_TERMS, docl_arched_terms},
+    {DOC_LISSAMAN_BROWN_TERMS, docl_lissaman_brown_terms},
+    {DOC_CORRECTED_TERMS, docl_corrected_terms},
+    {DOC_MATRIX, docl_matrix},
+    {DOC_TRANSLATE, docl_translate},
+    {DOC_CENTRES, docl_centres},
+    {DOC_ELLIPSOID_MATRIX, docl_ellipsoid_matrix},
+    {DOC_ENCLOSED_AIR_MATRIX, docl_enclosed_air_matrix},
+    {DOC_RIGID_MATRIX, docl_rigid_matrix},
+    {DOC_MOMENTUM, docl_momentum},
+    {DOC_NONLINEAR, docl_nonlinear},
+    {DOC_ACCELERATIONS, docl_accelerations},
+#ifndef PFAM_PY_CORE_ONLY
+    {DOC_READ_MESH, docl_read_mesh},
+    {DOC_WRITE_MESH, docl_write_mesh},
+    {DOC_CHECK_MESH, docl_check_mesh},
+    {DOC_CANOPY_MESH, docl_canopy_mesh},
+    {DOC_ELLIPSOID_MESH, docl_ellipsoid_mesh},
+    {DOC_MESH_AIR_MATRIX, docl_mesh_air_matrix},
+    {DOC_PANEL_SOLVE, docl_panel_solve},
+    {DOC_PANEL_RICHARDSON, docl_panel_richardson},
+#endif
+};
 
 /* the functions the package exports, in order */
 #define PFPY_GENERATED_METHODS \

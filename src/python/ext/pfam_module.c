@@ -1642,6 +1642,21 @@ static PyObject *py_setup(PyObject *self, PyObject *args)
  * table's entries and the status codes */
 #include "pfam_generated.c"
 
+/* every docstring, joined from its lines */
+static void pfpy_docs_init(void)
+{
+  size_t i, k;
+  for (i = 0; i < sizeof pfpy_docs / sizeof pfpy_docs[0]; ++i) {
+    char *p = pfpy_docs[i].buf;
+    for (k = 0; pfpy_docs[i].lines[k] != NULL; ++k) {
+      const size_t n = strlen(pfpy_docs[i].lines[k]);
+      memcpy(p, pfpy_docs[i].lines[k], n);
+      p += n;
+    }
+    *p = '\0';
+  }
+}
+
 static PyMethodDef methods[] = {
     PFPY_GENERATED_METHODS
     {"version", py_version, METH_NOARGS,
@@ -1670,6 +1685,7 @@ PyMODINIT_FUNC PyInit__core(void)
   PyObject *m, *names;
   size_t i;
   import_array();
+  pfpy_docs_init();
   for (i = 0; i < 8; ++i) {
     canopy_attr[i] = PyUnicode_InternFromString(i < 7 ? canopy_fields[i] : "hstar");
     if (canopy_attr[i] == NULL)
