@@ -1093,12 +1093,13 @@ static const char *const docl_read_mesh[] = {
     "  PFAM_EDOM: the options' scale is not > 0, or a coordinate times it\n",
     "    overflows.\n",
     "  PFAM_EIO: the file cannot be opened or read (a directory, say).\n",
-    "  PFAM_ENONFINITE: a coordinate is NaN or infinite (or overflows).\n",
+    "  PFAM_ENONFINITE: a coordinate is NaN or infinite (or overflows), or the\n",
+    "    options' scale is.\n",
     "  PFAM_EMESH: the file is malformed, empty, beyond a limit, or (STL) not\n",
     "    watertight or too far from the origin for its float32 (see\n",
     "    pfam_mesh_format).\n",
     NULL};
-static char DOC_READ_MESH[1135];
+static char DOC_READ_MESH[1165];
 
 static const char *const docl_write_mesh[] = {
     "write_mesh(path, vertices, faces)\n",
@@ -1123,11 +1124,15 @@ static const char *const docl_write_mesh[] = {
     "\n",
     "Raises PfamError (.status, .field, .detail) when the library refuses it:\n",
     "  PFAM_EINVAL: the format is unknown.\n",
+    "  PFAM_ENONFINITE: STL: a coordinate is NaN or infinite (nothing is\n",
+    "    written).\n",
+    "  PFAM_EDOM: STL: a coordinate is beyond float32's range (nothing is\n",
+    "    written).\n",
     "  PFAM_EMESH: a face's index is out of range (nothing is written).\n",
     "  PFAM_ENOMEM: no memory for the temporary file's name or the C locale.\n",
     "  PFAM_EIO: the file cannot be written (nothing is left behind).\n",
     NULL};
-static char DOC_WRITE_MESH[1142];
+static char DOC_WRITE_MESH[1307];
 
 static const char *const docl_check_mesh[] = {
     "check_mesh(vertices, faces=None)\n",
