@@ -173,9 +173,9 @@ check_required_components(parafoil_am)
   configure_package_config_file("${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake.in"
     "${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake"
     INSTALL_DESTINATION ${PFAM_CMAKE_DIR})
-  # 0.x: a minor release may break the API, so only the same minor matches.
+  # From 1.0, only a major release may break the API or the ABI.
   write_basic_package_version_file("${PROJECT_BINARY_DIR}/parafoil_amConfigVersion.cmake"
-    COMPATIBILITY SameMinorVersion)
+    COMPATIBILITY SameMajorVersion)
   install(FILES
     "${PROJECT_BINARY_DIR}/parafoil_amConfig.cmake"
     "${PROJECT_BINARY_DIR}/parafoil_amConfigVersion.cmake"

@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(pfam_cpp_sim LANGUAGES CXX)
 
-find_package(parafoil_am 0.1 REQUIRED)
+find_package(parafoil_am 1.0 REQUIRED)
 
 add_executable(pfam-cpp-sim sim.cpp)
 target_link_libraries(pfam-cpp-sim PRIVATE parafoil_am::parafoil_am)

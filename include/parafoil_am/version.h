@@ -9,9 +9,9 @@
 #include "defs.h"
 
 /** Major version: changes break the API or the ABI. */
-#define PFAM_VERSION_MAJOR 0
+#define PFAM_VERSION_MAJOR 1
 /** Minor version: additions that keep compatibility. */
-#define PFAM_VERSION_MINOR 1
+#define PFAM_VERSION_MINOR 0
 /** Patch version: fixes only. */
 #define PFAM_VERSION_PATCH 0
 

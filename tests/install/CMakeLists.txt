@@ -8,7 +8,7 @@ set(PFAM_CONSUMER "find_package" CACHE STRING "find_package or subdirectory")
 if(PFAM_CONSUMER STREQUAL "subdirectory")
   add_subdirectory(${PFAM_SOURCE_DIR} parafoil_am)
 else()
-  find_package(parafoil_am 0.1 REQUIRED)
+  find_package(parafoil_am 1.0 REQUIRED)
 endif()
 
 add_executable(consumer consumer.c)
