@@ -71,6 +71,26 @@ if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
            -DLIB=$<TARGET_FILE:parafoil_am> -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_symbols.cmake)
 endif()
 
+# A shared library exports exactly what its headers declare (PFAM_API).
+if(BUILD_SHARED_LIBS AND CMAKE_NM AND UNIX AND NOT APPLE)
+  set(_pfam_core_headers "")
+  foreach(h status diag version canopy terms matrix dynamics ellipsoid air)
+    list(APPEND _pfam_core_headers ${PROJECT_SOURCE_DIR}/include/parafoil_am/${h}.h)
+  endforeach()
+  add_test(NAME core/exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           -DLIB=$<TARGET_FILE:parafoil_am> "-DHEADERS=${_pfam_core_headers}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_exports.cmake)
+  if(TARGET parafoil_am_panel)
+    set(_pfam_panel_headers "")
+    foreach(h mesh mesh_io mesh_shapes panel)
+      list(APPEND _pfam_panel_headers ${PROJECT_SOURCE_DIR}/include/parafoil_am/${h}.h)
+    endforeach()
+    add_test(NAME panel/exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+             -DLIB=$<TARGET_FILE:parafoil_am_panel> "-DHEADERS=${_pfam_panel_headers}"
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_exports.cmake)
+  endif()
+endif()
+
 # The headers compile as C++ (extern "C"), and a C++ program links.
 include(CheckLanguage)
 check_language(CXX)
@@ -138,6 +158,19 @@ if(TARGET pfam-panel)
   target_compile_definitions(${PFAM_LAST_TEST} PRIVATE _POSIX_C_SOURCE=200809L) # fork, mkfifo
 endif()
 
+# ---- bindings/ ----------------------------------------------------------------
+# The binding table (src/bindings/api.py) against the headers, and the
+# generated wrappers, stubs and help files up to date (generate.py --check):
+# a header or table changed without running the generator fails here.
+find_program(PFAM_PYTHON3 NAMES python3)
+if(PFAM_PYTHON3)
+  add_test(NAME bindings/generate
+           COMMAND ${PFAM_PYTHON3} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/bindings
+                   -p "test_*.py")
+  add_test(NAME bindings/check
+           COMMAND ${PFAM_PYTHON3} ${PROJECT_SOURCE_DIR}/src/bindings/generate.py --check)
+endif()
+
 # ---- validation/ and bench/: the programs at their doors -----------------------
 # usage, output and round-trip errors of pfam-sweep, pfam-panel-validate and
 # pfam-bench (POSIX sh; 0.2 s: the failing paths end before the solves)
@@ -160,6 +193,10 @@ find_program(PFAM_PYTHON NAMES python3)
 if(PFAM_PYTHON AND UNIX AND TARGET pfam-panel)
   add_executable(pfam_reference python/pfam_reference.c)
   target_link_libraries(pfam_reference PRIVATE parafoil_am::parafoil_am pfam_warnings)
+  target_include_directories(pfam_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  # the panel module's refusal too (refusals.h)
+  target_link_libraries(pfam_reference PRIVATE parafoil_am::panel)
+  target_compile_definitions(pfam_reference PRIVATE PFAMT_WITH_PANEL)
   add_test(NAME python COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${PFAM_PYTHON}
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python
            $<TARGET_FILE:pfam_reference> $<TARGET_FILE:pfam-panel>)

@@ -1,12 +1,15 @@
 /*
  * pfam_reference: prints, as one JSON object at 17 significant digits, the
  * outputs of the C library for the fixed inputs that test_parafoil_am.py also
- * feeds the Python wrapper, so that the two can be compared exactly.
+ * feeds the Python wrapper, so that the two can be compared exactly, and
+ * pfam_diag_format's line of each refusal of refusals.h ("messages").
  */
 #include <stdio.h>
 #include <stdlib.h>
 
 #include <parafoil_am/parafoil_am.h>
+
+#include "refusals.h"
 
 static void m6(const char *key, const pfam_mat6 *A)
 {
@@ -30,6 +33,18 @@ static void terms(const char *key, const pfam_terms *t)
 {
   printf("\"%s\":[%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],", key, t->m[0], t->m[1],
          t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
+}
+
+/* "key":"line", as JSON */
+static void message(const char *key, const char *line)
+{
+  printf("\"%s\":\"", key);
+  for (; *line; ++line) {
+    if (*line == '"' || *line == '\\')
+      putchar('\\');
+    putchar(*line);
+  }
+  printf("\",");
 }
 
 #define OK(call)                                                                                   \
@@ -97,6 +112,12 @@ int main(void)
   v3("dv", dv);
   v3("dw", dw);
   m6("ellipsoid", &E);
+  printf("\"messages\":{");
+  if (pfamt_refusals(message) != 0) {
+    fprintf(stderr, "pfam_reference: a refusal was not refused\n");
+    exit(1);
+  }
+  printf("\"end\":\"\"},");
   printf("\"version\":\"%s\"}\n", pfam_version());
   return 0;
 }
