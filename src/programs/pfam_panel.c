@@ -7,7 +7,7 @@
  *     (FILE: Wavefront OBJ or STL, binary or ASCII, told apart by content;
  *     sdf needs --density, and with --mesh also --mesh-unit and --mesh-axes)
  *   pfam-panel --canopy [geometry flags of pfam-print] [--section S] [--camber F]
- *              [--camber-position P] --panels N [--write-mesh OUT.obj]
+ *              [--camber-position P] --panels N [--write-mesh FILE]
  *   the engine: --engine auto|dense-gmres|dense-lu|fast, or the same choice
  *   as --method dense|fast|auto and --solver gmres|lu.
  *
@@ -101,7 +101,7 @@ typedef struct run {
 
 static const char help_input[] =
     "usage: " PROG " --mesh FILE [options]\n"
-    "       " PROG " --canopy [geometry] [section] --panels N [--write-mesh OUT.obj]\n"
+    "       " PROG " --canopy [geometry] [section] --panels N [--write-mesh FILE]\n"
     "                  [options]\n"
     "The potential-flow apparent-mass matrix of a closed body (panel method).\n"
     "\n"
@@ -131,7 +131,8 @@ static const char help_canopy[] =
     "  R = (b - t)/(2 sin Theta): a --radius more than rounding from it is\n"
     "  replaced, with a warning, and every report shows the canopy solved.\n"
     "  --panels N          about N panels (the paper used 1920)   [1920]\n"
-    "  --write-mesh FILE   also write the generated mesh as OBJ\n"
+    "  --write-mesh FILE   also write the generated mesh: binary STL for a\n"
+    "                      FILE ending in .stl, else OBJ\n"
     "section (with --canopy):\n"
     "  --section S         ellipse: the paper's; naca4:MPXX: NACA 4-digit, camber\n"
     "                      M% of the chord at P0%, XX% thick; clarky: the\n"
@@ -710,7 +711,7 @@ static int canopy_meshes(const options *o, pfam_mesh *m, pfam_mesh *mc)
     return pfamp_fail(PROG, &d, NULL);
   if (o->richardson && (rc = coarse_canopy(o, m, &mo, mc)) != 0)
     return rc;
-  if (o->write_mesh != NULL && pfam_mesh_write_file(m, o->write_mesh, PFAM_MESH_OBJ, &d) != PFAM_OK)
+  if (o->write_mesh != NULL && pfam_mesh_write_file(m, o->write_mesh, PFAM_MESH_AUTO, &d) != PFAM_OK)
     return pfamp_fail(PROG, &d, NULL);
   return 0;
 }

@@ -456,7 +456,7 @@ int main(int argc, char **argv)
                       o.model == MODEL_CORRECTED && strstr(d.message, "fitted box") != NULL
                           ? "use --model barrows, or the panel method, pfam-panel"
                           : NULL);
-  if ((s = pfam_matrix(&t, o.density, o.ref, &A, &d)) != PFAM_OK)
+  if (pfam_matrix(&t, o.density, o.ref, &A, &d) != PFAM_OK)
     return pfamp_fail(PROG, &d, NULL);
   /* a canopy the apparent-mass model takes but whose body has no volume of
    * its own: the matrix is printed without the air, and stderr says why */

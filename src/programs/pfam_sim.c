@@ -412,8 +412,8 @@ static pfam_status advance(vehicle *veh, const options *o, double t, double t1, 
                            trace *tr)
 {
   const double tb = o->brake_time;
-  pfam_status s;
   if (t < tb && tb < t1) {
+    pfam_status s;
     veh->da = 0.0;
     if ((s = rk4(veh, tb - t, x)) != PFAM_OK)
       return s;

@@ -611,7 +611,8 @@ static void test_sections(void **state)
   assert_non_null(strstr(out, "--camber-position P"));
 }
 
-/* the generated mesh, written and read back, gives the same matrix */
+/* the generated mesh, written and read back, gives the same matrix (OBJ:
+ * bit for bit; STL, float32: to its rounding) */
 static void test_write_and_read_mesh(void **state)
 {
   char args[8192];
@@ -629,6 +630,33 @@ static void test_write_and_read_mesh(void **state)
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "centres (Eqs. 56-57)"));
   assert_non_null(strstr(out, "diagnostics:"));
+  /* a name ending in .stl: binary STL (float32, each quadrilateral as two
+   * triangles): 84 + 50 bytes a triangle, and the same body, whose matrix
+   * as triangles is within the panel method's own error at 240 panels
+   * (2.0% of the largest entry here; about 8/N) */
+  snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s/c.stl\" --format json", dir);
+  assert_int_equal(run(args), 0);
+  {
+    FILE *f;
+    unsigned char head[84];
+    long size;
+    unsigned long n;
+    snprintf(args, sizeof args, "%s/c.stl", dir);
+    f = fopen(args, "rb");
+    assert_non_null(f);
+    assert_int_equal(fread(head, 1, sizeof head, f), sizeof head);
+    assert_int_equal(fseek(f, 0, SEEK_END), 0);
+    size = ftell(f);
+    fclose(f);
+    n = head[80] | (unsigned long)head[81] << 8 | (unsigned long)head[82] << 16 |
+        (unsigned long)head[83] << 24;
+    assert_int_equal(n, 2 * 196 + 28); /* 224 faces: 196 quadrilaterals, 28 triangles */
+    assert_int_equal(size, 84 + 50 * (long)n);
+  }
+  snprintf(args, sizeof args, "--mesh \"%s/c.stl\" --format json", dir);
+  assert_int_equal(run(args), 0);
+  matrix_after(out, "A", &B);
+  assert_mat6(&B, &A, 0.03);
 }
 
 /* The mesh from standard input (a pipe), from a FIFO, and the refusals of

@@ -23,7 +23,7 @@
 static const char *spec_quoted(const char *t, char out[PFAMI_QUOTED])
 {
   size_t i, o = 0;
-  for (i = 0; t[i] != '\0' && i < 24; ++i) {
+  for (i = 0; i < 24 && t[i] != '\0'; ++i) {
     const unsigned char ch = (unsigned char)t[i];
     if (ch >= 0x20 && ch < 0x7f)
       out[o++] = (char)ch;
