@@ -196,7 +196,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_file(const char *path,
 /**
  * @brief As pfam_mesh_read_file(), from an open stream, read to its end.
  *
- * @param[in]  f     the stream: a file, a pipe, a FIFO or stdin (opened in
+ * @param[in]  stream the stream: a file, a pipe, a FIFO or stdin (opened in
  *                   binary mode where that differs).
  * @param[in]  name  what to call it in messages, or NULL ("the input").
  * @param[in]  opt   the options, or NULL for the defaults.
@@ -205,7 +205,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_file(const char *path,
  * @param[out] diag  optional: on failure, why.
  * @return the statuses of pfam_mesh_read_file().
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stream(FILE *f, const char *name,
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stream(FILE *stream, const char *name,
                                                           const pfam_mesh_read_options *opt,
                                                           pfam_mesh *out,
                                                           pfam_mesh_read_info *info,
@@ -268,12 +268,12 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_file(const pfam_mesh *m, con
 /**
  * @brief As pfam_mesh_write_file(), to an open stream, flushed.
  * @param[in]  m       the mesh.
- * @param[in]  f       the stream.
+ * @param[in]  stream  the stream.
  * @param[in]  format  ::PFAM_MESH_OBJ or ::PFAM_MESH_STL (::PFAM_MESH_AUTO is OBJ).
  * @param[out] diag    optional: on failure, why.
  * @return the statuses of pfam_mesh_write_file().
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *f,
+PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *stream,
                                                            pfam_mesh_format format,
                                                            pfam_diag *diag);
 

@@ -138,7 +138,7 @@ static void test_reader_line(void **state)
   assert_non_null(f);
   d = diag_base(0);
   assert_status(pfam_mesh_read_stream(f, "the pipe", NULL, &m, NULL, &d), PFAM_EMESH);
-  assert_diag(&d, PFAM_EMESH, "f", "line 3:");
+  assert_diag(&d, PFAM_EMESH, "stream", "line 3:");
   fclose(f);
   assert_untouched(&m);
   d = diag_base(0);

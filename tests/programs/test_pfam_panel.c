@@ -713,7 +713,7 @@ static void test_mesh_sources(void **state)
     expect(args, 1, line);
   }
   expect("--mesh - < /dev/null", 1,
-         "pfam-panel: standard input: PFAM_EMESH: f: no vertices in the input" EMESH_WORDS "\n");
+         "pfam-panel: standard input: PFAM_EMESH: stream: no vertices in the input" EMESH_WORDS "\n");
   /* an arc tighter than t/2: the canopy is refused for what it is, not for
    * the malformed faces its mesh would have */
   expect("--canopy --span 0.29 --thickness 0.15 --half-angle 1.5707963 --panels 480", 1,
@@ -731,7 +731,7 @@ static void test_mesh_sources(void **state)
     fclose(f);
     snprintf(args, sizeof args, "--mesh - < \"%s\"", path);
     expect(args, 1,
-           "pfam-panel: standard input: PFAM_EMESH: f: line 1: a vertex needs three numbers, "
+           "pfam-panel: standard input: PFAM_EMESH: stream: line 1: a vertex needs three numbers, "
            "got '0.5\\x00'" EMESH_WORDS "\n");
   }
   expect("--canopy --panels 240 --max-iterations 2 --tolerance 1e-12", 1,

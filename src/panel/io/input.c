@@ -307,14 +307,15 @@ static pfam_status read_stream(FILE *f, const char *field, const char *name,
   return st;
 }
 
-pfam_status pfam_mesh_read_stream(FILE *f, const char *name, const pfam_mesh_read_options *opt,
-                                  pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
+pfam_status pfam_mesh_read_stream(FILE *stream, const char *name,
+                                  const pfam_mesh_read_options *opt, pfam_mesh *out,
+                                  pfam_mesh_read_info *info, pfam_diag *diag)
 {
-  if (f == NULL)
-    return pfami_fail_null(diag, "f");
+  if (stream == NULL)
+    return pfami_fail_null(diag, "stream");
   if (out == NULL)
     return pfami_fail_null(diag, "out");
-  return read_stream(f, "f", name != NULL ? name : "the input", opt, out, info, diag);
+  return read_stream(stream, "stream", name != NULL ? name : "the input", opt, out, info, diag);
 }
 
 pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt,

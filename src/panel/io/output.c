@@ -57,17 +57,17 @@ static pfam_status write_to(const pfam_mesh *m, FILE *f, const char *field, cons
                                  : pfami_write_obj(m, f, field, name, diag);
 }
 
-pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *f, pfam_mesh_format format,
+pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *stream, pfam_mesh_format format,
                                    pfam_diag *diag)
 {
   pfam_status st;
   if (m == NULL)
     return pfami_fail_null(diag, "m");
-  if (f == NULL)
-    return pfami_fail_null(diag, "f");
+  if (stream == NULL)
+    return pfami_fail_null(diag, "stream");
   if ((st = check_writable(m, format, diag)) != PFAM_OK)
     return st;
-  return write_to(m, f, "f", "the stream", format, diag);
+  return write_to(m, stream, "stream", "the stream", format, diag);
 }
 
 /* path ends in ".stl", in any case */
