@@ -21,7 +21,9 @@ using mat6 = std::array<std::array<double, 6>, 6>;
 class error : public std::runtime_error {
 public:
   error(pfam_status s, const char *where)
-      : std::runtime_error(std::string(where) + ": " + pfam_strerror(s)), status(s) {}
+      : std::runtime_error(std::string(where) + ": " + pfam_strerror(s)), status(s)
+  {
+  }
   pfam_status status;
 };
 

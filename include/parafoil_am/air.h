@@ -98,7 +98,8 @@ PFAM_BEGIN_DECLS
  * Aliasing: @p o may point into @p A_o. No allocation, no global state.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho,
-                                                             const double o[3], pfam_mat6 *A_o, pfam_diag *diag);
+                                                             const double o[3], pfam_mat6 *A_o,
+                                                             pfam_diag *diag);
 
 PFAM_END_DECLS
 

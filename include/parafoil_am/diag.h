@@ -101,8 +101,8 @@ PFAM_API size_t pfam_diag_format(const pfam_diag *d, const char *where, char *bu
  *
  * d->index_base is kept. Thread-safe; no allocation.
  */
-PFAM_API pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field,
-                                    const char *fmt, ...)
+PFAM_API pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field, const char *fmt,
+                                    ...)
 #if defined(__GNUC__) || defined(__clang__)
     __attribute__((format(printf, 4, 5)))
 #endif

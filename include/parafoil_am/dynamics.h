@@ -62,7 +62,8 @@ PFAM_BEGIN_DECLS
  * another type in valid C, and the result is written last.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double r_cg[3],
-                                                      const pfam_mat3 *J_cg, pfam_mat6 *A_o, pfam_diag *diag);
+                                                      const pfam_mat3 *J_cg, pfam_mat6 *A_o,
+                                                      pfam_diag *diag);
 
 /**
  * @brief Linear and angular momentum about O, Eq. 26: [p; h] = A_o [v; w].
@@ -83,7 +84,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_rigid_matrix(double mass, const double 
  * p and h must not overlap each other.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_momentum(const pfam_mat6 *A_o, const double v[3],
-                                                  const double w[3], double p[3], double h[3], pfam_diag *diag);
+                                                  const double w[3], double p[3], double h[3],
+                                                  pfam_diag *diag);
 
 /**
  * @brief Nonlinear (velocity-product) force and moment, Kirchhoff's form of
@@ -170,9 +172,9 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_nonlinear(const pfam_mat6 *A_o, const d
 PFAM_API PFAM_NODISCARD pfam_status pfam_accelerations(const pfam_mat6 *A_real,
                                                        const pfam_mat6 *A_app, const double v[3],
                                                        const double w[3], const double wind[3],
-                                                       const double f_ext[3],
-                                                       const double g_ext[3], unsigned flags,
-                                                       double dv[3], double dw[3], pfam_diag *diag);
+                                                       const double f_ext[3], const double g_ext[3],
+                                                       unsigned flags, double dv[3], double dw[3],
+                                                       pfam_diag *diag);
 
 PFAM_END_DECLS
 

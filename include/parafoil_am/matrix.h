@@ -96,7 +96,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_translate(const pfam_mat6 *A_o, const d
  * Aliasing: the outputs may point into @p A_c or at each other (a_rc is then
  * the value kept).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc, pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_centres(const pfam_mat6 *A_c, double *a_pc, double *a_rc,
+                                                 pfam_diag *diag);
 
 PFAM_END_DECLS
 

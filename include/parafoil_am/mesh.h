@@ -32,10 +32,10 @@ PFAM_BEGIN_DECLS
  * own and pass it to the functions that only read it.
  */
 typedef struct pfam_mesh {
-  size_t nv;          /**< number of vertices */
-  size_t nf;          /**< number of faces */
-  double (*v)[3];     /**< vertices [length] */
-  int32_t (*f)[4];    /**< faces: 3 or 4 vertex indices, f[i][3] = -1 for a triangle */
+  size_t nv;       /**< number of vertices */
+  size_t nf;       /**< number of faces */
+  double (*v)[3];  /**< vertices [length] */
+  int32_t (*f)[4]; /**< faces: 3 or 4 vertex indices, f[i][3] = -1 for a triangle */
 } pfam_mesh;
 
 /**

@@ -135,11 +135,11 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_options_init(pfam_mesh_read_o
 
 /** @brief What a reader found beside the mesh (optional output; versioned). */
 typedef struct pfam_mesh_read_info {
-  size_t size;             /**< sizeof the struct as the caller compiled it: set it
-                                before the call (`info.size = sizeof info`) */
-  pfam_mesh_format format; /**< the format read: ::PFAM_MESH_OBJ or ::PFAM_MESH_STL */
-  size_t dropped;          /**< STL: triangles dropped, enclosing nothing (zero area in
-                                the file, or collapsed by the welding); 0 for OBJ */
+  size_t size;                      /**< sizeof the struct as the caller compiled it: set it
+                                         before the call (`info.size = sizeof info`) */
+  pfam_mesh_format format;          /**< the format read: ::PFAM_MESH_OBJ or ::PFAM_MESH_STL */
+  size_t dropped;                   /**< STL: triangles dropped, enclosing nothing (zero area in
+                                         the file, or collapsed by the welding); 0 for OBJ */
   char note[PFAM_DIAG_MESSAGE_LEN]; /**< "" or a note a person should see, the triangles
                                          dropped ("STL: 2 of its 14 triangles dropped,
                                          enclosing nothing: ...") */
@@ -207,8 +207,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_file(const char *path,
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stream(FILE *stream, const char *name,
                                                           const pfam_mesh_read_options *opt,
-                                                          pfam_mesh *out,
-                                                          pfam_mesh_read_info *info,
+                                                          pfam_mesh *out, pfam_mesh_read_info *info,
                                                           pfam_diag *diag);
 
 /**
@@ -227,8 +226,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_stream(FILE *stream, const ch
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_memory(const void *data, size_t len,
                                                           const char *name,
                                                           const pfam_mesh_read_options *opt,
-                                                          pfam_mesh *out,
-                                                          pfam_mesh_read_info *info,
+                                                          pfam_mesh *out, pfam_mesh_read_info *info,
                                                           pfam_diag *diag);
 
 /**
@@ -262,8 +260,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_memory(const void *data, size
  * @retval PFAM_EIO     the file cannot be written (nothing is left behind).
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path,
-                                                         pfam_mesh_format format,
-                                                         pfam_diag *diag);
+                                                         pfam_mesh_format format, pfam_diag *diag);
 
 /**
  * @brief As pfam_mesh_write_file(), to an open stream, flushed.

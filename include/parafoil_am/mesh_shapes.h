@@ -142,10 +142,9 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_section_parse(const char *spec, pfam_se
  *                          thickness_ratio or x outside its range.
  * On failure the outputs are untouched.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_section_eval(const pfam_section *s,
-                                                      double thickness_ratio, double x,
-                                                      double *mean, double *half_thickness,
-                                                      pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_section_eval(const pfam_section *s, double thickness_ratio,
+                                                      double x, double *mean,
+                                                      double *half_thickness, pfam_diag *diag);
 
 /**
  * @brief How pfam_mesh_canopy() meshes a canopy. Versioned: fill it with

@@ -15,7 +15,8 @@
  * Link with parafoil_am::panel (CMake) or -lparafoil_am_panel -lparafoil_am.
  * Unlike the core library this module allocates: its dense engines' memory
  * is O(N^2) for N panels (8 N^2 bytes for the influence matrix; a quarter of
- * that per half problem with the symmetry plane), the fast engine's O(N). Every allocation failure is reported as
+ * that per half problem with the symmetry plane), the fast engine's O(N). Every allocation failure
+ * is reported as
  * ::PFAM_ENOMEM, with nothing leaked and the outputs untouched. It keeps no
  * global state and is reentrant; separate calls may run in separate threads
  * (the OBJ and STL functions switch only the calling thread to the C
@@ -137,14 +138,14 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_panel_options_init(pfam_panel_options *
 /** @brief Result and diagnostics of pfam_panel_solve(). Versioned: prepare it
  *         with pfam_panel_result_init(). */
 typedef struct pfam_panel_result {
-  size_t size;              /**< sizeof the struct as the caller compiled it: set by
-                                 pfam_panel_result_init() before the call */
-  pfam_mat6 A;              /**< the apparent-mass matrix about the reference point, symmetrised */
-  double asymmetry;         /**< max |A_ij - A_ji| / max |A_ij| before symmetrising: an error indicator */
-  size_t panels;            /**< panels in the mesh */
-  size_t unknowns;          /**< size of the largest linear system solved */
-  int iterations;           /**< GMRES iterations, summed over right-hand sides (0 for LU) */
-  size_t bytes;             /**< peak memory allocated */
+  size_t size;      /**< sizeof the struct as the caller compiled it: set by
+                         pfam_panel_result_init() before the call */
+  pfam_mat6 A;      /**< the apparent-mass matrix about the reference point, symmetrised */
+  double asymmetry; /**< max |A_ij - A_ji| / max |A_ij| before symmetrising: an error indicator */
+  size_t panels;    /**< panels in the mesh */
+  size_t unknowns;  /**< size of the largest linear system solved */
+  int iterations;   /**< GMRES iterations, summed over right-hand sides (0 for LU) */
+  size_t bytes;     /**< peak memory allocated */
   double seconds_assembly;  /**< wall time to build the system */
   double seconds_solve;     /**< wall time of the linear solves */
   double seconds;           /**< total wall time */
@@ -249,9 +250,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_panel_solve(const pfam_mesh *m, const d
  *                          semi-definite.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_panel_richardson(const pfam_mat6 *A1, double n1,
-                                                          const pfam_mat6 *A2, double n2,
-                                                          double p, pfam_mat6 *out,
-                                                          pfam_diag *diag);
+                                                          const pfam_mat6 *A2, double n2, double p,
+                                                          pfam_mat6 *out, pfam_diag *diag);
 
 /**
  * @brief The volume and the 6x6 rigid-body inertia, about a point O, of a

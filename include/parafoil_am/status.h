@@ -26,10 +26,10 @@ typedef enum pfam_status {
   PFAM_ENONFINITE = -2, /**< a NaN or infinite input */
   PFAM_EDOM = -3,       /**< a finite input outside the model's domain */
   PFAM_ENOTSPD = -4,    /**< a matrix that must be symmetric positive definite is not */
-  PFAM_ENOMEM = -5,     /**< memory allocation failed (panel module only; the core never allocates) */
-  PFAM_EMESH = -6,      /**< a mesh that is malformed, open, inconsistently oriented or degenerate */
-  PFAM_EIO = -7,        /**< a file could not be read or written */
-  PFAM_ECONVERGE = -8   /**< an iterative solver did not converge */
+  PFAM_ENOMEM = -5,   /**< memory allocation failed (panel module only; the core never allocates) */
+  PFAM_EMESH = -6,    /**< a mesh that is malformed, open, inconsistently oriented or degenerate */
+  PFAM_EIO = -7,      /**< a file could not be read or written */
+  PFAM_ECONVERGE = -8 /**< an iterative solver did not converge */
 } pfam_status;
 
 /**

@@ -64,7 +64,8 @@ typedef struct pfam_terms {
  * Validity: the constants 0.055 and 0.0308 are calibrated near AR = 3
  * (Lissaman and Brown, via the text after Eq. 39).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_terms *out,
+                                                    pfam_diag *diag);
 
 /**
  * @brief Arched-wing terms, Eqs. 43-55.
@@ -105,7 +106,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_flat_terms(const pfam_canopy *c, pfam_t
  * Validity: calibrated by the paper at AR = 3, t/c = 0.15, R/c = 2.5,
  * Theta = 35 deg against potential-flow panel results (Table 2).
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out,
+                                                      pfam_diag *diag);
 
 /**
  * @brief The Lissaman-Brown (1993) ellipsoid-based terms, for comparison.
@@ -140,8 +142,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_arched_terms(const pfam_canopy *c, pfam
  * Reference: P. B. S. Lissaman and G. J. Brown, "Apparent Mass Effects on
  * Parafoil Dynamics", AIAA 93-1236, 1993.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c,
-                                                              pfam_terms *out, pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy *c, pfam_terms *out,
+                                                              pfam_diag *diag);
 
 /**
  * @name The box the corrected model was fitted over
@@ -150,10 +152,10 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_lissaman_brown_terms(const pfam_canopy 
  * refuses a canopy outside it rather than extrapolate.
  * @{
  */
-#define PFAM_CORRECTED_AR_MIN 2.0     /**< smallest b/c */
-#define PFAM_CORRECTED_AR_MAX 6.0     /**< largest b/c */
-#define PFAM_CORRECTED_TC_MIN 0.08    /**< smallest t/c */
-#define PFAM_CORRECTED_TC_MAX 0.25    /**< largest t/c */
+#define PFAM_CORRECTED_AR_MIN 2.0                   /**< smallest b/c */
+#define PFAM_CORRECTED_AR_MAX 6.0                   /**< largest b/c */
+#define PFAM_CORRECTED_TC_MIN 0.08                  /**< smallest t/c */
+#define PFAM_CORRECTED_TC_MAX 0.25                  /**< largest t/c */
 #define PFAM_CORRECTED_THETA_MAX 1.0471975511965976 /**< largest Theta [rad]: 60 deg */
 /** @} */
 
@@ -238,7 +240,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_check(const pfam_canopy *c, p
  * of R, on canopies left out of the fit (docs/accuracy.md). Airfoil sections
  * move the terms by the amounts docs/accuracy.md lists.
  */
-PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
+PFAM_API PFAM_NODISCARD pfam_status pfam_corrected_terms(const pfam_canopy *c, pfam_terms *out,
+                                                         pfam_diag *diag);
 
 PFAM_END_DECLS
 

@@ -161,10 +161,9 @@ int main(int argc, char **argv)
     const char *name;
     batch_fn batch;
   } benches[] = {
-      {"pfam_arched_terms", batch_arched},   {"pfam_corrected_terms", batch_corrected},
-      {"pfam_matrix", batch_matrix},
-      {"pfam_translate", batch_translate},   {"pfam_nonlinear", batch_nonlinear},
-      {"pfam_accelerations", batch_accelerations},
+      {"pfam_arched_terms", batch_arched}, {"pfam_corrected_terms", batch_corrected},
+      {"pfam_matrix", batch_matrix},       {"pfam_translate", batch_translate},
+      {"pfam_nonlinear", batch_nonlinear}, {"pfam_accelerations", batch_accelerations},
   };
   const pfam_mat3 J = {{{12.0, 0.0, 0.3}, {0.0, 11.0, 0.0}, {0.3, 0.0, 3.0}}};
   const double o[3] = {0.0, 0.0, 0.0}, rcg[3] = {0.05, 0.0, 0.4};
@@ -174,8 +173,9 @@ int main(int argc, char **argv)
   bench b;
   size_t k;
   if (argc > 3) {
-    fprintf(stderr, "pfam-bench: unexpected argument '%s'; usage: pfam-bench [calls-per-batch "
-                    "[batches]]\n",
+    fprintf(stderr,
+            "pfam-bench: unexpected argument '%s'; usage: pfam-bench [calls-per-batch "
+            "[batches]]\n",
             argv[3]);
     return 2;
   }

@@ -150,9 +150,10 @@ static void plot(const char *path, const row *rw, int n, int canopy)
   ms[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", xe, me, nd > 0 ? 2 : 0, 1};
   panels[0] = (pfamp_svg_panel){"log10 time [s]", ts, 3};
   panels[1] = (pfamp_svg_panel){"log10 peak memory [MB]", ms, 3};
-  if (pfamp_svg_write(path, canopy ? "Panel method cost: the arched canopy"
+  if (pfamp_svg_write(path,
+                      canopy ? "Panel method cost: the arched canopy"
                              : "Panel method cost: ellipsoid (3, 2, 1)",
-                "log10 panels", panels, 2) != 0) {
+                      "log10 panels", panels, 2) != 0) {
     fprintf(stderr, "pfam-panel-bench: cannot write %s\n", path);
     exit(1);
   }
@@ -248,7 +249,8 @@ int main(int argc, char **argv)
     for (k = 0; k < n; ++k) {
       fprintf(f, "%s,%zu,fast,%.4g,%zu,%d,%.4g,%.4g\n", canopy ? "canopy" : "ellipsoid",
               rw[k].panels, rw[k].fast.seconds, rw[k].fast.bytes, rw[k].fast.iterations,
-              canopy ? (double)NAN : rw[k].err_fast, rw[k].have_dense ? rw[k].fast_vs_dense : (double)NAN);
+              canopy ? (double)NAN : rw[k].err_fast,
+              rw[k].have_dense ? rw[k].fast_vs_dense : (double)NAN);
       if (rw[k].have_dense)
         fprintf(f, "%s,%zu,dense,%.4g,%zu,%d,%.4g,0\n", canopy ? "canopy" : "ellipsoid",
                 rw[k].panels, rw[k].dense.seconds, rw[k].dense.bytes, rw[k].dense.iterations,

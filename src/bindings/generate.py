@@ -486,7 +486,9 @@ def c_default(a):
 
 def python_c(decls, statuses):
     fn_names = python_fn_names()
-    out = ["/*", " * parafoil_am._core: the kernels, wrappers, docstrings and method table of",
+    # clang-format leaves the file as the generator lays it out
+    out = ["/* clang-format off */", "/*",
+           " * parafoil_am._core: the kernels, wrappers, docstrings and method table of",
            " * every function of the package. " + GENERATED,
            " * Included by pfam_module.c, whose runtime (operands, broadcasting, errors)",
            " * they call.", " */", ""]
@@ -754,7 +756,7 @@ def gateway(f, decls):
     ins = [a for a in f.args if not a.kind.startswith("out_")]
     outs = [a for a in f.args if a.kind.startswith("out_")]
     nmin = sum(1 for a in ins if not a.mex_optional)
-    out = [f"/* {mex_usage(f)[-1]}", f" * (help {f.mex}; {header}).",
+    out = ["/* clang-format off */", f"/* {mex_usage(f)[-1]}", f" * (help {f.mex}; {header}).",
            f" * {GENERATED} */", '#include "pfam_mex.h"', "",
            "void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])", "{",
            f'  static const char fn[] = "{f.mex}";']

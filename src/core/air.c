@@ -57,11 +57,11 @@
  * relative error of at most about 6 eps. */
 static double g1(double x)
 {
-  static const double k[10] = {
-      0.16666666666666666,     -0.008333333333333333,  0.0001984126984126984,
-      -2.7557319223985893e-06, 2.505210838544172e-08,  -1.6059043836821613e-10,
-      7.647163731819816e-13,   -2.8114572543455206e-15, 8.22063524662433e-18,
-      -1.9572941063391263e-20};
+  static const double k[10] = {0.16666666666666666,   -0.008333333333333333,
+                               0.0001984126984126984, -2.7557319223985893e-06,
+                               2.505210838544172e-08, -1.6059043836821613e-10,
+                               7.647163731819816e-13, -2.8114572543455206e-15,
+                               8.22063524662433e-18,  -1.9572941063391263e-20};
   double s = 0.0, x2 = x * x;
   int i;
   if (x >= 1.0)
@@ -77,13 +77,22 @@ static double g1(double x)
  * cancelling the sum (0.075 at pi/2); sixteen terms, the next below 2^-80. */
 static double h_cc(double th)
 {
-  static const double k[16] = {
-      0.1,                    -0.011904761904761904,  0.0006944444444444445,
-      -2.5553150553150554e-05, 6.571360738027404e-07, -1.252605419272086e-08,
-      1.8424041679177067e-10, -2.154957323550102e-12, 2.05236379567223e-14,
-      -1.6224266146676277e-16, 1.081618516745786e-18, -6.1630695735287436e-21,
-      3.035994999526818e-23,  -1.30580431546525e-25,  4.946228481491004e-28,
-      -1.6625978100658503e-30};
+  static const double k[16] = {0.1,
+                               -0.011904761904761904,
+                               0.0006944444444444445,
+                               -2.5553150553150554e-05,
+                               6.571360738027404e-07,
+                               -1.252605419272086e-08,
+                               1.8424041679177067e-10,
+                               -2.154957323550102e-12,
+                               2.05236379567223e-14,
+                               -1.6224266146676277e-16,
+                               1.081618516745786e-18,
+                               -6.1630695735287436e-21,
+                               3.035994999526818e-23,
+                               -1.30580431546525e-25,
+                               4.946228481491004e-28,
+                               -1.6625978100658503e-30};
   double s = 0.0, t2 = th * th;
   int i;
   for (i = 15; i >= 0; --i)
@@ -94,22 +103,22 @@ static double h_cc(double th)
 /* The moments of the body of (scaled) lengths l, h and half-angle th, each
  * divided by A = pi a h: the volume V, the centroid's z' zb (down from P0),
  * int x^2 / a^2 (sx), and the central int y^2 (syy) and int z'^2 (szz). */
-static void central(double l, double h, double th, double *V, double *zb, double *sx,
-                    double *syy, double *szz)
+static void central(double l, double h, double th, double *V, double *zb, double *sx, double *syy,
+                    double *szz)
 {
   const double S = sin(th), C = cos(th), tn = tan(0.5 * th);
   const double u = th > 0.0 ? th / S : 1.0; /* Theta / sin Theta */
   const double g_1 = g1(th), g_2 = g1(2.0 * th), hc = h_cc(th), t2 = th * th;
   /* the ratios of T_c, T_ss and T_cc to powers of S: T_c = 2 Theta^3 g1(Theta),
    * T_ss = 4 Theta^3 g1(2 Theta), T_cc = Theta^5 h_cc(Theta) */
-  const double tc_s2 = 2.0 * g_1 * th * u * u; /* T_c / S^2 */
-  const double tss_s3 = 4.0 * g_2 * u * u * u; /* T_ss / S^3 */
-  const double tcc_s3 = t2 * hc * u * u * u;   /* T_cc / S^3 */
-  const double tss_s = 4.0 * g_2 * t2 * u;     /* T_ss / S */
-  const double tc_s = 2.0 * g_1 * t2 * u;      /* T_c / S */
-  const double tcc_s = t2 * t2 * hc * u;       /* T_cc / S */
+  const double tc_s2 = 2.0 * g_1 * th * u * u;                   /* T_c / S^2 */
+  const double tss_s3 = 4.0 * g_2 * u * u * u;                   /* T_ss / S^3 */
+  const double tcc_s3 = t2 * hc * u * u * u;                     /* T_cc / S^3 */
+  const double tss_s = 4.0 * g_2 * t2 * u;                       /* T_ss / S */
+  const double tc_s = 2.0 * g_1 * t2 * u;                        /* T_c / S */
+  const double tcc_s = t2 * t2 * hc * u;                         /* T_cc / S */
   const double k_s = 2.0 * u - tss_s - 2.0 * tc_s + 2.0 * tcc_s; /* int (3 cos^2 - 2 cos) / S */
-  const double lt = l * tn, h2 = h * h, h3 = h2 * h; /* lt = R_m (1 - C) */
+  const double lt = l * tn, h2 = h * h, h3 = h2 * h;             /* lt = R_m (1 - C) */
   double m_z, s_zz;
 
   *V = 2.0 * l * u + 4.0 / 3.0 * h;
@@ -156,11 +165,12 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
   /* R_m >= h, that is l >= h sin(Theta): else the sections cross the x axis
    * through the confluence point and the body overlaps itself */
   if (!(c->span - c->thickness >= c->thickness * sin_th))
-    return pfam_diag_fail(diag, PFAM_EDOM, "span",
-                          "the arc's radius (b - t)/(2 sin Theta) = %.6g is below t/2 = %.6g, so the "
-                          "sections cross the axis through the confluence point and the body "
-                          "has no volume of its own",
-                          (c->span - c->thickness) / (2.0 * sin_th), 0.5 * c->thickness);
+    return pfam_diag_fail(
+        diag, PFAM_EDOM, "span",
+        "the arc's radius (b - t)/(2 sin Theta) = %.6g is below t/2 = %.6g, so the "
+        "sections cross the axis through the confluence point and the body "
+        "has no volume of its own",
+        (c->span - c->thickness) / (2.0 * sin_th), 0.5 * c->thickness);
   o0 = o[0]; /* o may point into A_o */
   o1 = o[1];
   o2 = o[2];
@@ -169,13 +179,13 @@ pfam_status pfam_enclosed_air_matrix(const pfam_canopy *c, double rho, const dou
    * (b - t) and is exact after it unless it leaves the normal range */
   (void)frexp(c->span, &e);
   central(pfami_xval(pfami_x2(c->span - c->thickness, -1 - e)),
-          pfami_xval(pfami_x2(c->thickness, -1 - e)), c->arc_half_angle, &V, &zb, &sx, &syy,
-          &szz);
+          pfami_xval(pfami_x2(c->thickness, -1 - e)), c->arc_half_angle, &V, &zb, &sx, &syy, &szz);
 
   /* back to the canopy's units: mass rho A V 2^e, inertias rho A (...) 2^3e
    * and rho A a^2 sx 2^e, with A = pi a h */
-  ax = pfami_xmul(pfami_x(rho), pfami_xmul(pfami_x(PFAMI_PI), pfami_xmul(pfami_x2(c->chord, -1),
-                                                                          pfami_x2(c->thickness, -1))));
+  ax = pfami_xmul(pfami_x(rho),
+                  pfami_xmul(pfami_x(PFAMI_PI),
+                             pfami_xmul(pfami_x2(c->chord, -1), pfami_x2(c->thickness, -1))));
   a2 = pfami_xmul(pfami_x2(c->chord, -1), pfami_x2(c->chord, -1));
   m = pfami_xval(pfami_xmul(ax, pfami_x2(V, e)));
   xx = pfami_xmul(ax, pfami_xmul(a2, pfami_x2(sx, e)));

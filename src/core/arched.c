@@ -35,12 +35,12 @@ static void arched_x(const pfam_canopy *c, pfam_terms *out)
   q = pfami_xmul(pfami_xmul(pfami_xmul(pfami_x(c->k_A), pfami_x(1.0 + (8.0 / 3.0) * h * h)),
                             pfami_x(PFAMI_PI)),
                  q);
-  out->m[0] = pfami_xval(q);                                          /* Eq. 51 */
-  out->m[1] = pfami_xval(pfami_xdiv(den, pfami_xmul(apc, apc)));      /* Eq. 52 */
-  out->m[2] = pfami_xval(f.m[2]);                                     /* Eq. 36 unchanged */
-  out->I[0] = pfami_xval(pfami_xmul(r2m, pfami_xdiv(f.I[0], den)));   /* Eq. 53 */
-  out->I[1] = pfami_xval(f.I[1]);                                     /* Eq. 54 */
-  q = pfami_xmul(pfami_x(0.055), pfami_x(1.0 + 8.0 * h * h));         /* Eq. 55 */
+  out->m[0] = pfami_xval(q);                                        /* Eq. 51 */
+  out->m[1] = pfami_xval(pfami_xdiv(den, pfami_xmul(apc, apc)));    /* Eq. 52 */
+  out->m[2] = pfami_xval(f.m[2]);                                   /* Eq. 36 unchanged */
+  out->I[0] = pfami_xval(pfami_xmul(r2m, pfami_xdiv(f.I[0], den))); /* Eq. 53 */
+  out->I[1] = pfami_xval(f.I[1]);                                   /* Eq. 54 */
+  q = pfami_xmul(pfami_x(0.055), pfami_x(1.0 + 8.0 * h * h));       /* Eq. 55 */
   for (k = 0; k < 3; ++k)
     q = pfami_xmul(q, pfami_x(c->span));
   q = pfami_xmul(pfami_xmul(q, pfami_x(c->thickness)), pfami_x(c->thickness));
@@ -74,8 +74,7 @@ pfam_status pfam_arched_terms(const pfam_canopy *c, pfam_terms *out, pfam_diag *
 }
 
 /* pfami_arched_terms: pfam_arched_terms for a checked canopy (internal.h). */
-pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *out,
-                               pfam_diag *d)
+pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *out, pfam_diag *d)
 {
   pfam_terms f, r;
   double th, R, hs, apc;
@@ -93,7 +92,7 @@ pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *
     arched_x(c, &r);
   } else {
     pfami_flat_terms(c, &f);
-    pfami_arch(c, sin_th, &hs, &apc); /* Eqs. 43, 44: the arc's centroid is the pitch centre */
+    pfami_arch(c, sin_th, &hs, &apc);  /* Eqs. 43, 44: the arc's centroid is the pitch centre */
     const double r2m = R * R * f.m[1]; /* J_c11 = R^2 m_f22, Eq. 45 */
     const double den = r2m + f.I[0];
 

@@ -71,8 +71,7 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, pfam_diag *d, double *sin_t
     return pfam_diag_fail(d, PFAM_EDOM, "arc_half_angle", "arc_half_angle = %g is not in [0, pi/2]",
                           c->arc_half_angle);
   if (c->arc_half_angle > 0.0 && !(c->arc_radius > 0.0))
-    return pfam_diag_fail(d, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0",
-                          c->arc_radius);
+    return pfam_diag_fail(d, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0", c->arc_radius);
   if (!(c->k_A > 0.0))
     return pfam_diag_fail(d, PFAM_EDOM, "k_A", "k_A = %g is not > 0", c->k_A);
   if (!(c->k_B > 0.0))
@@ -97,10 +96,11 @@ pfam_status pfami_canopy_check(const pfam_canopy *c, pfam_diag *d, double *sin_t
       const double arc = 2.0 * c->arc_radius * *sin_th + c->thickness;
       if (isfinite(arc))
         return pfam_diag_fail(d, PFAM_EDOM, "span",
-                              "b = %g does not fit 2 R sin(Theta) + t = %.4g within %g%%",
-                              c->span, arc, 100.0 * PFAM_SPAN_RTOL);
-      return pfam_diag_fail(d, PFAM_EDOM, "span", "b = %g does not fit 2 R sin(Theta) + t within %g%%",
-                            c->span, 100.0 * PFAM_SPAN_RTOL);
+                              "b = %g does not fit 2 R sin(Theta) + t = %.4g within %g%%", c->span,
+                              arc, 100.0 * PFAM_SPAN_RTOL);
+      return pfam_diag_fail(d, PFAM_EDOM, "span",
+                            "b = %g does not fit 2 R sin(Theta) + t within %g%%", c->span,
+                            100.0 * PFAM_SPAN_RTOL);
     }
   }
   return PFAM_OK;
@@ -199,8 +199,7 @@ pfam_status pfam_canopy_from_span_radius(double span, double chord, double thick
   if ((s = nonfinite(span, chord, thickness, arc_radius, "arc_radius", diag)) != PFAM_OK)
     return s;
   if (!(arc_radius > 0.0))
-    return pfam_diag_fail(diag, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0",
-                          arc_radius);
+    return pfam_diag_fail(diag, PFAM_EDOM, "arc_radius", "arc_radius = %g is not > 0", arc_radius);
   if ((s = span_over_thickness(span, thickness, diag)) != PFAM_OK)
     return s;
   /* (b - t)/(2R), rounded once, as in pfam_canopy_from_span_angle: 2R

@@ -120,12 +120,8 @@ pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field, const
       t[0] = (char)va_arg(ap, int);
       n = 1;
       break;
-    case 'd':
-      n = (size_t)snprintf(t, sizeof t, "%d", va_arg(ap, int));
-      break;
-    case 'u':
-      n = (size_t)snprintf(t, sizeof t, "%u", va_arg(ap, unsigned));
-      break;
+    case 'd': n = (size_t)snprintf(t, sizeof t, "%d", va_arg(ap, int)); break;
+    case 'u': n = (size_t)snprintf(t, sizeof t, "%u", va_arg(ap, unsigned)); break;
     case 'l':
       ++q;
       if (*q == 'u')
@@ -137,9 +133,7 @@ pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field, const
       ++q;
       n = (size_t)snprintf(t, sizeof t, "%zu", va_arg(ap, size_t));
       break;
-    case 'g':
-      n = number(t, va_arg(ap, double), digits);
-      break;
+    case 'g': n = number(t, va_arg(ap, double), digits); break;
     case '%':
       t[0] = '%';
       n = 1;

@@ -205,9 +205,10 @@ pfam_status pfam_accelerations(const pfam_mat6 *A_real, const pfam_mat6 *A_app, 
   double S[6][6], rhs[6], x[6], c[3];
   int i, j;
 
-  if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL ||
-      f_ext == NULL || g_ext == NULL || dv == NULL || dw == NULL) {
-    static const char names[9][8] = {"A_real", "A_app", "v", "w", "wind", "f_ext", "g_ext", "dv", "dw"};
+  if (A_real == NULL || A_app == NULL || v == NULL || w == NULL || wind == NULL || f_ext == NULL ||
+      g_ext == NULL || dv == NULL || dw == NULL) {
+    static const char names[9][8] = {"A_real", "A_app", "v",  "w", "wind",
+                                     "f_ext",  "g_ext", "dv", "dw"};
     const void *const args[9] = {A_real, A_app, v, w, wind, f_ext, g_ext, dv, dw};
     return null_arg(diag, args, names, 9);
   }

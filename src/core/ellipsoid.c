@@ -45,10 +45,9 @@ static double rd(double x, double y, double z)
   E3 = (3.0 * X * Y - 8.0 * Z * Z) * Z;
   E4 = 3.0 * (X * Y - Z * Z) * Z * Z;
   E5 = X * Y * Z * Z * Z;
-  return 3.0 * sum +
-         fac / (A * sqrt(A)) *
-             (1.0 - 3.0 / 14.0 * E2 + E3 / 6.0 + 9.0 / 88.0 * E2 * E2 - 3.0 / 22.0 * E4 -
-              9.0 / 52.0 * E2 * E3 + 3.0 / 26.0 * E5);
+  return 3.0 * sum + fac / (A * sqrt(A)) *
+                         (1.0 - 3.0 / 14.0 * E2 + E3 / 6.0 + 9.0 / 88.0 * E2 * E2 -
+                          3.0 / 22.0 * E4 - 9.0 / 52.0 * E2 * E3 + 3.0 / 26.0 * E5);
 }
 
 /* pfam_carlson_rd: the checked form of rd(). */
@@ -188,8 +187,8 @@ pfam_status pfam_ellipsoid_matrix(const double semi_axes[3], double rho, pfam_ma
 
   /* alpha0 = (2/3) abc R_D(b^2, c^2, a^2): the owning axis in the third slot */
   {
-    const pfami_xd abc = pfami_xmul(pfami_xmul(pfami_x2(s[0], j), pfami_x2(s[1], j)),
-                                    pfami_x2(s[2], j));
+    const pfami_xd abc =
+        pfami_xmul(pfami_xmul(pfami_x2(s[0], j), pfami_x2(s[1], j)), pfami_x2(s[2], j));
     for (i = 0; i < 3; ++i) {
       const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
       c[i] = pfami_xmul(pfami_xmul(two_thirds, abc),

@@ -22,10 +22,8 @@
 #define PFAMI_PI 3.14159265358979323846
 
 /* The finiteness test below reads the IEEE 754 binary64 layout. */
-typedef char pfami_assert_ieee_double[(sizeof(double) == 8 && DBL_MANT_DIG == 53 &&
-                                       DBL_MAX_EXP == 1024)
-                                          ? 1
-                                          : -1];
+typedef char pfami_assert_ieee_double
+    [(sizeof(double) == 8 && DBL_MANT_DIG == 53 && DBL_MAX_EXP == 1024) ? 1 : -1];
 
 /* All n values finite. Branch-free on the IEEE 754 exponent field (all ones
  * for Inf and NaN), so that the 36 checks of a 6x6 matrix vectorise instead of
@@ -106,9 +104,9 @@ static inline void pfami_rigid_form(double mass, const double r[3], const double
   A->m[2][4] = -mr[0];
   for (i = 0; i < 3; ++i)
     for (j = i; j < 3; ++j)
-      A->m[3 + i][3 + j] = J[i][j] + (i == j ? mr[(i + 1) % 3] * r[(i + 1) % 3] +
-                                                   mr[(i + 2) % 3] * r[(i + 2) % 3]
-                                             : -mr[i] * r[j]);
+      A->m[3 + i][3 + j] =
+          J[i][j] + (i == j ? mr[(i + 1) % 3] * r[(i + 1) % 3] + mr[(i + 2) % 3] * r[(i + 2) % 3]
+                            : -mr[i] * r[j]);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < i; ++j)
       A->m[i][j] = A->m[j][i];
@@ -146,8 +144,7 @@ static inline void pfami_arch_angle(const pfam_canopy *c, double *hstar, double 
  * it: h* (Eq. 43) and the height of the arc's centroid above the confluence
  * point, R sin(Theta)/Theta (Eq. 44); sin_th is sin(Theta), as
  * pfami_canopy_check gave it. */
-static inline void pfami_arch(const pfam_canopy *c, double sin_th, double *hstar,
-                              double *centroid)
+static inline void pfami_arch(const pfam_canopy *c, double sin_th, double *hstar, double *centroid)
 {
   if (c->hstar == PFAM_HSTAR_ARC)
     pfami_arch_angle(c, hstar, &sin_th);
@@ -330,15 +327,13 @@ static inline pfam_status pfami_fail_nonfinite(pfam_diag *d, const char *name, c
 }
 
 /* As pfami_fail_nonfinite, for a 6x6 matrix (named A[i][j]) */
-static inline pfam_status pfami_fail_nonfinite6(pfam_diag *d, const char *name,
-                                                const pfam_mat6 *A)
+static inline pfam_status pfami_fail_nonfinite6(pfam_diag *d, const char *name, const pfam_mat6 *A)
 {
   int i, j;
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
       if (!isfinite(A->m[i][j]))
-        return pfam_diag_fail(d, PFAM_ENONFINITE, name, "%s[%d][%d] = %g", name, i, j,
-                              A->m[i][j]);
+        return pfam_diag_fail(d, PFAM_ENONFINITE, name, "%s[%d][%d] = %g", name, i, j, A->m[i][j]);
   return PFAM_OK;
 }
 
@@ -399,8 +394,8 @@ PFAMI_HIDDEN pfam_status pfami_canopy_check(const pfam_canopy *c, pfam_diag *d, 
 
 /* pfam_arched_terms for a canopy pfami_canopy_check accepted, with the
  * sin(Theta) it gave: PFAM_OK, or PFAM_EDOM on overflow. */
-PFAMI_HIDDEN pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th,
-                                            pfam_terms *out, pfam_diag *d);
+PFAMI_HIDDEN pfam_status pfami_arched_terms(const pfam_canopy *c, double sin_th, pfam_terms *out,
+                                            pfam_diag *d);
 
 /* Flat-wing terms for an already-validated canopy (Eqs. 34-39). */
 PFAMI_HIDDEN void pfami_flat_terms(const pfam_canopy *c, pfam_terms *out);

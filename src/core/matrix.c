@@ -8,8 +8,7 @@
 /* The inputs' checks in the order of status.h: every finiteness test (the
  * eight terms, rho, o) before any domain test, so that a NaN density beats a
  * negative mass. */
-static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3],
-                                pfam_diag *d)
+static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3], pfam_diag *d)
 {
   const double v[12] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2],
                         t->a_pc, t->a_rc, rho,     o[0],    o[1],    o[2]};

@@ -18,8 +18,7 @@
  * using (X d^x) row i = (X row i) x d and -(d^x Y) column j = (Y column j) x d.
  * No symmetry is assumed, so any 6x6 matrix is moved exactly; about 150 flops.
  */
-pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A_q,
-                           pfam_diag *diag)
+pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A_q, pfam_diag *diag)
 {
   pfam_mat6 A;
   double d0, d1, d2;
@@ -58,7 +57,9 @@ pfam_status pfam_translate(const pfam_mat6 *A_o, const double d[3], pfam_mat6 *A
     A.m[5][j] = A_o->m[5][j] + (c0 * d1 - c1 * d0);
     for (i = 0; i < 3; ++i) {
       const double *a21 = A_o->m[3 + i];
-      const double q_x_d = i == 0 ? q1 * d2 - q2 * d1 : i == 1 ? q2 * d0 - q0 * d2 : q0 * d1 - q1 * d0;
+      const double q_x_d = i == 0   ? q1 * d2 - q2 * d1
+                           : i == 1 ? q2 * d0 - q0 * d2
+                                    : q0 * d1 - q1 * d0;
       A.m[3 + i][3 + j] = A_o->m[3 + i][3 + j] + (a21[jp] * djm - a21[jm] * djp) + q_x_d;
     }
   }

@@ -17,9 +17,9 @@ static const char *const TERMS_FIELDS[4] = {"m", "I", "a_pc", "a_rc"};
  * function's name before the message itself, so the Octave build
  * (PFAMX_OCTAVE) leaves it out. */
 #if defined(__GNUC__)
-#define PFAMX_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#  define PFAMX_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
-#define PFAMX_PRINTF(f, a)
+#  define PFAMX_PRINTF(f, a)
 #endif
 static void fail_with(const char *id, const char *fn, const char *fmt, ...) PFAMX_PRINTF(3, 4);
 static void fail_with(const char *id, const char *fn, const char *fmt, ...)

@@ -123,5 +123,4 @@ static inline void pfami_unite(size_t *parent, size_t a, size_t b)
     parent[a] = b;
 }
 
-
 #endif /* PFAM_PANEL_INTERNAL_H */

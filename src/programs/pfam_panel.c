@@ -48,18 +48,18 @@ typedef struct options {
   int canopy, richardson, have_ref;
   size_t panels;
   pfamp_cli_format format;
-  int mesh_axes;          /* 0: not given; 1: frd; 2: flu */
-  const char *mesh_unit;  /* --mesh-unit's name, or NULL: the file's own unit */
-  double metres;          /* the unit's length in metres (pfam_length_unit), 1 without */
-  char canopy_flag[64];   /* the first geometry flag given, or "" */
+  int mesh_axes;         /* 0: not given; 1: frd; 2: flu */
+  const char *mesh_unit; /* --mesh-unit's name, or NULL: the file's own unit */
+  double metres;         /* the unit's length in metres (pfam_length_unit), 1 without */
+  char canopy_flag[64];  /* the first geometry flag given, or "" */
   int have_panels, have_density, have_tolerance, have_iterations, have_far, have_threads;
   int engine, method, solver; /* as given (pfam_panel_engine, METHOD_, SOLVER_), or -1 */
-  pfamp_cli_canopy cc;    /* the flags; c below once the geometry rule is applied */
+  pfamp_cli_canopy cc;        /* the flags; c below once the geometry rule is applied */
   pfam_canopy c;
-  const char *section_spec;           /* --section, or NULL */
-  double camber, camber_position;     /* --camber, --camber-position */
-  int have_camber, have_position;     /* given */
-  pfam_section section;               /* the section meshed, once resolved */
+  const char *section_spec;       /* --section, or NULL */
+  double camber, camber_position; /* --camber, --camber-position */
+  int have_camber, have_position; /* given */
+  pfam_section section;           /* the section meshed, once resolved */
   double ref[3], density;
   pfam_panel_options po;
 } options;
@@ -90,8 +90,8 @@ typedef struct run {
   pfam_mat6 Rx;                  /* the extrapolation of --richardson */
   const pfam_mat6 *A;            /* the matrix reported: res.A or Rx */
   int have_centres, have_param, unused_fast;
-  double a_pc, a_rc;             /* the centres, when have_centres */
-  pfam_mat6 Ap;                  /* the parametric model's matrix, when have_param */
+  double a_pc, a_rc; /* the centres, when have_centres */
+  pfam_mat6 Ap;      /* the parametric model's matrix, when have_param */
   air e;
   box bb;
   progress prog;
@@ -341,8 +341,8 @@ static int method_flag(options *o, const char *name, const char *val)
   double x = 0.0;
   int rc = 0;
   if (strcmp(name, "--engine") == 0)
-    rc = (o->engine = choice(name, val, engine_names, 4, "auto, dense-gmres, dense-lu or fast")) <
-         0;
+    rc =
+        (o->engine = choice(name, val, engine_names, 4, "auto, dense-gmres, dense-lu or fast")) < 0;
   else if (strcmp(name, "--method") == 0)
     rc = (o->method = choice(name, val, methods, 3, "dense, fast or auto")) < 0;
   else if (strcmp(name, "--solver") == 0)
@@ -627,7 +627,7 @@ static void solved_canopy(options *o)
   if (!(o->c.arc_half_angle > 0.0) || !isfinite(Rm) || !(Rm > 0.0) || !isfinite(R) ||
       fabs(Rm - R) <= 1e-9 * fabs(R))
     return; /* a flat wing, equal to rounding, or a canopy the library refuses */
-  do { /* as few digits as tell them apart */
+  do {      /* as few digits as tell them apart */
     (void)snprintf(a, sizeof a, "%.*g", digits, Rm);
     (void)snprintf(g, sizeof g, "%.*g", digits, R);
   } while (strcmp(a, g) == 0 && ++digits < 17);
@@ -711,7 +711,8 @@ static int canopy_meshes(const options *o, pfam_mesh *m, pfam_mesh *mc)
     return pfamp_fail(PROG, &d, NULL);
   if (o->richardson && (rc = coarse_canopy(o, m, &mo, mc)) != 0)
     return rc;
-  if (o->write_mesh != NULL && pfam_mesh_write_file(m, o->write_mesh, PFAM_MESH_AUTO, &d) != PFAM_OK)
+  if (o->write_mesh != NULL &&
+      pfam_mesh_write_file(m, o->write_mesh, PFAM_MESH_AUTO, &d) != PFAM_OK)
     return pfamp_fail(PROG, &d, NULL);
   return 0;
 }
@@ -819,8 +820,7 @@ static box mesh_box(const pfam_mesh *m)
  * says the body is upside down in the axes read (the paper's wing in 240
  * panels, z up, read as frd: a_pc = -2.36), and is left out with a
  * warning. Returns 1 with a_pc and a_rc set when they are printed. */
-static int centres(const options *o, const pfam_mat6 *A, const box *b, double *a_pc,
-                   double *a_rc)
+static int centres(const options *o, const pfam_mat6 *A, const box *b, double *a_pc, double *a_rc)
 {
   pfam_mat6 F;
   double pc, rc, size = 0.0;
@@ -839,9 +839,9 @@ static int centres(const options *o, const pfam_mat6 *A, const box *b, double *a
     say("warning: no centres: a_pc = %.6g and a_rc = %.6g would be below the origin (heights "
         "with z down), where a canopy's are above its confluence point: %s",
         pc, rc,
-        o->canopy             ? "this body is not the canopy's shape"
-        : o->mesh_axes == 0   ? "the mesh is upside down as frd; a z-up mesh wants --mesh-axes flu"
-                              : "check --mesh-axes, and that the origin is the confluence point");
+        o->canopy           ? "this body is not the canopy's shape"
+        : o->mesh_axes == 0 ? "the mesh is upside down as frd; a z-up mesh wants --mesh-axes flu"
+                            : "check --mesh-axes, and that the origin is the confluence point");
     return 0;
   }
   *a_pc = pc + 0.0; /* no "-0" printed */
@@ -948,8 +948,7 @@ static void print_csv(const run *r)
   const options *o = &r->o;
   const double v[] = {o->density, o->ref[0], o->ref[1], o->ref[2]};
   const double x[] = {r->e.volume, r->e.mass, r->e.G[0], r->e.G[1], r->e.G[2]};
-  const double k[] = {o->c.span, o->c.chord, o->c.thickness, o->c.arc_radius,
-                      o->c.arc_half_angle};
+  const double k[] = {o->c.span, o->c.chord, o->c.thickness, o->c.arc_radius, o->c.arc_half_angle};
   size_t i;
   printf("source,panels,richardson,density,ref_x,ref_y,ref_z,a_pc,a_rc");
   pfamp_report_matrix_csv_header();

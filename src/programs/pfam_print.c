@@ -122,10 +122,9 @@ static int usage_error(const char *fmt, const char *arg)
 /* the options that take a value */
 static int known(const char *name)
 {
-  static const char names[][20] = {"--span",  "--chord",   "--thickness", "--radius",
-                                   "--half-angle", "--half-angle-deg", "--kA", "--kB",
-                                   "--hstar", "--ref",     "--density",   "--format",
-                                   "--model"};
+  static const char names[][20] = {
+      "--span", "--chord", "--thickness", "--radius",  "--half-angle", "--half-angle-deg", "--kA",
+      "--kB",   "--hstar", "--ref",       "--density", "--format",     "--model"};
   size_t i;
   for (i = 0; i < sizeof names / sizeof names[0]; ++i)
     if (strcmp(name, names[i]) == 0)
@@ -150,7 +149,9 @@ static int used_by_model(const options *o)
   if (o->model == MODEL_CORRECTED && (o->have_kA || o->have_kB || o->have_hstar))
     return usage_error("%s is not used by the corrected model: its fitted factors replace k_A, "
                        "k_B and h* (leave it out, or use --model barrows)",
-                       o->have_kA ? "--kA" : o->have_kB ? "--kB" : "--hstar");
+                       o->have_kA   ? "--kA"
+                       : o->have_kB ? "--kB"
+                                    : "--hstar");
   if (o->model == MODEL_LB && (o->have_kA || o->have_kB))
     return usage_error("%s is not used by the Lissaman-Brown model: its constants 0.666 and "
                        "0.267 stand for k_A and k_B (leave it out)",
@@ -262,8 +263,8 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("\"terms\":{\"m11\":%.17g,\"m22\":%.17g,\"m33\":%.17g,\"I11\":%.17g,\"I22\":%.17g,"
          "\"I33\":%.17g,\"a_pc\":%.17g,\"a_rc\":%.17g},",
          t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2], t->a_pc, t->a_rc);
-  printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":", o->density,
-         o->ref[0], o->ref[1], o->ref[2]);
+  printf("\"density\":%.17g,\"reference_point\":[%.17g,%.17g,%.17g],\"A\":", o->density, o->ref[0],
+         o->ref[1], o->ref[2]);
   pfamp_report_matrix_json(A);
   if (e->status != PFAM_OK) { /* left out; stderr says why */
     printf("}\n");
@@ -287,8 +288,8 @@ static void print_json(const options *o, const pfam_terms *t, const pfam_mat6 *A
 static void print_csv(const options *o, const pfam_terms *t, const pfam_mat6 *A, const air *e)
 {
   const pfam_canopy *c = &o->canopy;
-  const double v[] = {c->span,  c->chord, c->thickness, c->arc_radius, c->arc_half_angle,
-                      c->k_A,   c->k_B};
+  const double v[] = {c->span,           c->chord, c->thickness, c->arc_radius,
+                      c->arc_half_angle, c->k_A,   c->k_B};
   const double w[] = {o->density, o->ref[0], o->ref[1], o->ref[2], t->m[0], t->m[1],
                       t->m[2],    t->I[0],   t->I[1],   t->I[2],   t->a_pc, t->a_rc};
   const double x[] = {e->volume,    e->mass,      e->G[0],      e->G[1],
@@ -327,8 +328,8 @@ static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
   pfamp_report_link_frame(A, &L);
   printf("<!-- parafoil_am %s, pfam-print: %s, density %.9g kg/m^3.\n", pfam_version(),
          model_title(o->model), o->density);
-  printf("     About O = (%.9g, %.9g, %.9g) m from the confluence point in body\n",
-         o->ref[0] + 0.0, o->ref[1] + 0.0, o->ref[2] + 0.0);
+  printf("     About O = (%.9g, %.9g, %.9g) m from the confluence point in body\n", o->ref[0] + 0.0,
+         o->ref[1] + 0.0, o->ref[2] + 0.0);
   printf("     axes (x forward, y right, z down): the link origin must be there.\n");
   printf("     Entries in the link frame: x forward, y left, z up.\n");
   pfamp_report_sdf_canopy(&o->canopy);
@@ -364,8 +365,7 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("terms, per unit density\n");
   printf("  m11  %-12.6g m22  %-12.6g m33  %.6g\n", t->m[0], t->m[1], t->m[2]);
   printf("  I11  %-12.6g I22  %-12.6g I33  %.6g\n", t->I[0], t->I[1], t->I[2]);
-  printf("  a_pc %-12.6g a_rc %-12.6g (heights above the confluence point)\n\n", t->a_pc,
-         t->a_rc);
+  printf("  a_pc %-12.6g a_rc %-12.6g (heights above the confluence point)\n\n", t->a_pc, t->a_rc);
   printf("A_o about O = (%g, %g, %g) from the confluence point (x fwd, y right, z down),\n",
          o->ref[0], o->ref[1], o->ref[2]);
   printf("density %g; state order [u v w p q r]\n\n", o->density);
@@ -407,8 +407,8 @@ static pfam_status enclosed_air(const options *o, air *e, pfam_diag *d)
   e->G[2] = Ac.m[0][4] / e->volume + 0.0;
   if (!isfinite(e->mass))
     return pfam_diag_fail(d, PFAM_EDOM, "density",
-                          "the enclosed air's mass, density %g x volume %g, overflows",
-                          o->density, e->volume);
+                          "the enclosed air's mass, density %g x volume %g, overflows", o->density,
+                          e->volume);
   if ((s = pfam_enclosed_air_matrix(&o->canopy, 1.0, e->G, &AG, d)) != PFAM_OK ||
       (s = pfam_enclosed_air_matrix(&o->canopy, o->density, o->ref, &e->A, d)) != PFAM_OK)
     return s;
@@ -417,7 +417,6 @@ static pfam_status enclosed_air(const options *o, air *e, pfam_diag *d)
       e->J.m[i][j] = o->density * AG.m[3 + i][3 + j] + 0.0;
   return PFAM_OK;
 }
-
 
 int main(int argc, char **argv)
 {

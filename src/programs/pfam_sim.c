@@ -64,7 +64,7 @@ typedef struct aero {
 } aero;
 
 /* Snowflake ADS coefficients (see the header comment for the source). */
-static const aero SNOWFLAKE = {0.091,  0.90,   0.25,  0.12,  -0.23, -0.036, -0.84,  -0.082,
+static const aero SNOWFLAKE = {0.091,   0.90, 0.25,  0.12,  -0.23,   -0.036, -0.84, -0.082,
                                -0.0035, 0.35, -0.72, -1.49, -0.0015, -0.082, -0.27, 0.0115};
 
 enum model { NONE, LISSAMAN_BROWN, BARROWS };
@@ -284,8 +284,8 @@ static pfam_status deriv(const vehicle *veh, const double x[NX], double dx[NX])
   dx[4] = 0.5 * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]);
   dx[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
   dx[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
-  return pfam_accelerations(&veh->A_real, &veh->A_app, v, w, wind_b, f, g, PFAM_OMIT_MUNK,
-                            dx + 7, dx + 10, veh->diag);
+  return pfam_accelerations(&veh->A_real, &veh->A_app, v, w, wind_b, f, g, PFAM_OMIT_MUNK, dx + 7,
+                            dx + 10, veh->diag);
 }
 
 /* One RK4 step of h, the brake held at veh->da throughout. */
@@ -320,7 +320,7 @@ static pfam_status rk4(const vehicle *veh, double h, double x[NX])
 typedef struct trace {
   int n;
   double *t, *phi, *p, *pdot, *turn, *theta, *psi, *q, *r, *V, *alpha, *beta, *alt;
-  double *dpdot; /* pdot minus the no-apparent-mass run's at the same time */
+  double *dpdot;    /* pdot minus the no-apparent-mass run's at the same time */
   int has_step;     /* the brake steps in within the run (or before it) */
   double pdot_step; /* the roll acceleration at the step, deg/s^2 */
 } trace;
@@ -353,8 +353,8 @@ static int trace_alloc(trace *tr, int n)
 /* every value of record i is finite: the CSV never carries a NaN */
 static int trace_finite(const trace *tr, int i)
 {
-  const double v[13] = {tr->t[i], tr->phi[i], tr->p[i],  tr->pdot[i],  tr->turn[i],
-                        tr->theta[i], tr->psi[i], tr->q[i], tr->r[i], tr->V[i],
+  const double v[13] = {tr->t[i],     tr->phi[i],  tr->p[i],  tr->pdot[i], tr->turn[i],
+                        tr->theta[i], tr->psi[i],  tr->q[i],  tr->r[i],    tr->V[i],
                         tr->alpha[i], tr->beta[i], tr->alt[i]};
   int k;
   for (k = 0; k < 13; ++k)
@@ -505,7 +505,7 @@ static pfam_status run(const options *o, enum model m, long every, int ground, t
       memcpy(x0, x, sizeof x0);
       if ((s = advance(&veh, o, t, t1, x, tr)) != PFAM_OK)
         return s;
-      if (ground && x[2] >= 0.0) { /* on or below the ground */
+      if (ground && x[2] >= 0.0) {            /* on or below the ground */
         const double h0 = -x0[2], h1 = -x[2]; /* the heights at the step's ends */
         t1 = t + h0 / (h0 - h1) * (t1 - t);
         memcpy(x, x0, sizeof x0);
@@ -570,13 +570,11 @@ static int usage_error(const char *fmt, const char *arg)
 /* the options that take a value, beside the canopy's */
 static int known(const char *name)
 {
-  static const char names[][20] = {"--span",         "--chord",       "--thickness",
-                                   "--radius",       "--half-angle",  "--half-angle-deg",
-                                   "--kA",           "--kB",          "--hstar",
-                                   "--duration",     "--step",        "--brake",
-                                   "--brake-time",   "--density",     "--canopy-mass",
-                                   "--payload-mass", "--wind",        "--csv",
-                                   "--svg"};
+  static const char names[][20] = {
+      "--span",           "--chord", "--thickness",  "--radius",  "--half-angle",
+      "--half-angle-deg", "--kA",    "--kB",         "--hstar",   "--duration",
+      "--step",           "--brake", "--brake-time", "--density", "--canopy-mass",
+      "--payload-mass",   "--wind",  "--csv",        "--svg"};
   size_t i;
   for (i = 0; i < sizeof names / sizeof names[0]; ++i)
     if (strcmp(name, names[i]) == 0)
@@ -707,7 +705,6 @@ static void zoom(pfamp_svg_view *v, const options *o, double lo, double hi)
   }
 }
 
-
 static void make_plot(plot *pl, const trace tr[NMODELS], const options *o)
 {
   static const char *const ylabel[NPANELS] = {"dp/dt [deg/s^2]", "difference [deg/s^2]",
@@ -787,8 +784,7 @@ static int build_all(const options *o, pfam_diag *d)
  * and the run ends with none of them below the ground. *lander is the
  * model that landed first, or -1; *simulated the seconds flown in all.
  * Returns 0 or the exit status 1. */
-static int run_all(options *o, long every, trace *tr, int *lander, double *simulated,
-                   pfam_diag *d)
+static int run_all(options *o, long every, trace *tr, int *lander, double *simulated, pfam_diag *d)
 {
   double t_ground[NMODELS];
   const double t0 = wall();
@@ -824,15 +820,15 @@ static int differences(trace *tr)
   int m, i;
   for (m = 0; m < NMODELS; ++m) {
     if (tr[m].n != tr[NONE].n) {
-      fprintf(stderr, PROG ": model %s: %d records, not %d\n", model_name[m], tr[m].n,
-              tr[NONE].n);
+      fprintf(stderr, PROG ": model %s: %d records, not %d\n", model_name[m], tr[m].n, tr[NONE].n);
       return 1;
     }
     for (i = 0; i < tr[m].n; ++i) {
       tr[m].dpdot[i] = tr[m].pdot[i] - tr[NONE].pdot[i];
       if (!isfinite(tr[m].dpdot[i])) {
-        fprintf(stderr, PROG ": model %s: the roll acceleration's difference from the run "
-                        "without apparent mass overflows\n",
+        fprintf(stderr,
+                PROG ": model %s: the roll acceleration's difference from the run "
+                     "without apparent mass overflows\n",
                 model_name[m]);
         return 1;
       }
@@ -842,8 +838,8 @@ static int differences(trace *tr)
 }
 
 /* The summary on standard output: the scenario, a line per model, the speed. */
-static void summary(const options *o, const trace *tr, int lander, double asked,
-                    double simulated, double elapsed)
+static void summary(const options *o, const trace *tr, int lander, double asked, double simulated,
+                    double elapsed)
 {
   int m;
   printf("pfam-sim: parafoil_am %s, %g s simulated per model, RK4 step %g s\n", pfam_version(),
@@ -852,9 +848,9 @@ static void summary(const options *o, const trace *tr, int lander, double asked,
     printf("  the runs end at t = %g s, where the %s run reaches the ground, %g m below the "
            "release (--duration %g)\n",
            o->duration, model_label[lander], RELEASE_M, asked);
-  printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n",
-         o->canopy.span, o->canopy.chord, o->canopy.thickness, o->canopy.arc_radius,
-         o->canopy.arc_half_angle, o->payload_mass);
+  printf("  canopy b = %g, c = %g, t = %g, R = %g, Theta = %g rad; payload %g kg\n", o->canopy.span,
+         o->canopy.chord, o->canopy.thickness, o->canopy.arc_radius, o->canopy.arc_half_angle,
+         o->payload_mass);
   printf("  brake %g at t = %g s%s\n\n", o->brake, o->brake_time,
          o->brake_time > o->duration ? " (after the end of the run)" : "");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",

@@ -158,13 +158,13 @@ static void ellipsoid_table(const double ax[3], int quick)
   if (!quick) {
     m2 = ell_mesh(ax, 96, 80);
     r2 = solve(&m2, zero, 0);
-    if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R,
-                              &d) != PFAM_OK)
+    if (pfam_panel_richardson(&r1.A, (double)r1.panels, &r2.A, (double)r2.panels, 1.0, &R, &d) !=
+        PFAM_OK)
       die("pfam_panel_richardson", &d);
   }
   printf("\n### Ellipsoid (%g, %g, %g)\n\n", ax[0], ax[1], ax[2]);
-  printf("| term | exact | %zu panels | %s | %s |\n", r1.panels,
-         quick ? "-" : "7680 panels", quick ? "-" : "Richardson");
+  printf("| term | exact | %zu panels | %s | %s |\n", r1.panels, quick ? "-" : "7680 panels",
+         quick ? "-" : "Richardson");
   printf("|---|---|---|---|---|\n");
   for (i = 0; i < 6; ++i) {
     const double e1 = pct(r1.A.m[i][i], E.m[i][i]);
@@ -233,10 +233,8 @@ static void wings(double *R2mf22)
   pfam_diag d = {0};
   double ta[8], tr[8], worst = 0.0;
   int i;
-  if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf,
-                            &d) ||
-      pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra,
-                            &d) ||
+  if (pfam_panel_richardson(&rfc.A, (double)rfc.panels, &rf.A, (double)rf.panels, 1.0, &Rf, &d) ||
+      pfam_panel_richardson(&rac.A, (double)rac.panels, &ra.A, (double)ra.panels, 1.0, &Ra, &d) ||
       pfam_flat_terms(&flat, &pf, &d) || pfam_arched_terms(&arch, &pa, &d))
     die("the wings' Richardson or parametric terms", &d);
 
@@ -250,8 +248,8 @@ static void wings(double *R2mf22)
     const double got = rf.A.m[i][i];
     const double app = i < 3 ? pf.m[i] : pf.I[i - 3];
     worst = fmax(worst, fabs(pct(got, vs_flat[i])));
-    printf("| %s | %.4g | %.5g | %.5g | %+.1f%% | %.4g |\n", names[i], vs_flat[i], got,
-           Rf.m[i][i], pct(got, vs_flat[i]), app);
+    printf("| %s | %.4g | %.5g | %.5g | %+.1f%% | %.4g |\n", names[i], vs_flat[i], got, Rf.m[i][i],
+           pct(got, vs_flat[i]), app);
   }
   target(worst < 3.0, "flat wing within a few percent of VSAERO");
 
@@ -335,8 +333,8 @@ static void fast_wings(void)
     }
     printf("\n%s: %.2f s and %.0f MB at %zu panels (dense: %.2f s, %.0f MB); %.2f s and "
            "%.0f MB at %zu\n",
-           w == 0 ? "flat" : "arched", f1.seconds, (double)f1.bytes / 1e6, f1.panels,
-           d1.seconds, (double)d1.bytes / 1e6, f2.seconds, (double)f2.bytes / 1e6, f2.panels);
+           w == 0 ? "flat" : "arched", f1.seconds, (double)f1.bytes / 1e6, f1.panels, d1.seconds,
+           (double)d1.bytes / 1e6, f2.seconds, (double)f2.bytes / 1e6, f2.panels);
     target(diff < 1e-4, "the fast method within 1e-4 of dense on the paper's wing");
     target(worst < 3.0, "Richardson of the fast method within a few percent of VSAERO");
     pfam_mesh_free(&m1);
@@ -363,8 +361,8 @@ static void cost_table(int quick)
       pfam_panel_result r = solve(&m, zero, sym);
       printf("| %zu | %s | %s | %.2f | %.2f | %.2f | %d | %.0f | %.5f | %.5f |\n", r.panels,
              sym ? "yes" : "no", r.engine == PFAM_ENGINE_FAST ? "fast" : "dense",
-             r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations,
-             (double)r.bytes / 1e6, r.A.m[1][1], r.A.m[3][3]);
+             r.seconds_assembly, r.seconds_solve, r.seconds, r.iterations, (double)r.bytes / 1e6,
+             r.A.m[1][1], r.A.m[3][3]);
       if (na[k] == 40 && !sym)
         target(r.seconds < 1.5, "about 2000 panels in under 1.5 s");
       if (na[k] == 80 && !sym)
@@ -422,7 +420,8 @@ static int fig6(pfamp_output_file files[2])
     pfam_mesh_free(&m);
   }
   printf("\n### Fig. 6 extended: I11 about the roll centre, panel code (1920 panels) and "
-         "Eq. 53\n\n| R/b | Theta [rad] | panel | Eq. 53 | Eq. 53 vs panel |\n|---|---|---|---|---|\n");
+         "Eq. 53\n\n| R/b | Theta [rad] | panel | Eq. 53 | Eq. 53 vs panel "
+         "|\n|---|---|---|---|---|\n");
   for (i = 0; i < NPT; ++i) {
     pfam_canopy c;
     pfam_terms t;
@@ -438,8 +437,8 @@ static int fig6(pfamp_output_file files[2])
     x[i] = ratios[i];
     eq53[i] = t.I[0];
     panel[i] = e[3];
-    printf("| %.4g | %.4f | %.5f | %.5f | %+.0f%% |\n", ratios[i], c.arc_half_angle, e[3],
-           t.I[0], pct(t.I[0], e[3]));
+    printf("| %.4g | %.4f | %.5f | %.5f | %+.0f%% |\n", ratios[i], c.arc_half_angle, e[3], t.I[0],
+           pct(t.I[0], e[3]));
     pfam_mesh_free(&m);
   }
   g.s[0] = (pfamp_svg_series){"panel code, 1920 panels", "#1f77b4", x, panel, NPT, 0};
@@ -447,7 +446,7 @@ static int fig6(pfamp_output_file files[2])
   g.s[2] = (pfamp_svg_series){"flat wing, panel code", "#7f7f7f", x, flat, NPT, 1};
   g.p = (pfamp_svg_panel){"I11 about the roll centre / rho", g.s, 3};
   g.plot = (pfamp_svg_plot){"Fig. 6 extended: roll inertia about the roll centre, AR = 3", "R / b",
-                      &g.p, 1};
+                            &g.p, 1};
   files[0].write = put_fig6_csv;
   files[0].ctx = &g;
   files[1].write = put_fig6_svg;

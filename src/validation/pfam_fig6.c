@@ -28,13 +28,14 @@
 
 static void usage(FILE *f)
 {
-  fprintf(f, "usage: " PROG " [--csv PATH] [--svg PATH] [--max-ratio X] [--points N]\n"
-             "Fig. 6 of Barrows (2002): roll inertia about the roll centre vs R/b, AR = 3.\n"
-             "Defaults: fig6.csv, fig6.svg, R/b from 0.5 to 5 (at most 1000), 400 points\n"
-             "(2 to %d). Both files are written or neither; an empty PATH skips one.\n"
-             "R/b is written, and the ticks labelled, with the digits that tell them\n"
-             "apart (6 at least).\n"
-             "Exit status: 0 success, 1 an output error, 2 a usage error.\n",
+  fprintf(f,
+          "usage: " PROG " [--csv PATH] [--svg PATH] [--max-ratio X] [--points N]\n"
+          "Fig. 6 of Barrows (2002): roll inertia about the roll centre vs R/b, AR = 3.\n"
+          "Defaults: fig6.csv, fig6.svg, R/b from 0.5 to 5 (at most 1000), 400 points\n"
+          "(2 to %d). Both files are written or neither; an empty PATH skips one.\n"
+          "R/b is written, and the ticks labelled, with the digits that tell them\n"
+          "apart (6 at least).\n"
+          "Exit status: 0 success, 1 an output error, 2 a usage error.\n",
           MAXPTS);
 }
 
@@ -143,9 +144,10 @@ int main(int argc, char **argv)
         {"J_c11 = R^2 m_f22 (Eq. 45)", "#7f7f7f", ratio, Jc11, n, 1},
     };
     const pfamp_svg_panel p = {"roll inertia / rho [chord^5]", s, 3};
-    const pfamp_svg_plot plot = {"Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
-                           "t = 0.15)",
-                           "R / b", &p, 1};
+    const pfamp_svg_plot plot = {
+        "Fig. 6 of Barrows (2002): roll inertia vs R/b, AR = 3 (b = 3, c = 1, "
+        "t = 0.15)",
+        "R / b", &p, 1};
     const fig g = {ratio, theta, I11, If11, Jc11, n, digits};
     pfamp_output_file files[2];
     size_t nf = 0;

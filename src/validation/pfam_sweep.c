@@ -56,7 +56,7 @@
 #define MAXLIST 64
 #define NCOL 8
 
-static const char *const term_names[NCOL] = {"m11", "m22", "m33", "I11",
+static const char *const term_names[NCOL] = {"m11", "m22", "m33",  "I11",
                                              "I22", "I33", "a_pc", "a_rc"};
 
 typedef struct list {
@@ -73,9 +73,9 @@ typedef struct options {
   pfam_section section;
 } options;
 
-#define USAGE                                                                                     \
-  "usage: pfam-sweep [--ar LIST] [--tc LIST] [--theta LIST (deg)] [--random K]\n"                \
-  "                  [--seed S] [--n-around N] [--section S] [--camber F]\n"                    \
+#define USAGE                                                                                      \
+  "usage: pfam-sweep [--ar LIST] [--tc LIST] [--theta LIST (deg)] [--random K]\n"                  \
+  "                  [--seed S] [--n-around N] [--section S] [--camber F]\n"                       \
   "                  [--out FILE] [--check FILE] [--quiet]\n"
 
 /* A usage error in one line: "pfam-sweep: --opt wants ...; see --help". */
@@ -248,8 +248,8 @@ static int compute(const point *p, const options *o, row *w)
   w->seconds = rc.seconds + rf.seconds;
   w->iterations = rc.iterations + rf.iterations;
   for (i = 0; i < NCOL; ++i) /* the centres' change in units of R */
-    w->change[i] = i < 6 ? fabs(fine[i] / w->panel[i] - 1.0)
-                         : fabs(fine[i] - w->panel[i]) / w->c.arc_radius;
+    w->change[i] =
+        i < 6 ? fabs(fine[i] / w->panel[i] - 1.0) : fabs(fine[i] - w->panel[i]) / w->c.arc_radius;
   /* the models, with the paper's constants, on the same canopy */
   if (pfam_arched_terms(&w->c, &t, &d) != PFAM_OK)
     return refused(p, &d);
@@ -295,8 +295,8 @@ static void write_row(FILE *f, const row *w)
           w->c.span, w->c.chord, w->c.thickness, w->c.arc_radius, w->n_coarse, w->n_fine,
           w->iterations, w->seconds);
   put8(f, w->panel, 12);
-  fprintf(f, ",%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g", w->change[0], w->change[1],
-          w->change[2], w->change[3], w->change[4], w->change[5], w->change[6], w->change[7]);
+  fprintf(f, ",%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g", w->change[0], w->change[1], w->change[2],
+          w->change[3], w->change[4], w->change[5], w->change[6], w->change[7]);
   put8(f, w->barrows_q, 17);
   put8(f, w->barrows_arc, 17);
   put8(f, w->lb, 17);

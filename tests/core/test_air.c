@@ -58,15 +58,15 @@ static void add_point(pfam_mat6 *A, const double p[3], const double o[3], double
       A->m[3 + i][j] += wt * X[i][j];
       /* the diagonal as the other two squares: |r|^2 - r_i^2 cancels for
        * a chord 2^200 times the span */
-      A->m[3 + i][3 + j] += wt * (i == j ? r[(i + 1) % 3] * r[(i + 1) % 3] +
-                                               r[(i + 2) % 3] * r[(i + 2) % 3]
-                                         : -r[i] * r[j]);
+      A->m[3 + i][3 + j] +=
+          wt * (i == j ? r[(i + 1) % 3] * r[(i + 1) % 3] + r[(i + 2) % 3] * r[(i + 2) % 3]
+                       : -r[i] * r[j]);
     }
   }
 }
 
-#define NQ 24 /* Gauss points along the arc and for the caps' polar angle */
-#define NR 6  /* radial points: the integrands are of degree <= 5 in r */
+#define NQ 24   /* Gauss points along the arc and for the caps' polar angle */
+#define NR 6    /* radial points: the integrands are of degree <= 5 in r */
 #define NPSI 12 /* trapezoid points around: exact for trig degree < 12 */
 
 /* The body of the canopy (docs/panel.md, pfam_mesh_canopy): elliptic
@@ -176,7 +176,7 @@ static void test_quadrature(void **state)
   int i, k;
   (void)state;
   assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &cs[0], NULL), PFAM_OK);
-  cs[1] = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);          /* the paper's R */
+  cs[1] = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611); /* the paper's R */
   assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, half_pi, &cs[2], NULL), PFAM_OK);
   assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 1.0, 1.2, &cs[3], NULL), PFAM_OK); /* t = c */
   assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.05, &cs[4], NULL), PFAM_OK);
@@ -184,12 +184,12 @@ static void test_quadrature(void **state)
   cs[5].span = 3.0;
   /* R_m = t/2 at the semicircle: b - t = t */
   cs[6] = pfamt_canopy(0.3, 1.0, 0.15, 0.075, half_pi);
-  cs[7] = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0);  /* flat, about its centroid */
-  cs[8] = pfamt_canopy(3.0, 0.8, 0.3, 1.7, 0.0);   /* flat, R places it */
+  cs[7] = pfamt_canopy(3.0, 1.0, 0.15, 0.0, 0.0); /* flat, about its centroid */
+  cs[8] = pfamt_canopy(3.0, 0.8, 0.3, 1.7, 0.0);  /* flat, R places it */
   /* a chord 2^200 times the span: c = 2^100, b = 3 2^-100 */
-  assert_status(pfam_canopy_from_span_angle(3.0 * 0x1p-100, 0x1p100, 0.15 * 0x1p-100, 0.611,
-                                            &cs[9], NULL),
-                PFAM_OK);
+  assert_status(
+      pfam_canopy_from_span_angle(3.0 * 0x1p-100, 0x1p100, 0.15 * 0x1p-100, 0.611, &cs[9], NULL),
+      PFAM_OK);
   for (i = 0; i < 10; ++i)
     for (k = 0; k < 3; ++k) {
       pfam_mat6 W, A;
@@ -570,10 +570,14 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_messages),
-      cmocka_unit_test(test_quadrature),   cmocka_unit_test(test_paper_wing_by_hand),
-      cmocka_unit_test(test_flat_wing),    cmocka_unit_test(test_flat_limit),
-      cmocka_unit_test(test_properties),   cmocka_unit_test(test_scaling),
-      cmocka_unit_test(test_bad_canopies), cmocka_unit_test(test_status),
+      cmocka_unit_test(test_quadrature),
+      cmocka_unit_test(test_paper_wing_by_hand),
+      cmocka_unit_test(test_flat_wing),
+      cmocka_unit_test(test_flat_limit),
+      cmocka_unit_test(test_properties),
+      cmocka_unit_test(test_scaling),
+      cmocka_unit_test(test_bad_canopies),
+      cmocka_unit_test(test_status),
       cmocka_unit_test(test_aliasing),
   };
   return cmocka_run_group_tests_name("air", tests, NULL, NULL);

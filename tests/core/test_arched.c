@@ -104,9 +104,9 @@ static void test_eq52_with_vsaero(void **state)
  * equals R^2 m_f22 "to three decimal places" (text after Eq. 45). */
 static void test_eq45_in_vsaero_data(void **state)
 {
-  const double J_c11 = ref_table2[REF_I11].vsaero +
-                       ref_table2[REF_M22].vsaero * ref_table2[REF_ARC].vsaero *
-                           ref_table2[REF_ARC].vsaero;
+  const double J_c11 = ref_table2[REF_I11].vsaero + ref_table2[REF_M22].vsaero *
+                                                        ref_table2[REF_ARC].vsaero *
+                                                        ref_table2[REF_ARC].vsaero;
   (void)state;
   assert_abs(J_c11, 2.5 * 2.5 * ref_table1[REF_M22].vsaero, 5e-4);
 }
@@ -129,8 +129,10 @@ static void test_eq48_to_53(void **state)
   assert_rel(t.I[0], eq53, TOL_16EPS);
   assert_rel(t.a_rc / t.a_pc, zmin, TOL_16EPS);
   J48_min = (zmin - 1) * (zmin - 1) * R * R * f.m[1] + zmin * zmin * f.I[0];
-  J48_lo = (zmin - 1e-3 - 1) * (zmin - 1e-3 - 1) * R * R * f.m[1] + (zmin - 1e-3) * (zmin - 1e-3) * f.I[0];
-  J48_hi = (zmin + 1e-3 - 1) * (zmin + 1e-3 - 1) * R * R * f.m[1] + (zmin + 1e-3) * (zmin + 1e-3) * f.I[0];
+  J48_lo = (zmin - 1e-3 - 1) * (zmin - 1e-3 - 1) * R * R * f.m[1] +
+           (zmin - 1e-3) * (zmin - 1e-3) * f.I[0];
+  J48_hi = (zmin + 1e-3 - 1) * (zmin + 1e-3 - 1) * R * R * f.m[1] +
+           (zmin + 1e-3) * (zmin + 1e-3) * f.I[0];
   assert_rel(t.I[0], J48_min, TOL_16EPS);
   assert_true(J48_lo > J48_min && J48_hi > J48_min);
   /* Eq. 52 */
@@ -202,8 +204,8 @@ static void test_flat_limit(void **state)
       K = 4.0 * f.I[0] / ((b - t) * (b - t) * f.m[1]);
       assert_true(a.m[2] == f.m[2] && a.I[1] == f.I[1]);
       {
-        const double err[6] = {a.m[0] / f.m[0] - 1.0, a.m[1] / f.m[1] - 1.0,
-                               a.I[0] / f.I[0] - 1.0, a.I[2] / f.I[2] - 1.0,
+        const double err[6] = {a.m[0] / f.m[0] - 1.0,       a.m[1] / f.m[1] - 1.0,
+                               a.I[0] / f.I[0] - 1.0,       a.I[2] / f.I[2] - 1.0,
                                a.a_pc / c.arc_radius - 1.0, a.a_rc / c.arc_radius - 1.0};
         const double coef[6] = {1.0 / 6.0, K + 1.0 / 3.0, -K, 0.5, -1.0 / 6.0, -(K + 1.0 / 6.0)};
         for (k = 0; k < 6; ++k) {
@@ -238,7 +240,8 @@ static void test_large_radius_limit(void **state)
     t = arched(&c);
     f = flat(&c);
     {
-      const double got[8] = {t.m[0], t.m[1], t.m[2], t.I[0], t.I[1], t.I[2], t.a_pc / R, t.a_rc / R};
+      const double got[8] = {t.m[0], t.m[1], t.m[2],     t.I[0],
+                             t.I[1], t.I[2], t.a_pc / R, t.a_rc / R};
       const double want[8] = {f.m[0], f.m[1], f.m[2], f.I[0], f.I[1], f.I[2], 1.0, 1.0};
       for (k = 0; k < 8; ++k) {
         const double err = fabs(got[k] / want[k] - 1.0);
@@ -313,8 +316,8 @@ static void test_power_of_two_scaling(void **state)
 {
   /* the paper's wing, and two with the radius that fits (R = 2.949, 3.358);
    * scaling by 2^k keeps the span rule exactly */
-  const pfam_canopy base[3] = {pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611),
-                               fitted(4.0, 1.3, 0.2, 0.7), fitted(7.0, 0.9, 0.3, 1.5)};
+  const pfam_canopy base[3] = {pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611), fitted(4.0, 1.3, 0.2, 0.7),
+                               fitted(7.0, 0.9, 0.3, 1.5)};
   int n, h, k, i;
   (void)state;
   for (n = 0; n < 3; ++n)
@@ -370,7 +373,7 @@ static void test_huge_radius(void **state)
       t = arched(&c);
       f = flat(&c);
       assert_rel(2.0 * R * sin(th[n]) + 0.15, 3.0, TOL_2EPS); /* consistent */
-      assert_rel(t.m[0], f.m[0], TOL_16EPS); /* h* = Theta/4 is negligible */
+      assert_rel(t.m[0], f.m[0], TOL_16EPS);                  /* h* = Theta/4 is negligible */
       assert_rel(t.m[1], f.m[1], TOL_16EPS);
       assert_rel(t.m[2], f.m[2], TOL_16EPS);
       assert_rel(t.I[0], f.I[0], TOL_16EPS);

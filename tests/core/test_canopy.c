@@ -100,8 +100,7 @@ static void test_messages(void **state)
     assert_status(pfam_canopy_from_span_radius(1.0, 1.0, 0.9999999999999999, DBL_MAX, &c, &d),
                   PFAM_EDOM);
     assert_diag(&d, PFAM_EDOM, "arc_radius", "underflows to 0");
-    assert_status(pfam_canopy_from_span_radius(3.0, PFAMT_NAN, 0.15, 2.5, &c, &d),
-                  PFAM_ENONFINITE);
+    assert_status(pfam_canopy_from_span_radius(3.0, PFAMT_NAN, 0.15, 2.5, &c, &d), PFAM_ENONFINITE);
     assert_diag(&d, PFAM_ENONFINITE, "chord", "chord = nan");
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, -PFAMT_INF, &c, &d),
                   PFAM_ENONFINITE);
@@ -123,10 +122,14 @@ static void test_field_names(void **state)
     const char *name;
     pfam_status status;
   } cases[] = {
-      {0, -1.0, "span", PFAM_EDOM},          {1, PFAMT_NAN, "chord", PFAM_ENONFINITE},
-      {2, 2.0, "thickness", PFAM_EDOM},      {3, -1.0, "arc_radius", PFAM_EDOM},
-      {4, 2.0, "arc_half_angle", PFAM_EDOM}, {5, PFAMT_INF, "k_A", PFAM_ENONFINITE},
-      {6, 0.0, "k_B", PFAM_EDOM},            {7, 5.0, "hstar", PFAM_EINVAL},
+      {0, -1.0, "span", PFAM_EDOM},
+      {1, PFAMT_NAN, "chord", PFAM_ENONFINITE},
+      {2, 2.0, "thickness", PFAM_EDOM},
+      {3, -1.0, "arc_radius", PFAM_EDOM},
+      {4, 2.0, "arc_half_angle", PFAM_EDOM},
+      {5, PFAMT_INF, "k_A", PFAM_ENONFINITE},
+      {6, 0.0, "k_B", PFAM_EDOM},
+      {7, 5.0, "hstar", PFAM_EINVAL},
   };
   size_t i;
   (void)state;
@@ -161,8 +164,8 @@ static void test_field_names(void **state)
 /* The field of a non-finite member, for every member (the long names too). */
 static void test_nonfinite_field_names(void **state)
 {
-  static const char *const names[7] = {"span", "chord", "thickness", "arc_radius",
-                                       "arc_half_angle", "k_A", "k_B"};
+  static const char *const names[7] = {"span",           "chord", "thickness", "arc_radius",
+                                       "arc_half_angle", "k_A",   "k_B"};
   int i;
   (void)state;
   for (i = 0; i < 7; ++i) {
@@ -214,9 +217,10 @@ static void test_span_rule_edges(void **state)
     const double s = sin(th[n]), R = 1.425 / s, L = 2.0 * R * s + 0.15;
     const double b_lo = L / 1.05, b_hi = L / 0.95;
     const double R_lo = (0.95 * 3.0 - 0.15) / (2.0 * s), R_hi = (1.05 * 3.0 - 0.15) / (2.0 * s);
-    const double ok[6][2] = {{L, R},           {b_lo / in, R}, {b_hi * in, R},
+    const double ok[6][2] = {{L, R},           {b_lo / in, R},   {b_hi * in, R},
                              {3.0, R_lo / in}, {3.0, R_hi * in}, {3.0, R}};
-    const double bad[4][2] = {{b_lo / out, R}, {b_hi * out, R}, {3.0, R_lo / out}, {3.0, R_hi * out}};
+    const double bad[4][2] = {
+        {b_lo / out, R}, {b_hi * out, R}, {3.0, R_lo / out}, {3.0, R_hi * out}};
     int k;
     assert_rel(L, 3.0, TOL_2EPS);
     for (k = 0; k < 6; ++k) {
@@ -230,7 +234,7 @@ static void test_span_rule_edges(void **state)
       pfam_canopy c = pfamt_canopy(bad[k][0], 1.0, 0.15, bad[k][1], th[n]);
       pfam_diag field = {0};
       assert_status(pfam_canopy_check(&c, &field), PFAM_EDOM);
-        assert_string_equal(field.field, "span");
+      assert_string_equal(field.field, "span");
       assert_status(pfam_canopy_check(&c, NULL), PFAM_EDOM);
     }
   }
@@ -377,8 +381,9 @@ static void test_from_span_angle(void **state)
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     pfam_canopy c;
-    assert_status(pfam_canopy_from_span_angle(cases[i].b, cases[i].ch, cases[i].t, cases[i].th, &c, NULL),
-                  PFAM_OK);
+    assert_status(
+        pfam_canopy_from_span_angle(cases[i].b, cases[i].ch, cases[i].t, cases[i].th, &c, NULL),
+        PFAM_OK);
     assert_made(&c, cases[i].b, cases[i].ch, cases[i].t);
     assert_true(c.arc_half_angle == cases[i].th);
     assert_rel(c.arc_radius, cases[i].R, TOL_2EPS);
@@ -407,8 +412,9 @@ static void test_from_span_radius(void **state)
   pfam_canopy c;
   (void)state;
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
-    assert_status(pfam_canopy_from_span_radius(cases[i].b, cases[i].ch, cases[i].t, cases[i].R, &c, NULL),
-                  PFAM_OK);
+    assert_status(
+        pfam_canopy_from_span_radius(cases[i].b, cases[i].ch, cases[i].t, cases[i].R, &c, NULL),
+        PFAM_OK);
     assert_made(&c, cases[i].b, cases[i].ch, cases[i].t);
     assert_true(c.arc_radius == cases[i].R);
     if (cases[i].th >= DBL_MIN)
@@ -416,7 +422,8 @@ static void test_from_span_radius(void **state)
     else
       assert_rel(c.arc_half_angle, cases[i].th, 0x1p-50); /* 52 bits less 2 */
   }
-  assert_status(pfam_canopy_from_span_radius(3.0184341077400627, 1.0, 0.15, 2.5, &c, NULL), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0184341077400627, 1.0, 0.15, 2.5, &c, NULL),
+                PFAM_OK);
   assert_abs(c.arc_half_angle, 0.611, 1e-15);
   assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.425, &c, NULL), PFAM_OK);
   assert_true(c.arc_half_angle == 1.5707963267948966); /* asin(1), the check's own pi/2 */
@@ -463,9 +470,9 @@ static void test_constructor_refusals(void **state)
   const double half_pi = 1.5707963267948966;
   const double nonfinite[3] = {PFAMT_NAN, PFAMT_INF, -PFAMT_INF};
   static const double angle_edom[][4] = {
-      {3.0, 1.0, 3.0, 0.611},                    /* b = t */
-      {3.0, 4.0, 3.5, 0.611},                    /* b < t */
-      {3.0, 1.0, 0.15, 0.0},                     /* flat: not an arc */
+      {3.0, 1.0, 3.0, 0.611}, /* b = t */
+      {3.0, 4.0, 3.5, 0.611}, /* b < t */
+      {3.0, 1.0, 0.15, 0.0},  /* flat: not an arc */
       {3.0, 1.0, 0.15, -0.0},
       {3.0, 1.0, 0.15, -1e-300},
       {3.0, 1.0, 0.15, 1.5707963267948968},      /* just beyond pi/2 */
@@ -477,18 +484,18 @@ static void test_constructor_refusals(void **state)
       {DBL_MAX, 1.0, -DBL_MAX, 0.611},           /* t < 0, b - t overflows */
   };
   static const double radius_edom[][4] = {
-      {3.0, 1.0, 3.0, 2.5},        /* b = t */
-      {3.0, 4.0, 3.5, 2.5},        /* b < t */
-      {3.0, 1.0, 0.15, 0.0},       /* R = 0 */
-      {3.0, 1.0, 0.15, -2.5},      /* R < 0 */
-      {3.0, 1.0, 0.15, 1.4249999}, /* b - t > 2R */
-      {3.0, 1.0, 0.15, 1e-300},    /* (b - t)/2R = 1.4e300 */
+      {3.0, 1.0, 3.0, 2.5},                      /* b = t */
+      {3.0, 4.0, 3.5, 2.5},                      /* b < t */
+      {3.0, 1.0, 0.15, 0.0},                     /* R = 0 */
+      {3.0, 1.0, 0.15, -2.5},                    /* R < 0 */
+      {3.0, 1.0, 0.15, 1.4249999},               /* b - t > 2R */
+      {3.0, 1.0, 0.15, 1e-300},                  /* (b - t)/2R = 1.4e300 */
       {3.0, 1.0, 0.15, 4.9406564584124654e-324}, /* (b - t)/2R overflows */
-      {1.0, 1.0, 0.9999999999999999, DBL_MAX}, /* Theta underflows to 0 */
-      {3.0, 0.0, 0.15, 2.5},       /* chord */
-      {3.0, 0.1, 0.15, 2.5},       /* t > c */
-      {3.0, 1.0, 0.0, 2.5},        /* t = 0 */
-      {3.0, 1.0, -0.15, 2.5},      /* t < 0 */
+      {1.0, 1.0, 0.9999999999999999, DBL_MAX},   /* Theta underflows to 0 */
+      {3.0, 0.0, 0.15, 2.5},                     /* chord */
+      {3.0, 0.1, 0.15, 2.5},                     /* t > c */
+      {3.0, 1.0, 0.0, 2.5},                      /* t = 0 */
+      {3.0, 1.0, -0.15, 2.5},                    /* t < 0 */
   };
   pfam_canopy c;
   size_t i;
@@ -506,13 +513,15 @@ static void test_constructor_refusals(void **state)
       assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
       assert_untouched(&c);
       v[3] = m == 3 ? nonfinite[k] : 2.5;
-      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL),
+                    PFAM_ENONFINITE);
       assert_untouched(&c);
       /* before the domain: with b < t and a negative angle or radius too */
       v[0] = m == 0 ? nonfinite[k] : 0.1;
       v[3] = m == 3 ? nonfinite[k] : -1.0;
       assert_status(pfam_canopy_from_span_angle(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
-      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL), PFAM_ENONFINITE);
+      assert_status(pfam_canopy_from_span_radius(v[0], v[1], v[2], v[3], &c, NULL),
+                    PFAM_ENONFINITE);
       assert_untouched(&c);
     }
   for (i = 0; i < sizeof angle_edom / sizeof angle_edom[0]; ++i) {
@@ -572,9 +581,11 @@ static void test_constructor_scaling(void **state)
       assert_true(b.arc_half_angle == r0.arc_half_angle);
     }
   }
-  assert_status(pfam_canopy_from_span_angle(3.0 * unit, unit, unit, 0.5235987755982988, &a, NULL), PFAM_OK);
+  assert_status(pfam_canopy_from_span_angle(3.0 * unit, unit, unit, 0.5235987755982988, &a, NULL),
+                PFAM_OK);
   assert_true(a.arc_radius == 2.0 * unit);
-  assert_status(pfam_canopy_from_span_radius(3.0 * unit, unit, unit, 2.0 * unit, &b, NULL), PFAM_OK);
+  assert_status(pfam_canopy_from_span_radius(3.0 * unit, unit, unit, 2.0 * unit, &b, NULL),
+                PFAM_OK);
   assert_rel(b.arc_half_angle, 0.5235987755982988, TOL_2EPS); /* asin(1/2) */
 }
 

@@ -153,12 +153,9 @@ static void test_messages(void **state)
 int main(void)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_messages),
-      cmocka_unit_test(test_recover),
-      cmocka_unit_test(test_flat),
-      cmocka_unit_test(test_aliasing),
-      cmocka_unit_test(test_bounds),
-      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_messages), cmocka_unit_test(test_recover),
+      cmocka_unit_test(test_flat),     cmocka_unit_test(test_aliasing),
+      cmocka_unit_test(test_bounds),   cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("centres", tests, NULL, NULL);
 }

@@ -368,7 +368,7 @@ static void test_box(void **state)
     pfam_status s;
     const char *field;
   } cases[] = {
-      {2.0, 0.08, 0.0, PFAM_OK, NULL},           /* corners are inside */
+      {2.0, 0.08, 0.0, PFAM_OK, NULL}, /* corners are inside */
       {6.0, 0.25, 60.0, PFAM_OK, NULL},
       {6.0 * (1.0 + 1e-10), 0.25, 60.0, PFAM_OK, NULL}, /* within the slack */
       {1.99, 0.15, 30.0, PFAM_EDOM, "span"},
@@ -422,8 +422,7 @@ static void test_box_edges(void **state)
   for (i = 0; i < 4; ++i) {
     const int is_ar = i < 2;
     const double beyond = nextafter(edge[i], out[i]);
-    pfam_canopy c =
-        pfamt_canopy(is_ar ? edge[i] : 3.0, 1.0, is_ar ? 0.15 : edge[i], 2.5, 0.0);
+    pfam_canopy c = pfamt_canopy(is_ar ? edge[i] : 3.0, 1.0, is_ar ? 0.15 : edge[i], 2.5, 0.0);
     pfam_diag field;
     pfam_terms t;
     pfamt_fill(&field, sizeof field);
@@ -520,8 +519,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_vsaero_table2),    cmocka_unit_test(test_flat_limit),
       cmocka_unit_test(test_continuous),       cmocka_unit_test(test_scaling),
       cmocka_unit_test(test_constants_unused), cmocka_unit_test(test_box),
-      cmocka_unit_test(test_box_edges),
-      cmocka_unit_test(test_box_messages),
+      cmocka_unit_test(test_box_edges),        cmocka_unit_test(test_box_messages),
       cmocka_unit_test(test_bad_input),
   };
   if (argc > 1)

@@ -17,9 +17,9 @@ int main()
 
   std::memset(&diag, 0, sizeof diag);
   if (pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611, &c, &diag) != PFAM_OK ||
-      pfam_arched_terms(&c, &t, &diag) != PFAM_OK || pfam_matrix(&t, 1.0, o, &A, &diag) != PFAM_OK ||
-      pfam_translate(&A, d, &B, &diag) != PFAM_OK ||
-      pfam_centres(&A, &pc, &rc, &diag) != PFAM_OK) {
+      pfam_arched_terms(&c, &t, &diag) != PFAM_OK ||
+      pfam_matrix(&t, 1.0, o, &A, &diag) != PFAM_OK ||
+      pfam_translate(&A, d, &B, &diag) != PFAM_OK || pfam_centres(&A, &pc, &rc, &diag) != PFAM_OK) {
     pfam_diag_format(&diag, "test_cxx", line, sizeof line);
     std::fprintf(stderr, "%s\n", line);
     return 1;

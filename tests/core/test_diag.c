@@ -15,10 +15,14 @@ static void test_status_names(void **state)
   static const struct {
     pfam_status s;
     const char *name;
-  } codes[] = {{PFAM_OK, "PFAM_OK"},           {PFAM_EINVAL, "PFAM_EINVAL"},
-               {PFAM_ENONFINITE, "PFAM_ENONFINITE"}, {PFAM_EDOM, "PFAM_EDOM"},
-               {PFAM_ENOTSPD, "PFAM_ENOTSPD"}, {PFAM_ENOMEM, "PFAM_ENOMEM"},
-               {PFAM_EMESH, "PFAM_EMESH"},     {PFAM_EIO, "PFAM_EIO"},
+  } codes[] = {{PFAM_OK, "PFAM_OK"},
+               {PFAM_EINVAL, "PFAM_EINVAL"},
+               {PFAM_ENONFINITE, "PFAM_ENONFINITE"},
+               {PFAM_EDOM, "PFAM_EDOM"},
+               {PFAM_ENOTSPD, "PFAM_ENOTSPD"},
+               {PFAM_ENOMEM, "PFAM_ENOMEM"},
+               {PFAM_EMESH, "PFAM_EMESH"},
+               {PFAM_EIO, "PFAM_EIO"},
                {PFAM_ECONVERGE, "PFAM_ECONVERGE"}};
   size_t i;
   (void)state;
@@ -98,8 +102,7 @@ static void test_fail(void **state)
   /* too long: cut, NUL-terminated */
   memset(longname, 'f', sizeof longname - 1);
   longname[sizeof longname - 1] = '\0';
-  (void)pfam_diag_fail(&d, PFAM_EDOM, longname, "%s%s%s%s", longname, longname, longname,
-                       longname);
+  (void)pfam_diag_fail(&d, PFAM_EDOM, longname, "%s%s%s%s", longname, longname, longname, longname);
   assert_int_equal(strlen(d.field), PFAM_DIAG_FIELD_LEN - 1);
   assert_int_equal(strlen(d.message), PFAM_DIAG_MESSAGE_LEN - 1);
 }
@@ -128,7 +131,8 @@ static void test_format(void **state)
   assert_string_equal(line, "pfam_arched_terms: PFAM_EDOM: span: b = -1 is not > 0 (finite "
                             "input outside the model's domain)");
   assert_int_equal(n, strlen(line));
-  assert_int_equal(pfam_diag_format(&d, NULL, line, sizeof line), n - strlen("pfam_arched_terms: "));
+  assert_int_equal(pfam_diag_format(&d, NULL, line, sizeof line),
+                   n - strlen("pfam_arched_terms: "));
   assert_string_equal(line, "PFAM_EDOM: span: b = -1 is not > 0 (finite input outside the "
                             "model's domain)");
   (void)pfam_diag_fail(&d, PFAM_ECONVERGE, "", "GMRES stopped at %d iterations", 600);

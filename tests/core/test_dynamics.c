@@ -15,9 +15,9 @@
  * 0.4 m below O. Units: m, kg, s. */
 typedef struct sys {
   pfam_mat6 A_R, A_a;
-  double wind[3];  /* initial wind, body axes */
-  double drag;     /* f_ext = -drag (v - wind): a force of the air-relative motion */
-  double damp;     /* g_ext = -damp w */
+  double wind[3]; /* initial wind, body axes */
+  double drag;    /* f_ext = -drag (v - wind): a force of the air-relative motion */
+  double damp;    /* g_ext = -damp w */
   unsigned flags;
   int printed_sign; /* add 2 w x p to f: the sign printed in Eqs. 60-61 */
 } sys;
@@ -145,7 +145,8 @@ static void test_kirchhoff_invariants(void **state)
       e2 = fmax(e2, fabs(xb[i] - xc[i]));
     }
     print_message("state at 10 s: |x(h) - x(h/2)| = %.3g, |x(h/2) - x(h/4)| = %.3g, "
-                  "ratio %.2f (4th order: 16)\n", e1, e2, e1 / e2);
+                  "ratio %.2f (4th order: 16)\n",
+                  e1, e2, e1 / e2);
     assert_true(e1 / e2 > 13.0 && e1 / e2 < 19.0);
   }
   /* the invariants converge at least as fast (here as h^5: the leading
@@ -193,7 +194,8 @@ static void test_reference_point_independence(void **state)
   gq[1] = g[1] - (d[2] * f[0] - d[0] * f[2]);
   gq[2] = g[2] - (d[0] * f[1] - d[1] * f[0]);
   for (fl = 0; fl < 2; ++fl) {
-    assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, f, g, 0u, dvo, dwo, NULL), PFAM_OK);
+    assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, f, g, 0u, dvo, dwo, NULL),
+                  PFAM_OK);
     assert_status(pfam_accelerations(&AqR, &Aqa, vq, w, wind, f, gq, 0u, dvq, dwq, NULL), PFAM_OK);
     wxd[0] = dwo[1] * d[2] - dwo[2] * d[1];
     wxd[1] = dwo[2] * d[0] - dwo[0] * d[2];
@@ -401,8 +403,9 @@ static void test_munk_flag(void **state)
 
   /* in the accelerations: (A_R + A_a)(x'_omit - x'_keep) = [0; u x (A11a u)] */
   assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, 0u, dv0, dw0, NULL), PFAM_OK);
-  assert_status(pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, PFAM_OMIT_MUNK, dv1, dw1, NULL),
-                PFAM_OK);
+  assert_status(
+      pfam_accelerations(&s.A_R, &s.A_a, v, w, wind, z, z, PFAM_OMIT_MUNK, dv1, dw1, NULL),
+      PFAM_OK);
   add6(&s.A_R, &s.A_a, &A);
   for (i = 0; i < 3; ++i) {
     u[i] = v[i] - wind[i];
@@ -495,8 +498,8 @@ static void test_bad_input(void **state)
     for (i = 0; i < 15; ++i) {
       double vec[5][3] = {{9, 1, 2}, {0.3, -0.2, 0.5}, {0, 0, 0}, {0, 0, 100}, {0, 0, 0}};
       vec[i / 3][i % 3] = nonfinite[k];
-      assert_status(pfam_accelerations(&s.A_R, &s.A_a, vec[0], vec[1], vec[2], vec[3], vec[4],
-                                       0u, a, b, NULL),
+      assert_status(pfam_accelerations(&s.A_R, &s.A_a, vec[0], vec[1], vec[2], vec[3], vec[4], 0u,
+                                       a, b, NULL),
                     PFAM_ENONFINITE);
       if (i < 6) {
         assert_status(pfam_momentum(&s.A_a, vec[0], vec[1], a, b, NULL), PFAM_ENONFINITE);
@@ -539,7 +542,8 @@ static void test_bad_input(void **state)
     assert_status(pfam_momentum(&s.A_a, max, max, a, b, NULL), PFAM_EDOM);
     assert_status(pfam_nonlinear(&s.A_a, huge, huge, 0u, a, b, NULL), PFAM_EDOM);
     assert_status(pfam_nonlinear(&s.A_a, huge, z, 0u, a, b, NULL), PFAM_EDOM); /* g alone */
-    assert_status(pfam_accelerations(&s.A_R, &s.A_a, huge, huge, z, z, z, 0u, a, b, NULL), PFAM_EDOM);
+    assert_status(pfam_accelerations(&s.A_R, &s.A_a, huge, huge, z, z, z, 0u, a, b, NULL),
+                  PFAM_EDOM);
   }
   assert_untouched(&a);
   assert_untouched(&b);
@@ -731,7 +735,10 @@ static void test_bounds(void **state)
   for (i = 0; i < 8; ++i)
     R.after[i] = P.after[i] = PFAMT_NAN;
   v.after = w.after = z.after = PFAMT_NAN;
-#define GUARDS_OK()                                                                                  assert_true(pfamt_is_sentinel(out.before, sizeof out.before) &&                                              pfamt_is_sentinel(out.between, sizeof out.between) &&                                            pfamt_is_sentinel(out.after, sizeof out.after))
+#define GUARDS_OK()                                                                                \
+  assert_true(pfamt_is_sentinel(out.before, sizeof out.before) &&                                  \
+              pfamt_is_sentinel(out.between, sizeof out.between) &&                                \
+              pfamt_is_sentinel(out.after, sizeof out.after))
   pfamt_fill(&out, sizeof out);
   assert_status(pfam_momentum(&P.A, v.x, w.x, out.x, out.y, NULL), PFAM_OK);
   GUARDS_OK();
@@ -797,7 +804,8 @@ static void test_precedence(void **state)
   assert_status(pfam_accelerations(&s.A_R, &neg, huge, huge, z, nan3, z, 0u, a, b, NULL),
                 PFAM_ENONFINITE);
   /* a bad flag beats a non-finite input */
-  assert_status(pfam_accelerations(&asym, &s.A_a, nan3, nan3, z, z, z, 2u, a, b, NULL), PFAM_EINVAL);
+  assert_status(pfam_accelerations(&asym, &s.A_a, nan3, nan3, z, z, z, 2u, a, b, NULL),
+                PFAM_EINVAL);
   assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 4u, a, b, NULL), PFAM_EINVAL);
   assert_status(pfam_nonlinear(&s.A_a, nan3, huge, 0u, a, b, NULL), PFAM_ENONFINITE);
   assert_status(pfam_momentum(&s.A_a, huge, nan3, a, b, NULL), PFAM_ENONFINITE);
@@ -837,9 +845,9 @@ static void test_messages(void **state)
   assert_status(pfam_accelerations(&A, &B, v, w, z, z, z, 0U, x, y, &d), PFAM_ENOTSPD);
   assert_diag(&d, PFAM_ENOTSPD, "", "A_real + A_app is not positive definite");
   /* a non-finite input names itself, before the failure it causes */
-  assert_status(pfam_accelerations(&A, &B, v, w, (double[3]){0.0, PFAMT_NAN, 0.0}, z, z, 0U, x,
-                                   y, &d),
-                PFAM_ENONFINITE);
+  assert_status(
+      pfam_accelerations(&A, &B, v, w, (double[3]){0.0, PFAMT_NAN, 0.0}, z, z, 0U, x, y, &d),
+      PFAM_ENONFINITE);
   assert_diag(&d, PFAM_ENONFINITE, "wind", "wind[1] = nan");
   assert_status(pfam_accelerations(&A, &A, v, w, z, z, z, 0U, x, NULL, &d), PFAM_EINVAL);
   assert_diag(&d, PFAM_EINVAL, "dw", "a NULL pointer");

@@ -64,9 +64,9 @@ static void test_carlson_rd(void **state)
    * terms are 1e-12 to 1e-13 of the value there. Tolerance 16 eps. */
   {
     static const double ref[][4] = {
-        {1.0, 1.001, 1.002, 0.99790401030883837}, {1.0028, 1.0, 0.9995, 0.99961100921707282},
-        {0.9987, 1.0013, 1.0, 1.0000003621431492},  {2.0, 2.0, 2.0059, 0.35261717216811985},
-        {1.0, 1.0, 1.1, 0.91736795298779917},       {0.3, 7.0, 2.0, 0.34794174012215956},
+        {1.0, 1.001, 1.002, 0.99790401030883837},  {1.0028, 1.0, 0.9995, 0.99961100921707282},
+        {0.9987, 1.0013, 1.0, 1.0000003621431492}, {2.0, 2.0, 2.0059, 0.35261717216811985},
+        {1.0, 1.0, 1.1, 0.91736795298779917},      {0.3, 7.0, 2.0, 0.34794174012215956},
         {0.0, 1.0, 1.0003, 2.3553995229807111},
     };
     size_t n;
@@ -77,9 +77,9 @@ static void test_carlson_rd(void **state)
     r = 7.0;
   }
   /* a value that underflows to 0 (found by fuzz_core) */
-  assert_status(pfami_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303,
-                                2.075787209226805e+301, &r),
-                PFAM_EDOM);
+  assert_status(
+      pfami_carlson_rd(1.566563505500489e-267, 5.4208881035996376e+303, 2.075787209226805e+301, &r),
+      PFAM_EDOM);
   assert_true(r == 7.0);
 }
 
@@ -154,8 +154,8 @@ static void test_thin_disk(void **state)
   A = ell(a, b, t, 1.0);
   assert_rel(A.m[2][2], 4.0 / 3.0 * PI * a * b * b / E, 1e-8);
   assert_rel(A.m[3][3], 4.0 / 15.0 * PI * a * pow(b, 4) * e2 / ((1 + e2) * E - (1 - e2) * K), 1e-8);
-  assert_rel(A.m[4][4], 4.0 / 15.0 * PI * pow(a, 3) * b * b * e2 / ((2 * e2 - 1) * E + (1 - e2) * K),
-             1e-8);
+  assert_rel(A.m[4][4],
+             4.0 / 15.0 * PI * pow(a, 3) * b * b * e2 / ((2 * e2 - 1) * E + (1 - e2) * K), 1e-8);
   A = ell(1.0, 1.0, t, 1.0);
   assert_rel(A.m[2][2], 8.0 / 3.0, 1e-8);
   assert_rel(A.m[3][3], 16.0 / 45.0, 1e-8);
@@ -201,18 +201,36 @@ static void test_oblate_and_triaxial(void **state)
   static const struct {
     double a, b, c, want[6];
   } ref[] = {
-      {1.0, 1.0, 0.5, {0.6483952523583104, 0.6483952523583104, 2.3353772201132486,
-                       0.17727898981607228, 0.17727898981607228, 0.0}},
-      {1.0, 1.0, 0.2, {0.11941504131050921, 0.11941504131050921, 2.5197731270494916,
-                       0.312444118881301, 0.312444118881301, 0.0}},
-      {1.0, 1.0, 0.05, {8.0265129171142583e-3, 8.0265129171142583e-3, 2.6277812015384046,
-                        0.34964252563051477, 0.34964252563051477, 0.0}},
-      {3.0, 2.0, 1.0, {4.6560012697568818, 9.1619709065627375, 34.218917658492723,
-                       9.6325576313697077, 35.599830507687977, 3.9141914749957226}},
-      {1.5, 0.5, 0.075, {5.8554150882034403e-3, 0.032445620407307453, 1.3861556518968882,
-                         0.036332507706806708, 0.53112907846846503, 0.010377563393564882}},
-      {1.0, 0.6, 0.3, {0.12169062320458094, 0.28461168087923038, 1.0716242207454605,
-                       0.026635117493891191, 0.13268682815338154, 0.018282828209694667}},
+      {1.0,
+       1.0,
+       0.5,
+       {0.6483952523583104, 0.6483952523583104, 2.3353772201132486, 0.17727898981607228,
+        0.17727898981607228, 0.0}},
+      {1.0,
+       1.0,
+       0.2,
+       {0.11941504131050921, 0.11941504131050921, 2.5197731270494916, 0.312444118881301,
+        0.312444118881301, 0.0}},
+      {1.0,
+       1.0,
+       0.05,
+       {8.0265129171142583e-3, 8.0265129171142583e-3, 2.6277812015384046, 0.34964252563051477,
+        0.34964252563051477, 0.0}},
+      {3.0,
+       2.0,
+       1.0,
+       {4.6560012697568818, 9.1619709065627375, 34.218917658492723, 9.6325576313697077,
+        35.599830507687977, 3.9141914749957226}},
+      {1.5,
+       0.5,
+       0.075,
+       {5.8554150882034403e-3, 0.032445620407307453, 1.3861556518968882, 0.036332507706806708,
+        0.53112907846846503, 0.010377563393564882}},
+      {1.0,
+       0.6,
+       0.3,
+       {0.12169062320458094, 0.28461168087923038, 1.0716242207454605, 0.026635117493891191,
+        0.13268682815338154, 0.018282828209694667}},
   };
   size_t n;
   int k;
@@ -480,12 +498,18 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_messages),
-      cmocka_unit_test(test_carlson_rd),      cmocka_unit_test(test_sphere),
-      cmocka_unit_test(test_prolate_spheroids), cmocka_unit_test(test_thin_disk),
-      cmocka_unit_test(test_thin_precision),  cmocka_unit_test(test_paper_kB),
-      cmocka_unit_test(test_properties),      cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_oblate_and_triaxial), cmocka_unit_test(test_thin_disk_extreme),
-      cmocka_unit_test(test_needle),            cmocka_unit_test(test_bounds),
+      cmocka_unit_test(test_carlson_rd),
+      cmocka_unit_test(test_sphere),
+      cmocka_unit_test(test_prolate_spheroids),
+      cmocka_unit_test(test_thin_disk),
+      cmocka_unit_test(test_thin_precision),
+      cmocka_unit_test(test_paper_kB),
+      cmocka_unit_test(test_properties),
+      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_oblate_and_triaxial),
+      cmocka_unit_test(test_thin_disk_extreme),
+      cmocka_unit_test(test_needle),
+      cmocka_unit_test(test_bounds),
       cmocka_unit_test(test_permutations_extreme),
   };
   return cmocka_run_group_tests_name("ellipsoid", tests, NULL, NULL);

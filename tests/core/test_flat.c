@@ -145,8 +145,7 @@ static void test_k_factors(void **state)
   assert_status(pfam_flat_terms(&b, &tb, NULL), PFAM_OK);
   assert_rel(tb.m[0], 2.0 * ta.m[0], TOL_2EPS);
   assert_rel(tb.m[1], 0.339 * ta.m[1], TOL_2EPS);
-  assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[1] == ta.I[1] &&
-              tb.I[2] == ta.I[2]);
+  assert_true(tb.m[2] == ta.m[2] && tb.I[0] == ta.I[0] && tb.I[1] == ta.I[1] && tb.I[2] == ta.I[2]);
 }
 
 /* Every length times 2^k, and k_A, k_B times 2^k: bit for bit the fast

@@ -205,14 +205,10 @@ static void test_bad_input(void **state)
 int main(void)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_hand_checked),
-      cmocka_unit_test(test_flat_against_barrows),
-      cmocka_unit_test(test_hstar_option),
-      cmocka_unit_test(test_other_chords),
-      cmocka_unit_test(test_power_of_two_scaling),
-      cmocka_unit_test(test_extreme_magnitudes),
-      cmocka_unit_test(test_tiny_angle),
-      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_hand_checked),         cmocka_unit_test(test_flat_against_barrows),
+      cmocka_unit_test(test_hstar_option),         cmocka_unit_test(test_other_chords),
+      cmocka_unit_test(test_power_of_two_scaling), cmocka_unit_test(test_extreme_magnitudes),
+      cmocka_unit_test(test_tiny_angle),           cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests_name("lissaman_brown", tests, NULL, NULL);
 }

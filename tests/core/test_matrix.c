@@ -15,9 +15,15 @@ typedef double m3[3][3];
 
 static void skew(const double a[3], m3 X)
 {
-  X[0][0] = 0.0;   X[0][1] = -a[2]; X[0][2] = a[1];
-  X[1][0] = a[2];  X[1][1] = 0.0;   X[1][2] = -a[0];
-  X[2][0] = -a[1]; X[2][1] = a[0];  X[2][2] = 0.0;
+  X[0][0] = 0.0;
+  X[0][1] = -a[2];
+  X[0][2] = a[1];
+  X[1][0] = a[2];
+  X[1][1] = 0.0;
+  X[1][2] = -a[0];
+  X[2][0] = -a[1];
+  X[2][1] = a[0];
+  X[2][2] = 0.0;
 }
 
 static void mul(m3 A, m3 B, m3 C)
@@ -92,8 +98,8 @@ static pfam_terms odd_terms(void)
 }
 
 static const double points[][3] = {
-    {0.0, 0.0, 0.0},   {0.0, 0.0, -2.35}, {0.0, 0.0, 1.7},  {0.3, 0.0, -1.0},
-    {0.0, 0.4, -1.0},  {0.25, -0.6, 0.9}, {-1.3, 2.1, -3.3},
+    {0.0, 0.0, 0.0},  {0.0, 0.0, -2.35}, {0.0, 0.0, 1.7},   {0.3, 0.0, -1.0},
+    {0.0, 0.4, -1.0}, {0.25, -0.6, 0.9}, {-1.3, 2.1, -3.3},
 };
 #define NPOINTS (sizeof points / sizeof points[0])
 
@@ -398,9 +404,9 @@ static void test_messages(void **state)
   pfam_diag d = {0};
   const double o[3] = {0.0, 0.0, 0.0}, bad_o[3] = {0.0, PFAMT_NAN, 0.0};
   (void)state;
-  assert_status(pfam_arched_terms(&(pfam_canopy){3.0, 1.0, 0.15, 2.5, 0.611, 0.85, 1.0,
-                                                 PFAM_HSTAR_QUARTER_THETA},
-                                  &t, NULL),
+  assert_status(pfam_arched_terms(
+                    &(pfam_canopy){3.0, 1.0, 0.15, 2.5, 0.611, 0.85, 1.0, PFAM_HSTAR_QUARTER_THETA},
+                    &t, NULL),
                 PFAM_OK);
   assert_status(pfam_matrix(&t, -1.225, o, &A, &d), PFAM_EDOM);
   assert_diag(&d, PFAM_EDOM, "rho", "rho = -1.225 is not > 0");

@@ -135,7 +135,8 @@ static void exercise(void)
     const double unit = 4.9406564584124654e-324;
     assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, &x, NULL), PFAM_OK);
     assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 0.611, NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_canopy_from_span_angle(3.0, PFAMT_NAN, 0.15, 0.611, &x, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_canopy_from_span_angle(3.0, PFAMT_NAN, 0.15, 0.611, &x, NULL),
+                  PFAM_ENONFINITE);
     assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, 2.0, &x, NULL), PFAM_EDOM);
     assert_status(pfam_canopy_from_span_angle(3.0, 1.0, 0.15, unit, &x, NULL), PFAM_EDOM);
     assert_status(pfam_canopy_from_span_angle(3.0, 0.1, 0.15, 0.611, &x, NULL), PFAM_EDOM);
@@ -144,7 +145,8 @@ static void exercise(void)
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, &x, NULL), PFAM_OK);
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, DBL_MAX, &x, NULL), PFAM_OK);
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 2.5, NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_canopy_from_span_radius(PFAMT_INF, 1.0, 0.15, 2.5, &x, NULL), PFAM_ENONFINITE);
+    assert_status(pfam_canopy_from_span_radius(PFAMT_INF, 1.0, 0.15, 2.5, &x, NULL),
+                  PFAM_ENONFINITE);
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 1.0, &x, NULL), PFAM_EDOM);
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, unit, &x, NULL), PFAM_EDOM);
     assert_status(pfam_canopy_from_span_radius(1.0, 1.0, 0.9999999999999999, DBL_MAX, &x, NULL),

@@ -218,7 +218,7 @@ static void test_definiteness_pivots(void **state)
   {
     pfam_mat3 K = {{{1.0, 0.9, 0.0}, {0.9, 1.0, 0.44}, {0.0, 0.44, 1.0}}};
     assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_ENOTSPD); /* 0.44^2 > 0.19 */
-    K.m[1][2] = K.m[2][1] = 0.43; /* 0.43^2 < 0.19 */
+    K.m[1][2] = K.m[2][1] = 0.43;                                          /* 0.43^2 < 0.19 */
     assert_status(pfam_rigid_matrix(1.0, r0, &K, &A, NULL), PFAM_OK);
     /* J21 = 0: J20 decides, through l20 and l21 = -l20 l10/sqrt(d1) */
     K.m[1][2] = K.m[2][1] = 0.0;
@@ -335,11 +335,16 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_messages),
-      cmocka_unit_test(test_eq59_literal),   cmocka_unit_test(test_kinetic_energy),
-      cmocka_unit_test(test_translate_to_cg), cmocka_unit_test(test_near_symmetric),
-      cmocka_unit_test(test_offset_along_an_axis), cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_precedence),     cmocka_unit_test(test_definiteness_pivots),
-      cmocka_unit_test(test_symmetric_part), cmocka_unit_test(test_symmetry_scale),
+      cmocka_unit_test(test_eq59_literal),
+      cmocka_unit_test(test_kinetic_energy),
+      cmocka_unit_test(test_translate_to_cg),
+      cmocka_unit_test(test_near_symmetric),
+      cmocka_unit_test(test_offset_along_an_axis),
+      cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_precedence),
+      cmocka_unit_test(test_definiteness_pivots),
+      cmocka_unit_test(test_symmetric_part),
+      cmocka_unit_test(test_symmetry_scale),
       cmocka_unit_test(test_bounds),
   };
   return cmocka_run_group_tests_name("rigid", tests, NULL, NULL);

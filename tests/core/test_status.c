@@ -6,13 +6,14 @@
 #include "pfam_test.h"
 
 #ifndef PFAM_CMAKE_VERSION
-#error "the build passes the CMake project version as PFAM_CMAKE_VERSION"
+#  error "the build passes the CMake project version as PFAM_CMAKE_VERSION"
 #endif
 
 static void test_strerror(void **state)
 {
-  const pfam_status codes[9] = {PFAM_OK,     PFAM_EINVAL, PFAM_ENONFINITE, PFAM_EDOM,     PFAM_ENOTSPD,
-                                PFAM_ENOMEM, PFAM_EMESH,  PFAM_EIO,        PFAM_ECONVERGE};
+  const pfam_status codes[9] = {PFAM_OK,    PFAM_EINVAL,  PFAM_ENONFINITE,
+                                PFAM_EDOM,  PFAM_ENOTSPD, PFAM_ENOMEM,
+                                PFAM_EMESH, PFAM_EIO,     PFAM_ECONVERGE};
   int i, j;
   (void)state;
   for (i = 0; i < 9; ++i) {

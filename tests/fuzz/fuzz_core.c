@@ -41,7 +41,7 @@
 #include <string.h>
 
 #if LDBL_MAX_EXP > DBL_MAX_EXP
-#define HAVE_WIDE_LDOUBLE 1
+#  define HAVE_WIDE_LDOUBLE 1
 #endif
 
 #include <parafoil_am/parafoil_am.h>
@@ -180,10 +180,10 @@ static int span_fits(const pfam_canopy *c)
  * are both right (and the status returned is OK). */
 static pfam_status canopy_expect(const pfam_canopy *c, const char **field, int *either)
 {
-  static const char *const names[7] = {"span", "chord", "thickness", "arc_radius",
-                                       "arc_half_angle", "k_A", "k_B"};
-  const double v[7] = {c->span, c->chord, c->thickness, c->arc_radius, c->arc_half_angle,
-                       c->k_A, c->k_B};
+  static const char *const names[7] = {"span",           "chord", "thickness", "arc_radius",
+                                       "arc_half_angle", "k_A",   "k_B"};
+  const double v[7] = {c->span,           c->chord, c->thickness, c->arc_radius,
+                       c->arc_half_angle, c->k_A,   c->k_B};
   int i;
   *field = NULL;
   *either = 0;
@@ -248,15 +248,16 @@ static double canopy_log2_max(const pfam_canopy *c, int model)
     /* Eqs. 50-53 with A = R^2 m_f22, B = I_f11, a_pc >= 2R/pi */
     const double lA = 2.0 * log2(c->arc_radius) + t[1], lB = t[3] - 4.0;
     t[1] = lse2(lA, lB) - 2.0 * log2(c->arc_radius) + 2.0; /* m22 */
-    t[3] = lA < lB ? lA : lB;                                /* I11 <= min(A, B) */
-    t[6] = log2(c->arc_radius);                              /* a_pc */
+    t[3] = lA < lB ? lA : lB;                              /* I11 <= min(A, B) */
+    t[6] = log2(c->arc_radius);                            /* a_pc */
     n = 7;
   } else if (model == 3) {
     /* Lissaman-Brown: a* <= pi/8 (a* = Theta/4 or tan(Theta/2)/2, at most
      * Theta/2); the arch factors of m22 and I22 */
     const double la = c->arc_half_angle > 0.0 ? log2(c->arc_half_angle) - 1.0 : -2000.0;
     t[1] = lse2(0.0, 1.0 + 2.0 * (la + lb - lt)) + 2.0 * lt + lc;
-    t[4] = lse2(0.0, lse2(0.0, lb - lc) + lb - lc + 2.0 * la + 2.0 * (lt - lc)) + lf + 4.0 * lc + lb;
+    t[4] =
+        lse2(0.0, lse2(0.0, lb - lc) + lb - lc + 2.0 * la + 2.0 * (lt - lc)) + lf + 4.0 * lc + lb;
     t[6] = c->arc_half_angle > 0.0 || c->arc_radius > 0.0 ? log2(c->arc_radius) : -2000.0;
     n = 7;
   }
@@ -337,8 +338,8 @@ static int rhs_overflows(const pfam_mat6 *R, const pfam_mat6 *A, const double *v
     const long double nl = i < 3 ? f_ext[i] + fr[i] + fa[i] : g_ext[i - 3] + gr[i - 3] + ga[i - 3];
     const long double x = nl - ((long double)A->m[i][0] * c[0] + (long double)A->m[i][1] * c[1] +
                                 (long double)A->m[i][2] * c[2]);
-    if (certainly_overflows(x) || (certainly_overflows((long double)R->m[i][i] +
-                                                                (long double)A->m[i][i])))
+    if (certainly_overflows(x) ||
+        (certainly_overflows((long double)R->m[i][i] + (long double)A->m[i][i])))
       return 1;
   }
   return 0;
@@ -429,7 +430,7 @@ static void run_canopy(const pfam_canopy *c, int which)
   } else {
     pfam_terms t;
     fill(&t, sizeof t);
-    s = which == 1 ? pfam_flat_terms(c, &t, dg())
+    s = which == 1   ? pfam_flat_terms(c, &t, dg())
         : which == 2 ? pfam_arched_terms(c, &t, dg())
                      : pfam_lissaman_brown_terms(c, &t, dg());
     check_out(s, &t, sizeof t);
@@ -562,9 +563,10 @@ static void run_centres(const double *d, int e)
   fill(pr, sizeof pr);
   s = pfam_centres(&A, &pr[0], &pr[1], dg());
   check_out(s, pr, sizeof pr);
-  check_first(s, nonfinite(d, 36)                            ? PFAM_ENONFINITE
-                 : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
-                                                          : PFAM_OK,
+  check_first(s,
+              nonfinite(d, 36)                        ? PFAM_ENONFINITE
+              : !(A.m[0][0] > 0.0 && A.m[1][1] > 0.0) ? PFAM_EDOM
+                                                      : PFAM_OK,
               0);
 }
 
@@ -620,9 +622,10 @@ static void run_nonlinear(const double *d, int e)
   fill(fg, sizeof fg);
   s = pfam_nonlinear(&A, d + 36, d + 39, (unsigned)e, fg, fg + 3, dg());
   check_out(s, fg, sizeof fg);
-  check_first(s, ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
-                 : nonfinite(d, 42)                    ? PFAM_ENONFINITE
-                                                       : PFAM_OK,
+  check_first(s,
+              ((unsigned)e & ~PFAM_OMIT_MUNK) != 0u ? PFAM_EINVAL
+              : nonfinite(d, 42)                    ? PFAM_ENONFINITE
+                                                    : PFAM_OK,
               0);
 }
 
@@ -669,8 +672,8 @@ static void run_accelerations_symmetric(const double *d, int e)
   for (i = 0; i < 6; ++i) /* often positive definite */
     R.m[i][i] = fabs(R.m[i][i]) + 6.0 * (fabs(d[90]) < 1e3 ? fabs(d[90]) : 1.0);
   fill(rates, sizeof rates);
-  s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u,
-                         rates, rates + 3, dg());
+  s = pfam_accelerations(&R, &A, d + 42, d + 45, d + 48, d + 51, d + 54, (unsigned)e & 1u, rates,
+                         rates + 3, dg());
   check_out(s, rates, sizeof rates);
   if (nonfinite(&R.m[0][0], 36) || nonfinite(&A.m[0][0], 36) || nonfinite(d + 42, 15)) {
     check_first(s, PFAM_ENONFINITE, 1);
@@ -693,9 +696,10 @@ static void run_ellipsoid(const double *d, int e)
   fill(&A, sizeof A);
   s = pfam_ellipsoid_matrix(d, d[3], &A, dg());
   check_out(s, &A, sizeof A);
-  check_first(s, nonfinite(d, 4)                                         ? PFAM_ENONFINITE
-                 : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
-                                                                           : PFAM_OK,
+  check_first(s,
+              nonfinite(d, 4)                                           ? PFAM_ENONFINITE
+              : !(d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0) ? PFAM_EDOM
+                                                                        : PFAM_OK,
               0);
   if (s == PFAM_OK) {
     check_psd_shape(&A);
@@ -715,10 +719,11 @@ static void run_carlson_rd(const double *d, int e)
   s = pfami_carlson_rd(d[0], d[1], d[2], &r); /* internal: no diag */
   check_status(s);
   CHECK(s == PFAM_OK ? isfinite(r) : filled(&r, sizeof r));
-  check_first(s, nonfinite(d, 3) ? PFAM_ENONFINITE
-                 : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
-                     ? PFAM_EDOM
-                     : PFAM_OK,
+  check_first(s,
+              nonfinite(d, 3) ? PFAM_ENONFINITE
+              : !(d[0] >= 0.0 && d[1] >= 0.0 && d[2] > 0.0 && (d[0] > 0.0 || d[1] > 0.0))
+                  ? PFAM_EDOM
+                  : PFAM_OK,
               0);
   CHECK(s != PFAM_OK || r > 0.0);
 }
@@ -777,12 +782,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     return 0;
   }
   {
-    static void (*const run[18])(const double *, int) = {
-        NULL,          NULL,          NULL,           NULL,
-        run_matrix,    run_translate, run_centres,    run_rigid,
-        run_momentum,  run_nonlinear, run_accelerations_any, run_accelerations_symmetric,
-        run_ellipsoid, run_carlson_rd, run_texts,     NULL,
-        NULL,          run_fitted};
+    static void (*const run[18])(const double *, int) = {NULL,
+                                                         NULL,
+                                                         NULL,
+                                                         NULL,
+                                                         run_matrix,
+                                                         run_translate,
+                                                         run_centres,
+                                                         run_rigid,
+                                                         run_momentum,
+                                                         run_nonlinear,
+                                                         run_accelerations_any,
+                                                         run_accelerations_symmetric,
+                                                         run_ellipsoid,
+                                                         run_carlson_rd,
+                                                         run_texts,
+                                                         NULL,
+                                                         NULL,
+                                                         run_fitted};
     run[sel](d, e);
   }
   return 0;

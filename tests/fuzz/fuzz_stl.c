@@ -147,9 +147,9 @@ static void reordered(const uint8_t *data, size_t size, const pfam_mesh *m)
   for (t = 0; t < n; ++t) {
     const uint8_t *src = data + 84 + 50 * t;
     uint8_t *dst = b + 84 + 50 * (n - 1 - t);
-    memcpy(dst, src, 12);            /* the normal */
-    memcpy(dst + 12, src + 24, 24);  /* corners 2 and 3 */
-    memcpy(dst + 36, src + 12, 12);  /* corner 1 */
+    memcpy(dst, src, 12);           /* the normal */
+    memcpy(dst + 12, src + 24, 24); /* corners 2 and 3 */
+    memcpy(dst + 36, src + 12, 12); /* corner 1 */
     memcpy(dst + 48, src + 48, 2);
   }
   CHECK(pfam_mesh_read_memory(b, size, NULL, &as_stl, &r, NULL, NULL) == PFAM_OK);
@@ -208,7 +208,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   if (s != PFAM_OK)
     return 0;
   promises(&m);
-  CHECK(pfam_mesh_read_memory(d, size, NULL, &as_stl, &a, NULL, NULL) == PFAM_OK); /* deterministic */
+  CHECK(pfam_mesh_read_memory(d, size, NULL, &as_stl, &a, NULL, NULL) ==
+        PFAM_OK); /* deterministic */
   CHECK(same_mesh(&a, &m));
   pfam_mesh_free(&a);
   if (size >= 84 && (size - 84) % 50 == 0 &&

@@ -34,9 +34,15 @@ static void numbers(const char *name, const double *x, int n)
 }
 
 /* "msg_KEY LINE": pfam_diag_format's line of a refusal of refusals.h */
-static void message(const char *key, const char *line) { printf("msg_%s %s\n", key, line); }
+static void message(const char *key, const char *line)
+{
+  printf("msg_%s %s\n", key, line);
+}
 
-static void mat6(const char *name, const pfam_mat6 *A) { numbers(name, &A->m[0][0], 36); }
+static void mat6(const char *name, const pfam_mat6 *A)
+{
+  numbers(name, &A->m[0][0], 36);
+}
 
 static void terms(const char *name, const pfam_terms *t)
 {
@@ -136,7 +142,8 @@ int main(void)
   check(pfam_accelerations(&R, &A, v, w, wind, f, g, 0u, dv, dw, NULL), "accelerations");
   numbers("accelerations_dv", dv, 3);
   numbers("accelerations_dw", dw, 3);
-  check(pfam_accelerations(&R, &A, v, w, wind, f, g, PFAM_OMIT_MUNK, dv, dw, NULL), "accelerations omit");
+  check(pfam_accelerations(&R, &A, v, w, wind, f, g, PFAM_OMIT_MUNK, dv, dw, NULL),
+        "accelerations omit");
   numbers("accelerations_omit_dv", dv, 3);
   numbers("accelerations_omit_dw", dw, 3);
   check(pfam_ellipsoid_matrix(ax, 1.225, &A, NULL), "ellipsoid");

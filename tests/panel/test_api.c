@@ -291,9 +291,11 @@ static void test_versioned(void **state)
       unsigned char tail[8];
     } bro;
     pfam_mesh_read_info info;
-    static const char tet[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    static const char tet[] =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
     assert_status(pfam_mesh_read_options_init(&bro.o, sizeof bro, NULL), PFAM_OK);
-    assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &bro.o, &out, NULL, &d), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &bro.o, &out, NULL, &d),
+                  PFAM_OK);
     pfam_mesh_free(&out);
     bro.tail[0] = 3;
     assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &bro.o, &out, NULL, &d),

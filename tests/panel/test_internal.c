@@ -208,13 +208,15 @@ static void make_stl(void)
 static pfam_status run_parse_stl_ascii(const op *o, void *out, pfam_diag *why)
 {
   (void)o;
-  return pfam_mesh_read_memory(stl_ascii, stl_ascii_len, NULL, &pfamt_as_stl, (pfam_mesh *)out, NULL, why);
+  return pfam_mesh_read_memory(stl_ascii, stl_ascii_len, NULL, &pfamt_as_stl, (pfam_mesh *)out,
+                               NULL, why);
 }
 
 static pfam_status run_parse_stl_binary(const op *o, void *out, pfam_diag *why)
 {
   (void)o;
-  return pfam_mesh_read_memory((const char *)stl_binary, stl_binary_len, NULL, NULL, (pfam_mesh *)out, NULL, why);
+  return pfam_mesh_read_memory((const char *)stl_binary, stl_binary_len, NULL, NULL,
+                               (pfam_mesh *)out, NULL, why);
 }
 
 static pfam_status run_read_stl(const op *o, void *out, pfam_diag *why)
@@ -306,7 +308,8 @@ static void test_every_allocation_fails(void **state)
 {
   pfam_mesh sphere = pfamt_ellipsoid(1, 1, 1, 1, 8, 4), cube = pfamt_cube(2, 1.0);
   pfam_mesh two, moved = pfamt_ellipsoid(1, 1, 1, 1, 8, 4);
-  pfam_mesh far, far_b = pfamt_ellipsoid(1, 1, 1, 1, 8, 6), far_a = pfamt_ellipsoid(1, 1, 1, 1, 8, 6);
+  pfam_mesh far, far_b = pfamt_ellipsoid(1, 1, 1, 1, 8, 6),
+                 far_a = pfamt_ellipsoid(1, 1, 1, 1, 8, 6);
   const double apart[3] = {3, 0, 0}, far_apart[3] = {40, 0, 0};
   char path[4096];
   FILE *f;
@@ -561,18 +564,26 @@ static void quadrature(const double *a, const double *b, const double *c, const 
  * cancellation-free forms. */
 static void test_influence_quadrature(void **state)
 {
-  static const char txt[] = "v 0 0 0\nv 1 0 0\nv 0.3 0.8 0\nv 0 0 -1\nf 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n";
-  static const double pts[][3] = {{0.4, 0.3, 0.5},   {2.0, -1.0, 0.3}, {-1.5, 0.2, 0.0},
-                                  {3.0, 1e-6, 0.0},  {-2.0, -1e-6, 0.0}, {3.0, 1e-6, 1e-7},
-                                  {-0.6, -1.6, 1e-6}, {0.3, 3.0, -0.2},
+  static const char txt[] =
+      "v 0 0 0\nv 1 0 0\nv 0.3 0.8 0\nv 0 0 -1\nf 1 2 3\nf 1 4 2\nf 2 4 3\nf 3 4 1\n";
+  static const double pts[][3] = {{0.4, 0.3, 0.5},
+                                  {2.0, -1.0, 0.3},
+                                  {-1.5, 0.2, 0.0},
+                                  {3.0, 1e-6, 0.0},
+                                  {-2.0, -1e-6, 0.0},
+                                  {3.0, 1e-6, 1e-7},
+                                  {-0.6, -1.6, 1e-6},
+                                  {0.3, 3.0, -0.2},
                                   /* before an edge's start, 1e-9 off its line: R- - l-
                                    * would be 0 there, so R- + l- is used */
-                                  {-0.9, 1e-9, 0.0}, {-0.5, -1e-9, 1e-10}};
+                                  {-0.9, 1e-9, 0.0},
+                                  {-0.5, -1e-9, 1e-10}};
   pfam_mesh m;
   pfami_panel p;
   size_t k;
   (void)state;
-  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL),
+                PFAM_OK);
   pfami_panel_make(&m, 0, &p);
   for (k = 0; k < sizeof pts / sizeof pts[0]; ++k) {
     double S, D, Sq, Dq;
@@ -741,9 +752,9 @@ static void direct(const double (*y)[3], const double (*nrm)[3], const double *a
   for (j = 0; j < ny; ++j) {
     const double d[3] = {x[0] - y[j][0], x[1] - y[j][1], x[2] - y[j][2]};
     const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const double g = dipoles ? area[j] * (d[0] * nrm[j][0] + d[1] * nrm[j][1] + d[2] * nrm[j][2]) /
-                                   (r * r * r)
-                             : area[j] / r;
+    const double g =
+        dipoles ? area[j] * (d[0] * nrm[j][0] + d[1] * nrm[j][1] + d[2] * nrm[j][2]) / (r * r * r)
+                : area[j] / r;
     for (v = 0; v < PFAMI_LANES; ++v)
       phi[v] += g * w[j][v];
   }
@@ -811,9 +822,9 @@ static void test_expansions(void **state)
         const double h[3] = {y[j][0] - z[0], y[j][1] - z[1], y[j][2] - z[2]};
         pfami_p2m(&e, h, area[j], dip ? nrm[j] : NULL, w[j], M);
       }
-      pfami_shift(&e, dz, 1, M, M2);  /* moments about zp */
-      pfami_m2l(&e, R, M2, L);        /* local about c */
-      pfami_shift(&e, dc, 0, L, L2);  /* local about cp */
+      pfami_shift(&e, dz, 1, M, M2); /* moments about zp */
+      pfami_m2l(&e, R, M2, L);       /* local about c */
+      pfami_shift(&e, dc, 0, L, L2); /* local about cp */
       for (j = 0; j < NX; ++j) {
         double ref[PFAMI_LANES], got[PFAMI_LANES] = {0, 0, 0, 0, 0, 0};
         const double h[3] = {x[j][0] - cp[0], x[j][1] - cp[1], x[j][2] - cp[2]};
@@ -874,9 +885,9 @@ static void test_tree(void **state)
     }
     for (i = nd->lo; i < nd->hi; ++i) {
       const double *q = x[t.perm[i]];
-      const double d = sqrt((q[0] - nd->c[0]) * (q[0] - nd->c[0]) +
-                            (q[1] - nd->c[1]) * (q[1] - nd->c[1]) +
-                            (q[2] - nd->c[2]) * (q[2] - nd->c[2]));
+      const double d =
+          sqrt((q[0] - nd->c[0]) * (q[0] - nd->c[0]) + (q[1] - nd->c[1]) * (q[1] - nd->c[1]) +
+               (q[2] - nd->c[2]) * (q[2] - nd->c[2]));
       assert_true(d <= nd->r * (1.0 + 1e-15));
       dmax = fmax(dmax, diam[t.perm[i]]);
       assert_int_equal(t.pos[t.perm[i]], i);

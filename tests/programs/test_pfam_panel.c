@@ -15,7 +15,7 @@
  * --richardson's coarse mesh.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
+#  define _POSIX_C_SOURCE 200809L /* dirent, mkdir */
 #endif
 #include <dirent.h>
 #include <errno.h>
@@ -51,8 +51,7 @@ static void expect(const char *args, int status, const char *line)
 {
   const int st = run(args);
   if (st != status || strcmp(err, line) != 0 || out[0] != '\0') {
-    print_error("'%s': exit status %d, want %d; stderr\n%swant\n%s", args, st, status, err,
-                line);
+    print_error("'%s': exit status %d, want %d; stderr\n%swant\n%s", args, st, status, err, line);
     fail();
   }
 }
@@ -184,8 +183,7 @@ static void csv_check(const char *csv, const char *js, const char *source, int r
   int i, j;
   assert_true(strncmp(csv, h, strlen(h)) == 0);
   p = csv + strlen(h);
-  snprintf(lead, sizeof lead, "%s,%.0f,%d,", source, pfamt_json_number(js, "panels"),
-           richardson);
+  snprintf(lead, sizeof lead, "%s,%.0f,%d,", source, pfamt_json_number(js, "panels"), richardson);
   assert_true(strncmp(p, lead, strlen(lead)) == 0);
   p += strlen(lead);
   assert_true(strtod(p, &end) == pfamt_json_number(js, "density"));
@@ -356,14 +354,18 @@ static void test_mesh_axes(void **state)
            path);
   assert_int_equal(run(args), 0);
   /* sdf of a --mesh needs its axes and its unit (and any sdf a density) */
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
-           "--mesh-unit m", path);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
+           "--mesh-unit m",
+           path);
   assert_int_equal(run(args), 2);
   assert_non_null(strstr(err, "pfam-panel: --format sdf with --mesh needs --mesh-axes frd|flu: "
                               "which way is up in the file decides the signs"));
   assert_string_equal(out, "");
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
-           "--mesh-unit m --mesh-axes frd", path);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --density 1 "
+           "--mesh-unit m --mesh-axes frd",
+           path);
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "the mesh's coordinates"));
   sdf_matrix(out, &Lf);
@@ -371,8 +373,10 @@ static void test_mesh_axes(void **state)
   snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format json", path);
   assert_int_equal(run(args), 0);
   matrix_after(out, "A", &A);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu "
-           "--mesh-unit m --density 1", path);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu "
+           "--mesh-unit m --density 1",
+           path);
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &Lt);
   for (i = 0; i < 6; ++i)
@@ -392,8 +396,10 @@ static void test_mesh_axes(void **state)
   }
   fclose(in);
   assert_int_equal(fclose(to), 0);
-  snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0.2,0.5 --format sdf --mesh-axes flu "
-           "--mesh-unit m --density 1", turned);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --ref 0.1,0.2,0.5 --format sdf --mesh-axes flu "
+           "--mesh-unit m --density 1",
+           turned);
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &Lt);
   assert_mat6(&Lt, &Lf, 1e-8);
@@ -429,8 +435,10 @@ static void test_enclosed_air(void **state)
   assert_rel(pfamt_json_number(e, "volume"), 1.0, 1e-14);
   assert_rel(pfamt_json_number(e, "mass"), 1.225, 1e-14);
   assert_non_null(strstr(e, "\"centroid\":[0.5"));
-  snprintf(args, sizeof args, "--mesh \"%s\" --density 1.225 --ref 0.5,0.5,0 --format sdf "
-           "--mesh-unit m --mesh-axes frd", path);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --density 1.225 --ref 0.5,0.5,0 --format sdf "
+           "--mesh-unit m --mesh-axes frd",
+           path);
   assert_int_equal(run(args), 0);
   /* the centroid 0.5 below the reference point in the mesh's (frd) axes, z
    * down: 0.5 below it in the link frame too, z up */
@@ -499,14 +507,12 @@ static void test_sections(void **state)
                        "--format json"),
                    0);
   assert_true(pfamt_json_number(out, "thickness") == 0.142);
-  assert_int_equal(run("--canopy --panels 240 --section clarky --thickness 0.15 --format json"),
-                   0);
+  assert_int_equal(run("--canopy --panels 240 --section clarky --thickness 0.15 --format json"), 0);
   assert_true(pfamt_json_number(out, "thickness") == 0.15);
   assert_int_equal(run("--canopy --panels 240 --section naca4:2412 --thickness 0.15"), 2);
   assert_non_null(strstr(err, "naca4:2412 is 12% thick, but --thickness 0.15 on --chord 1 is 15%"));
   assert_string_equal(out, "");
-  assert_int_equal(run("--canopy --panels 240 --section naca4:2412 --thickness 0.3 --chord 2"),
-                   2);
+  assert_int_equal(run("--canopy --panels 240 --section naca4:2412 --thickness 0.3 --chord 2"), 2);
   /* the paper's ellipse with camber; the Clark Y's camber scaled or none */
   assert_int_equal(run("--canopy --panels 240 --camber 0.03 --camber-position 0.3 "
                        "--format json"),
@@ -547,14 +553,13 @@ static void test_sections(void **state)
   /* refusals: usage (2), values the library refuses (1), each in the
    * library's line (pfam_diag_format): the section's member at fault */
   {
-    static const char *const usage[] = {
-        "--mesh x.obj --section clarky",
-        "--mesh x.obj --camber 0.02",
-        "--mesh x.obj --camber-position 0.3",
-        "--canopy --section",
-        "--canopy --section clarky --camber-position 0.3",
-        "--canopy --camber 2%",
-        "--canopy --camber-position x"};
+    static const char *const usage[] = {"--mesh x.obj --section clarky",
+                                        "--mesh x.obj --camber 0.02",
+                                        "--mesh x.obj --camber-position 0.3",
+                                        "--canopy --section",
+                                        "--canopy --section clarky --camber-position 0.3",
+                                        "--canopy --camber 2%",
+                                        "--canopy --camber-position x"};
     static const struct {
       const char *args, *line;
     } sections[] = {
@@ -575,8 +580,7 @@ static void test_sections(void **state)
       const char *args, *line;
     } values[] = {
         {"--canopy --panels 100 --camber 0.5",
-         "pfam-panel: PFAM_EDOM: section.camber: camber = 0.5 is not in [0, 0.2]" EDOM_WORDS
-         "\n"},
+         "pfam-panel: PFAM_EDOM: section.camber: camber = 0.5 is not in [0, 0.2]" EDOM_WORDS "\n"},
         {"--canopy --panels 100 --camber -0.01",
          "pfam-panel: PFAM_EDOM: section.camber: camber = -0.01 is not in [0, 0.2]" EDOM_WORDS
          "\n"},
@@ -713,7 +717,8 @@ static void test_mesh_sources(void **state)
     expect(args, 1, line);
   }
   expect("--mesh - < /dev/null", 1,
-         "pfam-panel: standard input: PFAM_EMESH: stream: no vertices in the input" EMESH_WORDS "\n");
+         "pfam-panel: standard input: PFAM_EMESH: stream: no vertices in the input" EMESH_WORDS
+         "\n");
   /* an arc tighter than t/2: the canopy is refused for what it is, not for
    * the malformed faces its mesh would have */
   expect("--canopy --span 0.29 --thickness 0.15 --half-angle 1.5707963 --panels 480", 1,
@@ -734,10 +739,11 @@ static void test_mesh_sources(void **state)
            "pfam-panel: standard input: PFAM_EMESH: stream: line 1: a vertex needs three numbers, "
            "got '0.5\\x00'" EMESH_WORDS "\n");
   }
-  expect("--canopy --panels 240 --max-iterations 2 --tolerance 1e-12", 1,
-         "pfam-panel: canopy: PFAM_ECONVERGE: GMRES did not reach the tolerance 1e-12 in 2 "
-         "iterations (raise the iteration limit, or use the dense method's LU solver)"
-         ECONVERGE_WORDS "\n");
+  expect(
+      "--canopy --panels 240 --max-iterations 2 --tolerance 1e-12", 1,
+      "pfam-panel: canopy: PFAM_ECONVERGE: GMRES did not reach the tolerance 1e-12 in 2 "
+      "iterations (raise the iteration limit, or use the dense method's LU solver)" ECONVERGE_WORDS
+      "\n");
   assert_int_equal(run("--canopy --max-iterations 0"), 2);
 }
 
@@ -847,7 +853,8 @@ static void test_richardson_refusals(void **state)
   assert_int_equal(run(args), 0);
   snprintf(args, sizeof args, "--canopy --panels 1000 --write-mesh \"%s/r2.obj\"", dir);
   assert_int_equal(run(args), 0);
-  snprintf(args, sizeof args, "--canopy --panels 240 --thickness 0.8 --write-mesh \"%s/r3.obj\"", dir);
+  snprintf(args, sizeof args, "--canopy --panels 240 --thickness 0.8 --write-mesh \"%s/r3.obj\"",
+           dir);
   assert_int_equal(run(args), 0);
   /* the same mesh twice */
   snprintf(args, sizeof args, "--mesh \"%s/r2.obj\" --richardson --coarse \"%s/r2.obj\"", dir, dir);
@@ -995,11 +1002,10 @@ static void test_usage_and_values(void **state)
                          "--canopy --format sdf --mesh-axes flu",
                          "--mesh x.obj --format sdf --mesh-axes up",
                          "--canopy --panels 100 --panels=200"};
-  const char *values[] = {"--canopy --panels 100 --density 0",
-                          "--canopy --panels 100 --exact-diameters 3",
-                          "--canopy --panels 100 --thickness 2",
-                          "--canopy --panels 100 --tolerance 0",
-                          "--canopy --panels 200 --tolerance 1"};
+  const char *values[] = {
+      "--canopy --panels 100 --density 0", "--canopy --panels 100 --exact-diameters 3",
+      "--canopy --panels 100 --thickness 2", "--canopy --panels 100 --tolerance 0",
+      "--canopy --panels 200 --tolerance 1"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof usage / sizeof usage[0]; ++i)
@@ -1329,8 +1335,7 @@ static void test_mesh_unit(void **state)
   numbers_after(out, "min", box_m, 3);
   numbers_after(out, "max", box_m + 3, 3);
   snprintf(args, sizeof args,
-           "--mesh \"%s\" --mesh-unit mm --ref 100,0,-500 --density 1.225 --format json",
-           mm_path);
+           "--mesh \"%s\" --mesh-unit mm --ref 100,0,-500 --density 1.225 --format json", mm_path);
   assert_int_equal(run(args), 0);
   memcpy(js, out, sizeof out);
   matrix_after(js, "A", &B);
@@ -1379,8 +1384,10 @@ static void test_mesh_unit(void **state)
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "The mesh's coordinates were in mm, turned into metres."));
   sdf_matrix(out, &L);
-  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit m --mesh-axes frd --density 1.225 "
-           "--format sdf", m_path);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --mesh-unit m --mesh-axes frd --density 1.225 "
+           "--format sdf",
+           m_path);
   assert_int_equal(run(args), 0);
   sdf_matrix(out, &M);
   assert_true(rel_diff(&L, &M) < 1e-12);
@@ -1392,8 +1399,7 @@ static void test_mesh_unit(void **state)
     const double f = units[u].metres;
     double lo[3], hi[3];
     int j;
-    snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit %s --format json", cube,
-             units[u].name);
+    snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit %s --format json", cube, units[u].name);
     assert_int_equal(run(args), 0);
     assert_rel(pfamt_json_number(strstr(out, "enclosed_air"), "volume"), f * f * f, 1e-14);
     numbers_after(out, "min", lo, 3);
@@ -1405,8 +1411,10 @@ static void test_mesh_unit(void **state)
   }
   /* the sdf comment's box: from the link origin in the link frame (y and
    * z turned for frd) */
-  snprintf(args, sizeof args, "--mesh \"%s\" --mesh-unit cm --mesh-axes frd --ref 0.5,0.5,0 "
-           "--density 1.225 --format sdf", cube);
+  snprintf(args, sizeof args,
+           "--mesh \"%s\" --mesh-unit cm --mesh-axes frd --ref 0.5,0.5,0 "
+           "--density 1.225 --format sdf",
+           cube);
   assert_int_equal(run(args), 0);
   assert_non_null(strstr(out, "About (0.005, 0.005, 0) m in the mesh's coordinates"));
   assert_non_null(strstr(out, "The body spans x -0.005 to 0.005, y -0.005 to 0.005, z -0.01 to 0 "
@@ -1568,8 +1576,7 @@ static void test_unused_options(void **state)
       {"--canopy --engine dense-lu --threads 2", "--threads goes with --engine fast or auto"},
       {"--canopy --format sdf", "--format sdf needs --density RHO in kg/m^3 (sea-level air is "
                                 "1.225)"},
-      {"--mesh x.obj --format sdf --mesh-unit m --mesh-axes frd",
-       "--format sdf needs --density"},
+      {"--mesh x.obj --format sdf --mesh-unit m --mesh-axes frd", "--format sdf needs --density"},
       {"--mesh x.obj --format sdf --density 1 --mesh-axes flu", "needs --mesh-unit"},
       {"--mesh x.obj --format sdf --density 1 --mesh-unit mm", "needs --mesh-axes frd|flu"},
   };
@@ -1578,8 +1585,7 @@ static void test_unused_options(void **state)
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     if (run(cases[i].args) != 2 || strncmp(err, "pfam-panel: ", 12) != 0 ||
         strstr(err, cases[i].why) == NULL) {
-      print_error("'%s': want exit status 2 and '%s', got\n%s\n", cases[i].args, cases[i].why,
-                  err);
+      print_error("'%s': want exit status 2 and '%s', got\n%s\n", cases[i].args, cases[i].why, err);
       fail();
     }
     assert_string_equal(out, "");
@@ -1708,8 +1714,7 @@ static void test_richardson_resolution(void **state)
         big = fmax(big, fabs(A.m[i][j]));
     for (i = 0; i < 6; ++i)
       for (j = 0; j < 6; ++j)
-        assert_true(fabs(A.m[i][j] - (n2 * F.m[i][j] - n1 * C.m[i][j]) / (n2 - n1)) <=
-                    1e-13 * big);
+        assert_true(fabs(A.m[i][j] - (n2 * F.m[i][j] - n1 * C.m[i][j]) / (n2 - n1)) <= 1e-13 * big);
   }
 }
 
@@ -1746,9 +1751,8 @@ static void test_stl_at_the_door(void **state)
   {
     static const int v[8][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, 1, 1},
                                 {1, 0, 0}, {1, 0, 1}, {1, 1, 0}, {1, 1, 1}};
-    static const int fc[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5},
-                                  {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6},
-                                  {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+    static const int fc[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                                  {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
     fprintf(f, "%-80s", "cube far away");
     for (i = 0; i < 4; ++i)
       putc(i == 0 ? 12 : 0, f);
@@ -1781,11 +1785,15 @@ static void test_stl_at_the_door(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_canopy_json), cmocka_unit_test(test_sections),
+      cmocka_unit_test(test_canopy_json),
+      cmocka_unit_test(test_sections),
       cmocka_unit_test(test_write_and_read_mesh),
-      cmocka_unit_test(test_richardson), cmocka_unit_test(test_bad_meshes),
-      cmocka_unit_test(test_usage_and_values), cmocka_unit_test(test_stdout_errors),
-      cmocka_unit_test(test_write_mesh_errors), cmocka_unit_test(test_edge_values),
+      cmocka_unit_test(test_richardson),
+      cmocka_unit_test(test_bad_meshes),
+      cmocka_unit_test(test_usage_and_values),
+      cmocka_unit_test(test_stdout_errors),
+      cmocka_unit_test(test_write_mesh_errors),
+      cmocka_unit_test(test_edge_values),
       cmocka_unit_test(test_mesh_sources),
       cmocka_unit_test(test_richardson_refusals),
       cmocka_unit_test(test_coarse_somewhere),

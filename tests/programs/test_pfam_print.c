@@ -416,8 +416,8 @@ static void test_corrected_outside_box(void **state)
     pfam_diag d = {0};
     /* the words are the library's: the same line as pfam_diag_format's */
     if (cases[i].radius_given)
-      assert_status(pfam_canopy_make(2.0 * 1.6 * sin(1.5) + cases[i].t, cases[i].c, cases[i].t,
-                                     1.6, cases[i].x, &c, NULL),
+      assert_status(pfam_canopy_make(2.0 * 1.6 * sin(1.5) + cases[i].t, cases[i].c, cases[i].t, 1.6,
+                                     cases[i].x, &c, NULL),
                     PFAM_OK);
     else
       assert_status(pfam_canopy_from_span_angle(cases[i].b, cases[i].c, cases[i].t,
@@ -546,8 +546,8 @@ static void test_csv(void **state)
   assert_true(strncmp(p, "barrows,", 8) == 0);
   p += 8;
   {
-    const double geo[7] = {c.span, c.chord, c.thickness, c.arc_radius, c.arc_half_angle, c.k_A,
-                           c.k_B};
+    const double geo[7] = {c.span,           c.chord, c.thickness, c.arc_radius,
+                           c.arc_half_angle, c.k_A,   c.k_B};
     for (i = 0; i < 7; ++i) {
       char *end;
       assert_true(strtod(p, &end) == geo[i]);
@@ -763,7 +763,7 @@ static void test_enclosed_air(void **state)
              cases[n].args);
     assert_int_equal(run(args), 0);
     {
-      const double want[11] = {vol,      mass,     G[0],     G[1],     G[2],    J.m[0][0],
+      const double want[11] = {vol,       mass,      G[0],      G[1],      G[2],     J.m[0][0],
                                J.m[1][1], J.m[2][2], J.m[0][1], J.m[0][2], J.m[1][2]};
       int commas = 0;
       p = strchr(out, '\n') + 1;
@@ -787,9 +787,10 @@ static void test_enclosed_air(void **state)
     snprintf(args, sizeof args, "%s --density 1.225 --ref 0.1,-0.2,0.3 --format sdf",
              cases[n].args);
     assert_int_equal(run(args), 0);
-    snprintf(cell, sizeof cell, "mass %.9g, volume %.9g, centroid (%.9g, %.9g, %.9g)\n"
-             "     from the link origin in the link frame", mass, vol, r[0] + 0.0, -r[1] + 0.0,
-             -r[2] + 0.0);
+    snprintf(cell, sizeof cell,
+             "mass %.9g, volume %.9g, centroid (%.9g, %.9g, %.9g)\n"
+             "     from the link origin in the link frame",
+             mass, vol, r[0] + 0.0, -r[1] + 0.0, -r[2] + 0.0);
     assert_non_null(strstr(out, cell));
     assert_true(-r[2] > 0.0); /* above the origin: z up */
   }
@@ -833,17 +834,13 @@ static void test_sdf_reader(void **state)
   char names[32][16];
   double v[32];
   (void)state;
-  assert_int_equal(sdf_read("<fluid_added_mass>\n  <xx>1</xx>\n</fluid_added_mass>\n", names,
-                            v, 32),
-                   1);
-  assert_int_equal(sdf_read("<fluid_added_mass><xx>1</xy></fluid_added_mass>", names, v, 32),
-                   -1);
+  assert_int_equal(
+      sdf_read("<fluid_added_mass>\n  <xx>1</xx>\n</fluid_added_mass>\n", names, v, 32), 1);
+  assert_int_equal(sdf_read("<fluid_added_mass><xx>1</xy></fluid_added_mass>", names, v, 32), -1);
   assert_int_equal(sdf_read("<fluid_added_mass><xx>1</xx>", names, v, 32), -1);
-  assert_int_equal(sdf_read("<!-- a -- b --><fluid_added_mass></fluid_added_mass>", names, v,
-                            32),
+  assert_int_equal(sdf_read("<!-- a -- b --><fluid_added_mass></fluid_added_mass>", names, v, 32),
                    -1);
-  assert_int_equal(sdf_read("<fluid_added_mass><xx>1 2</xx></fluid_added_mass>", names, v, 32),
-                   -1);
+  assert_int_equal(sdf_read("<fluid_added_mass><xx>1 2</xx></fluid_added_mass>", names, v, 32), -1);
   assert_int_equal(sdf_read("<fluid_added_mass></fluid_added_mass><fluid_added_mass>"
                             "</fluid_added_mass>",
                             names, v, 32),
@@ -913,12 +910,22 @@ static void test_geometry_rule(void **state)
 /* Usage errors: exit 2, one line on stderr, nothing on stdout. */
 static void test_usage_errors(void **state)
 {
-  const char *bad[] = {"--bogus",          "--span",          "--span 3x",
-                       "--span ''",        "--ref 1,2",       "--ref 1,2,3,4",
-                       "--format xml",     "--hstar half",    "extra",
-                       "--flat=1",         "--density 1e",    "--format SDF",
-                       "--format",         "--model arched-wing",
-                       "--model Corrected", "--span 3 --span=4",
+  const char *bad[] = {"--bogus",
+                       "--span",
+                       "--span 3x",
+                       "--span ''",
+                       "--ref 1,2",
+                       "--ref 1,2,3,4",
+                       "--format xml",
+                       "--hstar half",
+                       "extra",
+                       "--flat=1",
+                       "--density 1e",
+                       "--format SDF",
+                       "--format",
+                       "--model arched-wing",
+                       "--model Corrected",
+                       "--span 3 --span=4",
                        "--flat --model barrows"};
   size_t i;
   (void)state;
@@ -1199,16 +1206,25 @@ static void test_unused_options(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_default_table), cmocka_unit_test(test_json),
-      cmocka_unit_test(test_flat_and_degrees), cmocka_unit_test(test_models),
-      cmocka_unit_test(test_corrected),     cmocka_unit_test(test_corrected_outside_box),
-      cmocka_unit_test(test_csv),           cmocka_unit_test(test_geometry_rule),
-      cmocka_unit_test(test_model_names),   cmocka_unit_test(test_sdf),
-      cmocka_unit_test(test_sdf_ref),       cmocka_unit_test(test_sdf_reader),
+      cmocka_unit_test(test_default_table),
+      cmocka_unit_test(test_json),
+      cmocka_unit_test(test_flat_and_degrees),
+      cmocka_unit_test(test_models),
+      cmocka_unit_test(test_corrected),
+      cmocka_unit_test(test_corrected_outside_box),
+      cmocka_unit_test(test_csv),
+      cmocka_unit_test(test_geometry_rule),
+      cmocka_unit_test(test_model_names),
+      cmocka_unit_test(test_sdf),
+      cmocka_unit_test(test_sdf_ref),
+      cmocka_unit_test(test_sdf_reader),
       cmocka_unit_test(test_enclosed_air),
-      cmocka_unit_test(test_usage_errors), cmocka_unit_test(test_rejected_values),
-      cmocka_unit_test(test_stdout_errors), cmocka_unit_test(test_edge_values),
-      cmocka_unit_test(test_sdf_density),   cmocka_unit_test(test_unused_options),
+      cmocka_unit_test(test_usage_errors),
+      cmocka_unit_test(test_rejected_values),
+      cmocka_unit_test(test_stdout_errors),
+      cmocka_unit_test(test_edge_values),
+      cmocka_unit_test(test_sdf_density),
+      cmocka_unit_test(test_unused_options),
   };
   if (argc != 3) {
     fprintf(stderr, "usage: test_cli PFAM_PRINT SCRATCH_DIR\n");

@@ -8,7 +8,7 @@
  * edge values of every numeric flag give a clear status, never a NaN.
  */
 #ifndef _POSIX_C_SOURCE
-#define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat, symlink */
+#  define _POSIX_C_SOURCE 200809L /* dirent, mkdir, mkfifo, lstat, symlink */
 #endif
 #include <ctype.h>
 #include <dirent.h>
@@ -153,9 +153,9 @@ static int read_sim_csv(const char *path)
     assert_non_null(c);
     *c = '\0';
     snprintf(w->model, sizeof w->model, "%.31s", line);
-    assert_int_equal(sscanf(c + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf",
-                            &w->t, &w->phi, &th, &ps, &w->p, &q, &r, &w->pdot, &w->turn, &w->V,
-                            &w->alpha, &beta, &alt, &w->dpdot),
+    assert_int_equal(sscanf(c + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &w->t,
+                            &w->phi, &th, &ps, &w->p, &q, &r, &w->pdot, &w->turn, &w->V, &w->alpha,
+                            &beta, &alt, &w->dpdot),
                      14);
     ++n;
   }
@@ -307,7 +307,7 @@ static void test_roll_difference(void **state)
       assert_rel(zs[m]->pdot, 2.0 * h->pdot, 2e-5);
       if (m > 0)
         assert_rel(zs[m]->dpdot, 2.0 * h->dpdot, 1e-4); /* a difference: 5e-6 of each term */
-      assert_true(zs[m]->pdot < 0.0); /* the adverse roll */
+      assert_true(zs[m]->pdot < 0.0);                   /* the adverse roll */
       /* the legend of the first panel gives the value at the step */
       snprintf(label, sizeof label, "%s: %.3g</text>", label_of[m], zs[m]->pdot);
       text = slurp(svg);
@@ -368,8 +368,8 @@ static void test_step_response(void **state)
   size_t k;
   int m, n;
   (void)state;
-  assert_int_equal(pfamt_run(sim, "--duration 15.5 --csv '' --svg ''", dir, "step", out,
-                             sizeof out, err, sizeof err),
+  assert_int_equal(pfamt_run(sim, "--duration 15.5 --csv '' --svg ''", dir, "step", out, sizeof out,
+                             err, sizeof err),
                    0);
   for (m = 0; m < 3; ++m) {
     assert_true(summary_pdot(sim_labels[m], &v));
@@ -402,8 +402,8 @@ static void test_step_response(void **state)
     }
   }
   /* no step within the run: no value, and not 0 */
-  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time 2 --csv '' --svg ''", dir, "step",
-                             out, sizeof out, err, sizeof err),
+  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time 2 --csv '' --svg ''", dir, "step", out,
+                             sizeof out, err, sizeof err),
                    0);
   for (m = 0; m < 3; ++m)
     assert_false(summary_pdot(sim_labels[m], &v));
@@ -514,17 +514,16 @@ static void test_sim_errors(void **state)
       {"--brake=0.5 --brake 0.2", "--brake given twice"},
       {"--csv a.csv --svg b.svg --csv c.csv", "--csv given twice"},
       {"--half-angle 0.6 --half-angle-deg 35", "--half-angle-deg given twice (as --half-angle "
-                                                "before)"},
+                                               "before)"},
       {"--half-angle-deg 35 --half-angle=0.6", "--half-angle given twice (as --half-angle-deg "
-                                                "before)"},
+                                               "before)"},
   };
-  const char *bad[] = {"--span -1", "--thickness nan", "--step 0", "--brake 2",
-                       "--payload-mass 0", "--duration 1e9"};
+  const char *bad[] = {"--span -1", "--thickness nan",  "--step 0",
+                       "--brake 2", "--payload-mass 0", "--duration 1e9"};
   size_t i;
   (void)state;
   for (i = 0; i < sizeof usage / sizeof usage[0]; ++i) {
-    assert_int_equal(pfamt_run(sim, usage[i].args, dir, "e", out, sizeof out, err, sizeof err),
-                     2);
+    assert_int_equal(pfamt_run(sim, usage[i].args, dir, "e", out, sizeof out, err, sizeof err), 2);
     assert_usage_line("pfam-sim", usage[i].args, usage[i].why);
   }
   for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
@@ -627,9 +626,9 @@ static void test_tiny_steps(void **state)
     const char *step, *duration;
     double t_end;
   } cases[] = {
-      {"1e-12", "1e-10", 1e-10},           /* 0.02 / step = 2e10, beyond an int */
-      {"4.9e-324", "4.9e-324", 4.9e-324},  /* the smallest step: 0.02 / step = inf */
-      {"0.1", "1e-300", 1e-300},           /* less than one step: one short step */
+      {"1e-12", "1e-10", 1e-10},          /* 0.02 / step = 2e10, beyond an int */
+      {"4.9e-324", "4.9e-324", 4.9e-324}, /* the smallest step: 0.02 / step = inf */
+      {"0.1", "1e-300", 1e-300},          /* less than one step: one short step */
   };
   char d[4096], args[16384], csv[4200];
   size_t k;
@@ -648,13 +647,13 @@ static void test_tiny_steps(void **state)
     for (m = 0; m < 3; ++m) {
       assert_true(rows[2 * m].t == 0.0);
       assert_rel(rows[2 * m + 1].t, cases[k].t_end, 1e-11); /* printed to 12 digits */
-      assert_abs(rows[2 * m + 1].V, 9.0, 1e-6);              /* still at trim speed */
+      assert_abs(rows[2 * m + 1].V, 9.0, 1e-6);             /* still at trim speed */
     }
   }
   /* just beyond the edge: 2e-5 / 1e-12 rounds above 2e7 */
-  assert_int_equal(pfamt_run(sim, "--step 1e-12 --duration 2e-5", dir, "tiny", out, sizeof out,
-                             err, sizeof err),
-                   1);
+  assert_int_equal(
+      pfamt_run(sim, "--step 1e-12 --duration 2e-5", dir, "tiny", out, sizeof out, err, sizeof err),
+      1);
   assert_clean_message("pfam-sim: ", "--duration / --step must be at most 2e7");
   assert_string_equal(out, "");
 }
@@ -693,28 +692,71 @@ static void test_sim_edge_values(void **state)
     const char *args;
     int status;
   } cases[] = {
-      {"--duration 1e300", 1},      {"--duration 1e-300", 0},   {"--duration -1", 1},
-      {"--duration nan", 1},        {"--duration inf", 1},      {"--step 1e300", 1},
-      {"--step 4.9e-324", 1},       {"--step -1", 1},           {"--step nan", 1},
-      {"--step inf", 1},            {"--brake 1e300", 1},       {"--brake 1e-300", 0},
-      {"--brake -1", 0},            {"--brake nan", 1},         {"--brake -inf", 1},
-      {"--brake-time 1e300", 0},    {"--brake-time -1e300", 0}, {"--brake-time 4.9e-324", 0},
-      {"--brake-time nan", 1},      {"--brake-time inf", 1},    {"--density 1e300", 0},
-      {"--density 4.9e-324", 1},    {"--density -1", 1},        {"--density nan", 1},
-      {"--density inf", 1},         {"--canopy-mass 1e300", 0}, {"--canopy-mass 4.9e-324", 0},
-      {"--canopy-mass -1", 1},      {"--canopy-mass nan", 1},   {"--canopy-mass inf", 1},
-      {"--payload-mass 1e300", 0},  {"--payload-mass 1e-300", 0}, {"--payload-mass -1", 1},
-      {"--payload-mass nan", 1},    {"--payload-mass inf", 1},  {"--wind 1e300,0,0", 1},
-      {"--wind 0,0,-1e300", 1},     {"--wind 4.9e-324,0,0", 0}, {"--wind nan,0,0", 1},
-      {"--wind 0,inf,0", 1},        {"--span 1e300", 1},        {"--span 1e-300", 1},
-      {"--span -1", 1},             {"--span nan", 1},          {"--chord 1e300", 1},
-      {"--chord 1e-300", 1},        {"--chord inf", 1},         {"--thickness 1e300", 1},
-      {"--thickness 1e-300", 1},    {"--thickness -inf", 1},    {"--radius 1e300", 1},
-      {"--radius 1e-300", 1},       {"--radius nan", 1},        {"--half-angle 1e300", 1},
-      {"--half-angle 1e-300", 1},   {"--half-angle -1", 1},     {"--half-angle-deg 1e300", 1},
-      {"--half-angle-deg 4.9e-324", 0}, {"--half-angle-deg inf", 1}, {"--kA 1e300", 1},
-      {"--kA 1e-300", 0},           {"--kA -1", 1},             {"--kB 1e300", 1},
-      {"--kB 4.9e-324", 0},         {"--kB nan", 1},
+      {"--duration 1e300", 1},
+      {"--duration 1e-300", 0},
+      {"--duration -1", 1},
+      {"--duration nan", 1},
+      {"--duration inf", 1},
+      {"--step 1e300", 1},
+      {"--step 4.9e-324", 1},
+      {"--step -1", 1},
+      {"--step nan", 1},
+      {"--step inf", 1},
+      {"--brake 1e300", 1},
+      {"--brake 1e-300", 0},
+      {"--brake -1", 0},
+      {"--brake nan", 1},
+      {"--brake -inf", 1},
+      {"--brake-time 1e300", 0},
+      {"--brake-time -1e300", 0},
+      {"--brake-time 4.9e-324", 0},
+      {"--brake-time nan", 1},
+      {"--brake-time inf", 1},
+      {"--density 1e300", 0},
+      {"--density 4.9e-324", 1},
+      {"--density -1", 1},
+      {"--density nan", 1},
+      {"--density inf", 1},
+      {"--canopy-mass 1e300", 0},
+      {"--canopy-mass 4.9e-324", 0},
+      {"--canopy-mass -1", 1},
+      {"--canopy-mass nan", 1},
+      {"--canopy-mass inf", 1},
+      {"--payload-mass 1e300", 0},
+      {"--payload-mass 1e-300", 0},
+      {"--payload-mass -1", 1},
+      {"--payload-mass nan", 1},
+      {"--payload-mass inf", 1},
+      {"--wind 1e300,0,0", 1},
+      {"--wind 0,0,-1e300", 1},
+      {"--wind 4.9e-324,0,0", 0},
+      {"--wind nan,0,0", 1},
+      {"--wind 0,inf,0", 1},
+      {"--span 1e300", 1},
+      {"--span 1e-300", 1},
+      {"--span -1", 1},
+      {"--span nan", 1},
+      {"--chord 1e300", 1},
+      {"--chord 1e-300", 1},
+      {"--chord inf", 1},
+      {"--thickness 1e300", 1},
+      {"--thickness 1e-300", 1},
+      {"--thickness -inf", 1},
+      {"--radius 1e300", 1},
+      {"--radius 1e-300", 1},
+      {"--radius nan", 1},
+      {"--half-angle 1e300", 1},
+      {"--half-angle 1e-300", 1},
+      {"--half-angle -1", 1},
+      {"--half-angle-deg 1e300", 1},
+      {"--half-angle-deg 4.9e-324", 0},
+      {"--half-angle-deg inf", 1},
+      {"--kA 1e300", 1},
+      {"--kA 1e-300", 0},
+      {"--kA -1", 1},
+      {"--kB 1e300", 1},
+      {"--kB 4.9e-324", 0},
+      {"--kB nan", 1},
   };
   char d[4096], args[16384], csv[4200], svg[4200];
   size_t k;
@@ -728,8 +770,8 @@ static void test_sim_edge_values(void **state)
     remove(svg);
     /* a short run, unless the case is the duration (an option is given once) */
     snprintf(args, sizeof args, "%s %s --csv \"%s\" --svg \"%s\"",
-             strncmp(cases[k].args, "--duration ", 11) == 0 ? "" : "--duration 0.1",
-             cases[k].args, csv, svg);
+             strncmp(cases[k].args, "--duration ", 11) == 0 ? "" : "--duration 0.1", cases[k].args,
+             csv, svg);
     st = pfamt_run(sim, args, dir, "edge", out, sizeof out, err, sizeof err);
     if (st != cases[k].status) {
       print_error("'%s': exit status %d, want %d; stderr:\n%s\n", cases[k].args, st,
@@ -753,16 +795,16 @@ static void test_sim_edge_values(void **state)
   /* A density that underflows the apparent mass would fly both models
    * without it, as the run without apparent mass: refused as pfam-panel
    * refuses it (m11 of Lissaman-Brown is 0.0478 rho at the paper's wing). */
-  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-307 --csv '' --svg ''", dir,
-                             "edge", out, sizeof out, err, sizeof err),
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-307 --csv '' --svg ''", dir, "edge",
+                             out, sizeof out, err, sizeof err),
                    1);
   assert_string_equal(err, "pfam-sim: model lissaman-brown: PFAM_EDOM: rho: the apparent mass "
                            "underflows: rho terms.m[0] = 1e-307 x 0.047752107592499995 is below "
                            "the normal range of double precision (finite input outside the "
                            "model's domain)\n");
   assert_string_equal(out, "");
-  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-300 --csv '' --svg ''", dir,
-                             "edge", out, sizeof out, err, sizeof err),
+  assert_int_equal(pfamt_run(sim, "--duration 0.1 --density 1e-300 --csv '' --svg ''", dir, "edge",
+                             out, sizeof out, err, sizeof err),
                    0);
 }
 
@@ -838,8 +880,7 @@ static void test_sim_files(void **state)
   snprintf(msg, sizeof msg, "pfam-sim: cannot write %s/none/a.csv: %s (no file written)\n", d,
            strerror(ENOENT));
   assert_string_equal(err, msg);
-  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/none/a.svg\"", d,
-           d);
+  snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/keep.csv\" --svg \"%s/none/a.svg\"", d, d);
   assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
   assert_non_null(strstr(err, "/none/a.svg: "));
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");

@@ -65,7 +65,8 @@ pfam_mesh pfamt_ellipsoid(double a, double b, double c, int polar, int n_around,
 {
   const double s[3] = {a, b, c};
   pfam_mesh m;
-  assert_status(pfam_mesh_ellipsoid(s, polar, (size_t)n_around, (size_t)n_along, &m, NULL), PFAM_OK);
+  assert_status(pfam_mesh_ellipsoid(s, polar, (size_t)n_around, (size_t)n_along, &m, NULL),
+                PFAM_OK);
   return m;
 }
 
@@ -141,7 +142,8 @@ pfam_panel_result pfamt_result(void)
   return r;
 }
 
-pfam_status pfamt_mesh_canopy(const pfam_canopy *c, const pfam_section *s, int n_around, int n_span, int n_tip, pfam_mesh *out)
+pfam_status pfamt_mesh_canopy(const pfam_canopy *c, const pfam_section *s, int n_around, int n_span,
+                              int n_tip, pfam_mesh *out)
 {
   pfam_canopy_mesh_options o;
   assert_status(pfam_canopy_mesh_options_init(&o, sizeof o, NULL), PFAM_OK);

@@ -28,7 +28,10 @@ void pfamt_check_says(const pfam_mesh *m, pfam_status want, const char *needle1,
 
 /* A diag that numbers faces, vertices and components from 1, as OBJ files
  * do: the numbering the tests' expected messages were written in. */
-#define PFAMT_DIAG1 {1, PFAM_OK, "", ""}
+#define PFAMT_DIAG1                                                                                \
+  {                                                                                                \
+    1, PFAM_OK, "", ""                                                                             \
+  }
 
 /* Read options that force a format (a test of one reader). */
 extern const pfam_mesh_read_options pfamt_as_obj, pfamt_as_stl;
@@ -40,6 +43,7 @@ pfam_panel_result pfamt_result(void);
 
 /* pfam_mesh_canopy() with the counts given (panels = 0) and the section s
  * (NULL: the paper's ellipse). */
-pfam_status pfamt_mesh_canopy(const pfam_canopy *c, const pfam_section *s, int n_around, int n_span, int n_tip, pfam_mesh *out);
+pfam_status pfamt_mesh_canopy(const pfam_canopy *c, const pfam_section *s, int n_around, int n_span,
+                              int n_tip, pfam_mesh *out);
 
 #endif /* PFAM_MESH_SUPPORT_H */

@@ -212,29 +212,64 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
   const double half_pi = 1.5707963267948966;
   const bad_case cases[] = {
       /* non-finite, every member */
-      {0, PFAMT_NAN, PFAM_ENONFINITE}, {0, PFAMT_INF, PFAM_ENONFINITE}, {0, -PFAMT_INF, PFAM_ENONFINITE},
-      {1, PFAMT_NAN, PFAM_ENONFINITE}, {1, PFAMT_INF, PFAM_ENONFINITE}, {1, -PFAMT_INF, PFAM_ENONFINITE},
-      {2, PFAMT_NAN, PFAM_ENONFINITE}, {2, PFAMT_INF, PFAM_ENONFINITE}, {2, -PFAMT_INF, PFAM_ENONFINITE},
-      {3, PFAMT_NAN, PFAM_ENONFINITE}, {3, PFAMT_INF, PFAM_ENONFINITE}, {3, -PFAMT_INF, PFAM_ENONFINITE},
-      {4, PFAMT_NAN, PFAM_ENONFINITE}, {4, PFAMT_INF, PFAM_ENONFINITE}, {4, -PFAMT_INF, PFAM_ENONFINITE},
-      {5, PFAMT_NAN, PFAM_ENONFINITE}, {5, PFAMT_INF, PFAM_ENONFINITE}, {5, -PFAMT_INF, PFAM_ENONFINITE},
-      {6, PFAMT_NAN, PFAM_ENONFINITE}, {6, PFAMT_INF, PFAM_ENONFINITE}, {6, -PFAMT_INF, PFAM_ENONFINITE},
+      {0, PFAMT_NAN, PFAM_ENONFINITE},
+      {0, PFAMT_INF, PFAM_ENONFINITE},
+      {0, -PFAMT_INF, PFAM_ENONFINITE},
+      {1, PFAMT_NAN, PFAM_ENONFINITE},
+      {1, PFAMT_INF, PFAM_ENONFINITE},
+      {1, -PFAMT_INF, PFAM_ENONFINITE},
+      {2, PFAMT_NAN, PFAM_ENONFINITE},
+      {2, PFAMT_INF, PFAM_ENONFINITE},
+      {2, -PFAMT_INF, PFAM_ENONFINITE},
+      {3, PFAMT_NAN, PFAM_ENONFINITE},
+      {3, PFAMT_INF, PFAM_ENONFINITE},
+      {3, -PFAMT_INF, PFAM_ENONFINITE},
+      {4, PFAMT_NAN, PFAM_ENONFINITE},
+      {4, PFAMT_INF, PFAM_ENONFINITE},
+      {4, -PFAMT_INF, PFAM_ENONFINITE},
+      {5, PFAMT_NAN, PFAM_ENONFINITE},
+      {5, PFAMT_INF, PFAM_ENONFINITE},
+      {5, -PFAMT_INF, PFAM_ENONFINITE},
+      {6, PFAMT_NAN, PFAM_ENONFINITE},
+      {6, PFAMT_INF, PFAM_ENONFINITE},
+      {6, -PFAMT_INF, PFAM_ENONFINITE},
       /* each edge of the domain, from the outside */
-      {0, 0.0, PFAM_EDOM}, {0, -1.0, PFAM_EDOM}, {0, -0.0, PFAM_EDOM},
-      {1, 0.0, PFAM_EDOM}, {1, -1.0, PFAM_EDOM},
-      {2, 0.0, PFAM_EDOM}, {2, -0.15, PFAM_EDOM}, {2, 1.0000000000000002, PFAM_EDOM}, /* t > c */
-      {3, -1e-300, PFAM_EDOM}, {3, 0.0, PFAM_EDOM}, /* R = 0 with Theta > 0 */
-      {4, -1e-300, PFAM_EDOM}, {4, 1.5707963267948968, PFAM_EDOM}, {4, 3.2, PFAM_EDOM},
-      {5, 0.0, PFAM_EDOM}, {5, -0.85, PFAM_EDOM},
-      {6, 0.0, PFAM_EDOM}, {6, -1.0, PFAM_EDOM},
+      {0, 0.0, PFAM_EDOM},
+      {0, -1.0, PFAM_EDOM},
+      {0, -0.0, PFAM_EDOM},
+      {1, 0.0, PFAM_EDOM},
+      {1, -1.0, PFAM_EDOM},
+      {2, 0.0, PFAM_EDOM},
+      {2, -0.15, PFAM_EDOM},
+      {2, 1.0000000000000002, PFAM_EDOM}, /* t > c */
+      {3, -1e-300, PFAM_EDOM},
+      {3, 0.0, PFAM_EDOM}, /* R = 0 with Theta > 0 */
+      {4, -1e-300, PFAM_EDOM},
+      {4, 1.5707963267948968, PFAM_EDOM},
+      {4, 3.2, PFAM_EDOM},
+      {5, 0.0, PFAM_EDOM},
+      {5, -0.85, PFAM_EDOM},
+      {6, 0.0, PFAM_EDOM},
+      {6, -1.0, PFAM_EDOM},
       /* unknown enum values */
-      {7, 2.0, PFAM_EINVAL}, {7, -1.0, PFAM_EINVAL}, {7, 1000.0, PFAM_EINVAL},
+      {7, 2.0, PFAM_EINVAL},
+      {7, -1.0, PFAM_EINVAL},
+      {7, 1000.0, PFAM_EINVAL},
       /* an arched wing whose span does not fit its arc and tip caps: the
        * wing spans L = 2 R sin(Theta) + t = 3.0184 by its arc, and b must lie
        * in [L/1.05, L/0.95] = [2.8747, 3.1773] (canopy.h, PFAM_SPAN_RTOL) */
-      {0, 2.874, PFAM_EDOM}, {0, 3.178, PFAM_EDOM}, {0, 1e300, PFAM_EDOM}, {0, 1e-300, PFAM_EDOM},
-      {3, 2.3, PFAM_EDOM}, {3, 2.8, PFAM_EDOM}, {3, 1e300, PFAM_EDOM}, {3, 1e-300, PFAM_EDOM},
-      {4, 0.5, PFAM_EDOM}, {4, 0.75, PFAM_EDOM}, {4, half_pi, PFAM_EDOM}, {4, 1e-300, PFAM_EDOM},
+      {0, 2.874, PFAM_EDOM},
+      {0, 3.178, PFAM_EDOM},
+      {0, 1e300, PFAM_EDOM},
+      {0, 1e-300, PFAM_EDOM},
+      {3, 2.3, PFAM_EDOM},
+      {3, 2.8, PFAM_EDOM},
+      {3, 1e300, PFAM_EDOM},
+      {3, 1e-300, PFAM_EDOM},
+      {4, 0.5, PFAM_EDOM},
+      {4, 0.75, PFAM_EDOM},
+      {4, half_pi, PFAM_EDOM},
+      {4, 1e-300, PFAM_EDOM},
   };
   static const char *const names[8] = {"span",           "chord", "thickness", "arc_radius",
                                        "arc_half_angle", "k_A",   "k_B",       "hstar"};
@@ -245,18 +280,17 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
   for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     pfam_canopy c = pfamt_canopy(3.0, 1.0, 0.15, 2.5, 0.611);
     /* the member at fault: the one set, but the span for an arc it does not fit */
-    const int span_rule = cases[i].want == PFAM_EDOM &&
-                          ((cases[i].member == 0 && cases[i].value > 0.0) ||
-                           (cases[i].member == 3 && cases[i].value > 0.0) ||
-                           (cases[i].member == 4 && cases[i].value > 0.0 &&
-                            cases[i].value <= half_pi));
+    const int span_rule =
+        cases[i].want == PFAM_EDOM &&
+        ((cases[i].member == 0 && cases[i].value > 0.0) ||
+         (cases[i].member == 3 && cases[i].value > 0.0) ||
+         (cases[i].member == 4 && cases[i].value > 0.0 && cases[i].value <= half_pi));
     set_member(&c, cases[i].member, cases[i].value);
     pfamt_fill(&out, sizeof out);
     memset(&d, 0, sizeof d);
     if (fn(&c, &out, &d) != cases[i].want) {
-      print_error("bad canopy case %u (member %d, value %g): want status %d, got %d\n",
-                  (unsigned)i, cases[i].member, cases[i].value, (int)cases[i].want,
-                  (int)fn(&c, &out, NULL));
+      print_error("bad canopy case %u (member %d, value %g): want status %d, got %d\n", (unsigned)i,
+                  cases[i].member, cases[i].value, (int)cases[i].want, (int)fn(&c, &out, NULL));
       fail();
     }
     assert_diag(&d, cases[i].want, span_rule ? "span" : names[cases[i].member], NULL);
@@ -462,4 +496,3 @@ double pfamt_json_number(const char *s, const char *key)
   assert_non_null(p);
   return strtod(p + strlen(pat), NULL);
 }
-

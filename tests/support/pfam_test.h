@@ -19,11 +19,11 @@
 
 #include <parafoil_am/parafoil_am.h>
 
-#define TOL_2EPS (2.0 * DBL_EPSILON)      /* one or two roundings */
-#define TOL_16EPS (16.0 * DBL_EPSILON)    /* a short chain of operations */
-#define TOL_256EPS (256.0 * DBL_EPSILON)  /* long chains, mild cancellation */
+#define TOL_2EPS (2.0 * DBL_EPSILON)        /* one or two roundings */
+#define TOL_16EPS (16.0 * DBL_EPSILON)      /* a short chain of operations */
+#define TOL_256EPS (256.0 * DBL_EPSILON)    /* long chains, mild cancellation */
 #define TOL_SQRT_EPS 1.4901161193847656e-08 /* sqrt(DBL_EPSILON) */
-#define TOL_1E6 1e-6                      /* series and limits */
+#define TOL_1E6 1e-6                        /* series and limits */
 
 /* NAN and INFINITY are float expressions; these are the doubles. */
 #define PFAMT_NAN ((double)NAN)
@@ -40,11 +40,13 @@ void pfamt_close_abs(double got, double want, double atol, const char *what, con
 void pfamt_mat6_close(const pfam_mat6 *got, const pfam_mat6 *want, double rtol, const char *what,
                       const char *file, int line);
 
-#define assert_rel(got, want, rtol) pfamt_close((got), (want), (rtol), 0.0, #got, __FILE__, __LINE__)
-#define assert_rel_floor(got, want, rtol, fl)                                                     \
+#define assert_rel(got, want, rtol)                                                                \
+  pfamt_close((got), (want), (rtol), 0.0, #got, __FILE__, __LINE__)
+#define assert_rel_floor(got, want, rtol, fl)                                                      \
   pfamt_close((got), (want), (rtol), (fl), #got, __FILE__, __LINE__)
 #define assert_abs(got, want, atol) pfamt_close_abs((got), (want), (atol), #got, __FILE__, __LINE__)
-#define assert_mat6(got, want, rtol) pfamt_mat6_close((got), (want), (rtol), #got, __FILE__, __LINE__)
+#define assert_mat6(got, want, rtol)                                                               \
+  pfamt_mat6_close((got), (want), (rtol), #got, __FILE__, __LINE__)
 #define assert_status(call, want) assert_int_equal((int)(call), (int)(want))
 
 /* Sentinel: a byte pattern that is not a plausible result. */
@@ -78,10 +80,8 @@ pfam_canopy pfamt_canopy(double span, double chord, double thickness, double arc
  * mismatch. */
 void pfamt_diag_is(const pfam_diag *d, pfam_status status, const char *field, const char *part,
                    const char *file, int line);
-#define assert_diag(d, status, field, part)                                                      \
+#define assert_diag(d, status, field, part)                                                        \
   pfamt_diag_is((d), (status), (field), (part), __FILE__, __LINE__)
-
-
 
 /* Runs every bad canopy of the shared table through fn and asserts the exact
  * status, the member the diag names and that the output is untouched. Used

@@ -15,7 +15,7 @@
 
 #include <parafoil_am/parafoil_am.h>
 #ifdef PFAMT_WITH_PANEL
-#include <parafoil_am/panel.h>
+#  include <parafoil_am/panel.h>
 #endif
 
 /* emit(key, line) for each refusal: "member" (a canopy member out of its

@@ -195,8 +195,7 @@ void pfami_p2m(const pfami_expansion *e, const double h[3], double area, const d
   }
 }
 
-void pfami_shift(const pfami_expansion *e, const double d[3], int up, const double *in,
-                 double *out)
+void pfami_shift(const pfami_expansion *e, const double d[3], int up, const double *in, double *out)
 {
   double pw[PFAMI_MAX_COEF];
   int t, v;

@@ -46,36 +46,36 @@ typedef struct pairs {
 
 typedef struct fast {
   const pfami_panel *P;
-  size_t n, nt;           /* panels, targets (n, or 2n with the mirror images) */
+  size_t n, nt; /* panels, targets (n, or 2n with the mirror images) */
   int half, threads;
   double far2, theta;
   pfami_expansion e;
-  pfami_tree s, t;        /* sources; targets (with half only) */
-  const pfami_tree *tt;   /* the target tree: &t, or &s */
-  double (*xt)[3];        /* target points */
-  double (*xc)[3];        /* panel centroids */
-  double *dm;             /* panel diameters */
-  size_t *m2l_at, *m2l;   /* far pairs by target node: m2l[m2l_at[t] .. m2l_at[t+1]) */
-  size_t *p2p_at, *p2p;   /* near pairs by target leaf */
+  pfami_tree s, t;      /* sources; targets (with half only) */
+  const pfami_tree *tt; /* the target tree: &t, or &s */
+  double (*xt)[3];      /* target points */
+  double (*xc)[3];      /* panel centroids */
+  double *dm;           /* panel diameters */
+  size_t *m2l_at, *m2l; /* far pairs by target node: m2l[m2l_at[t] .. m2l_at[t+1]) */
+  size_t *p2p_at, *p2p; /* near pairs by target leaf */
   size_t nm2l, np2p;
-  size_t *blk, *cols;     /* per target node: offset of its near block, its columns */
-  float *D;               /* the near blocks, in single precision (below), */
-  double *Dw;             /* or in double for a thin body: one of the two */
-  int wide;               /* 1: Dw */
-  unsigned char *thin;    /* per target leaf: a thin body seen there */
+  size_t *blk, *cols;  /* per target node: offset of its near block, its columns */
+  float *D;            /* the near blocks, in single precision (below), */
+  double *Dw;          /* or in double for a thin body: one of the two */
+  int wide;            /* 1: Dw */
+  unsigned char *thin; /* per target leaf: a thin body seen there */
   size_t nD;
   size_t *leaves_s, *leaves_t; /* the leaves of each tree */
   size_t nls, nlt;
-  double *M, *L;          /* node coefficients, nc LANES each */
-  double *xs;             /* strengths in source order, LANES each */
-  double *F;              /* fields at the targets, in target order, LANES each */
-  double *G;              /* the near-field sources at the targets (right-hand sides) */
-  double *bs;             /* boundary data in source order, LANES each */
-  double *pre;            /* preconditioner blocks, LU-factored, nsys per source leaf */
-  size_t *pre_at;         /* offset of each source leaf's blocks */
-  size_t *piv;            /* their pivots */
-  int dipoles;            /* the strengths of this pass: 1 dipoles, 0 sources */
-  int split_s, split_t;   /* the depths below which whole subtrees go to threads */
+  double *M, *L;        /* node coefficients, nc LANES each */
+  double *xs;           /* strengths in source order, LANES each */
+  double *F;            /* fields at the targets, in target order, LANES each */
+  double *G;            /* the near-field sources at the targets (right-hand sides) */
+  double *bs;           /* boundary data in source order, LANES each */
+  double *pre;          /* preconditioner blocks, LU-factored, nsys per source leaf */
+  size_t *pre_at;       /* offset of each source leaf's blocks */
+  size_t *piv;          /* their pivots */
+  int dipoles;          /* the strengths of this pass: 1 dipoles, 0 sources */
+  int split_s, split_t; /* the depths below which whole subtrees go to threads */
 } fast;
 
 /* ---- interaction lists ---------------------------------------------------- */
@@ -84,7 +84,7 @@ static int push(pfami_arena *ar, pairs *q, size_t a, size_t b)
 {
   if (q->n == q->cap) {
     const size_t cap = q->cap == 0 ? 1024 : 2 * q->cap;
-    size_t (*np)[2] = pfami_take(ar, cap, sizeof *np);
+    size_t(*np)[2] = pfami_take(ar, cap, sizeof *np);
     if (np == NULL)
       return -1;
     if (q->n > 0)
@@ -190,18 +190,18 @@ static void near_setup(void *ctx, size_t k)
 }
 
 /* acc += the row's blocks times the strengths, for either precision */
-#define NEAR_ROW(row)                                                                            \
-  for (q = f->p2p_at[tn]; q < f->p2p_at[tn + 1]; ++q) {                                          \
-    const pfami_node *S = &f->s.node[f->p2p[q]];                                                 \
-    const double *x = f->xs + S->lo * LANES;                                                     \
-    const size_t m = S->hi - S->lo;                                                              \
-    size_t b;                                                                                    \
-    for (b = 0; b < m; ++b) {                                                                    \
-      const double d = (double)(row)[c + b];                                                     \
-      for (v = 0; v < LANES; ++v)                                                                \
-        acc[v] += d * x[b * LANES + v];                                                          \
-    }                                                                                            \
-    c += m;                                                                                      \
+#define NEAR_ROW(row)                                                                              \
+  for (q = f->p2p_at[tn]; q < f->p2p_at[tn + 1]; ++q) {                                            \
+    const pfami_node *S = &f->s.node[f->p2p[q]];                                                   \
+    const double *x = f->xs + S->lo * LANES;                                                       \
+    const size_t m = S->hi - S->lo;                                                                \
+    size_t b;                                                                                      \
+    for (b = 0; b < m; ++b) {                                                                      \
+      const double d = (double)(row)[c + b];                                                       \
+      for (v = 0; v < LANES; ++v)                                                                  \
+        acc[v] += d * x[b * LANES + v];                                                            \
+    }                                                                                              \
+    c += m;                                                                                        \
   }
 
 /* F = (near blocks) x at the targets of target leaf tn */
@@ -228,10 +228,10 @@ static void near_rows(fast *f, size_t tn)
  * A thin body: a target within a quarter of a panel's diameter of a panel
  * that faces it (normals more than 120 degrees apart), as across a plate
  * much thinner than its panels (not at a canopy's rounded edges, whose
- * facing panels are about their own size apart). There the system's conditioning grows as the span over
- * the thickness, and single-precision blocks would leave an error of
- * 6e-8 times that (1.5e-4 for a plate 2e4 times wider than thick): such a
- * body's blocks are kept in double. One flag per target leaf.
+ * facing panels are about their own size apart). There the system's conditioning grows as the span
+ * over the thickness, and single-precision blocks would leave an error of 6e-8 times that (1.5e-4
+ * for a plate 2e4 times wider than thick): such a body's blocks are kept in double. One flag per
+ * target leaf.
  */
 static void thin_leaf(void *ctx, size_t k)
 {
@@ -625,8 +625,8 @@ static pfam_status setup(pfami_arena *ar, fast *f)
   f->F = pfami_take(ar, f->nt * LANES, sizeof *f->F);
   f->G = pfami_take(ar, f->nt * LANES, sizeof *f->G);
   f->bs = pfami_take(ar, n * LANES, sizeof *f->bs);
-  if ((f->D == NULL && f->Dw == NULL) || f->M == NULL || f->L == NULL || f->xs == NULL || f->F == NULL ||
-      f->G == NULL || f->bs == NULL)
+  if ((f->D == NULL && f->Dw == NULL) || f->M == NULL || f->L == NULL || f->xs == NULL ||
+      f->F == NULL || f->G == NULL || f->bs == NULL)
     return PFAM_ENOMEM;
   return PFAM_OK;
 }
@@ -717,16 +717,17 @@ pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, in
   f.far2 = o->exact_diameters * o->exact_diameters;
   f.theta = theta;
   if (pfami_expansion_make(ar, p, &f.e) != PFAM_OK || setup(ar, &f) != PFAM_OK) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the fast method's tree of %zu panels",
-                    n);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                        "out of memory for the fast method's tree of %zu panels", n);
     goto out;
   }
   B = pfami_take(ar, 6 * n, sizeof *B);
   pb.X = pfami_take(ar, 6 * n, sizeof *pb.X);
   pb.bd = pfami_take(ar, 6 * n, sizeof *pb.bd);
   if (B == NULL || pb.X == NULL || pb.bd == NULL || precond_setup(ar, &f) != PFAM_OK) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the near field of %zu panels (%.3g GB of blocks)", n,
-                    (f.wide ? 8e-9 : 4e-9) * (double)f.nD);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                        "out of memory for the near field of %zu panels (%.3g GB of blocks)", n,
+                        (f.wide ? 8e-9 : 4e-9) * (double)f.nD);
     goto out;
   }
   pfami_progress(o, "near field", 0.0);

@@ -47,15 +47,14 @@ PFAMI_HIDDEN void pfami_p2m(const pfami_expansion *e, const double h[3], double 
                             const double *nrm, const double *w, double *M);
 /* M2M (up != 0; d = old centre - new centre) or L2L (up == 0; d = new
  * centre - old centre), added to out */
-PFAMI_HIDDEN void pfami_shift(const pfami_expansion *e, const double d[3], int up,
-                              const double *in, double *out);
+PFAMI_HIDDEN void pfami_shift(const pfami_expansion *e, const double d[3], int up, const double *in,
+                              double *out);
 /* Adds to L (about w) the field of M (about z), R = w - z */
 PFAMI_HIDDEN void pfami_m2l(const pfami_expansion *e, const double R[3], const double *M,
                             double *L);
 /* Adds to phi[PFAMI_LANES] the local expansion L at h from its centre */
 PFAMI_HIDDEN void pfami_l2p(const pfami_expansion *e, const double h[3], const double *L,
                             double *phi);
-
 
 /* ---- tree.c --------------------------------------------------------------- */
 
@@ -66,30 +65,29 @@ PFAMI_HIDDEN void pfami_l2p(const pfami_expansion *e, const double h[3], const d
 #define PFAMI_FAST_LEAF 64
 
 typedef struct pfami_node {
-  size_t lo, hi;     /* the points perm[lo..hi) */
-  long child[2];     /* -1 for a leaf */
-  long parent;       /* -1 for the root */
+  size_t lo, hi; /* the points perm[lo..hi) */
+  long child[2]; /* -1 for a leaf */
+  long parent;   /* -1 for the root */
   int depth;
-  double c[3];       /* centre of the bounding box */
-  double r;          /* largest distance of a point from c */
-  double diam;       /* largest panel diameter below (sources), else 0 */
+  double c[3]; /* centre of the bounding box */
+  double r;    /* largest distance of a point from c */
+  double diam; /* largest panel diameter below (sources), else 0 */
 } pfami_node;
 
 typedef struct pfami_tree {
-  size_t n, nn, cap; /* points, nodes, room for nodes */
-  size_t *perm;      /* tree order -> point */
-  size_t *pos;       /* point -> tree order */
-  pfami_node *node;  /* node 0 is the root; children after parents */
-  int depth;         /* the deepest node's depth */
+  size_t n, nn, cap;              /* points, nodes, room for nodes */
+  size_t *perm;                   /* tree order -> point */
+  size_t *pos;                    /* point -> tree order */
+  pfami_node *node;               /* node 0 is the root; children after parents */
+  int depth;                      /* the deepest node's depth */
   size_t at[PFAMI_MAX_DEPTH + 2]; /* the nodes of depth d: [at[d], at[d + 1]) */
 } pfami_tree;
 
 /* The k-d tree of points x[n] (n >= 1): split at the median of the longest
  * side of the bounding box until at most `leaf` points remain; diam[n]
  * (may be NULL) the panel diameters. */
-PFAMI_HIDDEN pfam_status pfami_tree_build(pfami_arena *ar, const double (*x)[3],
-                                          const double *diam, size_t n, size_t leaf,
-                                          pfami_tree *t);
+PFAMI_HIDDEN pfam_status pfami_tree_build(pfami_arena *ar, const double (*x)[3], const double *diam,
+                                          size_t n, size_t leaf, pfami_tree *t);
 PFAMI_HIDDEN void pfami_tree_free(pfami_arena *ar, pfami_tree *t);
 
 /* ---- threads.c ------------------------------------------------------------ */
@@ -98,8 +96,7 @@ PFAMI_HIDDEN void pfami_tree_free(pfami_arena *ar, pfami_tree *t);
  * caller's among them), each i exactly once; the order is not fixed, so fn
  * must write only what belongs to i. Runs on the calling thread alone when
  * threads <= 1 or a thread cannot be started. */
-PFAMI_HIDDEN void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i),
-                                 void *ctx);
+PFAMI_HIDDEN void pfami_parallel(int threads, size_t n, void (*fn)(void *ctx, size_t i), void *ctx);
 /* The processors online (at least 1, at most 64). */
 PFAMI_HIDDEN int pfami_processors(void);
 
@@ -114,9 +111,8 @@ PFAMI_HIDDEN void pfami_fast_params(double tol, int *p, double *theta);
  * expansions of order p (<= PFAMI_MAX_ORDER) and opening angle theta: A as
  * pfami_added_mass gives it, and the diagnostics in res (iterations,
  * unknowns, times, far_order, opening_angle). */
-PFAMI_HIDDEN pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n,
-                                          int half, const pfam_panel_options *o, int p,
-                                          double theta, pfam_mat6 *A, pfam_panel_result *res,
-                                          pfam_diag *diag);
+PFAMI_HIDDEN pfam_status pfami_fast_solve(pfami_arena *ar, const pfami_panel *P, size_t n, int half,
+                                          const pfam_panel_options *o, int p, double theta,
+                                          pfam_mat6 *A, pfam_panel_result *res, pfam_diag *diag);
 
 #endif /* PFAM_PANEL_FMM_INTERNAL_H */

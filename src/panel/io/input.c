@@ -168,7 +168,9 @@ static pfam_status slurp(FILE *f, const char *field, const char *name, char **bu
     const int e = errno;
     free(b.p);
     return pfam_diag_fail(diag, PFAM_EIO, field, "cannot read %s: %s", name,
-                          e == EISDIR ? "it is a directory" : e != 0 ? strerror(e) : "read error");
+                          e == EISDIR ? "it is a directory"
+                          : e != 0    ? strerror(e)
+                                      : "read error");
   }
   *buf = b.p;
   *len = b.n;
@@ -230,8 +232,7 @@ static pfam_status read_args(const pfam_mesh_read_options *opt, const pfam_mesh_
     return PFAM_OK;
   if ((st = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) != PFAM_OK)
     return st;
-  if (opt->format != PFAM_MESH_AUTO && opt->format != PFAM_MESH_OBJ &&
-      opt->format != PFAM_MESH_STL)
+  if (opt->format != PFAM_MESH_AUTO && opt->format != PFAM_MESH_OBJ && opt->format != PFAM_MESH_STL)
     return pfam_diag_fail(diag, PFAM_EINVAL, "options.format",
                           "%d is not PFAM_MESH_AUTO, PFAM_MESH_OBJ or PFAM_MESH_STL",
                           (int)opt->format);
@@ -307,9 +308,8 @@ static pfam_status read_stream(FILE *f, const char *field, const char *name,
   return st;
 }
 
-pfam_status pfam_mesh_read_stream(FILE *stream, const char *name,
-                                  const pfam_mesh_read_options *opt, pfam_mesh *out,
-                                  pfam_mesh_read_info *info, pfam_diag *diag)
+pfam_status pfam_mesh_read_stream(FILE *stream, const char *name, const pfam_mesh_read_options *opt,
+                                  pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
 {
   if (stream == NULL)
     return pfami_fail_null(diag, "stream");
@@ -318,8 +318,8 @@ pfam_status pfam_mesh_read_stream(FILE *stream, const char *name,
   return read_stream(stream, "stream", name != NULL ? name : "the input", opt, out, info, diag);
 }
 
-pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt,
-                                pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
+pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt, pfam_mesh *out,
+                                pfam_mesh_read_info *info, pfam_diag *diag)
 {
   struct stat sb;
   pfam_mesh_format format;

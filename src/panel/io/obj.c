@@ -113,11 +113,13 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
       if (r < 0)
         return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
       if (r == 0)
-        return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a vertex needs three numbers, got '%s'",
-                          line, pfami_quoted(t, tl, q));
+        return pfam_diag_fail(diag, PFAM_EMESH, field,
+                              "line %ld: a vertex needs three numbers, got '%s'", line,
+                              pfami_quoted(t, tl, q));
       if (!isfinite(xyz[k]))
-        return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
-                          pfami_quoted(t, tl, q));
+        return pfam_diag_fail(diag, PFAM_ENONFINITE, field,
+                              "line %ld: a vertex coordinate is NaN or infinite ('%s')", line,
+                              pfami_quoted(t, tl, q));
     }
     for (;;) { /* a w, or a colour: numbers too, and ignored */
       size_t tl;
@@ -125,12 +127,14 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
       if (tl == 0)
         break;
       if (!pfami_number_syntax(t, tl))
-        return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a vertex line holds '%s', not a number",
-                          line, pfami_quoted(t, tl, q));
+        return pfam_diag_fail(diag, PFAM_EMESH, field,
+                              "line %ld: a vertex line holds '%s', not a number", line,
+                              pfami_quoted(t, tl, q));
     }
     if (!pfami_push(V, xyz))
-      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu vertices)",
-                        line, PFAMI_MAX_ITEMS);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                            "line %ld: out of memory (or more than %zu vertices)", line,
+                            PFAMI_MAX_ITEMS);
   } else if (kl == 1 && kw[0] == 'f') {
     const int32_t *ix;
     size_t k;
@@ -144,28 +148,32 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
         break;
       r = vindex(t, tl, V->n, &v);
       if (r <= 0)
-        return pfam_diag_fail(diag, PFAM_EMESH, field, r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
-                                : "line %ld: face entry '%s' is not a vertex index (%zu read)",
-                          line, pfami_quoted(t, tl, q), V->n);
+        return pfam_diag_fail(diag, PFAM_EMESH, field,
+                              r < 0 ? "line %ld: face entry '%s' is not a vertex read so far (%zu)"
+                                    : "line %ld: face entry '%s' is not a vertex index (%zu read)",
+                              line, pfami_quoted(t, tl, q), V->n);
       if (!pfami_push(idx, &v))
         return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory", line);
     }
     k = idx->n;
     ix = idx->p;
     if (k < 3)
-      return pfam_diag_fail(diag, PFAM_EMESH, field, "line %ld: a face needs at least three vertices", line);
+      return pfam_diag_fail(diag, PFAM_EMESH, field,
+                            "line %ld: a face needs at least three vertices", line);
     if (k == 3) {
       const int32_t f[4] = {ix[0], ix[1], ix[2], -1};
       if (!pfami_push(F, f))
-        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu faces)",
-                          line, PFAMI_MAX_ITEMS);
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                              "line %ld: out of memory (or more than %zu faces)", line,
+                              PFAMI_MAX_ITEMS);
     } else {
       const char *reason = "";
       size_t made = 0;
       pfam_status st;
       if (!pfami_reserve(F, F->n + k - 2))
-        return pfam_diag_fail(diag, PFAM_ENOMEM, "", "line %ld: out of memory (or more than %zu faces)",
-                          line, PFAMI_MAX_ITEMS);
+        return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                              "line %ld: out of memory (or more than %zu faces)", line,
+                              PFAMI_MAX_ITEMS);
       st = pfami_polygon_split((const double(*)[3])V->p, ix, k, (int32_t(*)[4])F->p + F->n, &made,
                                &reason);
       if (st == PFAM_ENOMEM)
@@ -176,8 +184,9 @@ static pfam_status parse_line(const char *p, const char *eol, long line, pfami_g
         memcpy((int32_t(*)[4])F->p + F->n, ix, 4 * sizeof *ix);
         made = 1;
       } else if (st != PFAM_OK) {
-        return pfam_diag_fail(diag, st, field, "line %ld: a face of %zu vertices cannot be made into panels: %s",
-                          line, k, reason);
+        return pfam_diag_fail(diag, st, field,
+                              "line %ld: a face of %zu vertices cannot be made into panels: %s",
+                              line, k, reason);
       }
       F->n += made;
     }
@@ -270,7 +279,8 @@ pfam_status pfami_parse_obj(const char *text, size_t len, pfami_parse *ps, pfam_
   free(scratch.p);
   free(joined.p);
   if (st == PFAM_OK && (V.n == 0 || F.n == 0))
-    st = pfam_diag_fail(diag, PFAM_EMESH, field, "no %s in the input", V.n == 0 ? "vertices" : "faces");
+    st = pfam_diag_fail(diag, PFAM_EMESH, field, "no %s in the input",
+                        V.n == 0 ? "vertices" : "faces");
   if (st != PFAM_OK) {
     free(V.p);
     free(F.p);

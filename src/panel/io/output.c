@@ -29,8 +29,8 @@ static pfam_status check_writable(const pfam_mesh *m, pfam_mesh_format format, p
     for (a = 0; a < k; ++a)
       if (f[a] < 0 || (size_t)f[a] >= m->nv)
         return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
-                              "face %zu refers to vertex %ld, but there are %zu",
-                              i + (size_t)base, f[a] + base, m->nv);
+                              "face %zu refers to vertex %ld, but there are %zu", i + (size_t)base,
+                              f[a] + base, m->nv);
   }
   if (format == PFAM_MESH_STL)
     for (i = 0; i < m->nv; ++i) {
@@ -125,7 +125,8 @@ pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path, pfam_mesh
     const size_t cap = strlen(path) + 48;
     tmp = malloc(cap);
     if (tmp == NULL)
-      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the name of %s's temporary file", path);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                            "out of memory for the name of %s's temporary file", path);
     f = temp_beside(path, tmp, cap);
   } else {
     errno = 0;

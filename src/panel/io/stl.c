@@ -33,10 +33,8 @@
 #include "io_internal.h"
 
 /* The binary format's numbers are IEEE 754 binary32. */
-typedef char pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 &&
-                                   FLT_MAX_EXP == 128)
-                                      ? 1
-                                      : -1];
+typedef char
+    pfami_assert_float32[(sizeof(float) == 4 && FLT_MANT_DIG == 24 && FLT_MAX_EXP == 128) ? 1 : -1];
 
 /*
  * Vertices are welded within WELD times the largest side L of the bounding
@@ -198,10 +196,12 @@ static pfam_status watertight(const pfam_mesh *m, double tol, const pfami_parse 
   }
   if (open > 0) {
     const double *a = m->v[e[first].lo], *b = m->v[e[first].hi];
-    const pfam_status st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "the STL surface is not watertight after welding vertices within %.2g: edge %ld-%ld "
+    const pfam_status st = pfam_diag_fail(
+        diag, PFAM_EMESH, ps->field,
+        "the STL surface is not watertight after welding vertices within %.2g: edge %ld-%ld "
         "(at %.6g, %.6g, %.6g) is used by one face only (%zu open edges in all)",
-        tol, (long)e[first].lo + pfami_base(diag), (long)e[first].hi + pfami_base(diag), 0.5 * a[0] + 0.5 * b[0], 0.5 * a[1] + 0.5 * b[1],
-        0.5 * a[2] + 0.5 * b[2], open);
+        tol, (long)e[first].lo + pfami_base(diag), (long)e[first].hi + pfami_base(diag),
+        0.5 * a[0] + 0.5 * b[0], 0.5 * a[1] + 0.5 * b[1], 0.5 * a[2] + 0.5 * b[2], open);
     free(e);
     return st;
   }
@@ -278,7 +278,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_pa
     half = fmax(half, 0.5 * hi[j] - 0.5 * lo[j]);
     far = fmax(far, fmax(fabs(lo[j]), fabs(hi[j])));
   }
-  (void)frexp(half, &e); /* half = f 2^e, f in [0.5, 1), or 0 */
+  (void)frexp(half, &e);         /* half = f 2^e, f in [0.5, 1), or 0 */
   unit = WELD * ldexp(half, -e); /* a cell's side on the scaled copy */
   tol = 2.0 * WELD * half;       /* WELD L, for messages */
 
@@ -291,7 +291,7 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_pa
   for (i = 0; i < np; ++i) {
     for (j = 0; j < 3; ++j) {
       const double u = ldexp(0.5 * raw[i][j] - 0.5 * lo[j], -e); /* in [0, 1) */
-      pt[i].c[j] = unit > 0.0 ? (int32_t)floor(u / unit) : 0;   /* at most 1/WELD */
+      pt[i].c[j] = unit > 0.0 ? (int32_t)floor(u / unit) : 0;    /* at most 1/WELD */
     }
     pt[i].i = (uint32_t)i;
   }
@@ -360,16 +360,19 @@ static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_pa
     if (flat + welded > 0)
       (void)snprintf(lost, sizeof lost, " and collapsed %zu of its %zu triangles", flat + welded,
                      nt);
-    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
-                    "%.2g of the body's size %.3g (more than 2^-14): rounding has moved its "
-                    "vertices%s; move the body near the origin, or export ASCII",
-                    far, sp, sp / (2.0 * half), 2.0 * half, lost);
+    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                        "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
+                        "%.2g of the body's size %.3g (more than 2^-14): rounding has moved its "
+                        "vertices%s; move the body near the origin, or export ASCII",
+                        far, sp, sp / (2.0 * half), 2.0 * half, lost);
     goto out;
   }
   if (kept == 0) {
-    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
-                    "has two corners at one point): no face is left",
-                    nt, tol);
+    st =
+        pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                       "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
+                       "has two corners at one point): no face is left",
+                       nt, tol);
     goto out;
   }
   m.nv = (size_t)nv;
@@ -423,8 +426,8 @@ out:
 
 /* ---- binary ------------------------------------------------------------------- */
 
-static pfam_status parse_binary(const unsigned char *d, size_t len, pfami_parse *ps,
-                                pfam_mesh *out, pfam_diag *diag)
+static pfam_status parse_binary(const unsigned char *d, size_t len, pfami_parse *ps, pfam_mesh *out,
+                                pfam_diag *diag)
 {
   uint32_t n;
   unsigned long long want;
@@ -433,24 +436,27 @@ static pfam_status parse_binary(const unsigned char *d, size_t len, pfami_parse 
   pfam_status st;
   if (len < 84)
     return len == 0 ? pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: the input is empty")
-                    : pfam_diag_fail(diag, PFAM_EMESH, ps->field, "STL: %zu bytes, neither an ASCII STL (which begins with "
-                                 "'solid') nor a binary one (84 bytes at least)",
-                                 len);
+                    : pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                                     "STL: %zu bytes, neither an ASCII STL (which begins with "
+                                     "'solid') nor a binary one (84 bytes at least)",
+                                     len);
   n = le32(d + 80);
   want = 84ULL + 50ULL * n;
   if (want != (unsigned long long)len)
-    return pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: its header counts %lu triangles, which take 84 + 50 x %lu = "
-                      "%.17g bytes, but it has %zu (%s, or not an STL file)",
-                      (unsigned long)n, (unsigned long)n, (double)want, len,
-                      want > (unsigned long long)len ? "truncated"
-                                                     : "bytes after the last triangle");
+    return pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                          "binary STL: its header counts %lu triangles, which take 84 + 50 x %lu = "
+                          "%.17g bytes, but it has %zu (%s, or not an STL file)",
+                          (unsigned long)n, (unsigned long)n, (double)want, len,
+                          want > (unsigned long long)len ? "truncated"
+                                                         : "bytes after the last triangle");
   if (n == 0 || n > PFAMI_MAX_ITEMS)
-    return pfam_diag_fail(diag, PFAM_EMESH, ps->field, "binary STL: %lu triangles (at least 1, at most %zu)",
-                      (unsigned long)n, PFAMI_MAX_ITEMS);
+    return pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                          "binary STL: %lu triangles (at least 1, at most %zu)", (unsigned long)n,
+                          PFAMI_MAX_ITEMS);
   v = malloc((size_t)n * 3 * sizeof *v);
   if (v == NULL)
     return pfam_diag_fail(diag, PFAM_ENOMEM, "", "binary STL: out of memory for %lu triangles",
-                      (unsigned long)n);
+                          (unsigned long)n);
   for (t = 0; t < n; ++t) {
     const unsigned char *p = d + 84 + 50 * t + 12; /* past the normal */
     size_t k;
@@ -459,8 +465,10 @@ static pfam_status parse_binary(const unsigned char *d, size_t len, pfami_parse 
       float x;
       if ((u & 0x7F800000UL) == 0x7F800000UL) { /* exponent all ones: Inf or NaN */
         free(v);
-        return pfam_diag_fail(diag, PFAM_ENONFINITE, ps->field, "binary STL, triangle %zu: vertex %zu has a NaN or infinite coordinate",
-                          t + 1, k / 3 + 1);
+        return pfam_diag_fail(
+            diag, PFAM_ENONFINITE, ps->field,
+            "binary STL, triangle %zu: vertex %zu has a NaN or infinite coordinate", t + 1,
+            k / 3 + 1);
       }
       memcpy(&x, &u, sizeof x);
       v[3 * t + k / 3][k % 3] = (double)x;
@@ -506,10 +514,11 @@ static pfam_status unexpected(const scan *s, const char *want, const char *t, si
 {
   char q[PFAMI_QUOTED];
   if (len == 0)
-    return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: the text ends where %s should be (truncated?)",
-                      s->line, want);
-  return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: expected %s, got '%s'", s->line, want,
-                    pfami_quoted(t, len, q));
+    return pfam_diag_fail(diag, PFAM_EMESH, field,
+                          "ASCII STL, line %ld: the text ends where %s should be (truncated?)",
+                          s->line, want);
+  return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: expected %s, got '%s'",
+                        s->line, want, pfami_quoted(t, len, q));
 }
 
 static pfam_status expect(scan *s, const char *w, const char *want, const char *field,
@@ -521,8 +530,8 @@ static pfam_status expect(scan *s, const char *w, const char *want, const char *
 }
 
 /* Three numbers; a vertex's must be finite (a normal's are not used). */
-static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3],
-                           const char *field, pfam_diag *diag)
+static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3], const char *field,
+                           pfam_diag *diag)
 {
   int k;
   for (k = 0; k < 3; ++k) {
@@ -535,8 +544,9 @@ static pfam_status numbers(scan *s, int vertex, pfami_grow *scratch, double x[3]
       return unexpected(s, "a number", t, len, field, diag);
     if (vertex && !isfinite(x[k])) {
       char q[PFAMI_QUOTED];
-      return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "ASCII STL, line %ld: a vertex coordinate is NaN or infinite ('%s')",
-                        s->line, pfami_quoted(t, len, q));
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, field,
+                            "ASCII STL, line %ld: a vertex coordinate is NaN or infinite ('%s')",
+                            s->line, pfami_quoted(t, len, q));
     }
   }
   return PFAM_OK;
@@ -561,16 +571,19 @@ static pfam_status facet(scan *s, pfami_grow *T, pfami_grow *scratch, const char
       return st;
   t = word(s, &len);
   if (pfami_same_word(t, len, "vertex"))
-    return pfam_diag_fail(diag, PFAM_EMESH, field, "ASCII STL, line %ld: a facet of more than three vertices (STL facets are "
-                      "triangles)",
-                      s->line);
+    return pfam_diag_fail(
+        diag, PFAM_EMESH, field,
+        "ASCII STL, line %ld: a facet of more than three vertices (STL facets are "
+        "triangles)",
+        s->line);
   if (!pfami_same_word(t, len, "endloop"))
     return unexpected(s, "'endloop'", t, len, field, diag);
   if ((st = expect(s, "endfacet", "'endfacet'", field, diag)) != PFAM_OK)
     return st;
   if (!pfami_push(T, tri))
-    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "ASCII STL, line %ld: out of memory (or more than %zu triangles)", s->line,
-                      PFAMI_MAX_ITEMS);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                          "ASCII STL, line %ld: out of memory (or more than %zu triangles)",
+                          s->line, PFAMI_MAX_ITEMS);
   return PFAM_OK;
 }
 

@@ -55,16 +55,17 @@ static pfam_status check_faces(const pfam_mesh *m, pfam_diag *diag)
   size_t i;
   for (i = 0; i < m->nv; ++i)
     if (!pfami_all_finite(m->v[i], 3))
-      return pfam_diag_fail(diag, PFAM_ENONFINITE, "mesh", "vertex %zu has a NaN or infinite coordinate",
-                        i + (size_t)base);
+      return pfam_diag_fail(diag, PFAM_ENONFINITE, "mesh",
+                            "vertex %zu has a NaN or infinite coordinate", i + (size_t)base);
   for (i = 0; i < m->nf; ++i) {
     const int32_t *f = m->f[i];
     const int k = pfami_face_size(f);
     int a, b;
     for (a = 0; a < k; ++a)
       if (f[a] < 0 || (size_t)f[a] >= m->nv)
-        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu refers to vertex %ld, but there are %zu",
-                          i + (size_t)base, f[a] + base, m->nv);
+        return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                              "face %zu refers to vertex %ld, but there are %zu", i + (size_t)base,
+                              f[a] + base, m->nv);
     for (a = 0; a < k; ++a)
       for (b = a + 1; b < k; ++b)
         if (f[a] == f[b])
@@ -94,21 +95,23 @@ static pfam_status check_shapes(const pfam_mesh *mn, pfam_diag *diag)
                                      (q[2] - p[2]) * (q[2] - p[2])));
       }
     if (!(longest > TINY_FACE))
-      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: %.6g of the mesh's size, below what its coordinates "
-                        "resolve",
-                        pfami_face_name(mn, i, base, name), longest);
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "%s is degenerate: %.6g of the mesh's size, below what its coordinates "
+                            "resolve",
+                            pfami_face_name(mn, i, base, name), longest);
     for (a = 0; a < k; ++a) {
       const double *p = mn->v[f[a]], *q = mn->v[f[(a + 1) % k]];
       const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
       if (!(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) > DEGENERATE * longest))
-        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: its vertices %ld and %ld coincide",
-                          pfami_face_name(mn, i, base, name), f[a] + base, f[(a + 1) % k] + base);
+        return pfam_diag_fail(
+            diag, PFAM_EMESH, "mesh", "%s is degenerate: its vertices %ld and %ld coincide",
+            pfami_face_name(mn, i, base, name), f[a] + base, f[(a + 1) % k] + base);
     }
     pfami_newell(mn, f, nn);
     len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
     if (!(0.5 * len > DEGENERATE * longest * longest))
       return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is degenerate: its area is zero",
-                        pfami_face_name(mn, i, base, name));
+                            pfami_face_name(mn, i, base, name));
     if (k == 3)
       continue;
     for (j = 0; j < 3; ++j) {
@@ -125,14 +128,16 @@ static pfam_status check_shapes(const pfam_mesh *mn, pfam_diag *diag)
                              (p[2] - mean[2]) * nn[2]));
       pfami_cross(e1, e2, cr);
       if (cr[0] * nn[0] + cr[1] * nn[1] + cr[2] * nn[2] < -DEGENERATE * longest * longest)
-        return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is a non-convex quadrilateral (reflex at vertex %ld): split it "
-                          "into triangles",
-                          pfami_face_name(mn, i, base, name), f[a] + base);
+        return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                              "%s is a non-convex quadrilateral (reflex at vertex %ld): split it "
+                              "into triangles",
+                              pfami_face_name(mn, i, base, name), f[a] + base);
     }
     if (warp > MAX_WARP * longest)
-      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%s is not planar: a vertex lies %.2g of its size off its mean plane "
-                        "(at most %.6g); split it into triangles",
-                        pfami_face_name(mn, i, base, name), warp / longest, MAX_WARP);
+      return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "%s is not planar: a vertex lies %.2g of its size off its mean plane "
+                            "(at most %.6g); split it into triangles",
+                            pfami_face_name(mn, i, base, name), warp / longest, MAX_WARP);
   }
   return PFAM_OK;
 }
@@ -222,20 +227,24 @@ static pfam_status check_edges(const pfam_mesh *m, size_t *parent, pfam_diag *di
     if (h - g == 1) {
       int32_t va, vb;
       if (coincident_pair(m, &va, &vb))
-        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by face %zu only: the mesh is not closed "
-                        "(vertices %ld and %ld are at the same point: weld duplicate vertices)",
-                        e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base, va + base,
-                        vb + base);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "edge %ld-%ld is used by face %zu only: the mesh is not closed "
+                            "(vertices %ld and %ld are at the same point: weld duplicate vertices)",
+                            e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base, va + base,
+                            vb + base);
       else
-        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by face %zu only: the mesh is not closed",
-                        e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base);
-    }
-    else if (h - g > 2)
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "edge %ld-%ld is used by %zu faces (%zu, %zu, ...): not a manifold",
-                      e[g].lo + base, e[g].hi + base, h - g, e[g].face + (size_t)base,
-                      e[g + 1].face + (size_t)base);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "edge %ld-%ld is used by face %zu only: the mesh is not closed",
+                            e[g].lo + base, e[g].hi + base, e[g].face + (size_t)base);
+    } else if (h - g > 2)
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "edge %ld-%ld is used by %zu faces (%zu, %zu, ...): not a manifold",
+                          e[g].lo + base, e[g].hi + base, h - g, e[g].face + (size_t)base,
+                          e[g + 1].face + (size_t)base);
     else if (e[g].dir == e[g + 1].dir)
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
+      st = pfam_diag_fail(
+          diag, PFAM_EMESH, "mesh",
+          "faces %zu and %zu run along edge %ld-%ld the same way: inconsistent orientation",
           e[g].face + (size_t)base, e[g + 1].face + (size_t)base, e[g].lo + base, e[g].hi + base);
     else
       pfami_unite(parent, e[g].face, e[g + 1].face);
@@ -287,7 +296,7 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
     const size_t c = cs->comp[i];
     int j;
     for (j = 0; j < 3; ++j) /* nc >= 1: every face has a component */
-      cen[c][j] += p[j]; /* NOLINT(clang-analyzer-unix.Malloc) */
+      cen[c][j] += p[j];    /* NOLINT(clang-analyzer-unix.Malloc) */
     ++count[c];
   }
   for (i = 0; i < nc; ++i) {
@@ -305,13 +314,16 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
   for (i = 0; i < nc && st == PFAM_OK; ++i) {
     const double flat = FLAT_VOLUME * area[i] * sqrt(area[i]);
     if (fabs(vol[i]) <= flat)
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (%zu faces from face %zu) encloses no volume: a sheet, or "
-                      "faces back to back",
-                      i + base, count[i], cs->first[i] + base);
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "component %zu (%zu faces from face %zu) encloses no volume: a sheet, or "
+                          "faces back to back",
+                          i + base, count[i], cs->first[i] + base);
     else if (vol[i] < 0.0)
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (%zu faces from face %zu) is wound inward: its normals point "
-                      "into the body; reverse its faces",
-                      i + base, count[i], cs->first[i] + base);
+      st = pfam_diag_fail(
+          diag, PFAM_EMESH, "mesh",
+          "component %zu (%zu faces from face %zu) is wound inward: its normals point "
+          "into the body; reverse its faces",
+          i + base, count[i], cs->first[i] + base);
   }
   /* bodies that touch at a vertex they share are not apart */
   if (st == PFAM_OK && nc > 1) {
@@ -329,9 +341,10 @@ static pfam_status check_components(const pfam_mesh *mn, size_t *parent, pfami_c
         if (*c == nc)
           *c = cs->comp[i];
         else if (*c != cs->comp[i])
-          st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "vertex %ld is shared by components %zu and %zu: bodies that touch "
-                          "are not apart",
-                          (long)mn->f[i][k] + (long)base, *c + base, cs->comp[i] + base);
+          st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                              "vertex %ld is shared by components %zu and %zu: bodies that touch "
+                              "are not apart",
+                              (long)mn->f[i][k] + (long)base, *c + base, cs->comp[i] + base);
       }
     }
     free(vc);
@@ -363,10 +376,10 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, pfam_diag *diag)
     return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "no mesh");
   if (m->v == NULL || m->f == NULL)
     return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "the mesh has no %s array",
-                      m->v == NULL ? "vertex" : "face");
+                          m->v == NULL ? "vertex" : "face");
   if (m->nv < 4 || m->nf < 4 || m->nv > PFAMI_MAX_ITEMS || m->nf > PFAMI_MAX_ITEMS)
-    return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "%zu vertices and %zu faces cannot close a surface",
-                      m->nv, m->nf);
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "%zu vertices and %zu faces cannot close a surface", m->nv, m->nf);
   if ((st = check_faces(m, diag)) != PFAM_OK)
     return st;
 
@@ -383,7 +396,8 @@ pfam_status pfam_mesh_check(const pfam_mesh *m, pfam_diag *diag)
   pfami_unit_copy(m, c, e, mn.v);
   for (i = 0; i < m->nf; ++i)
     parent[i] = i;
-  if ((st = check_shapes(&mn, diag)) != PFAM_OK || (st = check_edges(&mn, parent, diag)) != PFAM_OK ||
+  if ((st = check_shapes(&mn, diag)) != PFAM_OK ||
+      (st = check_edges(&mn, parent, diag)) != PFAM_OK ||
       (st = check_components(&mn, parent, &cs, diag)) != PFAM_OK)
     goto out;
   st = pfami_check_crossings(&mn, &cs, diag);

@@ -62,8 +62,8 @@ void pfami_panel_make(const pfam_mesh *m, size_t i, pfami_panel *p)
   /* project onto the mean plane: the flat panel */
   for (a = 0; a < k; ++a) {
     const double *q = m->v[f[a]];
-    const double h = (q[0] - mean[0]) * p->n[0] + (q[1] - mean[1]) * p->n[1] +
-                     (q[2] - mean[2]) * p->n[2];
+    const double h =
+        (q[0] - mean[0]) * p->n[0] + (q[1] - mean[1]) * p->n[1] + (q[2] - mean[2]) * p->n[2];
     for (j = 0; j < 3; ++j)
       p->v[a][j] = q[j] - h * p->n[j];
   }

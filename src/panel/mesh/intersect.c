@@ -65,7 +65,7 @@ static void box_of(const bvh *h, size_t a, size_t b, double lo[3], double hi[3])
   size_t i;
   int j;
   for (j = 0; j < 3; ++j) { /* nodes has room: nt >= 4 for a checked mesh */
-    lo[j] = HUGE_VAL;   /* NOLINT(clang-analyzer-unix.Malloc) */
+    lo[j] = HUGE_VAL;       /* NOLINT(clang-analyzer-unix.Malloc) */
     hi[j] = -HUGE_VAL;
   }
   for (i = a; i < b; ++i) {
@@ -378,7 +378,7 @@ static void leaf_pairs(const bvh *h, const node *A, const node *B, int same, cro
  * triangle). The stack grows as needed; 0 out of memory. */
 static int find_crossing(const bvh *h, crossing *best)
 {
-  size_t (*st)[2], cap = 16, top = 0;
+  size_t(*st)[2], cap = 16, top = 0;
   st = malloc(cap * sizeof *st);
   if (st == NULL)
     return 0;
@@ -396,7 +396,7 @@ static int find_crossing(const bvh *h, crossing *best)
       continue;
     }
     if (top + 3 > cap) {
-      size_t (*q)[2] = realloc(st, 2 * cap * sizeof *st);
+      size_t(*q)[2] = realloc(st, 2 * cap * sizeof *st);
       if (q == NULL) {
         free(st);
         return 0;
@@ -450,7 +450,7 @@ static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components
                                  pfam_diag *diag)
 {
   const size_t base = (size_t)pfami_base(diag);
-  double (*lo)[3] = malloc(cs->n * sizeof *lo), (*hi)[3] = malloc(cs->n * sizeof *hi);
+  double(*lo)[3] = malloc(cs->n * sizeof *lo), (*hi)[3] = malloc(cs->n * sizeof *hi);
   double *w = calloc(cs->n, sizeof *w);
   pfam_status st = PFAM_OK;
   size_t a, i;
@@ -490,9 +490,10 @@ static pfam_status check_nesting(const bvh *h, size_t nt, const pfami_components
     }
     for (b = 0; b < cs->n; ++b)
       if (w[b] > 2.0 * PFAMI_PI) /* a winding number above 1/2 */
-        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "component %zu (from face %zu) lies inside component %zu (from face "
-                        "%zu): nested surfaces do not bound a body",
-                        a + base, cs->first[a] + base, b + base, cs->first[b] + base);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "component %zu (from face %zu) lies inside component %zu (from face "
+                            "%zu): nested surfaces do not bound a body",
+                            a + base, cs->first[a] + base, b + base, cs->first[b] + base);
   }
 out:
   free(lo);
@@ -501,8 +502,7 @@ out:
   return st;
 }
 
-pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs,
-                                  pfam_diag *diag)
+pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *cs, pfam_diag *diag)
 {
   const size_t base = (size_t)pfami_base(diag);
   bvh h;
@@ -519,7 +519,8 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
   h.box = malloc(nt * sizeof *h.box);
   h.nodes = malloc(2 * nt * sizeof *h.nodes);
   if (t == NULL || h.order == NULL || h.cen == NULL || h.box == NULL || h.nodes == NULL) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the crossing test of %zu triangles", nt);
+    st = pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                        "out of memory for the crossing test of %zu triangles", nt);
     goto out;
   }
   nt = 0;
@@ -554,12 +555,14 @@ pfam_status pfami_check_crossings(const pfam_mesh *mn, const pfami_components *c
     if (c.fa != (size_t)-1) {
       const size_t fa = c.fa, fb = c.fb;
       if (cs->comp[fa] == cs->comp[fb])
-        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu cross: the surface intersects itself",
-                        fa + base, fb + base);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "faces %zu and %zu cross: the surface intersects itself", fa + base,
+                            fb + base);
       else
-        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "faces %zu and %zu cross: components %zu and %zu overlap (several "
-                        "bodies must be apart)",
-                        fa + base, fb + base, cs->comp[fa] + base, cs->comp[fb] + base);
+        st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                            "faces %zu and %zu cross: components %zu and %zu overlap (several "
+                            "bodies must be apart)",
+                            fa + base, fb + base, cs->comp[fa] + base, cs->comp[fb] + base);
       goto out;
     }
   }

@@ -42,7 +42,8 @@ static void moments(const pfam_mesh *m, const double c[3], int e, const double P
       } else {
         for (j = 0; j < 3; ++j)
           for (l = j; l < 3; ++l)
-            S[j][l] += D * (p[0][j] * p[0][l] + p[1][j] * p[1][l] + p[2][j] * p[2][l] + s[j] * s[l]);
+            S[j][l] +=
+                D * (p[0][j] * p[0][l] + p[1][j] * p[1][l] + p[2][j] * p[2][l] + s[j] * s[l]);
       }
     }
   }
@@ -63,8 +64,8 @@ static double scaled(double rho, double x, int p)
   return pfami_xval(pfami_xmul(pfami_x(rho), pfami_x2(x, p)));
 }
 
-pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[3],
-                                 pfam_mat6 *A_o, pfam_diag *diag)
+pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[3], pfam_mat6 *A_o,
+                                 pfam_diag *diag)
 {
   pfam_mat6 A;
   pfam_status st;
@@ -73,11 +74,17 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
   int e, j, l, under;
 
   if (m == NULL || o == NULL || A_o == NULL)
-    return pfam_diag_fail(diag, PFAM_EINVAL, m == NULL ? "m" : o == NULL ? "o" : "A_o", "no %s",
-                          m == NULL ? "mesh" : o == NULL ? "reference point" : "result");
+    return pfam_diag_fail(diag, PFAM_EINVAL,
+                          m == NULL   ? "m"
+                          : o == NULL ? "o"
+                                      : "A_o",
+                          "no %s",
+                          m == NULL   ? "mesh"
+                          : o == NULL ? "reference point"
+                                      : "result");
   if (m->v == NULL || m->f == NULL)
     return pfam_diag_fail(diag, PFAM_EINVAL, "mesh", "the mesh has no %s array",
-                      m->v == NULL ? "vertex" : "face");
+                          m->v == NULL ? "vertex" : "face");
   if (!pfami_all_finite(o, 3))
     return pfam_diag_fail(diag, PFAM_ENONFINITE, "o", "the reference point is NaN or infinite");
   if (!isfinite(rho))
@@ -125,7 +132,7 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
     return pfam_diag_fail(diag, PFAM_EDOM, "",
                           "the matrix underflows: the body's mass is %.6g times 2^%d, below the "
                           "normal range of double precision",
-                      rho * V, 3 * e);
+                          rho * V, 3 * e);
   for (j = 0; j < 3; ++j) {
     r[j] = (c[j] - o0[j]) + pfami_xval(pfami_x2(G[j], e));
     for (l = 0; l < 3; ++l)
@@ -136,7 +143,7 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
     return pfam_diag_fail(diag, PFAM_EDOM, "",
                           "the matrix overflows: the body's mass is %.6g times 2^%d, %.6g from "
                           "the reference point",
-                      rho * V, 3 * e, fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2]))));
+                          rho * V, 3 * e, fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2]))));
   *A_o = A;
   return PFAM_OK;
 }

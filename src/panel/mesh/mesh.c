@@ -23,7 +23,8 @@ pfam_status pfam_mesh_alloc(size_t nv, size_t nf, pfam_mesh *m, pfam_diag *diag)
   if (r.v == NULL || r.f == NULL) {
     free(r.v);
     free(r.f);
-    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for a mesh of %zu vertices and %zu faces", nv, nf);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                          "out of memory for a mesh of %zu vertices and %zu faces", nv, nf);
   }
   *m = r;
   return PFAM_OK;

@@ -12,14 +12,14 @@
 
 /* A flat panel: the face projected onto its mean plane. */
 typedef struct pfami_panel {
-  int nv;          /* 3 or 4 */
-  double v[4][3];  /* vertices, counter-clockwise about n */
-  double t[4][3];  /* unit edge directions v[k] -> v[k+1] */
-  double u[4][3];  /* t x n: in-plane normals pointing out of the panel */
-  double n[3];     /* unit normal, out of the body */
-  double c[3];     /* centroid: the collocation point */
+  int nv;         /* 3 or 4 */
+  double v[4][3]; /* vertices, counter-clockwise about n */
+  double t[4][3]; /* unit edge directions v[k] -> v[k+1] */
+  double u[4][3]; /* t x n: in-plane normals pointing out of the panel */
+  double n[3];    /* unit normal, out of the body */
+  double c[3];    /* centroid: the collocation point */
   double area;
-  double diam;     /* largest vertex-to-vertex distance */
+  double diam; /* largest vertex-to-vertex distance */
 } pfami_panel;
 
 /* Newell's normal (twice the vector area) of face f, formed from its

@@ -19,10 +19,10 @@
 #define STRAIGHT 1e-12
 
 typedef struct poly {
-  double (*p)[2];     /* the vertices in the polygon's plane */
+  double (*p)[2];      /* the vertices in the polygon's plane */
   size_t *prev, *next; /* the remaining vertices, as a ring */
-  signed char *turn;  /* +1 convex, -1 reflex, 0 straight */
-  size_t reflex;      /* how many are reflex */
+  signed char *turn;   /* +1 convex, -1 reflex, 0 straight */
+  size_t reflex;       /* how many are reflex */
 } poly;
 
 /* two points of the plane at the same place, by value */
@@ -79,8 +79,7 @@ static int is_ear(const poly *g, size_t i)
 }
 
 pfam_status pfami_polygon_split(const double (*v)[3], const int32_t *ix, size_t k,
-                                int32_t (*out)[4],
-                                size_t *nout, const char **reason)
+                                int32_t (*out)[4], size_t *nout, const char **reason)
 {
   double n[3] = {0, 0, 0}, u[3], w[3], len;
   poly g;
@@ -140,8 +139,8 @@ pfam_status pfami_polygon_split(const double (*v)[3], const int32_t *ix, size_t 
     double total = 0.0;
     for (i = 0; i < k; ++i) {
       const double *a = g.p[g.prev[i]], *b = g.p[i], *c = g.p[g.next[i]];
-      total += atan2(cross2(a, b, c),
-                     (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]));
+      total +=
+          atan2(cross2(a, b, c), (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]));
       set_turn(&g, i);
     }
     if (!(fabs(total - 2.0 * PFAMI_PI) < 1e-6)) {

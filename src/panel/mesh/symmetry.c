@@ -33,8 +33,8 @@ static void cell_of(const grid *g, const double p[3], int64_t c[3])
 
 static size_t bucket(const grid *g, const int64_t c[3])
 {
-  const uint64_t k = (uint64_t)c[0] * 73856093U ^ (uint64_t)c[1] * 19349663U ^
-                     (uint64_t)c[2] * 83492791U;
+  const uint64_t k =
+      (uint64_t)c[0] * 73856093U ^ (uint64_t)c[1] * 19349663U ^ (uint64_t)c[2] * 83492791U;
   return (size_t)(k & (uint64_t)(g->nb - 1));
 }
 
@@ -77,7 +77,6 @@ static int grid_build(grid *g, const pfam_mesh *m, const unsigned char *used, co
   return 1;
 }
 
-
 /* The vertex nearest to q within tol in every coordinate, or NONE. */
 static size_t grid_nearest(const grid *g, const double q[3], double tol)
 {
@@ -95,8 +94,7 @@ static size_t grid_nearest(const grid *g, const double q[3], double tol)
         d[2] = c[2] + e;
         for (i = g->head[bucket(g, d)]; i != NONE; i = g->next[i]) {
           const double *p = g->m->v[i];
-          const double dist =
-              fmax(fabs(p[0] - q[0]), fmax(fabs(p[1] - q[1]), fabs(p[2] - q[2])));
+          const double dist = fmax(fabs(p[0] - q[0]), fmax(fabs(p[1] - q[1]), fabs(p[2] - q[2])));
           if (dist <= tol && dist < best_d) {
             best = i;
             best_d = dist;
@@ -149,9 +147,11 @@ static pfam_status faces_off_plane(const pfam_mesh *m, double tol, pfam_diag *di
       yhi = fmax(yhi, m->v[f[a]][1]);
     }
     if (ylo < -tol && yhi > tol)
-      return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu crosses the symmetry plane y = 0 (its vertices reach y = %.6g "
-                        "and y = %.6g)",
-                        i + base, ylo, yhi);
+      return pfam_diag_fail(
+          diag, PFAM_EMESH, "mesh",
+          "face %zu crosses the symmetry plane y = 0 (its vertices reach y = %.6g "
+          "and y = %.6g)",
+          i + base, ylo, yhi);
     if (!(ylo < -tol) && !(yhi > tol))
       return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "face %zu lies in the symmetry plane y = 0",
                             i + base);
@@ -188,9 +188,9 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
         hi[j] = fmax(hi[j], m->v[v][j]);
       }
     }
-  tol = PFAMI_MIRROR_RTOL * sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                 (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  tol = PFAMI_MIRROR_RTOL *
+        sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+             (hi[2] - lo[2]) * (hi[2] - lo[2]));
   if ((st = faces_off_plane(m, tol, diag)) != PFAM_OK)
     goto out;
 
@@ -206,9 +206,11 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
       continue;
     mir[i] = grid_nearest(&g, q, tol);
     if (mir[i] == NONE)
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the mesh is not mirror-symmetric about y = 0: vertex %zu (%.6g, %.6g, %.6g) has "
-                      "no vertex at its mirror image (within %.6g of the mesh's size)",
-                      i + base, m->v[i][0], m->v[i][1], m->v[i][2], PFAMI_MIRROR_RTOL);
+      st = pfam_diag_fail(
+          diag, PFAM_EMESH, "mesh",
+          "the mesh is not mirror-symmetric about y = 0: vertex %zu (%.6g, %.6g, %.6g) has "
+          "no vertex at its mirror image (within %.6g of the mesh's size)",
+          i + base, m->v[i][0], m->v[i][1], m->v[i][2], PFAMI_MIRROR_RTOL);
   }
   if (st != PFAM_OK)
     goto out;
@@ -226,9 +228,10 @@ pfam_status pfami_half_of(const pfam_mesh *m, const pfami_panel *P, size_t n, pf
       r[a] = (int32_t)mir[f[(k - a) % k]];
     want = canonical(r, k);
     if (bsearch(&want, keys, m->nf, sizeof *keys, key_cmp) == NULL) {
-      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the mesh is not mirror-symmetric about y = 0: face %zu has no mirror "
-                      "image among the faces",
-                      i + base);
+      st = pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "the mesh is not mirror-symmetric about y = 0: face %zu has no mirror "
+                          "image among the faces",
+                          i + base);
       goto out;
     }
   }

@@ -133,8 +133,7 @@ static int second_first(pfam_status a, pfam_status b)
   return b > a; /* EINVAL -1, ENONFINITE -2, EDOM -3 */
 }
 
-pfam_status pfam_canopy_mesh_options_init(pfam_canopy_mesh_options *o, size_t size,
-                                          pfam_diag *diag)
+pfam_status pfam_canopy_mesh_options_init(pfam_canopy_mesh_options *o, size_t size, pfam_diag *diag)
 {
   if (o == NULL)
     return pfami_fail_null(diag, "o");
@@ -180,8 +179,7 @@ static pfam_status resolution(const pfam_canopy_mesh_options *o, int *na, int *n
       return pfam_diag_fail(diag, PFAM_EDOM, "options.n_span",
                             "n_span = %zu is not even in [2, 4096]", sp);
     if (tp < 1 || tp > 256)
-      return pfam_diag_fail(diag, PFAM_EDOM, "options.n_tip", "n_tip = %zu is not in [1, 256]",
-                            tp);
+      return pfam_diag_fail(diag, PFAM_EDOM, "options.n_tip", "n_tip = %zu is not in [1, 256]", tp);
   }
   *na = (int)a;
   *ns = (int)sp;
@@ -218,8 +216,8 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, const pfam_canopy_mesh_option
     return pfami_fail_null(diag, "c");
   if (out == NULL)
     return pfami_fail_null(diag, "out");
-  if (opt != NULL && (s = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) !=
-                         PFAM_OK)
+  if (opt != NULL &&
+      (s = pfami_check_size(opt, opt->size, sizeof *opt, "options.size", diag)) != PFAM_OK)
     return s;
   if (opt != NULL)
     opts = *opt;
@@ -347,8 +345,8 @@ pfam_status pfam_mesh_canopy(const pfam_canopy *c, const pfam_canopy_mesh_option
 /* pfam_mesh_ellipsoid: see mesh_shapes.h. Rings k = 1..n_along-1 at
  * psi = -pi/2 + pi k/n_along, poles at -+ the polar semi-axis; the other two
  * axes, in cyclic order after the polar one, carry cos(phi) and sin(phi). */
-pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, size_t na,
-                                size_t nl, pfam_mesh *out, pfam_diag *diag)
+pfam_status pfam_mesh_ellipsoid(const double semi_axes[3], int polar_axis, size_t na, size_t nl,
+                                pfam_mesh *out, pfam_diag *diag)
 {
   builder b;
   pfam_status s;

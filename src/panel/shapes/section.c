@@ -59,11 +59,11 @@ static double naca_form_max(void)
   int k;
   for (k = 0; k < 8; ++k) {
     const double x = u * u;
-    const double d1 = naca_a[0] + u * (2.0 * naca_a[1] +
-                                       x * (4.0 * naca_a[2] + x * (6.0 * naca_a[3] +
-                                                                   x * 8.0 * naca_a[4])));
-    const double d2 = 2.0 * naca_a[1] + x * (12.0 * naca_a[2] + x * (30.0 * naca_a[3] +
-                                                                      x * 56.0 * naca_a[4]));
+    const double d1 =
+        naca_a[0] +
+        u * (2.0 * naca_a[1] + x * (4.0 * naca_a[2] + x * (6.0 * naca_a[3] + x * 8.0 * naca_a[4])));
+    const double d2 =
+        2.0 * naca_a[1] + x * (12.0 * naca_a[2] + x * (30.0 * naca_a[3] + x * 56.0 * naca_a[4]));
     u -= d1 / d2;
   }
   return naca_form(u);
@@ -105,13 +105,14 @@ static double naca_mean(double m, double p, double x)
  *   them the lower surface is flat from 30% aft within 1e-5 of the chord
  *   (the table's last digit is 1e-4).
  */
-static const double clarky_x[PFAMI_CLARKY_N] = {0.0,  1.25, 2.5,  5.0,  7.5,  10.0, 15.0, 20.0, 30.0,
-                                          40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 95.0, 100.0};
-static const double clarky_upper[PFAMI_CLARKY_N] = {3.50,  5.45,  6.50,  7.90, 8.85, 9.60,
-                                              10.69, 11.36, 11.70, 11.40, 10.52, 9.15,
-                                              7.35,  5.22,  2.80,  1.49, 0.12};
-static const double clarky_lower[PFAMI_CLARKY_N] = {3.50, 1.93, 1.47, 0.93, 0.63, 0.42, 0.15, 0.03, 0.0,
-                                              0.0,  0.0,  0.0,  0.0,  0.0,  0.0,  0.0,  0.0};
+static const double clarky_x[PFAMI_CLARKY_N] = {0.0,  1.25, 2.5,  5.0,  7.5,  10.0,
+                                                15.0, 20.0, 30.0, 40.0, 50.0, 60.0,
+                                                70.0, 80.0, 90.0, 95.0, 100.0};
+static const double clarky_upper[PFAMI_CLARKY_N] = {3.50,  5.45,  6.50,  7.90,  8.85,  9.60,
+                                                    10.69, 11.36, 11.70, 11.40, 10.52, 9.15,
+                                                    7.35,  5.22,  2.80,  1.49,  0.12};
+static const double clarky_lower[PFAMI_CLARKY_N] = {
+    3.50, 1.93, 1.47, 0.93, 0.63, 0.42, 0.15, 0.03, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 /* The second derivatives y2 of the natural cubic spline through (u, y):
  * the tridiagonal system of its continuous slopes, by elimination. */
@@ -233,8 +234,7 @@ pfam_status pfami_section_check(const pfam_section *s, const char *prefix, pfam_
     return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "camber = %g", s->camber);
   if (naca_line(s->kind) && s->camber > 0.0 && !isfinite(s->camber_position)) {
     (void)snprintf(field, sizeof field, "%s.camber_position", prefix);
-    return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "camber_position = %g",
-                          s->camber_position);
+    return pfam_diag_fail(diag, PFAM_ENONFINITE, field, "camber_position = %g", s->camber_position);
   }
   if (!(s->camber >= 0.0 && s->camber <= PFAM_SECTION_MAX_CAMBER))
     return pfam_diag_fail(diag, PFAM_EDOM, field, "camber = %g is not in [0, %g]", s->camber,
@@ -284,8 +284,8 @@ void pfami_section_at(const pfami_section *S, double x, double *mean, double *fo
   *form = f > 0.0 ? S->form_scale * f : 0.0;
 }
 
-pfam_status pfam_section_eval(const pfam_section *s, double thickness_ratio, double x,
-                              double *mean, double *half_thickness, pfam_diag *diag)
+pfam_status pfam_section_eval(const pfam_section *s, double thickness_ratio, double x, double *mean,
+                              double *half_thickness, pfam_diag *diag)
 {
   pfami_section S;
   pfam_diag sd;
@@ -351,9 +351,8 @@ pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thic
      * camber) and MP00 (no thickness) are digits of no section */
     if ((d[0] != '0') != (d[1] != '0'))
       return pfam_diag_fail(diag, PFAM_EDOM, "section",
-                            "%s has %s: camber and its position are both zero or both not",
-                            spec, d[0] != '0' ? "camber at the leading edge"
-                                              : "a position of no camber");
+                            "%s has %s: camber and its position are both zero or both not", spec,
+                            d[0] != '0' ? "camber at the leading edge" : "a position of no camber");
     if (d[2] == '0' && d[3] == '0')
       return pfam_diag_fail(diag, PFAM_EDOM, "section", "%s has no thickness", spec);
     s.kind = PFAM_SECTION_NACA4;
@@ -371,8 +370,8 @@ pfam_status pfam_section_parse(const char *spec, pfam_section *out, double *thic
     s.camber_position = where * where;
     tr = PFAM_SECTION_CLARKY_THICKNESS;
   } else {
-    return pfam_diag_fail(diag, PFAM_EINVAL, "section",
-                          "%s is not ellipse, naca4:MPXX or clarky", spec_quoted(spec, q));
+    return pfam_diag_fail(diag, PFAM_EINVAL, "section", "%s is not ellipse, naca4:MPXX or clarky",
+                          spec_quoted(spec, q));
   }
   *out = s;
   if (thickness_ratio != NULL)

@@ -9,7 +9,6 @@
 
 /* ---- section.c ------------------------------------------------------------ */
 
-
 /* A section ready to evaluate (section.c): its mean line and its thickness
  * form, of maximum 1, at x from the leading edge over the chord. */
 #define PFAMI_CLARKY_N 17 /* the Clark Y's stations */
@@ -19,7 +18,7 @@ typedef struct pfami_section {
   double m, p;       /* the NACA mean line (ELLIPSE, NACA4): its maximum and where; m = 0: none */
   double form_scale; /* 1 / the thickness form's own maximum */
   double mean_scale; /* Clark Y: the camber over its published mean line's maximum */
-  double u[PFAMI_CLARKY_N];                   /* Clark Y: sqrt of the stations */
+  double u[PFAMI_CLARKY_N];                       /* Clark Y: sqrt of the stations */
   double th[PFAMI_CLARKY_N], th2[PFAMI_CLARKY_N]; /* its thickness: values, spline's y'' */
   double mn[PFAMI_CLARKY_N], mn2[PFAMI_CLARKY_N]; /* its mean line: values, spline's y'' */
 } pfami_section;

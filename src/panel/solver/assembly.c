@@ -39,8 +39,7 @@ pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half, pfami_proble
   p.B = pfami_take(a, 6 * n, sizeof(double));
   p.X = pfami_take(a, 6 * n, sizeof(double));
   p.bd = pfami_take(a, 6 * n, sizeof(double));
-  if (p.M[0] == NULL || (p.half && p.M[1] == NULL) || p.B == NULL || p.X == NULL ||
-      p.bd == NULL) {
+  if (p.M[0] == NULL || (p.half && p.M[1] == NULL) || p.B == NULL || p.X == NULL || p.bd == NULL) {
     pfami_problem_free(a, &p);
     return PFAM_ENOMEM;
   }

@@ -33,8 +33,8 @@
  */
 void pfami_panel_influence(const pfami_panel *p, const double x[3], double *S, double *D)
 {
-  const double d = (x[0] - p->c[0]) * p->n[0] + (x[1] - p->c[1]) * p->n[1] +
-                   (x[2] - p->c[2]) * p->n[2];
+  const double d =
+      (x[0] - p->c[0]) * p->n[0] + (x[1] - p->c[1]) * p->n[1] + (x[2] - p->c[2]) * p->n[2];
   double A[4][3], R[4], sum_pf = 0.0, omega = 0.0;
   int k;
   for (k = 0; k < p->nv; ++k) {

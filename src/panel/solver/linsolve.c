@@ -75,8 +75,7 @@ static pfam_status gmres(pfami_arena *ar, const pfami_operator *op, int nr, cons
     sn[r] = pfami_take(ar, m, sizeof(double));
     W[r] = pfami_take(ar, n, sizeof(double));
     Z[r] = op->precond != NULL ? pfami_take(ar, n, sizeof(double)) : NULL;
-    if (!V[r][0] || !H[r] || !g[r] || !cs[r] || !sn[r] || !W[r] ||
-        (op->precond != NULL && !Z[r])) {
+    if (!V[r][0] || !H[r] || !g[r] || !cs[r] || !sn[r] || !W[r] || (op->precond != NULL && !Z[r])) {
       nr = r + 1;
       st = PFAM_ENOMEM;
       goto done;
@@ -332,9 +331,12 @@ pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *
   if (o->engine == PFAM_ENGINE_DENSE_LU) {
     const int ok = lu_solve(a, M, n, nr, B, o);
     if (ok < 0)
-      return pfam_diag_fail(diag, PFAM_ENOMEM, "", "out of memory for the LU pivots of %zu unknowns", n);
+      return pfam_diag_fail(diag, PFAM_ENOMEM, "",
+                            "out of memory for the LU pivots of %zu unknowns", n);
     if (ok == 0)
-      return pfam_diag_fail(diag, PFAM_EMESH, "", "the panel system is singular: the surface is not the boundary of a body");
+      return pfam_diag_fail(
+          diag, PFAM_EMESH, "",
+          "the panel system is singular: the surface is not the boundary of a body");
     memcpy(X, B, (size_t)nr * n * sizeof(double));
     return PFAM_OK;
   }
@@ -355,9 +357,11 @@ pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, int nr, const 
   if (st == PFAM_ENOMEM)
     return pfam_diag_fail(diag, st, "", "out of memory for the GMRES basis of %zu unknowns", n);
   if (st == PFAM_ECONVERGE)
-    return pfam_diag_fail(diag, st, "", "GMRES did not reach the tolerance %.6g in %d iterations (raise the iteration "
-                      "limit, or use the dense method's LU solver)",
-                      o->tolerance, o->max_iterations);
+    return pfam_diag_fail(
+        diag, st, "",
+        "GMRES did not reach the tolerance %.6g in %d iterations (raise the iteration "
+        "limit, or use the dense method's LU solver)",
+        o->tolerance, o->max_iterations);
   return st;
 }
 

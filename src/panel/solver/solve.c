@@ -62,8 +62,7 @@ static pfam_status check_args(const double ref[3], double rho, const pfam_panel_
 {
   if (o->engine != PFAM_ENGINE_AUTO && o->engine != PFAM_ENGINE_DENSE_GMRES &&
       o->engine != PFAM_ENGINE_DENSE_LU && o->engine != PFAM_ENGINE_FAST)
-    return pfam_diag_fail(diag, PFAM_EINVAL, "options.engine", "unknown engine %d",
-                          (int)o->engine);
+    return pfam_diag_fail(diag, PFAM_EINVAL, "options.engine", "unknown engine %d", (int)o->engine);
   if (!pfami_all_finite(ref, 3))
     return pfam_diag_fail(diag, PFAM_ENONFINITE, "ref", "the reference point is NaN or infinite");
   if (!isfinite(rho))
@@ -167,13 +166,15 @@ pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, pfam_
   }
   bound = fmax(8.0 / (double)panels, 30.0 * tol);
   if (!(lmax > 0.0))
-    return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed matrix is zero: the panels enclose no fluid that moves "
-                      "(faces that coincide?)");
+    return pfam_diag_fail(diag, PFAM_ENOTSPD, "",
+                          "the computed matrix is zero: the panels enclose no fluid that moves "
+                          "(faces that coincide?)");
   if (lmin < -bound * lmax)
-    return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed matrix is not positive semi-definite (eigenvalue %.3g "
-                      "against a largest of %.3g): the mesh is not the surface of a body in "
-                      "an unbounded fluid",
-                      lmin, lmax);
+    return pfam_diag_fail(diag, PFAM_ENOTSPD, "",
+                          "the computed matrix is not positive semi-definite (eigenvalue %.3g "
+                          "against a largest of %.3g): the mesh is not the surface of a body in "
+                          "an unbounded fluid",
+                          lmin, lmax);
   return PFAM_OK;
 }
 
@@ -192,13 +193,15 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
       const int p = 3 + (i >= 3) + (j >= 3);
       const double v = rho * ldexp(An->m[i][j], p * e);
       if (!isfinite(v))
-        return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix overflows: its entry (%d, %d) is %.6g times 2^%d, beyond "
-                          "double precision",
-                          i + 1, j + 1, rho * An->m[i][j], p * e);
+        return pfam_diag_fail(diag, PFAM_EDOM, "",
+                              "the matrix overflows: its entry (%d, %d) is %.6g times 2^%d, beyond "
+                              "double precision",
+                              i + 1, j + 1, rho * An->m[i][j], p * e);
       if (i == j && An->m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(v) >= DBL_MIN))
-        return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix underflows: its entry (%d, %d) is %.6g times 2^%d, below "
-                          "the normal range of double precision",
-                          i + 1, j + 1, rho * An->m[i][j], p * e);
+        return pfam_diag_fail(diag, PFAM_EDOM, "",
+                              "the matrix underflows: its entry (%d, %d) is %.6g times 2^%d, below "
+                              "the normal range of double precision",
+                              i + 1, j + 1, rho * An->m[i][j], p * e);
       A->m[i][j] = v;
     }
   return PFAM_OK;
@@ -234,15 +237,14 @@ static pfam_panel_engine pick(const pfam_panel_options *o, size_t nu)
   if (o->engine != PFAM_ENGINE_AUTO)
     return o->engine;
   return isfinite(o->exact_diameters) && nu >= PFAM_PANEL_FAST_FROM ? PFAM_ENGINE_FAST
-                                                                     : PFAM_ENGINE_DENSE_GMRES;
+                                                                    : PFAM_ENGINE_DENSE_GMRES;
 }
 
 /* The matrix of the unit-size body about its centre (the origin, which
  * lies in the plane y = 0 for the symmetry option): panels, one problem,
  * solved (the mesh as given, m, for the messages of the mirror check). */
 static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_mesh *mn,
-                              const pfam_panel_options *o, pfam_panel_result *res,
-                              pfam_diag *diag)
+                              const pfam_panel_options *o, pfam_panel_result *res, pfam_diag *diag)
 {
   pfam_panel_options run = *o; /* with the engine picked */
   const double centre[3] = {0.0, 0.0, 0.0};
@@ -284,8 +286,9 @@ static pfam_status solve_unit(pfami_arena *ar, const pfam_mesh *m, const pfam_me
     goto out;
   }
   if ((st = pfami_problem_alloc(ar, nu, o->symmetry, &pb)) != PFAM_OK) {
-    st = pfam_diag_fail(diag, st, "", "out of memory for the panel system of %zu unknowns (%.3g GB)", nu,
-                    8e-9 * (double)nu * (double)nu * (o->symmetry ? 2.0 : 1.0));
+    st =
+        pfam_diag_fail(diag, st, "", "out of memory for the panel system of %zu unknowns (%.3g GB)",
+                       nu, 8e-9 * (double)nu * (double)nu * (o->symmetry ? 2.0 : 1.0));
     goto out;
   }
   t0 = pfami_now();
@@ -308,8 +311,7 @@ out:
 }
 
 pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho,
-                             const pfam_panel_options *opt, pfam_panel_result *out,
-                             pfam_diag *diag)
+                             const pfam_panel_options *opt, pfam_panel_result *out, pfam_diag *diag)
 {
   pfam_panel_options o;
   pfam_panel_result res;
@@ -394,23 +396,26 @@ pfam_status pfam_panel_solve(const pfam_mesh *m, const double ref[3], double rho
    * numbers mean nothing, however the check below's tolerance for coarse
    * meshes would take them. A body's translational masses are positive. */
   if (res.asymmetry > MAX_ASYMMETRY)
-    return pfam_diag_fail(diag, PFAM_EMESH, "mesh", "the panels do not resolve the body: the computed matrix is %.3g "
-                      "asymmetric (a resolved one is within %.6g); use more, or better-shaped, "
-                      "panels",
-                      res.asymmetry, 1e-3);
+    return pfam_diag_fail(diag, PFAM_EMESH, "mesh",
+                          "the panels do not resolve the body: the computed matrix is %.3g "
+                          "asymmetric (a resolved one is within %.6g); use more, or better-shaped, "
+                          "panels",
+                          res.asymmetry, 1e-3);
   for (k = 0; k < 3; ++k)
     if (!(An.m[k][k] > 0.0))
-      return pfam_diag_fail(diag, PFAM_ENOTSPD, "", "the computed translational mass m%d%d = %.6g is not positive: the "
-                        "panels do not resolve the body",
-                        k + 1, k + 1, An.m[k][k]);
+      return pfam_diag_fail(diag, PFAM_ENOTSPD, "",
+                            "the computed translational mass m%d%d = %.6g is not positive: the "
+                            "panels do not resolve the body",
+                            k + 1, k + 1, An.m[k][k]);
   if ((st = pfami_check_psd(&An, res.panels, o.tolerance, diag)) != PFAM_OK)
     return st;
   /* to the reference point: the discrete problem moves exactly with it */
   if (refn[0] != 0.0 || refn[1] != 0.0 || refn[2] != 0.0) {
     if (pfam_translate(&An, refn, &An, NULL) != PFAM_OK)
-      return pfam_diag_fail(diag, PFAM_EDOM, "", "the matrix overflows at the reference point, %.6g mesh sizes from the "
-                        "body's centre",
-                        fmax(fabs(refn[0]), fmax(fabs(refn[1]), fabs(refn[2]))));
+      return pfam_diag_fail(diag, PFAM_EDOM, "",
+                            "the matrix overflows at the reference point, %.6g mesh sizes from the "
+                            "body's centre",
+                            fmax(fabs(refn[0]), fmax(fabs(refn[1]), fabs(refn[2]))));
     for (k = 0; k < 6; ++k) /* the move rounds each half of the matrix on its own */
       for (l = 0; l < k; ++l)
         An.m[k][l] = An.m[l][k] = 0.5 * (An.m[k][l] + An.m[l][k]);

@@ -21,8 +21,8 @@ PFAMI_HIDDEN void pfami_panel_influence(const pfami_panel *p, const double x[3],
  * of the panel's area at its centroid (the first terms of their multipole
  * expansions, in error by about (diameter / distance)^2 relative). Inline:
  * the dense assembly calls it N^2 times. */
-static inline void pfami_influence(const pfami_panel *p, const double x[3], double far2,
-                                   double *S, double *D)
+static inline void pfami_influence(const pfami_panel *p, const double x[3], double far2, double *S,
+                                   double *D)
 {
   const double dx = x[0] - p->c[0], dy = x[1] - p->c[1], dz = x[2] - p->c[2];
   const double r2 = dx * dx + dy * dy + dz * dz;
@@ -54,8 +54,7 @@ typedef struct pfami_problem {
   double *bd;   /* the boundary data of the six motions, 6 per panel */
 } pfami_problem;
 
-PFAMI_HIDDEN pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half,
-                                             pfami_problem *pb);
+PFAMI_HIDDEN pfam_status pfami_problem_alloc(pfami_arena *a, size_t n, int half, pfami_problem *pb);
 PFAMI_HIDDEN void pfami_problem_free(pfami_arena *a, pfami_problem *pb);
 
 /* Fills the matrices and right-hand sides for the panels P about ref
@@ -102,7 +101,8 @@ PFAMI_HIDDEN pfam_status pfami_gmres(pfami_arena *a, const pfami_operator *op, i
                                      int *iters, pfam_diag *diag);
 
 /* Solves M X = B for nr right-hand sides (columns of n) by LU for the
- * engine PFAM_ENGINE_DENSE_LU, else GMRES; LU overwrites M and B. Adds GMRES iterations to *iters. */
+ * engine PFAM_ENGINE_DENSE_LU, else GMRES; LU overwrites M and B. Adds GMRES iterations to *iters.
+ */
 PFAMI_HIDDEN pfam_status pfami_linsolve(pfami_arena *a, double *M, size_t n, int nr, double *B,
                                         double *X, const pfam_panel_options *o, int *iters,
                                         pfam_diag *diag);

@@ -128,9 +128,7 @@ int pfamp_cli_bad_argument(const char *prog, const pfamp_cli *it)
   case PFAM_CLI_TOO_MANY:
     fprintf(stderr, "%s: more than %d options; see --help\n", prog, PFAM_CLI_MAX_SEEN);
     break;
-  default:
-    fprintf(stderr, "%s: unexpected argument '%s'; see --help\n", prog, arg);
-    break;
+  default: fprintf(stderr, "%s: unexpected argument '%s'; see --help\n", prog, arg); break;
   }
   return 2;
 }
@@ -283,8 +281,8 @@ int pfamp_cli_canopy_finish(const char *prog, pfamp_cli_canopy *cc)
       return pfamp_fail(prog, &d, NULL);
     c->arc_radius = made.arc_radius;
   } else if (!cc->angle) {
-    if (pfam_canopy_from_span_radius(c->span, c->chord, c->thickness, c->arc_radius, &made,
-                                     &d) != PFAM_OK)
+    if (pfam_canopy_from_span_radius(c->span, c->chord, c->thickness, c->arc_radius, &made, &d) !=
+        PFAM_OK)
       return pfamp_fail(prog, &d, NULL);
     c->arc_half_angle = made.arc_half_angle;
   } else {

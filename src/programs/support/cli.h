@@ -25,11 +25,11 @@ typedef enum pfamp_cli_bad {
 typedef struct pfamp_cli {
   int argc;
   char **argv;
-  int i;            /* index of the current argument */
-  char name[64];    /* "--flag" */
-  const char *eq;   /* value after '=', or NULL */
-  pfamp_cli_bad bad; /* after a -1 from pfamp_cli_next */
-  int first;        /* for PFAM_CLI_TWICE: the index of the earlier one */
+  int i;                       /* index of the current argument */
+  char name[64];               /* "--flag" */
+  const char *eq;              /* value after '=', or NULL */
+  pfamp_cli_bad bad;           /* after a -1 from pfamp_cli_next */
+  int first;                   /* for PFAM_CLI_TWICE: the index of the earlier one */
   int seen[PFAM_CLI_MAX_SEEN]; /* the indices of the options so far */
   int nseen;
 } pfamp_cli;
@@ -57,7 +57,12 @@ int pfamp_cli_double(const char *s, double *out);
 int pfamp_cli_vec3(const char *s, double out[3]);
 
 /* The output formats of pfam-print and pfam-panel. */
-typedef enum pfamp_cli_format { PFAMP_FORMAT_TEXT, PFAMP_FORMAT_JSON, PFAMP_FORMAT_CSV, PFAMP_FORMAT_SDF } pfamp_cli_format;
+typedef enum pfamp_cli_format {
+  PFAMP_FORMAT_TEXT,
+  PFAMP_FORMAT_JSON,
+  PFAMP_FORMAT_CSV,
+  PFAMP_FORMAT_SDF
+} pfamp_cli_format;
 /* --format's value: text, json, csv or sdf. Returns 1 on success. */
 int pfamp_cli_format_parse(const char *s, pfamp_cli_format *out);
 

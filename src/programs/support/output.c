@@ -2,7 +2,7 @@
  * output.c: standard output checked, files written all or none (output.h).
  */
 #ifndef _XOPEN_SOURCE
-#define _XOPEN_SOURCE 700 /* realpath (glibc declares it for X/Open only) */
+#  define _XOPEN_SOURCE 700 /* realpath (glibc declares it for X/Open only) */
 #endif
 #include "output.h"
 
@@ -54,16 +54,16 @@ int pfamp_output_exit(const char *prog, int rc)
 
 /* the state of one file of the set */
 typedef struct slot {
-  char *tmp;    /* the temporary; NULL once renamed, or for a direct target */
-  int direct;   /* exists and is not a regular file: written in place */
-  int out;      /* the file standard output goes to: written through stdout */
-  int existed;  /* a regular file was there: a rename replaces it */
-  int placed;   /* renamed into place */
-  int done;     /* written for good: in place, or an older file replaced */
-  int known;    /* it exists: dev and ino say which file it is */
+  char *tmp;   /* the temporary; NULL once renamed, or for a direct target */
+  int direct;  /* exists and is not a regular file: written in place */
+  int out;     /* the file standard output goes to: written through stdout */
+  int existed; /* a regular file was there: a rename replaces it */
+  int placed;  /* renamed into place */
+  int done;    /* written for good: in place, or an older file replaced */
+  int known;   /* it exists: dev and ino say which file it is */
   dev_t dev;
   ino_t ino;
-  char *where;  /* it does not exist: the real path it would be created at */
+  char *where; /* it does not exist: the real path it would be created at */
 } slot;
 
 /* A new file "path.tmp-XXXXXX", created exclusively with the mode fopen()
@@ -198,8 +198,7 @@ out:
 /* Checks the targets before anything is written. Returns 0, or the errno
  * (EEXIST: the same file twice) with *bad the index of the file at fault
  * and *first that of the file it repeats. */
-static int classify(const pfamp_output_file *files, size_t n, slot *s, size_t *bad,
-                    size_t *first)
+static int classify(const pfamp_output_file *files, size_t n, slot *s, size_t *bad, size_t *first)
 {
   struct stat so;
   const int have_out = fstat(STDOUT_FILENO, &so) == 0;
@@ -277,8 +276,7 @@ static void report(const char *prog, const pfamp_output_file *files, const slot 
 }
 
 /* Writes the set, or with check_only only checks it (pfamp_output_check). */
-static int output_files(const char *prog, const pfamp_output_file *files, size_t n,
-                        int check_only)
+static int output_files(const char *prog, const pfamp_output_file *files, size_t n, int check_only)
 {
   slot *s;
   size_t i, j, bad = 0, first = 0;

@@ -53,7 +53,8 @@ static int inside(const window *w, double x)
 }
 
 /* The range of x (use_x) or y over the plottable points whose x is in w. */
-static void range(const pfamp_svg_series *s, int ns, int use_x, const window *w, double *lo, double *hi)
+static void range(const pfamp_svg_series *s, int ns, int use_x, const window *w, double *lo,
+                  double *hi)
 {
   int i, k;
   *lo = (double)INFINITY;
@@ -130,17 +131,19 @@ void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_ext
     dy = tick_step(y1 - y0);
     y0 = floor(y0 / dy) * dy;
     y1 = ceil(y1 / dy) * dy;
-#define PX(v) (left + ((v) - x0) / (x1 - x0) * (right - left))
-#define PY(v) (bottom - ((v) - y0) / (y1 - y0) * (bottom - top))
+#define PX(v) (left + ((v)-x0) / (x1 - x0) * (right - left))
+#define PY(v) (bottom - ((v)-y0) / (y1 - y0) * (bottom - top))
     if (view != NULL && view->caption != NULL)
       fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"14\" font-weight=\"bold\">%s</text>\n",
               left, top - 8.0, view->caption);
     if (zoom)
-      fprintf(f, "<clipPath id=\"frame%d\"><rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" "
-                 "height=\"%.1f\"/></clipPath>\n",
+      fprintf(f,
+              "<clipPath id=\"frame%d\"><rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" "
+              "height=\"%.1f\"/></clipPath>\n",
               p, left, top, right - left, ph);
-    fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
-               "stroke=\"#444\"/>\n",
+    fprintf(f,
+            "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
+            "stroke=\"#444\"/>\n",
             left, top, right - left, ph);
     nt = floor((y1 - y0) / dy + 0.5);
     for (k = 0; k <= MAXTICKS && k <= nt; ++k) {
@@ -155,22 +158,24 @@ void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_ext
     for (k = 0; k <= MAXTICKS && (i0 + k) * dx <= x1 + 1e-9 * dx; ++k) {
       const double xt = (i0 + k) * dx;
       const double xx = PX(xt), v = fabs(xt) < 1e-9 * dx ? 0.0 : xt;
-      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n",
-              xx, top, xx, bottom);
+      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n", xx,
+              top, xx, bottom);
       fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.*g</text>\n", xx,
               bottom + 16.0, svg_digits(v, dx), v);
     }
-    fprintf(f, "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" text-anchor=\"middle\">%s"
-               "</text>\n",
+    fprintf(f,
+            "<text transform=\"translate(%.1f,%.1f) rotate(-90)\" text-anchor=\"middle\">%s"
+            "</text>\n",
             left - 58.0, top + ph / 2.0, pp->ylabel);
     if (ex != NULL && ex->mark_label != NULL && plottable(ex->mark_x) && ex->mark_x >= x0 &&
         ex->mark_x <= x1) {
       const double xm = PX(ex->mark_x);
-      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#888\" "
-                 "stroke-dasharray=\"2 3\"/>\n",
+      fprintf(f,
+              "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#888\" "
+              "stroke-dasharray=\"2 3\"/>\n",
               xm, top, xm, bottom);
-      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">%s</text>\n",
-              xm + 4.0, top + 13.0, ex->mark_label);
+      fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">%s</text>\n", xm + 4.0,
+              top + 13.0, ex->mark_label);
     }
     for (k = 0; k < pp->nseries; ++k) {
       const pfamp_svg_series *s = &pp->series[k];
@@ -190,8 +195,9 @@ void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_ext
         pen = 1;
       }
       fprintf(f, "\"/>\n");
-      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                 "stroke-width=\"2.5\"%s/>\n",
+      fprintf(f,
+              "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+              "stroke-width=\"2.5\"%s/>\n",
               right + 14.0, top + 16.0 + 20.0 * k, right + 40.0, top + 16.0 + 20.0 * k, s->color,
               s->dashed ? " stroke-dasharray=\"6 4\"" : "");
       fprintf(f, "<text x=\"%.1f\" y=\"%.1f\">%s</text>\n", right + 46.0, top + 20.0 + 20.0 * k,
@@ -205,8 +211,8 @@ void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_ext
   fprintf(f, "</svg>\n");
 }
 
-int pfamp_svg_write(const char *path, const char *title, const char *xlabel, const pfamp_svg_panel *panels,
-              int npanels)
+int pfamp_svg_write(const char *path, const char *title, const char *xlabel,
+                    const pfamp_svg_panel *panels, int npanels)
 {
   const pfamp_svg_plot plot = {title, xlabel, panels, npanels};
   FILE *f = fopen(path, "w");

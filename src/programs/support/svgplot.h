@@ -36,10 +36,10 @@ typedef struct pfamp_svg_view {
 
 /* Layout beyond pfamp_svg_plot's; zeros give pfamp_svg_print()'s plot. */
 typedef struct pfamp_svg_extras {
-  const pfamp_svg_view *views;  /* one per panel, or NULL */
-  double panel_height;    /* in pixels; 0 for the default, 230 */
-  const char *mark_label; /* a dotted vertical line at x = mark_x, labelled, in every */
-  double mark_x;          /* panel whose range holds it; NULL for none */
+  const pfamp_svg_view *views; /* one per panel, or NULL */
+  double panel_height;         /* in pixels; 0 for the default, 230 */
+  const char *mark_label;      /* a dotted vertical line at x = mark_x, labelled, in every */
+  double mark_x;               /* panel whose range holds it; NULL for none */
 } pfamp_svg_extras;
 
 /* The significant digits, at least 6 (those of printf's %g) and at most
@@ -58,7 +58,7 @@ void pfamp_svg_print_ex(FILE *f, const pfamp_svg_plot *plot, const pfamp_svg_ext
 
 /* Writes the plot to path directly (no temporary); returns 0 on success, -1
  * if the file cannot be written whole. */
-int pfamp_svg_write(const char *path, const char *title, const char *xlabel, const pfamp_svg_panel *panels,
-              int npanels);
+int pfamp_svg_write(const char *path, const char *title, const char *xlabel,
+                    const pfamp_svg_panel *panels, int npanels);
 
 #endif /* PFAMP_SVGPLOT_H */

@@ -34,7 +34,7 @@
 
 #include <parafoil_am/parafoil_am.h>
 #ifndef PFAM_PY_CORE_ONLY
-#include <parafoil_am/panel.h>
+#  include <parafoil_am/panel.h>
 #endif
 
 #if PY_VERSION_HEX < 0x030A0000
@@ -66,8 +66,7 @@ static PyObject *raise_diag(const char *function, const pfam_diag *d, PyObject *
   }
   exc = PyObject_CallFunction(make_error, "isNNO", (int)d->status, function,
                               d->field[0] ? PyUnicode_FromString(d->field) : Py_NewRef(Py_None),
-                              d->message[0] ? PyUnicode_FromString(d->message)
-                                            : Py_NewRef(Py_None),
+                              d->message[0] ? PyUnicode_FromString(d->message) : Py_NewRef(Py_None),
                               index ? index : Py_None);
   if (exc != NULL) {
     PyErr_SetObject((PyObject *)Py_TYPE(exc), exc);
@@ -80,9 +79,8 @@ static PyObject *raise_diag(const char *function, const pfam_diag *d, PyObject *
 
 /* METH_FASTCALL | METH_KEYWORDS arguments by name: out[i] is borrowed, NULL
  * when not given; the first nreq are required. */
-static int parse_args(const char *fname, PyObject *const *args, Py_ssize_t nargs,
-                      PyObject *kwnames, const char *const *names, int nreq, int nmax,
-                      PyObject **out)
+static int parse_args(const char *fname, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames,
+                      const char *const *names, int nreq, int nmax, PyObject **out)
 {
   Py_ssize_t i, k, nkw;
   for (i = 0; i < nmax; ++i)
@@ -219,9 +217,9 @@ static int get_operand(PyObject *obj, int core_nd, npy_intp c0, npy_intp c1, con
       PyErr_Format(PyExc_TypeError, "%s must be numbers, not %s", name, Py_TYPE(obj)->tp_name);
       return -1;
     }
-    a = (PyArrayObject *)PyArray_FromAny(obj, PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
-                                         NPY_ARRAY_CARRAY_RO | NPY_ARRAY_NOTSWAPPED |
-                                             NPY_ARRAY_ENSUREARRAY, NULL);
+    a = (PyArrayObject *)PyArray_FromAny(
+        obj, PyArray_DescrFromType(NPY_DOUBLE), 0, 0,
+        NPY_ARRAY_CARRAY_RO | NPY_ARRAY_NOTSWAPPED | NPY_ARRAY_ENSUREARRAY, NULL);
     if (a == NULL) {
       if (PyErr_ExceptionMatches(PyExc_TypeError) || PyErr_ExceptionMatches(PyExc_ValueError)) {
         /* say which argument */
@@ -247,11 +245,10 @@ static int get_operand(PyObject *obj, int core_nd, npy_intp c0, npy_intp c1, con
     char got[160];
     shape_text(got, sizeof got, nd, PyArray_DIMS(a));
     if (core_nd == 1)
-      PyErr_Format(PyExc_ValueError, "%s must have shape (..., %ld), not %s", name, (long)c0,
-                   got);
+      PyErr_Format(PyExc_ValueError, "%s must have shape (..., %ld), not %s", name, (long)c0, got);
     else
-      PyErr_Format(PyExc_ValueError, "%s must have shape (..., %ld, %ld), not %s", name,
-                   (long)c0, (long)c1, got);
+      PyErr_Format(PyExc_ValueError, "%s must have shape (..., %ld, %ld), not %s", name, (long)c0,
+                   (long)c1, got);
     Py_DECREF(a);
     return -1;
   }
@@ -286,14 +283,14 @@ typedef int (*kernel_fn)(pfpy_ctx *ctx, const double *const *in, double *const *
 typedef struct loop {
   int nin, nout;
   operand *ops;
-  const char *const *names;   /* of the operands, for messages */
-  int out_nd[MAXOUT];         /* core dimensions of each result */
+  const char *const *names; /* of the operands, for messages */
+  int out_nd[MAXOUT];       /* core dimensions of each result */
   npy_intp out_core[MAXOUT][2];
-  PyObject *out[MAXOUT];      /* results (new references) */
-  PyObject *index;            /* the failing element's index, or NULL */
-  int status;                 /* PFAM_OK, or the failing element's */
-  pfam_diag diag;             /* why it failed, as the library said it */
-  int nd;                     /* broadcast leading dimensions */
+  PyObject *out[MAXOUT]; /* results (new references) */
+  PyObject *index;       /* the failing element's index, or NULL */
+  int status;            /* PFAM_OK, or the failing element's */
+  pfam_diag diag;        /* why it failed, as the library said it */
+  int nd;                /* broadcast leading dimensions */
   npy_intp shape[NPY_MAXDIMS];
 } loop;
 
@@ -459,8 +456,8 @@ static void free_ops(operand *ops, int n)
 
 /* ---- canopies and terms --------------------------------------------------------- */
 
-static const char *const canopy_fields[7] = {"span", "chord", "thickness", "arc_radius",
-                                             "arc_half_angle", "k_A", "k_B"};
+static const char *const canopy_fields[7] = {"span",           "chord", "thickness", "arc_radius",
+                                             "arc_half_angle", "k_A",   "k_B"};
 /* the members' names as interned strings, and "hstar" (module init) */
 static PyObject *canopy_attr[8];
 
@@ -480,13 +477,11 @@ static int hstar_of(PyObject *h)
 
 /* the canopy's seven numbers as operands ops[0..6], named name.member in
  * names[0..6], and its hstar; -1 on a Python error (ops freed) */
-static int get_canopy(PyObject *c, const char *pyname, operand *ops, const char **names,
-                      int *hstar)
+static int get_canopy(PyObject *c, const char *pyname, operand *ops, const char **names, int *hstar)
 {
-  static const char *const full[7] = {"canopy.span",           "canopy.chord",
-                                      "canopy.thickness",      "canopy.arc_radius",
-                                      "canopy.arc_half_angle", "canopy.k_A",
-                                      "canopy.k_B"};
+  static const char *const full[7] = {
+      "canopy.span",           "canopy.chord", "canopy.thickness", "canopy.arc_radius",
+      "canopy.arc_half_angle", "canopy.k_A",   "canopy.k_B"};
   int i;
   PyObject *h;
   for (i = 0; i < 7; ++i)
@@ -639,9 +634,8 @@ static PyObject *take_result(loop *L, int kind, int *j, const pfpy_ctx *ctx)
       PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
       return NULL;
     }
-    r = PyObject_CallFunction(canopy_type, "OOOOOOOs", L->out[*j], L->out[*j + 1],
-                              L->out[*j + 2], L->out[*j + 3], L->out[*j + 4], L->out[*j + 5],
-                              L->out[*j + 6],
+    r = PyObject_CallFunction(canopy_type, "OOOOOOOs", L->out[*j], L->out[*j + 1], L->out[*j + 2],
+                              L->out[*j + 3], L->out[*j + 4], L->out[*j + 5], L->out[*j + 6],
                               ctx->out_hstar == PFAM_HSTAR_ARC ? "arc" : "quarter-theta");
     for (k = 0; k < 7; ++k)
       Py_CLEAR(L->out[*j + k]);
@@ -657,7 +651,7 @@ static PyObject *take_result(loop *L, int kind, int *j, const pfpy_ctx *ctx)
  * parse them by name, make the operands, broadcast, run, and return the
  * results or raise PfamError from the failing element's diag. */
 static PyObject *pfpy_call(const pfpy_sig *s, PyObject *const *args, Py_ssize_t nargs,
-                            PyObject *kwnames)
+                           PyObject *kwnames)
 {
   PyObject *a[MAXARGS], *res[MAXOUT], *r = NULL;
   operand ops[MAXOPS];
@@ -714,8 +708,10 @@ static PyObject *pfpy_call(const pfpy_sig *s, PyObject *const *args, Py_ssize_t 
     const int k = s->results[i];
     const int n = k == PFPY_TERMS ? 4 : k == PFPY_CANOPY ? 7 : 1;
     for (j = 0; j < n; ++j) {
-      const int nd = k == PFPY_TERMS ? (j < 2 ? 1 : 0)
-                     : k == PFPY_VEC3 ? 1 : k == PFPY_MAT6 ? 2 : 0;
+      const int nd = k == PFPY_TERMS  ? (j < 2 ? 1 : 0)
+                     : k == PFPY_VEC3 ? 1
+                     : k == PFPY_MAT6 ? 2
+                                      : 0;
       const npy_intp c = k == PFPY_MAT6 ? 6 : 3;
       L.out_nd[L.nout] = nd;
       L.out_core[L.nout][0] = c;
@@ -812,8 +808,8 @@ static int read_file(PyObject *path, double scale, const char *function, pfam_me
 
 /* (vertices, faces) arrays, or a path when faces is NULL or None (read for
  * the C function named) */
-static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname,
-                    const char *function, mesh_arg *out)
+static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname, const char *function,
+                    mesh_arg *out)
 {
   PyArrayObject *v, *f, *f4;
   PyArray_Descr *kind;
@@ -826,8 +822,7 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname,
     return 0;
   }
   if (faces == NULL || faces == Py_None) {
-    PyErr_Format(PyExc_TypeError, "%s: give (vertices, faces) or the path of a mesh file",
-                 pyname);
+    PyErr_Format(PyExc_TypeError, "%s: give (vertices, faces) or the path of a mesh file", pyname);
     return -1;
   }
   if (PyUnicode_Check(vertices) || PyBytes_Check(vertices)) {
@@ -866,11 +861,9 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname,
   ncol = PyArray_DIM(f, 1);
   {
     npy_intp dims[2];
-    PyArrayObject *fl = (PyArrayObject *)PyArray_FromAny((PyObject *)f,
-                                                         PyArray_DescrFromType(NPY_INT64), 2, 2,
-                                                         NPY_ARRAY_CARRAY_RO |
-                                                             NPY_ARRAY_FORCECAST,
-                                                         NULL);
+    PyArrayObject *fl =
+        (PyArrayObject *)PyArray_FromAny((PyObject *)f, PyArray_DescrFromType(NPY_INT64), 2, 2,
+                                         NPY_ARRAY_CARRAY_RO | NPY_ARRAY_FORCECAST, NULL);
     Py_DECREF(f);
     if (fl == NULL)
       goto fail;
@@ -896,8 +889,8 @@ static int get_mesh(PyObject *vertices, PyObject *faces, const char *pyname,
           goto fail;
         }
         if (x > INT32_MAX) { /* the library's faces are 32 bits */
-          PyErr_Format(PyExc_ValueError, "faces[%ld, %ld] = %lld does not fit 32 bits",
-                       (long)i, (long)k, (long long)x);
+          PyErr_Format(PyExc_ValueError, "faces[%ld, %ld] = %lld does not fit 32 bits", (long)i,
+                       (long)k, (long long)x);
           Py_DECREF(fl);
           Py_DECREF(f4);
           goto fail;
@@ -1116,8 +1109,8 @@ static int scalar_canopy(PyObject *c, const char *pyname, pfam_canopy *out)
  * name's thickness digits must be the canopy's t/c within 0.005 (the canopy
  * gives t, as pfam-panel's --thickness does). Returns 0, or -1 with an
  * exception. */
-static int section_arg(PyObject *spec, PyObject *camber, PyObject *position,
-                       const pfam_canopy *c, pfam_section *out)
+static int section_arg(PyObject *spec, PyObject *camber, PyObject *position, const pfam_canopy *c,
+                       pfam_section *out)
 {
   pfam_section sec = pfam_section_ellipse();
   double tr = 0.0, x = 0.0;
@@ -1157,8 +1150,8 @@ static int section_arg(PyObject *spec, PyObject *camber, PyObject *position,
     snprintf(have, sizeof have, "%g%%", 100.0 * tr);
     snprintf(want, sizeof want, "%g%%", 100.0 * c->thickness / c->chord);
     PyErr_Format(PyExc_ValueError,
-                 "section %R is %s thick, but the canopy's t/c is %s: give digits that match",
-                 spec, have, want);
+                 "section %R is %s thick, but the canopy's t/c is %s: give digits that match", spec,
+                 have, want);
     return -1;
   }
   *out = sec;
@@ -1179,8 +1172,8 @@ static PyObject *py_canopy_mesh(PyObject *self, PyObject *const *args, Py_ssize_
                                 PyObject *kwnames)
 {
   PyThreadState *save;
-  static const char *const names[] = {"canopy", "panels",  "n_around",       "n_span",
-                                      "n_tip",  "section", "camber", "camber_position"};
+  static const char *const names[] = {"canopy", "panels",  "n_around", "n_span",
+                                      "n_tip",  "section", "camber",   "camber_position"};
   PyObject *a[8], *r;
   pfam_canopy c;
   pfam_canopy_mesh_options opt;
@@ -1355,8 +1348,7 @@ static void on_progress(void *vctx, const char *stage, double fraction)
 
 /* the index of o among the names, -1 when o is absent or None, -2 with
  * ValueError when it is none of them */
-static int choice(PyObject *o, const char *what, const char *const *names, int n,
-                  const char *said)
+static int choice(PyObject *o, const char *what, const char *const *names, int n, const char *said)
 {
   int k;
   if (o == NULL || o == Py_None)
@@ -1375,14 +1367,13 @@ static const char *engine_name(pfam_panel_engine e)
 
 /* engine=, or method= and solver=, onto pfam_panel_engine: 0, or -1 with
  * ValueError, or 1 with the refusal in d */
-static int engine_arg(PyObject *engine, PyObject *method, PyObject *solver,
-                      pfam_panel_engine *out, pfam_diag *d)
+static int engine_arg(PyObject *engine, PyObject *method, PyObject *solver, pfam_panel_engine *out,
+                      pfam_diag *d)
 {
   static const char *const engines[] = {"auto", "dense-gmres", "dense-lu", "fast"};
   static const char *const methods[] = {"auto", "dense", "fast"};
   static const char *const solvers[] = {"gmres", "lu"};
-  const int e = choice(engine, "engine", engines, 4,
-                       "'auto', 'dense-gmres', 'dense-lu' or 'fast'");
+  const int e = choice(engine, "engine", engines, 4, "'auto', 'dense-gmres', 'dense-lu' or 'fast'");
   const int m = choice(method, "method", methods, 3, "'auto', 'dense' or 'fast'");
   const int s = choice(solver, "solver", solvers, 2, "'gmres' or 'lu'");
   if (e == -2 || m == -2 || s == -2)
@@ -1392,8 +1383,10 @@ static int engine_arg(PyObject *engine, PyObject *method, PyObject *solver,
       PyErr_SetString(PyExc_ValueError, "give engine, or method and solver, not both");
       return -1;
     }
-    *out = e == 0 ? PFAM_ENGINE_AUTO : e == 1 ? PFAM_ENGINE_DENSE_GMRES
-                                              : e == 2 ? PFAM_ENGINE_DENSE_LU : PFAM_ENGINE_FAST;
+    *out = e == 0   ? PFAM_ENGINE_AUTO
+           : e == 1 ? PFAM_ENGINE_DENSE_GMRES
+           : e == 2 ? PFAM_ENGINE_DENSE_LU
+                    : PFAM_ENGINE_FAST;
     return 0;
   }
   if (m == 2) { /* fast: GMRES over the operator, the only solver it has */
@@ -1415,11 +1408,10 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
                                 PyObject *kwnames)
 {
   PyThreadState *save;
-  static const char *const names[] = {"vertices",       "faces",     "ref",
-                                      "density",        "symmetry",  "solver",
-                                      "exact_diameters", "tolerance", "max_iterations",
-                                      "progress",       "method",    "far_tolerance",
-                                      "threads",        "engine"};
+  static const char *const names[] = {
+      "vertices", "faces",           "ref",       "density",        "symmetry",
+      "solver",   "exact_diameters", "tolerance", "max_iterations", "progress",
+      "method",   "far_tolerance",   "threads",   "engine"};
   PyObject *a[14], *A, *r;
   mesh_arg mesh;
   pfam_panel_options opt;
@@ -1445,12 +1437,9 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
       float_arg(a[11], "far_tolerance", &opt.far_tolerance) != 0)
     return NULL;
   switch (engine_arg(a[13], a[10], a[5], &opt.engine, &d)) {
-  case 0:
-    break;
-  case 1:
-    return raise_diag("pfam_panel_solve", &d, NULL);
-  default:
-    return NULL;
+  case 0: break;
+  case 1: return raise_diag("pfam_panel_solve", &d, NULL);
+  default: return NULL;
   }
   if (int_arg(a[12], "threads", 0, 1024, &threads) < 0 ||
       int_arg(a[8], "max_iterations", 1, 1000000, &maxit) < 0)
@@ -1479,11 +1468,10 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
   PyEval_RestoreThread(save);
   mesh_arg_free(&mesh);
   if (prog.error != NULL) {
-    PyErr_Restore(Py_NewRef(PyTuple_GET_ITEM(prog.error, 0)),
-                  Py_NewRef(PyTuple_GET_ITEM(prog.error, 1)),
-                  PyTuple_GET_ITEM(prog.error, 2) == Py_None
-                      ? NULL
-                      : Py_NewRef(PyTuple_GET_ITEM(prog.error, 2)));
+    PyErr_Restore(
+        Py_NewRef(PyTuple_GET_ITEM(prog.error, 0)), Py_NewRef(PyTuple_GET_ITEM(prog.error, 1)),
+        PyTuple_GET_ITEM(prog.error, 2) == Py_None ? NULL
+                                                   : Py_NewRef(PyTuple_GET_ITEM(prog.error, 2)));
     Py_DECREF(prog.error);
     return NULL;
   }
@@ -1498,12 +1486,13 @@ static PyObject *py_panel_solve(PyObject *self, PyObject *const *args, Py_ssize_
     PyErr_SetString(PyExc_RuntimeError, "parafoil_am._core: _setup() was not called");
     return NULL;
   }
-  r = PyObject_CallFunction(panel_result_type, "Ndnnindddds" "s", A, res.asymmetry,
-                            (Py_ssize_t)res.panels, (Py_ssize_t)res.unknowns, res.iterations,
-                            (Py_ssize_t)res.bytes, res.seconds_assembly, res.seconds_solve,
-                            res.seconds, res.size_ratio,
-                            res.engine == PFAM_ENGINE_FAST ? "fast" : "dense",
-                            engine_name(res.engine));
+  r = PyObject_CallFunction(
+      panel_result_type,
+      "Ndnnindddds"
+      "s",
+      A, res.asymmetry, (Py_ssize_t)res.panels, (Py_ssize_t)res.unknowns, res.iterations,
+      (Py_ssize_t)res.bytes, res.seconds_assembly, res.seconds_solve, res.seconds, res.size_ratio,
+      res.engine == PFAM_ENGINE_FAST ? "fast" : "dense", engine_name(res.engine));
   return r;
 }
 
@@ -1633,9 +1622,9 @@ static PyObject *py_setup(PyObject *self, PyObject *args)
   return Py_NewRef(Py_None);
 }
 
-#define PFPY_FAST(name, fn, doc)                                                               \
-  {                                                                                             \
-    name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, doc                   \
+#define PFPY_FAST(name, fn, doc)                                                                   \
+  {                                                                                                \
+    name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, doc                      \
   }
 
 /* the wrappers of every function in api.py, their docstrings, the method
@@ -1658,9 +1647,9 @@ static void pfpy_docs_init(void)
 }
 
 static PyMethodDef methods[] = {
-    PFPY_GENERATED_METHODS
-    {"version", py_version, METH_NOARGS,
-     "version()\n--\n\nThe version of the compiled-in C library, \"MAJOR.MINOR.PATCH\"."},
+    PFPY_GENERATED_METHODS{
+        "version", py_version, METH_NOARGS,
+        "version()\n--\n\nThe version of the compiled-in C library, \"MAJOR.MINOR.PATCH\"."},
     {"strerror", py_strerror, METH_O, "strerror(status)\n--\n\npfam_strerror's text."},
     {"status_name", py_status_name, METH_O,
      "status_name(status)\n--\n\npfam_status_name's: \"PFAM_EDOM\"."},

@@ -79,8 +79,8 @@ static void test_matches_dense(void **state)
         const double e = rel_diff(&f.A, &d.A);
         print_message("%s, %s: far tolerance %.0e: %.2e from dense (order %d, angle %.2f, "
                       "%d iterations against %d)\n",
-                      b ? "canopy" : "ellipsoid", sym ? "half" : "whole", tols[k], e,
-                      f.far_order, f.opening_angle, f.iterations, d.iterations);
+                      b ? "canopy" : "ellipsoid", sym ? "half" : "whole", tols[k], e, f.far_order,
+                      f.opening_angle, f.iterations, d.iterations);
         assert_int_equal(f.engine, PFAM_ENGINE_FAST);
         assert_true(f.far_order >= 2 && f.far_order <= 8);
         assert_true(e <= tols[k]);
@@ -107,7 +107,8 @@ static void test_threads_do_not_change_the_result(void **state)
 {
   pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 40, 20);
   pfam_panel_options o = with(PFAM_ENGINE_FAST, 0, 1e-5);
-  pfam_panel_result r1 = pfamt_result(), r2 = pfamt_result(), r7 = pfamt_result(), r100 = pfamt_result();
+  pfam_panel_result r1 = pfamt_result(), r2 = pfamt_result(), r7 = pfamt_result(),
+                    r100 = pfamt_result();
   (void)state;
   o.threads = 1;
   r1 = solve(&m, &o);
@@ -132,7 +133,8 @@ static void test_far_bodies(void **state)
   pfam_mesh a = pfamt_ellipsoid(1, 1, 1, 2, 16, 12), b = pfamt_ellipsoid(1, 1, 1, 2, 16, 12);
   const double apart[3] = {40, 0, 0};
   pfam_mesh two;
-  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-7), od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
+  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-7),
+                     od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
   pfam_panel_result f = pfamt_result(), d = pfamt_result(), one = pfamt_result();
   (void)state;
   pfamt_affine(&b, 1.0, apart);
@@ -154,7 +156,8 @@ static void test_far_bodies(void **state)
 static void test_thin_plate(void **state)
 {
   pfam_mesh m = pfamt_cube(14, 1.0), c = pfamt_cube(14, 1.0);
-  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-5), od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
+  pfam_panel_options of = with(PFAM_ENGINE_FAST, 0, 1e-5),
+                     od = with(PFAM_ENGINE_DENSE_GMRES, 0, 1e-5);
   pfam_panel_result f = pfamt_result(), d = pfamt_result(), fc = pfamt_result();
   size_t i;
   (void)state;
@@ -267,12 +270,9 @@ static void test_diagnostics(void **state)
 int main(void)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_matches_dense),
-      cmocka_unit_test(test_threads_do_not_change_the_result),
-      cmocka_unit_test(test_far_bodies),
-      cmocka_unit_test(test_thin_plate),
-      cmocka_unit_test(test_auto),
-      cmocka_unit_test(test_options),
+      cmocka_unit_test(test_matches_dense), cmocka_unit_test(test_threads_do_not_change_the_result),
+      cmocka_unit_test(test_far_bodies),    cmocka_unit_test(test_thin_plate),
+      cmocka_unit_test(test_auto),          cmocka_unit_test(test_options),
       cmocka_unit_test(test_diagnostics),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

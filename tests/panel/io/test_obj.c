@@ -52,9 +52,18 @@ static void test_round_trip(void **state)
   char path[4096];
   pfam_diag why = PFAMT_DIAG1;
   pfam_mesh m, r;
-  const double special[] = {DBL_MIN, -DBL_MAX, DBL_MAX, 4.9406564584124654e-324, -0.0,
-                            0.1, 1.0 / 3.0, 2.0 / 3.0, 9007199254740993.0, 1e-310,
-                            123456789.123456789, -2.2250738585072009e-308};
+  const double special[] = {DBL_MIN,
+                            -DBL_MAX,
+                            DBL_MAX,
+                            4.9406564584124654e-324,
+                            -0.0,
+                            0.1,
+                            1.0 / 3.0,
+                            2.0 / 3.0,
+                            9007199254740993.0,
+                            1e-310,
+                            123456789.123456789,
+                            -2.2250738585072009e-308};
   size_t i;
   uint64_t x = 88172645463325252ULL;
   (void)state;
@@ -102,7 +111,8 @@ static void test_syntax(void **state)
     static const char txt[] = "# tetra\nmtllib x.mtl\no t\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                               "v 0 0 1 1.0\nvn 0 0 1\nvt 0 0\ng a\ns off\nl 1 2\n"
                               "f 1 3 2\r\nf 1/1 2/1 4/1\nf -3//1 -2//1 -1//1\nf 1/1/1 4/1/1 3/1/1";
-    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why),
+                  PFAM_OK);
     assert_int_equal(r.nv, 4);
     assert_int_equal(r.nf, 4);
     assert_true(r.f[2][0] == 1 && r.f[2][1] == 2 && r.f[2][2] == 3 && r.f[2][3] < 0);
@@ -113,10 +123,12 @@ static void test_syntax(void **state)
      * CR line ends, comments after statements, lines continued with a
      * backslash (one with blanks after it), a w and a colour after the
      * coordinates, every number form */
-    static const char txt[] = "\xEF\xBB\xBF" "v 0 0 0 # the origin\r\nv 1.e0 0 0 1.0\rv 0 +.1e1 0 "
+    static const char txt[] = "\xEF\xBB\xBF"
+                              "v 0 0 0 # the origin\r\nv 1.e0 0 0 1.0\rv 0 +.1e1 0 "
                               "0.5 0.5 0.5\nv 0 0 \\  \n  1.\nf 1 3 2 # bottom\nf 1 2 \\\n 4\n"
                               "f 2 3 4\r\nf 3 1 4";
-    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why),
+                  PFAM_OK);
     assert_int_equal(r.nv, 4);
     assert_int_equal(r.nf, 4);
     assert_true(r.v[0][0] == 0.0 && r.v[1][0] == 1.0 && r.v[2][1] == 1.0 && r.v[3][2] == 1.0);
@@ -141,7 +153,9 @@ static void test_syntax(void **state)
     size_t c, i;
     for (c = 0; c < sizeof txt / sizeof txt[0]; ++c) {
       double sum = 0.0;
-      assert_status(pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+      assert_status(
+          pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why),
+          PFAM_OK);
       assert_int_equal(r.nf, faces[c]);
       for (i = 0; i < r.nf; ++i) {
         const int32_t *f = r.f[i];
@@ -149,7 +163,8 @@ static void test_syntax(void **state)
         double a = 0.0;
         int j;
         for (j = 0; j < k; ++j) /* the shoelace formula, z = 0 */
-          a += 0.5 * (r.v[f[j]][0] * r.v[f[(j + 1) % k]][1] - r.v[f[(j + 1) % k]][0] * r.v[f[j]][1]);
+          a +=
+              0.5 * (r.v[f[j]][0] * r.v[f[(j + 1) % k]][1] - r.v[f[(j + 1) % k]][0] * r.v[f[j]][1]);
         assert_true(a > 1e-3); /* counter-clockwise, as written; not a sliver */
         sum += a;
       }
@@ -171,14 +186,17 @@ static void test_syntax(void **state)
     for (k = 0; k < 10001; ++k)
       p += sprintf(p, " %d", k + 1);
     p += sprintf(p, "\n");
-    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EMESH);
+    assert_status(
+        pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why),
+        PFAM_EMESH);
     assert_non_null(strstr(why.message, "more vertices than can be split (10000)"));
     free(txt);
   }
   { /* a quadrilateral whose edges cross is kept as written, for the mesh
      * check to refuse with its own reason */
     static const char bow[] = "v 0 0 0\nv 1 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n";
-    assert_status(pfam_mesh_read_memory(bow, sizeof bow - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+    assert_status(pfam_mesh_read_memory(bow, sizeof bow - 1, NULL, &pfamt_as_obj, &r, NULL, &why),
+                  PFAM_OK);
     assert_int_equal(r.nf, 1);
     assert_true(r.f[0][0] == 0 && r.f[0][1] == 1 && r.f[0][2] == 2 && r.f[0][3] == 3);
     pfam_mesh_free(&r);
@@ -197,8 +215,11 @@ static void test_syntax(void **state)
     size_t c;
     for (c = 0; c < 3; ++c) {
       pfamt_fill(&r, sizeof r);
-      assert_status(pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_EMESH);
-      assert_non_null(strstr(why.message, "line 6: a face of 5 vertices cannot be made into panels"));
+      assert_status(
+          pfam_mesh_read_memory(txt[c], strlen(txt[c]), NULL, &pfamt_as_obj, &r, NULL, &why),
+          PFAM_EMESH);
+      assert_non_null(
+          strstr(why.message, "line 6: a face of 5 vertices cannot be made into panels"));
       assert_untouched(&r);
     }
   }
@@ -214,7 +235,9 @@ static void test_syntax(void **state)
     for (k = 0; k < 1000; ++k)
       p += sprintf(p, " %d", k + 1);
     p += sprintf(p, "\n");
-    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+    assert_status(
+        pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why),
+        PFAM_OK);
     assert_int_equal(r.nf, 998);
     {
       double sum = 0.0; /* they cover the 1000-gon, of area 500 sin(2 pi / 1000) */
@@ -237,7 +260,9 @@ static void test_syntax(void **state)
     for (k = 0; k < 400; ++k)
       *p++ = (char)('0' + (k * 7) % 10);
     p += sprintf(p, "e-3 -1e+2 +.5\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    assert_status(pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+    assert_status(
+        pfam_mesh_read_memory(txt, (size_t)(p - txt), NULL, &pfamt_as_obj, &r, NULL, &why),
+        PFAM_OK);
     assert_true(r.v[0][0] == strtod(txt + 2, NULL));
     assert_true(r.v[0][1] == -100.0 && r.v[0][2] == 0.5);
     pfam_mesh_free(&r);
@@ -297,7 +322,8 @@ static void test_not_meshes(void **state)
     why.message[0] = '\0';
     if (pfam_mesh_read_memory(bad[k].text, len, NULL, &pfamt_as_obj, &r, NULL, &why) != bad[k].s ||
         strstr(why.message, bad[k].needle) == NULL) {
-      print_error("case %zu: want %d '%s', got '%s'\n", k, (int)bad[k].s, bad[k].needle, why.message);
+      print_error("case %zu: want %d '%s', got '%s'\n", k, (int)bad[k].s, bad[k].needle,
+                  why.message);
       fail();
     }
     assert_untouched(&r);
@@ -390,7 +416,7 @@ static void test_files_and_streams(void **state)
 static void test_locale(void **state)
 {
   static const char *const names[] = {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8",
-                                      "de_DE", "fr_FR", "ru_RU.UTF-8", "nl_NL.UTF-8"};
+                                      "de_DE",       "fr_FR",      "ru_RU.UTF-8", "nl_NL.UTF-8"};
   static const char txt[] = "v 0.5 -1.25 3e-1\nv 1.5 0 0\nv 0 2.5 0\nv 0 0 1\n"
                             "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
   char *old = setlocale(LC_ALL, NULL), saved[256], path[4096], buf[4096];
@@ -418,7 +444,8 @@ static void test_locale(void **state)
     print_message("test_locale: no comma-decimal locale installed, skipped\n");
     skip();
   }
-  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &r, NULL, &why),
+                PFAM_OK);
   assert_true(r.v[0][0] == 0.5 && r.v[0][1] == -1.25 && r.v[0][2] == 0.3);
   snprintf(path, sizeof path, "%s/locale.obj", scratch);
   assert_status(pfam_mesh_write_file(&r, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
@@ -538,7 +565,8 @@ static void test_writer_failures(void **state)
   assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_EIO);
   assert_status(pfam_mesh_write_file(&m, dir, PFAM_MESH_OBJ, NULL), PFAM_EIO); /* a directory */
   assert_status(pfam_mesh_write_file(&m, "/dev/full", PFAM_MESH_OBJ, NULL), PFAM_EIO);
-  assert_status(pfam_mesh_write_file(&m, "/dev/null", PFAM_MESH_OBJ, NULL), PFAM_OK); /* not replaced */
+  assert_status(pfam_mesh_write_file(&m, "/dev/null", PFAM_MESH_OBJ, NULL),
+                PFAM_OK); /* not replaced */
   {
     struct stat sb;
     assert_int_equal(stat("/dev/null", &sb), 0);
@@ -560,9 +588,12 @@ static void test_writer_failures(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_round_trip),       cmocka_unit_test(test_syntax),
-      cmocka_unit_test(test_not_meshes),       cmocka_unit_test(test_files_and_streams),
-      cmocka_unit_test_teardown(test_locale, back_to_c),           cmocka_unit_test(test_writer_failures),
+      cmocka_unit_test(test_round_trip),
+      cmocka_unit_test(test_syntax),
+      cmocka_unit_test(test_not_meshes),
+      cmocka_unit_test(test_files_and_streams),
+      cmocka_unit_test_teardown(test_locale, back_to_c),
+      cmocka_unit_test(test_writer_failures),
   };
   if (argc > 1)
     scratch = argv[1];

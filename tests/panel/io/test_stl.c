@@ -34,9 +34,8 @@ static const char *scratch = ".";
 /* the unit cube's corners, i = 4x + 2y + z, and its 12 outward triangles */
 static const double cube_v[8][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, 1, 1},
                                     {1, 0, 0}, {1, 0, 1}, {1, 1, 0}, {1, 1, 1}};
-static const int cube_f[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5},
-                                  {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6},
-                                  {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+static const int cube_f[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                                  {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
 
 /* Triangles as 9 coordinates each: the corners, in order. */
 typedef struct tris {
@@ -161,8 +160,7 @@ static void normal_of(const double *t, double sign, double n[3])
 /* A binary STL of the triangles (float32), its 80-byte header from
  * `header` (padded with spaces), its normals those of the winding times
  * normal_sign; *len is set. */
-static unsigned char *binary_stl(const tris *t, const char *header, double normal_sign,
-                                 size_t *len)
+static unsigned char *binary_stl(const tris *t, const char *header, double normal_sign, size_t *len)
 {
   const size_t n = 84 + 50 * t->n;
   unsigned char *b = malloc(n);
@@ -342,7 +340,7 @@ static void test_cube(void **state)
   bin[1] = binary_stl(&t, "solid cube, a binary file all the same", 1.0, &blen[1]);
   bin[2] = binary_stl(&t, "solid", -1.0, &blen[2]);
   for (k = 0; k < 10; ++k) {
-    const void *d = k % 5 == 0 ? (const void *)ascii
+    const void *d = k % 5 == 0   ? (const void *)ascii
                     : k % 5 == 1 ? (const void *)ascii_flipped
                                  : (const void *)bin[k % 5 - 2];
     const size_t n = k % 5 == 0 ? alen : k % 5 == 1 ? aflen : blen[k % 5 - 2];
@@ -494,10 +492,12 @@ static void test_not_watertight(void **state)
   }
   bin = binary_stl(&u, "open", 1.0, &len);
   pfamt_fill(&m, sizeof m);
-  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, NULL, &why), PFAM_EMESH);
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, NULL, &why),
+                PFAM_EMESH);
   assert_untouched(&m);
-  assert_non_null(strstr(why.message, "the STL surface is not watertight after welding vertices within "
-                              "1.2e-07: edge "));
+  assert_non_null(strstr(why.message,
+                         "the STL surface is not watertight after welding vertices within "
+                         "1.2e-07: edge "));
   assert_non_null(strstr(why.message, "is used by one face only (3 open edges in all)"));
   for (k = 0; k < 3; ++k)
     found += strstr(why.message, mid[k]) != NULL;
@@ -536,9 +536,9 @@ static void test_weld_tolerance(void **state)
         double best = 1.0;
         size_t c;
         for (c = 0; c < 8; ++c)
-          best = fmin(best, fmax(fabs(m.v[i][0] - cube_v[c][0]),
-                                 fmax(fabs(m.v[i][1] - cube_v[c][1]),
-                                      fabs(m.v[i][2] - cube_v[c][2]))));
+          best = fmin(best,
+                      fmax(fabs(m.v[i][0] - cube_v[c][0]),
+                           fmax(fabs(m.v[i][1] - cube_v[c][1]), fabs(m.v[i][2] - cube_v[c][2]))));
         assert_true(best <= jitter);
       }
       assert_rel(volume(&m), 1.0, 1e-8); /* a change of about 3 jitter */
@@ -622,8 +622,8 @@ static void test_weld_tolerance(void **state)
 static void test_collapsed_and_inward(void **state)
 {
   tris t = cube_tris(), u = tris_alloc(14);
-  const double p[9] = {0.5, 0, 0, 0.5, 0, 0, 1, 0, 0};              /* two corners equal */
-  const double q[9] = {0, 0, 0, 1, 1, 1, 1 + 1e-9, 1 - 1e-9, 1};  /* two within 1e-9 */
+  const double p[9] = {0.5, 0, 0, 0.5, 0, 0, 1, 0, 0};           /* two corners equal */
+  const double q[9] = {0, 0, 0, 1, 1, 1, 1 + 1e-9, 1 - 1e-9, 1}; /* two within 1e-9 */
   unsigned char *bin;
   size_t len, i;
   pfam_mesh m;
@@ -635,14 +635,16 @@ static void test_collapsed_and_inward(void **state)
   memcpy(u.t[12], p, sizeof p);
   memcpy(u.t[13], q, sizeof q);
   bin = binary_stl(&u, "", 1.0, &len);
-  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why),
+                PFAM_OK);
   assert_int_equal(m.nf, 12);
   assert_int_equal(m.nv, 8); /* (0.5, 0, 0) is used by no face that is left */
   assert_status(pfam_mesh_check(&m, NULL), PFAM_OK);
   /* float32 makes q's corners 2 and 3 one number: both are of zero area in
    * the file */
-  assert_string_equal(info.note, "STL: 2 of its 14 triangles dropped, enclosing nothing: 2 of zero "
-                           "area in the file, 0 collapsed by welding vertices within 1.2e-07");
+  assert_string_equal(info.note,
+                      "STL: 2 of its 14 triangles dropped, enclosing nothing: 2 of zero "
+                      "area in the file, 0 collapsed by welding vertices within 1.2e-07");
   assert_int_equal(info.dropped, 2);
   assert_int_equal(info.format, PFAM_MESH_STL);
   assert_string_equal(why.message, ""); /* the diag untouched on success */
@@ -652,8 +654,9 @@ static void test_collapsed_and_inward(void **state)
     char *a = ascii_stl(&u, 1.0, &len);
     assert_status(pfam_mesh_read_memory(a, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
     assert_int_equal(m.nf, 12);
-    assert_string_equal(info.note, "STL: 2 of its 14 triangles dropped, enclosing nothing: 1 of zero "
-                             "area in the file, 1 collapsed by welding vertices within 1.2e-07");
+    assert_string_equal(info.note,
+                        "STL: 2 of its 14 triangles dropped, enclosing nothing: 1 of zero "
+                        "area in the file, 1 collapsed by welding vertices within 1.2e-07");
     assert_int_equal(info.dropped, 2);
     pfam_mesh_free(&m);
     free(a);
@@ -662,7 +665,8 @@ static void test_collapsed_and_inward(void **state)
   bin = binary_stl(&t, "", 1.0, &len);
   strcpy(info.note, "stale");
   info.dropped = 99;
-  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why), PFAM_OK);
+  assert_status(pfam_mesh_read_memory((const char *)bin, len, NULL, &pfamt_as_stl, &m, &info, &why),
+                PFAM_OK);
   assert_string_equal(info.note, "");
   assert_int_equal(info.dropped, 0);
   pfam_mesh_free(&m);
@@ -670,8 +674,7 @@ static void test_collapsed_and_inward(void **state)
   u.n = 1;
   memcpy(u.t[0], p, sizeof p);
   bin = binary_stl(&u, "", 1.0, &len);
-  parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH,
-              "all 1 triangles collapse when vertices within");
+  parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, "all 1 triangles collapse when vertices within");
   free(bin);
   memset(u.t[0], 0, sizeof u.t[0]); /* one point: no size at all */
   bin = binary_stl(&u, "", 1.0, &len);
@@ -732,8 +735,8 @@ static void test_far_from_origin(void **state)
         u.t[i][k] = t.t[i][k] + X;
         f[k] = (float)u.t[i][k];
       }
-      lost += memcmp(f, f + 3, 3 * sizeof f[0]) == 0 || memcmp(f + 3, f + 6, 3 * sizeof f[0]) == 0 ||
-              memcmp(f + 6, f, 3 * sizeof f[0]) == 0;
+      lost += memcmp(f, f + 3, 3 * sizeof f[0]) == 0 ||
+              memcmp(f + 3, f + 6, 3 * sizeof f[0]) == 0 || memcmp(f + 6, f, 3 * sizeof f[0]) == 0;
     }
     bin = binary_stl(&u, "far", 1.0, &len);
     if (cases[c].reads) {
@@ -762,8 +765,8 @@ static void test_far_from_origin(void **state)
                X + 1.0, s, s / L, L);
       parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, want);
       if (lost > 0) {
-        snprintf(want, sizeof want, " and collapsed %zu of its %zu triangles; move the body",
-                 lost, t.n);
+        snprintf(want, sizeof want, " and collapsed %zu of its %zu triangles; move the body", lost,
+                 t.n);
         parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH, want);
       } else {
         parse_fails(&pfamt_as_stl, bin, len, PFAM_EMESH,
@@ -790,10 +793,13 @@ static void test_binary_refusals(void **state)
   parse_fails(&pfamt_as_stl, b, 683, PFAM_EMESH,
               "binary STL: its header counts 12 triangles, which take 84 + 50 x 12 = 684 "
               "bytes, but it has 683 (truncated, or not an STL file)");
-  parse_fails((const pfam_mesh_read_options *)NULL, b, 683, PFAM_EMESH, "but it has 683 (truncated");
-  parse_fails((const pfam_mesh_read_options *)NULL, b, 100, PFAM_EMESH, "but it has 100 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 683, PFAM_EMESH,
+              "but it has 683 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 100, PFAM_EMESH,
+              "but it has 100 (truncated");
   put_le32(b + 80, 13);
-  parse_fails((const pfam_mesh_read_options *)NULL, b, len, PFAM_EMESH, "= 734 bytes, but it has 684 (truncated");
+  parse_fails((const pfam_mesh_read_options *)NULL, b, len, PFAM_EMESH,
+              "= 734 bytes, but it has 684 (truncated");
   put_le32(b + 80, 11);
   parse_fails(&pfamt_as_stl, b, len, PFAM_EMESH,
               "= 634 bytes, but it has 684 (bytes after the last triangle");
@@ -801,10 +807,12 @@ static void test_binary_refusals(void **state)
   parse_fails(&pfamt_as_stl, b, 84, PFAM_EMESH, "binary STL: 0 triangles (at least 1");
   put_le32(b + 80, 12);
   parse_fails(&pfamt_as_stl, b, 0, PFAM_EMESH, "STL: the input is empty");
-  parse_fails((const pfam_mesh_read_options *)NULL, b, 0, PFAM_EMESH, "no vertices in the input"); /* as OBJ */
+  parse_fails((const pfam_mesh_read_options *)NULL, b, 0, PFAM_EMESH,
+              "no vertices in the input"); /* as OBJ */
   parse_fails(&pfamt_as_stl, "hello", 5, PFAM_EMESH,
               "STL: 5 bytes, neither an ASCII STL (which begins with 'solid') nor a binary one");
-  parse_fails((const pfam_mesh_read_options *)NULL, "hello", 5, PFAM_EMESH, "no vertices"); /* as OBJ */
+  parse_fails((const pfam_mesh_read_options *)NULL, "hello", 5, PFAM_EMESH,
+              "no vertices"); /* as OBJ */
   { /* a text of 84 bytes or more that is no STL: as binary, of the wrong size */
     char txt[200];
     memset(txt, 'x', sizeof txt);
@@ -844,15 +852,14 @@ static void test_binary_refusals(void **state)
  * every number form, lone CR line ends: the cube each time. */
 static void test_ascii_forms(void **state)
 {
-  static const char *const corner[8] = {"0 0 0",        "0\t0 1.0",     "-0 1 0",
-                                        "0 1E0 +1",     "1.0e+00 0 0",  "1 0. 1",
-                                        "1 1 .0",       "1.000000e+00 1 1"};
+  static const char *const corner[8] = {"0 0 0",       "0\t0 1.0", "-0 1 0", "0 1E0 +1",
+                                        "1.0e+00 0 0", "1 0. 1",   "1 1 .0", "1.000000e+00 1 1"};
   static const char *const style[][9] = {
       /* solid, facet normal, outer loop, vertex, endloop, endfacet, endsolid, line end, lead */
-      {"solid cube", "facet normal", "outer loop", "vertex", "endloop", "endfacet",
-       "endsolid cube", "\r\n", "  "},
-      {"SOLID", "FACET  NORMAL", "OUTER\tLOOP", "VERTEX", "ENDLOOP", "ENDFACET", "ENDSOLID",
-       "\n\n", "\t"},
+      {"solid cube", "facet normal", "outer loop", "vertex", "endloop", "endfacet", "endsolid cube",
+       "\r\n", "  "},
+      {"SOLID", "FACET  NORMAL", "OUTER\tLOOP", "VERTEX", "ENDLOOP", "ENDFACET", "ENDSOLID", "\n\n",
+       "\t"},
       {"\xEF\xBB\xBF  Solid Part 1 (mm)", "Facet\tNormal", "Outer Loop", "Vertex", "EndLoop",
        "EndFacet", "EndSolid Part 2", "\r", " \f "},
       {"solid", "facet normal", "outer loop", "vertex", "endloop", "endfacet", "", "\n", ""},
@@ -871,10 +878,9 @@ static void test_ascii_forms(void **state)
                    style[s][7]);
       p += sprintf(p, "%s%s%s", style[s][8], style[s][2], style[s][7]);
       for (k = 0; k < 3; ++k)
-        p += sprintf(p, "%s%s  %s%s", style[s][8], style[s][3], corner[cube_f[i][k]],
-                     style[s][7]);
-      p += sprintf(p, "%s%s%s%s%s", style[s][8], style[s][4], style[s][7], style[s][5],
-                   style[s][7]);
+        p += sprintf(p, "%s%s  %s%s", style[s][8], style[s][3], corner[cube_f[i][k]], style[s][7]);
+      p +=
+          sprintf(p, "%s%s%s%s%s", style[s][8], style[s][4], style[s][7], style[s][5], style[s][7]);
     }
     p += sprintf(p, "%s%s", style[s][6], style[s][6][0] ? style[s][7] : "");
     m = parse_ok((const pfam_mesh_read_options *)NULL, txt, (size_t)(p - txt));
@@ -897,8 +903,8 @@ static void test_ascii_refusals(void **state)
     const char *needle;
     pfam_status s;
   } bad[] = {
-      {"solid x\nfacet normal 0 0 1\nouter lop\n", 0, "ASCII STL, line 3: expected 'loop', got 'lop'",
-       PFAM_EMESH},
+      {"solid x\nfacet normal 0 0 1\nouter lop\n", 0,
+       "ASCII STL, line 3: expected 'loop', got 'lop'", PFAM_EMESH},
       {"solid x\rfacet normal 0 0 1\router lop\r", 0, "line 3: expected 'loop'", PFAM_EMESH},
       {"solid x\r\nfacet normal 0 0 1\r\nouter lop\r\n", 0, "line 3: expected 'loop'", PFAM_EMESH},
       {"solid x\nfacet outer loop\n", 0, "line 2: expected 'normal', got 'outer'", PFAM_EMESH},
@@ -931,8 +937,7 @@ static void test_ascii_refusals(void **state)
   parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 7: a facet of more than three vertices (STL facets are triangles)");
   snprintf(txt, sizeof txt, "%s%send\n", head, tri);
-  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
-              "line 7: expected 'endloop', got 'end'");
+  parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH, "line 7: expected 'endloop', got 'end'");
   snprintf(txt, sizeof txt, "%s%sendloop\nendfacets\n", head, tri);
   parse_fails(&pfamt_as_stl, txt, strlen(txt), PFAM_EMESH,
               "line 8: expected 'endfacet', got 'endfacets'");
@@ -946,13 +951,15 @@ static void test_ascii_refusals(void **state)
   memset(txt, ' ', 100);
   memcpy(txt, "solid x\n", 8);
   txt[40] = '\0';
-  parse_fails((const pfam_mesh_read_options *)NULL, txt, 100, PFAM_EMESH, "binary STL: its header counts");
+  parse_fails((const pfam_mesh_read_options *)NULL, txt, 100, PFAM_EMESH,
+              "binary STL: its header counts");
   {
     pfam_mesh m;
     pfamt_fill(&m, sizeof m);
     assert_status(pfam_mesh_read_memory(NULL, 0, NULL, &pfamt_as_stl, &m, NULL, NULL), PFAM_EINVAL);
     assert_status(pfam_mesh_read_memory(NULL, 0, NULL, NULL, &m, NULL, NULL), PFAM_EINVAL);
-    assert_status(pfam_mesh_read_memory("solid", 5, NULL, &pfamt_as_stl, NULL, NULL, NULL), PFAM_EINVAL);
+    assert_status(pfam_mesh_read_memory("solid", 5, NULL, &pfamt_as_stl, NULL, NULL, NULL),
+                  PFAM_EINVAL);
     assert_status(pfam_mesh_read_memory("solid", 5, NULL, NULL, NULL, NULL, NULL), PFAM_EINVAL);
     assert_status(pfam_mesh_read_file(NULL, &pfamt_as_stl, &m, NULL, NULL), PFAM_EINVAL);
     assert_status(pfam_mesh_read_file(NULL, NULL, &m, NULL, NULL), PFAM_EINVAL);
@@ -981,8 +988,13 @@ static void test_files_and_streams(void **state)
     /* names that say another format: the content decides */
     const char *name = k == 0 ? "binary.obj" : k == 1 ? "ascii.obj" : "mesh.stl";
     snprintf(path, sizeof path, "%s/%s", scratch, name);
-    write_file(path, k == 0 ? (const void *)bin : k == 1 ? (const void *)ascii : (const void *)obj,
-               k == 0 ? blen : k == 1 ? alen : olen);
+    write_file(path,
+               k == 0   ? (const void *)bin
+               : k == 1 ? (const void *)ascii
+                        : (const void *)obj,
+               k == 0   ? blen
+               : k == 1 ? alen
+                        : olen);
     assert_status(pfam_mesh_read_file(path, NULL, &m, NULL, &why), PFAM_OK);
     assert_int_equal(m.nv, 8);
     assert_int_equal(m.nf, 12);
@@ -1072,7 +1084,7 @@ static void test_files_and_streams(void **state)
 static void test_locale(void **state)
 {
   static const char *const names[] = {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8",
-                                      "de_DE", "fr_FR", "ru_RU.UTF-8", "nl_NL.UTF-8"};
+                                      "de_DE",       "fr_FR",      "ru_RU.UTF-8", "nl_NL.UTF-8"};
   char *old = setlocale(LC_ALL, NULL), saved[256], probe[16];
   const char *got = NULL;
   tris t = cube_tris();

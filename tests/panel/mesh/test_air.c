@@ -188,7 +188,8 @@ static void test_canopy_converges(void **state)
   want[2] = EJ[0][0];
   want[3] = EJ[1][1];
   want[4] = EJ[2][2];
-  print_message("n_tip panels   mass/closed-1  dGz/b        Jxx/closed-1 Jyy/closed-1 Jzz/closed-1\n");
+  print_message(
+      "n_tip panels   mass/closed-1  dGz/b        Jxx/closed-1 Jyy/closed-1 Jzz/closed-1\n");
   for (nt = 2; nt <= 16; nt *= 2) {
     pfam_mesh m;
     pfam_mat6 A;

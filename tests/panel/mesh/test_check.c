@@ -205,8 +205,8 @@ static void test_components(void **state)
 /* One closed surface inside another is not a body, in either order. */
 static void test_nested(void **state)
 {
-  pfam_mesh big = pfamt_ellipsoid(2, 2, 2, 0, 16, 12), small = pfamt_ellipsoid(1, 0.5, 0.5, 1,
-                                                                                  12, 8);
+  pfam_mesh big = pfamt_ellipsoid(2, 2, 2, 0, 16, 12),
+            small = pfamt_ellipsoid(1, 0.5, 0.5, 1, 12, 8);
   pfam_mesh m;
   (void)state;
   m = pfamt_merge(&big, &small);
@@ -245,7 +245,8 @@ static void test_crossing(void **state)
   {
     pfam_diag why = PFAMT_DIAG1;
     unsigned long fa = 0, fb = 0;
-    assert_status(pfam_mesh_check(&m, &why), PFAM_EMESH); /* the faces named are the crossing pair */
+    assert_status(pfam_mesh_check(&m, &why),
+                  PFAM_EMESH); /* the faces named are the crossing pair */
     assert_int_equal(sscanf(why.message, "faces %lu and %lu cross", &fa, &fb), 2);
     assert_true(fa >= 1 && fa <= a.nf && fb > a.nf && fb <= m.nf);
   }
@@ -311,8 +312,10 @@ static void test_panel_shapes(void **state)
                             "f 5 6 8\n";
   pfam_mesh m, c = pfamt_cube(2, 1.0);
   (void)state;
-  assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
-  assert_check(&m, PFAM_EMESH, "face 1 (vertices 3 2 1 4) is not planar", "split it into triangles");
+  assert_status(pfam_mesh_read_memory(tet, sizeof tet - 1, NULL, &pfamt_as_obj, &m, NULL, NULL),
+                PFAM_OK);
+  assert_check(&m, PFAM_EMESH, "face 1 (vertices 3 2 1 4) is not planar",
+               "split it into triangles");
   pfam_mesh_free(&m);
   { /* a dart: the centre vertex of a face of the 2 x 2 cube pulled across a diagonal */
     m = pfamt_cube(2, 1.0);
@@ -357,7 +360,8 @@ static void test_panel_shapes(void **state)
         memcpy(w.v[4 * i + (size_t)k], c.v[c.f[i][k]], sizeof w.v[0]);
         w.f[i][k] = (int32_t)(4 * i + (size_t)k);
       }
-    assert_check(&w, PFAM_EMESH, "edge 1-2 is used by face 1 only: the mesh is not closed (vertices",
+    assert_check(&w, PFAM_EMESH,
+                 "edge 1-2 is used by face 1 only: the mesh is not closed (vertices",
                  "weld duplicate vertices");
     pfam_mesh_free(&w);
   }
@@ -380,7 +384,8 @@ static void test_flat_body(void **state)
                             "f 1 2 4\nf 2 3 4\nf 3 1 4\nf 1 3 2\n";
   pfam_mesh m;
   (void)state;
-  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL), PFAM_OK);
+  assert_status(pfam_mesh_read_memory(txt, sizeof txt - 1, NULL, &pfamt_as_obj, &m, NULL, NULL),
+                PFAM_OK);
   assert_check(&m, PFAM_EMESH, "component 1", "encloses no volume");
   pfam_mesh_free(&m);
 }
@@ -418,11 +423,10 @@ static void test_valid_meshes(void **state)
 int main(void)
 {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_topology),   cmocka_unit_test(test_position_and_scale),
-      cmocka_unit_test(test_components), cmocka_unit_test(test_nested),
-      cmocka_unit_test(test_crossing),   cmocka_unit_test(test_flat_body),
-      cmocka_unit_test(test_panel_shapes),
-      cmocka_unit_test(test_valid_meshes),
+      cmocka_unit_test(test_topology),     cmocka_unit_test(test_position_and_scale),
+      cmocka_unit_test(test_components),   cmocka_unit_test(test_nested),
+      cmocka_unit_test(test_crossing),     cmocka_unit_test(test_flat_body),
+      cmocka_unit_test(test_panel_shapes), cmocka_unit_test(test_valid_meshes),
   };
   return cmocka_run_group_tests_name("mesh_check", tests, NULL, NULL);
 }

@@ -127,12 +127,10 @@ static void test_parse(void **state)
 
   /* refused, outputs untouched */
   {
-    static const char *const einval[] = {"", "Ellipse", "ellipse ", "naca", "naca4:",
-                                         "naca4:241", "naca4:24120", "naca4:24a2",
-                                         "naca4:-412", "naca5:23012", "clark-y", "clarkY",
-                                         "naca4: 2412"};
-    static const char *const edom[] = {"naca4:2012", "naca4:0412", "naca4:2400",
-                                       "naca4:0000"};
+    static const char *const einval[] = {
+        "",           "Ellipse",    "ellipse ",    "naca",    "naca4:", "naca4:241",  "naca4:24120",
+        "naca4:24a2", "naca4:-412", "naca5:23012", "clark-y", "clarkY", "naca4: 2412"};
+    static const char *const edom[] = {"naca4:2012", "naca4:0412", "naca4:2400", "naca4:0000"};
     size_t i;
     pfamt_fill(&s, sizeof s);
     pfamt_fill(&tr, sizeof tr);
@@ -167,8 +165,8 @@ static void test_parse(void **state)
  * printed half-unit, 5e-6, plus the normalisation). */
 static void test_naca0012_ordinates(void **state)
 {
-  static const double x[18] = {0,    1.25, 2.5,  5,    7.5,  10,   15,   20,   25,
-                               30,   40,   50,   60,   70,   80,   90,   95,   100};
+  static const double x[18] = {0,  1.25, 2.5, 5,  7.5, 10, 15, 20, 25,
+                               30, 40,   50,  60, 70,  80, 90, 95, 100};
   static const double y[18] = {0,     1.894, 2.615, 3.555, 4.200, 4.683, 5.345, 5.737, 5.941,
                                6.002, 5.803, 5.294, 4.563, 3.664, 2.623, 1.448, 0.807, 0.126};
   double tr, m, h, where;
@@ -205,8 +203,8 @@ static void test_naca_mean_line(void **state)
   assert_rel(m, 0.02, TOL_16EPS);
   for (k = 0; k <= 20; ++k) {
     const double x = k / 20.0;
-    const double want = x <= 0.4 ? 0.02 / 0.16 * (0.8 * x - x * x)
-                                 : 0.02 / 0.36 * (0.2 + 0.8 * x - x * x);
+    const double want =
+        x <= 0.4 ? 0.02 / 0.16 * (0.8 * x - x * x) : 0.02 / 0.36 * (0.2 + 0.8 * x - x * x);
     eval(&s, tr, x, &m, &h);
     eval(&s0, tr, x, &m0, &h0);
     assert_abs(m, want, TOL_16EPS * 0.02);
@@ -237,9 +235,10 @@ static void test_naca_mean_line(void **state)
  * mean line part; the table's last digit is 1e-4). */
 static void test_clarky_ordinates(void **state)
 {
-  static const double x[17] = {0, 1.25, 2.5, 5, 7.5, 10, 15, 20, 30, 40, 50, 60, 70, 80, 90, 95, 100};
-  static const double up[17] = {3.50,  5.45,  6.50,  7.90,  8.85, 9.60, 10.69, 11.36, 11.70,
-                                11.40, 10.52, 9.15,  7.35,  5.22, 2.80, 1.49,  0.12};
+  static const double x[17] = {0,  1.25, 2.5, 5,  7.5, 10, 15, 20, 30,
+                               40, 50,   60,  70, 80,  90, 95, 100};
+  static const double up[17] = {3.50,  5.45,  6.50, 7.90, 8.85, 9.60, 10.69, 11.36, 11.70,
+                                11.40, 10.52, 9.15, 7.35, 5.22, 2.80, 1.49,  0.12};
   static const double lo[17] = {3.50, 1.93, 1.47, 0.93, 0.63, 0.42, 0.15, 0.03, 0,
                                 0,    0,    0,    0,    0,    0,    0,    0};
   double tr, m, h, dmax = 0.0, where;
@@ -430,9 +429,9 @@ static void test_meshes_accepted(void **state)
         for (jv = 0; jv < na; ++jv) {
           const double *p = m.v[(size_t)(mid * na + jv)];
           const double ph = 2.0 * 3.14159265358979323846 * jv / na, sh = sin(0.5 * ph);
-          const double z0 = theta[j] > 0.0 ? -(0.5 * c.span - 0.5 * c.thickness) /
-                                                 sin(c.arc_half_angle)
-                                           : -c.arc_radius;
+          const double z0 = theta[j] > 0.0
+                                ? -(0.5 * c.span - 0.5 * c.thickness) / sin(c.arc_half_angle)
+                                : -c.arc_radius;
           double ym, yh;
           eval(&s, tr[k], sh * sh, &ym, &yh);
           assert_abs(p[0], 0.5 * cos(ph), 1e-15);

@@ -16,7 +16,6 @@
 #include "mesh_support.h"
 #include "pfam_test.h"
 
-
 static pfam_mesh ellipsoid(double a, double b, double c, int polar, int na, int nl)
 {
   const double s[3] = {a, b, c};
@@ -125,8 +124,8 @@ static void test_reference_point(void **state)
 /* A rotated mesh gives the rotated matrix, diag(R, R) A diag(R, R)^T. */
 static void test_rotation(void **state)
 {
-  const double zero[3] = {0, 0, 0}, ang = 0.7, ax[3] = {1.0 / sqrt(14.0), 2.0 / sqrt(14.0),
-                                                         3.0 / sqrt(14.0)};
+  const double zero[3] = {0, 0, 0}, ang = 0.7,
+               ax[3] = {1.0 / sqrt(14.0), 2.0 / sqrt(14.0), 3.0 / sqrt(14.0)};
   pfam_panel_options o = pfamt_panel_defaults();
   pfam_mesh m = ellipsoid(3, 2, 1, 0, 16, 10), mr = ellipsoid(3, 2, 1, 0, 16, 10);
   double R[3][3];
@@ -173,7 +172,8 @@ static void test_symmetry_and_lu(void **state)
   const double ref[3] = {0.2, 0.0, -0.4}, ref_off[3] = {0.2, 0.3, -0.4};
   pfam_panel_options o = pfamt_panel_defaults(), os, ol;
   pfam_mesh m = ellipsoid(3, 2, 1, 0, 16, 10);
-  pfam_panel_result full = pfamt_result(), half = pfamt_result(), lu = pfamt_result(), half_off = pfamt_result(), full_off = pfamt_result();
+  pfam_panel_result full = pfamt_result(), half = pfamt_result(), lu = pfamt_result(),
+                    half_off = pfamt_result(), full_off = pfamt_result();
   (void)state;
   o.tolerance = 1e-13;
   os = o;
@@ -297,7 +297,7 @@ static void test_canopy_mesh(void **state)
     m.nv = 77;
     assert_status(pfamt_mesh_canopy(&tight, NULL, 16, 12, 2, &m), PFAM_EDOM);
     assert_int_equal(m.nv, 77); /* untouched */
-    tight.arc_radius = 0.07; /* and below it, within the span rule's 5% */
+    tight.arc_radius = 0.07;    /* and below it, within the span rule's 5% */
     assert_status(pfam_canopy_check(&tight, NULL), PFAM_OK);
     assert_status(pfamt_mesh_canopy(&tight, NULL, 16, 12, 2, &m), PFAM_EDOM);
     assert_status(pfam_canopy_from_span_angle(t + 1.02 * t * sin(th), 1.0, t, th, &tight, NULL),
@@ -329,14 +329,18 @@ static void test_unresolved_sliver(void **state)
   pfam_panel_result r = pfamt_result();
   pfam_diag why = PFAMT_DIAG1;
   (void)state;
-  assert_status(pfam_mesh_read_memory(sliver, sizeof sliver - 1, NULL, &pfamt_as_obj, &m, NULL, &why), PFAM_OK);
+  assert_status(
+      pfam_mesh_read_memory(sliver, sizeof sliver - 1, NULL, &pfamt_as_obj, &m, NULL, &why),
+      PFAM_OK);
   assert_status(pfam_mesh_check(&m, &why), PFAM_OK);
   pfamt_fill(&r, sizeof r);
   assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, &why), PFAM_EMESH);
   assert_non_null(strstr(why.message, "the panels do not resolve the body"));
   assert_untouched(&r);
   pfam_mesh_free(&m);
-  assert_status(pfam_mesh_read_memory(regular, sizeof regular - 1, NULL, &pfamt_as_obj, &m, NULL, &why), PFAM_OK);
+  assert_status(
+      pfam_mesh_read_memory(regular, sizeof regular - 1, NULL, &pfamt_as_obj, &m, NULL, &why),
+      PFAM_OK);
   assert_status(pfam_panel_solve(&m, zero, 1.0, NULL, &r, &why), PFAM_OK);
   assert_true(r.asymmetry < 1e-3 && r.A.m[0][0] > 0.0);
   assert_rel(r.A.m[0][0], r.A.m[1][1], 1e-12);
@@ -562,7 +566,8 @@ static void test_symmetry_checks(void **state)
       const int32_t *f = c.f[i];
       const double y = c.v[f[0]][1] + c.v[f[1]][1] + c.v[f[2]][1] + c.v[f[3]][1];
       const int d = y > 0.0 ? 0 : 1; /* the diagonal from vertex d */
-      const int32_t tri[2][3] = {{f[d], f[d + 1], f[(d + 2) % 4]}, {f[d], f[(d + 2) % 4], f[(d + 3) % 4]}};
+      const int32_t tri[2][3] = {{f[d], f[d + 1], f[(d + 2) % 4]},
+                                 {f[d], f[(d + 2) % 4], f[(d + 3) % 4]}};
       int q;
       for (q = 0; q < 2; ++q, ++t) {
         memcpy(m.f[t], tri[q], sizeof tri[q]);
@@ -839,7 +844,8 @@ static void test_richardson(void **state)
     }
   assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &R, NULL), PFAM_OK);
   assert_mat6(&R, &Ainf, TOL_256EPS);
-  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &A1, NULL), PFAM_OK); /* aliasing */
+  assert_status(pfam_panel_richardson(&A1, 500.0, &A2, 2000.0, 1.0, &A1, NULL),
+                PFAM_OK); /* aliasing */
   assert_mat6(&A1, &Ainf, TOL_256EPS);
   memcpy(&A1, &A2, sizeof A1);
   for (i = 0; i < 6; ++i)
