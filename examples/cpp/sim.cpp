@@ -70,7 +70,7 @@ state rk4(const vehicle &veh, const state &s, double h)
 
 state run(const vec3 &wind)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfam::canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   const pfam_terms t = pfam::arched_terms(c);
   vehicle veh{pfam::rigid_matrix(9.2, {0.0, 0.0, 0.0}, {{{8.0, 0, 0}, {0, 7.5, 0}, {0, 0, 1.2}}}),
               pfam::matrix(t, 1.225, {0.0, 0.0, -0.05}), 4.0};
@@ -103,6 +103,13 @@ int main()
     if (!(worst <= 1e-9 * (1.0 + scale))) {
       std::fprintf(stderr, "pfam-cpp-sim: Galilean invariance violated\n");
       return 1;
+    }
+    // a refusal, in the library's words: a span that does not fit its arc
+    try {
+      (void)pfam::canopy(9.0, 1.0, 0.15, 2.5, 0.611);
+      return 1;
+    } catch (const pfam::error &e) {
+      std::printf("  refused, as it should be: %s\n", e.what());
     }
     return 0;
   } catch (const pfam::error &e) {
