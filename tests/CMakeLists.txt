@@ -50,7 +50,7 @@ pfam_add_test(core/corrected core/test_corrected.c ${PROJECT_SOURCE_DIR}/docs/sw
 
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-  add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c
+  add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c support/failalloc.c
                  $<TARGET_OBJECTS:pfam_core_objects>)
   target_include_directories(test_core_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
                              ${PROJECT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -130,7 +130,7 @@ if(TARGET parafoil_am_panel)
   # with wrapped allocators, as for core/noalloc.
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
     add_executable(test_panel_internal panel/test_internal.c support/mesh_support.c
-                   $<TARGET_OBJECTS:pfam_panel_objects>)
+                   support/failalloc.c $<TARGET_OBJECTS:pfam_panel_objects>)
     target_include_directories(test_panel_internal PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(test_panel_internal PRIVATE pfam_testsupport pfam_warnings
                           Threads::Threads)

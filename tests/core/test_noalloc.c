@@ -15,39 +15,8 @@
 
 #include "pfam_test.h"
 
+#include "failalloc.h"
 #include "internal.h" /* pfami_carlson_rd */
-
-void *__real_malloc(size_t n);
-void *__real_calloc(size_t n, size_t m);
-void *__real_realloc(void *p, size_t n);
-void __real_free(void *p);
-void *__wrap_malloc(size_t n);
-void *__wrap_calloc(size_t n, size_t m);
-void *__wrap_realloc(void *p, size_t n);
-void __wrap_free(void *p);
-
-static int n_alloc, n_free;
-
-void *__wrap_malloc(size_t n)
-{
-  ++n_alloc;
-  return __real_malloc(n);
-}
-void *__wrap_calloc(size_t n, size_t m)
-{
-  ++n_alloc;
-  return __real_calloc(n, m);
-}
-void *__wrap_realloc(void *p, size_t n)
-{
-  ++n_alloc;
-  return __real_realloc(p, n);
-}
-void __wrap_free(void *p)
-{
-  ++n_free;
-  __real_free(p);
-}
 
 static void exercise(void)
 {
@@ -192,10 +161,10 @@ static void exercise(void)
 static void test_no_allocation(void **state)
 {
   (void)state;
-  n_alloc = n_free = 0;
+  pfamt_alloc_reset(-1);
   exercise();
-  assert_int_equal(n_alloc, 0);
-  assert_int_equal(n_free, 0);
+  assert_int_equal(pfamt_alloc_calls, 0);
+  assert_int_equal(pfamt_alloc_frees, 0);
 }
 
 /* errno is left alone, whether it was 0 or held a caller's value. */
@@ -219,11 +188,11 @@ static void test_positive_control(void **state)
   void (*volatile release)(void *) = free;
   void *p;
   (void)state;
-  n_alloc = n_free = 0;
+  pfamt_alloc_reset(-1);
   p = alloc(16);
   release(p);
-  assert_int_equal(n_alloc, 1);
-  assert_int_equal(n_free, 1);
+  assert_int_equal(pfamt_alloc_calls, 1);
+  assert_int_equal(pfamt_alloc_frees, 1);
 }
 
 int main(void)

@@ -23,17 +23,9 @@
 
 #include "mesh_support.h"
 #include "pfam_test.h"
+#include "failalloc.h"
 #include "panel/panel_internal.h"
 #include "panel/fmm/fmm_internal.h" /* and the solver's and the mesh's */
-
-void *__real_malloc(size_t n);
-void *__real_calloc(size_t n, size_t m);
-void *__real_realloc(void *p, size_t n);
-void __real_free(void *p);
-void *__wrap_malloc(size_t n);
-void *__wrap_calloc(size_t n, size_t m);
-void *__wrap_realloc(void *p, size_t n);
-void __wrap_free(void *p);
 
 locale_t __real_newlocale(int mask, const char *name, locale_t base);
 locale_t __wrap_newlocale(int mask, const char *name, locale_t base);
@@ -53,46 +45,11 @@ int __wrap_pthread_create(pthread_t *t, const pthread_attr_t *a, void *(*fn)(voi
   return __real_pthread_create(t, a, fn, arg);
 }
 
-static long calls, fail_at = -1, live;
-
 locale_t __wrap_newlocale(int mask, const char *name, locale_t base)
 {
-  if (++calls == fail_at)
+  if (++pfamt_alloc_calls == pfamt_alloc_fail_at)
     return (locale_t)0;
   return __real_newlocale(mask, name, base);
-}
-
-void *__wrap_malloc(size_t n)
-{
-  void *p;
-  if (++calls == fail_at)
-    return NULL;
-  p = __real_malloc(n);
-  live += p != NULL;
-  return p;
-}
-void *__wrap_calloc(size_t n, size_t m)
-{
-  void *p;
-  if (++calls == fail_at)
-    return NULL;
-  p = __real_calloc(n, m);
-  live += p != NULL;
-  return p;
-}
-void *__wrap_realloc(void *p, size_t n)
-{
-  void *q;
-  if (++calls == fail_at)
-    return NULL;
-  q = __real_realloc(p, n);
-  live += p == NULL && q != NULL;
-  return q;
-}
-void __wrap_free(void *p)
-{
-  live -= p != NULL;
-  __real_free(p);
 }
 
 static const char *scratch = ".";
@@ -275,27 +232,25 @@ static void fail_each(const op *o)
   pfam_status s;
   assert_true(o->out_size <= sizeof out);
   pfamt_fill(&out, sizeof out); /* a result's size: the sentinel's, above 1.0's */
-  calls = 0;
-  fail_at = -1;
+  pfamt_alloc_reset(-1);
   s = o->run(o, &out, &why);
-  n = calls;
+  n = pfamt_alloc_calls;
   if (s != PFAM_OK)
     fail_msg("%s: %s", o->name, why.message);
   if (o->makes_mesh)
     pfam_mesh_free(&out.m);
   assert_true(n > 0);
   for (k = 1; k <= n; ++k) {
-    const long live0 = live;
+    const long live0 = pfamt_alloc_live;
     pfamt_fill(&out, sizeof out);
     why.message[0] = '\0';
-    calls = 0;
-    fail_at = k;
+    pfamt_alloc_reset(k);
     s = o->run(o, &out, &why);
-    fail_at = -1;
-    if (s != PFAM_ENOMEM || live != live0 || !pfamt_is_sentinel(&out, o->out_size))
+    pfamt_alloc_reset(-1);
+    if (s != PFAM_ENOMEM || pfamt_alloc_live != live0 || !pfamt_is_sentinel(&out, o->out_size))
       fail_msg("%s, allocation %ld of %ld failing: status %d (want %d), %ld blocks leaked, "
                "output %s; why: '%s'",
-               o->name, k, n, (int)s, (int)PFAM_ENOMEM, live - live0,
+               o->name, k, n, (int)s, (int)PFAM_ENOMEM, pfamt_alloc_live - live0,
                pfamt_is_sentinel(&out, o->out_size) ? "untouched" : "written", why.message);
     if (o->run != run_write && o->run != run_canopy && o->run != run_canopy_section &&
         o->run != run_ellipsoid && strstr(why.message, "memory") == NULL)
@@ -900,10 +855,9 @@ static void test_tree(void **state)
   pfami_tree_free(&ar, &t);
   assert_int_equal(ar.bytes, 0);
   /* no room: nothing kept */
-  calls = 0;
-  fail_at = 2;
+  pfamt_alloc_reset(2);
   assert_status(pfami_tree_build(&ar, (const double(*)[3])x, diam, N, 16, &t), PFAM_ENOMEM);
-  fail_at = -1;
+  pfamt_alloc_reset(-1);
   assert_int_equal(ar.bytes, 0);
 }
 

@@ -70,12 +70,8 @@ static int exists(const char *path)
 static const char *slurp(const char *path)
 {
   static char buf[1 << 20];
-  FILE *f = fopen(path, "rb");
-  size_t k;
-  assert_non_null(f);
-  k = fread(buf, 1, sizeof buf - 1, f);
-  fclose(f);
-  buf[k] = '\0';
+  assert_true(exists(path));
+  pfamt_read_file(path, buf, sizeof buf);
   return buf;
 }
 

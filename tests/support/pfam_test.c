@@ -362,6 +362,25 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
   }
 }
 
+void pfamt_write_file(const char *path, const void *data, size_t len)
+{
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(data, 1, len, f), len);
+  assert_int_equal(fclose(f), 0);
+}
+
+void pfamt_read_file(const char *path, char *buf, size_t n)
+{
+  FILE *f = fopen(path, "rb");
+  size_t got = 0;
+  if (f != NULL) {
+    got = fread(buf, 1, n - 1, f);
+    fclose(f);
+  }
+  buf[got] = '\0';
+}
+
 /* A program's captured output, less the lines that gcc's coverage runtime
  * adds when it cannot write its data at exit (under a file-size limit the
  * tests set to simulate a full disk): they are the build's, not the
@@ -369,14 +388,8 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
 static void slurp(const char *path, char *buf, size_t n)
 {
   static const char gcov[] = "libgcov profiling error:";
-  FILE *f = fopen(path, "rb");
-  size_t got = 0;
   char *line;
-  if (f != NULL) {
-    got = fread(buf, 1, n - 1, f);
-    fclose(f);
-  }
-  buf[got] = '\0';
+  pfamt_read_file(path, buf, n);
   line = buf;
   while ((line = strstr(line, gcov)) != NULL) {
     char *eol = strchr(line, '\n');

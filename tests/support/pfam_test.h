@@ -88,6 +88,12 @@ void pfamt_diag_is(const pfam_diag *d, pfam_status status, const char *field, co
  * by each terms function. */
 typedef pfam_status (*pfamt_terms_fn)(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 void pfamt_check_bad_canopies(pfamt_terms_fn fn);
+/* Files for the tests: path's whole content written (asserting every byte
+ * went), and read back NUL-terminated into buf (n bytes), a missing file
+ * read as empty. */
+void pfamt_write_file(const char *path, const void *data, size_t len);
+void pfamt_read_file(const char *path, char *buf, size_t n);
+
 /* Runs "prog args" through the shell with stdout and stderr captured in
  * files under dir (named after tag), read back into out and err (NUL
  * terminated, truncated to their sizes). Returns the exit status, or -1 if

@@ -25,14 +25,6 @@
 
 static const char *scratch = ".";
 
-static void write_file(const char *path, const char *text, size_t len)
-{
-  FILE *f = fopen(path, "wb");
-  assert_non_null(f);
-  assert_int_equal(fwrite(text, 1, len, f), len);
-  assert_int_equal(fclose(f), 0);
-}
-
 static void assert_same_mesh(const pfam_mesh *a, const pfam_mesh *b)
 {
   size_t i;
@@ -514,7 +506,7 @@ static void test_writer_failures(void **state)
   snprintf(dir, sizeof dir, "%s/writer-%ld", scratch, (long)getpid());
   (void)mkdir(dir, 0700);
   snprintf(path, sizeof path, "%s/mesh.obj", dir);
-  write_file(path, "old contents\n", 13);
+  pfamt_write_file(path, "old contents\n", 13);
   pid = fork();
   assert_true(pid >= 0);
   if (pid == 0) {
@@ -551,7 +543,7 @@ static void test_writer_failures(void **state)
     char stale[4200];
     snprintf(path, sizeof path, "%s/mesh.obj", dir);
     snprintf(stale, sizeof stale, "%s.tmp-%ld-0", path, (long)getpid());
-    write_file(stale, "another writer's\n", 17);
+    pfamt_write_file(stale, "another writer's\n", 17);
     assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_OK);
     f = fopen(stale, "rb");
     assert_non_null(f);

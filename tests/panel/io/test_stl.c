@@ -219,14 +219,6 @@ static char *cube_obj(size_t *len)
   return s;
 }
 
-static void write_file(const char *path, const void *data, size_t len)
-{
-  FILE *f = fopen(path, "wb");
-  assert_non_null(f);
-  assert_int_equal(fwrite(data, 1, len, f), len);
-  assert_int_equal(fclose(f), 0);
-}
-
 /* a small deterministic generator (xorshift64) for shuffles and jitter */
 static uint64_t rng = 88172645463325252ULL;
 static uint64_t next_random(void)
@@ -988,13 +980,13 @@ static void test_files_and_streams(void **state)
     /* names that say another format: the content decides */
     const char *name = k == 0 ? "binary.obj" : k == 1 ? "ascii.obj" : "mesh.stl";
     snprintf(path, sizeof path, "%s/%s", scratch, name);
-    write_file(path,
-               k == 0   ? (const void *)bin
-               : k == 1 ? (const void *)ascii
-                        : (const void *)obj,
-               k == 0   ? blen
-               : k == 1 ? alen
-                        : olen);
+    pfamt_write_file(path,
+                     k == 0   ? (const void *)bin
+                     : k == 1 ? (const void *)ascii
+                              : (const void *)obj,
+                     k == 0   ? blen
+                     : k == 1 ? alen
+                              : olen);
     assert_status(pfam_mesh_read_file(path, NULL, &m, NULL, &why), PFAM_OK);
     assert_int_equal(m.nv, 8);
     assert_int_equal(m.nf, 12);
