@@ -5,7 +5,8 @@
 add_library(pfam_program_support STATIC support/cli.c support/failure.c support/report.c
             support/svgplot.c support/output.c)
 target_link_libraries(pfam_program_support PUBLIC parafoil_am::parafoil_am PRIVATE pfam_warnings)
-target_compile_definitions(pfam_program_support PRIVATE _POSIX_C_SOURCE=200809L)
+# POSIX and X/Open: realpath, for telling two names of one file apart
+target_compile_definitions(pfam_program_support PRIVATE _POSIX_C_SOURCE=200809L _XOPEN_SOURCE=700)
 target_include_directories(pfam_program_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 if(UNIX)
   target_link_libraries(pfam_program_support PUBLIC m)

@@ -281,7 +281,9 @@ static void say(const char *fmt, ...)
   char msg[SAID_LEN];
   va_list ap;
   va_start(ap, fmt);
-  (void)vsnprintf(msg, sizeof msg, fmt, ap);
+  /* clang-analyzer 14 misreads va_list (an array type on x86-64) as
+   * uninitialised after va_start: a known false positive */
+  (void)vsnprintf(msg, sizeof msg, fmt, ap); /* NOLINT(clang-analyzer-valist.Uninitialized) */
   va_end(ap);
   fprintf(stderr, PROG ": %s\n", msg);
   if (said.n < (int)(sizeof said.text / sizeof said.text[0]))

@@ -405,10 +405,12 @@ static pfam_status enclosed_air(const options *o, air *e, pfam_diag *d)
   e->G[0] = Ac.m[1][5] / e->volume + 0.0;
   e->G[1] = -Ac.m[0][5] / e->volume + 0.0;
   e->G[2] = Ac.m[0][4] / e->volume + 0.0;
-  if (!isfinite(e->mass))
-    return pfam_diag_fail(d, PFAM_EDOM, "density",
-                          "the enclosed air's mass, density %g x volume %g, overflows", o->density,
-                          e->volume);
+  if (!isfinite(e->mass)) { /* the status itself: the analyzer cannot see through the call */
+    (void)pfam_diag_fail(d, PFAM_EDOM, "density",
+                         "the enclosed air's mass, density %g x volume %g, overflows", o->density,
+                         e->volume);
+    return PFAM_EDOM;
+  }
   if ((s = pfam_enclosed_air_matrix(&o->canopy, 1.0, e->G, &AG, d)) != PFAM_OK ||
       (s = pfam_enclosed_air_matrix(&o->canopy, o->density, o->ref, &e->A, d)) != PFAM_OK)
     return s;

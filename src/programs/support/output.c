@@ -1,9 +1,6 @@
 /*
  * output.c: standard output checked, files written all or none (output.h).
  */
-#ifndef _XOPEN_SOURCE
-#  define _XOPEN_SOURCE 700 /* realpath (glibc declares it for X/Open only) */
-#endif
 #include "output.h"
 
 #include <errno.h>
@@ -292,11 +289,10 @@ static int output_files(const char *prog, const pfamp_output_file *files, size_t
     if (e == EEXIST && strcmp(files[first].path, files[bad].path) != 0) {
       /* two names for one file: the second would replace the first */
       const char *lead = "the same file as ";
-      char *why = malloc(strlen(lead) + strlen(files[first].path) + 1);
-      if (why != NULL) {
-        strcpy(why, lead);
-        strcat(why, files[first].path);
-      }
+      const size_t len = strlen(lead) + strlen(files[first].path) + 1;
+      char *why = malloc(len);
+      if (why != NULL)
+        (void)snprintf(why, len, "%s%s", lead, files[first].path);
       report(prog, files, s, n, bad, why != NULL ? why : "the same file as another");
       free(why);
     } else {
