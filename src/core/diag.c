@@ -92,6 +92,9 @@ pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field, const
     d->field[k] = '\0';
   }
   va_start(ap, fmt);
+  /* clang-analyzer 14 misreads va_list (an array type on x86-64) as
+   * uninitialised after va_start: a known false positive at each va_arg */
+  /* NOLINTBEGIN(clang-analyzer-valist.Uninitialized) */
   for (p = fmt != NULL ? fmt : ""; *p != '\0'; ++p) {
     char t[48];
     size_t n = 0;
@@ -147,6 +150,7 @@ pfam_status pfam_diag_fail(pfam_diag *d, pfam_status s, const char *field, const
     put(d->message, PFAM_DIAG_MESSAGE_LEN, &used, t, n);
     p = q;
   }
+  /* NOLINTEND(clang-analyzer-valist.Uninitialized) */
   va_end(ap);
   d->message[used < PFAM_DIAG_MESSAGE_LEN ? used : PFAM_DIAG_MESSAGE_LEN - 1] = '\0';
   if (d->message[0] == '\0') /* never empty: the status's own words */

@@ -693,10 +693,10 @@ pfam_status pfami_write_stl(const pfam_mesh *m, FILE *f, const char *field, cons
       len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
       memset(rec, 0, sizeof rec);
       for (j = 0; j < 3; ++j)
-        put_float(rec + 4 * j, len > 0.0 && isfinite(len) ? nn[j] / len : 0.0);
+        put_float(rec + (size_t)(4 * j), len > 0.0 && isfinite(len) ? nn[j] / len : 0.0);
       for (k = 0; k < 3; ++k)
         for (j = 0; j < 3; ++j)
-          put_float(rec + 12 + 12 * k + 4 * j, p[k][j]);
+          put_float(rec + (size_t)(12 + 12 * k + 4 * j), p[k][j]);
       ok = fwrite(rec, 1, sizeof rec, f) == sizeof rec;
     }
   }
