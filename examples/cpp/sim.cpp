@@ -70,7 +70,7 @@ state rk4(const vehicle &veh, const state &s, double h)
 
 state run(const vec3 &wind)
 {
-  const pfam_canopy c = pfam_canopy_make(3.0, 1.0, 0.15, 2.5, 0.611);
+  const pfam_canopy c = pfam::canopy(3.0, 1.0, 0.15, 2.5, 0.611);
   const pfam_terms t = pfam::arched_terms(c);
   vehicle veh{pfam::rigid_matrix(9.2, {0.0, 0.0, 0.0}, {{{8.0, 0, 0}, {0, 7.5, 0}, {0, 0, 1.2}}}),
               pfam::matrix(t, 1.225, {0.0, 0.0, -0.05}), 4.0};
