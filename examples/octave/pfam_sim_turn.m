@@ -20,7 +20,7 @@
 %
 %   Usage, from the repository root after building with
 %   -DPFAM_BUILD_MEX=ON:
-%     addpath build/matlab; addpath matlab/examples; pfam_sim_turn
+%     addpath build/matlab; addpath examples/octave; pfam_sim_turn
 %   It prints, per model, the roll acceleration at the brake step and the
 %   turn rate at the end (pfam-sim prints -5.26717, -4.21552, -5.18859
 %   deg/s^2 and 7.282, 7.275, 7.283 deg/s), and plots the roll acceleration about the
