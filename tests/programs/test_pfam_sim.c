@@ -250,7 +250,7 @@ static void test_turn(void **state)
  * roll) and for the run without apparent mass, and linear in the brake at
  * the step: from the trimmed, symmetric state the change of the rates is
  * M^-1 times the control moment, which is linear in the brake (Eq. 69 with
- * the loads of the Snowflake set). Then the figures the README and
+ * the loads of the Snowflake set). Then the figures docs/programs.md and
  * docs/dynamics.md quote: an adverse roll in every model, the arched model
  * within 2% of no apparent mass and Lissaman-Brown's 15% or more slower. */
 static void test_roll_difference(void **state)
@@ -349,7 +349,7 @@ static const char *const sim_labels[3] = {"no apparent mass", "Lissaman-Brown (1
  * alone: from the state the glide has at the step time, the brake on.
  * - Against examples/octave/pfam_sim_turn.m, which flies the same vehicle
  *   with ode45 (RelTol 1e-9) restarted at the step and prints -5.267,
- *   -4.216 and -5.189 deg/s^2 (README.md): to half a unit of their 4th
+ *   -4.216 and -5.189 deg/s^2 (docs/octave.md): to half a unit of their 4th
  *   digit, 5e-4, plus 1e-4 for the two integrators.
  * - The step off the grids of the records (20 ms) and of RK4 (5 ms): the
  *   same response, but for the glide's own drift over the shift (the trim
