@@ -169,9 +169,9 @@ static void test_same_as_the_fit(void **state)
 /*
  * Against the panel method (Richardson-extrapolated; its own error is about
  * 0.1%) on canopies drawn at random in the box and never fitted
- * (holdout.csv): every mass and inertia within 1% (the model's claim is 3%;
- * 0.75% measured) and both centres within 0.2% of R (claim 1%; 0.07%
- * measured); on the fitted grid within 1% and 0.2% as well.
+ * (holdout.csv): every mass and inertia within 1% (the model's claim; 0.75%
+ * measured) and both centres within 0.2% of R (the claim; 0.07% measured);
+ * on the fitted grid within 1% and 0.2% as well.
  */
 static void test_against_the_panel_method(void **state)
 {
