@@ -1,9 +1,9 @@
 // pfam.hpp: a thin header-only C++17 adaptor over libparafoil_am.
 //
-// std::array in and out, exceptions instead of status codes: a refusal
-// throws pfam::error, whose what() is the library's own line
-// (pfam_diag_format). Everything is inline over the C API; nothing here
-// allocates but the exception's message.
+// std::array in and out, exceptions instead of status codes: a pfam::error
+// carries the library's own line for the failure (pfam_diag_format's).
+// Everything is inline over the C API; nothing here allocates but the
+// exception's message.
 #ifndef PFAM_HPP
 #define PFAM_HPP
 
@@ -19,49 +19,45 @@ using vec3 = std::array<double, 3>;
 using mat3 = std::array<vec3, 3>;
 using mat6 = std::array<std::array<double, 6>, 6>;
 
-/// A status other than PFAM_OK: what() is the library's line, field() the
-/// member or argument at fault ("" for none), message() what is wrong.
+/// A status other than PFAM_OK: what() is pfam_diag_format's line, e.g.
+/// "pfam_canopy_make: PFAM_EDOM: span: b = 9 does not fit 2 R sin(Theta) + t
+/// = 3.018 within 5% (finite input outside the model's domain)"; field is
+/// the member or argument at fault ("" for none).
 class error : public std::runtime_error {
 public:
   error(const pfam_diag &d, const char *where)
-      : std::runtime_error(line(d, where)), status(d.status), diag(d)
+      : std::runtime_error(format(d, where)), status(d.status), field(d.field)
   {
-  }
-  std::string field() const
-  {
-    return diag.field;
-  }
-  std::string message() const
-  {
-    return diag.message;
   }
   pfam_status status;
-  pfam_diag diag;
+  std::string field;
 
 private:
-  static std::string line(const pfam_diag &d, const char *where)
+  static std::string format(const pfam_diag &d, const char *where)
   {
-    char buf[PFAM_DIAG_FIELD_LEN + PFAM_DIAG_MESSAGE_LEN + 128];
-    pfam_diag_format(&d, where, buf, sizeof buf);
-    return buf;
+    char line[PFAM_DIAG_FIELD_LEN + PFAM_DIAG_MESSAGE_LEN + 160];
+    pfam_diag_format(&d, where, line, sizeof line);
+    return line;
   }
 };
 
-/// Throws the error of a call that returned s and filled d.
-inline void check(pfam_status s, const pfam_diag &d, const char *where)
+/// Runs a call that takes a pfam_diag * last, and throws its reason.
+template <class F> inline void check(const char *where, F &&call)
 {
-  if (s != PFAM_OK)
+  pfam_diag d{};
+  if (call(&d) != PFAM_OK)
     throw error(d, where);
 }
 
-/// The paper's constants on a canopy of span, chord, thickness, radius and
-/// half-angle, checked (pfam_canopy_make).
-inline pfam_canopy canopy(double b, double c, double t, double R, double theta)
+/// A checked canopy with the paper's model constants (pfam_canopy_make).
+inline pfam_canopy canopy(double span, double chord, double thickness, double arc_radius,
+                          double arc_half_angle)
 {
-  pfam_canopy out{};
-  pfam_diag d{};
-  check(pfam_canopy_make(b, c, t, R, theta, &out, &d), d, "pfam_canopy_make");
-  return out;
+  pfam_canopy c{};
+  check("pfam_canopy_make", [&](pfam_diag *d) {
+    return pfam_canopy_make(span, chord, thickness, arc_radius, arc_half_angle, &c, d);
+  });
+  return c;
 }
 
 inline mat6 to_array(const pfam_mat6 &m)
@@ -85,16 +81,14 @@ inline pfam_mat6 to_c(const mat6 &a)
 inline pfam_terms arched_terms(const pfam_canopy &c)
 {
   pfam_terms t{};
-  pfam_diag d{};
-  check(pfam_arched_terms(&c, &t, &d), d, "pfam_arched_terms");
+  check("pfam_arched_terms", [&](pfam_diag *d) { return pfam_arched_terms(&c, &t, d); });
   return t;
 }
 
 inline mat6 matrix(const pfam_terms &t, double rho, const vec3 &o)
 {
   pfam_mat6 m{};
-  pfam_diag d{};
-  check(pfam_matrix(&t, rho, o.data(), &m, &d), d, "pfam_matrix");
+  check("pfam_matrix", [&](pfam_diag *d) { return pfam_matrix(&t, rho, o.data(), &m, d); });
   return to_array(m);
 }
 
@@ -105,8 +99,8 @@ inline mat6 rigid_matrix(double mass, const vec3 &r_cg, const mat3 &J)
     for (int b = 0; b < 3; ++b)
       j.m[a][b] = J[a][b];
   pfam_mat6 m{};
-  pfam_diag d{};
-  check(pfam_rigid_matrix(mass, r_cg.data(), &j, &m, &d), d, "pfam_rigid_matrix");
+  check("pfam_rigid_matrix",
+        [&](pfam_diag *d) { return pfam_rigid_matrix(mass, r_cg.data(), &j, &m, d); });
   return to_array(m);
 }
 
@@ -119,10 +113,10 @@ inline rates accelerations(const mat6 &A_real, const mat6 &A_app, const vec3 &v,
 {
   const pfam_mat6 R = to_c(A_real), A = to_c(A_app);
   rates r{};
-  pfam_diag d{};
-  check(pfam_accelerations(&R, &A, v.data(), w.data(), wind.data(), f.data(), g.data(),
-                           omit_munk ? PFAM_OMIT_MUNK : 0u, r.dv.data(), r.dw.data(), &d),
-        d, "pfam_accelerations");
+  check("pfam_accelerations", [&](pfam_diag *d) {
+    return pfam_accelerations(&R, &A, v.data(), w.data(), wind.data(), f.data(), g.data(),
+                              omit_munk ? PFAM_OMIT_MUNK : 0u, r.dv.data(), r.dw.data(), d);
+  });
   return r;
 }
 
