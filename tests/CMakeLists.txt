@@ -72,7 +72,10 @@ if(CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
 endif()
 
 # A shared library exports exactly what its headers declare (PFAM_API).
-if(BUILD_SHARED_LIBS AND CMAKE_NM AND UNIX AND NOT APPLE)
+# Coverage and sanitizer runtimes export symbols of their own, so
+# instrumented builds skip it (as the symbols check above).
+if(BUILD_SHARED_LIBS AND CMAKE_NM AND UNIX AND NOT APPLE AND NOT PFAM_SANITIZE
+   AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize|--coverage")
   set(_pfam_core_headers "")
   foreach(h status diag version canopy terms matrix dynamics ellipsoid air)
     list(APPEND _pfam_core_headers ${PROJECT_SOURCE_DIR}/include/parafoil_am/${h}.h)

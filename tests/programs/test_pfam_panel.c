@@ -33,9 +33,30 @@
 static const char *prog, *dir;
 static char out[1 << 16], err[1 << 16];
 
+/* The progress lines a run longer than a second writes to stderr
+ * ("pfam-panel: solve  20% (1.5 s)"), removed: on a slow or instrumented
+ * build they come and go, the rest of stderr does not. */
+static void drop_progress(char *text)
+{
+  char *line = text;
+  while (*line != '\0') {
+    char *eol = strchr(line, '\n');
+    char *end = eol != NULL ? eol + 1 : line + strlen(line);
+    const char *pct = strstr(line, "% (");
+    const int progress = strncmp(line, "pfam-panel: ", 12) == 0 && pct != NULL && pct < end &&
+                         end - line > 16 && strncmp(end - 4, " s)\n", 4) == 0;
+    if (progress)
+      memmove(line, end, strlen(end) + 1);
+    else
+      line = end;
+  }
+}
+
 static int run(const char *args)
 {
-  return pfamt_run(prog, args, dir, "pfam-panel", out, sizeof out, err, sizeof err);
+  const int st = pfamt_run(prog, args, dir, "pfam-panel", out, sizeof out, err, sizeof err);
+  drop_progress(err);
+  return st;
 }
 
 /* pfam_strerror's words, as pfam_diag_format ends the library's line */
