@@ -5,13 +5,18 @@
  */
 #include "internal.h"
 
-/* The inputs' checks in the order of status.h: every finiteness test (the
- * eight terms, rho, o) before any domain test, so that a NaN density beats a
- * negative mass. */
-static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[3], pfam_diag *d)
+/* The refusal of inputs that the fast test in pfam_matrix found bad: the
+ * first fault in the order of status.h, every finiteness test (the eight
+ * terms, rho, o) before any domain test, so that a NaN density beats a
+ * negative mass; then the masses (and the inertias that matter, above 1e-6
+ * of the largest, as the panel module's rule) that underflow below the
+ * normal range at rho, where they have lost their precision (a density of
+ * 5e-324 gave a matrix of zeros). Kept out of the call's path. */
+static pfam_status refuse(const pfam_terms *t, double rho, const double o[3], pfam_diag *d)
 {
   const double v[12] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2],
                         t->a_pc, t->a_rc, rho,     o[0],    o[1],    o[2]};
+  const double Imax = fmax(t->I[0], fmax(t->I[1], t->I[2]));
   int k;
 
   if (!pfami_all_finite(v, 12)) {
@@ -32,7 +37,19 @@ static pfam_status check_inputs(const pfam_terms *t, double rho, const double o[
   }
   if (!(rho > 0.0))
     return pfam_diag_fail(d, PFAM_EDOM, "rho", "rho = %g is not > 0", rho);
-  return PFAM_OK;
+  for (k = 0; k < 3; ++k)
+    if (!(rho * t->m[k] >= DBL_MIN))
+      return pfam_diag_fail(d, PFAM_EDOM, "rho",
+                            "the apparent mass underflows: rho terms.m[%d] = %g x %g is below the "
+                            "normal range of double precision",
+                            k, rho, t->m[k]);
+  for (k = 0; k < 3; ++k)
+    if (t->I[k] > 1e-6 * Imax && !(rho * t->I[k] >= DBL_MIN))
+      return pfam_diag_fail(d, PFAM_EDOM, "rho",
+                            "the apparent inertia underflows: rho terms.I[%d] = %g x %g is below "
+                            "the normal range of double precision",
+                            k, rho, t->I[k]);
+  return PFAM_OK; /* not reached: the fast test found a fault */
 }
 
 /*
@@ -52,7 +69,6 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
 {
   pfam_mat6 A;
   double m[3], I[3], r[3][3], p3, a3;
-  pfam_status s;
   int i, j, k;
 
   if (t == NULL)
@@ -61,33 +77,25 @@ pfam_status pfam_matrix(const pfam_terms *t, double rho, const double o[3], pfam
     return pfami_fail_null(diag, "o");
   if (A_o == NULL)
     return pfami_fail_null(diag, "A_o");
-  s = check_inputs(t, rho, o, diag);
-  if (s != PFAM_OK)
-    return s;
-
   for (k = 0; k < 3; ++k) {
     m[k] = rho * t->m[k];
     I[k] = rho * t->I[k];
   }
-  /* a mass below the normal range has lost its precision (a density of
-   * 5e-324 gave a matrix of zeros): refused, as the panel module refuses
-   * its own */
-  for (k = 0; k < 3; ++k)
-    if (!(m[k] >= DBL_MIN))
-      return pfam_diag_fail(diag, PFAM_EDOM, "rho",
-                            "the apparent mass underflows: rho terms.m[%d] = %g x %g is below the "
-                            "normal range of double precision",
-                            k, rho, t->m[k]);
-  /* and an inertia that matters (above 1e-6 of the largest), as the panel
-   * module's rule; a zero one is a term the model does not have */
+  /* every input check at once, without a branch each (they were a third of
+   * the call's cost that way); refuse() names the fault. NaN fails every
+   * comparison. */
   {
-    const double Imax = fmax(t->I[0], fmax(t->I[1], t->I[2]));
+    const double v[12] = {t->m[0], t->m[1], t->m[2], t->I[0], t->I[1], t->I[2],
+                          t->a_pc, t->a_rc, rho,     o[0],    o[1],    o[2]};
+    /* not fmax: a call to libm, where a NaN is refused anyway */
+    const double I01 = t->I[0] > t->I[1] ? t->I[0] : t->I[1];
+    const double Itol = 1e-6 * (I01 > t->I[2] ? I01 : t->I[2]);
+    int ok = pfami_all_finite(v, 12) & (rho > 0.0);
     for (k = 0; k < 3; ++k)
-      if (t->I[k] > 1e-6 * Imax && !(I[k] >= DBL_MIN))
-        return pfam_diag_fail(diag, PFAM_EDOM, "rho",
-                              "the apparent inertia underflows: rho terms.I[%d] = %g x %g is below "
-                              "the normal range of double precision",
-                              k, rho, t->I[k]);
+      ok &= (t->m[k] > 0.0) & (t->I[k] >= 0.0) & (m[k] >= DBL_MIN) &
+            ((t->I[k] <= Itol) | (I[k] >= DBL_MIN));
+    if (!ok)
+      return refuse(t, rho, o, diag);
   }
   /* a_po = (-o1, -o2, -a_pc - o3), a_ro = (-o1, -o2, -a_rc - o3): centres at
    * (0, 0, -a) with z down. Their x and y components coincide. */
