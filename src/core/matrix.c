@@ -43,13 +43,14 @@ static pfam_status refuse(const pfam_terms *t, double rho, const double o[3], pf
                             "the apparent mass underflows: rho terms.m[%d] = %g x %g is below the "
                             "normal range of double precision",
                             k, rho, t->m[k]);
-  for (k = 0; k < 3; ++k)
+  /* what is left, since the fast test found a fault: an inertia */
+  for (k = 0; k < 2; ++k)
     if (t->I[k] > 1e-6 * Imax && !(rho * t->I[k] >= DBL_MIN))
-      return pfam_diag_fail(d, PFAM_EDOM, "rho",
-                            "the apparent inertia underflows: rho terms.I[%d] = %g x %g is below "
-                            "the normal range of double precision",
-                            k, rho, t->I[k]);
-  return PFAM_OK; /* not reached: the fast test found a fault */
+      break;
+  return pfam_diag_fail(d, PFAM_EDOM, "rho",
+                        "the apparent inertia underflows: rho terms.I[%d] = %g x %g is below the "
+                        "normal range of double precision",
+                        k, rho, t->I[k]);
 }
 
 /*
