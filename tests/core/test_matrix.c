@@ -445,6 +445,10 @@ static void test_messages(void **state)
   t.I[1] = 0.5;
   assert_status(pfam_matrix(&t, 1e-308, o, &A, &d), PFAM_EDOM);
   assert_diag(&d, PFAM_EDOM, "rho", "the apparent inertia underflows: rho terms.I[0]");
+  t.I[0] = t.I[1] = 0.0; /* the last inertia alone */
+  t.I[2] = 1.0;
+  assert_status(pfam_matrix(&t, 1e-308, o, &A, &d), PFAM_EDOM);
+  assert_diag(&d, PFAM_EDOM, "rho", "the apparent inertia underflows: rho terms.I[2] = 1e-308 x 1");
 }
 
 int main(void)
