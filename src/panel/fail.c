@@ -35,3 +35,14 @@ pfam_status pfami_check_size(const void *s, size_t size, size_t known, const cha
                             size - known, known, i, (unsigned)b[i]);
   return PFAM_OK;
 }
+
+pfam_status pfami_versioned_init(void *s, size_t size, size_t known, const char *name, pfam_diag *d)
+{
+  if (s == NULL)
+    return pfami_fail_null(d, name);
+  if (size < known)
+    return pfami_check_size(s, size, known, "size", d);
+  memset(s, 0, size);
+  *(size_t *)s = size; /* every versioned struct begins with its size */
+  return PFAM_OK;
+}

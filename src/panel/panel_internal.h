@@ -72,6 +72,12 @@ PFAMI_HIDDEN const char *pfami_face_name(const pfam_mesh *m, size_t i, long base
 PFAMI_HIDDEN pfam_status pfami_check_size(const void *s, size_t size, size_t known,
                                           const char *field, pfam_diag *d);
 
+/* The start of every versioned struct's init function: s (named name)
+ * not NULL, size at least known (this version's sizeof), then s zeroed
+ * over its size bytes and its first member, size, set to it. */
+PFAMI_HIDDEN pfam_status pfami_versioned_init(void *s, size_t size, size_t known, const char *name,
+                                              pfam_diag *d);
+
 /* ---- memory.c ------------------------------------------------------------- */
 
 /* Allocation with a running total, for the peak-memory diagnostic. */

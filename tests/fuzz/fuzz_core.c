@@ -48,11 +48,7 @@
 
 #include "internal.h" /* pfami_carlson_rd */
 
-#define CHECK(c)                                                                                   \
-  do {                                                                                             \
-    if (!(c))                                                                                      \
-      __builtin_trap();                                                                            \
-  } while (0)
+#include "fuzz_support.h"
 
 static const unsigned char FILL = 0x5A;
 
@@ -86,26 +82,16 @@ static void check_status(pfam_status s)
         s == PFAM_ENOTSPD);
 }
 
-/* The diag of the call just made (dg() gave it, filled): untouched on
- * success; else its status, a NUL-terminated field and a non-empty,
- * NUL-terminated message, index_base kept. */
+/* The diag of each call, armed by dg() (fuzz_support.h), checked by check_diag. */
 static pfam_diag DG;
 static pfam_diag *dg(void)
 {
-  fill(&DG, sizeof DG);
+  diag_arm(&DG);
   return &DG;
 }
 static void check_diag(pfam_status s)
 {
-  if (s == PFAM_OK) {
-    CHECK(filled(&DG, sizeof DG));
-    return;
-  }
-  CHECK(DG.status == s);
-  CHECK(filled(&DG.index_base, sizeof DG.index_base));
-  CHECK(memchr(DG.field, '\0', sizeof DG.field) != NULL);
-  CHECK(memchr(DG.message, '\0', sizeof DG.message) != NULL);
-  CHECK(DG.message[0] != '\0');
+  diag_after(&DG, s);
 }
 
 /* the output of a call made with dg(): finite and as promised on success,

@@ -26,36 +26,7 @@
 
 #include <parafoil_am/panel.h>
 
-#define CHECK(c)                                                                                   \
-  do {                                                                                             \
-    if (!(c))                                                                                      \
-      __builtin_trap();                                                                            \
-  } while (0)
-
-/* A diag before a call: every byte but index_base set, so that a call that
- * writes it on success is seen. */
-static void diag_arm(pfam_diag *d)
-{
-  memset(d, 0x5A, sizeof *d);
-  d->index_base = 0;
-}
-
-/* After the call that returned s: on failure the diag holds s, a
- * NUL-terminated field and a NUL-terminated, non-empty message; on success
- * it is as diag_arm left it. */
-static void diag_after(const pfam_diag *d, pfam_status s)
-{
-  pfam_diag armed;
-  diag_arm(&armed);
-  if (s == PFAM_OK) {
-    CHECK(memcmp(d, &armed, sizeof *d) == 0);
-    return;
-  }
-  CHECK(d->status == s);
-  CHECK(memchr(d->field, '\0', sizeof d->field) != NULL);
-  CHECK(memchr(d->message, '\0', sizeof d->message) != NULL);
-  CHECK(d->message[0] != '\0');
-}
+#include "fuzz_support.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

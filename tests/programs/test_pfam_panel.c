@@ -77,30 +77,6 @@ static void expect(const char *args, int status, const char *line)
   }
 }
 
-/* the 36 numbers of "key":[[...],...] */
-static void matrix_after(const char *s, const char *key, pfam_mat6 *A)
-{
-  char pat[64];
-  const char *p;
-  int i, j;
-  snprintf(pat, sizeof pat, "\"%s\":[", key);
-  p = strstr(s, pat);
-  assert_non_null(p);
-  p += strlen(pat);
-  for (i = 0; i < 6; ++i) {
-    assert_true(*p == '[');
-    ++p;
-    for (j = 0; j < 6; ++j) {
-      char *end;
-      A->m[i][j] = strtod(p, &end);
-      assert_true(end != p);
-      p = end + 1;
-    }
-    if (*p == ',')
-      ++p;
-  }
-}
-
 /* ---- csv and sdf ------------------------------------------------------- */
 
 /* The entry names of SDFormat's <fluid_added_mass> (sdf/1.10/inertial.sdf):
@@ -231,7 +207,7 @@ static void csv_check(const char *csv, const char *js, const char *source, int r
     assert_true(p[0] == ','); /* two empty fields */
     p += 1;
   }
-  matrix_after(js, key, &A);
+  pfamt_json_matrix(js, key, &A);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j) {
       assert_true(*p == ',');
@@ -321,7 +297,7 @@ static void test_csv_and_sdf(void **state)
     snprintf(args, sizeof args, "--canopy --panels 240 --symmetry %s --format json", refs[n]);
     assert_int_equal(run(args), 0);
     memcpy(js, out, sizeof out);
-    matrix_after(js, "A", &A);
+    pfamt_json_matrix(js, "A", &A);
     snprintf(args, sizeof args, "--canopy --panels 240 --symmetry %s --format csv", refs[n]);
     assert_int_equal(run(args), 0);
     csv_check(out, js, "canopy", 0, "A");
@@ -393,7 +369,7 @@ static void test_mesh_axes(void **state)
   /* --mesh-axes flu on the same mesh: the matrix as it is */
   snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format json", path);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   snprintf(args, sizeof args,
            "--mesh \"%s\" --ref 0.1,-0.2,-0.5 --format sdf --mesh-axes flu "
            "--mesh-unit m --density 1",
@@ -488,7 +464,7 @@ static void test_canopy_json(void **state)
   (void)state;
   assert_int_equal(run("--canopy --panels 240 --symmetry --format json"), 0);
   assert_true(pfamt_json_object(out));
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   assert_true(pfamt_asym(&A) == 0.0); /* symmetrised */
   assert_true(pfamt_cholesky_ok(&A));
   assert_true(pfamt_json_number(out, "panels") > 200);
@@ -547,9 +523,9 @@ static void test_sections(void **state)
   assert_non_null(strstr(out, "section: naca4, 0.15 thick over the chord, camber 0.04 at 0.4"));
   /* the default is the ellipse, bit for bit */
   assert_int_equal(run("--canopy --panels 240 --format json"), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   assert_int_equal(run("--canopy --panels 240 --section ellipse --format json"), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
   /* the written mesh is the section's */
   snprintf(args, sizeof args,
@@ -557,19 +533,19 @@ static void test_sections(void **state)
            "\"%s/s.obj\" --format json",
            dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   assert_true(fabs(A.m[0][2]) > 1e-4); /* the u-w coupling of camber */
   snprintf(args, sizeof args, "--mesh \"%s/s.obj\" --format json", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
   /* --richardson meshes the section twice */
   assert_int_equal(run("--canopy --panels 400 --section naca4:2415 --richardson --symmetry "
                        "--format json"),
                    0);
-  matrix_after(out, "A_fine", &A);
+  pfamt_json_matrix(out, "A_fine", &A);
   assert_int_equal(run("--canopy --panels 400 --section naca4:2415 --symmetry --format json"), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
   /* refusals: usage (2), values the library refuses (1), each in the
    * library's line (pfam_diag_format): the section's member at fault */
@@ -645,10 +621,10 @@ static void test_write_and_read_mesh(void **state)
   (void)state;
   snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s/c.obj\" --format json", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   snprintf(args, sizeof args, "--mesh \"%s/c.obj\" --format json", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
   assert_int_equal(run(args + 0 /* text too */), 0);
   snprintf(args, sizeof args, "--mesh \"%s/c.obj\"", dir);
@@ -680,7 +656,7 @@ static void test_write_and_read_mesh(void **state)
   }
   snprintf(args, sizeof args, "--mesh \"%s/c.stl\" --format json", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_mat6(&B, &A, 0.03);
 }
 
@@ -694,10 +670,10 @@ static void test_mesh_sources(void **state)
   (void)state;
   snprintf(args, sizeof args, "--canopy --panels 240 --write-mesh \"%s/s.obj\" --format json", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   snprintf(args, sizeof args, "--mesh - --format json < \"%s/s.obj\"", dir);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
   snprintf(args, sizeof args, "--mesh - --format json --symmetry < \"%s/s.obj\"", dir);
   assert_int_equal(run(args), 0);
@@ -724,7 +700,7 @@ static void test_mesh_sources(void **state)
     snprintf(args, sizeof args, "--mesh \"%s\" --format json", fifo);
     assert_int_equal(run(args), 0);
     assert_int_equal(waitpid(pid, &st, 0), pid);
-    matrix_after(out, "A", &B);
+    pfamt_json_matrix(out, "A", &B);
     assert_memory_equal(&A, &B, sizeof A);
     (void)remove(fifo);
   }
@@ -838,16 +814,16 @@ static void test_stl_mesh(void **state)
     write_cube(path[k], k, 12);
   snprintf(args, sizeof args, "--mesh \"%s\" --format json", path[0]);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   assert_true(A.m[0][0] > 0.0);
   for (k = 1; k < 3; ++k) {
     snprintf(args, sizeof args, "--mesh \"%s\" --format json", path[k]);
     assert_int_equal(run(args), 0);
-    matrix_after(out, "A", &B);
+    pfamt_json_matrix(out, "A", &B);
     assert_memory_equal(&A, &B, sizeof A);
     snprintf(args, sizeof args, "--mesh - --format json < \"%s\"", path[k]);
     assert_int_equal(run(args), 0);
-    matrix_after(out, "A", &B);
+    pfamt_json_matrix(out, "A", &B);
     assert_memory_equal(&A, &B, sizeof A);
   }
   for (k = 1; k < 3; ++k) {
@@ -949,9 +925,9 @@ static void test_richardson(void **state)
   (void)state;
   assert_int_equal(run("--canopy --panels 480 --symmetry --richardson --format json"), 0);
   assert_true(pfamt_json_object(out));
-  matrix_after(out, "A", &A);
-  matrix_after(out, "A_fine", &F);
-  matrix_after(out, "A_coarse", &C);
+  pfamt_json_matrix(out, "A", &A);
+  pfamt_json_matrix(out, "A_fine", &F);
+  pfamt_json_matrix(out, "A_coarse", &C);
   assert_true(pfamt_json_number(out, "panels_coarse") < pfamt_json_number(out, "panels"));
   /* the extrapolation goes beyond the fine result, away from the coarse */
   assert_true((A.m[0][0] - F.m[0][0]) * (F.m[0][0] - C.m[0][0]) > 0.0);
@@ -1351,7 +1327,7 @@ static void test_mesh_unit(void **state)
   snprintf(args, sizeof args, "--mesh \"%s\" --ref 0.1,0,-0.5 --density 1.225 --format json",
            m_path);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &A);
+  pfamt_json_matrix(out, "A", &A);
   assert_non_null(strstr(out, "\"length_unit\":\"file\""));
   numbers_after(out, "min", box_m, 3);
   numbers_after(out, "max", box_m + 3, 3);
@@ -1359,7 +1335,7 @@ static void test_mesh_unit(void **state)
            "--mesh \"%s\" --mesh-unit mm --ref 100,0,-500 --density 1.225 --format json", mm_path);
   assert_int_equal(run(args), 0);
   memcpy(js, out, sizeof out);
-  matrix_after(js, "A", &B);
+  pfamt_json_matrix(js, "A", &B);
   assert_true(rel_diff(&B, &A) < 1e-12);
   assert_non_null(strstr(js, "\"length_unit\":\"m\",\"mesh_unit\":\"mm\""));
   numbers_after(js, "reference_point", ref, 3);
@@ -1379,7 +1355,7 @@ static void test_mesh_unit(void **state)
   snprintf(args, sizeof args, "--mesh \"%s\" --ref 100,0,-500 --density 1.225 --format json",
            mm_path);
   assert_int_equal(run(args), 0);
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_rel(B.m[0][0], 1e9 * A.m[0][0], 1e-12);
   assert_non_null(strstr(out, "\"length_unit\":\"file\""));
   assert_null(strstr(out, "mesh_unit"));
@@ -1531,17 +1507,17 @@ static void test_canopy_solved(void **state)
                            "canopy is meshed on the arc that spans b, and every report shows "
                            "that one\n");
   assert_non_null(strstr(js, "\"warnings\":[\"warning: R = 2.484 from b and Theta (2.5 given)"));
-  matrix_after(js, "A", &A);
-  matrix_after(js, "parametric", &P);
+  pfamt_json_matrix(js, "A", &A);
+  pfamt_json_matrix(js, "parametric", &P);
   assert_status(pfam_canopy_make(3.0, 1.0, 0.15, Rm, 0.611, &c, NULL), PFAM_OK);
   assert_status(pfam_arched_terms(&c, &t, NULL), PFAM_OK);
   assert_status(pfam_matrix(&t, 1.0, o, &Q, NULL), PFAM_OK);
   assert_memory_equal(&P, &Q, sizeof P);
   assert_int_equal(run("--canopy --span 3 --half-angle 0.611 --panels 240 --format json"), 0);
   assert_string_equal(err, "");
-  matrix_after(out, "A", &B);
+  pfamt_json_matrix(out, "A", &B);
   assert_memory_equal(&A, &B, sizeof A);
-  matrix_after(out, "parametric", &Q);
+  pfamt_json_matrix(out, "parametric", &Q);
   assert_memory_equal(&P, &Q, sizeof P);
   assert_int_equal(run("--canopy --span 3 --radius 2.5 --half-angle 0.611 --panels 240 "
                        "--format csv"),
@@ -1657,13 +1633,13 @@ static void test_engines(void **state)
   for (i = 0; i < sizeof same / sizeof same[0]; ++i) {
     snprintf(args, sizeof args, "--canopy --panels 240 %s --format json", same[i].a);
     assert_int_equal(run(args), 0);
-    matrix_after(out, "A", &A);
+    pfamt_json_matrix(out, "A", &A);
     snprintf(want, sizeof want, "\"method\":\"%s\",\"engine\":\"%s\"", same[i].method,
              same[i].engine);
     assert_non_null(strstr(out, want));
     snprintf(args, sizeof args, "--canopy --panels 240 %s --format json", same[i].b);
     assert_int_equal(run(args), 0);
-    matrix_after(out, "A", &B);
+    pfamt_json_matrix(out, "A", &B);
     assert_non_null(strstr(out, want));
     assert_memory_equal(&A, &B, sizeof A);
   }
@@ -1721,12 +1697,12 @@ static void test_richardson_resolution(void **state)
     memcpy(js, out, sizeof out);
     assert_true(pfamt_json_number(js, "panels") == cases[k].fine);
     assert_true(pfamt_json_number(js, "panels_coarse") == cases[k].coarse);
-    matrix_after(js, "A", &A);
-    matrix_after(js, "A_fine", &F);
-    matrix_after(js, "A_coarse", &C);
+    pfamt_json_matrix(js, "A", &A);
+    pfamt_json_matrix(js, "A_fine", &F);
+    pfamt_json_matrix(js, "A_coarse", &C);
     snprintf(args, sizeof args, "--canopy --panels %d --symmetry --format json", cases[k].panels);
     assert_int_equal(run(args), 0);
-    matrix_after(out, "A", &P);
+    pfamt_json_matrix(out, "A", &P);
     assert_memory_equal(&F, &P, sizeof F);
     n1 = cases[k].coarse;
     n2 = cases[k].fine;

@@ -49,32 +49,6 @@ static void json_terms(const char *s, const pfam_terms *t)
   assert_true(pfamt_json_number(s, "a_rc") == t->a_rc);
 }
 
-/* the 36 numbers of "key":[[...],...] in s */
-static void json_matrix(const char *s, const char *key, pfam_mat6 *A)
-{
-  char pat[64];
-  const char *p;
-  int i, j;
-  snprintf(pat, sizeof pat, "\"%s\":[", key);
-  p = strstr(s, pat);
-  assert_non_null(p);
-  p += strlen(pat);
-  for (i = 0; i < 6; ++i) {
-    assert_true(*p == '[');
-    ++p;
-    for (j = 0; j < 6; ++j) {
-      char *end;
-      A->m[i][j] = strtod(p, &end);
-      assert_true(end != p);
-      assert_true(*end == (j < 5 ? ',' : ']'));
-      p = end + 1;
-    }
-    if (*p == ',')
-      ++p;
-  }
-  assert_true(*p == ']');
-}
-
 /* The entry names of SDFormat's <fluid_added_mass>, as its specification
  * (sdf/1.10/inertial.sdf) lists them: the upper triangle, row by row, of
  * the matrix in the order x y z p q r. */
@@ -300,7 +274,7 @@ static void test_corrected(void **state)
   assert_true(pfamt_json_object(out));
   assert_non_null(strstr(out, "{\"model\":\"corrected\","));
   json_terms(out, &t);
-  json_matrix(out, "A", &J);
+  pfamt_json_matrix(out, "A", &J);
   for (i = 0; i < 6; ++i)
     for (j = 0; j < 6; ++j)
       assert_true(J.m[i][j] == A.m[i][j] + 0.0); /* -0 prints as 0 */
@@ -618,7 +592,7 @@ static void test_sdf(void **state)
     int i, j, flips = 0;
     snprintf(args, sizeof args, "%s --format json", cases[n]);
     assert_int_equal(run(args), 0);
-    json_matrix(out, "A", &A);
+    pfamt_json_matrix(out, "A", &A);
     snprintf(args, sizeof args, "%s --format sdf", cases[n]);
     assert_int_equal(run(args), 0);
     assert_string_equal(err, "");
@@ -752,7 +726,7 @@ static void test_enclosed_air(void **state)
     for (i = 0; i < 3; ++i)
       for (j = 0; j < 3; ++j)
         assert_true(i == j ? J.m[i][j] > 0.0 : J.m[i][j] == 0.0); /* the canopy's symmetry */
-    json_matrix(e, "A", &A);
+    pfamt_json_matrix(e, "A", &A);
     for (i = 0; i < 3; ++i)
       r[i] = G[i] - o[i];
     assert_status(pfam_rigid_matrix(mass, r, &J, &R6, NULL), PFAM_OK);

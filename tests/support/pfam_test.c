@@ -509,3 +509,28 @@ double pfamt_json_number(const char *s, const char *key)
   assert_non_null(p);
   return strtod(p + strlen(pat), NULL);
 }
+
+void pfamt_json_matrix(const char *s, const char *key, pfam_mat6 *A)
+{
+  char pat[64];
+  const char *p;
+  int i, j;
+  snprintf(pat, sizeof pat, "\"%s\":[", key);
+  p = strstr(s, pat);
+  assert_non_null(p);
+  p += strlen(pat);
+  for (i = 0; i < 6; ++i) {
+    assert_true(*p == '[');
+    ++p;
+    for (j = 0; j < 6; ++j) {
+      char *end;
+      A->m[i][j] = strtod(p, &end);
+      assert_true(end != p);
+      assert_true(*end == (j < 5 ? ',' : ']'));
+      p = end + 1;
+    }
+    if (*p == ',')
+      ++p;
+  }
+  assert_true(*p == ']');
+}

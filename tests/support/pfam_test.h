@@ -105,5 +105,8 @@ int pfamt_run(const char *prog, const char *args, const char *dir, const char *t
 int pfamt_json_object(const char *s);
 /* the number after the first "key": in s (asserts that the key is there) */
 double pfamt_json_number(const char *s, const char *key);
+/* the 36 numbers of the first "key":[[...],...] in s, rows of six (asserts
+ * the shape) */
+void pfamt_json_matrix(const char *s, const char *key, pfam_mat6 *A);
 
 #endif /* PFAM_TEST_H */

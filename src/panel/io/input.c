@@ -181,12 +181,9 @@ static pfam_status slurp(FILE *f, const char *field, const char *name, char **bu
 
 pfam_status pfam_mesh_read_options_init(pfam_mesh_read_options *o, size_t size, pfam_diag *diag)
 {
-  if (o == NULL)
-    return pfami_fail_null(diag, "o");
-  if (size < sizeof *o)
-    return pfami_check_size(o, size, sizeof *o, "size", diag);
-  memset(o, 0, size);
-  o->size = size;
+  const pfam_status s = pfami_versioned_init(o, size, sizeof *o, "o", diag);
+  if (s != PFAM_OK)
+    return s;
   o->format = PFAM_MESH_AUTO;
   o->scale = 1.0;
   return PFAM_OK;

@@ -135,12 +135,9 @@ static int second_first(pfam_status a, pfam_status b)
 
 pfam_status pfam_canopy_mesh_options_init(pfam_canopy_mesh_options *o, size_t size, pfam_diag *diag)
 {
-  if (o == NULL)
-    return pfami_fail_null(diag, "o");
-  if (size < sizeof *o)
-    return pfami_check_size(o, size, sizeof *o, "size", diag);
-  memset(o, 0, size);
-  o->size = size;
+  const pfam_status s = pfami_versioned_init(o, size, sizeof *o, "o", diag);
+  if (s != PFAM_OK)
+    return s;
   o->section = pfam_section_ellipse();
   o->panels = 1920;
   o->n_around = 40;

@@ -20,12 +20,9 @@
 
 pfam_status pfam_panel_options_init(pfam_panel_options *o, size_t size, pfam_diag *diag)
 {
-  if (o == NULL)
-    return pfami_fail_null(diag, "o");
-  if (size < sizeof *o)
-    return pfami_check_size(o, size, sizeof *o, "size", diag);
-  memset(o, 0, size);
-  o->size = size;
+  const pfam_status s = pfami_versioned_init(o, size, sizeof *o, "o", diag);
+  if (s != PFAM_OK)
+    return s;
   o->engine = PFAM_ENGINE_AUTO;
   o->symmetry = 0;
   o->exact_diameters = 10.0;
@@ -40,13 +37,7 @@ pfam_status pfam_panel_options_init(pfam_panel_options *o, size_t size, pfam_dia
 
 pfam_status pfam_panel_result_init(pfam_panel_result *r, size_t size, pfam_diag *diag)
 {
-  if (r == NULL)
-    return pfami_fail_null(diag, "r");
-  if (size < sizeof *r)
-    return pfami_check_size(r, size, sizeof *r, "size", diag);
-  memset(r, 0, size);
-  r->size = size;
-  return PFAM_OK;
+  return pfami_versioned_init(r, size, sizeof *r, "r", diag);
 }
 
 double pfami_now(void)
