@@ -254,169 +254,223 @@ static int zero_area(const double (*p)[3])
  *   coordinate must be at most COARSE L.
  * On success ps->dropped and ps->note count the triangles dropped.
  */
-static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_parse *ps,
-                        pfam_mesh *out, pfam_diag *diag)
-{
-  const size_t np = 3 * nt;
-  cellpt *pt = NULL;
-  size_t *cell = NULL, *parent = NULL, nc = 0, i, t, kept = 0, flat = 0, welded = 0;
-  int32_t(*key)[3] = NULL;
-  double(*rep)[3] = NULL, lo[3], hi[3], half = 0.0, far = 0.0, unit, tol;
-  int32_t *vid = NULL, nv = 0;
-  pfam_mesh m = {0, 0, NULL, NULL};
-  pfam_status st = PFAM_OK;
-  int e, j;
+/* The welding's state: the grid cells of the vertices and their sets. */
+typedef struct welder {
+  size_t np, nc;                /* vertices (three a triangle), cells */
+  size_t *cell;                 /* the cell of each vertex */
+  size_t *parent;               /* the union-find of the cells */
+  int32_t (*key)[3];            /* each cell's grid coordinates, sorted */
+  double (*rep)[3];             /* each set's merged vertex (at its root) */
+  int32_t *vid;                 /* each set's vertex in the mesh, or -1 */
+  int32_t nv;                   /* vertices used */
+  size_t kept, flat, welded;    /* triangles kept; dropped of zero area, or collapsed */
+  double lo[3], half, far, tol; /* the box's low corner, half its largest side, the
+                                   farthest coordinate, WELD L */
+} welder;
 
+static void welder_free(welder *w)
+{
+  free(w->cell);
+  free(w->key);
+  free(w->parent);
+  free(w->rep);
+  free(w->vid);
+}
+
+/* The box of the vertices: its low corner, half its largest side (halves:
+ * no overflow near DBL_MAX), the farthest coordinate, and tol. */
+static void weld_box(const double (*raw)[3], welder *w)
+{
+  double hi[3];
+  size_t i;
+  int j;
   for (j = 0; j < 3; ++j)
-    lo[j] = hi[j] = raw[0][j];
-  for (i = 1; i < np; ++i)
+    w->lo[j] = hi[j] = raw[0][j];
+  for (i = 1; i < w->np; ++i)
     for (j = 0; j < 3; ++j) {
-      lo[j] = fmin(lo[j], raw[i][j]);
+      w->lo[j] = fmin(w->lo[j], raw[i][j]);
       hi[j] = fmax(hi[j], raw[i][j]);
     }
-  for (j = 0; j < 3; ++j) { /* halves: no overflow near DBL_MAX */
-    half = fmax(half, 0.5 * hi[j] - 0.5 * lo[j]);
-    far = fmax(far, fmax(fabs(lo[j]), fabs(hi[j])));
+  w->half = w->far = 0.0;
+  for (j = 0; j < 3; ++j) {
+    w->half = fmax(w->half, 0.5 * hi[j] - 0.5 * w->lo[j]);
+    w->far = fmax(w->far, fmax(fabs(w->lo[j]), fabs(hi[j])));
   }
-  (void)frexp(half, &e);         /* half = f 2^e, f in [0.5, 1), or 0 */
-  unit = WELD * ldexp(half, -e); /* a cell's side on the scaled copy */
-  tol = 2.0 * WELD * half;       /* WELD L, for messages */
+  w->tol = 2.0 * WELD * w->half; /* WELD L, for messages */
+}
 
-  pt = malloc(np * sizeof *pt);
-  cell = malloc(np * sizeof *cell);
-  if (pt == NULL || cell == NULL) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
-    goto out;
+/* Each vertex's cell, the cells' sets (each joined with its neighbours)
+ * and each set's merged vertex. PFAM_ENOMEM with the diag when memory
+ * runs out. */
+static pfam_status weld_cells(const double (*raw)[3], welder *w, pfam_diag *diag)
+{
+  const size_t np = w->np;
+  cellpt *pt = malloc(np * sizeof *pt);
+  double unit;
+  size_t i, nc = 0;
+  int e, j;
+  (void)frexp(w->half, &e);         /* half = f 2^e, f in [0.5, 1), or 0 */
+  unit = WELD * ldexp(w->half, -e); /* a cell's side on the scaled copy */
+  w->cell = malloc(np * sizeof *w->cell);
+  if (pt == NULL || w->cell == NULL) {
+    free(pt);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
   }
   for (i = 0; i < np; ++i) {
     for (j = 0; j < 3; ++j) {
-      const double u = ldexp(0.5 * raw[i][j] - 0.5 * lo[j], -e); /* in [0, 1) */
-      pt[i].c[j] = unit > 0.0 ? (int32_t)floor(u / unit) : 0;    /* at most 1/WELD */
+      const double u = ldexp(0.5 * raw[i][j] - 0.5 * w->lo[j], -e); /* in [0, 1) */
+      pt[i].c[j] = unit > 0.0 ? (int32_t)floor(u / unit) : 0;       /* at most 1/WELD */
     }
     pt[i].i = (uint32_t)i;
   }
   qsort(pt, np, sizeof *pt, cellpt_cmp);
   for (i = 0; i < np; ++i)
     nc += i == 0 || key_cmp(pt[i].c, pt[i - 1].c) != 0;
-  key = malloc(nc * sizeof *key);
-  parent = malloc(nc * sizeof *parent);
-  rep = malloc(nc * sizeof *rep);
-  vid = malloc(nc * sizeof *vid);
-  if (key == NULL || parent == NULL || rep == NULL || vid == NULL) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
-    goto out;
+  w->key = malloc(nc * sizeof *w->key);
+  w->parent = malloc(nc * sizeof *w->parent);
+  w->rep = malloc(nc * sizeof *w->rep);
+  w->vid = malloc(nc * sizeof *w->vid);
+  if (w->key == NULL || w->parent == NULL || w->rep == NULL || w->vid == NULL) {
+    free(pt);
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory welding %zu vertices", np);
   }
-  nc = 0;
   for (i = 0; i < np; ++i) {
     if (i == 0 || key_cmp(pt[i].c, pt[i - 1].c) != 0) {
-      memcpy(key[nc], pt[i].c, sizeof key[nc]);
-      parent[nc] = nc;
-      vid[nc] = -1;
+      memcpy(w->key[w->nc], pt[i].c, sizeof w->key[w->nc]);
+      w->parent[w->nc] = w->nc;
+      w->vid[w->nc] = -1;
       for (j = 0; j < 3; ++j)
-        rep[nc][j] = HUGE_VAL;
-      ++nc;
+        w->rep[w->nc][j] = HUGE_VAL;
+      ++w->nc;
     }
-    cell[pt[i].i] = nc - 1;
+    w->cell[pt[i].i] = w->nc - 1;
   }
   free(pt);
-  pt = NULL;
   /* each cell joined with the 13 of its 26 neighbours that come after it */
-  for (i = 0; i < nc; ++i) {
+  for (i = 0; i < w->nc; ++i) {
     int d;
     for (d = 14; d < 27; ++d) {
-      const int32_t k[3] = {key[i][0] + d / 9 - 1, key[i][1] + d / 3 % 3 - 1,
-                            key[i][2] + d % 3 - 1};
-      const size_t n = find_key((const int32_t(*)[3])key, nc, k);
-      if (n < nc)
-        pfami_unite(parent, i, n);
+      const int32_t k[3] = {w->key[i][0] + d / 9 - 1, w->key[i][1] + d / 3 % 3 - 1,
+                            w->key[i][2] + d % 3 - 1};
+      const size_t n = find_key((const int32_t(*)[3])w->key, w->nc, k);
+      if (n < w->nc)
+        pfami_unite(w->parent, i, n);
     }
   }
   for (i = 0; i < np; ++i) {
-    double *r = rep[pfami_find(parent, cell[i])];
+    double *r = w->rep[pfami_find(w->parent, w->cell[i])];
     if (lex_less(raw[i], r))
       memcpy(r, raw[i], sizeof raw[i]);
   }
-  /* the triangles that stay, and their vertices numbered in order of use */
+  return PFAM_OK;
+}
+
+/* Triangle t's three sets; 0 when two of them are one (it is dropped). */
+static int weld_corners(welder *w, size_t t, size_t r[3])
+{
+  int k;
+  for (k = 0; k < 3; ++k)
+    r[k] = pfami_find(w->parent, w->cell[3 * t + (size_t)k]);
+  return !(r[0] == r[1] || r[1] == r[2] || r[2] == r[0]);
+}
+
+/* The triangles that stay, and their vertices numbered in order of use. */
+static void weld_count(const double (*raw)[3], size_t nt, welder *w)
+{
+  size_t t;
   for (t = 0; t < nt; ++t) {
     size_t r[3];
     int k;
-    for (k = 0; k < 3; ++k)
-      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
-    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0]) {
+    if (!weld_corners(w, t, r)) {
       if (zero_area(raw + 3 * t))
-        ++flat;
+        ++w->flat;
       else
-        ++welded;
+        ++w->welded;
       continue;
     }
-    ++kept;
+    ++w->kept;
     for (k = 0; k < 3; ++k)
-      if (vid[r[k]] < 0)
-        vid[r[k]] = nv++;
+      if (w->vid[r[k]] < 0)
+        w->vid[r[k]] = w->nv++;
   }
-  if (float32 && half > 0.0 && float32_spacing(far) > COARSE * 2.0 * half) {
-    const double sp = float32_spacing(far);
+}
+
+/* The welded mesh: the sets' vertices and the triangles kept. */
+static pfam_status weld_mesh(size_t nt, welder *w, pfam_mesh *m, pfam_diag *diag)
+{
+  size_t i, t, f = 0;
+  int j;
+  m->nv = (size_t)w->nv;
+  m->nf = w->kept;
+  m->v = malloc(m->nv * sizeof *m->v);
+  m->f = malloc(m->nf * sizeof *m->f);
+  if (m->v == NULL || m->f == NULL)
+    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for a mesh of %zu faces",
+                          w->kept);
+  for (i = 0; i < w->nc; ++i)
+    if (w->parent[i] == i && w->vid[i] >= 0)
+      for (j = 0; j < 3; ++j)
+        m->v[w->vid[i]][j] = w->rep[i][j] + 0.0; /* -0 as 0 */
+  for (t = 0; t < nt; ++t) {
+    size_t r[3];
+    int k;
+    if (!weld_corners(w, t, r))
+      continue;
+    for (k = 0; k < 3; ++k)
+      m->f[f][k] = w->vid[r[k]];
+    m->f[f++][3] = -1;
+  }
+  return PFAM_OK;
+}
+
+static pfam_status weld(const double (*raw)[3], size_t nt, int float32, pfami_parse *ps,
+                        pfam_mesh *out, pfam_diag *diag)
+{
+  welder w;
+  pfam_mesh m = {0, 0, NULL, NULL};
+  pfam_status st;
+
+  memset(&w, 0, sizeof w);
+  w.np = 3 * nt;
+  weld_box(raw, &w);
+  if ((st = weld_cells(raw, &w, diag)) != PFAM_OK)
+    goto out;
+  weld_count(raw, nt, &w);
+  if (float32 && w.half > 0.0 && float32_spacing(w.far) > COARSE * 2.0 * w.half) {
+    const double sp = float32_spacing(w.far);
     char lost[64] = "";
-    if (flat + welded > 0)
-      (void)snprintf(lost, sizeof lost, " and collapsed %zu of its %zu triangles", flat + welded,
-                     nt);
+    if (w.flat + w.welded > 0)
+      (void)snprintf(lost, sizeof lost, " and collapsed %zu of its %zu triangles",
+                     w.flat + w.welded, nt);
     st = pfam_diag_fail(diag, PFAM_EMESH, ps->field,
                         "binary STL: float32 holds coordinates as far out as %.3g only to %.2g, "
                         "%.2g of the body's size %.3g (more than 2^-14): rounding has moved its "
                         "vertices%s; move the body near the origin, or export ASCII",
-                        far, sp, sp / (2.0 * half), 2.0 * half, lost);
+                        w.far, sp, sp / (2.0 * w.half), 2.0 * w.half, lost);
     goto out;
   }
-  if (kept == 0) {
-    st =
-        pfam_diag_fail(diag, PFAM_EMESH, ps->field,
-                       "STL: all %zu triangles collapse when vertices within %.2g are welded (each "
-                       "has two corners at one point): no face is left",
-                       nt, tol);
+  if (w.kept == 0) {
+    st = pfam_diag_fail(diag, PFAM_EMESH, ps->field,
+                        "STL: all %zu triangles collapse when vertices within %.2g are welded "
+                        "(each has two corners at one point): no face is left",
+                        nt, w.tol);
     goto out;
   }
-  m.nv = (size_t)nv;
-  m.nf = kept;
-  m.v = malloc(m.nv * sizeof *m.v);
-  m.f = malloc(m.nf * sizeof *m.f);
-  if (m.v == NULL || m.f == NULL) {
-    st = pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for a mesh of %zu faces", kept);
+  if ((st = weld_mesh(nt, &w, &m, diag)) != PFAM_OK)
     goto out;
-  }
-  for (i = 0; i < nc; ++i)
-    if (parent[i] == i && vid[i] >= 0)
-      for (j = 0; j < 3; ++j)
-        m.v[vid[i]][j] = rep[i][j] + 0.0; /* -0 as 0 */
-  kept = 0;
-  for (t = 0; t < nt; ++t) {
-    size_t r[3];
-    int k;
-    for (k = 0; k < 3; ++k)
-      r[k] = pfami_find(parent, cell[3 * t + (size_t)k]);
-    if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0])
-      continue;
-    for (k = 0; k < 3; ++k)
-      m.f[kept][k] = vid[r[k]];
-    m.f[kept++][3] = -1;
-  }
-  st = watertight(&m, tol, ps, diag);
-  if (st == PFAM_OK && flat + welded > 0) {
+  st = watertight(&m, w.tol, ps, diag);
+  if (st == PFAM_OK && w.flat + w.welded > 0) {
     pfam_diag nd; /* the note, its numbers with '.' as a diag's are */
     memset(&nd, 0, sizeof nd);
     (void)pfam_diag_fail(&nd, PFAM_OK, NULL,
                          "STL: %zu of its %zu triangles dropped, enclosing nothing: %zu of zero "
                          "area in the file, %zu collapsed by welding vertices within %.2g",
-                         flat + welded, nt, flat, welded, tol);
+                         w.flat + w.welded, nt, w.flat, w.welded, w.tol);
     memcpy(ps->note, nd.message, sizeof ps->note);
-    ps->dropped = flat + welded;
+    ps->dropped = w.flat + w.welded;
   }
 out:
-  free(pt);
-  free(cell);
-  free(key);
-  free(parent);
-  free(rep);
-  free(vid);
+  welder_free(&w);
   if (st == PFAM_OK)
     *out = m;
   else
