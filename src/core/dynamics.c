@@ -53,15 +53,14 @@ static inline void nonlinear(const pfam_mat6 *A, const double v[3], const double
 
 /* pfam_momentum: Eq. 26. */
 /* The first NULL of the pointers args[0, n), named names[i], as
- * PFAM_EINVAL; PFAM_OK when there is none. (The names are arrays of chars,
+ * PFAM_EINVAL; called when one of them is NULL. (The names are arrays of chars,
  * not pointers, so that the tables stay in read-only data.) */
 static pfam_status null_arg(pfam_diag *d, const void *const *args, const char (*names)[8], int n)
 {
-  int i;
-  for (i = 0; i < n; ++i)
-    if (args[i] == NULL)
-      return pfami_fail_null(d, names[i]);
-  return PFAM_OK;
+  int i = 0;
+  while (i < n - 1 && args[i] != NULL) /* one of them is NULL: the last, if none before */
+    ++i;
+  return pfami_fail_null(d, names[i]);
 }
 
 /* A matrix and two vectors, all finite; else PFAM_ENONFINITE naming the first bad one. */

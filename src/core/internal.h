@@ -343,17 +343,20 @@ static inline pfam_status pfami_fail_asymmetric(pfam_diag *d, const char *name, 
                                                 int n, double rtol)
 {
   double mx = 0.0;
-  int i, j;
+  int i, j, bi = 0, bj = 1, found = 0;
   for (i = 0; i < n; ++i)
     mx = fabs(a[i * n + i]) > mx ? fabs(a[i * n + i]) : mx;
-  for (i = 0; i < n; ++i)
-    for (j = i + 1; j < n; ++j)
-      if (fabs(a[i * n + j] - a[j * n + i]) > rtol * mx)
-        return pfam_diag_fail(d, PFAM_ENOTSPD, name,
-                              "%s is not symmetric: %s[%d][%d] = %g but %s[%d][%d] = %g, more "
-                              "than %g of the largest diagonal entry apart",
-                              name, name, i, j, a[i * n + j], name, j, i, a[j * n + i], rtol);
-  return pfam_diag_fail(d, PFAM_ENOTSPD, name, "%s is not symmetric", name);
+  for (i = 0; i < n && !found; ++i)
+    for (j = i + 1; j < n && !found; ++j)
+      if (fabs(a[i * n + j] - a[j * n + i]) > rtol * mx) {
+        bi = i;
+        bj = j;
+        found = 1;
+      }
+  return pfam_diag_fail(d, PFAM_ENOTSPD, name,
+                        "%s is not symmetric: %s[%d][%d] = %g but %s[%d][%d] = %g, more than %g "
+                        "of the largest diagonal entry apart",
+                        name, name, bi, bj, a[bi * n + bj], name, bj, bi, a[bj * n + bi], rtol);
 }
 
 /* PFAM_EDOM for a result beyond double precision (finite inputs whose

@@ -60,7 +60,8 @@ static void test_numbers(void **state)
   assert_true(strstr(one(&d, "%g", PFAMT_NAN), "nan") != NULL);
   assert_string_equal(one(&d, "x = %.4g!", 3.01843410774), "x = 3.018!");
   assert_string_equal(one(&d, "%.12g deg", 60.000000000000007), "60 deg");
-  assert_string_equal(one(&d, "%.40g", 0.5), "0.5"); /* at most 17 digits */
+  assert_string_equal(one(&d, "%.40g", 0.5), "0.5");    /* at most 17 digits */
+  assert_string_equal(one(&d, "%.0g", 123.0), "1e+02"); /* precision 0 is 1, as printf's */
 }
 
 /* every conversion of the documented set, the rest written as they are */
