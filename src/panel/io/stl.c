@@ -284,6 +284,9 @@ static void weld_box(const double (*raw)[3], welder *w)
   double hi[3];
   size_t i;
   int j;
+  w->half = w->far = w->tol = 0.0;
+  if (w->np == 0) /* the readers refuse a file without triangles before */
+    return;
   for (j = 0; j < 3; ++j)
     w->lo[j] = hi[j] = raw[0][j];
   for (i = 1; i < w->np; ++i)
@@ -291,7 +294,6 @@ static void weld_box(const double (*raw)[3], welder *w)
       w->lo[j] = fmin(w->lo[j], raw[i][j]);
       hi[j] = fmax(hi[j], raw[i][j]);
     }
-  w->half = w->far = 0.0;
   for (j = 0; j < 3; ++j) {
     w->half = fmax(w->half, 0.5 * hi[j] - 0.5 * w->lo[j]);
     w->far = fmax(w->far, fmax(fabs(w->lo[j]), fabs(hi[j])));
@@ -402,11 +404,15 @@ static pfam_status weld_mesh(size_t nt, welder *w, pfam_mesh *m, pfam_diag *diag
   int j;
   m->nv = (size_t)w->nv;
   m->nf = w->kept;
-  m->v = malloc(m->nv * sizeof *m->v);
-  m->f = malloc(m->nf * sizeof *m->f);
-  if (m->v == NULL || m->f == NULL)
-    return pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for a mesh of %zu faces",
-                          w->kept);
+  /* zeroed: the analyzer cannot count that every face below is written */
+  m->v = calloc(m->nv, sizeof *m->v);
+  m->f = calloc(m->nf, sizeof *m->f);
+  if (m->v == NULL ||
+      m->f == NULL) { /* the status itself: the analyzer cannot see through the call */
+    (void)pfam_diag_fail(diag, PFAM_ENOMEM, "", "STL: out of memory for a mesh of %zu faces",
+                         w->kept);
+    return PFAM_ENOMEM;
+  }
   for (i = 0; i < w->nc; ++i)
     if (w->parent[i] == i && w->vid[i] >= 0)
       for (j = 0; j < 3; ++j)
