@@ -13,7 +13,7 @@ endif()
 
 # support/: the tolerance ladder, sentinels, running a program, the paper's
 # tables (ref_barrows2002.h)
-add_library(pfam_testsupport STATIC support/pfam_test.c)
+add_library(pfam_testsupport STATIC support/pfam_test.c support/files.c)
 target_include_directories(pfam_testsupport SYSTEM PUBLIC ${CMOCKA_INCLUDE_DIR})
 target_include_directories(pfam_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(pfam_testsupport PUBLIC parafoil_am::parafoil_am ${CMOCKA_LIBRARY}
@@ -50,7 +50,8 @@ pfam_add_test(core/corrected core/test_corrected.c ${PROJECT_SOURCE_DIR}/docs/sw
 
 # No heap: the library's own sources, linked with allocation wrappers.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND UNIX AND NOT APPLE)
-  add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c support/failalloc.c
+  add_executable(test_core_noalloc core/test_noalloc.c support/pfam_test.c support/files.c
+                 support/failalloc.c
                  $<TARGET_OBJECTS:pfam_core_objects>)
   target_include_directories(test_core_noalloc PRIVATE ${PROJECT_SOURCE_DIR}/include
                              ${PROJECT_SOURCE_DIR}/src/core ${CMAKE_CURRENT_SOURCE_DIR}/support)

@@ -1023,40 +1023,6 @@ static void test_usage_and_values(void **state)
 
 /* ---- output that cannot be written ------------------------------------ */
 
-/* An empty folder dir/name (emptied if it is there), in path. */
-static void fresh(char *path, size_t n, const char *name)
-{
-  DIR *d;
-  struct dirent *e;
-  snprintf(path, n, "%s/%s", dir, name);
-  if (mkdir(path, 0777) != 0)
-    assert_int_equal(errno, EEXIST);
-  d = opendir(path);
-  assert_non_null(d);
-  while ((e = readdir(d)) != NULL) {
-    char p[8192];
-    if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-      continue;
-    snprintf(p, sizeof p, "%s/%s", path, e->d_name);
-    assert_int_equal(remove(p), 0); /* the folders the tests make are empty */
-  }
-  closedir(d);
-}
-
-/* the number of entries of folder whose name contains part ("" for all) */
-static int entries(const char *folder, const char *part)
-{
-  DIR *d = opendir(folder);
-  struct dirent *e;
-  int n = 0;
-  assert_non_null(d);
-  while ((e = readdir(d)) != NULL)
-    if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 && strstr(e->d_name, part))
-      ++n;
-  closedir(d);
-  return n;
-}
-
 /* the first bytes of a file, NUL terminated */
 static const char *head(const char *path)
 {
@@ -1083,18 +1049,10 @@ static void test_stdout_errors(void **state)
   const char *args[] = {"--canopy --panels 100", "--canopy --panels 100 --format json",
                         "--canopy --panels 100 --format csv",
                         "--canopy --panels 100 --format sdf --density 1.225", "--help"};
-  char script[8192], msg[256];
-  size_t i;
+  char script[8192];
   (void)state;
-  snprintf(msg, sizeof msg, "pfam-panel: error writing standard output: %s\n", strerror(ENOSPC));
-  for (i = 0; i < sizeof args / sizeof args[0]; ++i) {
-    snprintf(script, sizeof script, "exec \"%s\" %s >/dev/full", prog, args[i]);
-    if (sh(script) != 1) {
-      print_error("'%s' >/dev/full did not give exit status 1\n", args[i]);
-      fail();
-    }
-    assert_string_equal(err, msg);
-  }
+  pfamt_assert_stdout_full(prog, "pfam-panel", args, sizeof args / sizeof args[0], dir, out,
+                           sizeof out, err, sizeof err);
   snprintf(script, sizeof script, "exec \"%s\" --canopy --panels 100 >&-", prog);
   assert_int_equal(sh(script), 1);
   assert_non_null(strstr(err, "pfam-panel: error writing standard output: "));
@@ -1107,7 +1065,7 @@ static void test_write_mesh_errors(void **state)
   char d[4096], script[8192], args[8192], msg[8192], mesh[4200];
   FILE *f;
   (void)state;
-  fresh(d, sizeof d, "wmesh");
+  pfamt_fresh_dir(dir, "wmesh", d, sizeof d);
   snprintf(mesh, sizeof mesh, "%s/m.obj", d);
 
   /* a folder that does not exist */
@@ -1118,7 +1076,7 @@ static void test_write_mesh_errors(void **state)
            strerror(ENOENT));
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
-  assert_int_equal(entries(d, ""), 0);
+  assert_int_equal(pfamt_dir_entries(d, ""), 0);
 
   /* a directory */
   snprintf(args, sizeof args, "--canopy --panels 100 --write-mesh \"%s\"", d);
@@ -1126,7 +1084,7 @@ static void test_write_mesh_errors(void **state)
   snprintf(msg, sizeof msg, "pfam-panel: PFAM_EIO: path: cannot write %s: %s" EIO_WORDS "\n", d,
            strerror(EISDIR));
   assert_string_equal(err, msg);
-  assert_int_equal(entries(d, ""), 0);
+  assert_int_equal(pfamt_dir_entries(d, ""), 0);
 
   /* a full disk (a file size limit of 2 KiB): the older file stays whole */
   f = fopen(mesh, "w");
@@ -1142,7 +1100,7 @@ static void test_write_mesh_errors(void **state)
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
   assert_string_equal(head(mesh), "# older\n");
-  assert_int_equal(entries(d, ""), 1); /* no temporary left */
+  assert_int_equal(pfamt_dir_entries(d, ""), 1); /* no temporary left */
 
   /* written, then stdout fails: exit 1, the mesh whole and readable */
   snprintf(script, sizeof script,
@@ -1153,7 +1111,7 @@ static void test_write_mesh_errors(void **state)
   snprintf(args, sizeof args, "--mesh \"%s\" --format json", mesh);
   assert_int_equal(run(args), 0);
   assert_true(pfamt_json_object(out));
-  assert_int_equal(entries(d, ""), 1);
+  assert_int_equal(pfamt_dir_entries(d, ""), 1);
 }
 
 /* Every numeric flag at huge, tiny, negative, NaN and infinite values: exit

@@ -966,17 +966,9 @@ static void test_stdout_errors(void **state)
                         "--model corrected --format sdf --density 1.225",
                         "--help"};
   char script[8192], msg[256];
-  size_t i;
   (void)state;
-  snprintf(msg, sizeof msg, "pfam-print: error writing standard output: %s\n", strerror(ENOSPC));
-  for (i = 0; i < sizeof args / sizeof args[0]; ++i) {
-    snprintf(script, sizeof script, "exec \"%s\" %s >/dev/full", prog, args[i]);
-    if (sh(script) != 1) {
-      print_error("'%s' >/dev/full did not give exit status 1\n", args[i]);
-      fail();
-    }
-    assert_string_equal(err, msg);
-  }
+  pfamt_assert_stdout_full(prog, "pfam-print", args, sizeof args / sizeof args[0], dir, out,
+                           sizeof out, err, sizeof err);
   /* a closed stdout */
   snprintf(script, sizeof script, "exec \"%s\" --format json >&-", prog);
   assert_int_equal(sh(script), 1);

@@ -26,40 +26,6 @@ static char out[65536], err[65536];
 
 /* ---- support for the output tests ------------------------------------ */
 
-/* An empty folder dir/name (emptied if it is there), in path. */
-static void fresh(char *path, size_t n, const char *name)
-{
-  DIR *d;
-  struct dirent *e;
-  snprintf(path, n, "%s/%s", dir, name);
-  if (mkdir(path, 0777) != 0)
-    assert_int_equal(errno, EEXIST);
-  d = opendir(path);
-  assert_non_null(d);
-  while ((e = readdir(d)) != NULL) {
-    char p[8192];
-    if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-      continue;
-    snprintf(p, sizeof p, "%s/%s", path, e->d_name);
-    assert_int_equal(remove(p), 0); /* the folders the tests make are empty */
-  }
-  closedir(d);
-}
-
-/* the number of entries of folder whose name contains part ("" for all) */
-static int entries(const char *folder, const char *part)
-{
-  DIR *d = opendir(folder);
-  struct dirent *e;
-  int n = 0;
-  assert_non_null(d);
-  while ((e = readdir(d)) != NULL)
-    if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0 && strstr(e->d_name, part))
-      ++n;
-  closedir(d);
-  return n;
-}
-
 static int exists(const char *path)
 {
   struct stat sb;
@@ -629,7 +595,7 @@ static void test_tiny_steps(void **state)
   char d[4096], args[16384], csv[4200];
   size_t k;
   (void)state;
-  fresh(d, sizeof d, "tiny");
+  pfamt_fresh_dir(dir, "tiny", d, sizeof d);
   snprintf(csv, sizeof csv, "%s/t.csv", d);
   for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
     int n, m;
@@ -661,7 +627,7 @@ static void test_last_record(void **state)
   char d[4096], args[16384], csv[4200];
   int n, m, per = 0;
   (void)state;
-  fresh(d, sizeof d, "last");
+  pfamt_fresh_dir(dir, "last", d, sizeof d);
   snprintf(csv, sizeof csv, "%s/l.csv", d);
   snprintf(args, sizeof args, "--duration 1 --step 0.003 --csv \"%s\" --svg \"\"", csv);
   assert_int_equal(pfamt_run(sim, args, dir, "last", out, sizeof out, err, sizeof err), 0);
@@ -757,7 +723,7 @@ static void test_sim_edge_values(void **state)
   char d[4096], args[16384], csv[4200], svg[4200];
   size_t k;
   (void)state;
-  fresh(d, sizeof d, "edge");
+  pfamt_fresh_dir(dir, "edge", d, sizeof d);
   snprintf(csv, sizeof csv, "%s/e.csv", d);
   snprintf(svg, sizeof svg, "%s/e.svg", d);
   for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
@@ -810,7 +776,7 @@ static void test_sim_stdout(void **state)
 {
   char d[4096], script[16384], msg[256];
   (void)state;
-  fresh(d, sizeof d, "stdout");
+  pfamt_fresh_dir(dir, "stdout", d, sizeof d);
   snprintf(script, sizeof script,
            "exec \"%s\" --duration 0.5 --csv \"%s/a.csv\" --svg \"%s/a.svg\" >/dev/full", sim, d,
            d);
@@ -841,7 +807,7 @@ static void test_sim_files(void **state)
   char d[4096], script[16384], args[16384], msg[16384];
   struct stat sb;
   (void)state;
-  fresh(d, sizeof d, "files");
+  pfamt_fresh_dir(dir, "files", d, sizeof d);
 
   /* a full disk (a file size limit): the CSV fails, the older one stays */
   put_file(slurp_path(d, "keep.csv"), "older\n");
@@ -855,7 +821,7 @@ static void test_sim_files(void **state)
   assert_string_equal(err, msg);
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
   assert_false(exists(slurp_path(d, "keep.svg")));
-  assert_int_equal(entries(d, ".tmp-"), 0);
+  assert_int_equal(pfamt_dir_entries(d, ".tmp-"), 0);
 
   /* the pair: the short CSV fits, the SVG does not; neither is placed */
   snprintf(script, sizeof script,
@@ -868,7 +834,7 @@ static void test_sim_files(void **state)
   assert_string_equal(err, msg);
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
   assert_false(exists(slurp_path(d, "keep.svg")));
-  assert_int_equal(entries(d, ""), 1);
+  assert_int_equal(pfamt_dir_entries(d, ""), 1);
 
   /* a folder that does not exist, for either file */
   snprintf(args, sizeof args, "--duration 0.1 --csv \"%s/none/a.csv\" --svg \"%s/a.svg\"", d, d);
@@ -880,7 +846,7 @@ static void test_sim_files(void **state)
   assert_int_equal(pfamt_run(sim, args, dir, "files", out, sizeof out, err, sizeof err), 1);
   assert_non_null(strstr(err, "/none/a.svg: "));
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
-  assert_int_equal(entries(d, ""), 1);
+  assert_int_equal(pfamt_dir_entries(d, ""), 1);
 
   /* a directory as the target */
   assert_int_equal(mkdir(slurp_path(d, "sub"), 0777), 0);
@@ -890,8 +856,8 @@ static void test_sim_files(void **state)
            strerror(EISDIR));
   assert_string_equal(err, msg);
   assert_string_equal(slurp(slurp_path(d, "keep.csv")), "older\n");
-  assert_int_equal(entries(d, ""), 2);
-  assert_int_equal(entries(slurp_path(d, "sub"), ""), 0);
+  assert_int_equal(pfamt_dir_entries(d, ""), 2);
+  assert_int_equal(pfamt_dir_entries(slurp_path(d, "sub"), ""), 0);
   assert_int_equal(remove(slurp_path(d, "sub")), 0);
 
   /* the same file for both: the SVG would replace the CSV */
@@ -928,7 +894,7 @@ static void test_sim_files(void **state)
   assert_int_equal(read_sim_csv(slurp_path(d, "keep.csv")), 3 * 6);
   snprintf(msg, sizeof msg, "  wrote %s/keep.csv and %s/keep.svg\n", d, d);
   assert_non_null(strstr(out, msg));
-  assert_int_equal(entries(d, ""), 2);
+  assert_int_equal(pfamt_dir_entries(d, ""), 2);
   assert_int_equal(stat(slurp_path(d, "keep.svg"), &sb), 0);
   assert_true(S_ISREG(sb.st_mode));
 }
@@ -940,7 +906,7 @@ static void test_sim_special_targets(void **state)
   char d[2048], script[16384], args[16384]; /* d: five times in one script */
   struct stat sb;
   (void)state;
-  fresh(d, sizeof d, "special");
+  pfamt_fresh_dir(dir, "special", d, sizeof d);
   snprintf(args, sizeof args, "--duration 0.1 --csv /dev/stdout --svg \"\"");
   assert_int_equal(pfamt_run(sim, args, dir, "special", out, sizeof out, err, sizeof err), 0);
   /* the summary, then the CSV and the last line, in order on one stream */
@@ -960,7 +926,7 @@ static void test_sim_special_targets(void **state)
   assert_int_equal(read_sim_csv(slurp_path(d, "got.csv")), 3 * 6);
   assert_int_equal(lstat(slurp_path(d, "fifo"), &sb), 0);
   assert_true(S_ISFIFO(sb.st_mode));
-  assert_int_equal(entries(d, ".tmp-"), 0);
+  assert_int_equal(pfamt_dir_entries(d, ".tmp-"), 0);
 
   /* A rename that fails: the SVG's temporary is written before the FIFO is
    * opened, and the program waits there for a reader; a directory made at
@@ -977,8 +943,8 @@ static void test_sim_special_targets(void **state)
            "incomplete\n",
            d, strerror(EISDIR), d);
   assert_string_equal(err, args);
-  assert_int_equal(entries(d, ".tmp-"), 0);
-  assert_int_equal(entries(slurp_path(d, "late.svg"), ""), 0);
+  assert_int_equal(pfamt_dir_entries(d, ".tmp-"), 0);
+  assert_int_equal(pfamt_dir_entries(slurp_path(d, "late.svg"), ""), 0);
 }
 
 /* pfam-fig6: the same guarantees for its pair of files and stdout. */
@@ -986,7 +952,7 @@ static void test_fig6_output(void **state)
 {
   char d[4096], script[16384], args[16384], msg[16384];
   (void)state;
-  fresh(d, sizeof d, "fig6out");
+  pfamt_fresh_dir(dir, "fig6out", d, sizeof d);
   put_file(slurp_path(d, "f.csv"), "older\n");
   /* the CSV of 2 points fits in 1 KiB, the SVG does not */
   snprintf(script, sizeof script,
@@ -999,7 +965,7 @@ static void test_fig6_output(void **state)
   assert_string_equal(err, msg);
   assert_string_equal(out, "");
   assert_string_equal(slurp(slurp_path(d, "f.csv")), "older\n");
-  assert_int_equal(entries(d, ""), 1);
+  assert_int_equal(pfamt_dir_entries(d, ""), 1);
 
   snprintf(args, sizeof args, "--points 5 --csv \"%s/no/f.csv\" --svg \"%s/f.svg\"", d, d);
   assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
@@ -1010,7 +976,7 @@ static void test_fig6_output(void **state)
   assert_int_equal(pfamt_run(fig6, args, dir, "fig6out", out, sizeof out, err, sizeof err), 1);
   assert_non_null(strstr(err, strerror(EISDIR)));
   assert_string_equal(slurp(slurp_path(d, "f.csv")), "older\n");
-  assert_int_equal(entries(d, ""), 1);
+  assert_int_equal(pfamt_dir_entries(d, ""), 1);
 
   snprintf(script, sizeof script,
            "exec \"%s\" --points 5 --csv \"%s/f.csv\" --svg \"%s/f.svg\" >/dev/full", fig6, d, d);
@@ -1070,7 +1036,7 @@ static void test_fig6_edge_values(void **state)
   char d[4096], args[16384];
   size_t k;
   (void)state;
-  fresh(d, sizeof d, "fig6edge");
+  pfamt_fresh_dir(dir, "fig6edge", d, sizeof d);
   for (k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
     int st;
     snprintf(args, sizeof args, "--csv \"%s/e.csv\" --svg \"%s/e.svg\" %s", d, d, cases[k].args);

@@ -4,11 +4,13 @@
 #include "pfam_test.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 
+#include "files.h"
 #include "ref_barrows2002.h"
 
 void pfamt_close(double got, double want, double rtol, double floor_, const char *what,
@@ -362,25 +364,6 @@ void pfamt_check_bad_canopies(pfamt_terms_fn fn)
   }
 }
 
-void pfamt_write_file(const char *path, const void *data, size_t len)
-{
-  FILE *f = fopen(path, "wb");
-  assert_non_null(f);
-  assert_int_equal(fwrite(data, 1, len, f), len);
-  assert_int_equal(fclose(f), 0);
-}
-
-void pfamt_read_file(const char *path, char *buf, size_t n)
-{
-  FILE *f = fopen(path, "rb");
-  size_t got = 0;
-  if (f != NULL) {
-    got = fread(buf, 1, n - 1, f);
-    fclose(f);
-  }
-  buf[got] = '\0';
-}
-
 /* A program's captured output, less the lines that gcc's coverage runtime
  * adds when it cannot write its data at exit (under a file-size limit the
  * tests set to simulate a full disk): they are the build's, not the
@@ -418,6 +401,23 @@ int pfamt_run(const char *prog, const char *args, const char *dir, const char *t
   if (st == -1 || !WIFEXITED(st))
     return -1;
   return WEXITSTATUS(st);
+}
+
+void pfamt_assert_stdout_full(const char *prog, const char *name, const char *const *args, size_t n,
+                              const char *dir, char *out, size_t nout, char *err, size_t nerr)
+{
+  char script[8192], sh[8300], msg[256];
+  size_t i;
+  snprintf(msg, sizeof msg, "%s: error writing standard output: %s\n", name, strerror(ENOSPC));
+  for (i = 0; i < n; ++i) {
+    snprintf(script, sizeof script, "exec \"%s\" %s >/dev/full", prog, args[i]);
+    snprintf(sh, sizeof sh, "-c '%s'", script);
+    if (pfamt_run("/bin/sh", sh, dir, "stdout-full", out, nout, err, nerr) != 1) {
+      print_error("'%s' >/dev/full did not give exit status 1\n", args[i]);
+      fail();
+    }
+    assert_string_equal(err, msg);
+  }
 }
 
 /* --- a minimal JSON validator (RFC 8259 values) ------------------------- */

@@ -19,6 +19,8 @@
 
 #include <parafoil_am/parafoil_am.h>
 
+#include "files.h"
+
 #define TOL_2EPS (2.0 * DBL_EPSILON)        /* one or two roundings */
 #define TOL_16EPS (16.0 * DBL_EPSILON)      /* a short chain of operations */
 #define TOL_256EPS (256.0 * DBL_EPSILON)    /* long chains, mild cancellation */
@@ -88,18 +90,18 @@ void pfamt_diag_is(const pfam_diag *d, pfam_status status, const char *field, co
  * by each terms function. */
 typedef pfam_status (*pfamt_terms_fn)(const pfam_canopy *c, pfam_terms *out, pfam_diag *diag);
 void pfamt_check_bad_canopies(pfamt_terms_fn fn);
-/* Files for the tests: path's whole content written (asserting every byte
- * went), and read back NUL-terminated into buf (n bytes), a missing file
- * read as empty. */
-void pfamt_write_file(const char *path, const void *data, size_t len);
-void pfamt_read_file(const char *path, char *buf, size_t n);
-
 /* Runs "prog args" through the shell with stdout and stderr captured in
  * files under dir (named after tag), read back into out and err (NUL
  * terminated, truncated to their sizes). Returns the exit status, or -1 if
  * the program did not exit normally. POSIX: needs system() and wait macros. */
 int pfamt_run(const char *prog, const char *args, const char *dir, const char *tag, char *out,
               size_t nout, char *err, size_t nerr);
+
+/* Each "prog args[i]" run with standard output on /dev/full (a full disk):
+ * exit status 1, and stderr exactly "name: error writing standard output:
+ * " and ENOSPC's words. The captured streams go to out and err. */
+void pfamt_assert_stdout_full(const char *prog, const char *name, const char *const *args, size_t n,
+                              const char *dir, char *out, size_t nout, char *err, size_t nerr);
 
 /* 1 if s is exactly one JSON object (RFC 8259 values), then whitespace */
 int pfamt_json_object(const char *s);
