@@ -164,8 +164,13 @@ elif [ -n "${PFAM_DOC_MEX:-}" ]; then
       fail "$(basename "$src") does not begin its path with \"addpath build/matlab\""
     sed "s|^addpath build/matlab *\$|addpath('$mex')|" "$src" >"$work/$(basename "$src")"
     printf '%s (%s):\n' "$(basename "$src")" "${PFAM_DOC_OCTAVE:-octave-cli}"
-    (cd "$work" && "${PFAM_DOC_OCTAVE:-octave-cli}" --norc --quiet "$(basename "$src")" </dev/null) ||
-      fail "$src exits with status $?"
+    # Octave 7 says "ignoring const execution_exception& while preparing to
+    # exit" on stderr after a MEX function: its noise, not the block's
+    st=0
+    (cd "$work" && "${PFAM_DOC_OCTAVE:-octave-cli}" --norc --quiet "$(basename "$src")" \
+      </dev/null 2>"$work/stderr") || st=$?
+    grep -v 'execution_exception' "$work/stderr" >&2 || true
+    [ "$st" -eq 0 ] || fail "$src exits with status $st"
   done
   [ "$n" -gt 0 ] || fail "no \`\`\`matlab block found"
   summary="$summary; $n MATLAB blocks run in Octave"
