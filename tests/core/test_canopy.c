@@ -97,6 +97,9 @@ static void test_messages(void **state)
     assert_diag(&d, PFAM_EDOM, "span", "b - t = 6 is more than 2 R = 5 (beyond the semicircle)");
     assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, -1.0, &c, &d), PFAM_EDOM);
     assert_diag(&d, PFAM_EDOM, "arc_radius", "arc_radius = -1 is not > 0");
+    /* R = 0 is refused as a radius, not read as an infinite (b - t)/2R */
+    assert_status(pfam_canopy_from_span_radius(3.0, 1.0, 0.15, 0.0, &c, &d), PFAM_EDOM);
+    assert_diag(&d, PFAM_EDOM, "arc_radius", "arc_radius = 0 is not > 0");
     assert_status(pfam_canopy_from_span_radius(1.0, 1.0, 0.9999999999999999, DBL_MAX, &c, &d),
                   PFAM_EDOM);
     assert_diag(&d, PFAM_EDOM, "arc_radius", "underflows to 0");
