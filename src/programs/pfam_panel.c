@@ -124,7 +124,8 @@ static const char help_input[] =
     "                      are heights with z down, and sdf turns frd into\n"
     "                      the link frame. Without it the centres take frd;\n"
     "                      sdf needs it with --mesh\n"
-    "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n";
+    "  --canopy            the canopy of Barrows (2002), Figs. 3-5, with:\n"
+    "geometry (any consistent length unit):\n";
 
 static const char help_canopy[] =
     "  An arched canopy is meshed on the arc its span and half-angle give,\n"

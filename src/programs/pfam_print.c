@@ -57,6 +57,7 @@ static void usage(FILE *f)
           "usage: " PROG " [options]\n"
           "Print the 6x6 apparent-mass matrix A_o of a parafoil canopy (Barrows 2002).\n"
           "\n"
+          "geometry (any consistent length unit):\n"
           "%s"
           "model:\n"
           "  --model barrows|flat|lissaman-brown|corrected   [barrows]\n"

@@ -531,6 +531,7 @@ static void usage(FILE *f)
           "models side by side: none, Lissaman-Brown (1993), Barrows (2002) arched.\n"
           "Lengths in metres, masses in kg.\n"
           "\n"
+          "geometry (in metres: the aerodynamics and the density are SI):\n"
           "%s"
           "vehicle and air:\n"
           "  --canopy-mass KG    solid canopy mass            [0.8]\n"
@@ -557,8 +558,8 @@ static void usage(FILE *f)
           "the peaks of |p'| and |p| from the step on, and the bank and turn rate at\n"
           "the end.\n"
           "\n"
-          "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
-          "2 a usage error.\n",
+          "Exit status: 0 success, 1 a value refused (by the library, or a scenario\n"
+          "value out of its range) or an output error, 2 a usage error.\n",
           pfamp_cli_canopy_help);
 }
 

@@ -497,6 +497,22 @@ static void test_sim_errors(void **state)
   }
 }
 
+/* The help says the geometry's unit as the simulation takes it: metres
+ * (its aerodynamics and density are SI), not the "any consistent length
+ * unit" of pfam-print and pfam-panel, whose flags it shares. */
+static void test_sim_help(void **state)
+{
+  (void)state;
+  assert_int_equal(pfamt_run(sim, "--help", dir, "help", out, sizeof out, err, sizeof err), 0);
+  assert_string_equal(err, "");
+  assert_non_null(strstr(out, "\ngeometry (in metres: the aerodynamics and the density are "
+                              "SI):\n  --span B "));
+  assert_null(strstr(out, "any consistent length unit"));
+  /* a scenario value out of range exits 1 (test_sim_edge_values), as it says */
+  assert_non_null(strstr(out, "1 a value refused (by the library, or a scenario\nvalue out of "
+                              "its range) or an output error, 2 a usage error.\n"));
+}
+
 /* Fig. 6: Eq. 53 from the semicircle upward; rises towards the flat I_f11. */
 static void test_fig6(void **state)
 {
@@ -1067,6 +1083,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_ground),
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
+      cmocka_unit_test(test_sim_help),
       cmocka_unit_test(test_fig6),
       cmocka_unit_test(test_fig6_close_ratios),
       cmocka_unit_test(test_tiny_steps),

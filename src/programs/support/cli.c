@@ -10,7 +10,6 @@
 #include <string.h>
 
 const char pfamp_cli_canopy_help[] =
-    "geometry (any consistent length unit):\n"
     "  --span B            span b, tip caps included    [3]\n"
     "  --chord C           chord c                      [1]\n"
     "  --thickness T       section thickness t          [0.15]\n"

@@ -104,7 +104,8 @@ int pfamp_cli_usage_line(const char *prog, const char *fmt, const char *arg);
  * Returns 2. */
 int pfamp_cli_bad_value(const char *prog, const char *name, const char *val);
 
-/* Help text for the canopy flags. */
+/* Help text for the canopy flags, after a heading line of the program's
+ * own that says their unit ("geometry (any consistent length unit):"). */
 extern const char pfamp_cli_canopy_help[];
 
 #endif /* PFAMP_CLI_H */
