@@ -853,7 +853,9 @@ static void summary(const options *o, const trace *tr, int lander, double asked,
          o->canopy.chord, o->canopy.thickness, o->canopy.arc_radius, o->canopy.arc_half_angle,
          o->payload_mass);
   printf("  brake %g at t = %g s%s\n\n", o->brake, o->brake_time,
-         o->brake_time > o->duration ? " (after the end of the run)" : "");
+         o->brake_time > o->duration ? " (after the end of the run)"
+         : o->brake_time < 0.0 ? " (before the start: on from t = 0, where p' at step is taken)"
+                               : "");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
          "bank", "turn rate");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",

@@ -497,6 +497,33 @@ static void test_sim_errors(void **state)
   }
 }
 
+/* A brake time before the start puts the brake on from t = 0, where the
+ * summary takes p' at step: it says so, rather than "at t = -1 s" alone,
+ * and its table is that of --brake-time 0. */
+static void test_brake_before_start(void **state)
+{
+  static char at_zero[65536];
+  const char *table;
+  (void)state;
+  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time 0 --csv '' --svg ''", dir, "early",
+                             out, sizeof out, err, sizeof err),
+                   0);
+  assert_non_null(strstr(out, "  brake 0.5 at t = 0 s\n"));
+  table = strstr(out, "  model ");
+  assert_non_null(table);
+  snprintf(at_zero, sizeof at_zero, "%s", table);
+  *strstr(at_zero, "\n  speed: ") = '\0';
+  assert_int_equal(pfamt_run(sim, "--duration 1 --brake-time -1 --csv '' --svg ''", dir, "early",
+                             out, sizeof out, err, sizeof err),
+                   0);
+  assert_string_equal(err, "");
+  assert_non_null(strstr(out, "  brake 0.5 at t = -1 s (before the start: on from t = 0, where "
+                              "p' at step is taken)\n"));
+  table = strstr(out, "  model ");
+  assert_non_null(table);
+  assert_int_equal(strncmp(table, at_zero, strlen(at_zero)), 0);
+}
+
 /* The help says the geometry's unit as the simulation takes it: metres
  * (its aerodynamics and density are SI), not the "any consistent length
  * unit" of pfam-print and pfam-panel, whose flags it shares. */
@@ -1084,6 +1111,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_wind),
       cmocka_unit_test(test_sim_errors),
       cmocka_unit_test(test_sim_help),
+      cmocka_unit_test(test_brake_before_start),
       cmocka_unit_test(test_fig6),
       cmocka_unit_test(test_fig6_close_ratios),
       cmocka_unit_test(test_tiny_steps),
