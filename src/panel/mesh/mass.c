@@ -64,6 +64,31 @@ static double scaled(double rho, double x, int p)
   return pfami_xval(pfami_xmul(pfami_x(rho), pfami_x2(x, p)));
 }
 
+/* PFAM_EDOM for the mass (k = 3; x the unit-size volume) or the central
+ * moment J_kk (x its unit-size value) that underflows at density rho, the
+ * body scaled by 2^p: the density and the quantity at unit density named
+ * apart, since their product may itself be 0 ("0 times 2^6" says nothing),
+ * the power of two only where the quantity at unit density is out of range
+ * too (a body of side 1e-100). */
+static pfam_status underflow(pfam_diag *diag, int k, double rho, double x, int p)
+{
+  static const char *const what[4] = {"its moment of inertia Jxx about the centroid",
+                                      "its moment of inertia Jyy about the centroid",
+                                      "its moment of inertia Jzz about the centroid",
+                                      "the body's mass"};
+  const char *of = k == 3 ? " (its volume)" : "";
+  const double unit = ldexp(x, p);
+  if (isfinite(unit) && unit >= DBL_MIN)
+    return pfam_diag_fail(diag, PFAM_EDOM, "",
+                          "the matrix underflows: %s is the density %g times %.6g%s, below the "
+                          "normal range of double precision",
+                          what[k], rho, unit, of);
+  return pfam_diag_fail(diag, PFAM_EDOM, "",
+                        "the matrix underflows: %s is the density %g times %.6g x 2^%d%s, below "
+                        "the normal range of double precision",
+                        what[k], rho, x, p, of);
+}
+
 pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[3], pfam_mat6 *A_o,
                                  pfam_diag *diag)
 {
@@ -125,14 +150,13 @@ pfam_status pfam_mesh_air_matrix(const pfam_mesh *m, double rho, const double o[
   mass = scaled(rho, V, 3 * e);
   /* as pfam_panel_solve: the mass, and a central moment that matters (above
    * 1e-6 of the largest), must not underflow out of the normal range */
-  under = !(mass >= DBL_MIN);
-  for (j = 0; j < 3; ++j)
-    under |= J[j][j] > 1e-6 * jmax && !(scaled(rho, J[j][j], 5 * e) >= DBL_MIN);
-  if (under)
-    return pfam_diag_fail(diag, PFAM_EDOM, "",
-                          "the matrix underflows: the body's mass is %.6g times 2^%d, below the "
-                          "normal range of double precision",
-                          rho * V, 3 * e);
+  under = !(mass >= DBL_MIN) ? 3 : -1;
+  for (j = 0; j < 3 && under < 0; ++j)
+    if (J[j][j] > 1e-6 * jmax && !(scaled(rho, J[j][j], 5 * e) >= DBL_MIN))
+      under = j;
+  if (under >= 0)
+    return underflow(diag, under, rho, under == 3 ? V : J[under][under],
+                     under == 3 ? 3 * e : 5 * e);
   for (j = 0; j < 3; ++j) {
     r[j] = (c[j] - o0[j]) + pfami_xval(pfami_x2(G[j], e));
     for (l = 0; l < 3; ++l)

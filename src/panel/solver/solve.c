@@ -169,6 +169,26 @@ pfam_status pfami_check_psd(const pfam_mat6 *A, size_t panels, double tol, pfam_
   return PFAM_OK;
 }
 
+/* PFAM_EDOM for entry (i, j) of rho times the unit-size body's an times 2^p
+ * beyond (over) or below the range of double: the density and the entry at
+ * unit density are named apart, since their product may itself be 0 or
+ * infinite ("0 times 2^6" says nothing), the power of two only where the
+ * entry at unit density is out of range too (a body of side 1e-100). */
+static pfam_status range_fail(pfam_diag *diag, int over, int i, int j, double rho, double an, int p)
+{
+  const double unit = ldexp(an, p);
+  const char *what = over ? "overflows" : "underflows";
+  const char *range =
+      over ? "beyond double precision" : "below the normal range of double precision";
+  if (isfinite(unit) && fabs(unit) >= DBL_MIN)
+    return pfam_diag_fail(diag, PFAM_EDOM, "",
+                          "the matrix %s: its entry (%d, %d) is the density %g times %.6g, %s",
+                          what, i + 1, j + 1, rho, unit, range);
+  return pfam_diag_fail(diag, PFAM_EDOM, "",
+                        "the matrix %s: its entry (%d, %d) is the density %g times %.6g x 2^%d, %s",
+                        what, i + 1, j + 1, rho, an, p, range);
+}
+
 /* A_ij of the unit-size body times rho L^(3 + [i >= 3] + [j >= 3]) with
  * L = 2^e: exact but for the one rounding of rho. Refused if an entry
  * overflows, or if a diagonal entry that matters (above 1e-6 of the largest
@@ -184,15 +204,9 @@ static pfam_status scale_back(const pfam_mat6 *An, double rho, int e, pfam_mat6 
       const int p = 3 + (i >= 3) + (j >= 3);
       const double v = rho * ldexp(An->m[i][j], p * e);
       if (!isfinite(v))
-        return pfam_diag_fail(diag, PFAM_EDOM, "",
-                              "the matrix overflows: its entry (%d, %d) is %.6g times 2^%d, beyond "
-                              "double precision",
-                              i + 1, j + 1, rho * An->m[i][j], p * e);
+        return range_fail(diag, 1, i, j, rho, An->m[i][j], p * e);
       if (i == j && An->m[i][i] > 1e-6 * dmax[i / 3] && !(fabs(v) >= DBL_MIN))
-        return pfam_diag_fail(diag, PFAM_EDOM, "",
-                              "the matrix underflows: its entry (%d, %d) is %.6g times 2^%d, below "
-                              "the normal range of double precision",
-                              i + 1, j + 1, rho * An->m[i][j], p * e);
+        return range_fail(diag, 0, i, j, rho, An->m[i][j], p * e);
       A->m[i][j] = v;
     }
   return PFAM_OK;

@@ -449,9 +449,32 @@ static void test_status(void **state)
   {
     pfam_mesh tiny = pfamt_cube(1, 1e-100);
     assert_status(pfam_mesh_air_matrix(&tiny, 1.0, o, &A, &why), PFAM_EDOM);
-    assert_non_null(strstr(why.message, "underflows"));
+    /* the quantity that underflows, the density and the moment at unit
+     * density apart: that moment is 1e-500 / 6, beyond double too */
+    assert_non_null(strstr(why.message, "the matrix underflows: its moment of inertia Jxx about "
+                                        "the centroid is the density 1 times "));
+    assert_non_null(strstr(why.message, " x 2^-1660, below the normal range of double "
+                                        "precision"));
     pfam_mesh_free(&tiny);
+    /* side 1e-110: the volume itself, 1e-330, is below the normal range */
+    tiny = pfamt_cube(1, 1e-110);
+    assert_status(pfam_mesh_air_matrix(&tiny, 1.0, o, &A, &why), PFAM_EDOM);
+    assert_non_null(strstr(why.message, "the matrix underflows: the body's mass is the density 1 "
+                                        "times "));
+    assert_non_null(strstr(why.message, " x 2^-1095 (its volume), below the normal range of "
+                                        "double precision"));
+    pfam_mesh_free(&tiny);
+    /* the mass of a unit cube: the density 1e-310 (to 15 digits, the
+     * subnormal it is) times the volume 1, not their product as one number */
     assert_status(pfam_mesh_air_matrix(&m, 1e-310, o, &A, &why), PFAM_EDOM);
+    assert_string_equal(why.message, "the matrix underflows: the body's mass is the density "
+                                     "9.99999999999997e-311 times 1 (its volume), below the "
+                                     "normal range of double precision");
+    /* at 4.9e-324 their product is 0, which said nothing ("0 times 2^0") */
+    assert_status(pfam_mesh_air_matrix(&m, 4.9e-324, o, &A, &why), PFAM_EDOM);
+    assert_string_equal(why.message, "the matrix underflows: the body's mass is the density "
+                                     "4.94065645841247e-324 times 1 (its volume), below the "
+                                     "normal range of double precision");
   }
   assert_untouched(&A);
 
@@ -469,9 +492,10 @@ static void test_status(void **state)
         box.v[i][1] *= w;
         box.v[i][2] *= w;
       }
-      if (k == 0) { /* J_xx/J_yy = 2e-4: refused */
+      if (k == 0) { /* J_xx/J_yy = 2e-4: refused, naming J_xx, not the mass */
         assert_status(pfam_mesh_air_matrix(&box, rho, o, &A, &why), PFAM_EDOM);
-        assert_non_null(strstr(why.message, "underflows"));
+        assert_non_null(strstr(why.message, "the matrix underflows: its moment of inertia Jxx "
+                                            "about the centroid is the density 1.2e-300 times "));
       } else { /* 2e-8: negligible, kept as the subnormal it is */
         assert_status(pfam_mesh_air_matrix(&box, rho, o, &B, &why), PFAM_OK);
         assert_true(B.m[3][3] < DBL_MIN && B.m[4][4] >= DBL_MIN);

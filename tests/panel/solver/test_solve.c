@@ -420,12 +420,30 @@ static void test_scale(void **state)
     pfam_mesh_free(&s);
     s = pfamt_cube(3, 1e-100);
     assert_status(pfam_panel_solve(&s, zero, 1.0, &o, &r, &why), PFAM_EDOM);
-    assert_non_null(strstr(why.message, "underflows"));
+    assert_non_null(strstr(why.message, "the matrix underflows: its entry (4, 4) is the density 1 "
+                                        "times "));
+    assert_non_null(strstr(why.message, " x 2^-1660, below the normal range of double "
+                                        "precision"));
+    assert_untouched(&r);
+    pfam_mesh_free(&s);
+    /* a density whose product with every entry is 0: the density and the
+     * entry at unit density named apart ("is 0 times 2^0" said nothing) */
+    s = pfamt_cube(3, 1.0);
+    assert_status(pfam_panel_solve(&s, zero, 4.9e-324, &o, &r, &why), PFAM_EDOM);
+    {
+      char want[PFAM_DIAG_MESSAGE_LEN];
+      snprintf(want, sizeof want,
+               "the matrix underflows: its entry (1, 1) is the density 4.94065645841247e-324 "
+               "times %.6g, below the normal range of double precision",
+               r1.A.m[0][0]);
+      assert_string_equal(why.message, want);
+    }
     assert_untouched(&r);
     pfam_mesh_free(&s);
     s = pfamt_cube(3, 10.0); /* m11 about 950: times 1e308 */
     assert_status(pfam_panel_solve(&s, zero, 1e308, &o, &r, &why), PFAM_EDOM);
-    assert_non_null(strstr(why.message, "overflows"));
+    assert_non_null(strstr(why.message, "the matrix overflows: its entry (1, 1) is the density "
+                                        "1e+308 times "));
     assert_untouched(&r);
     pfam_mesh_free(&s);
   }
