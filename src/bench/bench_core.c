@@ -7,10 +7,10 @@
  * benchmark is a batch function that makes its N calls directly, so the
  * shared timing code adds nothing per call.
  *
- * usage: pfam-bench [calls-per-batch [batches]]
+ * usage: pfam-bench [calls-per-batch [batches]] | pfam-bench --help
  *   whole numbers, 1e6 as well as 1000000: calls 1 to 1e9, batches 1 to
  *   1001. Exit status: 0, 1 an error writing standard output, 2 a usage
- *   error.
+ *   error (one line, ending "; see --help").
  */
 #include <errno.h>
 #include <math.h>
@@ -22,6 +22,28 @@
 #include <parafoil_am/parafoil_am.h>
 
 static volatile double sink;
+
+static const char help[] =
+    "usage: pfam-bench [calls-per-batch [batches]]\n"
+    "Median nanoseconds per call of the core functions, over batches of\n"
+    "calls (Release builds; docs/c.md has the figures).\n"
+    "  calls-per-batch   a whole number from 1 to 1e9 (1e6 is a million)  [200000]\n"
+    "  batches           a whole number from 1 to 1001                    [31]\n"
+    "Exit status: 0 success, 1 an error writing standard output, 2 a usage\n"
+    "error.\n";
+
+/* Flushes standard output: 0, or 1 after the reason on stderr (figures
+ * that did not reach it are no figures). */
+static int stdout_status(void)
+{
+  errno = 0;
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "pfam-bench: error writing standard output%s%s\n", errno != 0 ? ": " : "",
+            errno != 0 ? strerror(errno) : "");
+    return 1;
+  }
+  return 0;
+}
 
 static double now_ns(void)
 {
@@ -172,21 +194,29 @@ int main(int argc, char **argv)
   int reps;
   bench b;
   size_t k;
+  if (argc == 2 && strcmp(argv[1], "--help") == 0) {
+    fputs(help, stdout);
+    return stdout_status();
+  }
+  for (k = 1; k < (size_t)argc; ++k)
+    if (strncmp(argv[k], "--", 2) == 0) {
+      fprintf(stderr, "pfam-bench: unknown option '%s'; see --help\n", argv[k]);
+      return 2;
+    }
   if (argc > 3) {
-    fprintf(stderr,
-            "pfam-bench: unexpected argument '%s'; usage: pfam-bench [calls-per-batch "
-            "[batches]]\n",
-            argv[3]);
+    fprintf(stderr, "pfam-bench: unexpected argument '%s'; see --help\n", argv[3]);
     return 2;
   }
   if (argc > 1 && !whole(argv[1], MAXCALLS, &calls)) {
-    fprintf(stderr, "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '%s'\n",
+    fprintf(stderr,
+            "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '%s'; see "
+            "--help\n",
             argv[1]);
     return 2;
   }
   if (argc > 2 && !whole(argv[2], MAXREPS, &batches)) {
-    fprintf(stderr, "pfam-bench: batches wants a whole number from 1 to %d, got '%s'\n", MAXREPS,
-            argv[2]);
+    fprintf(stderr, "pfam-bench: batches wants a whole number from 1 to %d, got '%s'; see --help\n",
+            MAXREPS, argv[2]);
     return 2;
   }
   n = (long)calls;
@@ -202,12 +232,5 @@ int main(int argc, char **argv)
   printf("parafoil_am %s: median ns per call, %d batches of %ld calls\n", pfam_version(), reps, n);
   for (k = 0; k < sizeof benches / sizeof benches[0]; ++k)
     printf("  %-20s %8.1f ns\n", benches[k].name, time_batches(benches[k].batch, &b, n, reps));
-  /* figures that did not reach standard output are no figures */
-  errno = 0;
-  if (fflush(stdout) != 0 || ferror(stdout)) {
-    fprintf(stderr, "pfam-bench: error writing standard output%s%s\n", errno != 0 ? ": " : "",
-            errno != 0 ? strerror(errno) : "");
-    return 1;
-  }
-  return 0;
+  return stdout_status();
 }

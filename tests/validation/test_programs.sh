@@ -83,10 +83,23 @@ case "$out" in
 *"median ns per call, 1 batches of 1000 calls"*) ;;
 *) fail "pfam-bench 1e3 1: $out" ;;
 esac
-expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '2.5'" "$bench" 2.5
-expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '1000x'" \
+expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '2.5'; see --help" \
+  "$bench" 2.5
+expect 2 "pfam-bench: calls-per-batch wants a whole number from 1 to 1e9, got '1000x'; see --help" \
   "$bench" 1000x
-expect 2 "pfam-bench: batches wants a whole number from 1 to 1001, got '0'" "$bench" 100 0
+expect 2 "pfam-bench: batches wants a whole number from 1 to 1001, got '0'; see --help" \
+  "$bench" 100 0
+expect 2 "pfam-bench: unexpected argument '3'; see --help" "$bench" 1 2 3
+expect 2 "pfam-bench: unknown option '--calls'; see --help" "$bench" --calls 100
+# --help, which docs/programs.md says every program takes (it was read as
+# a number: "calls-per-batch wants a whole number ..., got '--help'")
+run "$bench" --help
+[ "$st" -eq 0 ] || fail "pfam-bench --help: exit status $st ($err)"
+[ -z "$err" ] || fail "pfam-bench --help: stderr '$err'"
+case "$out" in
+"usage: pfam-bench [calls-per-batch [batches]]"*) ;;
+*) fail "pfam-bench --help: $out" ;;
+esac
 if [ -w /dev/full ]; then
   "$bench" 100 1 >/dev/full 2>"$work/err"
   st=$?
