@@ -177,12 +177,15 @@ endif()
 
 # ---- validation/ and bench/: the programs at their doors -----------------------
 # usage, output and round-trip errors of pfam-sweep, pfam-panel-validate and
-# pfam-bench (POSIX sh; 0.2 s: the failing paths end before the solves)
-if(UNIX AND TARGET pfam-sweep AND TARGET pfam-panel-validate AND TARGET pfam-bench)
+# pfam-bench, pfam-panel-bench (POSIX sh; 0.3 s: the failing paths end
+# before the solves, and the runs are of a few hundred panels)
+if(UNIX AND TARGET pfam-sweep AND TARGET pfam-panel-validate AND TARGET pfam-bench
+   AND TARGET pfam-panel-bench)
   add_test(NAME validation/programs
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_programs.sh
                    $<TARGET_FILE:pfam-sweep> $<TARGET_FILE:pfam-panel-validate>
-                   $<TARGET_FILE:pfam-bench> ${CMAKE_CURRENT_BINARY_DIR}/validation)
+                   $<TARGET_FILE:pfam-bench> ${CMAKE_CURRENT_BINARY_DIR}/validation
+                   $<TARGET_FILE:pfam-panel-bench>)
 endif()
 
 # ---- python/ ------------------------------------------------------------------

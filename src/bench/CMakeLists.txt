@@ -15,4 +15,5 @@ if(TARGET parafoil_am_panel AND TARGET pfam_program_support)
   add_executable(pfam-panel-bench bench_panel.c)
   target_link_libraries(pfam-panel-bench PRIVATE parafoil_am::panel pfam_program_support
                         pfam_warnings)
+  target_compile_definitions(pfam-panel-bench PRIVATE _POSIX_C_SOURCE=200809L) # output.h
 endif()

@@ -15,8 +15,10 @@
  * canopy: the arched canopy of Barrows (2002), Figs. 3-5, whose reference
  * is the dense matrix where it fits.
  * Exits 1 if a fast matrix is farther from the dense one than the far-field
- * tolerance allows (relative to the largest entry), or after the library's
- * line for a mesh or a solve it refuses; 2 for a usage error.
+ * tolerance allows (relative to the largest entry), after the library's
+ * line for a mesh or a solve it refuses, or when standard output or a file
+ * cannot be written (the files are checked before the runs, and placed
+ * whole or not at all); 2 for a usage error, in one line.
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,8 +28,12 @@
 #include <parafoil_am/panel.h>
 #include <parafoil_am/parafoil_am.h>
 
+#include "cli.h"
 #include "failure.h"
+#include "output.h"
 #include "svgplot.h"
+
+#define PROG "pfam-panel-bench"
 
 #define MAXN 32
 
@@ -104,10 +110,12 @@ static pfam_panel_result solve(const pfam_mesh *m, pfam_panel_engine engine,
 static int parse_list(const char *s, size_t *out)
 {
   int k = 0;
+  if (strpbrk(s, "xX") != NULL) /* no hexadecimal */
+    return -1;
   while (*s != '\0' && k < MAXN) {
     char *end;
     const double v = strtod(s, &end);
-    if (end == s || !(v >= 16 && v <= 2e6))
+    if (end == s || !(v >= 16 && v <= 2e6) || v != floor(v))
       return -1;
     out[k++] = (size_t)v;
     s = *end == ',' ? end + 1 : end;
@@ -117,87 +125,202 @@ static int parse_list(const char *s, size_t *out)
   return k;
 }
 
-static void plot(const char *path, const row *rw, int n, int canopy)
-{
+/* The two panels of the plot, time and memory against N (log-log), for
+ * pfamp_output_files: the series point into *g. */
+typedef struct plot_data {
   double xf[MAXN], tf[MAXN], mf[MAXN], xd[MAXN], td[MAXN], md[MAXN], xe[2], te[2], me[2];
-  int k, nf = 0, nd = 0;
   pfamp_svg_series ts[3], ms[3];
   pfamp_svg_panel panels[2];
+  pfamp_svg_plot plot;
+} plot_data;
+
+static void make_plot(plot_data *g, const row *rw, int n, int canopy)
+{
+  int k, nf = 0, nd = 0;
   for (k = 0; k < n; ++k) {
-    xf[nf] = log10((double)rw[k].panels);
-    tf[nf] = log10(rw[k].fast.seconds);
-    mf[nf++] = log10((double)rw[k].fast.bytes / 1e6);
+    g->xf[nf] = log10((double)rw[k].panels);
+    g->tf[nf] = log10(rw[k].fast.seconds);
+    g->mf[nf++] = log10((double)rw[k].fast.bytes / 1e6);
     if (rw[k].have_dense) {
-      xd[nd] = xf[nf - 1];
-      td[nd] = log10(rw[k].dense.seconds);
-      md[nd++] = log10((double)rw[k].dense.bytes / 1e6);
+      g->xd[nd] = g->xf[nf - 1];
+      g->td[nd] = log10(rw[k].dense.seconds);
+      g->md[nd++] = log10((double)rw[k].dense.bytes / 1e6);
     }
   }
   /* dense beyond what was run: time and memory as N^2 from the largest run */
   if (nd > 0) {
-    xe[0] = xd[nd - 1];
-    xe[1] = xf[nf - 1];
-    te[0] = td[nd - 1];
-    te[1] = td[nd - 1] + 2.0 * (xe[1] - xe[0]);
-    me[0] = md[nd - 1];
-    me[1] = md[nd - 1] + 2.0 * (xe[1] - xe[0]);
+    g->xe[0] = g->xd[nd - 1];
+    g->xe[1] = g->xf[nf - 1];
+    g->te[0] = g->td[nd - 1];
+    g->te[1] = g->td[nd - 1] + 2.0 * (g->xe[1] - g->xe[0]);
+    g->me[0] = g->md[nd - 1];
+    g->me[1] = g->md[nd - 1] + 2.0 * (g->xe[1] - g->xe[0]);
   }
-  ts[0] = (pfamp_svg_series){"fast", "#1f77b4", xf, tf, nf, 0};
-  ts[1] = (pfamp_svg_series){"dense", "#d62728", xd, td, nd, 0};
-  ts[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", xe, te, nd > 0 ? 2 : 0, 1};
-  ms[0] = (pfamp_svg_series){"fast", "#1f77b4", xf, mf, nf, 0};
-  ms[1] = (pfamp_svg_series){"dense", "#d62728", xd, md, nd, 0};
-  ms[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", xe, me, nd > 0 ? 2 : 0, 1};
-  panels[0] = (pfamp_svg_panel){"log10 time [s]", ts, 3};
-  panels[1] = (pfamp_svg_panel){"log10 peak memory [MB]", ms, 3};
-  if (pfamp_svg_write(path,
-                      canopy ? "Panel method cost: the arched canopy"
-                             : "Panel method cost: ellipsoid (3, 2, 1)",
-                      "log10 panels", panels, 2) != 0) {
-    fprintf(stderr, "pfam-panel-bench: cannot write %s\n", path);
-    exit(1);
+  g->ts[0] = (pfamp_svg_series){"fast", "#1f77b4", g->xf, g->tf, nf, 0};
+  g->ts[1] = (pfamp_svg_series){"dense", "#d62728", g->xd, g->td, nd, 0};
+  g->ts[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", g->xe, g->te, nd > 0 ? 2 : 0, 1};
+  g->ms[0] = (pfamp_svg_series){"fast", "#1f77b4", g->xf, g->mf, nf, 0};
+  g->ms[1] = (pfamp_svg_series){"dense", "#d62728", g->xd, g->md, nd, 0};
+  g->ms[2] = (pfamp_svg_series){"dense, as N^2 beyond", "#d62728", g->xe, g->me, nd > 0 ? 2 : 0, 1};
+  g->panels[0] = (pfamp_svg_panel){"log10 time [s]", g->ts, 3};
+  g->panels[1] = (pfamp_svg_panel){"log10 peak memory [MB]", g->ms, 3};
+  g->plot = (pfamp_svg_plot){canopy ? "Panel method cost: the arched canopy"
+                                    : "Panel method cost: ellipsoid (3, 2, 1)",
+                             "log10 panels", g->panels, 2};
+}
+
+static void put_svg(FILE *f, const void *ctx)
+{
+  pfamp_svg_print(f, &((const plot_data *)ctx)->plot);
+}
+
+/* What --csv writes: the rows, and whether the body is the canopy. */
+typedef struct table {
+  const row *rw;
+  int n, canopy;
+} table;
+
+static void put_csv(FILE *f, const void *ctx)
+{
+  const table *t = (const table *)ctx;
+  int k;
+  fprintf(f, "body,panels,method,seconds,bytes,iterations,error_exact,fast_vs_dense\n");
+  for (k = 0; k < t->n; ++k) {
+    const row *r = &t->rw[k];
+    fprintf(f, "%s,%zu,fast,%.4g,%zu,%d,%.4g,%.4g\n", t->canopy ? "canopy" : "ellipsoid", r->panels,
+            r->fast.seconds, r->fast.bytes, r->fast.iterations,
+            t->canopy ? (double)NAN : r->err_fast, r->have_dense ? r->fast_vs_dense : (double)NAN);
+    if (r->have_dense)
+      fprintf(f, "%s,%zu,dense,%.4g,%zu,%d,%.4g,0\n", t->canopy ? "canopy" : "ellipsoid", r->panels,
+              r->dense.seconds, r->dense.bytes, r->dense.iterations,
+              t->canopy ? (double)NAN : r->err_dense);
   }
+}
+
+static const char help[] =
+    "usage: " PROG " [--body ellipsoid|canopy] [--panels N1,N2,...] [--dense-max N]\n"
+    "                        [--symmetry] [--threads T] [--far-tolerance E]\n"
+    "                        [--csv FILE] [--svg FILE]\n"
+    "The panel method's time, memory and error against N, dense and fast, as a\n"
+    "Markdown table (docs/panel.md); a benchmark, for Release builds.\n"
+    "  --body B            ellipsoid: (3, 2, 1), against Lamb's exact matrix;\n"
+    "                      canopy: the arched canopy of Barrows (2002)  [ellipsoid]\n"
+    "  --panels LIST       whole numbers from 16 to 2e6, at most 32\n"
+    "                      [2000,4000,8000,16000,20000,50000,100000,200000]\n"
+    "  --dense-max N       the dense engine up to N panels, 0 for never [20000]\n"
+    "  --symmetry          use the plane y = 0\n"
+    "  --threads T         the fast engine's threads, 0 for one per processor [0]\n"
+    "  --far-tolerance E   the fast engine's far-field tolerance, 1e-7 to 1e-2 [1e-5]\n"
+    "  --csv FILE          the data; --svg FILE the plot (both checked before the\n"
+    "                      runs, each placed whole or not at all)\n"
+    "  --help              this text\n"
+    "Exit status: 0 success, 1 a fast matrix beyond the tolerance from the dense\n"
+    "one, a value or mesh the library refuses, or an output error; 2 a usage\n"
+    "error.\n";
+
+/* A whole number in [lo, hi] from s ("1e6" is a million; no hexadecimal). */
+static int whole(const char *s, double lo, double hi, double *out)
+{
+  double v;
+  if (strpbrk(s, "xX") != NULL || !pfamp_cli_double(s, &v) || !(v >= lo && v <= hi) ||
+      v != floor(v))
+    return 0;
+  *out = v;
+  return 1;
+}
+
+/* The command line into the options; 0, or the exit status after a line on
+ * stderr (2 for a usage error) or the help on stdout. */
+static int parse_args(int argc, char **argv, pfam_panel_options *o, size_t *list, int *n,
+                      size_t *dense_max, int *canopy, const char **csv, const char **svg)
+{
+  pfamp_cli it;
+  int r;
+  pfamp_cli_init(&it, argc, argv);
+  while ((r = pfamp_cli_next(&it)) != 0) {
+    const char *val;
+    double x;
+    if (r < 0)
+      return pfamp_cli_bad_argument(PROG, &it);
+    if (strcmp(it.name, "--help") == 0) {
+      fputs(help, stdout);
+      return pfamp_output_stdout(PROG) != 0 ? 1 : -1;
+    }
+    if (strcmp(it.name, "--symmetry") == 0) {
+      if (it.eq != NULL)
+        return pfamp_cli_usage_line(PROG, "option '%s' takes no value", it.name);
+      o->symmetry = 1;
+      continue;
+    }
+    if (strcmp(it.name, "--body") != 0 && strcmp(it.name, "--panels") != 0 &&
+        strcmp(it.name, "--dense-max") != 0 && strcmp(it.name, "--threads") != 0 &&
+        strcmp(it.name, "--far-tolerance") != 0 && strcmp(it.name, "--csv") != 0 &&
+        strcmp(it.name, "--svg") != 0)
+      return pfamp_cli_usage_line(PROG, "unknown option '%s'", it.name);
+    val = pfamp_cli_value(&it);
+    if (val == NULL)
+      return pfamp_cli_usage_line(PROG, "%s needs a value", it.name);
+    if (strcmp(it.name, "--body") == 0) {
+      if (strcmp(val, "canopy") != 0 && strcmp(val, "ellipsoid") != 0)
+        return pfamp_cli_usage_line(PROG, "--body wants ellipsoid or canopy, got '%s'", val);
+      *canopy = strcmp(val, "canopy") == 0;
+    } else if (strcmp(it.name, "--panels") == 0) {
+      if ((*n = parse_list(val, list)) <= 0)
+        return pfamp_cli_usage_line(
+            PROG, "--panels wants whole numbers from 16 to 2e6 separated by commas, got '%s'", val);
+    } else if (strcmp(it.name, "--dense-max") == 0) {
+      if (!whole(val, 0.0, 1e9, &x))
+        return pfamp_cli_usage_line(
+            PROG, "--dense-max wants a whole number from 0 to 1e9, got '%s'", val);
+      *dense_max = (size_t)x;
+    } else if (strcmp(it.name, "--threads") == 0) {
+      if (!whole(val, 0.0, 1024.0, &x))
+        return pfamp_cli_usage_line(PROG, "--threads wants a whole number from 0 to 1024, got '%s'",
+                                    val);
+      o->threads = (int)x;
+    } else if (strcmp(it.name, "--far-tolerance") == 0) {
+      if (!pfamp_cli_double(val, &o->far_tolerance)) /* the library checks its range */
+        return pfamp_cli_bad_value(PROG, it.name, val);
+    } else if (strcmp(it.name, "--csv") == 0) {
+      *csv = val;
+    } else {
+      *svg = val;
+    }
+  }
+  return 0;
 }
 
 int main(int argc, char **argv)
 {
   size_t list[MAXN] = {2000, 4000, 8000, 16000, 20000, 50000, 100000, 200000}, dense_max = 20000;
-  int n = 8, canopy = 0, i, k;
+  int n = 8, canopy = 0, k, rc;
   const char *csv = NULL, *svg = NULL;
   pfam_panel_options o;
   pfam_mat6 E;
   const double ax[3] = {3, 2, 1};
-  row rw[MAXN];
-  if (pfam_panel_options_init(&o, sizeof o, NULL) != PFAM_OK)
+  static row rw[MAXN];
+  static plot_data g;
+  table tab;
+  pfamp_output_file files[2];
+  size_t nfiles = 0;
+  pfam_diag d = {0};
+
+  pfamp_output_init();
+  if (pfam_panel_options_init(&o, sizeof o, &d) != PFAM_OK)
+    return pfamp_fail(PROG, &d, NULL);
+  rc = parse_args(argc, argv, &o, list, &n, &dense_max, &canopy, &csv, &svg);
+  if (rc != 0)
+    return rc < 0 ? 0 : rc;
+  tab = (table){rw, n, canopy};
+  if (csv != NULL && *csv != '\0')
+    files[nfiles++] = (pfamp_output_file){csv, put_csv, &tab};
+  if (svg != NULL && *svg != '\0')
+    files[nfiles++] = (pfamp_output_file){svg, put_svg, &g};
+  /* the targets before minutes of runs, not after */
+  if (pfamp_output_check(PROG, files, nfiles) != 0)
     return 1;
-  for (i = 1; i < argc; ++i) {
-    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    if (strcmp(a, "--symmetry") == 0) {
-      o.symmetry = 1;
-      continue;
-    }
-    if (v == NULL)
-      goto usage;
-    ++i;
-    if (strcmp(a, "--body") == 0 && (strcmp(v, "canopy") == 0 || strcmp(v, "ellipsoid") == 0))
-      canopy = strcmp(v, "canopy") == 0;
-    else if (strcmp(a, "--panels") == 0 && (n = parse_list(v, list)) > 0)
-      ;
-    else if (strcmp(a, "--dense-max") == 0)
-      dense_max = (size_t)atol(v);
-    else if (strcmp(a, "--threads") == 0)
-      o.threads = atoi(v);
-    else if (strcmp(a, "--far-tolerance") == 0)
-      o.far_tolerance = atof(v);
-    else if (strcmp(a, "--csv") == 0)
-      csv = v;
-    else if (strcmp(a, "--svg") == 0)
-      svg = v;
-    else
-      goto usage;
-  }
-  if (pfam_ellipsoid_matrix(ax, 1.0, &E, NULL) != PFAM_OK)
-    return 1;
+  if (pfam_ellipsoid_matrix(ax, 1.0, &E, &d) != PFAM_OK)
+    return pfamp_fail(PROG, &d, NULL);
   printf("## Panel method cost, %s (parafoil_am %s)\n\n",
          canopy ? "arched canopy" : "ellipsoid (3, 2, 1)", pfam_version());
   printf("| panels | dense [s] | dense [MB] | fast [s] | fast [MB] | iterations | fast vs dense "
@@ -241,37 +364,15 @@ int main(int argc, char **argv)
     fflush(stdout);
     pfam_mesh_free(&m);
   }
-  if (csv != NULL) {
-    FILE *f = fopen(csv, "w");
-    if (f == NULL)
-      return 1;
-    fprintf(f, "body,panels,method,seconds,bytes,iterations,error_exact,fast_vs_dense\n");
-    for (k = 0; k < n; ++k) {
-      fprintf(f, "%s,%zu,fast,%.4g,%zu,%d,%.4g,%.4g\n", canopy ? "canopy" : "ellipsoid",
-              rw[k].panels, rw[k].fast.seconds, rw[k].fast.bytes, rw[k].fast.iterations,
-              canopy ? (double)NAN : rw[k].err_fast,
-              rw[k].have_dense ? rw[k].fast_vs_dense : (double)NAN);
-      if (rw[k].have_dense)
-        fprintf(f, "%s,%zu,dense,%.4g,%zu,%d,%.4g,0\n", canopy ? "canopy" : "ellipsoid",
-                rw[k].panels, rw[k].dense.seconds, rw[k].dense.bytes, rw[k].dense.iterations,
-                canopy ? (double)NAN : rw[k].err_dense);
-    }
-    if (fclose(f) != 0)
-      return 1;
-  }
-  if (svg != NULL)
-    plot(svg, rw, n, canopy);
+  make_plot(&g, rw, n, canopy);
+  if (pfamp_output_files(PROG, files, nfiles) != 0)
+    return 1;
   for (k = 0; k < n; ++k)
     if (rw[k].have_dense && !(rw[k].fast_vs_dense <= o.far_tolerance)) {
       printf("\nFAILED: at %zu panels the fast matrix is %.2e from the dense one, beyond the "
              "far-field tolerance %.0e\n",
              rw[k].panels, rw[k].fast_vs_dense, o.far_tolerance);
-      return 1;
+      return pfamp_output_exit(PROG, 1);
     }
-  return 0;
-usage:
-  fprintf(stderr, "usage: pfam-panel-bench [--body ellipsoid|canopy] [--panels N1,N2,...] "
-                  "[--dense-max N] [--symmetry] [--threads T] [--far-tolerance E] [--csv FILE] "
-                  "[--svg FILE]\n");
-  return 2;
+  return pfamp_output_exit(PROG, 0);
 }

@@ -1,12 +1,12 @@
 #!/bin/sh
 # The validation and benchmark programs at their doors, as ctest runs them:
-#   test_programs.sh PFAM_SWEEP PFAM_PANEL_VALIDATE PFAM_BENCH WORK_DIR
+#   test_programs.sh PFAM_SWEEP PFAM_PANEL_VALIDATE PFAM_BENCH WORK_DIR PFAM_PANEL_BENCH
 # Each case is a mistake that used to give a wrong answer or lost output
 # with exit status 0: now a refusal with its status and one line, or the
 # right answer. The runs are short (a 16-face sweep; the failing paths of
 # pfam-panel-validate end before its solves).
 set -u
-sweep=$1 validate=$2 bench=$3 work=$4
+sweep=$1 validate=$2 bench=$3 work=$4 panel_bench=$5
 fails=0
 fail() {
   echo "FAIL: $*"
@@ -106,6 +106,50 @@ if [ -w /dev/full ]; then
   [ "$st" -eq 1 ] || fail "pfam-bench >/dev/full: exit status $st"
   grep -q "^pfam-bench: error writing standard output" "$work/err" ||
     fail "pfam-bench >/dev/full: $(cat "$work/err")"
+fi
+
+# pfam-panel-bench: its options read as the other programs read theirs
+# (atol and atof took --dense-max abc for 0 and --threads 2x for 2, and the
+# last of a repeat), its files checked before the runs and placed whole
+# (--csv into a missing folder exited 1 without a word, after the runs),
+# its standard output checked (exit 0 into /dev/full)
+expect 2 "pfam-panel-bench: --dense-max wants a whole number from 0 to 1e9, got 'abc'; see --help" \
+  "$panel_bench" --dense-max abc
+expect 2 "pfam-panel-bench: --threads wants a whole number from 0 to 1024, got '2x'; see --help" \
+  "$panel_bench" --threads 2x
+expect 2 "pfam-panel-bench: --far-tolerance wants a number, got 'abc'; see --help" \
+  "$panel_bench" --far-tolerance abc
+expect 2 "pfam-panel-bench: --panels wants whole numbers from 16 to 2e6 separated by commas, got '200.5'; see --help" \
+  "$panel_bench" --panels 200.5
+expect 2 "pfam-panel-bench: --panels given twice; see --help" "$panel_bench" --panels 200 --panels 300
+expect 2 "pfam-panel-bench: unknown option '--bogus'; see --help" "$panel_bench" --bogus
+expect 2 "pfam-panel-bench: --body wants ellipsoid or canopy, got 'sphere'; see --help" \
+  "$panel_bench" --body sphere
+expect 1 "pfam-panel-bench: PFAM_EDOM: options.far_tolerance: the far-field tolerance 1 is not in [1e-7, 1e-2] (finite input outside the model's domain)" \
+  "$panel_bench" --panels 200 --far-tolerance 1
+expect 1 "pfam-panel-bench: cannot write $work/none/c.csv: No such file or directory" \
+  "$panel_bench" --panels 200 --csv "$work/none/c.csv"
+[ -z "$out" ] || fail "pfam-panel-bench ran before finding its file unwritable: $out"
+run "$panel_bench" --help
+if [ "$st" -ne 0 ] || [ -n "$err" ]; then fail "pfam-panel-bench --help: exit status $st ($err)"; fi
+case "$out" in
+"usage: pfam-panel-bench [--body ellipsoid|canopy]"*) ;;
+*) fail "pfam-panel-bench --help: $out" ;;
+esac
+run "$panel_bench" --panels 200 --dense-max 0 --csv "$work/c.csv" --svg "$work/c.svg"
+[ "$st" -eq 0 ] || fail "pfam-panel-bench --csv --svg: exit status $st ($err)"
+if [ "$(sed -n 1p "$work/c.csv")" != "body,panels,method,seconds,bytes,iterations,error_exact,fast_vs_dense" ] ||
+  [ "$(sed -n 2p "$work/c.csv" | cut -d, -f1-3)" != "ellipsoid,200,fast" ] ||
+  [ "$(wc -l <"$work/c.csv")" -ne 2 ]; then
+  fail "pfam-panel-bench --csv: $(cat "$work/c.csv")"
+fi
+[ "$(tail -n 1 "$work/c.svg")" = "</svg>" ] || fail "pfam-panel-bench --svg: no whole plot"
+if [ -w /dev/full ]; then
+  "$panel_bench" --panels 200 >/dev/full 2>"$work/err"
+  st=$?
+  [ "$st" -eq 1 ] || fail "pfam-panel-bench >/dev/full: exit status $st"
+  grep -q "^pfam-panel-bench: error writing standard output" "$work/err" ||
+    fail "pfam-panel-bench >/dev/full: $(cat "$work/err")"
 fi
 
 [ "$fails" -eq 0 ] || exit 1
