@@ -9,6 +9,9 @@ proportional-derivative heading controller on the asymmetric brake. Prints a sum
 
 Run, with the package installed as the README says (a venv v):
   v/bin/python examples/python/guidance_demo.py [target heading, deg]
+Headings are compared modulo 360 degrees (270 is reached by turning left to
+-90). Exit status: 0 success, 1 an error writing standard output, 2 a
+heading that is not a number from -360 to 360.
 """
 
 import math
@@ -88,11 +91,16 @@ def main(target_deg=90.0):
         log.append((t, math.degrees(psi), math.degrees(phi), da))
 
     final = log[-1]
-    settle = next((s[0] for s in log if abs(s[1] - target_deg) < 5.0), float("nan"))
+    # the heading as the angle nearest the target: psi turns the short way
+    # round (a target of 270 is flown as -90), so compare modulo 360
+    near = [target_deg + math.remainder(s[1] - target_deg, 360.0) for s in log]
+    settle = next((s[0] for s, h in zip(log, near) if abs(h - target_deg) < 5.0), None)
+    reached = (f"reached within 5 deg at t = {settle:.1f} s" if settle is not None
+               else f"not within 5 deg by t = {final[0]:.0f} s")
     print(f"parafoil_am {pfam.version()} ({pfam.__file__})")
-    print(f"target heading {target_deg:.0f} deg: reached within 5 deg at t = {settle:.1f} s; "
-          f"at t = {final[0]:.0f} s heading {final[1]:.1f} deg, bank {final[2]:.1f} deg, "
-          f"brake {final[3]:+.2f}")
+    print(f"target heading {target_deg:g} deg: {reached}; "
+          f"at t = {final[0]:.0f} s heading {near[-1] + 0.0:.1f} deg, "
+          f"bank {final[2] + 0.0:.1f} deg, brake {final[3] + 0.0:+.2f}")
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -114,5 +122,28 @@ def main(target_deg=90.0):
     return log
 
 
+def run(argv):
+    """The command line: one optional heading in degrees; the exit status."""
+    if len(argv) > 1:
+        print(f"guidance_demo: one target heading, got {len(argv)} arguments", file=sys.stderr)
+        return 2
+    try:
+        heading = float(argv[0]) if argv else 90.0
+    except ValueError:
+        heading = math.nan
+    if not abs(heading) <= 360.0:  # NaN too
+        print(f"guidance_demo: the target heading wants degrees from -360 to 360, got "
+              f"'{argv[0]}'", file=sys.stderr)
+        return 2
+    try:
+        main(heading)
+        sys.stdout.flush()
+    except OSError as e:  # a summary that did not reach standard output
+        print(f"guidance_demo: error writing standard output: {e.strerror or e}",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
 if __name__ == "__main__":
-    main(float(sys.argv[1]) if len(sys.argv) > 1 else 90.0)
+    sys.exit(run(sys.argv[1:]))
