@@ -46,9 +46,12 @@ PFAM_BEGIN_DECLS
  * the caller sets.
  */
 typedef struct pfam_diag {
-  /** In: how messages number faces, vertices, components and other items of
-      an array: 0 (as C and Python index them; a zeroed diag) or 1 (as an
-      OBJ file and MATLAB do). Lines of a file are counted from 1 always. */
+  /** In: how messages number the faces, vertices, triangles and components
+      (bodies) of a mesh: 0 (as C and Python index them; a zeroed diag) or 1
+      (as an OBJ file and MATLAB do). Lines of a file are counted from 1
+      always, and so are the entries of a 6x6 matrix written (row, column),
+      as the paper's A11; an element named in C syntax ("o[1] = nan",
+      "terms.m[0]") is its C index, from 0, whatever the base. */
   int index_base;
   /** Out: the status the call returned. */
   pfam_status status;

@@ -459,7 +459,10 @@ function error_identifiers()
          'pfam:ENONFINITE', {'k_A: k_A = nan'}, 'corrected, NaN k_A and Theta outside the box');
   raises(@() pfam_matrix(t, NaN, z), 'pfam:ENONFINITE', {'pfam_matrix', enonfinite}, 'NaN rho');
   raises(@() pfam_matrix(setfield(t, 'a_pc', Inf), 1, z), 'pfam:ENONFINITE', {}, 'infinite a_pc');
-  raises(@() pfam_translate(A, [0 NaN 0]), 'pfam:ENONFINITE', {}, 'translate NaN d');
+  % the element in C's words, from 0 (docs/octave.md): d(2) is d[1]
+  raises(@() pfam_translate(A, [0 NaN 0]), 'pfam:ENONFINITE', ...
+         {'pfam_translate: PFAM_ENONFINITE: d: d[1] = nan (NaN or infinite input)'}, ...
+         'translate NaN d');
   B = A;
   B(3, 4) = Inf;
   raises(@() pfam_centres(B), 'pfam:ENONFINITE', {}, 'centres Inf entry');
