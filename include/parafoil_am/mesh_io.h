@@ -180,7 +180,7 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_length_unit(const char *name, double *m
  * @retval PFAM_EDOM        the options' scale is not > 0, or a coordinate
  *                          times it overflows.
  * @retval PFAM_EIO         the file cannot be opened or read (a directory,
- *                          say).
+ *                          say, or an empty path).
  * @retval PFAM_ENONFINITE  a coordinate is NaN or infinite (or overflows), or
  *                          the options' scale is.
  * @retval PFAM_EMESH       the file is malformed, empty, beyond a limit, or
@@ -257,7 +257,8 @@ PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_read_memory(const void *data, size
  * @retval PFAM_EMESH   a face's index is out of range (nothing is written).
  * @retval PFAM_ENOMEM  no memory for the temporary file's name or the C
  *                      locale.
- * @retval PFAM_EIO     the file cannot be written (nothing is left behind).
+ * @retval PFAM_EIO     the file cannot be written (nothing is left behind),
+ *                      or @p path is empty.
  */
 PFAM_API PFAM_NODISCARD pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path,
                                                          pfam_mesh_format format, pfam_diag *diag);

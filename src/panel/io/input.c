@@ -329,6 +329,8 @@ pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *
     return pfami_fail_null(diag, "out");
   if ((st = read_args(opt, info, &format, &scale, diag)) != PFAM_OK)
     return st;
+  if (path[0] == '\0')
+    return pfam_diag_fail(diag, PFAM_EIO, "path", "cannot read an empty path");
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
     return pfam_diag_fail(diag, PFAM_EIO, "path", "cannot read %s: it is a directory", path);
   errno = 0;

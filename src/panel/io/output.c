@@ -120,6 +120,8 @@ pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path, pfam_mesh
     format = stl_name(path) ? PFAM_MESH_STL : PFAM_MESH_OBJ;
   if (format == PFAM_MESH_STL && (st = check_writable(m, format, diag)) != PFAM_OK)
     return st;
+  if (path[0] == '\0') /* no file: its temporary would go to the working folder */
+    return pfam_diag_fail(diag, PFAM_EIO, "path", "cannot write to an empty path");
   direct = lstat(path, &sb) == 0 && !S_ISREG(sb.st_mode);
   if (!direct) {
     const size_t cap = strlen(path) + 48;

@@ -1093,14 +1093,15 @@ static const char *const docl_read_mesh[] = {
     "    smaller than the 1.0 struct's.\n",
     "  PFAM_EDOM: the options' scale is not > 0, or a coordinate times it\n",
     "    overflows.\n",
-    "  PFAM_EIO: the file cannot be opened or read (a directory, say).\n",
+    "  PFAM_EIO: the file cannot be opened or read (a directory, say, or an empty\n",
+    "    path).\n",
     "  PFAM_ENONFINITE: a coordinate is NaN or infinite (or overflows), or the\n",
     "    options' scale is.\n",
     "  PFAM_EMESH: the file is malformed, empty, beyond a limit, or (STL) not\n",
     "    watertight or too far from the origin for its float32 (see\n",
     "    pfam_mesh_format).\n",
     NULL};
-static char DOC_READ_MESH[1165];
+static char DOC_READ_MESH[1187];
 
 static const char *const docl_write_mesh[] = {
     "write_mesh(path, vertices, faces)\n",
@@ -1131,9 +1132,10 @@ static const char *const docl_write_mesh[] = {
     "    written).\n",
     "  PFAM_EMESH: a face's index is out of range (nothing is written).\n",
     "  PFAM_ENOMEM: no memory for the temporary file's name or the C locale.\n",
-    "  PFAM_EIO: the file cannot be written (nothing is left behind).\n",
+    "  PFAM_EIO: the file cannot be written (nothing is left behind), or path is\n",
+    "    empty.\n",
     NULL};
-static char DOC_WRITE_MESH[1307];
+static char DOC_WRITE_MESH[1329];
 
 static const char *const docl_check_mesh[] = {
     "check_mesh(vertices, faces=None)\n",

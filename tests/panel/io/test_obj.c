@@ -348,6 +348,10 @@ static void test_files_and_streams(void **state)
   snprintf(path, sizeof path, "%s/does-not-exist/none.obj", scratch);
   assert_status(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
   assert_non_null(strstr(why.message, "cannot open"));
+  /* an empty path is named as one ("cannot open : No such file ...") */
+  assert_status(pfam_mesh_read_file("", &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
+  assert_string_equal(why.field, "path");
+  assert_string_equal(why.message, "cannot read an empty path");
   {
     FILE *d = fopen(scratch, "rb"); /* a directory, opened as a stream */
     if (d != NULL) {
@@ -555,6 +559,14 @@ static void test_writer_failures(void **state)
   }
   snprintf(path, sizeof path, "%s/no-such-folder/mesh.obj", dir);
   assert_status(pfam_mesh_write_file(&m, path, PFAM_MESH_OBJ, NULL), PFAM_EIO);
+  /* an empty path, refused before a temporary is made in the working folder
+   * ("cannot write : renaming .tmp-PID-0 over it: No such file ...") */
+  {
+    pfam_diag why = PFAMT_DIAG1;
+    assert_status(pfam_mesh_write_file(&m, "", PFAM_MESH_AUTO, &why), PFAM_EIO);
+    assert_string_equal(why.field, "path");
+    assert_string_equal(why.message, "cannot write to an empty path");
+  }
   assert_status(pfam_mesh_write_file(&m, dir, PFAM_MESH_OBJ, NULL), PFAM_EIO); /* a directory */
   assert_status(pfam_mesh_write_file(&m, "/dev/full", PFAM_MESH_OBJ, NULL), PFAM_EIO);
   assert_status(pfam_mesh_write_file(&m, "/dev/null", PFAM_MESH_OBJ, NULL),
