@@ -379,6 +379,14 @@ static int method_flag(options *o, const char *name, const char *val)
 static int input_flag(options *o, const char *name, const char *val)
 {
   double x = 0.0;
+  if ((strcmp(name, "--mesh") == 0 || strcmp(name, "--coarse") == 0 ||
+       strcmp(name, "--write-mesh") == 0) &&
+      val[0] == '\0') /* else "pfam-panel: : PFAM_EIO: ..." */
+    return pfamp_cli_usage_line(PROG,
+                                strcmp(name, "--write-mesh") == 0
+                                    ? "%s wants a file name"
+                                    : "%s wants a file name, or - for standard input",
+                                name);
   if (strcmp(name, "--mesh") == 0)
     o->mesh = val;
   else if (strcmp(name, "--coarse") == 0)

@@ -1534,6 +1534,13 @@ static void test_unused_options(void **state)
       {"--mesh x.obj --format sdf --mesh-unit m --mesh-axes frd", "--format sdf needs --density"},
       {"--mesh x.obj --format sdf --density 1 --mesh-axes flu", "needs --mesh-unit"},
       {"--mesh x.obj --format sdf --density 1 --mesh-unit mm", "needs --mesh-axes frd|flu"},
+      /* an empty name: not a file to read or write ("pfam-panel: : PFAM_EIO: path: cannot
+       * open : No such file or directory") */
+      {"--mesh ''", "pfam-panel: --mesh wants a file name, or - for standard input; see --help\n"},
+      {"--mesh=", "pfam-panel: --mesh wants a file name, or - for standard input; see --help\n"},
+      {"--mesh x.obj --richardson --coarse ''", "pfam-panel: --coarse wants a file name, or - "
+                                                "for standard input; see --help\n"},
+      {"--canopy --write-mesh ''", "pfam-panel: --write-mesh wants a file name; see --help\n"},
   };
   size_t i;
   (void)state;
