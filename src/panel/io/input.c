@@ -308,15 +308,19 @@ static pfam_status read_stream(FILE *f, const char *field, const char *name,
 pfam_status pfam_mesh_read_stream(FILE *stream, const char *name, const pfam_mesh_read_options *opt,
                                   pfam_mesh *out, pfam_mesh_read_info *info, pfam_diag *diag)
 {
+  const int saved = errno; /* status.h: errno is left as it was */
+  pfam_status st;
   if (stream == NULL)
     return pfami_fail_null(diag, "stream");
   if (out == NULL)
     return pfami_fail_null(diag, "out");
-  return read_stream(stream, "stream", name != NULL ? name : "the input", opt, out, info, diag);
+  st = read_stream(stream, "stream", name != NULL ? name : "the input", opt, out, info, diag);
+  errno = saved;
+  return st;
 }
 
-pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt, pfam_mesh *out,
-                                pfam_mesh_read_info *info, pfam_diag *diag)
+static pfam_status read_file(const char *path, const pfam_mesh_read_options *opt, pfam_mesh *out,
+                             pfam_mesh_read_info *info, pfam_diag *diag)
 {
   struct stat sb;
   pfam_mesh_format format;
@@ -340,6 +344,15 @@ pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *
                           errno != 0 ? strerror(errno) : "unknown error");
   st = read_stream(f, "path", path, opt, out, info, diag);
   fclose(f);
+  return st;
+}
+
+pfam_status pfam_mesh_read_file(const char *path, const pfam_mesh_read_options *opt, pfam_mesh *out,
+                                pfam_mesh_read_info *info, pfam_diag *diag)
+{
+  const int saved = errno; /* status.h: errno is left as it was; the system's words are in diag */
+  const pfam_status st = read_file(path, opt, out, info, diag);
+  errno = saved;
   return st;
 }
 

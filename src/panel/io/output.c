@@ -60,6 +60,7 @@ static pfam_status write_to(const pfam_mesh *m, FILE *f, const char *field, cons
 pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *stream, pfam_mesh_format format,
                                    pfam_diag *diag)
 {
+  const int saved = errno; /* status.h: errno is left as it was */
   pfam_status st;
   if (m == NULL)
     return pfami_fail_null(diag, "m");
@@ -67,7 +68,9 @@ pfam_status pfam_mesh_write_stream(const pfam_mesh *m, FILE *stream, pfam_mesh_f
     return pfami_fail_null(diag, "stream");
   if ((st = check_writable(m, format, diag)) != PFAM_OK)
     return st;
-  return write_to(m, stream, "stream", "the stream", format, diag);
+  st = write_to(m, stream, "stream", "the stream", format, diag);
+  errno = saved;
+  return st;
 }
 
 /* path ends in ".stl", in any case */
@@ -102,8 +105,8 @@ static FILE *temp_beside(const char *path, char *name, size_t cap)
  * a symbolic link such as /dev/stdout) is written directly, so that it
  * stays what it is.
  */
-pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path, pfam_mesh_format format,
-                                 pfam_diag *diag)
+static pfam_status write_file(const pfam_mesh *m, const char *path, pfam_mesh_format format,
+                              pfam_diag *diag)
 {
   struct stat sb;
   char *tmp = NULL;
@@ -158,5 +161,14 @@ pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path, pfam_mesh
       (void)remove(tmp);
     free(tmp);
   }
+  return st;
+}
+
+pfam_status pfam_mesh_write_file(const pfam_mesh *m, const char *path, pfam_mesh_format format,
+                                 pfam_diag *diag)
+{
+  const int saved = errno; /* status.h: errno is left as it was; the system's words are in diag */
+  const pfam_status st = write_file(m, path, format, diag);
+  errno = saved;
   return st;
 }

@@ -589,6 +589,49 @@ static void test_writer_failures(void **state)
   assert_int_equal(rmdir(dir), 0); /* nothing else was left in it */
 }
 
+/* errno is left as it was (status.h): the system's words go into the diag,
+ * not into errno, on success and on failure alike (the writers left 0 on
+ * success, ENOENT or ENOSPC on failure; read_file ENOENT or 0). */
+static void test_errno_kept(void **state)
+{
+  char dir[2048], path[4096], missing[4096];
+  pfam_mesh m = pfamt_ellipsoid(3, 2, 1, 0, 16, 12), r;
+  pfam_diag why = PFAMT_DIAG1;
+  FILE *f;
+  (void)state;
+  snprintf(dir, sizeof dir, "%s/errno-%ld", scratch, (long)getpid());
+  (void)mkdir(dir, 0700);
+  snprintf(path, sizeof path, "%s/m.obj", dir);
+  snprintf(missing, sizeof missing, "%s/no-such-folder/m.obj", dir);
+#define KEPT(call, status)                                                                         \
+  do {                                                                                             \
+    errno = 1234;                                                                                  \
+    assert_status(call, status);                                                                   \
+    assert_int_equal(errno, 1234);                                                                 \
+  } while (0)
+  KEPT(pfam_mesh_write_file(&m, path, PFAM_MESH_AUTO, &why), PFAM_OK);
+  KEPT(pfam_mesh_write_file(&m, missing, PFAM_MESH_AUTO, &why), PFAM_EIO);
+  KEPT(pfam_mesh_read_file(path, &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+  pfam_mesh_free(&r);
+  KEPT(pfam_mesh_read_file(missing, &pfamt_as_obj, &r, NULL, &why), PFAM_EIO);
+  f = fopen(path, "rb");
+  assert_non_null(f);
+  KEPT(pfam_mesh_read_stream(f, "m.obj", &pfamt_as_obj, &r, NULL, &why), PFAM_OK);
+  fclose(f);
+  pfam_mesh_free(&r);
+  f = fopen("/dev/full", "wb");
+  if (f != NULL) {
+    KEPT(pfam_mesh_write_file(&m, "/dev/full", PFAM_MESH_OBJ, &why), PFAM_EIO);
+    KEPT(pfam_mesh_write_stream(&m, f, PFAM_MESH_OBJ, &why), PFAM_EIO);
+    assert_non_null(strstr(why.message, strerror(ENOSPC))); /* the words, in the diag */
+    fclose(f);
+  }
+#undef KEPT
+  (void)remove(path);
+  (void)rmdir(dir);
+  pfam_mesh_free(&m);
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
@@ -598,6 +641,7 @@ int main(int argc, char **argv)
       cmocka_unit_test(test_files_and_streams),
       cmocka_unit_test_teardown(test_locale, back_to_c),
       cmocka_unit_test(test_writer_failures),
+      cmocka_unit_test(test_errno_kept),
   };
   if (argc > 1)
     scratch = argv[1];
