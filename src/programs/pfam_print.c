@@ -34,11 +34,13 @@ enum model { MODEL_ARCHED, MODEL_FLAT, MODEL_LB, MODEL_CORRECTED };
 /* The air enclosed by the canopy (pfam_enclosed_air_matrix): real mass,
  * shown beside the apparent mass at the same density. */
 typedef struct air {
-  double volume, mass; /* length^3, mass */
-  double G[3];         /* the centroid from the confluence point, body axes */
-  pfam_mat3 J;         /* the inertia about G, body axes */
-  pfam_mat6 A;         /* the 6x6 about O */
-  pfam_status status;  /* PFAM_OK, or why there is none (the rest unset) */
+  double volume, mass;             /* length^3, mass */
+  double G[3];                     /* the centroid from the confluence point, body axes */
+  pfam_mat3 J;                     /* the inertia about G, body axes */
+  pfam_mat6 A;                     /* the 6x6 about O */
+  pfam_status status;              /* PFAM_OK, or why there is none (the rest unset) */
+  int of_canopy;                   /* with a status: the canopy is at fault, not the density or O */
+  char why[PFAM_DIAG_MESSAGE_LEN]; /* with a status: the diag's message */
 } air;
 
 typedef struct options {
@@ -336,7 +338,10 @@ static void print_sdf(const options *o, const pfam_mat6 *A, const air *e)
   pfamp_report_sdf_canopy(&o->canopy);
   /* the air's centroid from the link origin, turned into the link frame */
   if (e->status != PFAM_OK) {
-    printf("     No enclosed air for this canopy: %s. -->\n", pfam_strerror(e->status));
+    if (e->of_canopy)
+      printf("     No enclosed air for this canopy: %s. -->\n", pfam_strerror(e->status));
+    else
+      printf("     No enclosed air: %s. -->\n", e->why);
     pfamp_report_sdf_element(&L);
     return;
   }
@@ -372,7 +377,10 @@ static void print_text(const options *o, const pfam_terms *t, const pfam_mat6 *A
   printf("density %g; state order [u v w p q r]\n\n", o->density);
   pfamp_report_matrix_text(A);
   if (e->status != PFAM_OK) {
-    printf("\nenclosed air: none for this canopy (%s)\n", pfam_strerror(e->status));
+    if (e->of_canopy)
+      printf("\nenclosed air: none for this canopy (%s)\n", pfam_strerror(e->status));
+    else
+      printf("\nenclosed air: none: %s (%s)\n", e->why, pfam_strerror(e->status));
     return;
   }
   printf("\nenclosed air (real mass: add it to the solid mass's matrix, not to A_o)\n");
@@ -463,8 +471,17 @@ int main(int argc, char **argv)
   /* a canopy the apparent-mass model takes but whose body has no volume of
    * its own: the matrix is printed without the air, and stderr says why */
   e.status = enclosed_air(&o, &e, &d);
-  if (e.status != PFAM_OK)
+  if (e.status != PFAM_OK) {
+    static const char *const members[] = {"span",       "chord",  "thickness",
+                                          "arc_radius", "canopy", "arc_half_angle",
+                                          "k_A",        "k_B",    "hstar"};
+    size_t k;
+    e.of_canopy = 0; /* else the density or O: the overflow of a mass or an inertia */
+    for (k = 0; k < sizeof members / sizeof members[0]; ++k)
+      e.of_canopy |= strcmp(d.field, members[k]) == 0;
+    snprintf(e.why, sizeof e.why, "%s", d.message);
     pfamp_warn(PROG, "no enclosed air", &d);
+  }
 
   if (o.format == PFAMP_FORMAT_JSON)
     print_json(&o, &t, &A, &e);

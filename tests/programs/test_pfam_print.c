@@ -801,6 +801,18 @@ static void test_enclosed_air(void **state)
     assert_int_equal(run("--half-angle 1.5 --radius 0.07"), 0);
     assert_non_null(strstr(out, "enclosed air: none for this canopy"));
   }
+  /* the canopy has air, which overflows at this density: the report says
+   * that, not "none for this canopy" */
+  assert_int_equal(run("--density 1e308"), 0);
+  assert_non_null(strstr(out, "\nenclosed air: none: the enclosed air's inertia about o overflows "
+                              "double precision (the inputs are finite, but too large or too far "
+                              "apart in size for it) (finite input outside the model's domain)\n"));
+  assert_null(strstr(out, "for this canopy"));
+  assert_int_equal(run("--density 1e308 --format sdf"), 0);
+  assert_non_null(strstr(out, "     No enclosed air: the enclosed air's inertia about o overflows "
+                              "double precision (the inputs are finite, but too large or too far "
+                              "apart in size for it). -->\n<fluid_added_mass>\n"));
+  assert_null(strstr(out, "for this canopy"));
 }
 
 static void test_sdf_reader(void **state)
