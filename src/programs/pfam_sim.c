@@ -531,6 +531,7 @@ static void usage(FILE *f)
           "models side by side: none, Lissaman-Brown (1993), Barrows (2002) arched.\n"
           "Lengths in metres, masses in kg.\n"
           "\n"
+          "geometry (in metres: the aerodynamics and the density are SI):\n"
           "%s"
           "vehicle and air:\n"
           "  --canopy-mass KG    solid canopy mass            [0.8]\n"
@@ -557,8 +558,8 @@ static void usage(FILE *f)
           "the peaks of |p'| and |p| from the step on, and the bank and turn rate at\n"
           "the end.\n"
           "\n"
-          "Exit status: 0 success, 1 a value the library rejects or an output error,\n"
-          "2 a usage error.\n",
+          "Exit status: 0 success, 1 a value refused (by the library, or a scenario\n"
+          "value out of its range) or an output error, 2 a usage error.\n",
           pfamp_cli_canopy_help);
 }
 
@@ -852,7 +853,9 @@ static void summary(const options *o, const trace *tr, int lander, double asked,
          o->canopy.chord, o->canopy.thickness, o->canopy.arc_radius, o->canopy.arc_half_angle,
          o->payload_mass);
   printf("  brake %g at t = %g s%s\n\n", o->brake, o->brake_time,
-         o->brake_time > o->duration ? " (after the end of the run)" : "");
+         o->brake_time > o->duration ? " (after the end of the run)"
+         : o->brake_time < 0.0 ? " (before the start: on from t = 0, where p' at step is taken)"
+                               : "");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "model", "p' at step", "peak |p'|", "peak |p|",
          "bank", "turn rate");
   printf("  %-24s %12s %12s %10s %10s %10s\n", "", "[deg/s^2]", "[deg/s^2]", "[deg/s]",
